@@ -256,7 +256,7 @@ fap_stream_init(struct fap_stream *fs, const char *name, double fps,
 		    "bytes", FAP_FILE_NAME_MAX - 1);
 	if (!(fps >= FAP_FILE_MIN_FPS && fps <= FAP_FILE_MAX_FPS))
 		return fap_error(err, errlen, "frame rate out of range "
-		    "(0, %d]", FAP_FILE_MAX_FPS);
+		    "[%g, %d]", FAP_FILE_MIN_FPS, FAP_FILE_MAX_FPS);
 	if (nframes < 1 || nframes > FAP_FILE_MAX_FRAMES)
 		return fap_error(err, errlen, "%zu frames, not 1..%d",
 		    nframes, FAP_FILE_MAX_FRAMES);
@@ -443,8 +443,8 @@ fap_parse_header(struct fap_reader *r, struct fap_stream *fs, size_t *n)
 	fs->name[tlen[1]] = '\0';
 	if (fap_fps(tok[2], tlen[2], &fs->fps) == -1)
 		return fap_rerror(r, "frame rate \"%.*s\" is not a number in "
-		    "(0, %d]", (int)(tlen[2] > 16 ? 16 : tlen[2]), tok[2],
-		    FAP_FILE_MAX_FPS);
+		    "[%g, %d]", (int)(tlen[2] > 16 ? 16 : tlen[2]), tok[2],
+		    FAP_FILE_MIN_FPS, FAP_FILE_MAX_FPS);
 	if (fap_number(tok[3], tlen[3], 0, &v) == -1 || v < 1 ||
 	    v > FAP_FILE_MAX_FRAMES)
 		return fap_rerror(r, "frame count \"%.*s\" is not 1..%d",
@@ -637,8 +637,8 @@ fap_file_write(const struct fap_stream *fs, char **out, size_t *outlen,
 	if (fs->nframes < 1 || fs->nframes > FAP_FILE_MAX_FRAMES ||
 	    !(fs->fps >= FAP_FILE_MIN_FPS && fs->fps <= FAP_FILE_MAX_FPS))
 		return fap_error(err, errlen, "%zu frames at %g fps: not "
-		    "1..%d frames at (0, %d] fps", fs->nframes, fs->fps,
-		    FAP_FILE_MAX_FRAMES, FAP_FILE_MAX_FPS);
+		    "1..%d frames at [%g, %d] fps", fs->nframes, fs->fps,
+		    FAP_FILE_MAX_FRAMES, FAP_FILE_MIN_FPS, FAP_FILE_MAX_FPS);
 	for (i = 0; i < fs->nframes; i++)
 		if (fap_frame_check(&fs->frames[i], why, sizeof(why)) == -1)
 			return fap_error(err, errlen, "frame %zu: %s", i, why);
