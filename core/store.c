@@ -164,6 +164,58 @@ static const char *store_migrations[] = {
 
 	/* 5: the inbox: messages by recipient, newest first. */
 	"CREATE INDEX message_recipient ON message(recipient, id);",
+
+	/*
+	 * 6: the carrier (livemail-gateway(8)): MOs with their duplicate
+	 * keys, MTs queued like deliveries, SMSC ids of the SMS parts
+	 * that receipts come back for, receipts, the STOP block list.
+	 */
+	"CREATE TABLE mo ("
+	"  id INTEGER PRIMARY KEY,"
+	"  dup_key TEXT NOT NULL,"
+	"  source TEXT NOT NULL,"
+	"  dest TEXT NOT NULL,"
+	"  via TEXT NOT NULL,"
+	"  text TEXT NOT NULL,"
+	"  state TEXT NOT NULL DEFAULT 'new' CHECK (state IN ('new','done')),"
+	"  received INTEGER NOT NULL);"
+	"CREATE INDEX mo_key ON mo(dup_key, received);"
+	"CREATE INDEX mo_source ON mo(source, received);"
+	"CREATE INDEX mo_new ON mo(state, id) WHERE state = 'new';"
+	"CREATE TABLE mt ("
+	"  id INTEGER PRIMARY KEY,"
+	"  kind TEXT NOT NULL CHECK (kind IN ('reply','otp','notice')),"
+	"  source TEXT NOT NULL DEFAULT '',"
+	"  dest TEXT NOT NULL,"
+	"  text TEXT NOT NULL,"
+	"  mo INTEGER REFERENCES mo(id) ON DELETE SET NULL,"
+	"  state TEXT NOT NULL DEFAULT 'waiting',"
+	"  attempts INTEGER NOT NULL DEFAULT 0,"
+	"  next_try INTEGER NOT NULL DEFAULT 0,"
+	"  smsc_id TEXT NOT NULL DEFAULT '',"
+	"  reason TEXT NOT NULL DEFAULT '',"
+	"  created INTEGER NOT NULL,"
+	"  updated INTEGER NOT NULL);"
+	"CREATE INDEX mt_state ON mt(state, next_try);"
+	"CREATE TABLE part ("
+	"  smsc_id TEXT PRIMARY KEY,"
+	"  delivery INTEGER REFERENCES delivery(id) ON DELETE CASCADE,"
+	"  mt INTEGER REFERENCES mt(id) ON DELETE CASCADE,"
+	"  CHECK ((delivery IS NULL) != (mt IS NULL)));"
+	"CREATE TABLE receipt ("
+	"  id INTEGER PRIMARY KEY,"
+	"  delivery INTEGER REFERENCES delivery(id) ON DELETE CASCADE,"
+	"  mt INTEGER REFERENCES mt(id) ON DELETE CASCADE,"
+	"  smsc_id TEXT NOT NULL,"
+	"  status TEXT NOT NULL,"
+	"  final INTEGER NOT NULL,"
+	"  text TEXT NOT NULL,"
+	"  received INTEGER NOT NULL);"
+	"CREATE INDEX receipt_delivery ON receipt(delivery);"
+	"CREATE TABLE blocked ("
+	"  msisdn TEXT PRIMARY KEY,"
+	"  via TEXT NOT NULL DEFAULT '',"
+	"  since INTEGER NOT NULL);",
 };
 
 #define STORE_NMIGRATIONS \
@@ -222,6 +274,29 @@ enum store_q {
 	Q_MEDIA_STAT,
 	Q_USER_PIN,
 	Q_SES_FIND,
+	Q_MO_FIND,
+	Q_MO_ADD,
+	Q_MO_DONE,
+	Q_MO_COUNT,
+	Q_MO_PENDING,
+	Q_MT_ADD,
+	Q_MT_GET,
+	Q_MT_DUE,
+	Q_MT_ATTEMPT,
+	Q_MT_RESULT,
+	Q_DLV_DUE,
+	Q_DLV_ATTEMPT,
+	Q_DLV_RESULT,
+	Q_DLV_GET,
+	Q_DLV_EXPIRE,
+	Q_PART_ADD,
+	Q_PART_FIND,
+	Q_RCPT_ADD,
+	Q_DLV_RECEIPT,
+	Q_MT_RECEIPT,
+	Q_BLOCK_SET,
+	Q_BLOCK_CLEAR,
+	Q_BLOCK_GET,
 	Q_MAX
 };
 
@@ -232,6 +307,11 @@ enum store_q {
 	"recipient, text, voice, state, progress, reason, created, updated"
 #define JOB_COLS "id, message, kind, state, attempts, lease_until, " \
 	"worker, reason"
+#define DLV_COLS "d.id, d.message, d.channel, d.address, d.state, " \
+	"d.attempts, d.next_try, d.smsc_id, d.reason"
+#define MO_COLS "id, dup_key, source, dest, via, text, state, received"
+#define MT_COLS "id, kind, source, dest, text, ifnull(mo, 0), state, " \
+	"attempts, next_try, smsc_id, reason, created"
 
 static const char *store_sql[Q_MAX] = {
 	[Q_BEGIN] = "BEGIN IMMEDIATE",
@@ -289,9 +369,8 @@ static const char *store_sql[Q_MAX] = {
 	[Q_JOB_COUNT] = "SELECT count(*) FROM job WHERE state = ?1",
 	[Q_DLV_ADD] = "INSERT INTO delivery (message, channel, address,"
 	    " updated) VALUES (?1, ?2, ?3, ?4)",
-	[Q_DLV_LIST] = "SELECT id, message, channel, address, state,"
-	    " attempts, next_try, smsc_id, reason FROM delivery"
-	    " WHERE message = ?1 ORDER BY id",
+	[Q_DLV_LIST] = "SELECT " DLV_COLS " FROM delivery d"
+	    " WHERE d.message = ?1 ORDER BY d.id",
 	[Q_MEDIA_PUT] = "INSERT OR REPLACE INTO media (message, character,"
 	    " kind, mime, etag, bytes, created)"
 	    " VALUES (nullif(?1, 0), nullif(?2, 0), ?3, ?4, ?5, ?6, ?7)",
@@ -330,11 +409,75 @@ static const char *store_sql[Q_MAX] = {
 	[Q_SES_FIND] = "SELECT token, csrf, expires FROM session"
 	    " WHERE user = ?1 AND kind = ?2 AND expires > ?3"
 	    " ORDER BY expires DESC LIMIT 1",
+	[Q_MO_FIND] = "SELECT id FROM mo WHERE dup_key = ?1"
+	    " AND received > ?2 ORDER BY id LIMIT 1",
+	[Q_MO_ADD] = "INSERT INTO mo (dup_key, source, dest, via, text,"
+	    " received) VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+	[Q_MO_DONE] = "UPDATE mo SET state = 'done' WHERE id = ?1",
+	[Q_MO_COUNT] = "SELECT count(*) FROM mo WHERE source = ?1"
+	    " AND received >= ?2",
+	[Q_MO_PENDING] = "SELECT " MO_COLS " FROM mo WHERE state = 'new'"
+	    " ORDER BY id LIMIT ?1",
+	[Q_MT_ADD] = "INSERT INTO mt (kind, source, dest, text, mo, created,"
+	    " updated) VALUES (?1, ?2, ?3, ?4, nullif(?5, 0), ?6, ?6)",
+	[Q_MT_GET] = "SELECT " MT_COLS " FROM mt WHERE id = ?1",
+	[Q_MT_DUE] = "SELECT " MT_COLS " FROM mt"
+	    " WHERE state IN ('waiting', 'sending') AND next_try <= ?1"
+	    " ORDER BY next_try, id LIMIT ?2",
+	[Q_MT_ATTEMPT] = "UPDATE mt SET state = 'sending',"
+	    " attempts = attempts + 1, next_try = ?2 + ?3, updated = ?2"
+	    " WHERE id = ?1 AND state IN ('waiting', 'sending')"
+	    " AND next_try <= ?2",
+	/* An OTP's code is forgotten once it is out (or never will be). */
+	/* A receipt may beat the result: "sent" never undoes it. */
+	[Q_MT_RESULT] = "UPDATE mt SET state = ?2, next_try = ?3,"
+	    " smsc_id = ?4, reason = ?5, updated = ?6,"
+	    " text = CASE WHEN kind = 'otp' AND ?2 != 'waiting' THEN ''"
+	    " ELSE text END WHERE id = ?1"
+	    " AND NOT (?2 = 'sent' AND state IN ('delivered', 'failed'))",
+	[Q_DLV_DUE] = "SELECT " DLV_COLS " FROM delivery d"
+	    " JOIN message m ON m.id = d.message"
+	    " WHERE d.state IN ('waiting', 'sending') AND d.next_try <= ?1"
+	    " AND m.state = 2 ORDER BY d.next_try, d.id LIMIT ?2",
+	[Q_DLV_ATTEMPT] = "UPDATE delivery SET state = 'sending',"
+	    " attempts = attempts + 1, next_try = ?2 + ?3, updated = ?2,"
+	    " channel = coalesce(?4, channel)"
+	    " WHERE id = ?1 AND state IN ('waiting', 'sending')"
+	    " AND next_try <= ?2",
+	[Q_DLV_RESULT] = "UPDATE delivery SET state = ?2, next_try = ?3,"
+	    " smsc_id = ?4, reason = ?5, updated = ?6 WHERE id = ?1"
+	    " AND NOT (?2 = 'sent' AND state IN ('delivered', 'failed'))",
+	[Q_DLV_GET] = "SELECT " DLV_COLS " FROM delivery d WHERE d.id = ?1",
+	[Q_DLV_EXPIRE] = "UPDATE delivery SET state = 'failed',"
+	    " reason = 'the message failed: ' || (SELECT reason FROM message"
+	    "   WHERE id = delivery.message), updated = ?1"
+	    " WHERE state IN ('waiting', 'sending') AND message IN"
+	    " (SELECT id FROM message WHERE state = 3)",
+	[Q_PART_ADD] = "INSERT OR REPLACE INTO part (smsc_id, delivery, mt)"
+	    " VALUES (?1, nullif(?2, 0), nullif(?3, 0))",
+	[Q_PART_FIND] = "SELECT ifnull(delivery, 0), ifnull(mt, 0) FROM part"
+	    " WHERE smsc_id = ?1",
+	[Q_RCPT_ADD] = "INSERT INTO receipt (delivery, mt, smsc_id, status,"
+	    " final, text, received) VALUES (nullif(?1, 0), nullif(?2, 0),"
+	    " ?3, ?4, ?5, ?6, ?7)",
+	/* A receipt never undoes a final state. */
+	[Q_DLV_RECEIPT] = "UPDATE delivery SET state = ?2, reason = ?3,"
+	    " updated = ?4 WHERE id = ?1 AND state NOT IN"
+	    " ('delivered', 'failed')",
+	[Q_MT_RECEIPT] = "UPDATE mt SET state = ?2, reason = ?3,"
+	    " updated = ?4, text = CASE WHEN kind = 'otp' THEN '' ELSE text"
+	    " END WHERE id = ?1 AND state NOT IN"
+	    " ('delivered', 'failed')",
+	[Q_BLOCK_SET] = "INSERT OR REPLACE INTO blocked (msisdn, via, since)"
+	    " VALUES (?1, ?2, ?3)",
+	[Q_BLOCK_CLEAR] = "DELETE FROM blocked WHERE msisdn = ?1",
+	[Q_BLOCK_GET] = "SELECT 1 FROM blocked WHERE msisdn = ?1",
 };
 
 struct store {
 	sqlite3		*db;
 	sqlite3_stmt	*q[Q_MAX];
+	int		 tx;		/* in store_tx_begin()'s transaction */
 	char		 err[512];
 };
 
@@ -402,23 +545,67 @@ store_exec(struct store *s, enum store_q q, sqlite3_stmt *st)
 	return store_fail(s, "query %d", (int)q);
 }
 
+/*
+ * A function's own transaction; inside the caller's (store_tx_begin())
+ * it joins that one, and the caller commits or rolls back.
+ */
 static int
 store_begin(struct store *s)
 {
+	if (s->tx)
+		return sqlite3_exec(s->db, "SAVEPOINT store_fn", NULL, NULL,
+		    NULL) == SQLITE_OK ? 0 : store_fail(s, "savepoint");
 	return store_exec(s, Q_BEGIN, store_q(s, Q_BEGIN)) == 0 ? 0 : -1;
 }
 
 static int
 store_commit(struct store *s)
 {
+	if (s->tx)
+		return sqlite3_exec(s->db, "RELEASE store_fn", NULL, NULL,
+		    NULL) == SQLITE_OK ? 0 : store_fail(s, "release");
 	return store_exec(s, Q_COMMIT, store_q(s, Q_COMMIT)) == 0 ? 0 : -1;
 }
 
 static void
 store_rollback(struct store *s)
 {
-	if (!sqlite3_get_autocommit(s->db))
+	if (s->tx)
+		(void)sqlite3_exec(s->db, "ROLLBACK TO store_fn;"
+		    " RELEASE store_fn", NULL, NULL, NULL);
+	else if (!sqlite3_get_autocommit(s->db))
 		(void)store_exec(s, Q_ROLLBACK, store_q(s, Q_ROLLBACK));
+}
+
+int
+store_tx_begin(struct store *s)
+{
+	if (s->tx) {
+		snprintf(s->err, sizeof(s->err), "transaction already open");
+		return -1;
+	}
+	if (store_exec(s, Q_BEGIN, store_q(s, Q_BEGIN)) != 0)
+		return -1;
+	s->tx = 1;
+	return 0;
+}
+
+int
+store_tx_commit(struct store *s)
+{
+	s->tx = 0;
+	if (store_commit(s) == -1) {
+		store_rollback(s);
+		return -1;
+	}
+	return 0;
+}
+
+void
+store_tx_rollback(struct store *s)
+{
+	s->tx = 0;
+	store_rollback(s);
 }
 
 /* PRAGMA user_version: the number of the last migration applied. */
@@ -1264,6 +1451,21 @@ store_job_get(struct store *s, int64_t job, struct store_job *j)
 
 /* Deliveries. */
 
+static void
+store_row_delivery(sqlite3_stmt *st, struct store_delivery *d)
+{
+	memset(d, 0, sizeof(*d));
+	d->id = sqlite3_column_int64(st, 0);
+	d->message = sqlite3_column_int64(st, 1);
+	store_copy(d->channel, sizeof(d->channel), sqlite3_column_text(st, 2));
+	store_copy(d->address, sizeof(d->address), sqlite3_column_text(st, 3));
+	store_copy(d->state, sizeof(d->state), sqlite3_column_text(st, 4));
+	d->attempts = sqlite3_column_int(st, 5);
+	d->next_try = sqlite3_column_int64(st, 6);
+	store_copy(d->smsc_id, sizeof(d->smsc_id), sqlite3_column_text(st, 7));
+	store_copy(d->reason, sizeof(d->reason), sqlite3_column_text(st, 8));
+}
+
 int
 store_delivery_list(struct store *s, int64_t message,
     int (*cb)(void *, const struct store_delivery *), void *arg)
@@ -1274,21 +1476,7 @@ store_delivery_list(struct store *s, int64_t message,
 
 	sqlite3_bind_int64(st, 1, message);
 	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		memset(&d, 0, sizeof(d));
-		d.id = sqlite3_column_int64(st, 0);
-		d.message = sqlite3_column_int64(st, 1);
-		store_copy(d.channel, sizeof(d.channel),
-		    sqlite3_column_text(st, 2));
-		store_copy(d.address, sizeof(d.address),
-		    sqlite3_column_text(st, 3));
-		store_copy(d.state, sizeof(d.state),
-		    sqlite3_column_text(st, 4));
-		d.attempts = sqlite3_column_int(st, 5);
-		d.next_try = sqlite3_column_int64(st, 6);
-		store_copy(d.smsc_id, sizeof(d.smsc_id),
-		    sqlite3_column_text(st, 7));
-		store_copy(d.reason, sizeof(d.reason),
-		    sqlite3_column_text(st, 8));
+		store_row_delivery(st, &d);
 		if (cb(arg, &d) != 0)
 			break;
 	}
@@ -1677,4 +1865,430 @@ store_session_find(struct store *s, int64_t user, const char *kind,
 		rv = store_fail(s, "session find");
 	sqlite3_reset(st);
 	return rv;
+}
+
+/* Carrier: MOs, MTs, the outbound queues, receipts, the block list. */
+
+static void
+store_row_mo(sqlite3_stmt *st, struct store_mo *mo)
+{
+	memset(mo, 0, sizeof(*mo));
+	mo->id = sqlite3_column_int64(st, 0);
+	store_copy(mo->dup_key, sizeof(mo->dup_key), sqlite3_column_text(st, 1));
+	store_copy(mo->source, sizeof(mo->source), sqlite3_column_text(st, 2));
+	store_copy(mo->dest, sizeof(mo->dest), sqlite3_column_text(st, 3));
+	store_copy(mo->via, sizeof(mo->via), sqlite3_column_text(st, 4));
+	store_copy(mo->text, sizeof(mo->text), sqlite3_column_text(st, 5));
+	store_copy(mo->state, sizeof(mo->state), sqlite3_column_text(st, 6));
+	mo->received = sqlite3_column_int64(st, 7);
+}
+
+static void
+store_row_mt(sqlite3_stmt *st, struct store_mt *mt)
+{
+	memset(mt, 0, sizeof(*mt));
+	mt->id = sqlite3_column_int64(st, 0);
+	store_copy(mt->kind, sizeof(mt->kind), sqlite3_column_text(st, 1));
+	store_copy(mt->source, sizeof(mt->source), sqlite3_column_text(st, 2));
+	store_copy(mt->dest, sizeof(mt->dest), sqlite3_column_text(st, 3));
+	store_copy(mt->text, sizeof(mt->text), sqlite3_column_text(st, 4));
+	mt->mo = sqlite3_column_int64(st, 5);
+	store_copy(mt->state, sizeof(mt->state), sqlite3_column_text(st, 6));
+	mt->attempts = sqlite3_column_int(st, 7);
+	mt->next_try = sqlite3_column_int64(st, 8);
+	store_copy(mt->smsc_id, sizeof(mt->smsc_id),
+	    sqlite3_column_text(st, 9));
+	store_copy(mt->reason, sizeof(mt->reason), sqlite3_column_text(st, 10));
+	mt->created = sqlite3_column_int64(st, 11);
+}
+
+int
+store_mo_add(struct store *s, struct store_mo *mo, int window)
+{
+	sqlite3_stmt	*st;
+	int64_t		 now = store_now();
+	int		 rc, rv;
+
+	/* The look-up and the insert under one write lock: no twins. */
+	if (store_begin(s) == -1)
+		return -1;
+	st = store_q(s, Q_MO_FIND);
+	store_bind_text(st, 1, mo->dup_key, 0);
+	sqlite3_bind_int64(st, 2, now - window);
+	rc = sqlite3_step(st);
+	if (rc == SQLITE_ROW) {
+		mo->id = sqlite3_column_int64(st, 0);
+		sqlite3_reset(st);
+		store_rollback(s);
+		return STORE_CONFLICT;
+	}
+	sqlite3_reset(st);
+	if (rc != SQLITE_DONE) {
+		rv = store_fail(s, "mo find");
+		goto fail;
+	}
+	st = store_q(s, Q_MO_ADD);
+	store_bind_text(st, 1, mo->dup_key, 0);
+	store_bind_text(st, 2, mo->source, 0);
+	store_bind_text(st, 3, mo->dest, 0);
+	store_bind_text(st, 4, mo->via, 0);
+	store_bind_text(st, 5, mo->text, 0);
+	sqlite3_bind_int64(st, 6, now);
+	if ((rv = store_exec(s, Q_MO_ADD, st)) != 0)
+		goto fail;
+	mo->id = sqlite3_last_insert_rowid(s->db);
+	mo->received = now;
+	snprintf(mo->state, sizeof(mo->state), "new");
+	if (store_commit(s) == -1) {
+		rv = -1;
+		goto fail;
+	}
+	return 0;
+fail:
+	store_rollback(s);
+	return rv == STORE_CONFLICT ? -1 : rv;
+}
+
+int
+store_mo_done(struct store *s, int64_t id)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MO_DONE);
+
+	sqlite3_bind_int64(st, 1, id);
+	return store_exec(s, Q_MO_DONE, st);
+}
+
+int
+store_mo_count(struct store *s, const char *source, int64_t since)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MO_COUNT);
+	int		 n = -1;
+
+	store_bind_text(st, 1, source, 0);
+	sqlite3_bind_int64(st, 2, since);
+	if (sqlite3_step(st) == SQLITE_ROW)
+		n = sqlite3_column_int(st, 0);
+	else
+		store_fail(s, "mo count");
+	sqlite3_reset(st);
+	return n;
+}
+
+int
+store_mo_pending(struct store *s, int limit,
+    int (*cb)(void *, const struct store_mo *), void *arg)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MO_PENDING);
+	struct store_mo	 mo;
+	int		 rc;
+
+	sqlite3_bind_int(st, 1, limit);
+	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+		store_row_mo(st, &mo);
+		if (cb(arg, &mo) != 0)
+			break;
+	}
+	sqlite3_reset(st);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(s, "mo pending");
+	return 0;
+}
+
+int
+store_mt_add(struct store *s, struct store_mt *mt)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MT_ADD);
+	int64_t		 now = store_now();
+	int		 rv;
+
+	store_bind_text(st, 1, mt->kind, 0);
+	store_bind_text(st, 2, mt->source, 0);
+	store_bind_text(st, 3, mt->dest, 0);
+	store_bind_text(st, 4, mt->text, 0);
+	sqlite3_bind_int64(st, 5, mt->mo);
+	sqlite3_bind_int64(st, 6, now);
+	if ((rv = store_exec(s, Q_MT_ADD, st)) != 0) {
+		if (rv == STORE_CONFLICT)
+			snprintf(s->err, sizeof(s->err), "MT refused: kind "
+			    "\"%s\" or its MO is unknown", mt->kind);
+		return rv;
+	}
+	mt->id = sqlite3_last_insert_rowid(s->db);
+	mt->created = now;
+	snprintf(mt->state, sizeof(mt->state), "waiting");
+	return 0;
+}
+
+int
+store_mt_get(struct store *s, int64_t id, struct store_mt *mt)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MT_GET);
+	int		 rc, rv = 0;
+
+	sqlite3_bind_int64(st, 1, id);
+	if ((rc = sqlite3_step(st)) == SQLITE_ROW)
+		store_row_mt(st, mt);
+	else if (rc == SQLITE_DONE)
+		rv = STORE_NOTFOUND;
+	else
+		rv = store_fail(s, "mt get");
+	sqlite3_reset(st);
+	return rv;
+}
+
+int
+store_mt_due(struct store *s, int64_t now, int limit,
+    int (*cb)(void *, const struct store_mt *), void *arg)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MT_DUE);
+	struct store_mt	 mt;
+	int		 rc;
+
+	sqlite3_bind_int64(st, 1, now);
+	sqlite3_bind_int(st, 2, limit);
+	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+		store_row_mt(st, &mt);
+		if (cb(arg, &mt) != 0)
+			break;
+	}
+	sqlite3_reset(st);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(s, "mt due");
+	return 0;
+}
+
+/* An UPDATE that must touch one row: 0, STORE_CONFLICT if none, -1. */
+static int
+store_exec_one(struct store *s, enum store_q q, sqlite3_stmt *st)
+{
+	int	rv;
+
+	if ((rv = store_exec(s, q, st)) != 0)
+		return rv;
+	return sqlite3_changes(s->db) == 1 ? 0 : STORE_CONFLICT;
+}
+
+int
+store_mt_attempt(struct store *s, int64_t id, int lease)
+{
+	sqlite3_stmt	*st = store_q(s, Q_MT_ATTEMPT);
+
+	sqlite3_bind_int64(st, 1, id);
+	sqlite3_bind_int64(st, 2, store_now());
+	sqlite3_bind_int(st, 3, lease);
+	return store_exec_one(s, Q_MT_ATTEMPT, st);
+}
+
+static int
+store_result(struct store *s, enum store_q q, int64_t id, const char *state,
+    int64_t next_try, const char *smsc_id, const char *reason)
+{
+	sqlite3_stmt	*st = store_q(s, q);
+	int		 rv;
+
+	sqlite3_bind_int64(st, 1, id);
+	store_bind_text(st, 2, state, 0);
+	sqlite3_bind_int64(st, 3, next_try);
+	store_bind_text(st, 4, smsc_id ? smsc_id : "", 0);
+	store_bind_text(st, 5, reason ? reason : "", 0);
+	sqlite3_bind_int64(st, 6, store_now());
+	rv = store_exec_one(s, q, st);
+	return rv == STORE_CONFLICT ? STORE_NOTFOUND : rv;
+}
+
+int
+store_mt_result(struct store *s, int64_t id, const char *state,
+    int64_t next_try, const char *smsc_id, const char *reason)
+{
+	return store_result(s, Q_MT_RESULT, id, state, next_try, smsc_id,
+	    reason);
+}
+
+int
+store_delivery_due(struct store *s, int64_t now, int limit,
+    int (*cb)(void *, const struct store_delivery *), void *arg)
+{
+	sqlite3_stmt		*st = store_q(s, Q_DLV_DUE);
+	struct store_delivery	 d;
+	int			 rc;
+
+	sqlite3_bind_int64(st, 1, now);
+	sqlite3_bind_int(st, 2, limit);
+	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+		store_row_delivery(st, &d);
+		if (cb(arg, &d) != 0)
+			break;
+	}
+	sqlite3_reset(st);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(s, "delivery due");
+	return 0;
+}
+
+int
+store_delivery_attempt(struct store *s, int64_t id, const char *channel,
+    int lease)
+{
+	sqlite3_stmt	*st = store_q(s, Q_DLV_ATTEMPT);
+	int		 rv;
+
+	sqlite3_bind_int64(st, 1, id);
+	sqlite3_bind_int64(st, 2, store_now());
+	sqlite3_bind_int(st, 3, lease);
+	store_bind_text(st, 4, channel, 1);
+	/* A constraint here is the channel's CHECK: a bad name. */
+	if ((rv = store_exec_one(s, Q_DLV_ATTEMPT, st)) == STORE_CONFLICT &&
+	    sqlite3_errcode(s->db) == SQLITE_CONSTRAINT)
+		return store_fail(s, "delivery channel \"%s\"", channel);
+	return rv;
+}
+
+int
+store_delivery_result(struct store *s, int64_t id, const char *state,
+    int64_t next_try, const char *smsc_id, const char *reason)
+{
+	return store_result(s, Q_DLV_RESULT, id, state, next_try, smsc_id,
+	    reason);
+}
+
+int
+store_delivery_get(struct store *s, int64_t id, struct store_delivery *d)
+{
+	sqlite3_stmt	*st = store_q(s, Q_DLV_GET);
+	int		 rc, rv = 0;
+
+	sqlite3_bind_int64(st, 1, id);
+	if ((rc = sqlite3_step(st)) == SQLITE_ROW)
+		store_row_delivery(st, d);
+	else if (rc == SQLITE_DONE)
+		rv = STORE_NOTFOUND;
+	else
+		rv = store_fail(s, "delivery get");
+	sqlite3_reset(st);
+	return rv;
+}
+
+int
+store_delivery_expire(struct store *s)
+{
+	sqlite3_stmt	*st = store_q(s, Q_DLV_EXPIRE);
+
+	sqlite3_bind_int64(st, 1, store_now());
+	if (store_exec(s, Q_DLV_EXPIRE, st) != 0)
+		return -1;
+	return sqlite3_changes(s->db);
+}
+
+int
+store_part_add(struct store *s, const char *smsc_id, int64_t delivery,
+    int64_t mt)
+{
+	sqlite3_stmt	*st = store_q(s, Q_PART_ADD);
+
+	store_bind_text(st, 1, smsc_id, 0);
+	sqlite3_bind_int64(st, 2, delivery);
+	sqlite3_bind_int64(st, 3, mt);
+	return store_exec(s, Q_PART_ADD, st);
+}
+
+int
+store_receipt_add(struct store *s, const char *smsc_id, int64_t delivery,
+    int64_t mt, const char *status, int final, int delivered,
+    const char *text)
+{
+	sqlite3_stmt	*st;
+	int64_t		 now = store_now();
+	int		 rc, rv, found;
+
+	if (store_begin(s) == -1)
+		return -1;
+	if (delivery == 0 && mt == 0 && smsc_id != NULL && *smsc_id != '\0') {
+		st = store_q(s, Q_PART_FIND);
+		store_bind_text(st, 1, smsc_id, 0);
+		if ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+			delivery = sqlite3_column_int64(st, 0);
+			mt = sqlite3_column_int64(st, 1);
+		}
+		sqlite3_reset(st);
+		if (rc != SQLITE_ROW && rc != SQLITE_DONE) {
+			rv = store_fail(s, "part find");
+			goto fail;
+		}
+	}
+	/* An id of ours that is gone (deleted) is kept as none. */
+	st = store_q(s, Q_DLV_GET);
+	sqlite3_bind_int64(st, 1, delivery);
+	if (delivery != 0 && sqlite3_step(st) != SQLITE_ROW)
+		delivery = 0;
+	sqlite3_reset(st);
+	st = store_q(s, Q_MT_GET);
+	sqlite3_bind_int64(st, 1, mt);
+	if (mt != 0 && sqlite3_step(st) != SQLITE_ROW)
+		mt = 0;
+	sqlite3_reset(st);
+	found = delivery != 0 || mt != 0;
+
+	st = store_q(s, Q_RCPT_ADD);
+	sqlite3_bind_int64(st, 1, delivery);
+	sqlite3_bind_int64(st, 2, mt);
+	store_bind_text(st, 3, smsc_id ? smsc_id : "", 0);
+	store_bind_text(st, 4, status ? status : "", 0);
+	sqlite3_bind_int(st, 5, final != 0);
+	store_bind_text(st, 6, text ? text : "", 0);
+	sqlite3_bind_int64(st, 7, now);
+	if ((rv = store_exec(s, Q_RCPT_ADD, st)) != 0)
+		goto fail;
+	if (final && found) {
+		st = store_q(s, delivery != 0 ? Q_DLV_RECEIPT : Q_MT_RECEIPT);
+		sqlite3_bind_int64(st, 1, delivery != 0 ? delivery : mt);
+		store_bind_text(st, 2, delivered ? "delivered" : "failed", 0);
+		store_bind_text(st, 3, delivered ? "" : status ? status : "",
+		    0);
+		sqlite3_bind_int64(st, 4, now);
+		if ((rv = store_exec(s, delivery != 0 ? Q_DLV_RECEIPT :
+		    Q_MT_RECEIPT, st)) != 0)
+			goto fail;
+	}
+	if (store_commit(s) == -1) {
+		rv = -1;
+		goto fail;
+	}
+	return found ? 0 : STORE_NOTFOUND;
+fail:
+	store_rollback(s);
+	return rv == STORE_CONFLICT ? -1 : rv;
+}
+
+int
+store_block_set(struct store *s, const char *msisdn, int blocked,
+    const char *via)
+{
+	sqlite3_stmt	*st;
+
+	if (!blocked) {
+		st = store_q(s, Q_BLOCK_CLEAR);
+		store_bind_text(st, 1, msisdn, 0);
+		return store_exec(s, Q_BLOCK_CLEAR, st);
+	}
+	st = store_q(s, Q_BLOCK_SET);
+	store_bind_text(st, 1, msisdn, 0);
+	store_bind_text(st, 2, via ? via : "", 0);
+	sqlite3_bind_int64(st, 3, store_now());
+	return store_exec(s, Q_BLOCK_SET, st);
+}
+
+int
+store_block_get(struct store *s, const char *msisdn)
+{
+	sqlite3_stmt	*st = store_q(s, Q_BLOCK_GET);
+	int		 rc;
+
+	store_bind_text(st, 1, msisdn, 0);
+	rc = sqlite3_step(st);
+	sqlite3_reset(st);
+	if (rc == SQLITE_ROW)
+		return 1;
+	if (rc == SQLITE_DONE)
+		return 0;
+	return store_fail(s, "block get");
 }

@@ -329,4 +329,108 @@ int	store_check(struct store *, char *err, size_t errlen);
 void	store_debug_progress(struct store *, int n, int (*fn)(void *),
 	    void *arg);
 
+/*
+ * Transactions across calls (livemail-gateway: an MO, the message it
+ * sends and its reply commit together). Calls made inside join it;
+ * store_message_submit() then neither begins nor commits.
+ */
+int	store_tx_begin(struct store *);
+int	store_tx_commit(struct store *);
+void	store_tx_rollback(struct store *);
+
+/* Carrier: MOs, MTs, the block list, receipts (livemail-gateway(8)). */
+
+struct store_mo {
+	int64_t	id;
+	char	dup_key[STORE_TOKEN_MAX];	/* smpp_mo_key() or Kannel's */
+	char	source[STORE_MSISDN_MAX];	/* E.164 where it could be */
+	char	dest[STORE_MSISDN_MAX];
+	char	via[16];			/* smpp kannel */
+	char	text[STORE_TEXT_MAX];
+	char	state[16];			/* new done */
+	int64_t	received;
+};
+
+/*
+ * Record an MO, durable when this returns 0, unless one with the same
+ * dup_key arrived within window seconds: then STORE_CONFLICT and mo->id
+ * is the earlier one's (the SMSC delivered it again).
+ */
+int	store_mo_add(struct store *, struct store_mo *mo, int window);
+/* The MO was answered (its reply is queued). */
+int	store_mo_done(struct store *, int64_t id);
+/* MOs from source received at or after since, or -1. */
+int	store_mo_count(struct store *, const char *source, int64_t since);
+/* MOs still "new" (the gateway stopped before answering), oldest first. */
+int	store_mo_pending(struct store *, int limit,
+	    int (*cb)(void *, const struct store_mo *), void *arg);
+
+struct store_mt {
+	int64_t	id;
+	char	kind[16];			/* reply otp notice */
+	char	source[STORE_MSISDN_MAX];	/* "": the short code */
+	char	dest[STORE_MSISDN_MAX];
+	char	text[STORE_TEXT_MAX];
+	int64_t	mo;				/* the MO answered, or 0 */
+	char	state[16];	/* waiting sending sent delivered failed */
+	int	attempts;
+	int64_t	next_try;
+	char	smsc_id[STORE_NAME_MAX];
+	char	reason[STORE_REASON_MAX];
+	int64_t	created;
+};
+
+/* Queue an SMS to send; mt->id is filled in. Durable when it returns 0. */
+int	store_mt_add(struct store *, struct store_mt *mt);
+int	store_mt_get(struct store *, int64_t id, struct store_mt *);
+
+/*
+ * The outbound queues (deliveries of ready messages, MTs): due are the
+ * waiting ones whose next_try has come and the sending ones whose lease
+ * (next_try) ran out, a sender having died mid-attempt; deliveries only
+ * once their message is ready. attempt marks one sending for lease
+ * seconds and counts the attempt, committed before the attempt is made
+ * (STORE_CONFLICT when it is no longer due: someone else has it);
+ * channel, when not NULL, records the channel chosen for the device.
+ * result records the outcome: state "sent", "delivered", "failed" or
+ * "waiting" (again at next_try), the SMSC's id and the reason.
+ */
+int	store_delivery_due(struct store *, int64_t now, int limit,
+	    int (*cb)(void *, const struct store_delivery *), void *arg);
+int	store_delivery_attempt(struct store *, int64_t id,
+	    const char *channel, int lease);
+int	store_delivery_result(struct store *, int64_t id, const char *state,
+	    int64_t next_try, const char *smsc_id, const char *reason);
+int	store_delivery_get(struct store *, int64_t id,
+	    struct store_delivery *);
+/* Deliveries of messages that failed to render fail too; how many. */
+int	store_delivery_expire(struct store *);
+int	store_mt_due(struct store *, int64_t now, int limit,
+	    int (*cb)(void *, const struct store_mt *), void *arg);
+int	store_mt_attempt(struct store *, int64_t id, int lease);
+int	store_mt_result(struct store *, int64_t id, const char *state,
+	    int64_t next_try, const char *smsc_id, const char *reason);
+
+/*
+ * The SMSC's message id of one SMS of a delivery or an MT (one of the
+ * two is 0), so that receipts find their way back.
+ */
+int	store_part_add(struct store *, const char *smsc_id, int64_t delivery,
+	    int64_t mt);
+
+/*
+ * Store a delivery receipt: found by smsc_id through the parts, or for
+ * the delivery or MT given (Kannel's dlr-url carries our own id). A
+ * final one moves its delivery or MT to "delivered" (delivered 1) or
+ * "failed". STORE_NOTFOUND when it matches nothing; it is kept anyway.
+ */
+int	store_receipt_add(struct store *, const char *smsc_id,
+	    int64_t delivery, int64_t mt, const char *status, int final,
+	    int delivered, const char *text);
+
+/* The block list (STOP): set or clear; get is 1 when blocked, 0, -1. */
+int	store_block_set(struct store *, const char *msisdn, int blocked,
+	    const char *via);
+int	store_block_get(struct store *, const char *msisdn);
+
 #endif

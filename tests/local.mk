@@ -65,6 +65,12 @@ tests_unit_t_store_crash_CFLAGS = $(TEST_CFLAGS)
 tests_unit_t_store_crash_LDADD = $(LM_LIBS)
 TESTS += tests/unit/t_store_crash
 
+# The carrier tables of migration 6 and store_tx_*() (core/store.c).
+check_PROGRAMS += tests/unit/t_store_carrier
+tests_unit_t_store_carrier_CFLAGS = $(TEST_CFLAGS)
+tests_unit_t_store_carrier_LDADD = $(LM_LIBS)
+TESTS += tests/unit/t_store_carrier
+
 TESTS += tests/integ/man_lint.sh
 EXTRA_DIST += tests/integ/man_lint.sh
 
