@@ -150,17 +150,27 @@ negotiate_skip_value(const char *p, const char *end)
 	return p;
 }
 
+/* The q-values that types (ntypes of them) get from their ranges. */
+struct negotiate_acc {
+	const char *const	*types;
+	int			 ntypes;
+	int			*q;
+	enum negotiate_spec	*spec;
+	int			 present;
+};
+
 static void
-negotiate_apply(struct negotiate_accept *a, const char *type, size_t tlen,
+negotiate_apply(struct negotiate_acc *a, const char *type, size_t tlen,
     const char *sub, size_t slen, int q)
 {
 	enum negotiate_spec	 spec;
 	const char		*name, *slash;
 	int			 t;
 
-	for (t = 0; t < NEGOTIATE_T_MAX; t++) {
-		name = negotiate_types[t];
-		slash = strchr(name, '/');
+	for (t = 0; t < a->ntypes; t++) {
+		name = a->types[t];
+		if ((slash = strchr(name, '/')) == NULL)
+			continue;
 		if (tlen == 1 && *type == '*') {
 			if (slen != 1 || *sub != '*')
 				continue;	/* "*" / "x": not a range */
@@ -183,16 +193,13 @@ negotiate_apply(struct negotiate_accept *a, const char *type, size_t tlen,
 	}
 }
 
-int
-negotiate_accept(const void *buf, size_t len, struct negotiate_accept *out)
+static void
+negotiate_parse(const void *buf, size_t len, struct negotiate_acc *out)
 {
 	const char	*p = buf, *end = p + len, *type, *sub, *name, *val;
 	size_t		 tlen, slen, nlen;
 	int		 q, n = 0, bad;
 
-	memset(out, 0, sizeof(*out));
-	if (len > NEGOTIATE_HEADER_MAX)
-		return -1;
 	while (p < end && n < NEGOTIATE_RANGES_MAX) {
 		p = negotiate_ows(p, end);
 		if (p < end && *p == ',') {
@@ -252,7 +259,46 @@ negotiate_accept(const void *buf, size_t len, struct negotiate_accept *out)
 			negotiate_apply(out, type, tlen, sub, slen, q);
 		}
 	}
+}
+
+int
+negotiate_accept(const void *buf, size_t len, struct negotiate_accept *out)
+{
+	struct negotiate_acc	a;
+
+	memset(out, 0, sizeof(*out));
+	if (len > NEGOTIATE_HEADER_MAX)
+		return -1;
+	memset(&a, 0, sizeof(a));
+	a.types = negotiate_types;
+	a.ntypes = NEGOTIATE_T_MAX;
+	a.q = out->q;
+	a.spec = out->spec;
+	negotiate_parse(buf, len, &a);
+	out->present = a.present;
 	return 0;
+}
+
+int
+negotiate_accept_type(const void *buf, size_t len, const char *type,
+    enum negotiate_spec *spec)
+{
+	struct negotiate_acc	 a;
+	const char		*types[1];
+	int			 q = 0;
+
+	*spec = NEGOTIATE_SPEC_NONE;
+	if (buf == NULL || len > NEGOTIATE_HEADER_MAX || type == NULL ||
+	    strchr(type, '/') == NULL)
+		return 0;
+	types[0] = type;
+	memset(&a, 0, sizeof(a));
+	a.types = types;
+	a.ntypes = 1;
+	a.q = &q;
+	a.spec = spec;
+	negotiate_parse(buf, len, &a);
+	return q;
 }
 
 static int

@@ -85,6 +85,17 @@ int	negotiate_accept(const void *buf, size_t len,
 	    struct negotiate_accept *out);
 
 /*
+ * The q-value (0 to 1000) an Accept header of len bytes gives one media
+ * type such as "video/3gpp", from its most specific matching range,
+ * with how closely that range named it in *spec (a phone that lists
+ * video/3gpp takes it; one that sends only star/star has said nothing).
+ * 0 with NEGOTIATE_SPEC_NONE when no range matches, buf is NULL or the
+ * header is longer than NEGOTIATE_HEADER_MAX.
+ */
+int	negotiate_accept_type(const void *buf, size_t len, const char *type,
+	    enum negotiate_spec *spec);
+
+/*
  * The markup the first matching hint of table gives s (NULL-terminated
  * table; NULL for the built-in one), or NEGOTIATE_NONE.
  */

@@ -93,16 +93,19 @@ notify_recv(int fd, char *buf, size_t len)
 	return (int)n;
 }
 
-int
-notify_post(const char *dir, const char *msg, char *err, size_t errlen)
+/* Send msg to the sockets of dir, all of them or those of name. */
+static int
+notify_send(const char *dir, const char *name, const char *msg, char *err,
+    size_t errlen)
 {
 	struct sockaddr_un	 sun;
 	struct dirent		*de;
 	DIR			*d;
 	char			 path[sizeof(sun.sun_path) + 1];
-	size_t			 len = strlen(msg), nl;
+	size_t			 len = strlen(msg), nl, namelen;
 	int			 fd, reached = 0;
 
+	namelen = name != NULL ? strlen(name) : 0;
 	if (len > NOTIFY_MSG_MAX) {
 		snprintf(err, errlen, "notification longer than %d bytes",
 		    NOTIFY_MSG_MAX);
@@ -124,6 +127,10 @@ notify_post(const char *dir, const char *msg, char *err, size_t errlen)
 		nl = strlen(de->d_name);
 		if (nl < 6 || strcmp(de->d_name + nl - 5, ".sock") != 0)
 			continue;
+		/* "<name>-<pid>.sock" (notify_listen()). */
+		if (name != NULL && (strncmp(de->d_name, name, namelen) != 0 ||
+		    de->d_name[namelen] != '-'))
+			continue;
 		if ((size_t)snprintf(path, sizeof(path), "%s/%s", dir,
 		    de->d_name) >= sizeof(path) ||
 		    notify_addr(&sun, path) == -1)
@@ -140,6 +147,23 @@ notify_post(const char *dir, const char *msg, char *err, size_t errlen)
 	close(fd);
 	closedir(d);
 	return reached;
+}
+
+int
+notify_post(const char *dir, const char *msg, char *err, size_t errlen)
+{
+	return notify_send(dir, NULL, msg, err, errlen);
+}
+
+int
+notify_post_name(const char *dir, const char *name, const char *msg,
+    char *err, size_t errlen)
+{
+	if (name == NULL || *name == '\0' || strchr(name, '/') != NULL) {
+		snprintf(err, errlen, "bad listener name");
+		return -1;
+	}
+	return notify_send(dir, name, msg, err, errlen);
 }
 
 void

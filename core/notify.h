@@ -55,6 +55,22 @@ int	notify_recv(int fd, char *buf, size_t len);
 int	notify_post(const char *dir, const char *msg, char *err,
 	    size_t errlen);
 
+/*
+ * As notify_post, but only to the sockets that processes bound with
+ * notify_listen(dir, name, ...): a wake-up for one kind of daemon.
+ */
+int	notify_post_name(const char *dir, const char *name, const char *msg,
+	    char *err, size_t errlen);
+
+/*
+ * Messages besides a message's token. NOTIFY_MT: an SMS was queued for
+ * the gateway (store_mt_add()); the datagram is "mt <id>", the MT's
+ * id, sent to the sockets named NOTIFY_NAME_GATEWAY. Neither word can
+ * be mistaken for a capability token.
+ */
+#define NOTIFY_MT		"mt"
+#define NOTIFY_NAME_GATEWAY	"gateway"
+
 /* Close a socket from notify_listen() and remove its file. */
 void	notify_close(int fd, const char *path);
 

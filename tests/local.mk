@@ -408,6 +408,9 @@ tests_integ_wap_sample_CFLAGS = $(TEST_CFLAGS)
 tests_integ_wap_sample_LDADD = $(LM_LIBS)
 TESTS += tests/integ/mms_tshark.sh
 EXTRA_DIST += tests/integ/mms_tshark.sh
+# wapd's GET /mms/TOKEN of a message renderd rendered, through tshark.
+TESTS += tests/integ/wapd_mms.sh
+EXTRA_DIST += tests/integ/wapd_mms.sh tests/integ/wapd_mms.py
 
 check_PROGRAMS += tests/unit/t_wsp
 tests_unit_t_wsp_CFLAGS = $(TEST_CFLAGS)

@@ -71,12 +71,20 @@ action_code_hash(const char *msisdn, const char *code, char *hex, size_t len)
 	sodium_bin2hex(hex, len, h, sizeof(h));
 }
 
-/* A new six-digit code for msisdn, stored hashed; -1 on failure. */
+/*
+ * A new six-digit code for msisdn, stored hashed, and the SMS that
+ * carries it queued for the gateway (livemail-gateway(8) sends MTs of
+ * kind "otp" and forgets their text once sent), both in one
+ * transaction: a code nobody is told of, or an SMS with a code that
+ * does not verify, never exists. *mt_id is the SMS's id; -1 on failure.
+ */
 static int
-action_otp(struct store *s, const char *msisdn, char *code, size_t len)
+action_otp(struct store *s, const char *msisdn, char *code, size_t len,
+    int64_t *mt_id)
 {
-	uint32_t	r;
-	char		hex[65];
+	struct store_mt	*mt;
+	uint32_t	 r;
+	char		 hex[65];
 
 	/* Uniform over 000000-999999: reject the top of the range. */
 	do {
@@ -85,7 +93,24 @@ action_otp(struct store *s, const char *msisdn, char *code, size_t len)
 	} while (r >= 4294000000u);
 	snprintf(code, len, "%06u", (unsigned)(r % 1000000));
 	action_code_hash(msisdn, code, hex, sizeof(hex));
-	return store_otp_put(s, msisdn, hex, ACTION_OTP_TTL) == 0 ? 0 : -1;
+	if ((mt = calloc(1, sizeof(*mt))) == NULL)
+		return -1;
+	snprintf(mt->kind, sizeof(mt->kind), "otp");
+	snprintf(mt->dest, sizeof(mt->dest), "%s", msisdn);
+	snprintf(mt->text, sizeof(mt->text), "LiveMail code: %s. It expires "
+	    "in %d minutes.", code, ACTION_OTP_TTL / 60);
+	if (store_tx_begin(s) == -1 ||
+	    store_otp_put(s, msisdn, hex, ACTION_OTP_TTL) != 0 ||
+	    store_mt_add(s, mt) != 0) {
+		store_tx_rollback(s);
+		explicit_bzero(mt, sizeof(*mt));
+		free(mt);
+		return -1;
+	}
+	*mt_id = mt->id;
+	explicit_bzero(mt, sizeof(*mt));
+	free(mt);
+	return store_tx_commit(s) == 0 ? 0 : -1;
 }
 
 static const char *
@@ -112,12 +137,25 @@ action_sign_in_as(struct wreq *wr, struct store *s, int64_t user)
 static void
 action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
 {
-	if (action_otp(s, msisdn, wr->a_code, sizeof(wr->a_code)) == -1) {
+	char	code[16], err[256], msg[NOTIFY_MSG_MAX];
+	int	rv;
+
+	rv = action_otp(s, msisdn, code, sizeof(code), &wr->a_mt);
+	/* The code lives on in the SMS only: never in memory or a log. */
+	explicit_bzero(code, sizeof(code));
+	if (rv == -1) {
+		wr->a_mt = 0;
 		wr->a_status = 500;
 		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
 		    "again later.");
+		snprintf(wr->a_log, sizeof(wr->a_log), "otp-failed msisdn=%s "
+		    "reason=\"%.100s\"", msisdn, store_errmsg(s));
 		return;
 	}
+	/* Wake the gateway now rather than at its next look at the store. */
+	snprintf(msg, sizeof(msg), "%s %" PRId64, NOTIFY_MT, wr->a_mt);
+	wr->a_woke = notify_post_name(wr->w->notify_dir, NOTIFY_NAME_GATEWAY,
+	    msg, err, sizeof(err));
 	wr->a_status = 0;
 	snprintf(wr->a_location, sizeof(wr->a_location), "/verify?n=%%2B%s",
 	    msisdn + 1);
@@ -416,10 +454,10 @@ action_done(struct workers_job *j)
 
 	if (wr->a_log[0] != '\0')
 		log_info("%" PRIu64 " wapd %s", wr->id, wr->a_log);
-	if (wr->a_code[0] != '\0')
-		/* Sending it by SMS is the gateway's; until then, -v. */
-		log_debug("%" PRIu64 " wapd otp-issued msisdn=%s code=%s",
-		    wr->id, wr->a_msisdn, wr->a_code);
+	if (wr->a_mt != 0)
+		log_debug("%" PRIu64 " wapd otp-issued msisdn=%s mt=%" PRId64
+		    " gateways-woken=%d", wr->id, wr->a_msisdn, wr->a_mt,
+		    wr->a_woke);
 	if (wr->a_status != 0) {
 		action_refuse(wr, wr->a_status, wr->a_notice);
 		return;
@@ -577,7 +615,7 @@ action_verify(struct wreq *wr)
 		action_refuse(wr, 400, "The code is six digits.");
 		return;
 	}
-	/* The code tried is a secret; a_code is for codes issued. */
+	/* The code tried is a secret: wiped after the worker. */
 	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", code);
 	if (!action_login_limit(wr, wr->a_msisdn))
 		return;

@@ -33,6 +33,7 @@
 
 #define PAGE_EXCERPT	24	/* code points of a text in a list */
 #define PAGE_TEXT_WML	600	/* text bytes a WML deck tries */
+#define PAGE_DELIVERIES	4	/* of a message, shown to its sender */
 
 static const char *page_states[] = {
 	[STORE_MSG_QUEUED] = "queued",
@@ -394,6 +395,58 @@ page_message_attrs(struct view_doc *d, xmlNodePtr n,
 	view_attr(d, n, "reason", m->reason);
 }
 
+/* A message's deliveries (channel, state, reason) for its sender. */
+struct page_dlvs {
+	struct store_delivery	*v;
+	int			 n, max;
+};
+
+static int
+page_dlvs_cb(void *arg, const struct store_delivery *dl)
+{
+	struct page_dlvs	*pd = arg;
+
+	if (pd->n >= pd->max)
+		return 1;
+	pd->v[pd->n++] = *dl;
+	return 0;
+}
+
+/* Up to PAGE_DELIVERIES of message into v; their number, or -1. */
+static int
+page_dlvs_get(const struct page_ctx *c, int64_t message,
+    struct store_delivery *v)
+{
+	struct page_dlvs	pd;
+
+	pd.v = v;
+	pd.n = 0;
+	pd.max = PAGE_DELIVERIES;
+	if (store_delivery_list(c->store, message, page_dlvs_cb, &pd) == -1)
+		return -1;
+	return pd.n;
+}
+
+static void
+page_dlvs_nodes(struct view_doc *d, xmlNodePtr parent,
+    const struct store_delivery *v, int n, int address)
+{
+	xmlNodePtr	dn;
+	int		i;
+
+	for (i = 0; i < n; i++) {
+		dn = view_node(d, parent, "delivery");
+		view_attr(d, dn, "channel", v[i].channel);
+		if (address)
+			view_attr(d, dn, "address", v[i].address);
+		/* "pending" is the store's older word for waiting. */
+		view_attr(d, dn, "state", strcmp(v[i].state, "pending") == 0 ?
+		    "waiting" : v[i].state);
+		view_attr(d, dn, "reason", v[i].reason);
+		view_attr_int(d, dn, "attempts", v[i].attempts);
+	}
+}
+
 static void
 page_character_name(const struct page_ctx *c, int64_t id, char *buf,
     size_t len)
@@ -453,7 +506,8 @@ page_utf8_cut(const char *s, size_t len, size_t max)
 
 static int
 page_message_doc(const struct page_ctx *c, const struct store_message *m,
-    const char *character, const char *kinds[], int nkinds, size_t offset,
+    const char *character, const char *kinds[], int nkinds,
+    const struct store_delivery *dlvs, int ndlvs, size_t offset,
     size_t shown, struct page_out *out, char *err, size_t errlen)
 {
 	struct view_doc	d;
@@ -478,6 +532,7 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
 		md = view_node(&d, n, "media");
 		view_attr(&d, md, "kind", kinds[i]);
 	}
+	page_dlvs_nodes(&d, n, dlvs, ndlvs, 1);
 	return page_finish(c, &d, 200, out, err, errlen);
 }
 
@@ -489,9 +544,10 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	struct store_media	 md;
 	const char		*kinds[sizeof(page_media_kinds) /
 				    sizeof(page_media_kinds[0])];
+	struct store_delivery	 dlvs[PAGE_DELIVERIES];
 	char			 name[STORE_NAME_MAX];
 	size_t			 len, off, shown, i;
-	int			 nk = 0, rv;
+	int			 nk = 0, nd = 0, rv;
 
 	if ((m = malloc(sizeof(*m))) == NULL) {
 		snprintf(err, errlen, "out of memory");
@@ -502,6 +558,16 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 		free(m);
 		return page_notice(c, 404, "No such message.", out, err,
 		    errlen);
+	}
+	/*
+	 * Where it went and how that went is the sender's business; the
+	 * capability URL alone (a recipient's) does not show it.
+	 */
+	if (c->user != NULL && m->sender != 0 && m->sender == c->user->id &&
+	    (nd = page_dlvs_get(c, m->id, dlvs)) == -1) {
+		snprintf(err, errlen, "%s", store_errmsg(c->store));
+		free(m);
+		return -1;
 	}
 	page_character_name(c, m->character, name, sizeof(name));
 	for (i = 0; i < sizeof(page_media_kinds) / sizeof(kinds[0]); i++)
@@ -519,8 +585,8 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	memset(out, 0, sizeof(*out));
 	for (;;) {
 		page_out_free(out);
-		if ((rv = page_message_doc(c, m, name, kinds, nk, off, shown,
-		    out, err, errlen)) == -1 || shown <= 16 ||
+		if ((rv = page_message_doc(c, m, name, kinds, nk, dlvs, nd,
+		    off, shown, out, err, errlen)) == -1 || shown <= 16 ||
 		    page_fits(c, out))
 			break;
 		shown = page_utf8_cut(m->text + off, shown, shown * 3 / 4);
@@ -569,6 +635,8 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 	xmlNodePtr		 list, n;
 	char			(*names)[STORE_NAME_MAX];
 	char			 excerpt[PAGE_EXCERPT * 4 + 4];
+	struct store_delivery	(*dlvs)[PAGE_DELIVERIES] = NULL;
+	int			*nd = NULL;
 	int			 limit = page_list_max(c->markup), shown, i;
 	int			 rv;
 
@@ -601,6 +669,24 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 	for (i = 0; i < pm.n; i++)
 		page_character_name(c, pm.v[i].character, names[i],
 		    sizeof(names[i]));
+	/* The outbox is the sender's: each message's deliveries. */
+	if (outbox && pm.n > 0) {
+		dlvs = calloc((size_t)pm.n, sizeof(*dlvs));
+		nd = calloc((size_t)pm.n, sizeof(*nd));
+		if (dlvs == NULL || nd == NULL) {
+			snprintf(err, errlen, "out of memory");
+			rv = -1;
+			goto done;
+		}
+		for (i = 0; i < pm.n; i++)
+			if ((nd[i] = page_dlvs_get(c, pm.v[i].id,
+			    dlvs[i])) == -1) {
+				snprintf(err, errlen, "%s",
+				    store_errmsg(c->store));
+				rv = -1;
+				goto done;
+			}
+	}
 	memset(out, 0, sizeof(*out));
 	for (shown = pm.n < limit ? pm.n : limit; ; shown--) {
 		page_out_free(out);
@@ -621,11 +707,16 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 				view_attr(&d, n, "to", pm.v[i].recipient);
 			page_excerpt(pm.v[i].text, excerpt, sizeof(excerpt));
 			view_attr(&d, n, "excerpt", excerpt);
+			if (outbox)
+				page_dlvs_nodes(&d, n, dlvs[i], nd[i], 0);
 		}
 		if ((rv = page_finish(c, &d, 200, out, err, errlen)) == -1 ||
 		    shown <= 1 || page_fits(c, out))
 			break;
 	}
+done:
+	free(dlvs);
+	free(nd);
 	free(pm.v);
 	free(names);
 	return rv;

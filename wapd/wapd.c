@@ -95,6 +95,7 @@ static void	wapd_get_box(struct wreq *, const char *, const char *);
 static void	wapd_get_preview(struct wreq *, const char *, const char *);
 static void	wapd_get_media(struct wreq *, const char *, const char *);
 static void	wapd_get_wait(struct wreq *, const char *, const char *);
+static void	wapd_get_mms(struct wreq *, const char *, const char *);
 static void	wapd_post(struct wreq *, const char *, const char *);
 
 /*
@@ -128,6 +129,7 @@ static const struct wapd_route wapd_routes[] = {
 	{ WAPD_GET, "/m/", WAPD_ARG_TOKEN, "", wapd_get_message },
 	{ WAPD_GET, "/m/", WAPD_ARG_TOKEN, NULL, wapd_get_media },
 	{ WAPD_POST, "/m/", WAPD_ARG_TOKEN, "/delete", wapd_post },
+	{ WAPD_GET, "/mms/", WAPD_ARG_TOKEN, "", wapd_get_mms },
 	{ WAPD_GET, "/inbox", WAPD_ARG_NONE, "", wapd_get_box },
 	{ WAPD_GET, "/outbox", WAPD_ARG_NONE, "", wapd_get_box },
 	{ WAPD_GET, "/editor.js", WAPD_ARG_NONE, "", asset_get },
@@ -224,6 +226,7 @@ wapd_reason(int status)
 	case 404: return "Not Found";
 	case 405: return "Method Not Allowed";
 	case 409: return "Conflict";
+	case 410: return "Gone";
 	case 413: return "Payload Too Large";
 	case 414: return "URI Too Long";
 	case 415: return "Unsupported Media Type";
@@ -623,6 +626,13 @@ wapd_get_wait(struct wreq *wr, const char *arg, const char *ext)
 	longpoll_get(wr, arg);
 }
 
+static void
+wapd_get_mms(struct wreq *wr, const char *arg, const char *ext)
+{
+	(void)ext;
+	mmsget_get(wr, arg);
+}
+
 int
 wapd_form(struct wreq *wr)
 {
@@ -852,7 +862,13 @@ wapd_trusted_msisdn(struct wreq *wr, const char *value)
 		return;
 	if (!wr->user.verified)
 		store_user_set_flags(s, wr->user.id, 1, 0);
-	wapd_device(wr, msisdn);
+	/*
+	 * An MMS client's fetch tells less about the phone than its
+	 * browser (often no Accept at all), and mmsget.c reads the record
+	 * the browser left: it does not overwrite it.
+	 */
+	if (strncmp(wr->path, "/mms/", 5) != 0)
+		wapd_device(wr, msisdn);
 	snprintf(wr->addr, sizeof(wr->addr), "%s", msisdn);
 	wr->url_session = 1;
 	t = evhttp_find_header(&wr->query, "s");

@@ -292,7 +292,8 @@ struct wreq {
 	char			 a_msisdn[STORE_MSISDN_MAX];
 	char			 a_email[STORE_EMAIL_MAX + 1];
 	char			 a_secret[AUTH_SECRET_MAX + 1];
-	char			 a_code[16];
+	int64_t			 a_mt;		/* the code's SMS or 0 */
+	int			 a_woke;	/* gateways woken */
 	int64_t			 a_id;
 	struct store_message	*a_msg;
 	int			 a_status;	/* 0: to a_location */
@@ -334,6 +335,14 @@ int	action_session(struct store *, int64_t user, const char *kind,
 /* media.c: stored media with ETag, Range and the right type. */
 void	media_message(struct wreq *, const char *token, const char *ext);
 void	media_preview(struct wreq *, int64_t character, const char *ext);
+
+/*
+ * mmsget.c: GET /mms/TOKEN, the message as an m-retrieve-conf (WAP-209)
+ * for the phone that fetches it from an m-notification-ind: 3GP when
+ * it takes video/3gpp, else the GIF; 503 while it renders, 410 if it
+ * failed, 413 when it would pass the MMS size bound.
+ */
+void	mmsget_get(struct wreq *, const char *token);
 
 /*
  * create.c: GET/POST /create (the upload, multipart/form-data), GET/POST

@@ -535,6 +535,50 @@
 			</xsl:for-each>
 		</p>
 	</xsl:if>
+	<xsl:if test="$m/delivery">
+		<h2>Deliveries</h2>
+		<ul>
+			<xsl:for-each select="$m/delivery">
+				<li class="lm-delivery lm-{@state}">
+					<xsl:call-template name="delivery">
+						<xsl:with-param name="to" select="1"/>
+					</xsl:call-template>
+				</li>
+			</xsl:for-each>
+		</ul>
+	</xsl:if>
+</xsl:template>
+
+<!-- A delivery of a message (its sender sees them): channel and state. -->
+<xsl:template name="delivery">
+	<xsl:param name="to" select="0"/>
+	<xsl:choose>
+		<xsl:when test="@channel = 'sms'">SMS</xsl:when>
+		<xsl:when test="@channel = 'wappush'">WAP Push</xsl:when>
+		<xsl:when test="@channel = 'mms'">MMS</xsl:when>
+		<xsl:when test="@channel = 'email'">E-mail</xsl:when>
+		<xsl:when test="@channel = 'link'">Link</xsl:when>
+		<xsl:otherwise><xsl:value-of select="@channel"/></xsl:otherwise>
+	</xsl:choose>
+	<xsl:if test="$to and @address != ''">
+		<xsl:value-of select="concat(' to ', @address)"/>
+	</xsl:if>
+	<xsl:text>: </xsl:text>
+	<xsl:choose>
+		<xsl:when test="@state = 'waiting' and @attempts &gt; 0">
+			<xsl:value-of select="concat('Waiting, ', @attempts,
+			    ' tries')"/>
+		</xsl:when>
+		<xsl:when test="@state = 'waiting'">Waiting</xsl:when>
+		<xsl:when test="@state = 'sending'">Sending</xsl:when>
+		<xsl:when test="@state = 'sent'">Sent</xsl:when>
+		<xsl:when test="@state = 'delivered'">Delivered</xsl:when>
+		<xsl:when test="@state = 'failed'">Failed</xsl:when>
+		<xsl:otherwise><xsl:value-of select="@state"/></xsl:otherwise>
+	</xsl:choose>
+	<xsl:if test="@reason != ''">
+		<xsl:value-of select="concat(' (', @reason, ')')"/>
+	</xsl:if>
 </xsl:template>
 
 <xsl:template match="page[@name = 'inbox' or @name = 'outbox']"
@@ -554,6 +598,12 @@
 						<xsl:if test="@to">
 							<xsl:value-of select="concat(' (', @to, ')')"/>
 						</xsl:if>
+						<xsl:for-each select="delivery">
+							<xsl:text> </xsl:text>
+							<span class="lm-delivery lm-{@state}">
+								<xsl:call-template name="delivery"/>
+							</span>
+						</xsl:for-each>
 						<xsl:if test="/page/@name = 'outbox'">
 							<xsl:text> </xsl:text>
 							<xsl:call-template name="delete">

@@ -384,7 +384,45 @@
 		<br/>
 		<a href="{concat(/page/@base, '/m/', $m/@token, '.3gp')}">Video</a>
 	</xsl:if>
+	<xsl:for-each select="$m/delivery">
+		<br/>
+		<xsl:call-template name="delivery">
+			<xsl:with-param name="to" select="1"/>
+		</xsl:call-template>
+	</xsl:for-each>
 	</p>
+</xsl:template>
+
+<!-- A delivery of a message (its sender sees them): channel and state. -->
+<xsl:template name="delivery">
+	<xsl:param name="to" select="0"/>
+	<xsl:choose>
+		<xsl:when test="@channel = 'sms'">SMS</xsl:when>
+		<xsl:when test="@channel = 'wappush'">WAP Push</xsl:when>
+		<xsl:when test="@channel = 'mms'">MMS</xsl:when>
+		<xsl:when test="@channel = 'email'">E-mail</xsl:when>
+		<xsl:when test="@channel = 'link'">Link</xsl:when>
+		<xsl:otherwise><xsl:value-of select="@channel"/></xsl:otherwise>
+	</xsl:choose>
+	<xsl:if test="$to and @address != ''">
+		<xsl:value-of select="concat(' to ', @address)"/>
+	</xsl:if>
+	<xsl:text>: </xsl:text>
+	<xsl:choose>
+		<xsl:when test="@state = 'waiting' and @attempts &gt; 0">
+			<xsl:value-of select="concat('Waiting, ', @attempts,
+			    ' tries')"/>
+		</xsl:when>
+		<xsl:when test="@state = 'waiting'">Waiting</xsl:when>
+		<xsl:when test="@state = 'sending'">Sending</xsl:when>
+		<xsl:when test="@state = 'sent'">Sent</xsl:when>
+		<xsl:when test="@state = 'delivered'">Delivered</xsl:when>
+		<xsl:when test="@state = 'failed'">Failed</xsl:when>
+		<xsl:otherwise><xsl:value-of select="@state"/></xsl:otherwise>
+	</xsl:choose>
+	<xsl:if test="@reason != ''">
+		<xsl:value-of select="concat(' (', @reason, ')')"/>
+	</xsl:if>
 </xsl:template>
 
 <xsl:template match="page[@name = 'inbox' or @name = 'outbox']"
@@ -397,6 +435,10 @@
 			    ': ', @excerpt)"/>
 		</xsl:call-template>
 		<br/>
+		<xsl:for-each select="delivery">
+			<xsl:call-template name="delivery"/>
+			<br/>
+		</xsl:for-each>
 	</xsl:for-each>
 	<xsl:if test="not(list/message)">No messages.<br/></xsl:if>
 	<xsl:call-template name="pager"/>

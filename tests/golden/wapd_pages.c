@@ -118,7 +118,8 @@ message(struct store *s, int64_t sender, int64_t ch, const char *to,
 	snprintf(m->text, sizeof(m->text), "%s", text);
 	snprintf(m->voice, sizeof(m->voice), "en");
 	memset(&d, 0, sizeof(d));
-	snprintf(d.channel, sizeof(d.channel), "sms");
+	snprintf(d.channel, sizeof(d.channel), "%s", strchr(to, '@') ?
+	    "email" : "sms");
 	snprintf(d.address, sizeof(d.address), "%s", to);
 	if (store_message_submit(s, m, &d, 1) != 0 ||
 	    store_message_progress(s, m->id, state, progress, reason) != 0)
@@ -149,6 +150,32 @@ message_media(struct store *s, const char *token)
 	    store_media_put(s, m.id, 0, "wav", "audio/wav", blob, 1000) != 0)
 		die("media", s);
 	free(blob);
+}
+
+static int
+delivery_first(void *arg, const struct store_delivery *d)
+{
+	*(int64_t *)arg = d->id;
+	return 1;
+}
+
+/* Move the delivery of message token on, as the gateway would. */
+static void
+delivery_set(struct store *s, const char *token, const char *state,
+    int attempts, const char *reason)
+{
+	struct store_message	m;
+	int64_t			id = 0;
+
+	if (store_message_get(s, token, &m) != 0 ||
+	    store_delivery_list(s, m.id, delivery_first, &id) == -1 ||
+	    id == 0)
+		die("delivery", s);
+	for (; attempts > 0; attempts--)
+		if (store_delivery_attempt(s, id, NULL, 0) != 0 ||
+		    store_delivery_result(s, id, attempts > 1 ? "waiting" :
+		    state, 0, "", attempts > 1 ? "" : reason) != 0)
+			die("delivery attempt", s);
 }
 
 static void
@@ -188,6 +215,11 @@ fixture_fill(struct store *s, struct fixture *f)
 	    100, "", f->tok[4]);
 	message(s, f->b.id, f->bob, "+385911234567", "Hi Ann", STORE_MSG_READY,
 	    100, "", f->tok[5]);
+	/* Deliveries in every state (the outbox and the sender's page). */
+	delivery_set(s, f->tok[0], "delivered", 1, "");
+	delivery_set(s, f->tok[3], "failed", 1, "the message failed: "
+	    "speech synthesis failed");
+	delivery_set(s, f->tok[4], "waiting", 2, "SMSC busy, $5 & <retry>");
 }
 
 /* Replace every random message token by a fixed one of its length. */
@@ -495,6 +527,9 @@ cmd_render(const char *wmldir, const char *out)
 		    f.tok[4]);
 		render_one(&r, "message-unknown", mk, ANON, g_message,
 		    "aaaaaaaaaaaaaaaaaaaaaaaaaa");
+		render_one(&r, "message-sender", mk, ANN, g_message, f.tok[0]);
+		render_one(&r, "message-recipient", mk, BOB, g_message,
+		    f.tok[0]);
 		render_one(&r, "inbox", mk, BOB, g_inbox, NULL);
 		render_one(&r, "outbox", mk, ANN, g_outbox, NULL);
 		render_one(&r, "inbox-anon", mk, ANON, g_inbox, NULL);

@@ -123,14 +123,31 @@ def session_of(location):
     return m.group(1) if m else None
 
 
-def otp_from_log(path, msisdn, after=0):
-    for _ in range(100):
-        codes = re.findall(r"otp-issued msisdn=%s code=(\d{6})" % re.escape(msisdn),
-                           open(path, encoding="utf-8", errors="replace").read())
-        if len(codes) > after:
-            return codes[-1]
-        time.sleep(0.05)
-    return None
+def otp_mts(msisdn):
+    """The SMS wapd queued for the gateway with msisdn's codes, oldest first."""
+    db = sqlite3.connect(os.environ["DB_a"])
+    try:
+        return db.execute("SELECT id, text, state FROM mt WHERE kind = 'otp'"
+                          " AND dest = ? ORDER BY id", (msisdn,)).fetchall()
+    finally:
+        db.close()
+
+
+def otp_code(row):
+    m = re.match(r"^LiveMail code: (\d{6})\. It expires in 10 minutes\.$",
+                 row[1] if row else "")
+    return m.group(1) if m else None
+
+
+def gateway_socket():
+    """Stand in for livemail-gateway: its socket in A's notify folder."""
+    d = os.path.join(os.path.dirname(os.environ["DB_a"]), "notify")
+    os.makedirs(d, mode=0o700, exist_ok=True)
+    path = os.path.join(d, "gateway-%d.sock" % os.getpid())
+    s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    s.bind(path)
+    s.settimeout(5)
+    return s, path
 
 
 def links(text):
@@ -209,15 +226,26 @@ r = post(A, "/signin", {"n": "385917654321", "pin": "1111"}, accept=WML)
 ok(r.status == 401, "wrong PIN: 401", r)
 
 # --- Sign-up with a one-time code ------------------------------------------
+gw_sock, gw_path = gateway_socket()
 r = post(A, "/signup", {"n": "+38598111222", "pin": "2468"}, accept=WML)
 ok(r.status == 302 and "/verify?n=%2B38598111222" in r.h("Location"),
    "WAP sign-up goes to the code", r)
-code = otp_from_log(os.environ["LOG_a"], "+38598111222")
-ok(code is not None, "the code is written to the store and logged (-v)")
+mts = otp_mts("+38598111222")
+ok(len(mts) == 1 and mts[0][2] == "waiting" and otp_code(mts[0]),
+   "one SMS of kind otp to the number is queued, its text the code", mts)
+otp_codes = [otp_code(mts[0])] if mts else []
+try:
+    woke = gw_sock.recv(200).decode()
+except OSError as e:
+    woke = repr(e)
+ok(mts and woke == "mt %d" % mts[0][0], "the gateway is woken: \"%s\"" % woke)
 r = post(A, "/signin", {"n": "+38598111222", "pin": "2468"}, accept=WML)
 ok(r.status == 302 and "/verify" in r.h("Location"),
    "an unverified number signs in only through a code", r)
-code = otp_from_log(os.environ["LOG_a"], "+38598111222", after=1)
+mts = otp_mts("+38598111222")
+ok(len(mts) == 2 and otp_code(mts[1]), "... and a new code goes out by SMS", mts)
+code = otp_code(mts[-1]) if mts else None
+otp_codes.append(code)
 wrong = "%06d" % ((int(code or 0) + 1) % 1000000)
 r = post(A, "/verify?n=%2B38598111222", {"code": wrong}, accept=WML)
 ok(r.status == 400, "wrong code refused", r)
@@ -225,6 +253,8 @@ r = post(A, "/verify?n=%2B38598111222", {"code": code}, accept=WML)
 ok(r.status == 302 and session_of(r.h("Location")), "right code: signed in", r)
 r = post(A, "/verify?n=%2B38598111222", {"code": code}, accept=WML)
 ok(r.status == 400, "a code works once", r)
+gw_sock.close()
+os.unlink(gw_path)
 r = post(A, "/signup", {"n": "+385911234567", "pin": "1234"}, accept=WML)
 ok(r.status == 409, "sign-up of a verified number: 409", r)
 web = Web(A)
@@ -463,6 +493,10 @@ while time.time() < end and "livemail-wapd stopped" not in open(
 ok(not wait_port(A, 0.3), "... and the daemon is gone")
 log = open(os.environ["LOG_a"], encoding="utf-8", errors="replace").read()
 ok("wapd stopped" in log, "it logged its stop", log[-400:])
+leaks = [l for l in log.splitlines() if "code=" in l or any(
+    c and re.search(r"(?<!\d)%s(?!\d)" % c, l) for c in otp_codes)]
+ok(otp_codes and None not in otp_codes and "otp-issued msisdn=+38598111222 mt=" in log and
+   not leaks, "no log line (-v) holds a one-time code", leaks)
 db = sqlite3.connect(os.environ["DB_a"])
 ok(db.execute("SELECT count(*) FROM user WHERE msisdn = '+38598777666'").fetchone()[0] == 1,
    "what it accepted is in the store")

@@ -182,10 +182,49 @@ test_etag(void)
 #undef E
 }
 
+/* One media type's q (the MMS part wapd chooses by it). */
+static void
+test_accept_type(void)
+{
+	enum negotiate_spec	 sp;
+	const char		*h;
+	char			 big[NEGOTIATE_HEADER_MAX + 2];
+
+#define Q(hdr, t) negotiate_accept_type(hdr, strlen(hdr), t, &sp)
+	h = "application/vnd.wap.mms-message, image/gif, video/3gpp;q=0.8";
+	tap_ok(Q(h, "video/3gpp") == 800 && sp == NEGOTIATE_SPEC_EXACT,
+	    "an MMS client that names video/3gpp");
+	tap_ok(Q(h, "image/gif") == 1000 && sp == NEGOTIATE_SPEC_EXACT,
+	    "... and image/gif");
+	tap_ok(Q("*/*", "video/3gpp") == 1000 && sp == NEGOTIATE_SPEC_ANY,
+	    "*/* matches only as a wildcard");
+	tap_ok(Q("video/*;q=0.5, */*", "video/3gpp") == 500 &&
+	    sp == NEGOTIATE_SPEC_TYPE, "video/* beats */*");
+	tap_ok(Q("VIDEO/3GPP;q=0, video/*", "video/3gpp") == 0 &&
+	    sp == NEGOTIATE_SPEC_EXACT, "a named q=0 refuses it, any case");
+	tap_ok(Q("image/gif", "video/3gpp") == 0 && sp == NEGOTIATE_SPEC_NONE,
+	    "not matched at all");
+	tap_ok(Q("video/3gpp2, video/3gp", "video/3gpp") == 0 &&
+	    sp == NEGOTIATE_SPEC_NONE, "near names are other types");
+	tap_ok(Q("video/3gpp;;;, image/gif", "video/3gpp") == 0 &&
+	    sp == NEGOTIATE_SPEC_NONE && Q("video/3gpp;;;, image/gif",
+	    "image/gif") == 1000, "a malformed range is skipped");
+	tap_ok(negotiate_accept_type(NULL, 0, "video/3gpp", &sp) == 0 &&
+	    sp == NEGOTIATE_SPEC_NONE && Q("*/*", "video") == 0,
+	    "no header, or not a media type");
+	memset(big, ' ', sizeof(big) - 1);
+	memcpy(big, "video/3gpp", 10);
+	big[sizeof(big) - 1] = '\0';
+	tap_ok(Q(big, "video/3gpp") == 0 && sp == NEGOTIATE_SPEC_NONE,
+	    "a header over NEGOTIATE_HEADER_MAX is ignored");
+#undef Q
+}
+
 int
 main(void)
 {
 	test_accept();
+	test_accept_type();
 	test_hints();
 	test_range();
 	test_etag();

@@ -74,6 +74,24 @@ main(void)
 	tap_ok(notify_post(dir, longdir, err, sizeof(err)) == -1,
 	    "a longer message is refused");
 
+	/* A wake-up for one kind of daemon only (NOTIFY_MT). */
+	fd2 = notify_listen(dir, "renderd", path2, sizeof(path2), err,
+	    sizeof(err));
+	tap_ok(notify_post_name(dir, NOTIFY_NAME_GATEWAY, NOTIFY_MT " 7", err,
+	    sizeof(err)) == 1, "post_name reaches the gateway's socket only");
+	tap_ok(notify_recv(fd, buf, sizeof(buf)) == 4 &&
+	    strcmp(buf, "mt 7") == 0, "the gateway gets \"mt 7\"");
+	tap_ok(notify_recv(fd2, buf, sizeof(buf)) == 0,
+	    "renderd gets nothing");
+	tap_ok(notify_post_name(dir, "gate", "x", err, sizeof(err)) == 0,
+	    "a name is matched whole, not as a prefix");
+	tap_ok(notify_post_name(dir, "../x", "x", err, sizeof(err)) == -1,
+	    "a name with a slash is refused");
+	tap_ok(notify_post(dir, "x", err, sizeof(err)) == 2 &&
+	    notify_recv(fd2, buf, sizeof(buf)) == 1 &&
+	    notify_recv(fd, buf, sizeof(buf)) == 1, "post still reaches all");
+	notify_close(fd2, path2);
+
 	memset(longdir, 'd', sizeof(longdir) - 1);
 	longdir[0] = '/';
 	longdir[sizeof(longdir) - 1] = '\0';

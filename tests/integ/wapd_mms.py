@@ -1,0 +1,310 @@
+# Copyright (c) 2026 The LiveMail authors; ISC licence (see LICENSE).
+# The checks of wapd_mms.sh: GET /mms/TOKEN of a running livemail-wapd
+# over a store with a message livemail-renderd rendered (T1) and three it
+# did not (T2-T4, moved on here through SQLite). Each m-retrieve-conf is
+# read by tshark's MMSE dissector as the body of an HTTP POST in a
+# synthetic capture, the approach of mms_tshark.sh. Prints TAP.
+import http.client
+import os
+import re
+import socket
+import sqlite3
+import struct
+import subprocess
+import sys
+import time
+
+PORT = int(os.environ["PORT"])
+T1, T2, T3, T4 = (os.environ[k] for k in ("T1", "T2", "T3", "T4"))
+TMP, DB, LOG = os.environ["TMP"], os.environ["DB"], os.environ["LOG"]
+MMS = "application/vnd.wap.mms-message"
+LIMIT = 300 * 1024
+n = 0
+failed = 0
+
+
+def ok(cond, name, diag=None):
+    global n, failed
+    n += 1
+    if not cond:
+        failed += 1
+    print("%sok %d - %s" % ("" if cond else "not ", n, name))
+    if not cond and diag is not None:
+        for line in str(diag).splitlines()[:12]:
+            print("# " + line)
+    sys.stdout.flush()
+
+
+def wait_port(port, limit=10.0):
+    end = time.time() + limit
+    while time.time() < end:
+        try:
+            socket.create_connection(("127.0.0.1", port), 0.2).close()
+            return True
+        except OSError:
+            time.sleep(0.05)
+    return False
+
+
+class Resp:
+    def __init__(self, r):
+        self.status = r.status
+        self.headers = r.headers
+        self.body = r.read()
+        self.text = self.body.decode("utf-8", "replace")
+
+    def h(self, name):
+        return self.headers.get(name) or ""
+
+    def __repr__(self):
+        return "%d %s\n%s" % (self.status, dict(self.headers), self.text[:400])
+
+
+def get(path, method="GET", **hd):
+    c = http.client.HTTPConnection("127.0.0.1", PORT, timeout=20)
+    c.request(method, path, headers={k.replace("_", "-"): v for k, v in hd.items()})
+    r = Resp(c.getresponse())
+    c.close()
+    return r
+
+
+def pcap(body, out):
+    """body as an HTTP POST from 127.0.0.1 to 127.0.0.2:80, in a pcap."""
+    def csum(b):
+        if len(b) % 2:
+            b += b"\0"
+        s = sum(struct.unpack("!%dH" % (len(b) // 2), b))
+        s = (s >> 16) + (s & 0xFFFF)
+        s += s >> 16
+        return (~s) & 0xFFFF
+
+    def ip(src, dst, payload):
+        h = struct.pack("!BBHHHBBH4s4s", 0x45, 0, 20 + len(payload), 1,
+                        0x4000, 64, 6, 0, bytes(src), bytes(dst))
+        h = h[:10] + struct.pack("!H", csum(h)) + h[12:]
+        return b"\x02\0\0\0\0\x02\x02\0\0\0\0\x01\x08\x00" + h + payload
+
+    def tcp(sport, dport, seq, ack, flags, payload):
+        return struct.pack("!HHIIBBHHH", sport, dport, seq, ack, 5 << 4,
+                           flags, 65535, 0, 0) + payload
+
+    C, S = [127, 0, 0, 1], [127, 0, 0, 2]
+    req = (b"POST /mms HTTP/1.1\r\nHost: mmsc.invalid\r\n"
+           b"Content-Type: " + MMS.encode() + b"\r\n"
+           b"Content-Length: %d\r\n\r\n" % len(body)) + body
+    fr = [ip(C, S, tcp(40000, 80, 1000, 0, 0x02, b"")),
+          ip(S, C, tcp(80, 40000, 5000, 1001, 0x12, b"")),
+          ip(C, S, tcp(40000, 80, 1001, 5001, 0x10, b""))]
+    seq = 1001
+    for i in range(0, len(req), 1400):
+        seg = req[i:i + 1400]
+        fr.append(ip(C, S, tcp(40000, 80, seq, 5001,
+                               0x18 if i + 1400 >= len(req) else 0x10, seg)))
+        seq += len(seg)
+    with open(out, "wb") as f:
+        f.write(struct.pack("<IHHiIII", 0xA1B2C3D4, 2, 4, 0, 0, 65535, 1))
+        for k, x in enumerate(fr):
+            f.write(struct.pack("<IIII", 1700000000, k * 1000, len(x), len(x)))
+            f.write(x)
+
+
+def dissect(name, body):
+    """tshark's tree of body, and what it found malformed or warned of."""
+    cap = os.path.join(TMP, name + ".pcap")
+    pcap(body, cap)
+    opts = ["-n", "-r", cap, "-o", "tcp.desegment_tcp_streams:TRUE",
+            "-o", "http.desegment_body:TRUE"]
+    tree = subprocess.run(["tshark"] + opts + ["-V"], capture_output=True,
+                          text=True, errors="replace").stdout
+    bad = subprocess.run(["tshark"] + opts + [
+        "-Y", '_ws.malformed || _ws.expert.severity >= "Warning"',
+        "-T", "fields", "-e", "_ws.expert.message"], capture_output=True,
+        text=True, errors="replace").stdout.strip()
+    if "Malformed" in tree:
+        bad += " Malformed"
+    return tree, bad
+
+
+def parts_of(tree):
+    """The multipart body as tshark shows it: type, location, SMIL srcs."""
+    parts, cur = [], None
+    for line in tree.splitlines():
+        m = re.match(r"\s*Part: (\d+), content-type: (\S+)", line)
+        if m:
+            cur = {"n": int(m.group(1)), "type": m.group(2), "location": None,
+                   "ctype": None, "srcs": []}
+            parts.append(cur)
+            continue
+        if cur is None:
+            continue
+        m = re.match(r"\s*Content-Location: (.*)$", line)
+        if m and cur["location"] is None:
+            cur["location"] = m.group(1).strip()
+        m = re.match(r"\s*Content-Type: (.*)$", line)
+        if m and cur["ctype"] is None:
+            cur["ctype"] = m.group(1).strip()
+        cur["srcs"] += re.findall(r'\bsrc="([^"]*)"', line)
+    return parts
+
+
+def check_pdu(label, body, media_type, media_loc):
+    tree, bad = dissect(label, body)
+    ok(bad == "" and "m-retrieve-conf" in tree,
+       "%s: tshark decodes it, nothing malformed, no warning" % label, bad or tree[-800:])
+    created = db.execute("SELECT created FROM message WHERE token = ?",
+                         (T1,)).fetchone()[0]
+    date = time.strftime("%b %e, %Y %H:%M:%S", time.gmtime(created))
+    want = ["X-Mms-Message-Type: m-retrieve-conf (0x84)",
+            "X-Mms-MMS-Version: 1.0",
+            "Message-Id: " + T1,
+            "Date: %s.000000000 UTC" % date,
+            "From: +385911234567/TYPE=PLMN",
+            "To: +385917654321/TYPE=PLMN",
+            "Subject: LiveMail from +385911234567",
+            "Content-Type: application/vnd.wap.multipart.related; "
+            "type=application/smil; Start=<smil>"]
+    miss = [w for w in want if w not in tree]
+    ok(not miss, "%s: Message-Id the token, Date, From, To, Subject, "
+       "multipart.related starting with the SMIL" % label, miss)
+    ps = parts_of(tree)
+    types = [p["type"] for p in ps]
+    ok(types == ["application/smil", media_type, "text/plain"],
+       "%s: parts SMIL, %s, text/plain" % (label, media_type), types)
+    if len(ps) != 3:
+        return tree
+    smil, media, text = ps
+    locs = set(p["location"] for p in ps[1:])
+    ok(smil["srcs"] and set(smil["srcs"]) == locs and
+       media["location"] == media_loc,
+       "%s: the SMIL's srcs %s name the parts %s" % (label, smil["srcs"], sorted(locs)))
+    tag = "<video" if media_type == "video/3gpp" else "<img"
+    ok(re.search(r'%s\b[^\n]*\n\s*src="%s"' % (tag, re.escape(media_loc)), tree) is not None,
+       "%s: the SMIL shows %s as %s>" % (label, media_loc, tag))
+    ok(text["ctype"] == "text/plain; charset=UTF-8" and
+       "Hello Bob, this is Ann." in tree,
+       "%s: the text part, UTF-8" % label, text)
+    return tree
+
+
+ok(wait_port(PORT), "livemail-wapd listens")
+db = sqlite3.connect(DB)
+
+# --- A rendered message, as a GIF and as a 3GP by Accept -------------------------
+GIF_ACCEPT = MMS + ", image/gif, image/jpeg, text/plain, application/smil"
+VID_ACCEPT = MMS + ", image/gif, video/3gpp, text/plain, application/smil"
+g = get("/mms/" + T1, Accept=GIF_ACCEPT)
+ok(g.status == 200 and g.h("Content-Type") == MMS and 0 < len(g.body) <= LIMIT,
+   "GIF phone: 200 %s, %d bytes (at most %d)" % (MMS, len(g.body), LIMIT), g)
+v = get("/mms/" + T1, Accept=VID_ACCEPT)
+ok(v.status == 200 and v.h("Content-Type") == MMS and 0 < len(v.body) <= LIMIT,
+   "3GP phone: 200, %d bytes" % len(v.body), v)
+gif_len = db.execute("SELECT length(m.bytes) FROM media m JOIN message g ON "
+                     "g.id = m.message WHERE g.token = ? AND m.kind = 'gif'",
+                     (T1,)).fetchone()[0]
+tgp_len = db.execute("SELECT length(m.bytes) FROM media m JOIN message g ON "
+                     "g.id = m.message WHERE g.token = ? AND m.kind = '3gp'",
+                     (T1,)).fetchone()[0]
+ok(gif_len < len(g.body) < gif_len + 1024 and tgp_len < len(v.body) < tgp_len + 1024,
+   "each is the renderer's file and under 1 KB around it (GIF %d, 3GP %d)" %
+   (gif_len, tgp_len))
+print("# m-retrieve-conf of the 10 s message: GIF %d bytes, 3GP %d bytes" %
+      (len(g.body), len(v.body)))
+tree = check_pdu("gif", g.body, "image/gif", "face.gif")
+ok("Compuserve GIF, Version: GIF89a" in tree, "the GIF part is dissected as a GIF")
+dur = re.search(r'dur="(\d+)ms"', tree)
+wav = db.execute("SELECT m.bytes FROM media m JOIN message g ON g.id = m.message"
+                 " WHERE g.token = ? AND m.kind = 'wav'", (T1,)).fetchone()[0]
+k, wav_ms = 12, None
+while k + 8 <= len(wav):   # RIFF chunks: fmt's byte rate, data's length
+    cid, clen = wav[k:k + 4], struct.unpack("<I", wav[k + 4:k + 8])[0]
+    if cid == b"fmt ":
+        rate = struct.unpack("<I", wav[k + 16:k + 20])[0]
+    elif cid == b"data":
+        wav_ms = clen * 1000.0 / rate
+        break
+    k += 8 + clen + (clen & 1)
+ok(dur and wav_ms and 9500 <= wav_ms <= 12000 and abs(int(dur.group(1)) - wav_ms) <= 150,
+   "the slide lasts as long as the speech (%s ms, WAV %.0f ms)" %
+   (dur.group(1) if dur else "?", wav_ms or 0))
+check_pdu("3gp", v.body, "video/3gpp", "face.3gp")
+ok(b"ftyp3gp" in v.body and b"GIF89a" not in v.body, "... the 3GP itself, no GIF")
+ok(g.h("ETag") and v.h("ETag") and g.h("ETag") != v.h("ETag") and
+   "Accept" in g.h("Vary"), "ETags differ by medium, Vary: Accept",
+   (g.h("ETag"), v.h("ETag"), g.h("Vary")))
+r = get("/mms/" + T1, Accept=GIF_ACCEPT, If_None_Match=g.h("ETag"))
+ok(r.status == 304 and r.body == b"", "If-None-Match: 304", r)
+r = get("/mms/" + T1, Accept=VID_ACCEPT, If_None_Match=g.h("ETag"))
+ok(r.status == 200 and r.body == v.body, "the GIF's ETag does not match the 3GP", r)
+r = get("/mms/" + T1, "HEAD", Accept=VID_ACCEPT)
+ok(r.status == 200 and r.body == b"" and r.h("Content-Length") == str(len(v.body)),
+   "HEAD: the length, no body", r)
+r = get("/mms/" + T1, Accept=MMS + ", image/gif, video/3gpp;q=0")
+ok(r.status == 200 and b"video/3gpp" not in r.body, "video/3gpp;q=0: the GIF", r)
+
+# --- No Accept that says: the device record, else the GIF --------------------
+r = get("/mms/" + T1, Accept="*/*")
+ok(r.status == 200 and r.body == g.body, "only */*, no device seen: the GIF", r)
+r = get("/", Accept="text/vnd.wap.wml, video/3gpp, */*", X_MSISDN="385917654321",
+        User_Agent="Nokia6600/1.0")
+ok(r.status == 200, "the recipient's phone seen through the trusted header", r)
+r = get("/mms/" + T1, Accept="*/*")
+ok(r.status == 200 and r.body == v.body, "now */* gets the 3GP (its device record)", r)
+r = get("/mms/" + T1)
+ok(r.status == 200 and r.body == v.body, "... and so does no Accept at all", r)
+r = get("/mms/" + T1, Accept="*/*", X_MSISDN="385917654321")
+ok(r.status == 200 and r.body == v.body, "the fetcher named by the trusted header: "
+   "its record", r)
+r = get("/mms/" + T1, Accept="*/*", X_MSISDN="385911234567")
+ok(r.status == 200 and r.body == g.body, "another number without a record: the GIF", r)
+dev = db.execute("SELECT accept FROM device WHERE msisdn = '+385917654321'").fetchone()
+ok(dev and "video/3gpp" in dev[0], "an MMS fetch leaves the browser's record as it was",
+   dev)
+log = open(LOG, encoding="utf-8", errors="replace").read()
+ok(re.search(r"mms-retrieved message=\d+ part=gif why=accept", log) and
+   re.search(r"mms-retrieved message=\d+ part=gif why=default", log) and
+   re.search(r"mms-retrieved message=\d+ part=3gp why=device", log),
+   "the log says what chose the part (accept, device, default)")
+
+# --- Not ready, failed, unknown --------------------------------------------------
+r = get("/mms/" + T2, Accept=GIF_ACCEPT)
+ok(r.status == 503 and r.h("Retry-After") == "5" and "still being made" in r.text,
+   "queued: 503 with Retry-After and why", r)
+db.execute("UPDATE message SET state = 1, progress = 40 WHERE token = ?", (T2,))
+db.commit()
+r = get("/mms/" + T2, Accept=GIF_ACCEPT)
+ok(r.status == 503 and "rendering, 40%" in r.text, "rendering: 503, how far", r)
+db.execute("UPDATE message SET state = 3, reason = 'speech synthesis failed'"
+           " WHERE token = ?", (T3,))
+db.commit()
+r = get("/mms/" + T3, Accept=GIF_ACCEPT)
+ok(r.status == 410 and "speech synthesis failed" in r.text, "failed: 410 with the reason", r)
+for path in ("/mms/" + "a" * 26, "/mms/abc", "/mms/", "/mms/%s.gif" % T1):
+    r = get(path)
+    ok(r.status == 404, "%s: 404" % path, r)
+r = get("/mms/" + T1, "POST")
+ok(r.status == 405, "POST: 405", r)
+
+# --- Too large ---------------------------------------------------------------------
+mid = db.execute("SELECT id FROM message WHERE token = ?", (T4,)).fetchone()[0]
+gif = db.execute("SELECT m.bytes FROM media m JOIN message g ON g.id = m.message"
+                 " WHERE g.token = ? AND m.kind = 'gif'", (T1,)).fetchone()[0]
+db.execute("UPDATE message SET state = 2, progress = 100 WHERE id = ?", (mid,))
+db.execute("INSERT INTO media (message, kind, mime, etag, bytes, created) VALUES"
+           " (?, '3gp', 'video/3gpp', 'bigvideoaaaaaaaaaaaaaaaaaa', zeroblob(400000), 0)",
+           (mid,))
+db.execute("INSERT INTO media (message, kind, mime, etag, bytes, created) VALUES"
+           " (?, 'gif', 'image/gif', 'smallgifaaaaaaaaaaaaaaaaaa', ?, 0)", (mid, gif))
+db.commit()
+r = get("/mms/" + T4, Accept=VID_ACCEPT)
+ok(r.status == 200 and b"GIF89a" in r.body and b"video/3gpp" not in r.body,
+   "a 3GP over 300 KB: the GIF stands in", r)
+db.execute("UPDATE media SET bytes = zeroblob(350000) WHERE message = ? AND kind = 'gif'",
+           (mid,))
+db.commit()
+r = get("/mms/" + T4, Accept=VID_ACCEPT)
+ok(r.status == 413 and "too large" in r.text and "3gp 392 KB" in r.text and
+   "gif 343 KB" in r.text and "/m/" + T4 in r.text,
+   "nothing fits: 413 with the sizes and the message page", r)
+
+print("1..%d" % n)
+sys.exit(1 if failed else 0)
