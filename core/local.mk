@@ -39,6 +39,8 @@ core_liblivemail_a_SOURCES = \
 	core/gsm.c core/gsm.h \
 	core/wsp.c core/wsp.h \
 	core/mms.c core/mms.h \
+	core/mail.c core/mail.h \
+	core/mm7.c core/mm7.h \
 	core/fap.c core/fap.h \
 	core/viseme.c core/viseme.h \
 	core/speech.c core/speech.h \

@@ -16,5 +16,7 @@ gateway_libcarrier_a_CFLAGS = $(AM_CFLAGS) $(LM_DEPS_CFLAGS)
 gateway_libcarrier_a_SOURCES = \
 	gateway/smpp_pdu.c gateway/smpp_pdu.h gateway/smpp_pdu.def \
 	gateway/smpp.c gateway/smpp.h \
-	gateway/kannel.c gateway/kannel.h
+	gateway/kannel.c gateway/kannel.h \
+	gateway/smtp.c gateway/smtp.h \
+	gateway/smscmd.c gateway/smscmd.h
 CARRIER_LIBS = gateway/libcarrier.a $(LM_LIBS)

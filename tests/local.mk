@@ -417,6 +417,28 @@ tests_unit_t_wsp_CFLAGS = $(TEST_CFLAGS)
 tests_unit_t_wsp_LDADD = $(LM_LIBS)
 TESTS += tests/unit/t_wsp
 
+# MM7 SubmitReq and its answer (core/mm7.c).
+check_PROGRAMS += tests/unit/t_mm7
+tests_unit_t_mm7_CFLAGS = $(TEST_CFLAGS)
+tests_unit_t_mm7_LDADD = $(LM_LIBS)
+TESTS += tests/unit/t_mm7
+
+FUZZ_TARGETS += mm7
+check_PROGRAMS += tests/fuzz/fuzz_mm7
+tests_fuzz_fuzz_mm7_SOURCES = tests/fuzz/fuzz_mm7.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_mm7_CFLAGS = $(FUZZ_CFLAGS)
+tests_fuzz_fuzz_mm7_LDADD = $(LM_LIBS)
+tests_fuzz_fuzz_mm7_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/mm7.dict
+
+# Our SubmitReq with a real GIF and 3GP against a test MMSC (python3
+# stdlib) that checks its SOAP and MIME structure and decodes the media.
+check_PROGRAMS += tests/integ/mm7_sample
+tests_integ_mm7_sample_CFLAGS = $(TEST_CFLAGS)
+tests_integ_mm7_sample_LDADD = $(LM_LIBS)
+TESTS += tests/integ/mm7_mmsc.sh
+EXTRA_DIST += tests/integ/mm7_mmsc.sh tests/integ/mmsc.py
+
 FUZZ_TARGETS += wsp
 check_PROGRAMS += tests/fuzz/fuzz_wsp
 tests_fuzz_fuzz_wsp_SOURCES = tests/fuzz/fuzz_wsp.c $(FUZZ_MAIN)
@@ -424,3 +446,44 @@ tests_fuzz_fuzz_wsp_CFLAGS = $(FUZZ_CFLAGS)
 tests_fuzz_fuzz_wsp_LDADD = $(LM_LIBS)
 tests_fuzz_fuzz_wsp_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/wsp.dict
+
+# The SMS command language (gateway/smscmd.c, in libcarrier.a) over the
+# line parser, which the library leaves to its user.
+check_PROGRAMS += tests/unit/t_smscmd
+tests_unit_t_smscmd_SOURCES = tests/unit/t_smscmd.c gateway/linep.c
+tests_unit_t_smscmd_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
+tests_unit_t_smscmd_LDADD = $(CARRIER_LIBS)
+TESTS += tests/unit/t_smscmd
+
+FUZZ_TARGETS += smscmd
+check_PROGRAMS += tests/fuzz/fuzz_smscmd
+tests_fuzz_fuzz_smscmd_SOURCES = tests/fuzz/fuzz_smscmd.c gateway/linep.c \
+	$(FUZZ_MAIN)
+tests_fuzz_fuzz_smscmd_CFLAGS = $(FUZZ_CFLAGS) -I$(top_srcdir)/gateway
+tests_fuzz_fuzz_smscmd_LDADD = $(CARRIER_LIBS)
+tests_fuzz_fuzz_smscmd_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/smscmd.dict
+
+# E-mail delivery (core/mail.c, gateway/smtp.c).
+check_PROGRAMS += tests/unit/t_mail
+tests_unit_t_mail_CFLAGS = $(TEST_CFLAGS)
+tests_unit_t_mail_LDADD = $(LM_LIBS)
+TESTS += tests/unit/t_mail
+check_PROGRAMS += tests/unit/t_smtp
+tests_unit_t_smtp_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
+tests_unit_t_smtp_LDADD = $(CARRIER_LIBS)
+TESTS += tests/unit/t_smtp
+FUZZ_TARGETS += smtp
+check_PROGRAMS += tests/fuzz/fuzz_smtp
+tests_fuzz_fuzz_smtp_SOURCES = tests/fuzz/fuzz_smtp.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_smtp_CFLAGS = $(FUZZ_CFLAGS) -I$(top_srcdir)/gateway
+tests_fuzz_fuzz_smtp_LDADD = $(CARRIER_LIBS)
+tests_fuzz_fuzz_smtp_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/smtp.dict
+# The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
+check_PROGRAMS += tests/integ/smtp_send
+tests_integ_smtp_send_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
+tests_integ_smtp_send_LDADD = $(CARRIER_LIBS)
+TESTS += tests/integ/smtp_aiosmtpd.sh
+EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
+	tests/integ/smtp_check.py

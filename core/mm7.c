@@ -1,0 +1,1059 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * MM7 SubmitReq (3GPP TS 23.140 §8.7.1) as a SOAP message with
+ * attachments (W3C Note "SOAP Messages with Attachments", RFC 2387
+ * multipart/related), and the SubmitRsp / fault parser on libxml2.
+ */
+
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <libxml/xmlversion.h>
+
+#include "mm7.h"
+#include "wbuf.h"
+
+#define MM7_LINE_MAX	998	/* RFC 2045 §2.8: 7bit/8bit lines */
+#define MM7_B64_COLS	76	/* RFC 2045 §6.8 */
+
+/* Boundaries: "=_" never occurs in base64 (RFC 2045 §6.8). */
+#define MM7_BOUNDARY_OUTER	"=_lm7o_"
+#define MM7_BOUNDARY_INNER	"=_lm7i_"
+#define MM7_BOUNDARY_TRIES	16
+
+enum mm7_cte {
+	MM7_CTE_7BIT,
+	MM7_CTE_8BIT,
+	MM7_CTE_BASE64
+};
+
+static const char *const mm7_cte_names[] = { "7bit", "8bit", "base64" };
+
+static void	mm7_err(char *, size_t, const char *, ...)
+		    __attribute__((format(printf, 3, 4)));
+
+static void
+mm7_err(char *err, size_t errlen, const char *fmt, ...)
+{
+	va_list	ap;
+
+	if (err == NULL || errlen == 0)
+		return;
+	va_start(ap, fmt);
+	vsnprintf(err, errlen, fmt, ap);
+	va_end(ap);
+}
+
+/*
+ * The code point at s (RFC 3629 strict: no overlong forms, surrogates
+ * or values over U+10FFFF) and its length in *n; -1 when s is not UTF-8.
+ */
+static long
+mm7_utf8(const uint8_t *s, size_t len, size_t *n)
+{
+	static const long	 min[] = { 0, 0, 0x80, 0x800, 0x10000 };
+	long			 c;
+	size_t			 k, i;
+
+	if (len == 0)
+		return -1;
+	if (s[0] < 0x80) {
+		*n = 1;
+		return s[0];
+	}
+	if (s[0] >= 0xc2 && s[0] <= 0xdf)
+		k = 2;
+	else if (s[0] >= 0xe0 && s[0] <= 0xef)
+		k = 3;
+	else if (s[0] >= 0xf0 && s[0] <= 0xf4)
+		k = 4;
+	else
+		return -1;
+	if (len < k)
+		return -1;
+	c = s[0] & (0x7f >> k);
+	for (i = 1; i < k; i++) {
+		if ((s[i] & 0xc0) != 0x80)
+			return -1;
+		c = (c << 6) | (s[i] & 0x3f);
+	}
+	if (c < min[k] || c > 0x10ffff || (c >= 0xd800 && c <= 0xdfff))
+		return -1;
+	*n = k;
+	return c;
+}
+
+/*
+ * 0 when s is UTF-8 of XML 1.0 Chars (§2.2) on one line: no control
+ * characters at all (identifiers, the subject). -1 with a reason.
+ */
+static int
+mm7_text_ok(const char *what, const char *s, size_t max, char *err,
+    size_t errlen)
+{
+	const uint8_t	*p = (const uint8_t *)s;
+	size_t		 len = strlen(s), i, n;
+	long		 c;
+
+	if (len > max) {
+		mm7_err(err, errlen, "%s is longer than %zu octets", what, max);
+		return -1;
+	}
+	for (i = 0; i < len; i += n) {
+		if ((c = mm7_utf8(p + i, len - i, &n)) == -1) {
+			mm7_err(err, errlen, "%s is not UTF-8", what);
+			return -1;
+		}
+		if (c < 0x20 || c == 0x7f || c == 0xfffe || c == 0xffff) {
+			mm7_err(err, errlen, "%s has a character XML or a "
+			    "header cannot carry (U+%04lX)", what, c);
+			return -1;
+		}
+	}
+	return 0;
+}
+
+/* A mandatory identifier: present, not empty, no outer blanks. */
+static int
+mm7_id_ok(const char *what, const char *s, int need, char *err,
+    size_t errlen)
+{
+	if (s == NULL || *s == '\0') {
+		if (!need)
+			return 0;
+		mm7_err(err, errlen, "%s is missing", what);
+		return -1;
+	}
+	if (mm7_text_ok(what, s, MM7_ID_MAX, err, errlen) == -1)
+		return -1;
+	if (s[0] == ' ' || s[strlen(s) - 1] == ' ') {
+		mm7_err(err, errlen, "%s has leading or trailing spaces", what);
+		return -1;
+	}
+	return 0;
+}
+
+/* RFC 2045 §5.1 token characters. */
+static int
+mm7_token_char(int c)
+{
+	return c > 0x20 && c < 0x7f && strchr("()<>@,;:\\\"/[]?=", c) == NULL;
+}
+
+static int
+mm7_token(const char *s, size_t len)
+{
+	size_t	i;
+
+	if (len == 0 || len > MM7_ID_MAX)
+		return 0;
+	for (i = 0; i < len; i++)
+		if (!mm7_token_char((unsigned char)s[i]))
+			return 0;
+	return 1;
+}
+
+/* type "/" subtype, both tokens, no parameters. */
+static int
+mm7_media_type(const char *s)
+{
+	const char	*slash;
+
+	return s != NULL && (slash = strchr(s, '/')) != NULL &&
+	    mm7_token(s, (size_t)(slash - s)) &&
+	    mm7_token(slash + 1, strlen(slash + 1));
+}
+
+/*
+ * "<" id ">" (RFC 2392 / RFC 5322 msg-id, loosely: MMS ids such as
+ * <smil> have no "@"): printable ASCII without specials or blanks.
+ */
+static int
+mm7_cid_ok(const char *s)
+{
+	size_t	len, i;
+
+	if (s == NULL || (len = strlen(s)) < 3 || len > MM7_ID_MAX ||
+	    s[0] != '<' || s[len - 1] != '>')
+		return 0;
+	for (i = 1; i < len - 1; i++)
+		if (s[i] <= 0x20 || s[i] >= 0x7f ||
+		    strchr("<>\"\\()[],;:", s[i]) != NULL)
+			return 0;
+	return 1;
+}
+
+/* A Content-Location (RFC 2557 §4.2): a URI, so no blanks or quotes. */
+static int
+mm7_location_ok(const char *s)
+{
+	size_t	len, i;
+
+	if ((len = strlen(s)) == 0 || len > MM7_ID_MAX)
+		return 0;
+	for (i = 0; i < len; i++)
+		if (s[i] <= 0x20 || s[i] >= 0x7f || s[i] == '"' ||
+		    s[i] == '\\')
+			return 0;
+	return 1;
+}
+
+/* "+" and 1 to 15 digits, no leading zero (ITU-T E.164 §6). */
+static int
+mm7_e164(const char *s)
+{
+	size_t	i;
+
+	if (s == NULL || s[0] != '+' || s[1] < '1' || s[1] > '9')
+		return 0;
+	for (i = 1; s[i]; i++)
+		if (s[i] < '0' || s[i] > '9' || i > 15)
+			return 0;
+	return 1;
+}
+
+/* "x.y.z" with 1 to 3 digits each, as MM7Version is. */
+static int
+mm7_version_ok(const char *s)
+{
+	int	 dots = 0, digits = 0;
+
+	for (; *s; s++) {
+		if (*s >= '0' && *s <= '9') {
+			if (++digits > 3)
+				return 0;
+		} else if (*s == '.' && digits > 0 && dots < 2) {
+			dots++;
+			digits = 0;
+		} else
+			return 0;
+	}
+	return dots == 2 && digits > 0;
+}
+
+static int
+mm7_ns_ok(const char *s)
+{
+	size_t	i;
+
+	if (strncmp(s, MM7_NS_PREFIX, strlen(MM7_NS_PREFIX)) != 0 ||
+	    strlen(s) > 200)
+		return 0;
+	for (i = 0; s[i]; i++)
+		if (s[i] <= 0x20 || s[i] >= 0x7f || strchr("\"<>&'", s[i]))
+			return 0;
+	return 1;
+}
+
+/* Element content: &, <, > escaped (">" for "]]>"), CR kept as CR. */
+static void
+mm7_xml_escape(struct wbuf *b, const char *s)
+{
+	for (; *s; s++) {
+		switch (*s) {
+		case '&':
+			wbuf_addstr(b, "&amp;");
+			break;
+		case '<':
+			wbuf_addstr(b, "&lt;");
+			break;
+		case '>':
+			wbuf_addstr(b, "&gt;");
+			break;
+		case '\r':	/* XML 1.0 §2.11 would turn it into LF */
+			wbuf_addstr(b, "&#13;");
+			break;
+		default:
+			wbuf_addc(b, *s);
+		}
+	}
+}
+
+static void
+mm7_element(struct wbuf *b, const char *name, const char *text)
+{
+	wbuf_printf(b, "<%s>", name);
+	mm7_xml_escape(b, text);
+	wbuf_printf(b, "</%s>\r\n", name);
+}
+
+static int
+mm7_is_text(const struct mms_part *p)
+{
+	return strncasecmp(p->content_type, "text/", 5) == 0 ||
+	    strcasecmp(p->content_type, "application/smil") == 0;
+}
+
+/*
+ * How a part travels: text that keeps to RFC 2045 §2.7/§2.8 (no NUL,
+ * CR and LF only as CRLF, lines of at most 998 octets) as 7bit or
+ * 8bit, everything else base64.
+ */
+static enum mm7_cte
+mm7_cte(const struct mms_part *p)
+{
+	size_t	i, col = 0;
+	int	high = 0;
+
+	if (!mm7_is_text(p))
+		return MM7_CTE_BASE64;
+	for (i = 0; i < p->len; i++) {
+		if (p->data[i] == 0)
+			return MM7_CTE_BASE64;
+		if (p->data[i] == '\r') {
+			if (i + 1 == p->len || p->data[i + 1] != '\n')
+				return MM7_CTE_BASE64;
+			i++;
+			col = 0;
+			continue;
+		}
+		if (p->data[i] == '\n')
+			return MM7_CTE_BASE64;
+		if (++col > MM7_LINE_MAX)
+			return MM7_CTE_BASE64;
+		if (p->data[i] >= 0x80)
+			high = 1;
+	}
+	return high ? MM7_CTE_8BIT : MM7_CTE_7BIT;
+}
+
+static void
+mm7_base64(struct wbuf *b, const uint8_t *p, size_t len)
+{
+	static const char	 a[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+				    "abcdefghijklmnopqrstuvwxyz0123456789+/";
+	uint32_t		 v;
+	size_t			 i, col = 0;
+
+	for (i = 0; i < len; i += 3) {
+		if (col == MM7_B64_COLS) {
+			wbuf_addstr(b, "\r\n");
+			col = 0;
+		}
+		v = (uint32_t)p[i] << 16;
+		if (i + 1 < len)
+			v |= (uint32_t)p[i + 1] << 8;
+		if (i + 2 < len)
+			v |= p[i + 2];
+		wbuf_addc(b, a[v >> 18]);
+		wbuf_addc(b, a[(v >> 12) & 63]);
+		wbuf_addc(b, i + 1 < len ? a[(v >> 6) & 63] : '=');
+		wbuf_addc(b, i + 2 < len ? a[v & 63] : '=');
+		col += 4;
+	}
+}
+
+/* 1 when needle occurs in the len octets at p. */
+static int
+mm7_contains(const uint8_t *p, size_t len, const char *needle)
+{
+	size_t		 n = strlen(needle);
+	const uint8_t	*q, *end = p + len;
+
+	while (n <= (size_t)(end - p) &&
+	    (q = memchr(p, needle[0], (size_t)(end - p) - n + 1)) != NULL) {
+		if (memcmp(q, needle, n) == 0)
+			return 1;
+		p = q + 1;
+	}
+	return 0;
+}
+
+/* FNV-1a, 64 bits: the boundaries follow the message, not a clock. */
+static uint64_t
+mm7_hash(uint64_t h, const void *p, size_t len)
+{
+	const uint8_t	*s = p;
+	size_t		 i;
+
+	for (i = 0; i < len; i++)
+		h = (h ^ s[i]) * 0x100000001b3ull;
+	return h;
+}
+
+/*
+ * A boundary (prefix and hash) that no 7bit/8bit part and not the SOAP
+ * text holds (RFC 2046 §5.1.1). On a clash the hash is hashed again: a
+ * text can hold the one boundary it can guess, not the next ones, so a
+ * second try practically always does; -1 after MM7_BOUNDARY_TRIES.
+ */
+static int
+mm7_boundary(char *out, size_t outlen, const char *prefix, uint64_t h,
+    const struct mms_part *parts, const enum mm7_cte *cte, size_t nparts,
+    const struct wbuf *soap)
+{
+	size_t	i, n;
+	int	clash;
+
+	for (n = 0; n < MM7_BOUNDARY_TRIES; n++) {
+		snprintf(out, outlen, "%s%016llx", prefix,
+		    (unsigned long long)h);
+		clash = mm7_contains(soap->data, soap->len, out);
+		for (i = 0; i < nparts && !clash; i++)
+			if (cte[i] != MM7_CTE_BASE64)
+				clash = mm7_contains(parts[i].data,
+				    parts[i].len, out);
+		if (!clash)
+			return 0;
+		h = mm7_hash(h, &h, sizeof(h));
+	}
+	return -1;
+}
+
+/* The SOAP 1.1 Envelope with the SubmitReq (23.140 §8.7.1). */
+static void
+mm7_envelope(const struct mm7_submit *s, const char *ns,
+    const char *version, struct wbuf *b)
+{
+	wbuf_addstr(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\r\n"
+	    "<env:Envelope xmlns:env=\"" MM7_NS_SOAP_ENV "\">\r\n"
+	    "<env:Header>\r\n");
+	/* mustUnderstand: an MMSC that cannot match ids must refuse. */
+	wbuf_printf(b, "<mm7:TransactionID xmlns:mm7=\"%s\" "
+	    "env:mustUnderstand=\"1\">", ns);
+	mm7_xml_escape(b, s->transaction_id);
+	wbuf_addstr(b, "</mm7:TransactionID>\r\n</env:Header>\r\n"
+	    "<env:Body>\r\n");
+	/* The schema's elements are qualified: a default namespace. */
+	wbuf_printf(b, "<SubmitReq xmlns=\"%s\">\r\n", ns);
+	mm7_element(b, "MM7Version", version);
+	wbuf_addstr(b, "<SenderIdentification>\r\n");
+	mm7_element(b, "VASPID", s->vasp_id);
+	if (s->vas_id != NULL && *s->vas_id != '\0')
+		mm7_element(b, "VASID", s->vas_id);
+	wbuf_addstr(b, "<SenderAddress>\r\n");
+	mm7_element(b, "ShortCode", s->sender);
+	wbuf_addstr(b, "</SenderAddress>\r\n</SenderIdentification>\r\n"
+	    "<Recipients>\r\n<To>\r\n");
+	mm7_element(b, "Number", s->to + (s->keep_plus ? 0 : 1));
+	wbuf_addstr(b, "</To>\r\n</Recipients>\r\n");
+	/* The schema's sequence: ServiceCode ... DeliveryReport, Subject. */
+	if (s->service_code != NULL)
+		mm7_element(b, "ServiceCode", s->service_code);
+	mm7_element(b, "DeliveryReport", s->delivery_report ? "true" :
+	    "false");
+	if (s->subject != NULL)
+		mm7_element(b, "Subject", s->subject);
+	/* RFC 2392: cid: and the Content-ID without its angle brackets. */
+	wbuf_printf(b, "<Content href=\"cid:%.*s\"/>\r\n",
+	    (int)strlen(MM7_CONTENT_CID) - 2, &MM7_CONTENT_CID[1]);
+	wbuf_addstr(b, "</SubmitReq>\r\n</env:Body>\r\n</env:Envelope>");
+}
+
+static int
+mm7_check(const struct mm7_submit *s, const char *ns, const char *version,
+    char *err, size_t errlen)
+{
+	if (mm7_id_ok("transaction_id", s->transaction_id, 1, err,
+	    errlen) == -1 ||
+	    mm7_id_ok("vasp_id", s->vasp_id, 1, err, errlen) == -1 ||
+	    mm7_id_ok("vas_id", s->vas_id, 0, err, errlen) == -1 ||
+	    mm7_id_ok("sender", s->sender, 1, err, errlen) == -1)
+		return -1;
+	if (s->service_code != NULL && mm7_id_ok("service_code",
+	    s->service_code, 1, err, errlen) == -1)
+		return -1;
+	if (s->to == NULL) {
+		mm7_err(err, errlen, "to is missing");
+		return -1;
+	}
+	if (!mm7_e164(s->to)) {
+		mm7_err(err, errlen, "to is not an E.164 number "
+		    "(+ and 1 to 15 digits)");
+		return -1;
+	}
+	if (s->subject != NULL && mm7_text_ok("subject", s->subject,
+	    MM7_SUBJECT_MAX, err, errlen) == -1)
+		return -1;
+	if (!mm7_ns_ok(ns)) {
+		mm7_err(err, errlen, "mm7_ns is not an MM7 schema namespace");
+		return -1;
+	}
+	if (!mm7_version_ok(version)) {
+		mm7_err(err, errlen, "mm7_version is not x.y.z");
+		return -1;
+	}
+	return 0;
+}
+
+/* Checks each part; the ids given or made up go to cid[]. */
+static int
+mm7_check_parts(const struct mm7_submit *s, char cid[][MM7_ID_MAX + 1],
+    enum mm7_cte *cte, char *err, size_t errlen)
+{
+	const struct mms_part	*p;
+	size_t			 i, j, n, total = 0;
+
+	if (s->parts == NULL || s->nparts == 0) {
+		mm7_err(err, errlen, "a message needs parts");
+		return -1;
+	}
+	if (s->nparts > MM7_PARTS_MAX) {
+		mm7_err(err, errlen, "more than %d parts", MM7_PARTS_MAX);
+		return -1;
+	}
+	for (i = 0; i < s->nparts; i++) {
+		p = &s->parts[i];
+		if (!mm7_media_type(p->content_type)) {
+			mm7_err(err, errlen, "part %zu: no or a bad "
+			    "content type (type/subtype)", i + 1);
+			return -1;
+		}
+		if (i == 0 && strcasecmp(p->content_type,
+		    "application/smil") != 0) {
+			mm7_err(err, errlen, "part 1 must be the SMIL "
+			    "(application/smil)");
+			return -1;
+		}
+		if (p->charset != NULL && !mm7_token(p->charset,
+		    strlen(p->charset))) {
+			mm7_err(err, errlen, "part %zu: bad charset", i + 1);
+			return -1;
+		}
+		if (p->data == NULL && p->len > 0) {
+			mm7_err(err, errlen, "part %zu: no data", i + 1);
+			return -1;
+		}
+		if (p->len > MM7_CONTENT_MAX - total) {
+			mm7_err(err, errlen, "the parts are over %u octets",
+			    MM7_CONTENT_MAX);
+			return -1;
+		}
+		total += p->len;
+		if (p->charset != NULL && (strcasecmp(p->charset, "utf-8") ==
+		    0 || strcasecmp(p->charset, "utf8") == 0)) {
+			for (j = 0; j < p->len; j += n)
+				if (mm7_utf8(p->data + j, p->len - j, &n) ==
+				    -1) {
+					mm7_err(err, errlen, "part %zu: text "
+					    "is not UTF-8", i + 1);
+					return -1;
+				}
+		}
+		if (p->location != NULL && !mm7_location_ok(p->location)) {
+			mm7_err(err, errlen, "part %zu: bad Content-Location "
+			    "(printable ASCII, no blanks or quotes)", i + 1);
+			return -1;
+		}
+		if (p->content_id == NULL)
+			snprintf(cid[i], MM7_ID_MAX + 1, i == 0 ? "<smil>" :
+			    "<part%zu>", i + 1);
+		else if (!mm7_cid_ok(p->content_id)) {
+			mm7_err(err, errlen, "part %zu: bad Content-ID "
+			    "(<id> of printable ASCII)", i + 1);
+			return -1;
+		} else
+			snprintf(cid[i], MM7_ID_MAX + 1, "%s", p->content_id);
+		if (strcmp(cid[i], MM7_SOAP_CID) == 0 ||
+		    strcmp(cid[i], MM7_CONTENT_CID) == 0) {
+			mm7_err(err, errlen, "part %zu: Content-ID %s is "
+			    "reserved", i + 1, cid[i]);
+			return -1;
+		}
+		for (j = 0; j < i; j++)
+			if (strcmp(cid[i], cid[j]) == 0) {
+				mm7_err(err, errlen, "part %zu: Content-ID %s "
+				    "is used twice", i + 1, cid[i]);
+				return -1;
+			}
+		cte[i] = mm7_cte(p);
+	}
+	return 0;
+}
+
+int
+mm7_submit_req(const struct mm7_submit *s, struct wbuf *out, char *ctype,
+    size_t ctypelen, char *err, size_t errlen)
+{
+	char		 cid[MM7_PARTS_MAX][MM7_ID_MAX + 1];
+	char		 outer[64], inner[64];
+	enum mm7_cte	 cte[MM7_PARTS_MAX];
+	const char	*ns, *version;
+	struct wbuf	 soap;
+	size_t		 start = out->len, i;
+	uint64_t	 h;
+	int		 n;
+
+	ns = s->mm7_ns != NULL ? s->mm7_ns : MM7_NS_DEFAULT;
+	version = s->mm7_version != NULL ? s->mm7_version :
+	    MM7_VERSION_DEFAULT;
+	if (mm7_check(s, ns, version, err, errlen) == -1 ||
+	    mm7_check_parts(s, cid, cte, err, errlen) == -1)
+		return -1;
+
+	wbuf_init(&soap);
+	mm7_envelope(s, ns, version, &soap);
+	if (wbuf_failed(&soap)) {
+		wbuf_free(&soap);
+		mm7_err(err, errlen, "out of memory");
+		return -1;
+	}
+	/* The same transaction and media give the same boundaries. */
+	h = mm7_hash(0xcbf29ce484222325ull, s->transaction_id,
+	    strlen(s->transaction_id));
+	for (i = 0; i < s->nparts; i++)
+		if (cte[i] == MM7_CTE_BASE64)
+			h = mm7_hash(h, s->parts[i].data, s->parts[i].len);
+	if (mm7_boundary(outer, sizeof(outer), MM7_BOUNDARY_OUTER, h,
+	    s->parts, cte, s->nparts, &soap) == -1 ||
+	    mm7_boundary(inner, sizeof(inner), MM7_BOUNDARY_INNER, h,
+	    s->parts, cte, s->nparts, &soap) == -1) {
+		wbuf_free(&soap);
+		mm7_err(err, errlen, "the text holds every boundary tried");
+		return -1;
+	}
+
+	n = snprintf(ctype, ctypelen, "multipart/related; boundary=\"%s\"; "
+	    "type=\"text/xml\"; start=\"%s\"", outer, MM7_SOAP_CID);
+	if (n < 0 || (size_t)n >= ctypelen) {
+		wbuf_free(&soap);
+		mm7_err(err, errlen, "ctype needs %d octets", n + 1);
+		return -1;
+	}
+
+	/* The root part first: SOAP with attachments §3. */
+	for (i = 0; i < soap.len && soap.data[i] < 0x80; i++)
+		;
+	wbuf_printf(out, "--%s\r\nContent-Type: text/xml; charset=\"utf-8\""
+	    "\r\nContent-Transfer-Encoding: %s\r\nContent-ID: %s\r\n\r\n",
+	    outer, i < soap.len ? "8bit" : "7bit", MM7_SOAP_CID);
+	wbuf_add(out, soap.data, soap.len);
+	wbuf_free(&soap);
+	wbuf_printf(out, "\r\n--%s\r\nContent-Type: multipart/related; "
+	    "boundary=\"%s\"; type=\"application/smil\"; start=\"%s\"\r\n"
+	    "Content-ID: %s\r\n\r\n", outer, inner, cid[0], MM7_CONTENT_CID);
+	for (i = 0; i < s->nparts; i++) {
+		const struct mms_part	*p = &s->parts[i];
+
+		wbuf_printf(out, "--%s\r\nContent-Type: %s", inner,
+		    p->content_type);
+		if (p->charset != NULL)
+			wbuf_printf(out, "; charset=\"%s\"", p->charset);
+		wbuf_printf(out, "\r\nContent-Transfer-Encoding: %s\r\n"
+		    "Content-ID: %s\r\n", mm7_cte_names[cte[i]], cid[i]);
+		if (p->location != NULL)
+			wbuf_printf(out, "Content-Location: %s\r\n",
+			    p->location);
+		wbuf_addstr(out, "\r\n");
+		if (cte[i] == MM7_CTE_BASE64)
+			mm7_base64(out, p->data, p->len);
+		else if (p->len > 0)
+			wbuf_add(out, p->data, p->len);
+		/* The CRLF before a delimiter is the delimiter's (§5.1.1). */
+		wbuf_addstr(out, "\r\n");
+	}
+	wbuf_printf(out, "--%s--\r\n--%s--\r\n", inner, outer);
+	if (wbuf_failed(out)) {
+		out->len = start;
+		mm7_err(err, errlen, "out of memory");
+		return -1;
+	}
+	return 0;
+}
+
+/* 23.140's MM7 request status codes, their texts and retry classes. */
+static const struct {
+	int		 code;
+	const char	*name;
+	enum mm7_class	 class;
+} mm7_status[] = {
+	{ 1000, "Success", MM7_OK },
+	{ 1100, "Partial success", MM7_OK },
+	{ 2000, "Client error", MM7_PERMFAIL },
+	{ 2001, "Operation restricted", MM7_PERMFAIL },
+	{ 2002, "Address Error", MM7_PERMFAIL },
+	{ 2003, "Address Not Found", MM7_PERMFAIL },
+	{ 2004, "Multimedia content refused", MM7_PERMFAIL },
+	{ 2005, "Message ID Not found", MM7_PERMFAIL },
+	{ 2006, "LinkedID not found", MM7_PERMFAIL },
+	{ 2007, "Message format corrupt", MM7_PERMFAIL },
+	{ 2008, "Application ID not found", MM7_PERMFAIL },
+	{ 2009, "Reply Application ID not found", MM7_PERMFAIL },
+	{ 3000, "Server Error", MM7_TEMPFAIL },
+	{ 3001, "Not Possible", MM7_PERMFAIL },
+	{ 3002, "Message rejected", MM7_PERMFAIL },
+	{ 3003, "Multiple addresses not supported", MM7_PERMFAIL },
+	{ 3004, "Application Addressing not supported", MM7_PERMFAIL },
+	{ 4000, "General service error", MM7_TEMPFAIL },
+	{ 4001, "Improper identification", MM7_PERMFAIL },
+	{ 4002, "Unsupported version", MM7_PERMFAIL },
+	{ 4003, "Unsupported operation", MM7_PERMFAIL },
+	{ 4004, "Validation error", MM7_PERMFAIL },
+	{ 4005, "Service error", MM7_TEMPFAIL },
+	{ 4006, "Service unavailable", MM7_TEMPFAIL },
+	{ 4007, "Service denied", MM7_PERMFAIL },
+	{ 4008, "Application denied", MM7_PERMFAIL },
+};
+
+enum mm7_class
+mm7_status_class(int code)
+{
+	size_t	i;
+
+	for (i = 0; i < sizeof(mm7_status) / sizeof(mm7_status[0]); i++)
+		if (mm7_status[i].code == code)
+			return mm7_status[i].class;
+	if (code >= 1000 && code <= 1999)
+		return MM7_OK;
+	if (code >= 2000 && code <= 2999)
+		return MM7_PERMFAIL;
+	return MM7_TEMPFAIL;
+}
+
+const char *
+mm7_status_name(int code)
+{
+	size_t	i;
+
+	for (i = 0; i < sizeof(mm7_status) / sizeof(mm7_status[0]); i++)
+		if (mm7_status[i].code == code)
+			return mm7_status[i].name;
+	return NULL;
+}
+
+/* Where a name must be: SOAP's namespace, an MM7 one (or none), none. */
+enum mm7_where {
+	MM7_IN_ENV,
+	MM7_IN_MM7,
+	MM7_IN_FAULT	/* faultcode etc: unqualified, or SOAP's */
+};
+
+static int
+mm7_elem_is(const xmlNode *n, const char *name, enum mm7_where where)
+{
+	const char	*href;
+
+	if (n == NULL || n->type != XML_ELEMENT_NODE ||
+	    strcmp((const char *)n->name, name) != 0)
+		return 0;
+	href = n->ns != NULL && n->ns->href != NULL ?
+	    (const char *)n->ns->href : NULL;
+	switch (where) {
+	case MM7_IN_ENV:
+		return href != NULL && strcmp(href, MM7_NS_SOAP_ENV) == 0;
+	case MM7_IN_MM7:
+		return href == NULL || strncmp(href, MM7_NS_PREFIX,
+		    strlen(MM7_NS_PREFIX)) == 0;
+	case MM7_IN_FAULT:
+		return href == NULL || strcmp(href, MM7_NS_SOAP_ENV) == 0;
+	}
+	return 0;
+}
+
+static xmlNode *
+mm7_child(const xmlNode *parent, const char *name, enum mm7_where where)
+{
+	xmlNode	*n;
+
+	if (parent == NULL)
+		return NULL;
+	for (n = parent->children; n != NULL; n = n->next)
+		if (mm7_elem_is(n, name, where))
+			return n;
+	return NULL;
+}
+
+static xmlNode *
+mm7_first_element(const xmlNode *parent)
+{
+	xmlNode	*n;
+
+	for (n = parent->children; n != NULL; n = n->next)
+		if (n->type == XML_ELEMENT_NODE)
+			return n;
+	return NULL;
+}
+
+/*
+ * The text of n, blanks trimmed, control characters made spaces (it
+ * ends up in logs), into buf; cut at a character when it does not fit
+ * and may be cut (cut 1), else -1.
+ */
+static int
+mm7_text(const xmlNode *n, char *buf, size_t buflen, int cut)
+{
+	xmlChar		*t;
+	const char	*s;
+	size_t		 len, i;
+
+	buf[0] = '\0';
+	if ((t = xmlNodeGetContent(n)) == NULL)
+		return 0;
+	s = (const char *)t;
+	len = strlen(s);
+	while (len > 0 && strchr(" \t\r\n", s[len - 1]) != NULL)
+		len--;
+	while (len > 0 && strchr(" \t\r\n", s[0]) != NULL) {
+		s++;
+		len--;
+	}
+	if (len >= buflen) {
+		if (!cut) {
+			xmlFree(t);
+			return -1;
+		}
+		len = buflen - 1;
+		while (len > 0 && ((unsigned char)s[len] & 0xc0) == 0x80)
+			len--;
+	}
+	for (i = 0; i < len; i++)
+		buf[i] = (unsigned char)s[i] < 0x20 || s[i] == 0x7f ? ' ' :
+		    s[i];
+	buf[len] = '\0';
+	xmlFree(t);
+	return 0;
+}
+
+/* Status/StatusCode, StatusText and Details of a response element. */
+static int
+mm7_status_parse(const xmlNode *rsp, struct mm7_submit_rsp *r, char *err,
+    size_t errlen)
+{
+	xmlNode		*st, *code, *n;
+	char		 buf[32], *end;
+	size_t		 len;
+	long		 v;
+
+	if ((st = mm7_child(rsp, "Status", MM7_IN_MM7)) == NULL ||
+	    (code = mm7_child(st, "StatusCode", MM7_IN_MM7)) == NULL) {
+		mm7_err(err, errlen, "%s has no Status/StatusCode",
+		    (const char *)rsp->name);
+		return -1;
+	}
+	if (mm7_text(code, buf, sizeof(buf), 0) == -1 || buf[0] < '0' ||
+	    buf[0] > '9' || (v = strtol(buf, &end, 10)) > 9999 ||
+	    *end != '\0') {
+		mm7_err(err, errlen, "StatusCode is not a number of 1 to 4 "
+		    "digits");
+		return -1;
+	}
+	r->status_code = (int)v;
+	if ((n = mm7_child(st, "StatusText", MM7_IN_MM7)) != NULL)
+		mm7_text(n, r->status_text, sizeof(r->status_text), 1);
+	/* Details say which element was wrong: worth the log line. */
+	if ((n = mm7_child(st, "Details", MM7_IN_MM7)) != NULL &&
+	    (len = strlen(r->status_text)) + 3 < sizeof(r->status_text)) {
+		if (len > 0) {
+			memcpy(r->status_text + len, ": ", 3);
+			len += 2;
+		}
+		mm7_text(n, r->status_text + len, sizeof(r->status_text) - len,
+		    1);
+		if (r->status_text[len] == '\0')
+			r->status_text[len > 2 ? len - 2 : len] = '\0';
+	}
+	return 0;
+}
+
+/* SOAP 1.1 §4.4: a Fault, with 23.140's RSErrorRsp in its detail. */
+static int
+mm7_fault_parse(const xmlNode *fault, struct mm7_submit_rsp *r, char *err,
+    size_t errlen)
+{
+	xmlNode		*n, *detail, *e;
+	char		 code[128];
+	const char	*local;
+
+	r->fault = 1;
+	/* An RSErrorRsp without a usable status: the faultcode says. */
+	if ((detail = mm7_child(fault, "detail", MM7_IN_FAULT)) != NULL) {
+		for (e = detail->children; e != NULL; e = e->next)
+			if ((mm7_elem_is(e, "RSErrorRsp", MM7_IN_MM7) ||
+			    mm7_elem_is(e, "VASPErrorRsp", MM7_IN_MM7)) &&
+			    mm7_status_parse(e, r, err, errlen) == 0)
+				return 0;
+	}
+	r->status_text[0] = '\0';
+	if ((n = mm7_child(fault, "faultcode", MM7_IN_FAULT)) == NULL) {
+		mm7_err(err, errlen, "Fault has no faultcode");
+		return -1;
+	}
+	mm7_text(n, code, sizeof(code), 1);
+	/* A QName: env:Client or env:Client.Something (§4.4.1). */
+	local = strchr(code, ':') != NULL ? strchr(code, ':') + 1 : code;
+	r->status_code = strncmp(local, "Client", 6) == 0 &&
+	    (local[6] == '\0' || local[6] == '.') ? 2000 : 3000;
+	if ((n = mm7_child(fault, "faultstring", MM7_IN_FAULT)) != NULL)
+		mm7_text(n, r->status_text, sizeof(r->status_text), 1);
+	return 0;
+}
+
+/* SAX hook: a DTD ends the parse before any entity is declared. */
+static void
+mm7_no_dtd(void *ctx, const xmlChar *name, const xmlChar *ext,
+    const xmlChar *sys)
+{
+	xmlParserCtxtPtr	 ctxt = ctx;
+
+	(void)name;
+	(void)ext;
+	(void)sys;
+	*(int *)ctxt->_private = 1;
+	xmlStopParser(ctxt);
+}
+
+/* Parser messages go nowhere (the library never prints). */
+#if LIBXML_VERSION >= 21200
+static void
+mm7_quiet(void *ctx, const xmlError *e)
+#else
+static void
+mm7_quiet(void *ctx, xmlErrorPtr e)
+#endif
+{
+	(void)ctx;
+	(void)e;
+}
+
+static int
+mm7_rsp_tree(const xmlDoc *doc, struct mm7_submit_rsp *r, char *err,
+    size_t errlen)
+{
+	xmlNode	*root, *header, *body, *n, *rsp;
+
+	root = xmlDocGetRootElement(doc);
+	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV)) {
+		mm7_err(err, errlen, "not a SOAP 1.1 Envelope");
+		return -1;
+	}
+	if ((header = mm7_child(root, "Header", MM7_IN_ENV)) != NULL &&
+	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) != NULL &&
+	    mm7_text(n, r->transaction_id, sizeof(r->transaction_id), 0) ==
+	    -1) {
+		mm7_err(err, errlen, "TransactionID is over %zu octets",
+		    sizeof(r->transaction_id) - 1);
+		return -1;
+	}
+	if ((body = mm7_child(root, "Body", MM7_IN_ENV)) == NULL ||
+	    (rsp = mm7_first_element(body)) == NULL) {
+		mm7_err(err, errlen, "no SOAP Body or an empty one");
+		return -1;
+	}
+	if (mm7_elem_is(rsp, "Fault", MM7_IN_ENV))
+		return mm7_fault_parse(rsp, r, err, errlen);
+	if (mm7_elem_is(rsp, "RSErrorRsp", MM7_IN_MM7)) {
+		r->fault = 1;
+		return mm7_status_parse(rsp, r, err, errlen);
+	}
+	if (!mm7_elem_is(rsp, "SubmitRsp", MM7_IN_MM7)) {
+		mm7_err(err, errlen, "the Body holds %.64s, not a SubmitRsp",
+		    (const char *)rsp->name);
+		return -1;
+	}
+	if (mm7_status_parse(rsp, r, err, errlen) == -1)
+		return -1;
+	if ((n = mm7_child(rsp, "MessageID", MM7_IN_MM7)) != NULL &&
+	    mm7_text(n, r->message_id, sizeof(r->message_id), 0) == -1) {
+		mm7_err(err, errlen, "MessageID is over %zu octets",
+		    sizeof(r->message_id) - 1);
+		return -1;
+	}
+	return 0;
+}
+
+/*
+ * An answer sent as SOAP with attachments: the first part's body (the
+ * root, §3 of the Note), from its blank line to the next delimiter.
+ */
+static int
+mm7_first_part(const uint8_t **buf, size_t *len)
+{
+	const uint8_t	*p = *buf, *end = p + *len, *eol, *body, *q;
+	size_t		 dl;
+
+	if ((eol = memchr(p, '\r', *len)) == NULL || eol + 1 >= end ||
+	    eol[1] != '\n' || (dl = (size_t)(eol - p)) < 3 || dl > 72)
+		return -1;
+	for (body = eol; body + 4 <= end; body++)
+		if (memcmp(body, "\r\n\r\n", 4) == 0)
+			break;
+	if (body + 4 > end)
+		return -1;
+	body += 4;
+	for (q = body; q + 2 + dl <= end; q++)
+		if (q[0] == '\r' && q[1] == '\n' && memcmp(q + 2, p, dl) == 0) {
+			*buf = body;
+			*len = (size_t)(q - body);
+			return 0;
+		}
+	return -1;
+}
+
+int
+mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
+    char *err, size_t errlen)
+{
+	xmlParserCtxtPtr	 ctxt;
+	xmlDocPtr		 doc;
+	const xmlError		*e;
+	const uint8_t		*in = buf;
+	int			 dtd = 0, rv;
+
+	memset(r, 0, sizeof(*r));
+	if (len == 0) {
+		mm7_err(err, errlen, "empty answer");
+		return -1;
+	}
+	if (len > MM7_RSP_MAX) {
+		mm7_err(err, errlen, "the answer is over %u octets",
+		    MM7_RSP_MAX);
+		return -1;
+	}
+	if (len > 2 && memcmp(in, "--", 2) == 0 &&
+	    mm7_first_part(&in, &len) == -1) {
+		mm7_err(err, errlen, "a multipart answer without a first part");
+		return -1;
+	}
+	xmlInitParser();
+	if ((ctxt = xmlNewParserCtxt()) == NULL) {
+		mm7_err(err, errlen, "out of memory");
+		return -1;
+	}
+	ctxt->_private = &dtd;
+	ctxt->sax->internalSubset = mm7_no_dtd;
+	ctxt->sax->serror = mm7_quiet;
+	/* No XML_PARSE_NOENT (entities stay unexpanded), no network. */
+	doc = xmlCtxtReadMemory(ctxt, (const char *)in, (int)len, NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	if (dtd) {
+		mm7_err(err, errlen, "the answer has a DTD (SOAP 1.1 §3 "
+		    "forbids one)");
+		rv = -1;
+	} else if (doc == NULL) {
+		e = xmlCtxtGetLastError(ctxt);
+		mm7_err(err, errlen, "not well-formed XML: line %d: %.100s",
+		    e != NULL ? e->line : 0, e != NULL && e->message != NULL ?
+		    e->message : "?");
+		/* libxml2's messages end with a newline. */
+		if (err != NULL && errlen > 0 && strlen(err) > 0 &&
+		    err[strlen(err) - 1] == '\n')
+			err[strlen(err) - 1] = '\0';
+		rv = -1;
+	} else
+		rv = mm7_rsp_tree(doc, r, err, errlen);
+	xmlFreeDoc(doc);
+	xmlFreeParserCtxt(ctxt);
+	if (rv == -1)
+		memset(r, 0, sizeof(*r));
+	return rv;
+}

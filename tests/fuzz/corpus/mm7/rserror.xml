@@ -1,0 +1,1 @@
+<e:Envelope xmlns:e="http://schemas.xmlsoap.org/soap/envelope/"><e:Body><mm7:RSErrorRsp xmlns:mm7="http://www.3gpp.org/ftp/Specs/archive/23_series/23.140/schema/REL-5-MM7-1-0"><Status><StatusCode>3000</StatusCode><![CDATA[x]]></Status></mm7:RSErrorRsp></e:Body></e:Envelope>

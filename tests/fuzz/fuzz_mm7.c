@@ -1,0 +1,184 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * Fuzz target: core/mm7.c's SubmitRsp parser on any octets (what an
+ * MMSC answers), and the SubmitReq encoder on strings cut from them:
+ * whatever it accepts must give a well-formed SOAP envelope and a MIME
+ * body whose inner boundary occurs exactly once per part plus one.
+ */
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libxml/parser.h>
+
+#include "mm7.h"
+#include "mms.h"
+#include "wbuf.h"
+
+int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+
+static void
+check_rsp(const struct mm7_submit_rsp *r)
+{
+	size_t	i;
+
+	if (memchr(r->status_text, 0, sizeof(r->status_text)) == NULL ||
+	    memchr(r->message_id, 0, sizeof(r->message_id)) == NULL ||
+	    memchr(r->transaction_id, 0, sizeof(r->transaction_id)) == NULL ||
+	    r->status_code < 0 || r->status_code > 9999 ||
+	    (r->fault != 0 && r->fault != 1))
+		abort();
+	for (i = 0; r->status_text[i]; i++)
+		if ((unsigned char)r->status_text[i] < 0x20)
+			abort();
+	switch (mm7_status_class(r->status_code)) {
+	case MM7_OK:
+	case MM7_TEMPFAIL:
+	case MM7_PERMFAIL:
+		break;
+	default:
+		abort();
+	}
+}
+
+#define INNER_CT	"\r\nContent-Type: multipart/related; boundary=\""
+
+static const uint8_t *
+find(const uint8_t *p, size_t len, const char *needle)
+{
+	size_t	n = strlen(needle), i;
+
+	for (i = 0; i + n <= len; i++)
+		if (memcmp(p + i, needle, n) == 0)
+			return p + i;
+	return NULL;
+}
+
+static size_t
+count(const uint8_t *p, size_t len, const char *needle)
+{
+	size_t	n = strlen(needle), i, k = 0;
+
+	for (i = 0; i + n <= len; i++)
+		if (memcmp(p + i, needle, n) == 0)
+			k++;
+	return k;
+}
+
+static void
+check_req(const char *subject, const char *tid, const uint8_t *text,
+    size_t textlen)
+{
+	static const uint8_t	 gif[] = "GIF89a\x01\x00\x01\x00\x00\x00\x00;";
+	static const char	 smil[] = "<smil><body><par><img "
+				    "src=\"f.gif\"/></par></body></smil>";
+	struct mms_part		 p[3];
+	struct mm7_submit	 s;
+	struct wbuf		 out;
+	char			 ctype[256], err[256], dash[80];
+	const uint8_t		*x, *e;
+	const char		*b;
+	xmlDocPtr		 doc;
+
+	memset(p, 0, sizeof(p));
+	p[0].content_type = "application/smil";
+	p[0].data = (const uint8_t *)smil;
+	p[0].len = sizeof(smil) - 1;
+	p[1].content_type = "image/gif";
+	p[1].location = "f.gif";
+	p[1].data = gif;
+	p[1].len = sizeof(gif) - 1;
+	p[2].content_type = "text/plain";
+	p[2].data = text;
+	p[2].len = textlen;
+	memset(&s, 0, sizeof(s));
+	s.transaction_id = tid;
+	s.vasp_id = "v";
+	s.sender = "1";
+	s.to = "+1555";
+	s.subject = subject;
+	s.parts = p;
+	s.nparts = 3;
+	wbuf_init(&out);
+	if (mm7_submit_req(&s, &out, ctype, sizeof(ctype), err,
+	    sizeof(err)) == -1) {
+		if (out.len != 0)
+			abort();
+		wbuf_free(&out);
+		return;
+	}
+	/* The SOAP part: after the first blank line, to the delimiter. */
+	if ((b = strstr(ctype, "boundary=\"")) == NULL)
+		abort();
+	b += 10;
+	snprintf(dash, sizeof(dash), "\r\n--%.*s", (int)strcspn(b, "\""), b);
+	for (x = out.data; x + 4 <= out.data + out.len &&
+	    memcmp(x, "\r\n\r\n", 4) != 0; x++)
+		;
+	x += 4;
+	for (e = x; e + strlen(dash) <= out.data + out.len &&
+	    memcmp(e, dash, strlen(dash)) != 0; e++)
+		;
+	if (e + strlen(dash) > out.data + out.len || count(out.data, out.len,
+	    dash + 2) != 3)
+		abort();
+	doc = xmlReadMemory((const char *)x, (int)(e - x), NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	if (doc == NULL)
+		abort();
+	xmlFreeDoc(doc);
+	/*
+	 * The inner boundary, from the header (a header line: no field
+	 * can hold CRLF): "--" + it once per part and once closing.
+	 */
+	if ((x = find(out.data, out.len, INNER_CT)) == NULL)
+		abort();
+	x += strlen(INNER_CT);
+	for (e = x; e < out.data + out.len && *e != '"'; e++)
+		;
+	snprintf(dash, sizeof(dash), "--%.*s", (int)(e - x), x);
+	if (count(out.data, out.len, dash) != 4)
+		abort();
+	wbuf_free(&out);
+}
+
+int
+LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	struct mm7_submit_rsp	 r;
+	char			 err[256], s[2][200];
+	size_t			 i, k, at = 0;
+
+	if (mm7_submit_rsp_parse(data, size, &r, err, sizeof(err)) == 0)
+		check_rsp(&r);
+	else if (r.status_code != 0 || r.message_id[0] != '\0')
+		abort();
+
+	/* Two NUL-separated strings, then the text part. */
+	for (k = 0; k < 2; k++) {
+		for (i = 0; at < size && data[at] != 0 && i < 199; at++)
+			s[k][i++] = (char)data[at];
+		s[k][i] = '\0';
+		at++;
+	}
+	if (at > size)
+		at = size;
+	check_req(s[0], s[1], data + at, size - at);
+	return 0;
+}

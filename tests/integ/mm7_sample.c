@@ -1,0 +1,224 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The C side of tests/integ/mm7_mmsc.sh. "req gif|3gp DIR" writes an MM7
+ * SubmitReq (core/mm7.c) with a real animated GIF (core/gif_enc.c) or
+ * 3GP (core/video_enc.c) of the synthetic face as DIR/body and its
+ * Content-Type as DIR/ctype; "rsp FILE" reads an MMSC's answer with
+ * mm7_submit_rsp_parse() and prints what it found, one key=value each.
+ */
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libavutil/log.h>
+
+#include "gif_enc.h"
+#include "image.h"
+#include "media_synth.h"
+#include "mm7.h"
+#include "mms.h"
+#include "video_enc.h"
+#include "wbuf.h"
+
+#define W	128
+#define H	96
+#define FPS	10
+
+static int
+save(const char *dir, const char *name, const void *p, size_t n)
+{
+	char	 path[1024];
+	FILE	*fp;
+
+	snprintf(path, sizeof(path), "%s/%s", dir, name);
+	if ((fp = fopen(path, "wb")) == NULL || fwrite(p, 1, n, fp) != n) {
+		perror(path);
+		return -1;
+	}
+	return fclose(fp);
+}
+
+static uint8_t *
+slurp(const char *path, size_t *len)
+{
+	FILE	*fp;
+	uint8_t	*buf;
+	long	 n;
+
+	if ((fp = fopen(path, "rb")) == NULL)
+		return NULL;
+	fseek(fp, 0, SEEK_END);
+	n = ftell(fp);
+	fseek(fp, 0, SEEK_SET);
+	if (n < 0 || (buf = malloc((size_t)n + 1)) == NULL ||
+	    fread(buf, 1, (size_t)n, fp) != (size_t)n) {
+		fclose(fp);
+		return NULL;
+	}
+	fclose(fp);
+	*len = (size_t)n;
+	return buf;
+}
+
+/* One second of the talking face, as a GIF or a 3GP in DIR/face.3gp. */
+static uint8_t *
+media(int video, const char *dir, size_t *len)
+{
+	struct image		 im;
+	struct gif_enc		*g = NULL;
+	struct video_enc	*v = NULL;
+	char			 err[256], path[1024];
+	uint8_t			*out = NULL;
+	int			 k;
+
+	if (image_alloc(&im, W, H, 3) == -1)
+		return NULL;
+	snprintf(path, sizeof(path), "%s/face.3gp", dir);
+	if (video)
+		v = video_enc_open(VIDEO_3GP, W, H, FPS, 0, path, err,
+		    sizeof(err));
+	else
+		g = gif_enc_open(W, H, FPS, GIF_ENC_LOOP_FOREVER, err,
+		    sizeof(err));
+	if (v == NULL && g == NULL)
+		goto fail;
+	for (k = 0; k < FPS; k++) {
+		media_synth_face(&im, k, FPS, 1);
+		if (video ? video_enc_frame(v, &im, err, sizeof(err)) :
+		    gif_enc_frame(g, &im, err, sizeof(err)))
+			goto fail;
+	}
+	if (video) {
+		if (video_enc_close(v, err, sizeof(err)) == -1)
+			goto fail;
+		out = slurp(path, len);
+	} else if (gif_enc_close(g, &out, len, err, sizeof(err)) == -1)
+		goto fail;
+	image_free(&im);
+	return out;
+fail:
+	fprintf(stderr, "media: %s\n", err);
+	image_free(&im);
+	return NULL;
+}
+
+static int
+req(int video, const char *dir)
+{
+	static const char	 text[] = "Alice says: \xc3\xa7" "a va? "
+				    "\xf0\x9f\x98\x80 <&>";
+	struct mms_part		 parts[3];
+	struct mm7_submit	 s;
+	struct wbuf		 smil, out;
+	char			 err[256], ctype[256];
+	uint8_t			*m;
+	size_t			 mlen;
+
+	if ((m = media(video, dir, &mlen)) == NULL)
+		return 1;
+	wbuf_init(&smil);
+	wbuf_init(&out);
+	if (mms_smil(&smil, video ? "face.3gp" : "face.gif", video,
+	    "text.txt", 1000, 176, 144, err, sizeof(err)) == -1) {
+		fprintf(stderr, "smil: %s\n", err);
+		return 1;
+	}
+	memset(parts, 0, sizeof(parts));
+	parts[0].content_type = "application/smil";
+	parts[0].content_id = "<smil>";
+	parts[0].location = "smil.xml";
+	parts[0].data = smil.data;
+	parts[0].len = smil.len;
+	parts[1].content_type = video ? "video/3gpp" : "image/gif";
+	parts[1].content_id = "<face>";
+	parts[1].location = video ? "face.3gp" : "face.gif";
+	parts[1].data = m;
+	parts[1].len = mlen;
+	parts[2].content_type = "text/plain";
+	parts[2].charset = "utf-8";
+	parts[2].content_id = "<text>";
+	parts[2].location = "text.txt";
+	parts[2].data = (const uint8_t *)text;
+	parts[2].len = strlen(text);
+	memset(&s, 0, sizeof(s));
+	s.transaction_id = video ? "lm-mm7-3gp" : "lm-mm7-gif";
+	s.vasp_id = "livemail";
+	s.vas_id = "talking-faces";
+	s.sender = "84444";
+	s.to = "+447700900999";
+	s.subject = "A talking face from Alice \xe2\x98\xba & co";
+	s.service_code = "lm-mms";
+	s.delivery_report = 1;
+	s.parts = parts;
+	s.nparts = 3;
+	if (mm7_submit_req(&s, &out, ctype, sizeof(ctype), err,
+	    sizeof(err)) == -1) {
+		fprintf(stderr, "mm7_submit_req: %s\n", err);
+		return 1;
+	}
+	if (save(dir, "body", out.data, out.len) == -1 ||
+	    save(dir, "ctype", ctype, strlen(ctype)) == -1)
+		return 1;
+	printf("body=%zu media=%zu\n", out.len, mlen);
+	wbuf_free(&smil);
+	wbuf_free(&out);
+	free(m);
+	return 0;
+}
+
+static int
+rsp(const char *path)
+{
+	static const char *const	 cls[] = { "ok", "tempfail",
+					    "permfail" };
+	struct mm7_submit_rsp		 r;
+	char				 err[256];
+	uint8_t				*buf;
+	size_t				 len = 0;
+
+	if ((buf = slurp(path, &len)) == NULL) {
+		perror(path);
+		return 1;
+	}
+	if (mm7_submit_rsp_parse(buf, len, &r, err, sizeof(err)) == -1) {
+		printf("error=%s\n", err);
+		free(buf);
+		return 1;
+	}
+	printf("status=%d\nclass=%s\nfault=%d\nmessage_id=%s\n"
+	    "transaction_id=%s\ntext=%s\n", r.status_code,
+	    cls[mm7_status_class(r.status_code)], r.fault, r.message_id,
+	    r.transaction_id, r.status_text);
+	free(buf);
+	return 0;
+}
+
+int
+main(int argc, char *argv[])
+{
+	av_log_set_level(AV_LOG_ERROR);
+	if (argc == 4 && strcmp(argv[1], "req") == 0 &&
+	    (strcmp(argv[2], "gif") == 0 || strcmp(argv[2], "3gp") == 0))
+		return req(strcmp(argv[2], "3gp") == 0, argv[3]);
+	if (argc == 3 && strcmp(argv[1], "rsp") == 0)
+		return rsp(argv[2]);
+	fprintf(stderr, "usage: mm7_sample req gif|3gp DIR\n"
+	    "       mm7_sample rsp FILE\n");
+	return 2;
+}
