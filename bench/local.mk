@@ -46,6 +46,12 @@ bench_bench_smpp_CFLAGS = $(AM_CFLAGS) $(LM_DEPS_CFLAGS) \
 	-I$(top_srcdir)/gateway -I$(top_srcdir)/tests/integ
 bench_bench_smpp_LDADD = $(CARRIER_LIBS)
 
+# livemail-gateway -S: MO-to-reply latency (one at a time) and MOs a
+# second (400 at once) against npm smpp, with one durable SQLite commit
+# on the same disk as the baseline. Run from the build folder:
+#   LM_NODE_DIR=$(top_srcdir)/tests top_srcdir=$(top_srcdir) #       top_builddir=. python3 $(top_srcdir)/bench/bench_carrier.py [N]
+EXTRA_DIST += bench/bench_carrier.py
+
 # livemail-wapd: wrk at 100 connections on the character list (XSLT over
 # the store, page cache on and off) against bench_bare, a bare evhttp
 # server sending the same bytes: requests per second, ratio, p99.

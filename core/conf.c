@@ -102,6 +102,22 @@ static const struct conf_key conf_keys[] = {
 	    O(gateway.default_device), 0, 0, "link gif 3gp" },
 	{ "gateway", "charging-log", CONF_T_PATH, O(gateway.charging_log),
 	    0, 0, NULL },
+	{ "gateway", "mmsc", CONF_T_URL, O(gateway.mmsc), 0, 0,
+	    "http https" },
+	{ "gateway", "mmsc-interface", CONF_T_CHOICE,
+	    O(gateway.mmsc_interface), 0, 0, "push mm7 mm1" },
+	{ "gateway", "mm7-vasp-id", CONF_T_STR, O(gateway.mm7_vasp_id), 0, 0,
+	    NULL },
+	{ "gateway", "mm7-vas-id", CONF_T_STR, O(gateway.mm7_vas_id), 0, 0,
+	    NULL },
+	{ "gateway", "short-code", CONF_T_STR, O(gateway.short_code), 0, 0,
+	    NULL },
+	{ "gateway", "retry-min", CONF_T_TIME, O(gateway.retry_min), 1,
+	    86400, NULL },
+	{ "gateway", "retry-max", CONF_T_TIME, O(gateway.retry_max), 1,
+	    7 * 86400, NULL },
+	{ "gateway", "delivery-attempts", CONF_T_INT,
+	    O(gateway.delivery_attempts), 1, 1000, NULL },
 
 	{ "render", "workers", CONF_T_INT, O(render.workers), 0, 64, NULL },
 	{ "render", "max-attempts", CONF_T_INT, O(render.max_attempts), 1,
@@ -123,6 +139,8 @@ static const struct conf_key conf_keys[] = {
 	    10L * 1024 * 1024, NULL },
 	{ "limits", "max-text", CONF_T_INT, O(limits.max_text), 1, 1000,
 	    NULL },
+	{ "limits", "sms-per-hour", CONF_T_INT, O(limits.sms_per_hour), 1,
+	    1000000, NULL },
 };
 
 static const char *conf_sections[] = { "wapd", "gateway", "render",
@@ -164,6 +182,15 @@ conf_defaults(struct conf *c)
 	    "385");
 	snprintf(c->gateway.default_device,
 	    sizeof(c->gateway.default_device), "link");
+	snprintf(c->gateway.mmsc_interface,
+	    sizeof(c->gateway.mmsc_interface), "push");
+	snprintf(c->gateway.mm7_vasp_id, sizeof(c->gateway.mm7_vasp_id),
+	    "livemail");
+	snprintf(c->gateway.mm7_vas_id, sizeof(c->gateway.mm7_vas_id),
+	    "livemail");
+	c->gateway.retry_min = 30;
+	c->gateway.retry_max = 3600;
+	c->gateway.delivery_attempts = 20;
 
 	c->render.workers = 0;
 	c->render.max_attempts = 3;
@@ -178,6 +205,7 @@ conf_defaults(struct conf *c)
 	c->limits.logins_per_minute = 10;
 	c->limits.max_upload = 10L * 1024 * 1024;
 	c->limits.max_text = 1000;
+	c->limits.sms_per_hour = 30;
 }
 
 static int LM_PRINTF(5, 6)

@@ -59,6 +59,14 @@ struct conf_gateway {
 	char			country_code[8];   /* E.164 prefix, no + */
 	char			default_device[16]; /* link, gif, 3gp */
 	char			charging_log[CONF_PATH];
+	char			mmsc[CONF_PATH];   /* MM7 or MM1 URL or "" */
+	char			mmsc_interface[8]; /* push mm7 mm1 */
+	char			mm7_vasp_id[CONF_STR];
+	char			mm7_vas_id[CONF_STR];
+	char			short_code[32];	   /* our sender, MM7 */
+	int			retry_min;	   /* seconds, doubling */
+	int			retry_max;
+	int			delivery_attempts;
 };
 
 struct conf_render {
@@ -76,6 +84,7 @@ struct conf_limits {
 	int	logins_per_minute;	/* per address */
 	long	max_upload;		/* bytes */
 	int	max_text;		/* characters */
+	int	sms_per_hour;		/* MOs answered per number */
 };
 
 struct conf {

@@ -435,10 +435,12 @@ static const char *store_sql[Q_MAX] = {
 	    " text = CASE WHEN kind = 'otp' AND ?2 != 'waiting' THEN ''"
 	    " ELSE text END WHERE id = ?1"
 	    " AND NOT (?2 = 'sent' AND state IN ('delivered', 'failed'))",
+	/* A link has nothing to send: the sender passes it on. */
 	[Q_DLV_DUE] = "SELECT " DLV_COLS " FROM delivery d"
 	    " JOIN message m ON m.id = d.message"
 	    " WHERE d.state IN ('waiting', 'sending') AND d.next_try <= ?1"
-	    " AND m.state = 2 ORDER BY d.next_try, d.id LIMIT ?2",
+	    " AND m.state = 2 AND d.channel != 'link'"
+	    " ORDER BY d.next_try, d.id LIMIT ?2",
 	[Q_DLV_ATTEMPT] = "UPDATE delivery SET state = 'sending',"
 	    " attempts = attempts + 1, next_try = ?2 + ?3, updated = ?2,"
 	    " channel = coalesce(?4, channel)"

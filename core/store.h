@@ -388,7 +388,8 @@ int	store_mt_get(struct store *, int64_t id, struct store_mt *);
  * The outbound queues (deliveries of ready messages, MTs): due are the
  * waiting ones whose next_try has come and the sending ones whose lease
  * (next_try) ran out, a sender having died mid-attempt; deliveries only
- * once their message is ready. attempt marks one sending for lease
+ * once their message is ready, and never those of channel "link" (the
+ * sender has the page: nothing to send; they stay "waiting"). attempt marks one sending for lease
  * seconds and counts the attempt, committed before the attempt is made
  * (STORE_CONFLICT when it is no longer due: someone else has it);
  * channel, when not NULL, records the channel chosen for the device.

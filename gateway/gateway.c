@@ -16,8 +16,9 @@
 
 /*
  * livemail-gateway(8): the midlet line protocol livemail-protocol(7) on
- * TCP (-L) and as POST /lmp on the HTTP listener (-H). The carrier
- * flags -S -K -M are reserved for the carrier work and ignored here.
+ * TCP (-L) and as POST /lmp on the HTTP listener (-H), and the carrier
+ * side (gateway/carrier.c): the SMSC by SMPP (-S) or Kannel (-K), the
+ * Kannel hooks on -H, the delivery queue, mail through -M.
  */
 
 #include <sys/resource.h>
@@ -41,6 +42,7 @@
 #include <libavutil/log.h>
 
 #include "auth.h"
+#include "carrier.h"
 #include "cmdline.h"
 #include "conf.h"
 #include "daemon.h"
@@ -167,7 +169,7 @@ gateway_session_gone(struct gateway *gw)
 {
 	if (gw->accept_paused)
 		gw_resume(-1, 0, gw);
-	if (gw->stopping && gw->nsessions == 0)
+	if (gw->stopping && gw->nsessions == 0 && carrier_idle(gw))
 		event_active(gw->ev_stop, EV_TIMEOUT, 0);
 }
 
@@ -230,6 +232,9 @@ gw_notify(evutil_socket_t fd, short ev, void *arg)
 		if (valid_id(buf, &why))
 			session_wake(gw, buf);
 	}
+	/* A message became ready or an SMS was queued: deliveries. */
+	if (i > 0)
+		carrier_kick(gw);
 }
 
 struct gw_purge {
@@ -259,6 +264,7 @@ gw_tick(evutil_socket_t fd, short ev, void *arg)
 	(void)ev;
 	gw->ticks++;
 	session_tick(gw);
+	carrier_tick(gw);
 	if (gw->ticks % 60 == 0)
 		ratelimit_expire(gw->rl, gateway_now() / 1000);
 	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
@@ -281,9 +287,13 @@ gw_flag(void *arg, int ch, const char *optarg)
 		gw->http_listen = optarg;
 		return 0;
 	case 'S':
+		gw->smpp_url = optarg;
+		return 0;
 	case 'K':
+		gw->kannel_url = optarg;
+		return 0;
 	case 'M':
-		/* Reserved for the carrier links (SMPP, Kannel, MMSC). */
+		gw->smtp_url = optarg;
 		return 0;
 	}
 	return -1;
@@ -303,6 +313,21 @@ gw_apply(void *arg, struct conf *c, char *err, size_t errlen)
 	if (gw->http_listen != NULL && conf_set_key(c, "gateway",
 	    "http-listen", gw->http_listen, why, sizeof(why)) == -1) {
 		snprintf(err, errlen, "-H %s: %s", gw->http_listen, why);
+		return -1;
+	}
+	if (gw->smpp_url != NULL && conf_set_key(c, "gateway", "smpp",
+	    gw->smpp_url, why, sizeof(why)) == -1) {
+		snprintf(err, errlen, "-S %s: %s", gw->smpp_url, why);
+		return -1;
+	}
+	if (gw->kannel_url != NULL && conf_set_key(c, "gateway", "kannel",
+	    gw->kannel_url, why, sizeof(why)) == -1) {
+		snprintf(err, errlen, "-K %s: %s", gw->kannel_url, why);
+		return -1;
+	}
+	if (gw->smtp_url != NULL && conf_set_key(c, "gateway", "smtp",
+	    gw->smtp_url, why, sizeof(why)) == -1) {
+		snprintf(err, errlen, "-M %s: %s", gw->smtp_url, why);
 		return -1;
 	}
 	return 0;
@@ -361,6 +386,7 @@ gw_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
 	    EVHTTP_REQ_POST | EVHTTP_REQ_HEAD | EVHTTP_REQ_PUT |
 	    EVHTTP_REQ_DELETE | EVHTTP_REQ_OPTIONS);
 	evhttp_set_cb(gw->http, "/lmp", gw_http_lmp, gw);
+	carrier_http(gw, gw->http);
 	evhttp_set_gencb(gw->http, gw_http_other, gw);
 	if ((bs = evhttp_bind_socket_with_handle(gw->http, l->host,
 	    (ev_uint16_t)l->port)) == NULL) {
@@ -442,6 +468,8 @@ gw_start(void *arg, struct event_base *base, struct conf *c, char *err,
 		snprintf(err, errlen, "event_new failed");
 		return -1;
 	}
+	if (carrier_start(gw, err, errlen) == -1)
+		return -1;
 	log_info("- gateway listening line=%s:%d http=%s:%d sessions=%d",
 	    c->gateway.line_listen.host, c->gateway.line_listen.port,
 	    c->gateway.http_listen.host, c->gateway.http_listen.port,
@@ -457,6 +485,7 @@ gw_reload(void *arg, const struct conf *c)
 	/* Timeouts and limits apply from now on; listeners stay. */
 	gw->conf = *c;
 	gw_limits(gw);
+	carrier_reload(gw);
 }
 
 /* Everything has ended, or the time to finish is up. */
@@ -470,6 +499,7 @@ gw_finish(evutil_socket_t fd, short ev, void *arg)
 	if (gw->finished++)
 		return;
 	log_info("- gateway finished sessions=%d", gw->nsessions);
+	carrier_free(gw);
 	/* Completions run here; new work is refused with 503. */
 	work_pool_free(gw->db);
 	work_pool_free(gw->cpu);
@@ -503,7 +533,8 @@ gw_stop(void *arg)
 		evconnlistener_disable(gw->http_lst);
 	/* Finish what is in flight (a SEND commits), then close. */
 	session_shutdown_all(gw);
-	if (gw->nsessions == 0)
+	carrier_stop(gw);
+	if (gw->nsessions == 0 && carrier_idle(gw))
 		event_active(gw->ev_stop, EV_TIMEOUT, 0);
 	else
 		evtimer_add(gw->ev_stop, &tv);
@@ -515,7 +546,8 @@ main(int argc, char *argv[])
 	static const struct daemon_ops ops = {
 		.name = "livemail-gateway",
 		.opts = "L:H:S:K:M:",
-		.usage = "[-L address:port] [-H address:port]",
+		.usage = "[-H address:port] [-K sendsms-url] [-L address:port] "
+		    "[-M smtp://host:port] [-S smpp://...]",
 		.flag = gw_flag,
 		.apply = gw_apply,
 		.start = gw_start,

@@ -43,6 +43,7 @@
 #define GW_STOP_MS		5000	/* at most this long to finish */
 
 struct session;
+struct carrier;
 TAILQ_HEAD(session_list, session);
 
 struct gateway {
@@ -59,6 +60,7 @@ struct gateway {
 	struct work_pool	*db;		/* store connections */
 	struct work_pool	*cpu;		/* Argon2id, photos */
 	struct ratelimit	*rl;
+	struct carrier		*carrier;	/* -S -K -M, gateway/carrier.c */
 	struct session_list	 sessions;
 	struct session_list	 waiters;	/* in WAIT */
 	int			 notify_fd;
@@ -67,6 +69,9 @@ struct gateway {
 	char			 db_path[CONF_PATH + 32];
 	const char		*line_listen;	/* -L */
 	const char		*http_listen;	/* -H */
+	const char		*smpp_url;	/* -S */
+	const char		*kannel_url;	/* -K */
+	const char		*smtp_url;	/* -M */
 	unsigned long		 next_id;
 	int			 nsessions;	/* TCP sessions, HTTP requests */
 	int			 max_sessions;	/* the cap in force */

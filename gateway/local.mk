@@ -6,8 +6,10 @@ livemail_gateway_SOURCES = gateway/gateway.c gateway/gateway.h \
 	gateway/linep_run.c gateway/linep_run.h \
 	gateway/ratelimit.c gateway/ratelimit.h \
 	gateway/session.c gateway/session.h \
-	gateway/work.c gateway/work.h
-livemail_gateway_LDADD = $(LM_LIBS) -lpthread
+	gateway/work.c gateway/work.h \
+	gateway/carrier.c gateway/carrier.h \
+	gateway/deliver.c gateway/mo.c gateway/mo.h
+livemail_gateway_LDADD = gateway/libcarrier.a $(LM_LIBS) -lpthread
 
 # Carrier links (SMPP 3.4 ESME, Kannel hooks): a library that the daemon,
 # the tests and the fuzzers link.
@@ -17,6 +19,10 @@ gateway_libcarrier_a_SOURCES = \
 	gateway/smpp_pdu.c gateway/smpp_pdu.h gateway/smpp_pdu.def \
 	gateway/smpp.c gateway/smpp.h \
 	gateway/kannel.c gateway/kannel.h \
+	gateway/httpc.c gateway/httpc.h \
+	gateway/smsc.c gateway/smsc.h \
+	gateway/charging.c gateway/charging.h \
+	gateway/outmsg.c gateway/outmsg.h \
 	gateway/smtp.c gateway/smtp.h \
 	gateway/smscmd.c gateway/smscmd.h
 CARRIER_LIBS = gateway/libcarrier.a $(LM_LIBS)

@@ -369,6 +369,14 @@ tests_integ_smpp_esme_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
 tests_integ_smpp_esme_LDADD = $(CARRIER_LIBS)
 TESTS += tests/integ/smpp_npm.sh
 EXTRA_DIST += tests/integ/smpp_npm.sh tests/integ/smsc.mjs
+# The carrier wired into livemail-gateway (-S, -K, -M, the delivery
+# queue) against real peers.
+TESTS += tests/integ/gateway_smpp.sh tests/integ/gateway_kannel.sh \
+	tests/integ/gateway_deliver.sh
+EXTRA_DIST += tests/integ/gateway_smpp.sh tests/integ/gateway_smpp.py \
+	tests/integ/gateway_kannel.sh tests/integ/gateway_deliver.sh \
+	tests/integ/gateway_deliver.py \
+	tests/integ/carrier_lib.py tests/integ/node_lib.sh
 TESTS += tests/integ/renderd.sh
 EXTRA_DIST += tests/integ/renderd.sh
 
@@ -399,7 +407,7 @@ check_PROGRAMS += tests/integ/kannel_hook
 tests_integ_kannel_hook_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
 tests_integ_kannel_hook_LDADD = $(CARRIER_LIBS)
 TESTS += tests/integ/kannel_sms.sh
-EXTRA_DIST += tests/integ/kannel_sms.sh
+EXTRA_DIST += tests/integ/kannel_sms.sh tests/integ/kannel_lib.sh
 
 # WAP Push SI and MMS PDUs (core/wsp.c, core/mms.c) through tshark's
 # WSP and MMSE dissectors and libwbxml.
@@ -446,6 +454,12 @@ tests_fuzz_fuzz_wsp_CFLAGS = $(FUZZ_CFLAGS)
 tests_fuzz_fuzz_wsp_LDADD = $(LM_LIBS)
 tests_fuzz_fuzz_wsp_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/wsp.dict
+
+# The carrier's I/O-free parts: channels, link SMS, backoff, charging.
+check_PROGRAMS += tests/unit/t_carrier
+tests_unit_t_carrier_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
+tests_unit_t_carrier_LDADD = $(CARRIER_LIBS)
+TESTS += tests/unit/t_carrier
 
 # The SMS command language (gateway/smscmd.c, in libcarrier.a) over the
 # line parser, which the library leaves to its user.

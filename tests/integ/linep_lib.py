@@ -74,7 +74,7 @@ class Gateway:
     """A livemail-gateway with users and characters made by linep_helper."""
 
     def __init__(self, users=3, gateway="", limits="rate-limits no",
-                 nofile=None, data=None):
+                 nofile=None, data=None, args=(), env=None):
         self.tmp = tempfile.mkdtemp(prefix="lm-linep.")
         self.data = data or os.path.join(self.tmp, "d")
         os.makedirs(self.data, exist_ok=True)
@@ -97,8 +97,8 @@ class Gateway:
         self.proc = subprocess.Popen(
             [GATEWAY, "-d", "-v", "-f", self.conf, "-D", self.data,
              "-u", BASE, "-L", "127.0.0.1:%d" % self.lport,
-             "-H", "127.0.0.1:%d" % self.hport],
-            stderr=open(self.logpath, "w"), preexec_fn=pre)
+             "-H", "127.0.0.1:%d" % self.hport] + list(args),
+            stderr=open(self.logpath, "w"), preexec_fn=pre, env=env)
         atexit.register(self.kill)
         self.up = wait_port(self.lport) and wait_port(self.hport)
 

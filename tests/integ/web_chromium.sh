@@ -9,39 +9,12 @@
 # skip, but fail in CI.
 . "$top_srcdir/tests/integ/lib.sh"
 
-missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
+. "$top_srcdir/tests/integ/node_lib.sh"
 
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-[ -x "$CHROMIUM" ] || missing "no $CHROMIUM (apt-get install chromium)"
-command -v node >/dev/null 2>&1 || missing "node is not installed"
-nodedir=
-for d in "$top_srcdir/tests" "$top_builddir/tests"; do
-	if [ -f "$d/node_modules/playwright-core/package.json" ]; then
-		nodedir=$d
-		break
-	fi
-done
-if [ -z "$nodedir" ]; then
-	command -v npm >/dev/null 2>&1 || missing "npm is not installed"
-	nodedir="$top_srcdir/tests"
-	if ! [ -w "$nodedir" ]; then
-		nodedir="$top_builddir/tests"
-		mkdir -p "$nodedir" &&
-		    cp "$top_srcdir/tests/package.json" \
-		    "$top_srcdir/tests/package-lock.json" "$nodedir/"
-	fi
-	(cd "$nodedir" && npm ci --no-audit --no-fund) >/dev/null 2>&1 ||
-	    missing "npm ci of playwright-core failed"
-fi
-export LM_NODE_DIR=$nodedir CHROMIUM
+[ -x "$CHROMIUM" ] || node_missing "no $CHROMIUM (apt-get install chromium)"
+node_modules_for playwright-core
+export CHROMIUM
 : "${LM_DATADIR:=$top_srcdir/data}"
 : "${LIVEMAIL_WML_DIR:=$top_srcdir/wml}"
 export LM_DATADIR LIVEMAIL_WML_DIR
@@ -82,7 +55,7 @@ wpid=$!
 if ! wait_port "$P" 10 || ! grep -q "renderd ready" "$tmp/renderd.log"
 then
 	tail -n 3 "$tmp/wapd.log" "$tmp/renderd.log" | sed 's/^/# /'
-	missing "livemail-wapd or livemail-renderd did not start"
+	node_missing "livemail-wapd or livemail-renderd did not start"
 fi
 
 SHOTS=${LM_SCREENSHOTS:-$tmp/shots}

@@ -536,6 +536,11 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	    strcmp(d.state, "waiting") == 0,
 	    "dlv: those of queued and ready messages are left alone");
 	tap_ok(store_delivery_expire(s) == 0, "dlv: expire again: none");
+	store_message_progress(s, m3.id, STORE_MSG_READY, 100, NULL);
+	tap_ok(dlv_due_has(s, now + 1000, dl3[0]) == 0 &&
+	    store_delivery_get(s, dl3[0], &d) == 0 &&
+	    strcmp(d.state, "waiting") == 0,
+	    "dlv: a link is never due, ready or not: nothing to send");
 }
 
 static void

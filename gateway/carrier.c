@@ -1,0 +1,578 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The carrier side of livemail-gateway (gateway/carrier.h): the SMSC
+ * and its callbacks, the Kannel hooks, MOs and receipts through the
+ * carrier's store thread, the charging log.
+ */
+
+#include <sys/queue.h>
+
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <event2/buffer.h>
+#include <event2/event.h>
+#include <event2/http.h>
+#include <event2/keyvalq_struct.h>
+
+#include "carrier.h"
+#include "charging.h"
+#include "conf.h"
+#include "gateway.h"
+#include "kannel.h"
+#include "log.h"
+#include "mo.h"
+#include "smsc.h"
+#include "smtp.h"
+#include "store.h"
+#include "work.h"
+
+#define CARRIER_BODY_MAX	(64 * 1024)	/* of a post-url MO */
+
+/* An MO on its way through the store, from SMPP or from Kannel. */
+struct mo_work {
+	struct work		 w;
+	struct carrier		*c;
+	struct smsc_mo		 mo;
+	struct mo_env		 env;
+	struct mo_result	 res;
+	struct evhttp_request	*req;	/* Kannel's get-url or post-url */
+	long			 t0;
+};
+
+struct rcpt_work {
+	struct work		 w;
+	struct carrier		*c;
+	struct smsc_receipt	 r;
+	int64_t			 delivery, mt;	/* Kannel: our own id */
+	int			 rv;
+	struct evhttp_request	*req;
+};
+
+static struct carrier *
+carrier_of(struct gateway *gw)
+{
+	return gw->carrier;
+}
+
+static void
+carrier_charge(struct carrier *c, const char *event, int64_t id,
+    const char *msisdn, const char *peer, const char *channel,
+    const char *status, const char *via)
+{
+	struct charging_rec	rec;
+
+	if (c->charging == NULL)
+		return;
+	memset(&rec, 0, sizeof(rec));
+	rec.when = time(NULL);
+	rec.event = event;
+	rec.id = id;
+	rec.msisdn = msisdn;
+	rec.peer = peer;
+	rec.channel = channel;
+	rec.parts = 1;
+	rec.status = status;
+	rec.via = via;
+	(void)charging_write(c->charging, &rec);
+}
+
+/* MOs. */
+
+static void
+mo_work_run(struct work *w, struct store *s)
+{
+	struct mo_work	*mw = (struct mo_work *)w;
+
+	mo_exec(s, &mw->env, &mw->mo, &mw->res);
+}
+
+static void
+carrier_http_text(struct evhttp_request *req, int code, const char *reason,
+    const char *ctype, const char *coding, const char *body)
+{
+	struct evkeyvalq	*h = evhttp_request_get_output_headers(req);
+	struct evbuffer		*b = evbuffer_new();
+
+	evhttp_add_header(h, "Content-Type", ctype);
+	if (coding != NULL)
+		evhttp_add_header(h, "X-Kannel-Coding", coding);
+	if (b != NULL)
+		evbuffer_add(b, body, strlen(body));
+	evhttp_send_reply(req, code, reason, b);
+	if (b != NULL)
+		evbuffer_free(b);
+}
+
+static void
+mo_work_done(struct work *w)
+{
+	struct mo_work		*mw = (struct mo_work *)w;
+	struct carrier		*c = mw->c;
+	struct mo_result	*r = &mw->res;
+	struct kannel_reply	 kr;
+	char			 err[128];
+
+	if (r->stored && !r->duplicate) {
+		c->mo++;
+		carrier_charge(c, "mo", r->mo, mw->mo.from, mw->mo.to, "sms",
+		    r->verb, mw->mo.via);
+	}
+	log_info("- gateway mo via=%s from=%s to=%s verb=%s stored=%d%s%s "
+	    "mo=%" PRId64 " mt=%" PRId64 " ms=%ld%s%.200s%s", mw->mo.via,
+	    mw->mo.from, mw->mo.to, r->verb, r->stored,
+	    r->duplicate ? " duplicate=1" : "", r->quiet ? " quiet=1" : "",
+	    r->mo, r->mt, gateway_now() - mw->t0, r->why[0] ? " reason=\"" :
+	    "", r->why, r->why[0] ? "\"" : "");
+	if (mw->req != NULL) {
+		/* Kannel sends our answer as the reply SMS. */
+		if (!r->stored)
+			carrier_http_text(mw->req, 503, "Service Unavailable",
+			    "text/plain; charset=UTF-8", NULL, "");
+		else if (r->quiet || r->reply[0] == '\0' ||
+		    kannel_reply(r->reply, strlen(r->reply), &kr, err,
+		    sizeof(err)) == -1)
+			carrier_http_text(mw->req, 200, "OK",
+			    "text/plain; charset=UTF-8", NULL, "");
+		else
+			carrier_http_text(mw->req, 200, "OK", kr.content_type,
+			    kr.coding, r->reply);
+	} else if (c->smsc != NULL)
+		c->smsc->ops->ack(c->smsc, mw->mo.token, r->stored);
+	if (r->mt != 0 || r->message != 0)
+		carrier_kick(c->gw);
+	free(mw);
+}
+
+static struct mo_work *
+carrier_mo_work(struct carrier *c, const struct smsc_mo *mo, int queue)
+{
+	struct gateway	*gw = c->gw;
+	struct mo_work	*mw;
+
+	if ((mw = calloc(1, sizeof(*mw))) == NULL)
+		return NULL;
+	mw->c = c;
+	mw->mo = *mo;
+	mw->env.conf = &gw->conf;
+	mw->env.limits = gw->limits;
+	mw->env.sms_per_hour = gw->conf.limits.sms_per_hour;
+	mw->env.queue_reply = queue;
+	mw->t0 = gateway_now();
+	return mw;
+}
+
+static int
+carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
+{
+	struct carrier	*c = arg;
+	struct mo_work	*mw;
+
+	if (c->stopping || (mw = carrier_mo_work(c, mo, 1)) == NULL)
+		return 1;	/* the SMSC tries again later */
+	if (work_submit(c->db, &mw->w, mo_work_run, mo_work_done) == -1) {
+		free(mw);
+		return 1;
+	}
+	return SMSC_DEFER;
+}
+
+/* Receipts. */
+
+static void
+rcpt_work_run(struct work *w, struct store *s)
+{
+	struct rcpt_work	*rw = (struct rcpt_work *)w;
+
+	rw->rv = store_receipt_add(s, rw->r.smsc_id, rw->delivery, rw->mt,
+	    rw->r.status, rw->r.final, rw->r.delivered, rw->r.text);
+}
+
+static void
+rcpt_work_done(struct work *w)
+{
+	struct rcpt_work	*rw = (struct rcpt_work *)w;
+	struct carrier		*c = rw->c;
+
+	c->receipts++;
+	log_info("- gateway receipt smsc-id=%s delivery=%" PRId64 " mt=%"
+	    PRId64 " status=%s final=%d matched=%d", rw->r.smsc_id,
+	    rw->delivery, rw->mt, rw->r.status, rw->r.final, rw->rv == 0);
+	carrier_charge(c, "receipt", rw->delivery ? rw->delivery : rw->mt,
+	    rw->r.handset, rw->r.smsc_id, "sms", rw->r.status,
+	    rw->req ? "kannel" : "smpp");
+	if (rw->req != NULL)
+		carrier_http_text(rw->req, rw->rv == -1 ? 503 : 200,
+		    rw->rv == -1 ? "Service Unavailable" : "OK",
+		    "text/plain; charset=UTF-8", NULL, rw->rv == -1 ? "" :
+		    "ok\n");
+	else if (c->smsc != NULL)
+		c->smsc->ops->ack(c->smsc, rw->r.token, rw->rv != -1);
+	free(rw);
+}
+
+static int
+carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
+{
+	struct carrier		*c = arg;
+	struct rcpt_work	*rw;
+
+	if (c->stopping || (rw = calloc(1, sizeof(*rw))) == NULL)
+		return 1;
+	rw->c = c;
+	rw->r = *r;
+	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+		free(rw);
+		return 1;
+	}
+	return SMSC_DEFER;
+}
+
+static void
+carrier_smsc_sent(void *arg, void *cookie, const struct smsc_sent *st)
+{
+	deliver_sent(arg, cookie, st);
+}
+
+static void
+carrier_smsc_link(void *arg, int up, const char *why)
+{
+	struct carrier	*c = arg;
+
+	log_info("- gateway smsc-%s smsc=\"%s\"%s%s%s", up ? "up" : "down",
+	    c->smsc ? c->smsc->desc : "", why && *why ? " reason=\"" : "",
+	    why ? why : "", why && *why ? "\"" : "");
+	if (up)
+		carrier_kick(c->gw);
+}
+
+/* Kannel's hooks on the -H listener. */
+
+static const char *
+carrier_header(void *arg, const char *name)
+{
+	return evhttp_find_header(arg, name);
+}
+
+/* The duplicate key of a Kannel MO: FNV-1a over what identifies it. */
+static void
+carrier_kannel_key(const struct kannel_mo *k, char *out, size_t len)
+{
+	uint64_t	h = 0xcbf29ce484222325ULL;
+	const char	*f[3] = { k->from, k->to, k->smsc };
+	size_t		 i, j;
+
+	for (i = 0; i < 3; i++)
+		for (j = 0; j <= strlen(f[i]); j++) {
+			h ^= (unsigned char)f[i][j];
+			h *= 0x100000001b3ULL;
+		}
+	for (j = 0; j < k->data_len; j++) {
+		h ^= k->data[j];
+		h *= 0x100000001b3ULL;
+	}
+	snprintf(out, len, "k%016" PRIx64, h);
+}
+
+static void
+carrier_http_mo(struct evhttp_request *req, void *arg)
+{
+	struct gateway		*gw = arg;
+	struct carrier		*c = carrier_of(gw);
+	const struct evhttp_uri	*uri = evhttp_request_get_evhttp_uri(req);
+	struct evbuffer		*in = evhttp_request_get_input_buffer(req);
+	struct kannel_mo	*k;
+	struct smsc_mo		 mo;
+	struct mo_work		*mw;
+	const char		*q;
+	char			 err[256];
+	size_t			 len;
+	int			 rv;
+
+	if (c == NULL || c->stopping) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	if ((k = calloc(1, sizeof(*k))) == NULL) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	if (evhttp_request_get_command(req) == EVHTTP_REQ_POST) {
+		len = evbuffer_get_length(in);
+		if (len > CARRIER_BODY_MAX) {
+			snprintf(err, sizeof(err), "body over %d bytes",
+			    CARRIER_BODY_MAX);
+			rv = -1;
+		} else
+			rv = kannel_mo_post(k, carrier_header,
+			    evhttp_request_get_input_headers(req),
+			    evbuffer_pullup(in, -1), len, err, sizeof(err));
+	} else {
+		q = uri != NULL ? evhttp_uri_get_query(uri) : NULL;
+		rv = kannel_mo_query(k, q ? q : "", q ? strlen(q) : 0, err,
+		    sizeof(err));
+	}
+	if (rv == -1) {
+		log_warnx("- gateway kannel-mo-refused reason=\"%s\"", err);
+		/* 400 with the reason; smsbox logs it, no SMS goes back. */
+		carrier_http_text(req, 400, "Bad Request",
+		    "text/plain; charset=UTF-8", NULL, err);
+		free(k);
+		return;
+	}
+	memset(&mo, 0, sizeof(mo));
+	snprintf(mo.via, sizeof(mo.via), "kannel");
+	snprintf(mo.from, sizeof(mo.from), "%s", k->from);
+	snprintf(mo.to, sizeof(mo.to), "%s", k->to);
+	mo.text_len = k->text_len < sizeof(mo.text) ? k->text_len :
+	    sizeof(mo.text) - 1;
+	memcpy(mo.text, k->text, mo.text_len);
+	mo.binary = k->binary;
+	carrier_kannel_key(k, mo.key, sizeof(mo.key));
+	free(k);
+	if ((mw = carrier_mo_work(c, &mo, 0)) == NULL) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	mw->req = req;
+	if (work_submit(c->db, &mw->w, mo_work_run, mo_work_done) == -1) {
+		free(mw);
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+	}
+}
+
+static void
+carrier_http_dlr(struct evhttp_request *req, void *arg)
+{
+	struct gateway		*gw = arg;
+	struct carrier		*c = carrier_of(gw);
+	const struct evhttp_uri	*uri = evhttp_request_get_evhttp_uri(req);
+	struct kannel_dlr	 d;
+	struct rcpt_work	*rw;
+	const char		*q;
+	char			 err[256], *end;
+	long long		 id;
+
+	q = uri != NULL ? evhttp_uri_get_query(uri) : NULL;
+	if (c == NULL || c->stopping) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	if (kannel_dlr_parse(&d, q ? q : "", q ? strlen(q) : 0, err,
+	    sizeof(err)) == -1 || (d.id[0] != 'd' && d.id[0] != 't') ||
+	    (id = strtoll(d.id + 1, &end, 10)) <= 0 || *end != '\0') {
+		if (err[0] == '\0' || d.id[0] != '\0')
+			snprintf(err, sizeof(err), "id is not one of ours");
+		carrier_http_text(req, 400, "Bad Request",
+		    "text/plain; charset=UTF-8", NULL, err);
+		return;
+	}
+	if ((rw = calloc(1, sizeof(*rw))) == NULL) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	rw->c = c;
+	rw->req = req;
+	if (d.id[0] == 'd')
+		rw->delivery = id;
+	else
+		rw->mt = id;
+	snprintf(rw->r.status, sizeof(rw->r.status), "%s",
+	    kannel_dlr_name(d.type));
+	rw->r.final = d.final;
+	rw->r.delivered = (d.type & KANNEL_DLR_DELIVERED) != 0;
+	snprintf(rw->r.text, sizeof(rw->r.text), "%.*s",
+	    (int)sizeof(rw->r.text) - 1, d.answer);
+	snprintf(rw->r.handset, sizeof(rw->r.handset), "%s", d.to);
+	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+		free(rw);
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+	}
+}
+
+void
+carrier_http(struct gateway *gw, struct evhttp *http)
+{
+	evhttp_set_cb(http, "/kannel/mo", carrier_http_mo, gw);
+	evhttp_set_cb(http, "/kannel/dlr", carrier_http_dlr, gw);
+}
+
+/* Life. */
+
+/* The SMSC's close finished: what it had in flight has reported. */
+static void
+carrier_smsc_closed(void *arg)
+{
+	struct carrier	*c = arg;
+
+	c->smsc = NULL;
+	log_info("- gateway smsc-closed");
+	gateway_session_gone(c->gw);
+}
+
+int
+carrier_start(struct gateway *gw, char *err, size_t errlen)
+{
+	const struct conf	*cf = &gw->conf;
+	struct carrier		*c;
+	struct smsc_cb		 cb;
+	char			 why[512];
+	const char		*host;
+
+	if ((c = calloc(1, sizeof(*c))) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	gw->carrier = c;
+	c->gw = gw;
+	TAILQ_INIT(&c->outs);
+	TAILQ_INIT(&c->done_q);
+	if ((c->db = work_pool_new(gw->base, 1, gw->db_path,
+	    CARRIER_PENDING, err, errlen)) == NULL)
+		return -1;
+	if (cf->gateway.charging_log[0] != '\0' &&
+	    (c->charging = charging_open(cf->gateway.charging_log, err,
+	    errlen)) == NULL)
+		return -1;
+	/* Kannel calls back to our own -H listener. */
+	host = cf->gateway.http_listen.host;
+	if (strcmp(host, "0.0.0.0") == 0 || strcmp(host, "::") == 0)
+		host = "127.0.0.1";
+	snprintf(c->dlr_url, sizeof(c->dlr_url), strchr(host, ':') ?
+	    "http://[%s]:%d/kannel/dlr" : "http://%s:%d/kannel/dlr", host,
+	    cf->gateway.http_listen.port);
+
+	memset(&cb, 0, sizeof(cb));
+	cb.sent = carrier_smsc_sent;
+	cb.mo = carrier_smsc_mo;
+	cb.receipt = carrier_smsc_receipt;
+	cb.link = carrier_smsc_link;
+	cb.closed = carrier_smsc_closed;
+	cb.arg = c;
+	if (cf->gateway.smpp[0] != '\0') {
+		if ((c->smsc = smsc_open_smpp(gw->base, cf->gateway.smpp,
+		    cf->gateway.country_code, &cb, why, sizeof(why))) == NULL) {
+			snprintf(err, errlen, "-S: %s", why);
+			return -1;
+		}
+	} else if (cf->gateway.kannel[0] != '\0' &&
+	    (c->smsc = smsc_open_kannel(gw->base, cf->gateway.kannel,
+	    c->dlr_url, cf->gateway.short_code[0] ? cf->gateway.short_code :
+	    NULL, &cb, why, sizeof(why))) == NULL) {
+		snprintf(err, errlen, "-K: %s", why);
+		return -1;
+	}
+	smtp_conf_defaults(&c->smtp);
+	if (cf->gateway.smtp[0] != '\0') {
+		if (smtp_url_parse(&c->smtp, cf->gateway.smtp, why,
+		    sizeof(why)) == -1) {
+			snprintf(err, errlen, "-M: %s", why);
+			return -1;
+		}
+		snprintf(c->smtp.helo, sizeof(c->smtp.helo), "%s",
+		    cf->server_name);
+		c->have_smtp = 1;
+	}
+	log_info("- gateway carrier smsc=\"%s\" smtp=%s%s%d mmsc=\"%s\" "
+	    "interface=%s charging=\"%s\"", c->smsc ? c->smsc->desc : "none",
+	    c->have_smtp ? c->smtp.host : "none", c->have_smtp ? ":" : "",
+	    c->have_smtp ? c->smtp.port : 0, cf->gateway.mmsc,
+	    cf->gateway.mmsc_interface, cf->gateway.charging_log);
+	deliver_scan(c);
+	return 0;
+}
+
+void
+carrier_kick(struct gateway *gw)
+{
+	if (gw->carrier != NULL)
+		deliver_scan(gw->carrier);
+}
+
+void
+carrier_tick(struct gateway *gw)
+{
+	carrier_kick(gw);
+}
+
+void
+carrier_reload(struct gateway *gw)
+{
+	struct carrier	*c = carrier_of(gw);
+	char		 err[256];
+
+	if (c != NULL && c->charging != NULL &&
+	    charging_reopen(c->charging, err, sizeof(err)) == -1)
+		log_warnx("- gateway charging-reopen reason=\"%s\"", err);
+}
+
+int
+carrier_idle(struct gateway *gw)
+{
+	struct carrier	*c = carrier_of(gw);
+
+	return c == NULL || c->smsc == NULL;
+}
+
+void
+carrier_stop(struct gateway *gw)
+{
+	struct carrier	*c = carrier_of(gw);
+	if (c == NULL || c->stopping)
+		return;
+	c->stopping = 1;
+	/*
+	 * SMS in flight get their responses (or SMPP_LOCAL_CLOSED, and
+	 * wait again) while the session unbinds; mail and MMSC requests
+	 * are cut: their rows' leases run out and they go after restart.
+	 */
+	deliver_cancel_io(c);
+	if (c->smsc != NULL)
+		c->smsc->ops->close(c->smsc);
+}
+
+void
+carrier_free(struct gateway *gw)
+{
+	struct carrier	*c = carrier_of(gw);
+
+	if (c == NULL)
+		return;
+	c->stopping = 1;
+	if (c->smsc != NULL) {
+		/* Out of time: no callbacks any more. */
+		c->smsc->ops->free(c->smsc);
+		c->smsc = NULL;
+	}
+	/* Completions run here and see stopping. */
+	work_pool_free(c->db);
+	deliver_cancel_all(c);
+	charging_close(c->charging);
+	free(c);
+	gw->carrier = NULL;
+}

@@ -1,0 +1,98 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * livemail-gateway's carrier side: the SMSC (-S SMPP or -K Kannel), the
+ * Kannel hooks /kannel/mo and /kannel/dlr on -H, MOs as commands, the
+ * outbound queue of deliveries and MTs (gateway/deliver.c), receipts and
+ * the charging log. One store thread of its own keeps its store work in
+ * order: an SMS part's id is stored before its receipt can be.
+ */
+
+#ifndef LM_CARRIER_H
+#define LM_CARRIER_H
+
+#include <sys/queue.h>
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "smtp.h"
+
+#define CARRIER_OUT_MAX		64	/* deliveries and MTs in flight */
+#define CARRIER_SCAN_MS		1000	/* look for due work at least this often */
+#define CARRIER_LEASE		300	/* seconds an attempt holds its row */
+#define CARRIER_PENDING		20000	/* store jobs queued at most */
+
+struct gateway;
+struct evhttp;
+struct smsc;
+struct charging;
+struct work_pool;
+struct out;
+TAILQ_HEAD(out_list, out);
+
+struct carrier {
+	struct gateway		*gw;
+	struct smsc		*smsc;		/* -S, else -K, else NULL */
+	struct charging		*charging;
+	struct work_pool	*db;		/* one thread: in order */
+	struct smtp_conf	 smtp;
+	int			 have_smtp;	/* -M */
+	char			 dlr_url[512];
+	struct out_list		 outs;		/* in flight */
+	struct out_list		 done_q;	/* outcomes to store */
+	int			 results_busy;
+	int			 nouts;
+	int			 scanning;
+	int			 rescan;	/* kicked during a scan */
+	int			 stopping;
+	unsigned long		 mo, mt, sent, failed, retried, receipts;
+};
+
+/* From the configuration and -S -K -M: open the SMSC and the log. */
+int	carrier_start(struct gateway *, char *err, size_t errlen);
+
+/* Routes on the -H listener: /kannel/mo and /kannel/dlr. */
+void	carrier_http(struct gateway *, struct evhttp *);
+
+/* Look for due work now (a message became ready, an OTP was queued). */
+void	carrier_kick(struct gateway *);
+
+/* Each second: due retries. */
+void	carrier_tick(struct gateway *);
+
+/* SIGHUP: reopen the charging log. */
+void	carrier_reload(struct gateway *);
+
+/* Stop sending; unbind; what is in flight is tried again on restart. */
+void	carrier_stop(struct gateway *);
+
+/* 1 once the SMSC has closed (or there is none). */
+int	carrier_idle(struct gateway *);
+
+/* After the event loop is done with it. */
+void	carrier_free(struct gateway *);
+
+/* The outbound queue (gateway/deliver.c), used by carrier.c. */
+void	deliver_scan(struct carrier *);
+void	deliver_cancel_all(struct carrier *);
+void	deliver_cancel_io(struct carrier *);
+struct smsc_sent;
+void	deliver_sent(struct carrier *, void *cookie,
+	    const struct smsc_sent *);
+
+#endif

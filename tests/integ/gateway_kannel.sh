@@ -1,0 +1,171 @@
+#!/bin/sh
+# livemail-gateway with Kannel (Debian's bearerbox and smsbox, fakesmsc
+# as the carrier): MOs through smsbox's get-url and post-url to the
+# gateway's /kannel/mo, answered in the HTTP reply; a rendered message
+# delivered by SMS through -K (sendsms) with its reports at /kannel/dlr;
+# smsbox down, then back: the delivery waits and goes. Bad hook requests
+# get 400 naming the problem.
+. "$top_srcdir/tests/integ/lib.sh"
+. "$top_srcdir/tests/integ/kannel_lib.sh"
+
+helper="$top_builddir/tests/integ/linep_helper"
+data="$tmp/data"
+mkdir -p "$data"
+"$helper" setup "$data" 1 >"$tmp/ids" || { echo "Bail out! setup"; exit 1; }
+line=$(free_port); http=$(free_port)
+cat >"$tmp/gw.conf" <<EOF
+gateway {
+	retry-min 1
+	retry-max 2
+	short-code "1234"
+	charging-log "$tmp/charging.csv"
+}
+limits {
+	rate-limits no
+}
+EOF
+"$top_builddir/livemail-gateway" -d -v -f "$tmp/gw.conf" -D "$data" \
+    -u http://lm.test:99 -L "127.0.0.1:$line" -H "127.0.0.1:$http" \
+    -K "http://lm:secret@127.0.0.1:$sendsms/cgi-bin/sendsms" \
+    2>"$tmp/gw.log" &
+gwpid=$!
+pids="$gwpid"
+wait_port "$http" 10
+ok $? "livemail-gateway up with -K"
+
+sql() {
+	python3 - "$data/livemail.db" "$1" <<'EOF'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1], timeout=10)
+for row in db.execute(sys.argv[2]):
+    print("|".join(str(v) for v in row))
+EOF
+}
+
+# sql_until QUERY WANT: poll until the query prints WANT (10 s)
+sql_until() {
+	i=0
+	while [ "$(sql "$1")" != "$2" ] && [ $i -lt 100 ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	[ "$(sql "$1")" = "$2" ]
+}
+
+up "get-url = \"http://127.0.0.1:$http/kannel/mo?$moq\""
+ok $? "bearerbox, smsbox and fakesmsc are up"
+
+# 1. LIST by 7-bit MO; the answer is the reply SMS.
+mo "+385990000001" 1234 text "LIST"
+wait_log "$tmp/fakesmsc.out" "Characters:" 10
+grep -q "1234 +385990000001 text Characters: .*Ana ([0-9]*)" "$tmp/fakesmsc.out"
+ok $? "LIST through get-url is answered in the reply SMS"
+
+# 2. A UCS-2 MO with the short form: the message keeps its text.
+mo "+385990000001" 1234 ucs2 \
+    "%00A%00n%00a%00%20%00-%00%20%00%E7%00a%00%20%20%AC%D8%3D%DE%00"
+wait_log "$tmp/fakesmsc.out" "speaks your words" 10
+ok $? "a UCS-2 MO sends a message"
+[ "$(sql "SELECT text FROM message ORDER BY id DESC LIMIT 1")" = \
+    "$(printf '\303\247a \342\202\254\360\237\230\200')" ]
+ok $? "its text arrives intact (ça €😀)"
+
+# 3. A message to a phone: rendered, sent through sendsms, reported.
+mo "+385990000001" 1234 text "Ana +385997770001 Hello from Kannel"
+wait_log "$tmp/fakesmsc.out" "will say it to +385997770001" 10
+ok $? "the short form is answered"
+"$helper" render "$data" 2 >/dev/null
+ok $? "the messages are rendered"
+wait_log "$tmp/fakesmsc.out" "+385997770001 text LiveMail from +385990000001" 15
+ok $? "the recipient gets the link through Kannel's sendsms"
+q="SELECT d.state FROM delivery d JOIN message m ON m.id = d.message WHERE m.recipient = '+385997770001'"
+sql_until "$q" delivered
+ok $? "Kannel's delivered report at /kannel/dlr marks it delivered"
+[ "$(sql "SELECT count(*) FROM receipt r JOIN delivery d ON d.id = r.delivery WHERE d.address = '+385997770001' AND r.final = 1")" -ge 1 ]
+ok $? "the reports are stored against the delivery"
+
+# 4. smsbox down: the delivery waits; back: it goes.
+smsboxpid=$(echo $pids | awk '{ print $2 }')
+kill "$smsboxpid"
+wait "$smsboxpid" 2>/dev/null
+pids=$(echo $pids | sed "s/ $smsboxpid / /")
+mo_direct() {	# the hook without Kannel
+	python3 - "$http" "$1" <<'EOF'
+import sys, urllib.parse, urllib.request, urllib.error
+q = urllib.parse.urlencode({"from": "+385990000001", "to": "1234",
+                            "text": sys.argv[2], "smsc": "carrier",
+                            "coding": "0", "charset": "UTF-8"})
+try:
+    r = urllib.request.urlopen("http://127.0.0.1:%s/kannel/mo?%s" %
+                               (sys.argv[1], q), timeout=10)
+    print(r.status, r.read().decode())
+except urllib.error.HTTPError as e:
+    print(e.code, e.read().decode())
+EOF
+}
+r=$(mo_direct "Ana +385997770002 while Kannel is down")
+case $r in "200 LiveMail: Ana will say it"*) true ;; *) false ;; esac
+ok $? "/kannel/mo answers in its HTTP reply" "$r"
+"$helper" render "$data" 1 >/dev/null
+q2="SELECT d.state, d.attempts > 0, d.reason LIKE 'Kannel:%' FROM delivery d WHERE d.address = '+385997770002'"
+sql_until "$q2" "waiting|1|1"
+ok $? "with smsbox down the delivery waits, the reason recorded" "$(sql "$q2")"
+start smsbox "$SBIN/smsbox" "$tmp/kannel.conf"
+wait_port "$sendsms" 15
+wait_log "$tmp/fakesmsc.out" "+385997770002 text LiveMail from" 20
+ok $? "when smsbox is back the delivery goes out"
+sql_until "SELECT state FROM delivery WHERE address = '+385997770002'" delivered
+ok $? "and is delivered"
+
+# 5. Bad hook requests.
+r=$(python3 -c "
+import urllib.request, urllib.error
+try:
+    urllib.request.urlopen('http://127.0.0.1:$http/kannel/mo?to=1234&text=hi', timeout=5)
+except urllib.error.HTTPError as e:
+    print(e.code, e.read().decode())")
+case $r in "400 "*from*) true ;; *) false ;; esac
+ok $? "an MO without from gets 400 naming it" "$r"
+r=$(python3 -c "
+import urllib.request, urllib.error
+try:
+    urllib.request.urlopen('http://127.0.0.1:$http/kannel/dlr?id=x9&type=1', timeout=5)
+except urllib.error.HTTPError as e:
+    print(e.code, e.read().decode())")
+case $r in "400 "*) true ;; *) false ;; esac
+ok $? "a report with an id that is not ours gets 400" "$r"
+
+# 6. post-url.
+for p in $pids; do
+	[ "$p" = "$gwpid" ] && continue
+	kill "$p" 2>/dev/null
+	wait "$p" 2>/dev/null
+done
+pids=$gwpid
+mv "$tmp/fakesmsc.out" "$tmp/fakesmsc-get.out"
+mv "$tmp/access.log" "$tmp/access-get.log"
+mv "$tmp/bearerbox.log" "$tmp/bearerbox-get.log"
+mv "$tmp/smsbox.log" "$tmp/smsbox-get.log"
+up "post-url = \"http://127.0.0.1:$http/kannel/mo\"
+send-sender = true"
+ok $? "Kannel again with a post-url service"
+# (Not "LIST" again: the same text within 120 s is taken for a copy.)
+mo "+385990000001" 1234 text "list please"
+wait_log "$tmp/fakesmsc.out" "Characters:" 10
+ok $? "post-url: LIST is answered"
+
+grep -q ",mo,.*,+385990000001,1234,sms,1,LIST,kannel" "$tmp/charging.csv"
+ok $? "MOs are in the charging log"
+grep -q ",delivery,.*,+385997770001,d[0-9]*,sms,1,sent,kannel" "$tmp/charging.csv"
+ok $? "so are deliveries"
+kill "$gwpid"
+wait "$gwpid"
+ok $? "livemail-gateway stops cleanly"
+pids=$(echo $pids | sed "s/$gwpid//")
+"$helper" check "$data" >/dev/null
+ok $? "the store is sound"
+if [ $failures -gt 0 ]; then
+	diag "gateway:" "$(tail -30 "$tmp/gw.log")"
+	diag "fakesmsc:" "$(cat "$tmp/fakesmsc-get.out" "$tmp/fakesmsc.out" 2>/dev/null | tail -20)"
+fi
+done_testing
