@@ -1,4 +1,5 @@
 # bench/: see README.md
+EXTRA_DIST += bench/README.md
 
 # Encoders: time per second of output and size, GIF/3GP/MP4 at 176x144.
 noinst_PROGRAMS += bench/bench_encode
