@@ -372,10 +372,11 @@ EXTRA_DIST += tests/integ/smpp_npm.sh tests/integ/smsc.mjs
 # The carrier wired into livemail-gateway (-S, -K, -M, the delivery
 # queue) against real peers.
 TESTS += tests/integ/gateway_smpp.sh tests/integ/gateway_kannel.sh \
-	tests/integ/gateway_deliver.sh
+	tests/integ/gateway_deliver.sh tests/integ/gateway_mm1.sh
 EXTRA_DIST += tests/integ/gateway_smpp.sh tests/integ/gateway_smpp.py \
 	tests/integ/gateway_kannel.sh tests/integ/gateway_deliver.sh \
-	tests/integ/gateway_deliver.py \
+	tests/integ/gateway_deliver.py tests/integ/gateway_mm1.sh \
+	tests/integ/gateway_mm1.py tests/integ/tshark_lib.py \
 	tests/integ/carrier_lib.py tests/integ/node_lib.sh
 TESTS += tests/integ/renderd.sh
 EXTRA_DIST += tests/integ/renderd.sh

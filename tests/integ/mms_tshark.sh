@@ -32,49 +32,7 @@ ok $? "wap_sample writes the PDUs ($(cat "$tmp/sample.out"))"
 # pcap KIND IN OUT: IN as an HTTP POST body (http) or a WDP datagram
 # from 9200 to 2948 (wdp), in a capture tshark reads.
 pcap() {
-	python3 - "$@" <<'PY'
-import struct, sys
-def csum(b):
-    if len(b) % 2:
-        b += b"\0"
-    s = sum(struct.unpack("!%dH" % (len(b) // 2), b))
-    s = (s >> 16) + (s & 0xFFFF)
-    s += s >> 16
-    return (~s) & 0xFFFF
-def ip(proto, src, dst, payload):
-    h = struct.pack("!BBHHHBBH4s4s", 0x45, 0, 20 + len(payload), 1,
-                    0x4000, 64, proto, 0, bytes(src), bytes(dst))
-    h = h[:10] + struct.pack("!H", csum(h)) + h[12:]
-    return b"\x02\0\0\0\0\x02\x02\0\0\0\0\x01\x08\x00" + h + payload
-def tcp(sport, dport, seq, ack, flags, payload):
-    return struct.pack("!HHIIBBHHH", sport, dport, seq, ack, 5 << 4,
-                       flags, 65535, 0, 0) + payload
-kind, src, out = sys.argv[1:4]
-body = open(src, "rb").read()
-C, S = [127, 0, 0, 1], [127, 0, 0, 2]
-if kind == "http":
-    req = (b"POST /mms HTTP/1.1\r\nHost: mmsc.invalid\r\n"
-           b"Content-Type: application/vnd.wap.mms-message\r\n"
-           b"Content-Length: %d\r\n\r\n" % len(body)) + body
-    fr = [ip(6, C, S, tcp(40000, 80, 1000, 0, 0x02, b"")),
-          ip(6, S, C, tcp(80, 40000, 5000, 1001, 0x12, b"")),
-          ip(6, C, S, tcp(40000, 80, 1001, 5001, 0x10, b""))]
-    seq = 1001
-    for i in range(0, len(req), 1400):
-        seg = req[i:i + 1400]
-        last = i + 1400 >= len(req)
-        fr.append(ip(6, C, S, tcp(40000, 80, seq, 5001,
-                                  0x18 if last else 0x10, seg)))
-        seq += len(seg)
-else:
-    fr = [ip(17, C, S, struct.pack("!HHHH", 9200, 2948, 8 + len(body), 0)
-             + body)]
-with open(out, "wb") as f:
-    f.write(struct.pack("<IHHiIII", 0xA1B2C3D4, 2, 4, 0, 0, 65535, 1))
-    for n, x in enumerate(fr):
-        f.write(struct.pack("<IIII", 1700000000, n * 1000, len(x), len(x)))
-        f.write(x)
-PY
+	python3 "$top_srcdir/tests/integ/tshark_lib.py" pcap "$@"
 }
 
 # dissect NAME KIND FILE: tshark's tree in $tmp/NAME.txt; 0 when it

@@ -14,6 +14,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tshark_lib  # noqa
+
 PORT = int(os.environ["PORT"])
 T1, T2, T3, T4 = (os.environ[k] for k in ("T1", "T2", "T3", "T4"))
 TMP, DB, LOG = os.environ["TMP"], os.environ["DB"], os.environ["LOG"]
@@ -68,61 +71,9 @@ def get(path, method="GET", **hd):
     return r
 
 
-def pcap(body, out):
-    """body as an HTTP POST from 127.0.0.1 to 127.0.0.2:80, in a pcap."""
-    def csum(b):
-        if len(b) % 2:
-            b += b"\0"
-        s = sum(struct.unpack("!%dH" % (len(b) // 2), b))
-        s = (s >> 16) + (s & 0xFFFF)
-        s += s >> 16
-        return (~s) & 0xFFFF
-
-    def ip(src, dst, payload):
-        h = struct.pack("!BBHHHBBH4s4s", 0x45, 0, 20 + len(payload), 1,
-                        0x4000, 64, 6, 0, bytes(src), bytes(dst))
-        h = h[:10] + struct.pack("!H", csum(h)) + h[12:]
-        return b"\x02\0\0\0\0\x02\x02\0\0\0\0\x01\x08\x00" + h + payload
-
-    def tcp(sport, dport, seq, ack, flags, payload):
-        return struct.pack("!HHIIBBHHH", sport, dport, seq, ack, 5 << 4,
-                           flags, 65535, 0, 0) + payload
-
-    C, S = [127, 0, 0, 1], [127, 0, 0, 2]
-    req = (b"POST /mms HTTP/1.1\r\nHost: mmsc.invalid\r\n"
-           b"Content-Type: " + MMS.encode() + b"\r\n"
-           b"Content-Length: %d\r\n\r\n" % len(body)) + body
-    fr = [ip(C, S, tcp(40000, 80, 1000, 0, 0x02, b"")),
-          ip(S, C, tcp(80, 40000, 5000, 1001, 0x12, b"")),
-          ip(C, S, tcp(40000, 80, 1001, 5001, 0x10, b""))]
-    seq = 1001
-    for i in range(0, len(req), 1400):
-        seg = req[i:i + 1400]
-        fr.append(ip(C, S, tcp(40000, 80, seq, 5001,
-                               0x18 if i + 1400 >= len(req) else 0x10, seg)))
-        seq += len(seg)
-    with open(out, "wb") as f:
-        f.write(struct.pack("<IHHiIII", 0xA1B2C3D4, 2, 4, 0, 0, 65535, 1))
-        for k, x in enumerate(fr):
-            f.write(struct.pack("<IIII", 1700000000, k * 1000, len(x), len(x)))
-            f.write(x)
-
-
 def dissect(name, body):
     """tshark's tree of body, and what it found malformed or warned of."""
-    cap = os.path.join(TMP, name + ".pcap")
-    pcap(body, cap)
-    opts = ["-n", "-r", cap, "-o", "tcp.desegment_tcp_streams:TRUE",
-            "-o", "http.desegment_body:TRUE"]
-    tree = subprocess.run(["tshark"] + opts + ["-V"], capture_output=True,
-                          text=True, errors="replace").stdout
-    bad = subprocess.run(["tshark"] + opts + [
-        "-Y", '_ws.malformed || _ws.expert.severity >= "Warning"',
-        "-T", "fields", "-e", "_ws.expert.message"], capture_output=True,
-        text=True, errors="replace").stdout.strip()
-    if "Malformed" in tree:
-        bad += " Malformed"
-    return tree, bad
+    return tshark_lib.dissect(TMP, name, body)
 
 
 def parts_of(tree):
