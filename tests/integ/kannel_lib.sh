@@ -6,15 +6,6 @@
 # The caller may add pids to $pids before sourcing ends; cleanup on exit.
 SBIN=${KANNEL_SBIN:-/usr/sbin}
 FAKESMSC=${KANNEL_FAKESMSC:-/usr/lib/kannel/test/fakesmsc}
-missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
 [ -x "$SBIN/bearerbox" ] && [ -x "$SBIN/smsbox" ] ||
     missing "Kannel is not installed (apt-get install kannel)"
 [ -x "$FAKESMSC" ] || missing "fakesmsc is not installed (kannel-extras)"

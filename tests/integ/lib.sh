@@ -18,6 +18,18 @@ ok() {
 diag() {
 	printf '%s\n' "$@" | sed 's/^/# /'
 }
+# missing REASON: a tool the test needs is not installed: skip, but
+# fail in CI, where scripts/deps-test.txt should have installed it.
+missing() {
+	if [ -n "${CI:-}" ]; then
+		echo "not ok 1 - $1"
+		echo "1..1"
+		exit 1
+	fi
+	echo "1..0 # SKIP $1"
+	exit 0
+}
+
 done_testing() {
 	echo "1..$n"
 	[ "$failures" -eq 0 ]

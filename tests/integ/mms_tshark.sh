@@ -8,15 +8,6 @@
 # network. Missing tshark or wbxml2xml: skip, but fail in CI.
 . "$top_srcdir/tests/integ/lib.sh"
 
-missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
 command -v tshark >/dev/null 2>&1 || missing "tshark is not installed"
 command -v wbxml2xml >/dev/null 2>&1 ||
     missing "wbxml2xml is not installed (libwbxml2-utils)"

@@ -1,19 +1,9 @@
 # Sourced by the tests that need npm packages of tests/package.json:
 # node_modules_for PKG finds (or makes with npm ci) the node_modules that
 # holds PKG and exports LM_NODE_DIR. Missing node or npm: skip, but fail
-# in CI.
-node_missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
-
+# in CI (missing() of lib.sh, which must come first).
 node_modules_for() {
-	command -v node >/dev/null 2>&1 || node_missing "node is not installed"
+	command -v node >/dev/null 2>&1 || missing "node is not installed"
 	LM_NODE_DIR=
 	for d in "$top_srcdir/tests" "$top_builddir/tests"; do
 		if [ -f "$d/node_modules/$1/package.json" ]; then
@@ -23,7 +13,7 @@ node_modules_for() {
 	done
 	if [ -z "$LM_NODE_DIR" ]; then
 		command -v npm >/dev/null 2>&1 ||
-		    node_missing "npm is not installed"
+		    missing "npm is not installed"
 		LM_NODE_DIR="$top_srcdir/tests"
 		if ! [ -w "$LM_NODE_DIR" ]; then
 			LM_NODE_DIR="$top_builddir/tests"
@@ -36,7 +26,7 @@ node_modules_for() {
 		    >"npm-ci-$1.log" 2>&1; then
 			sed 's/^/# /' "npm-ci-$1.log" | tail -20
 			rm -f "npm-ci-$1.log"
-			node_missing "npm ci for $1 failed"
+			missing "npm ci for $1 failed"
 		fi
 		rm -f "npm-ci-$1.log"
 	fi

@@ -9,15 +9,6 @@
 # in CI.
 . "$top_srcdir/tests/integ/lib.sh"
 
-missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
 python3 -c 'import aiosmtpd.controller' 2>/dev/null ||
     missing "aiosmtpd is not installed (apt-get install python3-aiosmtpd)"
 

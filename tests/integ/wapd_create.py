@@ -15,40 +15,15 @@ import threading
 import time
 import urllib.parse
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from wapd_lib import done, ok, Resp  # noqa
+
 PORT = int(os.environ["PORT"])
 DATA = os.environ["DATA"]
 PHOTOS = os.environ["PHOTOS"]
 BASE = "http://127.0.0.1:%d" % PORT
 SECRET = b"GPS-SECRET-45.8150N-15.9819E"
-n = 0
-failed = 0
 
-
-def ok(cond, name, diag=None):
-    global n, failed
-    n += 1
-    if not cond:
-        failed += 1
-    print("%sok %d - %s" % ("" if cond else "not ", n, name))
-    if not cond and diag is not None:
-        for line in str(diag).splitlines()[:12]:
-            print("# " + line)
-    sys.stdout.flush()
-
-
-class Resp:
-    def __init__(self, r, t0):
-        self.status = r.status
-        self.headers = r.headers
-        self.body = r.read()
-        self.text = self.body.decode("utf-8", "replace")
-        self.seconds = time.time() - t0
-
-    def h(self, name):
-        return self.headers.get(name) or ""
-
-    def __repr__(self):
-        return "%d %s\n%s" % (self.status, dict(self.headers), self.text[:800])
 
 
 def req(method, path, body=None, headers=None, timeout=15):
@@ -507,5 +482,4 @@ ok("Sanitizer" not in log, "no sanitizer report",
 ok(not glob.glob(os.path.join(DATA, "tmp", "draft-*")), "its drafts are removed on the way out")
 ok(not glob.glob(os.path.join(DATA, "notify", "wapd-*.sock")), "and its notify socket")
 
-print("1..%d" % n)
-sys.exit(1 if failed else 0)
+sys.exit(done())

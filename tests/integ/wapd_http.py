@@ -13,49 +13,15 @@ import threading
 import time
 import urllib.parse
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from wapd_lib import done, ok, Resp, wait_port  # noqa
+
 PA, PB, PC = int(os.environ["PA"]), int(os.environ["PB"]), int(os.environ["PC"])
 SEED = dict(l.strip().split("=", 1) for l in open(os.environ["SEED"]) if "=" in l)
 WML = "text/vnd.wap.wml"
 XHTML = "application/vnd.wap.xhtml+xml"
-n = 0
-failed = 0
 
 
-def ok(cond, name, diag=None):
-    global n, failed
-    n += 1
-    if not cond:
-        failed += 1
-    print("%sok %d - %s" % ("" if cond else "not ", n, name))
-    if not cond and diag is not None:
-        for line in str(diag).splitlines()[:12]:
-            print("# " + line)
-    sys.stdout.flush()
-
-
-def wait_port(port, limit=10.0):
-    end = time.time() + limit
-    while time.time() < end:
-        try:
-            socket.create_connection(("127.0.0.1", port), 0.2).close()
-            return True
-        except OSError:
-            time.sleep(0.05)
-    return False
-
-
-class Resp:
-    def __init__(self, r):
-        self.status = r.status
-        self.headers = r.headers
-        self.body = r.read()
-        self.text = self.body.decode("utf-8", "replace")
-
-    def h(self, name):
-        return self.headers.get(name) or ""
-
-    def __repr__(self):
-        return "%d %s\n%s" % (self.status, dict(self.headers), self.text[:600])
 
 
 def req(port, method, path, body=None, headers=None, accept=None, conn=None):
@@ -501,5 +467,4 @@ db = sqlite3.connect(os.environ["DB_a"])
 ok(db.execute("SELECT count(*) FROM user WHERE msisdn = '+38598777666'").fetchone()[0] == 1,
    "what it accepted is in the store")
 
-print("1..%d" % n)
-sys.exit(1 if failed else 0)
+sys.exit(done())

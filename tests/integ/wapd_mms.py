@@ -16,51 +16,15 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tshark_lib  # noqa
+from wapd_lib import done, ok, Resp, wait_port  # noqa
 
 PORT = int(os.environ["PORT"])
 T1, T2, T3, T4 = (os.environ[k] for k in ("T1", "T2", "T3", "T4"))
 TMP, DB, LOG = os.environ["TMP"], os.environ["DB"], os.environ["LOG"]
 MMS = "application/vnd.wap.mms-message"
 LIMIT = 300 * 1024
-n = 0
-failed = 0
 
 
-def ok(cond, name, diag=None):
-    global n, failed
-    n += 1
-    if not cond:
-        failed += 1
-    print("%sok %d - %s" % ("" if cond else "not ", n, name))
-    if not cond and diag is not None:
-        for line in str(diag).splitlines()[:12]:
-            print("# " + line)
-    sys.stdout.flush()
-
-
-def wait_port(port, limit=10.0):
-    end = time.time() + limit
-    while time.time() < end:
-        try:
-            socket.create_connection(("127.0.0.1", port), 0.2).close()
-            return True
-        except OSError:
-            time.sleep(0.05)
-    return False
-
-
-class Resp:
-    def __init__(self, r):
-        self.status = r.status
-        self.headers = r.headers
-        self.body = r.read()
-        self.text = self.body.decode("utf-8", "replace")
-
-    def h(self, name):
-        return self.headers.get(name) or ""
-
-    def __repr__(self):
-        return "%d %s\n%s" % (self.status, dict(self.headers), self.text[:400])
 
 
 def get(path, method="GET", **hd):
@@ -257,5 +221,4 @@ ok(r.status == 413 and "too large" in r.text and "3gp 392 KB" in r.text and
    "gif 343 KB" in r.text and "/m/" + T4 in r.text,
    "nothing fits: 413 with the sizes and the message page", r)
 
-print("1..%d" % n)
-sys.exit(1 if failed else 0)
+sys.exit(done())

@@ -7,15 +7,6 @@
 # The checks are in wapd_mms.py. Missing tshark: skip, but fail in CI.
 . "$top_srcdir/tests/integ/lib.sh"
 
-missing() {
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - $1"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP $1"
-	exit 0
-}
 command -v tshark >/dev/null 2>&1 || missing "tshark is not installed"
 
 B=$top_builddir

@@ -12,7 +12,7 @@
 . "$top_srcdir/tests/integ/node_lib.sh"
 
 CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
-[ -x "$CHROMIUM" ] || node_missing "no $CHROMIUM (apt-get install chromium)"
+[ -x "$CHROMIUM" ] || missing "no $CHROMIUM (apt-get install chromium)"
 node_modules_for playwright-core
 export CHROMIUM
 : "${LM_DATADIR:=$top_srcdir/data}"
@@ -55,7 +55,7 @@ wpid=$!
 if ! wait_port "$P" 10 || ! grep -q "renderd ready" "$tmp/renderd.log"
 then
 	tail -n 3 "$tmp/wapd.log" "$tmp/renderd.log" | sed 's/^/# /'
-	node_missing "livemail-wapd or livemail-renderd did not start"
+	missing "livemail-wapd or livemail-renderd did not start"
 fi
 
 SHOTS=${LM_SCREENSHOTS:-$tmp/shots}

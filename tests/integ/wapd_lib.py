@@ -1,0 +1,57 @@
+# Shared by the wapd integration tests (wapd_http.py, wapd_mms.py,
+# wapd_create.py): TAP lines, waiting for a port, an HTTP answer read
+# whole.
+import socket
+import sys
+import time
+
+_n = 0
+_failed = 0
+
+
+def ok(cond, name, diag=None):
+    """One TAP line; diag (up to 12 lines) when it fails."""
+    global _n, _failed
+    _n += 1
+    if not cond:
+        _failed += 1
+    print("%sok %d - %s" % ("" if cond else "not ", _n, name))
+    if not cond and diag is not None:
+        for line in str(diag).splitlines()[:12]:
+            print("# " + line)
+    sys.stdout.flush()
+
+
+def done():
+    """The plan line; the exit status."""
+    print("1..%d" % _n)
+    return 1 if _failed else 0
+
+
+def wait_port(port, limit=10.0):
+    end = time.time() + limit
+    while time.time() < end:
+        try:
+            socket.create_connection(("127.0.0.1", port), 0.2).close()
+            return True
+        except OSError:
+            time.sleep(0.05)
+    return False
+
+
+class Resp:
+    """An http.client response, read whole; seconds since t0 if given."""
+
+    def __init__(self, r, t0=None):
+        self.status = r.status
+        self.headers = r.headers
+        self.body = r.read()
+        self.text = self.body.decode("utf-8", "replace")
+        self.seconds = time.time() - t0 if t0 is not None else 0.0
+
+    def h(self, name):
+        return self.headers.get(name) or ""
+
+    def __repr__(self):
+        return "%d %s\n%s" % (self.status, dict(self.headers),
+                              self.text[:600])
