@@ -501,6 +501,26 @@ store_fail(struct store *s, const char *fmt, ...)
 	return -1;
 }
 
+/*
+ * The loop of a list: step st, fill a row of type T with ROW and hand it
+ * to cb until cb returns non-zero; -1 naming what when SQLite fails. A
+ * macro so that every list keeps its typed callback. It returns.
+ */
+#define STORE_LIST(s, st, T, ROW, cb, arg, what) do {			\
+	T	store_row_;						\
+	int	store_rc_;						\
+									\
+	while ((store_rc_ = sqlite3_step(st)) == SQLITE_ROW) {		\
+		ROW((st), &store_row_);					\
+		if ((cb)((arg), &store_row_) != 0)			\
+			break;						\
+	}								\
+	sqlite3_reset(st);						\
+	if (store_rc_ != SQLITE_ROW && store_rc_ != SQLITE_DONE)	\
+		return store_fail((s), "%s", (what));			\
+	return 0;							\
+} while (0)
+
 static int64_t
 store_now(void)
 {
@@ -888,18 +908,8 @@ store_user_list(struct store *s, int (*cb)(void *, const struct store_user *),
     void *arg)
 {
 	sqlite3_stmt		*st = store_q(s, Q_USER_LIST);
-	struct store_user	 u;
-	int			 rc;
-
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_user(st, &u);
-		if (cb(arg, &u) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "user list");
-	return 0;
+	STORE_LIST(s, st, struct store_user, store_row_user, cb, arg,
+	    "user list");
 }
 
 /* Characters. */
@@ -975,21 +985,12 @@ store_character_list(struct store *s, int64_t viewer, int offset, int limit,
     int (*cb)(void *, const struct store_character *), void *arg)
 {
 	sqlite3_stmt		*st = store_q(s, Q_CHAR_LIST);
-	struct store_character	 c;
-	int			 rc;
 
 	sqlite3_bind_int64(st, 1, viewer);
 	sqlite3_bind_int(st, 2, offset < 0 ? 0 : offset);
 	sqlite3_bind_int(st, 3, limit <= 0 ? -1 : limit);
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_character(st, &c);
-		if (cb(arg, &c) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "character list");
-	return 0;
+	STORE_LIST(s, st, struct store_character, store_row_character, cb, arg,
+	    "character list");
 }
 
 int
@@ -997,18 +998,8 @@ store_character_list_all(struct store *s,
     int (*cb)(void *, const struct store_character *), void *arg)
 {
 	sqlite3_stmt		*st = store_q(s, Q_CHAR_ALL);
-	struct store_character	 c;
-	int			 rc;
-
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_character(st, &c);
-		if (cb(arg, &c) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "character list");
-	return 0;
+	STORE_LIST(s, st, struct store_character, store_row_character, cb, arg,
+	    "character list");
 }
 
 int
@@ -1473,19 +1464,10 @@ store_delivery_list(struct store *s, int64_t message,
     int (*cb)(void *, const struct store_delivery *), void *arg)
 {
 	sqlite3_stmt		*st = store_q(s, Q_DLV_LIST);
-	struct store_delivery	 d;
-	int			 rc;
 
 	sqlite3_bind_int64(st, 1, message);
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_delivery(st, &d);
-		if (cb(arg, &d) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "delivery list");
-	return 0;
+	STORE_LIST(s, st, struct store_delivery, store_row_delivery, cb, arg,
+	    "delivery list");
 }
 
 void
@@ -1981,19 +1963,10 @@ store_mo_pending(struct store *s, int limit,
     int (*cb)(void *, const struct store_mo *), void *arg)
 {
 	sqlite3_stmt	*st = store_q(s, Q_MO_PENDING);
-	struct store_mo	 mo;
-	int		 rc;
 
 	sqlite3_bind_int(st, 1, limit);
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_mo(st, &mo);
-		if (cb(arg, &mo) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "mo pending");
-	return 0;
+	STORE_LIST(s, st, struct store_mo, store_row_mo, cb, arg,
+	    "mo pending");
 }
 
 int
@@ -2043,20 +2016,11 @@ store_mt_due(struct store *s, int64_t now, int limit,
     int (*cb)(void *, const struct store_mt *), void *arg)
 {
 	sqlite3_stmt	*st = store_q(s, Q_MT_DUE);
-	struct store_mt	 mt;
-	int		 rc;
 
 	sqlite3_bind_int64(st, 1, now);
 	sqlite3_bind_int(st, 2, limit);
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_mt(st, &mt);
-		if (cb(arg, &mt) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "mt due");
-	return 0;
+	STORE_LIST(s, st, struct store_mt, store_row_mt, cb, arg,
+	    "mt due");
 }
 
 /* An UPDATE that must touch one row: 0, STORE_CONFLICT if none, -1. */
@@ -2111,20 +2075,11 @@ store_delivery_due(struct store *s, int64_t now, int limit,
     int (*cb)(void *, const struct store_delivery *), void *arg)
 {
 	sqlite3_stmt		*st = store_q(s, Q_DLV_DUE);
-	struct store_delivery	 d;
-	int			 rc;
 
 	sqlite3_bind_int64(st, 1, now);
 	sqlite3_bind_int(st, 2, limit);
-	while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-		store_row_delivery(st, &d);
-		if (cb(arg, &d) != 0)
-			break;
-	}
-	sqlite3_reset(st);
-	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(s, "delivery due");
-	return 0;
+	STORE_LIST(s, st, struct store_delivery, store_row_delivery, cb, arg,
+	    "delivery due");
 }
 
 int
