@@ -51,6 +51,9 @@ struct view_errbuf {
 	size_t	 len;
 };
 
+static void	view_error(void *, const char *, ...)
+		    __attribute__((format(printf, 2, 3)));
+
 static void
 view_error(void *ctx, const char *fmt, ...)
 {
