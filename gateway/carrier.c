@@ -272,7 +272,10 @@ carrier_header(void *arg, const char *name)
 	return evhttp_find_header(arg, name);
 }
 
-/* The duplicate key of a Kannel MO: FNV-1a over what identifies it. */
+/*
+ * The duplicate key of a Kannel MO: Kannel's own id (%I) when the
+ * get-url passes it, else FNV-1a over what identifies the MO.
+ */
 static void
 carrier_kannel_key(const struct kannel_mo *k, char *out, size_t len)
 {
@@ -280,6 +283,11 @@ carrier_kannel_key(const struct kannel_mo *k, char *out, size_t len)
 	const char	*f[3] = { k->from, k->to, k->smsc };
 	size_t		 i, j;
 
+	if (k->id[0] != '\0') {
+		snprintf(out, len, "K%.*s", (int)(len > 2 ? len - 2 : 0),
+		    k->id);
+		return;
+	}
 	for (i = 0; i < 3; i++)
 		for (j = 0; j <= strlen(f[i]); j++) {
 			h ^= (unsigned char)f[i][j];

@@ -251,6 +251,11 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			if (strlen(v) >= sizeof(mo->charset))
 				goto toolong;
 			strcpy(mo->charset, v);
+		} else if (strcmp(key, "id") == 0) {
+			/* %I, a UUID: the same when smsbox tries again. */
+			if (strlen(v) >= sizeof(mo->id))
+				goto toolong;
+			strcpy(mo->id, v);
 		} else if (strcmp(key, "coding") == 0) {
 			if (kannel_coding(v, &mo->coding) == -1) {
 				kannel_err(err, errlen, "coding must be 0, 1 "

@@ -47,6 +47,7 @@ struct kannel_mo {
 	char		from[KANNEL_ADDR_MAX];	/* %p */
 	char		to[KANNEL_ADDR_MAX];	/* %P */
 	char		smsc[64];		/* %i */
+	char		id[64];			/* %I: Kannel's id, or "" */
 	char		charset[32];		/* %C */
 	int		coding;			/* %c */
 	int		binary;
@@ -60,8 +61,8 @@ struct kannel_mo {
 
 /*
  * Parse a get-url query (without the "?"): from, to, text, smsc,
- * coding, charset and udh, as ?from=%p&to=%P&text=%b&smsc=%i&coding=%c
- * &charset=%C&udh=%u writes them (form encoded: + is a space). -1 with
+ * coding, charset, udh and id, as ?from=%p&to=%P&text=%b&smsc=%i
+ * &coding=%c&charset=%C&udh=%u&id=%I writes them (form encoded: + is a space). -1 with
  * the reason in err: no from, text that is not valid in its charset,
  * values too long, a charset we do not know.
  */

@@ -53,7 +53,7 @@ struct smsc_mo {
 	char		text[SMSC_TEXT_MAX];	/* UTF-8 */
 	size_t		text_len;
 	int		binary;
-	char		key[24];		/* duplicate key */
+	char		key[40];		/* duplicate key (STORE_TOKEN_MAX) */
 	uint64_t	token;			/* for smsc_ack() */
 };
 

@@ -52,7 +52,7 @@ sql_until() {
 	[ "$(sql "$1")" = "$2" ]
 }
 
-up "get-url = \"http://127.0.0.1:$http/kannel/mo?$moq\""
+up "get-url = \"http://127.0.0.1:$http/kannel/mo?$moq&id=%I\""
 ok $? "bearerbox, smsbox and fakesmsc are up"
 
 # 1. LIST by 7-bit MO; the answer is the reply SMS.
@@ -60,6 +60,8 @@ mo "+385990000001" 1234 text "LIST"
 wait_log "$tmp/fakesmsc.out" "Characters:" 10
 grep -q "1234 +385990000001 text Characters: .*Ana ([0-9]*)" "$tmp/fakesmsc.out"
 ok $? "LIST through get-url is answered in the reply SMS"
+[ "$(sql "SELECT length(dup_key), substr(dup_key, 1, 1) FROM mo ORDER BY id LIMIT 1")" = "37|K" ]
+ok $? "with id=%I the MO is keyed by Kannel's own id" "$(sql "SELECT dup_key FROM mo")"
 
 # 2. A UCS-2 MO with the short form: the message keeps its text.
 mo "+385990000001" 1234 ucs2 \

@@ -48,6 +48,16 @@ test_get_url(void)
 	TAP_STREQ(mo.smsc, "carrier", "smsc");
 	TAP_STREQ(mo.text, "LIST all", "text, + is a space");
 	tap_ok(mo.coding == 0 && !mo.binary, "coding 0");
+	TAP_STREQ(mo.id, "", "no id= : none");
+	tap_ok(q("from=%2B447700900123&text=hi&id=0f4f3d2a-6a3c-4a31-9b58-"
+	    "1c7de1a5e2f0", err, sizeof(err)) == 0 && strcmp(mo.id,
+	    "0f4f3d2a-6a3c-4a31-9b58-1c7de1a5e2f0") == 0,
+	    "id=%%I: Kannel's message id is kept");
+	memset(err, 0, sizeof(err));
+	tap_ok(q("from=1&text=hi&id=0123456789012345678901234567890123456789"
+	    "0123456789012345678901234", err, sizeof(err)) == -1 &&
+	    strstr(err, "id too long") != NULL, "an id of 64 is too long: %s",
+	    err);
 
 	/* UCS-2: charset=UTF-16BE, coding=2, the raw octets in %b. */
 	tap_ok(q("from=447700900123&to=1234&text=%00S%00E%00N%00D%00+%20%AC"
