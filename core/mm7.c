@@ -20,6 +20,7 @@
  * multipart/related), and the SubmitRsp / fault parser on libxml2.
  */
 
+#include <limits.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -999,15 +1000,57 @@ mm7_first_part(const uint8_t **buf, size_t *len)
 	return -1;
 }
 
-int
-mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
-    char *err, size_t errlen)
+/*
+ * buf as an XML document, hardened: no network, no DTD (stopped before
+ * any entity is declared: billion laughs, external entities), no
+ * entity expansion. NULL with the reason in err, what naming the text.
+ */
+static xmlDocPtr
+mm7_xml_read(const uint8_t *in, size_t len, const char *what, char *err,
+    size_t errlen)
 {
 	xmlParserCtxtPtr	 ctxt;
 	xmlDocPtr		 doc;
 	const xmlError		*e;
+	int			 dtd = 0;
+
+	xmlInitParser();
+	if ((ctxt = xmlNewParserCtxt()) == NULL) {
+		mm7_err(err, errlen, "out of memory");
+		return NULL;
+	}
+	ctxt->_private = &dtd;
+	ctxt->sax->internalSubset = mm7_no_dtd;
+	ctxt->sax->serror = mm7_quiet;
+	/* No XML_PARSE_NOENT (entities stay unexpanded), no network. */
+	doc = xmlCtxtReadMemory(ctxt, (const char *)in, (int)len, NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	if (dtd) {
+		mm7_err(err, errlen, "the %s has a DTD (SOAP 1.1 §3 "
+		    "forbids one)", what);
+		xmlFreeDoc(doc);
+		doc = NULL;
+	} else if (doc == NULL) {
+		e = xmlCtxtGetLastError(ctxt);
+		mm7_err(err, errlen, "not well-formed XML: line %d: %.100s",
+		    e != NULL ? e->line : 0, e != NULL && e->message != NULL ?
+		    e->message : "?");
+		/* libxml2's messages end with a newline. */
+		if (err != NULL && errlen > 0 && strlen(err) > 0 &&
+		    err[strlen(err) - 1] == '\n')
+			err[strlen(err) - 1] = '\0';
+	}
+	xmlFreeParserCtxt(ctxt);
+	return doc;
+}
+
+int
+mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
+    char *err, size_t errlen)
+{
+	xmlDocPtr		 doc;
 	const uint8_t		*in = buf;
-	int			 dtd = 0, rv;
+	int			 rv = -1;
 
 	memset(r, 0, sizeof(*r));
 	if (len == 0) {
@@ -1024,36 +1067,571 @@ mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
 		mm7_err(err, errlen, "a multipart answer without a first part");
 		return -1;
 	}
-	xmlInitParser();
-	if ((ctxt = xmlNewParserCtxt()) == NULL) {
-		mm7_err(err, errlen, "out of memory");
-		return -1;
-	}
-	ctxt->_private = &dtd;
-	ctxt->sax->internalSubset = mm7_no_dtd;
-	ctxt->sax->serror = mm7_quiet;
-	/* No XML_PARSE_NOENT (entities stay unexpanded), no network. */
-	doc = xmlCtxtReadMemory(ctxt, (const char *)in, (int)len, NULL, NULL,
-	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-	if (dtd) {
-		mm7_err(err, errlen, "the answer has a DTD (SOAP 1.1 §3 "
-		    "forbids one)");
-		rv = -1;
-	} else if (doc == NULL) {
-		e = xmlCtxtGetLastError(ctxt);
-		mm7_err(err, errlen, "not well-formed XML: line %d: %.100s",
-		    e != NULL ? e->line : 0, e != NULL && e->message != NULL ?
-		    e->message : "?");
-		/* libxml2's messages end with a newline. */
-		if (err != NULL && errlen > 0 && strlen(err) > 0 &&
-		    err[strlen(err) - 1] == '\n')
-			err[strlen(err) - 1] = '\0';
-		rv = -1;
-	} else
+	if ((doc = mm7_xml_read(in, len, "answer", err, errlen)) != NULL)
 		rv = mm7_rsp_tree(doc, r, err, errlen);
 	xmlFreeDoc(doc);
-	xmlFreeParserCtxt(ctxt);
 	if (rv == -1)
 		memset(r, 0, sizeof(*r));
 	return rv;
+}
+
+/*
+ * DeliveryReportReq (23.140 §8.7.5). mmDeliveryStatusType of the
+ * REL-5/REL-6 schemas: what each MMStatus means for the receipt.
+ */
+static const struct {
+	const char	*name;
+	int		 final;
+	int		 delivered;
+} mm7_mmstatus[] = {
+	{ "Retrieved", 1, 1 },
+	{ "Forwarded", 1, 1 },		/* sent on unfetched: it reached them */
+	{ "Deferred", 0, 0 },		/* the phone may fetch it later */
+	{ "Indeterminate", 1, 0 },	/* the MMSC cannot learn more */
+	{ "Rejected", 1, 0 },
+	{ "Expired", 1, 0 },
+	{ "Unrecognised", 1, 0 },
+	{ "DeliveryConditionNotMet", 1, 0 },	/* REL-6 */
+};
+
+/*
+ * The value of parameter name (a token or a quoted-string, RFC 2045
+ * §5.1) of a Content-Type into buf; -1 when absent, empty, too long or
+ * the parameters are malformed.
+ */
+static int
+mm7_ctype_param(const char *ct, const char *name, char *buf, size_t buflen)
+{
+	const char	*p = ct + strcspn(ct, ";");
+	size_t		 n = strlen(name), nl, k;
+	int		 match;
+
+	while (*p == ';') {
+		for (p++; *p == ' ' || *p == '\t'; p++)
+			;
+		nl = strcspn(p, "=; \t");
+		match = nl == n && strncasecmp(p, name, n) == 0;
+		for (p += nl; *p == ' ' || *p == '\t'; p++)
+			;
+		if (*p++ != '=')
+			return -1;
+		for (; *p == ' ' || *p == '\t'; p++)
+			;
+		k = 0;
+		if (*p == '"') {
+			for (p++; *p != '"'; p++) {
+				if (*p == '\\' && p[1] != '\0')
+					p++;
+				if (*p == '\0' || (match && k + 1 >= buflen))
+					return -1;
+				if (match)
+					buf[k++] = *p;
+			}
+			p++;
+		} else
+			for (; mm7_token_char((unsigned char)*p); p++) {
+				if (match && k + 1 >= buflen)
+					return -1;
+				if (match)
+					buf[k++] = *p;
+			}
+		if (match) {
+			buf[k] = '\0';
+			return k > 0 ? 0 : -1;
+		}
+		for (; *p == ' ' || *p == '\t'; p++)
+			;
+	}
+	return -1;
+}
+
+/* Is the media type of ct (parameters ignored) type, any case? */
+static int
+mm7_ctype_is(const char *ct, const char *type)
+{
+	size_t	n = strlen(type);
+
+	while (*ct == ' ' || *ct == '\t')
+		ct++;
+	return strncasecmp(ct, type, n) == 0 && (ct[n] == '\0' ||
+	    ct[n] == ';' || ct[n] == ' ' || ct[n] == '\t');
+}
+
+static const uint8_t *
+mm7_find(const uint8_t *p, size_t len, const char *needle, size_t n)
+{
+	size_t	i;
+
+	for (i = 0; n <= len && i <= len - n; i++)
+		if (p[i] == (uint8_t)needle[0] && memcmp(p + i, needle, n) == 0)
+			return p + i;
+	return NULL;
+}
+
+/*
+ * The value of header name in the part head [h, end) into buf, folded
+ * lines joined (RFC 5322 §2.2.3), blanks trimmed; -1 when absent or
+ * longer than buf.
+ */
+static int
+mm7_part_header(const uint8_t *h, const uint8_t *end, const char *name,
+    char *buf, size_t buflen)
+{
+	const uint8_t	*eol;
+	size_t		 n = strlen(name), k = 0;
+	int		 in = 0;
+
+	for (; h < end; h = eol + 1) {
+		if ((eol = memchr(h, '\n', (size_t)(end - h))) == NULL)
+			eol = end;
+		if (in && (h[0] == ' ' || h[0] == '\t'))
+			;	/* a continuation of the header we want */
+		else if (in)
+			break;
+		else if ((size_t)(eol - h) > n && strncasecmp((const char *)h,
+		    name, n) == 0 && h[n] == ':') {
+			in = 1;
+			h += n + 1;
+		} else
+			continue;
+		for (; h < eol; h++) {
+			if (*h == '\r')
+				continue;
+			if (k + 1 >= buflen)
+				return -1;
+			buf[k++] = *h == '\t' ? ' ' : (char)*h;
+		}
+	}
+	if (!in)
+		return -1;
+	buf[k] = '\0';
+	while (k > 0 && buf[k - 1] == ' ')
+		buf[--k] = '\0';
+	for (k = 0; buf[k] == ' '; k++)
+		;
+	memmove(buf, buf + k, strlen(buf + k) + 1);
+	return 0;
+}
+
+/* Content-IDs compared without their angle brackets: <a> and a. */
+static int
+mm7_cid_eq(const char *a, const char *b)
+{
+	size_t	al = strlen(a), bl = strlen(b);
+
+	if (al >= 2 && a[0] == '<' && a[al - 1] == '>') {
+		a++;
+		al -= 2;
+	}
+	if (bl >= 2 && b[0] == '<' && b[bl - 1] == '>') {
+		b++;
+		bl -= 2;
+	}
+	return al == bl && memcmp(a, b, al) == 0;
+}
+
+/*
+ * The SOAP part of a multipart/related body (RFC 2387, SOAP with
+ * attachments §3): the part whose Content-ID is start, or the first
+ * one. Delimiters as RFC 2046 §5.1.1 (CRLF, a bare LF taken too).
+ */
+static int
+mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
+    char *err, size_t errlen)
+{
+	char		 bnd[80], dash[84], start[MM7_ID_MAX + 1];
+	char		 hv[MM7_ID_MAX + 1];
+	const uint8_t	*p = *buf, *end = p + *len, *q, *body, *hend;
+	size_t		 dl;
+	int		 nparts = 0, have_start;
+
+	if (mm7_ctype_param(ctype, "boundary", bnd, sizeof(bnd)) == -1 ||
+	    strlen(bnd) > 70) {
+		mm7_err(err, errlen, "multipart/related without a boundary "
+		    "of 1 to 70 characters");
+		return -1;
+	}
+	have_start = mm7_ctype_param(ctype, "start", start,
+	    sizeof(start)) == 0;
+	dl = (size_t)snprintf(dash, sizeof(dash), "--%s", bnd);
+	/* The first delimiter: at the very start or after a preamble. */
+	if (*len >= dl && memcmp(p, dash, dl) == 0)
+		q = p;
+	else {
+		for (q = p; (q = mm7_find(q, (size_t)(end - q), "\n",
+		    1)) != NULL; q++)
+			if ((size_t)(end - q - 1) >= dl &&
+			    memcmp(q + 1, dash, dl) == 0)
+				break;
+		if (q == NULL)
+			goto nodelim;
+		q++;
+	}
+	for (;;) {
+		/* q: at a delimiter line. */
+		q += dl;
+		if (end - q >= 2 && q[0] == '-' && q[1] == '-')
+			break;
+		while (q < end && (*q == ' ' || *q == '\t'))
+			q++;
+		if (q < end && *q == '\r')
+			q++;
+		if (q >= end || *q != '\n')
+			goto nodelim;
+		body = ++q;
+		/* The next delimiter ends this part. */
+		for (;; q++) {
+			if ((q = mm7_find(q, (size_t)(end - q), "\n", 1)) ==
+			    NULL)
+				goto nodelim;
+			if ((size_t)(end - q - 1) >= dl &&
+			    memcmp(q + 1, dash, dl) == 0)
+				break;
+		}
+		if (++nparts > MM7_PARTS_MAX + 2) {
+			mm7_err(err, errlen, "more than %d parts",
+			    MM7_PARTS_MAX + 2);
+			return -1;
+		}
+		/* Its head ends at the first empty line. */
+		if (body < q && (body[0] == '\n' || (body[0] == '\r' &&
+		    body + 1 < q && body[1] == '\n')))
+			hend = body;
+		else if ((hend = mm7_find(body, (size_t)(q + 1 - body),
+		    "\n\r\n", 3)) == NULL && (hend = mm7_find(body,
+		    (size_t)(q + 1 - body), "\n\n", 2)) == NULL) {
+			mm7_err(err, errlen, "multipart part %d has no empty "
+			    "line after its header", nparts);
+			return -1;
+		} else
+			hend++;
+		if (!have_start || (mm7_part_header(body, hend, "Content-ID",
+		    hv, sizeof(hv)) == 0 && mm7_cid_eq(hv, start))) {
+			if (mm7_part_header(body, hend, "Content-Type", hv,
+			    sizeof(hv)) == 0 && !mm7_ctype_is(hv, "text/xml") &&
+			    !mm7_ctype_is(hv, "application/xml")) {
+				mm7_err(err, errlen, "the SOAP part is %.64s, "
+				    "not text/xml", hv);
+				return -1;
+			}
+			if (mm7_part_header(body, hend,
+			    "Content-Transfer-Encoding", hv, sizeof(hv)) == 0 &&
+			    strcasecmp(hv, "7bit") != 0 &&
+			    strcasecmp(hv, "8bit") != 0 &&
+			    strcasecmp(hv, "binary") != 0) {
+				mm7_err(err, errlen, "the SOAP part comes in "
+				    "%.32s, not 7bit, 8bit or binary", hv);
+				return -1;
+			}
+			hend += hend[0] == '\r' ? 2 : 1;
+			*buf = hend;
+			/* The CRLF before the delimiter is the delimiter's. */
+			*len = hend >= q ? 0 : (size_t)(q - hend) -
+			    (q[-1] == '\r');
+			return 0;
+		}
+		q++;
+	}
+	if (have_start)
+		mm7_err(err, errlen, "no part has the start Content-ID %s",
+		    start);
+	else
+		mm7_err(err, errlen, "a multipart body without parts");
+	return -1;
+nodelim:
+	mm7_err(err, errlen, "a multipart body without its delimiters");
+	return -1;
+}
+
+/* Days from 1970-01-01 to y-m-d, proleptic Gregorian. */
+static long long
+mm7_days(long long y, int m, int d)
+{
+	long long	era, yoe, doy;
+
+	y -= m <= 2;
+	era = y / 400;
+	yoe = y - era * 400;
+	doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+	return era * 146097 + yoe * 365 + yoe / 4 - yoe / 100 + doy - 719468;
+}
+
+static int
+mm7_digits(const char *s, int n, int *v)
+{
+	int	i;
+
+	*v = 0;
+	for (i = 0; i < n; i++) {
+		if (s[i] < '0' || s[i] > '9')
+			return -1;
+		*v = *v * 10 + (s[i] - '0');
+	}
+	return 0;
+}
+
+/*
+ * xs:dateTime (XML Schema Part 2 §3.2.7) as Unix time: years 1970 to
+ * 9999, optional fraction (dropped) and zone (none: taken as UTC,
+ * which is what MMSCs mean when they leave it out).
+ */
+static int
+mm7_datetime(const char *s, long *t)
+{
+	static const int	 mdays[] = { 31, 29, 31, 30, 31, 30, 31, 31,
+				    30, 31, 30, 31 };
+	int			 y, mo, d, h, mi, sec, oh = 0, om = 0, sign = 0;
+	long long		 v;
+
+	if (strlen(s) < 19 || mm7_digits(s, 4, &y) == -1 || s[4] != '-' ||
+	    mm7_digits(s + 5, 2, &mo) == -1 || s[7] != '-' ||
+	    mm7_digits(s + 8, 2, &d) == -1 || s[10] != 'T' ||
+	    mm7_digits(s + 11, 2, &h) == -1 || s[13] != ':' ||
+	    mm7_digits(s + 14, 2, &mi) == -1 || s[16] != ':' ||
+	    mm7_digits(s + 17, 2, &sec) == -1)
+		return -1;
+	if (y < 1970 || mo < 1 || mo > 12 || d < 1 || d > mdays[mo - 1] ||
+	    (mo == 2 && d == 29 && (y % 4 != 0 || (y % 100 == 0 &&
+	    y % 400 != 0))) || h > 23 || mi > 59 || sec > 59)
+		return -1;
+	s += 19;
+	if (*s == '.') {
+		if (s[1] < '0' || s[1] > '9')
+			return -1;
+		for (s++; *s >= '0' && *s <= '9'; s++)
+			;
+	}
+	if (*s == 'Z')
+		s++;
+	else if (*s == '+' || *s == '-') {
+		sign = *s == '+' ? 1 : -1;
+		if (mm7_digits(s + 1, 2, &oh) == -1 || s[3] != ':' ||
+		    mm7_digits(s + 4, 2, &om) == -1 || oh > 14 || om > 59 ||
+		    (oh == 14 && om != 0))
+			return -1;
+		s += 6;
+	}
+	if (*s != '\0')
+		return -1;
+	v = mm7_days(y, mo, d) * 86400 + h * 3600 + mi * 60 + sec -
+	    sign * (oh * 3600 + om * 60);
+	if (v < 0 || v > (long long)LONG_MAX)
+		return -1;
+	*t = (long)v;
+	return 0;
+}
+
+/* The address in an addressType element (RFC2822Address, Number, ...). */
+static int
+mm7_address(const xmlNode *n, char *buf, size_t buflen)
+{
+	static const char *const	 kinds[] = { "Number",
+					    "RFC2822Address", "ShortCode" };
+	xmlNode				*a;
+	size_t				 i;
+
+	for (i = 0; i < sizeof(kinds) / sizeof(kinds[0]); i++)
+		if ((a = mm7_child(n, kinds[i], MM7_IN_MM7)) != NULL)
+			return mm7_text(a, buf, buflen, 0) == -1 ||
+			    buf[0] == '\0' ? -1 : 0;
+	return -1;
+}
+
+static int
+mm7_report_tree(const xmlDoc *doc, struct mm7_report *r, char *err,
+    size_t errlen)
+{
+	xmlNode		*root, *header, *body, *req, *n;
+	char		 date[64];
+	const char	*href;
+	size_t		 i;
+
+	root = xmlDocGetRootElement(doc);
+	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV)) {
+		mm7_err(err, errlen, "not a SOAP 1.1 Envelope");
+		return -1;
+	}
+	if ((header = mm7_child(root, "Header", MM7_IN_ENV)) == NULL ||
+	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) == NULL) {
+		mm7_err(err, errlen, "no Header/TransactionID");
+		return -1;
+	}
+	/* Only one the answer can echo (mm7_report_rsp() checks alike). */
+	if (mm7_text(n, r->transaction_id, sizeof(r->transaction_id), 0) ==
+	    -1 || mm7_id_ok("TransactionID", r->transaction_id, 1, NULL, 0) ==
+	    -1) {
+		r->transaction_id[0] = '\0';
+		mm7_err(err, errlen, "TransactionID is empty, over %zu "
+		    "octets or has outer blanks", sizeof(r->transaction_id) -
+		    1);
+		return -1;
+	}
+	if ((body = mm7_child(root, "Body", MM7_IN_ENV)) == NULL ||
+	    (req = mm7_first_element(body)) == NULL) {
+		mm7_err(err, errlen, "no SOAP Body or an empty one");
+		return -1;
+	}
+	if (!mm7_elem_is(req, "DeliveryReportReq", MM7_IN_MM7)) {
+		mm7_err(err, errlen, "the Body holds %.64s, not a "
+		    "DeliveryReportReq", (const char *)req->name);
+		return -1;
+	}
+	/* Echoed in the answer: only a namespace the answer may carry. */
+	href = req->ns != NULL && req->ns->href != NULL ?
+	    (const char *)req->ns->href : "";
+	if (mm7_ns_ok(href))
+		snprintf(r->mm7_ns, sizeof(r->mm7_ns), "%s", href);
+	if ((n = mm7_child(req, "MM7Version", MM7_IN_MM7)) != NULL &&
+	    (mm7_text(n, r->mm7_version, sizeof(r->mm7_version), 0) == -1 ||
+	    !mm7_version_ok(r->mm7_version))) {
+		mm7_err(err, errlen, "MM7Version is not x.y.z");
+		return -1;
+	}
+	if ((n = mm7_child(req, "MessageID", MM7_IN_MM7)) == NULL ||
+	    mm7_text(n, r->message_id, sizeof(r->message_id), 0) == -1 ||
+	    r->message_id[0] == '\0') {
+		mm7_err(err, errlen, "no MessageID, an empty one or one over "
+		    "%zu octets", sizeof(r->message_id) - 1);
+		return -1;
+	}
+	if ((n = mm7_child(req, "Recipient", MM7_IN_MM7)) == NULL ||
+	    mm7_address(n, r->recipient, sizeof(r->recipient)) == -1) {
+		mm7_err(err, errlen, "no Recipient with a Number, "
+		    "RFC2822Address or ShortCode of 1 to %zu octets",
+		    sizeof(r->recipient) - 1);
+		return -1;
+	}
+	/* The schema wants a Sender; the receipt does not need one. */
+	if ((n = mm7_child(req, "Sender", MM7_IN_MM7)) != NULL &&
+	    mm7_address(n, r->sender, sizeof(r->sender)) == -1)
+		r->sender[0] = '\0';
+	if ((n = mm7_child(req, "Date", MM7_IN_MM7)) != NULL &&
+	    (mm7_text(n, date, sizeof(date), 0) == -1 ||
+	    mm7_datetime(date, &r->date) == -1)) {
+		mm7_err(err, errlen, "Date is not an xs:dateTime from 1970");
+		return -1;
+	}
+	if ((n = mm7_child(req, "MMStatus", MM7_IN_MM7)) == NULL ||
+	    mm7_text(n, r->status, sizeof(r->status), 0) == -1) {
+		mm7_err(err, errlen, "no MMStatus");
+		return -1;
+	}
+	for (i = 0; i < sizeof(mm7_mmstatus) / sizeof(mm7_mmstatus[0]); i++)
+		if (strcasecmp(r->status, mm7_mmstatus[i].name) == 0)
+			break;
+	if (i == sizeof(mm7_mmstatus) / sizeof(mm7_mmstatus[0])) {
+		mm7_err(err, errlen, "MMStatus %.32s is not one of 23.140's",
+		    r->status);
+		return -1;
+	}
+	snprintf(r->status, sizeof(r->status), "%s", mm7_mmstatus[i].name);
+	r->final = mm7_mmstatus[i].final;
+	r->delivered = mm7_mmstatus[i].delivered;
+	if ((n = mm7_child(req, "StatusText", MM7_IN_MM7)) != NULL)
+		mm7_text(n, r->status_text, sizeof(r->status_text), 1);
+	return 0;
+}
+
+int
+mm7_report_parse(const void *buf, size_t len, const char *content_type,
+    struct mm7_report *r, char *err, size_t errlen)
+{
+	char		 tid[sizeof(r->transaction_id)], ns[sizeof(r->mm7_ns)];
+	xmlDocPtr	 doc;
+	const uint8_t	*in = buf;
+	int		 rv = -1;
+
+	memset(r, 0, sizeof(*r));
+	if (len == 0) {
+		mm7_err(err, errlen, "empty request");
+		return -1;
+	}
+	if (len > MM7_RSP_MAX) {
+		mm7_err(err, errlen, "the request is over %u octets",
+		    MM7_RSP_MAX);
+		return -1;
+	}
+	/* evhttp gives no header as NULL, some callers as "". */
+	if (content_type != NULL && content_type[strspn(content_type,
+	    " \t")] == '\0')
+		content_type = NULL;
+	if (content_type != NULL && mm7_ctype_is(content_type,
+	    "multipart/related")) {
+		if (mm7_soap_part(&in, &len, content_type, err, errlen) == -1)
+			return -1;
+	} else if (content_type != NULL && !mm7_ctype_is(content_type,
+	    "text/xml") && !mm7_ctype_is(content_type, "application/xml")) {
+		mm7_err(err, errlen, "Content-Type %.64s is not text/xml or "
+		    "multipart/related", content_type);
+		return -1;
+	}
+	if (len == 0) {
+		mm7_err(err, errlen, "an empty SOAP part");
+		return -1;
+	}
+	if ((doc = mm7_xml_read(in, len, "request", err, errlen)) != NULL)
+		rv = mm7_report_tree(doc, r, err, errlen);
+	xmlFreeDoc(doc);
+	if (rv == -1) {
+		memcpy(tid, r->transaction_id, sizeof(tid));
+		memcpy(ns, r->mm7_ns, sizeof(ns));
+		memset(r, 0, sizeof(*r));
+		memcpy(r->transaction_id, tid, sizeof(tid));
+		memcpy(r->mm7_ns, ns, sizeof(ns));
+	}
+	return rv;
+}
+
+int
+mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
+    int status_code, const char *status_text, struct wbuf *out, char *err,
+    size_t errlen)
+{
+	const char	*ns, *text;
+	size_t		 start = out->len;
+
+	ns = mm7_ns != NULL && *mm7_ns != '\0' ? mm7_ns : MM7_NS_DEFAULT;
+	if (!mm7_ns_ok(ns)) {
+		mm7_err(err, errlen, "mm7_ns is not an MM7 schema namespace");
+		return -1;
+	}
+	if (mm7_id_ok("transaction_id", transaction_id, 0, err, errlen) ==
+	    -1)
+		return -1;
+	if (status_code < 1000 || status_code > 4999) {
+		mm7_err(err, errlen, "status_code %d is not 1000 to 4999",
+		    status_code);
+		return -1;
+	}
+	text = status_text != NULL ? status_text :
+	    mm7_status_name(status_code);
+	if (text != NULL && mm7_text_ok("status_text", text, 255, err,
+	    errlen) == -1)
+		return -1;
+
+	wbuf_addstr(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\r\n"
+	    "<env:Envelope xmlns:env=\"" MM7_NS_SOAP_ENV "\">\r\n");
+	if (transaction_id != NULL && *transaction_id != '\0') {
+		wbuf_printf(out, "<env:Header>\r\n<mm7:TransactionID "
+		    "xmlns:mm7=\"%s\" env:mustUnderstand=\"1\">", ns);
+		mm7_xml_escape(out, transaction_id);
+		wbuf_addstr(out, "</mm7:TransactionID>\r\n</env:Header>\r\n");
+	}
+	wbuf_printf(out, "<env:Body>\r\n<DeliveryReportRsp xmlns=\"%s\">\r\n",
+	    ns);
+	/* The version's major must be the schema's release (REL-5: 5.x). */
+	mm7_element(out, "MM7Version", strstr(ns, "/REL-5-") != NULL ?
+	    MM7_VERSION_DEFAULT : "6.8.0");
+	wbuf_printf(out, "<Status>\r\n<StatusCode>%d</StatusCode>\r\n",
+	    status_code);
+	if (text != NULL && *text != '\0')
+		mm7_element(out, "StatusText", text);
+	wbuf_addstr(out, "</Status>\r\n</DeliveryReportRsp>\r\n</env:Body>\r\n"
+	    "</env:Envelope>\r\n");
+	if (wbuf_failed(out)) {
+		out->len = start;
+		mm7_err(err, errlen, "out of memory");
+		return -1;
+	}
+	return 0;
 }

@@ -161,4 +161,85 @@ enum mm7_class	mm7_status_class(int code);
 /* The status text 23.140 gives a code ("Validation error"), or NULL. */
 const char	*mm7_status_name(int code);
 
+/*
+ * MM7 DeliveryReportReq (23.140 §8.7.5): the MMSC tells the VASP what
+ * became of a message it submitted with DeliveryReport true. Strings
+ * are trimmed UTF-8 with control characters made spaces.
+ */
+struct mm7_report {
+	char	transaction_id[128];	/* SOAP Header TransactionID */
+	char	message_id[128];	/* MessageID of the SubmitRsp it
+					 * reports on */
+	char	recipient[128];		/* Recipient/Number (or
+					 * RFC2822Address/ShortCode), as
+					 * given */
+	char	sender[128];		/* Sender/...; "" when absent */
+	/*
+	 * MMStatus in the schema's spelling (mmDeliveryStatusType, read
+	 * without regard to case): Retrieved, Rejected, Expired, Deferred,
+	 * Indeterminate, Forwarded, Unrecognised, DeliveryConditionNotMet.
+	 */
+	char	status[32];
+	char	status_text[256];	/* StatusText if any */
+	long	date;			/* Date (xs:dateTime) as Unix time,
+					 * 0 when absent */
+	/*
+	 * final: no later report will follow. Everything but Deferred
+	 * (the phone put off the download and may still fetch it).
+	 * Indeterminate is final: the MMSC says it cannot learn more
+	 * (the phone sends no reports, or the message left its network).
+	 */
+	int	final;
+	/*
+	 * delivered: the recipient has the message. Retrieved, and
+	 * Forwarded (the recipient sent it on without fetching it: it
+	 * reached them and they acted on it; nothing to retry).
+	 */
+	int	delivered;
+	/* Added to the first API: what mm7_report_rsp() should echo. */
+	char	mm7_ns[256];		/* the request's MM7 namespace, "" if
+					 * it used none */
+	char	mm7_version[16];	/* its MM7Version */
+};
+
+/*
+ * Parse a DeliveryReportReq (23.140 §8.7.5, the REL-5/REL-6 schemas):
+ * the HTTP body (at most MM7_RSP_MAX octets) with the value of its
+ * Content-Type header: text/xml (application/xml, and NULL or "" for
+ * no header, are taken alike), or multipart/related whose start part
+ * (the first part when there is no start parameter) is the SOAP
+ * envelope as text/xml in 7bit, 8bit or binary. The Header must hold
+ * a TransactionID, the Body a DeliveryReportReq with a MessageID, a
+ * Recipient address and a known MMStatus; a Date, when there, must
+ * be an xs:dateTime (YYYY-MM-DDThh:mm:ss[.s][Z|+hh:mm]; no zone is
+ * taken as UTC).
+ * MM7 elements may be in any MM7_NS_PREFIX namespace or in none.
+ * libxml2 with no network, no DTD and no entity expansion, as
+ * mm7_submit_rsp_parse(). -1 with the reason in err on anything
+ * malformed or not a DeliveryReportReq; r is then zeroed but for
+ * transaction_id and mm7_ns, kept when they could be read, so that the
+ * 4004 answer can carry them.
+ */
+int	mm7_report_parse(const void *buf, size_t len,
+	    const char *content_type, struct mm7_report *r, char *err,
+	    size_t errlen);
+
+/*
+ * Append the answer to a DeliveryReportReq to out: a SOAP 1.1 envelope
+ * (text/xml; charset="utf-8", HTTP 200) with Header/TransactionID
+ * (mustUnderstand="1"; no Header when transaction_id is NULL or "",
+ * the request had none we could read) and Body/DeliveryReportRsp with
+ * MM7Version (5.3.0 for a REL-5 namespace, 6.8.0 for REL-6 and later)
+ * and Status/StatusCode status_code (1000 to 4999) with StatusText:
+ * status_text, or mm7_status_name(), or none. mm7_ns NULL or "":
+ * MM7_NS_DEFAULT. A refusal stays a DeliveryReportRsp with its code
+ * (4004 Validation error), not a SOAP Fault: the MMSC only needs to
+ * know the report was not taken. -1 with the reason in err, out as it
+ * was: a transaction id or text XML cannot carry, a bad namespace or
+ * code, out of memory.
+ */
+int	mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
+	    int status_code, const char *status_text, struct wbuf *out,
+	    char *err, size_t errlen);
+
 #endif

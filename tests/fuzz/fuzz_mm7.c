@@ -18,7 +18,9 @@
  * Fuzz target: core/mm7.c's SubmitRsp parser on any octets (what an
  * MMSC answers), and the SubmitReq encoder on strings cut from them:
  * whatever it accepts must give a well-formed SOAP envelope and a MIME
- * body whose inner boundary occurs exactly once per part plus one.
+ * body whose inner boundary occurs exactly once per part plus one. The
+ * DeliveryReportReq parser reads the same octets as text/xml and as
+ * multipart/related; each report it takes must be answerable.
  */
 
 #include <stdint.h>
@@ -32,6 +34,58 @@
 #include "wbuf.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+
+static void
+check_str(const char *s, size_t size, int empty_ok)
+{
+	size_t	i;
+
+	if (memchr(s, 0, size) == NULL || (!empty_ok && s[0] == '\0'))
+		abort();
+	for (i = 0; s[i]; i++)
+		if ((unsigned char)s[i] < 0x20 || s[i] == 0x7f)
+			abort();
+}
+
+/* A report taken: its fields hold, and the answer to it is XML. */
+static void
+check_report(const void *data, size_t size, const char *ctype)
+{
+	struct mm7_report	 r;
+	struct wbuf		 out;
+	char			 err[256];
+	xmlDocPtr		 doc;
+
+	if (mm7_report_parse(data, size, ctype, &r, err, sizeof(err)) == -1) {
+		if (r.message_id[0] != '\0' || r.recipient[0] != '\0' ||
+		    r.status[0] != '\0' || r.date != 0 || r.final ||
+		    r.delivered || err[0] == '\0')
+			abort();
+		check_str(r.transaction_id, sizeof(r.transaction_id), 1);
+		return;
+	}
+	check_str(r.transaction_id, sizeof(r.transaction_id), 0);
+	check_str(r.message_id, sizeof(r.message_id), 0);
+	check_str(r.recipient, sizeof(r.recipient), 0);
+	check_str(r.sender, sizeof(r.sender), 1);
+	check_str(r.status, sizeof(r.status), 0);
+	check_str(r.status_text, sizeof(r.status_text), 1);
+	check_str(r.mm7_ns, sizeof(r.mm7_ns), 1);
+	check_str(r.mm7_version, sizeof(r.mm7_version), 1);
+	if (r.date < 0 || (r.delivered && !r.final) ||
+	    (!r.final && strcmp(r.status, "Deferred") != 0))
+		abort();
+	wbuf_init(&out);
+	if (mm7_report_rsp(r.transaction_id, r.mm7_ns, 1000, NULL, &out, err,
+	    sizeof(err)) == -1)
+		abort();
+	doc = xmlReadMemory((const char *)out.data, (int)out.len, NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	if (doc == NULL)
+		abort();
+	xmlFreeDoc(doc);
+	wbuf_free(&out);
+}
 
 static void
 check_rsp(const struct mm7_submit_rsp *r)
@@ -169,6 +223,11 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		check_rsp(&r);
 	else if (r.status_code != 0 || r.message_id[0] != '\0')
 		abort();
+
+	check_report(data, size, "text/xml");
+	check_report(data, size, "multipart/related; boundary=\"=_b\"; "
+	    "type=\"text/xml\"; start=\"<s>\"");
+	check_report(data, size, "multipart/related; boundary=b");
 
 	/* Two NUL-separated strings, then the text part. */
 	for (k = 0; k < 2; k++) {

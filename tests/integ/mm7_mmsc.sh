@@ -4,7 +4,8 @@
 # tests/integ/mmsc.py, a test MMSC that checks the SOAP envelope and the
 # MIME structure strictly and decodes the media; its answers are read
 # back with mm7_submit_rsp_parse(). Broken requests show that the MMSC
-# refuses what is wrong; --status and --down show the failure classes.
+# refuses what is wrong; --status and --down show the failure classes;
+# --report-url has it post DeliveryReportReqs (mm7_report_parse/_rsp).
 . "$top_srcdir/tests/integ/lib.sh"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-mm7.XXXXXX") || exit 1
@@ -198,7 +199,108 @@ done
 is "$code $(rsp "$tmp/up-none")" "none 200 status=1000 class=ok *" \
     "after SIGUSR1 the MMSC is up again and accepts it"
 
-for f in main busy down; do
+# Delivery reports: with --report-url the MMSC posts a DeliveryReportReq
+# for each message it took to a small VASP, which reads it with
+# mm7_report_parse() and answers with mm7_report_rsp() (mm7_sample
+# parse-report and report-rsp), as the gateway's POST /mm7 does. Its
+# paths: /mm7 answers right, /bad-tid with another TransactionID,
+# /reject with 4004; each request is kept as N.body, N.ctype, N.action.
+mkdir "$tmp/dr"
+"$py" - "$tmp/dr" "$sample" 2>"$tmp/vasp.err" <<'PY' &
+import os, subprocess, sys
+from http.server import BaseHTTPRequestHandler, HTTPServer
+d, sample = sys.argv[1:3]
+seen = [0]
+
+
+class H(BaseHTTPRequestHandler):
+    def log_message(self, *a):
+        pass
+
+    def do_POST(self):
+        body = self.rfile.read(int(self.headers.get("Content-Length", 0)))
+        seen[0] += 1
+        k = "%s/%d" % (d, seen[0])
+        ctype = self.headers.get("Content-Type", "")
+        open(k + ".body", "wb").write(body)
+        open(k + ".ctype", "w").write(ctype)
+        open(k + ".action", "w").write(self.headers.get("SOAPAction", "-"))
+        p = subprocess.run([sample, "parse-report", ctype], input=body,
+                           capture_output=True)
+        kv = dict(x.split("=", 1) for x in p.stdout.decode().splitlines()
+                  if "=" in x)
+        tid, ns = kv.get("transaction_id", ""), kv.get("mm7_ns", "")
+        code = "1000" if p.returncode == 0 and self.path != "/reject" \
+            else "4004"
+        if self.path == "/bad-tid":
+            tid = "not-" + tid
+        rsp = subprocess.run([sample, "report-rsp", tid, code] +
+                             ([ns] if ns else []), capture_output=True,
+                             check=True).stdout
+        self.send_response(200)
+        self.send_header("Content-Type", 'text/xml; charset="utf-8"')
+        self.send_header("Content-Length", str(len(rsp)))
+        self.end_headers()
+        self.wfile.write(rsp)
+
+
+srv = HTTPServer(("127.0.0.1", 0), H)
+with open(d + "/port.tmp", "w") as f:
+    f.write("%d\n" % srv.server_address[1])
+os.rename(d + "/port.tmp", d + "/port")
+srv.serve_forever()
+PY
+pids="$pids $!"
+wait_log "$tmp/dr/port" "[0-9]" 10
+ok $? "a VASP for delivery reports listens on $(cat "$tmp/dr/port")"
+vasp=http://127.0.0.1:$(cat "$tmp/dr/port")
+mmsc rep --report-url "$vasp/mm7"
+mmsc rep2 --report-url "$vasp/bad-tid" --report-status Deferred
+mmsc rep3 --report-url "$vasp/reject" --report-status Expired
+
+# report NAME N: post the GIF to MMSC NAME, wait for its report (the
+# VASP's request N), and print the MMSC's check line and the report as
+# mm7_report_parse() reads it.
+report() {
+	mmsc_port "$1" || return 1
+	post "$port" "$tmp/gif" "$tmp/$1-sub" none >/dev/null
+	wait_log "$tmp/$1.log" '"report-answered"' 10
+	grep '"report-answered"' "$tmp/$1.log" | tr '\n' ' '
+	echo "|$(cat "$tmp/dr/$2.ctype")|$(cat "$tmp/dr/$2.action")"
+	"$sample" parse-report "$(cat "$tmp/dr/$2.ctype")" \
+	    <"$tmp/dr/$2.body" | tr '\n' ' '
+}
+ns5="http://www.3gpp.org/ftp/Specs/archive/23_series/23.140/schema/\
+REL-5-MM7-1-0"
+now=$(date +%s)
+out=$(report rep 1)
+is "$(echo "$out" | head -1)" "*\"detail\": \"DeliveryReportRsp 1000 for \
+mmsc-dr-1 (mmsc-1 Retrieved)\"*\"ok\": true*|text/xml; charset=\"utf-8\"|\"\"" \
+    "--report-url: the MMSC posts a DeliveryReportReq (text/xml, \
+SOAPAction \"\") and takes our DeliveryReportRsp 1000"
+r=$(echo "$out" | tail -1)
+is "$r" "transaction_id=mmsc-dr-1 message_id=mmsc-1 \
+recipient=447700900999 sender=84444 status=Retrieved final=1 delivered=1 \
+date=* text=as asked by --report-status mm7_ns=$ns5 mm7_version=5.3.0 " \
+    "mm7_report_parse reads the MMSC's report: for mmsc-1 and the \
+SubmitReq's recipient, Retrieved, final and delivered"
+d=${r#*date=}
+d=${d%% *}
+[ "$d" -ge $((now - 60)) ] && [ "$d" -le $((now + 60)) ]
+ok $? "its Date is now, in UTC ($d, now $now)"
+
+out=$(report rep2 2)
+is "$out" "*\"detail\": \"TransactionID *not-mmsc-dr-1*, not *mmsc-dr-1*\"*\
+\"ok\": false*status=Deferred final=0 delivered=0 *" \
+    "--report-status Deferred: not final; an answer with another \
+TransactionID is caught"
+out=$(report rep3 3)
+is "$out" "*\"detail\": \"StatusCode *4004* (Validation error)\"*\
+\"ok\": false*status=Expired final=1 delivered=0 *" \
+    "--report-status Expired: final, not delivered; an answer of 4004 is \
+caught"
+
+for f in main busy down rep rep2 rep3 vasp; do
 	if [ -s "$tmp/$f.err" ]; then
 		diag "mmsc $f stderr:" "$(cat "$tmp/$f.err")"
 	fi

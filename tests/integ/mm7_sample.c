@@ -20,6 +20,9 @@
  * 3GP (core/video_enc.c) of the synthetic face as DIR/body and its
  * Content-Type as DIR/ctype; "rsp FILE" reads an MMSC's answer with
  * mm7_submit_rsp_parse() and prints what it found, one key=value each.
+ * "parse-report CTYPE" reads a DeliveryReportReq from stdin with
+ * mm7_report_parse() and prints it alike; "report-rsp TID [CODE [NS]]"
+ * writes the DeliveryReportRsp of mm7_report_rsp() to stdout.
  */
 
 #include <stdio.h>
@@ -209,6 +212,51 @@ rsp(const char *path)
 	return 0;
 }
 
+static int
+parse_report(const char *ctype)
+{
+	struct mm7_report	 r;
+	struct wbuf		 in;
+	char			 err[256], buf[4096];
+	size_t			 n;
+	int			 rv = 0;
+
+	wbuf_init(&in);
+	while ((n = fread(buf, 1, sizeof(buf), stdin)) > 0)
+		wbuf_add(&in, buf, n);
+	if (mm7_report_parse(in.data, in.len, ctype, &r, err,
+	    sizeof(err)) == -1) {
+		printf("error=%s\ntransaction_id=%s\nmm7_ns=%s\n", err,
+		    r.transaction_id, r.mm7_ns);
+		rv = 1;
+	} else
+		printf("transaction_id=%s\nmessage_id=%s\nrecipient=%s\n"
+		    "sender=%s\nstatus=%s\nfinal=%d\ndelivered=%d\ndate=%ld\n"
+		    "text=%s\nmm7_ns=%s\nmm7_version=%s\n", r.transaction_id,
+		    r.message_id, r.recipient, r.sender, r.status, r.final,
+		    r.delivered, r.date, r.status_text, r.mm7_ns,
+		    r.mm7_version);
+	wbuf_free(&in);
+	return rv;
+}
+
+static int
+report_rsp(const char *tid, const char *code, const char *ns)
+{
+	struct wbuf	 out;
+	char		 err[256];
+
+	wbuf_init(&out);
+	if (mm7_report_rsp(tid, ns, code != NULL ? atoi(code) : 1000, NULL,
+	    &out, err, sizeof(err)) == -1) {
+		fprintf(stderr, "mm7_report_rsp: %s\n", err);
+		return 1;
+	}
+	fwrite(out.data, 1, out.len, stdout);
+	wbuf_free(&out);
+	return fflush(stdout) == 0 ? 0 : 1;
+}
+
 int
 main(int argc, char *argv[])
 {
@@ -218,7 +266,14 @@ main(int argc, char *argv[])
 		return req(strcmp(argv[2], "3gp") == 0, argv[3]);
 	if (argc == 3 && strcmp(argv[1], "rsp") == 0)
 		return rsp(argv[2]);
+	if (argc == 3 && strcmp(argv[1], "parse-report") == 0)
+		return parse_report(argv[2]);
+	if (argc >= 3 && argc <= 5 && strcmp(argv[1], "report-rsp") == 0)
+		return report_rsp(argv[2], argc > 3 ? argv[3] : NULL,
+		    argc > 4 ? argv[4] : NULL);
 	fprintf(stderr, "usage: mm7_sample req gif|3gp DIR\n"
-	    "       mm7_sample rsp FILE\n");
+	    "       mm7_sample rsp FILE\n"
+	    "       mm7_sample parse-report CTYPE <BODY\n"
+	    "       mm7_sample report-rsp TID [CODE [NS]]\n");
 	return 2;
 }

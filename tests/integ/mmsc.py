@@ -24,7 +24,15 @@ name it. --status N answers N after the checks pass (a SubmitRsp below
 2000, else a Fault); --down answers every POST with HTTP 503 and a Fault
 carrying 4006, and SIGUSR1 toggles that at run time.
 
+--report-url URL: about 0.2 s after accepting a SubmitReq, POST a
+DeliveryReportReq (23.140 §8.7.5; SOAP 1.1 text/xml, SOAPAction "") for
+its MessageID and recipient to URL, with MMStatus --report-status
+(Retrieved), and log {"check": "report-answered", ...}: ok when the
+answer is HTTP 200 and a DeliveryReportRsp with StatusCode 1000 and the
+same TransactionID (mustUnderstand="1").
+
 Usage: mmsc.py --port N [--port-file F] --log FILE [--status N] [--down]
+       [--report-url URL [--report-status S]]
 (--port 0 takes any free port and writes it to F once listening.)
 """
 
@@ -39,7 +47,10 @@ import signal
 import struct
 import sys
 import threading
+import time
+import urllib.error
 import urllib.parse
+import urllib.request
 import xml.etree.ElementTree as ET
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
@@ -66,7 +77,7 @@ class Problem(Exception):
 class State:
     def __init__(self, args):
         self.args, self.down = args, args.down
-        self.lock, self.count = threading.Lock(), 0
+        self.lock, self.count, self.reports = threading.Lock(), 0, 0
 
     def log(self, rec):
         with self.lock:
@@ -392,7 +403,8 @@ def check_request(headers, body, ck):
             except (LookupError, UnicodeDecodeError) as e:
                 ok, detail = False, str(e)
             ck("text-decodes", ok, detail)
-    return text_of(tid), ns
+    sender = text_of(addr[0]) if addr is not None and len(addr) else ""
+    return text_of(tid), ns, version, number, sender
 
 
 def envelope(ns, tid, body):
@@ -456,7 +468,8 @@ class Handler(BaseHTTPRequestHandler):
             self.answer(503, fault(ns, None, 4006, "the MMSC is down"))
             return
         try:
-            tid, ns = check_request(self.headers, body, Checks(st))
+            tid, ns, version, number, sender = check_request(
+                self.headers, body, Checks(st))
         except Problem as p:
             st.log({"verdict": "refused", "problem": p.check,
                     "detail": p.detail})
@@ -478,11 +491,88 @@ class Handler(BaseHTTPRequestHandler):
             return
         st.log({"verdict": "accepted", "message_id": mid, "status": code,
                 "transaction_id": tid})
+        if st.args.report_url:
+            threading.Thread(target=send_report, daemon=True, args=(
+                st, ns, version, mid, number, sender)).start()
         self.answer(200, envelope(ns, tid, (
             '<SubmitRsp xmlns="%s"><MM7Version>5.3.0</MM7Version><Status>'
             '<StatusCode>%d</StatusCode><StatusText>%s</StatusText>'
             '</Status><MessageID>%s</MessageID></SubmitRsp>'
             % (ns, code, NAMES.get(code, "Success"), mid))))
+
+
+def report_req(ns, version, tid, mid, number, sender, status):
+    """A DeliveryReportReq in the schema's order (REL-5/REL-6)."""
+    when = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+    snd = ("<Sender><ShortCode>%s</ShortCode></Sender>" % escape(sender)
+           if sender else "")
+    return envelope(ns, tid, (
+        '<DeliveryReportReq xmlns="%s"><MM7Version>%s</MM7Version>'
+        '<MMSRelayServerID>lm-test-mmsc</MMSRelayServerID>'
+        '<MessageID>%s</MessageID><Recipient><Number>%s</Number>'
+        '</Recipient>%s<Date>%s</Date><MMStatus>%s</MMStatus>'
+        '<StatusText>as asked by --report-status</StatusText>'
+        '</DeliveryReportReq>'
+        % (ns, escape(version), escape(mid), escape(number), snd, when,
+           escape(status))))
+
+
+def check_report_rsp(code, data, tid):
+    """'' when data is a DeliveryReportRsp 1000 for tid, else why not."""
+    if code != 200:
+        return "HTTP %d" % code
+    if b"<!DOCTYPE" in data:
+        return "a DTD in the answer"
+    try:
+        env = ET.fromstring(data)
+    except ET.ParseError as e:
+        return "not XML: %s" % e
+    if env.tag != "{%s}Envelope" % ENV:
+        return "root %s" % env.tag
+    got = [el for el in env.iterfind("{%s}Header/*" % ENV)
+           if el.tag.endswith("}TransactionID") and
+           MM7_NS.match(el.tag[1:el.tag.index("}")])]
+    if len(got) != 1 or text_of(got[0]) != tid:
+        return "TransactionID %r, not %r" % (
+            [text_of(g) for g in got], tid)
+    if got[0].get("{%s}mustUnderstand" % ENV) != "1":
+        return "TransactionID without mustUnderstand=\"1\""
+    body = env.find("{%s}Body" % ENV)
+    rsp = list(body)[0] if body is not None and len(body) else None
+    if rsp is None or not rsp.tag.endswith("}DeliveryReportRsp"):
+        return "Body holds %s" % (rsp.tag if rsp is not None else "nothing")
+    q = rsp.tag[:rsp.tag.index("}") + 1]
+    sc = text_of(rsp.find(q + "Status/" + q + "StatusCode"))
+    if sc != "1000":
+        return "StatusCode %r (%s)" % (sc, text_of(
+            rsp.find(q + "Status/" + q + "StatusText")))
+    version = text_of(rsp.find(q + "MM7Version"))
+    if not re.fullmatch(r"\d+\.\d+\.\d+", version):
+        return "MM7Version %r" % version
+    return ""
+
+
+def send_report(st, ns, version, mid, number, sender):
+    time.sleep(0.2)
+    with st.lock:
+        st.reports += 1
+        tid = "mmsc-dr-%d" % st.reports
+    body = report_req(ns, version, tid, mid, number, sender,
+                      st.args.report_status)
+    req = urllib.request.Request(st.args.report_url, data=body, headers={
+        "Content-Type": 'text/xml; charset="utf-8"', "SOAPAction": '""'})
+    try:
+        r = urllib.request.urlopen(req, timeout=5)
+        code, data = r.status, r.read()
+    except urllib.error.HTTPError as e:
+        code, data = e.code, e.read()
+    except OSError as e:
+        code, data = 0, str(e).encode()
+    why = check_report_rsp(code, data, tid) if code else data.decode()
+    st.log({"check": "report-answered", "ok": not why, "detail": why or
+            "DeliveryReportRsp 1000 for %s (%s %s)" % (
+                tid, mid, st.args.report_status),
+            "message_id": mid, "transaction_id": tid})
 
 
 def main():
@@ -494,6 +584,8 @@ def main():
     ap.add_argument("--status", type=int, default=1000)
     ap.add_argument("--down", action="store_true")
     ap.add_argument("--ns", default=MM7_PREFIX + "REL-5-MM7-1-0")
+    ap.add_argument("--report-url")
+    ap.add_argument("--report-status", default="Retrieved")
     args = ap.parse_args()
     srv = ThreadingHTTPServer(("127.0.0.1", args.port), Handler)
     srv.daemon_threads = True

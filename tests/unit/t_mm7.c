@@ -823,6 +823,352 @@ t_class(void)
 	tap_ok(mm7_status_name(1234) == NULL, "no name for 1234");
 }
 
+/* DeliveryReportReq (23.140 §8.7.5) as an MMSC sends it, with holes. */
+#define DR_HEAD \
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\r\n<env:Envelope " \
+    "xmlns:env=\"" MM7_NS_SOAP_ENV "\"><env:Header><mm7:TransactionID " \
+    "xmlns:mm7=\"" MM7_NS_PREFIX "REL-6-MM7-1-4\" env:mustUnderstand=\"1\">" \
+    " dr-77 </mm7:TransactionID></env:Header><env:Body>"
+#define DR_OPEN \
+    "<DeliveryReportReq xmlns=\"" MM7_NS_PREFIX "REL-6-MM7-1-4\">" \
+    "<MM7Version>6.8.0</MM7Version><MMSRelayServerID>mmsc.example" \
+    "</MMSRelayServerID>"
+#define DR_TAIL	"</DeliveryReportReq></env:Body></env:Envelope>"
+
+/* A report with MessageID m-1 and the MMStatus and Date given. */
+static const char *
+dr(const char *status, const char *date, const char *stext)
+{
+	static char	buf[2048];
+
+	snprintf(buf, sizeof(buf), DR_HEAD DR_OPEN "<MessageID>m-1"
+	    "</MessageID><Recipient><Number>447700900999</Number></Recipient>"
+	    "<Sender><ShortCode>84444</ShortCode></Sender>%s%s%s"
+	    "<MMStatus>%s</MMStatus>%s%s%s" DR_TAIL,
+	    date ? "<Date>" : "", date ? date : "", date ? "</Date>" : "",
+	    status, stext ? "<StatusText>" : "", stext ? stext : "",
+	    stext ? "</StatusText>" : "");
+	return buf;
+}
+
+static int
+report(const char *body, const char *ctype, struct mm7_report *r,
+    char *err, size_t errlen)
+{
+	err[0] = '\0';
+	return mm7_report_parse(body, strlen(body), ctype, r, err, errlen);
+}
+
+static void
+t_report(void)
+{
+	static const struct {
+		const char	*in, *want;
+		int		 final, delivered;
+	} st[] = {
+		{ "Retrieved", "Retrieved", 1, 1 },
+		{ "Forwarded", "Forwarded", 1, 1 },
+		{ "Deferred", "Deferred", 0, 0 },
+		{ "Indeterminate", "Indeterminate", 1, 0 },
+		{ "Rejected", "Rejected", 1, 0 },
+		{ "Expired", "Expired", 1, 0 },
+		{ "Unrecognised", "Unrecognised", 1, 0 },
+		{ "DeliveryConditionNotMet", "DeliveryConditionNotMet", 1, 0 },
+		{ " retrieved\n", "Retrieved", 1, 1 },
+	};
+	struct mm7_report	 r;
+	char			 err[256], body[4096];
+	static char		 huge[MM7_RSP_MAX + 2];
+	size_t			 i;
+
+	for (i = 0; i < sizeof(st) / sizeof(st[0]); i++) {
+		memset(&r, 0xaa, sizeof(r));
+		tap_ok(report(dr(st[i].in, NULL, NULL), "text/xml", &r, err,
+		    sizeof(err)) == 0 && strcmp(r.status, st[i].want) == 0 &&
+		    r.final == st[i].final && r.delivered == st[i].delivered &&
+		    r.date == 0 && r.status_text[0] == '\0',
+		    "report %s: final %d, delivered %d (%s)", st[i].want,
+		    st[i].final, st[i].delivered, err);
+	}
+	tap_ok(report(dr("Retrieved", "2026-03-01T12:34:56Z", "Retrieved by "
+	    "the phone"), "text/xml; charset=\"utf-8\"", &r, err,
+	    sizeof(err)) == 0 && strcmp(r.transaction_id, "dr-77") == 0 &&
+	    strcmp(r.message_id, "m-1") == 0 &&
+	    strcmp(r.recipient, "447700900999") == 0 &&
+	    strcmp(r.sender, "84444") == 0 && r.date == 1772368496L &&
+	    strcmp(r.status_text, "Retrieved by the phone") == 0 &&
+	    strcmp(r.mm7_ns, MM7_NS_PREFIX "REL-6-MM7-1-4") == 0 &&
+	    strcmp(r.mm7_version, "6.8.0") == 0, "every field of a report, "
+	    "trimmed; Date in UTC (%s)", err);
+	tap_ok(report(dr("Expired", "2024-02-29T23:59:59.250+01:30", NULL),
+	    NULL, &r, err, sizeof(err)) == 0 && r.date == 1709245799L,
+	    "Date with a fraction and a +01:30 zone; no Content-Type is "
+	    "XML");
+	tap_ok(report(dr("Expired", NULL, NULL), " ", &r, err, sizeof(err)) ==
+	    0 && strcmp(r.status, "Expired") == 0, "an empty Content-Type "
+	    "is none: XML (%s)", err);
+	tap_ok(report(dr("Expired", "2000-01-01T00:00:00-05:00", NULL),
+	    "application/xml", &r, err, sizeof(err)) == 0 &&
+	    r.date == 946702800L, "Date -05:00");
+	tap_ok(report(dr("Rejected", "2026-03-01T12:34:56", NULL), "text/xml",
+	    &r, err, sizeof(err)) == 0 && r.date == 1772368496L,
+	    "Date without a zone taken as UTC");
+	tap_ok(report(DR_HEAD "<mm7:DeliveryReportReq xmlns:mm7=\""
+	    MM7_NS_DEFAULT "\"><mm7:MM7Version>5.3.0</mm7:MM7Version>"
+	    "<mm7:MessageID>m-2</mm7:MessageID><mm7:Recipient>"
+	    "<mm7:RFC2822Address>alice@example.org</mm7:RFC2822Address>"
+	    "</mm7:Recipient><mm7:MMStatus>Retrieved</mm7:MMStatus>"
+	    "</mm7:DeliveryReportReq>" "</env:Body></env:Envelope>",
+	    "text/xml", &r, err, sizeof(err)) == 0 &&
+	    strcmp(r.recipient, "alice@example.org") == 0 &&
+	    r.sender[0] == '\0' && strcmp(r.mm7_ns, MM7_NS_DEFAULT) == 0,
+	    "prefixed REL-5 report, RFC2822Address, no Sender (%s)", err);
+	tap_ok(report(ENV_OPEN "<DeliveryReportReq><MessageID>m-3</MessageID>"
+	    "<Recipient><ShortCode>123</ShortCode></Recipient><MMStatus>"
+	    "Deferred</MMStatus></DeliveryReportReq>" ENV_CLOSE, "text/xml",
+	    &r, err, sizeof(err)) == -1 && strcmp(err, "no Header/"
+	    "TransactionID") == 0, "no TransactionID is refused (%s)", err);
+
+	/* SOAP with attachments: the start part, wherever it is. */
+	snprintf(body, sizeof(body), "preamble\r\n--b=1\r\nContent-Type: "
+	    "text/plain\r\nContent-ID: <other>\r\n\r\nnot this\r\n"
+	    "--b=1\r\nContent-Type: text/xml;\r\n charset=utf-8\r\n"
+	    "Content-ID:\r\n <dr-soap>\r\nContent-Transfer-Encoding: 8bit"
+	    "\r\n\r\n%s\r\n--b=1--\r\nepilogue", dr("Retrieved", NULL, NULL));
+	tap_ok(report(body, "multipart/related; type=\"text/xml\"; "
+	    "boundary=\"b=1\"; start=\"<dr-soap>\"", &r, err,
+	    sizeof(err)) == 0 && strcmp(r.message_id, "m-1") == 0 &&
+	    r.delivered, "multipart/related: the start part, second, "
+	    "folded headers (%s)", err);
+	snprintf(body, sizeof(body), "--xyz\nContent-Type: text/xml\n\n%s\n"
+	    "--xyz\nContent-Type: image/gif\n\nGIF\n--xyz--\n",
+	    dr("Deferred", NULL, NULL));
+	tap_ok(report(body, "Multipart/Related; boundary=xyz", &r, err,
+	    sizeof(err)) == 0 && strcmp(r.status, "Deferred") == 0 &&
+	    !r.final, "multipart without start: the first part; bare LF "
+	    "(%s)", err);
+
+	{
+		static const struct {
+			const char	*what, *ctype, *body, *want;
+		} bad[] = {
+			{ "empty", "text/xml", "", "empty request" },
+			{ "not XML", "text/xml", "hello",
+			    "not well-formed XML: line 1: Start tag expected, "
+			    "'<' not found" },
+			{ "billion laughs", "text/xml", "<!DOCTYPE e:Envelope "
+			    "[<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;"
+			    "&a;&a;&a;\">]>" ENV_OPEN "<DeliveryReportReq>&b;"
+			    "</DeliveryReportReq>" ENV_CLOSE,
+			    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
+			{ "external entity", "text/xml", "<!DOCTYPE x SYSTEM "
+			    "\"file:///etc/passwd\"><x/>",
+			    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
+			{ "undefined entity", "text/xml", DR_HEAD DR_OPEN
+			    "&xxe;" DR_TAIL, "not well-formed XML: line 2: "
+			    "Entity 'xxe' not defined" },
+			{ "SOAP 1.2 type", "application/soap+xml",
+			    "<x/>", "Content-Type application/soap+xml is not "
+			    "text/xml or multipart/related" },
+			{ "a SubmitRsp", "text/xml", DR_HEAD "<SubmitRsp/>"
+			    "</env:Body></env:Envelope>", "the Body holds "
+			    "SubmitRsp, not a DeliveryReportReq" },
+			{ "a ReadReplyReq", "text/xml", DR_HEAD
+			    "<ReadReplyReq/></env:Body></env:Envelope>",
+			    "the Body holds ReadReplyReq, not a "
+			    "DeliveryReportReq" },
+			{ "DeliveryReportReq of another namespace", "text/xml",
+			    DR_HEAD "<DeliveryReportReq xmlns=\"urn:x\"/>"
+			    "</env:Body></env:Envelope>", "the Body holds "
+			    "DeliveryReportReq, not a DeliveryReportReq" },
+			{ "no MessageID", "text/xml", DR_HEAD DR_OPEN
+			    "<Recipient><Number>1</Number></Recipient>"
+			    "<MMStatus>Retrieved</MMStatus>" DR_TAIL,
+			    "no MessageID, an empty one or one over 127 "
+			    "octets" },
+			{ "empty MessageID", "text/xml", DR_HEAD DR_OPEN
+			    "<MessageID> </MessageID>" DR_TAIL,
+			    "no MessageID, an empty one or one over 127 "
+			    "octets" },
+			{ "no Recipient", "text/xml", DR_HEAD DR_OPEN
+			    "<MessageID>m</MessageID><MMStatus>Retrieved"
+			    "</MMStatus>" DR_TAIL, "no Recipient with a "
+			    "Number, RFC2822Address or ShortCode of 1 to 127 "
+			    "octets" },
+			{ "Recipient without an address", "text/xml", DR_HEAD
+			    DR_OPEN "<MessageID>m</MessageID><Recipient>1"
+			    "</Recipient>" DR_TAIL, "no Recipient with a "
+			    "Number, RFC2822Address or ShortCode of 1 to 127 "
+			    "octets" },
+			{ "no MMStatus", "text/xml", DR_HEAD DR_OPEN
+			    "<MessageID>m</MessageID><Recipient><Number>1"
+			    "</Number></Recipient>" DR_TAIL, "no MMStatus" },
+			{ "unknown MMStatus", "text/xml", NULL,
+			    "MMStatus Delivered is not one of 23.140's" },
+			{ "30 February", "text/xml", NULL,
+			    "Date is not an xs:dateTime from 1970" },
+			{ "Date without T", "text/xml", NULL,
+			    "Date is not an xs:dateTime from 1970" },
+			{ "Date before 1970", "text/xml", NULL,
+			    "Date is not an xs:dateTime from 1970" },
+			{ "bad MM7Version", "text/xml", DR_HEAD
+			    "<DeliveryReportReq><MM7Version>6</MM7Version>"
+			    DR_TAIL, "MM7Version is not x.y.z" },
+			{ "multipart without boundary",
+			    "multipart/related; start=\"<a>\"", "--b\r\n",
+			    "multipart/related without a boundary of 1 to 70 "
+			    "characters" },
+			{ "multipart without delimiters",
+			    "multipart/related; boundary=zz", "<x/>",
+			    "a multipart body without its delimiters" },
+			{ "multipart not closed", "multipart/related; "
+			    "boundary=zz", "--zz\r\nContent-Type: text/xml"
+			    "\r\n\r\n<x/>", "a multipart body without its "
+			    "delimiters" },
+			{ "multipart start not found", "multipart/related; "
+			    "boundary=zz; start=\"<s>\"", "--zz\r\nContent-ID: "
+			    "<t>\r\n\r\n<x/>\r\n--zz--\r\n",
+			    "no part has the start Content-ID <s>" },
+			{ "SOAP part in base64", "multipart/related; "
+			    "boundary=zz", "--zz\r\nContent-Transfer-Encoding: "
+			    "base64\r\n\r\nPHgvPg==\r\n--zz--\r\n",
+			    "the SOAP part comes in base64, not 7bit, 8bit or "
+			    "binary" },
+			{ "SOAP part not XML", "multipart/related; "
+			    "boundary=zz", "--zz\r\nContent-Type: image/gif"
+			    "\r\n\r\nGIF\r\n--zz--\r\n",
+			    "the SOAP part is image/gif, not text/xml" },
+			{ "SOAP part empty", "multipart/related; boundary=zz",
+			    "--zz\r\n\r\n\r\n--zz--\r\n",
+			    "an empty SOAP part" },
+		};
+
+		for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+			const char	*b = bad[i].body;
+
+			if (strcmp(bad[i].what, "unknown MMStatus") == 0)
+				b = dr("Delivered", NULL, NULL);
+			else if (strcmp(bad[i].what, "30 February") == 0)
+				b = dr("Retrieved", "2026-02-30T00:00:00Z",
+				    NULL);
+			else if (strcmp(bad[i].what, "Date without T") == 0)
+				b = dr("Retrieved", "2026-03-01 12:00:00Z",
+				    NULL);
+			else if (strcmp(bad[i].what, "Date before 1970") == 0)
+				b = dr("Retrieved", "1969-12-31T23:59:59Z",
+				    NULL);
+			memset(&r, 0xaa, sizeof(r));
+			tap_ok(report(b, bad[i].ctype, &r, err,
+			    sizeof(err)) == -1 && strcmp(err, bad[i].want) ==
+			    0 && r.message_id[0] == '\0' && r.status[0] ==
+			    '\0' && r.final == 0 && r.date == 0,
+			    "report refused: %s (%s)", bad[i].what, err);
+		}
+	}
+	report(dr("Delivered", NULL, NULL), "text/xml", &r, err, sizeof(err));
+	tap_ok(strcmp(r.transaction_id, "dr-77") == 0 &&
+	    strcmp(r.mm7_ns, MM7_NS_PREFIX "REL-6-MM7-1-4") == 0,
+	    "a refused report keeps its TransactionID and namespace for the "
+	    "answer");
+	memset(huge, ' ', sizeof(huge) - 1);
+	tap_ok(mm7_report_parse(huge, sizeof(huge) - 1, "text/xml", &r, err,
+	    sizeof(err)) == -1 && strcmp(err, "the request is over 65536 "
+	    "octets") == 0, "report refused: over 64 KiB (%s)", err);
+}
+
+/* The DeliveryReportRsp read back with XPath. */
+static void
+t_report_rsp(void)
+{
+	struct wbuf		 out;
+	struct mm7_report	 r;
+	char			 err[256], why[256], buf[256];
+	xmlDocPtr		 doc;
+	xmlXPathContextPtr	 x;
+	static const char	*ns6 = MM7_NS_PREFIX "REL-6-MM7-1-4";
+
+#define RSP "/env:Envelope/env:Body/mm7:DeliveryReportRsp/"
+	wbuf_init(&out);
+	err[0] = '\0';
+	tap_ok(mm7_report_rsp("dr-&<77>", ns6, 1000, NULL, &out, err,
+	    sizeof(err)) == 0, "a DeliveryReportRsp 1000 (%s)", err);
+	doc = xmlReadMemory((const char *)out.data, (int)out.len, NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	x = doc != NULL ? xmlXPathNewContext(doc) : NULL;
+	tap_ok(x != NULL, "is well-formed XML");
+	if (x != NULL) {
+		xmlXPathRegisterNs(x, (const xmlChar *)"env",
+		    (const xmlChar *)MM7_NS_SOAP_ENV);
+		xmlXPathRegisterNs(x, (const xmlChar *)"mm7",
+		    (const xmlChar *)ns6);
+		TAP_STREQ(xp(x, "/env:Envelope/env:Header/mm7:TransactionID",
+		    buf, sizeof(buf)), "dr-&<77>", "the same TransactionID, "
+		    "escaped");
+		TAP_STREQ(xp(x, "/env:Envelope/env:Header/mm7:TransactionID/"
+		    "@env:mustUnderstand", buf, sizeof(buf)), "1",
+		    "with mustUnderstand=\"1\"");
+		TAP_STREQ(xp(x, RSP "mm7:MM7Version", buf, sizeof(buf)),
+		    "6.8.0", "MM7Version 6.8.0 for REL-6");
+		TAP_STREQ(xp(x, RSP "mm7:Status/mm7:StatusCode", buf,
+		    sizeof(buf)), "1000", "Status/StatusCode 1000");
+		TAP_STREQ(xp(x, RSP "mm7:Status/mm7:StatusText", buf,
+		    sizeof(buf)), "Success", "StatusText Success by default");
+	}
+	xmlXPathFreeContext(x);
+	xmlFreeDoc(doc);
+
+	/* A refused report, answered with what could be read of it. */
+	report(dr("Delivered", NULL, NULL), "text/xml", &r, why, sizeof(why));
+	out.len = 0;
+	tap_ok(mm7_report_rsp(r.transaction_id, r.mm7_ns, 4004, why, &out,
+	    err, sizeof(err)) == 0, "a DeliveryReportRsp 4004 for it");
+	doc = xmlReadMemory((const char *)out.data, (int)out.len, NULL, NULL,
+	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+	x = doc != NULL ? xmlXPathNewContext(doc) : NULL;
+	if (x != NULL) {
+		xmlXPathRegisterNs(x, (const xmlChar *)"env",
+		    (const xmlChar *)MM7_NS_SOAP_ENV);
+		xmlXPathRegisterNs(x, (const xmlChar *)"mm7",
+		    (const xmlChar *)ns6);
+		tap_ok(strcmp(xp(x, "/env:Envelope/env:Header/"
+		    "mm7:TransactionID", buf, sizeof(buf)) ? buf : "",
+		    "dr-77") == 0 && strcmp(xp(x, RSP "mm7:Status/"
+		    "mm7:StatusCode", buf, sizeof(buf)) ? buf : "", "4004") ==
+		    0 && strcmp(xp(x, RSP "mm7:Status/mm7:StatusText", buf,
+		    sizeof(buf)) ? buf : "", "MMStatus Delivered is not one "
+		    "of 23.140's") == 0, "with TransactionID dr-77, 4004 and "
+		    "the reason");
+	} else
+		tap_ok(0, "with TransactionID dr-77, 4004 and the reason");
+	xmlXPathFreeContext(x);
+	xmlFreeDoc(doc);
+
+	out.len = 0;
+	tap_ok(mm7_report_rsp(NULL, NULL, 4004, "", &out, err, sizeof(err)) ==
+	    0 && (wbuf_addc(&out, 0), 1) &&
+	    strstr((const char *)out.data, "Header") == NULL &&
+	    strstr((const char *)out.data, "<MM7Version>5.3.0</MM7Version>") !=
+	    NULL && strstr((const char *)out.data, "StatusText") == NULL &&
+	    strstr((const char *)out.data, "xmlns=\"" MM7_NS_DEFAULT "\"") !=
+	    NULL, "no TransactionID: no Header; default namespace, 5.3.0; "
+	    "empty text: none");
+
+	out.len = 0;
+	wbuf_addstr(&out, "kept");
+	tap_ok(mm7_report_rsp("t", "urn:x", 1000, NULL, &out, err,
+	    sizeof(err)) == -1 && out.len == 4 && strcmp(err, "mm7_ns is not "
+	    "an MM7 schema namespace") == 0, "rsp refused: %s", err);
+	tap_ok(mm7_report_rsp("t", NULL, 999, NULL, &out, err,
+	    sizeof(err)) == -1 && out.len == 4 && strcmp(err, "status_code "
+	    "999 is not 1000 to 4999") == 0, "rsp refused: %s", err);
+	tap_ok(mm7_report_rsp("t\n", NULL, 1000, NULL, &out, err,
+	    sizeof(err)) == -1 && out.len == 4, "rsp refused: %s", err);
+	tap_ok(mm7_report_rsp("t", NULL, 4004, "a\x01", &out, err,
+	    sizeof(err)) == -1 && out.len == 4, "rsp refused: %s", err);
+	wbuf_free(&out);
+#undef RSP
+}
+
 int
 main(void)
 {
@@ -832,6 +1178,8 @@ main(void)
 	t_refused();
 	t_rsp();
 	t_class();
+	t_report();
+	t_report_rsp();
 	wbuf_free(&smil);
 	xmlCleanupParser();
 	return tap_done();
