@@ -39,10 +39,12 @@
 #include "gateway.h"
 #include "kannel.h"
 #include "log.h"
+#include "mm7.h"
 #include "mo.h"
 #include "smsc.h"
 #include "smtp.h"
 #include "store.h"
+#include "wbuf.h"
 #include "work.h"
 
 #define CARRIER_BODY_MAX	(64 * 1024)	/* of a post-url MO */
@@ -65,7 +67,13 @@ struct rcpt_work {
 	int64_t			 delivery, mt;	/* Kannel: our own id */
 	int			 rv;
 	struct evhttp_request	*req;
+	int			 mm7;		/* answer a DeliveryReportRsp */
+	char			 tid[128];
+	char			 ns[256];	/* the MMSC's MM7 namespace */
 };
+
+static void	carrier_mm7_answer(struct evhttp_request *, const char *,
+		    const char *, int, const char *);
 
 static struct carrier *
 carrier_of(struct gateway *gw)
@@ -217,9 +225,13 @@ rcpt_work_done(struct work *w)
 	    PRId64 " status=%s final=%d matched=%d", rw->r.smsc_id,
 	    rw->delivery, rw->mt, rw->r.status, rw->r.final, rw->rv == 0);
 	carrier_charge(c, "receipt", rw->delivery ? rw->delivery : rw->mt,
-	    rw->r.handset, rw->r.smsc_id, "sms", rw->r.status,
-	    rw->req ? "kannel" : "smpp");
-	if (rw->req != NULL)
+	    rw->r.handset, rw->r.smsc_id, rw->mm7 ? "mms" : "sms",
+	    rw->r.status, rw->mm7 ? "mm7" : rw->req ? "kannel" : "smpp");
+	if (rw->req != NULL && rw->mm7)
+		carrier_mm7_answer(rw->req, rw->tid, rw->ns, rw->rv == -1 ? 3000 :
+		    1000, rw->rv == -1 ? "the store cannot take it now" :
+		    NULL);
+	else if (rw->req != NULL)
 		carrier_http_text(rw->req, rw->rv == -1 ? 503 : 200,
 		    rw->rv == -1 ? "Service Unavailable" : "OK",
 		    "text/plain; charset=UTF-8", NULL, rw->rv == -1 ? "" :
@@ -423,11 +435,116 @@ carrier_http_dlr(struct evhttp_request *req, void *arg)
 	}
 }
 
+/*
+ * MM7 DeliveryReportReq from the MMSC (3GPP TS 23.140 §8.7.5): the
+ * receipt of an MMS sent by SubmitReq, by its MessageID. The answer is
+ * a DeliveryReportRsp: 1000 once stored, 3000 (HTTP 500) when the store
+ * cannot take it now, so that the MMSC sends it again.
+ */
+static void
+carrier_mm7_answer(struct evhttp_request *req, const char *tid,
+    const char *ns, int code, const char *text)
+{
+	struct evkeyvalq	*h = evhttp_request_get_output_headers(req);
+	struct wbuf		 b;
+	struct evbuffer		*eb = evbuffer_new();
+	char			 err[256];
+
+	wbuf_init(&b);
+	if (mm7_report_rsp(tid, ns != NULL && *ns != '\0' ? ns : NULL, code,
+	    text, &b, err, sizeof(err)) == -1 || wbuf_failed(&b) ||
+	    eb == NULL) {
+		wbuf_free(&b);
+		if (eb != NULL)
+			evbuffer_free(eb);
+		carrier_http_text(req, 500, "Internal Server Error",
+		    "text/plain; charset=UTF-8", NULL, err);
+		return;
+	}
+	evhttp_add_header(h, "Content-Type", "text/xml; charset=\"utf-8\"");
+	evbuffer_add(eb, b.data, b.len);
+	evhttp_send_reply(req, code >= 2000 ? 500 : 200, code >= 2000 ?
+	    "Internal Server Error" : "OK", eb);
+	evbuffer_free(eb);
+	wbuf_free(&b);
+}
+
+static void
+carrier_http_mm7(struct evhttp_request *req, void *arg)
+{
+	struct gateway		*gw = arg;
+	struct carrier		*c = carrier_of(gw);
+	struct evbuffer		*in = evhttp_request_get_input_buffer(req);
+	const char		*ct;
+	struct mm7_report	 rep;
+	struct rcpt_work	*rw;
+	char			 err[256];
+	size_t			 len = evbuffer_get_length(in);
+
+	if (c == NULL || c->stopping) {
+		carrier_http_text(req, 503, "Service Unavailable",
+		    "text/plain; charset=UTF-8", NULL, "");
+		return;
+	}
+	if (evhttp_request_get_command(req) != EVHTTP_REQ_POST) {
+		evhttp_add_header(evhttp_request_get_output_headers(req),
+		    "Allow", "POST");
+		carrier_http_text(req, 405, "Method Not Allowed",
+		    "text/plain; charset=UTF-8", NULL, "POST MM7 requests\n");
+		return;
+	}
+	ct = evhttp_find_header(evhttp_request_get_input_headers(req),
+	    "Content-Type");
+	if (len > MM7_RSP_MAX) {
+		snprintf(err, sizeof(err), "request over %u bytes",
+		    MM7_RSP_MAX);
+		goto bad;
+	}
+	if (mm7_report_parse(evbuffer_pullup(in, -1), len, ct ? ct : "",
+	    &rep, err, sizeof(err)) == -1) {
+		/* 4004 Validation error, in the request's own terms. */
+		log_warnx("- gateway mm7-refused reason=\"%s\"", err);
+		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 4004,
+		    err);
+		return;
+	}
+	if ((rw = calloc(1, sizeof(*rw))) == NULL) {
+		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 3000,
+		    "out of memory");
+		return;
+	}
+	rw->c = c;
+	rw->req = req;
+	rw->mm7 = 1;
+	snprintf(rw->tid, sizeof(rw->tid), "%s", rep.transaction_id);
+	snprintf(rw->ns, sizeof(rw->ns), "%s", rep.mm7_ns);
+	snprintf(rw->r.smsc_id, sizeof(rw->r.smsc_id), "%.*s",
+	    SMSC_ID_MAX - 1, rep.message_id);
+	snprintf(rw->r.status, sizeof(rw->r.status), "%.31s", rep.status);
+	rw->r.final = rep.final;
+	rw->r.delivered = rep.delivered;
+	snprintf(rw->r.text, sizeof(rw->r.text), "%.*s",
+	    (int)sizeof(rw->r.text) - 1, rep.status_text);
+	snprintf(rw->r.handset, sizeof(rw->r.handset), "%.*s",
+	    SMSC_ADDR_MAX - 1, rep.recipient);
+	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+		free(rw);
+		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 3000,
+		    "busy");
+	}
+	return;
+bad:
+	log_warnx("- gateway mm7-refused reason=\"%s\"", err);
+	carrier_http_text(req, 400, "Bad Request",
+	    "text/plain; charset=UTF-8", NULL, err);
+}
+
 void
 carrier_http(struct gateway *gw, struct evhttp *http)
 {
 	evhttp_set_cb(http, "/kannel/mo", carrier_http_mo, gw);
 	evhttp_set_cb(http, "/kannel/dlr", carrier_http_dlr, gw);
+	evhttp_set_cb(http, "/mm7", carrier_http_mm7, gw);
 }
 
 /* Life. */

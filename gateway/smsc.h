@@ -60,7 +60,7 @@ struct smsc_mo {
 /* A delivery receipt from the SMSC. */
 struct smsc_receipt {
 	char		smsc_id[SMSC_ID_MAX];
-	char		status[16];		/* DELIVRD, UNDELIV, ... */
+	char		status[32];		/* DELIVRD, UNDELIV, Retrieved */
 	int		final;
 	int		delivered;
 	char		text[160];

@@ -40,7 +40,9 @@ db = Db(gw.data)
 mlog = os.path.join(gw.tmp, "mmsc.log")
 mmsc = subprocess.Popen([sys.executable, os.path.join(T, "tests", "integ",
                          "mmsc.py"), "--port", str(mport), "--log", mlog,
-                         "--down"], stdout=subprocess.DEVNULL)
+                         "--down", "--report-url",
+                         "http://127.0.0.1:%d/mm7" % gw.hport],
+                        stdout=subprocess.DEVNULL)
 env = dict(os.environ)
 env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
 rd = subprocess.Popen([os.path.join(B, "livemail-renderd"), "-d", "-D",
@@ -140,6 +142,30 @@ t.ok(checks and not bad and "3gp-boxes" in names,
 sid = db.q("SELECT d.smsc_id FROM delivery d JOIN message m ON"
            " m.id = d.message WHERE m.token = ?", mms_tok)[0][0]
 t.ok(sid != "", "the MMSC's MessageID is kept with the delivery", sid)
+
+# The MMSC's DeliveryReportReq at the gateway's /mm7 marks it delivered.
+q2 = ("SELECT d.state, r.status, r.final FROM delivery d JOIN message m ON"
+      " m.id = d.message LEFT JOIN receipt r ON r.delivery = d.id"
+      " WHERE m.token = ?")
+t.eq(db.until(q2, [("delivered", "Retrieved", 1)], mms_tok),
+     [("delivered", "Retrieved", 1)],
+     "the MMSC's delivery report (MM7 DeliveryReportReq to /mm7) is "
+     "stored and marks the MMS delivered")
+with open(mlog) as f:
+    rep = [json.loads(l) for l in f if "report-answered" in l]
+t.ok(rep and rep[-1]["ok"], "the MMSC found our DeliveryReportRsp right",
+     rep)
+import urllib.request  # noqa
+import urllib.error  # noqa
+try:
+    urllib.request.urlopen(urllib.request.Request(
+        "http://127.0.0.1:%d/mm7" % gw.hport, data=b"<not-soap/>",
+        headers={"Content-Type": "text/xml"}), timeout=10)
+    code, body = 200, ""
+except urllib.error.HTTPError as e:
+    code, body = e.code, e.read().decode("utf-8", "replace")
+t.ok(code == 500 and "4004" in body,
+     "a malformed MM7 request gets a 4004 DeliveryReportRsp", code, body)
 
 t.eq(c.cmd("QUIT"), "OK bye", "QUIT")
 rd.send_signal(signal.SIGTERM)
