@@ -630,6 +630,27 @@ store_tx_rollback(struct store *s)
 	store_rollback(s);
 }
 
+int
+store_tx_mark(struct store *s)
+{
+	if (!s->tx) {
+		snprintf(s->err, sizeof(s->err), "no transaction open");
+		return -1;
+	}
+	return sqlite3_exec(s->db, "SAVEPOINT store_mark", NULL, NULL,
+	    NULL) == SQLITE_OK ? 0 : store_fail(s, "savepoint");
+}
+
+int
+store_tx_unmark(struct store *s, int keep)
+{
+	if (sqlite3_exec(s->db, keep ? "RELEASE store_mark" :
+	    "ROLLBACK TO store_mark; RELEASE store_mark", NULL, NULL,
+	    NULL) != SQLITE_OK)
+		return store_fail(s, keep ? "release" : "rollback to");
+	return 0;
+}
+
 /* PRAGMA user_version: the number of the last migration applied. */
 static int
 store_version_read(struct store *s)

@@ -337,6 +337,12 @@ void	store_debug_progress(struct store *, int n, int (*fn)(void *),
 int	store_tx_begin(struct store *);
 int	store_tx_commit(struct store *);
 void	store_tx_rollback(struct store *);
+/*
+ * Inside that transaction, a mark to undo back to: unmark keeps what was
+ * done since (keep 1) or undoes it (keep 0). Marks nest.
+ */
+int	store_tx_mark(struct store *);
+int	store_tx_unmark(struct store *, int keep);
 
 /* Carrier: MOs, MTs, the block list, receipts (livemail-gateway(8)). */
 

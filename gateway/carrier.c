@@ -52,6 +52,7 @@
 /* An MO on its way through the store, from SMPP or from Kannel. */
 struct mo_work {
 	struct work		 w;
+	TAILQ_ENTRY(mo_work)	 entry;
 	struct carrier		*c;
 	struct smsc_mo		 mo;
 	struct mo_env		 env;
@@ -105,12 +106,36 @@ carrier_charge(struct carrier *c, const char *event, int64_t id,
 
 /* MOs. */
 
-static void
-mo_work_run(struct work *w, struct store *s)
-{
-	struct mo_work	*mw = (struct mo_work *)w;
+/*
+ * MOs that arrive while a batch is in the store go in the next batch,
+ * all in one transaction, each under its own mark: one commit (one wait
+ * for the disk) for all of them, and none acknowledged before it.
+ */
+struct mo_batch {
+	struct work		 w;
+	struct carrier		*c;
+	struct mo_list		 list;
+};
 
-	mo_exec(s, &mw->env, &mw->mo, &mw->res);
+static void
+mo_batch_run(struct work *w, struct store *s)
+{
+	struct mo_batch	*b = (struct mo_batch *)w;
+	struct mo_work	*mw;
+	int		 tx = store_tx_begin(s) == 0;
+
+	TAILQ_FOREACH(mw, &b->list, entry)
+		mo_exec(s, &mw->env, &mw->mo, tx, &mw->res);
+	if (tx && store_tx_commit(s) == -1)
+		TAILQ_FOREACH(mw, &b->list, entry) {
+			if (mw->res.duplicate)
+				continue;
+			mw->res.stored = 0;
+			mw->res.mo = mw->res.mt = mw->res.message = 0;
+			mw->res.reply[0] = '\0';
+			snprintf(mw->res.why, sizeof(mw->res.why), "%s",
+			    store_errmsg(s));
+		}
 }
 
 static void
@@ -170,6 +195,67 @@ mo_work_done(struct work *w)
 	free(mw);
 }
 
+static void	mo_flush(struct carrier *);
+
+static void
+mo_batch_done(struct work *w)
+{
+	struct mo_batch	*b = (struct mo_batch *)w;
+	struct carrier	*c = b->c;
+	struct mo_work	*mw;
+
+	while ((mw = TAILQ_FIRST(&b->list)) != NULL) {
+		TAILQ_REMOVE(&b->list, mw, entry);
+		mo_work_done(&mw->w);
+	}
+	free(b);
+	c->mo_busy = 0;
+	mo_flush(c);
+}
+
+static void
+mo_flush(struct carrier *c)
+{
+	struct mo_batch	*b;
+	struct mo_work	*mw;
+	int		 n;
+
+	if (c->mo_busy || TAILQ_EMPTY(&c->mo_q) ||
+	    (b = calloc(1, sizeof(*b))) == NULL)
+		return;
+	b->c = c;
+	TAILQ_INIT(&b->list);
+	for (n = 0; n < CARRIER_MO_BATCH &&
+	    (mw = TAILQ_FIRST(&c->mo_q)) != NULL; n++) {
+		TAILQ_REMOVE(&c->mo_q, mw, entry);
+		c->mo_queued--;
+		TAILQ_INSERT_TAIL(&b->list, mw, entry);
+	}
+	if (work_submit(c->db, &b->w, mo_batch_run, mo_batch_done) == -1) {
+		/* Back in front; the next MO or receipt tries again. */
+		while ((mw = TAILQ_LAST(&b->list, mo_list)) != NULL) {
+			TAILQ_REMOVE(&b->list, mw, entry);
+			TAILQ_INSERT_HEAD(&c->mo_q, mw, entry);
+			c->mo_queued++;
+		}
+		free(b);
+		return;
+	}
+	c->mo_busy = 1;
+}
+
+/* Queue an MO for the store: -1 when too many wait already. */
+static int
+carrier_mo_submit(struct carrier *c, struct mo_work *mw)
+{
+	if (c->mo_queued >= CARRIER_PENDING)
+		return -1;
+	TAILQ_INSERT_TAIL(&c->mo_q, mw, entry);
+	c->mo_queued++;
+	mo_flush(c);
+	return 0;
+}
+
 static struct mo_work *
 carrier_mo_work(struct carrier *c, const struct smsc_mo *mo, int queue)
 {
@@ -196,7 +282,7 @@ carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
 
 	if (c->stopping || (mw = carrier_mo_work(c, mo, 1)) == NULL)
 		return 1;	/* the SMSC tries again later */
-	if (work_submit(c->db, &mw->w, mo_work_run, mo_work_done) == -1) {
+	if (carrier_mo_submit(c, mw) == -1) {
 		free(mw);
 		return 1;
 	}
@@ -376,7 +462,7 @@ carrier_http_mo(struct evhttp_request *req, void *arg)
 		return;
 	}
 	mw->req = req;
-	if (work_submit(c->db, &mw->w, mo_work_run, mo_work_done) == -1) {
+	if (carrier_mo_submit(c, mw) == -1) {
 		free(mw);
 		carrier_http_text(req, 503, "Service Unavailable",
 		    "text/plain; charset=UTF-8", NULL, "");
@@ -577,6 +663,7 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	c->gw = gw;
 	TAILQ_INIT(&c->outs);
 	TAILQ_INIT(&c->done_q);
+	TAILQ_INIT(&c->mo_q);
 	if ((c->db = work_pool_new(gw->base, 1, gw->db_path,
 	    CARRIER_PENDING, err, errlen)) == NULL)
 		return -1;
@@ -685,6 +772,7 @@ void
 carrier_free(struct gateway *gw)
 {
 	struct carrier	*c = carrier_of(gw);
+	struct mo_work	*mw;
 
 	if (c == NULL)
 		return;
@@ -696,6 +784,11 @@ carrier_free(struct gateway *gw)
 	}
 	/* Completions run here and see stopping. */
 	work_pool_free(c->db);
+	while ((mw = TAILQ_FIRST(&c->mo_q)) != NULL) {
+		/* Not stored, not acknowledged: the SMSC sends it again. */
+		TAILQ_REMOVE(&c->mo_q, mw, entry);
+		free(mw);
+	}
 	deliver_cancel_all(c);
 	charging_close(c->charging);
 	free(c);

@@ -36,6 +36,7 @@
 #define CARRIER_SCAN_MS		1000	/* look for due work at least this often */
 #define CARRIER_LEASE		300	/* seconds an attempt holds its row */
 #define CARRIER_PENDING		20000	/* store jobs queued at most */
+#define CARRIER_MO_BATCH	256	/* MOs sharing one commit */
 
 struct gateway;
 struct evhttp;
@@ -43,7 +44,9 @@ struct smsc;
 struct charging;
 struct work_pool;
 struct out;
+struct mo_work;
 TAILQ_HEAD(out_list, out);
+TAILQ_HEAD(mo_list, mo_work);
 
 struct carrier {
 	struct gateway		*gw;
@@ -56,6 +59,9 @@ struct carrier {
 	struct out_list		 outs;		/* in flight */
 	struct out_list		 done_q;	/* outcomes to store */
 	int			 results_busy;
+	struct mo_list		 mo_q;		/* MOs for the next batch */
+	int			 mo_queued;
+	int			 mo_busy;	/* a batch is in the store */
 	int			 nouts;
 	int			 scanning;
 	int			 rescan;	/* kicked during a scan */

@@ -346,11 +346,11 @@ mo_command(struct store *s, const struct mo_env *env,
 
 void
 mo_exec(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
-    struct mo_result *r)
+    int in_tx, struct mo_result *r)
 {
 	struct store_mo	mo;
 	struct store_mt	mt;
-	int		rv;
+	int		rv, own;
 
 	memset(r, 0, sizeof(*r));
 	memset(&mo, 0, sizeof(mo));
@@ -362,15 +362,20 @@ mo_exec(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
 	    in->text);
 
 	/*
-	 * The MO, its command's effects and the reply commit together, or
-	 * none of it does and the SMSC is asked to send it again.
+	 * The MO, its command's effects and the reply are one unit: all of
+	 * it or none, under a mark in the caller's transaction (or in one
+	 * of its own), so that MOs arriving together share a commit.
 	 */
-	if (store_tx_begin(s) == -1) {
+	own = !in_tx;
+	if ((own ? store_tx_begin(s) : store_tx_mark(s)) == -1) {
 		snprintf(r->why, sizeof(r->why), "%s", store_errmsg(s));
 		return;
 	}
 	if ((rv = store_mo_add(s, &mo, MO_DUP_WINDOW)) == STORE_CONFLICT) {
-		store_tx_rollback(s);
+		if (own)
+			store_tx_rollback(s);
+		else
+			(void)store_tx_unmark(s, 0);
 		r->stored = r->duplicate = r->quiet = 1;
 		r->mo = mo.id;
 		snprintf(r->verb, sizeof(r->verb), "duplicate");
@@ -393,13 +398,17 @@ mo_exec(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
 		    "", "in the answer to Kannel's get-url") != 0)
 			goto fail;
 	}
-	if (store_mo_done(s, mo.id) != 0 || store_tx_commit(s) == -1)
+	if (store_mo_done(s, mo.id) != 0 ||
+	    (own ? store_tx_commit(s) : store_tx_unmark(s, 1)) == -1)
 		goto fail;
 	r->stored = 1;
 	return;
 fail:
 	snprintf(r->why, sizeof(r->why), "%s", store_errmsg(s));
-	store_tx_rollback(s);
+	if (own)
+		store_tx_rollback(s);
+	else
+		(void)store_tx_unmark(s, 0);
 	r->stored = 0;
 	r->mo = r->mt = r->message = 0;
 	r->reply[0] = '\0';

@@ -57,11 +57,13 @@ struct mo_result {
 };
 
 /*
- * Do what the MO in asks. out->stored says whether the SMSC may be
- * told it is ours; the reply, when there is one, is queued as an MT
+ * Do what the MO in asks, in a transaction of its own, or (in_tx) under
+ * a mark in the caller's, which then commits (a batch of MOs). out->
+ * stored says whether the SMSC may be told it is ours, once that
+ * commit is done; the reply, when there is one, is queued as an MT
  * (env->queue_reply) or left in out->reply for the caller.
  */
 void	mo_exec(struct store *, const struct mo_env *env,
-	    const struct smsc_mo *in, struct mo_result *out);
+	    const struct smsc_mo *in, int in_tx, struct mo_result *out);
 
 #endif

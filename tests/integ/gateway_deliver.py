@@ -101,7 +101,9 @@ while time.time() < end:
         break
     time.sleep(0.2)
 t.eq(a[0][:2], ("email", "sent"), "the e-mail goes when the relay is back")
-t.eq(b[0][:2], ("mms", "sent"), "the MMS goes when the MMSC is back")
+# (Its delivery report may already have made it delivered.)
+t.ok(b[0][:2] in (("mms", "sent"), ("mms", "delivered")),
+     "the MMS goes when the MMSC is back", b)
 t.eq(c.cmd("STATUS %s" % mail_tok)[-len("delivery=email:sent"):],
      "delivery=email:sent", "STATUS shows it sent")
 
