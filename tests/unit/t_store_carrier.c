@@ -278,6 +278,32 @@ t_mo(struct store *s, sqlite3 *db)
 		store_mo_done(s, z2.id);
 }
 
+/* Marks inside a transaction: a batch of MOs, each all or nothing. */
+static void
+t_mark(struct store *s)
+{
+	struct store_mo	a, b, dup;
+	struct store_mt	got;
+
+	tap_ok(store_tx_mark(s) == -1, "mark: none outside a transaction");
+	tap_ok(store_tx_begin(s) == 0 && store_tx_mark(s) == 0 &&
+	    mo_add(s, &a, "mark-a", "+385912300001", "HELP", 60) == 0 &&
+	    store_tx_unmark(s, 1) == 0, "mark: the first MO kept");
+	tap_ok(store_tx_mark(s) == 0 && mo_add(s, &b, "mark-b",
+	    "+385912300002", "HELP", 60) == 0 && mt_add(s, &got, "reply",
+	    "undone", b.id) == 0 && store_tx_unmark(s, 0) == 0,
+	    "mark: the second MO and its reply undone");
+	tap_ok(store_tx_mark(s) == 0 && mo_add(s, &dup, "mark-a",
+	    "+385912300001", "HELP", 60) == STORE_CONFLICT && dup.id == a.id &&
+	    store_tx_unmark(s, 0) == 0,
+	    "mark: a copy of the first is seen inside the same transaction");
+	tap_ok(store_tx_commit(s) == 0, "mark: one commit for the batch");
+	tap_ok(store_mo_count(s, "+385912300001", 0) == 1 &&
+	    store_mo_count(s, "+385912300002", 0) == 0 &&
+	    store_mt_get(s, got.id, &got) == STORE_NOTFOUND,
+	    "mark: after the commit the kept one is there, the undone not");
+}
+
 static void
 t_tx(struct store *s, struct store *s2, sqlite3 *db, int64_t user,
     int64_t ch)
@@ -749,6 +775,7 @@ main(void)
 
 	t_mo(s, db);
 	t_tx(s, s2, db, user, c.id);
+	t_mark(s);
 	t_mt(s);
 	t_delivery(s, user, c.id, &sent_dlv);
 	t_receipt(s, db, user, c.id, sent_dlv);
