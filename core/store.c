@@ -429,12 +429,13 @@ static const char *store_sql[Q_MAX] = {
 	    " WHERE id = ?1 AND state IN ('waiting', 'sending')"
 	    " AND next_try <= ?2",
 	/* An OTP's code is forgotten once it is out (or never will be). */
-	/* A receipt may beat the result: "sent" never undoes it. */
-	[Q_MT_RESULT] = "UPDATE mt SET state = ?2, next_try = ?3,"
-	    " smsc_id = ?4, reason = ?5, updated = ?6,"
+	/* A receipt may beat the result: "sent" never undoes it (the
+	   reason, a possible duplicate's, is still kept). */
+	[Q_MT_RESULT] = "UPDATE mt SET state = CASE WHEN ?2 = 'sent' AND"
+	    " state IN ('delivered', 'failed') THEN state ELSE ?2 END,"
+	    " next_try = ?3, smsc_id = ?4, reason = ?5, updated = ?6,"
 	    " text = CASE WHEN kind = 'otp' AND ?2 != 'waiting' THEN ''"
-	    " ELSE text END WHERE id = ?1"
-	    " AND NOT (?2 = 'sent' AND state IN ('delivered', 'failed'))",
+	    " ELSE text END WHERE id = ?1",
 	/* A link has nothing to send: the sender passes it on. */
 	[Q_DLV_DUE] = "SELECT " DLV_COLS " FROM delivery d"
 	    " JOIN message m ON m.id = d.message"
@@ -446,9 +447,10 @@ static const char *store_sql[Q_MAX] = {
 	    " channel = coalesce(?4, channel)"
 	    " WHERE id = ?1 AND state IN ('waiting', 'sending')"
 	    " AND next_try <= ?2",
-	[Q_DLV_RESULT] = "UPDATE delivery SET state = ?2, next_try = ?3,"
-	    " smsc_id = ?4, reason = ?5, updated = ?6 WHERE id = ?1"
-	    " AND NOT (?2 = 'sent' AND state IN ('delivered', 'failed'))",
+	[Q_DLV_RESULT] = "UPDATE delivery SET state = CASE WHEN ?2 = 'sent'"
+	    " AND state IN ('delivered', 'failed') THEN state ELSE ?2 END,"
+	    " next_try = ?3, smsc_id = ?4, reason = ?5, updated = ?6"
+	    " WHERE id = ?1",
 	[Q_DLV_GET] = "SELECT " DLV_COLS " FROM delivery d WHERE d.id = ?1",
 	[Q_DLV_EXPIRE] = "UPDATE delivery SET state = 'failed',"
 	    " reason = 'the message failed: ' || (SELECT reason FROM message"
@@ -463,10 +465,12 @@ static const char *store_sql[Q_MAX] = {
 	    " final, text, received) VALUES (nullif(?1, 0), nullif(?2, 0),"
 	    " ?3, ?4, ?5, ?6, ?7)",
 	/* A receipt never undoes a final state. */
-	[Q_DLV_RECEIPT] = "UPDATE delivery SET state = ?2, reason = ?3,"
+	[Q_DLV_RECEIPT] = "UPDATE delivery SET state = ?2,"
+	    " reason = CASE WHEN ?3 = '' THEN reason ELSE ?3 END,"
 	    " updated = ?4 WHERE id = ?1 AND state NOT IN"
 	    " ('delivered', 'failed')",
-	[Q_MT_RECEIPT] = "UPDATE mt SET state = ?2, reason = ?3,"
+	[Q_MT_RECEIPT] = "UPDATE mt SET state = ?2,"
+	    " reason = CASE WHEN ?3 = '' THEN reason ELSE ?3 END,"
 	    " updated = ?4, text = CASE WHEN kind = 'otp' THEN '' ELSE text"
 	    " END WHERE id = ?1 AND state NOT IN"
 	    " ('delivered', 'failed')",

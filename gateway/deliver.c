@@ -785,6 +785,10 @@ deliver_finish(struct out *o)
 	if (o->worst == SMSC_OK) {
 		snprintf(o->state, sizeof(o->state), "sent");
 		c->sent++;
+		/* At least once: say so where the operator looks. */
+		if (o->possible_dup)
+			snprintf(o->reason, sizeof(o->reason), "possible "
+			    "duplicate: sent again after the SMSC link broke");
 	} else if (o->worst == SMSC_PERMFAIL ||
 	    o->attempts >= cf->gateway.delivery_attempts) {
 		snprintf(o->state, sizeof(o->state), "failed");

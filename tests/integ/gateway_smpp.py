@@ -234,6 +234,9 @@ t.eq(db.until("SELECT state FROM mt WHERE dest = '+385999000002'",
               [("delivered",)]), [("delivered",)], "and gets through")
 t.ok("possible-duplicate=1" in gw.log(),
      "the resend is logged as a possible duplicate")
+t.ok("possible duplicate" in db.q("SELECT reason FROM mt WHERE dest ="
+                                  " '+385999000002'")[0][0],
+     "and marked so in the store")
 # Bad PDUs: generic_nack, and the session goes on.
 time.sleep(0.3)
 for kind in ("wrong-length", "unknown-id", "truncated-tlv", "oversized"):
