@@ -41,6 +41,7 @@
 #include "log.h"
 #include "mm7.h"
 #include "mo.h"
+#include "outmsg.h"
 #include "smsc.h"
 #include "smtp.h"
 #include "store.h"
@@ -652,6 +653,7 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	const struct conf	*cf = &gw->conf;
 	struct carrier		*c;
 	struct smsc_cb		 cb;
+	struct outmsg_url	 mmsc;
 	char			 why[512];
 	const char		*host;
 
@@ -697,6 +699,11 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	    c->dlr_url, cf->gateway.short_code[0] ? cf->gateway.short_code :
 	    NULL, &cb, why, sizeof(why))) == NULL) {
 		snprintf(err, errlen, "-K: %s", why);
+		return -1;
+	}
+	if (cf->gateway.mmsc[0] != '\0' && outmsg_url_parse(cf->gateway.mmsc,
+	    &mmsc, why, sizeof(why)) == -1) {
+		snprintf(err, errlen, "mmsc %s: %s", cf->gateway.mmsc, why);
 		return -1;
 	}
 	smtp_conf_defaults(&c->smtp);

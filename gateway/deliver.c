@@ -117,49 +117,6 @@ struct out_part {
 static void	deliver_finish(struct out *);
 static void	deliver_free(struct out *);
 
-/* http://[USER:PASS@]HOST[:PORT]/PATH of the MMSC. */
-struct deliver_url {
-	char	host[256];
-	int	port;
-	char	path[1024];
-	char	auth[256];
-};
-
-static int
-deliver_url_parse(const char *url, struct deliver_url *u)
-{
-	const char	*p, *end, *at, *hend;
-	size_t		 n;
-	long		 v;
-	char		*e;
-
-	memset(u, 0, sizeof(*u));
-	if (strncasecmp(url, "http://", 7) != 0)
-		return -1;
-	p = url + 7;
-	end = p + strcspn(p, "/");
-	if ((at = memchr(p, '@', (size_t)(end - p))) != NULL) {
-		if ((size_t)(at - p) >= sizeof(u->auth))
-			return -1;
-		memcpy(u->auth, p, (size_t)(at - p));
-		p = at + 1;
-	}
-	if ((hend = memchr(p, ':', (size_t)(end - p))) == NULL)
-		hend = end;
-	if ((n = (size_t)(hend - p)) == 0 || n >= sizeof(u->host))
-		return -1;
-	memcpy(u->host, p, n);
-	u->port = 80;
-	if (hend < end) {
-		v = strtol(hend + 1, &e, 10);
-		if (e != end || v < 1 || v > 65535)
-			return -1;
-		u->port = (int)v;
-	}
-	snprintf(u->path, sizeof(u->path), "%s", *end ? end : "/");
-	return 0;
-}
-
 /* Building the payload, in the store thread. */
 
 static void
@@ -809,7 +766,7 @@ deliver_go(struct out *o)
 	struct carrier		*c = o->c;
 	const struct conf	*cf = &c->gw->conf;
 	struct httpc_req	 r;
-	struct deliver_url	 u;
+	struct outmsg_url	 u;
 	char			 err[256], from[STORE_EMAIL_MAX + 1];
 	int			 i, n;
 
@@ -867,10 +824,11 @@ deliver_go(struct out *o)
 		}
 		return;
 	case OUT_HTTP:
-		if (deliver_url_parse(cf->gateway.mmsc, &u) == -1) {
+		if (outmsg_url_parse(cf->gateway.mmsc, &u, err,
+		    sizeof(err)) == -1) {
 			o->worst = SMSC_TEMPFAIL;
-			snprintf(o->reason, sizeof(o->reason), "mmsc %.200s is "
-			    "not an http:// URL", cf->gateway.mmsc);
+			snprintf(o->reason, sizeof(o->reason), "mmsc: %.200s",
+			    err);
 			deliver_finish(o);
 			return;
 		}

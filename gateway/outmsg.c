@@ -17,6 +17,7 @@
 /* What goes out to a phone, decided without I/O (gateway/outmsg.h). */
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -81,12 +82,14 @@ outmsg_link_text(const char *from, const char *text, const char *url,
     char *out, size_t len)
 {
 	char		head[96];
-	size_t		room, n;
+	const char	*who = from != NULL && *from != '\0' ? from : "a friend";
+	size_t		room, n, fixed;
 	long		septets;
 	int		ucs2;
 
-	snprintf(head, sizeof(head), "LiveMail from %s: \"",
-	    from != NULL && *from != '\0' ? from : "a friend");
+	/* A long sender (an e-mail address) is cut at a character. */
+	snprintf(head, sizeof(head), "LiveMail from %.*s: \"",
+	    (int)outmsg_cut(who, 60), who);
 	/* One SMS: 160 septets, or 70 UCS-2 units when the text needs it. */
 	ucs2 = gsm_choose(text, strlen(text)) == GSM_CODING_UCS2 ||
 	    gsm_choose(head, strlen(head)) == GSM_CODING_UCS2;
@@ -95,6 +98,14 @@ outmsg_link_text(const char *from, const char *text, const char *url,
 	n = septets < (long)room ? room - (size_t)septets : 0;
 	if (n < 8)
 		n = 8;	/* a few words even if it takes two SMS */
+	/* The link is never cut: the words give way to it in out. */
+	fixed = strlen(head) + strlen("...\" ") + strlen(url) + 1;
+	if (len <= fixed) {
+		snprintf(out, len, "%s", url);
+		return;
+	}
+	if (n > len - fixed)
+		n = len - fixed;
 	/* Bytes are an upper bound of characters: cut by characters. */
 	if (strlen(text) > n) {
 		n = outmsg_cut(text, n > 3 ? n - 3 : n);
@@ -103,3 +114,64 @@ outmsg_link_text(const char *from, const char *text, const char *url,
 		snprintf(out, len, "%s%s\" %s", head, text, url);
 }
 
+
+int
+outmsg_url_parse(const char *url, struct outmsg_url *u, char *err,
+    size_t errlen)
+{
+	const char	*p, *end, *at, *hend, *c;
+	size_t		 n;
+	long		 v;
+	char		*e;
+
+	memset(u, 0, sizeof(*u));
+	for (c = url; *c != '\0'; c++)
+		if ((unsigned char)*c <= ' ' || *c == 0x7f) {
+			snprintf(err, errlen, "white space or a control "
+			    "character in the URL");
+			return -1;
+		}
+	if (strncasecmp(url, "http://", 7) != 0) {
+		snprintf(err, errlen, "not an http:// URL");
+		return -1;
+	}
+	p = url + 7;
+	end = p + strcspn(p, "/");
+	/* The last @ ends the user information (a password may have one). */
+	for (at = NULL, c = p; c < end; c++)
+		if (*c == '@')
+			at = c;
+	if (at != NULL) {
+		if ((size_t)(at - p) >= sizeof(u->auth) ||
+		    memchr(p, ':', (size_t)(at - p)) == NULL) {
+			snprintf(err, errlen, "user information is not "
+			    "USER:PASS");
+			return -1;
+		}
+		memcpy(u->auth, p, (size_t)(at - p));
+		p = at + 1;
+	}
+	if ((hend = memchr(p, ':', (size_t)(end - p))) == NULL)
+		hend = end;
+	if ((n = (size_t)(hend - p)) == 0 || n >= sizeof(u->host)) {
+		snprintf(err, errlen, n == 0 ? "no host" : "host too long");
+		return -1;
+	}
+	memcpy(u->host, p, n);
+	u->port = 80;
+	if (hend < end) {
+		v = strtol(hend + 1, &e, 10);
+		if (hend + 1 == end || e != end || v < 1 || v > 65535 ||
+		    hend[1] == '-' || hend[1] == '+') {
+			snprintf(err, errlen, "bad port");
+			return -1;
+		}
+		u->port = (int)v;
+	}
+	if (strlen(*end ? end : "/") >= sizeof(u->path)) {
+		snprintf(err, errlen, "path too long");
+		return -1;
+	}
+	snprintf(u->path, sizeof(u->path), "%s", *end ? end : "/");
+	return 0;
+}

@@ -44,6 +44,21 @@ const char	*outmsg_channel(const char *channel, const char *accept,
 void	outmsg_link_text(const char *from, const char *text,
 	    const char *url, char *out, size_t len);
 
+/* An MMSC's URL (livemail.conf(5) mmsc): http://[USER:PASS@]HOST[:PORT]/PATH. */
+struct outmsg_url {
+	char	host[256];
+	int	port;		/* 80 when absent */
+	char	path[1024];	/* "/" when absent */
+	char	auth[256];	/* "USER:PASS" for Basic, or "" */
+};
+
+/*
+ * Parse url into u; -1 with the reason in err: not http://, no host, a
+ * bad port, a part too long, white space or control characters.
+ */
+int	outmsg_url_parse(const char *url, struct outmsg_url *u, char *err,
+	    size_t errlen);
+
 /* Seconds before attempt n + 1 (n >= 1): min doubling, at most max. */
 long	outmsg_backoff(int attempts, int min, int max);
 

@@ -462,6 +462,13 @@ check_PROGRAMS += tests/unit/t_carrier
 tests_unit_t_carrier_CFLAGS = $(TEST_CFLAGS) -I$(top_srcdir)/gateway
 tests_unit_t_carrier_LDADD = $(CARRIER_LIBS)
 TESTS += tests/unit/t_carrier
+FUZZ_TARGETS += outmsg
+check_PROGRAMS += tests/fuzz/fuzz_outmsg
+tests_fuzz_fuzz_outmsg_SOURCES = tests/fuzz/fuzz_outmsg.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_outmsg_CFLAGS = $(FUZZ_CFLAGS) -I$(top_srcdir)/gateway
+tests_fuzz_fuzz_outmsg_LDADD = $(CARRIER_LIBS)
+tests_fuzz_fuzz_outmsg_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/outmsg.dict
 
 # The SMS command language (gateway/smscmd.c, in libcarrier.a) over the
 # line parser, which the library leaves to its user.

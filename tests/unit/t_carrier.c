@@ -107,6 +107,24 @@ t_link(void)
 	    "with a short link it fits one UCS-2 SMS (%zu characters)",
 	    t_chars(out));
 	tap_ok(gsm_utf8_valid(out, strlen(out)), "never inside a character");
+
+	/* A sender of 80 e-mail octets with a two-octet letter at the cut. */
+	memset(longtext, 'a', 59);
+	memcpy(longtext + 59, "\xc5\xbe", 2);
+	snprintf(longtext + 61, sizeof(longtext) - 61, "%s",
+	    "bbbbbbbbbbbbbbbbb@example.org");
+	outmsg_link_text(longtext, "Hi", url, out, sizeof(out));
+	tap_ok(gsm_utf8_valid(out, strlen(out)) &&
+	    strstr(out, "aaaaa: \"Hi\" ") != NULL,
+	    "a long sender is cut before a split character: %.90s", out);
+	/* The link is never cut, whatever the room. */
+	outmsg_link_text("+385991234567", "Hello there", url, out, 60);
+	TAP_STREQ(out, url, "no room for the words: the link alone");
+	outmsg_link_text("+385991234567", "Hello there, this is long", url,
+	    out, 100);
+	tap_ok(strlen(out) < 100 && strstr(out, url) != NULL &&
+	    strstr(out, "...\"") != NULL, "little room: fewer words, the "
+	    "link whole (%s)", out);
 }
 
 static void
@@ -177,9 +195,38 @@ t_charging(void)
 	rmdir(path);
 }
 
+static void
+t_url(void)
+{
+	struct outmsg_url	u;
+	char			err[256];
+	static const char	*bad[] = {
+		"https://mmsc/mm7", "ftp://x/", "http://", "http:///mm7",
+		"http://mmsc:/mm7", "http://mmsc:0/mm7", "http://mmsc:65536/",
+		"http://mmsc:8o/", "http://mmsc:-1/", "http://user@mmsc/",
+		"http://mm sc/", "http://mmsc/a\tb", "mmsc/mm7",
+	};
+	size_t			i;
+
+	tap_ok(outmsg_url_parse("http://mmsc.example:8080/mm7/submit", &u,
+	    err, sizeof(err)) == 0 && strcmp(u.host, "mmsc.example") == 0 &&
+	    u.port == 8080 && strcmp(u.path, "/mm7/submit") == 0 &&
+	    u.auth[0] == '\0', "url: host, port, path");
+	tap_ok(outmsg_url_parse("HTTP://vasp:s3cret@10.0.0.1", &u, err,
+	    sizeof(err)) == 0 && strcmp(u.auth, "vasp:s3cret") == 0 &&
+	    u.port == 80 && strcmp(u.path, "/") == 0,
+	    "url: USER:PASS, port 80 and / by default");
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		err[0] = '\0';
+		tap_ok(outmsg_url_parse(bad[i], &u, err, sizeof(err)) == -1 &&
+		    err[0] != '\0', "url: \"%s\" refused: %s", bad[i], err);
+	}
+}
+
 int
 main(void)
 {
+	t_url();
 	t_channel();
 	t_backoff();
 	t_link();
