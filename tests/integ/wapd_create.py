@@ -16,7 +16,7 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wapd_lib import done, ok, Resp  # noqa
+from wapd_lib import CookieJar, done, ok, Resp  # noqa
 
 PORT = int(os.environ["PORT"])
 DATA = os.environ["DATA"]
@@ -35,28 +35,8 @@ def req(method, path, body=None, headers=None, timeout=15):
     return r
 
 
-class Web:
+class Web(CookieJar):
     """A browser with cookies."""
-
-    def __init__(self):
-        self.jar = {}
-
-    def hd(self, extra=None):
-        hd = {"Accept": "text/html,application/xhtml+xml;q=0.9,*/*;q=0.8"}
-        if self.jar:
-            hd["Cookie"] = "; ".join("%s=%s" % kv for kv in self.jar.items())
-        hd.update(extra or {})
-        return hd
-
-    def keep(self, r):
-        for k, v in r.headers.items():
-            if k.lower() == "set-cookie":
-                name, val = v.split(";", 1)[0].split("=", 1)
-                if val:
-                    self.jar[name] = val
-                else:
-                    self.jar.pop(name, None)
-        return r
 
     def get(self, path, extra=None, **kw):
         return self.keep(req("GET", path, headers=self.hd(extra), **kw))

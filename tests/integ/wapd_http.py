@@ -14,7 +14,7 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wapd_lib import done, ok, Resp, wait_port  # noqa
+from wapd_lib import CookieJar, done, ok, Resp, wait_port  # noqa
 
 PA, PB, PC = int(os.environ["PA"]), int(os.environ["PB"]), int(os.environ["PC"])
 SEED = dict(l.strip().split("=", 1) for l in open(os.environ["SEED"]) if "=" in l)
@@ -47,35 +47,18 @@ def post(port, path, form, **kw):
     return req(port, "POST", path, body=form, **kw)
 
 
-class Web:
+class Web(CookieJar):
     """A browser with cookies, on one daemon."""
 
     def __init__(self, port):
+        CookieJar.__init__(self)
         self.port = port
-        self.jar = {}
-
-    def _hd(self, extra=None):
-        hd = {"Accept": "text/html,application/xhtml+xml;q=0.9,*/*;q=0.8"}
-        if self.jar:
-            hd["Cookie"] = "; ".join("%s=%s" % kv for kv in self.jar.items())
-        hd.update(extra or {})
-        return hd
-
-    def _keep(self, r):
-        for k, v in r.headers.items():
-            if k.lower() == "set-cookie":
-                name, val = v.split(";", 1)[0].split("=", 1)
-                if val:
-                    self.jar[name] = val
-                else:
-                    self.jar.pop(name, None)
-        return r
 
     def get(self, path, extra=None):
-        return self._keep(get(self.port, path, headers=self._hd(extra)))
+        return self.keep(get(self.port, path, headers=self.hd(extra)))
 
     def post(self, path, form, extra=None):
-        return self._keep(post(self.port, path, form, headers=self._hd(extra)))
+        return self.keep(post(self.port, path, form, headers=self.hd(extra)))
 
 
 def csrf_of(text):

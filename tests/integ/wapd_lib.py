@@ -1,6 +1,6 @@
 # Shared by the wapd integration tests (wapd_http.py, wapd_mms.py,
 # wapd_create.py): TAP lines, waiting for a port, an HTTP answer read
-# whole.
+# whole, a browser's cookie jar.
 import socket
 import sys
 import time
@@ -55,3 +55,27 @@ class Resp:
     def __repr__(self):
         return "%d %s\n%s" % (self.status, dict(self.headers),
                               self.text[:600])
+
+
+class CookieJar:
+    """A browser's cookies: sent with each request, kept from answers."""
+
+    def __init__(self):
+        self.jar = {}
+
+    def hd(self, extra=None):
+        hd = {"Accept": "text/html,application/xhtml+xml;q=0.9,*/*;q=0.8"}
+        if self.jar:
+            hd["Cookie"] = "; ".join("%s=%s" % kv for kv in self.jar.items())
+        hd.update(extra or {})
+        return hd
+
+    def keep(self, r):
+        for k, v in r.headers.items():
+            if k.lower() == "set-cookie":
+                name, val = v.split(";", 1)[0].split("=", 1)
+                if val:
+                    self.jar[name] = val
+                else:
+                    self.jar.pop(name, None)
+        return r
