@@ -189,6 +189,9 @@ test_trx(void)
 	ok = wait_int(&nresults, r0 + 30, 5000);
 	tap_ok(ok && count_ok(r0, &dups) == 30 && dups == 0,
 	    "30 submit_sm acknowledged with message ids, none a duplicate");
+	/* The SMSC's lines may trail its responses: wait, then count. */
+	(void)wait_events(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
+	    30, 5000);
 	tap_ok(peer_count(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
 	    NULL) == 30 && peer_count(e0, "\"to_ton\":1", "\"from\":\"1234\"",
 	    NULL) == 30, "the SMSC got 30, to 447700900123 TON 1 from 1234");
