@@ -1,7 +1,7 @@
 # LiveMail: photo to talking 3D face, messages to phones.
 AC_PREREQ([2.69])
 AC_INIT([livemail], [0.1.0], [livemail@localhost], [livemail])
-AC_CONFIG_SRCDIR([core/log.c])
+AC_CONFIG_SRCDIR([core/base/log.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AC_CONFIG_HEADERS([config.h])
@@ -46,7 +46,7 @@ AC_ARG_ENABLE([fuzzing],
 FUZZ_LDFLAGS=""
 AS_IF([test "x$enable_fuzzing" = xyes], [
   AS_CASE([$CC], [*clang*], [], [AC_MSG_ERROR([--enable-fuzzing needs CC=clang])])
-  SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1"
+  SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
   FUZZ_LDFLAGS="-fsanitize=fuzzer"
 ])
 AM_CONDITIONAL([FUZZING], [test "x$enable_fuzzing" = xyes])

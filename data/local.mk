@@ -5,7 +5,7 @@ noinst_PROGRAMS += data/headgen
 data_headgen_SOURCES = data/headgen.c
 # No fused multiply-add: the same bytes come out on every machine.
 data_headgen_CFLAGS = $(AM_CFLAGS) -ffp-contract=off
-data_headgen_LDADD = $(LM_LIBS)
+
 pkgdata_DATA += data/head.lmm
 EXTRA_DIST += data/head.lmm
 

@@ -1,6 +1,5 @@
 # gateway/: livemail-gateway(8), line protocol, SMPP, Kannel hooks, delivery.
 sbin_PROGRAMS += livemail-gateway
-livemail_gateway_CFLAGS = $(AM_CFLAGS) $(LM_DEPS_CFLAGS)
 livemail_gateway_SOURCES = gateway/gateway.c gateway/gateway.h \
 	gateway/linep.c gateway/linep.h gateway/linep_verbs.def \
 	gateway/linep_run.c gateway/linep_run.h \
@@ -9,12 +8,11 @@ livemail_gateway_SOURCES = gateway/gateway.c gateway/gateway.h \
 	gateway/work.c gateway/work.h \
 	gateway/carrier.c gateway/carrier.h \
 	gateway/deliver.c gateway/mo.c gateway/mo.h
-livemail_gateway_LDADD = gateway/libcarrier.a $(LM_LIBS) -lpthread
+
 
 # Carrier links (SMPP 3.4 ESME, Kannel hooks): a library that the daemon,
 # the tests and the fuzzers link.
 noinst_LIBRARIES += gateway/libcarrier.a
-gateway_libcarrier_a_CFLAGS = $(AM_CFLAGS) $(LM_DEPS_CFLAGS)
 gateway_libcarrier_a_SOURCES = \
 	gateway/smpp_pdu.c gateway/smpp_pdu.h gateway/smpp_pdu.def \
 	gateway/smpp.c gateway/smpp.h \
@@ -25,4 +23,3 @@ gateway_libcarrier_a_SOURCES = \
 	gateway/outmsg.c gateway/outmsg.h \
 	gateway/smtp.c gateway/smtp.h \
 	gateway/smscmd.c gateway/smscmd.h
-CARRIER_LIBS = gateway/libcarrier.a $(LM_LIBS)

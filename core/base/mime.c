@@ -1,0 +1,68 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/* base64 for MIME bodies and RFC 2047 encoded-words (mime.h). */
+#include <stddef.h>
+#include <stdint.h>
+
+#include "mime.h"
+#include "wbuf.h"
+
+static const char mime_b64[] =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+size_t
+mime_base64(const void *src, size_t n, char *out)
+{
+	const uint8_t	*p = src;
+	size_t		 i, o = 0;
+	uint32_t	 v;
+
+	for (i = 0; i + 2 < n; i += 3) {
+		v = (uint32_t)p[i] << 16 | (uint32_t)p[i + 1] << 8 | p[i + 2];
+		out[o++] = mime_b64[v >> 18];
+		out[o++] = mime_b64[(v >> 12) & 63];
+		out[o++] = mime_b64[(v >> 6) & 63];
+		out[o++] = mime_b64[v & 63];
+	}
+	if (i < n) {
+		v = (uint32_t)p[i] << 16;
+		if (i + 1 < n)
+			v |= (uint32_t)p[i + 1] << 8;
+		out[o++] = mime_b64[v >> 18];
+		out[o++] = mime_b64[(v >> 12) & 63];
+		out[o++] = i + 1 < n ? mime_b64[(v >> 6) & 63] : '=';
+		out[o++] = '=';
+	}
+	return o;
+}
+
+void
+mime_base64_lines(struct wbuf *b, const void *src, size_t len, size_t cols)
+{
+	const uint8_t	*p = src;
+	char		 line[76];
+	size_t		 i, n, per;
+
+	if (cols < 4 || cols > sizeof(line))
+		cols = sizeof(line);
+	per = cols / 4 * 3;
+	for (i = 0; i < len; i += n) {
+		n = len - i < per ? len - i : per;
+		wbuf_add(b, line, mime_base64(p + i, n, line));
+		wbuf_addstr(b, "\r\n");
+	}
+}

@@ -1,0 +1,97 @@
+# tests/integ/: the real programs on loopback against real peers.
+
+TESTS += tests/integ/man_lint.sh
+EXTRA_DIST += tests/integ/man_lint.sh
+
+TESTS += tests/integ/cli.sh
+EXTRA_DIST += tests/integ/lib.sh tests/integ/cli.sh
+TESTS += tests/integ/daemons.sh
+EXTRA_DIST += tests/integ/daemons.sh
+
+# Integration: real readers of what the writers produce. mkmesh and
+# mkstill write the files; the scripts run tovrmlx3d (view3dscene), the
+# Khronos glTF validator (npm, tests/package.json) and ImageMagick.
+TESTS += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
+	tests/integ/stills_imagemagick.sh
+EXTRA_DIST += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
+	tests/integ/gltf-validate.mjs tests/integ/stills_imagemagick.sh \
+	tests/package.json tests/package-lock.json
+
+check_PROGRAMS += tests/integ/encode_sample
+TESTS += tests/integ/encoders_ffprobe.sh
+EXTRA_DIST += tests/integ/encoders_ffprobe.sh
+
+check_PROGRAMS += tests/integ/linep_helper
+TESTS += tests/integ/linep_tcp.sh tests/integ/linep_http.sh \
+	tests/integ/linep_load.sh tests/integ/linep_render.sh
+EXTRA_DIST += tests/integ/linep_tcp.sh tests/integ/linep_http.sh \
+	tests/integ/linep_load.sh tests/integ/linep_render.sh \
+	tests/integ/linep_lib.py tests/integ/linep_tcp.py \
+	tests/integ/linep_http.py tests/integ/linep_load.py \
+	tests/integ/linep_render.py
+
+# The media pipeline end to end: say, play, render (tests/integ/say.sh),
+# with lip sync measured from the rendered pixels (tests/integ/lipsync).
+check_PROGRAMS += tests/integ/lipsync
+TESTS += tests/integ/say.sh
+EXTRA_DIST += tests/integ/say.sh
+
+# The web's photo upload: multipart/form-data (core/multipart).
+# Character creation, deleting and the long poll against the real wapd;
+# the whole web client in headless Chromium with wapd and renderd.
+TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
+EXTRA_DIST += tests/integ/wapd_lib.py
+EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
+	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
+
+# The SMPP session against npm smpp as the SMSC.
+# The carrier wired into livemail-gateway (-S, -K, -M, the delivery
+# queue) against real peers.
+check_PROGRAMS += tests/integ/smpp_esme
+tests_integ_smpp_esme_SOURCES = tests/integ/smpp_esme.c \
+	tests/integ/smsc_peer.h
+TESTS += tests/integ/smpp_npm.sh
+EXTRA_DIST += tests/integ/smpp_npm.sh tests/integ/smsc.mjs
+TESTS += tests/integ/gateway_smpp.sh tests/integ/gateway_kannel.sh \
+	tests/integ/gateway_deliver.sh tests/integ/gateway_mm1.sh
+EXTRA_DIST += tests/integ/gateway_smpp.sh tests/integ/gateway_smpp.py \
+	tests/integ/gateway_kannel.sh tests/integ/gateway_deliver.sh \
+	tests/integ/gateway_deliver.py tests/integ/gateway_mm1.sh \
+	tests/integ/gateway_mm1.py tests/integ/tshark_lib.py \
+	tests/integ/carrier_lib.py tests/integ/node_lib.sh
+TESTS += tests/integ/renderd.sh
+EXTRA_DIST += tests/integ/renderd.sh
+
+# The face from real portraits (issue 3, acceptance): livemail adapt,
+# render and mask on the astronaut and its variants, measured by
+# adapt_measure; the files go through tovrmlx3d and gltf-validator.
+check_PROGRAMS += tests/integ/adapt_measure
+TESTS += tests/integ/adapt.sh
+EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
+
+# The Kannel hooks against Debian's Kannel (bearerbox, smsbox, fakesmsc).
+check_PROGRAMS += tests/integ/kannel_hook
+TESTS += tests/integ/kannel_sms.sh
+EXTRA_DIST += tests/integ/kannel_sms.sh tests/integ/kannel_lib.sh
+
+# WAP Push SI and MMS PDUs (core/wsp.c, core/mms.c) through tshark's
+# WSP and MMSE dissectors and libwbxml.
+# wapd's GET /mms/TOKEN of a message renderd rendered, through tshark.
+check_PROGRAMS += tests/integ/wap_sample
+TESTS += tests/integ/mms_tshark.sh
+EXTRA_DIST += tests/integ/mms_tshark.sh
+TESTS += tests/integ/wapd_mms.sh
+EXTRA_DIST += tests/integ/wapd_mms.sh tests/integ/wapd_mms.py
+
+# Our SubmitReq with a real GIF and 3GP against a test MMSC (python3
+# stdlib) that checks its SOAP and MIME structure and decodes the media.
+check_PROGRAMS += tests/integ/mm7_sample
+TESTS += tests/integ/mm7_mmsc.sh
+EXTRA_DIST += tests/integ/mm7_mmsc.sh tests/integ/mmsc.py
+
+# E-mail delivery (core/mail.c, gateway/smtp.c).
+# The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
+check_PROGRAMS += tests/integ/smtp_send
+TESTS += tests/integ/smtp_aiosmtpd.sh
+EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
+	tests/integ/smtp_check.py

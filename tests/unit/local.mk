@@ -1,0 +1,129 @@
+# tests/unit/: a program per core module or parser, each speaking TAP.
+
+check_PROGRAMS += tests/unit/t_conf
+TESTS += tests/unit/t_conf
+
+check_PROGRAMS += tests/unit/t_pipeline
+TESTS += tests/unit/t_pipeline
+
+check_PROGRAMS += tests/unit/t_raster tests/unit/t_face_render
+tests_unit_t_face_render_SOURCES = tests/unit/t_face_render.c \
+	tests/unit/synth_face.h
+TESTS += tests/unit/t_raster tests/unit/t_face_render
+
+check_PROGRAMS += tests/unit/t_store
+TESTS += tests/unit/t_store
+
+check_PROGRAMS += tests/unit/t_store_crash
+TESTS += tests/unit/t_store_crash
+
+# The carrier tables of migration 6 and store_tx_*() (core/store.c).
+check_PROGRAMS += tests/unit/t_store_carrier
+TESTS += tests/unit/t_store_carrier
+
+# Writers: VRML97, glTF 2.0, PNG, WBMP (core/vrml, gltf, png, wbmp, wbuf).
+EXTRA_DIST += tests/unit/testmesh.h
+check_PROGRAMS += tests/unit/t_wbuf tests/unit/t_vrml tests/unit/t_gltf \
+	tests/unit/t_png tests/unit/t_wbmp
+TESTS += tests/unit/t_wbuf tests/unit/t_vrml tests/unit/t_gltf \
+	tests/unit/t_png tests/unit/t_wbmp
+
+# Integration: real readers of what the writers produce. mkmesh and
+# mkstill write the files; the scripts run tovrmlx3d (view3dscene), the
+# Khronos glTF validator (npm, tests/package.json) and ImageMagick.
+check_PROGRAMS += tests/unit/mkmesh tests/unit/mkstill
+
+check_PROGRAMS += tests/unit/t_valid
+TESTS += tests/unit/t_valid
+
+# Encoders (core/gif_enc.c, core/video_enc.c, core/wav.c): unit tests
+# read back with giflib and libavformat; encoders_ffprobe.sh asks ffprobe
+# about the files encode_sample writes.
+check_PROGRAMS += tests/unit/t_gif_enc tests/unit/t_video_enc \
+	tests/unit/t_wav
+TESTS += tests/unit/t_gif_enc tests/unit/t_video_enc \
+	tests/unit/t_wav
+EXTRA_DIST += tests/unit/media_synth.h
+
+# Photos and masks (core/photo_probe, exif, photo, mask, mask_detect):
+# test photos in tests/data/photo (make-photos.sh made them).
+check_PROGRAMS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
+TESTS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
+
+# Speech and animation (core/fap.c, viseme.c, speech.c, anim.c). t_speech
+# and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.
+check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
+	tests/unit/t_anim
+TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
+	tests/unit/t_anim
+
+# Line protocol (gateway/linep, ratelimit; core/notify; store login
+# tokens): unit tests, the fuzz target, and the integration tests that
+# drive the real livemail-gateway over TCP and HTTP; linep_helper plays
+# the renderer through the store API.
+check_PROGRAMS += tests/unit/t_linep tests/unit/t_ratelimit \
+	tests/unit/t_notify tests/unit/t_store_login
+tests_unit_t_linep_SOURCES = tests/unit/t_linep.c gateway/linep.c
+tests_unit_t_ratelimit_SOURCES = tests/unit/t_ratelimit.c \
+	gateway/ratelimit.c
+TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
+	tests/unit/t_store_login
+
+# Face model and adaptation (core/face_model.c, core/face_adapt.c).
+check_PROGRAMS += tests/unit/t_face_model tests/unit/t_face_adapt
+TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
+	tests/unit/t_headgen.sh
+EXTRA_DIST += tests/unit/t_headgen.sh
+
+# Carrier links (gateway/libcarrier.a: SMPP PDUs and session, Kannel).
+check_PROGRAMS += tests/unit/t_smpp_pdu
+TESTS += tests/unit/t_smpp_pdu
+
+check_PROGRAMS += tests/unit/t_gsm
+TESTS += tests/unit/t_gsm
+
+check_PROGRAMS += tests/unit/t_smpp
+TESTS += tests/unit/t_smpp
+
+# livemail-wapd: negotiation and views (core), its cache and limits, the
+# golden pages of every markup (tests/golden/wapd/*.ref, checked by
+# Kannel's WML compiler, libwbxml and the XHTML Basic 1.1 DTD), HTTP
+# against the real daemon, and a WML fetch through Kannel's WAP stack.
+check_PROGRAMS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
+	tests/unit/t_store_wapd
+tests_unit_t_wapd_SOURCES = tests/unit/t_wapd.c wapd/pcache.c wapd/limit.c
+TESTS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
+	tests/unit/t_store_wapd
+
+# The web's photo upload: multipart/form-data (core/multipart).
+# Character creation, deleting and the long poll against the real wapd;
+# the whole web client in headless Chromium with wapd and renderd.
+check_PROGRAMS += tests/unit/t_multipart
+TESTS += tests/unit/t_multipart
+
+check_PROGRAMS += tests/unit/t_kannel
+TESTS += tests/unit/t_kannel
+
+check_PROGRAMS += tests/unit/t_wsp
+TESTS += tests/unit/t_wsp
+
+# MM7 SubmitReq and its answer (core/mm7.c).
+check_PROGRAMS += tests/unit/t_mm7
+TESTS += tests/unit/t_mm7
+
+# The carrier's I/O-free parts: channels, link SMS, backoff, charging.
+check_PROGRAMS += tests/unit/t_carrier
+TESTS += tests/unit/t_carrier
+
+# The SMS command language (gateway/smscmd.c, in libcarrier.a) over the
+# line parser, which the library leaves to its user.
+check_PROGRAMS += tests/unit/t_smscmd
+tests_unit_t_smscmd_SOURCES = tests/unit/t_smscmd.c gateway/linep.c
+TESTS += tests/unit/t_smscmd
+
+# E-mail delivery (core/mail.c, gateway/smtp.c).
+# The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
+check_PROGRAMS += tests/unit/t_mail
+TESTS += tests/unit/t_mail
+check_PROGRAMS += tests/unit/t_smtp
+TESTS += tests/unit/t_smtp
