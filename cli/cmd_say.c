@@ -112,9 +112,92 @@ cmd_quiet(struct cli *cli)
 	av_log_set_level(cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
 }
 
-/* say and play share everything but the source of the animation. */
+/* What say and play were asked for (their flags). */
+struct cmd_say_args {
+	struct pipeline_out	 outs[PIPELINE_MAX_OUTS];
+	struct pipeline_opts	 po;
+	const char		*model, *text, *fap, *voice;
+	size_t			 nouts;
+};
+
+/* One --out: its kind from the file name. */
 static int
-cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
+cmd_say_out(struct cmd_say_args *a, const char *path)
+{
+	int	k;
+
+	if (a->nouts == PIPELINE_MAX_OUTS) {
+		fprintf(stderr, "livemail: at most %d --out\n",
+		    PIPELINE_MAX_OUTS);
+		return -1;
+	}
+	if ((k = pipeline_kind_of(path)) == -1) {
+		fprintf(stderr, "livemail: --out %s: unknown kind (gif 3gp mp4 "
+		    "wav fap png wbmp)\n", path);
+		return -1;
+	}
+	a->outs[a->nouts].kind = (enum pipeline_kind)k;
+	a->outs[a->nouts++].path = path;
+	return 0;
+}
+
+/* One flag of say or play; -1 (said why) or CLI_USAGE + 1 for usage. */
+static int
+cmd_say_flag(struct cmd_say_args *a, int ch, const char *arg)
+{
+	char	*end;
+	int	 k;
+
+	switch (ch) {
+	case 'm':
+		a->model = arg;
+		return 0;
+	case 't':
+		a->text = arg;
+		return 0;
+	case 'F':
+		a->fap = arg;
+		return 0;
+	case 'o':
+		return cmd_say_out(a, arg);
+	case 'V':
+		a->voice = arg;
+		return 0;
+	case 's':
+		if (strcmp(arg, "photo") == 0)
+			a->po.w = a->po.h = 0;
+		else if (cmd_size(arg, &a->po.w, &a->po.h) == -1) {
+			fprintf(stderr, "livemail: --size %s: want WxH "
+			    "(16 to 4096) or photo\n", arg);
+			return -1;
+		}
+		return 0;
+	case 'r':
+		a->po.fps = (int)strtol(arg, &end, 10);
+		if (*arg == '\0' || *end != '\0' || a->po.fps < 10 ||
+		    a->po.fps > 25) {
+			fprintf(stderr, "livemail: --fps %s: want 10 to 25\n",
+			    arg);
+			return -1;
+		}
+		return 0;
+	case 'M':
+		k = face_render_mode_parse(arg);
+		if (k == -1 || k == FACE_RENDER_FACE) {
+			fprintf(stderr, "livemail: --mode %s: want photo or "
+			    "3d\n", arg);
+			return -1;
+		}
+		a->po.mode = (enum face_render_mode)k;
+		return 0;
+	}
+	return 1;
+}
+
+/* The flags of say (play = 0) or play; 0, -1 (said why) or 1 (usage). */
+static int
+cmd_say_args(struct cli *cli, struct cmd_say_args *a, int argc,
+    char *argv[], int play)
 {
 	static const struct option opts[] = {
 		{ "model", required_argument, NULL, 'm' },
@@ -127,116 +210,94 @@ cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
 		{ "mode", required_argument, NULL, 'M' },
 		{ NULL, 0, NULL, 0 }
 	};
-	struct pipeline_out	 outs[PIPELINE_MAX_OUTS];
-	struct pipeline_opts	 po;
+	size_t	i;
+	int	ch, rv;
+
+	memset(a, 0, sizeof(*a));
+	pipeline_opts_init(&a->po);
+	a->po.fps = cli->conf.render.fps;
+	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1)
+		if ((rv = cmd_say_flag(a, ch, optarg)) != 0)
+			return rv;
+	if (optind != argc || a->model == NULL || a->nouts == 0 ||
+	    (play ? (a->fap == NULL || a->text != NULL || a->voice != NULL) :
+	    (a->text == NULL || a->fap != NULL)))
+		return 1;
+	for (i = 0; i < a->nouts; i++)
+		if (cmd_writable(a->outs[i].path) == -1) {
+			fprintf(stderr, "livemail: --out %s: %s\n",
+			    a->outs[i].path, strerror(errno));
+			return -1;
+		}
+	return 0;
+}
+
+/* The text checked and the voice loaded, before the model is read. */
+static int
+cmd_say_voice(struct cli *cli, const struct cmd_say_args *a)
+{
+	const char	*voice = a->voice ? a->voice :
+			    cli->conf.render.default_voice;
+	char		 err[1024];
+
+	if (speech_check_text(a->text, err, sizeof(err)) < 0) {
+		fprintf(stderr, "livemail: --text: %s\n", err);
+		return -1;
+	}
+	if (speech_init(voice, err, sizeof(err)) == -1) {
+		fprintf(stderr, "livemail: --voice %s: %s\n", voice, err);
+		return -1;
+	}
+	return 0;
+}
+
+static void
+cmd_say_usage(int play)
+{
+	if (play)
+		fprintf(stderr, "usage: livemail play --model DIR --fap FILE "
+		    "--out FILE [--out FILE ...] [--size WxH|photo] "
+		    "[--mode photo|3d]\n");
+	else
+		fprintf(stderr, "usage: livemail say --model DIR --text TEXT "
+		    "--out FILE [--out FILE ...] [--voice V] "
+		    "[--size WxH|photo] [--fps N] [--mode photo|3d]\n");
+}
+
+/* say and play share everything but the source of the animation. */
+static int
+cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
+{
+	struct cmd_say_args	 a;
 	struct pipeline_stats	 st;
 	struct character	 c;
 	struct fap_stream	 fs;
-	const char		*model = NULL, *text = NULL, *fap = NULL;
-	const char		*voice = NULL;
-	char			 err[1024], *end;
-	size_t			 nouts = 0, i;
-	int			 ch, k, rv;
+	char			 err[1024];
+	int			 rv;
 
-	pipeline_opts_init(&po);
-	po.fps = cli->conf.render.fps;
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'm':
-			model = optarg;
-			break;
-		case 't':
-			text = optarg;
-			break;
-		case 'F':
-			fap = optarg;
-			break;
-		case 'o':
-			if (nouts == PIPELINE_MAX_OUTS) {
-				fprintf(stderr, "livemail: at most %d --out\n",
-				    PIPELINE_MAX_OUTS);
-				return CLI_USAGE;
-			}
-			if ((k = pipeline_kind_of(optarg)) == -1) {
-				fprintf(stderr, "livemail: --out %s: unknown "
-				    "kind (gif 3gp mp4 wav fap png wbmp)\n",
-				    optarg);
-				return CLI_USAGE;
-			}
-			outs[nouts].kind = (enum pipeline_kind)k;
-			outs[nouts++].path = optarg;
-			break;
-		case 'V':
-			voice = optarg;
-			break;
-		case 's':
-			if (strcmp(optarg, "photo") == 0)
-				po.w = po.h = 0;
-			else if (cmd_size(optarg, &po.w, &po.h) == -1) {
-				fprintf(stderr, "livemail: --size %s: want WxH "
-				    "(16 to 4096) or photo\n", optarg);
-				return CLI_USAGE;
-			}
-			break;
-		case 'r':
-			po.fps = (int)strtol(optarg, &end, 10);
-			if (*optarg == '\0' || *end != '\0' || po.fps < 10 ||
-			    po.fps > 25) {
-				fprintf(stderr, "livemail: --fps %s: want 10 to "
-				    "25\n", optarg);
-				return CLI_USAGE;
-			}
-			break;
-		case 'M':
-			k = face_render_mode_parse(optarg);
-			if (k == -1 || k == FACE_RENDER_FACE) {
-				fprintf(stderr, "livemail: --mode %s: want photo "
-				    "or 3d\n", optarg);
-				return CLI_USAGE;
-			}
-			po.mode = (enum face_render_mode)k;
-			break;
-		default:
-			goto usage;
-		}
+	if ((rv = cmd_say_args(cli, &a, argc, argv, play)) != 0) {
+		if (rv > 0)
+			cmd_say_usage(play);
+		return CLI_USAGE;
 	}
-	if (optind != argc || model == NULL || nouts == 0 ||
-	    (play ? (fap == NULL || text != NULL || voice != NULL) :
-	    (text == NULL || fap != NULL)))
-		goto usage;
-	for (i = 0; i < nouts; i++)
-		if (cmd_writable(outs[i].path) == -1) {
-			fprintf(stderr, "livemail: --out %s: %s\n", outs[i].path,
-			    strerror(errno));
-			return CLI_USAGE;
-		}
 	cmd_quiet(cli);
 	if (!play) {
-		if (speech_check_text(text, err, sizeof(err)) < 0) {
-			fprintf(stderr, "livemail: --text: %s\n", err);
+		if (cmd_say_voice(cli, &a) == -1)
 			return CLI_USAGE;
-		}
-		if (speech_init(voice ? voice : cli->conf.render.default_voice,
-		    err, sizeof(err)) == -1) {
-			fprintf(stderr, "livemail: --voice %s: %s\n",
-			    voice ? voice : cli->conf.render.default_voice,
-			    err);
-			return CLI_USAGE;
-		}
-	} else if (cmd_load_fap(fap, &fs) == -1)
+	} else if (cmd_load_fap(a.fap, &fs) == -1)
 		return CLI_USAGE;
-	if (character_load(model, &c, err, sizeof(err)) == -1) {
-		fprintf(stderr, "livemail: --model %s: %s\n", model, err);
+	if (character_load(a.model, &c, err, sizeof(err)) == -1) {
+		fprintf(stderr, "livemail: --model %s: %s\n", a.model, err);
 		if (play)
 			fap_stream_free(&fs);
 		return CLI_USAGE;
 	}
 	if (play) {
-		rv = pipeline_play(&c, &fs, &po, outs, nouts, &st, err,
+		rv = pipeline_play(&c, &fs, &a.po, a.outs, a.nouts, &st, err,
 		    sizeof(err));
 		fap_stream_free(&fs);
 	} else
-		rv = pipeline_say(&c, text, &po, outs, nouts, &st, err,
+		rv = pipeline_say(&c, a.text, &a.po, a.outs, a.nouts, &st, err,
 		    sizeof(err));
 	character_free(&c);
 	if (rv != 0) {
@@ -249,16 +310,6 @@ cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
 		    st.nframes, st.duration, st.t_speech * 1e3,
 		    st.t_anim * 1e3, st.t_frames * 1e3, st.t_encode * 1e3);
 	return CLI_OK;
-usage:
-	if (play)
-		fprintf(stderr, "usage: livemail play --model DIR --fap FILE "
-		    "--out FILE [--out FILE ...] [--size WxH|photo] "
-		    "[--mode photo|3d]\n");
-	else
-		fprintf(stderr, "usage: livemail say --model DIR --text TEXT "
-		    "--out FILE [--out FILE ...] [--voice V] "
-		    "[--size WxH|photo] [--fps N] [--mode photo|3d]\n");
-	return CLI_USAGE;
 }
 
 int
@@ -273,8 +324,60 @@ cmd_play(struct cli *cli, int argc, char *argv[])
 	return cmd_say_play(cli, argc, argv, 1);
 }
 
-int
-cmd_render(struct cli *cli, int argc, char *argv[])
+/* What render was asked for (its flags). */
+struct cmd_render_args {
+	struct face_render_opts	 fo;
+	const char		*model, *out, *fap;
+	long			 frame;
+	int			 kind;
+};
+
+/* One flag of render; -1 (said why), 1 for usage. */
+static int
+cmd_render_flag(struct cmd_render_args *a, int ch, const char *arg)
+{
+	char	*end;
+	int	 k;
+
+	switch (ch) {
+	case 'm':
+		a->model = arg;
+		return 0;
+	case 'o':
+		a->out = arg;
+		return 0;
+	case 's':
+		if (cmd_size(arg, &a->fo.w, &a->fo.h) == -1) {
+			fprintf(stderr, "livemail: --size %s: want WxH "
+			    "(16 to 4096)\n", arg);
+			return -1;
+		}
+		return 0;
+	case 'M':
+		if ((k = face_render_mode_parse(arg)) == -1) {
+			fprintf(stderr, "livemail: --mode %s: want photo, face "
+			    "or 3d\n", arg);
+			return -1;
+		}
+		a->fo.mode = (enum face_render_mode)k;
+		return 0;
+	case 'F':
+		a->fap = arg;
+		return 0;
+	case 'n':
+		a->frame = strtol(arg, &end, 10);
+		if (*arg == '\0' || *end != '\0' || a->frame < 0) {
+			fprintf(stderr, "livemail: --frame %s: want a frame "
+			    "number from 0\n", arg);
+			return -1;
+		}
+		return 0;
+	}
+	return 1;
+}
+
+static int
+cmd_render_args(struct cmd_render_args *a, int argc, char *argv[])
 {
 	static const struct option opts[] = {
 		{ "model", required_argument, NULL, 'm' },
@@ -285,155 +388,143 @@ cmd_render(struct cli *cli, int argc, char *argv[])
 		{ "frame", required_argument, NULL, 'n' },
 		{ NULL, 0, NULL, 0 }
 	};
-	struct face_render_opts	 fo;
+	int	ch, rv;
+
+	memset(a, 0, sizeof(*a));
+	face_render_opts_defaults(&a->fo);
+	a->fo.mode = FACE_RENDER_PHOTO;
+	a->fo.w = a->fo.h = 0;
+	a->frame = -1;
+	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1)
+		if ((rv = cmd_render_flag(a, ch, optarg)) != 0)
+			return rv;
+	if (optind != argc || a->model == NULL || a->out == NULL ||
+	    (a->fap == NULL) != (a->frame < 0))
+		return 1;
+	a->kind = pipeline_kind_of(a->out);
+	if (a->kind != PIPELINE_PNG && a->kind != PIPELINE_WBMP) {
+		fprintf(stderr, "livemail: --out %s: a still is .png or "
+		    ".wbmp\n", a->out);
+		return -1;
+	}
+	if (cmd_writable(a->out) == -1) {
+		fprintf(stderr, "livemail: --out %s: %s\n", a->out,
+		    strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
+/*
+ * The model deformed by f, rendered, and encoded as the still kind asks
+ * into *buf. Only face mode has transparency to keep; the rest is RGB.
+ */
+static int
+cmd_render_still(const struct cmd_render_args *a, struct character *c,
+    const struct fap_frame *f, uint8_t **buf, size_t *len, char *err,
+    size_t errlen)
+{
 	struct face_render	 fr;
-	struct character	 c;
-	struct fap_stream	 fs;
-	struct fap_frame	 neutral;
 	struct mesh		 cur;
 	struct image		 rgb;
-	const struct fap_frame	*f = &neutral;
 	const struct image	*im;
-	const char		*model = NULL, *out = NULL, *fap = NULL;
-	char			 err[1024], *end;
-	uint8_t			*buf = NULL;
-	size_t			 len = 0;
-	long			 frame = -1;
-	int			 ch, k, rv = CLI_FAIL, kind, have_fs = 0;
+	int			 rv = -1;
 
-	face_render_opts_defaults(&fo);
-	fo.mode = FACE_RENDER_PHOTO;
-	fo.w = fo.h = 0;
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'm':
-			model = optarg;
-			break;
-		case 'o':
-			out = optarg;
-			break;
-		case 's':
-			if (cmd_size(optarg, &fo.w, &fo.h) == -1) {
-				fprintf(stderr, "livemail: --size %s: want WxH "
-				    "(16 to 4096)\n", optarg);
-				return CLI_USAGE;
-			}
-			break;
-		case 'M':
-			if ((k = face_render_mode_parse(optarg)) == -1) {
-				fprintf(stderr, "livemail: --mode %s: want "
-				    "photo, face or 3d\n", optarg);
-				return CLI_USAGE;
-			}
-			fo.mode = (enum face_render_mode)k;
-			break;
-		case 'F':
-			fap = optarg;
-			break;
-		case 'n':
-			frame = strtol(optarg, &end, 10);
-			if (*optarg == '\0' || *end != '\0' || frame < 0) {
-				fprintf(stderr, "livemail: --frame %s: want a "
-				    "frame number from 0\n", optarg);
-				return CLI_USAGE;
-			}
-			break;
-		default:
-			goto usage;
-		}
-	}
-	if (optind != argc || model == NULL || out == NULL ||
-	    (fap == NULL) != (frame < 0))
-		goto usage;
-	kind = pipeline_kind_of(out);
-	if (kind != PIPELINE_PNG && kind != PIPELINE_WBMP) {
-		fprintf(stderr, "livemail: --out %s: a still is .png or "
-		    ".wbmp\n", out);
-		return CLI_USAGE;
-	}
-	if (cmd_writable(out) == -1) {
-		fprintf(stderr, "livemail: --out %s: %s\n", out,
-		    strerror(errno));
-		return CLI_USAGE;
-	}
-	cmd_quiet(cli);
-	fap_frame_clear(&neutral);
-	if (fap != NULL) {
-		if (cmd_load_fap(fap, &fs) == -1)
-			return CLI_USAGE;
-		have_fs = 1;
-		if ((size_t)frame >= fs.nframes) {
-			fprintf(stderr, "livemail: --frame %ld: %s has frames "
-			    "0 to %zu\n", frame, fap, fs.nframes - 1);
-			fap_stream_free(&fs);
-			return CLI_USAGE;
-		}
-		f = &fs.frames[frame];
-	}
-	if (character_load(model, &c, err, sizeof(err)) == -1) {
-		fprintf(stderr, "livemail: --model %s: %s\n", model, err);
-		if (have_fs)
-			fap_stream_free(&fs);
-		return CLI_USAGE;
-	}
 	memset(&cur, 0, sizeof(cur));
 	memset(&rgb, 0, sizeof(rgb));
-	if (face_render_init(&fr, &fo, &c.model.mesh, &c.photo, err,
-	    sizeof(err)) == -1)
-		goto fail;
-	if (face_model_mesh_init(&c.model, &cur) == -1 ||
-	    face_model_deform(&c.model, f, &cur) == -1) {
-		snprintf(err, sizeof(err), "cannot deform the model");
-		face_render_free(&fr);
-		goto fail;
+	if (face_render_init(&fr, &a->fo, &c->model.mesh, &c->photo, err,
+	    errlen) == -1)
+		return -1;
+	if (face_model_mesh_init(&c->model, &cur) == -1 ||
+	    face_model_deform(&c->model, f, &cur) == -1) {
+		snprintf(err, errlen, "cannot deform the model");
+		goto out;
 	}
-	if (face_render_frame(&fr, &cur, err, sizeof(err)) == -1) {
-		face_render_free(&fr);
-		goto fail;
-	}
+	if (face_render_frame(&fr, &cur, err, errlen) == -1)
+		goto out;
 	im = &fr.t.color;
-	/* Only face mode has transparency to keep; the rest is RGB. */
-	if (fo.mode != FACE_RENDER_FACE) {
-		if (image_alloc(&rgb, im->w, im->h, 3) == -1) {
-			face_render_free(&fr);
-			goto fail;
-		}
+	if (a->fo.mode != FACE_RENDER_FACE) {
+		if (image_alloc(&rgb, im->w, im->h, 3) == -1)
+			goto out;
 		for (int y = 0; y < im->h; y++)
 			for (int x = 0; x < im->w; x++)
 				memcpy(rgb.px + (size_t)y * rgb.stride + x * 3,
 				    im->px + (size_t)y * im->stride + x * 4, 3);
 		im = &rgb;
 	}
-	if (kind == PIPELINE_PNG)
-		k = png_encode(im, &buf, &len, err, sizeof(err));
+	if (a->kind == PIPELINE_PNG)
+		rv = png_encode(im, buf, len, err, errlen);
 	else
-		k = wbmp_encode(im, 0, &buf, &len, err, sizeof(err));
+		rv = wbmp_encode(im, 0, buf, len, err, errlen);
+out:
 	face_render_free(&fr);
-	if (k == -1)
-		goto fail;
-	{
-		FILE	*fp = fopen(out, "wb");
-
-		if (fp == NULL || fwrite(buf, 1, len, fp) != len ||
-		    fclose(fp) != 0) {
-			snprintf(err, sizeof(err), "%s: %s", out,
-			    strerror(errno));
-			goto fail;
-		}
-	}
-	rv = CLI_OK;
-fail:
-	if (rv != CLI_OK)
-		fprintf(stderr, "livemail: %s\n", err);
-	free(buf);
 	image_free(&rgb);
 	mesh_free(&cur);
+	return rv;
+}
+
+static int
+cmd_render_write(const char *out, const uint8_t *buf, size_t len, char *err,
+    size_t errlen)
+{
+	FILE	*fp = fopen(out, "wb");
+
+	if (fp == NULL || fwrite(buf, 1, len, fp) != len || fclose(fp) != 0) {
+		snprintf(err, errlen, "%s: %s", out, strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
+int
+cmd_render(struct cli *cli, int argc, char *argv[])
+{
+	struct cmd_render_args	 a;
+	struct character	 c;
+	struct fap_stream	 fs;
+	struct fap_frame	 neutral;
+	const struct fap_frame	*f = &neutral;
+	char			 err[1024];
+	uint8_t			*buf = NULL;
+	size_t			 len = 0;
+	int			 rv, have_fs = 0;
+
+	if ((rv = cmd_render_args(&a, argc, argv)) != 0) {
+		if (rv > 0)
+			fprintf(stderr, "usage: livemail render --model DIR "
+			    "--out FILE.png [--size WxH] [--mode photo|face|3d] "
+			    "[--fap FILE --frame N]\n");
+		return CLI_USAGE;
+	}
+	cmd_quiet(cli);
+	fap_frame_clear(&neutral);
+	if (a.fap != NULL) {
+		if (cmd_load_fap(a.fap, &fs) == -1)
+			return CLI_USAGE;
+		have_fs = 1;
+		if ((size_t)a.frame >= fs.nframes) {
+			fprintf(stderr, "livemail: --frame %ld: %s has frames "
+			    "0 to %zu\n", a.frame, a.fap, fs.nframes - 1);
+			fap_stream_free(&fs);
+			return CLI_USAGE;
+		}
+		f = &fs.frames[a.frame];
+	}
+	if (character_load(a.model, &c, err, sizeof(err)) == -1) {
+		fprintf(stderr, "livemail: --model %s: %s\n", a.model, err);
+		if (have_fs)
+			fap_stream_free(&fs);
+		return CLI_USAGE;
+	}
+	rv = CLI_OK;
+	if (cmd_render_still(&a, &c, f, &buf, &len, err, sizeof(err)) == -1 ||
+	    cmd_render_write(a.out, buf, len, err, sizeof(err)) == -1) {
+		fprintf(stderr, "livemail: %s\n", err);
+		rv = CLI_FAIL;
+	}
+	free(buf);
 	character_free(&c);
 	if (have_fs)
 		fap_stream_free(&fs);
 	return rv;
-usage:
-	fprintf(stderr, "usage: livemail render --model DIR --out FILE.png "
-	    "[--size WxH] [--mode photo|face|3d] [--fap FILE --frame N]\n");
-	return CLI_USAGE;
 }

@@ -33,9 +33,10 @@
 #include <unistd.h>
 
 #include "character.h"
+#include "clock.h"
 #include "log.h"
 #include "pipeline.h"
-#include "renderd.h"
+#include "job.h"
 #include "speech.h"
 #include "store.h"
 
@@ -51,15 +52,6 @@ render_job_init(const struct conf *conf, char *err, size_t errlen)
 {
 	/* Once per worker: every job's child starts from this state. */
 	return speech_init(conf->render.default_voice, err, errlen);
-}
-
-static double
-job_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 /*
@@ -123,7 +115,7 @@ render_job_run(const struct conf *conf, struct store *s,
 	char			 paths[JOB_NKINDS][CONF_PATH + 96], err[1024];
 	size_t			 i;
 	int			 rv = RENDER_JOB_RETRY;
-	double			 t0 = job_now(), t1;
+	double			 t0 = clock_mono_sec(), t1;
 
 	memset(t, 0, sizeof(*t));
 	if ((m = malloc(sizeof(*m))) == NULL) {
@@ -169,7 +161,7 @@ render_job_run(const struct conf *conf, struct store *s,
 		po.speech.voice = m->voice;
 	store_message_progress(s, m->id, STORE_MSG_RENDERING, 10, NULL);
 	memset(&st, 0, sizeof(st));
-	t1 = job_now();
+	t1 = clock_mono_sec();
 	t->setup = t1 - t0;
 	rv = pipeline_say(&c, m->text, &po, outs, JOB_NKINDS, &st, err,
 	    sizeof(err));
@@ -182,7 +174,7 @@ render_job_run(const struct conf *conf, struct store *s,
 	t->anim = st.t_anim;
 	t->frames = st.t_frames;
 	t->encode = st.t_encode;
-	t1 = job_now();
+	t1 = clock_mono_sec();
 	store_message_progress(s, m->id, STORE_MSG_RENDERING, 90, NULL);
 	for (i = 0; i < JOB_NKINDS; i++) {
 		uint8_t	*buf;
@@ -209,7 +201,7 @@ render_job_run(const struct conf *conf, struct store *s,
 		goto done;
 	}
 	rv = RENDER_JOB_OK;
-	t->store = job_now() - t1;
+	t->store = clock_mono_sec() - t1;
 	job_cpu(t);
 done:
 	for (i = 0; i < JOB_NKINDS; i++)

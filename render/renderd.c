@@ -41,7 +41,7 @@
 #include "daemon.h"
 #include "log.h"
 #include "notify.h"
-#include "renderd.h"
+#include "worker.h"
 #include "store.h"
 
 #define RENDERD_MAX_WORKERS	64

@@ -36,22 +36,15 @@
 
 #include <libavutil/log.h>
 
+#include "clock.h"
 #include "cmdline.h"
+#include "job.h"
 #include "log.h"
 #include "notify.h"
-#include "renderd.h"
+#include "worker.h"
 #include "store.h"
 
 static volatile sig_atomic_t	worker_stop;
-
-static double
-worker_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 static void
 worker_signal(int sig)
@@ -121,6 +114,106 @@ worker_child(const struct conf *conf, const char *db,
 	_exit(rv);
 }
 
+/* Wait for the child, renewing the job's lease every third of it. */
+static int
+worker_wait(const struct conf *conf, struct store *s, const char *name,
+    const struct store_job *job, pid_t pid, int fd)
+{
+	time_t	renewed = time(NULL);
+	int	status = 0;
+
+	for (;;) {
+		struct pollfd	pfd = { fd, POLLIN, 0 };
+		pid_t		w;
+
+		poll(&pfd, 1, 200);
+		w = waitpid(pid, &status, WNOHANG);
+		if (w == pid)
+			break;
+		if (w == -1 && errno != EINTR)
+			break;
+		if (time(NULL) - renewed >= conf->render.lease / 3) {
+			store_job_renew(s, job->id, name, conf->render.lease);
+			renewed = time(NULL);
+		}
+	}
+	return status;
+}
+
+/* The child's one line: its times, or why it failed. */
+static void
+worker_read_line(int fd, char *line, size_t linelen)
+{
+	ssize_t	n = read(fd, line, linelen - 1);
+
+	line[n > 0 ? n : 0] = '\0';
+	line[strcspn(line, "\n")] = '\0';
+}
+
+/* Record how the child ended: done, refused (bad input), or failed. */
+static void
+worker_outcome(const struct conf *conf, struct store *s,
+    const struct store_job *job, int status, char *reason, size_t reasonlen,
+    double claimed)
+{
+	if (WIFEXITED(status) && WEXITSTATUS(status) == RENDER_JOB_OK) {
+		/* reason holds the child's times here. */
+		log_info("job-%lld render done secs=%.3f %s",
+		    (long long)job->id, clock_mono_sec() - claimed, reason);
+		return;
+	}
+	if (WIFEXITED(status) && WEXITSTATUS(status) == RENDER_JOB_BAD) {
+		log_info("job-%lld render refused reason=\"%s\"",
+		    (long long)job->id, reason);
+		store_job_fail(s, job->id, reason[0] ? reason :
+		    "cannot render this message", 0);
+		return;
+	}
+	if (WIFSIGNALED(status))
+		snprintf(reason, reasonlen, "render worker crashed (signal %d)",
+		    WTERMSIG(status));
+	else if (reason[0] == '\0')
+		snprintf(reason, reasonlen, "render failed");
+	log_warnx("job-%lld render failed attempt=%d reason=\"%s\"",
+	    (long long)job->id, job->attempts, reason);
+	store_job_fail(s, job->id, reason, conf->render.max_attempts);
+}
+
+/* One claimed job: fork its child, wait, record the outcome. */
+static void
+worker_run(const struct conf *conf, struct store *s, const char *db,
+    const char *name, const struct store_job *job)
+{
+	char	reason[STORE_REASON_MAX];
+	int	status, fds[2];
+	double	claimed = clock_mono_sec();
+	pid_t	pid;
+
+	log_info("job-%lld render claimed worker=%s attempt=%d",
+	    (long long)job->id, name, job->attempts);
+	store_message_progress(s, job->message, STORE_MSG_RENDERING, 0, NULL);
+	worker_notify(conf, s, job->message);
+	if (pipe(fds) == -1 || (pid = fork()) == -1) {
+		store_job_fail(s, job->id, "internal error",
+		    conf->render.max_attempts);
+		return;
+	}
+	if (pid == 0) {
+		close(fds[0]);
+		dup2(fds[1], STDOUT_FILENO);
+		close(fds[1]);
+		worker_child(conf, db, job);
+	}
+	close(fds[1]);
+	log_info("job-%lld render started child=%ld", (long long)job->id,
+	    (long)pid);
+	status = worker_wait(conf, s, name, job, pid, fds[0]);
+	worker_read_line(fds[0], reason, sizeof(reason));
+	close(fds[0]);
+	worker_outcome(conf, s, job, status, reason, sizeof(reason), claimed);
+	worker_notify(conf, s, job->message);
+}
+
 void
 render_worker_main(const struct conf *conf, int index, int wake_fd)
 {
@@ -128,10 +221,7 @@ render_worker_main(const struct conf *conf, int index, int wake_fd)
 	struct store		*s;
 	struct store_job	 job;
 	char			 db[CONF_PATH + 32], err[1024], name[64];
-	char			 reason[STORE_REASON_MAX];
-	int			 status, rv, fds[2];
-	double			 claimed;
-	pid_t			 pid;
+	int			 rv;
 
 	memset(&sa, 0, sizeof(sa));
 	sa.sa_handler = worker_signal;
@@ -164,80 +254,7 @@ render_worker_main(const struct conf *conf, int index, int wake_fd)
 			worker_sleep(wake_fd, 1000);
 			continue;
 		}
-		claimed = worker_now();
-		log_info("job-%lld render claimed worker=%s attempt=%d",
-		    (long long)job.id, name, job.attempts);
-		store_message_progress(s, job.message, STORE_MSG_RENDERING, 0,
-		    NULL);
-		worker_notify(conf, s, job.message);
-		if (pipe(fds) == -1 || (pid = fork()) == -1) {
-			store_job_fail(s, job.id, "internal error",
-			    conf->render.max_attempts);
-			continue;
-		}
-		if (pid == 0) {
-			close(fds[0]);
-			dup2(fds[1], STDOUT_FILENO);
-			close(fds[1]);
-			worker_child(conf, db, &job);
-		}
-		close(fds[1]);
-		log_info("job-%lld render started child=%ld", (long long)job.id,
-		    (long)pid);
-		{
-			time_t	renewed = time(NULL);
-
-			for (;;) {
-				struct pollfd	pfd = { fds[0], POLLIN, 0 };
-				pid_t		w;
-
-				poll(&pfd, 1, 200);
-				w = waitpid(pid, &status, WNOHANG);
-				if (w == pid)
-					break;
-				if (w == -1 && errno != EINTR)
-					break;
-				if (time(NULL) - renewed >=
-				    conf->render.lease / 3) {
-					store_job_renew(s, job.id, name,
-					    conf->render.lease);
-					renewed = time(NULL);
-				}
-			}
-		}
-		reason[0] = '\0';
-		{
-			ssize_t	n = read(fds[0], reason, sizeof(reason) - 1);
-
-			reason[n > 0 ? n : 0] = '\0';
-			reason[strcspn(reason, "\n")] = '\0';
-		}
-		close(fds[0]);
-		if (WIFEXITED(status) && WEXITSTATUS(status) == RENDER_JOB_OK) {
-			/* reason holds the child's times here. */
-			log_info("job-%lld render done secs=%.3f %s",
-			    (long long)job.id, worker_now() - claimed, reason);
-		} else if (WIFEXITED(status) &&
-		    WEXITSTATUS(status) == RENDER_JOB_BAD) {
-			log_info("job-%lld render refused reason=\"%s\"",
-			    (long long)job.id, reason);
-			store_job_fail(s, job.id, reason[0] ? reason :
-			    "cannot render this message", 0);
-		} else {
-			if (WIFSIGNALED(status))
-				snprintf(reason, sizeof(reason),
-				    "render worker crashed (signal %d)",
-				    WTERMSIG(status));
-			else if (reason[0] == '\0')
-				snprintf(reason, sizeof(reason),
-				    "render failed");
-			log_warnx("job-%lld render failed attempt=%d "
-			    "reason=\"%s\"", (long long)job.id, job.attempts,
-			    reason);
-			store_job_fail(s, job.id, reason,
-			    conf->render.max_attempts);
-		}
-		worker_notify(conf, s, job.message);
+		worker_run(conf, s, db, name, &job);
 	}
 	log_info("%s render worker-stopped", name);
 	store_close(s);

@@ -15,15 +15,15 @@
  */
 
 /*
- * The render pool's private interface: the supervisor (renderd.c) forks
- * workers (worker.c); a worker claims jobs from the store under a lease
- * and forks one child per job from its initialised state (job.c), so a
- * crash stays local and every synthesis starts from the same espeak-ng
- * state (byte-identical output).
+ * One render job in a child process of a worker (job.c): the message's
+ * media into the store. The render pool: renderd.c forks workers
+ * (worker.h), each worker forks one child per job from its initialised
+ * state, so a crash stays local and every synthesis starts from the same
+ * espeak-ng state (byte-identical output).
  */
 
-#ifndef LM_RENDERD_H
-#define LM_RENDERD_H
+#ifndef LM_RENDER_JOB_H
+#define LM_RENDER_JOB_H
 
 #include <stddef.h>
 
@@ -58,13 +58,5 @@ int	render_job_init(const struct conf *, char *err, size_t errlen);
 int	render_job_run(const struct conf *, struct store *s,
 	    const struct store_job *, struct render_job_times *t,
 	    char *reason, size_t reasonlen);
-
-/*
- * A worker process: claim, fork, wait (renewing the lease), record the
- * outcome, wake waiters; until stop is set. wake_fd becomes readable
- * when new work may be there. Never returns.
- */
-void	render_worker_main(const struct conf *, int index, int wake_fd)
-	    __attribute__((noreturn));
 
 #endif
