@@ -31,32 +31,24 @@
 
 #include <event2/http.h>
 
+#include "action.h"
 #include "auth.h"
+#include "create.h"
+#include "http.h"
+#include "limit.h"
 #include "log.h"
 #include "notify.h"
+#include "page.h"
 #include "rand.h"
+#include "reply.h"
+#include "route.h"
 #include "store.h"
 #include "valid.h"
-#include "wapd.h"
+#include "viewer.h"
+#include "workers.h"
 
-#define ACTION_SESSION_TTL	(30 * 24 * 3600)
 #define ACTION_OTP_TTL		600	/* seconds a code lives */
 #define ACTION_OTP_TRIES	5
-
-int
-action_session(struct store *s, int64_t user, const char *kind,
-    struct store_session *ses)
-{
-	memset(ses, 0, sizeof(*ses));
-	if (rand_token(ses->token, sizeof(ses->token)) == -1 ||
-	    rand_token(ses->csrf, sizeof(ses->csrf)) == -1)
-		return -1;
-	ses->user = user;
-	snprintf(ses->kind, sizeof(ses->kind), "%s", kind);
-	ses->expires = (int64_t)time(NULL) + ACTION_SESSION_TTL;
-	return store_session_add(s, ses->token, user, kind, ses->csrf,
-	    ACTION_SESSION_TTL) == 0 ? 0 : -1;
-}
 
 /* The hash of a one-time code, bound to its number. */
 static void
@@ -113,6 +105,14 @@ action_otp(struct store *s, const char *msisdn, char *code, size_t len,
 	return store_tx_commit(s) == 0 ? 0 : -1;
 }
 
+/* The outcome of a worker's run: status and the text for the user. */
+static void
+action_set(struct wreq *wr, int status, const char *notice)
+{
+	wr->a_status = status;
+	snprintf(wr->a_notice, sizeof(wr->a_notice), "%s", notice);
+}
+
 static const char *
 action_kind(const struct wreq *wr)
 {
@@ -123,10 +123,8 @@ action_kind(const struct wreq *wr)
 static void
 action_sign_in_as(struct wreq *wr, struct store *s, int64_t user)
 {
-	if (action_session(s, user, action_kind(wr), &wr->ses) == -1) {
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
-		    "again later.");
+	if (viewer_session_new(s, user, action_kind(wr), &wr->ses) == -1) {
+		action_set(wr, 500, "Please try again later.");
 		return;
 	}
 	wr->a_id = user;
@@ -145,9 +143,7 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
 	explicit_bzero(code, sizeof(code));
 	if (rv == -1) {
 		wr->a_mt = 0;
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
-		    "again later.");
+		action_set(wr, 500, "Please try again later.");
 		snprintf(wr->a_log, sizeof(wr->a_log), "otp-failed msisdn=%s "
 		    "reason=\"%.100s\"", msisdn, store_errmsg(s));
 		return;
@@ -202,23 +198,18 @@ action_run_signup(struct wreq *wr, struct store *s)
 
 	if (auth_hash(wr->a_secret, AUTH_COST_INTERACTIVE, hash,
 	    sizeof(hash)) == -1) {
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
-		    "again later.");
+		action_set(wr, 500, "Please try again later.");
 		return;
 	}
 	if (wr->a_email[0] != '\0') {
 		rv = store_user_add(s, NULL, wr->a_email, "", hash, &id);
 		if (rv == STORE_CONFLICT) {
-			wr->a_status = 409;
-			snprintf(wr->a_notice, sizeof(wr->a_notice), "That "
-			    "address has an account: sign in.");
+			action_set(wr, 409, "That address has an account: "
+			    "sign in.");
 			return;
 		}
 		if (rv != 0) {
-			wr->a_status = 500;
-			snprintf(wr->a_notice, sizeof(wr->a_notice), "Please "
-			    "try again later.");
+			action_set(wr, 500, "Please try again later.");
 			return;
 		}
 		snprintf(wr->a_log, sizeof(wr->a_log), "user-added "
@@ -228,9 +219,7 @@ action_run_signup(struct wreq *wr, struct store *s)
 	}
 	rv = store_user_by_msisdn(s, wr->a_msisdn, &u);
 	if (rv == 0 && (u.verified || u.blocked)) {
-		wr->a_status = 409;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "That number has "
-		    "an account: sign in.");
+		action_set(wr, 409, "That number has an account: sign in.");
 		return;
 	}
 	/* An unverified number may start over: only its owner gets in. */
@@ -239,9 +228,7 @@ action_run_signup(struct wreq *wr, struct store *s)
 	else if (rv == STORE_NOTFOUND)
 		rv = store_user_add(s, wr->a_msisdn, NULL, hash, "", &id);
 	if (rv != 0) {
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
-		    "again later.");
+		action_set(wr, 500, "Please try again later.");
 		return;
 	}
 	snprintf(wr->a_log, sizeof(wr->a_log), "user-added msisdn=%s "
@@ -257,30 +244,25 @@ action_run_verify(struct wreq *wr, struct store *s)
 	int			tries = 0;
 
 	if (store_otp_get(s, wr->a_msisdn, want, sizeof(want), &tries) != 0) {
-		wr->a_status = 400;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "That code has "
-		    "expired: sign in again for a new one.");
+		action_set(wr, 400, "That code has expired: sign in again "
+		    "for a new one.");
 		return;
 	}
 	if (tries >= ACTION_OTP_TRIES) {
 		store_otp_delete(s, wr->a_msisdn);
-		wr->a_status = 429;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Too many tries: "
-		    "sign in again for a new code.");
+		action_set(wr, 429, "Too many tries: sign in again for a "
+		    "new code.");
 		return;
 	}
 	action_code_hash(wr->a_msisdn, wr->a_secret, got, sizeof(got));
 	if (!auth_streq(want, got)) {
-		wr->a_status = 400;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Wrong code.");
+		action_set(wr, 400, "Wrong code.");
 		return;
 	}
 	if (store_user_by_msisdn(s, wr->a_msisdn, &u) != 0 || u.blocked ||
 	    store_otp_delete(s, wr->a_msisdn) != 0 ||
 	    store_user_set_flags(s, u.id, 1, 0) != 0) {
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try "
-		    "again later.");
+		action_set(wr, 500, "Please try again later.");
 		return;
 	}
 	snprintf(wr->a_log, sizeof(wr->a_log), "user-verified msisdn=%s",
@@ -299,9 +281,8 @@ action_run_send(struct wreq *wr, struct store *s)
 	    wr->a_msg->recipient[0] == '+' ? "sms" : "email");
 	snprintf(d.address, sizeof(d.address), "%s", wr->a_msg->recipient);
 	if (store_message_submit(s, wr->a_msg, &d, 1) != 0) {
-		wr->a_status = 500;
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "The message "
-		    "could not be accepted; please try again.");
+		action_set(wr, 500, "The message could not be accepted; "
+		    "please try again.");
 		snprintf(wr->a_log, sizeof(wr->a_log), "send-failed "
 		    "reason=\"%.100s\"", store_errmsg(s));
 		return;
@@ -356,9 +337,7 @@ action_run(struct workers_job *j, struct store *s)
 	struct wreq	*wr = (struct wreq *)j;
 	int		 rv;
 
-	wr->a_status = 500;
-	snprintf(wr->a_notice, sizeof(wr->a_notice), "Please try again "
-	    "later.");
+	action_set(wr, 500, "Please try again later.");
 	if (s == NULL)
 		return;
 	switch (wr->act) {
@@ -399,12 +378,8 @@ action_run(struct workers_job *j, struct store *s)
 static void
 action_set_cookie(struct wreq *wr, int clear)
 {
-	const struct wapd	*w = wr->w;
-
-	snprintf(wr->cookie, sizeof(wr->cookie), "lm=%s; Path=%s; Max-Age=%d; "
-	    "HttpOnly; SameSite=Lax%s", clear ? "" : wr->ses.token,
-	    w->cookie_path, clear ? 0 : ACTION_SESSION_TTL,
-	    w->conf.wapd.secure_cookies ? "; Secure" : "");
+	reply_cookie(wr, HTTP_COOKIE, clear ? "" : wr->ses.token, clear ? 0 :
+	    HTTP_SESSION_TTL);
 }
 
 /* Show the form again with what went wrong. */
@@ -416,7 +391,7 @@ action_refuse(struct wreq *wr, int status, const char *notice)
 	char		 err[256];
 	int		 rv;
 
-	wapd_page_ctx(wr, &c);
+	reply_page_ctx(wr, &c);
 	switch (wr->act) {
 	case WREQ_SIGNIN:
 	case WREQ_SIGNUP:
@@ -435,16 +410,10 @@ action_refuse(struct wreq *wr, int status, const char *notice)
 		    err, sizeof(err));
 		break;
 	default:
-		wapd_notice(wr, status, notice);
+		reply_notice(wr, status, notice);
 		return;
 	}
-	if (rv == -1) {
-		page_out_free(&po);
-		evhttp_send_error(wr->req, 500, "Internal Server Error");
-		wapd_done(wr);
-		return;
-	}
-	wapd_send_page(wr, &po);
+	reply_built(wr, rv, &po, err);
 }
 
 static void
@@ -487,7 +456,7 @@ action_done(struct workers_job *j)
 	default:
 		break;
 	}
-	wapd_redirect(wr, wr->a_location);
+	reply_redirect(wr, wr->a_location);
 }
 
 static void
@@ -497,7 +466,7 @@ action_submit(struct wreq *wr, enum wreq_action act)
 	if (workers_submit(wr->w->workers, &wr->job, action_run,
 	    action_done) == -1) {
 		log_warnx("%" PRIu64 " wapd workers-full", wr->id);
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
 	}
 }
 
@@ -525,18 +494,6 @@ action_login_limit(struct wreq *wr, const char *account)
 	return 0;
 }
 
-/* A phone number as typed: E.164, the "+" optional. */
-static int
-action_msisdn(const char *in, char *out, size_t len)
-{
-	const char	*why;
-
-	if (in == NULL || strlen(in) + 2 > len)
-		return -1;
-	snprintf(out, len, "%s%s", in[0] == '+' ? "" : "+", in);
-	return valid_msisdn(out, &why) ? 0 : -1;
-}
-
 static void
 action_lower(char *s)
 {
@@ -549,10 +506,10 @@ action_lower(char *s)
 static int
 action_credentials(struct wreq *wr, int signup)
 {
-	const char	*email = wapd_param(wr, "email");
-	const char	*pw = wapd_param(wr, "password");
-	const char	*n = wapd_param(wr, "n");
-	const char	*pin = wapd_param(wr, "pin");
+	const char	*email = http_param(wr, "email");
+	const char	*pw = http_param(wr, "password");
+	const char	*n = http_param(wr, "n");
+	const char	*pin = http_param(wr, "pin");
 	const char	*why = NULL;
 
 	if (email != NULL && *email != '\0') {
@@ -567,7 +524,7 @@ action_credentials(struct wreq *wr, int signup)
 	} else {
 		if (n != NULL)
 			snprintf(wr->a_msisdn, sizeof(wr->a_msisdn), "%s", n);
-		if (action_msisdn(n, wr->a_msisdn, sizeof(wr->a_msisdn)) == -1)
+		if (viewer_msisdn(n, wr->a_msisdn, sizeof(wr->a_msisdn)) == -1)
 			why = "Give your number with its country code, like "
 			    "+385911234567.";
 		else if (pin == NULL || !valid_pin(pin, &why))
@@ -583,31 +540,30 @@ action_credentials(struct wreq *wr, int signup)
 	    wr->a_msisdn);
 }
 
-void
-action_signin(struct wreq *wr)
+/* POST /signin and /signup: the same form, to two ends. */
+static void
+action_sign(struct wreq *wr, const char *arg, const char *ext)
 {
-	wr->act = WREQ_SIGNIN;
-	if (action_credentials(wr, 0))
-		action_submit(wr, WREQ_SIGNIN);
+	int	signup = strcmp(wr->path, "/signup") == 0;
+
+	(void)arg;
+	(void)ext;
+	wr->act = signup ? WREQ_SIGNUP : WREQ_SIGNIN;
+	if (action_credentials(wr, signup))
+		action_submit(wr, wr->act);
 }
 
-void
-action_signup(struct wreq *wr)
+static void
+action_verify(struct wreq *wr, const char *arg, const char *ext)
 {
-	wr->act = WREQ_SIGNUP;
-	if (action_credentials(wr, 1))
-		action_submit(wr, WREQ_SIGNUP);
-}
+	const char	*n = http_param(wr, "n");
+	const char	*code = http_param(wr, "code");
 
-void
-action_verify(struct wreq *wr)
-{
-	const char	*n = wapd_param(wr, "n");
-	const char	*code = wapd_param(wr, "code");
-
+	(void)arg;
+	(void)ext;
 	wr->act = WREQ_VERIFY;
-	if (action_msisdn(n, wr->a_msisdn, sizeof(wr->a_msisdn)) == -1) {
-		wapd_notice(wr, 400, "Which phone number?");
+	if (viewer_msisdn(n, wr->a_msisdn, sizeof(wr->a_msisdn)) == -1) {
+		reply_notice(wr, 400, "Which phone number?");
 		return;
 	}
 	if (code == NULL || strlen(code) != 6 ||
@@ -622,27 +578,31 @@ action_verify(struct wreq *wr)
 	action_submit(wr, WREQ_VERIFY);
 }
 
-void
-action_signout(struct wreq *wr)
+static void
+action_signout(struct wreq *wr, const char *arg, const char *ext)
 {
+	(void)arg;
+	(void)ext;
 	action_submit(wr, WREQ_SIGNOUT);
 }
 
-void
-action_send(struct wreq *wr)
+static void
+action_send(struct wreq *wr, const char *arg, const char *ext)
 {
 	const struct conf	*c = &wr->w->conf;
 	struct store_character	 ch;
-	const char		*to = wapd_param(wr, "to");
-	const char		*text = wapd_param(wr, "text");
-	const char		*cs = wapd_param(wr, "c"), *why = NULL;
+	const char		*to = http_param(wr, "to");
+	const char		*text = http_param(wr, "text");
+	const char		*cs = http_param(wr, "c"), *why = NULL;
 	char			 key[64];
 	long			 cps;
 	int64_t			 id = 0;
 
+	(void)arg;
+	(void)ext;
 	wr->act = WREQ_SEND;
 	if ((wr->a_msg = calloc(1, sizeof(*wr->a_msg))) == NULL) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
 		return;
 	}
 	if (cs != NULL && strlen(cs) <= 18 && strspn(cs, "0123456789") ==
@@ -651,7 +611,7 @@ action_send(struct wreq *wr)
 	/* Private characters are usable only by their owner. */
 	if (id <= 0 || store_character_get(wr->w->store, id, &ch) != 0 ||
 	    (!ch.public && ch.owner != wr->user.id)) {
-		wapd_notice(wr, 404, "No such character.");
+		reply_notice(wr, 404, "No such character.");
 		return;
 	}
 	wr->a_msg->character = id;
@@ -668,7 +628,7 @@ action_send(struct wreq *wr)
 			why = "That e-mail address does not look right.";
 		else
 			action_lower(wr->a_msg->recipient);
-	} else if (action_msisdn(to, wr->a_msg->recipient,
+	} else if (viewer_msisdn(to, wr->a_msg->recipient,
 	    sizeof(wr->a_msg->recipient)) == -1)
 		why = "Send to a number with its country code, or an e-mail "
 		    "address.";
@@ -694,51 +654,69 @@ action_send(struct wreq *wr)
 	action_submit(wr, WREQ_SEND);
 }
 
-void
-action_delete_character(struct wreq *wr, int64_t id)
+static void
+action_delete_character(struct wreq *wr, const char *arg, const char *ext)
 {
 	struct store_character	ch;
+	int64_t			id = strtoll(arg, NULL, 10);
 
+	(void)ext;
 	wr->act = WREQ_DELETE_CHARACTER;
 	/* Someone else's private character does not exist for you. */
 	if (store_character_get(wr->w->store, id, &ch) != 0 ||
 	    (!ch.public && ch.owner != wr->user.id)) {
-		wapd_notice(wr, 404, "No such character.");
+		reply_notice(wr, 404, "No such character.");
 		return;
 	}
 	if (ch.owner != wr->user.id) {
 		log_info("%" PRIu64 " wapd not-owner user=%" PRId64
 		    " character=%" PRId64, wr->id, wr->user.id, id);
-		wapd_notice(wr, 403, "That is not yours.");
+		reply_notice(wr, 403, "That is not yours.");
 		return;
 	}
 	wr->a_id = id;
 	action_submit(wr, WREQ_DELETE_CHARACTER);
 }
 
-void
-action_delete_message(struct wreq *wr, const char *token)
+static void
+action_delete_message(struct wreq *wr, const char *token, const char *ext)
 {
 	struct store_message	*m;
 
+	(void)ext;
 	wr->act = WREQ_DELETE_MESSAGE;
-	if ((m = malloc(sizeof(*m))) == NULL) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+	if ((m = reply_message(wr, token, "No such message.")) == NULL)
 		return;
-	}
-	if (store_message_get(wr->w->store, token, m) != 0) {
-		free(m);
-		wapd_notice(wr, 404, "No such message.");
-		return;
-	}
 	if (m->sender != wr->user.id) {
 		free(m);
 		log_info("%" PRIu64 " wapd not-owner user=%" PRId64, wr->id,
 		    wr->user.id);
-		wapd_notice(wr, 403, "That is not yours.");
+		reply_notice(wr, 403, "That is not yours.");
 		return;
 	}
 	wr->a_id = m->id;
 	free(m);
 	action_submit(wr, WREQ_DELETE_MESSAGE);
 }
+
+/*
+ * livemail-wapd(8), URLS: the forms. Signing in needs no session, but
+ * a web form still carries its anonymous token (login CSRF).
+ */
+const struct route action_routes[] = {
+	{ ROUTE_POST, "/signin", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
+	    action_sign },
+	{ ROUTE_POST, "/signup", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
+	    action_sign },
+	{ ROUTE_POST, "/verify", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
+	    action_verify },
+	{ ROUTE_POST, "/signout", ROUTE_ARG_NONE, "", ROUTE_FORM |
+	    ROUTE_CSRF_SESSION, action_signout },
+	{ ROUTE_POST, "/send", ROUTE_ARG_NONE, "", ROUTE_FORM |
+	    ROUTE_CSRF_SESSION, action_send },
+	{ ROUTE_POST, "/c/", ROUTE_ARG_ID, "/delete", ROUTE_FORM |
+	    ROUTE_CSRF_SESSION, action_delete_character },
+	{ ROUTE_POST, "/m/", ROUTE_ARG_TOKEN, "/delete", ROUTE_FORM |
+	    ROUTE_CSRF_SESSION, action_delete_message },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

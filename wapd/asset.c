@@ -28,9 +28,25 @@
 
 #include <event2/http.h>
 
+#include "asset.h"
 #include "file.h"
+#include "http.h"
 #include "negotiate.h"
-#include "wapd.h"
+#include "reply.h"
+#include "route.h"
+
+#define ASSET_MAX_BYTES		(256 * 1024)
+#define ASSET_N			2	/* editor.js, progress.js */
+
+struct asset {
+	char	*body;
+	size_t	 len;
+	char	 etag[40];
+};
+
+struct assets {
+	struct asset	a[ASSET_N];
+};
 
 static const struct asset_file {
 	const char	*path;		/* URL path, and the file's name */
@@ -40,46 +56,50 @@ static const struct asset_file {
 	{ "/progress.js", "text/javascript; charset=utf-8" },
 };
 
-int
-asset_load(struct asset *a, const char *dir, char *err, size_t errlen)
+struct assets *
+asset_load(const char *dir, char *err, size_t errlen)
 {
-	unsigned char	h[16];
-	char		path[CONF_PATH + 32];
-	int		i;
+	struct assets	*as;
+	struct asset	*a;
+	unsigned char	 h[16];
+	char		 path[CONF_PATH + 32];
+	int		 i;
 
-	memset(a, 0, sizeof(*a) * ASSET_N);
+	if ((as = calloc(1, sizeof(*as))) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return NULL;
+	}
 	for (i = 0; i < ASSET_N; i++) {
+		a = &as->a[i];
 		snprintf(path, sizeof(path), "%s%s", dir, asset_files[i].path);
-		if (file_read(path, ASSET_MAX_BYTES, &a[i].body, &a[i].len,
-		    err, errlen) == -1) {
-			asset_free(a);
-			return -1;
+		if (file_read(path, ASSET_MAX_BYTES, &a->body, &a->len, err,
+		    errlen) == -1) {
+			asset_free(as);
+			return NULL;
 		}
 		/* The content's hash: the same bytes, the same ETag. */
-		crypto_generichash(h, sizeof(h), (unsigned char *)a[i].body,
-		    a[i].len, NULL, 0);
-		a[i].etag[0] = '"';
-		sodium_bin2hex(a[i].etag + 1, sizeof(a[i].etag) - 2, h,
-		    sizeof(h));
-		strncat(a[i].etag, "\"", sizeof(a[i].etag) -
-		    strlen(a[i].etag) - 1);
+		crypto_generichash(h, sizeof(h), (unsigned char *)a->body,
+		    a->len, NULL, 0);
+		a->etag[0] = '"';
+		sodium_bin2hex(a->etag + 1, sizeof(a->etag) - 2, h, sizeof(h));
+		strncat(a->etag, "\"", sizeof(a->etag) - strlen(a->etag) - 1);
 	}
-	return 0;
+	return as;
 }
 
 void
-asset_free(struct asset *a)
+asset_free(struct assets *as)
 {
 	int	i;
 
-	for (i = 0; i < ASSET_N; i++) {
-		free(a[i].body);
-		a[i].body = NULL;
-		a[i].len = 0;
-	}
+	if (as == NULL)
+		return;
+	for (i = 0; i < ASSET_N; i++)
+		free(as->a[i].body);
+	free(as);
 }
 
-void
+static void
 asset_get(struct wreq *wr, const char *arg, const char *ext)
 {
 	struct evkeyvalq	*in, *out;
@@ -95,21 +115,29 @@ asset_get(struct wreq *wr, const char *arg, const char *ext)
 	for (i = 0; i < ASSET_N; i++)
 		if (strcmp(wr->path, asset_files[i].path) == 0)
 			break;
-	if (i == ASSET_N || wr->w->assets[i].body == NULL) {
-		wapd_notice(wr, 404, "There is no such page.");
+	if (i == ASSET_N || wr->w->assets == NULL ||
+	    wr->w->assets->a[i].body == NULL) {
+		reply_notice(wr, 404, "There is no such page.");
 		return;
 	}
-	a = &wr->w->assets[i];
+	a = &wr->w->assets->a[i];
 	evhttp_add_header(out, "ETag", a->etag);
 	/* negotiate_etag_match() wants the tag without its quotes. */
 	if ((inm = evhttp_find_header(in, "If-None-Match")) != NULL) {
 		snprintf(bare, sizeof(bare), "%.*s", (int)strlen(a->etag) - 2,
 		    a->etag + 1);
 		if (negotiate_etag_match(inm, strlen(inm), bare)) {
-			wapd_send_type(wr, 304, NULL, "no-cache", NULL, 0);
+			reply_type(wr, 304, NULL, "no-cache", NULL, 0);
 			return;
 		}
 	}
-	wapd_send_type(wr, 200, asset_files[i].mime, "no-cache", a->body,
+	reply_type(wr, 200, asset_files[i].mime, "no-cache", a->body,
 	    a->len);
 }
+
+/* livemail-wapd(8), URLS: the scripts. */
+const struct route asset_routes[] = {
+	{ ROUTE_GET, "/editor.js", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ ROUTE_GET, "/progress.js", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

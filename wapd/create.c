@@ -49,8 +49,47 @@
 #include "png.h"
 #include "rand.h"
 #include "store.h"
+#include "create.h"
+#include "http.h"
+#include "limit.h"
+#include "page.h"
+#include "reply.h"
+#include "route.h"
 #include "valid.h"
-#include "wapd.h"
+#include "workers.h"
+
+/*
+ * Photos uploaded on the web for a new character, waiting in the loop's
+ * memory for their mask. The pixels, re-encoded without any
+ * metadata (PNG, or JPEG when a PNG would pass PHOTO_MAX_BYTES), wait
+ * in DATA/tmp/draft-TOKEN; the uploaded bytes never reach the disk.
+ */
+#define CREATE_DRAFTS_MAX	64
+#define CREATE_DRAFTS_USER	3	/* a user's; the oldest goes first */
+#define CREATE_DRAFT_TTL	3600	/* seconds */
+
+enum create_draft_state {
+	CREATE_DRAFT_FREE = 0,
+	CREATE_DRAFT_DECODING,		/* upload job in the photo pool */
+	CREATE_DRAFT_READY,		/* waiting for its mask */
+	CREATE_DRAFT_BUILDING		/* build job in the photo pool */
+};
+
+struct create_draft {
+	enum create_draft_state	 state;
+	char			 token[STORE_TOKEN_MAX];
+	int64_t			 user;
+	time_t			 created;
+	int			 w, h, detected, public;
+	int			 jpeg;		/* the file's format */
+	char			 name[STORE_NAME_MAX];
+	struct mask		 mask;		/* the starting points */
+};
+
+/* Every draft the loop holds. */
+struct create_drafts {
+	struct create_draft	 d[CREATE_DRAFTS_MAX];
+};
 
 #define CREATE_FIELD_MAX	4096	/* a text field of the upload */
 #define CREATE_JPEG_QUALITY	95	/* drafts too large for PNG */
@@ -98,9 +137,9 @@ create_find(struct wapd *w, const char *token, int64_t user)
 	if (!page_token_ok(token))
 		return -1;
 	for (i = 0; i < CREATE_DRAFTS_MAX; i++)
-		if (w->drafts[i].state != CREATE_DRAFT_FREE &&
-		    w->drafts[i].user == user &&
-		    auth_streq(w->drafts[i].token, token))
+		if (w->drafts->d[i].state != CREATE_DRAFT_FREE &&
+		    w->drafts->d[i].user == user &&
+		    auth_streq(w->drafts->d[i].token, token))
 			return i;
 	return -1;
 }
@@ -110,9 +149,9 @@ create_release(struct wapd *w, int slot)
 {
 	char	path[CONF_PATH + 64];
 
-	create_draft_path(w, w->drafts[slot].token, path, sizeof(path));
+	create_draft_path(w, w->drafts->d[slot].token, path, sizeof(path));
 	(void)unlink(path);
-	memset(&w->drafts[slot], 0, sizeof(w->drafts[slot]));
+	memset(&w->drafts->d[slot], 0, sizeof(w->drafts->d[slot]));
 }
 
 /*
@@ -129,13 +168,13 @@ create_slot(struct wapd *w, int64_t user)
 		mine = 0;
 		oldest = -1;
 		for (i = 0; i < CREATE_DRAFTS_MAX; i++) {
-			if (w->drafts[i].state == CREATE_DRAFT_FREE ||
-			    w->drafts[i].user != user)
+			if (w->drafts->d[i].state == CREATE_DRAFT_FREE ||
+			    w->drafts->d[i].user != user)
 				continue;
 			mine++;
-			if (w->drafts[i].state == CREATE_DRAFT_READY &&
-			    (oldest == -1 || w->drafts[i].created <
-			    w->drafts[oldest].created))
+			if (w->drafts->d[i].state == CREATE_DRAFT_READY &&
+			    (oldest == -1 || w->drafts->d[i].created <
+			    w->drafts->d[oldest].created))
 				oldest = i;
 		}
 		if (mine < CREATE_DRAFTS_USER)
@@ -145,9 +184,21 @@ create_slot(struct wapd *w, int64_t user)
 		create_release(w, oldest);
 	}
 	for (i = 0; i < CREATE_DRAFTS_MAX; i++)
-		if (w->drafts[i].state == CREATE_DRAFT_FREE)
+		if (w->drafts->d[i].state == CREATE_DRAFT_FREE)
 			return i;
 	return -1;
+}
+
+struct create_drafts *
+create_drafts_new(void)
+{
+	return calloc(1, sizeof(struct create_drafts));
+}
+
+void
+create_drafts_free(struct create_drafts *d)
+{
+	free(d);
 }
 
 void
@@ -157,9 +208,9 @@ create_expire(struct wapd *w, time_t now)
 
 	/* Drafts in a job belong to it until it is done. */
 	for (i = 0; i < CREATE_DRAFTS_MAX; i++)
-		if ((now == 0 && w->drafts[i].state != CREATE_DRAFT_FREE) ||
-		    (w->drafts[i].state == CREATE_DRAFT_READY &&
-		    now - w->drafts[i].created > CREATE_DRAFT_TTL))
+		if ((now == 0 && w->drafts->d[i].state != CREATE_DRAFT_FREE) ||
+		    (w->drafts->d[i].state == CREATE_DRAFT_READY &&
+		    now - w->drafts->d[i].created > CREATE_DRAFT_TTL))
 			create_release(w, i);
 }
 
@@ -427,15 +478,10 @@ create_form(struct wreq *wr, int status, const char *notice,
 	struct page_out	po;
 	char		err[256];
 
-	wapd_page_ctx(wr, &c);
-	if (page_create(&c, name, public, wr->w->conf.limits.max_upload,
-	    notice, status, &po, err, sizeof(err)) == -1) {
-		page_out_free(&po);
-		evhttp_send_error(wr->req, 500, "Internal Server Error");
-		wapd_done(wr);
-		return;
-	}
-	wapd_send_page(wr, &po);
+	reply_page_ctx(wr, &c);
+	reply_built(wr, page_create(&c, name, public,
+	    wr->w->conf.limits.max_upload, notice, status, &po, err,
+	    sizeof(err)), &po, err);
 }
 
 /* The mask editor over draft slot, starting from m. */
@@ -443,7 +489,7 @@ static void
 create_editor(struct wreq *wr, int slot, const struct mask *m,
     const char *text, const char *notice, int status)
 {
-	const struct create_draft	*d = &wr->w->drafts[slot];
+	const struct create_draft	*d = &wr->w->drafts->d[slot];
 	struct page_draft		 pd;
 	struct page_ctx			 c;
 	struct page_out			 po;
@@ -456,15 +502,9 @@ create_editor(struct wreq *wr, int slot, const struct mask *m,
 	pd.w = d->w;
 	pd.h = d->h;
 	pd.detected = d->detected;
-	wapd_page_ctx(wr, &c);
-	if (page_mask(&c, &pd, m, text, notice, status, &po, err,
-	    sizeof(err)) == -1) {
-		page_out_free(&po);
-		evhttp_send_error(wr->req, 500, "Internal Server Error");
-		wapd_done(wr);
-		return;
-	}
-	wapd_send_page(wr, &po);
+	reply_page_ctx(wr, &c);
+	reply_built(wr, page_mask(&c, &pd, m, text, notice, status, &po, err,
+	    sizeof(err)), &po, err);
 }
 
 static void
@@ -473,7 +513,7 @@ create_done(struct workers_job *j)
 	struct create_job	*cj = (struct create_job *)j;
 	struct wreq		*wr = cj->wr;
 	struct wapd		*w = wr->w;
-	struct create_draft	*d = &w->drafts[cj->slot];
+	struct create_draft	*d = &w->drafts->d[cj->slot];
 	char			 loc[WREQ_PATH_MAX];
 
 	if (cj->log[0] != '\0')
@@ -495,12 +535,12 @@ create_done(struct workers_job *j)
 			    cj->photolen, d->w, d->h, d->detected ?
 			    "detected" : "default");
 			snprintf(loc, sizeof(loc), "/create/%s", d->token);
-			wapd_redirect(wr, loc);
+			reply_redirect(wr, loc);
 		}
 	} else if (cj->status == 0) {
 		create_release(w, cj->slot);
 		snprintf(loc, sizeof(loc), "/compose?c=%" PRId64, cj->id);
-		wapd_redirect(wr, loc);
+		reply_redirect(wr, loc);
 	} else {
 		d->state = CREATE_DRAFT_READY;
 		create_editor(wr, cj->slot, &cj->mask, NULL, cj->notice,
@@ -521,14 +561,14 @@ create_job_new(struct wreq *wr, enum create_kind kind, int slot)
 	cj->kind = kind;
 	cj->slot = slot;
 	cj->user = wr->user.id;
-	create_draft_path(wr->w, wr->w->drafts[slot].token, cj->path,
+	create_draft_path(wr->w, wr->w->drafts->d[slot].token, cj->path,
 	    sizeof(cj->path));
 	snprintf(cj->chars_dir, sizeof(cj->chars_dir), "%s",
 	    wr->w->chars_dir);
 	return cj;
 }
 
-void
+static void
 create_get(struct wreq *wr, const char *arg, const char *ext)
 {
 	(void)arg;
@@ -551,33 +591,20 @@ create_field(const struct multipart *mp, const char *name, char *buf,
 	buf[p->len] = '\0';
 }
 
-void
-create_post(struct wreq *wr, const char *arg, const char *ext)
+/* Parse the upload into mp (parts point into the request); 0: replied. */
+static int
+create_upload(struct wreq *wr, struct multipart *mp)
 {
-	struct wapd			*w = wr->w;
-	struct evbuffer			*in;
-	struct multipart		 mp;
-	struct multipart_limits		 lim;
-	const struct multipart_part	*photo;
-	struct create_draft		*d;
-	struct create_job		*cj;
-	const char			*ct, *why;
-	unsigned char			*body;
-	char				 boundary[MULTIPART_BOUNDARY_MAX + 1];
-	char				 err[256], notice[320], key[64];
-	char				 csrf[STORE_TOKEN_MAX];
-	char				 name[STORE_NAME_MAX], pub[8];
-	size_t				 len;
-	int				 rv, slot, public;
+	struct wapd		*w = wr->w;
+	struct evbuffer		*in = evhttp_request_get_input_buffer(wr->req);
+	struct multipart_limits	 lim;
+	const char		*ct;
+	unsigned char		*body;
+	char			 boundary[MULTIPART_BOUNDARY_MAX + 1];
+	char			 err[256], notice[320];
+	size_t			 len = evbuffer_get_length(in);
+	int			 rv;
 
-	(void)arg;
-	(void)ext;
-	if (!wr->signed_in) {
-		wapd_notice(wr, 403, "Sign in first.");
-		return;
-	}
-	in = evhttp_request_get_input_buffer(wr->req);
-	len = evbuffer_get_length(in);
 	ct = evhttp_find_header(evhttp_request_get_input_headers(wr->req),
 	    "Content-Type");
 	if (multipart_boundary(ct, boundary, sizeof(boundary), err,
@@ -585,39 +612,98 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 		log_info("%" PRIu64 " wapd upload-refused reason=\"%s\"",
 		    wr->id, err);
 		create_form(wr, 415, "Send the photo with this form.", NULL, 0);
-		return;
+		return 0;
 	}
 	lim.body = (size_t)w->conf.wapd.max_body;
 	lim.file = (size_t)w->conf.limits.max_upload;
 	lim.field = CREATE_FIELD_MAX;
 	lim.parts = 8;
 	if ((body = evbuffer_pullup(in, -1)) == NULL && len > 0) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
+		return 0;
+	}
+	rv = multipart_parse(body, len, boundary, &lim, mp, err, sizeof(err));
+	if (rv == MULTIPART_OK)
+		return 1;
+	log_info("%" PRIu64 " wapd upload-refused bytes=%zu reason=\"%s\"",
+	    wr->id, len, err);
+	if (rv == MULTIPART_ERR_LIMIT && strstr(err, "\"photo\""))
+		snprintf(notice, sizeof(notice), "A photo may have %ld kB at "
+		    "most.", w->conf.limits.max_upload / 1024);
+	else
+		snprintf(notice, sizeof(notice), "The form did not arrive "
+		    "whole (%s).", err);
+	create_form(wr, rv == MULTIPART_ERR_LIMIT ? 413 : 400, notice, NULL,
+	    0);
+	return 0;
+}
+
+/* A new draft of the viewer's for photo, decoded in the photo pool. */
+static void
+create_start(struct wreq *wr, const char *name, int public,
+    const struct multipart_part *photo)
+{
+	struct wapd		*w = wr->w;
+	struct create_draft	*d;
+	struct create_job	*cj;
+	int			 slot;
+
+	if ((slot = create_slot(w, wr->user.id)) == -1) {
+		reply_busy(wr);
 		return;
 	}
-	rv = multipart_parse(body, len, boundary, &lim, &mp, err,
-	    sizeof(err));
-	if (rv != MULTIPART_OK) {
-		log_info("%" PRIu64 " wapd upload-refused bytes=%zu "
-		    "reason=\"%s\"", wr->id, len, err);
-		if (rv == MULTIPART_ERR_LIMIT && strstr(err, "\"photo\""))
-			snprintf(notice, sizeof(notice), "A photo may have "
-			    "%ld kB at most.", w->conf.limits.max_upload /
-			    1024);
-		else
-			snprintf(notice, sizeof(notice), "The form did not "
-			    "arrive whole (%s).", err);
-		create_form(wr, rv == MULTIPART_ERR_LIMIT ? 413 : 400, notice,
-		    NULL, 0);
+	d = &w->drafts->d[slot];
+	memset(d, 0, sizeof(*d));
+	if (rand_token(d->token, sizeof(d->token)) == -1) {
+		reply_busy(wr);
 		return;
 	}
+	d->state = CREATE_DRAFT_DECODING;
+	d->user = wr->user.id;
+	d->created = time(NULL);
+	d->public = public;
+	snprintf(d->name, sizeof(d->name), "%s", name);
+	if ((cj = create_job_new(wr, CREATE_JOB_DECODE, slot)) == NULL ||
+	    (cj->photo = malloc(photo->len)) == NULL) {
+		free(cj);
+		memset(d, 0, sizeof(*d));
+		reply_busy(wr);
+		return;
+	}
+	/* A copy for the worker: the request's buffer is the loop's. */
+	memcpy(cj->photo, photo->data, photo->len);
+	cj->photolen = photo->len;
+	cj->public = public;
+	snprintf(cj->name, sizeof(cj->name), "%s", name);
+	if (workers_submit(w->photo, &cj->job, create_run, create_done) ==
+	    -1) {
+		free(cj->photo);
+		free(cj);
+		memset(d, 0, sizeof(*d));
+		log_warnx("%" PRIu64 " wapd photo-workers-full", wr->id);
+		reply_busy(wr);
+	}
+}
+
+static void
+create_post(struct wreq *wr, const char *arg, const char *ext)
+{
+	struct wapd			*w = wr->w;
+	struct multipart		 mp;
+	const struct multipart_part	*photo;
+	const char			*why;
+	char				 key[64], csrf[STORE_TOKEN_MAX];
+	char				 name[STORE_NAME_MAX], pub[8];
+	int				 public;
+
+	(void)arg;
+	(void)ext;
+	if (!create_upload(wr, &mp))
+		return;
 	/* The token is in the body: nothing is done before it is checked. */
 	create_field(&mp, "csrf", csrf, sizeof(csrf));
-	if (!auth_streq(csrf, wr->ses.csrf)) {
-		log_info("%" PRIu64 " wapd csrf-refused path=%s addr=%s",
-		    wr->id, wr->path, wr->addr);
-		wapd_notice(wr, 403, "This form has expired; please try "
-		    "again.");
+	if (!route_csrf_ok(wr, csrf, 1)) {
+		route_csrf_refuse(wr);
 		return;
 	}
 	create_field(&mp, "name", name, sizeof(name));
@@ -643,66 +729,28 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 			return;
 		}
 	}
-	if ((slot = create_slot(w, wr->user.id)) == -1) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-		return;
-	}
-	d = &w->drafts[slot];
-	memset(d, 0, sizeof(*d));
-	if (rand_token(d->token, sizeof(d->token)) == -1) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-		return;
-	}
-	d->state = CREATE_DRAFT_DECODING;
-	d->user = wr->user.id;
-	d->created = time(NULL);
-	d->public = public;
-	snprintf(d->name, sizeof(d->name), "%s", name);
-	if ((cj = create_job_new(wr, CREATE_JOB_DECODE, slot)) == NULL ||
-	    (cj->photo = malloc(photo->len)) == NULL) {
-		free(cj);
-		memset(d, 0, sizeof(*d));
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-		return;
-	}
-	/* A copy for the worker: the request's buffer is the loop's. */
-	memcpy(cj->photo, photo->data, photo->len);
-	cj->photolen = photo->len;
-	cj->public = public;
-	snprintf(cj->name, sizeof(cj->name), "%s", name);
-	if (workers_submit(w->photo, &cj->job, create_run, create_done) ==
-	    -1) {
-		free(cj->photo);
-		free(cj);
-		memset(d, 0, sizeof(*d));
-		log_warnx("%" PRIu64 " wapd photo-workers-full", wr->id);
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-	}
+	create_start(wr, name, public, photo);
 }
 
-void
+static void
 create_get_draft(struct wreq *wr, const char *arg, const char *ext)
 {
 	int	slot;
 
 	(void)ext;
-	if (!wr->signed_in) {
-		wapd_notice(wr, 403, "Sign in first.");
-		return;
-	}
 	if ((slot = create_find(wr->w, arg, wr->user.id)) == -1 ||
-	    wr->w->drafts[slot].state == CREATE_DRAFT_DECODING) {
-		wapd_notice(wr, 404, "That photo is gone; upload it again.");
+	    wr->w->drafts->d[slot].state == CREATE_DRAFT_DECODING) {
+		reply_notice(wr, 404, "That photo is gone; upload it again.");
 		return;
 	}
-	if (wr->w->drafts[slot].state == CREATE_DRAFT_BUILDING) {
-		wapd_notice(wr, 409, "This character is being made.");
+	if (wr->w->drafts->d[slot].state == CREATE_DRAFT_BUILDING) {
+		reply_notice(wr, 409, "This character is being made.");
 		return;
 	}
-	create_editor(wr, slot, &wr->w->drafts[slot].mask, NULL, NULL, 200);
+	create_editor(wr, slot, &wr->w->drafts->d[slot].mask, NULL, NULL, 200);
 }
 
-void
+static void
 create_get_photo(struct wreq *wr, const char *arg, const char *ext)
 {
 	struct evkeyvalq	*out;
@@ -713,34 +761,34 @@ create_get_photo(struct wreq *wr, const char *arg, const char *ext)
 
 	(void)ext;
 	if (!wr->signed_in || (slot = create_find(wr->w, arg,
-	    wr->user.id)) == -1 || wr->w->drafts[slot].state ==
+	    wr->user.id)) == -1 || wr->w->drafts->d[slot].state ==
 	    CREATE_DRAFT_DECODING) {
-		wapd_notice(wr, 404, "There is no such photo.");
+		reply_notice(wr, 404, "There is no such photo.");
 		return;
 	}
-	d = &wr->w->drafts[slot];
+	d = &wr->w->drafts->d[slot];
 	out = evhttp_request_get_output_headers(wr->req);
 	create_draft_path(wr->w, d->token, path, sizeof(path));
 	if ((fd = open(path, O_RDONLY | O_CLOEXEC)) == -1 ||
 	    fstat(fd, &st) == -1 || st.st_size <= 0) {
 		if (fd != -1)
 			close(fd);
-		wapd_notice(wr, 404, "There is no such photo.");
+		reply_notice(wr, 404, "There is no such photo.");
 		return;
 	}
 	/* sendfile(2) from the draft: the loop copies nothing. */
 	if (evbuffer_add_file(evhttp_request_get_output_buffer(wr->req), fd,
 	    0, st.st_size) == -1) {
 		close(fd);
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
 		return;
 	}
 	evhttp_add_header(out, "Content-Disposition", "inline");
-	wapd_send_type(wr, 200, d->jpeg ? "image/jpeg" : "image/png",
+	reply_type(wr, 200, d->jpeg ? "image/jpeg" : "image/png",
 	    "private, max-age=3600", NULL, 0);
 }
 
-void
+static void
 create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 {
 	struct wapd		*w = wr->w;
@@ -752,27 +800,14 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 	int			 slot;
 
 	(void)ext;
-	if (!wr->signed_in) {
-		wapd_notice(wr, 403, "Sign in first.");
-		return;
-	}
-	if (wapd_form(wr) == -1)
-		return;
-	if (!wapd_csrf_ok(wr, 1)) {
-		log_info("%" PRIu64 " wapd csrf-refused path=%s addr=%s",
-		    wr->id, wr->path, wr->addr);
-		wapd_notice(wr, 403, "This form has expired; please try "
-		    "again.");
-		return;
-	}
 	if ((slot = create_find(w, arg, wr->user.id)) == -1 ||
-	    w->drafts[slot].state == CREATE_DRAFT_DECODING) {
-		wapd_notice(wr, 404, "That photo is gone; upload it again.");
+	    w->drafts->d[slot].state == CREATE_DRAFT_DECODING) {
+		reply_notice(wr, 404, "That photo is gone; upload it again.");
 		return;
 	}
-	d = &w->drafts[slot];
+	d = &w->drafts->d[slot];
 	if (d->state == CREATE_DRAFT_BUILDING) {
-		wapd_notice(wr, 409, "This character is being made.");
+		reply_notice(wr, 409, "This character is being made.");
 		return;
 	}
 	text = evhttp_find_header(&wr->form, "mask");
@@ -795,7 +830,7 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 		return;
 	}
 	if ((cj = create_job_new(wr, CREATE_JOB_BUILD, slot)) == NULL) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
 		return;
 	}
 	cj->mask = m;
@@ -807,6 +842,23 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 		free(cj);
 		d->state = CREATE_DRAFT_READY;
 		log_warnx("%" PRIu64 " wapd photo-workers-full", wr->id);
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
+		reply_busy(wr);
 	}
 }
+
+/*
+ * livemail-wapd(8), URLS: the web's character creation, HTML only. The
+ * upload is multipart/form-data (its token is checked in the body).
+ */
+const struct route create_routes[] = {
+	{ ROUTE_GET, "/create", ROUTE_ARG_NONE, "", 0, create_get },
+	{ ROUTE_POST, "/create", ROUTE_ARG_NONE, "", ROUTE_SESSION,
+	    create_post },
+	{ ROUTE_GET, "/create/", ROUTE_ARG_TOKEN, "", ROUTE_SESSION,
+	    create_get_draft },
+	{ ROUTE_POST, "/create/", ROUTE_ARG_TOKEN, "", ROUTE_SESSION |
+	    ROUTE_FORM | ROUTE_CSRF_SESSION, create_post_draft },
+	{ ROUTE_GET, "/create/", ROUTE_ARG_TOKEN, "/photo", 0,
+	    create_get_photo },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

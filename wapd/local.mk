@@ -1,7 +1,15 @@
-# wapd/: livemail-wapd(8), the WAP, XHTML-MP and web front end.
-sbin_PROGRAMS += livemail-wapd
-livemail_wapd_SOURCES = wapd/wapd.c wapd/wapd.h wapd/page.c wapd/action.c \
-	wapd/create.c wapd/longpoll.c wapd/asset.c \
-	wapd/media.c wapd/mmsget.c wapd/pcache.c wapd/limit.c \
-	wapd/workers.c
+# wapd/: livemail-wapd(8), the WAP, XHTML-MP and web front end: the
+# daemon (wapd.c) over libwapd.a, which the tests link too.
+noinst_LIBRARIES += wapd/libwapd.a
+wapd_libwapd_a_SOURCES = wapd/server.c wapd/server.h \
+	wapd/action.c wapd/action.h wapd/asset.c wapd/asset.h \
+	wapd/create.c wapd/create.h wapd/longpoll.c wapd/longpoll.h \
+	wapd/media.c wapd/media.h wapd/mmsget.c wapd/mmsget.h \
+	wapd/pageget.c wapd/pageget.h wapd/viewer.c wapd/viewer.h \
+	wapd/route.c wapd/route.h wapd/reply.c wapd/reply.h \
+	wapd/http.c wapd/http.h wapd/page.c wapd/page.h \
+	wapd/pcache.c wapd/pcache.h wapd/limit.c wapd/limit.h \
+	wapd/workers.c wapd/workers.h wapd/wapd.h
 
+sbin_PROGRAMS += livemail-wapd
+livemail_wapd_SOURCES = wapd/wapd.c

@@ -34,10 +34,14 @@
 #include <event2/event.h>
 #include <event2/http.h>
 
+#include "http.h"
 #include "log.h"
+#include "longpoll.h"
 #include "notify.h"
+#include "page.h"
+#include "reply.h"
+#include "route.h"
 #include "store.h"
-#include "wapd.h"
 
 #define LONGPOLL_MAX	1024	/* waiters at once: then 503 */
 #define LONGPOLL_WAIT	20	/* seconds at most, below evhttp's timeout */
@@ -111,7 +115,7 @@ longpoll_answer(struct wreq *wr, const struct store_message *m)
 	if (n < 0 || (size_t)n >= sizeof(body))
 		n = snprintf(body, sizeof(body), "{\"state\":\"%s\"}\n",
 		    longpoll_state_name(m->state));
-	wapd_send_type(wr, 200, "application/json", "no-store", body,
+	reply_type(wr, 200, "application/json", "no-store", body,
 	    (size_t)n);
 }
 
@@ -122,7 +126,7 @@ longpoll_error(struct wreq *wr, int status, const char *what)
 	int	n;
 
 	n = snprintf(body, sizeof(body), "{\"error\":\"%s\"}\n", what);
-	wapd_send_type(wr, status, "application/json", "no-store", body,
+	reply_type(wr, status, "application/json", "no-store", body,
 	    (size_t)n);
 }
 
@@ -246,8 +250,8 @@ longpoll_seen(struct wreq *wr, int *state, int *progress)
 	return *state == -1 ? -1 : 0;
 }
 
-void
-longpoll_get(struct wreq *wr, const char *token)
+static void
+longpoll_get(struct wreq *wr, const char *token, const char *ext)
 {
 	struct wapd		*w = wr->w;
 	struct longpoll		*lp = w->longpoll;
@@ -255,6 +259,7 @@ longpoll_get(struct wreq *wr, const char *token)
 	time_t			 now = time(NULL);
 	int			 state, progress, wait;
 
+	(void)ext;
 	if (store_message_get(w->store, token, &lp->m) != 0) {
 		longpoll_error(wr, 404, "no such message");
 		return;
@@ -326,3 +331,9 @@ longpoll_free(struct longpoll *lp)
 		notify_close(lp->fd, lp->path);
 	free(lp);
 }
+
+/* livemail-wapd(8), URLS: the progress page's long poll. */
+const struct route longpoll_routes[] = {
+	{ ROUTE_GET, "/p/", ROUTE_ARG_TOKEN, "/wait", 0, longpoll_get },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

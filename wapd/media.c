@@ -28,10 +28,13 @@
 #include <event2/buffer.h>
 #include <event2/http.h>
 
+#include "http.h"
 #include "log.h"
+#include "media.h"
 #include "negotiate.h"
+#include "reply.h"
+#include "route.h"
 #include "store.h"
-#include "wapd.h"
 
 /* The file extensions of message media: store kind and MIME type. */
 static const struct media_type {
@@ -57,13 +60,6 @@ media_free_bytes(const void *data, size_t len, void *arg)
 	free(arg);
 }
 
-static void
-media_simple(struct wreq *wr, int status, const char *reason)
-{
-	evhttp_send_error(wr->req, status, reason);
-	wapd_done(wr);
-}
-
 /*
  * Send media kind of message (or of character) as mime. HEAD and a
  * matching If-None-Match never load the bytes.
@@ -87,13 +83,13 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 	body = evhttp_request_get_output_buffer(wr->req);
 	rv = store_media_stat(s, message, character, kind, &md);
 	if (rv == STORE_NOTFOUND) {
-		wapd_notice(wr, 404, "There is no such file (yet).");
+		reply_notice(wr, 404, "There is no such file (yet).");
 		return;
 	}
 	if (rv != 0) {
 		log_warnx("%" PRIu64 " wapd media-failed reason=\"%s\"",
 		    wr->id, store_errmsg(s));
-		media_simple(wr, 500, "Internal Server Error");
+		reply_error(wr, 500);
 		return;
 	}
 	snprintf(etag, sizeof(etag), "\"%s\"", md.etag);
@@ -105,8 +101,7 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 		evhttp_add_header(out, "Connection", "close");
 	if ((inm = evhttp_find_header(in, "If-None-Match")) != NULL &&
 	    negotiate_etag_match(inm, strlen(inm), md.etag)) {
-		evhttp_send_reply(wr->req, 304, "Not Modified", NULL);
-		wapd_done(wr);
+		reply_send(wr, 304);
 		return;
 	}
 	evhttp_add_header(out, "Content-Type", mime);
@@ -119,8 +114,7 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 	if (rr == NEGOTIATE_RANGE_UNSATISFIABLE) {
 		snprintf(buf, sizeof(buf), "bytes */%zu", md.len);
 		evhttp_add_header(out, "Content-Range", buf);
-		evhttp_send_reply(wr->req, 416, "Range Not Satisfiable", NULL);
-		wapd_done(wr);
+		reply_send(wr, 416);
 		return;
 	}
 	if (evhttp_request_get_command(wr->req) == EVHTTP_REQ_HEAD) {
@@ -131,7 +125,7 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 	} else {
 		store_media_free(&md);
 		if (store_media_get(s, message, character, kind, &md) != 0) {
-			media_simple(wr, 500, "Internal Server Error");
+			reply_error(wr, 500);
 			return;
 		}
 		if (rr == NEGOTIATE_RANGE_OK)
@@ -149,13 +143,11 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 		snprintf(buf, sizeof(buf), "bytes %" PRIu64 "-%" PRIu64 "/%zu",
 		    first, last, md.len);
 		evhttp_add_header(out, "Content-Range", buf);
-		evhttp_send_reply(wr->req, 206, "Partial Content", NULL);
-	} else
-		evhttp_send_reply(wr->req, 200, "OK", NULL);
-	wapd_done(wr);
+	}
+	reply_send(wr, rr == NEGOTIATE_RANGE_OK ? 206 : 200);
 }
 
-void
+static void
 media_message(struct wreq *wr, const char *token, const char *ext)
 {
 	struct store_message	*m;
@@ -166,17 +158,17 @@ media_message(struct wreq *wr, const char *token, const char *ext)
 		if (strcmp(media_types[i].ext, ext) == 0)
 			break;
 	if (i == sizeof(media_types) / sizeof(media_types[0])) {
-		wapd_notice(wr, 404, "There is no such file.");
+		reply_notice(wr, 404, "There is no such file.");
 		return;
 	}
 	if ((m = malloc(sizeof(*m))) == NULL) {
-		media_simple(wr, 503, "Service Unavailable");
+		reply_error(wr, 503);
 		return;
 	}
 	/* The token is the capability: whoever has it may look. */
 	if (store_message_get(wr->w->store, token, m) != 0) {
 		free(m);
-		wapd_notice(wr, 404, "There is no such message.");
+		reply_notice(wr, 404, "There is no such message.");
 		return;
 	}
 	id = m->id;
@@ -185,19 +177,31 @@ media_message(struct wreq *wr, const char *token, const char *ext)
 	    "private, max-age=86400");
 }
 
-void
-media_preview(struct wreq *wr, int64_t character, const char *ext)
+static void
+media_preview(struct wreq *wr, const char *arg, const char *ext)
 {
 	struct store_character	ch;
-	int			wbmp = strcmp(ext, "wbmp") == 0;
+	int64_t			character = strtoll(arg, NULL, 10);
+	int			wbmp = strstr(wr->path, ".wbmp") != NULL;
+
+	(void)ext;
 
 	/* Private characters are shown only to their owner. */
 	if (store_character_get(wr->w->store, character, &ch) != 0 ||
 	    (!ch.public && (!wr->signed_in || ch.owner != wr->user.id))) {
-		wapd_notice(wr, 404, "There is no such character.");
+		reply_notice(wr, 404, "There is no such character.");
 		return;
 	}
 	media_send(wr, 0, character, wbmp ? "preview-wbmp" : "preview",
 	    wbmp ? "image/vnd.wap.wbmp" : "image/gif", ch.public ?
 	    "public, max-age=3600" : "private, max-age=3600");
 }
+
+/* livemail-wapd(8), URLS: media and previews. */
+const struct route media_routes[] = {
+	{ ROUTE_GET, "/c/", ROUTE_ARG_ID, "/preview.gif", 0, media_preview },
+	{ ROUTE_GET, "/c/", ROUTE_ARG_ID, "/preview.wbmp", 0,
+	    media_preview },
+	{ ROUTE_GET, "/m/", ROUTE_ARG_TOKEN, NULL, 0, media_message },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

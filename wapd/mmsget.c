@@ -31,8 +31,11 @@
 #include "log.h"
 #include "mms.h"
 #include "negotiate.h"
+#include "http.h"
+#include "mmsget.h"
+#include "reply.h"
+#include "route.h"
 #include "store.h"
-#include "wapd.h"
 #include "wbuf.h"
 
 /*
@@ -249,14 +252,14 @@ mmsget_not_ready(struct wreq *wr, const struct store_message *m)
 		snprintf(text, sizeof(text), "This message could not be made "
 		    "and never will be: %s.", m->reason[0] != '\0' ?
 		    m->reason : "the render failed");
-		wapd_notice(wr, 410, text);
+		reply_notice(wr, 410, text);
 		return;
 	}
 	snprintf(text, sizeof(text), "This message is still being made "
 	    "(%s, %d%%); try again in a few seconds.", m->state ==
 	    STORE_MSG_QUEUED ? "waiting" : "rendering", m->progress);
 	evhttp_add_header(out, "Retry-After", MMSGET_RETRY_AFTER);
-	wapd_notice(wr, 503, text);
+	reply_notice(wr, 503, text);
 }
 
 /*
@@ -295,8 +298,8 @@ mmsget_pick(struct wreq *wr, const struct store_message *m, int video,
 	return found ? 2 : 1;
 }
 
-void
-mmsget_get(struct wreq *wr, const char *token)
+static void
+mmsget_get(struct wreq *wr, const char *token, const char *ext)
 {
 	struct evkeyvalq		*in, *out;
 	const struct mmsget_media	*mm = NULL;
@@ -311,18 +314,13 @@ mmsget_get(struct wreq *wr, const char *token)
 	char				 err[256], len[32];
 	int				 video, rv;
 
+	(void)ext;
 	in = evhttp_request_get_input_headers(wr->req);
 	out = evhttp_request_get_output_headers(wr->req);
-	if ((m = malloc(sizeof(*m))) == NULL) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-		return;
-	}
 	/* The token is the capability, as for /m/TOKEN. */
-	if (store_message_get(wr->w->store, token, m) != 0) {
-		free(m);
-		wapd_notice(wr, 404, "There is no such message.");
+	if ((m = reply_message(wr, token, "There is no such message.")) ==
+	    NULL)
 		return;
-	}
 	if (m->state != STORE_MSG_READY) {
 		mmsget_not_ready(wr, m);
 		free(m);
@@ -346,7 +344,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		    " status=%d video=%d sizes=\"%s\"", wr->id, m->id,
 		    rv == 2 ? 413 : rv == 1 ? 404 : 500, video, sizes);
 		free(m);
-		wapd_notice(wr, rv == 2 ? 413 : rv == 1 ? 404 : 500, text);
+		reply_notice(wr, rv == 2 ? 413 : rv == 1 ? 404 : 500, text);
 		return;
 	}
 	/* The PDU varies with the medium chosen: it is in the tag. */
@@ -362,7 +360,7 @@ mmsget_get(struct wreq *wr, const char *token)
 	if ((inm = evhttp_find_header(in, "If-None-Match")) != NULL &&
 	    negotiate_etag_match(inm, strlen(inm), tag)) {
 		free(m);
-		wapd_send_type(wr, 304, NULL, "private, max-age=86400", NULL,
+		reply_type(wr, 304, NULL, "private, max-age=86400", NULL,
 		    0);
 		return;
 	}
@@ -370,7 +368,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		log_warnx("%" PRIu64 " wapd mms-failed reason=\"%s\"", wr->id,
 		    store_errmsg(wr->w->store));
 		free(m);
-		wapd_notice(wr, 500, "Please try again later.");
+		reply_notice(wr, 500, "Please try again later.");
 		return;
 	}
 	wbuf_init(&pdu);
@@ -382,7 +380,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		    rv == -1 ? err : "over the bound");
 		wbuf_free(&pdu);
 		free(m);
-		wapd_notice(wr, 500, "Please try again later.");
+		reply_notice(wr, 500, "Please try again later.");
 		return;
 	}
 	log_info("%" PRIu64 " wapd mms-retrieved message=%" PRId64
@@ -393,10 +391,16 @@ mmsget_get(struct wreq *wr, const char *token)
 		/* evhttp sends no body for HEAD; say how long it would be. */
 		snprintf(len, sizeof(len), "%zu", pdu.len);
 		evhttp_add_header(out, "Content-Length", len);
-		wapd_send_type(wr, 200, MMS_CONTENT_TYPE,
+		reply_type(wr, 200, MMS_CONTENT_TYPE,
 		    "private, max-age=86400", NULL, 0);
 	} else
-		wapd_send_type(wr, 200, MMS_CONTENT_TYPE,
+		reply_type(wr, 200, MMS_CONTENT_TYPE,
 		    "private, max-age=86400", pdu.data, pdu.len);
 	wbuf_free(&pdu);
 }
+
+/* livemail-wapd(8), URLS: the MMS retrieval. */
+const struct route mmsget_routes[] = {
+	{ ROUTE_GET, "/mms/", ROUTE_ARG_TOKEN, "", 0, mmsget_get },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};

@@ -24,12 +24,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "conf.h"
 #include "mask.h"
 #include "negotiate.h"
+#include "page.h"
 #include "rand.h"
 #include "store.h"
 #include "view.h"
-#include "wapd.h"
 
 #define PAGE_EXCERPT	24	/* code points of a text in a list */
 #define PAGE_TEXT_WML	600	/* text bytes a WML deck tries */
@@ -83,11 +84,16 @@ page_list_max(enum negotiate_markup m)
 	}
 }
 
+/* A new document name for c; -1 (d freed) with err when out of memory. */
 static int
-page_start(const struct page_ctx *c, const char *name, struct view_doc *d)
+page_start(const struct page_ctx *c, const char *name, struct view_doc *d,
+    char *err, size_t errlen)
 {
-	if (view_doc_init(d, name, c->markup) == -1)
+	if (view_doc_init(d, name, c->markup) == -1) {
+		view_doc_free(d);
+		snprintf(err, errlen, "out of memory");
 		return -1;
+	}
 	view_attr(d, d->root, "base", c->base);
 	if (c->session != NULL && *c->session != '\0')
 		view_attr(d, d->root, "session", c->session);
@@ -95,7 +101,12 @@ page_start(const struct page_ctx *c, const char *name, struct view_doc *d)
 		view_attr(d, d->root, "csrf", c->csrf);
 	if (c->user != NULL)
 		view_attr(d, d->root, "user", page_user_label(c->user));
-	return d->failed ? -1 : 0;
+	if (d->failed) {
+		view_doc_free(d);
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	return 0;
 }
 
 static void
@@ -163,11 +174,8 @@ page_notice(const struct page_ctx *c, int status, const char *text,
 {
 	struct view_doc	d;
 
-	if (page_start(c, "notice", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "notice", &d, err, errlen) == -1)
 		return -1;
-	}
 	view_attr_int(&d, d.root, "status", status);
 	page_notice_node(&d, text);
 	return page_finish(c, &d, status, out, err, errlen);
@@ -179,11 +187,8 @@ page_home(const struct page_ctx *c, struct page_out *out, char *err,
 {
 	struct view_doc	d;
 
-	if (page_start(c, "home", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "home", &d, err, errlen) == -1)
 		return -1;
-	}
 	return page_finish(c, &d, 200, out, err, errlen);
 }
 
@@ -199,11 +204,8 @@ page_sign(const struct page_ctx *c, const char *which, const char *msisdn,
 		snprintf(err, errlen, "no page %s", which);
 		return -1;
 	}
-	if (page_start(c, which, &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, which, &d, err, errlen) == -1)
 		return -1;
-	}
 	page_notice_node(&d, notice);
 	n = view_node(&d, NULL, which);
 	view_attr(&d, n, "msisdn", msisdn ? msisdn : "");
@@ -219,11 +221,8 @@ page_verify(const struct page_ctx *c, const char *msisdn, const char *notice,
 	xmlNodePtr	n;
 	char		q[3 * STORE_MSISDN_MAX + 1];
 
-	if (page_start(c, "verify", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "verify", &d, err, errlen) == -1)
 		return -1;
-	}
 	page_notice_node(&d, notice);
 	n = view_node(&d, NULL, "verify");
 	view_attr(&d, n, "msisdn", msisdn);
@@ -278,27 +277,34 @@ page_pager(const struct page_ctx *c, struct view_doc *d, xmlNodePtr list,
 	}
 }
 
-struct page_chars {
-	struct store_character	*v;
-	int			 n, max;
+/* The rows of a store list, kept up to max (then the list stops). */
+struct page_rows {
+	void	*v;
+	size_t	 size;
+	int	 n, max;
 };
+
+static int
+page_rows_add(struct page_rows *r, const void *row)
+{
+	if (r->n >= r->max)
+		return 1;
+	memcpy((char *)r->v + (size_t)r->n++ * r->size, row, r->size);
+	return 0;
+}
 
 static int
 page_chars_cb(void *arg, const struct store_character *ch)
 {
-	struct page_chars	*pc = arg;
-
-	if (pc->n >= pc->max)
-		return 1;
-	pc->v[pc->n++] = *ch;
-	return 0;
+	return page_rows_add(arg, ch);
 }
 
 int
 page_characters(const struct page_ctx *c, int offset, struct page_out *out,
     char *err, size_t errlen)
 {
-	struct page_chars	 pc;
+	struct page_rows	 pc;
+	struct store_character	*v;
 	struct view_doc		 d;
 	const char		*thumbs[PAGE_LIST_HTML + 1];
 	xmlNodePtr		 list;
@@ -306,42 +312,39 @@ page_characters(const struct page_ctx *c, int offset, struct page_out *out,
 
 	if (offset < 0)
 		offset = 0;
-	memset(&pc, 0, sizeof(pc));
-	pc.max = limit + 1;
-	if ((pc.v = calloc((size_t)pc.max, sizeof(*pc.v))) == NULL) {
+	if ((v = calloc((size_t)limit + 1, sizeof(*v))) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
+	pc = (struct page_rows){ v, sizeof(*v), 0, limit + 1 };
 	if (store_character_list(c->store, c->user ? c->user->id : 0, offset,
 	    limit + 1, page_chars_cb, &pc) == -1) {
 		snprintf(err, errlen, "%s", store_errmsg(c->store));
-		free(pc.v);
+		free(v);
 		return -1;
 	}
 	for (i = 0; i < pc.n; i++)
-		thumbs[i] = page_thumb(c, pc.v[i].id);
+		thumbs[i] = page_thumb(c, v[i].id);
 	memset(out, 0, sizeof(*out));
 	for (shown = pc.n < limit ? pc.n : limit; ; shown--) {
 		page_out_free(out);
-		if (page_start(c, "characters", &d) == -1) {
-			view_doc_free(&d);
-			snprintf(err, errlen, "out of memory");
-			free(pc.v);
+		if (page_start(c, "characters", &d, err, errlen) == -1) {
+			free(v);
 			return -1;
 		}
 		view_attr(&d, d.root, "path", "c");
 		list = view_node(&d, NULL, "list");
 		page_pager(c, &d, list, offset, shown, pc.n > shown);
 		for (i = 0; i < shown; i++)
-			page_character_node(c, &d, list, &pc.v[i], thumbs[i]);
+			page_character_node(c, &d, list, &v[i], thumbs[i]);
 		if (page_finish(c, &d, 200, out, err, errlen) == -1) {
-			free(pc.v);
+			free(v);
 			return -1;
 		}
 		if (shown <= 1 || page_fits(c, out))
 			break;
 	}
-	free(pc.v);
+	free(v);
 	return 0;
 }
 
@@ -367,11 +370,8 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 	if (character != 0 && !page_visible(c, character, &ch))
 		return page_notice(c, 404, "No such character.", out, err,
 		    errlen);
-	if (page_start(c, "compose", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "compose", &d, err, errlen) == -1)
 		return -1;
-	}
 	if (c->user == NULL)
 		page_notice_node(&d, "Sign in to send a message.");
 	else
@@ -396,20 +396,10 @@ page_message_attrs(struct view_doc *d, xmlNodePtr n,
 }
 
 /* A message's deliveries (channel, state, reason) for its sender. */
-struct page_dlvs {
-	struct store_delivery	*v;
-	int			 n, max;
-};
-
 static int
 page_dlvs_cb(void *arg, const struct store_delivery *dl)
 {
-	struct page_dlvs	*pd = arg;
-
-	if (pd->n >= pd->max)
-		return 1;
-	pd->v[pd->n++] = *dl;
-	return 0;
+	return page_rows_add(arg, dl);
 }
 
 /* Up to PAGE_DELIVERIES of message into v; their number, or -1. */
@@ -417,11 +407,8 @@ static int
 page_dlvs_get(const struct page_ctx *c, int64_t message,
     struct store_delivery *v)
 {
-	struct page_dlvs	pd;
+	struct page_rows	pd = { v, sizeof(*v), 0, PAGE_DELIVERIES };
 
-	pd.v = v;
-	pd.n = 0;
-	pd.max = PAGE_DELIVERIES;
 	if (store_delivery_list(c->store, message, page_dlvs_cb, &pd) == -1)
 		return -1;
 	return pd.n;
@@ -478,10 +465,8 @@ page_progress(const struct page_ctx *c, const char *token,
 		return page_notice(c, 404, "No such message.", out, err,
 		    errlen);
 	}
-	if (page_start(c, "progress", &d) == -1) {
-		view_doc_free(&d);
+	if (page_start(c, "progress", &d, err, errlen) == -1) {
 		free(m);
-		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
 	n = view_node(&d, NULL, "message");
@@ -515,11 +500,8 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
 	size_t		len = strlen(m->text);
 	int		i;
 
-	if (page_start(c, "message", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "message", &d, err, errlen) == -1)
 		return -1;
-	}
 	n = view_node(&d, NULL, "message");
 	page_message_attrs(&d, n, m);
 	view_attr(&d, n, "character", character);
@@ -595,20 +577,10 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	return rv;
 }
 
-struct page_msgs {
-	struct store_message	*v;
-	int			 n, max;
-};
-
 static int
 page_msgs_cb(void *arg, const struct store_message *m)
 {
-	struct page_msgs	*pm = arg;
-
-	if (pm->n >= pm->max)
-		return 1;
-	pm->v[pm->n++] = *m;
-	return 0;
+	return page_rows_add(arg, m);
 }
 
 /* The first PAGE_EXCERPT code points of s, "..." marking a cut. */
@@ -630,7 +602,8 @@ int
 page_box(const struct page_ctx *c, int outbox, int offset,
     struct page_out *out, char *err, size_t errlen)
 {
-	struct page_msgs	 pm;
+	struct page_rows	 pm;
+	struct store_message	*v;
 	struct view_doc		 d;
 	xmlNodePtr		 list, n;
 	char			(*names)[STORE_NAME_MAX];
@@ -644,12 +617,11 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 		return page_notice(c, 403, "Sign in first.", out, err, errlen);
 	if (offset < 0)
 		offset = 0;
-	memset(&pm, 0, sizeof(pm));
-	pm.max = limit + 1;
-	pm.v = calloc((size_t)pm.max, sizeof(*pm.v));
-	names = calloc((size_t)pm.max, sizeof(*names));
-	if (pm.v == NULL || names == NULL) {
-		free(pm.v);
+	v = calloc((size_t)limit + 1, sizeof(*v));
+	names = calloc((size_t)limit + 1, sizeof(*names));
+	pm = (struct page_rows){ v, sizeof(*v), 0, limit + 1 };
+	if (v == NULL || names == NULL) {
+		free(v);
 		free(names);
 		snprintf(err, errlen, "out of memory");
 		return -1;
@@ -662,12 +634,12 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 		    c->user->email, offset, limit + 1, page_msgs_cb, &pm);
 	if (rv == -1) {
 		snprintf(err, errlen, "%s", store_errmsg(c->store));
-		free(pm.v);
+		free(v);
 		free(names);
 		return -1;
 	}
 	for (i = 0; i < pm.n; i++)
-		page_character_name(c, pm.v[i].character, names[i],
+		page_character_name(c, v[i].character, names[i],
 		    sizeof(names[i]));
 	/* The outbox is the sender's: each message's deliveries. */
 	if (outbox && pm.n > 0) {
@@ -679,7 +651,7 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 			goto done;
 		}
 		for (i = 0; i < pm.n; i++)
-			if ((nd[i] = page_dlvs_get(c, pm.v[i].id,
+			if ((nd[i] = page_dlvs_get(c, v[i].id,
 			    dlvs[i])) == -1) {
 				snprintf(err, errlen, "%s",
 				    store_errmsg(c->store));
@@ -690,10 +662,9 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 	memset(out, 0, sizeof(*out));
 	for (shown = pm.n < limit ? pm.n : limit; ; shown--) {
 		page_out_free(out);
-		if (page_start(c, outbox ? "outbox" : "inbox", &d) == -1) {
-			view_doc_free(&d);
+		if (page_start(c, outbox ? "outbox" : "inbox", &d, err,
+		    errlen) == -1) {
 			rv = -1;
-			snprintf(err, errlen, "out of memory");
 			break;
 		}
 		view_attr(&d, d.root, "path", outbox ? "outbox" : "inbox");
@@ -701,11 +672,11 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 		page_pager(c, &d, list, offset, shown, pm.n > shown);
 		for (i = 0; i < shown; i++) {
 			n = view_node(&d, list, "message");
-			page_message_attrs(&d, n, &pm.v[i]);
+			page_message_attrs(&d, n, &v[i]);
 			view_attr(&d, n, "character", names[i]);
 			if (outbox)
-				view_attr(&d, n, "to", pm.v[i].recipient);
-			page_excerpt(pm.v[i].text, excerpt, sizeof(excerpt));
+				view_attr(&d, n, "to", v[i].recipient);
+			page_excerpt(v[i].text, excerpt, sizeof(excerpt));
 			view_attr(&d, n, "excerpt", excerpt);
 			if (outbox)
 				page_dlvs_nodes(&d, n, dlvs[i], nd[i], 0);
@@ -717,7 +688,7 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 done:
 	free(dlvs);
 	free(nd);
-	free(pm.v);
+	free(v);
 	free(names);
 	return rv;
 }
@@ -745,11 +716,8 @@ page_create(const struct page_ctx *c, const char *name, int public,
 
 	if (c->markup != NEGOTIATE_HTML)
 		return page_web_only(c, out, err, errlen);
-	if (page_start(c, "create", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "create", &d, err, errlen) == -1)
 		return -1;
-	}
 	if (c->user == NULL)
 		page_notice_node(&d, "Sign in to make a character.");
 	else
@@ -788,11 +756,8 @@ page_mask(const struct page_ctx *c, const struct page_draft *dr,
 
 	if (c->markup != NEGOTIATE_HTML)
 		return page_web_only(c, out, err, errlen);
-	if (page_start(c, "mask", &d) == -1) {
-		view_doc_free(&d);
-		snprintf(err, errlen, "out of memory");
+	if (page_start(c, "mask", &d, err, errlen) == -1)
 		return -1;
-	}
 	page_notice_node(&d, notice);
 	n = view_node(&d, NULL, "mask");
 	view_attr(&d, n, "token", dr->token);

@@ -23,7 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "wapd.h"
+#include "pcache.h"
 
 #define PCACHE_BUCKETS	1024	/* a power of two */
 

@@ -1,8 +1,7 @@
 # tests/golden/: pages and figures compared with .ref files.
 
 check_PROGRAMS += tests/golden/wapd_pages
-tests_golden_wapd_pages_SOURCES = tests/golden/wapd_pages.c wapd/page.c \
-	wapd/wapd.h
+tests_golden_wapd_pages_SOURCES = tests/golden/wapd_pages.c
 TESTS += tests/golden/wapd.sh tests/integ/wapd_http.sh \
 	tests/integ/wapd_kannel.sh
 EXTRA_DIST += tests/golden/wapd.sh tests/golden/wapd tests/golden/wapd.py \

@@ -33,9 +33,9 @@
 #include "auth.h"
 #include "mask.h"
 #include "negotiate.h"
+#include "page.h"
 #include "store.h"
 #include "view.h"
-#include "wapd.h"
 
 #define TOKLEN	26
 

@@ -91,7 +91,7 @@ TESTS += tests/unit/t_smpp
 # against the real daemon, and a WML fetch through Kannel's WAP stack.
 check_PROGRAMS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
 	tests/unit/t_store_wapd
-tests_unit_t_wapd_SOURCES = tests/unit/t_wapd.c wapd/pcache.c wapd/limit.c
+tests_unit_t_wapd_SOURCES = tests/unit/t_wapd.c
 TESTS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
 	tests/unit/t_store_wapd
 

@@ -19,8 +19,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "limit.h"
+#include "pcache.h"
 #include "tap.h"
-#include "wapd/wapd.h"
 
 static void
 test_pcache(void)

@@ -1,0 +1,32 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * GET /mms/TOKEN (mmsget.c): the message as an m-retrieve-conf (WAP-209)
+ * for the phone that fetches it from an m-notification-ind: 3GP when it
+ * takes video/3gpp, else the GIF; 503 while it renders, 410 if it
+ * failed, 413 when it would pass the MMS size bound.
+ */
+
+#ifndef LM_WAPD_MMSGET_H
+#define LM_WAPD_MMSGET_H
+
+#include "route.h"
+
+/* Their routes, ended by a NULL handler. */
+extern const struct route	mmsget_routes[];
+
+#endif

@@ -1,0 +1,113 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The pages of livemail-wapd (page.c) as documents of the views: no
+ * HTTP, so the daemon and the golden tests call the same functions.
+ */
+
+#ifndef LM_WAPD_PAGE_H
+#define LM_WAPD_PAGE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "mask.h"
+#include "negotiate.h"
+#include "store.h"
+#include "view.h"
+
+/* Items per list page; WML decks hold fewer when 1400 bytes demand. */
+#define PAGE_LIST_WML		8
+#define PAGE_LIST_XHTML		10
+#define PAGE_LIST_HTML		20
+#define PAGE_REFRESH		3	/* seconds between looks */
+
+/* What a page is built for: the viewer, the markup, the links. */
+struct page_ctx {
+	struct store		*store;
+	struct view		*view;
+	const char		*base;		/* base-url, no final / */
+	enum negotiate_markup	 markup;
+	const struct store_user	*user;		/* NULL: signed out */
+	const char		*session;	/* put in links, or NULL */
+	const char		*csrf;		/* form token or NULL */
+};
+
+struct page_out {
+	int	 status;
+	char	*body;			/* malloc'd */
+	size_t	 len;
+};
+
+/*
+ * The pages (wml/README): each builds its document from the store and
+ * transforms it; 0 with out filled (a missing or foreign object gives a
+ * 404 notice page), -1 on an internal error with the reason in err.
+ */
+int	page_home(const struct page_ctx *, struct page_out *, char *err,
+	    size_t errlen);
+/* which is "signin" or "signup"; prefill and notice may be NULL. */
+int	page_sign(const struct page_ctx *, const char *which,
+	    const char *msisdn, const char *email, const char *notice,
+	    int status, struct page_out *, char *err, size_t errlen);
+int	page_verify(const struct page_ctx *, const char *msisdn,
+	    const char *notice, int status, struct page_out *, char *err,
+	    size_t errlen);
+int	page_characters(const struct page_ctx *, int offset,
+	    struct page_out *, char *err, size_t errlen);
+int	page_compose(const struct page_ctx *, int64_t character,
+	    const char *to, const char *text, const char *notice, int status,
+	    struct page_out *, char *err, size_t errlen);
+int	page_progress(const struct page_ctx *, const char *token,
+	    struct page_out *, char *err, size_t errlen);
+/* offset: byte offset of the text shown (WML shows it in parts). */
+int	page_message(const struct page_ctx *, const char *token, int offset,
+	    struct page_out *, char *err, size_t errlen);
+int	page_box(const struct page_ctx *, int outbox, int offset,
+	    struct page_out *, char *err, size_t errlen);
+int	page_notice(const struct page_ctx *, int status, const char *text,
+	    struct page_out *, char *err, size_t errlen);
+void	page_out_free(struct page_out *);
+
+/*
+ * The web's character creation, HTML only (other markups get a notice
+ * that sends them to the web): the upload form, prefilled after an
+ * error (max_upload: the size a photo may have, for the form's text),
+ * and the mask editor over an uploaded photo, with points m and the
+ * text of the mask field (the user's own after an error; NULL: m's).
+ */
+struct page_draft {
+	const char	*token;		/* capability of the draft */
+	const char	*name;
+	int		 public;
+	int		 w, h;		/* the photo as displayed */
+	int		 detected;	/* m is mask_detect()'s, not default */
+};
+
+int	page_create(const struct page_ctx *, const char *name, int public,
+	    long max_upload, const char *notice, int status,
+	    struct page_out *, char *err, size_t errlen);
+int	page_mask(const struct page_ctx *, const struct page_draft *,
+	    const struct mask *m, const char *text, const char *notice,
+	    int status, struct page_out *, char *err, size_t errlen);
+
+/* The user's label on pages: the number, else the e-mail address. */
+const char	*page_user_label(const struct store_user *);
+/* 1 if s is a capability or session token (core/rand.h alphabet). */
+int		 page_token_ok(const char *s);
+
+#endif
