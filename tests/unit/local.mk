@@ -90,10 +90,10 @@ TESTS += tests/unit/t_smpp
 # Kannel's WML compiler, libwbxml and the XHTML Basic 1.1 DTD), HTTP
 # against the real daemon, and a WML fetch through Kannel's WAP stack.
 check_PROGRAMS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
-	tests/unit/t_store_wapd
+	tests/unit/t_store_wapd tests/unit/t_wapd_routes
 tests_unit_t_wapd_SOURCES = tests/unit/t_wapd.c
 TESTS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
-	tests/unit/t_store_wapd
+	tests/unit/t_store_wapd tests/unit/t_wapd_routes
 
 # The web's photo upload: multipart/form-data (core/multipart).
 # Character creation, deleting and the long poll against the real wapd;
