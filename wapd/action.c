@@ -332,46 +332,45 @@ action_run_delete_character(struct wreq *wr, struct store *s)
 }
 
 static void
+action_run_signout(struct wreq *wr, struct store *s)
+{
+	store_session_delete(s, wr->ses.token);
+	wr->a_status = 0;
+	snprintf(wr->a_location, sizeof(wr->a_location), "/");
+}
+
+static void
+action_run_delete_message(struct wreq *wr, struct store *s)
+{
+	int	rv;
+
+	rv = store_message_delete(s, wr->a_id, wr->user.id);
+	wr->a_status = rv == 0 ? 0 : rv == STORE_CONFLICT ? 403 : 500;
+	snprintf(wr->a_location, sizeof(wr->a_location), "/outbox");
+	snprintf(wr->a_notice, sizeof(wr->a_notice), "%s", rv ==
+	    STORE_CONFLICT ? "That is not yours." : "Please try again later.");
+}
+
+/* What each action does in its worker, with the worker's store. */
+static void (*const action_runs[])(struct wreq *, struct store *) = {
+	[WREQ_SIGNIN] = action_run_signin,
+	[WREQ_SIGNUP] = action_run_signup,
+	[WREQ_VERIFY] = action_run_verify,
+	[WREQ_SIGNOUT] = action_run_signout,
+	[WREQ_SEND] = action_run_send,
+	[WREQ_DELETE_CHARACTER] = action_run_delete_character,
+	[WREQ_DELETE_MESSAGE] = action_run_delete_message,
+};
+
+static void
 action_run(struct workers_job *j, struct store *s)
 {
 	struct wreq	*wr = (struct wreq *)j;
-	int		 rv;
 
 	action_set(wr, 500, "Please try again later.");
-	if (s == NULL)
-		return;
-	switch (wr->act) {
-	case WREQ_SIGNIN:
-		action_run_signin(wr, s);
-		break;
-	case WREQ_SIGNUP:
-		action_run_signup(wr, s);
-		break;
-	case WREQ_VERIFY:
-		action_run_verify(wr, s);
-		break;
-	case WREQ_SEND:
-		action_run_send(wr, s);
-		break;
-	case WREQ_SIGNOUT:
-		store_session_delete(s, wr->ses.token);
-		wr->a_status = 0;
-		snprintf(wr->a_location, sizeof(wr->a_location), "/");
-		break;
-	case WREQ_DELETE_CHARACTER:
-		action_run_delete_character(wr, s);
-		break;
-	case WREQ_DELETE_MESSAGE:
-		rv = store_message_delete(s, wr->a_id, wr->user.id);
-		wr->a_status = rv == 0 ? 0 : rv == STORE_CONFLICT ? 403 : 500;
-		snprintf(wr->a_location, sizeof(wr->a_location), "/outbox");
-		snprintf(wr->a_notice, sizeof(wr->a_notice), "%s", rv ==
-		    STORE_CONFLICT ? "That is not yours." : "Please try "
-		    "again later.");
-		break;
-	default:
-		break;
-	}
+	if (s != NULL && (size_t)wr->act < sizeof(action_runs) /
+	    sizeof(action_runs[0]) && action_runs[wr->act] != NULL)
+		action_runs[wr->act](wr, s);
 	explicit_bzero(wr->a_secret, sizeof(wr->a_secret));
 }
 

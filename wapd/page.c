@@ -446,6 +446,29 @@ page_character_name(const struct page_ctx *c, int64_t id, char *buf,
 		snprintf(buf, len, "LiveMail");
 }
 
+/*
+ * The message of token into *m (malloc'd): 1, or the return value of a
+ * page_* function, having built the 404 notice when there is none.
+ */
+static int
+page_message_get(const struct page_ctx *c, const char *token,
+    struct store_message **m, struct page_out *out, char *err,
+    size_t errlen)
+{
+	if ((*m = malloc(sizeof(**m))) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	if (!page_token_ok(token) || store_message_get(c->store, token,
+	    *m) != 0) {
+		free(*m);
+		*m = NULL;
+		return page_notice(c, 404, "No such message.", out, err,
+		    errlen);
+	}
+	return 1;
+}
+
 int
 page_progress(const struct page_ctx *c, const char *token,
     struct page_out *out, char *err, size_t errlen)
@@ -455,16 +478,8 @@ page_progress(const struct page_ctx *c, const char *token,
 	xmlNodePtr		 n;
 	int			 rv;
 
-	if ((m = malloc(sizeof(*m))) == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
-	if (!page_token_ok(token) || store_message_get(c->store, token,
-	    m) != 0) {
-		free(m);
-		return page_notice(c, 404, "No such message.", out, err,
-		    errlen);
-	}
+	if ((rv = page_message_get(c, token, &m, out, err, errlen)) != 1)
+		return rv;
 	if (page_start(c, "progress", &d, err, errlen) == -1) {
 		free(m);
 		return -1;
@@ -531,16 +546,8 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	size_t			 len, off, shown, i;
 	int			 nk = 0, nd = 0, rv;
 
-	if ((m = malloc(sizeof(*m))) == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
-	if (!page_token_ok(token) || store_message_get(c->store, token,
-	    m) != 0) {
-		free(m);
-		return page_notice(c, 404, "No such message.", out, err,
-		    errlen);
-	}
+	if ((rv = page_message_get(c, token, &m, out, err, errlen)) != 1)
+		return rv;
 	/*
 	 * Where it went and how that went is the sender's business; the
 	 * capability URL alone (a recipient's) does not show it.
