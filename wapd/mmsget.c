@@ -28,11 +28,11 @@
 #include <event2/http.h>
 
 #include "fap.h"
+#include "http.h"
 #include "log.h"
 #include "mms.h"
-#include "negotiate.h"
-#include "http.h"
 #include "mmsget.h"
+#include "negotiate.h"
 #include "reply.h"
 #include "route.h"
 #include "store.h"
@@ -187,7 +187,6 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 	unsigned		 w, h;
 	int			 have_from = 0, rv;
 
-	memset(&mms, 0, sizeof(mms));
 	if (m->sender != 0 && store_user_get(wr->w->store, m->sender,
 	    &u) == 0 && u.msisdn[0] != '\0') {
 		mmsget_address(u.msisdn, from, sizeof(from));
@@ -209,31 +208,17 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 		wbuf_free(&smil);
 		return -1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
-	parts[1].content_type = mm->type;
-	parts[1].content_id = "<face>";
-	parts[1].location = mm->location;
-	parts[1].data = md->bytes;
-	parts[1].len = md->len;
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].content_id = "<text>";
-	parts[2].location = "text.txt";
-	parts[2].data = (const uint8_t *)m->text;
-	parts[2].len = strlen(m->text);
-	mms.message_id = m->token;
-	mms.date = (time_t)m->created;
-	mms.from = have_from ? from : NULL;
-	mms.to = m->recipient[0] != '\0' ? to : NULL;
-	mms.subject = subject;
-	mms.parts = parts;
-	mms.nparts = 3;
-	mms.start = "<smil>";
+	/* The SMIL first: the start parameter names it (RFC 2387). */
+	parts[0] = (struct mms_part){ "application/smil", NULL, "<smil>",
+	    "smil.xml", smil.data, smil.len };
+	parts[1] = (struct mms_part){ mm->type, NULL, "<face>", mm->location,
+	    md->bytes, md->len };
+	parts[2] = (struct mms_part){ "text/plain", "utf-8", "<text>",
+	    "text.txt", (const uint8_t *)m->text, strlen(m->text) };
+	mms = (struct mms_message){ .message_id = m->token,
+	    .date = (time_t)m->created, .from = have_from ? from : NULL,
+	    .to = m->recipient[0] != '\0' ? to : NULL, .subject = subject,
+	    .parts = parts, .nparts = 3, .start = "<smil>" };
 	rv = mms_retrieve_conf(&mms, out, err, errlen);
 	wbuf_free(&smil);
 	return rv;
