@@ -40,6 +40,7 @@
 #include "auth.h"
 #include "character.h"
 #include "create.h"
+#include "err.h"
 #include "file.h"
 #include "http.h"
 #include "image.h"
@@ -300,7 +301,7 @@ create_fail(struct create_job *cj, int status, const char *fmt, ...)
 
 	cj->status = status;
 	va_start(ap, fmt);
-	vsnprintf(cj->notice, sizeof(cj->notice), fmt, ap);
+	(void)err_vset(cj->notice, sizeof(cj->notice), fmt, ap);
 	va_end(ap);
 }
 

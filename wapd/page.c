@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "conf.h"
+#include "err.h"
 #include "mask.h"
 #include "negotiate.h"
 #include "page.h"
@@ -91,8 +92,7 @@ page_start(const struct page_ctx *c, const char *name, struct view_doc *d,
 {
 	if (view_doc_init(d, name, c->markup) == -1) {
 		view_doc_free(d);
-		snprintf(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	view_attr(d, d->root, "base", c->base);
 	if (c->session != NULL && *c->session != '\0')
@@ -103,8 +103,7 @@ page_start(const struct page_ctx *c, const char *name, struct view_doc *d,
 		view_attr(d, d->root, "user", page_user_label(c->user));
 	if (d->failed) {
 		view_doc_free(d);
-		snprintf(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	return 0;
 }
@@ -115,6 +114,20 @@ page_notice_node(struct view_doc *d, const char *notice)
 	if (notice != NULL && *notice != '\0')
 		view_text(d, view_node(d, NULL, "notice"), notice,
 		    strlen(notice));
+}
+
+/*
+ * A page whose form needs a user: document name and its form node,
+ * with notice (anon's when signed out); NULL with err.
+ */
+static xmlNodePtr
+page_form(const struct page_ctx *c, const char *name, const char *anon,
+    const char *notice, struct view_doc *d, char *err, size_t errlen)
+{
+	if (page_start(c, name, d, err, errlen) == -1)
+		return NULL;
+	page_notice_node(d, c->user == NULL ? anon : notice);
+	return view_node(d, NULL, name);
 }
 
 /* Transform d into out and free it; -1 with err on failure. */
@@ -200,10 +213,8 @@ page_sign(const struct page_ctx *c, const char *which, const char *msisdn,
 	struct view_doc	d;
 	xmlNodePtr	n;
 
-	if (strcmp(which, "signin") != 0 && strcmp(which, "signup") != 0) {
-		snprintf(err, errlen, "no page %s", which);
-		return -1;
-	}
+	if (strcmp(which, "signin") != 0 && strcmp(which, "signup") != 0)
+		return err_set(err, errlen, "no page %s", which);
 	if (page_start(c, which, &d, err, errlen) == -1)
 		return -1;
 	page_notice_node(&d, notice);
@@ -312,10 +323,8 @@ page_characters(const struct page_ctx *c, int offset, struct page_out *out,
 
 	if (offset < 0)
 		offset = 0;
-	if ((v = calloc((size_t)limit + 1, sizeof(*v))) == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
+	if ((v = calloc((size_t)limit + 1, sizeof(*v))) == NULL)
+		return err_set(err, errlen, "out of memory");
 	pc = (struct page_rows){ v, sizeof(*v), 0, limit + 1 };
 	if (store_character_list(c->store, c->user ? c->user->id : 0, offset,
 	    limit + 1, page_chars_cb, &pc) == -1) {
@@ -370,13 +379,9 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 	if (character != 0 && !page_visible(c, character, &ch))
 		return page_notice(c, 404, "No such character.", out, err,
 		    errlen);
-	if (page_start(c, "compose", &d, err, errlen) == -1)
+	if ((n = page_form(c, "compose", "Sign in to send a message.", notice,
+	    &d, err, errlen)) == NULL)
 		return -1;
-	if (c->user == NULL)
-		page_notice_node(&d, "Sign in to send a message.");
-	else
-		page_notice_node(&d, notice);
-	n = view_node(&d, NULL, "compose");
 	view_attr(&d, n, "to", to ? to : "");
 	view_attr(&d, n, "text", text ? text : "");
 	if (character != 0 && c->user != NULL)
@@ -455,10 +460,8 @@ page_message_get(const struct page_ctx *c, const char *token,
     struct store_message **m, struct page_out *out, char *err,
     size_t errlen)
 {
-	if ((*m = malloc(sizeof(**m))) == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
+	if ((*m = malloc(sizeof(**m))) == NULL)
+		return err_set(err, errlen, "out of memory");
 	if (!page_token_ok(token) || store_message_get(c->store, token,
 	    *m) != 0) {
 		free(*m);
@@ -630,8 +633,7 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 	if (v == NULL || names == NULL) {
 		free(v);
 		free(names);
-		snprintf(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	if (outbox)
 		rv = store_message_list(c->store, c->user->id, offset,
@@ -723,13 +725,9 @@ page_create(const struct page_ctx *c, const char *name, int public,
 
 	if (c->markup != NEGOTIATE_HTML)
 		return page_web_only(c, out, err, errlen);
-	if (page_start(c, "create", &d, err, errlen) == -1)
+	if ((n = page_form(c, "create", "Sign in to make a character.", notice,
+	    &d, err, errlen)) == NULL)
 		return -1;
-	if (c->user == NULL)
-		page_notice_node(&d, "Sign in to make a character.");
-	else
-		page_notice_node(&d, notice);
-	n = view_node(&d, NULL, "create");
 	view_attr(&d, n, "name", name ? name : "");
 	view_attr_int(&d, n, "public", public ? 1 : 0);
 	if (max_upload >= 1024 * 1024)

@@ -221,11 +221,9 @@ server_dirs(struct wapd *w, const struct conf *c, char *err, size_t errlen)
 	    c->data_dir);
 	notify_dir(c->data_dir, w->notify_dir, sizeof(w->notify_dir));
 	if ((mkdir(w->tmp_dir, 0700) == -1 && errno != EEXIST) ||
-	    (mkdir(w->chars_dir, 0750) == -1 && errno != EEXIST)) {
-		snprintf(err, errlen, "%s or %s: %s", w->tmp_dir,
+	    (mkdir(w->chars_dir, 0750) == -1 && errno != EEXIST))
+		return err_set(err, errlen, "%s or %s: %s", w->tmp_dir,
 		    w->chars_dir, strerror(errno));
-		return -1;
-	}
 	return 0;
 }
 
@@ -235,14 +233,10 @@ server_http(struct wapd *w, char *err, size_t errlen)
 {
 	if ((w->routes = server_routes(&w->nroutes)) == NULL ||
 	    (w->longpoll = longpoll_new(w)) == NULL ||
-	    (w->drafts = create_drafts_new()) == NULL) {
-		snprintf(err, errlen, "out of memory");
-		return -1;
-	}
-	if ((w->http = evhttp_new(w->base)) == NULL) {
-		snprintf(err, errlen, "evhttp_new failed");
-		return -1;
-	}
+	    (w->drafts = create_drafts_new()) == NULL)
+		return err_set(err, errlen, "out of memory");
+	if ((w->http = evhttp_new(w->base)) == NULL)
+		return err_set(err, errlen, "evhttp_new failed");
 	server_set_limits(w);
 	evhttp_set_allowed_methods(w->http, EVHTTP_REQ_GET | EVHTTP_REQ_HEAD |
 	    EVHTTP_REQ_POST);
