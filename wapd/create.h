@@ -15,10 +15,9 @@
  */
 
 /*
- * The web's character creation (create.c): GET/POST /create (the
- * upload, multipart/form-data), GET/POST /create/TOKEN (the mask editor
- * and its mask), GET /create/TOKEN/photo (the draft's pixels). Decoding,
- * detection and adaptation run in the photo pool, never in the loop.
+ * The web's character creation (create.c): the photo upload, the mask
+ * editor over its draft and the draft's pixels, decoded and adapted in
+ * the photo pool, never in the loop.
  */
 
 #ifndef LM_WAPD_CREATE_H

@@ -15,10 +15,9 @@
  */
 
 /*
- * The progress page's long poll (longpoll.c): GET /p/TOKEN/wait?state=S
- * &progress=N answers in JSON as soon as the message is no longer in
- * that state (a datagram in the notify folder, or the store polled each
- * second), or after a timeout.
+ * The progress page's long poll (longpoll.c): GET /p/TOKEN/wait answers
+ * in JSON once the message leaves the state and progress the page saw
+ * (told by renderd's datagram, or the store polled), or at a timeout.
  */
 
 #ifndef LM_WAPD_LONGPOLL_H

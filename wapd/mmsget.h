@@ -16,9 +16,8 @@
 
 /*
  * GET /mms/TOKEN (mmsget.c): the message as an m-retrieve-conf (WAP-209)
- * for the phone that fetches it from an m-notification-ind: 3GP when it
- * takes video/3gpp, else the GIF; 503 while it renders, 410 if it
- * failed, 413 when it would pass the MMS size bound.
+ * for the phone that fetches it: 3GP when it takes video/3gpp, else the
+ * GIF; 503 while it renders, 410 if it failed, 413 when too large.
  */
 
 #ifndef LM_WAPD_MMSGET_H

@@ -16,9 +16,8 @@
 
 /*
  * The routes of livemail-wapd (livemail-wapd(8), URLS): each handler
- * file exports a table of the URLs it answers, as tmux's cmd-*.c export
- * their cmd_entry; the daemon concatenates the tables and route.c
- * dispatches a request from them after the checks its route asks for.
+ * file exports a table of its URLs, as tmux's cmd-*.c their cmd_entry;
+ * server.c concatenates them, route.c dispatches from them.
  */
 
 #ifndef LM_WAPD_ROUTE_H

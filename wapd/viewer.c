@@ -15,10 +15,9 @@
  */
 
 /*
- * Who is asking livemail-wapd: the operator gateway's trusted MSISDN
- * header, the web's session cookie, or the session a WAP browser
- * carries in its URLs (livemail-wapd(8), SESSIONS); and the sessions
- * and anonymous form tokens handed out.
+ * Who is asking livemail-wapd (livemail-wapd(8), Sessions): a trusted
+ * MSISDN header, the web's cookie or a WAP browser's URL session; and
+ * the sessions and anonymous form tokens handed out.
  */
 
 #include <inttypes.h>

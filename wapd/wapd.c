@@ -15,11 +15,9 @@
  */
 
 /*
- * livemail-wapd(8): the WAP, XHTML-MP and web front end on evhttp. The
- * daemon: its flags, its listening socket, the one-second tick and the
- * drain on SIGTERM. What it answers is in server.c and the handler
- * files' route tables; Argon2id and store writes that wait for fsync
- * run in worker threads.
+ * livemail-wapd(8), the WAP, XHTML-MP and web front end: the daemon's
+ * flags, listening socket, one-second tick and drain on SIGTERM. What
+ * it answers is in server.c and the handler files' route tables.
  */
 
 #include <inttypes.h>
