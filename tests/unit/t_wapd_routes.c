@@ -53,7 +53,7 @@
 struct resp {
 	int	 status;
 	char	 ctype[128], location[512], allow[64], cookie[256];
-	char	 etag[64], cache[64];
+	char	 etag[64], cache[64], retry[16];
 	char	*body;
 	size_t	 len;
 };
@@ -88,6 +88,7 @@ resp_done(struct evhttp_request *req, void *arg)
 	resp_header(h, "Set-Cookie", r->cookie, sizeof(r->cookie));
 	resp_header(h, "ETag", r->etag, sizeof(r->etag));
 	resp_header(h, "Cache-Control", r->cache, sizeof(r->cache));
+	resp_header(h, "Retry-After", r->retry, sizeof(r->retry));
 	b = evhttp_request_get_input_buffer(req);
 	r->len = evbuffer_get_length(b);
 	if ((r->body = malloc(r->len + 1)) != NULL) {
@@ -289,6 +290,34 @@ test_signin(void)
 	free(r.body);
 }
 
+/* A message just sent, still queued, through its other routes. */
+static void
+test_message(const char *token, int64_t chr)
+{
+	struct resp	r = { 0 };
+	char		path[96];
+
+	snprintf(path, sizeof(path), "/p/%s/wait", token);
+	ask(&r, EVHTTP_REQ_GET, path, NULL, NULL, NULL, NULL);
+	tap_ok(r.status == 200 && strcmp(r.ctype, "application/json") == 0 &&
+	    strcmp(r.cache, "no-store") == 0 &&
+	    has(&r, "\"state\":\"queued\""),
+	    "its long poll without a state answers at once: queued");
+	snprintf(path, sizeof(path), "/mms/%s", token);
+	ask(&r, EVHTTP_REQ_GET, path, NULL, NULL, NULL, NULL);
+	tap_ok(r.status == 503 && strcmp(r.retry, "5") == 0 &&
+	    has(&r, "still being made"),
+	    "its MMS while queued: 503 with Retry-After");
+	snprintf(path, sizeof(path), "/m/%s.gif", token);
+	ask(&r, EVHTTP_REQ_GET, path, NULL, NULL, NULL, NULL);
+	tap_ok(r.status == 404 && has(&r, "no such file"),
+	    "its GIF before the render: 404");
+	snprintf(path, sizeof(path), "/c/%" PRId64 "/preview.gif", chr);
+	ask(&r, EVHTTP_REQ_GET, path, NULL, NULL, NULL, NULL);
+	tap_ok(r.status == 404, "a character without a preview: 404");
+	free(r.body);
+}
+
 static void
 test_actions(struct wapd *w, const char *ann, const struct store_session *as,
     const char *bob, const struct store_session *bs, int64_t ann_id,
@@ -312,6 +341,8 @@ test_actions(struct wapd *w, const char *ann, const struct store_session *as,
 	    ann_id && m->character == chr && strcmp(m->text, "Hello") == 0 &&
 	    strcmp(m->recipient, "+385917654321") == 0,
 	    "send: 303 to its progress page, the message in the store");
+	if (m != NULL && t != NULL)
+		test_message(m->token, chr);
 	snprintf(body, sizeof(body), "to=nobody&text=Hello&csrf=%s", as->csrf);
 	ask(&r, EVHTTP_REQ_POST, path, NULL, ann, FORM, body);
 	tap_ok(r.status == 400 && has(&r, "country code"),
