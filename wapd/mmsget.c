@@ -28,11 +28,14 @@
 #include <event2/http.h>
 
 #include "fap.h"
+#include "http.h"
 #include "log.h"
 #include "mms.h"
+#include "mmsget.h"
 #include "negotiate.h"
+#include "reply.h"
+#include "route.h"
 #include "store.h"
-#include "wapd.h"
 #include "wbuf.h"
 
 /*
@@ -184,7 +187,6 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 	unsigned		 w, h;
 	int			 have_from = 0, rv;
 
-	memset(&mms, 0, sizeof(mms));
 	if (m->sender != 0 && store_user_get(wr->w->store, m->sender,
 	    &u) == 0 && u.msisdn[0] != '\0') {
 		mmsget_address(u.msisdn, from, sizeof(from));
@@ -206,31 +208,17 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 		wbuf_free(&smil);
 		return -1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
-	parts[1].content_type = mm->type;
-	parts[1].content_id = "<face>";
-	parts[1].location = mm->location;
-	parts[1].data = md->bytes;
-	parts[1].len = md->len;
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].content_id = "<text>";
-	parts[2].location = "text.txt";
-	parts[2].data = (const uint8_t *)m->text;
-	parts[2].len = strlen(m->text);
-	mms.message_id = m->token;
-	mms.date = (time_t)m->created;
-	mms.from = have_from ? from : NULL;
-	mms.to = m->recipient[0] != '\0' ? to : NULL;
-	mms.subject = subject;
-	mms.parts = parts;
-	mms.nparts = 3;
-	mms.start = "<smil>";
+	/* The SMIL first: the start parameter names it (RFC 2387). */
+	parts[0] = (struct mms_part){ "application/smil", NULL, "<smil>",
+	    "smil.xml", smil.data, smil.len };
+	parts[1] = (struct mms_part){ mm->type, NULL, "<face>", mm->location,
+	    md->bytes, md->len };
+	parts[2] = (struct mms_part){ "text/plain", "utf-8", "<text>",
+	    "text.txt", (const uint8_t *)m->text, strlen(m->text) };
+	mms = (struct mms_message){ .message_id = m->token,
+	    .date = (time_t)m->created, .from = have_from ? from : NULL,
+	    .to = m->recipient[0] != '\0' ? to : NULL, .subject = subject,
+	    .parts = parts, .nparts = 3, .start = "<smil>" };
 	rv = mms_retrieve_conf(&mms, out, err, errlen);
 	wbuf_free(&smil);
 	return rv;
@@ -249,14 +237,14 @@ mmsget_not_ready(struct wreq *wr, const struct store_message *m)
 		snprintf(text, sizeof(text), "This message could not be made "
 		    "and never will be: %s.", m->reason[0] != '\0' ?
 		    m->reason : "the render failed");
-		wapd_notice(wr, 410, text);
+		reply_notice(wr, 410, text);
 		return;
 	}
 	snprintf(text, sizeof(text), "This message is still being made "
 	    "(%s, %d%%); try again in a few seconds.", m->state ==
 	    STORE_MSG_QUEUED ? "waiting" : "rendering", m->progress);
 	evhttp_add_header(out, "Retry-After", MMSGET_RETRY_AFTER);
-	wapd_notice(wr, 503, text);
+	reply_notice(wr, 503, text);
 }
 
 /*
@@ -295,8 +283,8 @@ mmsget_pick(struct wreq *wr, const struct store_message *m, int video,
 	return found ? 2 : 1;
 }
 
-void
-mmsget_get(struct wreq *wr, const char *token)
+static void
+mmsget_get(struct wreq *wr, const char *token, const char *ext)
 {
 	struct evkeyvalq		*in, *out;
 	const struct mmsget_media	*mm = NULL;
@@ -311,18 +299,13 @@ mmsget_get(struct wreq *wr, const char *token)
 	char				 err[256], len[32];
 	int				 video, rv;
 
+	(void)ext;
 	in = evhttp_request_get_input_headers(wr->req);
 	out = evhttp_request_get_output_headers(wr->req);
-	if ((m = malloc(sizeof(*m))) == NULL) {
-		wapd_notice(wr, 503, "Busy; please try again in a moment.");
-		return;
-	}
 	/* The token is the capability, as for /m/TOKEN. */
-	if (store_message_get(wr->w->store, token, m) != 0) {
-		free(m);
-		wapd_notice(wr, 404, "There is no such message.");
+	if ((m = reply_message(wr, token, "There is no such message.")) ==
+	    NULL)
 		return;
-	}
 	if (m->state != STORE_MSG_READY) {
 		mmsget_not_ready(wr, m);
 		free(m);
@@ -346,7 +329,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		    " status=%d video=%d sizes=\"%s\"", wr->id, m->id,
 		    rv == 2 ? 413 : rv == 1 ? 404 : 500, video, sizes);
 		free(m);
-		wapd_notice(wr, rv == 2 ? 413 : rv == 1 ? 404 : 500, text);
+		reply_notice(wr, rv == 2 ? 413 : rv == 1 ? 404 : 500, text);
 		return;
 	}
 	/* The PDU varies with the medium chosen: it is in the tag. */
@@ -362,7 +345,7 @@ mmsget_get(struct wreq *wr, const char *token)
 	if ((inm = evhttp_find_header(in, "If-None-Match")) != NULL &&
 	    negotiate_etag_match(inm, strlen(inm), tag)) {
 		free(m);
-		wapd_send_type(wr, 304, NULL, "private, max-age=86400", NULL,
+		reply_type(wr, 304, NULL, "private, max-age=86400", NULL,
 		    0);
 		return;
 	}
@@ -370,7 +353,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		log_warnx("%" PRIu64 " wapd mms-failed reason=\"%s\"", wr->id,
 		    store_errmsg(wr->w->store));
 		free(m);
-		wapd_notice(wr, 500, "Please try again later.");
+		reply_notice(wr, 500, "Please try again later.");
 		return;
 	}
 	wbuf_init(&pdu);
@@ -382,7 +365,7 @@ mmsget_get(struct wreq *wr, const char *token)
 		    rv == -1 ? err : "over the bound");
 		wbuf_free(&pdu);
 		free(m);
-		wapd_notice(wr, 500, "Please try again later.");
+		reply_notice(wr, 500, "Please try again later.");
 		return;
 	}
 	log_info("%" PRIu64 " wapd mms-retrieved message=%" PRId64
@@ -393,10 +376,16 @@ mmsget_get(struct wreq *wr, const char *token)
 		/* evhttp sends no body for HEAD; say how long it would be. */
 		snprintf(len, sizeof(len), "%zu", pdu.len);
 		evhttp_add_header(out, "Content-Length", len);
-		wapd_send_type(wr, 200, MMS_CONTENT_TYPE,
+		reply_type(wr, 200, MMS_CONTENT_TYPE,
 		    "private, max-age=86400", NULL, 0);
 	} else
-		wapd_send_type(wr, 200, MMS_CONTENT_TYPE,
+		reply_type(wr, 200, MMS_CONTENT_TYPE,
 		    "private, max-age=86400", pdu.data, pdu.len);
 	wbuf_free(&pdu);
 }
+
+/* livemail-wapd(8), URLS: the MMS retrieval. */
+const struct route mmsget_routes[] = {
+	{ ROUTE_GET, "/mms/", ROUTE_ARG_TOKEN, "", 0, mmsget_get },
+	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
+};
