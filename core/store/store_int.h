@@ -1,0 +1,126 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * What the files of the store share and nothing else includes: the
+ * handle, the statement table's names (store_sql.def) and the one row
+ * helper every query goes through.
+ */
+
+#ifndef LM_STORE_INT_H
+#define LM_STORE_INT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <sqlite3.h>
+
+enum store_q {
+#define STORE_Q(name, sql)	Q_##name,
+#include "store_sql.def"
+#undef STORE_Q
+	Q_MAX
+};
+
+struct store {
+	sqlite3		*db;
+	sqlite3_stmt	*q[Q_MAX];
+	int		 tx;		/* in store_tx_begin()'s transaction */
+	char		 err[512];
+};
+
+/* A char array and its size, for store_cols()'s 's'. */
+#define STORE_STR(a)	(a), sizeof(a)
+
+/*
+ * Bind specs name one parameter a letter, ?1 first: 'i' int, 'I'
+ * int64_t, 's' text (NULL as NULL), 'S' text (NULL as ''), 'z' text
+ * (NULL or "" as NULL), 'b' a blob (const void *, size_t; kept until the
+ * next store_bind() of the statement). Column specs read a row the same
+ * way: 'i' int *, 'I' int64_t *, 's' char *, size_t (STORE_STR()).
+ */
+sqlite3_stmt	*store_bind(struct store *, enum store_q, const char *, ...);
+void		 store_cols(sqlite3_stmt *, const char *, ...);
+
+/*
+ * The one row helper: bind q's parameters by spec and step it to its
+ * end. A row (the first) is handed to row(st, out) when row is not NULL.
+ * 0 when a row came (or, without row, the statement ran), STORE_NOTFOUND
+ * when a row was wanted and none came, STORE_CONFLICT on a constraint,
+ * -1 with the reason in s->err.
+ */
+int	store_row(struct store *, enum store_q,
+	    void (*)(sqlite3_stmt *, void *), void *, const char *, ...);
+/* As store_row() without a row: 0, STORE_CONFLICT or -1. */
+int	store_run(struct store *, enum store_q, const char *, ...);
+/* store_run() that must change one row: 0, miss if none, -1. */
+int	store_change(struct store *, int, enum store_q, const char *, ...);
+/* store_run() that tells how many rows it changed, or -1. */
+int	store_count(struct store *, enum store_q, const char *, ...);
+/* The int of the first column of q's row, or -1. */
+int	store_int(struct store *, enum store_q, const char *, ...);
+/*
+ * Lists: store_next() hands the next row of st (bound by store_bind())
+ * to row(st, out) and returns 1, or ends it: 0 at its end, -1 on error.
+ */
+int	store_next(struct store *, enum store_q, sqlite3_stmt *,
+	    void (*)(sqlite3_stmt *, void *), void *);
+int	store_end(struct store *, enum store_q, sqlite3_stmt *, int);
+
+/*
+ * The loop of a list: each row of st, read by ROW into a T (on the
+ * heap: messages are large), to cb until cb returns non-zero. A macro so
+ * that every list keeps its typed callback. It returns.
+ */
+#define STORE_LIST(s, q, st, T, ROW, cb, arg) do {			\
+	T	*store_r_;						\
+	int	 store_rc_;						\
+									\
+	if ((store_r_ = malloc(sizeof(*store_r_))) == NULL)		\
+		return store_err((s), "out of memory");			\
+	while ((store_rc_ = store_next((s), (q), (st), (ROW),		\
+	    store_r_)) == 1)						\
+		if ((cb)((arg), store_r_) != 0)				\
+			break;						\
+	free(store_r_);							\
+	return store_end((s), (q), (st), store_rc_);			\
+} while (0)
+
+/* Row readers: column 0 as an int64_t; columns 0 and 1 as a pair. */
+struct store_pair {
+	int64_t	a;
+	int64_t	b;
+};
+void	store_row_int64(sqlite3_stmt *, void *);
+void	store_row_pair(sqlite3_stmt *, void *);
+
+int	store_fail(struct store *, const char *, ...)
+	    __attribute__((format(printf, 2, 3)));
+int	store_err(struct store *, const char *, ...)
+	    __attribute__((format(printf, 2, 3)));
+int64_t	store_now(void);
+void	store_copy(char *, size_t, const unsigned char *);
+
+/* A function's own transaction, or a savepoint in the caller's. */
+int	store_begin(struct store *);
+int	store_commit(struct store *);
+void	store_rollback(struct store *);
+
+/* The outcome of a send (store_delivery.c). */
+int	store_result(struct store *, enum store_q, int64_t, const char *,
+	    int64_t, const char *, const char *);
+
+#endif

@@ -1,0 +1,295 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The store's people: users, the line protocol's login tokens, web and
+ * WAP sessions, one-time codes and the devices seen by the WAP gateway.
+ */
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rand.h"
+#include "store.h"
+#include "store_int.h"
+
+/* Users. */
+
+static void
+store_row_user(sqlite3_stmt *st, void *p)
+{
+	struct store_user	*u = p;
+
+	memset(u, 0, sizeof(*u));
+	store_cols(st, "IssssiiI", &u->id, STORE_STR(u->msisdn),
+	    STORE_STR(u->email), STORE_STR(u->pin_hash),
+	    STORE_STR(u->pw_hash), &u->verified, &u->blocked, &u->created);
+}
+
+int
+store_user_add(struct store *s, const char *msisdn, const char *email,
+    const char *pin_hash, const char *pw_hash, int64_t *id)
+{
+	int	rv;
+
+	if ((msisdn == NULL || *msisdn == '\0') &&
+	    (email == NULL || *email == '\0'))
+		return store_err(s, "user needs an MSISDN or an e-mail "
+		    "address");
+	rv = store_run(s, Q_USER_ADD, "zzSSI", msisdn, email, pin_hash,
+	    pw_hash, store_now());
+	if (rv == STORE_CONFLICT)
+		store_err(s, "user exists");
+	if (rv == 0 && id != NULL)
+		*id = sqlite3_last_insert_rowid(s->db);
+	return rv;
+}
+
+int
+store_user_get(struct store *s, int64_t id, struct store_user *u)
+{
+	return store_row(s, Q_USER_GET, store_row_user, u, "I", id);
+}
+
+int
+store_user_by_msisdn(struct store *s, const char *msisdn,
+    struct store_user *u)
+{
+	return store_row(s, Q_USER_BY_MSISDN, store_row_user, u, "s", msisdn);
+}
+
+int
+store_user_by_email(struct store *s, const char *email,
+    struct store_user *u)
+{
+	return store_row(s, Q_USER_BY_EMAIL, store_row_user, u, "s", email);
+}
+
+int
+store_user_set_flags(struct store *s, int64_t id, int verified, int blocked)
+{
+	return store_change(s, STORE_NOTFOUND, Q_USER_FLAGS, "Iii", id,
+	    verified, blocked);
+}
+
+int
+store_user_set_pin(struct store *s, int64_t id, const char *pin_hash)
+{
+	return store_change(s, STORE_NOTFOUND, Q_USER_PIN, "Is", id,
+	    pin_hash);
+}
+
+int
+store_user_list(struct store *s, int (*cb)(void *, const struct store_user *),
+    void *arg)
+{
+	sqlite3_stmt	*st = store_bind(s, Q_USER_LIST, "");
+
+	STORE_LIST(s, Q_USER_LIST, st, struct store_user, store_row_user, cb,
+	    arg);
+}
+
+/* Login tokens. */
+
+int
+store_login_add(struct store *s, int64_t user, int ttl, char *token,
+    size_t len)
+{
+	int	rv;
+
+	if (len < STORE_TOKEN_MAX || ttl <= 0)
+		return store_err(s, "bad login token arguments");
+	if (rand_token(token, len) == -1)
+		return store_err(s, "getrandom: %s", strerror(errno));
+	rv = store_run(s, Q_LOGIN_ADD, "sIIi", token, user, store_now(), ttl);
+	if (rv == STORE_CONFLICT)
+		store_err(s, "no such user");
+	if (rv != 0)
+		token[0] = '\0';
+	return rv;
+}
+
+int
+store_login_get(struct store *s, const char *token, int64_t *user)
+{
+	return store_row(s, Q_LOGIN_GET, store_row_int64, user, "sI", token,
+	    store_now());
+}
+
+int
+store_login_delete(struct store *s, const char *token)
+{
+	return store_change(s, STORE_NOTFOUND, Q_LOGIN_DELETE, "s", token);
+}
+
+int
+store_login_purge(struct store *s)
+{
+	return store_count(s, Q_LOGIN_PURGE, "I", store_now());
+}
+
+/* Sessions. */
+
+int
+store_session_add(struct store *s, const char *token, int64_t user,
+    const char *kind, const char *csrf, int ttl)
+{
+	return store_run(s, Q_SES_ADD, "sIsSIi", token, user, kind, csrf,
+	    store_now(), ttl);
+}
+
+/* SES_GET's row: the token is the caller's. */
+static void
+store_row_session(sqlite3_stmt *st, void *p)
+{
+	struct store_session	*ses = p;
+
+	store_cols(st, "IssI", &ses->user, STORE_STR(ses->kind),
+	    STORE_STR(ses->csrf), &ses->expires);
+}
+
+int
+store_session_get(struct store *s, const char *token,
+    struct store_session *ses)
+{
+	struct store_session	r;
+	int			rv;
+
+	memset(&r, 0, sizeof(r));
+	rv = store_row(s, Q_SES_GET, store_row_session, &r, "sI", token,
+	    store_now());
+	if (rv == 0) {
+		snprintf(r.token, sizeof(r.token), "%s", token);
+		*ses = r;
+	}
+	return rv;
+}
+
+/* SES_FIND's row: user and kind are the caller's. */
+static void
+store_row_session_find(sqlite3_stmt *st, void *p)
+{
+	struct store_session	*ses = p;
+
+	store_cols(st, "ssI", STORE_STR(ses->token), STORE_STR(ses->csrf),
+	    &ses->expires);
+}
+
+int
+store_session_find(struct store *s, int64_t user, const char *kind,
+    struct store_session *ses)
+{
+	struct store_session	r;
+	int			rv;
+
+	memset(&r, 0, sizeof(r));
+	rv = store_row(s, Q_SES_FIND, store_row_session_find, &r, "IsI",
+	    user, kind, store_now());
+	if (rv == 0) {
+		r.user = user;
+		snprintf(r.kind, sizeof(r.kind), "%s", kind);
+		*ses = r;
+	}
+	return rv;
+}
+
+int
+store_session_delete(struct store *s, const char *token)
+{
+	return store_run(s, Q_SES_DELETE, "s", token);
+}
+
+int
+store_session_purge(struct store *s)
+{
+	return store_run(s, Q_SES_PURGE, "I", store_now());
+}
+
+/* One-time codes. */
+
+int
+store_otp_put(struct store *s, const char *msisdn, const char *code_hash,
+    int ttl)
+{
+	return store_run(s, Q_OTP_PUT, "ssI", msisdn, code_hash,
+	    store_now() + ttl);
+}
+
+struct store_otp_row {
+	char	code_hash[STORE_HASH_MAX];
+	int64_t	expires;
+	int	tries;
+};
+
+static void
+store_row_otp(sqlite3_stmt *st, void *p)
+{
+	struct store_otp_row	*o = p;
+
+	store_cols(st, "sIi", STORE_STR(o->code_hash), &o->expires,
+	    &o->tries);
+}
+
+int
+store_otp_get(struct store *s, const char *msisdn, char *code_hash,
+    size_t len, int *tries)
+{
+	struct store_otp_row	o;
+	int			rv;
+
+	rv = store_row(s, Q_OTP_GET, store_row_otp, &o, "s", msisdn);
+	if (rv == 0 && o.expires <= store_now())
+		rv = STORE_NOTFOUND;
+	if (rv != 0)
+		return rv;
+	snprintf(code_hash, len, "%s", o.code_hash);
+	*tries = o.tries;
+	return store_run(s, Q_OTP_TRY, "s", msisdn);
+}
+
+int
+store_otp_delete(struct store *s, const char *msisdn)
+{
+	return store_run(s, Q_OTP_DELETE, "s", msisdn);
+}
+
+/* Devices. */
+
+int
+store_device_put(struct store *s, const char *msisdn,
+    const struct store_device *d)
+{
+	return store_run(s, Q_DEV_PUT, "ssssI", msisdn, d->user_agent,
+	    d->uaprof, d->accept, store_now());
+}
+
+static void
+store_row_device(sqlite3_stmt *st, void *p)
+{
+	struct store_device	*d = p;
+
+	memset(d, 0, sizeof(*d));
+	store_cols(st, "sssI", STORE_STR(d->user_agent), STORE_STR(d->uaprof),
+	    STORE_STR(d->accept), &d->seen);
+}
+
+int
+store_device_get(struct store *s, const char *msisdn, struct store_device *d)
+{
+	return store_row(s, Q_DEV_GET, store_row_device, d, "s", msisdn);
+}
