@@ -217,6 +217,16 @@ static const char *store_migrations[] = {
 	"  msisdn TEXT PRIMARY KEY,"
 	"  via TEXT NOT NULL DEFAULT '',"
 	"  since INTEGER NOT NULL);",
+
+	/*
+	 * 7: how many deliveries a message was accepted with, written in
+	 * the transaction of its submit, so that store_check() can tell a
+	 * message that lost some from one that never had them.
+	 */
+	"ALTER TABLE message ADD COLUMN ndeliveries INTEGER NOT NULL"
+	"  DEFAULT 0;"
+	"UPDATE message SET ndeliveries = (SELECT count(*) FROM delivery"
+	"  WHERE delivery.message = message.id);",
 };
 
 #define STORE_NMIGRATIONS \
@@ -767,6 +777,10 @@ store_check(struct store *s, char *err, size_t errlen)
 		"SELECT 'message ' || m.id || ' has ' || count(j.id) || ' jobs'"
 		"  FROM message m LEFT JOIN job j ON j.message = m.id"
 		"  GROUP BY m.id HAVING count(j.id) != 1",
+		"SELECT 'message ' || m.id || ' has ' || count(d.id) ||"
+		"  ' of its ' || m.ndeliveries || ' deliveries' FROM message m"
+		"  LEFT JOIN delivery d ON d.message = m.id"
+		"  GROUP BY m.id HAVING count(d.id) != m.ndeliveries",
 		"SELECT 'job ' || id || ' without message' FROM job"
 		"  WHERE message NOT IN (SELECT id FROM message)",
 		"SELECT 'delivery ' || id || ' without message' FROM delivery"

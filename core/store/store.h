@@ -319,9 +319,10 @@ int	store_user_set_pin(struct store *, int64_t id, const char *pin_hash);
 
 /*
  * Check the database: SQLite's integrity and foreign-key checks, and the
- * invariants of accepted work (every message has exactly one job, and
- * no job or delivery is without its message). Returns the number of
- * problems (0: sound) with the first one in err, or -1 on error.
+ * invariants of accepted work (every message has exactly one job and
+ * every delivery its submit gave it, and no job or delivery is without
+ * its message). Returns the number of problems (0: sound) with the
+ * first one in err, or -1 on error.
  */
 int	store_check(struct store *, char *err, size_t errlen);
 

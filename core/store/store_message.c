@@ -50,8 +50,9 @@ store_message_add(struct store *s, struct store_message *m,
 	size_t	i;
 	int	rv;
 
-	if ((rv = store_run(s, Q_MSG_ADD, "sIIsssI", m->token, m->sender,
-	    m->character, m->recipient, m->text, m->voice, now)) != 0)
+	if ((rv = store_run(s, Q_MSG_ADD, "sIIsssII", m->token, m->sender,
+	    m->character, m->recipient, m->text, m->voice, now,
+	    (int64_t)nd)) != 0)
 		return rv;
 	m->id = sqlite3_last_insert_rowid(s->db);
 	if ((rv = store_run(s, Q_JOB_ADD, "II", m->id, now)) != 0)

@@ -666,6 +666,39 @@ t_block(struct store *s)
 	    "block: clear twice is fine");
 }
 
+/*
+ * store_check() holds every message to its submit: the deliveries it was
+ * accepted with and its job (a crash between them would lose some).
+ */
+static void
+t_check(struct store *s, sqlite3 *db, int64_t user, int64_t ch)
+{
+	struct store_message	m;
+	char			err[256], sql[128];
+	int64_t			dl[2];
+	int			n;
+
+	tap_ok(submit(s, &m, user, ch, "sms", "email", dl) == 0 &&
+	    store_check(s, err, sizeof(err)) == 0,
+	    "check: a whole submit is sound");
+	snprintf(sql, sizeof(sql), "DELETE FROM delivery WHERE id = %lld",
+	    (long long)dl[1]);
+	n = sql_exec(db, sql) == 0 ? store_check(s, err, sizeof(err)) : -1;
+	tap_ok(n == 1 && strstr(err, "has 1 of its 2 deliveries") != NULL,
+	    "check: a message that lost a delivery is a problem (%d: %s)", n,
+	    err);
+	snprintf(sql, sizeof(sql), "DELETE FROM job WHERE message = %lld",
+	    (long long)m.id);
+	n = sql_exec(db, sql) == 0 ? store_check(s, err, sizeof(err)) : -1;
+	tap_ok(n == 2, "check: and one without its job too (%d)", n);
+	/* (This raw handle has no foreign keys on: no cascade.) */
+	snprintf(sql, sizeof(sql), "DELETE FROM delivery WHERE message ="
+	    " %lld; DELETE FROM message WHERE id = %lld", (long long)m.id,
+	    (long long)m.id);
+	tap_ok(sql_exec(db, sql) == 0 && store_check(s, err, sizeof(err)) ==
+	    0, "check: sound again once the message is gone");
+}
+
 /* Data written at schema version 5 survives migration 6. */
 static void
 t_migrate(const char *path)
@@ -780,6 +813,7 @@ main(void)
 	t_delivery(s, user, c.id, &sent_dlv);
 	t_receipt(s, db, user, c.id, sent_dlv);
 	t_block(s);
+	t_check(s, db, user, c.id);
 	n = store_check(s, err, sizeof(err));
 	tap_ok(n == 0, "store_check: %d problems%s%s", n, n ? ": " : "",
 	    n ? err : "");
