@@ -227,6 +227,20 @@ static const char *store_migrations[] = {
 	"  DEFAULT 0;"
 	"UPDATE message SET ndeliveries = (SELECT count(*) FROM delivery"
 	"  WHERE delivery.message = message.id);",
+
+	/*
+	 * 8: whether a receipt said delivered, so that a message sent as
+	 * several SMS is delivered only once each of its parts is; the
+	 * receipts of the rows delivered so far count as such.
+	 */
+	"ALTER TABLE receipt ADD COLUMN delivered INTEGER NOT NULL"
+	"  DEFAULT 0;"
+	"UPDATE receipt SET delivered = 1 WHERE final = 1 AND"
+	"  (delivery IN (SELECT id FROM delivery WHERE state = 'delivered')"
+	"  OR mt IN (SELECT id FROM mt WHERE state = 'delivered'));"
+	"CREATE INDEX receipt_smsc ON receipt(smsc_id);"
+	"CREATE INDEX part_delivery ON part(delivery);"
+	"CREATE INDEX part_mt ON part(mt);",
 };
 
 #define STORE_NMIGRATIONS \
@@ -245,6 +259,20 @@ static const char *store_migrations[] = {
 #define MT_COLS "id, kind, source, dest, text, ifnull(mo, 0), state, " \
 	"attempts, next_try, smsc_id, reason, created"
 
+
+/*
+ * Delivered, by receipts (SMPP 3.4 appendix B: one for each submit_sm):
+ * one sent as several parts once every part has a final delivered
+ * receipt and the outcome of its attempt is in (state "sent": all its
+ * parts are known); one without parts (by our id: Kannel's) when ?3.
+ */
+#define STORE_SETTLE(t, set) "UPDATE " t " SET state = 'delivered',"	\
+	" updated = ?2" set " WHERE id = ?1 AND state NOT IN"		\
+	" ('delivered', 'failed') AND CASE WHEN EXISTS (SELECT 1 FROM"	\
+	" part WHERE " t " = ?1) THEN state = 'sent' AND NOT EXISTS"	\
+	" (SELECT 1 FROM part p WHERE p." t " = ?1 AND NOT EXISTS"	\
+	" (SELECT 1 FROM receipt r WHERE r.smsc_id = p.smsc_id AND"	\
+	" r.final = 1 AND r.delivered = 1)) ELSE ?3 END"
 
 static const char *store_sql[Q_MAX] = {
 #define STORE_Q(name, sql)	[Q_##name] = sql,

@@ -396,8 +396,9 @@ int	store_mt_get(struct store *, int64_t id, struct store_mt *);
  * waiting ones whose next_try has come and the sending ones whose lease
  * (next_try) ran out, a sender having died mid-attempt; deliveries only
  * once their message is ready, and never those of channel "link" (the
- * sender has the page: nothing to send; they stay "waiting"). attempt marks one sending for lease
- * seconds and counts the attempt, committed before the attempt is made
+ * sender has the page: nothing to send; they stay "waiting"). attempt
+ * marks one sending for lease seconds and counts the attempt,
+ * committed before the attempt is made
  * (STORE_CONFLICT when it is no longer due: someone else has it);
  * channel, when not NULL, records the channel chosen for the device.
  * result records the outcome: state "sent", "delivered", "failed" or
@@ -429,8 +430,11 @@ int	store_part_add(struct store *, const char *smsc_id, int64_t delivery,
 /*
  * Store a delivery receipt: found by smsc_id through the parts, or for
  * the delivery or MT given (Kannel's dlr-url carries our own id). A
- * final one moves its delivery or MT to "delivered" (delivered 1) or
- * "failed". STORE_NOTFOUND when it matches nothing; it is kept anyway.
+ * final failed one (delivered 0) moves its delivery or MT to "failed".
+ * A final delivered one (delivered 1) moves one without parts to
+ * "delivered"; one sent as parts becomes "delivered" only once every
+ * part has such a receipt and its result "sent" is recorded, whichever
+ * comes last. STORE_NOTFOUND when it matches nothing; it is kept anyway.
  */
 int	store_receipt_add(struct store *, const char *smsc_id,
 	    int64_t delivery, int64_t mt, const char *status, int final,

@@ -197,24 +197,28 @@ store_receipt_add(struct store *s, const char *smsc_id, int64_t delivery,
     const char *text)
 {
 	struct store_pair	o = { delivery, mt };
-	int64_t			now = store_now();
-	int			rv, found;
+	int64_t			now = store_now(), id;
+	int			rv, dlv;
 
 	if (store_begin(s) == -1)
 		return -1;
 	if ((rv = store_receipt_owner(s, smsc_id, &o)) != 0)
 		goto fail;
-	found = o.a != 0 || o.b != 0;
-	if ((rv = store_run(s, Q_RCPT_ADD, "IISSiSI", o.a, o.b, smsc_id,
-	    status, final != 0, text, now)) != 0)
+	dlv = o.a != 0;
+	id = dlv ? o.a : o.b;
+	delivered = final && delivered;
+	if ((rv = store_run(s, Q_RCPT_ADD, "IISSiSIi", o.a, o.b, smsc_id,
+	    status, final != 0, text, now, delivered)) != 0)
 		goto fail;
-	if (final && found && (rv = store_run(s, o.a != 0 ? Q_DLV_RECEIPT :
-	    Q_MT_RECEIPT, "IsSI", o.a != 0 ? o.a : o.b, delivered ?
-	    "delivered" : "failed", delivered ? "" : status, now)) != 0)
+	if (final && id != 0 && !delivered)
+		rv = store_run(s, dlv ? Q_DLV_RECEIPT : Q_MT_RECEIPT, "ISI", id,
+		    status, now);
+	else if (id != 0 && delivered)
+		rv = store_run(s, dlv ? Q_DLV_SETTLE : Q_MT_SETTLE, "IIi", id,
+		    now, 1);
+	if (rv != 0 || (rv = store_commit(s)) != 0)
 		goto fail;
-	if ((rv = store_commit(s)) != 0)
-		goto fail;
-	return found ? 0 : STORE_NOTFOUND;
+	return id != 0 ? 0 : STORE_NOTFOUND;
 fail:
 	store_rollback(s);
 	return rv == STORE_CONFLICT ? -1 : rv;

@@ -80,17 +80,27 @@ store_delivery_attempt(struct store *s, int64_t id, const char *channel,
 
 /*
  * The outcome of an attempt, a delivery's (DLV_RESULT) or an MT's
- * (MT_RESULT).
+ * (MT_RESULT). Receipts may have beaten it: once it is in, one sent as
+ * several parts whose parts were all delivered is delivered.
  */
 int
 store_result(struct store *s, enum store_q q, int64_t id, const char *state,
     int64_t next_try, const char *smsc_id, const char *reason)
 {
+	int64_t	now = store_now();
 	int	rv;
 
-	rv = store_change(s, STORE_NOTFOUND, q, "IsISSI", id, state, next_try,
-	    smsc_id, reason, store_now());
-	return rv == STORE_CONFLICT ? STORE_NOTFOUND : rv;
+	if (store_begin(s) == -1)
+		return -1;
+	if ((rv = store_change(s, STORE_NOTFOUND, q, "IsISSI", id, state,
+	    next_try, smsc_id, reason, now)) == 0)
+		rv = store_run(s, q == Q_MT_RESULT ? Q_MT_SETTLE : Q_DLV_SETTLE,
+		    "IIi", id, now, 0);
+	if (rv != 0 || (rv = store_commit(s)) != 0) {
+		store_rollback(s);
+		return rv == STORE_CONFLICT ? -1 : rv;
+	}
+	return 0;
 }
 
 int

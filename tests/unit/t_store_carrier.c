@@ -649,6 +649,141 @@ t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
 	    "rcpt: a part of nothing, or of an unknown delivery, is refused");
 }
 
+/* An MT sent as n parts with SMSC ids "tag-0", "tag-1", ... */
+static int64_t
+mp_mt(struct store *s, const char *tag, int n)
+{
+	struct store_mt	mt;
+	char		id[32];
+	int		i;
+
+	if (mt_add(s, &mt, "reply", "a reply too long for one SMS", 0) != 0 ||
+	    store_mt_attempt(s, mt.id, 60) != 0)
+		return 0;
+	for (i = 0; i < n; i++) {
+		snprintf(id, sizeof(id), "%s-%d", tag, i);
+		if (store_part_add(s, id, 0, mt.id) != 0)
+			return 0;
+	}
+	return mt.id;
+}
+
+static int
+mp_rcpt(struct store *s, const char *tag, int part, int delivered)
+{
+	char	id[32];
+
+	snprintf(id, sizeof(id), "%s-%d", tag, part);
+	return store_receipt_add(s, id, 0, 0, delivered ? "DELIVRD" :
+	    "UNDELIV", 1, delivered, "");
+}
+
+/* The MT's state is want (and its reason has reason, if not NULL). */
+static int
+mp_is(struct store *s, int64_t id, const char *want, const char *reason)
+{
+	struct store_mt	got;
+
+	if (store_mt_get(s, id, &got) != 0)
+		return 0;
+	if (strcmp(got.state, want) != 0) {
+		tap_diag("MT %lld is %s, not %s", (long long)id, got.state,
+		    want);
+		return 0;
+	}
+	return reason == NULL || strstr(got.reason, reason) != NULL;
+}
+
+/*
+ * A long SMS goes as several parts, each with its own SMSC id and its
+ * own receipt (SMPP 3.4 appendix B): delivered when every part is,
+ * failed as soon as one fails, whatever the order.
+ */
+static void
+t_multipart(struct store *s)
+{
+	static const int	 order[6][3] = { { 0, 1, 2 }, { 0, 2, 1 },
+				    { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+				    { 2, 1, 0 } };
+	char			 tag[16];
+	int64_t			 id;
+	int			 k, ok;
+
+	for (k = 0; k < 6; k++) {
+		snprintf(tag, sizeof(tag), "MP%d", k);
+		id = mp_mt(s, tag, 3);
+		ok = id != 0 && store_mt_result(s, id, "sent", 0, "", NULL) ==
+		    0 && mp_rcpt(s, tag, order[k][0], 1) == 0 &&
+		    mp_is(s, id, "sent", NULL) &&
+		    mp_rcpt(s, tag, order[k][1], 1) == 0 &&
+		    mp_is(s, id, "sent", NULL) &&
+		    mp_rcpt(s, tag, order[k][2], 1) == 0 &&
+		    mp_is(s, id, "delivered", NULL);
+		tap_ok(ok, "multipart: receipts of parts %d %d %d: delivered "
+		    "with the last, not before", order[k][0], order[k][1],
+		    order[k][2]);
+	}
+
+	/* The receipts beat the outcome (its batch is still being written). */
+	id = mp_mt(s, "MPR", 3);
+	tap_ok(id != 0 && mp_rcpt(s, "MPR", 0, 1) == 0 &&
+	    mp_rcpt(s, "MPR", 2, 1) == 0 && mp_rcpt(s, "MPR", 1, 1) == 0 &&
+	    mp_is(s, id, "sending", NULL),
+	    "multipart: every part delivered before the outcome: not yet");
+	tap_ok(store_mt_result(s, id, "sent", 0, "MPR-0", "possible "
+	    "duplicate: sent again") == 0 &&
+	    mp_is(s, id, "delivered", "possible duplicate"),
+	    "multipart: delivered with the outcome, its reason kept");
+
+	/* A failed part fails the MT at once; nothing undoes it. */
+	id = mp_mt(s, "MPF", 3);
+	tap_ok(id != 0 && store_mt_result(s, id, "sent", 0, "", NULL) == 0 &&
+	    mp_rcpt(s, "MPF", 1, 1) == 0 && mp_rcpt(s, "MPF", 2, 0) == 0 &&
+	    mp_is(s, id, "failed", "UNDELIV"),
+	    "multipart: a failed part fails the MT");
+	tap_ok(mp_rcpt(s, "MPF", 0, 1) == 0 && mp_is(s, id, "failed",
+	    "UNDELIV"), "multipart: the other parts delivered do not undo it");
+	id = mp_mt(s, "MPG", 3);
+	tap_ok(id != 0 && mp_rcpt(s, "MPG", 0, 0) == 0 &&
+	    mp_is(s, id, "failed", NULL) &&
+	    store_mt_result(s, id, "sent", 0, "MPG-0", "") == 0 &&
+	    mp_is(s, id, "failed", "UNDELIV"),
+	    "multipart: failed before the outcome stays failed, with why");
+
+	/* Only final receipts count. */
+	id = mp_mt(s, "MPN", 2);
+	tap_ok(id != 0 && store_mt_result(s, id, "sent", 0, "", NULL) == 0 &&
+	    mp_rcpt(s, "MPN", 0, 1) == 0 &&
+	    store_receipt_add(s, "MPN-1", 0, 0, "ENROUTE", 0, 0, "") == 0 &&
+	    mp_is(s, id, "sent", NULL) && mp_rcpt(s, "MPN", 1, 1) == 0 &&
+	    mp_is(s, id, "delivered", NULL),
+	    "multipart: a part's non-final receipt does not count");
+}
+
+/* A delivery sent as two SMS: the same rule. */
+static void
+t_multipart_delivery(struct store *s, int64_t user, int64_t ch)
+{
+	struct store_message	m;
+	struct store_delivery	d;
+	int64_t			dl[2];
+
+	submit(s, &m, user, ch, "sms", NULL, dl);
+	store_message_progress(s, m.id, STORE_MSG_READY, 100, NULL);
+	tap_ok(store_delivery_attempt(s, dl[0], NULL, 60) == 0 &&
+	    store_part_add(s, "MPD-0", dl[0], 0) == 0 &&
+	    store_part_add(s, "MPD-1", dl[0], 0) == 0 &&
+	    store_delivery_result(s, dl[0], "sent", 0, "MPD-0", NULL) == 0 &&
+	    mp_rcpt(s, "MPD", 1, 1) == 0 &&
+	    store_delivery_get(s, dl[0], &d) == 0 &&
+	    strcmp(d.state, "sent") == 0,
+	    "multipart: a delivery with one of two parts delivered is sent");
+	tap_ok(mp_rcpt(s, "MPD", 0, 1) == 0 &&
+	    store_delivery_get(s, dl[0], &d) == 0 &&
+	    strcmp(d.state, "delivered") == 0,
+	    "multipart: and delivered with the second");
+}
+
 static void
 t_block(struct store *s)
 {
@@ -812,6 +947,8 @@ main(void)
 	t_mt(s);
 	t_delivery(s, user, c.id, &sent_dlv);
 	t_receipt(s, db, user, c.id, sent_dlv);
+	t_multipart(s);
+	t_multipart_delivery(s, user, c.id);
 	t_block(s);
 	t_check(s, db, user, c.id);
 	n = store_check(s, err, sizeof(err));
