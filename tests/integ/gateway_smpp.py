@@ -58,6 +58,16 @@ def reply(to, contains=None, limit=8.0):
     return first
 
 
+def log_until(gw, pattern, limit=15.0):
+    """Poll the gateway's log until pattern matches a line; the match."""
+    end = time.time() + limit
+    while True:
+        m = pattern.search(gw.log())
+        if m is not None or time.time() >= end:
+            return m
+        time.sleep(0.05)
+
+
 def mo(frm, text, kind="mo"):
     smsc.cmd("%s %s 12345 %s" % (kind, frm, text))
 
@@ -230,13 +240,19 @@ second = reply("+385999000002", limit=10)
 t.ok(first is not None and b is not None and second is not None,
      "a submit in flight when the link drops is sent again after the "
      "reconnect", first, second)
-t.eq(db.until("SELECT state FROM mt WHERE dest = '+385999000002'",
-              [("delivered",)]), [("delivered",)], "and gets through")
-t.ok("possible-duplicate=1" in gw.log(),
-     "the resend is logged as a possible duplicate")
-t.ok("possible duplicate" in db.q("SELECT reason FROM mt WHERE dest ="
-                                  " '+385999000002'")[0][0],
-     "and marked so in the store")
+# Its own MT (the store's id, the gateway's log line), not another's.
+ids = db.q("SELECT id FROM mt WHERE dest = '+385999000002'")
+mtid = ids[0][0] if len(ids) == 1 else 0
+t.eq(db.until("SELECT state FROM mt WHERE id = ?", [("delivered",)], mtid),
+     [("delivered",)], "and gets through")
+dup = re.compile(r"gateway mt id=%d .*possible-duplicate=1" % mtid)
+t.ok(log_until(gw, dup) is not None,
+     "the resend is logged as a possible duplicate", ids)
+# The receipts of its parts may reach the store before the outcome of
+# the send that carries the reason: wait for the row to say so.
+t.eq(db.until("SELECT state, instr(reason, 'possible duplicate') > 0"
+              " FROM mt WHERE id = ?", [("delivered", 1)], mtid),
+     [("delivered", 1)], "and marked so in the store")
 # Bad PDUs: generic_nack, and the session goes on.
 time.sleep(0.3)
 for kind in ("wrong-length", "unknown-id", "truncated-tlv", "oversized"):
