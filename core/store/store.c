@@ -529,18 +529,12 @@ store_next(struct store *s, enum store_q q, sqlite3_stmt *st,
 }
 
 int
-store_end(struct store *s, enum store_q q, sqlite3_stmt *st, int rc)
+store_end(sqlite3_stmt *st, int rc)
 {
-	(void)s;
-	(void)q;
 	sqlite3_reset(st);
 	return rc < 0 ? -1 : 0;
 }
 
-/*
- * A function's own transaction; inside the caller's (store_tx_begin())
- * it joins that one, and the caller commits or rolls back.
- */
 static int
 store_sql_exec(struct store *s, const char *sql, const char *what)
 {
@@ -548,6 +542,10 @@ store_sql_exec(struct store *s, const char *sql, const char *what)
 	    store_fail(s, "%s", what);
 }
 
+/*
+ * A function's own transaction; inside the caller's (store_tx_begin())
+ * it joins that one, and the caller commits or rolls back.
+ */
 int
 store_begin(struct store *s)
 {

@@ -17,7 +17,7 @@
 /*
  * The store: users, characters, messages, media, jobs and deliveries in
  * SQLite (WAL, synchronous=FULL, foreign keys, prepared statements). All
- * SQL of LiveMail lives in core/store.c; the API is narrow enough for a
+ * SQL of LiveMail lives in core/store/; the API is narrow enough for a
  * second back end (PostgreSQL) later.
  *
  * Functions return 0 on success, STORE_NOTFOUND when a lookup found

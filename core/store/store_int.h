@@ -74,11 +74,12 @@ int	store_count(struct store *, enum store_q, const char *, ...);
 int	store_int(struct store *, enum store_q, const char *, ...);
 /*
  * Lists: store_next() hands the next row of st (bound by store_bind())
- * to row(st, out) and returns 1, or ends it: 0 at its end, -1 on error.
+ * to row(st, out) and returns 1; 0 at its end, -1 on error. store_end()
+ * resets st and turns the last of those into 0 or -1.
  */
 int	store_next(struct store *, enum store_q, sqlite3_stmt *,
 	    void (*)(sqlite3_stmt *, void *), void *);
-int	store_end(struct store *, enum store_q, sqlite3_stmt *, int);
+int	store_end(sqlite3_stmt *, int);
 
 /*
  * The loop of a list: each row of st, read by ROW into a T (on the
@@ -96,7 +97,7 @@ int	store_end(struct store *, enum store_q, sqlite3_stmt *, int);
 		if ((cb)((arg), store_r_) != 0)				\
 			break;						\
 	free(store_r_);							\
-	return store_end((s), (q), (st), store_rc_);			\
+	return store_end((st), store_rc_);			\
 } while (0)
 
 /* Row readers: column 0 as an int64_t; columns 0 and 1 as a pair. */
