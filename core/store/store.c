@@ -435,7 +435,9 @@ store_vrow(struct store *s, enum store_q q, sqlite3_stmt *st,
 		rv = STORE_CONFLICT;
 	else if (rc != SQLITE_DONE)
 		rv = store_fail(s, "%s", store_qname[q]);
+	/* Let go of the arguments now: a blob is bound without a copy. */
 	sqlite3_reset(st);
+	sqlite3_clear_bindings(st);
 	return rv;
 }
 

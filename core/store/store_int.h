@@ -48,8 +48,8 @@ struct store {
 /*
  * Bind specs name one parameter a letter, ?1 first: 'i' int, 'I'
  * int64_t, 's' text (NULL as NULL), 'S' text (NULL as ''), 'z' text
- * (NULL or "" as NULL), 'b' a blob (const void *, size_t; kept until the
- * next store_bind() of the statement). Column specs read a row the same
+ * (NULL or "" as NULL), 'b' a blob (const void *, size_t; not copied:
+ * it must live until the statement is stepped to its end). Column specs read a row the same
  * way: 'i' int *, 'I' int64_t *, 's' char *, size_t (STORE_STR()).
  */
 sqlite3_stmt	*store_bind(struct store *, enum store_q, const char *, ...);
