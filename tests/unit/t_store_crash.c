@@ -188,21 +188,22 @@ crash_run(long at, int loop, useconds_t delay, int *status, int *ncommitted)
 	return problems;
 }
 
-int
-main(void)
+/*
+ * A fresh database dir/name with the sender and the character, so that
+ * each part of the test is judged on its own.
+ */
+static int
+crash_db(const char *dir, const char *name)
 {
-	char			 dir[] = "/tmp/t_crash.XXXXXX", err[256];
 	struct store		*s;
 	struct store_character	 c;
-	long			 at, completed_at = 0;
-	int			 status, bad = 0, killed = 0, runs = 0, i;
-	int			 committed = 0, loops_bad = 0, loop_commits = 0;
+	char			 err[256];
 
-	if (mkdtemp(dir) == NULL)
-		return 1;
-	snprintf(db_path, sizeof(db_path), "%s/lm.db", dir);
-	if ((s = store_open(db_path, err, sizeof(err))) == NULL)
-		return 1;
+	snprintf(db_path, sizeof(db_path), "%s/%s", dir, name);
+	if ((s = store_open(db_path, err, sizeof(err))) == NULL) {
+		tap_diag("open: %s", err);
+		return -1;
+	}
 	store_user_add(s, "+385910000000", NULL, "h", NULL, &user_id);
 	memset(&c, 0, sizeof(c));
 	c.owner = user_id;
@@ -210,6 +211,19 @@ main(void)
 	store_character_add(s, &c);
 	char_id = c.id;
 	store_close(s);
+	return char_id > 0 ? 0 : -1;
+}
+
+int
+main(void)
+{
+	char			 dir[] = "/tmp/t_crash.XXXXXX", err[256];
+	long			 at, completed_at = 0;
+	int			 status, bad = 0, killed = 0, runs = 0, i;
+	int			 committed = 0, loops_bad = 0, loop_commits = 0;
+
+	if (mkdtemp(dir) == NULL || crash_db(dir, "steps.db") == -1)
+		return 1;
 
 	/*
 	 * Kill at VM step 1, 2, 3, ... of one submit until it completes:
@@ -238,6 +252,8 @@ main(void)
 	    "the store is sound", runs);
 
 	/* Random kills of a writer looping submits, mid-commit included. */
+	if (crash_db(dir, "loop.db") == -1)
+		return 1;
 	srand((unsigned)time(NULL));
 	for (i = 0; i < 40; i++) {
 		int before = loop_commits;
