@@ -675,7 +675,8 @@ store_migrate(struct store *s, int target)
 		    version + 1);
 		if (sqlite3_exec(s->db, store_migrations[version], NULL, NULL,
 		    &msg) != SQLITE_OK ||
-		    sqlite3_exec(s->db, pragma, NULL, NULL, &msg) != SQLITE_OK ||
+		    sqlite3_exec(s->db, pragma, NULL, NULL, &msg) !=
+		    SQLITE_OK ||
 		    sqlite3_exec(s->db, "COMMIT", NULL, NULL, &msg) !=
 		    SQLITE_OK) {
 			snprintf(s->err, sizeof(s->err), "migration %d: %s",

@@ -49,11 +49,13 @@ struct store {
  * Bind specs name one parameter a letter, ?1 first: 'i' int, 'I'
  * int64_t, 's' text (NULL as NULL), 'S' text (NULL as ''), 'z' text
  * (NULL or "" as NULL), 'b' a blob (const void *, size_t; not copied:
- * it must live until the statement is stepped to its end). Column specs read a row the same
- * way: 'i' int *, 'I' int64_t *, 's' char *, size_t (STORE_STR()).
+ * it must live until the statement has run). Column specs read a row
+ * the same way: 'i' int *, 'I' int64_t *, 's' char *, size_t
+ * (STORE_STR()).
  */
-sqlite3_stmt	*store_bind(struct store *, enum store_q, const char *, ...);
-void		 store_cols(sqlite3_stmt *, const char *, ...);
+sqlite3_stmt	*store_bind(struct store *, enum store_q, const char *spec,
+		    ...);
+void		 store_cols(sqlite3_stmt *, const char *spec, ...);
 
 /*
  * The one row helper: bind q's parameters by spec and step it to its
@@ -62,23 +64,25 @@ void		 store_cols(sqlite3_stmt *, const char *, ...);
  * when a row was wanted and none came, STORE_CONFLICT on a constraint,
  * -1 with the reason in s->err.
  */
-int	store_row(struct store *, enum store_q,
-	    void (*)(sqlite3_stmt *, void *), void *, const char *, ...);
+int	store_row(struct store *, enum store_q q,
+	    void (*row)(sqlite3_stmt *, void *), void *out, const char *spec,
+	    ...);
 /* As store_row() without a row: 0, STORE_CONFLICT or -1. */
-int	store_run(struct store *, enum store_q, const char *, ...);
+int	store_run(struct store *, enum store_q q, const char *spec, ...);
 /* store_run() that must change one row: 0, miss if none, -1. */
-int	store_change(struct store *, int, enum store_q, const char *, ...);
+int	store_change(struct store *, int miss, enum store_q q,
+	    const char *spec, ...);
 /* store_run() that tells how many rows it changed, or -1. */
-int	store_count(struct store *, enum store_q, const char *, ...);
+int	store_count(struct store *, enum store_q q, const char *spec, ...);
 /* The int of the first column of q's row, or -1. */
-int	store_int(struct store *, enum store_q, const char *, ...);
+int	store_int(struct store *, enum store_q q, const char *spec, ...);
 /*
  * Lists: store_next() hands the next row of st (bound by store_bind())
  * to row(st, out) and returns 1; 0 at its end, -1 on error. store_end()
  * resets st and turns the last of those into 0 or -1.
  */
-int	store_next(struct store *, enum store_q, sqlite3_stmt *,
-	    void (*)(sqlite3_stmt *, void *), void *);
+int	store_next(struct store *, enum store_q q, sqlite3_stmt *st,
+	    void (*row)(sqlite3_stmt *, void *), void *out);
 int	store_end(sqlite3_stmt *, int);
 
 /*
@@ -97,7 +101,7 @@ int	store_end(sqlite3_stmt *, int);
 		if ((cb)((arg), store_r_) != 0)				\
 			break;						\
 	free(store_r_);							\
-	return store_end((st), store_rc_);			\
+	return store_end((st), store_rc_);				\
 } while (0)
 
 /* Row readers: column 0 as an int64_t; columns 0 and 1 as a pair. */
@@ -120,8 +124,9 @@ int	store_begin(struct store *);
 int	store_commit(struct store *);
 void	store_rollback(struct store *);
 
-/* The outcome of a send (store_delivery.c). */
-int	store_result(struct store *, enum store_q, int64_t, const char *,
-	    int64_t, const char *, const char *);
+/* The outcome of an attempt, q DLV_RESULT or MT_RESULT (store_delivery.c). */
+int	store_result(struct store *, enum store_q q, int64_t id,
+	    const char *state, int64_t next_try, const char *smsc_id,
+	    const char *reason);
 
 #endif
