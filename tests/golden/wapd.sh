@@ -62,7 +62,7 @@ for f in "$tmp"/out/*.wml; do
 		[ "$size" -lt 1400 ] && [ "$size" -le "${bound:-0}" ]
 		ok $? "$name is $size bytes compiled (< 1400, bound $bound)"
 	else
-		echo "ok $((n = n + 1)) # SKIP $name: no Kannel wml_tester"
+		missing_check "$name: Kannel's wml_tester (kannel-extras)"
 	fi
 	if [ $have_wbxml = 1 ]; then
 		xml2wbxml -o "$tmp/w.wbxml" "$f" >"$tmp/w.log" 2>&1 &&
@@ -70,7 +70,7 @@ for f in "$tmp"/out/*.wml; do
 		    wbxml2xml -o "$tmp/w.xml" "$tmp/w.wbxml" >>"$tmp/w.log" 2>&1
 		ok $? "$name encodes as WML 1.1 with libwbxml and back"
 	else
-		echo "ok $((n = n + 1)) # SKIP $name: no libwbxml tools"
+		missing_check "$name: libwbxml's tools (libwbxml2-utils)"
 	fi
 done
 
@@ -93,7 +93,7 @@ CAT
 		head -4 "$tmp/x.log" | sed 's/^/# /'
 	done
 else
-	echo "ok $((n = n + 1)) # SKIP no w3c-sgml-lib or xmllint"
+	missing_check "w3c-sgml-lib and xmllint (libxml2-utils)"
 fi
 
 PY=/usr/bin/python3

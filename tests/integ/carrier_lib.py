@@ -6,10 +6,21 @@ import os
 import queue
 import sqlite3
 import subprocess
+import sys
 import threading
 import time
 
 T = os.environ.get("top_srcdir", ".")
+
+
+def missing(reason):
+    """A peer or tool the test needs is not there, or the product did not
+    start: skip the whole test, but fail under CI (lib.sh's missing)."""
+    if os.environ.get("CI"):
+        print("not ok 1 - %s\n1..1" % reason)
+        sys.exit(1)
+    print("1..0 # SKIP %s" % reason)
+    sys.exit(0)
 
 
 def node_dir():

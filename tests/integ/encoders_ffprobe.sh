@@ -4,16 +4,9 @@
 # moov first, both as long as the WAV within 100 ms; the GIF loops and
 # its delays add up to the WAV within 150 ms; size budgets at 10 s; the
 # same input gives the same bytes. Files from tests/integ/encode_sample.
-n=0
-fail=0
-ok() {
-	n=$((n + 1))
-	if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
-}
-if ! command -v ffprobe >/dev/null 2>&1; then
-	echo "1..0 # SKIP ffprobe not installed (Debian: ffmpeg)"
-	exit 0
-fi
+. "$top_srcdir/tests/integ/lib.sh"
+command -v ffprobe >/dev/null 2>&1 ||
+    missing "ffprobe is not installed (Debian: ffmpeg)"
 T=$(mktemp -d "${TMPDIR:-/tmp}/t_encoders.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT
 SAMPLE="$top_builddir/tests/integ/encode_sample"
@@ -101,5 +94,4 @@ mkdir -p "$T/again"
     cmp -s "$T/3/s.mp4" "$T/again/s.mp4" &&
     cmp -s "$T/3/s.wav" "$T/again/s.wav"
 ok $? "a second run gives byte-identical GIF, 3GP, MP4 and WAV"
-echo "1..$n"
-exit $fail
+done_testing

@@ -15,18 +15,14 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from linep_lib import B, PAGE, Gateway, Tap, free_port, helper, photo  # noqa
-from carrier_lib import Db  # noqa
+from carrier_lib import Db, missing  # noqa
 
 T = os.environ.get("top_srcdir", ".")
 t = Tap()
 try:
     import aiosmtpd  # noqa
 except ImportError:
-    if os.environ.get("CI"):
-        print("not ok 1 - python3-aiosmtpd is not installed\n1..1")
-        sys.exit(1)
-    print("1..0 # SKIP python3-aiosmtpd is not installed")
-    sys.exit(0)
+    missing("python3-aiosmtpd is not installed")
 
 sport, mport = free_port(), free_port()
 gw = Gateway(users=1, gateway='retry-min 1\nretry-max 2\n'

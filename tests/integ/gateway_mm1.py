@@ -11,18 +11,14 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from linep_lib import Gateway, Tap, free_port, helper  # noqa
-from carrier_lib import Db  # noqa
+from carrier_lib import Db, missing  # noqa
 import tshark_lib  # noqa
 
 T = os.environ.get("top_srcdir", ".")
 t = Tap()
 if not any(os.access(os.path.join(d, "tshark"), os.X_OK)
            for d in os.environ.get("PATH", "").split(":")):
-    if os.environ.get("CI"):
-        print("not ok 1 - tshark is not installed\n1..1")
-        sys.exit(1)
-    print("1..0 # SKIP tshark is not installed")
-    sys.exit(0)
+    missing("tshark is not installed")
 
 posts = []
 answer = [200]

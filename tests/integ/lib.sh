@@ -18,8 +18,10 @@ ok() {
 diag() {
 	printf '%s\n' "$@" | sed 's/^/# /'
 }
-# missing REASON: a tool the test needs is not installed: skip, but
-# fail in CI, where scripts/deps-test.txt should have installed it.
+# missing REASON: a tool or peer the test needs is not there, or the
+# product under test did not start: skip the whole test with the reason,
+# but under CI (CI set non-empty), where scripts/deps-test.txt installed
+# every peer, a failure. Call it before any other TAP line.
 missing() {
 	if [ -n "${CI:-}" ]; then
 		echo "not ok 1 - $1"
@@ -28,6 +30,16 @@ missing() {
 	fi
 	echo "1..0 # SKIP $1"
 	exit 0
+}
+# missing_check REASON: the same for one check of many: "ok # SKIP"
+# outside CI, "not ok" under CI; the test goes on.
+missing_check() {
+	if [ -n "${CI:-}" ]; then
+		ok 1 "$1"
+	else
+		n=$((n + 1))
+		echo "ok $n # SKIP $1"
+	fi
 }
 
 done_testing() {

@@ -11,13 +11,9 @@ tmp=$(mktemp -d /tmp/lm-say.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 P="$top_srcdir/tests/data/photo"
 
-need() {
-	command -v "$1" >/dev/null && return 0
-	if [ -n "$CI" ]; then ok 1 "$1 is installed"; else echo "1..0 # SKIP no $1"; fi
-	exit $([ -n "$CI" ] && echo 1 || echo 0)
-}
-need ffprobe
-need gifbuild
+command -v ffprobe >/dev/null || missing "ffprobe is not installed (ffmpeg)"
+command -v gifbuild >/dev/null ||
+    missing "gifbuild is not installed (giflib-tools)"
 
 "$LM" adapt --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" \
     --out "$tmp/ch" --model "$top_srcdir/data/head.lmm" 2>"$tmp/err"

@@ -6,13 +6,7 @@
 
 if ! command -v convert >/dev/null 2>&1 ||
     ! command -v identify >/dev/null 2>&1; then
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - ImageMagick (convert, identify) is missing"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP ImageMagick not installed (package imagemagick)"
-	exit 0
+	missing "ImageMagick (convert, identify) is not installed"
 fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-stills.XXXXXX") || exit 1

@@ -7,13 +7,7 @@
 . "$top_srcdir/tests/integ/lib.sh"
 
 if ! command -v tovrmlx3d >/dev/null 2>&1; then
-	if [ -n "${CI:-}" ]; then
-		echo "not ok 1 - tovrmlx3d (package view3dscene) is missing"
-		echo "1..1"
-		exit 1
-	fi
-	echo "1..0 # SKIP tovrmlx3d not installed (apt-get install view3dscene)"
-	exit 0
+	missing "tovrmlx3d is not installed (apt-get install view3dscene)"
 fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-vrml.XXXXXX") || exit 1

@@ -36,8 +36,7 @@ CONF
     -u "http://127.0.0.1:$P" 2>"$tmp/wapd.log" &
 pid=$!
 if ! wait_port "$P" 10; then
-	echo "1..0 # SKIP livemail-wapd did not start: $(tail -1 "$tmp/wapd.log")"
-	exit 0
+	missing "livemail-wapd did not start: $(tail -1 "$tmp/wapd.log")"
 fi
 export PORT=$P PID=$pid DATA="$tmp/d" LOG="$tmp/wapd.log"
 export PHOTOS="$top_srcdir/tests/data/photo"

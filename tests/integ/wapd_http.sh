@@ -6,6 +6,7 @@
 # keep-alive and a clean SIGTERM with an action in flight. The checks
 # are in wapd_http.py; this script starts three daemons over seeded
 # stores (tests/golden/wapd_pages seed).
+. "$top_srcdir/tests/integ/lib.sh"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 B=$top_builddir
@@ -25,7 +26,7 @@ PA=$1 PB=$2 PC=$3
 for d in a b c; do
 	mkdir -p "$tmp/$d"
 	"$B/tests/golden/wapd_pages" seed "$tmp/$d/livemail.db" >"$tmp/$d/seed" ||
-	    { echo "1..0 # SKIP cannot seed a store"; exit 0; }
+	    missing "wapd_pages cannot seed a store"
 done
 # a: the main one (only messages-per-hour low); b: requests 8 and
 # logins 3 a minute; c: rate limits off and a trusted header.

@@ -4,17 +4,15 @@
 # phone fakewap (kannel-extras) over WSP/WTP. The phone must get WSP 200
 # with a WBXML deck that wapbox's WML compiler made without an error or
 # a warning. Kannel's WDP ports 9200/9201 are fixed, so it binds to a
-# random 127.x.y.z address. Skipped when Kannel is not installed.
+# random 127.x.y.z address. Skipped when Kannel is not installed, failed
+# under CI.
 . "$top_srcdir/tests/integ/lib.sh"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 SBIN=${KANNEL_SBIN:-/usr/sbin}
 KTEST=${KANNEL_TEST:-/usr/lib/kannel/test}
 for b in "$SBIN/bearerbox" "$SBIN/wapbox" "$KTEST/fakewap"; do
-	if [ ! -x "$b" ]; then
-		echo "1..0 # SKIP no $b (apt-get install kannel kannel-extras)"
-		exit 0
-	fi
+	[ -x "$b" ] || missing "no $b (apt-get install kannel kannel-extras)"
 done
 tmp=$(mktemp -d /tmp/lm-wapd-kannel.XXXXXX)
 wpid="" bpid="" xpid=""
@@ -65,10 +63,7 @@ for _ in range(50):
             u.close()
 PY
 )
-if [ $# -ne 4 ]; then
-	echo "1..0 # SKIP no loopback address with UDP 9200/9201 free"
-	exit 0
-fi
+[ $# -eq 4 ] || missing "no loopback address with UDP 9200/9201 free"
 IP=$1 WP=$2 ADMIN=$3 BOX=$4
 
 LIVEMAIL_WML_DIR="$top_srcdir/wml" "$top_builddir/livemail-wapd" -d -v \

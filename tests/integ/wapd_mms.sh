@@ -28,7 +28,7 @@ RD_ASAN="${ASAN_OPTIONS:-}:detect_leaks=0"
 "$LM" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null &&
     id=$("$LM" -D "$D" character add --owner +385911234567 --name Eileen \
     --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" --public) ||
-    { echo "1..0 # SKIP cannot make a character"; exit 0; }
+    missing "livemail cannot make a character"
 # About ten seconds of speech (espeak-ng at its default 175 words a minute).
 ten="Hello Bob, this is Ann. I made this talking face from one photo, and it reads my message aloud to you. Call me tonight when you are home from work, and bring the big map for Sunday."
 T1=$("$LM" -D "$D" send --from +385911234567 --character "$id" \
