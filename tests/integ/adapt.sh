@@ -19,6 +19,7 @@ P="$top_srcdir/tests/data/photo"
 GOLD="$top_srcdir/tests/golden/adapt.ref"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-adapt.XXXXXX") || exit 1
 trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+echo "# the figures golden() checked" >"$tmp/golden.seen"
 
 # A known defect: "not ok" is an expected failure, "ok" an unexpected
 # pass that fails the suite until the TODO goes.
@@ -31,15 +32,28 @@ todo() {
 	fi
 }
 
-# Bound a figure by the golden file: "photo name >= or <= bound".
+# Bound a figure by the golden file: "photo figure low high". A figure
+# with no bound there fails; golden_all (at the end) fails the bounds
+# that no figure met.
 golden() {
 	bound=$(awk -v p="$1" -v k="$2" '$1 == p && $2 == k { print $3, $4 }' \
 	    "$GOLD")
-	[ -n "$bound" ] || return 0
+	echo "$1 $2" >>"$tmp/golden.seen"
+	if [ -z "$bound" ]; then
+		ok 1 "$1: $2 $3 has a bound in adapt.ref"
+		return
+	fi
 	set -- "$1" "$2" "$3" $bound
-	awk -v v="$3" -v op="$4" -v b="$5" 'BEGIN {
-		exit !(op == ">=" ? v + 0 >= b + 0 : v + 0 <= b + 0) }'
-	ok $? "$1: $2 $3 $4 $5 (golden)"
+	awk -v v="$3" -v lo="$4" -v hi="$5" 'BEGIN {
+		exit !(lo != "" && hi != "" && v + 0 >= lo + 0 && v + 0 <= hi + 0) }'
+	ok $? "$1: $2 $3 in $4..$5 (golden)"
+}
+golden_all() {
+	unmet=$(awk 'NR == FNR { seen[$1 " " $2] = 1; next }
+	    !/^#/ && NF && !(($1 " " $2) in seen) { printf " %s:%s", $1, $2 }' \
+	    "$tmp/golden.seen" "$GOLD")
+	[ -z "$unmet" ]
+	ok $? "every bound of adapt.ref was measured${unmet:+ (not:$unmet)}"
 }
 
 # Each line adapt_measure prints is a test, or a figure for golden().
@@ -105,6 +119,7 @@ for v in astronaut-256 astronaut-512 astronaut-256-mirror \
 	measure "$v" all "$d/ch" "$P/$v.mask" "$P/$v.jpg" "$d/face.png" \
 	    "$tmp/jaw.fap" "$d/neutral.png" "$d/jaw.png"
 done
+golden_all
 # The measures can fail: the points 2 px off, the brighter photo.
 d="$tmp/astronaut-256"
 awk '!/^#/ { $2 += 2 } { print }' "$P/astronaut-256.mask" >"$tmp/off.mask"
@@ -179,10 +194,8 @@ if command -v tovrmlx3d >/dev/null 2>&1; then
 		[ "$a $b $c $e" = "$nv $nv $nt $ntex" ]
 		ok $? "$(basename "$f"): $what (model: $nv, $nt, $ntex)"
 	done
-elif [ -n "${CI:-}" ]; then
-	ok 1 "tovrmlx3d (package view3dscene) is installed"
 else
-	diag "SKIP: tovrmlx3d not installed (apt-get install view3dscene)"
+	missing_check "tovrmlx3d is installed (apt-get install view3dscene)"
 fi
 
 # gltf-validator as tests/integ/gltf_validator.sh finds it; failing
@@ -208,10 +221,8 @@ if command -v node >/dev/null 2>&1 && [ -n "$nodedir" ]; then
 	ok $? "gltf-validator counts $nt triangles"
 	sed -n '2,$p' "$tmp/report" | grep -v '^info-summary' | head -10 |
 	    while read -r l; do diag "$l"; done
-elif [ -n "${CI:-}" ]; then
-	ok 1 "node and tests/node_modules/gltf-validator are installed"
 else
-	diag "SKIP: no node or gltf-validator (cd tests && npm ci)"
+	missing_check "node and gltf-validator (cd tests && npm ci)"
 fi
 
 # livemail mask: a starting mask that adapt takes, near the hand's.
