@@ -23,31 +23,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "face_adapt.h"
 #include "face_model.h"
 #include "mask.h"
 
 #define RUNS		1001
 #define PAPER_ADAPT	7.16	/* s, Athlon XP 2800+ (MobiSys 2005) */
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 int
 main(int argc, char *argv[])
@@ -72,17 +56,17 @@ main(int argc, char *argv[])
 	}
 	mask_default(512, 512, &mk);
 	for (i = 0; i < RUNS; i++) {
-		double	t0 = now();
+		double	t0 = clock_mono_sec();
 
 		if (face_adapt(&g, &mk, 512, 512, &a, err, sizeof(err)) != 0) {
 			fprintf(stderr, "bench_adapt: %s\n", err);
 			return 1;
 		}
-		t[i] = now() - t0;
+		t[i] = clock_mono_sec() - t0;
 		if (i + 1 < RUNS)
 			face_model_free(&a);
 	}
-	qsort(t, RUNS, sizeof(t[0]), cmp);
+	bench_sort(t, RUNS);
 	printf("adapt: %zu vertices, %zu triangles, 512x512 mask: median "
 	    "%.3f ms (min %.3f), %.0f times faster than the paper's %.2f s\n",
 	    g.mesh.nverts, g.mesh.ntris, t[RUNS / 2] * 1e3, t[0] * 1e3,
@@ -102,12 +86,12 @@ main(int argc, char *argv[])
 	f.expression.intensity1 = 50;
 	face_model_mesh_init(&a, &cur);
 	for (i = 0; i < RUNS; i++) {
-		double	t0 = now();
+		double	t0 = clock_mono_sec();
 
 		face_model_deform(&a, &f, &cur);
-		t[i] = now() - t0;
+		t[i] = clock_mono_sec() - t0;
 	}
-	qsort(t, RUNS, sizeof(t[0]), cmp);
+	bench_sort(t, RUNS);
 	printf("deform: one frame with 62 FAPs: median %.1f us\n",
 	    t[RUNS / 2] * 1e6);
 	mesh_free(&cur);

@@ -31,16 +31,16 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <libavutil/log.h>
 
+#include "bench.h"
 #include "character.h"
+#include "clock.h"
 
 #ifndef BENCH_SRCDIR
 #define BENCH_SRCDIR	"."
@@ -49,42 +49,6 @@
 #define TARGET		0.050	/* s, issue 3 */
 #define RUNS_MIN	20
 #define RUNS_MAX	1000
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static char *
-slurp(const char *path, size_t *len)
-{
-	struct stat	 st;
-	char		*buf;
-	int		 fd;
-
-	if ((fd = open(path, O_RDONLY)) == -1 || fstat(fd, &st) == -1 ||
-	    (buf = malloc((size_t)st.st_size + 1)) == NULL ||
-	    read(fd, buf, (size_t)st.st_size) != st.st_size) {
-		fprintf(stderr, "bench_adapt_cmd: %s: %s\n", path,
-		    strerror(errno));
-		exit(1);
-	}
-	close(fd);
-	*len = (size_t)st.st_size;
-	return buf;
-}
 
 /*
  * One `livemail adapt`, start to exit, and the CPU time it used (user
@@ -96,7 +60,7 @@ run_cmd(const char *lm, const char *photo, const char *mask, const char *out,
     double *cpu)
 {
 	struct rusage	ru;
-	double		t0 = now();
+	double		t0 = clock_mono_sec();
 	pid_t		pid;
 	int		status, fd;
 
@@ -113,26 +77,16 @@ run_cmd(const char *lm, const char *photo, const char *mask, const char *out,
 	}
 	if (wait4(pid, &status, 0, &ru) == -1 || !WIFEXITED(status))
 		return -1;
-	*cpu = ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
-	    (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+	*cpu = bench_ru_cpu(&ru);
 	if (WEXITSTATUS(status) != (photo ? 0 : 2))
 		return -1;
-	return now() - t0;
-}
-
-static int
-rm_one(const char *path, const struct stat *st, int flag, struct FTW *f)
-{
-	(void)st;
-	(void)flag;
-	(void)f;
-	return remove(path);
+	return clock_mono_sec() - t0;
 }
 
 static void
 report(const char *what, double *t, int n)
 {
-	qsort(t, (size_t)n, sizeof(t[0]), cmp);
+	bench_sort(t, (size_t)n);
 	printf("%s: median %.1f ms (min %.1f, p90 %.1f), target <= %.0f ms "
 	    "%s; %.0f times faster than the paper's %.2f s\n", what,
 	    t[n / 2] * 1e3, t[0] * 1e3, t[n * 9 / 10] * 1e3, TARGET * 1e3,
@@ -188,8 +142,8 @@ main(int argc, char *argv[])
 		return 1;
 	}
 	snprintf(out, sizeof(out), "%s/ch", dir);
-	pbuf = slurp(photo, &plen);
-	mbuf = slurp(mask, &mlen);
+	pbuf = bench_slurp("bench_adapt_cmd", photo, &plen);
+	mbuf = bench_slurp("bench_adapt_cmd", mask, &mlen);
 
 	/* The process: what `livemail adapt` costs its caller. */
 	for (i = -1; i < runs; i++) {
@@ -214,7 +168,7 @@ main(int argc, char *argv[])
 		}
 	/* In process: the same work without exec and dynamic linking. */
 	for (i = -1; i < runs; i++) {
-		double	t0 = now();
+		double	t0 = clock_mono_sec();
 
 		if (character_build(pbuf, plen, mbuf, mlen, model, out, &st,
 		    err, sizeof(err)) != 0) {
@@ -223,7 +177,7 @@ main(int argc, char *argv[])
 		}
 		if (i < 0)
 			continue;
-		ta[i] = now() - t0;
+		ta[i] = clock_mono_sec() - t0;
 		td[i] = st.t_decode;
 	}
 	printf("livemail adapt of %s: %dx%d, %zu bytes; %zu vertices, %zu "
@@ -232,17 +186,17 @@ main(int argc, char *argv[])
 	report("  the command (fork, exec, read, decode, adapt, write 7 "
 	    "files)", t, runs);
 	report("  its CPU time (user and system)", tc, runs);
-	qsort(tu, (size_t)runs, sizeof(tu[0]), cmp);
+	bench_sort(tu, (size_t)runs);
 	printf("  of which starting livemail (%s adapt, a usage error): CPU "
 	    "median %.1f ms\n", lm, tu[runs / 2] * 1e3);
 	report("  in process (character_build: decode, adapt, write)", ta,
 	    runs);
-	qsort(td, (size_t)runs, sizeof(td[0]), cmp);
+	bench_sort(td, (size_t)runs);
 	printf("  of which decoding the JPEG (and its mask, model): median "
 	    "%.1f ms\n", td[runs / 2] * 1e3);
 	free(pbuf);
 	free(mbuf);
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	bench_rmtree(dir);
 	return 0;
 usage:
 	fprintf(stderr, "usage: bench_adapt_cmd [-n runs (%d..%d)] "

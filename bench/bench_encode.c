@@ -27,11 +27,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <libavutil/log.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "gif_enc.h"
 #include "media_synth.h"
 #include "video_enc.h"
@@ -42,23 +43,6 @@
 enum kind { KIND_GIF, KIND_3GP, KIND_MP4, KIND_N };
 
 static const char *const kind_name[KIND_N] = { "gif", "3gp", "mp4" };
-
-static double
-now(clockid_t clock)
-{
-	struct timespec	ts;
-
-	clock_gettime(clock, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 static long
 encode(enum kind kind, struct image *frames, int nframes, int fps,
@@ -177,19 +161,18 @@ main(int argc, char *argv[])
 	for (kind = 0; kind < KIND_N; kind++) {
 		snprintf(path, sizeof(path), "%s/b.%s", dir, kind_name[kind]);
 		for (r = 0; r < runs; r++) {
-			t0 = now(CLOCK_MONOTONIC);
-			c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+			t0 = clock_mono_sec();
+			c0 = bench_cpu();
 			size = encode(kind, frames, nframes, fps, pcm, n, path);
-			wall[r] = (now(CLOCK_MONOTONIC) - t0) * 1000 / secs;
-			cpu[r] = (now(CLOCK_PROCESS_CPUTIME_ID) - c0) * 1000 /
+			wall[r] = (clock_mono_sec() - t0) * 1000 / secs;
+			cpu[r] = (bench_cpu() - c0) * 1000 /
 			    secs;
 			if (size < 0)
 				return 1;
 		}
-		qsort(wall, (size_t)runs, sizeof(double), cmp_double);
-		qsort(cpu, (size_t)runs, sizeof(double), cmp_double);
 		printf("%-4s %12.2f %12.2f %10ld %10.1f %12.0f\n",
-		    kind_name[kind], wall[runs / 2], cpu[runs / 2], size,
+		    kind_name[kind], bench_median(wall, (size_t)runs),
+		    bench_median(cpu, (size_t)runs), size,
 		    size * 8 / secs / 1000, size * 10 / secs);
 	}
 	getrusage(RUSAGE_SELF, &ru);

@@ -40,6 +40,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "clock.h"
 #include "store.h"
 
 #define INFLIGHT	256	/* connects not yet greeted */
@@ -51,15 +52,6 @@ struct conn {
 };
 
 static struct sockaddr_in	addr;
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 static long
 rss_kib(pid_t pid)
@@ -137,10 +129,10 @@ conn_read(struct conn *c, const char *end)
 static int
 wait_ready(void)
 {
-	double	end = now() + 10;
+	double	end = clock_mono_sec() + 10;
 	int	fd;
 
-	while (now() < end) {
+	while (clock_mono_sec() < end) {
 		if ((fd = dial(1)) != -1) {
 			close(fd);
 			return 0;
@@ -158,9 +150,9 @@ hold(int n, int *fds)
 	struct conn		*c = calloc((size_t)n, sizeof(*c));
 	int			 ep = epoll_create1(0), opened = 0;
 	int			 inflight = 0, greeted = 0, i, k, r;
-	double			 end = now() + 60;
+	double			 end = clock_mono_sec() + 60;
 
-	while (greeted < n && now() < end) {
+	while (greeted < n && clock_mono_sec() < end) {
 		while (inflight < INFLIGHT && opened < n) {
 			if ((c[opened].fd = dial(0)) == -1)
 				return greeted;
@@ -216,9 +208,9 @@ rate(const char *req, const char *end, int nconn, double secs)
 		if (write(c[i].fd, req, strlen(req)) == -1)
 			fails++;
 	}
-	t0 = now();
+	t0 = clock_mono_sec();
 	t1 = t0 + secs;
-	while (now() < t1) {
+	while (clock_mono_sec() < t1) {
 		k = epoll_wait(ep, evs, 256, 100);
 		for (i = 0; i < k; i++) {
 			struct conn	*cc = &c[evs[i].data.u32];
@@ -236,7 +228,7 @@ rate(const char *req, const char *end, int nconn, double secs)
 				fails++;
 		}
 	}
-	t1 = now();
+	t1 = clock_mono_sec();
 	for (i = 0; i < nconn; i++)
 		close(c[i].fd);
 	close(ep);
@@ -337,9 +329,9 @@ main(int argc, char *argv[])
 
 	before = rss_kib(pid);
 	fds = calloc((size_t)n, sizeof(int));
-	t0 = now();
+	t0 = clock_mono_sec();
 	held = hold(n, fds);
-	t0 = now() - t0;
+	t0 = clock_mono_sec() - t0;
 	usleep(500000);
 	after = rss_kib(pid);
 	per = held ? (after - before) * 1024.0 / held : 0;

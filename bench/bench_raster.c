@@ -23,42 +23,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "face_render.h"
 #include "raster.h"
 #include "synth_face.h"
 
 #define RUNS	400
 
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *t, int n)
-{
-	qsort(t, n, sizeof(*t), cmp);
-	return t[n / 2];
-}
-
 static void
 report(const char *what, int w, int h, double *t, int n)
 {
-	double	m = median(t, n);
+	double	m = bench_median(t, (size_t)n);
 
 	printf("%-28s %4dx%-4d %8.3f ms/frame %9.0f fps\n", what, w, h,
 	    m * 1e3, 1 / m);
@@ -102,10 +79,10 @@ bench_size(const struct synth_face *s, const struct image *photo,
 	ro.tex = photo;
 	for (i = 0; i < RUNS; i++) {
 		animate(s, neutral, &cur, i);
-		t0 = now();
+		t0 = clock_mono_sec();
 		raster_target_clear(&t, clr);
 		raster_draw(&t, &c, &cur, &ro, err, sizeof(err));
-		tm[i] = now() - t0;
+		tm[i] = clock_mono_sec() - t0;
 	}
 	report("clear + raster_draw", w, h, tm, RUNS);
 	raster_target_free(&t);
@@ -115,7 +92,7 @@ bench_size(const struct synth_face *s, const struct image *photo,
 		o.mode = modes[k];
 		o.w = w;
 		o.h = h;
-		t0 = now();
+		t0 = clock_mono_sec();
 		if (face_render_init(&fr, &o, neutral, photo, err,
 		    sizeof(err)) == -1) {
 			fprintf(stderr, "bench_raster: %s\n", err);
@@ -124,14 +101,14 @@ bench_size(const struct synth_face *s, const struct image *photo,
 		if (k == 0)
 			printf("%-28s %4dx%-4d %8.3f ms (once per character)"
 			    "\n", "face_render_init + plate", w, h,
-			    (now() - t0) * 1e3);
+			    (clock_mono_sec() - t0) * 1e3);
 		for (i = 0; i < RUNS; i++) {
 			animate(s, neutral, &cur, i);
 			if (k == 2)
 				synth_face_yaw(s, &cur, 20 * sin(i * 0.2));
-			t0 = now();
+			t0 = clock_mono_sec();
 			face_render_frame(&fr, &cur, err, sizeof(err));
-			tm[i] = now() - t0;
+			tm[i] = clock_mono_sec() - t0;
 		}
 		report(names[k], w, h, tm, RUNS);
 		face_render_free(&fr);

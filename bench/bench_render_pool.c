@@ -52,6 +52,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "conf.h"
 #include "notify.h"
 #include "store.h"
@@ -129,15 +131,6 @@ struct pool_poll {
 
 static const char	*builddir = ".";
 
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 static void
 loadavg(char *buf, size_t len)
 {
@@ -175,7 +168,7 @@ pool_control(void)
 	pid_t	pid;
 
 	for (k = 1, one = two = 0; k <= 2; k++) {
-		t = now();
+		t = clock_mono_sec();
 		for (i = 0; i < k; i++)
 			if ((pid = fork()) == 0) {
 				spin();
@@ -184,9 +177,9 @@ pool_control(void)
 		while (wait(NULL) > 0)
 			;
 		if (k == 1)
-			one = now() - t;
+			one = clock_mono_sec() - t;
 		else
-			two = now() - t;
+			two = clock_mono_sec() - t;
 	}
 	return 2 * one / two;
 }
@@ -278,7 +271,7 @@ pool_queue(struct store *s, long character, struct pool_msg *msg, int n,
 			return -1;
 		}
 		msg[i].id = m->id;
-		msg[i].submitted = now();
+		msg[i].submitted = clock_mono_sec();
 		msg[i].claimed = msg[i].ready = 0;
 		msg[i].failed = 0;
 		if (ndir != NULL) {
@@ -314,29 +307,6 @@ pool_poll_cb(void *arg, const struct store_message *m)
 		break;
 	}
 	return 0;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-/* The q-quantile (0..1) of n values, sorted in place (nearest rank). */
-static double
-quantile(double *v, int n, double q)
-{
-	int	k;
-
-	qsort(v, (size_t)n, sizeof(*v), cmp_double);
-	k = (int)(q * n + 0.999999) - 1;
-	if (k < 0)
-		k = 0;
-	if (k >= n)
-		k = n - 1;
-	return v[k];
 }
 
 /*
@@ -418,7 +388,7 @@ pool_wait(struct store *s, int fd, pid_t *pid, struct pool_poll *p,
 	while (p->done + p->failed < p->nmsg) {
 		struct pollfd	pfd = { fd, POLLIN, 0 };
 
-		p->t = now();
+		p->t = clock_mono_sec();
 		if (store_message_list(s, p->sender, 0, 0, pool_poll_cb,
 		    p) != 0) {
 			fprintf(stderr, "bench_render_pool: poll: %s\n",
@@ -432,13 +402,53 @@ pool_wait(struct store *s, int fd, pid_t *pid, struct pool_poll *p,
 			*pid = -1;
 			return -1;
 		}
-		if (now() > deadline)
+		if (clock_mono_sec() > deadline)
 			return -1;
 		poll(&pfd, 1, 100);
 		while (notify_recv(fd, buf, sizeof(buf)) > 0)
 			;
 	}
 	return p->failed == 0 ? 0 : -1;
+}
+
+/*
+ * The round's figures from the times of its messages (started at t0):
+ * wall time and rate of the batch, then the quantiles; v holds as many
+ * values as there are messages.
+ */
+static void
+pool_figures(const struct pool_msg *msg, double t0, double *v,
+    struct pool_round *r)
+{
+	int	i, nmsg = r->nmsg, nlat = r->nlat;
+
+	r->wall = 0;
+	r->first_claim = 1e9;
+	for (i = 0; i < nmsg; i++) {
+		if (msg[i].ready - t0 > r->wall)
+			r->wall = msg[i].ready - t0;
+		if (msg[i].claimed - t0 < r->first_claim)
+			r->first_claim = msg[i].claimed - t0;
+	}
+	r->rate = nmsg / r->wall;
+	for (i = 0; i < nmsg; i++)
+		v[i] = msg[i].ready - msg[i].submitted;
+	r->lat50 = bench_quantile(v, (size_t)nmsg, 0.5);
+	r->lat95 = bench_quantile(v, (size_t)nmsg, 0.95);
+	for (i = 0; i < nmsg; i++)
+		v[i] = msg[i].ready - msg[i].claimed;
+	r->ren50 = bench_quantile(v, (size_t)nmsg, 0.5);
+	r->ren95 = bench_quantile(v, (size_t)nmsg, 0.95);
+	if (nlat > 0) {
+		for (i = 0; i < nlat; i++)
+			v[i] = msg[nmsg + i].ready - msg[nmsg + i].submitted;
+		r->one50 = bench_quantile(v, (size_t)nlat, 0.5);
+		r->one95 = bench_quantile(v, (size_t)nlat, 0.95);
+		for (i = 0; i < nlat; i++)
+			v[i] = msg[nmsg + i].claimed - msg[nmsg + i].submitted;
+		r->pick50 = bench_quantile(v, (size_t)nlat, 0.5);
+		r->pick95 = bench_quantile(v, (size_t)nlat, 0.95);
+	}
 }
 
 static int
@@ -488,7 +498,7 @@ pool_round(int workers, int nmsg, int nlat, int keep, struct pool_round *r)
 		goto out;
 	}
 	loadavg(r->load0, sizeof(r->load0));
-	t0 = now();
+	t0 = clock_mono_sec();
 	if ((pid = pool_renderd(dir, workers)) == -1)
 		goto out_fd;
 	if (pool_wait(s, fd, &pid, &p, t0 + POOL_TIMEOUT) == -1)
@@ -505,39 +515,13 @@ pool_round(int workers, int nmsg, int nlat, int keep, struct pool_round *r)
 		q.nmsg = 1;
 		if (pool_queue(s, character, q.msg, 1, nmsg + i, ndir,
 		    &q.sender) == -1 ||
-		    pool_wait(s, fd, &pid, &q, now() + POOL_TIMEOUT) == -1)
+		    pool_wait(s, fd, &pid, &q, clock_mono_sec() + POOL_TIMEOUT) == -1)
 			goto fail;
 	}
 	kill(pid, SIGTERM);
 	waitpid(pid, &status, 0);
 	pid = -1;
-	r->wall = 0;
-	r->first_claim = 1e9;
-	for (i = 0; i < nmsg; i++) {
-		if (msg[i].ready - t0 > r->wall)
-			r->wall = msg[i].ready - t0;
-		if (msg[i].claimed - t0 < r->first_claim)
-			r->first_claim = msg[i].claimed - t0;
-	}
-	r->rate = nmsg / r->wall;
-	for (i = 0; i < nmsg; i++)
-		v[i] = msg[i].ready - msg[i].submitted;
-	r->lat50 = quantile(v, nmsg, 0.5);
-	r->lat95 = quantile(v, nmsg, 0.95);
-	for (i = 0; i < nmsg; i++)
-		v[i] = msg[i].ready - msg[i].claimed;
-	r->ren50 = quantile(v, nmsg, 0.5);
-	r->ren95 = quantile(v, nmsg, 0.95);
-	if (nlat > 0) {
-		for (i = 0; i < nlat; i++)
-			v[i] = msg[nmsg + i].ready - msg[nmsg + i].submitted;
-		r->one50 = quantile(v, nlat, 0.5);
-		r->one95 = quantile(v, nlat, 0.95);
-		for (i = 0; i < nlat; i++)
-			v[i] = msg[nmsg + i].claimed - msg[nmsg + i].submitted;
-		r->pick50 = quantile(v, nlat, 0.5);
-		r->pick95 = quantile(v, nlat, 0.95);
-	}
+	pool_figures(msg, t0, v, r);
 	pool_log(dir, r);
 	rv = 0;
 	goto out_fd;
@@ -555,17 +539,9 @@ out:
 	store_close(s);
 	free(msg);
 	free(v);
-	if (!keep) {
-		char	*rm[] = { "/bin/rm", "-rf", dir, NULL };
-		pid_t	 k;
-
-		if ((k = fork()) == 0) {
-			execv(rm[0], rm);
-			_exit(127);
-		}
-		if (k > 0)
-			waitpid(k, NULL, 0);
-	} else
+	if (!keep)
+		bench_rmtree(dir);
+	else
 		fprintf(stderr, "bench_render_pool: kept %s\n", dir);
 	return rv;
 }
@@ -684,7 +660,7 @@ main(int argc, char *argv[])
 	if (rounds > 1)
 		printf("median ratio over %d rounds = %.2f; without the "
 		    "run-queue wait %.2f\n", rounds,
-		    quantile(ratios, rounds, 0.5),
-		    quantile(iratios, rounds, 0.5));
+		    bench_quantile(ratios, (size_t)rounds, 0.5),
+		    bench_quantile(iratios, (size_t)rounds, 0.5));
 	return 0;
 }

@@ -30,7 +30,6 @@
 
 #include <ctype.h>
 #include <errno.h>
-#include <ftw.h>
 #include <sched.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -41,7 +40,9 @@
 
 #include <libavutil/log.h>
 
+#include "bench.h"
 #include "character.h"
+#include "clock.h"
 #include "pipeline.h"
 #include "speech.h"
 
@@ -76,34 +77,6 @@ struct bench {
 	int			 cpu[2];	/* the cores to pin to */
 	int			 ncpu;
 };
-
-static double
-now(clockid_t clock)
-{
-	struct timespec	ts;
-
-	clock_gettime(clock, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-/* Median of v[0..n-1]; sorts a copy so the runs stay paired. */
-static double
-median(const double *v, int n)
-{
-	double	s[MAXRUNS];
-
-	memcpy(s, v, (size_t)n * sizeof(*v));
-	qsort(s, (size_t)n, sizeof(*s), cmp_double);
-	return n % 2 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
-}
 
 static double
 paper(int words, int *interpolated)
@@ -228,45 +201,45 @@ bench_sizes(struct bench *b, int runs)
 	for (w = 5; w <= 25; w += 5) {
 		text_of(w, text, sizeof(text));
 		for (r = 0; r < runs; r++) {
-			t0 = now(CLOCK_MONOTONIC);
+			t0 = clock_mono_sec();
 			if (speech_synth(text, &b->po.speech, &sr, err,
 			    sizeof(err)) == -1)
 				goto fail;
-			es[r] = now(CLOCK_MONOTONIC) - t0;
+			es[r] = clock_mono_sec() - t0;
 			speech_result_free(&sr);
-			t0 = now(CLOCK_MONOTONIC);
+			t0 = clock_mono_sec();
 			if (speech_synth_fork(text, &b->po.speech, &sr, err,
 			    sizeof(err)) == -1)
 				goto fail;
-			fk[r] = now(CLOCK_MONOTONIC) - t0;
+			fk[r] = clock_mono_sec() - t0;
 			speech_result_free(&sr);
-			t0 = now(CLOCK_MONOTONIC);
-			c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+			t0 = clock_mono_sec();
+			c0 = bench_cpu();
 			if (say(b, text, "sizes", 3, &st) != 0)
 				return -1;
-			e2e[r] = now(CLOCK_MONOTONIC) - t0;
-			cpu[r] = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+			e2e[r] = clock_mono_sec() - t0;
+			cpu[r] = bench_cpu() - c0;
 			sp[r] = st.t_speech;
 			an[r] = st.t_anim;
 			fr[r] = st.t_frames;
 			en[r] = st.t_encode;
 		}
-		m = median(e2e, runs);
+		m = bench_median(e2e, runs);
 		p = paper(w, &interp);
 		printf("%5d %5.2f %7.2f %6zu | %5.1f (%5.1f) | %6.1f %5.2f "
 		    "%6.1f %6.1f %5.1f (%2.0f/%3.1f/%2.0f/%2.0f/%2.0f) | "
 		    "%6.2f %4.1f | %10.1f | %s%5.2f %10.5f %8.0f\n", w,
 		    letters(w), st.duration, st.nframes, m * 1e3,
-		    median(cpu, runs) * 1e3, median(sp, runs) * 1e3,
-		    median(an, runs) * 1e3, median(fr, runs) * 1e3,
-		    median(en, runs) * 1e3, (m - median(sp, runs) -
-		    median(an, runs) - median(fr, runs) - median(en, runs)) *
-		    1e3, 100 * median(sp, runs) / m, 100 * median(an, runs) /
-		    m, 100 * median(fr, runs) / m, 100 * median(en, runs) / m,
-		    100 * (m - median(sp, runs) - median(an, runs) -
-		    median(fr, runs) - median(en, runs)) / m,
-		    median(es, runs) * 1e3, median(fk, runs) * 1e3,
-		    m / median(es, runs), interp ? "~" : " ", p, m / p, p / m);
+		    bench_median(cpu, runs) * 1e3, bench_median(sp, runs) * 1e3,
+		    bench_median(an, runs) * 1e3, bench_median(fr, runs) * 1e3,
+		    bench_median(en, runs) * 1e3, (m - bench_median(sp, runs) -
+		    bench_median(an, runs) - bench_median(fr, runs) - bench_median(en, runs)) *
+		    1e3, 100 * bench_median(sp, runs) / m, 100 * bench_median(an, runs) /
+		    m, 100 * bench_median(fr, runs) / m, 100 * bench_median(en, runs) / m,
+		    100 * (m - bench_median(sp, runs) - bench_median(an, runs) -
+		    bench_median(fr, runs) - bench_median(en, runs)) / m,
+		    bench_median(es, runs) * 1e3, bench_median(fk, runs) * 1e3,
+		    m / bench_median(es, runs), interp ? "~" : " ", p, m / p, p / m);
 	}
 	printf("   sizes of the 25-word message: GIF %ld bytes, 3GP %ld "
 	    "bytes\n", file_size(b->dir, "sizes.gif"),
@@ -310,8 +283,8 @@ bench_kinds(struct bench *b, int runs)
 	    "faults");
 	for (k = 0; k < sizeof(set) / sizeof(set[0]); k++) {
 		for (r = 0; r < runs; r++) {
-			t0 = now(CLOCK_MONOTONIC);
-			c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+			t0 = clock_mono_sec();
+			c0 = bench_cpu();
 			getrusage(RUSAGE_SELF, &ru0);
 			if (set[k].kinds == 0) {
 				if (pipeline_say(&b->c, text, &b->po, &wav, 1,
@@ -322,15 +295,15 @@ bench_kinds(struct bench *b, int runs)
 			} else if (say(b, text, "kinds", set[k].kinds,
 			    &st) != 0)
 				return -1;
-			e2e[r] = now(CLOCK_MONOTONIC) - t0;
-			cpu[r] = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+			e2e[r] = clock_mono_sec() - t0;
+			cpu[r] = bench_cpu() - c0;
 			getrusage(RUSAGE_SELF, &ru1);
 			flt[r] = (double)(ru1.ru_minflt - ru0.ru_minflt);
 			en[r] = st.t_encode;
 		}
 		printf("%-12s %8.1f %8.1f %8.1f %8.0f\n", set[k].name,
-		    median(e2e, runs) * 1e3, median(cpu, runs) * 1e3,
-		    median(en, runs) * 1e3, median(flt, runs));
+		    bench_median(e2e, runs) * 1e3, bench_median(cpu, runs) * 1e3,
+		    bench_median(en, runs) * 1e3, bench_median(flt, runs));
 	}
 	printf("\n");
 	return 0;
@@ -382,13 +355,6 @@ struct pair {
 	double	cseq, cpar;	/* CPU seconds of both children */
 };
 
-static double
-ru_cpu(const struct rusage *ru)
-{
-	return ru->ru_utime.tv_sec + ru->ru_utime.tv_usec / 1e6 +
-	    ru->ru_stime.tv_sec + ru->ru_stime.tv_usec / 1e6;
-}
-
 static int
 pair(struct bench *b, const char *t0, const char *t1, struct pair *pr)
 {
@@ -397,21 +363,21 @@ pair(struct bench *b, const char *t0, const char *t1, struct pair *pr)
 	pid_t		p0, p1;
 	int		bad = 0;
 
-	s = now(CLOCK_MONOTONIC);
+	s = clock_mono_sec();
 	p0 = spawn(b, b->cpu[0], t0);
 	bad |= reap(p0, &ru0);
-	pr->one = now(CLOCK_MONOTONIC) - s;
+	pr->one = clock_mono_sec() - s;
 	p1 = spawn(b, b->cpu[1], t1);
 	bad |= reap(p1, &ru1);
-	pr->seq = now(CLOCK_MONOTONIC) - s;
-	pr->cseq = ru_cpu(&ru0) + ru_cpu(&ru1);
-	s = now(CLOCK_MONOTONIC);
+	pr->seq = clock_mono_sec() - s;
+	pr->cseq = bench_ru_cpu(&ru0) + bench_ru_cpu(&ru1);
+	s = clock_mono_sec();
 	p0 = spawn(b, b->cpu[0], t0);
 	p1 = spawn(b, b->cpu[1], t1);
 	bad |= reap(p0, &ru0);
 	bad |= reap(p1, &ru1);
-	pr->par = now(CLOCK_MONOTONIC) - s;
-	pr->cpar = ru_cpu(&ru0) + ru_cpu(&ru1);
+	pr->par = clock_mono_sec() - s;
+	pr->cpar = bench_ru_cpu(&ru0) + bench_ru_cpu(&ru1);
 	if (bad)
 		fprintf(stderr, "bench_say: a child failed\n");
 	return bad ? -1 : 0;
@@ -426,7 +392,7 @@ pair_ms(const struct pair *p, int runs, size_t off)
 
 	for (r = 0; r < runs; r++)
 		memcpy(&v[r], (const char *)&p[r] + off, sizeof(double));
-	return median(v, runs) * 1e3;
+	return bench_median(v, runs) * 1e3;
 }
 
 /* Table 3: a job per forked child, then two at once on two cores. */
@@ -556,15 +522,6 @@ bench_memory(struct bench *b, const char *self, const char *chardir)
 }
 
 static int
-rm_one(const char *path, const struct stat *st, int flag, struct FTW *f)
-{
-	(void)st;
-	(void)flag;
-	(void)f;
-	return remove(path);
-}
-
-static int
 make_character(struct bench *b, char *chardir, size_t len)
 {
 	char	 path[1024], model[1024], err[512];
@@ -683,7 +640,7 @@ main(int argc, char *argv[])
 			return 1;
 		cdir = chardir;
 	}
-	t0 = now(CLOCK_MONOTONIC);
+	t0 = clock_mono_sec();
 	if (speech_init(NULL, err, sizeof(err)) == -1 ||
 	    character_load(cdir, &b.c, err, sizeof(err)) == -1) {
 		fprintf(stderr, "bench_say: %s\n", err);
@@ -694,7 +651,7 @@ main(int argc, char *argv[])
 	printf("# bench_say: character %s (%dx%d photo, %zu triangles), "
 	    "init %.1f ms; load average %.2f %.2f %.2f\n\n", cdir,
 	    b.c.photo.w, b.c.photo.h, b.c.model.mesh.ntris,
-	    (now(CLOCK_MONOTONIC) - t0) * 1e3, la[0], la[1], la[2]);
+	    (clock_mono_sec() - t0) * 1e3, la[0], la[1], la[2]);
 	/* Warm the caches once: the first run pays page faults. */
 	{
 		char	text[512];
@@ -717,7 +674,7 @@ main(int argc, char *argv[])
 		printf("# load average at the end %.2f %.2f %.2f\n", la[0],
 		    la[1], la[2]);
 	character_free(&b.c);
-	if (own && nftw(b.dir, rm_one, 8, FTW_DEPTH | FTW_PHYS) == -1)
+	if (own && bench_rmtree(b.dir) == -1)
 		fprintf(stderr, "bench_say: could not remove %s\n", b.dir);
 	return 0;
 }

@@ -29,6 +29,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "smpp.h"
 #include "smpp_pdu.h"
 #include "smsc_peer.h"
@@ -37,16 +39,7 @@
 
 static struct smpp	*sess;
 static int		 up, done, failed, nmo;
-static long		 mo_sent, lat[LAT_RUNS];
-
-static long
-now_us(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (long)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
+static double		 mo_sent, lat[LAT_RUNS];	/* us */
 
 static void
 cb_link(void *arg, int u, const char *why)
@@ -60,7 +53,7 @@ cb_submitted(void *arg, void *cookie, const struct smpp_result *r)
 	if (r->status != 0)
 		failed++;
 	if ((intptr_t)cookie >= 1000000 && nmo <= LAT_RUNS)
-		lat[nmo - 1] = now_us() - mo_sent;
+		lat[nmo - 1] = (double)clock_mono_us() - mo_sent;
 	done++;
 }
 
@@ -74,14 +67,6 @@ cb_mo(void *arg, const struct smpp_mo *mo)
 	smpp_submit(sess, NULL, mo->from, "Your characters: alice bob", 26, 0,
 	    (void *)(intptr_t)(1000000 + nmo), err, sizeof(err));
 	return 0;
-}
-
-static int
-cmp_long(const void *a, const void *b)
-{
-	long	x = *(const long *)a, y = *(const long *)b;
-
-	return x < y ? -1 : x > y;
 }
 
 static void
@@ -170,11 +155,11 @@ main(int argc, char *argv[])
 
 	/* MO to the reply's submit_sm_resp, one at a time. */
 	for (i = 0; i < LAT_RUNS; i++) {
-		mo_sent = now_us();
+		mo_sent = (double)clock_mono_us();
 		peer_cmd("mo 447700900123 1234 LIST %d", i);
 		wait_int(&done, n + i + 1, 5000);
 	}
-	qsort(lat, LAT_RUNS, sizeof(lat[0]), cmp_long);
+	bench_sort(lat, LAT_RUNS);
 	printf("MO to its reply's submit_sm_resp (through node and back): "
 	    "median %.2f ms, p90 %.2f ms, max %.2f ms over %d\n",
 	    lat[LAT_RUNS / 2] / 1000.0, lat[LAT_RUNS * 9 / 10] / 1000.0,

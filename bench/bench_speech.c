@@ -25,10 +25,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "anim.h"
+#include "bench.h"
+#include "clock.h"
 #include "fap.h"
 #include "speech.h"
 #include "viseme.h"
@@ -46,40 +47,6 @@ static const char *const groups[5] = {
 
 /* The paper's end-to-end figures (Athlon XP 2800+), seconds. */
 static const double paper[5] = { 4.89, -1, -1, -1, 13.34 };
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
-}
-
-/* CPU time of this process: steadier than wall time on a busy host. */
-static double
-cpu(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double	x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *v, int n)
-{
-	qsort(v, (size_t)n, sizeof(*v), cmp_double);
-	return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 static double
 letters(const char *s, int *words)
@@ -153,20 +120,106 @@ lipsync(const struct speech_result *sr, const struct fap_stream *fs,
 	*shown = nv ? 100.0 * okv / nv : 100;
 }
 
-int
-main(int argc, char *argv[])
+/*
+ * One row of the table: text through espeak-ng (forked and in process),
+ * the FAP track and its .fap, runs times each; -1 with err set.
+ */
+static int
+time_group(const char *text, int g, int runs, const struct speech_opts *so,
+    const struct anim_opts *ao, char *err, size_t errlen)
 {
 	static double		 t_sp[MAXRUNS], t_fk[MAXRUNS];
 	static double		 t_an[MAXRUNS], t_wr[MAXRUNS], c_sp[MAXRUNS];
 	struct speech_result	 sr;
+	struct fap_stream	 fs;
+	char			*buf;
+	size_t			 len;
+	double			 t0, c0, avg, sp, fk, an, wr;
+	int			 i, words;
+
+	avg = letters(text, &words);
+	for (i = 0; i < runs; i++) {
+		t0 = clock_mono_sec();
+		if (speech_synth_fork(text, so, &sr, err, errlen) == -1)
+			return -1;
+		t_fk[i] = clock_mono_sec() - t0;
+		speech_result_free(&sr);
+	}
+	for (i = 0; i < runs; i++) {
+		t0 = clock_mono_sec();
+		c0 = bench_cpu();
+		if (speech_synth(text, so, &sr, err, errlen) == -1)
+			return -1;
+		t_sp[i] = clock_mono_sec() - t0;
+		c_sp[i] = bench_cpu() - c0;
+		t0 = clock_mono_sec();
+		if (anim_build(&sr, NULL, 0, ao, &fs, err, errlen) == -1)
+			return -1;
+		t_an[i] = clock_mono_sec() - t0;
+		t0 = clock_mono_sec();
+		if (fap_file_write(&fs, &buf, &len, err, errlen) == -1)
+			return -1;
+		t_wr[i] = clock_mono_sec() - t0;
+		free(buf);
+		if (i + 1 < runs) {
+			fap_stream_free(&fs);
+			speech_result_free(&sr);
+		}
+	}
+	sp = bench_median(t_sp, runs);
+	fk = bench_median(t_fk, runs);
+	an = bench_median(t_an, runs);
+	wr = bench_median(t_wr, runs);
+	printf("%5d %7.2f %7.2f %6zu | %9.2f (%5.2f) %7.2f %7.3f %11.3f "
+	    "| %11.3f ", words, avg, speech_duration(&sr), fs.nframes,
+	    sp * 1e3, bench_median(c_sp, runs) * 1e3, fk * 1e3, an * 1e3,
+	    wr * 1e3, an / sp);
+	if (paper[g] > 0)
+		printf("%.5f (paper %.2f s)\n", (sp + an) / paper[g],
+		    paper[g]);
+	else
+		printf("-\n");
+	fap_stream_free(&fs);
+	speech_result_free(&sr);
+	return 0;
+}
+
+/* The lip-sync figures of text's track at 25, 15 and 10 fps. */
+static int
+lipsync_table(const char *text, const struct speech_opts *so,
+    struct anim_opts *ao, char *err, size_t errlen)
+{
+	struct speech_result	 sr;
+	struct fap_stream	 fs;
+	double			 c, r, v;
+	int			 i;
+
+	printf("\nlip sync on the 25-word track (within one frame of "
+	    "espeak-ng's events):\n");
+	printf("fps  p/b/m closed  rounded vowels rounded  phonemes' visemes "
+	    "shown\n");
+	for (i = 0; i < 3; i++) {
+		ao->fps = i == 0 ? 25 : i == 1 ? 15 : 10;
+		if (speech_synth(text, so, &sr, err, errlen) == -1 ||
+		    anim_build(&sr, NULL, 0, ao, &fs, err, errlen) == -1)
+			return -1;
+		lipsync(&sr, &fs, ao->fps, &c, &r, &v);
+		printf("%3d  %11.1f %%  %21.1f %%  %21.1f %%\n", ao->fps, c, r,
+		    v);
+		fap_stream_free(&fs);
+		speech_result_free(&sr);
+	}
+	return 0;
+}
+
+int
+main(int argc, char *argv[])
+{
 	struct speech_opts	 so;
 	struct anim_opts	 ao;
-	struct fap_stream	 fs;
-	char			 text[1024], err[256], *buf;
-	size_t			 len;
-	double			 t0, c0, avg, sp, fk, an, wr, c, r, v;
-	int			 runs = 21, fps = ANIM_FPS_DEFAULT, ch, g, i;
-	int			 words;
+	char			 text[1024], err[256];
+	double			 t0;
+	int			 runs = 21, fps = ANIM_FPS_DEFAULT, ch, g;
 
 	while ((ch = getopt(argc, argv, "n:f:")) != -1) {
 		switch (ch) {
@@ -188,13 +241,11 @@ main(int argc, char *argv[])
 		    MAXRUNS, ANIM_FPS_MIN, ANIM_FPS_MAX);
 		return 2;
 	}
-	t0 = now();
-	if (speech_init(NULL, err, sizeof(err)) == -1) {
-		fprintf(stderr, "bench_speech: %s\n", err);
-		return 1;
-	}
+	t0 = clock_mono_sec();
+	if (speech_init(NULL, err, sizeof(err)) == -1)
+		goto fail;
 	printf("espeak-ng init %.1f ms; median of %d runs, %d fps, one "
-	    "core\n\n", (now() - t0) * 1e3, runs, fps);
+	    "core\n\n", (clock_mono_sec() - t0) * 1e3, runs, fps);
 	printf("words letters audio_s frames | speech_ms (cpu) fork_ms "
 	    "anim_ms fapwrite_ms | anim/speech (speech+anim)/paper\n");
 	speech_opts_init(&so);
@@ -205,71 +256,11 @@ main(int argc, char *argv[])
 		if (g > 0)
 			strcat(text, " ");
 		strcat(text, groups[g]);
-		avg = letters(text, &words);
-		for (i = 0; i < runs; i++) {
-			t0 = now();
-			if (speech_synth_fork(text, &so, &sr, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			t_fk[i] = now() - t0;
-			speech_result_free(&sr);
-		}
-		for (i = 0; i < runs; i++) {
-			t0 = now();
-			c0 = cpu();
-			if (speech_synth(text, &so, &sr, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			t_sp[i] = now() - t0;
-			c_sp[i] = cpu() - c0;
-			t0 = now();
-			if (anim_build(&sr, NULL, 0, &ao, &fs, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			t_an[i] = now() - t0;
-			t0 = now();
-			if (fap_file_write(&fs, &buf, &len, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			t_wr[i] = now() - t0;
-			free(buf);
-			if (i + 1 < runs) {
-				fap_stream_free(&fs);
-				speech_result_free(&sr);
-			}
-		}
-		sp = median(t_sp, runs);
-		fk = median(t_fk, runs);
-		an = median(t_an, runs);
-		wr = median(t_wr, runs);
-		printf("%5d %7.2f %7.2f %6zu | %9.2f (%5.2f) %7.2f %7.3f %11.3f "
-		    "| %11.3f ", words, avg, speech_duration(&sr), fs.nframes,
-		    sp * 1e3, median(c_sp, runs) * 1e3, fk * 1e3, an * 1e3,
-		    wr * 1e3, an / sp);
-		if (paper[g] > 0)
-			printf("%.5f (paper %.2f s)\n", (sp + an) / paper[g],
-			    paper[g]);
-		else
-			printf("-\n");
-		fap_stream_free(&fs);
-		speech_result_free(&sr);
-	}
-
-	printf("\nlip sync on the 25-word track (within one frame of "
-	    "espeak-ng's events):\n");
-	printf("fps  p/b/m closed  rounded vowels rounded  phonemes' visemes "
-	    "shown\n");
-	for (i = 0; i < 3; i++) {
-		ao.fps = i == 0 ? 25 : i == 1 ? 15 : 10;
-		if (speech_synth(text, &so, &sr, err, sizeof(err)) == -1 ||
-		    anim_build(&sr, NULL, 0, &ao, &fs, err, sizeof(err)) == -1)
+		if (time_group(text, g, runs, &so, &ao, err, sizeof(err)) == -1)
 			goto fail;
-		lipsync(&sr, &fs, ao.fps, &c, &r, &v);
-		printf("%3d  %11.1f %%  %21.1f %%  %21.1f %%\n", ao.fps, c, r,
-		    v);
-		fap_stream_free(&fs);
-		speech_result_free(&sr);
 	}
+	if (lipsync_table(text, &so, &ao, err, sizeof(err)) == -1)
+		goto fail;
 	return 0;
 fail:
 	fprintf(stderr, "bench_speech: %s\n", err);

@@ -1,0 +1,126 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/* What the benches share (bench.h). */
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <errno.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "bench.h"
+
+double
+bench_cpu(void)
+{
+	struct timespec	ts;
+
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return ts.tv_sec + ts.tv_nsec / 1e9;
+}
+
+double
+bench_ru_cpu(const struct rusage *ru)
+{
+	return ru->ru_utime.tv_sec + ru->ru_utime.tv_usec / 1e6 +
+	    ru->ru_stime.tv_sec + ru->ru_stime.tv_usec / 1e6;
+}
+
+static int
+bench_cmp(const void *a, const void *b)
+{
+	double	x = *(const double *)a, y = *(const double *)b;
+
+	return x < y ? -1 : x > y;
+}
+
+void
+bench_sort(double *v, size_t n)
+{
+	qsort(v, n, sizeof(*v), bench_cmp);
+}
+
+double
+bench_median(const double *v, size_t n)
+{
+	double	*s, m;
+
+	if (n == 0 || (s = malloc(n * sizeof(*s))) == NULL)
+		return 0;
+	memcpy(s, v, n * sizeof(*s));
+	bench_sort(s, n);
+	m = n % 2 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+	free(s);
+	return m;
+}
+
+double
+bench_quantile(double *v, size_t n, double q)
+{
+	long	k;
+
+	if (n == 0)
+		return 0;
+	bench_sort(v, n);
+	k = (long)(q * (double)n + 0.999999) - 1;
+	if (k < 0)
+		k = 0;
+	if (k >= (long)n)
+		k = (long)n - 1;
+	return v[k];
+}
+
+char *
+bench_slurp(const char *prog, const char *path, size_t *len)
+{
+	struct stat	 st;
+	char		*buf;
+	int		 fd;
+
+	if ((fd = open(path, O_RDONLY)) == -1 || fstat(fd, &st) == -1 ||
+	    (buf = malloc((size_t)st.st_size + 1)) == NULL ||
+	    read(fd, buf, (size_t)st.st_size) != st.st_size) {
+		fprintf(stderr, "%s: %s: %s\n", prog, path, strerror(errno));
+		exit(1);
+	}
+	close(fd);
+	buf[st.st_size] = '\0';
+	*len = (size_t)st.st_size;
+	return buf;
+}
+
+static int
+bench_rm_one(const char *path, const struct stat *st, int flag,
+    struct FTW *f)
+{
+	(void)st;
+	(void)flag;
+	(void)f;
+	return remove(path);
+}
+
+int
+bench_rmtree(const char *dir)
+{
+	return nftw(dir, bench_rm_one, 8, FTW_DEPTH | FTW_PHYS);
+}
