@@ -18,7 +18,9 @@ xhtml)	ACCEPT="application/vnd.wap.xhtml+xml" ;;
 *)	ACCEPT="text/html" ;;
 esac
 command -v wrk >/dev/null || { echo "bench_wapd: apt-get install wrk" >&2; exit 2; }
-make -s livemail-wapd bench/bench_bare tests/golden/wapd_pages >/dev/null
+# Under make check (tests/integ/bench_smoke.sh) they are built already.
+[ -n "${BENCH_NO_MAKE:-}" ] ||
+    make -s livemail-wapd bench/bench_bare tests/golden/wapd_pages >/dev/null
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 tmp=$(mktemp -d /tmp/lm-bench-wapd.XXXXXX)

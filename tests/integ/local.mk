@@ -95,3 +95,7 @@ check_PROGRAMS += tests/integ/smtp_send
 TESTS += tests/integ/smtp_aiosmtpd.sh
 EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
 	tests/integ/smtp_check.py
+
+# Every bench of bench/ (built by make check too) run once, briefly.
+TESTS += tests/integ/bench_smoke.sh
+EXTRA_DIST += tests/integ/bench_smoke.sh
