@@ -22,6 +22,7 @@
 #include "conf.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -30,8 +31,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	char		err[256], dump[16384];
 
 	conf_defaults(&c);
-	if (conf_parse(&c, (const char *)data, size, "fuzz", err,
-	    sizeof(err)) == 0)
+	fuzz_valid = conf_parse(&c, (const char *)data, size, "fuzz", err,
+	    sizeof(err)) == 0;
+	if (fuzz_valid)
 		conf_dump(&c, dump, sizeof(dump));
 	return 0;
 }

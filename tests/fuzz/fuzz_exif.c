@@ -22,6 +22,7 @@
 #include "exif.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -29,8 +30,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	char	err[128];
 	int	o;
 
-	if (exif_orientation(data, size, &o, err, sizeof(err)) == 0 &&
-	    (o < 1 || o > 8))
+	fuzz_valid = exif_orientation(data, size, &o, err, sizeof(err)) == 0;
+	if (fuzz_valid && (o < 1 || o > 8))
 		__builtin_trap();
 	return 0;
 }

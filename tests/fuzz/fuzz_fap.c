@@ -26,6 +26,7 @@
 #include "fap.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -37,6 +38,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (fap_file_parse(data, size, &fs, err, sizeof(err)) == -1)
 		return 0;
+	fuzz_valid = 1;
 	for (i = 0; i < fs.nframes; i++)
 		if (fap_frame_check(&fs.frames[i], err, sizeof(err)) == -1)
 			abort();

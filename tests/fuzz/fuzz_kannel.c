@@ -31,6 +31,7 @@
 #include "kannel.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 static struct kannel_mo	mo;
 static char		hbuf[4096], *hn[16], *hv[16];
@@ -56,6 +57,7 @@ check_mo(void)
 	static char		out[KANNEL_URL_MAX * 8];
 	char			err[128];
 
+	fuzz_valid = 1;
 	if (strlen(mo.text) != mo.text_len ||
 	    !gsm_utf8_valid(mo.text, mo.text_len) ||
 	    kannel_reply(mo.text, mo.text_len, &r, err, sizeof(err)) != 0)

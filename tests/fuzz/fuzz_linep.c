@@ -28,6 +28,8 @@
 
 #include "gateway/linep.h"
 
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
+
 static void
 fuzz_line(const char *p, size_t len)
 {
@@ -40,6 +42,7 @@ fuzz_line(const char *p, size_t len)
 
 	rc = linep_parse(p, len, NULL, &req, err, sizeof(err));
 	if (rc == LINEP_OK) {
+		fuzz_valid = 1;
 		if (req.verb >= LINEP_VERB_MAX || req.argc < 0 ||
 		    req.argc > LINEP_ARGV_MAX)
 			abort();

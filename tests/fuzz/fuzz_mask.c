@@ -27,6 +27,7 @@
 #include "mask.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -37,6 +38,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (mask_parse((const char *)data, size, &m, err, sizeof(err)) != 0)
 		return 0;
+	fuzz_valid = 1;
 	mask_validate(&m, 640, 480, err, sizeof(err));
 	if ((n = mask_format(&m, out, sizeof(out))) == -1)
 		return 0;	/* coordinates beyond any photo */

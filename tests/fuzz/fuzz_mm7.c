@@ -34,6 +34,7 @@
 #include "wbuf.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 static void
 check_str(const char *s, size_t size, int empty_ok)
@@ -92,6 +93,7 @@ check_rsp(const struct mm7_submit_rsp *r)
 {
 	size_t	i;
 
+	fuzz_valid = 1;
 	if (memchr(r->status_text, 0, sizeof(r->status_text)) == NULL ||
 	    memchr(r->message_id, 0, sizeof(r->message_id)) == NULL ||
 	    memchr(r->transaction_id, 0, sizeof(r->transaction_id)) == NULL ||

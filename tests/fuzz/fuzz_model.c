@@ -23,6 +23,7 @@
 #include "face_model.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -37,6 +38,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (face_model_parse(data, size, &m, err, sizeof(err)) == -1)
 		return 0;
+	fuzz_valid = 1;
 	if (face_model_write(&m, &out, &outlen, err, sizeof(err)) == 0) {
 		/* What the writer writes, the parser reads. */
 		if (face_model_parse(out, outlen, &m2, err, sizeof(err)) == -1)

@@ -27,6 +27,7 @@
 #include "multipart.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 static void
 fuzz_check(const uint8_t *body, size_t len, const char *boundary)
@@ -78,6 +79,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		n++;
 	if (multipart_boundary(ctype, boundary, sizeof(boundary), err,
 	    sizeof(err)) == 0) {
+		fuzz_valid = 1;
 		if (boundary[0] == '\0' || strlen(boundary) >
 		    MULTIPART_BOUNDARY_MAX)
 			abort();

@@ -28,6 +28,7 @@
 #include "outmsg.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -43,6 +44,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	s[size] = '\0';
 	err[0] = '\0';
 	if (outmsg_url_parse(s, &u, err, sizeof(err)) == 0) {
+		fuzz_valid = 1;
 		if (u.host[0] == '\0' || u.port < 1 || u.port > 65535 ||
 		    u.path[0] != '/' || strlen(u.host) >= sizeof(u.host) ||
 		    strchr(u.host, '/') != NULL || strchr(u.host, '@') != NULL)

@@ -31,6 +31,7 @@
 #include "photo.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -46,6 +47,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (photo_decode(data, size, &rgb, &info, err, sizeof(err)) !=
 	    PHOTO_OK)
 		return 0;
+	fuzz_valid = 1;
 	if (rgb.w != info.display_w || rgb.h != info.display_h ||
 	    rgb.channels != 3)
 		__builtin_trap();

@@ -22,6 +22,7 @@
 #include "photo_probe.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -29,8 +30,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	struct photo_info	info;
 	char			err[256];
 
-	if (photo_probe(data, size, &info, err, sizeof(err)) == PHOTO_OK &&
-	    (info.display_w < PHOTO_MIN_DIM || info.display_w > PHOTO_MAX_DIM ||
+	fuzz_valid = photo_probe(data, size, &info, err, sizeof(err)) ==
+	    PHOTO_OK;
+	if (fuzz_valid && (info.display_w < PHOTO_MIN_DIM || info.display_w > PHOTO_MAX_DIM ||
 	    info.orientation < 1 || info.orientation > 8))
 		__builtin_trap();
 	return 0;

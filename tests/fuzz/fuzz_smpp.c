@@ -30,6 +30,7 @@
 #include "smpp_pdu.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 static uint8_t	out1[2 * SMPP_PDU_MAX], out2[2 * SMPP_PDU_MAX];
 
@@ -47,6 +48,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		size = len;
 	if (smpp_pdu_unpack(&p, data, size, err, sizeof(err)) != 0)
 		return 0;
+	fuzz_valid = 1;
 	smpp_pdu_dump(&p, dump, sizeof(dump));
 	if (smpp_pdu_pack(&p, out1, sizeof(out1), &n1, err, sizeof(err)) != 0)
 		abort();

@@ -31,6 +31,8 @@
 
 #define FUZZ_MAX	(64 * 1024)
 
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
+
 static void
 fuzz_inside(const struct linep_req *r, const char *p)
 {
@@ -50,6 +52,7 @@ fuzz_one(const char *text, size_t len, const struct linep_limits *lim)
 
 	memset(err, 0, sizeof(err));
 	rc = smscmd_parse(text, len, lim, &c, err, sizeof(err));
+	fuzz_valid |= rc == 0;
 	if (c.verb >= SMSCMD_VERB_MAX || (c.short_form &&
 	    c.verb != SMSCMD_SEND))
 		abort();

@@ -23,6 +23,7 @@
 #include "wav.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -32,7 +33,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	size_t		 n;
 	char		 err[256];
 
-	if (wav_parse(data, size, &w, err, sizeof(err)) == 0 &&
+	fuzz_valid = wav_parse(data, size, &w, err, sizeof(err)) == 0;
+	if (fuzz_valid &&
 	    wav_decode(&w, &pcm, &n, err, sizeof(err)) == 0)
 		free(pcm);
 	return 0;

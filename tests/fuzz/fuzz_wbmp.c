@@ -24,6 +24,7 @@
 #include "wbmp.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -35,6 +36,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (wbmp_parse(data, size, &im, err, sizeof(err)) == -1)
 		return 0;
+	fuzz_valid = 1;
 	/* Black and white re-encode to the same bits without dithering. */
 	if (wbmp_encode(&im, WBMP_F_THRESHOLD, &out, &len, err,
 	    sizeof(err)) == 0) {

@@ -18,6 +18,12 @@
  * main() for fuzz targets in builds without libFuzzer: feed each file
  * named on the command line (or each file in each named folder) to
  * LLVMFuzzerTestOneInput once, so `make check` replays the corpus.
+ *
+ * A target that defines `int fuzz_valid;` and sets it when its parser
+ * accepts the input gets its verdicts counted: the last line says how
+ * many inputs were accepted and how many rejected, which replay.sh
+ * checks (a target rejecting every seed parses nothing). The empty
+ * input fed at the end is not counted. libFuzzer ignores the variable.
  */
 
 #include <sys/stat.h>
@@ -29,6 +35,9 @@
 #include <string.h>
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+extern int	fuzz_valid __attribute__((weak));
+
+static int	accepted, rejected;
 
 static int
 standalone_file(const char *path)
@@ -52,7 +61,13 @@ standalone_file(const char *path)
 		return -1;
 	}
 	fclose(fp);
+	if (&fuzz_valid != NULL)
+		fuzz_valid = 0;
 	LLVMFuzzerTestOneInput(buf, (size_t)n);
+	if (&fuzz_valid != NULL) {
+		accepted += fuzz_valid != 0;
+		rejected += fuzz_valid == 0;
+	}
 	free(buf);
 	return 0;
 }
@@ -94,6 +109,10 @@ main(int argc, char *argv[])
 	}
 	/* Also the empty input, which every parser must survive. */
 	LLVMFuzzerTestOneInput((const uint8_t *)"", 0);
-	printf("%d inputs\n", count);
+	if (&fuzz_valid != NULL)
+		printf("%d inputs: %d accepted, %d rejected\n", count,
+		    accepted, rejected);
+	else
+		printf("%d inputs: no verdicts\n", count);
 	return 0;
 }
