@@ -117,8 +117,7 @@ ok $? "the embedded SQLite database is in the data folder"
 kill -TERM "$runpid"
 wait "$runpid"
 ok $? "SIGTERM stops livemail run"
-sleep 0.5
-! wait_port "$wp" 1
+wait_closed "$wp" 10
 ok $? "its daemons are gone"
 
 done_testing

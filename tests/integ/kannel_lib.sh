@@ -15,13 +15,7 @@ pids=
 cleanup() {
 	# fakesmsc first, then smsbox, then bearerbox (it waits for smsbox).
 	for p in $pids; do
-		kill "$p" 2>/dev/null
-		i=0
-		while kill -0 "$p" 2>/dev/null && [ $i -lt 40 ]; do
-			sleep 0.1
-			i=$((i + 1))
-		done
-		kill -9 "$p" 2>/dev/null
+		stop_pid "$p"
 	done
 	exec 3>&- 2>/dev/null
 	[ -n "${LM_KEEP:-}" ] || rm -rf "$tmp"

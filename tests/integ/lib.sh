@@ -65,6 +65,35 @@ while time.time() < end:
 sys.exit(1)
 PY
 }
+# Wait until nothing listens on 127.0.0.1:$1 any more (at most $2 s).
+wait_closed() {
+	python3 - "$1" "${2:-10}" <<'PY'
+import socket, sys, time
+port, limit = int(sys.argv[1]), float(sys.argv[2])
+end = time.time() + limit
+while time.time() < end:
+    try:
+        socket.create_connection(("127.0.0.1", port), 0.2).close()
+        time.sleep(0.05)
+    except OSError:
+        sys.exit(0)
+sys.exit(1)
+PY
+}
+# Stop process $1: SIGTERM, up to $2 tenths of a second (40) for it to
+# go, then SIGKILL; reaped when it is our child.
+stop_pid() {
+	[ -n "$1" ] || return 0
+	kill "$1" 2>/dev/null
+	i=0
+	while kill -0 "$1" 2>/dev/null && [ $i -lt "${2:-40}" ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	kill -9 "$1" 2>/dev/null
+	wait "$1" 2>/dev/null
+	return 0
+}
 # Wait until file $1 contains $2 (at most $3 seconds).
 wait_log() {
 	i=0

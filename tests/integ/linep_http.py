@@ -88,9 +88,10 @@ def waiter():
     res["took"] = time.time() - t0
 
 
+w = gw.mark("to=wait")
 th = threading.Thread(target=waiter)
 th.start()
-time.sleep(0.4)
+gw.wait_log("to=wait", w)
 hr = helper("state", gw.data, msg, "ready")
 t.ok(hr.returncode == 0, "the renderer marks it ready", hr.stderr)
 th.join(15)
@@ -163,9 +164,10 @@ a, b = rl.line(), rl.line()
 code, _, text = rl.http("PING\r\n")
 t.ok(code == 503 and text == "ERR 503 busy\r\n",
      "sessions at max-sessions: HTTP 503, ERR 503 busy", code, text)
+w = rl.mark("linep closed")
 a.close()
 b.close()
-time.sleep(0.2)
+rl.wait_log("linep closed", w + 1)
 code, _, text = rl.http("PING\r\n")
 t.ok(code == 200 and text == "OK PONG\r\n", "served again after they left",
      code, text)

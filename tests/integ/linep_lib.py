@@ -14,6 +14,8 @@ import time
 import urllib.error
 import urllib.request
 
+from wait_lib import log_count, wait_log, wait_port  # noqa: F401
+
 B = os.environ.get("top_builddir", ".")
 GATEWAY = os.path.join(B, "livemail-gateway")
 HELPER = os.path.join(B, "tests", "integ", "linep_helper")
@@ -52,17 +54,6 @@ def free_port():
     port = s.getsockname()[1]
     s.close()
     return port
-
-
-def wait_port(port, limit=10.0):
-    end = time.time() + limit
-    while time.time() < end:
-        try:
-            socket.create_connection(("127.0.0.1", port), 0.2).close()
-            return True
-        except OSError:
-            time.sleep(0.02)
-    return False
 
 
 def helper(*args):
@@ -113,6 +104,14 @@ class Gateway:
     def log(self):
         with open(self.logpath) as f:
             return f.read()
+
+    def mark(self, text):
+        """How many times text is in the log now, for wait_log."""
+        return log_count(self.logpath, text)
+
+    def wait_log(self, text, after, limit=10.0):
+        """Until the log holds text more than after (a mark) times."""
+        return wait_log(self.logpath, text, after, limit)
 
     def cpu(self):
         with open("/proc/%d/stat" % self.proc.pid) as f:

@@ -133,8 +133,9 @@ t.eq(c.cmd("WAIT %s 0" % msg), "OK queued 0 delivery=link:waiting",
      "WAIT 0 answers at once")
 t.ok(c.cmd("WAIT %s soon" % msg).startswith("ERR 400"),
      "WAIT with bad seconds: 400")
+w = gw.mark("to=wait")
 c.send("WAIT %s 5\r\n" % msg)
-time.sleep(0.3)
+gw.wait_log("to=wait", w)
 hp = subprocess.Popen([HELPER, "state", gw.data, msg, "ready"],
                       stdout=subprocess.PIPE, text=True)
 r = c.get()
@@ -146,18 +147,24 @@ t.ok(woke < 0.1, "woken within 100 ms of the notification (%.1f ms)" %
      (woke * 1000))
 t.eq(c.cmd("WAIT " + msg), "OK ready 100 %s%s delivery=link:waiting" %
      (PAGE, msg), "WAIT on a ready message answers at once")
+w = gw.mark("to=wait")
 c.send("WAIT %s 10\r\n" % r3[3:])
-time.sleep(0.2)
+gw.wait_log("to=wait", w)
 hr = helper("state-quiet", gw.data, r3[3:], "failed", "no voice")
 changed = float(hr.stdout.split("=")[1])
 r = c.get()
-t.eq(r, 'OK failed 0 reason="no voice" delivery=email:waiting',
-     "WAIT on failure: reason=...")
+# The delivery queue, polling the store too, may fail the e-mail first.
+t.ok(r in ('OK failed 0 reason="no voice" delivery=email:waiting',
+           'OK failed 0 reason="no voice" delivery=email:failed'),
+     "WAIT on failure: reason=...", r)
 t.ok(time.time() - changed < 1.6, "without a notification the poll wakes "
      "it (%.2f s)" % (time.time() - changed))
+w = gw.mark("to=wait")
 c.send("WAIT %s 500\r\nPING\r\n" % r2[3:])
-time.sleep(0.2)
+gw.wait_log("to=wait", w)
 helper("state", gw.data, r2[3:], "rendering")
+# Not a wait for readiness: time for the progress to reach the waiter
+# first, which must keep waiting (the check holds without it, weaker).
 time.sleep(0.2)
 helper("state", gw.data, r2[3:], "ready")
 t.ok(c.get().startswith("OK ready 100 ") and c.get() == "OK PONG",
@@ -301,7 +308,7 @@ try:
         hold.append(s)
 except OSError:
     pass
-time.sleep(0.3)
+fd.wait_log("accept-paused", 0)
 late = socket.create_connection(("127.0.0.1", fd.lport), 5)
 late.settimeout(5)
 time.sleep(0.3)

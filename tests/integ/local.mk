@@ -40,7 +40,7 @@ EXTRA_DIST += tests/integ/say.sh
 # Character creation, deleting and the long poll against the real wapd;
 # the whole web client in headless Chromium with wapd and renderd.
 TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
-EXTRA_DIST += tests/integ/wapd_lib.py
+EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
 

@@ -23,13 +23,7 @@ server=
 driver=
 cleanup() {
 	for p in $driver $server; do
-		kill "$p" 2>/dev/null
-		i=0
-		while kill -0 "$p" 2>/dev/null && [ $i -lt 40 ]; do
-			sleep 0.05
-			i=$((i + 1))
-		done
-		kill -9 "$p" 2>/dev/null
+		stop_pid "$p" 20
 	done
 	[ -n "${LM_KEEP:-}" ] || rm -rf "$tmp"
 }

@@ -16,10 +16,11 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wapd_lib import CookieJar, done, ok, Resp  # noqa
+from wapd_lib import CookieJar, done, log_count, ok, Resp, wait_log  # noqa
 
 PORT = int(os.environ["PORT"])
 DATA = os.environ["DATA"]
+LOG = os.environ["LOG"]
 PHOTOS = os.environ["PHOTOS"]
 BASE = "http://127.0.0.1:%d" % PORT
 SECRET = b"GPS-SECRET-45.8150N-15.9819E"
@@ -373,9 +374,10 @@ def wait(key, query):
     res[key + "_t"] = time.time()
 
 
+w = log_count(LOG, " wapd wait token=")
 th = threading.Thread(target=wait, args=("n", "state=queued&progress=0"))
 th.start()
-time.sleep(0.4)
+wait_log(LOG, " wapd wait token=", w)
 db.execute("UPDATE message SET state = 1, progress = 40 WHERE token = ?", (tok,))
 db.commit()
 sent_at = time.time()
@@ -387,9 +389,10 @@ ok(r is not None and '"state":"rendering"' in r.text and '"progress":40' in r.te
    "the notify datagram wakes the waiter with the news", r)
 ok(sent >= 1 and lat < 100, "... within 100 ms (%.1f ms, %d sockets)" % (lat, sent))
 
+w = log_count(LOG, " wapd wait token=")
 th = threading.Thread(target=wait, args=("p", "state=rendering&progress=40"))
 th.start()
-time.sleep(0.2)
+wait_log(LOG, " wapd wait token=", w)
 db.execute("UPDATE message SET progress = 70 WHERE token = ?", (tok,))
 db.commit()
 changed_at = time.time()
@@ -432,9 +435,10 @@ ok(r.status == 404, "deleting it again: 404", r)
 
 # --- SIGTERM answers the waiters ---------------------------------------------------------------------
 tok = tok2
+w = log_count(LOG, " wapd wait token=")
 th = threading.Thread(target=wait, args=("s", "state=queued&progress=0"))
 th.start()
-time.sleep(0.3)
+wait_log(LOG, " wapd wait token=", w)
 t0 = time.time()
 os.kill(int(os.environ["PID"]), signal.SIGTERM)
 th.join(10)

@@ -14,7 +14,8 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wapd_lib import CookieJar, done, ok, Resp, wait_port  # noqa
+from wapd_lib import (CookieJar, done, log_count, ok, Resp,  # noqa
+                      wait_log, wait_port)
 
 PA, PB, PC = int(os.environ["PA"]), int(os.environ["PB"]), int(os.environ["PC"])
 SEED = dict(l.strip().split("=", 1) for l in open(os.environ["SEED"]) if "=" in l)
@@ -427,9 +428,10 @@ def slow_signup():
         res["e"] = e
 
 
+w = log_count(os.environ["LOG_a"], " path=/signup ")
 th = threading.Thread(target=slow_signup)
 th.start()
-time.sleep(0.05)
+wait_log(os.environ["LOG_a"], " path=/signup ", w)
 os.kill(int(os.environ["PID_a"]), signal.SIGTERM)
 th.join(15)
 r = res.get("r")

@@ -16,21 +16,10 @@ for b in "$SBIN/bearerbox" "$SBIN/wapbox" "$KTEST/fakewap"; do
 done
 tmp=$(mktemp -d /tmp/lm-wapd-kannel.XXXXXX)
 wpid="" bpid="" xpid=""
-stop() {
-	[ -n "$1" ] || return 0
-	kill "$1" 2>/dev/null
-	i=0
-	while kill -0 "$1" 2>/dev/null && [ $i -lt 50 ]; do
-		sleep 0.1
-		i=$((i + 1))
-	done
-	kill -9 "$1" 2>/dev/null
-	wait "$1" 2>/dev/null
-}
 cleanup() {
-	stop "$xpid"	# wapbox before bearerbox
-	stop "$bpid"
-	stop "$wpid"
+	stop_pid "$xpid" 50	# wapbox before bearerbox
+	stop_pid "$bpid" 50
+	stop_pid "$wpid" 50
 	rm -rf "$tmp"
 }
 trap cleanup EXIT

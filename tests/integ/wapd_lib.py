@@ -1,9 +1,10 @@
 # Shared by the wapd integration tests (wapd_http.py, wapd_mms.py,
 # wapd_create.py): TAP lines, waiting for a port, an HTTP answer read
 # whole, a browser's cookie jar.
-import socket
 import sys
 import time
+
+from wait_lib import log_count, wait_log, wait_port  # noqa: F401
 
 _n = 0
 _failed = 0
@@ -26,17 +27,6 @@ def done():
     """The plan line; the exit status."""
     print("1..%d" % _n)
     return 1 if _failed else 0
-
-
-def wait_port(port, limit=10.0):
-    end = time.time() + limit
-    while time.time() < end:
-        try:
-            socket.create_connection(("127.0.0.1", port), 0.2).close()
-            return True
-        except OSError:
-            time.sleep(0.05)
-    return False
 
 
 class Resp:
