@@ -5,17 +5,7 @@
 # reject at least one, since each such corpus holds both kinds: a
 # parser that takes nothing, or everything, is broken even if it never
 # crashes. Targets: $FUZZ_TARGETS.
-n=0
-fail=0
-ok() {
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then
-		echo "ok $n - $2"
-	else
-		echo "not ok $n - $2"
-		fail=1
-	fi
-}
+. "$top_srcdir/tests/integ/lib.sh"
 for t in $FUZZ_TARGETS; do
 	"$top_builddir/tests/fuzz/fuzz_$t" "$top_srcdir/tests/fuzz/corpus/$t" \
 	    >fuzz-$t.out 2>fuzz-$t.err
@@ -37,5 +27,4 @@ for t in $FUZZ_TARGETS; do
 	esac
 	rm -f fuzz-$t.out fuzz-$t.err
 done
-echo "1..$n"
-exit $fail
+done_testing

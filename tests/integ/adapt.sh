@@ -148,37 +148,7 @@ nt=$(awk '$1 == "triangles" { print $2 }' "$tmp/counts")
 ntex=$(awk '$1 == "textured" { print $2 }' "$tmp/counts")
 diag "the adapted head: $nv vertices, $nt triangles, $ntex textured"
 
-# Numbers in the first "point [ ... ]" after a line matching $1, over $2.
-count_points() {
-	awk -v re="$1" -v dim="$2" '
-	!done && $0 ~ re { c = 1 }
-	c && !inp && /point[ \t]*\[/ { inp = 1; sub(/.*point[ \t]*\[/, "") }
-	inp {
-		line = $0
-		if ((e = index(line, "]")) > 0) {
-			line = substr(line, 1, e - 1); inp = 0; c = 0; done = 1
-		}
-		gsub(/,/, " ", line); n += split(line, a, " ")
-	}
-	END { print (n % dim == 0) ? n / dim : -1 }' "$3"
-}
-# Faces (-1 separators) in every "$1 [ ... ]"; -1 if one is no triangle.
-count_faces() {
-	awk -v field="$1" '
-	$0 ~ "(^|[ \t])" field "[ \t]*\\[" { inx = 1; sub(/.*\[/, "") }
-	inx {
-		line = $0
-		if ((e = index(line, "]")) > 0) {
-			line = substr(line, 1, e - 1); inx = 0
-		}
-		gsub(/,/, " ", line); k = split(line, a, " ")
-		for (i = 1; i <= k; i++)
-			if (a[i] == "-1") { if (v != 3) bad = 1; f++; v = 0 }
-			else v++
-	}
-	END { print bad ? -1 : f + 0 }' "$2"
-}
-
+. "$top_srcdir/tests/integ/vrml_lib.sh"
 if command -v tovrmlx3d >/dev/null 2>&1; then
 	(cd "$ch" && tovrmlx3d face.wrl >"$tmp/conv.x3dv" 2>"$tmp/conv.err")
 	rc=$?

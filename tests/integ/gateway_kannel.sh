@@ -138,16 +138,7 @@ case $r in "400 "*) true ;; *) false ;; esac
 ok $? "a report with an id that is not ours gets 400" "$r"
 
 # 6. post-url.
-for p in $pids; do
-	[ "$p" = "$gwpid" ] && continue
-	kill "$p" 2>/dev/null
-	wait "$p" 2>/dev/null
-done
-pids=$gwpid
-mv "$tmp/fakesmsc.out" "$tmp/fakesmsc-get.out"
-mv "$tmp/access.log" "$tmp/access-get.log"
-mv "$tmp/bearerbox.log" "$tmp/bearerbox-get.log"
-mv "$tmp/smsbox.log" "$tmp/smsbox-get.log"
+kannel_again "$gwpid"
 up "post-url = \"http://127.0.0.1:$http/kannel/mo\"
 send-sender = true"
 ok $? "Kannel again with a post-url service"

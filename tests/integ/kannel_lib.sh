@@ -134,3 +134,18 @@ up() {
 	wait_log "$tmp/bearerbox.log" "Client connected from <127.0.0.1>" 10
 }
 
+# kannel_again KEEP: stop every process of $pids but KEEP (the test's
+# own peer), newest first as started, and put the first run's logs aside
+# as NAME-get.EXT, so that up() starts Kannel afresh.
+kannel_again() {
+	for p in $pids; do
+		[ "$p" = "$1" ] && continue
+		kill "$p" 2>/dev/null
+		wait "$p" 2>/dev/null
+	done
+	pids=$1
+	for f in fakesmsc.out access.log bearerbox.log smsbox.log; do
+		[ -f "$tmp/$f" ] && mv "$tmp/$f" "$tmp/${f%.*}-get.${f##*.}"
+	done
+	return 0
+}

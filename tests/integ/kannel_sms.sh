@@ -90,16 +90,7 @@ ok $? "a WAP Push SI goes out as 8-bit data under UDH 06 05 04 0B 84 23 F0"
 
 # 7. post-url with X-Kannel headers.
 # Stop all but the hook (the last pid), newest first.
-hookpid=$(echo $pids | awk '{ print $NF }')
-for p in $pids; do
-	[ "$p" = "$hookpid" ] && continue
-	kill "$p" 2>/dev/null
-	wait "$p" 2>/dev/null
-done
-pids=$hookpid
-mv "$tmp/bearerbox.log" "$tmp/bearerbox-get.log"
-mv "$tmp/fakesmsc.out" "$tmp/fakesmsc-get.out"
-mv "$tmp/access.log" "$tmp/access-get.log"
+kannel_again "$(echo $pids | awk '{ print $NF }')"
 up "post-url = \"http://127.0.0.1:$hook/kannel/mo\"
 send-sender = true"
 ok $? "Kannel again with a post-url service"

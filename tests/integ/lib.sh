@@ -42,6 +42,14 @@ missing_check() {
 	fi
 }
 
+# scratch NAME: $tmp, a fresh folder removed at exit, when every process
+# in $pids (the test adds its daemons) is killed too.
+scratch() {
+	tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-$1.XXXXXX") || exit 1
+	pids=""
+	trap 'for p in $pids; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
+}
+
 done_testing() {
 	echo "1..$n"
 	[ "$failures" -eq 0 ]
@@ -50,33 +58,28 @@ done_testing() {
 free_port() {
 	python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
 }
-# Wait until something listens on 127.0.0.1:$1 (at most $2 seconds).
+# Wait until something listens on 127.0.0.1:$1 (at most $2 seconds);
+# wait_closed: until nothing does any more.
 wait_port() {
-	python3 - "$1" "${2:-10}" <<'PY'
-import socket, sys, time
-port, limit = int(sys.argv[1]), float(sys.argv[2])
-end = time.time() + limit
-while time.time() < end:
-    try:
-        socket.create_connection(("127.0.0.1", port), 0.2).close()
-        sys.exit(0)
-    except OSError:
-        time.sleep(0.05)
-sys.exit(1)
-PY
+	port_wait open "$@"
 }
-# Wait until nothing listens on 127.0.0.1:$1 any more (at most $2 s).
 wait_closed() {
-	python3 - "$1" "${2:-10}" <<'PY'
+	port_wait closed "$@"
+}
+port_wait() {
+	python3 - "$1" "$2" "${3:-10}" <<'PY'
 import socket, sys, time
-port, limit = int(sys.argv[1]), float(sys.argv[2])
+want, port, limit = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 end = time.time() + limit
 while time.time() < end:
     try:
         socket.create_connection(("127.0.0.1", port), 0.2).close()
-        time.sleep(0.05)
+        if want == "open":
+            sys.exit(0)
     except OSError:
-        sys.exit(0)
+        if want == "closed":
+            sys.exit(0)
+    time.sleep(0.05)
 sys.exit(1)
 PY
 }

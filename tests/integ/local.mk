@@ -13,6 +13,7 @@ EXTRA_DIST += tests/integ/daemons.sh
 # Khronos glTF validator (npm, tests/package.json) and ImageMagick.
 TESTS += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
 	tests/integ/stills_imagemagick.sh
+EXTRA_DIST += tests/integ/vrml_lib.sh
 EXTRA_DIST += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
 	tests/integ/gltf-validate.mjs tests/integ/stills_imagemagick.sh \
 	tests/package.json tests/package-lock.json

@@ -374,10 +374,16 @@ def wait(key, query):
     res[key + "_t"] = time.time()
 
 
-w = log_count(LOG, " wapd wait token=")
-th = threading.Thread(target=wait, args=("n", "state=queued&progress=0"))
-th.start()
-wait_log(LOG, " wapd wait token=", w)
+def long_poll(key, query):
+    """wait() in a thread, returned once wapd logs it waiting."""
+    w = log_count(LOG, " wapd wait token=")
+    th = threading.Thread(target=wait, args=(key, query))
+    th.start()
+    wait_log(LOG, " wapd wait token=", w)
+    return th
+
+
+th = long_poll("n", "state=queued&progress=0")
 db.execute("UPDATE message SET state = 1, progress = 40 WHERE token = ?", (tok,))
 db.commit()
 sent_at = time.time()
@@ -389,10 +395,7 @@ ok(r is not None and '"state":"rendering"' in r.text and '"progress":40' in r.te
    "the notify datagram wakes the waiter with the news", r)
 ok(sent >= 1 and lat < 100, "... within 100 ms (%.1f ms, %d sockets)" % (lat, sent))
 
-w = log_count(LOG, " wapd wait token=")
-th = threading.Thread(target=wait, args=("p", "state=rendering&progress=40"))
-th.start()
-wait_log(LOG, " wapd wait token=", w)
+th = long_poll("p", "state=rendering&progress=40")
 db.execute("UPDATE message SET progress = 70 WHERE token = ?", (tok,))
 db.commit()
 changed_at = time.time()
@@ -435,10 +438,7 @@ ok(r.status == 404, "deleting it again: 404", r)
 
 # --- SIGTERM answers the waiters ---------------------------------------------------------------------
 tok = tok2
-w = log_count(LOG, " wapd wait token=")
-th = threading.Thread(target=wait, args=("s", "state=queued&progress=0"))
-th.start()
-wait_log(LOG, " wapd wait token=", w)
+th = long_poll("s", "state=queued&progress=0")
 t0 = time.time()
 os.kill(int(os.environ["PID"]), signal.SIGTERM)
 th.join(10)

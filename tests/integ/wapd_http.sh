@@ -10,13 +10,7 @@
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 B=$top_builddir
-tmp=$(mktemp -d /tmp/lm-wapd-http.XXXXXX)
-pids=""
-cleanup() {
-	for p in $pids; do kill -9 "$p" 2>/dev/null; done
-	rm -rf "$tmp"
-}
-trap cleanup EXIT
+scratch wapd-http
 
 set -- $("$PY" -c 'import socket
 ss = [socket.socket() for _ in range(3)]

@@ -12,13 +12,7 @@ command -v tshark >/dev/null 2>&1 || missing "tshark is not installed"
 B=$top_builddir
 LM="$B/livemail"
 P="$top_srcdir/tests/data/photo"
-tmp=$(mktemp -d /tmp/lm-wapd-mms.XXXXXX)
-pids=""
-cleanup() {
-	for p in $pids; do kill -9 "$p" 2>/dev/null; done
-	rm -rf "$tmp"
-}
-trap cleanup EXIT
+scratch wapd-mms
 D="$tmp/d"
 HOME=$tmp	# no user Wireshark profile
 export HOME
