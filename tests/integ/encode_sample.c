@@ -31,23 +31,9 @@
 #include "media_synth.h"
 #include "video_enc.h"
 #include "wav.h"
+#include "testfile.h"
 
 #define RATE	22050
-
-static int
-save(const char *dir, const char *name, const uint8_t *buf, size_t len)
-{
-	char	 path[1024];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL ||
-	    fwrite(buf, 1, len, fp) != len || fclose(fp) != 0) {
-		perror(path);
-		return -1;
-	}
-	return 0;
-}
 
 int
 main(int argc, char *argv[])
@@ -73,7 +59,7 @@ main(int argc, char *argv[])
 		return 1;
 	media_synth_pcm(pcm, n, RATE, 0);
 	if (wav_write(pcm, n, RATE, &buf, &len, err, sizeof(err)) == -1 ||
-	    save(argv[1], "s.wav", buf, len) == -1) {
+	    testfile_write(argv[1], "s.wav", buf, len) == -1) {
 		fprintf(stderr, "wav: %s\n", err);
 		return 1;
 	}
@@ -109,14 +95,14 @@ main(int argc, char *argv[])
 	if (video_enc_close(v3, err, sizeof(err)) == -1 ||
 	    video_enc_close(v4, err, sizeof(err)) == -1 ||
 	    gif_enc_close(g, &buf, &len, err, sizeof(err)) == -1 ||
-	    save(argv[1], "s.gif", buf, len) == -1) {
+	    testfile_write(argv[1], "s.gif", buf, len) == -1) {
 		fprintf(stderr, "close: %s\n", err);
 		return 1;
 	}
 	free(buf);
 	media_synth_face(&im, 0, fps, 0);
 	if (gif_enc_still(&im, &buf, &len, err, sizeof(err)) == -1 ||
-	    save(argv[1], "s-still.gif", buf, len) == -1) {
+	    testfile_write(argv[1], "s-still.gif", buf, len) == -1) {
 		fprintf(stderr, "still: %s\n", err);
 		return 1;
 	}

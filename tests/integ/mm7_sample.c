@@ -38,46 +38,11 @@
 #include "mms.h"
 #include "video_enc.h"
 #include "wbuf.h"
+#include "testfile.h"
 
 #define W	128
 #define H	96
 #define FPS	10
-
-static int
-save(const char *dir, const char *name, const void *p, size_t n)
-{
-	char	 path[1024];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL || fwrite(p, 1, n, fp) != n) {
-		perror(path);
-		return -1;
-	}
-	return fclose(fp);
-}
-
-static uint8_t *
-slurp(const char *path, size_t *len)
-{
-	FILE	*fp;
-	uint8_t	*buf;
-	long	 n;
-
-	if ((fp = fopen(path, "rb")) == NULL)
-		return NULL;
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	if (n < 0 || (buf = malloc((size_t)n + 1)) == NULL ||
-	    fread(buf, 1, (size_t)n, fp) != (size_t)n) {
-		fclose(fp);
-		return NULL;
-	}
-	fclose(fp);
-	*len = (size_t)n;
-	return buf;
-}
 
 /* One second of the talking face, as a GIF or a 3GP in DIR/face.3gp. */
 static uint8_t *
@@ -110,7 +75,7 @@ media(int video, const char *dir, size_t *len)
 	if (video) {
 		if (video_enc_close(v, err, sizeof(err)) == -1)
 			goto fail;
-		out = slurp(path, len);
+		out = (uint8_t *)testfile_read(path, len);
 	} else if (gif_enc_close(g, &out, len, err, sizeof(err)) == -1)
 		goto fail;
 	image_free(&im);
@@ -175,8 +140,8 @@ req(int video, const char *dir)
 		fprintf(stderr, "mm7_submit_req: %s\n", err);
 		return 1;
 	}
-	if (save(dir, "body", out.data, out.len) == -1 ||
-	    save(dir, "ctype", ctype, strlen(ctype)) == -1)
+	if (testfile_write(dir, "body", out.data, out.len) == -1 ||
+	    testfile_write(dir, "ctype", ctype, strlen(ctype)) == -1)
 		return 1;
 	printf("body=%zu media=%zu\n", out.len, mlen);
 	wbuf_free(&smil);
@@ -195,7 +160,7 @@ rsp(const char *path)
 	uint8_t				*buf;
 	size_t				 len = 0;
 
-	if ((buf = slurp(path, &len)) == NULL) {
+	if ((buf = (uint8_t *)testfile_read(path, &len)) == NULL) {
 		perror(path);
 		return 1;
 	}

@@ -31,6 +31,7 @@
 #include "mms.h"
 #include "wbuf.h"
 #include "wsp.h"
+#include "testfile.h"
 
 /* A 2x2 GIF89a, two colours (enough for a part; wapd sends real ones). */
 static const uint8_t gif[] = {
@@ -38,20 +39,6 @@ static const uint8_t gif[] = {
 	0xff, 0xff, 0xff, 0, 0, 0, 0x2c, 0, 0, 0, 0, 2, 0, 2, 0, 0,
 	2, 2, 0x84, 0x51, 0, 0x3b
 };
-
-static int
-save(const char *dir, const char *name, const void *p, size_t n)
-{
-	char	 path[1024];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL || fwrite(p, 1, n, fp) != n) {
-		perror(path);
-		return -1;
-	}
-	return fclose(fp);
-}
 
 static int
 message(const char *dir, const char *name, int send, int video)
@@ -115,7 +102,7 @@ message(const char *dir, const char *name, int send, int video)
 		fprintf(stderr, "%s: %s\n", name, err);
 		return -1;
 	}
-	rv = save(dir, name, out.data, out.len);
+	rv = testfile_write(dir, name, out.data, out.len);
 	wbuf_free(&smil);
 	wbuf_free(&out);
 	return rv;
@@ -149,10 +136,10 @@ main(int argc, char *argv[])
 		fprintf(stderr, "si: %s\n", err);
 		return 1;
 	}
-	save(argv[1], "si.wbxml", b.data, b.len);
+	testfile_write(argv[1], "si.wbxml", b.data, b.len);
 	printf("SI %zu octets, ", b.len);
 	wsp_push_encode(&push, 1, WSP_CT_SIC, WSP_APP_WML_UA, b.data, b.len);
-	save(argv[1], "si.push", push.data, push.len);
+	testfile_write(argv[1], "si.push", push.data, push.len);
 
 	memset(&n, 0, sizeof(n));
 	n.transaction_id = "lm-tx-42";
@@ -167,11 +154,11 @@ main(int argc, char *argv[])
 		fprintf(stderr, "notification: %s\n", err);
 		return 1;
 	}
-	save(argv[1], "notification.mms", b.data, b.len);
+	testfile_write(argv[1], "notification.mms", b.data, b.len);
 	wbuf_free(&push);
 	wbuf_init(&push);
 	wsp_push_encode(&push, 2, WSP_CT_MMS, WSP_APP_MMS_UA, b.data, b.len);
-	save(argv[1], "notification.push", push.data, push.len);
+	testfile_write(argv[1], "notification.push", push.data, push.len);
 	nparts = wsp_push_sms(push.data, push.len, 0x2a, sms, 8, err,
 	    sizeof(err));
 	if (nparts < 1) {
@@ -182,7 +169,7 @@ main(int argc, char *argv[])
 		memcpy(buf, sms[i].udh, sms[i].udh_len);
 		memcpy(buf + sms[i].udh_len, sms[i].data, sms[i].data_len);
 		snprintf(name, sizeof(name), "sms-%d.bin", i + 1);
-		save(argv[1], name, buf, sms[i].udh_len + sms[i].data_len);
+		testfile_write(argv[1], name, buf, sms[i].udh_len + sms[i].data_len);
 	}
 	printf("notification %zu octets, its push %zu in %d SMS\n", b.len,
 	    push.len, nparts);

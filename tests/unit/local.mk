@@ -127,3 +127,4 @@ check_PROGRAMS += tests/unit/t_mail
 TESTS += tests/unit/t_mail
 check_PROGRAMS += tests/unit/t_smtp
 TESTS += tests/unit/t_smtp
+EXTRA_DIST += tests/unit/testfile.h

@@ -30,21 +30,7 @@
 #include "png.h"
 #include "testmesh.h"
 #include "vrml.h"
-
-static int
-save(const char *dir, const char *name, const uint8_t *p, size_t len)
-{
-	char	path[4096];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL ||
-	    fwrite(p, 1, len, fp) != len || fclose(fp) != 0) {
-		perror(path);
-		return -1;
-	}
-	return 0;
-}
+#include "testfile.h"
 
 int
 main(int argc, char *argv[])
@@ -84,9 +70,9 @@ main(int argc, char *argv[])
 		fprintf(stderr, "mkmesh: %s\n", err);
 		return 1;
 	}
-	if (save(argv[1], "texture.png", png, pnglen) == -1 ||
-	    save(argv[1], "face.wrl", wrl, wrllen) == -1 ||
-	    save(argv[1], "face.glb", glb, glblen) == -1)
+	if (testfile_write(argv[1], "texture.png", png, pnglen) == -1 ||
+	    testfile_write(argv[1], "face.wrl", wrl, wrllen) == -1 ||
+	    testfile_write(argv[1], "face.glb", glb, glblen) == -1)
 		return 1;
 	for (i = 0; i < m.ntris; i++)
 		ntex += m.materials[m.mat[i]].textured != 0;

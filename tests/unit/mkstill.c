@@ -27,21 +27,7 @@
 #include "image.h"
 #include "png.h"
 #include "wbmp.h"
-
-static int
-save(const char *dir, const char *name, const uint8_t *p, size_t len)
-{
-	char	path[4096];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL ||
-	    fwrite(p, 1, len, fp) != len || fclose(fp) != 0) {
-		perror(path);
-		return -1;
-	}
-	return 0;
-}
+#include "testfile.h"
 
 int
 main(int argc, char *argv[])
@@ -78,7 +64,7 @@ main(int argc, char *argv[])
 			fprintf(stderr, "mkstill: %s\n", err);
 			return 1;
 		}
-		if (save(argv[1], names[ch], out, len) == -1)
+		if (testfile_write(argv[1], names[ch], out, len) == -1)
 			return 1;
 		free(out);
 		if (ch == 3) {
@@ -87,7 +73,7 @@ main(int argc, char *argv[])
 				fprintf(stderr, "mkstill: %s\n", err);
 				return 1;
 			}
-			if (save(argv[1], "still.wbmp", out, len) == -1)
+			if (testfile_write(argv[1], "still.wbmp", out, len) == -1)
 				return 1;
 			free(out);
 		}

@@ -28,33 +28,10 @@
 
 #include "face_model.h"
 #include "tap.h"
+#include "testfile.h"
 
 static char	*head_text;
 static size_t	 head_len;
-
-static char *
-slurp(const char *path, size_t *len)
-{
-	FILE	*fp;
-	char	*buf;
-	long	 n;
-
-	if ((fp = fopen(path, "rb")) == NULL)
-		return NULL;
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	buf = malloc((size_t)n + 1);
-	if (buf == NULL || fread(buf, 1, (size_t)n, fp) != (size_t)n) {
-		fclose(fp);
-		free(buf);
-		return NULL;
-	}
-	fclose(fp);
-	buf[n] = '\0';
-	*len = (size_t)n;
-	return buf;
-}
 
 static void
 bad(const char *text, const char *want, const char *name)
@@ -192,7 +169,7 @@ main(void)
 	    "the FAP table (Table C-1)");
 
 	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
-	head_text = slurp(path, &head_len);
+	head_text = testfile_read(path, &head_len);
 	tap_ok(head_text != NULL, "read %s", path);
 	if (head_text == NULL)
 		return tap_done();

@@ -25,6 +25,7 @@
 
 #include "fap.h"
 #include "tap.h"
+#include "testfile.h"
 
 /* "0 0 ... 0" with FAPs a, b, c (0 = none) set, as a mask line. */
 static void
@@ -67,29 +68,6 @@ static void
 bad(const char *text, const char *want, const char *name)
 {
 	bad_len(text, strlen(text), want, name);
-}
-
-static char *
-slurp(const char *path, size_t *len)
-{
-	FILE	*fp;
-	char	*buf;
-	long	 n;
-
-	if ((fp = fopen(path, "rb")) == NULL)
-		return NULL;
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	if (n < 0 || (buf = malloc((size_t)n + 1)) == NULL ||
-	    fread(buf, 1, (size_t)n, fp) != (size_t)n) {
-		fclose(fp);
-		return NULL;
-	}
-	fclose(fp);
-	buf[n] = '\0';
-	*len = (size_t)n;
-	return buf;
 }
 
 static void
@@ -138,7 +116,7 @@ test_hand(void)
 
 	snprintf(path, sizeof(path), "%s/tests/data/fap/hand.fap",
 	    top ? top : ".");
-	if ((buf = slurp(path, &len)) == NULL) {
+	if ((buf = testfile_read(path, &len)) == NULL) {
 		tap_ok(0, "read %s", path);
 		return;
 	}

@@ -33,29 +33,18 @@
 #include "mask_detect.h"
 #include "photo.h"
 #include "tap.h"
+#include "testfile.h"
 
+/* A test photo or mask; empty (and a diagnostic) when it is missing. */
 static char *
 slurp(const char *name, size_t *len)
 {
-	char	 path[1024];
-	FILE	*fp;
-	char	*buf;
-	long	 n;
+	char	*buf = testfile_photo(name, len);
 
-	snprintf(path, sizeof(path), "%s/tests/data/photo/%s",
-	    getenv("top_srcdir") ? getenv("top_srcdir") : ".", name);
-	if ((fp = fopen(path, "rb")) == NULL) {
-		tap_diag("cannot open %s", path);
-		*len = 0;
-		return calloc(1, 1);
+	if (buf == NULL) {
+		tap_diag("cannot read %s", name);
+		buf = calloc(1, 1);
 	}
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	buf = malloc((size_t)n + 1);
-	*len = fread(buf, 1, (size_t)n, fp);
-	buf[*len] = '\0';
-	fclose(fp);
 	return buf;
 }
 

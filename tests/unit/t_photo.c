@@ -34,6 +34,7 @@
 #include "photo.h"
 #include "photo_probe.h"
 #include "tap.h"
+#include "testfile.h"
 
 /* The quadrants of tests/data/photo/make-photos.sh. */
 static const uint8_t quad[4][3] = {
@@ -43,25 +44,11 @@ static const uint8_t quad[4][3] = {
 static uint8_t *
 slurp(const char *name, size_t *len)
 {
-	char	 path[1024];
-	FILE	*fp;
-	uint8_t	*buf;
-	long	 n;
+	char	*buf = testfile_photo(name, len);
 
-	snprintf(path, sizeof(path), "%s/tests/data/photo/%s",
-	    getenv("top_srcdir") ? getenv("top_srcdir") : ".", name);
-	if ((fp = fopen(path, "rb")) == NULL) {
-		tap_diag("cannot open %s", path);
-		*len = 0;
-		return NULL;
-	}
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	buf = malloc((size_t)n + 1);
-	*len = fread(buf, 1, (size_t)n, fp);
-	fclose(fp);
-	return buf;
+	if (buf == NULL)
+		tap_diag("cannot read %s", name);
+	return (uint8_t *)buf;
 }
 
 /* The mean colour of a 5x5 patch centred on (x, y). */
