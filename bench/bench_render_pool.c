@@ -515,7 +515,8 @@ pool_round(int workers, int nmsg, int nlat, int keep, struct pool_round *r)
 		q.nmsg = 1;
 		if (pool_queue(s, character, q.msg, 1, nmsg + i, ndir,
 		    &q.sender) == -1 ||
-		    pool_wait(s, fd, &pid, &q, clock_mono_sec() + POOL_TIMEOUT) == -1)
+		    pool_wait(s, fd, &pid, &q, clock_mono_sec() +
+		    POOL_TIMEOUT) == -1)
 			goto fail;
 	}
 	kill(pid, SIGTERM);

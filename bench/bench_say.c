@@ -190,7 +190,7 @@ bench_sizes(struct bench *b, int runs)
 	struct pipeline_stats	 st;
 	struct speech_result	 sr;
 	char			 text[512], err[256];
-	double			 t0, c0, m, p;
+	double			 t0, c0, m, p, msp, man, mfr, men, other;
 	int			 w, r, interp;
 
 	printf("1. one message on cpu %d, outputs GIF + 3GP 176x144 %d fps, "
@@ -225,21 +225,22 @@ bench_sizes(struct bench *b, int runs)
 			en[r] = st.t_encode;
 		}
 		m = bench_median(e2e, runs);
+		msp = bench_median(sp, runs);
+		man = bench_median(an, runs);
+		mfr = bench_median(fr, runs);
+		men = bench_median(en, runs);
+		other = m - msp - man - mfr - men;
 		p = paper(w, &interp);
 		printf("%5d %5.2f %7.2f %6zu | %5.1f (%5.1f) | %6.1f %5.2f "
 		    "%6.1f %6.1f %5.1f (%2.0f/%3.1f/%2.0f/%2.0f/%2.0f) | "
 		    "%6.2f %4.1f | %10.1f | %s%5.2f %10.5f %8.0f\n", w,
 		    letters(w), st.duration, st.nframes, m * 1e3,
-		    bench_median(cpu, runs) * 1e3, bench_median(sp, runs) * 1e3,
-		    bench_median(an, runs) * 1e3, bench_median(fr, runs) * 1e3,
-		    bench_median(en, runs) * 1e3, (m - bench_median(sp, runs) -
-		    bench_median(an, runs) - bench_median(fr, runs) - bench_median(en, runs)) *
-		    1e3, 100 * bench_median(sp, runs) / m, 100 * bench_median(an, runs) /
-		    m, 100 * bench_median(fr, runs) / m, 100 * bench_median(en, runs) / m,
-		    100 * (m - bench_median(sp, runs) - bench_median(an, runs) -
-		    bench_median(fr, runs) - bench_median(en, runs)) / m,
+		    bench_median(cpu, runs) * 1e3, msp * 1e3, man * 1e3,
+		    mfr * 1e3, men * 1e3, other * 1e3, 100 * msp / m,
+		    100 * man / m, 100 * mfr / m, 100 * men / m, 100 * other / m,
 		    bench_median(es, runs) * 1e3, bench_median(fk, runs) * 1e3,
-		    m / bench_median(es, runs), interp ? "~" : " ", p, m / p, p / m);
+		    m / bench_median(es, runs), interp ? "~" : " ", p, m / p,
+		    p / m);
 	}
 	printf("   sizes of the 25-word message: GIF %ld bytes, 3GP %ld "
 	    "bytes\n", file_size(b->dir, "sizes.gif"),
@@ -302,7 +303,8 @@ bench_kinds(struct bench *b, int runs)
 			en[r] = st.t_encode;
 		}
 		printf("%-12s %8.1f %8.1f %8.1f %8.0f\n", set[k].name,
-		    bench_median(e2e, runs) * 1e3, bench_median(cpu, runs) * 1e3,
+		    bench_median(e2e, runs) * 1e3,
+		    bench_median(cpu, runs) * 1e3,
 		    bench_median(en, runs) * 1e3, bench_median(flt, runs));
 	}
 	printf("\n");

@@ -32,7 +32,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	fuzz_valid = photo_probe(data, size, &info, err, sizeof(err)) ==
 	    PHOTO_OK;
-	if (fuzz_valid && (info.display_w < PHOTO_MIN_DIM || info.display_w > PHOTO_MAX_DIM ||
+	if (fuzz_valid && (info.display_w < PHOTO_MIN_DIM ||
+	    info.display_w > PHOTO_MAX_DIM ||
 	    info.orientation < 1 || info.orientation > 8))
 		__builtin_trap();
 	return 0;

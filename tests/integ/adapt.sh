@@ -45,7 +45,8 @@ golden() {
 	fi
 	set -- "$1" "$2" "$3" $bound
 	awk -v v="$3" -v lo="$4" -v hi="$5" 'BEGIN {
-		exit !(lo != "" && hi != "" && v + 0 >= lo + 0 && v + 0 <= hi + 0) }'
+		exit !(lo != "" && hi != "" && v + 0 >= lo + 0 &&
+		    v + 0 <= hi + 0) }'
 	ok $? "$1: $2 $3 in $4..$5 (golden)"
 }
 golden_all() {

@@ -34,7 +34,7 @@ bench() {
 		grep -Eq -- "$p" "$tmp/$name.out" || miss="$miss '$p'"
 	done <"$tmp/$name.pats"
 	[ $rc -eq 0 ] && [ -z "$miss" ]
-	ok $? "$name exits $rc and prints its figures${miss:+ (none of:$miss)}"
+	ok $? "$name exits $rc and prints its figures${miss:+ (not:$miss)}"
 	if [ $rc -ne 0 ] || [ -n "$miss" ]; then
 		diag "$(tail -5 "$tmp/$name.out")" "$(tail -10 "$tmp/$name.err")"
 	fi

@@ -47,7 +47,8 @@ missing_check() {
 scratch() {
 	tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-$1.XXXXXX") || exit 1
 	pids=""
-	trap 'for p in $pids; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
+	trap 'for p in $pids; do kill -9 "$p" 2>/dev/null; done
+	    rm -rf "$tmp"' EXIT
 }
 
 done_testing() {
