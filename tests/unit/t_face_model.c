@@ -122,19 +122,11 @@ now(void)
 	return ts.tv_sec + ts.tv_nsec / 1e9;
 }
 
-int
-main(void)
+/* The feature points and FAPs of ISO/IEC 14496-2 Annex C. */
+static void
+t_fdp(void)
 {
-	struct face_model	 m, m2;
-	struct mesh		 cur;
-	struct fap_frame	 f;
-	const char		*dir = getenv("LM_DATADIR");
-	char			 path[1024], err[256];
-	uint8_t			*out;
-	size_t			 outlen, i;
-	double			 d[3], d2[3], mns, irisd, t[101];
-	float			 lo, hi;
-	int			 k, ok, n;
+	int			k, ok;
 
 	/* The feature point table of Figure C-1. */
 	tap_ok(fdp_get(0) != NULL && fdp_get(FDP_COUNT - 1) != NULL &&
@@ -167,59 +159,58 @@ main(void)
 	    strcmp(fdp_fap_get(68)->name, "pull_r_ear") == 0 &&
 	    fdp_fap_get(69) == NULL && fdp_fap_get(0) == NULL,
 	    "the FAP table (Table C-1)");
+}
 
-	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
-	head_text = testfile_read(path, &head_len);
-	tap_ok(head_text != NULL, "read %s", path);
-	if (head_text == NULL)
-		return tap_done();
-	ok = face_model_parse(head_text, head_len, &m, err, sizeof(err)) == 0;
-	tap_ok(ok, "generic head parses");
-	if (!ok) {
-		tap_diag("%s", err);
-		return tap_done();
-	}
+/* The generic head: materials, tied points, FAPU, tables. */
+static void
+t_head(struct face_model *m)
+{
+	size_t			i;
+	double			mns, irisd;
+	float			lo, hi;
+	int			k, ok;
+
 	tap_diag("%zu vertices, %zu triangles, %zu materials",
-	    m.mesh.nverts, m.mesh.ntris, m.mesh.nmaterials);
-	tap_ok(m.mesh.ntris >= 200 && m.mesh.ntris <= 650,
-	    "200 to 650 triangles (%zu)", m.mesh.ntris);
-	tap_ok(m.mesh.nmaterials == 5 &&
-	    strcmp(m.mesh.materials[0].name, "skin") == 0 &&
-	    m.mesh.materials[0].textured &&
-	    strcmp(m.mesh.materials[1].name, "eye") == 0 &&
-	    m.mesh.materials[1].textured &&
-	    strcmp(m.mesh.materials[2].name, "mouth") == 0 &&
-	    !m.mesh.materials[2].textured &&
-	    strcmp(m.mesh.materials[3].name, "teeth") == 0 &&
-	    strcmp(m.mesh.materials[4].name, "tongue") == 0,
+	    m->mesh.nverts, m->mesh.ntris, m->mesh.nmaterials);
+	tap_ok(m->mesh.ntris >= 200 && m->mesh.ntris <= 650,
+	    "200 to 650 triangles (%zu)", m->mesh.ntris);
+	tap_ok(m->mesh.nmaterials == 5 &&
+	    strcmp(m->mesh.materials[0].name, "skin") == 0 &&
+	    m->mesh.materials[0].textured &&
+	    strcmp(m->mesh.materials[1].name, "eye") == 0 &&
+	    m->mesh.materials[1].textured &&
+	    strcmp(m->mesh.materials[2].name, "mouth") == 0 &&
+	    !m->mesh.materials[2].textured &&
+	    strcmp(m->mesh.materials[3].name, "teeth") == 0 &&
+	    strcmp(m->mesh.materials[4].name, "tongue") == 0,
 	    "materials skin eye (textured), mouth teeth tongue");
 	for (i = 0, ok = 1; i < FDP_COUNT; i++) {
 		const struct fdp_point	*fp = fdp_get((int)i);
 
-		if (fp->required && m.fdp[i] < 0) {
+		if (fp->required && m->fdp[i] < 0) {
 			tap_diag("%d.%d not tied", fp->group, fp->index);
 			ok = 0;
 		}
 	}
 	tap_ok(ok, "every FDP of groups 2-5 and 8-11 is tied to a vertex");
-	mns = m.fapu[FDP_UNIT_MNS] * 1024;
-	irisd = m.fapu[FDP_UNIT_IRISD] * 1024;
+	mns = m->fapu[FDP_UNIT_MNS] * 1024;
+	irisd = m->fapu[FDP_UNIT_IRISD] * 1024;
 	tap_diag("FAPU0: IRISD %g ES %g ENS %g MNS %g MW %g (mm)", irisd,
-	    m.fapu[FDP_UNIT_ES] * 1024, m.fapu[FDP_UNIT_ENS] * 1024, mns,
-	    m.fapu[FDP_UNIT_MW] * 1024);
+	    m->fapu[FDP_UNIT_ES] * 1024, m->fapu[FDP_UNIT_ENS] * 1024, mns,
+	    m->fapu[FDP_UNIT_MW] * 1024);
 	tap_ok(irisd > 5 && irisd < 20, "IRISD0 like an iris");
-	tap_ok(m.fapu[FDP_UNIT_ES] * 1024 > 50 &&
-	    m.fapu[FDP_UNIT_ES] * 1024 < 80, "ES0 like eyes");
-	tap_ok(m.fapu[FDP_UNIT_ENS] * 1024 > 30 &&
-	    m.fapu[FDP_UNIT_ENS] * 1024 < 70, "ENS0 like a nose");
+	tap_ok(m->fapu[FDP_UNIT_ES] * 1024 > 50 &&
+	    m->fapu[FDP_UNIT_ES] * 1024 < 80, "ES0 like eyes");
+	tap_ok(m->fapu[FDP_UNIT_ENS] * 1024 > 30 &&
+	    m->fapu[FDP_UNIT_ENS] * 1024 < 70, "ENS0 like a nose");
 	tap_ok(mns > 10 && mns < 30, "MNS0 like a philtrum");
-	tap_ok(m.fapu[FDP_UNIT_MW] * 1024 > 35 &&
-	    m.fapu[FDP_UNIT_MW] * 1024 < 70, "MW0 like a mouth");
-	tap_ok(m.fapu[FDP_UNIT_AU] == 1e-5, "AU is 1e-5 rad");
+	tap_ok(m->fapu[FDP_UNIT_MW] * 1024 > 35 &&
+	    m->fapu[FDP_UNIT_MW] * 1024 < 70, "MW0 like a mouth");
+	tap_ok(m->fapu[FDP_UNIT_AU] == 1e-5, "AU is 1e-5 rad");
 	for (k = 3, ok = 1; k <= 64; k++) {
 		if (k >= 43 && k <= 47)
 			continue;
-		if (!face_model_range(&m, k, &lo, &hi) || !(lo < hi)) {
+		if (!face_model_range(m, k, &lo, &hi) || !(lo < hi)) {
 			tap_diag("FAP %d not shown", k);
 			ok = 0;
 		}
@@ -229,7 +220,7 @@ main(void)
 		int	j, any = 0;
 
 		for (j = 3; j <= FDP_FAP_COUNT; j++)
-			any |= m.viseme[k][j] != 0;
+			any |= m->viseme[k][j] != 0;
 		ok &= any || k == 1;
 	}
 	tap_ok(ok, "the visemes are defined");
@@ -237,168 +228,200 @@ main(void)
 		int	j, any = 0;
 
 		for (j = 3; j <= FDP_FAP_COUNT; j++)
-			any |= m.expression[k][j] != 0;
+			any |= m->expression[k][j] != 0;
 		ok &= any;
 	}
 	tap_ok(ok, "the 6 expressions are defined");
+}
 
-	/* The writer's text reads back as the same model. */
-	tap_ok(face_model_write(&m, &out, &outlen, err, sizeof(err)) == 0,
+/* The writer's text reads back as the same model. */
+static void
+t_round_trip(struct face_model *m)
+{
+	struct face_model	 m2;
+	char			 err[256];
+	uint8_t			*out;
+	size_t			 outlen, i;
+	int			 k, ok;
+
+	tap_ok(face_model_write(m, &out, &outlen, err, sizeof(err)) == 0,
 	    "model writes");
 	tap_ok(face_model_parse(out, outlen, &m2, err, sizeof(err)) == 0,
 	    "written model parses");
-	ok = m2.mesh.nverts == m.mesh.nverts && m2.mesh.ntris == m.mesh.ntris;
-	for (i = 0; ok && i < 3 * m.mesh.nverts; i++)
-		ok = fabsf(m2.mesh.pos[i] - m.mesh.pos[i]) < 1e-3f;
+	ok = m2.mesh.nverts == m->mesh.nverts && m2.mesh.ntris == m->mesh.ntris;
+	for (i = 0; ok && i < 3 * m->mesh.nverts; i++)
+		ok = fabsf(m2.mesh.pos[i] - m->mesh.pos[i]) < 1e-3f;
 	for (k = 3; ok && k <= FDP_FAP_COUNT; k++)
-		ok = m2.target[k].kind == m.target[k].kind &&
-		    m2.target[k].n == m.target[k].n;
+		ok = m2.target[k].kind == m->target[k].kind &&
+		    m2.target[k].n == m->target[k].n;
 	tap_ok(ok, "round trip keeps vertices and tables");
 	tap_ok(outlen == head_len && memcmp(out, head_text, outlen) == 0,
 	    "round trip gives the same bytes");
 	free(out);
 	face_model_free(&m2);
+}
 
-	tap_ok(face_model_mesh_init(&m, &cur) == 0, "mesh init");
-	tap_ok(face_model_deform(&m, NULL, &cur) == 0 &&
-	    memcmp(cur.pos, m.mesh.pos, m.mesh.nverts * 12) == 0,
-	    "no FAPs: the neutral face");
+/* Jaw and lips (Table C-1). */
+static void
+t_mouth(struct face_model *m, struct mesh *cur)
+{
+	double			d[3], d2[3];
+	float			lo, hi;
 
 	/* Jaw, Table C-1: open_jaw is MNS, positive down. */
-	move1(&m, &cur, 3, 512, "2.1", d);
-	tap_ok(fabs(d[1] + 512 * m.fapu[FDP_UNIT_MNS]) < 0.05,
+	move1(m, cur, 3, 512, "2.1", d);
+	tap_ok(fabs(d[1] + 512 * m->fapu[FDP_UNIT_MNS]) < 0.05,
 	    "FAP 3 = 512 drops the chin 512 MNS (%.2f mm)", d[1]);
-	move1(&m, &cur, 3, 512, "2.3", d);
-	move1(&m, &cur, 3, 512, "2.2", d2);
+	move1(m, cur, 3, 512, "2.3", d);
+	move1(m, cur, 3, 512, "2.2", d2);
 	tap_ok(d[1] < -5 && fabs(d2[1]) < 1e-4, "FAP 3 opens the mouth: "
 	    "lower lip down, upper lip still");
-	move1(&m, &cur, 3, 100000, "2.1", d);
-	face_model_range(&m, 3, &lo, &hi);
-	move1(&m, &cur, 3, (int)hi, "2.1", d2);
+	move1(m, cur, 3, 100000, "2.1", d);
+	face_model_range(m, 3, &lo, &hi);
+	move1(m, cur, 3, (int)hi, "2.1", d2);
 	tap_ok(d[1] == d2[1] && hi > 1024, "FAP 3 clamps at %g", hi);
-	move1(&m, &cur, 3, -500, "2.1", d);
+	move1(m, cur, 3, -500, "2.1", d);
 	tap_ok(d[1] == 0, "FAP 3 is unidirectional");
-	move1(&m, &cur, 14, 200, "2.1", d);
+	move1(m, cur, 14, 200, "2.1", d);
 	tap_ok(d[2] > 0, "FAP 14 thrusts the jaw forward");
-	move1(&m, &cur, 15, 200, "2.1", d);
+	move1(m, cur, 15, 200, "2.1", d);
 	tap_ok(d[0] < 0, "FAP 15 shifts the jaw to the right (-x)");
-	move1(&m, &cur, 18, 200, "2.10", d);
+	move1(m, cur, 18, 200, "2.10", d);
 	tap_ok(d[1] > 0, "FAP 18 pushes the chin boss up");
 
 	/* Lips. */
-	move1(&m, &cur, 4, 100, "2.2", d);
-	tap_ok(fabs(d[1] + 100 * m.fapu[FDP_UNIT_MNS]) < 0.01,
+	move1(m, cur, 4, 100, "2.2", d);
+	tap_ok(fabs(d[1] + 100 * m->fapu[FDP_UNIT_MNS]) < 0.01,
 	    "FAP 4 lowers 2.2 by 100 MNS");
-	move1(&m, &cur, 5, 100, "2.3", d);
-	tap_ok(fabs(d[1] - 100 * m.fapu[FDP_UNIT_MNS]) < 0.01,
+	move1(m, cur, 5, 100, "2.3", d);
+	tap_ok(fabs(d[1] - 100 * m->fapu[FDP_UNIT_MNS]) < 0.01,
 	    "FAP 5 raises 2.3 by 100 MNS");
-	move1(&m, &cur, 6, 100, "2.4", d);
-	move1(&m, &cur, 7, 100, "2.5", d2);
-	tap_ok(fabs(d[0] - 100 * m.fapu[FDP_UNIT_MW]) < 0.01 &&
-	    fabs(d2[0] + 100 * m.fapu[FDP_UNIT_MW]) < 0.01,
+	move1(m, cur, 6, 100, "2.4", d);
+	move1(m, cur, 7, 100, "2.5", d2);
+	tap_ok(fabs(d[0] - 100 * m->fapu[FDP_UNIT_MW]) < 0.01 &&
+	    fabs(d2[0] + 100 * m->fapu[FDP_UNIT_MW]) < 0.01,
 	    "FAPs 6 and 7 stretch the corners outward (MW)");
-	move1(&m, &cur, 8, 100, "2.6", d);
-	move1(&m, &cur, 10, 100, "2.8", d2);
+	move1(m, cur, 8, 100, "2.6", d);
+	move1(m, cur, 10, 100, "2.8", d2);
 	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 8 and 10: top lip down, bottom up");
-	move1(&m, &cur, 12, 100, "2.4", d);
+	move1(m, cur, 12, 100, "2.4", d);
 	tap_ok(d[1] > 0, "FAP 12 raises the left inner corner");
-	move1(&m, &cur, 16, 100, "2.3", d);
-	move1(&m, &cur, 17, 100, "2.2", d2);
+	move1(m, cur, 16, 100, "2.3", d);
+	move1(m, cur, 17, 100, "2.2", d2);
 	tap_ok(d[2] > 0 && d2[2] > 0, "FAPs 16 and 17 push the lips forward");
-	move1(&m, &cur, 51, 100, "8.1", d);
-	move1(&m, &cur, 52, 100, "8.2", d2);
+	move1(m, cur, 51, 100, "8.1", d);
+	move1(m, cur, 52, 100, "8.2", d2);
 	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 51 and 52: outer lips");
-	move1(&m, &cur, 53, 100, "8.3", d);
-	move1(&m, &cur, 54, 100, "8.4", d2);
+	move1(m, cur, 53, 100, "8.3", d);
+	move1(m, cur, 54, 100, "8.4", d2);
 	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 53 and 54 stretch outer corners");
-	move1(&m, &cur, 55, 100, "8.5", d);
-	move1(&m, &cur, 57, 100, "8.7", d2);
+	move1(m, cur, 55, 100, "8.5", d);
+	move1(m, cur, 57, 100, "8.7", d2);
 	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 55 and 57");
-	move1(&m, &cur, 59, 100, "8.3", d);
-	move1(&m, &cur, 60, 100, "8.4", d2);
+	move1(m, cur, 59, 100, "8.3", d);
+	move1(m, cur, 60, 100, "8.4", d2);
 	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 59 and 60 raise the outer corners");
+}
+
+/* Eyes. */
+static void
+t_eyes(struct face_model *m, struct mesh *cur)
+{
+	struct fap_frame	f;
+	size_t			i;
+	double			d[3], d2[3];
 
 	/* Eyes. */
-	move1(&m, &cur, 19, 1024, "3.1", d);
-	tap_ok(fabs(pos(&cur, &m, "3.1")[1] - pos(&m.mesh, &m, "3.3")[1]) <
+	move1(m, cur, 19, 1024, "3.1", d);
+	tap_ok(fabs(pos(cur, m, "3.1")[1] - pos(&m->mesh, m, "3.3")[1]) <
 	    0.05, "FAP 19 = 1024 closes the left upper lid onto the lower");
-	move1(&m, &cur, 19, 1024, "3.2", d2);
+	move1(m, cur, 19, 1024, "3.2", d2);
 	tap_ok(d2[1] == 0, "FAP 19 leaves the right eye open");
-	move1(&m, &cur, 19, 512, "3.1", d);
-	tap_ok(fabs(d[1] + 512 * m.fapu[FDP_UNIT_IRISD]) < 0.05 && d[2] > 0,
+	move1(m, cur, 19, 512, "3.1", d);
+	tap_ok(fabs(d[1] + 512 * m->fapu[FDP_UNIT_IRISD]) < 0.05 && d[2] > 0,
 	    "half closed lid halfway down and over the cornea");
-	move1(&m, &cur, 20, 1024, "3.2", d);
-	tap_ok(fabs(pos(&cur, &m, "3.2")[1] - pos(&m.mesh, &m, "3.4")[1]) <
+	move1(m, cur, 20, 1024, "3.2", d);
+	tap_ok(fabs(pos(cur, m, "3.2")[1] - pos(&m->mesh, m, "3.4")[1]) <
 	    0.05, "FAP 20 closes the right upper lid");
-	move1(&m, &cur, 21, 300, "3.3", d);
-	move1(&m, &cur, 22, 300, "3.4", d2);
+	move1(m, cur, 21, 300, "3.3", d);
+	move1(m, cur, 22, 300, "3.4", d2);
 	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 21 and 22 raise the lower lids");
-	move1(&m, &cur, 23, 20000, "3.5", d);
+	move1(m, cur, 23, 20000, "3.5", d);
 	tap_ok(d[0] > 0, "FAP 23 turns the left eye to the left (+x)");
-	move1(&m, &cur, 24, 20000, "3.6", d);
+	move1(m, cur, 24, 20000, "3.6", d);
 	tap_ok(d[0] > 0, "FAP 24 turns the right eye to the left too");
-	move1(&m, &cur, 25, 20000, "3.5", d);
+	move1(m, cur, 25, 20000, "3.5", d);
 	tap_ok(d[1] < 0, "FAP 25 turns the left eye down");
-	move1(&m, &cur, 27, 30, "3.5", d);
+	move1(m, cur, 27, 30, "3.5", d);
 	tap_ok(d[2] > 0, "FAP 27 thrusts the left eyeball");
 	{
 		/* The pupil ring: a vertex of the eye near 3.5. */
-		const float	*c = pos(&m.mesh, &m, "3.5");
+		const float	*c = pos(&m->mesh, m, "3.5");
 		double		 r0 = 0, r1 = 0;
 
 		memset(&f, 0, sizeof(f));
 		f.set[29] = 1;
 		f.value[29] = 200;
-		face_model_deform(&m, &f, &cur);
-		for (i = 0; i < m.mesh.nverts; i++) {
-			const float	*p = &m.mesh.pos[3 * i];
+		face_model_deform(m, &f, cur);
+		for (i = 0; i < m->mesh.nverts; i++) {
+			const float	*p = &m->mesh.pos[3 * i];
 			double		 r = hypot(p[0] - c[0], p[1] - c[1]);
 
 			if (r > 0.5 && r < 4 && fabsf(p[2] - c[2]) < 1) {
 				r0 = r;
-				r1 = hypot(cur.pos[3 * i] - c[0],
-				    cur.pos[3 * i + 1] - c[1]);
+				r1 = hypot(cur->pos[3 * i] - c[0],
+				    cur->pos[3 * i + 1] - c[1]);
 				break;
 			}
 		}
 		tap_ok(r0 > 0 && r1 > r0, "FAP 29 dilates the left pupil "
 		    "(%.2f -> %.2f mm)", r0, r1);
 	}
+}
+
+/* Brows, cheeks, nose, head; tongue and ears ignored. */
+static void
+t_brows_head(struct face_model *m, struct mesh *cur)
+{
+	struct fap_frame	f;
+	size_t			i;
+	double			d[3], d2[3];
+	int			k;
 
 	/* Brows, cheeks, nose. */
-	move1(&m, &cur, 31, 100, "4.1", d);
-	move1(&m, &cur, 36, 100, "4.6", d2);
-	tap_ok(fabs(d[1] - 100 * m.fapu[FDP_UNIT_ENS]) < 0.01 && d2[1] > 0,
+	move1(m, cur, 31, 100, "4.1", d);
+	move1(m, cur, 36, 100, "4.6", d2);
+	tap_ok(fabs(d[1] - 100 * m->fapu[FDP_UNIT_ENS]) < 0.01 && d2[1] > 0,
 	    "FAPs 31 and 36 raise the brows (ENS)");
-	move1(&m, &cur, 37, 100, "4.1", d);
-	move1(&m, &cur, 38, 100, "4.2", d2);
+	move1(m, cur, 37, 100, "4.1", d);
+	move1(m, cur, 38, 100, "4.2", d2);
 	tap_ok(d[0] < 0 && d2[0] > 0, "FAPs 37 and 38 squeeze to the middle");
-	move1(&m, &cur, 39, 100, "5.1", d);
-	move1(&m, &cur, 40, 100, "5.2", d2);
+	move1(m, cur, 39, 100, "5.1", d);
+	move1(m, cur, 40, 100, "5.2", d2);
 	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 39 and 40 puff the cheeks out");
-	move1(&m, &cur, 41, 100, "5.3", d);
+	move1(m, cur, 41, 100, "5.3", d);
 	tap_ok(d[1] > 0, "FAP 41 lifts the left cheek");
-	move1(&m, &cur, 61, 100, "9.1", d);
-	move1(&m, &cur, 62, 100, "9.2", d2);
+	move1(m, cur, 61, 100, "9.1", d);
+	move1(m, cur, 62, 100, "9.2", d2);
 	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 61 and 62 widen the nostrils");
-	move1(&m, &cur, 63, 100, "9.3", d);
-	move1(&m, &cur, 64, 100, "9.3", d2);
+	move1(m, cur, 63, 100, "9.3", d);
+	move1(m, cur, 64, 100, "9.3", d2);
 	tap_ok(d[1] > 0 && d2[0] < 0, "FAP 63 raises, FAP 64 bends right");
 
 	/* Head: AU, pitch down, yaw left, roll right. */
-	move1(&m, &cur, 48, 20000, "9.3", d);
+	move1(m, cur, 48, 20000, "9.3", d);
 	tap_ok(d[1] < 0, "FAP 48 pitches the head down");
-	move1(&m, &cur, 49, 20000, "9.3", d);
+	move1(m, cur, 49, 20000, "9.3", d);
 	tap_ok(d[0] > 0, "FAP 49 yaws the head to its left (+x)");
-	move1(&m, &cur, 49, 20000, "11.4", d2);
+	move1(m, cur, 49, 20000, "11.4", d2);
 	{
-		const float	*a = pos(&m.mesh, &m, "9.3");
-		double		 ang = atan2(d[0], a[2] - m.pivot[0].p[2]);
+		const float	*a = pos(&m->mesh, m, "9.3");
+		double		 ang = atan2(d[0], a[2] - m->pivot[0].p[2]);
 
 		tap_ok(fabs(ang - 0.2) < 0.05, "yaw of 20000 AU is 0.2 rad "
 		    "(%.3f)", ang);
 	}
-	move1(&m, &cur, 50, 20000, "11.4", d);
+	move1(m, cur, 50, 20000, "11.4", d);
 	tap_ok(d[0] < 0, "FAP 50 rolls the head to its right (-x)");
 	{
 		int	nb = 0;
@@ -406,10 +429,10 @@ main(void)
 		memset(&f, 0, sizeof(f));
 		f.set[49] = 1;
 		f.value[49] = 30000;
-		face_model_deform(&m, &f, &cur);
-		for (i = 0; i < m.mesh.nverts; i++)
-			if (m.mesh.pos[3 * i + 1] < -210 &&
-			    fabsf(cur.pos[3 * i] - m.mesh.pos[3 * i]) > 0.5f)
+		face_model_deform(m, &f, cur);
+		for (i = 0; i < m->mesh.nverts; i++)
+			if (m->mesh.pos[3 * i + 1] < -210 &&
+			    fabsf(cur->pos[3 * i] - m->mesh.pos[3 * i]) > 0.5f)
 				nb++;
 		tap_ok(nb == 0, "the neck's base stays while the head turns");
 	}
@@ -424,46 +447,61 @@ main(void)
 		f.set[k] = 1;
 		f.value[k] = 500;
 	}
-	tap_ok(face_model_deform(&m, &f, &cur) == 0 &&
-	    memcmp(cur.pos, m.mesh.pos, m.mesh.nverts * 12) == 0,
+	tap_ok(face_model_deform(m, &f, cur) == 0 &&
+	    memcmp(cur->pos, m->mesh.pos, m->mesh.nverts * 12) == 0,
 	    "tongue and ear FAPs are ignored");
+}
 
-	/* High level: visemes blend, expressions by intensity. */
+/* High level: visemes blend, expressions by intensity. */
+static void
+t_high_level(struct face_model *m, struct mesh *cur)
+{
+	struct fap_frame	f;
+	double			d[3], d2[3];
+
 	memset(&f, 0, sizeof(f));
 	f.set[1] = 1;
 	f.viseme.select1 = 10;
 	f.viseme.blend = 63;
-	face_model_deform(&m, &f, &cur);
-	d[1] = pos(&cur, &m, "2.1")[1] - pos(&m.mesh, &m, "2.1")[1];
+	face_model_deform(m, &f, cur);
+	d[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
 	f.viseme.select2 = 10;
 	f.viseme.select1 = 1;
 	f.viseme.blend = 0;
-	face_model_deform(&m, &f, &cur);
-	d2[1] = pos(&cur, &m, "2.1")[1] - pos(&m.mesh, &m, "2.1")[1];
+	face_model_deform(m, &f, cur);
+	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
 	tap_ok(d[1] < -10 && d[1] == d2[1], "viseme 10 (A:) opens the jaw, "
 	    "by select1 or select2");
 	f.viseme.blend = 32;
-	face_model_deform(&m, &f, &cur);
-	d2[1] = pos(&cur, &m, "2.1")[1] - pos(&m.mesh, &m, "2.1")[1];
+	face_model_deform(m, &f, cur);
+	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
 	tap_ok(d2[1] < 0 && d2[1] > d[1], "blend between visemes 1 and 10");
 	memset(&f, 0, sizeof(f));
 	f.set[2] = 1;
 	f.expression.select1 = 1;
 	f.expression.intensity1 = 63;
-	face_model_deform(&m, &f, &cur);
-	d[1] = pos(&cur, &m, "8.3")[1] - pos(&m.mesh, &m, "8.3")[1];
+	face_model_deform(m, &f, cur);
+	d[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
 	f.expression.intensity1 = 20;
-	face_model_deform(&m, &f, &cur);
-	d2[1] = pos(&cur, &m, "8.3")[1] - pos(&m.mesh, &m, "8.3")[1];
+	face_model_deform(m, &f, cur);
+	d2[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
 	tap_ok(d[1] > 0 && d2[1] > 0 && d2[1] < d[1],
 	    "joy raises the lip corners, less at lower intensity");
 	f.expression.select1 = 6;
 	f.expression.intensity1 = 63;
-	face_model_deform(&m, &f, &cur);
-	d[1] = pos(&cur, &m, "4.3")[1] - pos(&m.mesh, &m, "4.3")[1];
+	face_model_deform(m, &f, cur);
+	d[1] = pos(cur, m, "4.3")[1] - pos(&m->mesh, m, "4.3")[1];
 	tap_ok(d[1] > 0, "surprise raises the brows");
+}
 
-	/* The player runs per frame: well under a millisecond. */
+/* The player runs per frame: well under a millisecond. */
+static void
+t_player(struct face_model *m, struct mesh *cur)
+{
+	struct fap_frame	f;
+	double			t[101];
+	int			k, n;
+
 	memset(&f, 0, sizeof(f));
 	for (k = 3; k <= 64; k++) {
 		f.set[k] = 1;
@@ -479,7 +517,7 @@ main(void)
 		double	t0 = now();
 
 		for (k = 0; k < 10; k++)
-			face_model_deform(&m, &f, &cur);
+			face_model_deform(m, &f, cur);
 		t[n] = (now() - t0) / 10;
 	}
 	qsort(t, 101, sizeof(t[0]), cmpd);
@@ -489,13 +527,16 @@ main(void)
 		struct mesh	small;
 
 		mesh_alloc(&small, 3, 1);
-		tap_ok(face_model_deform(&m, &f, &small) == -1,
+		tap_ok(face_model_deform(m, &f, &small) == -1,
 		    "deform refuses a mesh of another model");
 		mesh_free(&small);
 	}
-	mesh_free(&cur);
+}
 
-	/* Errors. */
+/* Errors: what the parser refuses, line by line. */
+static void
+t_errors(void)
+{
 	bad("", "empty model", "empty input");
 	bad("# nothing\n\n", "empty model", "only comments");
 	bad("lmm 2\n", "version 2 not supported", "other version");
@@ -563,6 +604,15 @@ main(void)
 	    "not FAP=VALUE", "bad expression entry");
 	bad("lmm 1\nvertices 3\ntriangles 1\n", "0 of 3 vertices",
 	    "vertices missing at the end");
+}
+
+/* Errors: long lines, NUL, the head broken; CRLF and loading. */
+static void
+t_errors_head(const char *path)
+{
+	struct face_model	m2;
+	char			err[256];
+
 	{
 		char	big[FACE_MODEL_MAX_LINE + 40];
 
@@ -620,6 +670,48 @@ main(void)
 	tap_ok(face_model_load(path, &m2, err, sizeof(err)) == 0,
 	    "face_model_load reads the head");
 	face_model_free(&m2);
+}
+
+int
+main(void)
+{
+	struct face_model	 m;
+	struct mesh		 cur;
+	const char		*dir = getenv("LM_DATADIR");
+	char			 path[1024], err[256];
+	int			 ok;
+
+	t_fdp();
+	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
+	head_text = testfile_read(path, &head_len);
+	tap_ok(head_text != NULL, "read %s", path);
+	if (head_text == NULL)
+		return tap_done();
+	ok = face_model_parse(head_text, head_len, &m, err, sizeof(err)) == 0;
+	tap_ok(ok, "generic head parses");
+	if (!ok) {
+		tap_diag("%s", err);
+		return tap_done();
+	}
+	t_head(&m);
+
+	/* The writer's text reads back as the same model. */
+	t_round_trip(&m);
+
+	tap_ok(face_model_mesh_init(&m, &cur) == 0, "mesh init");
+	tap_ok(face_model_deform(&m, NULL, &cur) == 0 &&
+	    memcmp(cur.pos, m.mesh.pos, m.mesh.nverts * 12) == 0,
+	    "no FAPs: the neutral face");
+
+	t_mouth(&m, &cur);
+	t_eyes(&m, &cur);
+	t_brows_head(&m, &cur);
+	t_high_level(&m, &cur);
+	t_player(&m, &cur);
+	mesh_free(&cur);
+
+	t_errors();
+	t_errors_head(path);
 	face_model_free(&m);
 	free(head_text);
 	return tap_done();
