@@ -158,28 +158,15 @@ rotate(struct mask *mk, double cx, double cy, double ang)
 	}
 }
 
-int
-main(void)
+/* The net over the generic face tiles the border's rectangle. */
+static void
+t_net(void)
 {
 	const struct face_adapt_tri	*net;
-	struct face_model		 a;
-	struct mask			 mk, mj;
-	struct fap_frame		 f;
-	struct mesh			 cur;
-	const char			*dir = getenv("LM_DATADIR");
-	char				 path[1024], err[256], name[64];
 	double				 pt[FACE_ADAPT_NPOINTS][2], sum = 0;
-	double				 t[201], x, y, d;
+	double				 d;
 	size_t				 nt, i;
-	unsigned			 seed = 7;
-	int				 k, ok, v, n;
-
-	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
-	if (face_model_load(path, &generic, err, sizeof(err)) == -1) {
-		tap_ok(0, "load %s", path);
-		tap_diag("%s", err);
-		return tap_done();
-	}
+	int				 k, ok, v;
 
 	/* The net over the generic face tiles the border's rectangle. */
 	net = face_adapt_net(&nt);
@@ -251,6 +238,17 @@ main(void)
 			}
 		tap_ok(open == 0, "inner edges are shared (%d open)", open);
 	}
+}
+
+/* Synthetic masks, a hand-placed one, rolled, wide and long faces. */
+static void
+t_masks(void)
+{
+	struct mask			mk, mj;
+	char				err[256], name[64];
+	double				d;
+	unsigned			seed = 7;
+	int				k, n;
 
 	/* Synthetic masks. */
 	mask_default(512, 512, &mk);
@@ -309,6 +307,19 @@ main(void)
 	for (k = 0; k < MASK_NPOINTS; k++)
 		mk.y[k] = 300 + (mk.y[k] - 300) * 1.25;
 	check(&mk, 600, 600, "a long face");
+}
+
+/* The morph tables follow the adapted FAP units. */
+static void
+t_morph(void)
+{
+	struct face_model		a;
+	struct mask			mk;
+	struct fap_frame		f;
+	struct mesh			cur;
+	char				err[256];
+	double				x, y, d;
+	int				k, v;
 
 	/* The morph tables follow the adapted FAP units. */
 	mask_default(512, 512, &mk);
@@ -336,6 +347,16 @@ main(void)
 	y = a.mesh.pos[3 * face_model_fdp_vertex(&a, 9, 3) + 2];
 	tap_ok(y > x, "the nose tip is nearer the camera than the pupil");
 	face_model_free(&a);
+}
+
+/* Folded masks are refused with the points named. */
+static void
+t_folded(void)
+{
+	struct face_model		a;
+	struct mask			mk;
+	char				err[256];
+	double				x;
 
 	/* Folded masks are refused with the points named. */
 	mask_default(512, 512, &mk);
@@ -363,6 +384,17 @@ main(void)
 	tap_ok(face_adapt(&generic, &mk, 512, 512, &a, err, sizeof(err)) ==
 	    FACE_ADAPT_ERR_MASK && strstr(err, "8.1") != NULL,
 	    "a NaN point refused");
+}
+
+/* Adaptation alone, median of many runs: far under 5 ms. */
+static void
+t_timing(void)
+{
+	struct face_model		a;
+	struct mask			mk;
+	char				err[256];
+	double				t[201];
+	int				n;
 
 	/* Adaptation alone, median of many runs: far under 5 ms. */
 	mask_default(512, 512, &mk);
@@ -377,6 +409,26 @@ main(void)
 	tap_diag("adaptation: median %.3f ms, %.0f times the paper's 7.16 s",
 	    t[100] * 1e3, 7.16 / t[100]);
 	tap_ok(t[100] < 5e-3, "adaptation under 5 ms");
+}
+
+int
+main(void)
+{
+	const char			*dir = getenv("LM_DATADIR");
+	char				 path[1024], err[256];
+
+	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
+	if (face_model_load(path, &generic, err, sizeof(err)) == -1) {
+		tap_ok(0, "load %s", path);
+		tap_diag("%s", err);
+		return tap_done();
+	}
+
+	t_net();
+	t_masks();
+	t_morph();
+	t_folded();
+	t_timing();
 	face_model_free(&generic);
 	return tap_done();
 }
