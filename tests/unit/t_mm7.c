@@ -299,15 +299,119 @@ req_free(struct req *r)
 
 #define SR	"/env:Envelope/env:Body/mm7:SubmitReq/mm7:"
 
+/* The schema's xs:sequence: SubmitReq's elements in order. */
+static void
+t_envelope_order(struct req *r)
+{
+	char			 buf[512];
+	const char		*v;
+	xmlNode			*n;
+	struct wbuf		 order;
+
+	wbuf_init(&order);
+	v = xp(r->x, "/env:Envelope/env:Body/mm7:SubmitReq", buf, sizeof(buf));
+	if (v != NULL) {
+		xmlXPathObjectPtr o = xmlXPathEvalExpression((const xmlChar *)
+		    "/env:Envelope/env:Body/mm7:SubmitReq/*", r->x);
+
+		for (int i = 0; o && o->nodesetval &&
+		    i < o->nodesetval->nodeNr; i++) {
+			n = o->nodesetval->nodeTab[i];
+			wbuf_printf(&order, "%s%s", i ? " " : "", n->name);
+		}
+		xmlXPathFreeObject(o);
+	}
+	wbuf_addc(&order, 0);
+	TAP_STREQ((const char *)order.data, "MM7Version SenderIdentification "
+	    "Recipients ServiceCode DeliveryReport Subject Content",
+	    "SubmitReq's elements in the schema's order");
+	wbuf_free(&order);
+}
+
+/* The content part: multipart/related with the SMIL, GIF and text. */
+static void
+t_envelope_parts(struct req *r)
+{
+	char	buf[512];
+
+	TAP_STREQ(header(&r->top[1], "Content-ID", buf, sizeof(buf)),
+	    "<mm7-content>", "the second part has the Content-ID of href");
+	header(&r->top[1], "Content-Type", buf, sizeof(buf));
+	tap_ok(strncmp(buf, "multipart/related; ", 19) == 0 &&
+	    strstr(buf, "type=\"application/smil\"") &&
+	    strstr(buf, "start=\"<smil>\""), "it is multipart/related, type "
+	    "application/smil, start <smil>");
+	tap_ok(r->nin == 3, "with the three parts (%d)", r->nin);
+	if (r->nin == 3) {
+		uint8_t	dec[256];
+		size_t	n64;
+
+		TAP_STREQ(header(&r->in[0], "Content-ID", buf, sizeof(buf)),
+		    "<smil>", "inner part 1: the SMIL");
+		tap_ok(r->in[0].bodylen == smil.len && memcmp(r->in[0].body,
+		    smil.data, smil.len) == 0 && strcmp(header(&r->in[0],
+		    "Content-Transfer-Encoding", buf, sizeof(buf)), "7bit") ==
+		    0, "the SMIL as it is, 7bit");
+		TAP_STREQ(header(&r->in[1], "Content-Type", buf, sizeof(buf)),
+		    "image/gif", "inner part 2: image/gif");
+		TAP_STREQ(header(&r->in[1], "Content-Transfer-Encoding", buf,
+		    sizeof(buf)), "base64", "in base64");
+		n64 = unbase64(&r->in[1], dec, sizeof(dec));
+		tap_ok(n64 == sizeof(gif) && memcmp(dec, gif, n64) == 0,
+		    "the GIF decodes to the same octets");
+		TAP_STREQ(header(&r->in[1], "Content-Location", buf,
+		    sizeof(buf)), "face.gif", "with its Content-Location");
+		TAP_STREQ(header(&r->in[2], "Content-Type", buf, sizeof(buf)),
+		    "text/plain; charset=\"utf-8\"", "inner part 3: text/plain "
+		    "UTF-8");
+		tap_ok(r->in[2].bodylen == strlen(text) && memcmp(r->in[2].body,
+		    text, strlen(text)) == 0 && strcmp(header(&r->in[2],
+		    "Content-Transfer-Encoding", buf, sizeof(buf)), "8bit") ==
+		    0, "the text as it is, 8bit");
+	}
+}
+
+/* Every SMIL src is a Content-Location of a part. */
+static void
+t_envelope_smil(struct req *r)
+{
+	char	buf[512];
+
+	{
+		xmlDocPtr		sd = xmlReadMemory((const char *)
+		    smil.data, (int)smil.len, NULL, NULL, XML_PARSE_NONET);
+		xmlXPathContextPtr	sx = xmlXPathNewContext(sd);
+		xmlXPathObjectPtr	o = xmlXPathEvalExpression(
+		    (const xmlChar *)"//@src", sx);
+		int			good = o && o->nodesetval &&
+		    o->nodesetval->nodeNr == 2;
+
+		for (int i = 0; good && i < o->nodesetval->nodeNr; i++) {
+			xmlChar	*src = xmlNodeGetContent(
+			    o->nodesetval->nodeTab[i]);
+			int	found = 0;
+
+			for (int k = 0; k < r->nin; k++)
+				if (header(&r->in[k], "Content-Location", buf,
+				    sizeof(buf)) && strcmp(buf,
+				    (const char *)src) == 0)
+					found = 1;
+			good = found;
+			xmlFree(src);
+		}
+		tap_ok(good, "each SMIL src names a part's Content-Location");
+		xmlXPathFreeObject(o);
+		xmlXPathFreeContext(sx);
+		xmlFreeDoc(sd);
+	}
+}
+
 static void
 t_envelope(void)
 {
 	struct mm7_submit	 s;
 	struct req		 r;
 	char			 buf[512];
-	const char		*v;
-	xmlNode			*n;
-	struct wbuf		 order;
 
 	sample(&s);
 	tap_ok(req_build(&s, &r) == 0, "a SubmitReq is built, split in two "
@@ -348,89 +452,9 @@ t_envelope(void)
 	    "A message from Alice \xe2\x98\xba", "Subject, UTF-8");
 	TAP_STREQ(xp(r.x, SR "Content/@href", buf, sizeof(buf)),
 	    "cid:mm7-content", "Content href=\"cid:mm7-content\"");
-	/* The schema's xs:sequence. */
-	wbuf_init(&order);
-	v = xp(r.x, "/env:Envelope/env:Body/mm7:SubmitReq", buf, sizeof(buf));
-	if (v != NULL) {
-		xmlXPathObjectPtr o = xmlXPathEvalExpression((const xmlChar *)
-		    "/env:Envelope/env:Body/mm7:SubmitReq/*", r.x);
-
-		for (int i = 0; o && o->nodesetval &&
-		    i < o->nodesetval->nodeNr; i++) {
-			n = o->nodesetval->nodeTab[i];
-			wbuf_printf(&order, "%s%s", i ? " " : "", n->name);
-		}
-		xmlXPathFreeObject(o);
-	}
-	wbuf_addc(&order, 0);
-	TAP_STREQ((const char *)order.data, "MM7Version SenderIdentification "
-	    "Recipients ServiceCode DeliveryReport Subject Content",
-	    "SubmitReq's elements in the schema's order");
-	wbuf_free(&order);
-
-	TAP_STREQ(header(&r.top[1], "Content-ID", buf, sizeof(buf)),
-	    "<mm7-content>", "the second part has the Content-ID of href");
-	header(&r.top[1], "Content-Type", buf, sizeof(buf));
-	tap_ok(strncmp(buf, "multipart/related; ", 19) == 0 &&
-	    strstr(buf, "type=\"application/smil\"") &&
-	    strstr(buf, "start=\"<smil>\""), "it is multipart/related, type "
-	    "application/smil, start <smil>");
-	tap_ok(r.nin == 3, "with the three parts (%d)", r.nin);
-	if (r.nin == 3) {
-		uint8_t	dec[256];
-		size_t	n64;
-
-		TAP_STREQ(header(&r.in[0], "Content-ID", buf, sizeof(buf)),
-		    "<smil>", "inner part 1: the SMIL");
-		tap_ok(r.in[0].bodylen == smil.len && memcmp(r.in[0].body,
-		    smil.data, smil.len) == 0 && strcmp(header(&r.in[0],
-		    "Content-Transfer-Encoding", buf, sizeof(buf)), "7bit") ==
-		    0, "the SMIL as it is, 7bit");
-		TAP_STREQ(header(&r.in[1], "Content-Type", buf, sizeof(buf)),
-		    "image/gif", "inner part 2: image/gif");
-		TAP_STREQ(header(&r.in[1], "Content-Transfer-Encoding", buf,
-		    sizeof(buf)), "base64", "in base64");
-		n64 = unbase64(&r.in[1], dec, sizeof(dec));
-		tap_ok(n64 == sizeof(gif) && memcmp(dec, gif, n64) == 0,
-		    "the GIF decodes to the same octets");
-		TAP_STREQ(header(&r.in[1], "Content-Location", buf,
-		    sizeof(buf)), "face.gif", "with its Content-Location");
-		TAP_STREQ(header(&r.in[2], "Content-Type", buf, sizeof(buf)),
-		    "text/plain; charset=\"utf-8\"", "inner part 3: text/plain "
-		    "UTF-8");
-		tap_ok(r.in[2].bodylen == strlen(text) && memcmp(r.in[2].body,
-		    text, strlen(text)) == 0 && strcmp(header(&r.in[2],
-		    "Content-Transfer-Encoding", buf, sizeof(buf)), "8bit") ==
-		    0, "the text as it is, 8bit");
-	}
-	/* Every SMIL src is a Content-Location of a part. */
-	{
-		xmlDocPtr		sd = xmlReadMemory((const char *)
-		    smil.data, (int)smil.len, NULL, NULL, XML_PARSE_NONET);
-		xmlXPathContextPtr	sx = xmlXPathNewContext(sd);
-		xmlXPathObjectPtr	o = xmlXPathEvalExpression(
-		    (const xmlChar *)"//@src", sx);
-		int			good = o && o->nodesetval &&
-		    o->nodesetval->nodeNr == 2;
-
-		for (int i = 0; good && i < o->nodesetval->nodeNr; i++) {
-			xmlChar	*src = xmlNodeGetContent(
-			    o->nodesetval->nodeTab[i]);
-			int	found = 0;
-
-			for (int k = 0; k < r.nin; k++)
-				if (header(&r.in[k], "Content-Location", buf,
-				    sizeof(buf)) && strcmp(buf,
-				    (const char *)src) == 0)
-					found = 1;
-			good = found;
-			xmlFree(src);
-		}
-		tap_ok(good, "each SMIL src names a part's Content-Location");
-		xmlXPathFreeObject(o);
-		xmlXPathFreeContext(sx);
-		xmlFreeDoc(sd);
-	}
+	t_envelope_order(&r);
+	t_envelope_parts(&r);
+	t_envelope_smil(&r);
 	req_free(&r);
 }
 
@@ -859,77 +883,13 @@ report(const char *body, const char *ctype, struct mm7_report *r,
 	return mm7_report_parse(body, strlen(body), ctype, r, err, errlen);
 }
 
+/* SOAP with attachments: the start part, wherever it is. */
 static void
-t_report(void)
+t_report_soap(void)
 {
-	static const struct {
-		const char	*in, *want;
-		int		 final, delivered;
-	} st[] = {
-		{ "Retrieved", "Retrieved", 1, 1 },
-		{ "Forwarded", "Forwarded", 1, 1 },
-		{ "Deferred", "Deferred", 0, 0 },
-		{ "Indeterminate", "Indeterminate", 1, 0 },
-		{ "Rejected", "Rejected", 1, 0 },
-		{ "Expired", "Expired", 1, 0 },
-		{ "Unrecognised", "Unrecognised", 1, 0 },
-		{ "DeliveryConditionNotMet", "DeliveryConditionNotMet", 1, 0 },
-		{ " retrieved\n", "Retrieved", 1, 1 },
-	};
 	struct mm7_report	 r;
 	char			 err[256], body[4096];
-	static char		 huge[MM7_RSP_MAX + 2];
-	size_t			 i;
 
-	for (i = 0; i < sizeof(st) / sizeof(st[0]); i++) {
-		memset(&r, 0xaa, sizeof(r));
-		tap_ok(report(dr(st[i].in, NULL, NULL), "text/xml", &r, err,
-		    sizeof(err)) == 0 && strcmp(r.status, st[i].want) == 0 &&
-		    r.final == st[i].final && r.delivered == st[i].delivered &&
-		    r.date == 0 && r.status_text[0] == '\0',
-		    "report %s: final %d, delivered %d (%s)", st[i].want,
-		    st[i].final, st[i].delivered, err);
-	}
-	tap_ok(report(dr("Retrieved", "2026-03-01T12:34:56Z", "Retrieved by "
-	    "the phone"), "text/xml; charset=\"utf-8\"", &r, err,
-	    sizeof(err)) == 0 && strcmp(r.transaction_id, "dr-77") == 0 &&
-	    strcmp(r.message_id, "m-1") == 0 &&
-	    strcmp(r.recipient, "447700900999") == 0 &&
-	    strcmp(r.sender, "84444") == 0 && r.date == 1772368496L &&
-	    strcmp(r.status_text, "Retrieved by the phone") == 0 &&
-	    strcmp(r.mm7_ns, MM7_NS_PREFIX "REL-6-MM7-1-4") == 0 &&
-	    strcmp(r.mm7_version, "6.8.0") == 0, "every field of a report, "
-	    "trimmed; Date in UTC (%s)", err);
-	tap_ok(report(dr("Expired", "2024-02-29T23:59:59.250+01:30", NULL),
-	    NULL, &r, err, sizeof(err)) == 0 && r.date == 1709245799L,
-	    "Date with a fraction and a +01:30 zone; no Content-Type is "
-	    "XML");
-	tap_ok(report(dr("Expired", NULL, NULL), " ", &r, err, sizeof(err)) ==
-	    0 && strcmp(r.status, "Expired") == 0, "an empty Content-Type "
-	    "is none: XML (%s)", err);
-	tap_ok(report(dr("Expired", "2000-01-01T00:00:00-05:00", NULL),
-	    "application/xml", &r, err, sizeof(err)) == 0 &&
-	    r.date == 946702800L, "Date -05:00");
-	tap_ok(report(dr("Rejected", "2026-03-01T12:34:56", NULL), "text/xml",
-	    &r, err, sizeof(err)) == 0 && r.date == 1772368496L,
-	    "Date without a zone taken as UTC");
-	tap_ok(report(DR_HEAD "<mm7:DeliveryReportReq xmlns:mm7=\""
-	    MM7_NS_DEFAULT "\"><mm7:MM7Version>5.3.0</mm7:MM7Version>"
-	    "<mm7:MessageID>m-2</mm7:MessageID><mm7:Recipient>"
-	    "<mm7:RFC2822Address>alice@example.org</mm7:RFC2822Address>"
-	    "</mm7:Recipient><mm7:MMStatus>Retrieved</mm7:MMStatus>"
-	    "</mm7:DeliveryReportReq>" "</env:Body></env:Envelope>",
-	    "text/xml", &r, err, sizeof(err)) == 0 &&
-	    strcmp(r.recipient, "alice@example.org") == 0 &&
-	    r.sender[0] == '\0' && strcmp(r.mm7_ns, MM7_NS_DEFAULT) == 0,
-	    "prefixed REL-5 report, RFC2822Address, no Sender (%s)", err);
-	tap_ok(report(ENV_OPEN "<DeliveryReportReq><MessageID>m-3</MessageID>"
-	    "<Recipient><ShortCode>123</ShortCode></Recipient><MMStatus>"
-	    "Deferred</MMStatus></DeliveryReportReq>" ENV_CLOSE, "text/xml",
-	    &r, err, sizeof(err)) == -1 && strcmp(err, "no Header/"
-	    "TransactionID") == 0, "no TransactionID is refused (%s)", err);
-
-	/* SOAP with attachments: the start part, wherever it is. */
 	snprintf(body, sizeof(body), "preamble\r\n--b=1\r\nContent-Type: "
 	    "text/plain\r\nContent-ID: <other>\r\n\r\nnot this\r\n"
 	    "--b=1\r\nContent-Type: text/xml;\r\n charset=utf-8\r\n"
@@ -947,6 +907,15 @@ t_report(void)
 	    sizeof(err)) == 0 && strcmp(r.status, "Deferred") == 0 &&
 	    !r.final, "multipart without start: the first part; bare LF "
 	    "(%s)", err);
+}
+
+/* Reports refused, each with its reason. */
+static void
+t_report_bad(void)
+{
+	struct mm7_report	 r;
+	char			 err[256];
+	size_t			 i;
 
 	{
 		static const struct {
@@ -1065,6 +1034,16 @@ t_report(void)
 			    "report refused: %s (%s)", bad[i].what, err);
 		}
 	}
+}
+
+/* What a refused report keeps for the answer; the size limit. */
+static void
+t_report_answer(void)
+{
+	struct mm7_report	 r;
+	char			 err[256];
+	static char		 huge[MM7_RSP_MAX + 2];
+
 	report(dr("Delivered", NULL, NULL), "text/xml", &r, err, sizeof(err));
 	tap_ok(strcmp(r.transaction_id, "dr-77") == 0 &&
 	    strcmp(r.mm7_ns, MM7_NS_PREFIX "REL-6-MM7-1-4") == 0,
@@ -1074,6 +1053,79 @@ t_report(void)
 	tap_ok(mm7_report_parse(huge, sizeof(huge) - 1, "text/xml", &r, err,
 	    sizeof(err)) == -1 && strcmp(err, "the request is over 65536 "
 	    "octets") == 0, "report refused: over 64 KiB (%s)", err);
+}
+
+static void
+t_report(void)
+{
+	static const struct {
+		const char	*in, *want;
+		int		 final, delivered;
+	} st[] = {
+		{ "Retrieved", "Retrieved", 1, 1 },
+		{ "Forwarded", "Forwarded", 1, 1 },
+		{ "Deferred", "Deferred", 0, 0 },
+		{ "Indeterminate", "Indeterminate", 1, 0 },
+		{ "Rejected", "Rejected", 1, 0 },
+		{ "Expired", "Expired", 1, 0 },
+		{ "Unrecognised", "Unrecognised", 1, 0 },
+		{ "DeliveryConditionNotMet", "DeliveryConditionNotMet", 1, 0 },
+		{ " retrieved\n", "Retrieved", 1, 1 },
+	};
+	struct mm7_report	 r;
+	char			 err[256];
+	size_t			 i;
+
+	for (i = 0; i < sizeof(st) / sizeof(st[0]); i++) {
+		memset(&r, 0xaa, sizeof(r));
+		tap_ok(report(dr(st[i].in, NULL, NULL), "text/xml", &r, err,
+		    sizeof(err)) == 0 && strcmp(r.status, st[i].want) == 0 &&
+		    r.final == st[i].final && r.delivered == st[i].delivered &&
+		    r.date == 0 && r.status_text[0] == '\0',
+		    "report %s: final %d, delivered %d (%s)", st[i].want,
+		    st[i].final, st[i].delivered, err);
+	}
+	tap_ok(report(dr("Retrieved", "2026-03-01T12:34:56Z", "Retrieved by "
+	    "the phone"), "text/xml; charset=\"utf-8\"", &r, err,
+	    sizeof(err)) == 0 && strcmp(r.transaction_id, "dr-77") == 0 &&
+	    strcmp(r.message_id, "m-1") == 0 &&
+	    strcmp(r.recipient, "447700900999") == 0 &&
+	    strcmp(r.sender, "84444") == 0 && r.date == 1772368496L &&
+	    strcmp(r.status_text, "Retrieved by the phone") == 0 &&
+	    strcmp(r.mm7_ns, MM7_NS_PREFIX "REL-6-MM7-1-4") == 0 &&
+	    strcmp(r.mm7_version, "6.8.0") == 0, "every field of a report, "
+	    "trimmed; Date in UTC (%s)", err);
+	tap_ok(report(dr("Expired", "2024-02-29T23:59:59.250+01:30", NULL),
+	    NULL, &r, err, sizeof(err)) == 0 && r.date == 1709245799L,
+	    "Date with a fraction and a +01:30 zone; no Content-Type is "
+	    "XML");
+	tap_ok(report(dr("Expired", NULL, NULL), " ", &r, err, sizeof(err)) ==
+	    0 && strcmp(r.status, "Expired") == 0, "an empty Content-Type "
+	    "is none: XML (%s)", err);
+	tap_ok(report(dr("Expired", "2000-01-01T00:00:00-05:00", NULL),
+	    "application/xml", &r, err, sizeof(err)) == 0 &&
+	    r.date == 946702800L, "Date -05:00");
+	tap_ok(report(dr("Rejected", "2026-03-01T12:34:56", NULL), "text/xml",
+	    &r, err, sizeof(err)) == 0 && r.date == 1772368496L,
+	    "Date without a zone taken as UTC");
+	tap_ok(report(DR_HEAD "<mm7:DeliveryReportReq xmlns:mm7=\""
+	    MM7_NS_DEFAULT "\"><mm7:MM7Version>5.3.0</mm7:MM7Version>"
+	    "<mm7:MessageID>m-2</mm7:MessageID><mm7:Recipient>"
+	    "<mm7:RFC2822Address>alice@example.org</mm7:RFC2822Address>"
+	    "</mm7:Recipient><mm7:MMStatus>Retrieved</mm7:MMStatus>"
+	    "</mm7:DeliveryReportReq>" "</env:Body></env:Envelope>",
+	    "text/xml", &r, err, sizeof(err)) == 0 &&
+	    strcmp(r.recipient, "alice@example.org") == 0 &&
+	    r.sender[0] == '\0' && strcmp(r.mm7_ns, MM7_NS_DEFAULT) == 0,
+	    "prefixed REL-5 report, RFC2822Address, no Sender (%s)", err);
+	tap_ok(report(ENV_OPEN "<DeliveryReportReq><MessageID>m-3</MessageID>"
+	    "<Recipient><ShortCode>123</ShortCode></Recipient><MMStatus>"
+	    "Deferred</MMStatus></DeliveryReportReq>" ENV_CLOSE, "text/xml",
+	    &r, err, sizeof(err)) == -1 && strcmp(err, "no Header/"
+	    "TransactionID") == 0, "no TransactionID is refused (%s)", err);
+	t_report_soap();
+	t_report_bad();
+	t_report_answer();
 }
 
 /* The DeliveryReportRsp read back with XPath. */
