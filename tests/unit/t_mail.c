@@ -369,72 +369,13 @@ test_structure(void)
 	free(raw);
 }
 
+/* Display names: atoms plain, the rest encoded. */
 static void
-test_encodings(void)
+test_names(void)
 {
 	struct mail_msg	 m;
-	char		 err[256], dec[4096], longsub[400], longtext[600];
-	const char	*v, *body, *hdrs;
-	size_t		 blen, longest, i;
-	int		 words, lok;
-
-	base_msg(&m);
-	m.subject = "Gr\xc3\xbc\xc3\x9f" "e aus K\xc3\xb6ln";
-	build(&m, err, sizeof(err));
-	v = header(msg, "Subject");
-	tap_ok(v && strncmp(v, "=?UTF-8?B?", 10) == 0, "a UTF-8 subject is an "
-	    "encoded-word");
-	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
-	    strcmp(dec, m.subject) == 0, "  and decodes back");
-
-	/* 100 two-octet characters: several words, none split. */
-	for (i = 0; i < 200; i += 2)
-		memcpy(longsub + i, "\xc3\xa9", 2);
-	longsub[200] = '\0';
-	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
-	tap_ok(lok, "a long UTF-8 subject folds to <= 78 "
-	    "(%zu)", longest);
-	v = header(msg, "Subject");
-	words = 0;
-	for (i = 0; v && v[i]; i++)
-		words += strncmp(v + i, "=?UTF-8?B?", 10) == 0;
-	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
-	    strcmp(dec, longsub) == 0 && words == 5,
-	    "  in %d words that decode back", words);
-	/* Every word on its own is whole UTF-8: é never split. */
-	tap_ok(v && strstr(v, "=?UTF-8?B?w6nDqcOpw6nDqcOpw6nDqcOpw6nDqcOp"
-	    "w6nDqcOpw6nDqcOpw6nDqcOp?=") != NULL,
-	    "  42 octets to a word, on a character boundary");
-
-	/* A long ASCII subject folds at spaces and unfolds exactly. */
-	longsub[0] = '\0';
-	for (i = 0; i < 20; i++)
-		strcat(longsub, i ? " word" : "Subject");
-	strcat(longsub, "  two spaces");
-	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
-	tap_ok(lok && strstr(msg, "Subject: Subject word")
-	    != NULL, "a long ASCII subject folds (longest %zu)", longest);
-	TAP_STREQ(header(msg, "Subject"), longsub, "  and unfolds to itself");
-	m.subject = "looks =?like?= a word";
-	build(&m, err, sizeof(err));
-	v = header(msg, "Subject");
-	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
-	    strcmp(dec, m.subject) == 0, "\"=?\" in a subject is encoded");
-	memset(longsub, 'x', 100);
-	longsub[100] = '\0';
-	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
-	tap_ok(lok && (v = header(msg, "Subject")) &&
-	    ew_decode(v, dec, sizeof(dec)) == 0 && strcmp(dec, longsub) == 0,
-	    "a 100-octet word is encoded to fold");
-	m.subject = "";
-	tap_ok(build(&m, err, sizeof(err)) == 0 && strstr(msg,
-	    "\r\nSubject:\r\n") != NULL, "an empty subject");
+	char		 err[256];
+	const char	*v;
 
 	/* Display names: atoms plain, the rest encoded. */
 	m = (struct mail_msg){ 0 };
@@ -461,6 +402,17 @@ test_encodings(void)
 	tap_ok(build(&m, err, sizeof(err)) == 0 &&
 	    strcmp(header(msg, "From"), "lm@example.org") == 0,
 	    "From: <addr> alone (%s)", err);
+}
+
+/* The text part: quoted-printable corners, the link, long addresses. */
+static void
+test_text(void)
+{
+	struct mail_msg	 m;
+	char		 err[256], dec[4096], longtext[600];
+	const char	*v, *body, *hdrs;
+	size_t		 blen, longest;
+	int		 lok;
 
 	/* Quoted-printable corners. */
 	base_msg(&m);
@@ -532,12 +484,134 @@ test_encodings(void)
 	    "a %zu-octet address goes out whole", strlen(longtext));
 }
 
+static void
+test_encodings(void)
+{
+	struct mail_msg	 m;
+	char		 err[256], dec[4096], longsub[400];
+	const char	*v;
+	size_t		 longest, i;
+	int		 words, lok;
+
+	base_msg(&m);
+	m.subject = "Gr\xc3\xbc\xc3\x9f" "e aus K\xc3\xb6ln";
+	build(&m, err, sizeof(err));
+	v = header(msg, "Subject");
+	tap_ok(v && strncmp(v, "=?UTF-8?B?", 10) == 0, "a UTF-8 subject is an "
+	    "encoded-word");
+	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
+	    strcmp(dec, m.subject) == 0, "  and decodes back");
+
+	/* 100 two-octet characters: several words, none split. */
+	for (i = 0; i < 200; i += 2)
+		memcpy(longsub + i, "\xc3\xa9", 2);
+	longsub[200] = '\0';
+	m.subject = longsub;
+	build(&m, err, sizeof(err));
+	lok = lines_ok(msg, &longest);
+	tap_ok(lok, "a long UTF-8 subject folds to <= 78 "
+	    "(%zu)", longest);
+	v = header(msg, "Subject");
+	words = 0;
+	for (i = 0; v && v[i]; i++)
+		words += strncmp(v + i, "=?UTF-8?B?", 10) == 0;
+	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
+	    strcmp(dec, longsub) == 0 && words == 5,
+	    "  in %d words that decode back", words);
+	/* Every word on its own is whole UTF-8: é never split. */
+	tap_ok(v && strstr(v, "=?UTF-8?B?w6nDqcOpw6nDqcOpw6nDqcOpw6nDqcOp"
+	    "w6nDqcOpw6nDqcOpw6nDqcOp?=") != NULL,
+	    "  42 octets to a word, on a character boundary");
+
+	/* A long ASCII subject folds at spaces and unfolds exactly. */
+	longsub[0] = '\0';
+	for (i = 0; i < 20; i++)
+		strcat(longsub, i ? " word" : "Subject");
+	strcat(longsub, "  two spaces");
+	m.subject = longsub;
+	build(&m, err, sizeof(err));
+	lok = lines_ok(msg, &longest);
+	tap_ok(lok && strstr(msg, "Subject: Subject word")
+	    != NULL, "a long ASCII subject folds (longest %zu)", longest);
+	TAP_STREQ(header(msg, "Subject"), longsub, "  and unfolds to itself");
+	m.subject = "looks =?like?= a word";
+	build(&m, err, sizeof(err));
+	v = header(msg, "Subject");
+	tap_ok(v && ew_decode(v, dec, sizeof(dec)) == 0 &&
+	    strcmp(dec, m.subject) == 0, "\"=?\" in a subject is encoded");
+	memset(longsub, 'x', 100);
+	longsub[100] = '\0';
+	m.subject = longsub;
+	build(&m, err, sizeof(err));
+	lok = lines_ok(msg, &longest);
+	tap_ok(lok && (v = header(msg, "Subject")) &&
+	    ew_decode(v, dec, sizeof(dec)) == 0 && strcmp(dec, longsub) == 0,
+	    "a 100-octet word is encoded to fold");
+	m.subject = "";
+	tap_ok(build(&m, err, sizeof(err)) == 0 && strstr(msg,
+	    "\r\nSubject:\r\n") != NULL, "an empty subject");
+
+	test_names();
+	test_text();
+}
+
 struct bad_case {
 	const char	*what;
 	int		 field;
 	const char	*value;
 	const char	*want;
 };
+
+/* Refused: no date, no message, a long address, a bad or big picture,
+ * a long text. */
+static void
+test_errors_limits(void)
+{
+	struct mail_msg	 m;
+	struct wbuf	 b;
+	char		 err[256], big[MAIL_ADDR_MAX + 10];
+
+	base_msg(&m);
+	m.date = 0;
+	tap_ok(build(&m, err, sizeof(err)) == -1 &&
+	    strcmp(err, "missing field: date") == 0, "refused: no date (%s)",
+	    err);
+	wbuf_init(&b);
+	tap_ok(mail_build(NULL, &b, err, sizeof(err)) == -1 &&
+	    strcmp(err, "missing field: message") == 0, "refused: no message");
+	wbuf_free(&b);
+	base_msg(&m);
+	memset(big, 'a', 64);
+	big[64] = '@';
+	memset(big + 65, 'b', MAIL_ADDR_MAX - 64);
+	big[MAIL_ADDR_MAX + 1] = '\0';
+	m.to = big;
+	tap_ok(build(&m, err, sizeof(err)) == -1 &&
+	    strcmp(err, "To: not an address we send to") == 0,
+	    "refused: a 255-octet address");
+	base_msg(&m);
+	m.gif = (const uint8_t *)"JFIF not a GIF";
+	m.gif_len = 14;
+	tap_ok(build(&m, err, sizeof(err)) == -1 &&
+	    strcmp(err, "picture: not a GIF") == 0, "refused: a picture that "
+	    "is not a GIF (%s)", err);
+	m.gif_len = MAIL_GIF_MAX + 1;
+	tap_ok(build(&m, err, sizeof(err)) == -1 &&
+	    strncmp(err, "picture: larger than", 20) == 0,
+	    "refused before reading: a GIF over the limit (%s)", err);
+	base_msg(&m);
+	{
+		char *t = malloc(MAIL_TEXT_MAX + 2);
+
+		memset(t, 'a', MAIL_TEXT_MAX + 1);
+		t[MAIL_TEXT_MAX + 1] = '\0';
+		m.text = t;
+		tap_ok(build(&m, err, sizeof(err)) == -1 &&
+		    strcmp(err, "text: longer than 65536 octets") == 0,
+		    "refused: text over the limit (%s)", err);
+		free(t);
+	}
+}
 
 static void
 test_errors(void)
@@ -597,7 +671,7 @@ test_errors(void)
 	};
 	struct mail_msg	 m;
 	struct wbuf	 b;
-	char		 err[256], big[MAIL_ADDR_MAX + 10];
+	char		 err[256];
 	size_t		 i;
 	int		 rc;
 	static char	 longlink[MAIL_LINK_MAX + 2];
@@ -642,44 +716,7 @@ test_errors(void)
 			    err);
 		wbuf_free(&b);
 	}
-	base_msg(&m);
-	m.date = 0;
-	tap_ok(build(&m, err, sizeof(err)) == -1 &&
-	    strcmp(err, "missing field: date") == 0, "refused: no date (%s)",
-	    err);
-	tap_ok(mail_build(NULL, &b, err, sizeof(err)) == -1 &&
-	    strcmp(err, "missing field: message") == 0, "refused: no message");
-	base_msg(&m);
-	memset(big, 'a', 64);
-	big[64] = '@';
-	memset(big + 65, 'b', MAIL_ADDR_MAX - 64);
-	big[MAIL_ADDR_MAX + 1] = '\0';
-	m.to = big;
-	tap_ok(build(&m, err, sizeof(err)) == -1 &&
-	    strcmp(err, "To: not an address we send to") == 0,
-	    "refused: a 255-octet address");
-	base_msg(&m);
-	m.gif = (const uint8_t *)"JFIF not a GIF";
-	m.gif_len = 14;
-	tap_ok(build(&m, err, sizeof(err)) == -1 &&
-	    strcmp(err, "picture: not a GIF") == 0, "refused: a picture that "
-	    "is not a GIF (%s)", err);
-	m.gif_len = MAIL_GIF_MAX + 1;
-	tap_ok(build(&m, err, sizeof(err)) == -1 &&
-	    strncmp(err, "picture: larger than", 20) == 0,
-	    "refused before reading: a GIF over the limit (%s)", err);
-	base_msg(&m);
-	{
-		char *t = malloc(MAIL_TEXT_MAX + 2);
-
-		memset(t, 'a', MAIL_TEXT_MAX + 1);
-		t[MAIL_TEXT_MAX + 1] = '\0';
-		m.text = t;
-		tap_ok(build(&m, err, sizeof(err)) == -1 &&
-		    strcmp(err, "text: longer than 65536 octets") == 0,
-		    "refused: text over the limit (%s)", err);
-		free(t);
-	}
+	test_errors_limits();
 }
 
 static void
