@@ -158,6 +158,54 @@ t_reproduce(void)
 	image_free(&tex);
 }
 
+/* A fan of 16 thin triangles around a vertex on a pixel centre. */
+static void
+t_fill_fan(struct raster_target *t, const struct raster_camera *c,
+    struct raster_opts *o, int *count, int W, int H)
+{
+	struct mesh		one;
+	char			err[256];
+	int			i;
+	size_t			tr;
+
+	/* A fan of 16 thin triangles around a vertex on a pixel centre. */
+	{
+		struct mesh	f;
+		int		k, bad = 0;
+
+		mesh_alloc(&f, 17, 16);
+		f.pos[0] = 20.5f;
+		f.pos[1] = 20.5f;
+		for (k = 0; k < 16; k++) {
+			double th = 2 * M_PI * k / 16 + 0.1;
+
+			f.pos[3 * (k + 1)] = (float)(20.5 + 12 * cos(th));
+			f.pos[3 * (k + 1) + 1] = (float)(20.5 + 12 * sin(th));
+			f.tris[3 * k] = 0;
+			f.tris[3 * k + 1] = 1 + k;
+			f.tris[3 * k + 2] = 1 + (k + 1) % 16;
+		}
+		memset(count, 0, W * H * sizeof(int));
+		o->flags = RASTER_NO_DEPTH | RASTER_CULL_BACK;
+		for (tr = 0; tr < 16; tr++) {
+			one = f;
+			one.tris = f.tris + 3 * tr;
+			one.mat = f.mat + tr;
+			one.ntris = 1;
+			raster_target_clear_depth(t);
+			raster_draw(t, c, &one, o, err, sizeof(err));
+			for (i = 0; i < W * H; i++)
+				count[i] += t->covered[i] != 0;
+		}
+		for (i = 0; i < W * H; i++)
+			bad += count[i] > 1;
+		/* Pixel (20, H - 21) has its centre on the fan's hub. */
+		tap_ok(bad == 0 && count[(H - 21) * W + 20] == 1,
+		    "fan around a pixel centre: hub drawn once, no overlap");
+		mesh_free(&f);
+	}
+}
+
 /*
  * A grid over a rectangle whose outline avoids pixel centres, inner
  * vertices jittered (some exactly on pixel centres or edges), windings
@@ -274,42 +322,7 @@ t_fill_rule(void)
 		whole += (t.covered[i] != 0) != (count[i] != 0);
 	tap_ok(whole == 0, "one draw covers the same pixels");
 
-	/* A fan of 16 thin triangles around a vertex on a pixel centre. */
-	{
-		struct mesh	f;
-		int		k, bad = 0;
-
-		mesh_alloc(&f, 17, 16);
-		f.pos[0] = 20.5f;
-		f.pos[1] = 20.5f;
-		for (k = 0; k < 16; k++) {
-			double th = 2 * M_PI * k / 16 + 0.1;
-
-			f.pos[3 * (k + 1)] = (float)(20.5 + 12 * cos(th));
-			f.pos[3 * (k + 1) + 1] = (float)(20.5 + 12 * sin(th));
-			f.tris[3 * k] = 0;
-			f.tris[3 * k + 1] = 1 + k;
-			f.tris[3 * k + 2] = 1 + (k + 1) % 16;
-		}
-		memset(count, 0, W * H * sizeof(int));
-		o.flags = RASTER_NO_DEPTH | RASTER_CULL_BACK;
-		for (tr = 0; tr < 16; tr++) {
-			one = f;
-			one.tris = f.tris + 3 * tr;
-			one.mat = f.mat + tr;
-			one.ntris = 1;
-			raster_target_clear_depth(&t);
-			raster_draw(&t, &c, &one, &o, err, sizeof(err));
-			for (i = 0; i < W * H; i++)
-				count[i] += t.covered[i] != 0;
-		}
-		for (i = 0; i < W * H; i++)
-			bad += count[i] > 1;
-		/* Pixel (20, H - 21) has its centre on the fan's hub. */
-		tap_ok(bad == 0 && count[(H - 21) * W + 20] == 1,
-		    "fan around a pixel centre: hub drawn once, no overlap");
-		mesh_free(&f);
-	}
+	t_fill_fan(&t, &c, &o, count, W, H);
 	free(count);
 	mesh_free(&m);
 	raster_target_free(&t);
