@@ -112,66 +112,13 @@ test_table(void)
 	    "3.5 is on the subject's left, 11.4 on the midline");
 }
 
+/* Completeness: missing, repeated and unknown points. */
 static void
-test_parse(void)
+test_parse_complete(void)
 {
 	struct mask	 m;
-	char		 err[512], out[MASK_FORMAT_MAX], out2[MASK_FORMAT_MAX];
-	char		*text, *big, line[400];
-	size_t		 len;
-	int		 i, n;
-
-	text = slurp("astronaut-256.mask", &len);
-	tap_ok(mask_parse(text, len, &hand, err, sizeof(err)) == 0,
-	    "parses the hand-placed astronaut mask");
-	tap_ok(hand.x[MASK_FP_8_3] == 122 && hand.y[MASK_FP_8_3] == 70.5,
-	    "8.3 at 122 70.5");
-	free(text);
-
-	n = mask_format(&hand, out, sizeof(out));
-	tap_ok(n > 0 && (size_t)n == strlen(out) && out[0] == '#',
-	    "formats (%d bytes) with a comment header", n);
-	tap_ok(mask_parse(out, (size_t)n, &m, err, sizeof(err)) == 0 &&
-	    memcmp(&m, &hand, sizeof(m)) == 0, "format then parse is exact");
-	mask_format(&m, out2, sizeof(out2));
-	TAP_STREQ(out2, out, "the canonical text is stable");
-	tap_ok(strstr(out, "\n8.3 122 70.5\t# left corner of outer lip "
-	    "contour\n") != NULL, "a canonical line: 8.3 122 70.5 # name");
-	tap_ok(mask_format(&hand, out, 100) == -1, "a small buffer is -1");
-	m = hand;
-	m.x[0] = 1.0 / 3;
-	m.y[0] = 1e-7;
-	mask_format(&m, out, sizeof(out));
-	tap_ok(strstr(out, "11.4 0.33 0\t") != NULL,
-	    "coordinates rounded to 0.01, no exponent");
-
-	/* Syntax the format allows. */
-	text = edit(0, "  11.4\t112   12 # top, with blanks and tabs");
-	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
-	    m.x[0] == 112 && m.y[0] == 12, "blanks, tabs, comment at line end");
-	text = edit(0, "11.4 112.#12");
-	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == -1,
-	    "a comment right after a number cuts the line");
-	text = edit(0, "11.4 112. .5#x");
-	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
-	    m.x[0] == 112 && m.y[0] == 0.5, "112. and .5 are numbers");
-	text = edit(0, "11.4 0112.25000000000000000001 -3");
-	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
-	    fabs(m.x[0] - 112.25) < 1e-9 && m.y[0] == -3,
-	    "long fractions and a minus sign parse");
-	n = 0;
-	big = malloc(MASK_MAX_BYTES + 16);
-	n += snprintf(big + n, 64, "\xef\xbb\xbf# BOM, CRLF, blank lines\r\n");
-	for (i = 0; i < MASK_NPOINTS; i++)
-		n += snprintf(big + n, 64, "\r\n%s %.2f %.2f\r\n",
-		    mask_points[MASK_NPOINTS - 1 - i].fdp,
-		    hand.x[MASK_NPOINTS - 1 - i], hand.y[MASK_NPOINTS - 1 - i]);
-	tap_ok(mask_parse(big, (size_t)n, &m, err, sizeof(err)) == 0 &&
-	    memcmp(&m, &hand, sizeof(m)) == 0,
-	    "UTF-8 BOM, CRLF, blank lines, any order");
-	big[n - 2] = '\0';	/* no final newline */
-	tap_ok(mask_parse(big, (size_t)n - 2, &m, err, sizeof(err)) == 0,
-	    "no newline at the end");
+	char		 err[512];
+	char		*text;
 
 	/* Completeness. */
 	text = edit(MASK_FP_8_3, "# 8.3 removed");
@@ -191,6 +138,17 @@ test_parse(void)
 	parse_bad("# nothing\n\n", 11, "no points", "only comments");
 	parse_bad("8.3 246 141.5\n9.2 1 1\n", 22, "missing points: 11.4 11.1",
 	    "a mask of two points");
+}
+
+/* Syntax errors, each with its line; the size limits (big: a buffer
+ * of MASK_MAX_BYTES + 16, freed here). */
+static void
+test_parse_syntax(char *big)
+{
+	struct mask	 m;
+	char		 err[512];
+	char		*text, line[400];
+	size_t		 len;
 
 	/* Syntax errors, each with its line. */
 	parse_bad(edit(2, "2.1 1e2 3"), strlen(edit(2, "2.1 1e2 3")),
@@ -253,6 +211,71 @@ test_parse(void)
 }
 
 static void
+test_parse(void)
+{
+	struct mask	 m;
+	char		 err[512], out[MASK_FORMAT_MAX], out2[MASK_FORMAT_MAX];
+	char		*text, *big;
+	size_t		 len;
+	int		 i, n;
+
+	text = slurp("astronaut-256.mask", &len);
+	tap_ok(mask_parse(text, len, &hand, err, sizeof(err)) == 0,
+	    "parses the hand-placed astronaut mask");
+	tap_ok(hand.x[MASK_FP_8_3] == 122 && hand.y[MASK_FP_8_3] == 70.5,
+	    "8.3 at 122 70.5");
+	free(text);
+
+	n = mask_format(&hand, out, sizeof(out));
+	tap_ok(n > 0 && (size_t)n == strlen(out) && out[0] == '#',
+	    "formats (%d bytes) with a comment header", n);
+	tap_ok(mask_parse(out, (size_t)n, &m, err, sizeof(err)) == 0 &&
+	    memcmp(&m, &hand, sizeof(m)) == 0, "format then parse is exact");
+	mask_format(&m, out2, sizeof(out2));
+	TAP_STREQ(out2, out, "the canonical text is stable");
+	tap_ok(strstr(out, "\n8.3 122 70.5\t# left corner of outer lip "
+	    "contour\n") != NULL, "a canonical line: 8.3 122 70.5 # name");
+	tap_ok(mask_format(&hand, out, 100) == -1, "a small buffer is -1");
+	m = hand;
+	m.x[0] = 1.0 / 3;
+	m.y[0] = 1e-7;
+	mask_format(&m, out, sizeof(out));
+	tap_ok(strstr(out, "11.4 0.33 0\t") != NULL,
+	    "coordinates rounded to 0.01, no exponent");
+
+	/* Syntax the format allows. */
+	text = edit(0, "  11.4\t112   12 # top, with blanks and tabs");
+	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
+	    m.x[0] == 112 && m.y[0] == 12, "blanks, tabs, comment at line end");
+	text = edit(0, "11.4 112.#12");
+	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == -1,
+	    "a comment right after a number cuts the line");
+	text = edit(0, "11.4 112. .5#x");
+	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
+	    m.x[0] == 112 && m.y[0] == 0.5, "112. and .5 are numbers");
+	text = edit(0, "11.4 0112.25000000000000000001 -3");
+	tap_ok(mask_parse(text, strlen(text), &m, err, sizeof(err)) == 0 &&
+	    fabs(m.x[0] - 112.25) < 1e-9 && m.y[0] == -3,
+	    "long fractions and a minus sign parse");
+	n = 0;
+	big = malloc(MASK_MAX_BYTES + 16);
+	n += snprintf(big + n, 64, "\xef\xbb\xbf# BOM, CRLF, blank lines\r\n");
+	for (i = 0; i < MASK_NPOINTS; i++)
+		n += snprintf(big + n, 64, "\r\n%s %.2f %.2f\r\n",
+		    mask_points[MASK_NPOINTS - 1 - i].fdp,
+		    hand.x[MASK_NPOINTS - 1 - i], hand.y[MASK_NPOINTS - 1 - i]);
+	tap_ok(mask_parse(big, (size_t)n, &m, err, sizeof(err)) == 0 &&
+	    memcmp(&m, &hand, sizeof(m)) == 0,
+	    "UTF-8 BOM, CRLF, blank lines, any order");
+	big[n - 2] = '\0';	/* no final newline */
+	tap_ok(mask_parse(big, (size_t)n - 2, &m, err, sizeof(err)) == 0,
+	    "no newline at the end");
+
+	test_parse_complete();
+	test_parse_syntax(big);
+}
+
+static void
 valid_bad(const struct mask *m, int w, int h, const char *want,
     const char *name)
 {
@@ -280,61 +303,12 @@ rotate(struct mask *m, double deg, double cx, double cy)
 	}
 }
 
+/* Points out of order: sides swapped, eyes, lips and chin misplaced. */
 static void
-test_validate(void)
+test_validate_order(void)
 {
-	static const int	 sizes[][2] = {
-		{ 32, 32 }, { 32, 4096 }, { 4096, 32 }, { 4096, 4096 },
-		{ 640, 480 }, { 33, 97 }
-	};
-	struct mask		 m;
-	char			 err[512];
-	size_t			 i;
-	int			 j, ok = 1;
-
-	tap_ok(mask_validate(&hand, 256, 256, err, sizeof(err)) == 0,
-	    "the hand mask is valid on its 256x256 photo");
-	for (i = 0; i < sizeof(sizes) / sizeof(sizes[0]); i++) {
-		mask_default(sizes[i][0], sizes[i][1], &m);
-		if (mask_validate(&m, sizes[i][0], sizes[i][1], err,
-		    sizeof(err)) == -1) {
-			ok = 0;
-			tap_diag("%dx%d: %s", sizes[i][0], sizes[i][1], err);
-		}
-	}
-	tap_ok(ok, "the default mask is valid from 32x32 to 4096x4096");
-	mask_default(640, 480, &m);
-	tap_ok(fabs((m.x[MASK_FP_3_5] + m.x[MASK_FP_3_6]) / 2 - 320) < 1e-9 &&
-	    m.x[MASK_FP_3_5] > m.x[MASK_FP_3_6] &&
-	    m.y[MASK_FP_11_4] > 480 * 0.15 && m.y[MASK_FP_2_1] < 480 * 0.85,
-	    "the default is centred, upright, the subject's left on the right");
-
-	m = hand;
-	rotate(&m, 30, 128, 128);
-	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
-	    "a head rolled by 30 degrees is valid");
-	m = hand;
-	rotate(&m, -60, 128, 128);
-	valid_bad(&m, 256, 256, "the face is turned by",
-	    "a roll of 60 degrees");
-	m = hand;
-	rotate(&m, 180, 128, 128);
-	valid_bad(&m, 256, 256, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) must be "
-	    "above the mouth", "an upside-down face");
-
-	m = hand;
-	m.x[MASK_FP_2_1] = 256.5;
-	m.y[MASK_FP_11_4] = -1;
-	valid_bad(&m, 256, 256, "outside the 256x256 photo: 11.4 (112, -1) "
-	    "2.1 (256.5, ", "points outside the photo");
-	m = hand;
-	m.x[MASK_FP_3_5] = NAN;
-	valid_bad(&m, 256, 256, "outside the 256x256 photo: 3.5", "NaN");
-	m = hand;
-	m.y[MASK_FP_11_4] = 0;
-	m.y[MASK_FP_2_1] = 256;
-	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
-	    "the photo's edges (y 0 and 256) are inside");
+	struct mask	m;
+	int		j;
 
 	/* Left and right swapped: every label moved to its mirror. */
 	for (j = 0; j < MASK_NPOINTS; j++) {
@@ -405,6 +379,65 @@ test_validate(void)
 	m.x[MASK_FP_8_1] = m.x[MASK_FP_9_3] + 0.5;
 	valid_bad(&m, 256, 256, "collapsed triangle 9.2 9.1 8.1",
 	    "the lip on the nostril line");
+}
+
+static void
+test_validate(void)
+{
+	static const int	sizes[][2] = {
+		{ 32, 32 }, { 32, 4096 }, { 4096, 32 }, { 4096, 4096 },
+		{ 640, 480 }, { 33, 97 }
+	};
+	struct mask		m;
+	char			err[512];
+	size_t			i;
+	int			ok = 1;
+
+	tap_ok(mask_validate(&hand, 256, 256, err, sizeof(err)) == 0,
+	    "the hand mask is valid on its 256x256 photo");
+	for (i = 0; i < sizeof(sizes) / sizeof(sizes[0]); i++) {
+		mask_default(sizes[i][0], sizes[i][1], &m);
+		if (mask_validate(&m, sizes[i][0], sizes[i][1], err,
+		    sizeof(err)) == -1) {
+			ok = 0;
+			tap_diag("%dx%d: %s", sizes[i][0], sizes[i][1], err);
+		}
+	}
+	tap_ok(ok, "the default mask is valid from 32x32 to 4096x4096");
+	mask_default(640, 480, &m);
+	tap_ok(fabs((m.x[MASK_FP_3_5] + m.x[MASK_FP_3_6]) / 2 - 320) < 1e-9 &&
+	    m.x[MASK_FP_3_5] > m.x[MASK_FP_3_6] &&
+	    m.y[MASK_FP_11_4] > 480 * 0.15 && m.y[MASK_FP_2_1] < 480 * 0.85,
+	    "the default is centred, upright, the subject's left on the right");
+
+	m = hand;
+	rotate(&m, 30, 128, 128);
+	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
+	    "a head rolled by 30 degrees is valid");
+	m = hand;
+	rotate(&m, -60, 128, 128);
+	valid_bad(&m, 256, 256, "the face is turned by",
+	    "a roll of 60 degrees");
+	m = hand;
+	rotate(&m, 180, 128, 128);
+	valid_bad(&m, 256, 256, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) must be "
+	    "above the mouth", "an upside-down face");
+
+	m = hand;
+	m.x[MASK_FP_2_1] = 256.5;
+	m.y[MASK_FP_11_4] = -1;
+	valid_bad(&m, 256, 256, "outside the 256x256 photo: 11.4 (112, -1) "
+	    "2.1 (256.5, ", "points outside the photo");
+	m = hand;
+	m.x[MASK_FP_3_5] = NAN;
+	valid_bad(&m, 256, 256, "outside the 256x256 photo: 3.5", "NaN");
+	m = hand;
+	m.y[MASK_FP_11_4] = 0;
+	m.y[MASK_FP_2_1] = 256;
+	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
+	    "the photo's edges (y 0 and 256) are inside");
+
+	test_validate_order();
 }
 
 /* Mean and largest distance of a to b, in pupil distances of b. */
