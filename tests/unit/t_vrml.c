@@ -97,14 +97,100 @@ bad(const struct mesh *m, const struct vrml_opts *o, const char *want,
 		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
 }
 
+/* The same bytes again, and in a comma-decimal locale. */
+static void
+t_same(struct mesh *m)
+{
+	char			err[256], *first;
+
+	first = strdup(text);
+	write(m, NULL, err, sizeof(err));
+	tap_ok(first != NULL && strcmp(first, text) == 0, "deterministic");
+	if (setlocale(LC_ALL, "de_DE.UTF-8") != NULL ||
+	    setlocale(LC_ALL, "fr_FR.UTF-8") != NULL) {
+		write(m, NULL, err, sizeof(err));
+		tap_ok(strcmp(first, text) == 0, "the same bytes in a "
+		    "comma-decimal locale");
+		setlocale(LC_ALL, "C");
+	} else
+		tap_diag("no de_DE/fr_FR locale to try");
+	free(first);
+}
+
+/* Options: strings escaped, size, precision. */
+static void
+t_options(struct mesh *m)
+{
+	struct vrml_opts	o;
+	char			err[256], *p;
+	double			ext;
+	int			rv;
+
+	memset(&o, 0, sizeof(o));
+	o.texture_url = "my \"tex\"\\1.png";
+	o.title = "Zoë";
+	o.size = 0.2;
+	rv = write(m, &o, err, sizeof(err));
+	tap_ok(rv == 0 && strstr(text, "url \"my \\\"tex\\\"\\\\1.png\"") &&
+	    strstr(text, "title \"Zoë\""), "strings escaped as SFString");
+	p = rv == 0 ? strstr(text, "\tscale ") : NULL;
+	ext = p ? strtod(p + 7, NULL) * 2 * TESTMESH_R : 0;
+	tap_ok(fabs(ext - 0.2) < 1e-4, "size 0.2 scales the largest extent "
+	    "to 0.2 (%g)", ext);
+	tap_ok(rv == 0 && strstr(text, "\ttranslation -0.213333 -0.25 0\n"),
+	    "and centres the bounding box");
+
+	memset(&o, 0, sizeof(o));
+	o.pos_decimals = 1;
+	write(m, &o, err, sizeof(err));
+	tap_ok(strstr(text, "\t376 300 0,\n") != NULL,
+	    "pos_decimals bounds the precision");
+}
+
+/* What the writer refuses. */
+static void
+t_bad(struct mesh *m)
+{
+	struct mesh		m2;
+	struct vrml_opts	o;
+
+	memset(&o, 0, sizeof(o));
+	o.texture_url = "a\nb";
+	bad(m, &o, "control character", "a newline in the url");
+	o.texture_url = "";
+	bad(m, &o, "empty texture url", "an empty url");
+	o.texture_url = NULL;
+	o.size = -1;
+	bad(m, &o, "bad size", "a negative size");
+	o.size = NAN;
+	bad(m, &o, "bad size", "a NaN size");
+
+	mesh_copy(&m2, m);
+	m2.tris[7] = (uint32_t)m2.nverts;
+	bad(&m2, NULL, "uses vertex", "an index out of range");
+	m2.tris[7] = 0;
+	m2.mat[3] = 9;
+	bad(&m2, NULL, "uses material 9", "a material out of range");
+	m2.mat[3] = 0;
+	m2.pos[5] = NAN;
+	bad(&m2, NULL, "vertex 1 is not finite", "a NaN position");
+	m2.pos[5] = 1e30f;
+	bad(&m2, NULL, "out of range", "a position too large to print");
+	m2.pos[5] = 0;
+	m2.nmaterials = 0;
+	bad(&m2, NULL, "materials", "no materials");
+	mesh_free(&m2);
+	memset(&m2, 0, sizeof(m2));
+	bad(&m2, NULL, "empty", "an empty mesh");
+}
+
 int
 main(void)
 {
-	struct mesh		 m, m2;
-	struct vrml_opts	 o;
-	char			 err[256], *first, *p;
+	struct mesh		 m;
+	char			 err[256], *p;
 	float			*v;
-	double			 maxd = 0, ext;
+	double			 maxd = 0;
 	size_t			 i, ntex = 0;
 	int			 digitcomma = 0, rv;
 
@@ -168,67 +254,9 @@ main(void)
 	    "(max %g)", maxd);
 	free(v);
 
-	first = strdup(text);
-	write(&m, NULL, err, sizeof(err));
-	tap_ok(first != NULL && strcmp(first, text) == 0, "deterministic");
-	if (setlocale(LC_ALL, "de_DE.UTF-8") != NULL ||
-	    setlocale(LC_ALL, "fr_FR.UTF-8") != NULL) {
-		write(&m, NULL, err, sizeof(err));
-		tap_ok(strcmp(first, text) == 0, "the same bytes in a "
-		    "comma-decimal locale");
-		setlocale(LC_ALL, "C");
-	} else
-		tap_diag("no de_DE/fr_FR locale to try");
-	free(first);
-
-	memset(&o, 0, sizeof(o));
-	o.texture_url = "my \"tex\"\\1.png";
-	o.title = "Zoë";
-	o.size = 0.2;
-	rv = write(&m, &o, err, sizeof(err));
-	tap_ok(rv == 0 && strstr(text, "url \"my \\\"tex\\\"\\\\1.png\"") &&
-	    strstr(text, "title \"Zoë\""), "strings escaped as SFString");
-	p = rv == 0 ? strstr(text, "\tscale ") : NULL;
-	ext = p ? strtod(p + 7, NULL) * 2 * TESTMESH_R : 0;
-	tap_ok(fabs(ext - 0.2) < 1e-4, "size 0.2 scales the largest extent "
-	    "to 0.2 (%g)", ext);
-	tap_ok(rv == 0 && strstr(text, "\ttranslation -0.213333 -0.25 0\n"),
-	    "and centres the bounding box");
-
-	memset(&o, 0, sizeof(o));
-	o.pos_decimals = 1;
-	write(&m, &o, err, sizeof(err));
-	tap_ok(strstr(text, "\t376 300 0,\n") != NULL,
-	    "pos_decimals bounds the precision");
-
-	memset(&o, 0, sizeof(o));
-	o.texture_url = "a\nb";
-	bad(&m, &o, "control character", "a newline in the url");
-	o.texture_url = "";
-	bad(&m, &o, "empty texture url", "an empty url");
-	o.texture_url = NULL;
-	o.size = -1;
-	bad(&m, &o, "bad size", "a negative size");
-	o.size = NAN;
-	bad(&m, &o, "bad size", "a NaN size");
-
-	mesh_copy(&m2, &m);
-	m2.tris[7] = (uint32_t)m2.nverts;
-	bad(&m2, NULL, "uses vertex", "an index out of range");
-	m2.tris[7] = 0;
-	m2.mat[3] = 9;
-	bad(&m2, NULL, "uses material 9", "a material out of range");
-	m2.mat[3] = 0;
-	m2.pos[5] = NAN;
-	bad(&m2, NULL, "vertex 1 is not finite", "a NaN position");
-	m2.pos[5] = 1e30f;
-	bad(&m2, NULL, "out of range", "a position too large to print");
-	m2.pos[5] = 0;
-	m2.nmaterials = 0;
-	bad(&m2, NULL, "materials", "no materials");
-	mesh_free(&m2);
-	memset(&m2, 0, sizeof(m2));
-	bad(&m2, NULL, "empty", "an empty mesh");
+	t_same(&m);
+	t_options(&m);
+	t_bad(&m);
 
 	mesh_free(&m);
 	free(text);
