@@ -43,67 +43,12 @@ bad(const char *text, const char *want, const char *name)
 		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
 }
 
-int
-main(void)
+/* What the parser refuses, each with file:line; listen addresses. */
+static void
+t_bad(void)
 {
 	struct conf	c;
-	char		err[512], dump[16384];
-	struct conf	c2;
-
-	conf_defaults(&c);
-	tap_ok(c.wapd.listen.port == 8080, "default wapd port 8080");
-	TAP_STREQ(c.base_url, "http://127.0.0.1:8080", "default base-url");
-	tap_ok(c.gateway.line_listen.port == 7070 &&
-	    c.gateway.http_listen.port == 8081, "default gateway ports");
-	tap_ok(c.limits.max_upload == 10L * 1024 * 1024,
-	    "default upload limit 10 MB");
-
-	tap_ok(parse(&c, "", err, sizeof(err)) == 0, "empty file is fine");
-	tap_ok(parse(&c, "# only a comment\n\n   \n", err,
-	    sizeof(err)) == 0, "comments and blank lines");
-
-	tap_ok(parse(&c,
-	    "data-dir \"./data dir\"  # comment\r\n"
-	    "base-url https://lm.example.org/\n"
-	    "user nobody\n"
-	    "wapd {\n"
-	    "\tlisten [::1]:8000\n"
-	    "\tmax-body 2M\n"
-	    "\ttimeout 2m\n"
-	    "\tpage-cache off\n"
-	    "\tdefault-markup wml\n"
-	    "}\n"
-	    "gateway {\n"
-	    "  listen 0.0.0.0:7000\n"
-	    "  smpp \"smpp://sys:pw@127.0.0.1:2775?source=1234\"\n"
-	    "  country-code 44\n"
-	    "}\n"
-	    "limits {\n rate-limits no\n max-upload 512K\n}\n",
-	    err, sizeof(err)) == 0, "full file parses");
-	tap_diag("%s", err);
-	TAP_STREQ(c.data_dir, "./data dir", "quoted value with space");
-	TAP_STREQ(c.base_url, "https://lm.example.org",
-	    "base-url loses its trailing slash");
-	TAP_STREQ(c.wapd.listen.host, "::1", "IPv6 listen host");
-	tap_ok(c.wapd.listen.port == 8000, "IPv6 listen port");
-	tap_ok(c.wapd.max_body == 2 * 1024 * 1024, "size with M");
-	tap_ok(c.wapd.timeout == 120, "duration with m");
-	tap_ok(c.wapd.page_cache == 0, "bool off");
-	TAP_STREQ(c.wapd.default_markup, "wml", "choice");
-	TAP_STREQ(c.gateway.country_code, "44", "country code");
-	tap_ok(c.limits.rate_limits == 0, "rate limits off");
-	tap_ok(c.limits.max_upload == 512 * 1024, "size with K");
-
-	/* The dump reads back as the same configuration. */
-	tap_ok(conf_dump(&c, dump, sizeof(dump)) == 0, "dump fits");
-	conf_defaults(&c2);
-	tap_ok(conf_parse(&c2, dump, strlen(dump), "dump", err,
-	    sizeof(err)) == 0, "dump parses back");
-	tap_ok(strcmp(c2.data_dir, c.data_dir) == 0 &&
-	    c2.wapd.listen.port == c.wapd.listen.port &&
-	    c2.limits.max_upload == c.limits.max_upload &&
-	    strcmp(c2.gateway.smpp, c.gateway.smpp) == 0,
-	    "dump round trip keeps values");
+	char		err[512];
 
 	bad("nosuchkey 1\n", "t.conf:1: unknown key \"nosuchkey\"",
 	    "unknown key with file:line");
@@ -171,5 +116,70 @@ main(void)
 	tap_ok(conf_load(&c, "/nonexistent/livemail.conf", err,
 	    sizeof(err)) == -1 && strstr(err, "/nonexistent") != NULL,
 	    "missing file names the path");
+}
+
+int
+main(void)
+{
+	struct conf	c;
+	char		err[512], dump[16384];
+	struct conf	c2;
+
+	conf_defaults(&c);
+	tap_ok(c.wapd.listen.port == 8080, "default wapd port 8080");
+	TAP_STREQ(c.base_url, "http://127.0.0.1:8080", "default base-url");
+	tap_ok(c.gateway.line_listen.port == 7070 &&
+	    c.gateway.http_listen.port == 8081, "default gateway ports");
+	tap_ok(c.limits.max_upload == 10L * 1024 * 1024,
+	    "default upload limit 10 MB");
+
+	tap_ok(parse(&c, "", err, sizeof(err)) == 0, "empty file is fine");
+	tap_ok(parse(&c, "# only a comment\n\n   \n", err,
+	    sizeof(err)) == 0, "comments and blank lines");
+
+	tap_ok(parse(&c,
+	    "data-dir \"./data dir\"  # comment\r\n"
+	    "base-url https://lm.example.org/\n"
+	    "user nobody\n"
+	    "wapd {\n"
+	    "\tlisten [::1]:8000\n"
+	    "\tmax-body 2M\n"
+	    "\ttimeout 2m\n"
+	    "\tpage-cache off\n"
+	    "\tdefault-markup wml\n"
+	    "}\n"
+	    "gateway {\n"
+	    "  listen 0.0.0.0:7000\n"
+	    "  smpp \"smpp://sys:pw@127.0.0.1:2775?source=1234\"\n"
+	    "  country-code 44\n"
+	    "}\n"
+	    "limits {\n rate-limits no\n max-upload 512K\n}\n",
+	    err, sizeof(err)) == 0, "full file parses");
+	tap_diag("%s", err);
+	TAP_STREQ(c.data_dir, "./data dir", "quoted value with space");
+	TAP_STREQ(c.base_url, "https://lm.example.org",
+	    "base-url loses its trailing slash");
+	TAP_STREQ(c.wapd.listen.host, "::1", "IPv6 listen host");
+	tap_ok(c.wapd.listen.port == 8000, "IPv6 listen port");
+	tap_ok(c.wapd.max_body == 2 * 1024 * 1024, "size with M");
+	tap_ok(c.wapd.timeout == 120, "duration with m");
+	tap_ok(c.wapd.page_cache == 0, "bool off");
+	TAP_STREQ(c.wapd.default_markup, "wml", "choice");
+	TAP_STREQ(c.gateway.country_code, "44", "country code");
+	tap_ok(c.limits.rate_limits == 0, "rate limits off");
+	tap_ok(c.limits.max_upload == 512 * 1024, "size with K");
+
+	/* The dump reads back as the same configuration. */
+	tap_ok(conf_dump(&c, dump, sizeof(dump)) == 0, "dump fits");
+	conf_defaults(&c2);
+	tap_ok(conf_parse(&c2, dump, strlen(dump), "dump", err,
+	    sizeof(err)) == 0, "dump parses back");
+	tap_ok(strcmp(c2.data_dir, c.data_dir) == 0 &&
+	    c2.wapd.listen.port == c.wapd.listen.port &&
+	    c2.limits.max_upload == c.limits.max_upload &&
+	    strcmp(c2.gateway.smpp, c.gateway.smpp) == 0,
+	    "dump round trip keeps values");
+
+	t_bad();
 	return tap_done();
 }
