@@ -39,6 +39,7 @@
 #include "video_enc.h"
 #include "wbuf.h"
 #include "testfile.h"
+#include "testmms.h"
 
 #define W	128
 #define H	96
@@ -107,23 +108,8 @@ req(int video, const char *dir)
 		fprintf(stderr, "smil: %s\n", err);
 		return 1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
-	parts[1].content_type = video ? "video/3gpp" : "image/gif";
-	parts[1].content_id = "<face>";
-	parts[1].location = video ? "face.3gp" : "face.gif";
-	parts[1].data = m;
-	parts[1].len = mlen;
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].content_id = "<text>";
-	parts[2].location = "text.txt";
-	parts[2].data = (const uint8_t *)text;
-	parts[2].len = strlen(text);
+	testmms_parts(parts, &smil, video ? "video/3gpp" : "image/gif",
+	    video ? "face.3gp" : "face.gif", m, mlen, text);
 	memset(&s, 0, sizeof(s));
 	s.transaction_id = video ? "lm-mm7-3gp" : "lm-mm7-gif";
 	s.vasp_id = "livemail";

@@ -32,6 +32,7 @@
 #include "wbuf.h"
 #include "wsp.h"
 #include "testfile.h"
+#include "testmms.h"
 
 /* A 2x2 GIF89a, two colours (enough for a part; wapd sends real ones). */
 static const uint8_t gif[] = {
@@ -59,33 +60,14 @@ message(const char *dir, const char *name, int send, int video)
 		fprintf(stderr, "smil: %s\n", err);
 		return -1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
 	if (video) {
 		/* Any octets: tshark hands video/3gpp parts on as data. */
 		memcpy(fake3gp, "\0\0\0\x18" "ftyp3gp4", 12);
-		parts[1].content_type = "video/3gpp";
-		parts[1].location = "face.3gp";
-		parts[1].content_id = "<face>";
-		parts[1].data = fake3gp;
-		parts[1].len = sizeof(fake3gp);
-	} else {
-		parts[1].content_type = "image/gif";
-		parts[1].location = "face.gif";
-		parts[1].content_id = "<face>";
-		parts[1].data = gif;
-		parts[1].len = sizeof(gif);
-	}
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].location = "text.txt";
-	parts[2].content_id = "<text>";
-	parts[2].data = (const uint8_t *)text;
-	parts[2].len = strlen(text);
+		testmms_parts(parts, &smil, "video/3gpp", "face.3gp", fake3gp,
+		    sizeof(fake3gp), text);
+	} else
+		testmms_parts(parts, &smil, "image/gif", "face.gif", gif,
+		    sizeof(gif), text);
 	memset(&m, 0, sizeof(m));
 	m.transaction_id = send ? "lm-send-1" : "lm-tx-42";
 	m.message_id = send ? NULL : "lm-42@livemail";

@@ -128,3 +128,4 @@ TESTS += tests/unit/t_mail
 check_PROGRAMS += tests/unit/t_smtp
 TESTS += tests/unit/t_smtp
 EXTRA_DIST += tests/unit/testfile.h
+EXTRA_DIST += tests/unit/testmms.h

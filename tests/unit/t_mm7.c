@@ -34,6 +34,7 @@
 #include "mms.h"
 #include "tap.h"
 #include "wbuf.h"
+#include "testmms.h"
 
 /* A 2x2 GIF89a. */
 static const uint8_t gif[] = {
@@ -61,23 +62,8 @@ sample(struct mm7_submit *s)
 		fprintf(stderr, "smil: %s\n", err);
 		exit(1);
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
-	parts[1].content_type = "image/gif";
-	parts[1].content_id = "<face>";
-	parts[1].location = "face.gif";
-	parts[1].data = gif;
-	parts[1].len = sizeof(gif);
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].content_id = "<text>";
-	parts[2].location = "text.txt";
-	parts[2].data = (const uint8_t *)text;
-	parts[2].len = strlen(text);
+	testmms_parts(parts, &smil, "image/gif", "face.gif", gif, sizeof(gif),
+	    text);
 	memset(s, 0, sizeof(*s));
 	s->transaction_id = "lm-tx-7";
 	s->vasp_id = "livemail";
