@@ -28,19 +28,11 @@
 #include <string.h>
 #include <time.h>
 
+#include "clock.h"
 #include "face_adapt.h"
 #include "tap.h"
 
 static struct face_model	generic;
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
-}
 
 static int
 cmpd(const void *a, const void *b)
@@ -399,10 +391,10 @@ t_timing(void)
 	/* Adaptation alone, median of many runs: far under 5 ms. */
 	mask_default(512, 512, &mk);
 	for (n = 0; n < 201; n++) {
-		double	t0 = now();
+		double	t0 = clock_mono_sec();
 
 		face_adapt(&generic, &mk, 512, 512, &a, err, sizeof(err));
-		t[n] = now() - t0;
+		t[n] = clock_mono_sec() - t0;
 		face_model_free(&a);
 	}
 	qsort(t, 201, sizeof(t[0]), cmpd);

@@ -26,6 +26,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "clock.h"
 #include "face_model.h"
 #include "tap.h"
 #include "testfile.h"
@@ -111,15 +112,6 @@ cmpd(const void *a, const void *b)
 	double	x = *(const double *)a, y = *(const double *)b;
 
 	return x < y ? -1 : x > y;
-}
-
-static double
-now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec / 1e9;
 }
 
 /* The feature points and FAPs of ISO/IEC 14496-2 Annex C. */
@@ -514,11 +506,11 @@ t_player(struct face_model *m, struct mesh *cur)
 	f.expression.select1 = 1;
 	f.expression.intensity1 = 40;
 	for (n = 0; n < 101; n++) {
-		double	t0 = now();
+		double	t0 = clock_mono_sec();
 
 		for (k = 0; k < 10; k++)
 			face_model_deform(m, &f, cur);
-		t[n] = (now() - t0) / 10;
+		t[n] = (clock_mono_sec() - t0) / 10;
 	}
 	qsort(t, 101, sizeof(t[0]), cmpd);
 	tap_diag("deform with 64 FAPs: median %.1f us", t[50] * 1e6);
