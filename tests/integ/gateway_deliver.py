@@ -14,7 +14,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import B, PAGE, Gateway, Tap, free_port, helper, photo  # noqa
+from linep_lib import PAGE, Gateway, Tap, free_port, helper, photo  # noqa
 from carrier_lib import Db, missing  # noqa
 
 T = os.environ.get("top_srcdir", ".")
@@ -39,11 +39,7 @@ mmsc = subprocess.Popen([sys.executable, os.path.join(T, "tests", "integ",
                          "--down", "--report-url",
                          "http://127.0.0.1:%d/mm7" % gw.hport],
                         stdout=subprocess.DEVNULL)
-env = dict(os.environ)
-env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
-rd = subprocess.Popen([os.path.join(B, "livemail-renderd"), "-d", "-D",
-                       gw.data, "-w", "1"], env=env,
-                      stderr=open(os.path.join(gw.tmp, "rd.log"), "w"))
+rd = gw.renderd()
 
 c = gw.line()
 t.eq(c.cmd("LOGIN +385910000000 1234"), "OK", "LOGIN")

@@ -8,13 +8,10 @@ import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import (PAGE, Gateway, Tap, break_store, helper,  # noqa
-                       http_lines, photo)
+from linep_lib import (OWNER, PAGE, TOKEN, USER, Gateway, Tap,  # noqa
+                       break_store, helper, http_lines, photo)
 
 t = Tap()
-TOKEN = re.compile(r"^OK [a-z2-7]{26}$")
-USER = "+385910000000"
-OWNER = "+385990000001"
 
 gw = Gateway(users=2)
 t.ok(gw.up, "livemail-gateway listens on -H", gw.log())

@@ -3,6 +3,7 @@
 # data folder, a line client and an HTTP client. Needs $top_builddir.
 import atexit
 import os
+import re
 import resource
 import shutil
 import signal
@@ -21,6 +22,10 @@ GATEWAY = os.path.join(B, "livemail-gateway")
 HELPER = os.path.join(B, "tests", "integ", "linep_helper")
 BASE = "http://lm.test:99/"
 PAGE = "http://lm.test:99/m/"
+# LOGIN's answer; the first user and the owner linep_helper setup makes.
+TOKEN = re.compile(r"^OK [a-z2-7]{26}$")
+USER = "+385910000000"
+OWNER = "+385990000001"
 
 
 class Tap:
@@ -100,6 +105,18 @@ class Gateway:
         # Kept for a look when LINEP_KEEP is set.
         if not os.environ.get("LINEP_KEEP"):
             shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def renderd(self, workers=1):
+        """livemail-renderd on this gateway's data folder, its log in
+        rd.log. Under ASan renderd does not free ev_notify and ev_chld at
+        exit (its own issue, reported): only the gateway's leaks count."""
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + \
+            ":detect_leaks=0"
+        return subprocess.Popen(
+            [os.path.join(B, "livemail-renderd"), "-d", "-D", self.data,
+             "-w", str(workers)], env=env,
+            stderr=open(os.path.join(self.tmp, "rd.log"), "w"))
 
     def log(self):
         with open(self.logpath) as f:

@@ -4,23 +4,16 @@
 import os
 import re
 import signal
-import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import B, PAGE, Gateway, Tap, photo  # noqa
+from linep_lib import PAGE, Gateway, Tap, photo  # noqa
 
 t = Tap()
 gw = Gateway(users=1)
 t.ok(gw.up, "livemail-gateway up", gw.log())
-# Under ASan: renderd does not free ev_notify and ev_chld at exit (its
-# own issue, reported); only the gateway's leaks are this test's.
-env = dict(os.environ)
-env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
-rd = subprocess.Popen([os.path.join(B, "livemail-renderd"), "-d", "-D",
-                       gw.data, "-w", "1"], env=env,
-                      stderr=open(os.path.join(gw.tmp, "rd.log"), "w"))
+rd = gw.renderd()
 c = gw.line()
 t.eq(c.cmd("LOGIN +385910000000 1234"), "OK", "LOGIN")
 ph = photo()

@@ -10,13 +10,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import (HELPER, PAGE, Gateway, Tap, break_store,  # noqa
-                       helper, photo)
+from linep_lib import (HELPER, OWNER, PAGE, TOKEN, USER, Gateway,  # noqa
+                       Tap, break_store, helper, photo)
 
 t = Tap()
-TOKEN = re.compile(r"^OK [a-z2-7]{26}$")
-USER = "+385910000000"
-OWNER = "+385990000001"
 BLOCKED = "+385990000003"
 
 gw = Gateway(users=3, gateway="idle-timeout 3s\nline-timeout 1s")
