@@ -21,17 +21,6 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-adapt.XXXXXX") || exit 1
 trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
 echo "# the figures golden() checked" >"$tmp/golden.seen"
 
-# A known defect: "not ok" is an expected failure, "ok" an unexpected
-# pass that fails the suite until the TODO goes.
-todo() {
-	n=$((n + 1))
-	if [ "$1" -eq 0 ]; then
-		echo "ok $n - $2 # TODO $3"
-	else
-		echo "not ok $n - $2 # TODO $3"
-	fi
-}
-
 # Bound a figure by the golden file: "photo figure low high". A figure
 # with no bound there fails; golden_all (at the end) fails the bounds
 # that no figure met.

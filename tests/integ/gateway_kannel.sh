@@ -138,10 +138,7 @@ case $r in "400 "*) true ;; *) false ;; esac
 ok $? "a report with an id that is not ours gets 400" "$r"
 
 # 6. post-url.
-kannel_again "$gwpid"
-up "post-url = \"http://127.0.0.1:$http/kannel/mo\"
-send-sender = true"
-ok $? "Kannel again with a post-url service"
+kannel_again "$gwpid" "http://127.0.0.1:$http/kannel/mo"
 # (Not "LIST" again: the same text within 120 s is taken for a copy.)
 mo "+385990000001" 1234 text "list please"
 wait_log "$tmp/fakesmsc.out" "Characters:" 10

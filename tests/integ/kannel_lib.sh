@@ -134,9 +134,10 @@ up() {
 	wait_log "$tmp/bearerbox.log" "Client connected from <127.0.0.1>" 10
 }
 
-# kannel_again KEEP: stop every process of $pids but KEEP (the test's
-# own peer), newest first as started, and put the first run's logs aside
-# as NAME-get.EXT, so that up() starts Kannel afresh.
+# kannel_again KEEP URL: stop every process of $pids but KEEP (the
+# test's own peer), newest first as started, put the first run's logs
+# aside as NAME-get.EXT, and start Kannel again with a post-url service
+# to URL (with the sender): a test line.
 kannel_again() {
 	for p in $pids; do
 		[ "$p" = "$1" ] && continue
@@ -147,5 +148,7 @@ kannel_again() {
 	for f in fakesmsc.out access.log bearerbox.log smsbox.log; do
 		[ -f "$tmp/$f" ] && mv "$tmp/$f" "$tmp/${f%.*}-get.${f##*.}"
 	done
-	return 0
+	up "post-url = \"$2\"
+send-sender = true"
+	ok $? "Kannel again with a post-url service"
 }

@@ -90,10 +90,8 @@ ok $? "a WAP Push SI goes out as 8-bit data under UDH 06 05 04 0B 84 23 F0"
 
 # 7. post-url with X-Kannel headers.
 # Stop all but the hook (the last pid), newest first.
-kannel_again "$(echo $pids | awk '{ print $NF }')"
-up "post-url = \"http://127.0.0.1:$hook/kannel/mo\"
-send-sender = true"
-ok $? "Kannel again with a post-url service"
+kannel_again "$(echo $pids | awk '{ print $NF }')" \
+    "http://127.0.0.1:$hook/kannel/mo"
 mo "+447700900123" 1234 ucs2 "%00H%00E%00L%00P%00%20%00%E7"
 wait_log "$tmp/hook.out" '"method":"post"' 10
 grep '"method":"post"' "$tmp/hook.out" | grep -q \

@@ -7,12 +7,22 @@ fi
 n=0
 failures=0
 ok() {
+	tap_line "$1" "$2" || failures=$((failures + 1))
+}
+# todo STATUS NAME WHY: a known defect: "not ok" is an expected failure,
+# "ok" an unexpected pass, which fails the suite until the TODO goes.
+todo() {
+	tap_line "$1" "$2 # TODO $3"
+	return 0
+}
+# One TAP line, numbered; false when STATUS is not 0.
+tap_line() {
 	n=$((n + 1))
 	if [ "$1" -eq 0 ]; then
 		echo "ok $n - $2"
 	else
 		echo "not ok $n - $2"
-		failures=$((failures + 1))
+		return 1
 	fi
 }
 diag() {
