@@ -94,18 +94,6 @@ glb_free(struct glb *g)
 	memset(g, 0, sizeof(*g));
 }
 
-static int
-count(const char *hay, const char *needle)
-{
-	int	n = 0;
-
-	while ((hay = strstr(hay, needle)) != NULL) {
-		n++;
-		hay += strlen(needle);
-	}
-	return n;
-}
-
 /* The number after `key` in the n-th (0-based) place it occurs. */
 static long
 jnum(const char *json, const char *key, int n)
@@ -157,12 +145,12 @@ t_json(const struct glb *g)
 	    "JSON padded with spaces");
 	tap_ok(strstr(g->json, "\"asset\":{\"version\":\"2.0\",\"generator\":"
 	    "\"LiveMail ") != NULL, "asset version 2.0 and a generator");
-	tap_ok(count(g->json, "\"attributes\"") == 3 &&
-	    count(g->json, "TEXCOORD_0") == 1, "three primitives, TEXCOORD_0 "
-	    "only on the textured one");
-	tap_ok(count(g->json, "\"baseColorTexture\":{\"index\":0}") == 1 &&
-	    count(g->json, "\"baseColorFactor\"") == 2, "one textured and two "
-	    "flat materials");
+	tap_ok(testmesh_count(g->json, "\"attributes\"") == 3 &&
+	    testmesh_count(g->json, "TEXCOORD_0") == 1, "three primitives, "
+	    "TEXCOORD_0 only on the textured one");
+	tap_ok(testmesh_count(g->json, "\"baseColorTexture\":{\"index\":0}") ==
+	    1 && testmesh_count(g->json, "\"baseColorFactor\"") == 2,
+	    "one textured and two flat materials");
 	tap_ok(strstr(g->json, "\"name\":\"teeth \\\"white\\\"\"") != NULL,
 	    "names escaped as JSON");
 	tap_ok(strstr(g->json, "\"mimeType\":\"image/png\"") != NULL &&

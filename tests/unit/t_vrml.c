@@ -49,18 +49,6 @@ write(const struct mesh *m, const struct vrml_opts *o, char *err,
 	return (int)strlen(text) == (int)len ? 0 : -1;
 }
 
-static int
-count(const char *hay, const char *needle)
-{
-	int	n = 0;
-
-	while ((hay = strstr(hay, needle)) != NULL) {
-		n++;
-		hay += strlen(needle);
-	}
-	return n;
-}
-
 /* Read n numbers after the first "point [" following `after`. */
 static int
 points(const char *after, float *v, size_t n)
@@ -209,25 +197,27 @@ main(void)
 	}
 	tap_ok(strncmp(text, "#VRML V2.0 utf8\n", 16) == 0,
 	    "the VRML97 header line");
-	tap_ok(count(text, "DEF LM_COORD Coordinate") == 1 &&
-	    count(text, "coord USE LM_COORD") == 2,
+	tap_ok(testmesh_count(text, "DEF LM_COORD Coordinate") == 1 &&
+	    testmesh_count(text, "coord USE LM_COORD") == 2,
 	    "one Coordinate, shared by the other two Shapes");
-	tap_ok(count(text, "DEF LM_TEXCOORD TextureCoordinate") == 1 &&
-	    count(text, "USE LM_TEXCOORD") == 0, "one TextureCoordinate");
-	tap_ok(count(text, " Shape {") == 3, "a Shape per used material");
+	tap_ok(testmesh_count(text, "DEF LM_TEXCOORD TextureCoordinate") ==
+	    1 && testmesh_count(text, "USE LM_TEXCOORD") == 0,
+	    "one TextureCoordinate");
+	tap_ok(testmesh_count(text, " Shape {") == 3,
+	    "a Shape per used material");
 	tap_ok(strstr(text, "unused") == NULL, "the unused material is left "
 	    "out");
 	tap_ok(strstr(text, "DEF M2_teeth__white_ Shape") != NULL,
 	    "material names become valid DEF names");
-	tap_ok(count(text, "-1,") == (int)(m.ntris + ntex),
+	tap_ok(testmesh_count(text, "-1,") == (int)(m.ntris + ntex),
 	    "one -1 per face in coordIndex and texCoordIndex");
-	tap_ok(count(text, "texCoordIndex") == 1 &&
-	    count(text, "coordIndex") == 3, "texCoordIndex only where "
+	tap_ok(testmesh_count(text, "texCoordIndex") == 1 &&
+	    testmesh_count(text, "coordIndex") == 3, "texCoordIndex only where "
 	    "textured");
-	tap_ok(count(text, "url \"texture.png\"") == 1, "ImageTexture url "
-	    "texture.png");
-	tap_ok(count(text, "solid TRUE") == 3 && count(text, "ccw TRUE") == 3,
-	    "solid TRUE ccw TRUE");
+	tap_ok(testmesh_count(text, "url \"texture.png\"") == 1,
+	    "ImageTexture url texture.png");
+	tap_ok(testmesh_count(text, "solid TRUE") == 3 &&
+	    testmesh_count(text, "ccw TRUE") == 3, "solid TRUE ccw TRUE");
 	tap_ok(strstr(text, "diffuseColor 0.4845 0.1517 0.1517") != NULL,
 	    "flat colours converted from linear to sRGB");
 	tap_ok(strstr(text, "Transform {\n\tchildren") != NULL,

@@ -151,6 +151,19 @@ testmesh_make(struct mesh *m, int nlat, int nlon)
 }
 
 /* A w x h RGB texture: a colour gradient with a grid, so it is visible. */
+/* How many times needle occurs in a writer's text, without overlaps. */
+static int __attribute__((unused))
+testmesh_count(const char *hay, const char *needle)
+{
+	int	n = 0;
+
+	while ((hay = strstr(hay, needle)) != NULL) {
+		n++;
+		hay += strlen(needle);
+	}
+	return n;
+}
+
 static int __attribute__((unused))
 testmesh_texture(struct image *im, int w, int h)
 {
