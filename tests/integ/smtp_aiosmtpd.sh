@@ -87,31 +87,33 @@ if [ -f "$spool/1.eml" ]; then
 	done <"$tmp/check.out"
 fi
 
+# sent RC PATTERN NAME ARGS...: smtp_send ARGS exits RC and prints what
+# the shell PATTERN matches (kept in $out; * is the only wildcard used).
+sent() {
+	rcwant=$1 pat=$2 name=$3
+	shift 3
+	out=$("$send" "$@")
+	rc=$?
+	diag "$out"
+	case $out in
+	$pat) r=0 ;;
+	*) r=1 ;;
+	esac
+	[ "$rc" -eq "$rcwant" ] || r=1
+	ok $r "$name"
+}
+
 # A 550 on RCPT: permanent.
-out=$("$send" 127.0.0.1 "$port" refuse@example.net "$tmp/g2.gif")
-rc=$?
-diag "$out"
-case $out in
-*"result=permfail code=550 "*"reply=550 5.1.1 <refuse@example.net>:"*)
-	r=0 ;;
-*) r=1 ;;
-esac
-[ "$rc" -eq 2 ] || r=1
-ok $r "550 on RCPT: permfail with the relay's words"
+want='*result=permfail code=550 *reply=550 5.1.1 <refuse@example.net>:*'
+sent 2 "$want" "550 on RCPT: permfail with the relay's words" \
+    127.0.0.1 "$port" refuse@example.net "$tmp/g2.gif"
 [ ! -f "$spool/2.eml" ]
 ok $? "  and nothing was delivered"
 
 # A relay slower than our timeout: temporary.
-out=$("$send" -t 300 127.0.0.1 "$port" slow@example.net "$tmp/g3.gif")
-rc=$?
-diag "$out"
-case $out in
-*"result=tempfail code=0 "*"reply=timeout: no reply to RCPT TO within 300 ms")
-	r=0 ;;
-*) r=1 ;;
-esac
-[ "$rc" -eq 1 ] || r=1
-ok $r "slow relay: tempfail after the 300 ms timeout"
+want='*result=tempfail code=0 *reply=timeout: no reply to RCPT TO within'
+sent 1 "$want 300 ms" "slow relay: tempfail after the 300 ms timeout" \
+    -t 300 127.0.0.1 "$port" slow@example.net "$tmp/g3.gif"
 ms=$(printf '%s\n' "$out" | sed -n 's/.* ms=\([0-9]*\) .*/\1/p')
 [ -n "$ms" ] && [ "$ms" -ge 250 ] && [ "$ms" -lt 1500 ]
 ok $? "  in ${ms:-?} ms"
