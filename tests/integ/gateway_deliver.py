@@ -14,7 +14,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import PAGE, Gateway, Tap, free_port, helper, photo  # noqa
+from linep_lib import (PAGE, Gateway, Tap, free_port, helper,  # noqa
+                       make_character)
 from carrier_lib import Db, missing  # noqa
 
 T = os.environ.get("top_srcdir", ".")
@@ -43,11 +44,7 @@ rd = gw.renderd()
 
 c = gw.line()
 t.eq(c.cmd("LOGIN +385910000000 1234"), "OK", "LOGIN")
-ph = photo()
-c.send(b"MASK %d\r\n" % len(ph) + ph)
-r = c.get()
-c.send(b"CREATE Astro %d\r\n" % len(ph) + ph + r[3:].encode() + b"\r\n")
-r = c.get()
+r = make_character(c)[1]
 t.ok(re.match(r"^OK \d+$", r), "CREATE a character from the photo", r)
 cid = r[3:]
 r1 = c.cmd("SEND %s friend@example.org Hello by mail." % cid)

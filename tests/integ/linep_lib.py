@@ -229,6 +229,17 @@ def photo():
         return f.read()
 
 
+def make_character(c, name="Astro"):
+    """MASK, then CREATE with that mask, of the test photo on line c (a
+    logged-in Line): the two replies."""
+    ph = photo()
+    c.send(b"MASK %d\r\n" % len(ph) + ph)
+    mask = c.get()
+    c.send(b"CREATE %s %d\r\n" % (name.encode(), len(ph)) + ph +
+           mask[3:].encode() + b"\r\n")
+    return mask, c.get()
+
+
 def break_store(data):
     """Make every SEND fail inside the store (a 500 for the client)."""
     import sqlite3

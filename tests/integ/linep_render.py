@@ -8,7 +8,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import PAGE, Gateway, Tap, photo  # noqa
+from linep_lib import PAGE, Gateway, Tap, make_character  # noqa
 
 t = Tap()
 gw = Gateway(users=1)
@@ -16,12 +16,8 @@ t.ok(gw.up, "livemail-gateway up", gw.log())
 rd = gw.renderd()
 c = gw.line()
 t.eq(c.cmd("LOGIN +385910000000 1234"), "OK", "LOGIN")
-ph = photo()
-c.send(b"MASK %d\r\n" % len(ph) + ph)
-r = c.get()
-t.ok(r.startswith("OK 11.4:"), "MASK gives a starting mask", r)
-c.send(b"CREATE Astro %d\r\n" % len(ph) + ph + r[3:].encode() + b"\r\n")
-r = c.get()
+mask, r = make_character(c)
+t.ok(mask.startswith("OK 11.4:"), "MASK gives a starting mask", mask)
 t.ok(re.match(r"^OK \d+$", r), "CREATE adapts the face", r)
 cid = r[3:]
 t0 = time.time()
