@@ -134,6 +134,19 @@ paint(const GifFileType *gif, int i, uint8_t *canvas)
 		}
 }
 
+/* Image 0 of gif painted on a canvas of im's size, against im: dB. */
+static double
+first_psnr(const GifFileType *gif, const struct image *im)
+{
+	uint8_t	*canvas = calloc((size_t)im->w * (size_t)im->h, 3);
+	double	 p;
+
+	paint(gif, 0, canvas);
+	p = psnr(canvas, im);
+	free(canvas);
+	return p;
+}
+
 static int
 encode(int w, int h, int fps, int nframes, double sway, int channels,
     uint8_t **out, size_t *len)
@@ -342,6 +355,7 @@ check_still(void)
 	uint8_t		*buf;
 	size_t		 len;
 	char		 err[256];
+	double		 p;
 	int		 e;
 
 	image_alloc(&im, 176, 144, 3);
@@ -357,14 +371,8 @@ check_still(void)
 	    "still: one image, no extensions (%zu bytes)", len);
 	tap_ok(gif->SavedImages[0].ImageDesc.Width == 176 &&
 	    gif->SavedImages[0].ImageDesc.Height == 144, "still: full frame");
-	{
-		uint8_t *canvas = calloc(176 * 144, 3);
-
-		paint(gif, 0, canvas);
-		tap_ok(psnr(canvas, &im) >= 32, "still: PSNR %.1f dB >= 32",
-		    psnr(canvas, &im));
-		free(canvas);
-	}
+	p = first_psnr(gif, &im);
+	tap_ok(p >= 32, "still: PSNR %.1f dB >= 32", p);
 	DGifCloseFile(gif, &e);
 	free(buf);
 	image_free(&im);
@@ -377,9 +385,10 @@ check_colours(void)
 	struct image	 im;
 	GifFileType	*gif;
 	struct mem	 m;
-	uint8_t		*buf, *canvas;
+	uint8_t		*buf;
 	size_t		 len;
 	char		 err[256];
+	double		 p;
 	int		 x, y, e;
 
 	image_alloc(&im, 128, 128, 1 + 2);
@@ -396,11 +405,8 @@ check_colours(void)
 		image_free(&im);
 		return;
 	}
-	canvas = calloc(128 * 128, 3);
-	paint(gif, 0, canvas);
-	tap_ok(psnr(canvas, &im) >= 30, "16384-colour ramp: PSNR %.1f dB",
-	    psnr(canvas, &im));
-	free(canvas);
+	p = first_psnr(gif, &im);
+	tap_ok(p >= 30, "16384-colour ramp: PSNR %.1f dB", p);
 	DGifCloseFile(gif, &e);
 	free(buf);
 	image_free(&im);
