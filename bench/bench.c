@@ -30,6 +30,36 @@
 
 #include "bench.h"
 
+int
+bench_getopt(int argc, char *argv[], const struct bench_opt *o,
+    const char *usage)
+{
+	char	spec[64];
+	size_t	n = 0, i;
+	int	ch;
+
+	for (i = 0; o[i].ch != 0 && n + 3 < sizeof(spec); i++) {
+		spec[n++] = (char)o[i].ch;
+		spec[n++] = ':';
+	}
+	spec[n] = '\0';
+	while ((ch = getopt(argc, argv, spec)) != -1) {
+		for (i = 0; o[i].ch != 0 && o[i].ch != ch; i++)
+			;
+		if (o[i].ch == 0) {
+			fputs(usage, stderr);
+			return -1;
+		}
+		if (o[i].i != NULL)
+			*o[i].i = atoi(optarg);
+		else if (o[i].d != NULL)
+			*o[i].d = atof(optarg);
+		else
+			*o[i].s = optarg;
+	}
+	return optind;
+}
+
 double
 bench_cpu(void)
 {

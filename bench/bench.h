@@ -25,6 +25,22 @@
 
 #include <stddef.h>
 
+/*
+ * An option of a bench, -ch ARG, and what it sets: *i = atoi(ARG),
+ * *d = atof(ARG) or *s = ARG (one of the three). A table of them ends
+ * with ch 0.
+ */
+struct bench_opt {
+	int		  ch;
+	int		 *i;
+	double		 *d;
+	const char	**s;
+};
+
+/* getopt(3) over the table; optind, or -1 after printing usage (a whole
+ * line) to stderr for an option not in it. */
+int	bench_getopt(int, char *[], const struct bench_opt *, const char *);
+
 /* CPU seconds of this process: steadier than wall time on a busy host. */
 double	bench_cpu(void);
 

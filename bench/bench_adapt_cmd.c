@@ -108,21 +108,15 @@ main(int argc, char *argv[])
 	char				 dphoto[1024], dmask[1024];
 	char				*pbuf, *mbuf;
 	size_t				 plen, mlen;
-	int				 ch, i, runs = 31;
+	int				 i, runs = 31;
+	const struct bench_opt		 opts[] = {
+		{ .ch = 'l', .s = &lm }, { .ch = 'n', .i = &runs }, { .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "l:n:")) != -1)
-		switch (ch) {
-		case 'l':
-			lm = optarg;
-			break;
-		case 'n':
-			runs = atoi(optarg);
-			break;
-		default:
-			goto usage;
-		}
-	argc -= optind;
-	argv += optind;
+	if ((i = bench_getopt(argc, argv, opts, "")) == -1)
+		goto usage;
+	argc -= i;
+	argv += i;
 	if ((argc != 0 && argc != 2) || runs < RUNS_MIN || runs > RUNS_MAX)
 		goto usage;
 	snprintf(dphoto, sizeof(dphoto), "%s/tests/data/photo/"

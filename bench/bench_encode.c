@@ -108,29 +108,17 @@ main(int argc, char *argv[])
 	char		 dir[64], path[128];
 	size_t		 n;
 	long		 size = 0;
-	int		 ch, runs = 5, fps = 12, nframes, k, r;
+	int		 runs = 5, fps = 12, nframes, k, r;
 	enum kind	 kind;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'f', .i = &fps }, { .ch = 'n', .i = &runs },
+		{ .ch = 's', .d = &secs }, { .ch = 'w', .d = &sway },
+		{ .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "f:n:s:w:")) != -1) {
-		switch (ch) {
-		case 'f':
-			fps = atoi(optarg);
-			break;
-		case 'n':
-			runs = atoi(optarg);
-			break;
-		case 's':
-			secs = atof(optarg);
-			break;
-		case 'w':
-			sway = atof(optarg);
-			break;
-		default:
-			fprintf(stderr, "usage: bench_encode [-n runs] "
-			    "[-s seconds] [-f fps] [-w sway]\n");
-			return 2;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, "usage: bench_encode [-n runs] "
+	    "[-s seconds] [-f fps] [-w sway]\n") == -1)
+		return 2;
 	if (runs < 1 || runs > MAXRUNS || secs <= 0 || secs > 120 ||
 	    fps < 1 || fps > 30) {
 		fprintf(stderr, "bench_encode: bad arguments\n");

@@ -40,6 +40,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench.h"
 #include "clock.h"
 #include "store.h"
 
@@ -280,21 +281,17 @@ main(int argc, char *argv[])
 	pid_t		 pid;
 	long		 before, after;
 	double		 per, t0;
-	int		 ch, n = 10000, nconn = 100, lport, *fds, held, i;
+	int		 n = 10000, nconn = 100, lport, *fds, held, i;
 	double		 secs = 2;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'g', .s = &gateway }, { .ch = 'n', .i = &n },
+		{ .ch = 'c', .i = &nconn }, { .ch = 't', .d = &secs },
+		{ .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "g:n:c:t:")) != -1) {
-		switch (ch) {
-		case 'g': gateway = optarg; break;
-		case 'n': n = atoi(optarg); break;
-		case 'c': nconn = atoi(optarg); break;
-		case 't': secs = atof(optarg); break;
-		default:
-			fprintf(stderr, "usage: bench_linep [-g gateway] "
-			    "[-n idle] [-c conns] [-t seconds]\n");
-			return 2;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, "usage: bench_linep [-g gateway] "
+	    "[-n idle] [-c conns] [-t seconds]\n") == -1)
+		return 2;
 	if (getrlimit(RLIMIT_NOFILE, &rl) == 0) {
 		rl.rlim_cur = rl.rlim_max;
 		setrlimit(RLIMIT_NOFILE, &rl);

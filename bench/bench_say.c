@@ -237,7 +237,8 @@ bench_sizes(struct bench *b, int runs)
 		    letters(w), st.duration, st.nframes, m * 1e3,
 		    bench_median(cpu, runs) * 1e3, msp * 1e3, man * 1e3,
 		    mfr * 1e3, men * 1e3, other * 1e3, 100 * msp / m,
-		    100 * man / m, 100 * mfr / m, 100 * men / m, 100 * other / m,
+		    100 * man / m, 100 * mfr / m, 100 * men / m,
+		    100 * other / m,
 		    bench_median(es, runs) * 1e3, bench_median(fk, runs) * 1e3,
 		    m / bench_median(es, runs), interp ? "~" : " ", p, m / p,
 		    p / m);
@@ -571,36 +572,19 @@ main(int argc, char *argv[])
 	const char	*cdir = NULL, *odir = NULL, *tables = "1234";
 	double		 la[3], t0;
 	ssize_t		 n;
-	int		 ch, runs = 9, mem = -1, i, own = 0;
+	int		 runs = 9, mem = -1, i, own = 0;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'c', .i = &b.cpu[0] }, { .ch = 'm', .s = &cdir },
+		{ .ch = 'M', .i = &mem }, { .ch = 'n', .i = &runs },
+		{ .ch = 'o', .s = &odir }, { .ch = 't', .s = &tables },
+		{ .ch = 0 }
+	};
 
 	memset(&b, 0, sizeof(b));
 	b.cpu[0] = -1;
-	while ((ch = getopt(argc, argv, "c:m:M:n:o:t:")) != -1) {
-		switch (ch) {
-		case 'c':
-			b.cpu[0] = atoi(optarg);
-			break;
-		case 'm':
-			cdir = optarg;
-			break;
-		case 'M':
-			mem = atoi(optarg);
-			break;
-		case 'n':
-			runs = atoi(optarg);
-			break;
-		case 'o':
-			odir = optarg;
-			break;
-		case 't':
-			tables = optarg;
-			break;
-		default:
-			fprintf(stderr, "usage: bench_say [-n runs] [-c cpu] "
-			    "[-m character_dir] [-o outdir] [-t tables]\n");
-			return 2;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, "usage: bench_say [-n runs] "
+	    "[-c cpu] [-m character_dir] [-o outdir] [-t tables]\n") == -1)
+		return 2;
 	if (runs < 1 || runs > MAXRUNS) {
 		fprintf(stderr, "bench_say: 1..%d runs\n", MAXRUNS);
 		return 2;

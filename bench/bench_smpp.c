@@ -36,6 +36,8 @@
 #include "smsc_peer.h"
 
 #define LAT_RUNS	200
+#define USAGE	\
+    "usage: bench_smpp [-n submits] [-w window] NODE SMSC.MJS\n"
 
 static struct smpp	*sess;
 static int		 up, done, failed, nmo;
@@ -101,21 +103,14 @@ main(int argc, char *argv[])
 	struct smpp_cb		 cb = { cb_link, cb_submitted, cb_mo, NULL,
 				    NULL, NULL };
 	char			 err[256];
-	int			 ch, n = 20000, window = 10, i, sent;
+	int			 n = 20000, window = 10, i, sent;
 	long			 t0, t;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'n', .i = &n }, { .ch = 'w', .i = &window }, { .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "n:w:")) != -1) {
-		switch (ch) {
-		case 'n':
-			n = atoi(optarg);
-			break;
-		case 'w':
-			window = atoi(optarg);
-			break;
-		default:
-			goto usage;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, USAGE) == -1)
+		return 2;
 	if (argc - optind != 2 || n < 1 || window < 1)
 		goto usage;
 	signal(SIGPIPE, SIG_IGN);
@@ -169,7 +164,6 @@ main(int argc, char *argv[])
 	event_base_free(base);
 	return failed ? 1 : 0;
 usage:
-	fprintf(stderr, "usage: bench_smpp [-n submits] [-w window] NODE "
-	    "SMSC.MJS\n");
+	fputs(USAGE, stderr);
 	return 2;
 }

@@ -219,22 +219,14 @@ main(int argc, char *argv[])
 	struct anim_opts	 ao;
 	char			 text[1024], err[256];
 	double			 t0;
-	int			 runs = 21, fps = ANIM_FPS_DEFAULT, ch, g;
+	int			 runs = 21, fps = ANIM_FPS_DEFAULT, g;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'n', .i = &runs }, { .ch = 'f', .i = &fps }, { .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "n:f:")) != -1) {
-		switch (ch) {
-		case 'n':
-			runs = atoi(optarg);
-			break;
-		case 'f':
-			fps = atoi(optarg);
-			break;
-		default:
-			fprintf(stderr, "usage: bench_speech [-n runs] "
-			    "[-f fps]\n");
-			return 2;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, "usage: bench_speech [-n runs] "
+	    "[-f fps]\n") == -1)
+		return 2;
 	if (runs < 1 || runs > MAXRUNS || fps < ANIM_FPS_MIN ||
 	    fps > ANIM_FPS_MAX) {
 		fprintf(stderr, "bench_speech: 1..%d runs, %d..%d fps\n",

@@ -35,6 +35,7 @@ bench_bench_say_SOURCES = bench/bench_say.c $(BENCH_COMMON)
 # (10,000 held), then PING and LIST request rates at 100 connections.
 # Run from the build folder: bench/bench_linep [-g ./livemail-gateway].
 LM_BENCHES += bench/bench_linep
+bench_bench_linep_SOURCES = bench/bench_linep.c $(BENCH_COMMON)
 
 # SMPP: submit_sm throughput with a window of 10 and MO-to-reply latency
 # against npm smpp (tests/integ/smsc.mjs):
