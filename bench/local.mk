@@ -6,43 +6,36 @@ check_PROGRAMS += $(LM_BENCHES)
 bench: $(LM_BENCHES)
 .PHONY: bench
 EXTRA_DIST += bench/README.md
-# Timing, medians, files: bench/bench.c, linked into each.
-BENCH_COMMON = bench/bench.c bench/bench.h
+# Options, timing, medians, files: bench/bench.h, header-only.
+EXTRA_DIST += bench/bench.h
 
 # Encoders: time per second of output and size, GIF/3GP/MP4 at 176x144.
 LM_BENCHES += bench/bench_encode
-bench_bench_encode_SOURCES = bench/bench_encode.c $(BENCH_COMMON)
 
 # Rasteriser and render modes: frames per second at 176x144 and 512x512.
 LM_BENCHES += bench/bench_raster
-bench_bench_raster_SOURCES = bench/bench_raster.c $(BENCH_COMMON)
 
 # Speech and animation: espeak-ng synthesis, forked synthesis, the FAP
 # track and .fap for 5..25 words (paper Figure 12), then lip-sync figures.
 LM_BENCHES += bench/bench_speech
-bench_bench_speech_SOURCES = bench/bench_speech.c $(BENCH_COMMON)
 
 # Face adaptation alone (paper: 7.16 s) and one frame of the player.
 LM_BENCHES += bench/bench_adapt
-bench_bench_adapt_SOURCES = bench/bench_adapt.c $(BENCH_COMMON)
 
 # A message end to end (paper Figure 12): speech, animation, frames, GIF
 # and 3GP for 5..25 words on one core; peak memory; two cores at once.
 LM_BENCHES += bench/bench_say
-bench_bench_say_SOURCES = bench/bench_say.c $(BENCH_COMMON)
 
 # Line protocol: resident memory per idle connection of livemail-gateway
 # (10,000 held), then PING and LIST request rates at 100 connections.
 # Run from the build folder: bench/bench_linep [-g ./livemail-gateway].
 LM_BENCHES += bench/bench_linep
-bench_bench_linep_SOURCES = bench/bench_linep.c $(BENCH_COMMON)
 
 # SMPP: submit_sm throughput with a window of 10 and MO-to-reply latency
 # against npm smpp (tests/integ/smsc.mjs):
 #   LM_NODE_DIR=tests bench/bench_smpp node tests/integ/smsc.mjs
 LM_BENCHES += bench/bench_smpp
-bench_bench_smpp_SOURCES = bench/bench_smpp.c tests/integ/smsc_peer.h \
-	$(BENCH_COMMON)
+bench_bench_smpp_SOURCES = bench/bench_smpp.c tests/integ/smsc_peer.h
 
 # livemail-gateway -S: MO-to-reply latency (one at a time) and MOs a
 # second (400 at once) against npm smpp, with one durable SQLite commit
@@ -60,10 +53,8 @@ EXTRA_DIST += bench/bench_wapd.sh
 # The whole `livemail adapt` of a 512x512 JPEG (paper: 7.16 s, target
 # 50 ms), as a process and in process. Run from the build folder.
 LM_BENCHES += bench/bench_adapt_cmd
-bench_bench_adapt_cmd_SOURCES = bench/bench_adapt_cmd.c $(BENCH_COMMON)
 
 # livemail-renderd: messages rendered per second with 1 and 2 workers
 # (target ratio >= 1.7), submit-to-ready latency, render time and CPU
 # per message. Run from the build folder: bench/bench_render_pool [-r 3].
 LM_BENCHES += bench/bench_render_pool
-bench_bench_render_pool_SOURCES = bench/bench_render_pool.c $(BENCH_COMMON)
