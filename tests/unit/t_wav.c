@@ -90,6 +90,17 @@ main(void)
 	    0, 0, 0x80, 0x3e, 0, 0, 2, 0, 16, 0, 22, 0, 16, 0, 4, 0, 0, 0,
 	    1, 0, 0, 0, 0, 0, 0x10, 0, 0x80, 0, 0, 0xaa, 0, 0x38, 0x9b,
 	    0x71 };
+	/* One octet of the golden fmt chunk changed: what is refused. */
+	static const struct {
+		int		 at;
+		uint8_t		 v;
+		const char	*want, *name;
+	} fmtbad[] = {
+		{ 0, 3, "not PCM", "IEEE float" },
+		{ 2, 0, "0 channels", "0 channels" },
+		{ 14, 24, "24 bits", "24-bit samples" },
+		{ 12, 4, "inconsistent", "a wrong block align" },
+	};
 	uint8_t			 data8[4] = { 128, 255, 0, 128 };
 	uint8_t			*out, buf[256], fmt[40];
 	int16_t			*pcm, big[1000];
@@ -154,22 +165,12 @@ main(void)
 	put32(buf + 4, 36 + 8);
 	put32(buf + 40, 12);
 	bad(buf, sizeof(golden) + 4, "truncated", "a data chunk past the end");
-	memcpy(fmt, golden + 20, 16);
-	fmt[0] = 3;
-	len = build(buf, fmt, 16, data8, 4, 0);
-	bad(buf, len, "not PCM", "IEEE float");
-	memcpy(fmt, golden + 20, 16);
-	fmt[2] = 0;
-	len = build(buf, fmt, 16, data8, 4, 0);
-	bad(buf, len, "0 channels", "0 channels");
-	memcpy(fmt, golden + 20, 16);
-	fmt[14] = 24;
-	len = build(buf, fmt, 16, data8, 4, 0);
-	bad(buf, len, "24 bits", "24-bit samples");
-	memcpy(fmt, golden + 20, 16);
-	fmt[12] = 4;
-	len = build(buf, fmt, 16, data8, 4, 0);
-	bad(buf, len, "inconsistent", "a wrong block align");
+	for (i = 0; i < sizeof(fmtbad) / sizeof(fmtbad[0]); i++) {
+		memcpy(fmt, golden + 20, 16);
+		fmt[fmtbad[i].at] = fmtbad[i].v;
+		len = build(buf, fmt, 16, data8, 4, 0);
+		bad(buf, len, fmtbad[i].want, fmtbad[i].name);
+	}
 	memcpy(fmt, golden + 20, 16);
 	put32(fmt + 4, 0);
 	len = build(buf, fmt, 16, data8, 4, 0);
