@@ -3,7 +3,7 @@
 # errors with file:line, user, character and db commands.
 . "$top_srcdir/tests/integ/lib.sh"
 B=$top_builddir
-tmp=$(mktemp -d /tmp/lm-cli.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-cli.XXXXXX) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 D="$tmp/data"
 

@@ -4,7 +4,7 @@
 # cleanly on SIGTERM; `livemail run` brings up all three and stops them.
 . "$top_srcdir/tests/integ/lib.sh"
 B=$top_builddir
-tmp=$(mktemp -d /tmp/lm-daemons.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-daemons.XXXXXX) || exit 1
 pids=""
 cleanup() {
 	for p in $pids; do kill -9 "$p" 2>/dev/null; done

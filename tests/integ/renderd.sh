@@ -6,7 +6,7 @@
 . "$top_srcdir/tests/integ/lib.sh"
 B=$top_builddir
 LM="$B/livemail"
-tmp=$(mktemp -d /tmp/lm-renderd.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-renderd.XXXXXX) || exit 1
 pids=""
 cleanup() {
 	for p in $pids; do kill -9 "$p" 2>/dev/null; done

@@ -7,7 +7,7 @@
 . "$top_srcdir/tests/integ/lib.sh"
 B=$top_builddir
 LM="$B/livemail"
-tmp=$(mktemp -d /tmp/lm-say.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-say.XXXXXX) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 P="$top_srcdir/tests/data/photo"
 

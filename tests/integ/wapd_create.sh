@@ -9,7 +9,7 @@
 . "$top_srcdir/tests/integ/lib.sh"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
-tmp=$(mktemp -d /tmp/lm-wapd-create.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-wapd-create.XXXXXX) || exit 1
 pid=""
 cleanup() {
 	[ -n "$pid" ] && kill -9 "$pid" 2>/dev/null

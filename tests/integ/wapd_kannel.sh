@@ -14,7 +14,7 @@ KTEST=${KANNEL_TEST:-/usr/lib/kannel/test}
 for b in "$SBIN/bearerbox" "$SBIN/wapbox" "$KTEST/fakewap"; do
 	[ -x "$b" ] || missing "no $b (apt-get install kannel kannel-extras)"
 done
-tmp=$(mktemp -d /tmp/lm-wapd-kannel.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-wapd-kannel.XXXXXX) || exit 1
 wpid="" bpid="" xpid=""
 cleanup() {
 	stop_pid "$xpid" 50	# wapbox before bearerbox

@@ -19,7 +19,7 @@ export CHROMIUM
 : "${LIVEMAIL_WML_DIR:=$top_srcdir/wml}"
 export LM_DATADIR LIVEMAIL_WML_DIR
 
-tmp=$(mktemp -d /tmp/lm-web-chromium.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-web-chromium.XXXXXX) || exit 1
 wpid="" rpid="" npid=""
 # On the way out after a failure only: what is still running is ours,
 # and the browser and renderd's workers are found by this run's folder.
