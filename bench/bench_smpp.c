@@ -29,24 +29,19 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bench.h"
+#include "clock.h"
 #include "smpp.h"
 #include "smpp_pdu.h"
 #include "smsc_peer.h"
 
 #define LAT_RUNS	200
+#define USAGE	\
+    "usage: bench_smpp [-n submits] [-w window] NODE SMSC.MJS\n"
 
 static struct smpp	*sess;
 static int		 up, done, failed, nmo;
-static long		 mo_sent, lat[LAT_RUNS];
-
-static long
-now_us(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (long)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
+static double		 mo_sent, lat[LAT_RUNS];	/* us */
 
 static void
 cb_link(void *arg, int u, const char *why)
@@ -60,7 +55,7 @@ cb_submitted(void *arg, void *cookie, const struct smpp_result *r)
 	if (r->status != 0)
 		failed++;
 	if ((intptr_t)cookie >= 1000000 && nmo <= LAT_RUNS)
-		lat[nmo - 1] = now_us() - mo_sent;
+		lat[nmo - 1] = (double)clock_mono_us() - mo_sent;
 	done++;
 }
 
@@ -74,14 +69,6 @@ cb_mo(void *arg, const struct smpp_mo *mo)
 	smpp_submit(sess, NULL, mo->from, "Your characters: alice bob", 26, 0,
 	    (void *)(intptr_t)(1000000 + nmo), err, sizeof(err));
 	return 0;
-}
-
-static int
-cmp_long(const void *a, const void *b)
-{
-	long	x = *(const long *)a, y = *(const long *)b;
-
-	return x < y ? -1 : x > y;
 }
 
 static void
@@ -116,21 +103,14 @@ main(int argc, char *argv[])
 	struct smpp_cb		 cb = { cb_link, cb_submitted, cb_mo, NULL,
 				    NULL, NULL };
 	char			 err[256];
-	int			 ch, n = 20000, window = 10, i, sent;
+	int			 n = 20000, window = 10, i, sent;
 	long			 t0, t;
+	const struct bench_opt	 opts[] = {
+		{ .ch = 'n', .i = &n }, { .ch = 'w', .i = &window }, { .ch = 0 }
+	};
 
-	while ((ch = getopt(argc, argv, "n:w:")) != -1) {
-		switch (ch) {
-		case 'n':
-			n = atoi(optarg);
-			break;
-		case 'w':
-			window = atoi(optarg);
-			break;
-		default:
-			goto usage;
-		}
-	}
+	if (bench_getopt(argc, argv, opts, USAGE) == -1)
+		return 2;
 	if (argc - optind != 2 || n < 1 || window < 1)
 		goto usage;
 	signal(SIGPIPE, SIG_IGN);
@@ -170,11 +150,11 @@ main(int argc, char *argv[])
 
 	/* MO to the reply's submit_sm_resp, one at a time. */
 	for (i = 0; i < LAT_RUNS; i++) {
-		mo_sent = now_us();
+		mo_sent = (double)clock_mono_us();
 		peer_cmd("mo 447700900123 1234 LIST %d", i);
 		wait_int(&done, n + i + 1, 5000);
 	}
-	qsort(lat, LAT_RUNS, sizeof(lat[0]), cmp_long);
+	bench_sort(lat, LAT_RUNS);
 	printf("MO to its reply's submit_sm_resp (through node and back): "
 	    "median %.2f ms, p90 %.2f ms, max %.2f ms over %d\n",
 	    lat[LAT_RUNS / 2] / 1000.0, lat[LAT_RUNS * 9 / 10] / 1000.0,
@@ -184,7 +164,6 @@ main(int argc, char *argv[])
 	event_base_free(base);
 	return failed ? 1 : 0;
 usage:
-	fprintf(stderr, "usage: bench_smpp [-n submits] [-w window] NODE "
-	    "SMSC.MJS\n");
+	fputs(USAGE, stderr);
 	return 2;
 }

@@ -6,6 +6,8 @@ check_PROGRAMS += $(LM_BENCHES)
 bench: $(LM_BENCHES)
 .PHONY: bench
 EXTRA_DIST += bench/README.md
+# Options, timing, medians, files: bench/bench.h, header-only.
+EXTRA_DIST += bench/bench.h
 
 # Encoders: time per second of output and size, GIF/3GP/MP4 at 176x144.
 LM_BENCHES += bench/bench_encode

@@ -4,7 +4,7 @@
 # cleanly on SIGTERM; `livemail run` brings up all three and stops them.
 . "$top_srcdir/tests/integ/lib.sh"
 B=$top_builddir
-tmp=$(mktemp -d /tmp/lm-daemons.XXXXXX)
+tmp=$(mktemp -d /tmp/lm-daemons.XXXXXX) || exit 1
 pids=""
 cleanup() {
 	for p in $pids; do kill -9 "$p" 2>/dev/null; done
@@ -117,8 +117,7 @@ ok $? "the embedded SQLite database is in the data folder"
 kill -TERM "$runpid"
 wait "$runpid"
 ok $? "SIGTERM stops livemail run"
-sleep 0.5
-! wait_port "$wp" 1
+wait_closed "$wp" 10
 ok $? "its daemons are gone"
 
 done_testing

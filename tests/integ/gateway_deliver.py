@@ -14,19 +14,16 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import B, PAGE, Gateway, Tap, free_port, helper, photo  # noqa
-from carrier_lib import Db  # noqa
+from linep_lib import (PAGE, Gateway, Tap, free_port, helper,  # noqa
+                       make_character)
+from carrier_lib import Db, missing  # noqa
 
 T = os.environ.get("top_srcdir", ".")
 t = Tap()
 try:
     import aiosmtpd  # noqa
 except ImportError:
-    if os.environ.get("CI"):
-        print("not ok 1 - python3-aiosmtpd is not installed\n1..1")
-        sys.exit(1)
-    print("1..0 # SKIP python3-aiosmtpd is not installed")
-    sys.exit(0)
+    missing("python3-aiosmtpd is not installed")
 
 sport, mport = free_port(), free_port()
 gw = Gateway(users=1, gateway='retry-min 1\nretry-max 2\n'
@@ -43,19 +40,11 @@ mmsc = subprocess.Popen([sys.executable, os.path.join(T, "tests", "integ",
                          "--down", "--report-url",
                          "http://127.0.0.1:%d/mm7" % gw.hport],
                         stdout=subprocess.DEVNULL)
-env = dict(os.environ)
-env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
-rd = subprocess.Popen([os.path.join(B, "livemail-renderd"), "-d", "-D",
-                       gw.data, "-w", "1"], env=env,
-                      stderr=open(os.path.join(gw.tmp, "rd.log"), "w"))
+rd = gw.renderd()
 
 c = gw.line()
 t.eq(c.cmd("LOGIN +385910000000 1234"), "OK", "LOGIN")
-ph = photo()
-c.send(b"MASK %d\r\n" % len(ph) + ph)
-r = c.get()
-c.send(b"CREATE Astro %d\r\n" % len(ph) + ph + r[3:].encode() + b"\r\n")
-r = c.get()
+r = make_character(c)[1]
 t.ok(re.match(r"^OK \d+$", r), "CREATE a character from the photo", r)
 cid = r[3:]
 r1 = c.cmd("SEND %s friend@example.org Hello by mail." % cid)

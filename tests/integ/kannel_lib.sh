@@ -15,13 +15,7 @@ pids=
 cleanup() {
 	# fakesmsc first, then smsbox, then bearerbox (it waits for smsbox).
 	for p in $pids; do
-		kill "$p" 2>/dev/null
-		i=0
-		while kill -0 "$p" 2>/dev/null && [ $i -lt 40 ]; do
-			sleep 0.1
-			i=$((i + 1))
-		done
-		kill -9 "$p" 2>/dev/null
+		stop_pid "$p"
 	done
 	exec 3>&- 2>/dev/null
 	[ -n "${LM_KEEP:-}" ] || rm -rf "$tmp"
@@ -140,3 +134,21 @@ up() {
 	wait_log "$tmp/bearerbox.log" "Client connected from <127.0.0.1>" 10
 }
 
+# kannel_again KEEP URL: stop every process of $pids but KEEP (the
+# test's own peer), newest first as started, put the first run's logs
+# aside as NAME-get.EXT, and start Kannel again with a post-url service
+# to URL (with the sender): a test line.
+kannel_again() {
+	for p in $pids; do
+		[ "$p" = "$1" ] && continue
+		kill "$p" 2>/dev/null
+		wait "$p" 2>/dev/null
+	done
+	pids=$1
+	for f in fakesmsc.out access.log bearerbox.log smsbox.log; do
+		[ -f "$tmp/$f" ] && mv "$tmp/$f" "$tmp/${f%.*}-get.${f##*.}"
+	done
+	up "post-url = \"$2\"
+send-sender = true"
+	ok $? "Kannel again with a post-url service"
+}

@@ -7,19 +7,31 @@ fi
 n=0
 failures=0
 ok() {
+	tap_line "$1" "$2" || failures=$((failures + 1))
+}
+# todo STATUS NAME WHY: a known defect: "not ok" is an expected failure,
+# "ok" an unexpected pass, which fails the suite until the TODO goes.
+todo() {
+	tap_line "$1" "$2 # TODO $3"
+	return 0
+}
+# One TAP line, numbered; false when STATUS is not 0.
+tap_line() {
 	n=$((n + 1))
 	if [ "$1" -eq 0 ]; then
 		echo "ok $n - $2"
 	else
 		echo "not ok $n - $2"
-		failures=$((failures + 1))
+		return 1
 	fi
 }
 diag() {
 	printf '%s\n' "$@" | sed 's/^/# /'
 }
-# missing REASON: a tool the test needs is not installed: skip, but
-# fail in CI, where scripts/deps-test.txt should have installed it.
+# missing REASON: a tool or peer the test needs is not there, or the
+# product under test did not start: skip the whole test with the reason,
+# but under CI (CI set non-empty), where scripts/deps-test.txt installed
+# every peer, a failure. Call it before any other TAP line.
 missing() {
 	if [ -n "${CI:-}" ]; then
 		echo "not ok 1 - $1"
@@ -28,6 +40,25 @@ missing() {
 	fi
 	echo "1..0 # SKIP $1"
 	exit 0
+}
+# missing_check REASON: the same for one check of many: "ok # SKIP"
+# outside CI, "not ok" under CI; the test goes on.
+missing_check() {
+	if [ -n "${CI:-}" ]; then
+		ok 1 "$1"
+	else
+		n=$((n + 1))
+		echo "ok $n # SKIP $1"
+	fi
+}
+
+# scratch NAME: $tmp, a fresh folder removed at exit, when every process
+# in $pids (the test adds its daemons) is killed too.
+scratch() {
+	tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-$1.XXXXXX") || exit 1
+	pids=""
+	trap 'for p in $pids; do kill -9 "$p" 2>/dev/null; done
+	    rm -rf "$tmp"' EXIT
 }
 
 done_testing() {
@@ -38,20 +69,44 @@ done_testing() {
 free_port() {
 	python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
 }
-# Wait until something listens on 127.0.0.1:$1 (at most $2 seconds).
+# Wait until something listens on 127.0.0.1:$1 (at most $2 seconds);
+# wait_closed: until nothing does any more.
 wait_port() {
-	python3 - "$1" "${2:-10}" <<'PY'
+	port_wait open "$@"
+}
+wait_closed() {
+	port_wait closed "$@"
+}
+port_wait() {
+	python3 - "$1" "$2" "${3:-10}" <<'PY'
 import socket, sys, time
-port, limit = int(sys.argv[1]), float(sys.argv[2])
+want, port, limit = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 end = time.time() + limit
 while time.time() < end:
     try:
         socket.create_connection(("127.0.0.1", port), 0.2).close()
-        sys.exit(0)
+        if want == "open":
+            sys.exit(0)
     except OSError:
-        time.sleep(0.05)
+        if want == "closed":
+            sys.exit(0)
+    time.sleep(0.05)
 sys.exit(1)
 PY
+}
+# Stop process $1: SIGTERM, up to $2 tenths of a second (40) for it to
+# go, then SIGKILL; reaped when it is our child.
+stop_pid() {
+	[ -n "$1" ] || return 0
+	kill "$1" 2>/dev/null
+	i=0
+	while kill -0 "$1" 2>/dev/null && [ $i -lt "${2:-40}" ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	kill -9 "$1" 2>/dev/null
+	wait "$1" 2>/dev/null
+	return 0
 }
 # Wait until file $1 contains $2 (at most $3 seconds).
 wait_log() {

@@ -3,6 +3,7 @@
 # data folder, a line client and an HTTP client. Needs $top_builddir.
 import atexit
 import os
+import re
 import resource
 import shutil
 import signal
@@ -14,11 +15,17 @@ import time
 import urllib.error
 import urllib.request
 
+from wait_lib import log_count, wait_log, wait_port  # noqa: F401
+
 B = os.environ.get("top_builddir", ".")
 GATEWAY = os.path.join(B, "livemail-gateway")
 HELPER = os.path.join(B, "tests", "integ", "linep_helper")
 BASE = "http://lm.test:99/"
 PAGE = "http://lm.test:99/m/"
+# LOGIN's answer; the first user and the owner linep_helper setup makes.
+TOKEN = re.compile(r"^OK [a-z2-7]{26}$")
+USER = "+385910000000"
+OWNER = "+385990000001"
 
 
 class Tap:
@@ -52,17 +59,6 @@ def free_port():
     port = s.getsockname()[1]
     s.close()
     return port
-
-
-def wait_port(port, limit=10.0):
-    end = time.time() + limit
-    while time.time() < end:
-        try:
-            socket.create_connection(("127.0.0.1", port), 0.2).close()
-            return True
-        except OSError:
-            time.sleep(0.02)
-    return False
 
 
 def helper(*args):
@@ -110,9 +106,29 @@ class Gateway:
         if not os.environ.get("LINEP_KEEP"):
             shutil.rmtree(self.tmp, ignore_errors=True)
 
+    def renderd(self, workers=1):
+        """livemail-renderd on this gateway's data folder, its log in
+        rd.log. Under ASan renderd does not free ev_notify and ev_chld at
+        exit (its own issue, reported): only the gateway's leaks count."""
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + \
+            ":detect_leaks=0"
+        return subprocess.Popen(
+            [os.path.join(B, "livemail-renderd"), "-d", "-D", self.data,
+             "-w", str(workers)], env=env,
+            stderr=open(os.path.join(self.tmp, "rd.log"), "w"))
+
     def log(self):
         with open(self.logpath) as f:
             return f.read()
+
+    def mark(self, text):
+        """How many times text is in the log now, for wait_log."""
+        return log_count(self.logpath, text)
+
+    def wait_log(self, text, after, limit=10.0):
+        """Until the log holds text more than after (a mark) times."""
+        return wait_log(self.logpath, text, after, limit)
 
     def cpu(self):
         with open("/proc/%d/stat" % self.proc.pid) as f:
@@ -211,6 +227,17 @@ def photo():
     with open(os.path.join(top, "tests", "data", "photo",
                            "astronaut-256.jpg"), "rb") as f:
         return f.read()
+
+
+def make_character(c, name="Astro"):
+    """MASK, then CREATE with that mask, of the test photo on line c (a
+    logged-in Line): the two replies."""
+    ph = photo()
+    c.send(b"MASK %d\r\n" % len(ph) + ph)
+    mask = c.get()
+    c.send(b"CREATE %s %d\r\n" % (name.encode(), len(ph)) + ph +
+           mask[3:].encode() + b"\r\n")
+    return mask, c.get()
 
 
 def break_store(data):

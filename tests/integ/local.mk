@@ -13,6 +13,7 @@ EXTRA_DIST += tests/integ/daemons.sh
 # Khronos glTF validator (npm, tests/package.json) and ImageMagick.
 TESTS += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
 	tests/integ/stills_imagemagick.sh
+EXTRA_DIST += tests/integ/vrml_lib.sh
 EXTRA_DIST += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
 	tests/integ/gltf-validate.mjs tests/integ/stills_imagemagick.sh \
 	tests/package.json tests/package-lock.json
@@ -40,7 +41,7 @@ EXTRA_DIST += tests/integ/say.sh
 # Character creation, deleting and the long poll against the real wapd;
 # the whole web client in headless Chromium with wapd and renderd.
 TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
-EXTRA_DIST += tests/integ/wapd_lib.py
+EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
 
@@ -95,3 +96,7 @@ check_PROGRAMS += tests/integ/smtp_send
 TESTS += tests/integ/smtp_aiosmtpd.sh
 EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
 	tests/integ/smtp_check.py
+
+# Every bench of bench/ (built by make check too) run once, briefly.
+TESTS += tests/integ/bench_smoke.sh
+EXTRA_DIST += tests/integ/bench_smoke.sh

@@ -38,46 +38,12 @@
 #include "mms.h"
 #include "video_enc.h"
 #include "wbuf.h"
+#include "testfile.h"
+#include "testmms.h"
 
 #define W	128
 #define H	96
 #define FPS	10
-
-static int
-save(const char *dir, const char *name, const void *p, size_t n)
-{
-	char	 path[1024];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL || fwrite(p, 1, n, fp) != n) {
-		perror(path);
-		return -1;
-	}
-	return fclose(fp);
-}
-
-static uint8_t *
-slurp(const char *path, size_t *len)
-{
-	FILE	*fp;
-	uint8_t	*buf;
-	long	 n;
-
-	if ((fp = fopen(path, "rb")) == NULL)
-		return NULL;
-	fseek(fp, 0, SEEK_END);
-	n = ftell(fp);
-	fseek(fp, 0, SEEK_SET);
-	if (n < 0 || (buf = malloc((size_t)n + 1)) == NULL ||
-	    fread(buf, 1, (size_t)n, fp) != (size_t)n) {
-		fclose(fp);
-		return NULL;
-	}
-	fclose(fp);
-	*len = (size_t)n;
-	return buf;
-}
 
 /* One second of the talking face, as a GIF or a 3GP in DIR/face.3gp. */
 static uint8_t *
@@ -110,7 +76,7 @@ media(int video, const char *dir, size_t *len)
 	if (video) {
 		if (video_enc_close(v, err, sizeof(err)) == -1)
 			goto fail;
-		out = slurp(path, len);
+		out = (uint8_t *)testfile_read(path, len);
 	} else if (gif_enc_close(g, &out, len, err, sizeof(err)) == -1)
 		goto fail;
 	image_free(&im);
@@ -142,23 +108,8 @@ req(int video, const char *dir)
 		fprintf(stderr, "smil: %s\n", err);
 		return 1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
-	parts[1].content_type = video ? "video/3gpp" : "image/gif";
-	parts[1].content_id = "<face>";
-	parts[1].location = video ? "face.3gp" : "face.gif";
-	parts[1].data = m;
-	parts[1].len = mlen;
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].content_id = "<text>";
-	parts[2].location = "text.txt";
-	parts[2].data = (const uint8_t *)text;
-	parts[2].len = strlen(text);
+	testmms_parts(parts, &smil, video ? "video/3gpp" : "image/gif",
+	    video ? "face.3gp" : "face.gif", m, mlen, text);
 	memset(&s, 0, sizeof(s));
 	s.transaction_id = video ? "lm-mm7-3gp" : "lm-mm7-gif";
 	s.vasp_id = "livemail";
@@ -175,8 +126,8 @@ req(int video, const char *dir)
 		fprintf(stderr, "mm7_submit_req: %s\n", err);
 		return 1;
 	}
-	if (save(dir, "body", out.data, out.len) == -1 ||
-	    save(dir, "ctype", ctype, strlen(ctype)) == -1)
+	if (testfile_write(dir, "body", out.data, out.len) == -1 ||
+	    testfile_write(dir, "ctype", ctype, strlen(ctype)) == -1)
 		return 1;
 	printf("body=%zu media=%zu\n", out.len, mlen);
 	wbuf_free(&smil);
@@ -195,7 +146,7 @@ rsp(const char *path)
 	uint8_t				*buf;
 	size_t				 len = 0;
 
-	if ((buf = slurp(path, &len)) == NULL) {
+	if ((buf = (uint8_t *)testfile_read(path, &len)) == NULL) {
 		perror(path);
 		return 1;
 	}

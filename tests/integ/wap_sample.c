@@ -31,6 +31,8 @@
 #include "mms.h"
 #include "wbuf.h"
 #include "wsp.h"
+#include "testfile.h"
+#include "testmms.h"
 
 /* A 2x2 GIF89a, two colours (enough for a part; wapd sends real ones). */
 static const uint8_t gif[] = {
@@ -38,20 +40,6 @@ static const uint8_t gif[] = {
 	0xff, 0xff, 0xff, 0, 0, 0, 0x2c, 0, 0, 0, 0, 2, 0, 2, 0, 0,
 	2, 2, 0x84, 0x51, 0, 0x3b
 };
-
-static int
-save(const char *dir, const char *name, const void *p, size_t n)
-{
-	char	 path[1024];
-	FILE	*fp;
-
-	snprintf(path, sizeof(path), "%s/%s", dir, name);
-	if ((fp = fopen(path, "wb")) == NULL || fwrite(p, 1, n, fp) != n) {
-		perror(path);
-		return -1;
-	}
-	return fclose(fp);
-}
 
 static int
 message(const char *dir, const char *name, int send, int video)
@@ -72,33 +60,14 @@ message(const char *dir, const char *name, int send, int video)
 		fprintf(stderr, "smil: %s\n", err);
 		return -1;
 	}
-	memset(parts, 0, sizeof(parts));
-	parts[0].content_type = "application/smil";
-	parts[0].content_id = "<smil>";
-	parts[0].location = "smil.xml";
-	parts[0].data = smil.data;
-	parts[0].len = smil.len;
 	if (video) {
 		/* Any octets: tshark hands video/3gpp parts on as data. */
 		memcpy(fake3gp, "\0\0\0\x18" "ftyp3gp4", 12);
-		parts[1].content_type = "video/3gpp";
-		parts[1].location = "face.3gp";
-		parts[1].content_id = "<face>";
-		parts[1].data = fake3gp;
-		parts[1].len = sizeof(fake3gp);
-	} else {
-		parts[1].content_type = "image/gif";
-		parts[1].location = "face.gif";
-		parts[1].content_id = "<face>";
-		parts[1].data = gif;
-		parts[1].len = sizeof(gif);
-	}
-	parts[2].content_type = "text/plain";
-	parts[2].charset = "utf-8";
-	parts[2].location = "text.txt";
-	parts[2].content_id = "<text>";
-	parts[2].data = (const uint8_t *)text;
-	parts[2].len = strlen(text);
+		testmms_parts(parts, &smil, "video/3gpp", "face.3gp", fake3gp,
+		    sizeof(fake3gp), text);
+	} else
+		testmms_parts(parts, &smil, "image/gif", "face.gif", gif,
+		    sizeof(gif), text);
 	memset(&m, 0, sizeof(m));
 	m.transaction_id = send ? "lm-send-1" : "lm-tx-42";
 	m.message_id = send ? NULL : "lm-42@livemail";
@@ -115,7 +84,7 @@ message(const char *dir, const char *name, int send, int video)
 		fprintf(stderr, "%s: %s\n", name, err);
 		return -1;
 	}
-	rv = save(dir, name, out.data, out.len);
+	rv = testfile_write(dir, name, out.data, out.len);
 	wbuf_free(&smil);
 	wbuf_free(&out);
 	return rv;
@@ -149,10 +118,10 @@ main(int argc, char *argv[])
 		fprintf(stderr, "si: %s\n", err);
 		return 1;
 	}
-	save(argv[1], "si.wbxml", b.data, b.len);
+	testfile_write(argv[1], "si.wbxml", b.data, b.len);
 	printf("SI %zu octets, ", b.len);
 	wsp_push_encode(&push, 1, WSP_CT_SIC, WSP_APP_WML_UA, b.data, b.len);
-	save(argv[1], "si.push", push.data, push.len);
+	testfile_write(argv[1], "si.push", push.data, push.len);
 
 	memset(&n, 0, sizeof(n));
 	n.transaction_id = "lm-tx-42";
@@ -167,11 +136,11 @@ main(int argc, char *argv[])
 		fprintf(stderr, "notification: %s\n", err);
 		return 1;
 	}
-	save(argv[1], "notification.mms", b.data, b.len);
+	testfile_write(argv[1], "notification.mms", b.data, b.len);
 	wbuf_free(&push);
 	wbuf_init(&push);
 	wsp_push_encode(&push, 2, WSP_CT_MMS, WSP_APP_MMS_UA, b.data, b.len);
-	save(argv[1], "notification.push", push.data, push.len);
+	testfile_write(argv[1], "notification.push", push.data, push.len);
 	nparts = wsp_push_sms(push.data, push.len, 0x2a, sms, 8, err,
 	    sizeof(err));
 	if (nparts < 1) {
@@ -182,7 +151,7 @@ main(int argc, char *argv[])
 		memcpy(buf, sms[i].udh, sms[i].udh_len);
 		memcpy(buf + sms[i].udh_len, sms[i].data, sms[i].data_len);
 		snprintf(name, sizeof(name), "sms-%d.bin", i + 1);
-		save(argv[1], name, buf, sms[i].udh_len + sms[i].data_len);
+		testfile_write(argv[1], name, buf, sms[i].udh_len + sms[i].data_len);
 	}
 	printf("notification %zu octets, its push %zu in %d SMS\n", b.len,
 	    push.len, nparts);

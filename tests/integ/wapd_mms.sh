@@ -12,13 +12,7 @@ command -v tshark >/dev/null 2>&1 || missing "tshark is not installed"
 B=$top_builddir
 LM="$B/livemail"
 P="$top_srcdir/tests/data/photo"
-tmp=$(mktemp -d /tmp/lm-wapd-mms.XXXXXX)
-pids=""
-cleanup() {
-	for p in $pids; do kill -9 "$p" 2>/dev/null; done
-	rm -rf "$tmp"
-}
-trap cleanup EXIT
+scratch wapd-mms
 D="$tmp/d"
 HOME=$tmp	# no user Wireshark profile
 export HOME
@@ -28,7 +22,7 @@ RD_ASAN="${ASAN_OPTIONS:-}:detect_leaks=0"
 "$LM" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null &&
     id=$("$LM" -D "$D" character add --owner +385911234567 --name Eileen \
     --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" --public) ||
-    { echo "1..0 # SKIP cannot make a character"; exit 0; }
+    missing "livemail cannot make a character"
 # About ten seconds of speech (espeak-ng at its default 175 words a minute).
 ten="Hello Bob, this is Ann. I made this talking face from one photo, and it reads my message aloud to you. Call me tonight when you are home from work, and bring the big map for Sunday."
 T1=$("$LM" -D "$D" send --from +385911234567 --character "$id" \
