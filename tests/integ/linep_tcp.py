@@ -156,6 +156,14 @@ t.ok(r in ('OK failed 0 reason="no voice" delivery=email:waiting',
      "WAIT on failure: reason=...", r)
 t.ok(time.time() - changed < 1.6, "without a notification the poll wakes "
      "it (%.2f s)" % (time.time() - changed))
+# Whichever came first, the failed message's delivery must end failed.
+deadline = time.time() + 10
+st = c.cmd("STATUS " + r3[3:])
+while not st.endswith("delivery=email:failed") and time.time() < deadline:
+    time.sleep(0.05)
+    st = c.cmd("STATUS " + r3[3:])
+t.eq(st, 'OK failed 0 reason="no voice" delivery=email:failed',
+     "the failed message's e-mail delivery fails too")
 w = gw.mark("to=wait")
 c.send("WAIT %s 500\r\nPING\r\n" % r2[3:])
 gw.wait_log("to=wait", w)
