@@ -348,7 +348,9 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 static void
 carrier_smsc_sent(void *arg, void *cookie, const struct smsc_sent *st)
 {
-	deliver_sent(arg, cookie, st);
+	struct carrier	*c = arg;
+
+	deliver_sent(&c->dl, cookie, st);
 }
 
 static void
@@ -642,7 +644,7 @@ carrier_smsc_closed(void *arg)
 {
 	struct carrier	*c = arg;
 
-	c->smsc = NULL;
+	c->smsc = c->dl.smsc = NULL;
 	log_info("- gateway smsc-closed");
 	gateway_session_gone(c->gw);
 }
@@ -663,8 +665,7 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	}
 	gw->carrier = c;
 	c->gw = gw;
-	TAILQ_INIT(&c->outs);
-	TAILQ_INIT(&c->done_q);
+	deliver_init(&c->dl);
 	TAILQ_INIT(&c->mo_q);
 	if ((c->db = work_pool_new(gw->base, 1, gw->db_path,
 	    CARRIER_PENDING, err, errlen)) == NULL)
@@ -722,7 +723,14 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	    c->have_smtp ? c->smtp.host : "none", c->have_smtp ? ":" : "",
 	    c->have_smtp ? c->smtp.port : 0, cf->gateway.mmsc,
 	    cf->gateway.mmsc_interface, cf->gateway.charging_log);
-	deliver_scan(c);
+	c->dl.base = gw->base;
+	c->dl.conf = &gw->conf;
+	c->dl.db = c->db;
+	c->dl.charging = c->charging;
+	c->dl.smsc = c->smsc;
+	c->dl.smtp = c->have_smtp ? &c->smtp : NULL;
+	c->dl.kick = deliver_scan;
+	deliver_scan(&c->dl);
 	return 0;
 }
 
@@ -730,7 +738,7 @@ void
 carrier_kick(struct gateway *gw)
 {
 	if (gw->carrier != NULL)
-		deliver_scan(gw->carrier);
+		deliver_scan(&gw->carrier->dl);
 }
 
 void
@@ -764,13 +772,13 @@ carrier_stop(struct gateway *gw)
 	struct carrier	*c = carrier_of(gw);
 	if (c == NULL || c->stopping)
 		return;
-	c->stopping = 1;
+	c->stopping = c->dl.stopping = 1;
 	/*
 	 * SMS in flight get their responses (or SMPP_LOCAL_CLOSED, and
 	 * wait again) while the session unbinds; mail and MMSC requests
 	 * are cut: their rows' leases run out and they go after restart.
 	 */
-	deliver_cancel_io(c);
+	deliver_cancel_io(&c->dl);
 	if (c->smsc != NULL)
 		c->smsc->ops->close(c->smsc);
 }
@@ -783,11 +791,11 @@ carrier_free(struct gateway *gw)
 
 	if (c == NULL)
 		return;
-	c->stopping = 1;
+	c->stopping = c->dl.stopping = 1;
 	if (c->smsc != NULL) {
 		/* Out of time: no callbacks any more. */
 		c->smsc->ops->free(c->smsc);
-		c->smsc = NULL;
+		c->smsc = c->dl.smsc = NULL;
 	}
 	/* Completions run here and see stopping. */
 	work_pool_free(c->db);
@@ -796,7 +804,7 @@ carrier_free(struct gateway *gw)
 		TAILQ_REMOVE(&c->mo_q, mw, entry);
 		free(mw);
 	}
-	deliver_cancel_all(c);
+	deliver_cancel_all(&c->dl);
 	charging_close(c->charging);
 	free(c);
 	gw->carrier = NULL;

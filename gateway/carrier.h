@@ -30,11 +30,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "deliver.h"
 #include "smtp.h"
 
-#define CARRIER_OUT_MAX		64	/* deliveries and MTs in flight */
 #define CARRIER_SCAN_MS		1000	/* look for due work at least this often */
-#define CARRIER_LEASE		300	/* seconds an attempt holds its row */
 #define CARRIER_PENDING		20000	/* store jobs queued at most */
 #define CARRIER_MO_BATCH	256	/* MOs sharing one commit */
 
@@ -43,9 +42,7 @@ struct evhttp;
 struct smsc;
 struct charging;
 struct work_pool;
-struct out;
 struct mo_work;
-TAILQ_HEAD(out_list, out);
 TAILQ_HEAD(mo_list, mo_work);
 
 struct carrier {
@@ -56,17 +53,12 @@ struct carrier {
 	struct smtp_conf	 smtp;
 	int			 have_smtp;	/* -M */
 	char			 dlr_url[512];
-	struct out_list		 outs;		/* in flight */
-	struct out_list		 done_q;	/* outcomes to store */
-	int			 results_busy;
+	struct deliver		 dl;		/* the outbound queue */
 	struct mo_list		 mo_q;		/* MOs for the next batch */
 	int			 mo_queued;
 	int			 mo_busy;	/* a batch is in the store */
-	int			 nouts;
-	int			 scanning;
-	int			 rescan;	/* kicked during a scan */
 	int			 stopping;
-	unsigned long		 mo, mt, sent, failed, retried, receipts;
+	unsigned long		 mo, receipts;
 };
 
 /* From the configuration and -S -K -M: open the SMSC and the log. */
@@ -94,11 +86,5 @@ int	carrier_idle(struct gateway *);
 void	carrier_free(struct gateway *);
 
 /* The outbound queue (gateway/deliver.c), used by carrier.c. */
-void	deliver_scan(struct carrier *);
-void	deliver_cancel_all(struct carrier *);
-void	deliver_cancel_io(struct carrier *);
-struct smsc_sent;
-void	deliver_sent(struct carrier *, void *cookie,
-	    const struct smsc_sent *);
 
 #endif

@@ -7,7 +7,10 @@ livemail_gateway_SOURCES = gateway/gateway.c gateway/gateway.h \
 	gateway/session.c gateway/session.h \
 	gateway/work.c gateway/work.h \
 	gateway/carrier.c gateway/carrier.h \
-	gateway/deliver.c gateway/mo.c gateway/mo.h
+	gateway/deliver.c gateway/deliver.h \
+	gateway/deliver_out.c gateway/deliver_out.h \
+	gateway/deliver_sms.c gateway/deliver_mms.c gateway/deliver_mail.c \
+	gateway/mo.c gateway/mo.h
 
 
 # Carrier links (SMPP 3.4 ESME, Kannel hooks): a library that the daemon,

@@ -1,0 +1,114 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * E-mail: the message as RFC 5322 mail with the GIF attached, handed to
+ * the relay (-M) by SMTP (RFC 5321).
+ */
+
+#include <sys/queue.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "conf.h"
+#include "deliver_out.h"
+#include "mail.h"
+#include "smtp.h"
+#include "wbuf.h"
+
+static void
+deliver_mail_prepare(struct store *s, struct out *o,
+    const struct deliver_msg *dm)
+{
+	const struct conf	*cf = o->dl->conf;
+	struct store_media	 md;
+	struct mail_msg		 mail;
+	struct wbuf		 b;
+	char			 err[256], subj[96];
+	char			 addr[STORE_EMAIL_MAX + 1];
+
+	snprintf(o->via, sizeof(o->via), "smtp");
+	memset(&md, 0, sizeof(md));
+	(void)store_media_get(s, dm->m->id, 0, "gif", &md);
+	snprintf(subj, sizeof(subj), "A LiveMail from %s", dm->from[0] ?
+	    dm->from : "a friend");
+	memset(&mail, 0, sizeof(mail));
+	mail.from = cf->gateway.mail_from;
+	mail.to = o->address;
+	mail.subject = subj;
+	mail.text = dm->m->text;
+	mail.link = dm->url;
+	mail.gif = md.bytes;
+	mail.gif_len = md.len;
+	if (mail_from_addr(cf->gateway.mail_from, addr, sizeof(addr)) == -1 ||
+	    strchr(addr, '@') == NULL)
+		snprintf(addr, sizeof(addr), "livemail@localhost");
+	mail.message_id_domain = strchr(addr, '@') + 1;
+	mail.date = time(NULL);
+	wbuf_init(&b);
+	if (mail_build(&mail, &b, err, sizeof(err)) == -1)
+		deliver_out_fail(o, "e-mail: %s", err);
+	else
+		deliver_out_body(o, &b);
+	wbuf_free(&b);
+	store_media_free(&md);
+}
+
+static void
+deliver_mail_done(void *arg, enum smtp_result r, int code, const char *reply)
+{
+	struct out	*o = arg;
+
+	(void)code;
+	o->smtp = NULL;
+	o->reported = o->nparts = 1;
+	if (r == SMTP_OK)
+		deliver_out_end(o, SMSC_OK, NULL);
+	else
+		deliver_out_end(o, r == SMTP_TEMPFAIL ? SMSC_TEMPFAIL :
+		    SMSC_PERMFAIL, "mail relay: %s", reply);
+}
+
+static void
+deliver_mail_send(struct out *o)
+{
+	struct deliver	*dl = o->dl;
+	char		 err[256], from[STORE_EMAIL_MAX + 1];
+
+	if (dl->smtp == NULL) {
+		deliver_out_end(o, SMSC_TEMPFAIL, "no mail relay "
+		    "(livemail-gateway -M)");
+		return;
+	}
+	if (mail_from_addr(dl->conf->gateway.mail_from, from,
+	    sizeof(from)) == -1)
+		from[0] = '\0';	/* the null reverse-path */
+	if ((o->smtp = smtp_send(dl->base, dl->smtp, from, o->address,
+	    o->body, o->bodylen, deliver_mail_done, o, err,
+	    sizeof(err))) == NULL)
+		/* A bad address fails for good; the rest may pass. */
+		deliver_out_end(o, mail_addr_valid(o->address) == 0 ?
+		    SMSC_TEMPFAIL : SMSC_PERMFAIL, "e-mail: %.200s", err);
+}
+
+const struct deliver_ops deliver_mail_ops = {
+	.channel = "email",
+	.prepare = deliver_mail_prepare,
+	.send = deliver_mail_send,
+};
