@@ -35,13 +35,14 @@
 
 #include "carrier.h"
 #include "charging.h"
+#include "clock.h"
 #include "conf.h"
-#include "gateway.h"
 #include "kannel.h"
 #include "log.h"
 #include "mm7.h"
 #include "mo.h"
 #include "outmsg.h"
+#include "server.h"
 #include "smsc.h"
 #include "smtp.h"
 #include "store.h"
@@ -174,7 +175,7 @@ mo_work_done(struct work *w)
 	    "mo=%" PRId64 " mt=%" PRId64 " ms=%ld%s%.200s%s", mw->mo.via,
 	    mw->mo.from, mw->mo.to, r->verb, r->stored,
 	    r->duplicate ? " duplicate=1" : "", r->quiet ? " quiet=1" : "",
-	    r->mo, r->mt, gateway_now() - mw->t0, r->why[0] ? " reason=\"" :
+	    r->mo, r->mt, clock_mono_ms() - mw->t0, r->why[0] ? " reason=\"" :
 	    "", r->why, r->why[0] ? "\"" : "");
 	if (mw->req != NULL) {
 		/* Kannel sends our answer as the reply SMS. */
@@ -271,7 +272,7 @@ carrier_mo_work(struct carrier *c, const struct smsc_mo *mo, int queue)
 	mw->env.limits = gw->limits;
 	mw->env.sms_per_hour = gw->conf.limits.sms_per_hour;
 	mw->env.queue_reply = queue;
-	mw->t0 = gateway_now();
+	mw->t0 = clock_mono_ms();
 	return mw;
 }
 
@@ -646,7 +647,7 @@ carrier_smsc_closed(void *arg)
 
 	c->smsc = c->dl.smsc = NULL;
 	log_info("- gateway smsc-closed");
-	gateway_session_gone(c->gw);
+	c->gw->hooks.session_gone(c->gw);
 }
 
 int

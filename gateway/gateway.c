@@ -43,33 +43,26 @@
 
 #include "auth.h"
 #include "carrier.h"
+#include "clock.h"
 #include "cmdline.h"
 #include "conf.h"
 #include "daemon.h"
-#include "gateway.h"
 #include "linep.h"
+#include "linep_run.h"
 #include "log.h"
 #include "notify.h"
 #include "ratelimit.h"
+#include "server.h"
 #include "session.h"
 #include "store.h"
 #include "valid.h"
 #include "work.h"
 
-#define GW_RESUME_MS	250	/* retry accept after EMFILE */
-#define GW_RL_KEYS	100000	/* rate-limit keys held at most */
-
-long
-gateway_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (long)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
+#define GATEWAY_RESUME_MS	250	/* retry accept after EMFILE */
+#define GATEWAY_RL_KEYS	100000	/* rate-limit keys held at most */
 
 static void
-gw_limits(struct gateway *gw)
+gateway_limits(struct gateway *gw)
 {
 	struct rlimit	rl;
 	long		cap = gw->conf.gateway.max_sessions;
@@ -82,15 +75,15 @@ gw_limits(struct gateway *gw)
 		gw->limits.max_text = LINEP_TEXT_MAX;
 	/* Keep descriptors for the store, logs, 503 replies and HTTP. */
 	if (getrlimit(RLIMIT_NOFILE, &rl) == 0 && rl.rlim_cur !=
-	    RLIM_INFINITY && (long)rl.rlim_cur - GW_FD_RESERVE < cap)
-		cap = (long)rl.rlim_cur - GW_FD_RESERVE;
+	    RLIM_INFINITY && (long)rl.rlim_cur - SERVER_FD_RESERVE < cap)
+		cap = (long)rl.rlim_cur - SERVER_FD_RESERVE;
 	gw->max_sessions = cap < 1 ? 1 : (int)cap;
 }
 
 /* Accepting, pausing on EMFILE. */
 
 static void
-gw_listeners(struct gateway *gw, int on)
+gateway_listeners(struct gateway *gw, int on)
 {
 	if (gw->lst != NULL)
 		(on ? evconnlistener_enable : evconnlistener_disable)(gw->lst);
@@ -100,7 +93,7 @@ gw_listeners(struct gateway *gw, int on)
 }
 
 static void
-gw_resume(evutil_socket_t fd, short ev, void *arg)
+gateway_resume(evutil_socket_t fd, short ev, void *arg)
 {
 	struct gateway	*gw = arg;
 
@@ -109,7 +102,7 @@ gw_resume(evutil_socket_t fd, short ev, void *arg)
 	if (!gw->accept_paused || gw->stopping)
 		return;
 	gw->accept_paused = 0;
-	gw_listeners(gw, 1);
+	gateway_listeners(gw, 1);
 	log_info("- gateway accept-resumed sessions=%d", gw->nsessions);
 }
 
@@ -117,13 +110,13 @@ gw_resume(evutil_socket_t fd, short ev, void *arg)
  * evhttp owns its listener's callback argument, so the HTTP listener's
  * error callback finds the (one) gateway here.
  */
-static struct gateway	*gw_self;
+static struct gateway	*gateway_self;
 
 static void
-gw_accept_error(struct evconnlistener *l, void *arg)
+gateway_accept_error(struct evconnlistener *l, void *arg)
 {
-	struct gateway	*gw = gw_self;
-	struct timeval	 tv = { 0, GW_RESUME_MS * 1000 };
+	struct gateway	*gw = gateway_self;
+	struct timeval	 tv = { 0, GATEWAY_RESUME_MS * 1000 };
 	int		 e = EVUTIL_SOCKET_ERROR();
 
 	(void)l;
@@ -141,12 +134,12 @@ gw_accept_error(struct evconnlistener *l, void *arg)
 		log_warnx("- gateway accept-paused reason=\"%s\" sessions=%d",
 		    strerror(e), gw->nsessions);
 	gw->accept_paused = 1;
-	gw_listeners(gw, 0);
+	gateway_listeners(gw, 0);
 	evtimer_add(gw->ev_resume, &tv);
 }
 
 static void
-gw_accept(struct evconnlistener *l, evutil_socket_t fd, struct sockaddr *sa,
+gateway_accept(struct evconnlistener *l, evutil_socket_t fd, struct sockaddr *sa,
     int salen, void *arg)
 {
 	static const char	 busy[] = "ERR 503 busy\r\n";
@@ -164,11 +157,11 @@ gw_accept(struct evconnlistener *l, evutil_socket_t fd, struct sockaddr *sa,
 	(void)session_new_tcp(gw, fd, sa, salen);
 }
 
-void
+static void
 gateway_session_gone(struct gateway *gw)
 {
 	if (gw->accept_paused)
-		gw_resume(-1, 0, gw);
+		gateway_resume(-1, 0, gw);
 	if (gw->stopping && gw->nsessions == 0 && carrier_idle(gw))
 		event_active(gw->ev_stop, EV_TIMEOUT, 0);
 }
@@ -176,7 +169,7 @@ gateway_session_gone(struct gateway *gw)
 /* HTTP: POST /lmp (#6 5). */
 
 static void
-gw_http_reply(struct evhttp_request *req, int code, const char *reason,
+gateway_http_reply(struct evhttp_request *req, int code, const char *reason,
     const char *body)
 {
 	struct evbuffer	*b = evbuffer_new();
@@ -191,34 +184,34 @@ gw_http_reply(struct evhttp_request *req, int code, const char *reason,
 }
 
 static void
-gw_http_lmp(struct evhttp_request *req, void *arg)
+gateway_http_lmp(struct evhttp_request *req, void *arg)
 {
 	struct gateway	*gw = arg;
 
 	if (evhttp_request_get_command(req) != EVHTTP_REQ_POST) {
 		evhttp_add_header(evhttp_request_get_output_headers(req),
 		    "Allow", "POST");
-		gw_http_reply(req, 405, "Method Not Allowed",
+		gateway_http_reply(req, 405, "Method Not Allowed",
 		    "ERR 400 POST request lines to /lmp\r\n");
 		return;
 	}
 	if (gw->nsessions >= gw->max_sessions || gw->stopping ||
 	    session_new_http(gw, req) == -1)
-		gw_http_reply(req, 503, "Service Unavailable",
+		gateway_http_reply(req, 503, "Service Unavailable",
 		    "ERR 503 busy\r\n");
 }
 
 static void
-gw_http_other(struct evhttp_request *req, void *arg)
+gateway_http_other(struct evhttp_request *req, void *arg)
 {
 	(void)arg;
-	gw_http_reply(req, 404, "Not Found", "not found\n");
+	gateway_http_reply(req, 404, "Not Found", "not found\n");
 }
 
 /* Notifications, the tick, tokens. */
 
 static void
-gw_notify(evutil_socket_t fd, short ev, void *arg)
+gateway_notify(evutil_socket_t fd, short ev, void *arg)
 {
 	struct gateway	*gw = arg;
 	char		 buf[NOTIFY_MSG_MAX + 1];
@@ -237,28 +230,28 @@ gw_notify(evutil_socket_t fd, short ev, void *arg)
 		carrier_kick(gw);
 }
 
-struct gw_purge {
+struct gateway_purge {
 	struct work	w;
 };
 
 static void
-gw_purge_run(struct work *w, struct store *s)
+gateway_purge_run(struct work *w, struct store *s)
 {
 	(void)w;
 	(void)store_login_purge(s);
 }
 
 static void
-gw_purge_done(struct work *w)
+gateway_purge_done(struct work *w)
 {
 	free(w);
 }
 
 static void
-gw_tick(evutil_socket_t fd, short ev, void *arg)
+gateway_tick(evutil_socket_t fd, short ev, void *arg)
 {
 	struct gateway	*gw = arg;
-	struct gw_purge	*p;
+	struct gateway_purge	*p;
 
 	(void)fd;
 	(void)ev;
@@ -266,16 +259,16 @@ gw_tick(evutil_socket_t fd, short ev, void *arg)
 	session_tick(gw);
 	carrier_tick(gw);
 	if (gw->ticks % 60 == 0)
-		ratelimit_expire(gw->rl, gateway_now() / 1000);
+		ratelimit_expire(gw->rl, clock_mono_ms() / 1000);
 	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
-	    work_submit(gw->db, &p->w, gw_purge_run, gw_purge_done) == -1)
+	    work_submit(gw->db, &p->w, gateway_purge_run, gateway_purge_done) == -1)
 		free(p);
 }
 
 /* Start-up. */
 
 static int
-gw_flag(void *arg, int ch, const char *optarg)
+gateway_flag(void *arg, int ch, const char *optarg)
 {
 	struct gateway	*gw = arg;
 
@@ -300,7 +293,7 @@ gw_flag(void *arg, int ch, const char *optarg)
 }
 
 static int
-gw_apply(void *arg, struct conf *c, char *err, size_t errlen)
+gateway_apply(void *arg, struct conf *c, char *err, size_t errlen)
 {
 	struct gateway	*gw = arg;
 	char		 why[512];
@@ -334,7 +327,7 @@ gw_apply(void *arg, struct conf *c, char *err, size_t errlen)
 }
 
 static int
-gw_bind_line(struct gateway *gw, const struct conf_listen *l, char *err,
+gateway_bind_line(struct gateway *gw, const struct conf_listen *l, char *err,
     size_t errlen)
 {
 	struct evutil_addrinfo	 hints, *ai = NULL;
@@ -350,7 +343,7 @@ gw_bind_line(struct gateway *gw, const struct conf_listen *l, char *err,
 		snprintf(err, errlen, "cannot resolve %s", l->host);
 		return -1;
 	}
-	gw->lst = evconnlistener_new_bind(gw->base, gw_accept, gw,
+	gw->lst = evconnlistener_new_bind(gw->base, gateway_accept, gw,
 	    LEV_OPT_CLOSE_ON_FREE | LEV_OPT_REUSEABLE | LEV_OPT_CLOSE_ON_EXEC,
 	    1024, ai->ai_addr, (int)ai->ai_addrlen);
 	evutil_freeaddrinfo(ai);
@@ -359,12 +352,12 @@ gw_bind_line(struct gateway *gw, const struct conf_listen *l, char *err,
 		    l->port, strerror(errno));
 		return -1;
 	}
-	evconnlistener_set_error_cb(gw->lst, gw_accept_error);
+	evconnlistener_set_error_cb(gw->lst, gateway_accept_error);
 	return 0;
 }
 
 static int
-gw_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
+gateway_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
     size_t errlen)
 {
 	struct evhttp_bound_socket	*bs;
@@ -385,9 +378,9 @@ gw_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
 	evhttp_set_allowed_methods(gw->http, EVHTTP_REQ_GET |
 	    EVHTTP_REQ_POST | EVHTTP_REQ_HEAD | EVHTTP_REQ_PUT |
 	    EVHTTP_REQ_DELETE | EVHTTP_REQ_OPTIONS);
-	evhttp_set_cb(gw->http, "/lmp", gw_http_lmp, gw);
+	evhttp_set_cb(gw->http, "/lmp", gateway_http_lmp, gw);
 	carrier_http(gw, gw->http);
-	evhttp_set_gencb(gw->http, gw_http_other, gw);
+	evhttp_set_gencb(gw->http, gateway_http_other, gw);
 	if ((bs = evhttp_bind_socket_with_handle(gw->http, l->host,
 	    (ev_uint16_t)l->port)) == NULL) {
 		snprintf(err, errlen, "cannot listen on %s:%d", l->host,
@@ -395,27 +388,31 @@ gw_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
 		return -1;
 	}
 	gw->http_lst = evhttp_bound_socket_get_listener(bs);
-	evconnlistener_set_error_cb(gw->http_lst, gw_accept_error);
+	evconnlistener_set_error_cb(gw->http_lst, gateway_accept_error);
 	return 0;
 }
 
-static void	gw_finish(evutil_socket_t, short, void *);
+static void	gateway_finish(evutil_socket_t, short, void *);
 
 static int
-gw_start(void *arg, struct event_base *base, struct conf *c, char *err,
+gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
     size_t errlen)
 {
 	struct gateway	*gw = arg;
 	struct store	*s;
 	struct rlimit	 rl;
-	struct timeval	 tick = { GW_POLL_MS / 1000,
-			    (GW_POLL_MS % 1000) * 1000 };
+	struct timeval	 tick = { SERVER_POLL_MS / 1000,
+			    (SERVER_POLL_MS % 1000) * 1000 };
 	char		 why[512];
 
 	gw->conf = *c;
 	gw->base = base;
 	gw->notify_fd = -1;
-	gw_self = gw;
+	gateway_self = gw;
+	gw->hooks.session_gone = gateway_session_gone;
+	gw->hooks.run = linep_run;
+	gw->hooks.http_token = linep_run_http_token;
+	gw->hooks.poll = linep_run_poll;
 	TAILQ_INIT(&gw->sessions);
 	TAILQ_INIT(&gw->waiters);
 	av_log_set_level(AV_LOG_QUIET);
@@ -428,18 +425,18 @@ gw_start(void *arg, struct event_base *base, struct conf *c, char *err,
 		rl.rlim_cur = rl.rlim_max;
 		(void)setrlimit(RLIMIT_NOFILE, &rl);
 	}
-	gw_limits(gw);
+	gateway_limits(gw);
 
 	cmdline_db_path(c, gw->db_path, sizeof(gw->db_path));
 	if ((s = store_open(gw->db_path, err, errlen)) == NULL)
 		return -1;
 	store_close(s);
-	if ((gw->db = work_pool_new(base, GW_DB_THREADS, gw->db_path,
-	    GW_DB_PENDING, err, errlen)) == NULL ||
-	    (gw->cpu = work_pool_new(base, GW_CPU_THREADS, NULL,
-	    GW_CPU_PENDING, err, errlen)) == NULL)
+	if ((gw->db = work_pool_new(base, SERVER_DB_THREADS, gw->db_path,
+	    SERVER_DB_PENDING, err, errlen)) == NULL ||
+	    (gw->cpu = work_pool_new(base, SERVER_CPU_THREADS, NULL,
+	    SERVER_CPU_PENDING, err, errlen)) == NULL)
 		return -1;
-	if ((gw->rl = ratelimit_new(GW_RL_KEYS)) == NULL) {
+	if ((gw->rl = ratelimit_new(GATEWAY_RL_KEYS)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
@@ -450,20 +447,20 @@ gw_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	    gw->notify_path, sizeof(gw->notify_path), why, sizeof(why));
 	if (gw->notify_fd == -1)
 		log_warnx("- gateway notify-off reason=\"%s\" poll=%dms", why,
-		    GW_POLL_MS);
+		    SERVER_POLL_MS);
 	else if ((gw->ev_notify = event_new(base, gw->notify_fd,
-	    EV_READ | EV_PERSIST, gw_notify, gw)) == NULL ||
+	    EV_READ | EV_PERSIST, gateway_notify, gw)) == NULL ||
 	    event_add(gw->ev_notify, NULL) == -1) {
 		snprintf(err, errlen, "event_new failed");
 		return -1;
 	}
 
-	if (gw_bind_line(gw, &c->gateway.line_listen, err, errlen) == -1 ||
-	    gw_bind_http(gw, &c->gateway.http_listen, err, errlen) == -1)
+	if (gateway_bind_line(gw, &c->gateway.line_listen, err, errlen) == -1 ||
+	    gateway_bind_http(gw, &c->gateway.http_listen, err, errlen) == -1)
 		return -1;
-	if ((gw->ev_resume = evtimer_new(base, gw_resume, gw)) == NULL ||
-	    (gw->ev_stop = evtimer_new(base, gw_finish, gw)) == NULL ||
-	    (gw->ev_tick = event_new(base, -1, EV_PERSIST, gw_tick,
+	if ((gw->ev_resume = evtimer_new(base, gateway_resume, gw)) == NULL ||
+	    (gw->ev_stop = evtimer_new(base, gateway_finish, gw)) == NULL ||
+	    (gw->ev_tick = event_new(base, -1, EV_PERSIST, gateway_tick,
 	    gw)) == NULL || event_add(gw->ev_tick, &tick) == -1) {
 		snprintf(err, errlen, "event_new failed");
 		return -1;
@@ -478,19 +475,19 @@ gw_start(void *arg, struct event_base *base, struct conf *c, char *err,
 }
 
 static void
-gw_reload(void *arg, const struct conf *c)
+gateway_reload(void *arg, const struct conf *c)
 {
 	struct gateway	*gw = arg;
 
 	/* Timeouts and limits apply from now on; listeners stay. */
 	gw->conf = *c;
-	gw_limits(gw);
+	gateway_limits(gw);
 	carrier_reload(gw);
 }
 
 /* Everything has ended, or the time to finish is up. */
 static void
-gw_finish(evutil_socket_t fd, short ev, void *arg)
+gateway_finish(evutil_socket_t fd, short ev, void *arg)
 {
 	struct gateway	*gw = arg;
 
@@ -520,10 +517,10 @@ gw_finish(evutil_socket_t fd, short ev, void *arg)
 }
 
 static void
-gw_stop(void *arg)
+gateway_stop(void *arg)
 {
 	struct gateway	*gw = arg;
-	struct timeval	 tv = { GW_STOP_MS / 1000, 0 };
+	struct timeval	 tv = { SERVER_STOP_MS / 1000, 0 };
 
 	gw->stopping = 1;
 	if (gw->lst != NULL)
@@ -548,11 +545,11 @@ main(int argc, char *argv[])
 		.opts = "L:H:S:K:M:",
 		.usage = "[-H address:port] [-K sendsms-url] [-L address:port] "
 		    "[-M smtp://host:port] [-S smpp://...]",
-		.flag = gw_flag,
-		.apply = gw_apply,
-		.start = gw_start,
-		.reload = gw_reload,
-		.stop = gw_stop,
+		.flag = gateway_flag,
+		.apply = gateway_apply,
+		.start = gateway_start,
+		.reload = gateway_reload,
+		.stop = gateway_stop,
 	};
 	struct gateway	gw;
 

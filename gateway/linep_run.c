@@ -39,7 +39,7 @@
 
 #include "auth.h"
 #include "character.h"
-#include "gateway.h"
+#include "clock.h"
 #include "linep.h"
 #include "linep_run.h"
 #include "log.h"
@@ -49,6 +49,7 @@
 #include "photo.h"
 #include "rand.h"
 #include "ratelimit.h"
+#include "server.h"
 #include "session.h"
 #include "store.h"
 #include "valid.h"
@@ -133,7 +134,7 @@ linep_run_limited(struct ses_req *r, const char *kind, const char *who,
 		return 0;
 	snprintf(key, sizeof(key), "%s:%s", kind, who);
 	if (ratelimit_hit(gw->rl, key, limit, window,
-	    gateway_now() / 1000))
+	    clock_mono_ms() / 1000))
 		return 0;
 	log_info(SES_FMT " linep rate-limited what=%s", SES_ARGS(r->r_ses),
 	    kind);
@@ -271,7 +272,7 @@ linep_run_login_token(struct work *w, struct store *s)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
-	if (store_login_add(s, r->r_user, GW_LOGIN_TTL, r->r_token,
+	if (store_login_add(s, r->r_user, SERVER_LOGIN_TTL, r->r_token,
 	    sizeof(r->r_token)) != 0)
 		linep_run_internal(r, s, "login token");
 }
@@ -671,7 +672,7 @@ linep_run_wait_done(struct work *w)
 	if (session_job_back(r))
 		return;
 	/* Answer once final, out of time, or the daemon stops. */
-	if (r->r_code != 0 || r->r_final || gateway_now() >=
+	if (r->r_code != 0 || r->r_final || clock_mono_ms() >=
 	    ses->ses_deadline || (ses->ses_flags & SES_F_STOP)) {
 		linep_run_finish(r);
 		return;
@@ -691,7 +692,7 @@ linep_run_wait_check(struct ses_req *r)
 static void
 linep_run_wait(struct ses_req *r)
 {
-	r->r_ses->ses_deadline = gateway_now() + r->r_lp.seconds * 1000L;
+	r->r_ses->ses_deadline = clock_mono_ms() + r->r_lp.seconds * 1000L;
 	snprintf(r->r_aux, sizeof(r->r_aux), "%s",
 	    r->r_ses->ses_gw->conf.base_url);
 	linep_run_wait_check(r);

@@ -36,11 +36,11 @@
 #include <event2/http.h>
 #include <event2/keyvalq_struct.h>
 
-#include "gateway.h"
+#include "clock.h"
 #include "linep.h"
-#include "linep_run.h"
 #include "log.h"
 #include "ratelimit.h"
+#include "server.h"
 #include "session.h"
 
 static void	session_pump(struct session *);
@@ -179,7 +179,7 @@ session_done(struct session *ses)
 		if (ses->ses_flags & SES_F_STOP)
 			session_close(ses, "shutdown");
 	}
-	ses->ses_active = gateway_now();
+	ses->ses_active = clock_mono_ms();
 	/* Synchronous verbs return into the pump; completions restart it. */
 	if (!(ses->ses_flags & SES_F_PUMPING))
 		session_pump(ses);
@@ -245,7 +245,7 @@ session_close(struct session *ses, const char *reason)
 		ses->ses_flags &= ~SES_F_WAITING;
 	}
 	session_state(ses, LINEP_STATE_CLOSING);
-	ses->ses_active = gateway_now();
+	ses->ses_active = clock_mono_ms();
 	if (ses->ses_bev != NULL)
 		bufferevent_disable(ses->ses_bev, EV_READ);
 }
@@ -264,7 +264,7 @@ session_dispatch(struct session *ses, struct ses_req *r, int rc,
 		session_req_free(r);
 		return;
 	}
-	ses->ses_active = gateway_now();
+	ses->ses_active = clock_mono_ms();
 	snprintf(key, sizeof(key), "a:%s", ses->ses_addr);
 	if (gw->conf.limits.rate_limits && !ratelimit_hit(gw->rl, key,
 	    gw->conf.limits.requests_per_minute, 60,
@@ -276,7 +276,7 @@ session_dispatch(struct session *ses, struct ses_req *r, int rc,
 		rc = linep_allowed(&r->r_lp, ses->ses_state, err, sizeof(err));
 	if (rc == LINEP_OK) {
 		ses->ses_req = r;
-		linep_run(r);
+		ses->ses_gw->hooks.run(r);
 		return;
 	}
 	if (r->r_lp.close) {
@@ -328,7 +328,7 @@ session_read_line(struct session *ses, const char **line, size_t *ll,
 	}
 	if (rc == 0) {
 		if (ses->ses_partial == 0)
-			ses->ses_partial = gateway_now();
+			ses->ses_partial = clock_mono_ms();
 		return 0;
 	}
 	if (rc == -1) {
@@ -400,7 +400,7 @@ session_body(struct ses_req *r, ses_next_fn next)
 
 	r->r_next = next;
 	r->r_need = r->r_lp.nbytes;
-	if (!r->r_discard && (long)r->r_need > GW_PHOTO_INFLIGHT -
+	if (!r->r_discard && (long)r->r_need > SERVER_PHOTO_INFLIGHT -
 	    gw->photo_bytes) {
 		/* Too many photos in memory at once: read, drop, say so. */
 		r->r_discard = 1;
@@ -454,7 +454,7 @@ session_read_body(struct session *ses)
 		else
 			evbuffer_remove_buffer(ses->ses_in, r->r_photo, take);
 		r->r_need -= take;
-		ses->ses_active = gateway_now();
+		ses->ses_active = clock_mono_ms();
 	}
 	if (r->r_need > 0) {
 		if (!(ses->ses_flags & SES_F_EOF))
@@ -574,7 +574,7 @@ session_pump(struct session *ses)
 	}
 	if (ses->ses_flags & SES_F_MORE) {
 		evtimer_add(ses->ses_timer, &zero);
-		ses->ses_armed = gateway_now();
+		ses->ses_armed = clock_mono_ms();
 		return;
 	}
 	session_arm(ses);
@@ -617,7 +617,7 @@ session_arm(struct session *ses)
 	/* An earlier timer fires, finds it early and arms again. */
 	if (ses->ses_armed != 0 && ses->ses_armed <= d)
 		return;
-	now = gateway_now();
+	now = clock_mono_ms();
 	if (d < now)
 		d = now;
 	tv.tv_sec = (d - now) / 1000;
@@ -630,7 +630,7 @@ static void
 session_timeout(evutil_socket_t fd, short ev, void *arg)
 {
 	struct session	*ses = arg;
-	long		 now = gateway_now();
+	long		 now = clock_mono_ms();
 
 	(void)fd;
 	(void)ev;
@@ -726,7 +726,7 @@ void
 session_tick(struct gateway *gw)
 {
 	if (!TAILQ_EMPTY(&gw->waiters))
-		linep_run_poll(gw);
+		gw->hooks.poll(gw);
 }
 
 void
@@ -788,7 +788,7 @@ session_kill(struct session *ses, const char *reason)
 		session_req_free(ses->ses_req);
 		free(ses);
 	}
-	gateway_session_gone(gw);
+	gw->hooks.session_gone(gw);
 }
 
 static void
@@ -810,7 +810,7 @@ session_writecb(struct bufferevent *bev, void *arg)
 		    !(ses->ses_flags & SES_F_EOF))
 			bufferevent_enable(ses->ses_bev, EV_READ);
 	}
-	ses->ses_active = gateway_now();
+	ses->ses_active = clock_mono_ms();
 	session_pump(ses);
 }
 
@@ -860,7 +860,7 @@ session_new(struct gateway *gw, unsigned flags)
 	ses->ses_id = ++gw->next_id;
 	ses->ses_flags = flags;
 	ses->ses_state = LINEP_STATE_ANON;
-	ses->ses_active = gateway_now();
+	ses->ses_active = clock_mono_ms();
 	return ses;
 }
 
@@ -930,7 +930,7 @@ session_new_http(struct gateway *gw, struct evhttp_request *req)
 	token = evhttp_find_header(evhttp_request_get_input_headers(req),
 	    "X-LM-Token");
 	if (token != NULL && token[0] != '\0')
-		linep_run_http_token(ses, token);
+		gw->hooks.http_token(ses, token);
 	else
 		session_pump(ses);
 	return 0;

@@ -33,9 +33,9 @@
 #include <event2/bufferevent.h>
 #include <event2/http.h>
 
-#include "gateway.h"
 #include "linep.h"
 #include "mask.h"
+#include "server.h"
 #include "store.h"
 #include "work.h"
 

@@ -15,12 +15,13 @@
  */
 
 /*
- * livemail-gateway's own header: the daemon's shared state, for the
- * line protocol sessions (session.c, linep_run.c) and main (gateway.c).
+ * livemail-gateway's own header: struct gateway, the daemon's state that
+ * the sessions, the verbs and the carrier share. The daemon (gateway.c)
+ * sits on top and fills in the hooks the others call upward.
  */
 
-#ifndef LM_GATEWAY_H
-#define LM_GATEWAY_H
+#ifndef LM_SERVER_H
+#define LM_SERVER_H
 
 #include <sys/queue.h>
 
@@ -32,21 +33,39 @@
 #include "conf.h"
 #include "linep.h"
 
-#define GW_FD_RESERVE		64	/* descriptors kept from sessions */
-#define GW_PHOTO_INFLIGHT	(128L * 1024 * 1024) /* photo bytes held */
-#define GW_DB_THREADS		2
-#define GW_CPU_THREADS		2
-#define GW_CPU_PENDING		1024	/* Argon2id and photos queued */
-#define GW_DB_PENDING		20000
-#define GW_POLL_MS		1000	/* WAIT's fallback poll of the store */
-#define GW_LOGIN_TTL		86400	/* HTTP login tokens, seconds */
-#define GW_STOP_MS		5000	/* at most this long to finish */
+#define SERVER_FD_RESERVE		64	/* descriptors kept from sessions */
+#define SERVER_PHOTO_INFLIGHT	(128L * 1024 * 1024) /* photo bytes held */
+#define SERVER_DB_THREADS		2
+#define SERVER_CPU_THREADS		2
+#define SERVER_CPU_PENDING		1024	/* Argon2id and photos queued */
+#define SERVER_DB_PENDING		20000
+#define SERVER_POLL_MS		1000	/* WAIT's fallback poll of the store */
+#define SERVER_LOGIN_TTL		86400	/* HTTP login tokens, seconds */
+#define SERVER_STOP_MS		5000	/* at most this long to finish */
 
 struct session;
+struct ses_req;
 struct carrier;
+struct gateway;
 TAILQ_HEAD(session_list, session);
 
+/*
+ * What the sessions and the carrier call upward, filled in by the daemon
+ * (gateway/gateway.c) so that they need not know it or the verbs.
+ */
+struct server_hooks {
+	/* A session or the SMSC link is gone: accept again, or stop. */
+	void	(*session_gone)(struct gateway *);
+	/* Run a parsed, allowed request (linep_run()). */
+	void	(*run)(struct ses_req *);
+	/* An HTTP request with X-LM-Token (linep_run_http_token()). */
+	void	(*http_token)(struct session *, const char *token);
+	/* Look in the store for what WAIT waits for (linep_run_poll()). */
+	void	(*poll)(struct gateway *);
+};
+
 struct gateway {
+	struct server_hooks	 hooks;
 	struct conf		 conf;
 	struct linep_limits	 limits;
 	struct event_base	*base;
@@ -82,11 +101,5 @@ struct gateway {
 	long			 photo_bytes;	/* of photos being read */
 	long			 ticks;
 };
-
-/* Milliseconds of a monotonic clock. */
-long	gateway_now(void);
-
-/* A session ended: accept again if paused, finish a stop. */
-void	gateway_session_gone(struct gateway *);
 
 #endif
