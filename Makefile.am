@@ -40,7 +40,7 @@ LM_LIBS = core/pipeline/libpipeline.a core/face/libface.a \
 	core/store/libstore.a core/media/libmedia.a core/mpeg4/libmpeg4.a \
 	core/base/libbase.a $(LM_DEPS_LIBS)
 # Every program links the same list; the linker takes what it uses.
-LDADD = gateway/libcarrier.a $(LM_LIBS)
+LDADD = gateway/libgateway.a gateway/libcarrier.a $(LM_LIBS)
 
 bin_PROGRAMS =
 sbin_PROGRAMS =

@@ -58,8 +58,7 @@ tests_fuzz_fuzz_fap_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/fap.dict
 
 check_PROGRAMS += tests/fuzz/fuzz_linep
-tests_fuzz_fuzz_linep_SOURCES = tests/fuzz/fuzz_linep.c gateway/linep.c \
-	$(FUZZ_MAIN)
+tests_fuzz_fuzz_linep_SOURCES = tests/fuzz/fuzz_linep.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_linep_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/linep.dict
 
@@ -113,8 +112,7 @@ tests_fuzz_fuzz_outmsg_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/outmsg.dict
 
 check_PROGRAMS += tests/fuzz/fuzz_smscmd
-tests_fuzz_fuzz_smscmd_SOURCES = tests/fuzz/fuzz_smscmd.c gateway/linep.c \
-	$(FUZZ_MAIN)
+tests_fuzz_fuzz_smscmd_SOURCES = tests/fuzz/fuzz_smscmd.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_smscmd_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/smscmd.dict
 

@@ -63,9 +63,6 @@ TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 # the renderer through the store API.
 check_PROGRAMS += tests/unit/t_linep tests/unit/t_ratelimit \
 	tests/unit/t_notify tests/unit/t_store_login
-tests_unit_t_linep_SOURCES = tests/unit/t_linep.c gateway/linep.c
-tests_unit_t_ratelimit_SOURCES = tests/unit/t_ratelimit.c \
-	gateway/ratelimit.c
 TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
 	tests/unit/t_store_login
 
@@ -115,10 +112,9 @@ TESTS += tests/unit/t_mm7
 check_PROGRAMS += tests/unit/t_carrier
 TESTS += tests/unit/t_carrier
 
-# The SMS command language (gateway/smscmd.c, in libcarrier.a) over the
-# line parser, which the library leaves to its user.
+# The SMS command language (gateway/smscmd.c) over the line parser,
+# both in libcarrier.a.
 check_PROGRAMS += tests/unit/t_smscmd
-tests_unit_t_smscmd_SOURCES = tests/unit/t_smscmd.c gateway/linep.c
 TESTS += tests/unit/t_smscmd
 
 # E-mail delivery (core/mail.c, gateway/smtp.c).
