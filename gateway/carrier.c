@@ -53,7 +53,7 @@
 
 /* An MO on its way through the store, from SMPP or from Kannel. */
 struct mo_work {
-	struct work		 w;
+	struct pool_job		 w;
 	TAILQ_ENTRY(mo_work)	 entry;
 	struct carrier		*c;
 	struct smsc_mo		 mo;
@@ -64,7 +64,7 @@ struct mo_work {
 };
 
 struct rcpt_work {
-	struct work		 w;
+	struct pool_job		 w;
 	struct carrier		*c;
 	struct smsc_receipt	 r;
 	int64_t			 delivery, mt;	/* Kannel: our own id */
@@ -114,14 +114,15 @@ carrier_charge(struct carrier *c, const char *event, int64_t id,
  * for the disk) for all of them, and none acknowledged before it.
  */
 struct mo_batch {
-	struct work		 w;
+	struct pool_job		 w;
 	struct carrier		*c;
 	struct mo_list		 list;
 };
 
 static void
-mo_batch_run(struct work *w, struct store *s)
+mo_batch_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct mo_batch	*b = (struct mo_batch *)w;
 	struct mo_work	*mw;
 	int		 tx = store_tx_begin(s) == 0;
@@ -158,7 +159,7 @@ carrier_http_text(struct evhttp_request *req, int code, const char *reason,
 }
 
 static void
-mo_work_done(struct work *w)
+mo_work_done(struct pool_job *w)
 {
 	struct mo_work		*mw = (struct mo_work *)w;
 	struct carrier		*c = mw->c;
@@ -200,7 +201,7 @@ mo_work_done(struct work *w)
 static void	mo_flush(struct carrier *);
 
 static void
-mo_batch_done(struct work *w)
+mo_batch_done(struct pool_job *w)
 {
 	struct mo_batch	*b = (struct mo_batch *)w;
 	struct carrier	*c = b->c;
@@ -233,7 +234,7 @@ mo_flush(struct carrier *c)
 		c->mo_queued--;
 		TAILQ_INSERT_TAIL(&b->list, mw, entry);
 	}
-	if (work_submit(c->db, &b->w, mo_batch_run, mo_batch_done) == -1) {
+	if (pool_submit(c->db, &b->w, mo_batch_run, mo_batch_done) == -1) {
 		/* Back in front; the next MO or receipt tries again. */
 		while ((mw = TAILQ_LAST(&b->list, mo_list)) != NULL) {
 			TAILQ_REMOVE(&b->list, mw, entry);
@@ -294,8 +295,9 @@ carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
 /* Receipts. */
 
 static void
-rcpt_work_run(struct work *w, struct store *s)
+rcpt_work_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 
 	rw->rv = store_receipt_add(s, rw->r.smsc_id, rw->delivery, rw->mt,
@@ -303,7 +305,7 @@ rcpt_work_run(struct work *w, struct store *s)
 }
 
 static void
-rcpt_work_done(struct work *w)
+rcpt_work_done(struct pool_job *w)
 {
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 	struct carrier		*c = rw->c;
@@ -339,7 +341,7 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 		return 1;
 	rw->c = c;
 	rw->r = *r;
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
 		free(rw);
 		return 1;
 	}
@@ -518,7 +520,7 @@ carrier_http_dlr(struct evhttp_request *req, void *arg)
 	snprintf(rw->r.text, sizeof(rw->r.text), "%.*s",
 	    (int)sizeof(rw->r.text) - 1, d.answer);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%s", d.to);
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
 		free(rw);
 		carrier_http_text(req, 503, "Service Unavailable",
 		    "text/plain; charset=UTF-8", NULL, "");
@@ -617,7 +619,7 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	    (int)sizeof(rw->r.text) - 1, rep.status_text);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%.*s",
 	    SMSC_ADDR_MAX - 1, rep.recipient);
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
 		free(rw);
 		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 3000,
 		    "busy");
@@ -799,7 +801,7 @@ carrier_free(struct gateway *gw)
 		c->smsc = c->dl.smsc = NULL;
 	}
 	/* Completions run here and see stopping. */
-	work_pool_free(c->db);
+	pool_free(c->db);
 	while ((mw = TAILQ_FIRST(&c->mo_q)) != NULL) {
 		/* Not stored, not acknowledged: the SMSC sends it again. */
 		TAILQ_REMOVE(&c->mo_q, mw, entry);

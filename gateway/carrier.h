@@ -41,7 +41,7 @@ struct gateway;
 struct evhttp;
 struct smsc;
 struct charging;
-struct work_pool;
+struct pool;
 struct mo_work;
 TAILQ_HEAD(mo_list, mo_work);
 
@@ -49,7 +49,7 @@ struct carrier {
 	struct gateway		*gw;
 	struct smsc		*smsc;		/* -S, else -K, else NULL */
 	struct charging		*charging;
-	struct work_pool	*db;		/* one thread: in order */
+	struct pool	*db;		/* one thread: in order */
 	struct smtp_conf	 smtp;
 	int			 have_smtp;	/* -M */
 	char			 dlr_url[512];

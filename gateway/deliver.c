@@ -36,9 +36,9 @@
 #include "deliver.h"
 #include "httpc.h"
 #include "outmsg.h"
+#include "pool.h"
 #include "smtp.h"
 #include "store.h"
-#include "work.h"
 
 /* The channels, by the row's channel and (mms) the MMSC's interface. */
 static const struct deliver_ops *const deliver_channels[] = {
@@ -53,7 +53,7 @@ static const struct deliver_ops *const deliver_channels[] = {
 
 /* The parts' ids, stored as each comes, before a receipt can. */
 struct out_part {
-	struct work	w;
+	struct pool_job	w;
 	char		smsc_id[SMSC_ID_MAX];
 	int64_t		delivery, mt;
 };
@@ -122,7 +122,7 @@ deliver_prepare(struct store *s, struct out *o,
 /* The scan: due work claimed in the store thread. */
 
 struct scan {
-	struct work		 w;
+	struct pool_job		 w;
 	struct deliver		*dl;
 	int			 slots;
 	int			 smsc;		/* an SMSC is configured */
@@ -166,8 +166,9 @@ scan_out(struct scan *sc, enum out_kind kind, int64_t id)
 }
 
 static void
-scan_run(struct work *w, struct store *s)
+scan_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct scan		*sc = (struct scan *)w;
 	struct store_mt		 mt;
 	struct store_delivery	 d;
@@ -229,15 +230,16 @@ scan_run(struct work *w, struct store *s)
 }
 
 static void
-part_run(struct work *w, struct store *s)
+part_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct out_part	*p = (struct out_part *)w;
 
 	(void)store_part_add(s, p->smsc_id, p->delivery, p->mt);
 }
 
 static void
-part_done(struct work *w)
+part_done(struct pool_job *w)
 {
 	free(w);
 }
@@ -259,7 +261,7 @@ deliver_sent(struct deliver *dl, void *cookie, const struct smsc_sent *st)
 				p->mt = o->id;
 			else
 				p->delivery = o->id;
-			if (work_submit(dl->db, &p->w, part_run, part_done) ==
+			if (pool_submit(dl->db, &p->w, part_run, part_done) ==
 			    -1)
 				free(p);
 		}
@@ -291,7 +293,7 @@ deliver_go(struct out *o)
 }
 
 static void
-scan_done(struct work *w)
+scan_done(struct pool_job *w)
 {
 	struct scan	*sc = (struct scan *)w;
 	struct deliver	*dl = sc->dl;
@@ -336,7 +338,7 @@ deliver_scan(struct deliver *dl)
 	sc->smsc = dl->smsc != NULL;
 	TAILQ_INIT(&sc->outs);
 	dl->scanning = 1;
-	if (work_submit(dl->db, &sc->w, scan_run, scan_done) == -1) {
+	if (pool_submit(dl->db, &sc->w, scan_run, scan_done) == -1) {
 		dl->scanning = 0;
 		free(sc);
 	}

@@ -34,8 +34,8 @@
 #include "gsm.h"
 #include "log.h"
 #include "outmsg.h"
+#include "pool.h"
 #include "wbuf.h"
-#include "work.h"
 #include "wsp.h"
 
 #define DELIVER_PARTS_MAX	8	/* SMS of one WAP Push */
@@ -119,7 +119,7 @@ deliver_out_free(struct out *o)
  * while one is written share the next.
  */
 struct results {
-	struct work		 w;
+	struct pool_job		 w;
 	struct deliver		*dl;
 	struct out_list		 list;
 };
@@ -142,8 +142,9 @@ results_one(struct store *s, struct out *o)
 }
 
 static void
-results_run(struct work *w, struct store *s)
+results_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct results	*rs = (struct results *)w;
 	struct out	*o;
 	int		 tx = store_tx_begin(s) == 0;
@@ -184,7 +185,7 @@ results_log(struct deliver *dl, struct out *o)
 static void	results_flush(struct deliver *);
 
 static void
-results_done(struct work *w)
+results_done(struct pool_job *w)
 {
 	struct results	*rs = (struct results *)w;
 	struct deliver	*dl = rs->dl;
@@ -211,7 +212,7 @@ results_flush(struct deliver *dl)
 	rs->dl = dl;
 	TAILQ_INIT(&rs->list);
 	TAILQ_CONCAT(&rs->list, &dl->done_q, entry);
-	if (work_submit(dl->db, &rs->w, results_run, results_done) == -1) {
+	if (pool_submit(dl->db, &rs->w, results_run, results_done) == -1) {
 		/* Try with the next outcome; the leases cover the rest. */
 		TAILQ_CONCAT(&dl->done_q, &rs->list, entry);
 		free(rs);

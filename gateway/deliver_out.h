@@ -44,7 +44,7 @@ struct httpc;
 struct smtp_conf;
 struct smtp_txn;
 struct wbuf;
-struct work_pool;
+struct pool;
 struct out;
 TAILQ_HEAD(out_list, out);
 
@@ -52,7 +52,7 @@ TAILQ_HEAD(out_list, out);
 struct deliver {
 	struct event_base	*base;
 	const struct conf	*conf;
-	struct work_pool	*db;		/* one thread: in order */
+	struct pool	*db;		/* one thread: in order */
 	struct charging		*charging;	/* or NULL */
 	struct smsc		*smsc;		/* -S, else -K, else NULL */
 	const struct smtp_conf	*smtp;		/* -M, else NULL */

@@ -231,18 +231,18 @@ gateway_notify(evutil_socket_t fd, short ev, void *arg)
 }
 
 struct gateway_purge {
-	struct work	w;
+	struct pool_job	w;
 };
 
 static void
-gateway_purge_run(struct work *w, struct store *s)
+gateway_purge_run(struct pool_job *w, void *ctx)
 {
 	(void)w;
-	(void)store_login_purge(s);
+	(void)store_login_purge(ctx);
 }
 
 static void
-gateway_purge_done(struct work *w)
+gateway_purge_done(struct pool_job *w)
 {
 	free(w);
 }
@@ -261,7 +261,7 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 	if (gw->ticks % 60 == 0)
 		ratelimit_expire(gw->rl, clock_mono_ms() / 1000);
 	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
-	    work_submit(gw->db, &p->w, gateway_purge_run, gateway_purge_done) == -1)
+	    pool_submit(gw->db, &p->w, gateway_purge_run, gateway_purge_done) == -1)
 		free(p);
 }
 
@@ -498,8 +498,8 @@ gateway_finish(evutil_socket_t fd, short ev, void *arg)
 	log_info("- gateway finished sessions=%d", gw->nsessions);
 	carrier_free(gw);
 	/* Completions run here; new work is refused with 503. */
-	work_pool_free(gw->db);
-	work_pool_free(gw->cpu);
+	pool_free(gw->db);
+	pool_free(gw->cpu);
 	gw->db = gw->cpu = NULL;
 	if (gw->http != NULL)
 		evhttp_free(gw->http);

@@ -47,13 +47,13 @@
 #include "mask_detect.h"
 #include "notify.h"
 #include "photo.h"
+#include "pool.h"
 #include "rand.h"
 #include "ratelimit.h"
 #include "server.h"
 #include "session.h"
 #include "store.h"
 #include "valid.h"
-#include "work.h"
 
 static void	linep_run_login(struct ses_req *);
 static void	linep_run_list(struct ses_req *);
@@ -107,7 +107,7 @@ linep_run_finish(struct ses_req *r)
 
 /* Completion of a job that only answers. */
 static void
-linep_run_answer(struct work *w)
+linep_run_answer(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -117,7 +117,7 @@ linep_run_answer(struct work *w)
 }
 
 static void
-linep_run_db(struct ses_req *r, work_run_fn run, work_done_fn done)
+linep_run_db(struct ses_req *r, pool_run_fn run, pool_done_fn done)
 {
 	(void)session_submit(r, r->r_ses->ses_gw->db, run,
 	    done != NULL ? done : linep_run_answer);
@@ -176,8 +176,9 @@ linep_run_help(struct ses_req *r)
 }
 
 static void
-linep_run_logout_run(struct work *w, struct store *s)
+linep_run_logout_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
 	/* Unknown or expired already: logged out all the same. */
@@ -186,7 +187,7 @@ linep_run_logout_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_logout_done(struct work *w)
+linep_run_logout_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -234,8 +235,9 @@ linep_run_dummy_init(void)
 }
 
 static void
-linep_run_login_find(struct work *w, struct store *s)
+linep_run_login_find(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_user	 u;
 	int			 rv;
@@ -252,8 +254,9 @@ linep_run_login_find(struct work *w, struct store *s)
 }
 
 static void
-linep_run_login_verify(struct work *w, struct store *s)
+linep_run_login_verify(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
 	(void)s;
@@ -268,8 +271,9 @@ linep_run_login_verify(struct work *w, struct store *s)
 }
 
 static void
-linep_run_login_token(struct work *w, struct store *s)
+linep_run_login_token(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
 	if (store_login_add(s, r->r_user, SERVER_LOGIN_TTL, r->r_token,
@@ -296,7 +300,7 @@ linep_run_login_success(struct ses_req *r)
 }
 
 static void
-linep_run_login_ok(struct work *w)
+linep_run_login_ok(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -309,7 +313,7 @@ linep_run_login_ok(struct work *w)
 }
 
 static void
-linep_run_login_verified(struct work *w)
+linep_run_login_verified(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -330,7 +334,7 @@ linep_run_login_verified(struct work *w)
 }
 
 static void
-linep_run_login_found(struct work *w)
+linep_run_login_found(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -360,8 +364,9 @@ linep_run_login(struct ses_req *r)
 /* HTTP: the user of X-LM-Token. */
 
 static void
-linep_run_token_find(struct work *w, struct store *s)
+linep_run_token_find(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	int		 rv;
 
@@ -373,7 +378,7 @@ linep_run_token_find(struct work *w, struct store *s)
 }
 
 static void
-linep_run_token_found(struct work *w)
+linep_run_token_found(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -431,8 +436,9 @@ linep_run_list_one(void *arg, const struct store_character *c)
 }
 
 static void
-linep_run_list_run(struct work *w, struct store *s)
+linep_run_list_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct ses_req			*r = (struct ses_req *)w;
 	struct linep_run_list_arg	 la;
 
@@ -474,8 +480,9 @@ linep_run_char_id(const char *s)
 }
 
 static void
-linep_run_send_run(struct work *w, struct store *s)
+linep_run_send_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_character	 c;
 	struct store_message	 m;
@@ -530,7 +537,7 @@ linep_run_send_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_send_done(struct work *w)
+linep_run_send_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -606,8 +613,9 @@ linep_run_status_dlv(void *arg, const struct store_delivery *d)
 }
 
 static void
-linep_run_status_run(struct work *w, struct store *s)
+linep_run_status_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct ses_req			*r = (struct ses_req *)w;
 	struct store_message		*m;
 	struct linep_run_status_arg	 sa;
@@ -664,7 +672,7 @@ linep_run_status(struct ses_req *r)
 static void	linep_run_wait_check(struct ses_req *);
 
 static void
-linep_run_wait_done(struct work *w)
+linep_run_wait_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -699,8 +707,9 @@ linep_run_wait(struct ses_req *r)
 }
 
 static void
-linep_run_url_run(struct work *w, struct store *s)
+linep_run_url_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_message	*m;
 	int			 rv;
@@ -752,8 +761,9 @@ linep_run_decode(struct ses_req *r, struct image *rgb)
 }
 
 static void
-linep_run_mask_run(struct work *w, struct store *s)
+linep_run_mask_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	struct image	 rgb;
 	struct mask	 m;
@@ -805,8 +815,9 @@ linep_run_rmdir(const char *dir)
  * random token until the store gives the character its id.
  */
 static void
-linep_run_create_run(struct work *w, struct store *s)
+linep_run_create_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	const void	*photo;
 	size_t		 len = evbuffer_get_length(r->r_photo);
@@ -874,8 +885,9 @@ linep_run_preview(struct store *s, int64_t id, const char *dir)
 }
 
 static void
-linep_run_create_store(struct work *w, struct store *s)
+linep_run_create_store(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_character	 c;
 	char			 model[STORE_PATH_MAX], dir[PATH_MAX];
@@ -913,7 +925,7 @@ linep_run_create_store(struct work *w, struct store *s)
 }
 
 static void
-linep_run_create_done(struct work *w)
+linep_run_create_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -924,7 +936,7 @@ linep_run_create_done(struct work *w)
 }
 
 static void
-linep_run_create_checked(struct work *w)
+linep_run_create_checked(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -959,7 +971,7 @@ linep_run_create(struct ses_req *r)
 /* WAIT's poll. */
 
 struct linep_run_poll_job {
-	struct work		 w;
+	struct pool_job		 w;
 	struct gateway		*gw;
 	size_t			 n;
 	char			(*tok)[STORE_TOKEN_MAX];
@@ -967,8 +979,9 @@ struct linep_run_poll_job {
 };
 
 static void
-linep_run_poll_run(struct work *w, struct store *s)
+linep_run_poll_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct linep_run_poll_job	*pj = (struct linep_run_poll_job *)w;
 	struct store_message		*m;
 	size_t				 i;
@@ -982,7 +995,7 @@ linep_run_poll_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_poll_done(struct work *w)
+linep_run_poll_done(struct pool_job *w)
 {
 	struct linep_run_poll_job	*pj = (struct linep_run_poll_job *)w;
 	size_t				 i;
@@ -1019,7 +1032,7 @@ linep_run_poll(struct gateway *gw)
 	TAILQ_FOREACH(ses, &gw->waiters, ses_wait)
 		snprintf(pj->tok[pj->n++], STORE_TOKEN_MAX, "%s",
 		    ses->ses_req->r_lp.argv[0]);
-	if (work_submit(gw->db, &pj->w, linep_run_poll_run,
+	if (pool_submit(gw->db, &pj->w, linep_run_poll_run,
 	    linep_run_poll_done) == -1) {
 		free(pj->tok);
 		free(pj->final);

@@ -76,8 +76,8 @@ struct gateway {
 	struct event		*ev_tick;	/* WAIT poll, limits, tokens */
 	struct event		*ev_notify;
 	struct event		*ev_stop;
-	struct work_pool	*db;		/* store connections */
-	struct work_pool	*cpu;		/* Argon2id, photos */
+	struct pool	*db;		/* store connections */
+	struct pool	*cpu;		/* Argon2id, photos */
 	struct ratelimit	*rl;
 	struct carrier		*carrier;	/* -S -K -M, gateway/carrier.c */
 	struct session_list	 sessions;

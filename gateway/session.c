@@ -201,14 +201,14 @@ session_answer(struct ses_req *r)
 }
 
 int
-session_submit(struct ses_req *r, struct work_pool *pool, work_run_fn run,
-    work_done_fn done)
+session_submit(struct ses_req *r, struct pool *pool, pool_run_fn run,
+    pool_done_fn done)
 {
 	struct session	*ses = r->r_ses;
 
 	/* Full, or the pools are being freed at the end of a stop. */
 	if (ses->ses_gw->finished ||
-	    work_submit(pool, &r->r_work, run, done) == -1) {
+	    pool_submit(pool, &r->r_work, run, done) == -1) {
 		r->r_code = LINEP_ERR_BUSY;
 		snprintf(r->r_msg, sizeof(r->r_msg), "busy");
 		session_answer(r);

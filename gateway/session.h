@@ -35,9 +35,9 @@
 
 #include "linep.h"
 #include "mask.h"
+#include "pool.h"
 #include "server.h"
 #include "store.h"
-#include "work.h"
 
 /* For logs: "L12" is TCP session 12, "H7" HTTP request 7. */
 #define SES_FMT		"%c%lu"
@@ -66,7 +66,7 @@ typedef void	(*ses_next_fn)(struct ses_req *);
 
 /* One request in flight: at most one per session. */
 struct ses_req {
-	struct work		 r_work;	/* first: the pool's handle */
+	struct pool_job		 r_work;	/* first: the pool's handle */
 	struct session		*r_ses;
 	int			 r_code;	/* 0 or the error code */
 	char			 r_msg[1024];	/* the OK line, or the error */
@@ -155,8 +155,8 @@ void		 session_req_free(struct ses_req *);
  * Queue r on a pool with the session referenced until done; answers 503
  * itself and returns -1 when the pool is full.
  */
-int	session_submit(struct ses_req *, struct work_pool *, work_run_fn,
-	    work_done_fn);
+int	session_submit(struct ses_req *, struct pool *, pool_run_fn,
+	    pool_done_fn);
 
 /*
  * First thing in a job's completion: drop the job's reference. Returns

@@ -34,6 +34,7 @@
 #include "conf.h"
 #include "mask.h"
 #include "negotiate.h"
+#include "pool.h"
 #include "store.h"
 #include "view.h"
 
@@ -154,9 +155,8 @@ size_t		 limit_expire(struct limit *, time_t now);
  * Worker threads for what must not stall the event loop: Argon2id
  * (about 150 ms and 64 MiB a hash) and store writes that wait for
  * fsync. Each thread has its own store connection. run() is called in
- * a worker thread, done() afterwards in the event loop, which
- * event_active() wakes (the base is thread-safe: evthread_use_pthreads
- * before event_base_new).
+ * a worker thread, done() afterwards in the event loop (a pool of
+ * core/base/pool.h).
  */
 struct workers;
 struct workers_job;
@@ -165,7 +165,7 @@ typedef void	(*workers_run_fn)(struct workers_job *, struct store *);
 typedef void	(*workers_done_fn)(struct workers_job *);
 
 struct workers_job {
-	struct workers_job	*wj_next;
+	struct pool_job		 wj_job;	/* first: core/base/pool.h */
 	workers_run_fn		 wj_run;
 	workers_done_fn		 wj_done;
 };

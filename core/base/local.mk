@@ -16,6 +16,7 @@ core_base_libbase_a_SOURCES = \
 	core/base/mime.c core/base/mime.h \
 	core/base/multipart.c core/base/multipart.h \
 	core/base/notify.c core/base/notify.h \
+	core/base/pool.c core/base/pool.h \
 	core/base/priv.c core/base/priv.h \
 	core/base/rand.c core/base/rand.h \
 	core/base/utf8.c core/base/utf8.h \

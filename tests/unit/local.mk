@@ -123,3 +123,8 @@ check_PROGRAMS += tests/unit/t_mail
 TESTS += tests/unit/t_mail
 check_PROGRAMS += tests/unit/t_smtp
 TESTS += tests/unit/t_smtp
+
+# core/base helpers the gateway and wapd share: URLs, the thread pool, the
+# in-memory rate-limit buckets.
+check_PROGRAMS += tests/unit/t_pool
+TESTS += tests/unit/t_pool
