@@ -42,6 +42,7 @@
 #include <libavutil/log.h>
 
 #include "auth.h"
+#include "bucket.h"
 #include "carrier.h"
 #include "clock.h"
 #include "cmdline.h"
@@ -51,7 +52,6 @@
 #include "linep_run.h"
 #include "log.h"
 #include "notify.h"
-#include "ratelimit.h"
 #include "server.h"
 #include "session.h"
 #include "store.h"
@@ -259,7 +259,7 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 	session_tick(gw);
 	carrier_tick(gw);
 	if (gw->ticks % 60 == 0)
-		ratelimit_expire(gw->rl, clock_mono_ms() / 1000);
+		bucket_expire(gw->rl, clock_mono_ms() / 1000);
 	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
 	    pool_submit(gw->db, &p->w, gateway_purge_run, gateway_purge_done) == -1)
 		free(p);
@@ -436,7 +436,7 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	    (gw->cpu = work_pool_new(base, SERVER_CPU_THREADS, NULL,
 	    SERVER_CPU_PENDING, err, errlen)) == NULL)
 		return -1;
-	if ((gw->rl = ratelimit_new(GATEWAY_RL_KEYS)) == NULL) {
+	if ((gw->rl = bucket_new(GATEWAY_RL_KEYS, SERVER_RL_KEY_MAX)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
@@ -510,7 +510,7 @@ gateway_finish(evutil_socket_t fd, short ev, void *arg)
 	notify_close(gw->notify_fd, gw->notify_path);
 	event_free(gw->ev_tick);
 	event_free(gw->ev_resume);
-	ratelimit_free(gw->rl);
+	bucket_free(gw->rl);
 	/* Freeing the running event is allowed: it is not run again. */
 	event_free(gw->ev_stop);
 	daemon_exit(gw->base);

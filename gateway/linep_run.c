@@ -38,6 +38,7 @@
 #include <event2/buffer.h>
 
 #include "auth.h"
+#include "bucket.h"
 #include "character.h"
 #include "clock.h"
 #include "linep.h"
@@ -49,7 +50,6 @@
 #include "photo.h"
 #include "pool.h"
 #include "rand.h"
-#include "ratelimit.h"
 #include "server.h"
 #include "session.h"
 #include "store.h"
@@ -128,12 +128,12 @@ linep_run_limited(struct ses_req *r, const char *kind, const char *who,
     int limit, int window)
 {
 	struct gateway	*gw = r->r_ses->ses_gw;
-	char		 key[RATELIMIT_KEY_MAX];
+	char		 key[SERVER_RL_KEY_MAX];
 
 	if (!gw->conf.limits.rate_limits)
 		return 0;
 	snprintf(key, sizeof(key), "%s:%s", kind, who);
-	if (ratelimit_hit(gw->rl, key, limit, window,
+	if (bucket_take(gw->rl, key, limit, window,
 	    clock_mono_ms() / 1000))
 		return 0;
 	log_info(SES_FMT " linep rate-limited what=%s", SES_ARGS(r->r_ses),

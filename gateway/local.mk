@@ -7,7 +7,6 @@ livemail_gateway_SOURCES = gateway/gateway.c gateway/server.h
 noinst_LIBRARIES += gateway/libgateway.a
 gateway_libgateway_a_SOURCES = \
 	gateway/linep_run.c gateway/linep_run.h \
-	gateway/ratelimit.c gateway/ratelimit.h \
 	gateway/session.c gateway/session.h \
 	gateway/work.c gateway/work.h \
 	gateway/carrier.c gateway/carrier.h \

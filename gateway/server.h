@@ -41,6 +41,7 @@
 #define SERVER_DB_PENDING		20000
 #define SERVER_POLL_MS		1000	/* WAIT's fallback poll of the store */
 #define SERVER_LOGIN_TTL		86400	/* HTTP login tokens, seconds */
+#define SERVER_RL_KEY_MAX	64	/* bytes of a rate-limit key */
 #define SERVER_STOP_MS		5000	/* at most this long to finish */
 
 struct session;
@@ -78,7 +79,7 @@ struct gateway {
 	struct event		*ev_stop;
 	struct pool	*db;		/* store connections */
 	struct pool	*cpu;		/* Argon2id, photos */
-	struct ratelimit	*rl;
+	struct bucket		*rl;		/* rate limits */
 	struct carrier		*carrier;	/* -S -K -M, gateway/carrier.c */
 	struct session_list	 sessions;
 	struct session_list	 waiters;	/* in WAIT */

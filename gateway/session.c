@@ -36,10 +36,10 @@
 #include <event2/http.h>
 #include <event2/keyvalq_struct.h>
 
+#include "bucket.h"
 #include "clock.h"
 #include "linep.h"
 #include "log.h"
-#include "ratelimit.h"
 #include "server.h"
 #include "session.h"
 
@@ -257,7 +257,7 @@ session_dispatch(struct session *ses, struct ses_req *r, int rc,
     const char *why)
 {
 	struct gateway	*gw = ses->ses_gw;
-	char		 key[RATELIMIT_KEY_MAX], err[256];
+	char		 key[SERVER_RL_KEY_MAX], err[256];
 
 	snprintf(err, sizeof(err), "%s", why);
 	if (rc == LINEP_IGNORE) {
@@ -266,7 +266,7 @@ session_dispatch(struct session *ses, struct ses_req *r, int rc,
 	}
 	ses->ses_active = clock_mono_ms();
 	snprintf(key, sizeof(key), "a:%s", ses->ses_addr);
-	if (gw->conf.limits.rate_limits && !ratelimit_hit(gw->rl, key,
+	if (gw->conf.limits.rate_limits && !bucket_take(gw->rl, key,
 	    gw->conf.limits.requests_per_minute, 60,
 	    ses->ses_active / 1000)) {
 		rc = LINEP_ERR_RATE;

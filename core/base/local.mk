@@ -6,6 +6,7 @@ noinst_LIBRARIES += core/base/libbase.a
 core_base_libbase_a_CPPFLAGS = $(LM_CPPFLAGS) $(EVENT_CFLAGS) $(SODIUM_CFLAGS)
 core_base_libbase_a_SOURCES = \
 	core/base/auth.c core/base/auth.h \
+	core/base/bucket.c core/base/bucket.h \
 	core/base/clock.c core/base/clock.h \
 	core/base/cmdline.c core/base/cmdline.h \
 	core/base/conf.c core/base/conf.h \

@@ -128,3 +128,5 @@ TESTS += tests/unit/t_smtp
 # in-memory rate-limit buckets.
 check_PROGRAMS += tests/unit/t_pool
 TESTS += tests/unit/t_pool
+check_PROGRAMS += tests/unit/t_bucket
+TESTS += tests/unit/t_bucket
