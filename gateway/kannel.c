@@ -28,23 +28,10 @@
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "gsm.h"
 #include "kannel.h"
 
-static void	kannel_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-kannel_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static int
 kannel_hex(int c)
@@ -143,11 +130,11 @@ kannel_mo_text(struct kannel_mo *mo, char *err, size_t errlen)
 		    sizeof(mo->text));
 	else if (*cs == '\0' || strcasecmp(cs, "UTF-8") == 0) {
 		if (!gsm_utf8_valid((const char *)mo->data, mo->data_len)) {
-			kannel_err(err, errlen, "the text is not UTF-8");
+			err_set(err, errlen, "the text is not UTF-8");
 			return -1;
 		}
 		if (mo->data_len >= sizeof(mo->text)) {
-			kannel_err(err, errlen, "text over %d octets",
+			err_set(err, errlen, "text over %d octets",
 			    KANNEL_TEXT_MAX - 1);
 			return -1;
 		}
@@ -155,11 +142,11 @@ kannel_mo_text(struct kannel_mo *mo, char *err, size_t errlen)
 		mo->text[mo->data_len] = '\0';
 		n = (long)mo->data_len;
 	} else {
-		kannel_err(err, errlen, "unknown charset \"%s\"", cs);
+		err_set(err, errlen, "unknown charset \"%s\"", cs);
 		return -1;
 	}
 	if (n < 0) {
-		kannel_err(err, errlen, "text over %d octets",
+		err_set(err, errlen, "text over %d octets",
 		    KANNEL_TEXT_MAX - 1);
 		return -1;
 	}
@@ -210,7 +197,7 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			n = kannel_unescape(eq, (size_t)(amp - eq), mo->data,
 			    sizeof(mo->data));
 			if (n < 0) {
-				kannel_err(err, errlen, "bad or too long text");
+				err_set(err, errlen, "bad or too long text");
 				return -1;
 			}
 			mo->data_len = (size_t)n;
@@ -220,14 +207,14 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			n = kannel_unescape(eq, (size_t)(amp - eq), mo->udh,
 			    sizeof(mo->udh));
 			if (n < 0) {
-				kannel_err(err, errlen, "bad udh");
+				err_set(err, errlen, "bad udh");
 				return -1;
 			}
 			mo->udh_len = (size_t)n;
 			continue;
 		}
 		if (kannel_str(eq, (size_t)(amp - eq), v, sizeof(v)) == -1) {
-			kannel_err(err, errlen, "bad value of %s", key);
+			err_set(err, errlen, "bad value of %s", key);
 			return -1;
 		}
 		/* A raw + (not %2B) became a space: no number has one. */
@@ -258,18 +245,18 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			strcpy(mo->id, v);
 		} else if (strcmp(key, "coding") == 0) {
 			if (kannel_coding(v, &mo->coding) == -1) {
-				kannel_err(err, errlen, "coding must be 0, 1 "
+				err_set(err, errlen, "coding must be 0, 1 "
 				    "or 2");
 				return -1;
 			}
 		}
 		continue;
 toolong:
-		kannel_err(err, errlen, "%s too long", key);
+		err_set(err, errlen, "%s too long", key);
 		return -1;
 	}
 	if (!have_from || mo->from[0] == '\0') {
-		kannel_err(err, errlen, "no from");
+		err_set(err, errlen, "no from");
 		return -1;
 	}
 	return kannel_mo_text(mo, err, errlen);
@@ -286,7 +273,7 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 	memset(mo, 0, sizeof(*mo));
 	if ((v = hdr(arg, "X-Kannel-From")) == NULL || *v == '\0' ||
 	    strlen(v) >= sizeof(mo->from)) {
-		kannel_err(err, errlen, "no X-Kannel-From (send-sender = "
+		err_set(err, errlen, "no X-Kannel-From (send-sender = "
 		    "true in the sms-service)");
 		return -1;
 	}
@@ -299,12 +286,12 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 		strcpy(mo->smsc, v);
 	if ((v = hdr(arg, "X-Kannel-Coding")) != NULL &&
 	    kannel_coding(v, &mo->coding) == -1) {
-		kannel_err(err, errlen, "X-Kannel-Coding must be 0, 1 or 2");
+		err_set(err, errlen, "X-Kannel-Coding must be 0, 1 or 2");
 		return -1;
 	}
 	if ((v = hdr(arg, "X-Kannel-UDH")) != NULL) {
 		if ((k = kannel_unhex(v, mo->udh, sizeof(mo->udh))) < 0) {
-			kannel_err(err, errlen, "bad X-Kannel-UDH");
+			err_set(err, errlen, "bad X-Kannel-UDH");
 			return -1;
 		}
 		mo->udh_len = (size_t)k;
@@ -317,14 +304,14 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 			cs++;
 		n = strcspn(cs, "\"; ");
 		if (n >= sizeof(mo->charset)) {
-			kannel_err(err, errlen, "charset too long");
+			err_set(err, errlen, "charset too long");
 			return -1;
 		}
 		memcpy(mo->charset, cs, n);
 		mo->charset[n] = '\0';
 	}
 	if (len > sizeof(mo->data)) {
-		kannel_err(err, errlen, "body over %d octets", KANNEL_DATA_MAX);
+		err_set(err, errlen, "body over %d octets", KANNEL_DATA_MAX);
 		return -1;
 	}
 	memcpy(mo->data, body, len);
@@ -337,7 +324,7 @@ kannel_reply(const char *text, size_t len, struct kannel_reply *r,
     char *err, size_t errlen)
 {
 	if (!gsm_utf8_valid(text, len)) {
-		kannel_err(err, errlen, "the reply is not UTF-8");
+		err_set(err, errlen, "the reply is not UTF-8");
 		return -1;
 	}
 	r->content_type = "text/plain; charset=UTF-8";
@@ -359,7 +346,7 @@ kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
 	c->dlr_mask = KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |
 	    KANNEL_DLR_SMSC_ACK | KANNEL_DLR_SMSC_NACK;
 	if (strncasecmp(url, "http://", 7) != 0) {
-		kannel_err(err, errlen, "not an http:// URL");
+		err_set(err, errlen, "not an http:// URL");
 		return -1;
 	}
 	p = url + 7;
@@ -369,19 +356,19 @@ kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
 			at = h;
 	if (at == NULL || (colon = memchr(p, ':', (size_t)(at - p))) ==
 	    NULL) {
-		kannel_err(err, errlen, "no USER:PASS@ before the host");
+		err_set(err, errlen, "no USER:PASS@ before the host");
 		return -1;
 	}
 	if (colon == p || kannel_str(p, (size_t)(colon - p), c->user,
 	    sizeof(c->user)) == -1 || kannel_str(colon + 1,
 	    (size_t)(at - colon - 1), c->pass, sizeof(c->pass)) == -1) {
-		kannel_err(err, errlen, "bad user or password");
+		err_set(err, errlen, "bad user or password");
 		return -1;
 	}
 	h = at + 1;
 	if (*h == '[') {
 		if ((hend = memchr(h, ']', (size_t)(end - h))) == NULL) {
-			kannel_err(err, errlen, "no ] after the IPv6 address");
+			err_set(err, errlen, "no ] after the IPv6 address");
 			return -1;
 		}
 		h++;
@@ -393,7 +380,7 @@ kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
 	}
 	n = (size_t)(hend - h);
 	if (n == 0 || n >= sizeof(c->host)) {
-		kannel_err(err, errlen, "no host");
+		err_set(err, errlen, "no host");
 		return -1;
 	}
 	memcpy(c->host, h, n);
@@ -402,7 +389,7 @@ kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
 	if (p < end) {
 		n = (size_t)(end - p - 1);
 		if (*p != ':' || n == 0 || n >= sizeof(port)) {
-			kannel_err(err, errlen, "bad port");
+			err_set(err, errlen, "bad port");
 			return -1;
 		}
 		memcpy(port, p + 1, n);
@@ -411,14 +398,14 @@ kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
 		v = strtol(port, &e, 10);
 		if (errno || *e || v < 1 || v > 65535 || !isdigit((unsigned
 		    char)port[0])) {
-			kannel_err(err, errlen, "bad port \"%s\"", port);
+			err_set(err, errlen, "bad port \"%s\"", port);
 			return -1;
 		}
 		c->port = (int)v;
 	}
 	if (*end != '/' || strchr(end, '?') || strchr(end, '#') ||
 	    strlen(end) >= sizeof(c->path)) {
-		kannel_err(err, errlen, "the URL needs a path such as "
+		err_set(err, errlen, "the URL needs a path such as "
 		    "/cgi-bin/sendsms, and no query");
 		return -1;
 	}
@@ -491,11 +478,11 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 	if (outsz > 0)
 		out[0] = '\0';
 	if (mt->to == NULL || *mt->to == '\0') {
-		kannel_err(err, errlen, "no recipient");
+		err_set(err, errlen, "no recipient");
 		return -1;
 	}
 	if (mt->data == NULL && !gsm_utf8_valid(mt->text, mt->text_len)) {
-		kannel_err(err, errlen, "the text is not UTF-8");
+		err_set(err, errlen, "the text is not UTF-8");
 		return -1;
 	}
 	kannel_raw(&o, c->path);
@@ -524,7 +511,7 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 		/* Kannel fills in the %-escapes when it calls us back. */
 		if (snprintf(dlr, sizeof(dlr), "%s%sid=", c->dlr_url,
 		    strchr(c->dlr_url, '?') ? "&" : "?") >= (int)sizeof(dlr)) {
-			kannel_err(err, errlen, "dlr-url too long");
+			err_set(err, errlen, "dlr-url too long");
 			return -1;
 		}
 		{
@@ -535,7 +522,7 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 			kannel_raw(&d, "&type=%d&answer=%A&ts=%T&to=%p"
 			    "&from=%P&smsc=%i");
 			if (d.full) {
-				kannel_err(err, errlen, "dlr-url too long");
+				err_set(err, errlen, "dlr-url too long");
 				return -1;
 			}
 		}
@@ -544,7 +531,7 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 		kannel_param(&o, "dlr-url", dlr, strlen(dlr));
 	}
 	if (o.full) {
-		kannel_err(err, errlen, "sendsms request over %zu octets",
+		err_set(err, errlen, "sendsms request over %zu octets",
 		    outsz);
 		return -1;
 	}
@@ -576,7 +563,7 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 			errno = 0;
 			n = strtol(v, &e, 10);
 			if (errno || *e || v[0] == '\0' || n < 1 || n > 31) {
-				kannel_err(err, errlen, "bad type \"%s\"", v);
+				err_set(err, errlen, "bad type \"%s\"", v);
 				return -1;
 			}
 			d->type = (int)n;
@@ -594,7 +581,7 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 			d->ts = strtol(v, NULL, 10);
 	}
 	if (d->id[0] == '\0' || !have_type) {
-		kannel_err(err, errlen, "no id or no type");
+		err_set(err, errlen, "no id or no type");
 		return -1;
 	}
 	d->final = (d->type & (KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |

@@ -25,6 +25,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "linep.h"
 #include "valid.h"
 
@@ -56,19 +57,6 @@ static const char *linep_state_names[LINEP_STATE_MAX] = {
 	"anon", "user", "body", "points", "busy", "wait", "closing"
 };
 
-static int	linep_err(char *, size_t, int, const char *, ...)
-		    __attribute__((format(printf, 4, 5)));
-
-static int
-linep_err(char *err, size_t errlen, int code, const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-	return code;
-}
 
 void
 linep_limits_default(struct linep_limits *lim)
@@ -109,7 +97,7 @@ linep_body(struct linep_req *req, const char *tok, int points,
 	size_t	n = strlen(tok), i, v = 0;
 
 	if (n == 0 || strspn(tok, "0123456789") != n)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "nbytes is a number of bytes");
 	for (i = 0; i < n; i++) {
 		if (v > lim->max_photo)
@@ -118,13 +106,13 @@ linep_body(struct linep_req *req, const char *tok, int points,
 	}
 	if (v > lim->max_photo) {
 		req->close = 1;
-		return linep_err(err, errlen, LINEP_ERR_TOOLONG,
+		return err_code(LINEP_ERR_TOOLONG, err, errlen,
 		    "photo larger than %zu bytes", lim->max_photo);
 	}
 	req->nbytes = v;
 	req->points = points;
 	if (v == 0)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "empty photo");
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "empty photo");
 	return LINEP_OK;
 }
 
@@ -137,7 +125,7 @@ linep_check_login(struct linep_req *req, const struct linep_limits *lim,
 	(void)lim;
 	if (!valid_msisdn(req->argv[0], &why) ||
 	    !valid_pin(req->argv[1], &why))
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "%s", why);
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "%s", why);
 	return LINEP_OK;
 }
 
@@ -150,22 +138,22 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 	size_t		 n;
 
 	if (!valid_id(req->argv[0], &why))
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "character-id: %s", why);
 	if (strcmp(r, "-") == 0)
 		req->rcpt = LINEP_RCPT_LINK;
 	else if (r[0] == '+') {
 		if (!valid_msisdn(r, &why))
-			return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+			return err_code(LINEP_ERR_SYNTAX, err, errlen,
 			    "recipient: %s", why);
 		req->rcpt = LINEP_RCPT_MSISDN;
 	} else if (strchr(r, '@') != NULL) {
 		if (!valid_email(r, &why))
-			return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+			return err_code(LINEP_ERR_SYNTAX, err, errlen,
 			    "recipient: %s", why);
 		req->rcpt = LINEP_RCPT_EMAIL;
 	} else
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "recipient is "
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "recipient is "
 		    "an MSISDN (+ and digits), an e-mail address or -");
 	/* Trailing blanks are the phone's keyboard, not the message. */
 	n = strlen(req->argv[2]);
@@ -174,10 +162,10 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 	req->text = req->argv[2];
 	req->textlen = n;
 	if ((cps = valid_utf8(req->text, n)) < 0)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "text is not UTF-8");
 	if (cps > lim->max_text)
-		return linep_err(err, errlen, LINEP_ERR_TOOLONG,
+		return err_code(LINEP_ERR_TOOLONG, err, errlen,
 		    "text longer than %d characters", lim->max_text);
 	return LINEP_OK;
 }
@@ -190,7 +178,7 @@ linep_check_message(struct linep_req *req, const struct linep_limits *lim,
 
 	(void)lim;
 	if (!valid_id(req->argv[0], &why))
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "message-id: %s", why);
 	return LINEP_OK;
 }
@@ -211,7 +199,7 @@ linep_check_wait(struct linep_req *req, const struct linep_limits *lim,
 	s = req->argv[1];
 	n = strlen(s);
 	if (strspn(s, "0123456789") != n)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "seconds is a whole number");
 	/* More than the maximum is capped, however many digits. */
 	req->seconds = 0;
@@ -235,7 +223,7 @@ linep_check_url(struct linep_req *req, const struct linep_limits *lim,
 			req->media = (enum linep_media)i;
 			return LINEP_OK;
 		}
-	return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+	return err_code(LINEP_ERR_SYNTAX, err, errlen,
 	    "kind is one of gif 3gp mp4 fap wav page");
 }
 
@@ -257,7 +245,7 @@ linep_check_create(struct linep_req *req, const struct linep_limits *lim,
 	    LINEP_OK)
 		return rv;
 	if (!valid_name(req->argv[0], &why))
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "name: %s",
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "name: %s",
 		    why);
 	return LINEP_OK;
 }
@@ -281,14 +269,14 @@ linep_parse(const void *buf, size_t len, const struct linep_limits *lim,
 		lim = &def;
 	}
 	if (len > LINEP_LINE_MAX)
-		return linep_err(err, errlen, LINEP_ERR_TOOLONG,
+		return err_code(LINEP_ERR_TOOLONG, err, errlen,
 		    "line too long");
 	for (i = 0; i < len; i++)
 		if ((u[i] < 0x20 && u[i] != '\t') || u[i] == 0x7f)
-			return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+			return err_code(LINEP_ERR_SYNTAX, err, errlen,
 			    "control character in line");
 	if (valid_utf8(buf, len) < 0)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "line is not UTF-8");
 	memcpy(req->line, buf, len);
 	req->line[len] = '\0';
@@ -307,7 +295,7 @@ linep_parse(const void *buf, size_t len, const struct linep_limits *lim,
 			break;
 		}
 	if (vi == NULL)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "unknown verb");
 	req->verb = vi->verb;
 	if (*p != '\0')
@@ -339,7 +327,7 @@ linep_parse(const void *buf, size_t len, const struct linep_limits *lim,
 		    (rv = linep_body(req, last, req->verb ==
 		    LINEP_VERB_CREATE, lim, err, errlen)) == LINEP_ERR_TOOLONG)
 			return rv;
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "usage: %s%s%s",
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "usage: %s%s%s",
 		    vi->name, vi->usage[0] ? " " : "", vi->usage);
 	}
 	if (vi->check != NULL)
@@ -352,12 +340,12 @@ linep_allowed(const struct linep_req *req, enum linep_state state,
     char *err, size_t errlen)
 {
 	if (req->verb >= LINEP_VERB_MAX || state >= LINEP_STATE_MAX)
-		return linep_err(err, errlen, LINEP_ERR_SYNTAX, "unknown verb");
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "unknown verb");
 	if (linep_verbs[req->verb].states & LINEP_IN(state))
 		return LINEP_OK;
 	if (state == LINEP_STATE_ANON)
-		return linep_err(err, errlen, LINEP_ERR_LOGIN, "log in first");
-	return linep_err(err, errlen, LINEP_ERR_SYNTAX, "not now");
+		return err_code(LINEP_ERR_LOGIN, err, errlen, "log in first");
+	return err_code(LINEP_ERR_SYNTAX, err, errlen, "not now");
 }
 
 int

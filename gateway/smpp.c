@@ -41,6 +41,7 @@
 #include <event2/dns.h>
 #include <event2/event.h>
 
+#include "err.h"
 #include "gsm.h"
 #include "log.h"
 #include "smpp.h"
@@ -51,20 +52,6 @@
 #define SMPP_READ_HIGH		(4 * SMPP_PDU_MAX)
 #define SMPP_SEQ_MAX		0x7FFFFFFFu	/* sequence_number's top */
 
-static void	smpp_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-smpp_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static long
 smpp_now(void)
@@ -202,25 +189,25 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 		if (strcmp(key, keys[i]) == 0)
 			break;
 	if (i == sizeof(keys) / sizeof(keys[0])) {
-		smpp_err(err, errlen, "unknown parameter \"%s\"", key);
+		err_set(err, errlen, "unknown parameter \"%s\"", key);
 		return -1;
 	}
 	if (*seen & (1u << i)) {
-		smpp_err(err, errlen, "%s given twice", key);
+		err_set(err, errlen, "%s given twice", key);
 		return -1;
 	}
 	*seen |= 1u << i;
 	switch (i) {
 	case 0:
 		if (*v == '\0' || smpp_copy(c->source, sizeof(c->source), v)) {
-			smpp_err(err, errlen, "source must be 1 to 20 "
+			err_set(err, errlen, "source must be 1 to 20 "
 			    "characters");
 			return -1;
 		}
 		break;
 	case 1:
 		if (smpp_copy(c->system_type, sizeof(c->system_type), v)) {
-			smpp_err(err, errlen, "system_type over 12 characters");
+			err_set(err, errlen, "system_type over 12 characters");
 			return -1;
 		}
 		break;
@@ -230,26 +217,26 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 		else if (strcmp(v, "txrx") == 0)
 			c->bind = SMPP_BIND_TXRX;
 		else {
-			smpp_err(err, errlen, "bind must be trx or txrx");
+			err_set(err, errlen, "bind must be trx or txrx");
 			return -1;
 		}
 		break;
 	case 3:
 		if (smpp_url_int(v, 0, 100000, &c->tps)) {
-			smpp_err(err, errlen, "tps must be 0 to 100000");
+			err_set(err, errlen, "tps must be 0 to 100000");
 			return -1;
 		}
 		break;
 	case 4:
 		if (smpp_url_int(v, 1, SMPP_WINDOW_MAX, &c->window)) {
-			smpp_err(err, errlen, "window must be 1 to %d",
+			err_set(err, errlen, "window must be 1 to %d",
 			    SMPP_WINDOW_MAX);
 			return -1;
 		}
 		break;
 	case 5:
 		if (!smpp_digits(v) || strlen(v) > 3 || v[0] == '0') {
-			smpp_err(err, errlen, "country must be an E.164 "
+			err_set(err, errlen, "country must be an E.164 "
 			    "country code");
 			return -1;
 		}
@@ -257,7 +244,7 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 		break;
 	case 6:
 		if (smpp_copy(c->address_range, sizeof(c->address_range), v)) {
-			smpp_err(err, errlen, "address_range over 40 "
+			err_set(err, errlen, "address_range over 40 "
 			    "characters");
 			return -1;
 		}
@@ -277,11 +264,11 @@ smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
 	int		 v;
 
 	if (strlen(url) > SMPP_URL_MAX) {
-		smpp_err(err, errlen, "URL longer than %d", SMPP_URL_MAX);
+		err_set(err, errlen, "URL longer than %d", SMPP_URL_MAX);
 		return -1;
 	}
 	if (strncasecmp(url, "smpp://", 7) != 0) {
-		smpp_err(err, errlen, "not an smpp:// URL");
+		err_set(err, errlen, "not an smpp:// URL");
 		return -1;
 	}
 	p = url + 7;
@@ -291,23 +278,23 @@ smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
 			at = h;
 	if (at == NULL || (colon = memchr(p, ':', (size_t)(at - p))) ==
 	    NULL) {
-		smpp_err(err, errlen, "no SYSTEM_ID:PASSWORD@ before the host");
+		err_set(err, errlen, "no SYSTEM_ID:PASSWORD@ before the host");
 		return -1;
 	}
 	if (colon == p || smpp_pct(p, (size_t)(colon - p), c->system_id,
 	    sizeof(c->system_id))) {
-		smpp_err(err, errlen, "system_id must be 1 to 15 characters");
+		err_set(err, errlen, "system_id must be 1 to 15 characters");
 		return -1;
 	}
 	if (smpp_pct(colon + 1, (size_t)(at - colon - 1), c->password,
 	    sizeof(c->password))) {
-		smpp_err(err, errlen, "password over 8 characters");
+		err_set(err, errlen, "password over 8 characters");
 		return -1;
 	}
 	h = at + 1;
 	if (*h == '[') {
 		if ((hend = memchr(h, ']', (size_t)(end - h))) == NULL) {
-			smpp_err(err, errlen, "no ] after the IPv6 address");
+			err_set(err, errlen, "no ] after the IPv6 address");
 			return -1;
 		}
 		h++;
@@ -320,26 +307,26 @@ smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
 	}
 	n = (size_t)(hend - h);
 	if (n == 0 || n >= sizeof(c->host)) {
-		smpp_err(err, errlen, "no host");
+		err_set(err, errlen, "no host");
 		return -1;
 	}
 	memcpy(c->host, h, n);
 	c->host[n] = '\0';
 	for (h = c->host; *h; h++)
 		if (!isalnum((unsigned char)*h) && strchr(".-:_", *h) == NULL) {
-			smpp_err(err, errlen, "bad host \"%s\"", c->host);
+			err_set(err, errlen, "bad host \"%s\"", c->host);
 			return -1;
 		}
 	if (q < end) {
 		if (*q != ':' || end - q - 1 <= 0 ||
 		    (size_t)(end - q - 1) >= sizeof(port)) {
-			smpp_err(err, errlen, "bad port");
+			err_set(err, errlen, "bad port");
 			return -1;
 		}
 		memcpy(port, q + 1, (size_t)(end - q - 1));
 		port[end - q - 1] = '\0';
 		if (smpp_url_int(port, 1, 65535, &v)) {
-			smpp_err(err, errlen, "bad port \"%s\"", port);
+			err_set(err, errlen, "bad port \"%s\"", port);
 			return -1;
 		}
 		c->port = v;
@@ -348,7 +335,7 @@ smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
 	if (*p == '/')
 		p++;
 	if (*p != '?') {
-		smpp_err(err, errlen, *p ? "a path is not allowed" :
+		err_set(err, errlen, *p ? "a path is not allowed" :
 		    "no ?source=SHORTCODE");
 		return -1;
 	}
@@ -357,19 +344,19 @@ smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
 		q = memchr(p, '=', (size_t)(end - p));
 		if (q == NULL || q == p || smpp_pct(p, (size_t)(q - p), key,
 		    sizeof(key))) {
-			smpp_err(err, errlen, "bad parameter \"%.*s\"",
+			err_set(err, errlen, "bad parameter \"%.*s\"",
 			    (int)(end - p), p);
 			return -1;
 		}
 		if (smpp_pct(q + 1, (size_t)(end - q - 1), val, sizeof(val))) {
-			smpp_err(err, errlen, "bad value of %s", key);
+			err_set(err, errlen, "bad value of %s", key);
 			return -1;
 		}
 		if (smpp_url_param(c, key, val, &seen, err, errlen) == -1)
 			return -1;
 	}
 	if (!(seen & 1)) {
-		smpp_err(err, errlen, "no source=SHORTCODE");
+		err_set(err, errlen, "no source=SHORTCODE");
 		return -1;
 	}
 	smpp_source_ton(c);
@@ -604,7 +591,7 @@ smpp_mo_decode(const struct smpp_pdu *p, const char *cc, struct smpp_mo *mo,
 	    p->source_addr_npi, cc, mo->from, sizeof(mo->from)) == -1 ||
 	    smpp_addr_e164(p->destination_addr, p->dest_addr_ton,
 	    p->dest_addr_npi, cc, mo->to, sizeof(mo->to)) == -1) {
-		smpp_err(err, errlen, "address too long");
+		err_set(err, errlen, "address too long");
 		return -1;
 	}
 	mo->data_coding = p->data_coding;
@@ -614,7 +601,7 @@ smpp_mo_decode(const struct smpp_pdu *p, const char *cc, struct smpp_mo *mo,
 	b = smpp_payload(p, &n);
 	if (p->esm_class & SMPP_ESM_UDHI) {
 		if (gsm_udh_parse(b, n, &mo->udh) == -1) {
-			smpp_err(err, errlen, "bad user data header");
+			err_set(err, errlen, "bad user data header");
 			return -1;
 		}
 		b += mo->udh.len;
@@ -625,7 +612,7 @@ smpp_mo_decode(const struct smpp_pdu *p, const char *cc, struct smpp_mo *mo,
 		/* §5.3.2.22-24: the same as a concatenation UDH. */
 		if (p->sar_total_segments == 0 || p->sar_segment_seqnum == 0 ||
 		    p->sar_segment_seqnum > p->sar_total_segments) {
-			smpp_err(err, errlen, "bad sar_* segment numbers");
+			err_set(err, errlen, "bad sar_* segment numbers");
 			return -1;
 		}
 		mo->udh.concat = 1;
@@ -1717,7 +1704,7 @@ smpp_open(struct event_base *base, const struct smpp_conf *conf,
 
 	if (conf->host[0] == '\0' || conf->system_id[0] == '\0' ||
 	    conf->source[0] == '\0') {
-		smpp_err(err, errlen, "host, system_id and source are needed");
+		err_set(err, errlen, "host, system_id and source are needed");
 		return NULL;
 	}
 	if (conf->window < 1 || conf->window > SMPP_WINDOW_MAX ||
@@ -1725,11 +1712,11 @@ smpp_open(struct event_base *base, const struct smpp_conf *conf,
 	    conf->reconnect_min_ms < 1 ||
 	    conf->reconnect_max_ms < conf->reconnect_min_ms ||
 	    conf->throttle_ms < 1 || conf->max_queue < 1) {
-		smpp_err(err, errlen, "bad window, timer or queue settings");
+		err_set(err, errlen, "bad window, timer or queue settings");
 		return NULL;
 	}
 	if ((s = calloc(1, sizeof(*s))) == NULL) {
-		smpp_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return NULL;
 	}
 	s->s_base = base;
@@ -1760,7 +1747,7 @@ smpp_open(struct event_base *base, const struct smpp_conf *conf,
 			break;
 	}
 	if (s->s_dns == NULL || s->s_pump == NULL || i < s->s_nconn) {
-		smpp_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		smpp_free(s);
 		return NULL;
 	}
@@ -1779,7 +1766,7 @@ smpp_queue(struct smpp *s, const char *from, const char *to, uint8_t dc,
 	const char	*digits;
 
 	if ((m = calloc(1, sizeof(*m))) == NULL) {
-		smpp_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return -1;
 	}
 	if (from == NULL || strcmp(from, s->s_conf.source) == 0) {
@@ -1820,16 +1807,16 @@ smpp_check_addrs(struct smpp *s, const char *from, const char *to,
 	const char	*f = from ? from : s->s_conf.source;
 
 	if (s->s_closing) {
-		smpp_err(err, errlen, "the session is closing");
+		err_set(err, errlen, "the session is closing");
 		return -1;
 	}
 	if (to == NULL || to[0] == '\0' || strlen(to + (to[0] == '+')) > 20 ||
 	    !smpp_digits(to + (to[0] == '+'))) {
-		smpp_err(err, errlen, "bad destination \"%s\"", to ? to : "");
+		err_set(err, errlen, "bad destination \"%s\"", to ? to : "");
 		return -1;
 	}
 	if (f[0] == '\0' || strlen(f + (f[0] == '+')) > 20) {
-		smpp_err(err, errlen, "bad source \"%s\"", f);
+		err_set(err, errlen, "bad source \"%s\"", f);
 		return -1;
 	}
 	return 0;
@@ -1852,7 +1839,7 @@ smpp_submit(struct smpp *s, const char *from, const char *to,
 	if (n < 0)
 		return -1;
 	if (s->s_nqueue + n > s->s_conf.max_queue) {
-		smpp_err(err, errlen, "queue full (%d SMS)", s->s_nqueue);
+		err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
 		return -1;
 	}
 	if (n > 1)
@@ -1876,12 +1863,12 @@ smpp_submit_data(struct smpp *s, const char *from, const char *to,
 		return -1;
 	if (udh_len + len > 254 || (udh_len > 0 && (udh == NULL ||
 	    (size_t)udh[0] + 1 != udh_len))) {
-		smpp_err(err, errlen, "UDH and data over 254 octets, or a "
+		err_set(err, errlen, "UDH and data over 254 octets, or a "
 		    "UDH whose UDHL is wrong");
 		return -1;
 	}
 	if (s->s_nqueue >= s->s_conf.max_queue) {
-		smpp_err(err, errlen, "queue full (%d SMS)", s->s_nqueue);
+		err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
 		return -1;
 	}
 	if (smpp_queue(s, from, to, dc, udh, udh_len, data, len, want_receipt,

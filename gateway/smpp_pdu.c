@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "err.h"
 #include "smpp_pdu.h"
 
 enum smpp_pdu_kind {
@@ -129,20 +130,6 @@ static const struct smpp_pdu_status smpp_pdu_statuses[] = {
 
 #define NELEM(a)	(sizeof(a) / sizeof((a)[0]))
 
-static void	smpp_pdu_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-smpp_pdu_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static const struct smpp_pdu_desc *
 smpp_pdu_desc(uint32_t id)
@@ -265,11 +252,11 @@ smpp_pdu_get_cstr(const struct smpp_pdu_field *f, unsigned max,
 			break;
 	if (i == lim) {
 		if (avail < max) {
-			smpp_pdu_err(err, errlen, "%s: the body ends inside "
+			err_set(err, errlen, "%s: the body ends inside "
 			    "%s", pdu, f->name);
 			return SMPP_ESME_RINVCMDLEN;
 		}
-		smpp_pdu_err(err, errlen, "%s: %s longer than %u octets",
+		err_set(err, errlen, "%s: %s longer than %u octets",
 		    pdu, f->name, max - 1);
 		return f->status;
 	}
@@ -277,7 +264,7 @@ smpp_pdu_get_cstr(const struct smpp_pdu_field *f, unsigned max,
 	dst[i] = '\0';
 	*used = i + 1;
 	if (f->kind == SMPP_K_TIME && !smpp_pdu_time_ok(dst)) {
-		smpp_pdu_err(err, errlen, "%s: %s is not a §7.1 time", pdu,
+		err_set(err, errlen, "%s: %s is not a §7.1 time", pdu,
 		    f->name);
 		return f->status;
 	}
@@ -296,7 +283,7 @@ smpp_pdu_get_tlvs(struct smpp_pdu *p, const uint8_t *b, size_t off,
 
 	while (off < len) {
 		if (len - off < 4) {
-			smpp_pdu_err(err, errlen, "%s: %zu octets left, "
+			err_set(err, errlen, "%s: %zu octets left, "
 			    "too few for a TLV", pdu, len - off);
 			return SMPP_ESME_RINVOPTPARSTREAM;
 		}
@@ -304,7 +291,7 @@ smpp_pdu_get_tlvs(struct smpp_pdu *p, const uint8_t *b, size_t off,
 		tl = (uint16_t)(b[off + 2] << 8 | b[off + 3]);
 		off += 4;
 		if (tl > len - off) {
-			smpp_pdu_err(err, errlen, "%s: TLV 0x%04x of %u "
+			err_set(err, errlen, "%s: TLV 0x%04x of %u "
 			    "octets, %zu left", pdu, tag, tl, len - off);
 			return SMPP_ESME_RINVOPTPARSTREAM;
 		}
@@ -314,7 +301,7 @@ smpp_pdu_get_tlvs(struct smpp_pdu *p, const uint8_t *b, size_t off,
 			continue;
 		}
 		if (tl < t->min || tl > t->max) {
-			smpp_pdu_err(err, errlen, "%s: %s of %u octets, not "
+			err_set(err, errlen, "%s: %s of %u octets, not "
 			    "%u..%u", pdu, t->name, tl, t->min, t->max);
 			return SMPP_ESME_RINVPARLEN;
 		}
@@ -337,7 +324,7 @@ smpp_pdu_get_tlvs(struct smpp_pdu *p, const uint8_t *b, size_t off,
 			for (n = 0; n < tl && b[off + n] != '\0'; n++)
 				;
 			if (n >= t->max) {
-				smpp_pdu_err(err, errlen, "%s: %s longer than "
+				err_set(err, errlen, "%s: %s longer than "
 				    "%u octets", pdu, t->name, t->max - 1);
 				return SMPP_ESME_RINVPARLEN;
 			}
@@ -378,7 +365,7 @@ smpp_pdu_unpack(struct smpp_pdu *p, const void *buf, size_t len, char *err,
 
 	memset(p, 0, sizeof(*p));
 	if (len < SMPP_HEADER_LEN) {
-		smpp_pdu_err(err, errlen, "%zu octets, fewer than a header",
+		err_set(err, errlen, "%zu octets, fewer than a header",
 		    len);
 		return SMPP_ESME_RINVCMDLEN;
 	}
@@ -387,13 +374,13 @@ smpp_pdu_unpack(struct smpp_pdu *p, const void *buf, size_t len, char *err,
 	p->command_status = smpp_pdu_get32(b + 8);
 	p->sequence_number = smpp_pdu_get32(b + 12);
 	if (p->command_length != len || len > SMPP_PDU_MAX) {
-		smpp_pdu_err(err, errlen, "command_length %u for a PDU of "
+		err_set(err, errlen, "command_length %u for a PDU of "
 		    "%zu octets (limit %u)", p->command_length, len,
 		    SMPP_PDU_MAX);
 		return SMPP_ESME_RINVCMDLEN;
 	}
 	if ((d = smpp_pdu_desc(p->command_id)) == NULL) {
-		smpp_pdu_err(err, errlen, "unknown command_id 0x%08x",
+		err_set(err, errlen, "unknown command_id 0x%08x",
 		    p->command_id);
 		return SMPP_ESME_RINVCMDID;
 	}
@@ -405,7 +392,7 @@ smpp_pdu_unpack(struct smpp_pdu *p, const void *buf, size_t len, char *err,
 		f = &smpp_pdu_fields[e->fi];
 		max = e->max ? e->max : f->max;
 		if (off >= len) {
-			smpp_pdu_err(err, errlen, "%s: the body ends before "
+			err_set(err, errlen, "%s: the body ends before "
 			    "%s", d->name, f->name);
 			return SMPP_ESME_RINVCMDLEN;
 		}
@@ -425,12 +412,12 @@ smpp_pdu_unpack(struct smpp_pdu *p, const void *buf, size_t len, char *err,
 		case SMPP_K_SM:
 			p->sm_length = b[off++];
 			if (p->sm_length > max) {
-				smpp_pdu_err(err, errlen, "%s: sm_length %u "
+				err_set(err, errlen, "%s: sm_length %u "
 				    "over %u", d->name, p->sm_length, max);
 				return f->status;
 			}
 			if (p->sm_length > len - off) {
-				smpp_pdu_err(err, errlen, "%s: sm_length %u, "
+				err_set(err, errlen, "%s: sm_length %u, "
 				    "%zu octets left", d->name, p->sm_length,
 				    len - off);
 				return SMPP_ESME_RINVCMDLEN;
@@ -441,7 +428,7 @@ smpp_pdu_unpack(struct smpp_pdu *p, const void *buf, size_t len, char *err,
 		}
 	}
 	if (off < len && !(d->flags & SMPP_PF_TLV)) {
-		smpp_pdu_err(err, errlen, "%s: %zu octets after the body",
+		err_set(err, errlen, "%s: %zu octets after the body",
 		    d->name, len - off);
 		return SMPP_ESME_RINVCMDLEN;
 	}
@@ -513,7 +500,7 @@ smpp_pdu_put_tlvs(const struct smpp_pdu *p, struct smpp_pdu_out *o,
 		case SMPP_K_CSTR:
 			n = strnlen((const char *)base + t->off, t->max);
 			if (n + 1 > t->max) {
-				smpp_pdu_err(err, errlen, "%s: %s longer than "
+				err_set(err, errlen, "%s: %s longer than "
 				    "%u octets", pdu, t->name, t->max - 1);
 				return -1;
 			}
@@ -524,7 +511,7 @@ smpp_pdu_put_tlvs(const struct smpp_pdu *p, struct smpp_pdu_out *o,
 		case SMPP_K_BUF:
 			memcpy(&n16, base + t->lenoff, 2);
 			if (n16 < t->min || n16 > t->max) {
-				smpp_pdu_err(err, errlen, "%s: %s of %u "
+				err_set(err, errlen, "%s: %s of %u "
 				    "octets, not %u..%u", pdu, t->name, n16,
 				    t->min, t->max);
 				return -1;
@@ -534,7 +521,7 @@ smpp_pdu_put_tlvs(const struct smpp_pdu *p, struct smpp_pdu_out *o,
 			else
 				ptr = base + t->off;
 			if (ptr == NULL && n16 > 0) {
-				smpp_pdu_err(err, errlen, "%s: %s has no "
+				err_set(err, errlen, "%s: %s has no "
 				    "octets", pdu, t->name);
 				return -1;
 			}
@@ -563,7 +550,7 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 	unsigned			 max;
 
 	if ((d = smpp_pdu_desc(p->command_id)) == NULL) {
-		smpp_pdu_err(err, errlen, "unknown command_id 0x%08x",
+		err_set(err, errlen, "unknown command_id 0x%08x",
 		    p->command_id);
 		return -1;
 	}
@@ -586,12 +573,12 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 			s = (const char *)base + f->off;
 			n = strnlen(s, f->store);
 			if (n + 1 > max) {
-				smpp_pdu_err(err, errlen, "%s: %s longer than "
+				err_set(err, errlen, "%s: %s longer than "
 				    "%u octets", d->name, f->name, max - 1);
 				return -1;
 			}
 			if (f->kind == SMPP_K_TIME && !smpp_pdu_time_ok(s)) {
-				smpp_pdu_err(err, errlen, "%s: %s is not a "
+				err_set(err, errlen, "%s: %s is not a "
 				    "§7.1 time", d->name, f->name);
 				return -1;
 			}
@@ -599,7 +586,7 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 			break;
 		case SMPP_K_SM:
 			if (p->sm_length > max) {
-				smpp_pdu_err(err, errlen, "%s: sm_length %u "
+				err_set(err, errlen, "%s: sm_length %u "
 				    "over %u", d->name, p->sm_length, max);
 				return -1;
 			}
@@ -610,7 +597,7 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 	}
 	if (p->tlv_present != 0) {
 		if (!(d->flags & SMPP_PF_TLV)) {
-			smpp_pdu_err(err, errlen, "%s takes no TLVs",
+			err_set(err, errlen, "%s takes no TLVs",
 			    d->name);
 			return -1;
 		}
@@ -619,7 +606,7 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 	}
 done:
 	if (o.ovf || o.off > SMPP_PDU_MAX) {
-		smpp_pdu_err(err, errlen, "%s: longer than the buffer of %zu "
+		err_set(err, errlen, "%s: longer than the buffer of %zu "
 		    "octets or the limit of %u", d->name, bufsz, SMPP_PDU_MAX);
 		return -1;
 	}

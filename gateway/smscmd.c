@@ -25,6 +25,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "smscmd.h"
 #include "valid.h"
 
@@ -82,19 +83,6 @@ static const char smscmd_help_text[] =
     "STOP - no more SMS from us. START - SMS again\n"
     "HELP - this text. Msg&data rates may apply.";
 
-static int	smscmd_err(char *, size_t, int, const char *, ...)
-		    __attribute__((format(printf, 4, 5)));
-
-static int
-smscmd_err(char *err, size_t errlen, int code, const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-	return code;
-}
 
 /*
  * Bytes of the white-space character at p, 0 if none: the ASCII ones
@@ -183,7 +171,7 @@ smscmd_line_only(const char *w, size_t n)
 static int
 smscmd_toolong(const struct linep_limits *lim, char *err, size_t errlen)
 {
-	return smscmd_err(err, errlen, LINEP_ERR_TOOLONG, "Too long: a text "
+	return err_code(LINEP_ERR_TOOLONG, err, errlen, "Too long: a text "
 	    "may have at most %d characters.", lim != NULL ? lim->max_text :
 	    LINEP_TEXT_MAX);
 }
@@ -202,12 +190,12 @@ smscmd_rcpt_err(const char *r, char *err, size_t errlen)
 	const char	*why;
 
 	if (r[0] == '+' && !valid_msisdn(r, &why))
-		return smscmd_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "Bad number: %s, e.g. +447700900123.", why);
 	if (strchr(r, '@') != NULL)
-		return smscmd_err(err, errlen, LINEP_ERR_SYNTAX,
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "Bad e-mail address: write it as name@domain.");
-	return smscmd_err(err, errlen, LINEP_ERR_SYNTAX,
+	return err_code(LINEP_ERR_SYNTAX, err, errlen,
 	    "Write the recipient as a number with + and country code "
 	    "(+447700900123), an e-mail address, or - for a link only.");
 }
@@ -228,18 +216,18 @@ smscmd_send_err(const struct smscmd *c, int rc,
 		return smscmd_toolong(lim, err, errlen);
 	if (r->argc < 3) {
 		if (!c->short_form)
-			return smscmd_err(err, errlen, rc, "SEND needs a "
+			return err_code(rc, err, errlen, "SEND needs a "
 			    "character, a recipient and a text: SEND "
 			    SMSCMD_EXAMPLE);
 		if (r->argc == 2 && smscmd_rcpt_meant(r->argv[1]))
-			return smscmd_err(err, errlen, rc, "Add a text after "
+			return err_code(rc, err, errlen, "Add a text after "
 			    "the recipient: " SMSCMD_EXAMPLE);
-		return smscmd_err(err, errlen, rc, SMSCMD_UNKNOWN);
+		return err_code(rc, err, errlen, SMSCMD_UNKNOWN);
 	}
 	if (c->short_form && !smscmd_rcpt_meant(r->argv[1]))
-		return smscmd_err(err, errlen, rc, SMSCMD_UNKNOWN);
+		return err_code(rc, err, errlen, SMSCMD_UNKNOWN);
 	if (!valid_id(r->argv[0], &why))
-		return smscmd_err(err, errlen, rc, "The character is its id "
+		return err_code(rc, err, errlen, "The character is its id "
 		    "or one-word name (letters, digits, - and _). Send LIST "
 		    "to see them.");
 	return smscmd_rcpt_err(r->argv[1], err, errlen);
@@ -285,7 +273,7 @@ smscmd_parse(const char *text, size_t len, const struct linep_limits *lim,
 			return e->line == NULL ? 0 : linep_parse(e->line,
 			    strlen(e->line), lim, &c->req, err, errlen);
 	} else if ((only = smscmd_line_only(line, wn)) != NULL)
-		return smscmd_err(err, errlen, LINEP_ERR_SYNTAX, "%s is for "
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "%s is for "
 		    "the LiveMail app only, not for SMS. Send HELP for help.",
 		    only);
 	else {
@@ -300,7 +288,7 @@ smscmd_parse(const char *text, size_t len, const struct linep_limits *lim,
 		if (u[i] < 0x20 || u[i] == 0x7f)
 			break;
 	if (i < n || valid_utf8(line, n) < 0)
-		return smscmd_err(err, errlen, LINEP_ERR_SYNTAX, "Sorry, we "
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "Sorry, we "
 		    "could not read your message. Send HELP for help.");
 
 	if (c->verb == SMSCMD_STATUS) {
@@ -312,10 +300,10 @@ smscmd_parse(const char *text, size_t len, const struct linep_limits *lim,
 		    LINEP_OK)
 			return 0;
 		if (c->req.argc == 0)
-			return smscmd_err(err, errlen, LINEP_ERR_SYNTAX,
+			return err_code(LINEP_ERR_SYNTAX, err, errlen,
 			    "STATUS needs the message id from our reply: "
 			    "STATUS jsdamjvtci4zgnqf4cho23o6ny");
-		return smscmd_err(err, errlen, LINEP_ERR_SYNTAX, "That is not "
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "That is not "
 		    "a message id. Send STATUS and the id from our reply.");
 	}
 

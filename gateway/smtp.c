@@ -39,6 +39,7 @@
 #include <event2/event.h>
 #include <event2/util.h>
 
+#include "err.h"
 #include "log.h"
 #include "mail.h"
 #include "smtp.h"
@@ -47,20 +48,6 @@
 #define SMTP_CHUNK	(64 * 1024)	/* DATA queued at once */
 #define SMTP_READ_HIGH	(SMTP_REPLY_MAX + 4096)
 
-static void	smtp_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-smtp_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 void
 smtp_conf_defaults(struct smtp_conf *c)
@@ -113,25 +100,25 @@ smtp_url_parse(struct smtp_conf *c, const char *url, char *err,
 	long		 port = SMTP_PORT;
 
 	if (url == NULL || strncasecmp(url, "smtp://", 7) != 0) {
-		smtp_err(err, errlen, "not an smtp:// URL");
+		err_set(err, errlen, "not an smtp:// URL");
 		return -1;
 	}
 	p = url + 7;
 	if (strpbrk(p, "@") != NULL) {
-		smtp_err(err, errlen, "user information is not supported");
+		err_set(err, errlen, "user information is not supported");
 		return -1;
 	}
 	if (*p == '[') {
 		host = p + 1;
 		if ((end = strchr(host, ']')) == NULL ||
 		    (hlen = (size_t)(end - host)) >= sizeof(h6)) {
-			smtp_err(err, errlen, "bad [IPv6] host");
+			err_set(err, errlen, "bad [IPv6] host");
 			return -1;
 		}
 		memcpy(h6, host, hlen);
 		h6[hlen] = '\0';
 		if (inet_pton(AF_INET6, h6, &a6) != 1) {
-			smtp_err(err, errlen, "bad [IPv6] host");
+			err_set(err, errlen, "bad [IPv6] host");
 			return -1;
 		}
 		p = end + 1;
@@ -140,32 +127,32 @@ smtp_url_parse(struct smtp_conf *c, const char *url, char *err,
 		p += strcspn(p, ":/?#");
 		hlen = (size_t)(p - host);
 		if (!smtp_host_valid(host, hlen)) {
-			smtp_err(err, errlen, "bad host");
+			err_set(err, errlen, "bad host");
 			return -1;
 		}
 	}
 	if (*p == ':') {
 		p++;
 		if (*p < '0' || *p > '9') {
-			smtp_err(err, errlen, "bad port");
+			err_set(err, errlen, "bad port");
 			return -1;
 		}
 		for (port = 0; *p >= '0' && *p <= '9'; p++)
 			if ((port = port * 10 + (*p - '0')) > 65535)
 				break;
 		if (port < 1 || port > 65535) {
-			smtp_err(err, errlen, "bad port");
+			err_set(err, errlen, "bad port");
 			return -1;
 		}
 	}
 	if (*p == '/')
 		p++;
 	if (*p != '\0') {
-		smtp_err(err, errlen, "unexpected \"%.32s\" after the host", p);
+		err_set(err, errlen, "unexpected \"%.32s\" after the host", p);
 		return -1;
 	}
 	if (hlen >= sizeof(c->host)) {
-		smtp_err(err, errlen, "host too long");
+		err_set(err, errlen, "host too long");
 		return -1;
 	}
 	memcpy(c->host, host, hlen);
@@ -864,12 +851,12 @@ smtp_send(struct event_base *base, const struct smtp_conf *c,
 
 	if (base == NULL || c == NULL || done == NULL || (msg == NULL &&
 	    len > 0) || mail_from == NULL || rcpt_to == NULL) {
-		smtp_err(err, errlen, "missing argument");
+		err_set(err, errlen, "missing argument");
 		return NULL;
 	}
 	if (c->host[0] == '\0' || memchr(c->host, '\0', sizeof(c->host)) ==
 	    NULL || c->port < 1 || c->port > 65535) {
-		smtp_err(err, errlen, "no relay host and port");
+		err_set(err, errlen, "no relay host and port");
 		return NULL;
 	}
 	for (i = 0; i < sizeof(c->helo) && c->helo[i] != '\0'; i++)
@@ -877,24 +864,24 @@ smtp_send(struct event_base *base, const struct smtp_conf *c,
 		    (unsigned char)c->helo[i] > '~')
 			break;
 	if (i == sizeof(c->helo) || c->helo[i] != '\0') {
-		smtp_err(err, errlen, "bad HELO name");
+		err_set(err, errlen, "bad HELO name");
 		return NULL;
 	}
 	if (mail_from[0] != '\0' && mail_addr_valid(mail_from) == -1) {
-		smtp_err(err, errlen, "bad MAIL FROM address");
+		err_set(err, errlen, "bad MAIL FROM address");
 		return NULL;
 	}
 	if (mail_addr_valid(rcpt_to) == -1) {
-		smtp_err(err, errlen, "bad RCPT TO address");
+		err_set(err, errlen, "bad RCPT TO address");
 		return NULL;
 	}
 	if (len > SMTP_MSG_MAX) {
-		smtp_err(err, errlen, "message larger than %u octets",
+		err_set(err, errlen, "message larger than %u octets",
 		    SMTP_MSG_MAX);
 		return NULL;
 	}
 	if ((t = calloc(1, sizeof(*t))) == NULL) {
-		smtp_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return NULL;
 	}
 	t->t_id = ++smtp_next_id;
@@ -913,7 +900,7 @@ smtp_send(struct event_base *base, const struct smtp_conf *c,
 	    (t->t_timer = evtimer_new(base, smtp_tick, t)) == NULL) {
 		wbuf_free(&body);
 		free(t);
-		smtp_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return NULL;
 	}
 	t->t_body = wbuf_take(&body, &t->t_body_len);
@@ -929,7 +916,7 @@ smtp_send(struct event_base *base, const struct smtp_conf *c,
 		smtp_connect_next(t);
 	else if (smtp_resolve_start(t) == -1) {
 		smtp_free(t);
-		smtp_err(err, errlen, "cannot start a resolver");
+		err_set(err, errlen, "cannot start a resolver");
 		return NULL;
 	}
 	t->t_starting = 0;
