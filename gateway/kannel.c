@@ -31,6 +31,7 @@
 #include "err.h"
 #include "gsm.h"
 #include "kannel.h"
+#include "url.h"
 
 
 static int
@@ -336,80 +337,36 @@ int
 kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
     size_t errlen)
 {
-	const char	*p, *end, *at, *colon, *h, *hend;
-	char		 port[8];
-	size_t		 n;
-	long		 v;
-	char		*e;
+	struct url	 u;
+	char		 why[128];
+	const char	*colon;
 
 	memset(c, 0, sizeof(*c));
 	c->dlr_mask = KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |
 	    KANNEL_DLR_SMSC_ACK | KANNEL_DLR_SMSC_NACK;
-	if (strncasecmp(url, "http://", 7) != 0) {
-		err_set(err, errlen, "not an http:// URL");
-		return -1;
-	}
-	p = url + 7;
-	end = p + strcspn(p, "/?");
-	for (at = NULL, h = p; h < end; h++)
-		if (*h == '@')
-			at = h;
-	if (at == NULL || (colon = memchr(p, ':', (size_t)(at - p))) ==
-	    NULL) {
-		err_set(err, errlen, "no USER:PASS@ before the host");
-		return -1;
-	}
-	if (colon == p || kannel_str(p, (size_t)(colon - p), c->user,
-	    sizeof(c->user)) == -1 || kannel_str(colon + 1,
-	    (size_t)(at - colon - 1), c->pass, sizeof(c->pass)) == -1) {
-		err_set(err, errlen, "bad user or password");
-		return -1;
-	}
-	h = at + 1;
-	if (*h == '[') {
-		if ((hend = memchr(h, ']', (size_t)(end - h))) == NULL) {
-			err_set(err, errlen, "no ] after the IPv6 address");
-			return -1;
-		}
-		h++;
-		p = hend + 1;
-	} else {
-		if ((hend = memchr(h, ':', (size_t)(end - h))) == NULL)
-			hend = end;
-		p = hend;
-	}
-	n = (size_t)(hend - h);
-	if (n == 0 || n >= sizeof(c->host)) {
-		err_set(err, errlen, "no host");
-		return -1;
-	}
-	memcpy(c->host, h, n);
-	c->host[n] = '\0';
-	c->port = 80;
-	if (p < end) {
-		n = (size_t)(end - p - 1);
-		if (*p != ':' || n == 0 || n >= sizeof(port)) {
-			err_set(err, errlen, "bad port");
-			return -1;
-		}
-		memcpy(port, p + 1, n);
-		port[n] = '\0';
-		errno = 0;
-		v = strtol(port, &e, 10);
-		if (errno || *e || v < 1 || v > 65535 || !isdigit((unsigned
-		    char)port[0])) {
-			err_set(err, errlen, "bad port \"%s\"", port);
-			return -1;
-		}
-		c->port = (int)v;
-	}
-	if (*end != '/' || strchr(end, '?') || strchr(end, '#') ||
-	    strlen(end) >= sizeof(c->path)) {
-		err_set(err, errlen, "the URL needs a path such as "
+	if (strncasecmp(url, "http://", 7) != 0)
+		return err_set(err, errlen, "not an http:// URL");
+	if (url_parse(url, &u, why, sizeof(why)) == -1)
+		return err_set(err, errlen, "%s", u.bad == URL_BAD_USERINFO ?
+		    "bad user or password" : why);
+	/* Kannel's sendsms-user (user.txt "username", "password"). */
+	if (!u.has_userinfo || (colon = strchr(u.userinfo, ':')) == NULL)
+		return err_set(err, errlen, "no USER:PASS@ before the host");
+	if (colon == u.userinfo || kannel_str(u.userinfo,
+	    (size_t)(colon - u.userinfo), c->user, sizeof(c->user)) == -1 ||
+	    kannel_str(colon + 1, strlen(colon + 1), c->pass,
+	    sizeof(c->pass)) == -1)
+		return err_set(err, errlen, "bad user or password");
+	if (u.host[0] == '\0' || snprintf(c->host, sizeof(c->host), "%s",
+	    u.host) >= (int)sizeof(c->host))
+		return err_set(err, errlen, "no host");
+	if (u.port != -1 && (u.port < 1 || u.port > 65535))
+		return err_set(err, errlen, "bad port \"%d\"", u.port);
+	c->port = u.port != -1 ? u.port : 80;
+	if (u.path[0] != '/' || u.has_query || snprintf(c->path,
+	    sizeof(c->path), "%s", u.path) >= (int)sizeof(c->path))
+		return err_set(err, errlen, "the URL needs a path such as "
 		    "/cgi-bin/sendsms, and no query");
-		return -1;
-	}
-	strcpy(c->path, end);
 	return 0;
 }
 

@@ -21,8 +21,10 @@
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "gsm.h"
 #include "outmsg.h"
+#include "url.h"
 
 static int
 outmsg_has(const char *hay, const char *needle)
@@ -119,59 +121,36 @@ int
 outmsg_url_parse(const char *url, struct outmsg_url *u, char *err,
     size_t errlen)
 {
-	const char	*p, *end, *at, *hend, *c;
-	size_t		 n;
-	long		 v;
-	char		*e;
+	struct url	 p;
+	const char	*c;
 
 	memset(u, 0, sizeof(*u));
 	for (c = url; *c != '\0'; c++)
-		if ((unsigned char)*c <= ' ' || *c == 0x7f) {
-			snprintf(err, errlen, "white space or a control "
+		if ((unsigned char)*c <= ' ' || *c == 0x7f)
+			return err_set(err, errlen, "white space or a control "
 			    "character in the URL");
-			return -1;
-		}
-	if (strncasecmp(url, "http://", 7) != 0) {
-		snprintf(err, errlen, "not an http:// URL");
+	if (strncasecmp(url, "http://", 7) != 0)
+		return err_set(err, errlen, "not an http:// URL");
+	if (url_parse(url, &p, err, errlen) == -1)
 		return -1;
-	}
-	p = url + 7;
-	end = p + strcspn(p, "/");
-	/* The last @ ends the user information (a password may have one). */
-	for (at = NULL, c = p; c < end; c++)
-		if (*c == '@')
-			at = c;
-	if (at != NULL) {
-		if ((size_t)(at - p) >= sizeof(u->auth) ||
-		    memchr(p, ':', (size_t)(at - p)) == NULL) {
-			snprintf(err, errlen, "user information is not "
-			    "USER:PASS");
-			return -1;
-		}
-		memcpy(u->auth, p, (size_t)(at - p));
-		p = at + 1;
-	}
-	if ((hend = memchr(p, ':', (size_t)(end - p))) == NULL)
-		hend = end;
-	if ((n = (size_t)(hend - p)) == 0 || n >= sizeof(u->host)) {
-		snprintf(err, errlen, n == 0 ? "no host" : "host too long");
-		return -1;
-	}
-	memcpy(u->host, p, n);
-	u->port = 80;
-	if (hend < end) {
-		v = strtol(hend + 1, &e, 10);
-		if (hend + 1 == end || e != end || v < 1 || v > 65535 ||
-		    hend[1] == '-' || hend[1] == '+') {
-			snprintf(err, errlen, "bad port");
-			return -1;
-		}
-		u->port = (int)v;
-	}
-	if (strlen(*end ? end : "/") >= sizeof(u->path)) {
-		snprintf(err, errlen, "path too long");
-		return -1;
-	}
-	snprintf(u->path, sizeof(u->path), "%s", *end ? end : "/");
+	/* Basic credentials as written (RFC 7617): USER:PASS. */
+	if (p.has_userinfo && (strchr(p.userinfo, ':') == NULL ||
+	    snprintf(u->auth, sizeof(u->auth), "%s", p.userinfo) >=
+	    (int)sizeof(u->auth)))
+		return err_set(err, errlen, "user information is not "
+		    "USER:PASS");
+	if (p.host[0] == '\0')
+		return err_set(err, errlen, "no host");
+	if (p.ipv6)
+		return err_set(err, errlen, "an [IPv6] host is not supported");
+	if (snprintf(u->host, sizeof(u->host), "%s", p.host) >=
+	    (int)sizeof(u->host))
+		return err_set(err, errlen, "host too long");
+	if (p.port != -1 && (p.port < 1 || p.port > 65535))
+		return err_set(err, errlen, "bad port");
+	u->port = p.port != -1 ? p.port : 80;
+	if (snprintf(u->path, sizeof(u->path), "%s%s%s", p.path[0] ? p.path :
+	    "/", p.has_query ? "?" : "", p.query) >= (int)sizeof(u->path))
+		return err_set(err, errlen, "path too long");
 	return 0;
 }

@@ -46,6 +46,7 @@
 #include "log.h"
 #include "smpp.h"
 #include "smpp_pdu.h"
+#include "url.h"
 
 #define SMPP_DUP_MAX		4096	/* MO keys remembered */
 #define SMPP_DISCARD_MAX	(1024 * 1024)	/* oversized PDUs we skip */
@@ -253,112 +254,87 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 	return 0;
 }
 
+/* SYSTEM_ID:PASSWORD, each %-decoded (SMPP 3.4 §5.2.1, §5.2.2). */
+static int
+smpp_url_userinfo(struct smpp_conf *c, const struct url *u, char *err,
+    size_t errlen)
+{
+	const char	*ui = u->userinfo, *colon;
+
+	if (!u->has_userinfo || (colon = strchr(ui, ':')) == NULL)
+		return err_set(err, errlen, "no SYSTEM_ID:PASSWORD@ before the "
+		    "host");
+	if (colon == ui || smpp_pct(ui, (size_t)(colon - ui), c->system_id,
+	    sizeof(c->system_id)))
+		return err_set(err, errlen, "system_id must be 1 to 15 "
+		    "characters");
+	if (smpp_pct(colon + 1, strlen(colon + 1), c->password,
+	    sizeof(c->password)))
+		return err_set(err, errlen, "password over 8 characters");
+	return 0;
+}
+
+/* The query's KEY=VALUE&... (smpp_url_param() knows the keys). */
+static int
+smpp_url_query(struct smpp_conf *c, const char *p, char *err,
+    size_t errlen)
+{
+	const char	*end, *q;
+	char		 key[32], val[256];
+	unsigned	 seen = 0;
+
+	for (; *p; p = *end ? end + 1 : end) {
+		end = p + strcspn(p, "&");
+		q = memchr(p, '=', (size_t)(end - p));
+		if (q == NULL || q == p || smpp_pct(p, (size_t)(q - p), key,
+		    sizeof(key)))
+			return err_set(err, errlen, "bad parameter \"%.*s\"",
+			    (int)(end - p), p);
+		if (smpp_pct(q + 1, (size_t)(end - q - 1), val, sizeof(val)))
+			return err_set(err, errlen, "bad value of %s", key);
+		if (smpp_url_param(c, key, val, &seen, err, errlen) == -1)
+			return -1;
+	}
+	if (!(seen & 1))
+		return err_set(err, errlen, "no source=SHORTCODE");
+	return 0;
+}
+
 int
 smpp_url_parse(struct smpp_conf *c, const char *url, char *err,
     size_t errlen)
 {
-	const char	*p, *end, *at, *colon, *h, *hend, *q;
-	char		 key[32], val[256], port[8];
-	size_t		 n;
-	unsigned	 seen = 0;
-	int		 v;
+	struct url	 u;
+	char		 why[128];
+	const char	*h;
 
-	if (strlen(url) > SMPP_URL_MAX) {
-		err_set(err, errlen, "URL longer than %d", SMPP_URL_MAX);
+	if (strlen(url) > SMPP_URL_MAX)
+		return err_set(err, errlen, "URL longer than %d", SMPP_URL_MAX);
+	if (strncasecmp(url, "smpp://", 7) != 0)
+		return err_set(err, errlen, "not an smpp:// URL");
+	if (url_parse(url, &u, why, sizeof(why)) == -1)
+		return err_set(err, errlen, "%s", u.bad == URL_BAD_USERINFO ?
+		    "bad system_id or password" : why);
+	if (smpp_url_userinfo(c, &u, err, errlen) == -1)
 		return -1;
-	}
-	if (strncasecmp(url, "smpp://", 7) != 0) {
-		err_set(err, errlen, "not an smpp:// URL");
-		return -1;
-	}
-	p = url + 7;
-	end = p + strcspn(p, "/?");
-	for (at = NULL, h = p; h < end; h++)
-		if (*h == '@')
-			at = h;
-	if (at == NULL || (colon = memchr(p, ':', (size_t)(at - p))) ==
-	    NULL) {
-		err_set(err, errlen, "no SYSTEM_ID:PASSWORD@ before the host");
-		return -1;
-	}
-	if (colon == p || smpp_pct(p, (size_t)(colon - p), c->system_id,
-	    sizeof(c->system_id))) {
-		err_set(err, errlen, "system_id must be 1 to 15 characters");
-		return -1;
-	}
-	if (smpp_pct(colon + 1, (size_t)(at - colon - 1), c->password,
-	    sizeof(c->password))) {
-		err_set(err, errlen, "password over 8 characters");
-		return -1;
-	}
-	h = at + 1;
-	if (*h == '[') {
-		if ((hend = memchr(h, ']', (size_t)(end - h))) == NULL) {
-			err_set(err, errlen, "no ] after the IPv6 address");
-			return -1;
-		}
-		h++;
-		q = hend + 1;
-	} else {
-		hend = memchr(h, ':', (size_t)(end - h));
-		if (hend == NULL)
-			hend = end;
-		q = hend;
-	}
-	n = (size_t)(hend - h);
-	if (n == 0 || n >= sizeof(c->host)) {
-		err_set(err, errlen, "no host");
-		return -1;
-	}
-	memcpy(c->host, h, n);
-	c->host[n] = '\0';
+	if (u.host[0] == '\0')
+		return err_set(err, errlen, "no host");
+	if (snprintf(c->host, sizeof(c->host), "%s", u.host) >=
+	    (int)sizeof(c->host))
+		return err_set(err, errlen, "no host");
 	for (h = c->host; *h; h++)
-		if (!isalnum((unsigned char)*h) && strchr(".-:_", *h) == NULL) {
-			err_set(err, errlen, "bad host \"%s\"", c->host);
-			return -1;
-		}
-	if (q < end) {
-		if (*q != ':' || end - q - 1 <= 0 ||
-		    (size_t)(end - q - 1) >= sizeof(port)) {
-			err_set(err, errlen, "bad port");
-			return -1;
-		}
-		memcpy(port, q + 1, (size_t)(end - q - 1));
-		port[end - q - 1] = '\0';
-		if (smpp_url_int(port, 1, 65535, &v)) {
-			err_set(err, errlen, "bad port \"%s\"", port);
-			return -1;
-		}
-		c->port = v;
-	}
-	p = end;
-	if (*p == '/')
-		p++;
-	if (*p != '?') {
-		err_set(err, errlen, *p ? "a path is not allowed" :
-		    "no ?source=SHORTCODE");
+		if (!isalnum((unsigned char)*h) && strchr(".-:_", *h) == NULL)
+			return err_set(err, errlen, "bad host \"%s\"", c->host);
+	if (u.port != -1 && (u.port < 1 || u.port > 65535))
+		return err_set(err, errlen, "bad port \"%d\"", u.port);
+	if (u.port != -1)
+		c->port = u.port;
+	if (strcmp(u.path, "") != 0 && strcmp(u.path, "/") != 0)
+		return err_set(err, errlen, "a path is not allowed");
+	if (!u.has_query)
+		return err_set(err, errlen, "no ?source=SHORTCODE");
+	if (smpp_url_query(c, u.query, err, errlen) == -1)
 		return -1;
-	}
-	for (p++; *p; p = *end ? end + 1 : end) {
-		end = p + strcspn(p, "&");
-		q = memchr(p, '=', (size_t)(end - p));
-		if (q == NULL || q == p || smpp_pct(p, (size_t)(q - p), key,
-		    sizeof(key))) {
-			err_set(err, errlen, "bad parameter \"%.*s\"",
-			    (int)(end - p), p);
-			return -1;
-		}
-		if (smpp_pct(q + 1, (size_t)(end - q - 1), val, sizeof(val))) {
-			err_set(err, errlen, "bad value of %s", key);
-			return -1;
-		}
-		if (smpp_url_param(c, key, val, &seen, err, errlen) == -1)
-			return -1;
-	}
-	if (!(seen & 1)) {
-		err_set(err, errlen, "no source=SHORTCODE");
-		return -1;
-	}
 	smpp_source_ton(c);
 	return 0;
 }

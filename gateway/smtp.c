@@ -43,6 +43,7 @@
 #include "log.h"
 #include "mail.h"
 #include "smtp.h"
+#include "url.h"
 #include "wbuf.h"
 
 #define SMTP_CHUNK	(64 * 1024)	/* DATA queued at once */
@@ -93,71 +94,30 @@ int
 smtp_url_parse(struct smtp_conf *c, const char *url, char *err,
     size_t errlen)
 {
-	struct in6_addr	 a6;
-	const char	*p, *host, *end;
-	char		 h6[INET6_ADDRSTRLEN + 1];
-	size_t		 hlen;
-	long		 port = SMTP_PORT;
+	struct url	u;
 
-	if (url == NULL || strncasecmp(url, "smtp://", 7) != 0) {
-		err_set(err, errlen, "not an smtp:// URL");
-		return -1;
-	}
-	p = url + 7;
-	if (strpbrk(p, "@") != NULL) {
-		err_set(err, errlen, "user information is not supported");
-		return -1;
-	}
-	if (*p == '[') {
-		host = p + 1;
-		if ((end = strchr(host, ']')) == NULL ||
-		    (hlen = (size_t)(end - host)) >= sizeof(h6)) {
+	if (url == NULL || strncasecmp(url, "smtp://", 7) != 0)
+		return err_set(err, errlen, "not an smtp:// URL");
+	if (strchr(url, '@') != NULL)
+		return err_set(err, errlen, "user information is not "
+		    "supported");
+	if (url_parse(url, &u, err, errlen) == -1) {
+		if (u.bad == URL_BAD_IPV6)
 			err_set(err, errlen, "bad [IPv6] host");
-			return -1;
-		}
-		memcpy(h6, host, hlen);
-		h6[hlen] = '\0';
-		if (inet_pton(AF_INET6, h6, &a6) != 1) {
-			err_set(err, errlen, "bad [IPv6] host");
-			return -1;
-		}
-		p = end + 1;
-	} else {
-		host = p;
-		p += strcspn(p, ":/?#");
-		hlen = (size_t)(p - host);
-		if (!smtp_host_valid(host, hlen)) {
-			err_set(err, errlen, "bad host");
-			return -1;
-		}
-	}
-	if (*p == ':') {
-		p++;
-		if (*p < '0' || *p > '9') {
-			err_set(err, errlen, "bad port");
-			return -1;
-		}
-		for (port = 0; *p >= '0' && *p <= '9'; p++)
-			if ((port = port * 10 + (*p - '0')) > 65535)
-				break;
-		if (port < 1 || port > 65535) {
-			err_set(err, errlen, "bad port");
-			return -1;
-		}
-	}
-	if (*p == '/')
-		p++;
-	if (*p != '\0') {
-		err_set(err, errlen, "unexpected \"%.32s\" after the host", p);
 		return -1;
 	}
-	if (hlen >= sizeof(c->host)) {
-		err_set(err, errlen, "host too long");
-		return -1;
-	}
-	memcpy(c->host, host, hlen);
-	c->host[hlen] = '\0';
-	c->port = (int)port;
+	if (!u.ipv6 && !smtp_host_valid(u.host, strlen(u.host)))
+		return err_set(err, errlen, "bad host");
+	if (u.port != -1 && (u.port < 1 || u.port > 65535))
+		return err_set(err, errlen, "bad port");
+	/* RFC 5321 has no path or query: smtp://HOST[:PORT][/]. */
+	if ((u.path[0] != '\0' && strcmp(u.path, "/") != 0) || u.has_query)
+		return err_set(err, errlen, "unexpected \"%.32s%s%.32s\" after "
+		    "the host", u.path, u.has_query ? "?" : "", u.query);
+	if (snprintf(c->host, sizeof(c->host), "%s", u.host) >=
+	    (int)sizeof(c->host))
+		return err_set(err, errlen, "host too long");
+	c->port = u.port != -1 ? u.port : SMTP_PORT;
 	return 0;
 }
 

@@ -20,6 +20,7 @@ core_base_libbase_a_SOURCES = \
 	core/base/pool.c core/base/pool.h \
 	core/base/priv.c core/base/priv.h \
 	core/base/rand.c core/base/rand.h \
+	core/base/url.c core/base/url.h \
 	core/base/utf8.c core/base/utf8.h \
 	core/base/valid.c core/base/valid.h \
 	core/base/wbuf.c core/base/wbuf.h

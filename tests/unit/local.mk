@@ -126,7 +126,7 @@ TESTS += tests/unit/t_smtp
 
 # core/base helpers the gateway and wapd share: URLs, the thread pool, the
 # in-memory rate-limit buckets.
-check_PROGRAMS += tests/unit/t_pool
-TESTS += tests/unit/t_pool
+check_PROGRAMS += tests/unit/t_url tests/unit/t_pool
+TESTS += tests/unit/t_url tests/unit/t_pool
 check_PROGRAMS += tests/unit/t_bucket
 TESTS += tests/unit/t_bucket
