@@ -183,7 +183,8 @@ scan_run(struct pool_job *w, void *ctx)
 	sc->nids = 0;
 	if (sc->smsc && store_mt_due(s, now, sc->slots, scan_mt_cb, sc) == 0)
 		for (i = 0, n = sc->nids; i < n; i++) {
-			if (store_mt_attempt(s, sc->ids[i], DELIVER_LEASE) != 0 ||
+			if (store_mt_attempt(s, sc->ids[i], DELIVER_LEASE) !=
+			    0 ||
 			    store_mt_get(s, sc->ids[i], &mt) != 0 ||
 			    (o = scan_out(sc, OUT_MT, mt.id)) == NULL)
 				continue;

@@ -132,20 +132,41 @@ deliver_mms_content_free(struct deliver_mms_content *mc)
 	store_media_free(&mc->md);
 }
 
-static void
-deliver_mms_mm7_prepare(struct store *s, struct out *o,
-    const struct deliver_msg *dm)
-{
-	const struct conf		*cf = o->dl->conf;
-	struct deliver_mms_content	 mc;
-	struct mm7_submit		 req;
-	struct wbuf			 b;
-	char				 err[256], tid[48];
+/* The request for the MMSC, in b; -1 with err. */
+typedef int	(*deliver_mms_req_fn)(struct out *,
+		    const struct deliver_msg *, struct deliver_mms_content *,
+		    struct wbuf *, char *, size_t);
 
-	if (deliver_mms_content(s, o, dm, &mc) == -1) {
-		deliver_mms_content_free(&mc);
-		return;
+static void
+deliver_mms_prepare(struct store *s, struct out *o,
+    const struct deliver_msg *dm, deliver_mms_req_fn req)
+{
+	struct deliver_mms_content	mc;
+	struct wbuf			b;
+	char				err[256];
+
+	wbuf_init(&b);
+	if (deliver_mms_content(s, o, dm, &mc) == 0) {
+		if (req(o, dm, &mc, &b, err, sizeof(err)) == -1)
+			deliver_out_fail(o, "MMS: %s", err);
+		else
+			deliver_out_body(o, &b);
 	}
+	wbuf_free(&b);
+	deliver_mms_content_free(&mc);
+}
+
+/* MM7 SubmitReq (23.140 §8.7.1) as SOAP with attachments. */
+static int
+deliver_mms_mm7_req(struct out *o, const struct deliver_msg *dm,
+    struct deliver_mms_content *mc, struct wbuf *b, char *err,
+    size_t errlen)
+{
+	const struct conf	*cf = o->dl->conf;
+	struct mm7_submit	 req;
+	char			 tid[48];
+
+	(void)dm;
 	memset(&req, 0, sizeof(req));
 	snprintf(tid, sizeof(tid), "lm-%s-%d", o->ref, o->attempts);
 	req.transaction_id = tid;
@@ -154,52 +175,50 @@ deliver_mms_mm7_prepare(struct store *s, struct out *o,
 	req.sender = cf->gateway.short_code[0] ? cf->gateway.short_code :
 	    "livemail";
 	req.to = o->address;
-	req.subject = mc.subj;
+	req.subject = mc->subj;
 	req.delivery_report = 1;
-	req.parts = mc.parts;
+	req.parts = mc->parts;
 	req.nparts = 3;
-	wbuf_init(&b);
 	snprintf(o->via, sizeof(o->via), "mm7");
-	if (mm7_submit_req(&req, &b, o->ctype, sizeof(o->ctype), err,
-	    sizeof(err)) == -1)
-		deliver_out_fail(o, "MMS: %s", err);
-	else
-		deliver_out_body(o, &b);
-	wbuf_free(&b);
-	deliver_mms_content_free(&mc);
+	return mm7_submit_req(&req, b, o->ctype, sizeof(o->ctype), err,
+	    errlen);
+}
+
+/* MM1 m-send-req (OMA-WAP-MMS-ENC §6.1.1). */
+static int
+deliver_mms_mm1_req(struct out *o, const struct deliver_msg *dm,
+    struct deliver_mms_content *mc, struct wbuf *b, char *err,
+    size_t errlen)
+{
+	struct mms_message	mm;
+	char			to[96];
+
+	memset(&mm, 0, sizeof(mm));
+	snprintf(to, sizeof(to), "%.32s/TYPE=PLMN", o->address);
+	mm.transaction_id = o->ref;
+	mm.date = (time_t)dm->m->created;
+	mm.to = to;
+	mm.subject = mc->subj;
+	mm.parts = mc->parts;
+	mm.nparts = 3;
+	mm.start = "<smil>";
+	snprintf(o->ctype, sizeof(o->ctype), "%s", MMS_CONTENT_TYPE);
+	snprintf(o->via, sizeof(o->via), "mm1");
+	return mms_send_req(&mm, b, err, errlen);
+}
+
+static void
+deliver_mms_mm7_prepare(struct store *s, struct out *o,
+    const struct deliver_msg *dm)
+{
+	deliver_mms_prepare(s, o, dm, deliver_mms_mm7_req);
 }
 
 static void
 deliver_mms_mm1_prepare(struct store *s, struct out *o,
     const struct deliver_msg *dm)
 {
-	struct deliver_mms_content	 mc;
-	struct mms_message		 mm;
-	struct wbuf			 b;
-	char				 err[256], to[96];
-
-	if (deliver_mms_content(s, o, dm, &mc) == -1) {
-		deliver_mms_content_free(&mc);
-		return;
-	}
-	memset(&mm, 0, sizeof(mm));
-	snprintf(to, sizeof(to), "%.32s/TYPE=PLMN", o->address);
-	mm.transaction_id = o->ref;
-	mm.date = (time_t)dm->m->created;
-	mm.to = to;
-	mm.subject = mc.subj;
-	mm.parts = mc.parts;
-	mm.nparts = 3;
-	mm.start = "<smil>";
-	wbuf_init(&b);
-	snprintf(o->ctype, sizeof(o->ctype), "%s", MMS_CONTENT_TYPE);
-	snprintf(o->via, sizeof(o->via), "mm1");
-	if (mms_send_req(&mm, &b, err, sizeof(err)) == -1)
-		deliver_out_fail(o, "MMS: %s", err);
-	else
-		deliver_out_body(o, &b);
-	wbuf_free(&b);
-	deliver_mms_content_free(&mc);
+	deliver_mms_prepare(s, o, dm, deliver_mms_mm1_req);
 }
 
 /* 23.140 §8.7.1: the MM7 status, not the HTTP code, decides. */

@@ -33,7 +33,7 @@
 #include "smsc.h"
 #include "store.h"
 
-#define DELIVER_OUT_MAX		64	/* deliveries and MTs in flight */
+#define DELIVER_OUT_MAX		64	/* deliveries and MTs at once */
 #define DELIVER_LEASE		300	/* seconds an attempt holds its row */
 #define DELIVER_IDS_MAX		16
 
@@ -135,10 +135,13 @@ struct out {
 };
 
 /* The channels (gateway/deliver_sms.c, deliver_mms.c, deliver_mail.c). */
-extern const struct deliver_ops	deliver_sms_link_ops, deliver_sms_text_ops,
-				deliver_sms_wappush_ops, deliver_mms_push_ops,
-				deliver_mms_mm7_ops, deliver_mms_mm1_ops,
-				deliver_mail_ops;
+extern const struct deliver_ops	deliver_sms_link_ops;
+extern const struct deliver_ops	deliver_sms_text_ops;
+extern const struct deliver_ops	deliver_sms_wappush_ops;
+extern const struct deliver_ops	deliver_mms_push_ops;
+extern const struct deliver_ops	deliver_mms_mm7_ops;
+extern const struct deliver_ops	deliver_mms_mm1_ops;
+extern const struct deliver_ops	deliver_mail_ops;
 
 /* Send o's binary parts through the SMSC (WAP Push, MMS push). */
 void	deliver_sms_binary_send(struct out *o);

@@ -139,8 +139,8 @@ gateway_accept_error(struct evconnlistener *l, void *arg)
 }
 
 static void
-gateway_accept(struct evconnlistener *l, evutil_socket_t fd, struct sockaddr *sa,
-    int salen, void *arg)
+gateway_accept(struct evconnlistener *l, evutil_socket_t fd,
+    struct sockaddr *sa, int salen, void *arg)
 {
 	static const char	 busy[] = "ERR 503 busy\r\n";
 	struct gateway		*gw = arg;
@@ -261,7 +261,8 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 	if (gw->ticks % 60 == 0)
 		bucket_expire(gw->rl, clock_mono_ms() / 1000);
 	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
-	    pool_submit(gw->db, &p->w, gateway_purge_run, gateway_purge_done) == -1)
+	    pool_submit(gw->db, &p->w, gateway_purge_run,
+	    gateway_purge_done) == -1)
 		free(p);
 }
 

@@ -337,9 +337,9 @@ int
 kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
     size_t errlen)
 {
-	struct url	 u;
-	char		 why[128];
 	const char	*colon;
+	char		 why[128];
+	struct url	 u;
 
 	memset(c, 0, sizeof(*c));
 	c->dlr_mask = KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |

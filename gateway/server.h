@@ -33,14 +33,14 @@
 #include "conf.h"
 #include "linep.h"
 
-#define SERVER_FD_RESERVE		64	/* descriptors kept from sessions */
+#define SERVER_FD_RESERVE	64	/* descriptors kept from sessions */
 #define SERVER_PHOTO_INFLIGHT	(128L * 1024 * 1024) /* photo bytes held */
-#define SERVER_DB_THREADS		2
-#define SERVER_CPU_THREADS		2
-#define SERVER_CPU_PENDING		1024	/* Argon2id and photos queued */
-#define SERVER_DB_PENDING		20000
+#define SERVER_DB_THREADS	2
+#define SERVER_CPU_THREADS	2
+#define SERVER_CPU_PENDING	1024	/* Argon2id and photos queued */
+#define SERVER_DB_PENDING	20000
 #define SERVER_POLL_MS		1000	/* WAIT's fallback poll of the store */
-#define SERVER_LOGIN_TTL		86400	/* HTTP login tokens, seconds */
+#define SERVER_LOGIN_TTL	86400	/* HTTP login tokens, seconds */
 #define SERVER_RL_KEY_MAX	64	/* bytes of a rate-limit key */
 #define SERVER_STOP_MS		5000	/* at most this long to finish */
 
