@@ -141,7 +141,7 @@ mo_batch_run(struct pool_job *w, void *ctx)
 		}
 }
 
-static void
+void
 carrier_http_text(struct evhttp_request *req, int code, const char *reason,
     const char *ctype, const char *coding, const char *body)
 {

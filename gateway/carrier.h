@@ -67,6 +67,12 @@ int	carrier_start(struct gateway *, char *err, size_t errlen);
 /* Routes on the -H listener: /kannel/mo and /kannel/dlr. */
 void	carrier_http(struct gateway *, struct evhttp *);
 
+/* Answer req: code, reason, body as ctype, X-Kannel-Coding if coding. */
+struct evhttp_request;
+void	carrier_http_text(struct evhttp_request *req, int code,
+	    const char *reason, const char *ctype, const char *coding,
+	    const char *body);
+
 /* Look for due work now (a message became ready, an OTP was queued). */
 void	carrier_kick(struct gateway *);
 

@@ -166,21 +166,14 @@ gateway_session_gone(struct gateway *gw)
 		event_active(gw->ev_stop, EV_TIMEOUT, 0);
 }
 
-/* HTTP: POST /lmp (#6 5). */
+/* HTTP: POST /lmp, the line protocol over HTTP. */
 
 static void
 gateway_http_reply(struct evhttp_request *req, int code, const char *reason,
     const char *body)
 {
-	struct evbuffer	*b = evbuffer_new();
-
-	evhttp_add_header(evhttp_request_get_output_headers(req),
-	    "Content-Type", "text/plain; charset=utf-8");
-	if (b != NULL)
-		evbuffer_add(b, body, strlen(body));
-	evhttp_send_reply(req, code, reason, b);
-	if (b != NULL)
-		evbuffer_free(b);
+	carrier_http_text(req, code, reason, "text/plain; charset=utf-8",
+	    NULL, body);
 }
 
 static void

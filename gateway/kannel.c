@@ -130,27 +130,20 @@ kannel_mo_text(struct kannel_mo *mo, char *err, size_t errlen)
 		n = gsm_latin1_decode(mo->data, mo->data_len, mo->text,
 		    sizeof(mo->text));
 	else if (*cs == '\0' || strcasecmp(cs, "UTF-8") == 0) {
-		if (!gsm_utf8_valid((const char *)mo->data, mo->data_len)) {
-			err_set(err, errlen, "the text is not UTF-8");
-			return -1;
-		}
-		if (mo->data_len >= sizeof(mo->text)) {
-			err_set(err, errlen, "text over %d octets",
+		if (!gsm_utf8_valid((const char *)mo->data, mo->data_len))
+			return err_set(err, errlen, "the text is not UTF-8");
+		if (mo->data_len >= sizeof(mo->text))
+			return err_set(err, errlen, "text over %d octets",
 			    KANNEL_TEXT_MAX - 1);
-			return -1;
-		}
 		memcpy(mo->text, mo->data, mo->data_len);
 		mo->text[mo->data_len] = '\0';
 		n = (long)mo->data_len;
 	} else {
-		err_set(err, errlen, "unknown charset \"%s\"", cs);
-		return -1;
+		return err_set(err, errlen, "unknown charset \"%s\"", cs);
 	}
-	if (n < 0) {
-		err_set(err, errlen, "text over %d octets",
+	if (n < 0)
+		return err_set(err, errlen, "text over %d octets",
 		    KANNEL_TEXT_MAX - 1);
-		return -1;
-	}
 	/* U+0000 (UCS-2 padding, say) would cut the C string: drop it. */
 	for (i = k = 0; i < (size_t)n; i++)
 		if (mo->text[i] != '\0')
@@ -207,17 +200,13 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 		if (strcmp(key, "udh") == 0) {
 			n = kannel_unescape(eq, (size_t)(amp - eq), mo->udh,
 			    sizeof(mo->udh));
-			if (n < 0) {
-				err_set(err, errlen, "bad udh");
-				return -1;
-			}
+			if (n < 0)
+				return err_set(err, errlen, "bad udh");
 			mo->udh_len = (size_t)n;
 			continue;
 		}
-		if (kannel_str(eq, (size_t)(amp - eq), v, sizeof(v)) == -1) {
-			err_set(err, errlen, "bad value of %s", key);
-			return -1;
-		}
+		if (kannel_str(eq, (size_t)(amp - eq), v, sizeof(v)) == -1)
+			return err_set(err, errlen, "bad value of %s", key);
 		/* A raw + (not %2B) became a space: no number has one. */
 		if ((strcmp(key, "from") == 0 || strcmp(key, "to") == 0) &&
 		    v[0] == ' ')
@@ -253,13 +242,10 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 		}
 		continue;
 toolong:
-		err_set(err, errlen, "%s too long", key);
-		return -1;
+		return err_set(err, errlen, "%s too long", key);
 	}
-	if (!have_from || mo->from[0] == '\0') {
-		err_set(err, errlen, "no from");
-		return -1;
-	}
+	if (!have_from || mo->from[0] == '\0')
+		return err_set(err, errlen, "no from");
 	return kannel_mo_text(mo, err, errlen);
 }
 
@@ -273,11 +259,9 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 
 	memset(mo, 0, sizeof(*mo));
 	if ((v = hdr(arg, "X-Kannel-From")) == NULL || *v == '\0' ||
-	    strlen(v) >= sizeof(mo->from)) {
-		err_set(err, errlen, "no X-Kannel-From (send-sender = "
+	    strlen(v) >= sizeof(mo->from))
+		return err_set(err, errlen, "no X-Kannel-From (send-sender = "
 		    "true in the sms-service)");
-		return -1;
-	}
 	strcpy(mo->from, v);
 	if ((v = hdr(arg, "X-Kannel-To")) != NULL &&
 	    strlen(v) < sizeof(mo->to))
@@ -291,10 +275,8 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 		return -1;
 	}
 	if ((v = hdr(arg, "X-Kannel-UDH")) != NULL) {
-		if ((k = kannel_unhex(v, mo->udh, sizeof(mo->udh))) < 0) {
-			err_set(err, errlen, "bad X-Kannel-UDH");
-			return -1;
-		}
+		if ((k = kannel_unhex(v, mo->udh, sizeof(mo->udh))) < 0)
+			return err_set(err, errlen, "bad X-Kannel-UDH");
 		mo->udh_len = (size_t)k;
 	}
 	/* "text/plain; charset=UTF-16BE" */
@@ -304,10 +286,8 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 		if (*cs == '"')
 			cs++;
 		n = strcspn(cs, "\"; ");
-		if (n >= sizeof(mo->charset)) {
-			err_set(err, errlen, "charset too long");
-			return -1;
-		}
+		if (n >= sizeof(mo->charset))
+			return err_set(err, errlen, "charset too long");
 		memcpy(mo->charset, cs, n);
 		mo->charset[n] = '\0';
 	}
@@ -324,10 +304,8 @@ int
 kannel_reply(const char *text, size_t len, struct kannel_reply *r,
     char *err, size_t errlen)
 {
-	if (!gsm_utf8_valid(text, len)) {
-		err_set(err, errlen, "the reply is not UTF-8");
-		return -1;
-	}
+	if (!gsm_utf8_valid(text, len))
+		return err_set(err, errlen, "the reply is not UTF-8");
 	r->content_type = "text/plain; charset=UTF-8";
 	r->coding = gsm_choose(text, len) == GSM_CODING_7BIT ? NULL : "2";
 	return 0;
@@ -434,14 +412,10 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 
 	if (outsz > 0)
 		out[0] = '\0';
-	if (mt->to == NULL || *mt->to == '\0') {
-		err_set(err, errlen, "no recipient");
-		return -1;
-	}
-	if (mt->data == NULL && !gsm_utf8_valid(mt->text, mt->text_len)) {
-		err_set(err, errlen, "the text is not UTF-8");
-		return -1;
-	}
+	if (mt->to == NULL || *mt->to == '\0')
+		return err_set(err, errlen, "no recipient");
+	if (mt->data == NULL && !gsm_utf8_valid(mt->text, mt->text_len))
+		return err_set(err, errlen, "the text is not UTF-8");
 	kannel_raw(&o, c->path);
 	kannel_raw(&o, "?");
 	kannel_param(&o, "user", c->user, strlen(c->user));
@@ -467,10 +441,8 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 	if (mt->want_receipt && c->dlr_url[0] && mt->id) {
 		/* Kannel fills in the %-escapes when it calls us back. */
 		if (snprintf(dlr, sizeof(dlr), "%s%sid=", c->dlr_url,
-		    strchr(c->dlr_url, '?') ? "&" : "?") >= (int)sizeof(dlr)) {
-			err_set(err, errlen, "dlr-url too long");
-			return -1;
-		}
+		    strchr(c->dlr_url, '?') ? "&" : "?") >= (int)sizeof(dlr))
+			return err_set(err, errlen, "dlr-url too long");
 		{
 			struct kannel_out d = { dlr, sizeof(dlr),
 			    strlen(dlr), 0 };
@@ -478,20 +450,16 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 			kannel_enc(&d, mt->id, strlen(mt->id));
 			kannel_raw(&d, "&type=%d&answer=%A&ts=%T&to=%p"
 			    "&from=%P&smsc=%i");
-			if (d.full) {
-				err_set(err, errlen, "dlr-url too long");
-				return -1;
-			}
+			if (d.full)
+				return err_set(err, errlen, "dlr-url too long");
 		}
 		snprintf(mask, sizeof(mask), "%d", c->dlr_mask);
 		kannel_param(&o, "dlr-mask", mask, strlen(mask));
 		kannel_param(&o, "dlr-url", dlr, strlen(dlr));
 	}
-	if (o.full) {
-		err_set(err, errlen, "sendsms request over %zu octets",
+	if (o.full)
+		return err_set(err, errlen, "sendsms request over %zu octets",
 		    outsz);
-		return -1;
-	}
 	return (int)o.len;
 }
 
@@ -537,10 +505,8 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 		else if (strcmp(key, "ts") == 0)
 			d->ts = strtol(v, NULL, 10);
 	}
-	if (d->id[0] == '\0' || !have_type) {
-		err_set(err, errlen, "no id or no type");
-		return -1;
-	}
+	if (d->id[0] == '\0' || !have_type)
+		return err_set(err, errlen, "no id or no type");
 	d->final = (d->type & (KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |
 	    KANNEL_DLR_SMSC_NACK)) != 0;
 	return 0;

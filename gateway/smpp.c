@@ -41,6 +41,7 @@
 #include <event2/dns.h>
 #include <event2/event.h>
 
+#include "clock.h"
 #include "err.h"
 #include "gsm.h"
 #include "log.h"
@@ -53,24 +54,6 @@
 #define SMPP_READ_HIGH		(4 * SMPP_PDU_MAX)
 #define SMPP_SEQ_MAX		0x7FFFFFFFu	/* sequence_number's top */
 
-
-static long
-smpp_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (long)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
-}
-
-static int64_t
-smpp_now_us(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
 
 static int
 smpp_digits(const char *s)
@@ -189,22 +172,16 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 	for (i = 0; i < sizeof(keys) / sizeof(keys[0]); i++)
 		if (strcmp(key, keys[i]) == 0)
 			break;
-	if (i == sizeof(keys) / sizeof(keys[0])) {
-		err_set(err, errlen, "unknown parameter \"%s\"", key);
-		return -1;
-	}
-	if (*seen & (1u << i)) {
-		err_set(err, errlen, "%s given twice", key);
-		return -1;
-	}
+	if (i == sizeof(keys) / sizeof(keys[0]))
+		return err_set(err, errlen, "unknown parameter \"%s\"", key);
+	if (*seen & (1u << i))
+		return err_set(err, errlen, "%s given twice", key);
 	*seen |= 1u << i;
 	switch (i) {
 	case 0:
-		if (*v == '\0' || smpp_copy(c->source, sizeof(c->source), v)) {
-			err_set(err, errlen, "source must be 1 to 20 "
+		if (*v == '\0' || smpp_copy(c->source, sizeof(c->source), v))
+			return err_set(err, errlen, "source must be 1 to 20 "
 			    "characters");
-			return -1;
-		}
 		break;
 	case 1:
 		if (smpp_copy(c->system_type, sizeof(c->system_type), v)) {
@@ -218,37 +195,28 @@ smpp_url_param(struct smpp_conf *c, const char *key, const char *v,
 		else if (strcmp(v, "txrx") == 0)
 			c->bind = SMPP_BIND_TXRX;
 		else {
-			err_set(err, errlen, "bind must be trx or txrx");
-			return -1;
+			return err_set(err, errlen, "bind must be trx or txrx");
 		}
 		break;
 	case 3:
-		if (smpp_url_int(v, 0, 100000, &c->tps)) {
-			err_set(err, errlen, "tps must be 0 to 100000");
-			return -1;
-		}
+		if (smpp_url_int(v, 0, 100000, &c->tps))
+			return err_set(err, errlen, "tps must be 0 to 100000");
 		break;
 	case 4:
-		if (smpp_url_int(v, 1, SMPP_WINDOW_MAX, &c->window)) {
-			err_set(err, errlen, "window must be 1 to %d",
+		if (smpp_url_int(v, 1, SMPP_WINDOW_MAX, &c->window))
+			return err_set(err, errlen, "window must be 1 to %d",
 			    SMPP_WINDOW_MAX);
-			return -1;
-		}
 		break;
 	case 5:
-		if (!smpp_digits(v) || strlen(v) > 3 || v[0] == '0') {
-			err_set(err, errlen, "country must be an E.164 "
+		if (!smpp_digits(v) || strlen(v) > 3 || v[0] == '0')
+			return err_set(err, errlen, "country must be an E.164 "
 			    "country code");
-			return -1;
-		}
 		smpp_copy(c->country_code, sizeof(c->country_code), v);
 		break;
 	case 6:
-		if (smpp_copy(c->address_range, sizeof(c->address_range), v)) {
-			err_set(err, errlen, "address_range over 40 "
+		if (smpp_copy(c->address_range, sizeof(c->address_range), v))
+			return err_set(err, errlen, "address_range over 40 "
 			    "characters");
-			return -1;
-		}
 		break;
 	}
 	return 0;
@@ -566,20 +534,16 @@ smpp_mo_decode(const struct smpp_pdu *p, const char *cc, struct smpp_mo *mo,
 	if (smpp_addr_e164(p->source_addr, p->source_addr_ton,
 	    p->source_addr_npi, cc, mo->from, sizeof(mo->from)) == -1 ||
 	    smpp_addr_e164(p->destination_addr, p->dest_addr_ton,
-	    p->dest_addr_npi, cc, mo->to, sizeof(mo->to)) == -1) {
-		err_set(err, errlen, "address too long");
-		return -1;
-	}
+	    p->dest_addr_npi, cc, mo->to, sizeof(mo->to)) == -1)
+		return err_set(err, errlen, "address too long");
 	mo->data_coding = p->data_coding;
 	mo->esm_class = p->esm_class;
 	mo->protocol_id = p->protocol_id;
 	mo->parts = 1;
 	b = smpp_payload(p, &n);
 	if (p->esm_class & SMPP_ESM_UDHI) {
-		if (gsm_udh_parse(b, n, &mo->udh) == -1) {
-			err_set(err, errlen, "bad user data header");
-			return -1;
-		}
+		if (gsm_udh_parse(b, n, &mo->udh) == -1)
+			return err_set(err, errlen, "bad user data header");
 		b += mo->udh.len;
 		n -= mo->udh.len;
 	} else if (SMPP_TLV_HAS(p, sar_msg_ref_num) &&
@@ -943,7 +907,7 @@ smpp_conn_bind(struct smpp_conn *c)
 	    s->s_conf.address_range);
 	c->c_bind_seq = p.sequence_number;
 	smpp_conn_state(c, SMPP_CS_BINDING, smpp_pdu_name(p.command_id));
-	c->c_deadline = smpp_now() + s->s_conf.response_ms;
+	c->c_deadline = clock_mono_ms() + s->s_conf.response_ms;
 	smpp_conn_send(c, &p);
 }
 
@@ -954,7 +918,7 @@ smpp_conn_unbind(struct smpp_conn *c)
 
 	smpp_pdu_init(&p, SMPP_UNBIND, smpp_conn_seq(c));
 	smpp_conn_state(c, SMPP_CS_UNBINDING, "closing");
-	c->c_deadline = smpp_now() + c->c_sess->s_conf.response_ms;
+	c->c_deadline = clock_mono_ms() + c->c_sess->s_conf.response_ms;
 	smpp_conn_send(c, &p);
 	smpp_conn_arm(c);
 }
@@ -978,7 +942,7 @@ smpp_conn_submit(struct smpp_conn *c, struct smpp_msg *m)
 	p->sm_length = m->m_len;
 	memcpy(p->short_message, m->m_sm, m->m_len);
 	m->m_seq = p->sequence_number;
-	m->m_sent = smpp_now();
+	m->m_sent = clock_mono_ms();
 	if (m->m_attempts++ > 0)
 		s->s_st.resent++;
 	s->s_st.submitted++;
@@ -1023,7 +987,7 @@ smpp_pump(struct smpp *s)
 	burst = interval * (s->s_conf.tps / 20 > 1 ? s->s_conf.tps / 20 : 1);
 	while ((m = TAILQ_FIRST(&s->s_queue)) != NULL &&
 	    c->c_ninflight < s->s_conf.window) {
-		ms = smpp_now();
+		ms = clock_mono_ms();
 		if (ms < s->s_throttle_until) {
 			smpp_pump_later(s, (int64_t)(s->s_throttle_until - ms) *
 			    1000);
@@ -1031,7 +995,7 @@ smpp_pump(struct smpp *s)
 		}
 		if (interval > 0) {
 			/* GCRA: a burst of tps/20, then one per interval. */
-			now = smpp_now_us();
+			now = clock_mono_us();
 			if (s->s_tat_us - burst > now) {
 				smpp_pump_later(s, s->s_tat_us - burst - now);
 				break;
@@ -1053,7 +1017,7 @@ smpp_pump(struct smpp *s)
 static void
 smpp_throttled(struct smpp *s)
 {
-	long	now = smpp_now();
+	long	now = clock_mono_ms();
 
 	s->s_st.throttled++;
 	if (now < s->s_throttle_until)
@@ -1163,7 +1127,7 @@ static int
 smpp_reasm_add(struct smpp *s, struct smpp_mo *mo)
 {
 	struct smpp_reasm	*r;
-	long			 now = smpp_now();
+	long			 now = clock_mono_ms();
 	int			 i, slot = -1, oldest = 0;
 	unsigned		 k;
 	size_t			 n;
@@ -1238,7 +1202,7 @@ smpp_conn_deliver(struct smpp_conn *c, const struct smpp_pdu *p)
 	uint32_t		 resp = p->command_id | SMPP_RESP_BIT;
 	uint64_t		 token, key;
 	char			 err[256], q[64];
-	long			 now = smpp_now();
+	long			 now = clock_mono_ms();
 	int			 st, rv, slot = -1;
 
 	token = smpp_token(c, p->sequence_number,
@@ -1325,7 +1289,7 @@ smpp_conn_pdu(struct smpp_conn *c, size_t len)
 	char		 err[256], dump[512];
 	uint32_t	 st;
 
-	c->c_last_rx = smpp_now();
+	c->c_last_rx = clock_mono_ms();
 	st = smpp_pdu_unpack(p, s->s_in, len, err, sizeof(err));
 	if (st != SMPP_ESME_ROK) {
 		log_warnx("%s smpp bad-pdu status=%s seq=%u reason=\"%s\"",
@@ -1389,7 +1353,7 @@ smpp_conn_pdu(struct smpp_conn *c, size_t len)
 		    SMPP_ESME_ROK);
 		smpp_conn_state(c, SMPP_CS_UNBINDING, "unbind by the SMSC");
 		c->c_close_on_flush = 1;
-		c->c_deadline = smpp_now() + s->s_conf.response_ms;
+		c->c_deadline = clock_mono_ms() + s->s_conf.response_ms;
 		break;
 	case SMPP_DELIVER_SM:
 	case SMPP_DATA_SM:
@@ -1521,7 +1485,7 @@ smpp_conn_connect(struct smpp_conn *c)
 	bufferevent_setwatermark(c->c_bev, EV_READ, 0, SMPP_READ_HIGH);
 	bufferevent_enable(c->c_bev, EV_READ | EV_WRITE);
 	smpp_conn_state(c, SMPP_CS_CONNECTING, s->s_conf.host);
-	c->c_deadline = smpp_now() + s->s_conf.response_ms;
+	c->c_deadline = clock_mono_ms() + s->s_conf.response_ms;
 	if (bufferevent_socket_connect_hostname(c->c_bev, s->s_dns, AF_UNSPEC,
 	    s->s_conf.host, s->s_conf.port) == -1) {
 		/* The event callback may have dropped it already. */
@@ -1573,7 +1537,7 @@ smpp_conn_drop(struct smpp_conn *c, const char *why)
 		log_info("%s smpp connect-failed reason=\"%s\" retry-ms=%d",
 		    c->c_id, why, c->c_backoff);
 	smpp_conn_state(c, SMPP_CS_IDLE, why);
-	c->c_retry_at = smpp_now() + c->c_backoff;
+	c->c_retry_at = clock_mono_ms() + c->c_backoff;
 	c->c_backoff *= 2;
 	if (c->c_backoff > s->s_conf.reconnect_max_ms)
 		c->c_backoff = s->s_conf.reconnect_max_ms;
@@ -1587,7 +1551,7 @@ smpp_conn_arm(struct smpp_conn *c)
 	struct smpp		*s = c->c_sess;
 	struct smpp_msg		*m;
 	struct timeval		 tv;
-	long			 at, t, now = smpp_now();
+	long			 at, t, now = clock_mono_ms();
 
 	switch (c->c_state) {
 	case SMPP_CS_IDLE:
@@ -1622,7 +1586,7 @@ smpp_conn_tick(evutil_socket_t fd, short ev, void *arg)
 	struct smpp		*s = c->c_sess;
 	struct smpp_msg		*m;
 	struct smpp_pdu		 p;
-	long			 now = smpp_now();
+	long			 now = clock_mono_ms();
 
 	switch (c->c_state) {
 	case SMPP_CS_IDLE:
@@ -1701,7 +1665,7 @@ smpp_open(struct event_base *base, const struct smpp_conf *conf,
 		s->s_cb = *cb;
 	s->s_id = ++smpp_next_id;
 	s->s_throttle_ms = conf->throttle_ms;
-	s->s_ref = (unsigned)smpp_now() & 0xFF;
+	s->s_ref = (unsigned)clock_mono_ms() & 0xFF;
 	TAILQ_INIT(&s->s_queue);
 	s->s_dns = evdns_base_new(base, EVDNS_BASE_INITIALIZE_NAMESERVERS);
 	if (s->s_dns == NULL)
@@ -1741,10 +1705,8 @@ smpp_queue(struct smpp *s, const char *from, const char *to, uint8_t dc,
 	struct smpp_msg	*m;
 	const char	*digits;
 
-	if ((m = calloc(1, sizeof(*m))) == NULL) {
-		err_set(err, errlen, "out of memory");
-		return -1;
-	}
+	if ((m = calloc(1, sizeof(*m))) == NULL)
+		return err_set(err, errlen, "out of memory");
 	if (from == NULL || strcmp(from, s->s_conf.source) == 0) {
 		smpp_copy(m->m_from, sizeof(m->m_from), s->s_conf.source);
 		m->m_from_ton = s->s_conf.source_ton;
@@ -1782,19 +1744,15 @@ smpp_check_addrs(struct smpp *s, const char *from, const char *to,
 {
 	const char	*f = from ? from : s->s_conf.source;
 
-	if (s->s_closing) {
-		err_set(err, errlen, "the session is closing");
-		return -1;
-	}
+	if (s->s_closing)
+		return err_set(err, errlen, "the session is closing");
 	if (to == NULL || to[0] == '\0' || strlen(to + (to[0] == '+')) > 20 ||
 	    !smpp_digits(to + (to[0] == '+'))) {
 		err_set(err, errlen, "bad destination \"%s\"", to ? to : "");
 		return -1;
 	}
-	if (f[0] == '\0' || strlen(f + (f[0] == '+')) > 20) {
-		err_set(err, errlen, "bad source \"%s\"", f);
-		return -1;
-	}
+	if (f[0] == '\0' || strlen(f + (f[0] == '+')) > 20)
+		return err_set(err, errlen, "bad source \"%s\"", f);
 	return 0;
 }
 
@@ -1814,10 +1772,8 @@ smpp_submit(struct smpp *s, const char *from, const char *to,
 	    GSM_PARTS_MAX, err, errlen);
 	if (n < 0)
 		return -1;
-	if (s->s_nqueue + n > s->s_conf.max_queue) {
-		err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
-		return -1;
-	}
+	if (s->s_nqueue + n > s->s_conf.max_queue)
+		return err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
 	if (n > 1)
 		s->s_ref = (s->s_ref + 1) & 0xFF;
 	dc = coding == GSM_CODING_UCS2 ? SMPP_DC_UCS2 : SMPP_DC_DEFAULT;
@@ -1843,10 +1799,8 @@ smpp_submit_data(struct smpp *s, const char *from, const char *to,
 		    "UDH whose UDHL is wrong");
 		return -1;
 	}
-	if (s->s_nqueue >= s->s_conf.max_queue) {
-		err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
-		return -1;
-	}
+	if (s->s_nqueue >= s->s_conf.max_queue)
+		return err_set(err, errlen, "queue full (%d SMS)", s->s_nqueue);
 	if (smpp_queue(s, from, to, dc, udh, udh_len, data, len, want_receipt,
 	    cookie, 1, 1, err, errlen) == -1)
 		return -1;

@@ -510,21 +510,17 @@ smpp_pdu_put_tlvs(const struct smpp_pdu *p, struct smpp_pdu_out *o,
 		case SMPP_K_OSTR:
 		case SMPP_K_BUF:
 			memcpy(&n16, base + t->lenoff, 2);
-			if (n16 < t->min || n16 > t->max) {
-				err_set(err, errlen, "%s: %s of %u "
+			if (n16 < t->min || n16 > t->max)
+				return err_set(err, errlen, "%s: %s of %u "
 				    "octets, not %u..%u", pdu, t->name, n16,
 				    t->min, t->max);
-				return -1;
-			}
 			if (t->kind == SMPP_K_BUF)
 				memcpy(&ptr, base + t->off, sizeof(ptr));
 			else
 				ptr = base + t->off;
-			if (ptr == NULL && n16 > 0) {
-				err_set(err, errlen, "%s: %s has no "
+			if (ptr == NULL && n16 > 0)
+				return err_set(err, errlen, "%s: %s has no "
 				    "octets", pdu, t->name);
-				return -1;
-			}
 			smpp_pdu_put_be(o, n16, 2);
 			smpp_pdu_put(o, ptr, n16);
 			break;
@@ -549,11 +545,9 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 	size_t				 n;
 	unsigned			 max;
 
-	if ((d = smpp_pdu_desc(p->command_id)) == NULL) {
-		err_set(err, errlen, "unknown command_id 0x%08x",
+	if ((d = smpp_pdu_desc(p->command_id)) == NULL)
+		return err_set(err, errlen, "unknown command_id 0x%08x",
 		    p->command_id);
-		return -1;
-	}
 	smpp_pdu_put_be(&o, 0, 4);	/* command_length, set below */
 	smpp_pdu_put_be(&o, p->command_id, 4);
 	smpp_pdu_put_be(&o, p->command_status, 4);
@@ -577,39 +571,31 @@ smpp_pdu_pack(const struct smpp_pdu *p, uint8_t *buf, size_t bufsz,
 				    "%u octets", d->name, f->name, max - 1);
 				return -1;
 			}
-			if (f->kind == SMPP_K_TIME && !smpp_pdu_time_ok(s)) {
-				err_set(err, errlen, "%s: %s is not a "
+			if (f->kind == SMPP_K_TIME && !smpp_pdu_time_ok(s))
+				return err_set(err, errlen, "%s: %s is not a "
 				    "§7.1 time", d->name, f->name);
-				return -1;
-			}
 			smpp_pdu_put(&o, s, n + 1);
 			break;
 		case SMPP_K_SM:
-			if (p->sm_length > max) {
-				err_set(err, errlen, "%s: sm_length %u "
+			if (p->sm_length > max)
+				return err_set(err, errlen, "%s: sm_length %u "
 				    "over %u", d->name, p->sm_length, max);
-				return -1;
-			}
 			smpp_pdu_put(&o, &p->sm_length, 1);
 			smpp_pdu_put(&o, base + f->off, p->sm_length);
 			break;
 		}
 	}
 	if (p->tlv_present != 0) {
-		if (!(d->flags & SMPP_PF_TLV)) {
-			err_set(err, errlen, "%s takes no TLVs",
+		if (!(d->flags & SMPP_PF_TLV))
+			return err_set(err, errlen, "%s takes no TLVs",
 			    d->name);
-			return -1;
-		}
 		if (smpp_pdu_put_tlvs(p, &o, d->name, err, errlen) == -1)
 			return -1;
 	}
 done:
-	if (o.ovf || o.off > SMPP_PDU_MAX) {
-		err_set(err, errlen, "%s: longer than the buffer of %zu "
+	if (o.ovf || o.off > SMPP_PDU_MAX)
+		return err_set(err, errlen, "%s: longer than the buffer of %zu "
 		    "octets or the limit of %u", d->name, bufsz, SMPP_PDU_MAX);
-		return -1;
-	}
 	buf[0] = (uint8_t)(o.off >> 24);
 	buf[1] = (uint8_t)(o.off >> 16);
 	buf[2] = (uint8_t)(o.off >> 8);

@@ -383,6 +383,20 @@ smsc_kannel_send(struct smsc *s, const struct kannel_mt *mt, void *cookie,
 	return 1;
 }
 
+/* What every sendsms of ours carries: from, to, our id, the receipt. */
+static void
+smsc_kannel_mt(struct smsc *s, struct kannel_mt *mt, const char *to,
+    const char *ref, int receipt)
+{
+	const struct smsc_kannel	*p = s->impl;
+
+	memset(mt, 0, sizeof(*mt));
+	mt->from = p->from[0] ? p->from : NULL;
+	mt->to = to;
+	mt->id = ref;
+	mt->want_receipt = receipt;
+}
+
 static int
 smsc_kannel_text(struct smsc *s, const char *to, const char *text,
     size_t len, int receipt, const char *ref, void *cookie, char *err,
@@ -391,14 +405,9 @@ smsc_kannel_text(struct smsc *s, const char *to, const char *text,
 	struct kannel_mt	mt;
 
 	/* Kannel splits long texts itself (sendsms-user max-messages). */
-	memset(&mt, 0, sizeof(mt));
-	mt.from = ((struct smsc_kannel *)s->impl)->from[0] ?
-	    ((struct smsc_kannel *)s->impl)->from : NULL;
-	mt.to = to;
+	smsc_kannel_mt(s, &mt, to, ref, receipt);
 	mt.text = text;
 	mt.text_len = len;
-	mt.id = ref;
-	mt.want_receipt = receipt;
 	return smsc_kannel_send(s, &mt, cookie, err, errlen);
 }
 
@@ -409,16 +418,11 @@ smsc_kannel_binary(struct smsc *s, const char *to, const uint8_t *udh,
 {
 	struct kannel_mt	mt;
 
-	memset(&mt, 0, sizeof(mt));
-	mt.from = ((struct smsc_kannel *)s->impl)->from[0] ?
-	    ((struct smsc_kannel *)s->impl)->from : NULL;
-	mt.to = to;
+	smsc_kannel_mt(s, &mt, to, ref, receipt);
 	mt.udh = udh;
 	mt.udh_len = udh_len;
 	mt.data = data;
 	mt.data_len = len;
-	mt.id = ref;
-	mt.want_receipt = receipt;
 	return smsc_kannel_send(s, &mt, cookie, err, errlen);
 }
 
