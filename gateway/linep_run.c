@@ -116,6 +116,38 @@ linep_run_answer(struct pool_job *w)
 	linep_run_finish(r);
 }
 
+/*
+ * A job's request back in the loop to go on with, or NULL when there
+ * is nothing to go on with: its session went, or it failed (answered).
+ */
+static struct ses_req *
+linep_run_next(struct pool_job *w)
+{
+	struct ses_req	*r = (struct ses_req *)w;
+
+	if (session_job_back(r))
+		return NULL;
+	if (r->r_code != 0) {
+		linep_run_finish(r);
+		return NULL;
+	}
+	return r;
+}
+
+/* A job's request back in the loop, its failure only logged. */
+static struct ses_req *
+linep_run_back(struct pool_job *w, const char *verb)
+{
+	struct ses_req	*r = (struct ses_req *)w;
+
+	if (session_job_back(r))
+		return NULL;
+	if (r->r_code != 0)
+		log_warnx(SES_FMT " linep internal-error verb=%s reason=\"%s\"",
+		    SES_ARGS(r->r_ses), verb, r->r_msg);
+	return r;
+}
+
 static void
 linep_run_db(struct ses_req *r, pool_run_fn run, pool_done_fn done)
 {
@@ -189,14 +221,12 @@ linep_run_logout_run(struct pool_job *w, void *ctx)
 static void
 linep_run_logout_done(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
-	struct session	*ses = r->r_ses;
+	struct ses_req	*r;
+	struct session	*ses;
 
-	if (session_job_back(r))
+	if ((r = linep_run_back(w, "QUIT")) == NULL)
 		return;
-	if (r->r_code != 0)
-		log_warnx(SES_FMT " linep internal-error verb=QUIT "
-		    "reason=\"%s\"", SES_ARGS(ses), r->r_msg);
+	ses = r->r_ses;
 	ses->ses_token[0] = '\0';
 	ses->ses_user = 0;
 	session_ok(ses, "bye");
@@ -302,13 +332,9 @@ linep_run_login_success(struct ses_req *r)
 static void
 linep_run_login_ok(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		linep_run_login_success(r);
 }
 
@@ -336,13 +362,9 @@ linep_run_login_verified(struct pool_job *w)
 static void
 linep_run_login_found(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		(void)session_submit(r, r->r_ses->ses_gw->cpu,
 		    linep_run_login_verify, linep_run_login_verified);
 }
@@ -380,14 +402,12 @@ linep_run_token_find(struct pool_job *w, void *ctx)
 static void
 linep_run_token_found(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
-	struct session	*ses = r->r_ses;
+	struct ses_req	*r;
+	struct session	*ses;
 
-	if (session_job_back(r))
+	if ((r = linep_run_back(w, "token")) == NULL)
 		return;
-	if (r->r_code != 0)
-		log_warnx(SES_FMT " linep internal-error verb=token "
-		    "reason=\"%s\"", SES_ARGS(ses), r->r_msg);
+	ses = r->r_ses;
 	/* An unknown or expired token reads as not logged in: 401 later. */
 	if (r->r_user != 0) {
 		ses->ses_user = r->r_user;
@@ -938,13 +958,9 @@ linep_run_create_done(struct pool_job *w)
 static void
 linep_run_create_checked(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		linep_run_db(r, linep_run_create_store, linep_run_create_done);
 }
 

@@ -5,15 +5,12 @@ livemail_gateway_SOURCES = gateway/gateway.c gateway/server.h
 # Everything of the daemon but its main (gateway.c): sessions and verbs,
 # the carrier side and the delivery queue, for the daemon and the tests.
 noinst_LIBRARIES += gateway/libgateway.a
-gateway_libgateway_a_SOURCES = \
-	gateway/linep_run.c gateway/linep_run.h \
-	gateway/session.c gateway/session.h \
-	gateway/work.c gateway/work.h \
-	gateway/carrier.c gateway/carrier.h \
-	gateway/deliver.c gateway/deliver.h \
-	gateway/deliver_out.c gateway/deliver_out.h \
-	gateway/deliver_sms.c gateway/deliver_mms.c gateway/deliver_mail.c \
-	gateway/mo.c gateway/mo.h
+gateway_libgateway_a_SOURCES = gateway/server.h \
+	gateway/session.c gateway/session.h gateway/linep_run.c \
+	gateway/linep_run.h gateway/work.c gateway/work.h gateway/carrier.c \
+	gateway/carrier.h gateway/mo.c gateway/mo.h gateway/deliver.c \
+	gateway/deliver.h gateway/deliver_out.c gateway/deliver_out.h \
+	gateway/deliver_sms.c gateway/deliver_mms.c gateway/deliver_mail.c
 
 # Carrier links (SMPP 3.4 ESME, Kannel hooks) and the parsers under them
 # (the line protocol, SMS commands): a library that the daemon, the tests
