@@ -49,7 +49,7 @@ struct carrier {
 	struct gateway		*gw;
 	struct smsc		*smsc;		/* -S, else -K, else NULL */
 	struct charging		*charging;
-	struct pool	*db;		/* one thread: in order */
+	struct pool		*db;		/* one thread: in order */
 	struct smtp_conf	 smtp;
 	int			 have_smtp;	/* -M */
 	char			 dlr_url[512];

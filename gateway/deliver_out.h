@@ -41,18 +41,18 @@ struct charging;
 struct conf;
 struct gsm_part;
 struct httpc;
+struct out;
+struct pool;
 struct smtp_conf;
 struct smtp_txn;
 struct wbuf;
-struct pool;
-struct out;
 TAILQ_HEAD(out_list, out);
 
 /* The queue's state, embedded in the carrier (gateway/carrier.h). */
 struct deliver {
 	struct event_base	*base;
 	const struct conf	*conf;
-	struct pool	*db;		/* one thread: in order */
+	struct pool		*db;		/* one thread: in order */
 	struct charging		*charging;	/* or NULL */
 	struct smsc		*smsc;		/* -S, else -K, else NULL */
 	const struct smtp_conf	*smtp;		/* -M, else NULL */

@@ -77,8 +77,8 @@ struct gateway {
 	struct event		*ev_tick;	/* WAIT poll, limits, tokens */
 	struct event		*ev_notify;
 	struct event		*ev_stop;
-	struct pool	*db;		/* store connections */
-	struct pool	*cpu;		/* Argon2id, photos */
+	struct pool		*db;		/* store connections */
+	struct pool		*cpu;		/* Argon2id, photos */
 	struct bucket		*rl;		/* rate limits */
 	struct carrier		*carrier;	/* -S -K -M, gateway/carrier.c */
 	struct session_list	 sessions;

@@ -170,7 +170,7 @@ void	session_body(struct ses_req *, ses_next_fn next);
 
 /*
  * WAIT: park the session until session_wake() or the deadline (ms of
- * gateway_now()), then its request's r_next runs.
+ * clock_mono_ms()), then its request's r_next runs.
  */
 void	session_park(struct session *, long deadline);
 

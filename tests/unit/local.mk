@@ -57,7 +57,7 @@ check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 
-# Line protocol (gateway/linep, ratelimit; core/notify; store login
+# Line protocol (gateway/linep, rate limits; core/notify; store login
 # tokens): unit tests, the fuzz target, and the integration tests that
 # drive the real livemail-gateway over TCP and HTTP; linep_helper plays
 # the renderer through the store API.
