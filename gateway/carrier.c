@@ -120,7 +120,7 @@ struct mo_batch {
 };
 
 static void
-mo_batch_run(struct pool_job *w, void *ctx)
+carrier_mo_batch_run(struct pool_job *w, void *ctx)
 {
 	struct store	*s = ctx;
 	struct mo_batch	*b = (struct mo_batch *)w;
@@ -159,7 +159,7 @@ carrier_http_text(struct evhttp_request *req, int code, const char *reason,
 }
 
 static void
-mo_work_done(struct pool_job *w)
+carrier_mo_work_done(struct pool_job *w)
 {
 	struct mo_work		*mw = (struct mo_work *)w;
 	struct carrier		*c = mw->c;
@@ -198,10 +198,10 @@ mo_work_done(struct pool_job *w)
 	free(mw);
 }
 
-static void	mo_flush(struct carrier *);
+static void	carrier_mo_flush(struct carrier *);
 
 static void
-mo_batch_done(struct pool_job *w)
+carrier_mo_batch_done(struct pool_job *w)
 {
 	struct mo_batch	*b = (struct mo_batch *)w;
 	struct carrier	*c = b->c;
@@ -209,15 +209,15 @@ mo_batch_done(struct pool_job *w)
 
 	while ((mw = TAILQ_FIRST(&b->list)) != NULL) {
 		TAILQ_REMOVE(&b->list, mw, entry);
-		mo_work_done(&mw->w);
+		carrier_mo_work_done(&mw->w);
 	}
 	free(b);
 	c->mo_busy = 0;
-	mo_flush(c);
+	carrier_mo_flush(c);
 }
 
 static void
-mo_flush(struct carrier *c)
+carrier_mo_flush(struct carrier *c)
 {
 	struct mo_batch	*b;
 	struct mo_work	*mw;
@@ -234,7 +234,8 @@ mo_flush(struct carrier *c)
 		c->mo_queued--;
 		TAILQ_INSERT_TAIL(&b->list, mw, entry);
 	}
-	if (pool_submit(c->db, &b->w, mo_batch_run, mo_batch_done) == -1) {
+	if (pool_submit(c->db, &b->w, carrier_mo_batch_run,
+	    carrier_mo_batch_done) == -1) {
 		/* Back in front; the next MO or receipt tries again. */
 		while ((mw = TAILQ_LAST(&b->list, mo_list)) != NULL) {
 			TAILQ_REMOVE(&b->list, mw, entry);
@@ -255,7 +256,7 @@ carrier_mo_submit(struct carrier *c, struct mo_work *mw)
 		return -1;
 	TAILQ_INSERT_TAIL(&c->mo_q, mw, entry);
 	c->mo_queued++;
-	mo_flush(c);
+	carrier_mo_flush(c);
 	return 0;
 }
 
@@ -295,7 +296,7 @@ carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
 /* Receipts. */
 
 static void
-rcpt_work_run(struct pool_job *w, void *ctx)
+carrier_rcpt_run(struct pool_job *w, void *ctx)
 {
 	struct store		*s = ctx;
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
@@ -305,7 +306,7 @@ rcpt_work_run(struct pool_job *w, void *ctx)
 }
 
 static void
-rcpt_work_done(struct pool_job *w)
+carrier_rcpt_done(struct pool_job *w)
 {
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 	struct carrier		*c = rw->c;
@@ -318,9 +319,9 @@ rcpt_work_done(struct pool_job *w)
 	    rw->r.handset, rw->r.smsc_id, rw->mm7 ? "mms" : "sms",
 	    rw->r.status, rw->mm7 ? "mm7" : rw->req ? "kannel" : "smpp");
 	if (rw->req != NULL && rw->mm7)
-		carrier_mm7_answer(rw->req, rw->tid, rw->ns, rw->rv == -1 ? 3000 :
-		    1000, rw->rv == -1 ? "the store cannot take it now" :
-		    NULL);
+		carrier_mm7_answer(rw->req, rw->tid, rw->ns,
+		    rw->rv == -1 ? 3000 : 1000, rw->rv == -1 ?
+		    "the store cannot take it now" : NULL);
 	else if (rw->req != NULL)
 		carrier_http_text(rw->req, rw->rv == -1 ? 503 : 200,
 		    rw->rv == -1 ? "Service Unavailable" : "OK",
@@ -341,7 +342,8 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 		return 1;
 	rw->c = c;
 	rw->r = *r;
-	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		return 1;
 	}
@@ -520,7 +522,8 @@ carrier_http_dlr(struct evhttp_request *req, void *arg)
 	snprintf(rw->r.text, sizeof(rw->r.text), "%.*s",
 	    (int)sizeof(rw->r.text) - 1, d.answer);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%s", d.to);
-	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		carrier_http_text(req, 503, "Service Unavailable",
 		    "text/plain; charset=UTF-8", NULL, "");
@@ -619,7 +622,8 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	    (int)sizeof(rw->r.text) - 1, rep.status_text);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%.*s",
 	    SMSC_ADDR_MAX - 1, rep.recipient);
-	if (pool_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 3000,
 		    "busy");

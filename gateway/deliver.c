@@ -121,7 +121,7 @@ deliver_prepare(struct store *s, struct out *o,
 
 /* The scan: due work claimed in the store thread. */
 
-struct scan {
+struct deliver_claim {
 	struct pool_job		 w;
 	struct deliver		*dl;
 	int			 slots;
@@ -132,25 +132,25 @@ struct scan {
 };
 
 static int
-scan_mt_cb(void *arg, const struct store_mt *mt)
+deliver_scan_mt_cb(void *arg, const struct store_mt *mt)
 {
-	struct scan	*sc = arg;
+	struct deliver_claim	*sc = arg;
 
 	sc->ids[sc->nids++] = mt->id;
 	return sc->nids >= sc->slots;
 }
 
 static int
-scan_dlv_cb(void *arg, const struct store_delivery *d)
+deliver_scan_dlv_cb(void *arg, const struct store_delivery *d)
 {
-	struct scan	*sc = arg;
+	struct deliver_claim	*sc = arg;
 
 	sc->ids[sc->nids++] = d->id;
 	return sc->nids >= sc->slots;
 }
 
 static struct out *
-scan_out(struct scan *sc, enum out_kind kind, int64_t id)
+deliver_scan_out(struct deliver_claim *sc, enum out_kind kind, int64_t id)
 {
 	struct out	*o;
 
@@ -166,10 +166,10 @@ scan_out(struct scan *sc, enum out_kind kind, int64_t id)
 }
 
 static void
-scan_run(struct pool_job *w, void *ctx)
+deliver_scan_run(struct pool_job *w, void *ctx)
 {
 	struct store		*s = ctx;
-	struct scan		*sc = (struct scan *)w;
+	struct deliver_claim		*sc = (struct deliver_claim *)w;
 	struct store_mt		 mt;
 	struct store_delivery	 d;
 	struct out		*o;
@@ -181,12 +181,13 @@ scan_run(struct pool_job *w, void *ctx)
 	(void)store_delivery_expire(s);
 	/* MTs (replies, codes) first: someone waits for them. */
 	sc->nids = 0;
-	if (sc->smsc && store_mt_due(s, now, sc->slots, scan_mt_cb, sc) == 0)
+	if (sc->smsc && store_mt_due(s, now, sc->slots, deliver_scan_mt_cb,
+	    sc) == 0)
 		for (i = 0, n = sc->nids; i < n; i++) {
 			if (store_mt_attempt(s, sc->ids[i], DELIVER_LEASE) !=
 			    0 ||
 			    store_mt_get(s, sc->ids[i], &mt) != 0 ||
-			    (o = scan_out(sc, OUT_MT, mt.id)) == NULL)
+			    (o = deliver_scan_out(sc, OUT_MT, mt.id)) == NULL)
 				continue;
 			sc->slots--;
 			o->attempts = mt.attempts;
@@ -203,10 +204,11 @@ scan_run(struct pool_job *w, void *ctx)
 		}
 	sc->nids = 0;
 	if (sc->slots > 0 && store_delivery_due(s, now, sc->slots,
-	    scan_dlv_cb, sc) == 0)
+	    deliver_scan_dlv_cb, sc) == 0)
 		for (i = 0, n = sc->nids; i < n; i++) {
 			if (store_delivery_get(s, sc->ids[i], &d) != 0 ||
-			    (o = scan_out(sc, OUT_DELIVERY, d.id)) == NULL)
+			    (o = deliver_scan_out(sc, OUT_DELIVERY, d.id)) ==
+			    NULL)
 				continue;
 			o->message = d.message;
 			snprintf(o->address, sizeof(o->address), "%s",
@@ -231,7 +233,7 @@ scan_run(struct pool_job *w, void *ctx)
 }
 
 static void
-part_run(struct pool_job *w, void *ctx)
+deliver_part_run(struct pool_job *w, void *ctx)
 {
 	struct store	*s = ctx;
 	struct out_part	*p = (struct out_part *)w;
@@ -240,7 +242,7 @@ part_run(struct pool_job *w, void *ctx)
 }
 
 static void
-part_done(struct pool_job *w)
+deliver_part_done(struct pool_job *w)
 {
 	free(w);
 }
@@ -262,8 +264,8 @@ deliver_sent(struct deliver *dl, void *cookie, const struct smsc_sent *st)
 				p->mt = o->id;
 			else
 				p->delivery = o->id;
-			if (pool_submit(dl->db, &p->w, part_run, part_done) ==
-			    -1)
+			if (pool_submit(dl->db, &p->w, deliver_part_run,
+			    deliver_part_done) == -1)
 				free(p);
 		}
 	}
@@ -294,9 +296,9 @@ deliver_go(struct out *o)
 }
 
 static void
-scan_done(struct pool_job *w)
+deliver_scan_done(struct pool_job *w)
 {
-	struct scan	*sc = (struct scan *)w;
+	struct deliver_claim	*sc = (struct deliver_claim *)w;
 	struct deliver	*dl = sc->dl;
 	struct out	*o;
 
@@ -324,7 +326,7 @@ scan_done(struct pool_job *w)
 void
 deliver_scan(struct deliver *dl)
 {
-	struct scan	*sc;
+	struct deliver_claim	*sc;
 
 	if (dl->stopping)
 		return;
@@ -339,7 +341,8 @@ deliver_scan(struct deliver *dl)
 	sc->smsc = dl->smsc != NULL;
 	TAILQ_INIT(&sc->outs);
 	dl->scanning = 1;
-	if (pool_submit(dl->db, &sc->w, scan_run, scan_done) == -1) {
+	if (pool_submit(dl->db, &sc->w, deliver_scan_run,
+	    deliver_scan_done) == -1) {
 		dl->scanning = 0;
 		free(sc);
 	}

@@ -118,14 +118,14 @@ deliver_out_free(struct out *o)
  * waits for the disk (synchronous=FULL), and the outcomes that finish
  * while one is written share the next.
  */
-struct results {
+struct deliver_out_batch {
 	struct pool_job		 w;
 	struct deliver		*dl;
 	struct out_list		 list;
 };
 
 static void
-results_one(struct store *s, struct out *o)
+deliver_out_store(struct store *s, struct out *o)
 {
 	int	i;
 
@@ -142,23 +142,23 @@ results_one(struct store *s, struct out *o)
 }
 
 static void
-results_run(struct pool_job *w, void *ctx)
+deliver_out_batch_run(struct pool_job *w, void *ctx)
 {
 	struct store	*s = ctx;
-	struct results	*rs = (struct results *)w;
+	struct deliver_out_batch	*rs = (struct deliver_out_batch *)w;
 	struct out	*o;
 	int		 tx = store_tx_begin(s) == 0;
 
 	TAILQ_FOREACH(o, &rs->list, entry)
-		results_one(s, o);
+		deliver_out_store(s, o);
 	if (tx && store_tx_commit(s) == -1)
 		/* Each on its own, then (the leases cover a crash). */
 		TAILQ_FOREACH(o, &rs->list, entry)
-			results_one(s, o);
+			deliver_out_store(s, o);
 }
 
 static void
-results_log(struct deliver *dl, struct out *o)
+deliver_out_log(struct deliver *dl, struct out *o)
 {
 	struct charging_rec	 rec;
 
@@ -182,29 +182,29 @@ results_log(struct deliver *dl, struct out *o)
 	deliver_out_free(o);
 }
 
-static void	results_flush(struct deliver *);
+static void	deliver_out_flush(struct deliver *);
 
 static void
-results_done(struct pool_job *w)
+deliver_out_batch_done(struct pool_job *w)
 {
-	struct results	*rs = (struct results *)w;
+	struct deliver_out_batch	*rs = (struct deliver_out_batch *)w;
 	struct deliver	*dl = rs->dl;
 	struct out	*o;
 
 	while ((o = TAILQ_FIRST(&rs->list)) != NULL) {
 		TAILQ_REMOVE(&rs->list, o, entry);
-		results_log(dl, o);
+		deliver_out_log(dl, o);
 	}
 	free(rs);
 	dl->results_busy = 0;
-	results_flush(dl);
+	deliver_out_flush(dl);
 	dl->kick(dl);
 }
 
 static void
-results_flush(struct deliver *dl)
+deliver_out_flush(struct deliver *dl)
 {
-	struct results	*rs;
+	struct deliver_out_batch	*rs;
 
 	if (dl->results_busy || TAILQ_EMPTY(&dl->done_q) ||
 	    (rs = calloc(1, sizeof(*rs))) == NULL)
@@ -212,7 +212,8 @@ results_flush(struct deliver *dl)
 	rs->dl = dl;
 	TAILQ_INIT(&rs->list);
 	TAILQ_CONCAT(&rs->list, &dl->done_q, entry);
-	if (pool_submit(dl->db, &rs->w, results_run, results_done) == -1) {
+	if (pool_submit(dl->db, &rs->w, deliver_out_batch_run,
+	    deliver_out_batch_done) == -1) {
 		/* Try with the next outcome; the leases cover the rest. */
 		TAILQ_CONCAT(&dl->done_q, &rs->list, entry);
 		free(rs);
@@ -248,5 +249,5 @@ deliver_out_finish(struct out *o)
 		dl->retried++;
 	}
 	TAILQ_INSERT_TAIL(&dl->done_q, o, entry);
-	results_flush(dl);
+	deliver_out_flush(dl);
 }
