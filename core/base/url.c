@@ -68,18 +68,25 @@ url_port_ok(const char *p, const char *end)
 	return 1;
 }
 
+/* RFC 3986 §3.1: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ). */
+static int
+url_scheme_ok(const char *s, const char *end)
+{
+	const char	*c;
+
+	for (c = s; c < end; c++)
+		if (!isalpha((unsigned char)*c) && (c == s ||
+		    (!isdigit((unsigned char)*c) && strchr("+-.", *c) == NULL)))
+			return 0;
+	return end > s;
+}
+
 /* Why evhttp_uri_parse() refused s, whose authority starts at a. */
 static int
-url_why(struct url *u, const char *s, const char *a, char *err,
-    size_t errlen)
+url_why(struct url *u, const char *a, char *err, size_t errlen)
 {
 	const char	*end = a + strcspn(a, "/?#"), *at = NULL, *c, *h;
 
-	/* RFC 3986 §3.1: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ). */
-	for (c = s; c < a - 3; c++)
-		if (!isalpha((unsigned char)*c) && (c == s ||
-		    (!isdigit((unsigned char)*c) && strchr("+-.", *c) == NULL)))
-			return err_set(err, errlen, "bad scheme");
 	for (c = a; c < end; c++)
 		if (*c == '@')
 			at = c;
@@ -139,11 +146,13 @@ url_take(struct url *u, const struct evhttp_uri *e, char *err,
 	    evhttp_uri_get_userinfo(e)) == -1)
 		return err_set(err, errlen, "user information too long");
 	u->bad = URL_BAD_HOST;
-	if (host != NULL && host[0] == '[') {
+	if (host == NULL)
+		return err_set(err, errlen, "not scheme://host");
+	if (host[0] == '[') {
 		u->ipv6 = 1;
 		host++;
 	}
-	n = host != NULL ? strlen(host) - (size_t)u->ipv6 : 0;
+	n = strlen(host) - (size_t)u->ipv6;
 	if (n >= sizeof(u->host))
 		return err_set(err, errlen, "host too long");
 	if (n > 0)
@@ -175,6 +184,8 @@ url_parse(const char *s, struct url *u, char *err, size_t errlen)
 	u->bad = URL_BAD_SYNTAX;
 	if ((a = strstr(s, "://")) == NULL || a == s)
 		return err_set(err, errlen, "not scheme://host");
+	if (!url_scheme_ok(s, a))
+		return err_set(err, errlen, "bad scheme");
 	a += 3;
 	/* RFC 3986 §3.2.3 allows "host:"; none of ours does. */
 	end = a + strcspn(a, "/?#");
@@ -183,7 +194,7 @@ url_parse(const char *s, struct url *u, char *err, size_t errlen)
 		return err_set(err, errlen, "bad port: empty");
 	}
 	if ((e = evhttp_uri_parse(s)) == NULL)
-		return url_why(u, s, a, err, errlen);
+		return url_why(u, a, err, errlen);
 	rv = url_take(u, e, err, errlen);
 	evhttp_uri_free(e);
 	return rv;

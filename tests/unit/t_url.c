@@ -75,6 +75,8 @@ main(void)
 	bad("://h", URL_BAD_SYNTAX, "scheme://");
 	bad("1http://h", URL_BAD_SYNTAX, "bad scheme");
 	bad("ht_tp://h", URL_BAD_SYNTAX, "bad scheme");
+	bad("httu:pp://h", URL_BAD_SYNTAX, "bad scheme");
+	bad("x:/a://h", URL_BAD_SYNTAX, "bad scheme");
 	bad("http://h/#frag", URL_BAD_SYNTAX, "fragment");
 	bad("http://h:", URL_BAD_PORT, "bad port");
 	bad("http://h:/p", URL_BAD_PORT, "bad port");
