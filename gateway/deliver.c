@@ -52,7 +52,7 @@ static const struct deliver_ops *const deliver_channels[] = {
 };
 
 /* The parts' ids, stored as each comes, before a receipt can. */
-struct out_part {
+struct deliver_part {
 	struct pool_job	w;
 	char		smsc_id[SMSC_ID_MAX];
 	int64_t		delivery, mt;
@@ -236,7 +236,7 @@ static void
 deliver_part_run(struct pool_job *w, void *ctx)
 {
 	struct store	*s = ctx;
-	struct out_part	*p = (struct out_part *)w;
+	struct deliver_part	*p = (struct deliver_part *)w;
 
 	(void)store_part_add(s, p->smsc_id, p->delivery, p->mt);
 }
@@ -251,7 +251,7 @@ void
 deliver_sent(struct deliver *dl, void *cookie, const struct smsc_sent *st)
 {
 	struct out	*o = cookie;
-	struct out_part	*p;
+	struct deliver_part	*p;
 
 	if (st->result == SMSC_OK && st->smsc_id[0] != '\0') {
 		if (o->nids < DELIVER_IDS_MAX)
