@@ -35,13 +35,14 @@
 
 #include "carrier.h"
 #include "charging.h"
+#include "clock.h"
 #include "conf.h"
-#include "gateway.h"
 #include "kannel.h"
 #include "log.h"
 #include "mm7.h"
 #include "mo.h"
 #include "outmsg.h"
+#include "server.h"
 #include "smsc.h"
 #include "smtp.h"
 #include "store.h"
@@ -52,7 +53,7 @@
 
 /* An MO on its way through the store, from SMPP or from Kannel. */
 struct mo_work {
-	struct work		 w;
+	struct pool_job		 w;
 	TAILQ_ENTRY(mo_work)	 entry;
 	struct carrier		*c;
 	struct smsc_mo		 mo;
@@ -63,7 +64,7 @@ struct mo_work {
 };
 
 struct rcpt_work {
-	struct work		 w;
+	struct pool_job		 w;
 	struct carrier		*c;
 	struct smsc_receipt	 r;
 	int64_t			 delivery, mt;	/* Kannel: our own id */
@@ -113,14 +114,15 @@ carrier_charge(struct carrier *c, const char *event, int64_t id,
  * for the disk) for all of them, and none acknowledged before it.
  */
 struct mo_batch {
-	struct work		 w;
+	struct pool_job		 w;
 	struct carrier		*c;
 	struct mo_list		 list;
 };
 
 static void
-mo_batch_run(struct work *w, struct store *s)
+carrier_mo_batch_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct mo_batch	*b = (struct mo_batch *)w;
 	struct mo_work	*mw;
 	int		 tx = store_tx_begin(s) == 0;
@@ -139,7 +141,7 @@ mo_batch_run(struct work *w, struct store *s)
 		}
 }
 
-static void
+void
 carrier_http_text(struct evhttp_request *req, int code, const char *reason,
     const char *ctype, const char *coding, const char *body)
 {
@@ -157,7 +159,7 @@ carrier_http_text(struct evhttp_request *req, int code, const char *reason,
 }
 
 static void
-mo_work_done(struct work *w)
+carrier_mo_work_done(struct pool_job *w)
 {
 	struct mo_work		*mw = (struct mo_work *)w;
 	struct carrier		*c = mw->c;
@@ -174,7 +176,7 @@ mo_work_done(struct work *w)
 	    "mo=%" PRId64 " mt=%" PRId64 " ms=%ld%s%.200s%s", mw->mo.via,
 	    mw->mo.from, mw->mo.to, r->verb, r->stored,
 	    r->duplicate ? " duplicate=1" : "", r->quiet ? " quiet=1" : "",
-	    r->mo, r->mt, gateway_now() - mw->t0, r->why[0] ? " reason=\"" :
+	    r->mo, r->mt, clock_mono_ms() - mw->t0, r->why[0] ? " reason=\"" :
 	    "", r->why, r->why[0] ? "\"" : "");
 	if (mw->req != NULL) {
 		/* Kannel sends our answer as the reply SMS. */
@@ -196,10 +198,10 @@ mo_work_done(struct work *w)
 	free(mw);
 }
 
-static void	mo_flush(struct carrier *);
+static void	carrier_mo_flush(struct carrier *);
 
 static void
-mo_batch_done(struct work *w)
+carrier_mo_batch_done(struct pool_job *w)
 {
 	struct mo_batch	*b = (struct mo_batch *)w;
 	struct carrier	*c = b->c;
@@ -207,15 +209,15 @@ mo_batch_done(struct work *w)
 
 	while ((mw = TAILQ_FIRST(&b->list)) != NULL) {
 		TAILQ_REMOVE(&b->list, mw, entry);
-		mo_work_done(&mw->w);
+		carrier_mo_work_done(&mw->w);
 	}
 	free(b);
 	c->mo_busy = 0;
-	mo_flush(c);
+	carrier_mo_flush(c);
 }
 
 static void
-mo_flush(struct carrier *c)
+carrier_mo_flush(struct carrier *c)
 {
 	struct mo_batch	*b;
 	struct mo_work	*mw;
@@ -232,7 +234,8 @@ mo_flush(struct carrier *c)
 		c->mo_queued--;
 		TAILQ_INSERT_TAIL(&b->list, mw, entry);
 	}
-	if (work_submit(c->db, &b->w, mo_batch_run, mo_batch_done) == -1) {
+	if (pool_submit(c->db, &b->w, carrier_mo_batch_run,
+	    carrier_mo_batch_done) == -1) {
 		/* Back in front; the next MO or receipt tries again. */
 		while ((mw = TAILQ_LAST(&b->list, mo_list)) != NULL) {
 			TAILQ_REMOVE(&b->list, mw, entry);
@@ -253,7 +256,7 @@ carrier_mo_submit(struct carrier *c, struct mo_work *mw)
 		return -1;
 	TAILQ_INSERT_TAIL(&c->mo_q, mw, entry);
 	c->mo_queued++;
-	mo_flush(c);
+	carrier_mo_flush(c);
 	return 0;
 }
 
@@ -271,7 +274,7 @@ carrier_mo_work(struct carrier *c, const struct smsc_mo *mo, int queue)
 	mw->env.limits = gw->limits;
 	mw->env.sms_per_hour = gw->conf.limits.sms_per_hour;
 	mw->env.queue_reply = queue;
-	mw->t0 = gateway_now();
+	mw->t0 = clock_mono_ms();
 	return mw;
 }
 
@@ -293,8 +296,9 @@ carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
 /* Receipts. */
 
 static void
-rcpt_work_run(struct work *w, struct store *s)
+carrier_rcpt_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 
 	rw->rv = store_receipt_add(s, rw->r.smsc_id, rw->delivery, rw->mt,
@@ -302,7 +306,7 @@ rcpt_work_run(struct work *w, struct store *s)
 }
 
 static void
-rcpt_work_done(struct work *w)
+carrier_rcpt_done(struct pool_job *w)
 {
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 	struct carrier		*c = rw->c;
@@ -315,9 +319,9 @@ rcpt_work_done(struct work *w)
 	    rw->r.handset, rw->r.smsc_id, rw->mm7 ? "mms" : "sms",
 	    rw->r.status, rw->mm7 ? "mm7" : rw->req ? "kannel" : "smpp");
 	if (rw->req != NULL && rw->mm7)
-		carrier_mm7_answer(rw->req, rw->tid, rw->ns, rw->rv == -1 ? 3000 :
-		    1000, rw->rv == -1 ? "the store cannot take it now" :
-		    NULL);
+		carrier_mm7_answer(rw->req, rw->tid, rw->ns,
+		    rw->rv == -1 ? 3000 : 1000, rw->rv == -1 ?
+		    "the store cannot take it now" : NULL);
 	else if (rw->req != NULL)
 		carrier_http_text(rw->req, rw->rv == -1 ? 503 : 200,
 		    rw->rv == -1 ? "Service Unavailable" : "OK",
@@ -338,7 +342,8 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 		return 1;
 	rw->c = c;
 	rw->r = *r;
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		return 1;
 	}
@@ -348,7 +353,9 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 static void
 carrier_smsc_sent(void *arg, void *cookie, const struct smsc_sent *st)
 {
-	deliver_sent(arg, cookie, st);
+	struct carrier	*c = arg;
+
+	deliver_sent(&c->dl, cookie, st);
 }
 
 static void
@@ -515,7 +522,8 @@ carrier_http_dlr(struct evhttp_request *req, void *arg)
 	snprintf(rw->r.text, sizeof(rw->r.text), "%.*s",
 	    (int)sizeof(rw->r.text) - 1, d.answer);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%s", d.to);
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		carrier_http_text(req, 503, "Service Unavailable",
 		    "text/plain; charset=UTF-8", NULL, "");
@@ -614,7 +622,8 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	    (int)sizeof(rw->r.text) - 1, rep.status_text);
 	snprintf(rw->r.handset, sizeof(rw->r.handset), "%.*s",
 	    SMSC_ADDR_MAX - 1, rep.recipient);
-	if (work_submit(c->db, &rw->w, rcpt_work_run, rcpt_work_done) == -1) {
+	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
+	    carrier_rcpt_done) == -1) {
 		free(rw);
 		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 3000,
 		    "busy");
@@ -642,9 +651,9 @@ carrier_smsc_closed(void *arg)
 {
 	struct carrier	*c = arg;
 
-	c->smsc = NULL;
+	c->smsc = c->dl.smsc = NULL;
 	log_info("- gateway smsc-closed");
-	gateway_session_gone(c->gw);
+	c->gw->hooks.session_gone(c->gw);
 }
 
 int
@@ -663,8 +672,7 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	}
 	gw->carrier = c;
 	c->gw = gw;
-	TAILQ_INIT(&c->outs);
-	TAILQ_INIT(&c->done_q);
+	deliver_init(&c->dl);
 	TAILQ_INIT(&c->mo_q);
 	if ((c->db = work_pool_new(gw->base, 1, gw->db_path,
 	    CARRIER_PENDING, err, errlen)) == NULL)
@@ -722,7 +730,14 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	    c->have_smtp ? c->smtp.host : "none", c->have_smtp ? ":" : "",
 	    c->have_smtp ? c->smtp.port : 0, cf->gateway.mmsc,
 	    cf->gateway.mmsc_interface, cf->gateway.charging_log);
-	deliver_scan(c);
+	c->dl.base = gw->base;
+	c->dl.conf = &gw->conf;
+	c->dl.db = c->db;
+	c->dl.charging = c->charging;
+	c->dl.smsc = c->smsc;
+	c->dl.smtp = c->have_smtp ? &c->smtp : NULL;
+	c->dl.kick = deliver_scan;
+	deliver_scan(&c->dl);
 	return 0;
 }
 
@@ -730,7 +745,7 @@ void
 carrier_kick(struct gateway *gw)
 {
 	if (gw->carrier != NULL)
-		deliver_scan(gw->carrier);
+		deliver_scan(&gw->carrier->dl);
 }
 
 void
@@ -764,13 +779,13 @@ carrier_stop(struct gateway *gw)
 	struct carrier	*c = carrier_of(gw);
 	if (c == NULL || c->stopping)
 		return;
-	c->stopping = 1;
+	c->stopping = c->dl.stopping = 1;
 	/*
 	 * SMS in flight get their responses (or SMPP_LOCAL_CLOSED, and
 	 * wait again) while the session unbinds; mail and MMSC requests
 	 * are cut: their rows' leases run out and they go after restart.
 	 */
-	deliver_cancel_io(c);
+	deliver_cancel_io(&c->dl);
 	if (c->smsc != NULL)
 		c->smsc->ops->close(c->smsc);
 }
@@ -783,20 +798,20 @@ carrier_free(struct gateway *gw)
 
 	if (c == NULL)
 		return;
-	c->stopping = 1;
+	c->stopping = c->dl.stopping = 1;
 	if (c->smsc != NULL) {
 		/* Out of time: no callbacks any more. */
 		c->smsc->ops->free(c->smsc);
-		c->smsc = NULL;
+		c->smsc = c->dl.smsc = NULL;
 	}
 	/* Completions run here and see stopping. */
-	work_pool_free(c->db);
+	pool_free(c->db);
 	while ((mw = TAILQ_FIRST(&c->mo_q)) != NULL) {
 		/* Not stored, not acknowledged: the SMSC sends it again. */
 		TAILQ_REMOVE(&c->mo_q, mw, entry);
 		free(mw);
 	}
-	deliver_cancel_all(c);
+	deliver_cancel_all(&c->dl);
 	charging_close(c->charging);
 	free(c);
 	gw->carrier = NULL;

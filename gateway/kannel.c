@@ -28,23 +28,11 @@
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "gsm.h"
 #include "kannel.h"
+#include "url.h"
 
-static void	kannel_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-kannel_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static int
 kannel_hex(int c)
@@ -142,27 +130,20 @@ kannel_mo_text(struct kannel_mo *mo, char *err, size_t errlen)
 		n = gsm_latin1_decode(mo->data, mo->data_len, mo->text,
 		    sizeof(mo->text));
 	else if (*cs == '\0' || strcasecmp(cs, "UTF-8") == 0) {
-		if (!gsm_utf8_valid((const char *)mo->data, mo->data_len)) {
-			kannel_err(err, errlen, "the text is not UTF-8");
-			return -1;
-		}
-		if (mo->data_len >= sizeof(mo->text)) {
-			kannel_err(err, errlen, "text over %d octets",
+		if (!gsm_utf8_valid((const char *)mo->data, mo->data_len))
+			return err_set(err, errlen, "the text is not UTF-8");
+		if (mo->data_len >= sizeof(mo->text))
+			return err_set(err, errlen, "text over %d octets",
 			    KANNEL_TEXT_MAX - 1);
-			return -1;
-		}
 		memcpy(mo->text, mo->data, mo->data_len);
 		mo->text[mo->data_len] = '\0';
 		n = (long)mo->data_len;
 	} else {
-		kannel_err(err, errlen, "unknown charset \"%s\"", cs);
-		return -1;
+		return err_set(err, errlen, "unknown charset \"%s\"", cs);
 	}
-	if (n < 0) {
-		kannel_err(err, errlen, "text over %d octets",
+	if (n < 0)
+		return err_set(err, errlen, "text over %d octets",
 		    KANNEL_TEXT_MAX - 1);
-		return -1;
-	}
 	/* U+0000 (UCS-2 padding, say) would cut the C string: drop it. */
 	for (i = k = 0; i < (size_t)n; i++)
 		if (mo->text[i] != '\0')
@@ -210,7 +191,7 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			n = kannel_unescape(eq, (size_t)(amp - eq), mo->data,
 			    sizeof(mo->data));
 			if (n < 0) {
-				kannel_err(err, errlen, "bad or too long text");
+				err_set(err, errlen, "bad or too long text");
 				return -1;
 			}
 			mo->data_len = (size_t)n;
@@ -219,17 +200,13 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 		if (strcmp(key, "udh") == 0) {
 			n = kannel_unescape(eq, (size_t)(amp - eq), mo->udh,
 			    sizeof(mo->udh));
-			if (n < 0) {
-				kannel_err(err, errlen, "bad udh");
-				return -1;
-			}
+			if (n < 0)
+				return err_set(err, errlen, "bad udh");
 			mo->udh_len = (size_t)n;
 			continue;
 		}
-		if (kannel_str(eq, (size_t)(amp - eq), v, sizeof(v)) == -1) {
-			kannel_err(err, errlen, "bad value of %s", key);
-			return -1;
-		}
+		if (kannel_str(eq, (size_t)(amp - eq), v, sizeof(v)) == -1)
+			return err_set(err, errlen, "bad value of %s", key);
 		/* A raw + (not %2B) became a space: no number has one. */
 		if ((strcmp(key, "from") == 0 || strcmp(key, "to") == 0) &&
 		    v[0] == ' ')
@@ -258,20 +235,17 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 			strcpy(mo->id, v);
 		} else if (strcmp(key, "coding") == 0) {
 			if (kannel_coding(v, &mo->coding) == -1) {
-				kannel_err(err, errlen, "coding must be 0, 1 "
+				err_set(err, errlen, "coding must be 0, 1 "
 				    "or 2");
 				return -1;
 			}
 		}
 		continue;
 toolong:
-		kannel_err(err, errlen, "%s too long", key);
-		return -1;
+		return err_set(err, errlen, "%s too long", key);
 	}
-	if (!have_from || mo->from[0] == '\0') {
-		kannel_err(err, errlen, "no from");
-		return -1;
-	}
+	if (!have_from || mo->from[0] == '\0')
+		return err_set(err, errlen, "no from");
 	return kannel_mo_text(mo, err, errlen);
 }
 
@@ -285,11 +259,9 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 
 	memset(mo, 0, sizeof(*mo));
 	if ((v = hdr(arg, "X-Kannel-From")) == NULL || *v == '\0' ||
-	    strlen(v) >= sizeof(mo->from)) {
-		kannel_err(err, errlen, "no X-Kannel-From (send-sender = "
+	    strlen(v) >= sizeof(mo->from))
+		return err_set(err, errlen, "no X-Kannel-From (send-sender = "
 		    "true in the sms-service)");
-		return -1;
-	}
 	strcpy(mo->from, v);
 	if ((v = hdr(arg, "X-Kannel-To")) != NULL &&
 	    strlen(v) < sizeof(mo->to))
@@ -299,14 +271,12 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 		strcpy(mo->smsc, v);
 	if ((v = hdr(arg, "X-Kannel-Coding")) != NULL &&
 	    kannel_coding(v, &mo->coding) == -1) {
-		kannel_err(err, errlen, "X-Kannel-Coding must be 0, 1 or 2");
+		err_set(err, errlen, "X-Kannel-Coding must be 0, 1 or 2");
 		return -1;
 	}
 	if ((v = hdr(arg, "X-Kannel-UDH")) != NULL) {
-		if ((k = kannel_unhex(v, mo->udh, sizeof(mo->udh))) < 0) {
-			kannel_err(err, errlen, "bad X-Kannel-UDH");
-			return -1;
-		}
+		if ((k = kannel_unhex(v, mo->udh, sizeof(mo->udh))) < 0)
+			return err_set(err, errlen, "bad X-Kannel-UDH");
 		mo->udh_len = (size_t)k;
 	}
 	/* "text/plain; charset=UTF-16BE" */
@@ -316,15 +286,13 @@ kannel_mo_post(struct kannel_mo *mo, kannel_header_fn hdr, void *arg,
 		if (*cs == '"')
 			cs++;
 		n = strcspn(cs, "\"; ");
-		if (n >= sizeof(mo->charset)) {
-			kannel_err(err, errlen, "charset too long");
-			return -1;
-		}
+		if (n >= sizeof(mo->charset))
+			return err_set(err, errlen, "charset too long");
 		memcpy(mo->charset, cs, n);
 		mo->charset[n] = '\0';
 	}
 	if (len > sizeof(mo->data)) {
-		kannel_err(err, errlen, "body over %d octets", KANNEL_DATA_MAX);
+		err_set(err, errlen, "body over %d octets", KANNEL_DATA_MAX);
 		return -1;
 	}
 	memcpy(mo->data, body, len);
@@ -336,10 +304,8 @@ int
 kannel_reply(const char *text, size_t len, struct kannel_reply *r,
     char *err, size_t errlen)
 {
-	if (!gsm_utf8_valid(text, len)) {
-		kannel_err(err, errlen, "the reply is not UTF-8");
-		return -1;
-	}
+	if (!gsm_utf8_valid(text, len))
+		return err_set(err, errlen, "the reply is not UTF-8");
 	r->content_type = "text/plain; charset=UTF-8";
 	r->coding = gsm_choose(text, len) == GSM_CODING_7BIT ? NULL : "2";
 	return 0;
@@ -349,80 +315,36 @@ int
 kannel_url_parse(struct kannel_conf *c, const char *url, char *err,
     size_t errlen)
 {
-	const char	*p, *end, *at, *colon, *h, *hend;
-	char		 port[8];
-	size_t		 n;
-	long		 v;
-	char		*e;
+	const char	*colon;
+	char		 why[128];
+	struct url	 u;
 
 	memset(c, 0, sizeof(*c));
 	c->dlr_mask = KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |
 	    KANNEL_DLR_SMSC_ACK | KANNEL_DLR_SMSC_NACK;
-	if (strncasecmp(url, "http://", 7) != 0) {
-		kannel_err(err, errlen, "not an http:// URL");
-		return -1;
-	}
-	p = url + 7;
-	end = p + strcspn(p, "/?");
-	for (at = NULL, h = p; h < end; h++)
-		if (*h == '@')
-			at = h;
-	if (at == NULL || (colon = memchr(p, ':', (size_t)(at - p))) ==
-	    NULL) {
-		kannel_err(err, errlen, "no USER:PASS@ before the host");
-		return -1;
-	}
-	if (colon == p || kannel_str(p, (size_t)(colon - p), c->user,
-	    sizeof(c->user)) == -1 || kannel_str(colon + 1,
-	    (size_t)(at - colon - 1), c->pass, sizeof(c->pass)) == -1) {
-		kannel_err(err, errlen, "bad user or password");
-		return -1;
-	}
-	h = at + 1;
-	if (*h == '[') {
-		if ((hend = memchr(h, ']', (size_t)(end - h))) == NULL) {
-			kannel_err(err, errlen, "no ] after the IPv6 address");
-			return -1;
-		}
-		h++;
-		p = hend + 1;
-	} else {
-		if ((hend = memchr(h, ':', (size_t)(end - h))) == NULL)
-			hend = end;
-		p = hend;
-	}
-	n = (size_t)(hend - h);
-	if (n == 0 || n >= sizeof(c->host)) {
-		kannel_err(err, errlen, "no host");
-		return -1;
-	}
-	memcpy(c->host, h, n);
-	c->host[n] = '\0';
-	c->port = 80;
-	if (p < end) {
-		n = (size_t)(end - p - 1);
-		if (*p != ':' || n == 0 || n >= sizeof(port)) {
-			kannel_err(err, errlen, "bad port");
-			return -1;
-		}
-		memcpy(port, p + 1, n);
-		port[n] = '\0';
-		errno = 0;
-		v = strtol(port, &e, 10);
-		if (errno || *e || v < 1 || v > 65535 || !isdigit((unsigned
-		    char)port[0])) {
-			kannel_err(err, errlen, "bad port \"%s\"", port);
-			return -1;
-		}
-		c->port = (int)v;
-	}
-	if (*end != '/' || strchr(end, '?') || strchr(end, '#') ||
-	    strlen(end) >= sizeof(c->path)) {
-		kannel_err(err, errlen, "the URL needs a path such as "
+	if (strncasecmp(url, "http://", 7) != 0)
+		return err_set(err, errlen, "not an http:// URL");
+	if (url_parse(url, &u, why, sizeof(why)) == -1)
+		return err_set(err, errlen, "%s", u.bad == URL_BAD_USERINFO ?
+		    "bad user or password" : why);
+	/* Kannel's sendsms-user (user.txt "username", "password"). */
+	if (!u.has_userinfo || (colon = strchr(u.userinfo, ':')) == NULL)
+		return err_set(err, errlen, "no USER:PASS@ before the host");
+	if (colon == u.userinfo || kannel_str(u.userinfo,
+	    (size_t)(colon - u.userinfo), c->user, sizeof(c->user)) == -1 ||
+	    kannel_str(colon + 1, strlen(colon + 1), c->pass,
+	    sizeof(c->pass)) == -1)
+		return err_set(err, errlen, "bad user or password");
+	if (u.host[0] == '\0' || snprintf(c->host, sizeof(c->host), "%s",
+	    u.host) >= (int)sizeof(c->host))
+		return err_set(err, errlen, "no host");
+	if (u.port != -1 && (u.port < 1 || u.port > 65535))
+		return err_set(err, errlen, "bad port \"%d\"", u.port);
+	c->port = u.port != -1 ? u.port : 80;
+	if (u.path[0] != '/' || u.has_query || snprintf(c->path,
+	    sizeof(c->path), "%s", u.path) >= (int)sizeof(c->path))
+		return err_set(err, errlen, "the URL needs a path such as "
 		    "/cgi-bin/sendsms, and no query");
-		return -1;
-	}
-	strcpy(c->path, end);
 	return 0;
 }
 
@@ -490,14 +412,10 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 
 	if (outsz > 0)
 		out[0] = '\0';
-	if (mt->to == NULL || *mt->to == '\0') {
-		kannel_err(err, errlen, "no recipient");
-		return -1;
-	}
-	if (mt->data == NULL && !gsm_utf8_valid(mt->text, mt->text_len)) {
-		kannel_err(err, errlen, "the text is not UTF-8");
-		return -1;
-	}
+	if (mt->to == NULL || *mt->to == '\0')
+		return err_set(err, errlen, "no recipient");
+	if (mt->data == NULL && !gsm_utf8_valid(mt->text, mt->text_len))
+		return err_set(err, errlen, "the text is not UTF-8");
 	kannel_raw(&o, c->path);
 	kannel_raw(&o, "?");
 	kannel_param(&o, "user", c->user, strlen(c->user));
@@ -523,10 +441,8 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 	if (mt->want_receipt && c->dlr_url[0] && mt->id) {
 		/* Kannel fills in the %-escapes when it calls us back. */
 		if (snprintf(dlr, sizeof(dlr), "%s%sid=", c->dlr_url,
-		    strchr(c->dlr_url, '?') ? "&" : "?") >= (int)sizeof(dlr)) {
-			kannel_err(err, errlen, "dlr-url too long");
-			return -1;
-		}
+		    strchr(c->dlr_url, '?') ? "&" : "?") >= (int)sizeof(dlr))
+			return err_set(err, errlen, "dlr-url too long");
 		{
 			struct kannel_out d = { dlr, sizeof(dlr),
 			    strlen(dlr), 0 };
@@ -534,20 +450,16 @@ kannel_sendsms_path(const struct kannel_conf *c, const struct kannel_mt *mt,
 			kannel_enc(&d, mt->id, strlen(mt->id));
 			kannel_raw(&d, "&type=%d&answer=%A&ts=%T&to=%p"
 			    "&from=%P&smsc=%i");
-			if (d.full) {
-				kannel_err(err, errlen, "dlr-url too long");
-				return -1;
-			}
+			if (d.full)
+				return err_set(err, errlen, "dlr-url too long");
 		}
 		snprintf(mask, sizeof(mask), "%d", c->dlr_mask);
 		kannel_param(&o, "dlr-mask", mask, strlen(mask));
 		kannel_param(&o, "dlr-url", dlr, strlen(dlr));
 	}
-	if (o.full) {
-		kannel_err(err, errlen, "sendsms request over %zu octets",
+	if (o.full)
+		return err_set(err, errlen, "sendsms request over %zu octets",
 		    outsz);
-		return -1;
-	}
 	return (int)o.len;
 }
 
@@ -576,7 +488,7 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 			errno = 0;
 			n = strtol(v, &e, 10);
 			if (errno || *e || v[0] == '\0' || n < 1 || n > 31) {
-				kannel_err(err, errlen, "bad type \"%s\"", v);
+				err_set(err, errlen, "bad type \"%s\"", v);
 				return -1;
 			}
 			d->type = (int)n;
@@ -593,10 +505,8 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 		else if (strcmp(key, "ts") == 0)
 			d->ts = strtol(v, NULL, 10);
 	}
-	if (d->id[0] == '\0' || !have_type) {
-		kannel_err(err, errlen, "no id or no type");
-		return -1;
-	}
+	if (d->id[0] == '\0' || !have_type)
+		return err_set(err, errlen, "no id or no type");
 	d->final = (d->type & (KANNEL_DLR_DELIVERED | KANNEL_DLR_FAILED |
 	    KANNEL_DLR_SMSC_NACK)) != 0;
 	return 0;

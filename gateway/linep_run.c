@@ -38,8 +38,9 @@
 #include <event2/buffer.h>
 
 #include "auth.h"
+#include "bucket.h"
 #include "character.h"
-#include "gateway.h"
+#include "clock.h"
 #include "linep.h"
 #include "linep_run.h"
 #include "log.h"
@@ -47,12 +48,12 @@
 #include "mask_detect.h"
 #include "notify.h"
 #include "photo.h"
+#include "pool.h"
 #include "rand.h"
-#include "ratelimit.h"
+#include "server.h"
 #include "session.h"
 #include "store.h"
 #include "valid.h"
-#include "work.h"
 
 static void	linep_run_login(struct ses_req *);
 static void	linep_run_list(struct ses_req *);
@@ -106,7 +107,7 @@ linep_run_finish(struct ses_req *r)
 
 /* Completion of a job that only answers. */
 static void
-linep_run_answer(struct work *w)
+linep_run_answer(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -115,8 +116,40 @@ linep_run_answer(struct work *w)
 	linep_run_finish(r);
 }
 
+/*
+ * A job's request back in the loop to go on with, or NULL when there
+ * is nothing to go on with: its session went, or it failed (answered).
+ */
+static struct ses_req *
+linep_run_next(struct pool_job *w)
+{
+	struct ses_req	*r = (struct ses_req *)w;
+
+	if (session_job_back(r))
+		return NULL;
+	if (r->r_code != 0) {
+		linep_run_finish(r);
+		return NULL;
+	}
+	return r;
+}
+
+/* A job's request back in the loop, its failure only logged. */
+static struct ses_req *
+linep_run_back(struct pool_job *w, const char *verb)
+{
+	struct ses_req	*r = (struct ses_req *)w;
+
+	if (session_job_back(r))
+		return NULL;
+	if (r->r_code != 0)
+		log_warnx(SES_FMT " linep internal-error verb=%s reason=\"%s\"",
+		    SES_ARGS(r->r_ses), verb, r->r_msg);
+	return r;
+}
+
 static void
-linep_run_db(struct ses_req *r, work_run_fn run, work_done_fn done)
+linep_run_db(struct ses_req *r, pool_run_fn run, pool_done_fn done)
 {
 	(void)session_submit(r, r->r_ses->ses_gw->db, run,
 	    done != NULL ? done : linep_run_answer);
@@ -127,13 +160,13 @@ linep_run_limited(struct ses_req *r, const char *kind, const char *who,
     int limit, int window)
 {
 	struct gateway	*gw = r->r_ses->ses_gw;
-	char		 key[RATELIMIT_KEY_MAX];
+	char		 key[SERVER_RL_KEY_MAX];
 
 	if (!gw->conf.limits.rate_limits)
 		return 0;
 	snprintf(key, sizeof(key), "%s:%s", kind, who);
-	if (ratelimit_hit(gw->rl, key, limit, window,
-	    gateway_now() / 1000))
+	if (bucket_take(gw->rl, key, limit, window,
+	    clock_mono_ms() / 1000))
 		return 0;
 	log_info(SES_FMT " linep rate-limited what=%s", SES_ARGS(r->r_ses),
 	    kind);
@@ -175,8 +208,9 @@ linep_run_help(struct ses_req *r)
 }
 
 static void
-linep_run_logout_run(struct work *w, struct store *s)
+linep_run_logout_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
 	/* Unknown or expired already: logged out all the same. */
@@ -185,16 +219,14 @@ linep_run_logout_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_logout_done(struct work *w)
+linep_run_logout_done(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
-	struct session	*ses = r->r_ses;
+	struct ses_req	*r;
+	struct session	*ses;
 
-	if (session_job_back(r))
+	if ((r = linep_run_back(w, "QUIT")) == NULL)
 		return;
-	if (r->r_code != 0)
-		log_warnx(SES_FMT " linep internal-error verb=QUIT "
-		    "reason=\"%s\"", SES_ARGS(ses), r->r_msg);
+	ses = r->r_ses;
 	ses->ses_token[0] = '\0';
 	ses->ses_user = 0;
 	session_ok(ses, "bye");
@@ -233,8 +265,9 @@ linep_run_dummy_init(void)
 }
 
 static void
-linep_run_login_find(struct work *w, struct store *s)
+linep_run_login_find(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_user	 u;
 	int			 rv;
@@ -251,8 +284,9 @@ linep_run_login_find(struct work *w, struct store *s)
 }
 
 static void
-linep_run_login_verify(struct work *w, struct store *s)
+linep_run_login_verify(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
 	(void)s;
@@ -267,11 +301,12 @@ linep_run_login_verify(struct work *w, struct store *s)
 }
 
 static void
-linep_run_login_token(struct work *w, struct store *s)
+linep_run_login_token(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
-	if (store_login_add(s, r->r_user, GW_LOGIN_TTL, r->r_token,
+	if (store_login_add(s, r->r_user, SERVER_LOGIN_TTL, r->r_token,
 	    sizeof(r->r_token)) != 0)
 		linep_run_internal(r, s, "login token");
 }
@@ -295,20 +330,16 @@ linep_run_login_success(struct ses_req *r)
 }
 
 static void
-linep_run_login_ok(struct work *w)
+linep_run_login_ok(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		linep_run_login_success(r);
 }
 
 static void
-linep_run_login_verified(struct work *w)
+linep_run_login_verified(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -329,15 +360,11 @@ linep_run_login_verified(struct work *w)
 }
 
 static void
-linep_run_login_found(struct work *w)
+linep_run_login_found(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		(void)session_submit(r, r->r_ses->ses_gw->cpu,
 		    linep_run_login_verify, linep_run_login_verified);
 }
@@ -359,8 +386,9 @@ linep_run_login(struct ses_req *r)
 /* HTTP: the user of X-LM-Token. */
 
 static void
-linep_run_token_find(struct work *w, struct store *s)
+linep_run_token_find(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	int		 rv;
 
@@ -372,16 +400,14 @@ linep_run_token_find(struct work *w, struct store *s)
 }
 
 static void
-linep_run_token_found(struct work *w)
+linep_run_token_found(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
-	struct session	*ses = r->r_ses;
+	struct ses_req	*r;
+	struct session	*ses;
 
-	if (session_job_back(r))
+	if ((r = linep_run_back(w, "token")) == NULL)
 		return;
-	if (r->r_code != 0)
-		log_warnx(SES_FMT " linep internal-error verb=token "
-		    "reason=\"%s\"", SES_ARGS(ses), r->r_msg);
+	ses = r->r_ses;
 	/* An unknown or expired token reads as not logged in: 401 later. */
 	if (r->r_user != 0) {
 		ses->ses_user = r->r_user;
@@ -430,8 +456,9 @@ linep_run_list_one(void *arg, const struct store_character *c)
 }
 
 static void
-linep_run_list_run(struct work *w, struct store *s)
+linep_run_list_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct ses_req			*r = (struct ses_req *)w;
 	struct linep_run_list_arg	 la;
 
@@ -473,8 +500,9 @@ linep_run_char_id(const char *s)
 }
 
 static void
-linep_run_send_run(struct work *w, struct store *s)
+linep_run_send_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_character	 c;
 	struct store_message	 m;
@@ -529,7 +557,7 @@ linep_run_send_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_send_done(struct work *w)
+linep_run_send_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -605,8 +633,9 @@ linep_run_status_dlv(void *arg, const struct store_delivery *d)
 }
 
 static void
-linep_run_status_run(struct work *w, struct store *s)
+linep_run_status_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct ses_req			*r = (struct ses_req *)w;
 	struct store_message		*m;
 	struct linep_run_status_arg	 sa;
@@ -663,7 +692,7 @@ linep_run_status(struct ses_req *r)
 static void	linep_run_wait_check(struct ses_req *);
 
 static void
-linep_run_wait_done(struct work *w)
+linep_run_wait_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 	struct session	*ses = r->r_ses;
@@ -671,7 +700,7 @@ linep_run_wait_done(struct work *w)
 	if (session_job_back(r))
 		return;
 	/* Answer once final, out of time, or the daemon stops. */
-	if (r->r_code != 0 || r->r_final || gateway_now() >=
+	if (r->r_code != 0 || r->r_final || clock_mono_ms() >=
 	    ses->ses_deadline || (ses->ses_flags & SES_F_STOP)) {
 		linep_run_finish(r);
 		return;
@@ -691,15 +720,16 @@ linep_run_wait_check(struct ses_req *r)
 static void
 linep_run_wait(struct ses_req *r)
 {
-	r->r_ses->ses_deadline = gateway_now() + r->r_lp.seconds * 1000L;
+	r->r_ses->ses_deadline = clock_mono_ms() + r->r_lp.seconds * 1000L;
 	snprintf(r->r_aux, sizeof(r->r_aux), "%s",
 	    r->r_ses->ses_gw->conf.base_url);
 	linep_run_wait_check(r);
 }
 
 static void
-linep_run_url_run(struct work *w, struct store *s)
+linep_run_url_run(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_message	*m;
 	int			 rv;
@@ -751,8 +781,9 @@ linep_run_decode(struct ses_req *r, struct image *rgb)
 }
 
 static void
-linep_run_mask_run(struct work *w, struct store *s)
+linep_run_mask_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	struct image	 rgb;
 	struct mask	 m;
@@ -804,8 +835,9 @@ linep_run_rmdir(const char *dir)
  * random token until the store gives the character its id.
  */
 static void
-linep_run_create_run(struct work *w, struct store *s)
+linep_run_create_run(struct pool_job *w, void *ctx)
 {
+	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 	const void	*photo;
 	size_t		 len = evbuffer_get_length(r->r_photo);
@@ -873,8 +905,9 @@ linep_run_preview(struct store *s, int64_t id, const char *dir)
 }
 
 static void
-linep_run_create_store(struct work *w, struct store *s)
+linep_run_create_store(struct pool_job *w, void *ctx)
 {
+	struct store		*s = ctx;
 	struct ses_req		*r = (struct ses_req *)w;
 	struct store_character	 c;
 	char			 model[STORE_PATH_MAX], dir[PATH_MAX];
@@ -912,7 +945,7 @@ linep_run_create_store(struct work *w, struct store *s)
 }
 
 static void
-linep_run_create_done(struct work *w)
+linep_run_create_done(struct pool_job *w)
 {
 	struct ses_req	*r = (struct ses_req *)w;
 
@@ -923,15 +956,11 @@ linep_run_create_done(struct work *w)
 }
 
 static void
-linep_run_create_checked(struct work *w)
+linep_run_create_checked(struct pool_job *w)
 {
-	struct ses_req	*r = (struct ses_req *)w;
+	struct ses_req	*r;
 
-	if (session_job_back(r))
-		return;
-	if (r->r_code != 0)
-		linep_run_finish(r);
-	else
+	if ((r = linep_run_next(w)) != NULL)
 		linep_run_db(r, linep_run_create_store, linep_run_create_done);
 }
 
@@ -958,7 +987,7 @@ linep_run_create(struct ses_req *r)
 /* WAIT's poll. */
 
 struct linep_run_poll_job {
-	struct work		 w;
+	struct pool_job		 w;
 	struct gateway		*gw;
 	size_t			 n;
 	char			(*tok)[STORE_TOKEN_MAX];
@@ -966,8 +995,9 @@ struct linep_run_poll_job {
 };
 
 static void
-linep_run_poll_run(struct work *w, struct store *s)
+linep_run_poll_run(struct pool_job *w, void *ctx)
 {
+	struct store			*s = ctx;
 	struct linep_run_poll_job	*pj = (struct linep_run_poll_job *)w;
 	struct store_message		*m;
 	size_t				 i;
@@ -981,7 +1011,7 @@ linep_run_poll_run(struct work *w, struct store *s)
 }
 
 static void
-linep_run_poll_done(struct work *w)
+linep_run_poll_done(struct pool_job *w)
 {
 	struct linep_run_poll_job	*pj = (struct linep_run_poll_job *)w;
 	size_t				 i;
@@ -1018,7 +1048,7 @@ linep_run_poll(struct gateway *gw)
 	TAILQ_FOREACH(ses, &gw->waiters, ses_wait)
 		snprintf(pj->tok[pj->n++], STORE_TOKEN_MAX, "%s",
 		    ses->ses_req->r_lp.argv[0]);
-	if (work_submit(gw->db, &pj->w, linep_run_poll_run,
+	if (pool_submit(gw->db, &pj->w, linep_run_poll_run,
 	    linep_run_poll_done) == -1) {
 		free(pj->tok);
 		free(pj->final);

@@ -15,15 +15,29 @@
  */
 
 /*
- * What wapd/limit.c and wapd/workers.c still include: their own
- * prototypes, from limit.h and workers.h. The rest of wapd includes
- * the header of the module it uses (http.h, reply.h, route.h, ...).
+ * The outbound queue of livemail-gateway: due deliveries and MTs claimed
+ * from the store, each sent by its channel's struct deliver_ops.
  */
 
-#ifndef LM_WAPD_H
-#define LM_WAPD_H
+#ifndef LM_DELIVER_H
+#define LM_DELIVER_H
 
-#include "limit.h"
-#include "workers.h"
+#include "deliver_out.h"
+
+/* Empty queues; the caller fills in the rest of struct deliver. */
+void	deliver_init(struct deliver *);
+
+/* Look for due work now (or after the scan that runs). */
+void	deliver_scan(struct deliver *);
+
+/* The SMSC's answer to one part that deliver's send gave it (cookie). */
+void	deliver_sent(struct deliver *, void *cookie,
+	    const struct smsc_sent *);
+
+/* Drop everything: the rows stay "sending" until their leases end. */
+void	deliver_cancel_all(struct deliver *);
+
+/* Cut the HTTP and SMTP attempts; SMS in flight still report. */
+void	deliver_cancel_io(struct deliver *);
 
 #endif
