@@ -20,26 +20,13 @@
  * browsers use (WHATWG HTML, "multipart/form-data encoding algorithm").
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 
+#include "err.h"
 #include "multipart.h"
-
-static int __attribute__((format(printf, 4, 5)))
-multipart_err(int rv, char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return rv;
-}
 
 /* RFC 2046 bchars: DIGIT / ALPHA / "'()+_,-./:=?" and space. */
 static int
@@ -127,14 +114,14 @@ multipart_boundary(const char *ctype, char *buf, size_t len, char *err,
 	int			 rv, found = 0;
 
 	if (ctype == NULL || strlen(ctype) > 1024)
-		return multipart_err(-1, err, errlen, "no Content-Type");
+		return err_code(-1, err, errlen, "no Content-Type");
 	end = ctype + strlen(ctype);
 	p = multipart_ows(ctype, end);
 	if ((size_t)(end - p) < sizeof(mt) - 1 ||
 	    strncasecmp(p, mt, sizeof(mt) - 1) != 0 ||
 	    (p[sizeof(mt) - 1] != ';' && p[sizeof(mt) - 1] != ' ' &&
 	    p[sizeof(mt) - 1] != '\t' && p[sizeof(mt) - 1] != '\0'))
-		return multipart_err(-1, err, errlen,
+		return err_code(-1, err, errlen,
 		    "not multipart/form-data");
 	p += sizeof(mt) - 1;
 	while ((rv = multipart_param(&p, end, key, sizeof(key), val,
@@ -142,26 +129,26 @@ multipart_boundary(const char *ctype, char *buf, size_t len, char *err,
 		if (strcasecmp(key, "boundary") != 0)
 			continue;
 		if (found)
-			return multipart_err(-1, err, errlen, "two boundaries");
+			return err_code(-1, err, errlen, "two boundaries");
 		found = 1;
 		n = strlen(val);
 		if (n == 0 || n > MULTIPART_BOUNDARY_MAX || val[n - 1] == ' ')
-			return multipart_err(-1, err, errlen, "a boundary has "
+			return err_code(-1, err, errlen, "a boundary has "
 			    "1 to %d characters", MULTIPART_BOUNDARY_MAX);
 		while (n-- > 0)
 			if (!multipart_bchar((unsigned char)val[n]))
-				return multipart_err(-1, err, errlen, "a "
+				return err_code(-1, err, errlen, "a "
 				    "character the boundary may not have");
 		if (strlen(val) >= len)
-			return multipart_err(-1, err, errlen, "boundary buffer "
+			return err_code(-1, err, errlen, "boundary buffer "
 			    "too small");
 		memcpy(buf, val, strlen(val) + 1);
 	}
 	if (rv == -1)
-		return multipart_err(-1, err, errlen, "malformed Content-Type "
+		return err_code(-1, err, errlen, "malformed Content-Type "
 		    "parameters");
 	if (!found)
-		return multipart_err(-1, err, errlen, "no boundary");
+		return err_code(-1, err, errlen, "no boundary");
 	return 0;
 }
 
@@ -193,20 +180,20 @@ multipart_disposition(const char *p, const char *end,
 	p = multipart_ows(p, end);
 	if ((size_t)(end - p) < sizeof(fd) - 1 ||
 	    strncasecmp(p, fd, sizeof(fd) - 1) != 0)
-		return multipart_err(-1, err, errlen, "a part that is not "
+		return err_code(-1, err, errlen, "a part that is not "
 		    "form-data");
 	p += sizeof(fd) - 1;
 	while ((rv = multipart_param(&p, end, key, sizeof(key), val,
 	    sizeof(val))) == 1) {
 		if (strcasecmp(key, "name") == 0) {
 			if (named || strlen(val) >= sizeof(pt->name))
-				return multipart_err(-1, err, errlen, "a field "
+				return err_code(-1, err, errlen, "a field "
 				    "name too long or given twice");
 			memcpy(pt->name, val, strlen(val) + 1);
 			named = 1;
 		} else if (strcasecmp(key, "filename") == 0) {
 			if (pt->is_file)
-				return multipart_err(-1, err, errlen, "two "
+				return err_code(-1, err, errlen, "two "
 				    "file names");
 			memcpy(pt->filename, val, strlen(val) + 1);
 			pt->is_file = 1;
@@ -214,10 +201,10 @@ multipart_disposition(const char *p, const char *end,
 		/* filename* (RFC 5987) is not for forms: RFC 7578 4.2. */
 	}
 	if (rv == -1)
-		return multipart_err(-1, err, errlen, "a malformed "
+		return err_code(-1, err, errlen, "a malformed "
 		    "Content-Disposition");
 	if (!named || pt->name[0] == '\0')
-		return multipart_err(-1, err, errlen, "a part without a name");
+		return err_code(-1, err, errlen, "a part without a name");
 	return 0;
 }
 
@@ -231,23 +218,23 @@ multipart_header(const char *p, const char *end, struct multipart_part *pt,
 	size_t		 n;
 
 	if (p < end && (*p == ' ' || *p == '\t'))
-		return multipart_err(-1, err, errlen, "a folded header line");
+		return err_code(-1, err, errlen, "a folded header line");
 	for (q = p; q < end; q++)
 		if ((unsigned char)*q < 0x20 && *q != '\t')
-			return multipart_err(-1, err, errlen, "a control "
+			return err_code(-1, err, errlen, "a control "
 			    "character in a part header");
 	if ((colon = memchr(p, ':', (size_t)(end - p))) == NULL ||
 	    colon == p)
-		return multipart_err(-1, err, errlen, "a part header without "
+		return err_code(-1, err, errlen, "a part header without "
 		    "a name");
 	for (q = p; q < colon; q++)
 		if (!multipart_tchar((unsigned char)*q))
-			return multipart_err(-1, err, errlen, "a malformed "
+			return err_code(-1, err, errlen, "a malformed "
 			    "part header name");
 	n = (size_t)(colon - p);
 	if (n == 19 && strncasecmp(p, "Content-Disposition", n) == 0) {
 		if (*seen)
-			return multipart_err(-1, err, errlen, "two "
+			return err_code(-1, err, errlen, "two "
 			    "Content-Disposition headers");
 		*seen = 1;
 		return multipart_disposition(colon + 1, end, pt, err, errlen);
@@ -255,7 +242,7 @@ multipart_header(const char *p, const char *end, struct multipart_part *pt,
 	if (n == 12 && strncasecmp(p, "Content-Type", n) == 0) {
 		if (multipart_value(colon + 1, end, pt->type,
 		    sizeof(pt->type)) == -1)
-			return multipart_err(-1, err, errlen, "a Content-Type "
+			return err_code(-1, err, errlen, "a Content-Type "
 			    "too long");
 		return 0;
 	}
@@ -264,7 +251,7 @@ multipart_header(const char *p, const char *end, struct multipart_part *pt,
 		    (strcasecmp(cte, "binary") != 0 &&
 		    strcasecmp(cte, "8bit") != 0 &&
 		    strcasecmp(cte, "7bit") != 0))
-			return multipart_err(-1, err, errlen, "a "
+			return err_code(-1, err, errlen, "a "
 			    "Content-Transfer-Encoding other than binary");
 		return 0;
 	}
@@ -290,10 +277,10 @@ multipart_headers(const char *p, const char *end, struct multipart_part *pt,
 		if ((eol = memmem(p, (size_t)(hend - p), "\r\n", 2)) == NULL) {
 			if (hend < end) {
 				*rv = MULTIPART_ERR_LIMIT;
-				multipart_err(0, err, errlen, "part headers "
+				err_code(0, err, errlen, "part headers "
 				    "over %d bytes", MULTIPART_HEADER_MAX);
 			} else
-				multipart_err(0, err, errlen, "the body ends "
+				err_code(0, err, errlen, "the body ends "
 				    "inside part headers");
 			return NULL;
 		}
@@ -304,7 +291,7 @@ multipart_headers(const char *p, const char *end, struct multipart_part *pt,
 		p = eol + 2;
 	}
 	if (!seen) {
-		multipart_err(0, err, errlen, "a part without "
+		err_code(0, err, errlen, "a part without "
 		    "Content-Disposition");
 		return NULL;
 	}
@@ -325,11 +312,11 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 	memset(mp, 0, sizeof(*mp));
 	blen = boundary ? strlen(boundary) : 0;
 	if (blen == 0 || blen > MULTIPART_BOUNDARY_MAX)
-		return multipart_err(MULTIPART_ERR_SYNTAX, err, errlen,
+		return err_code(MULTIPART_ERR_SYNTAX, err, errlen,
 		    "a boundary has 1 to %d characters",
 		    MULTIPART_BOUNDARY_MAX);
 	if (len > lim->body)
-		return multipart_err(MULTIPART_ERR_LIMIT, err, errlen, "a body "
+		return err_code(MULTIPART_ERR_LIMIT, err, errlen, "a body "
 		    "over %zu bytes", lim->body);
 	maxparts = lim->parts < MULTIPART_PARTS_MAX ? lim->parts :
 	    MULTIPART_PARTS_MAX;
@@ -340,7 +327,7 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 	else if ((p = memmem(b, len, delim, dlen)) != NULL)
 		p += dlen;		/* after a preamble */
 	else
-		return multipart_err(MULTIPART_ERR_SYNTAX, err, errlen, "no "
+		return err_code(MULTIPART_ERR_SYNTAX, err, errlen, "no "
 		    "boundary in the body");
 	for (;;) {
 		/* After a delimiter: "--" closes, else padding and CRLF. */
@@ -348,11 +335,11 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 			return MULTIPART_OK;
 		p = multipart_ows(p, end);
 		if (end - p < 2 || p[0] != '\r' || p[1] != '\n')
-			return multipart_err(MULTIPART_ERR_SYNTAX, err, errlen,
+			return err_code(MULTIPART_ERR_SYNTAX, err, errlen,
 			    "a malformed boundary line");
 		p += 2;
 		if (mp->nparts >= maxparts)
-			return multipart_err(MULTIPART_ERR_LIMIT, err, errlen,
+			return err_code(MULTIPART_ERR_LIMIT, err, errlen,
 			    "more than %zu fields", maxparts);
 		pt = &mp->part[mp->nparts];
 		if ((data = multipart_headers(p, end, pt, &rv, err,
@@ -360,7 +347,7 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 			return rv;
 		for (i = 0; i < mp->nparts; i++)
 			if (strcmp(mp->part[i].name, pt->name) == 0)
-				return multipart_err(MULTIPART_ERR_SYNTAX, err,
+				return err_code(MULTIPART_ERR_SYNTAX, err,
 				    errlen, "field \"%s\" given twice",
 				    pt->name);
 		/* Look no further than the part may be long. */
@@ -370,14 +357,14 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 			i = max + dlen;
 		if ((next = memmem(data, i, delim, dlen)) == NULL) {
 			if ((size_t)(end - data) > max + dlen)
-				return multipart_err(MULTIPART_ERR_LIMIT, err,
+				return err_code(MULTIPART_ERR_LIMIT, err,
 				    errlen, "field \"%s\" over %zu bytes",
 				    pt->name, max);
-			return multipart_err(MULTIPART_ERR_SYNTAX, err, errlen,
+			return err_code(MULTIPART_ERR_SYNTAX, err, errlen,
 			    "the body ends inside field \"%s\"", pt->name);
 		}
 		if ((size_t)(next - data) > max)
-			return multipart_err(MULTIPART_ERR_LIMIT, err, errlen,
+			return err_code(MULTIPART_ERR_LIMIT, err, errlen,
 			    "field \"%s\" over %zu bytes", pt->name, max);
 		pt->data = (const uint8_t *)data;
 		pt->len = (size_t)(next - data);

@@ -20,6 +20,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "utf8.h"
 #include "valid.h"
 
 int
@@ -122,42 +123,5 @@ valid_id(const char *s, const char **why)
 long
 valid_utf8(const char *str, size_t len)
 {
-	const unsigned char	*s = (const unsigned char *)str;
-	size_t			 i = 0;
-	long			 count = 0;
-
-	while (i < len) {
-		uint32_t	cp;
-		int		n;
-
-		if (s[i] < 0x80) {
-			i++;
-			count++;
-			continue;
-		}
-		if (s[i] >= 0xc2 && s[i] <= 0xdf) {
-			n = 1;
-			cp = s[i] & 0x1f;
-		} else if (s[i] >= 0xe0 && s[i] <= 0xef) {
-			n = 2;
-			cp = s[i] & 0x0f;
-		} else if (s[i] >= 0xf0 && s[i] <= 0xf4) {
-			n = 3;
-			cp = s[i] & 0x07;
-		} else
-			return -1;
-		if (len - i <= (size_t)n)
-			return -1;
-		for (int k = 1; k <= n; k++) {
-			if ((s[i + k] & 0xc0) != 0x80)
-				return -1;
-			cp = (cp << 6) | (s[i + k] & 0x3f);
-		}
-		if ((n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) ||
-		    cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
-			return -1;
-		i += (size_t)n + 1;
-		count++;
-	}
-	return count;
+	return utf8_count(str, len);
 }

@@ -24,9 +24,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "clock.h"
 #include "file.h"
 #include "character.h"
 #include "face_adapt.h"
@@ -189,15 +189,6 @@ character_generic_path(char *buf, size_t len)
 	    LM_DATADIR);
 }
 
-static double
-character_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
-
 int
 character_build(const void *photo, size_t photolen, const char *mtext_in,
     size_t masklen, const char *model_path, const char *dir,
@@ -222,7 +213,7 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	memset(&prev, 0, sizeof(prev));
 	memset(&generic, 0, sizeof(generic));
 	memset(&adapted, 0, sizeof(adapted));
-	t0 = character_now();
+	t0 = clock_mono_sec();
 	r = photo_decode(photo, photolen, &rgb, &info, err, errlen);
 	if (r != PHOTO_OK)
 		return r == PHOTO_ERR_INPUT ? CHARACTER_EPHOTO : -1;
@@ -233,14 +224,14 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	}
 	if (face_model_load(model_path, &generic, err, errlen) == -1)
 		goto done;
-	t1 = character_now();
+	t1 = clock_mono_sec();
 	if ((r = face_adapt(&generic, &m, rgb.w, rgb.h, &adapted, err,
 	    errlen)) != 0) {
 		if (r == FACE_ADAPT_ERR_MASK)
 			rv = CHARACTER_EMASK;
 		goto done;
 	}
-	t2 = character_now();
+	t2 = clock_mono_sec();
 	if (mkdir(dir, 0755) == -1 && errno != EEXIST) {
 		snprintf(err, errlen, "%s: %s", dir, strerror(errno));
 		goto done;
@@ -307,7 +298,7 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 		st->ntris = adapted.mesh.ntris;
 		st->t_decode = t1 - t0;
 		st->t_adapt = t2 - t1;
-		st->t_total = character_now() - t0;
+		st->t_total = clock_mono_sec() - t0;
 	}
 	rv = 0;
 done:

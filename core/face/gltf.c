@@ -27,6 +27,7 @@
 
 #include "config.h"
 #include "gltf.h"
+#include "utf8.h"
 #include "wbuf.h"
 
 #define GLTF_MAGIC		0x46546c67u	/* "glTF" */
@@ -49,38 +50,11 @@ struct gltf_view {
 	int	target;		/* 0: none (the image) */
 };
 
-static int
-gltf_utf8_valid(const char *s)
-{
-	const unsigned char	*p = (const unsigned char *)s;
-	int			 n;
-
-	while (*p != '\0') {
-		if (*p < 0x80) {
-			p++;
-			continue;
-		}
-		if ((*p & 0xe0) == 0xc0 && *p >= 0xc2)
-			n = 1;
-		else if ((*p & 0xf0) == 0xe0)
-			n = 2;
-		else if ((*p & 0xf8) == 0xf0 && *p <= 0xf4)
-			n = 3;
-		else
-			return 0;
-		/* Overlong and surrogate forms are not checked: names only. */
-		for (p++; n > 0; n--, p++)
-			if ((*p & 0xc0) != 0x80)
-				return 0;
-	}
-	return 1;
-}
-
 /* A JSON string (RFC 8259 §7); bytes that are not UTF-8 become '?'. */
 static void
 gltf_string(struct wbuf *b, const char *s, size_t max)
 {
-	int	utf8 = gltf_utf8_valid(s);
+	int	utf8 = utf8_bad(s, strlen(s)) < 0;
 	size_t	i;
 
 	wbuf_addc(b, '"');

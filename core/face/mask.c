@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "mask.h"
 
 #define L	MASK_SIDE_LEFT
@@ -113,18 +114,6 @@ static const double mask_template[MASK_NPOINTS][2] = {
 #define MASK_TPL_HALFW	1.00
 #define MASK_TPL_MOUTH	0.98	/* the lip corners' midpoint */
 #define MASK_DEFAULT_FILL 0.6	/* of the photo's height or width */
-
-static void __attribute__((format(printf, 3, 4)))
-mask_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 /* Append to err, keeping what is there (truncating quietly). */
 static void __attribute__((format(printf, 3, 4)))
@@ -250,7 +239,7 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		if (s[k] == '#')
 			break;
 		else if ((unsigned char)s[k] < 0x20 && s[k] != '\t') {
-			mask_err(err, errlen, "line %d: control character "
+			err_set(err, errlen, "line %d: control character "
 			    "0x%02x", lineno, (unsigned char)s[k]);
 			return -1;
 		}
@@ -266,14 +255,14 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		;
 	if (k == 0 || k == t || s[i + k] != '.' || k + 1 == t) {
 		mask_quote(s + i, t, q, sizeof(q));
-		mask_err(err, errlen, "line %d: '%s' is not a feature point "
+		err_set(err, errlen, "line %d: '%s' is not a feature point "
 		    "(expected FDP X Y, e.g. 8.3 246 141.5)", lineno, q);
 		return -1;
 	}
 	for (k++; k < t; k++)
 		if (!mask_isdigit(s[i + k])) {
 			mask_quote(s + i, t, q, sizeof(q));
-			mask_err(err, errlen, "line %d: '%s' is not a feature "
+			err_set(err, errlen, "line %d: '%s' is not a feature "
 			    "point (expected FDP X Y, e.g. 8.3 246 141.5)",
 			    lineno, q);
 			return -1;
@@ -285,14 +274,14 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 			i++;
 		mask_quote(*fdp, *fdplen, q, sizeof(q));
 		if (i == n) {
-			mask_err(err, errlen, "line %d: point %s has no %s "
+			err_set(err, errlen, "line %d: point %s has no %s "
 			    "coordinate", lineno, q, what[j]);
 			return -1;
 		}
 		t = mask_token(s + i, n - i);
 		if (mask_number(s + i, t, v[j]) == -1) {
 			mask_quote(s + i, t, q, sizeof(q));
-			mask_err(err, errlen, "line %d: bad %s coordinate '%s' "
+			err_set(err, errlen, "line %d: bad %s coordinate '%s' "
 			    "(a decimal number of pixels, e.g. 141.5)", lineno,
 			    what[j], q);
 			return -1;
@@ -303,7 +292,7 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		i++;
 	if (i < n) {
 		mask_quote(s + i, mask_token(s + i, n - i), q, sizeof(q));
-		mask_err(err, errlen, "line %d: unexpected '%s' after the "
+		err_set(err, errlen, "line %d: unexpected '%s' after the "
 		    "coordinates", lineno, q);
 		return -1;
 	}
@@ -332,7 +321,7 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 	if (buf == NULL)
 		len = 0;
 	if (len > MASK_MAX_BYTES) {
-		mask_err(err, errlen, "mask is %zu bytes (at most %d)", len,
+		err_set(err, errlen, "mask is %zu bytes (at most %d)", len,
 		    MASK_MAX_BYTES);
 		return -1;
 	}
@@ -347,7 +336,7 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 		if (n > 0 && s[n - 1] == '\r')
 			n--;
 		if (n > MASK_MAX_LINE) {
-			mask_err(err, errlen, "line %d: longer than %d bytes",
+			err_set(err, errlen, "line %d: longer than %d bytes",
 			    lineno, MASK_MAX_LINE);
 			return -1;
 		}
@@ -384,7 +373,7 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 	if (nunk == 0 && nrep == 0 && nmiss == 0)
 		return 0;
 	if (nunk == 0 && nrep == 0 && nmiss == MASK_NPOINTS) {
-		mask_err(err, errlen, "no points in the mask (%d expected)",
+		err_set(err, errlen, "no points in the mask (%d expected)",
 		    MASK_NPOINTS);
 		return -1;
 	}
@@ -541,18 +530,18 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 			if (d >= gap)
 				continue;
 			if (d == 0)
-				mask_err(err, errlen, "points %s and %s "
+				err_set(err, errlen, "points %s and %s "
 				    "coincide", mask_points[i].fdp,
 				    mask_points[j].fdp);
 			else
-				mask_err(err, errlen, "points %s and %s are "
+				err_set(err, errlen, "points %s and %s are "
 				    "too close (%.2f pixels, at least %.2f)",
 				    mask_points[i].fdp, mask_points[j].fdp, d,
 				    gap);
 			return -1;
 		}
 	if (s < MASK_MIN_EYES) {
-		mask_err(err, errlen, "pupils 3.5 and 3.6 are %.2f pixels "
+		err_set(err, errlen, "pupils 3.5 and 3.6 are %.2f pixels "
 		    "apart (at least %.0f)", s, MASK_MIN_EYES);
 		return -1;
 	}
@@ -575,13 +564,13 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 	vy = my - cy;
 	vl = hypot(vx, vy);
 	if (vl < gap || vy <= 0) {
-		mask_err(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) "
+		err_set(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) "
 		    "must be above the mouth (8.1 8.2 8.3 8.4)");
 		return -1;
 	}
 	roll = atan2(fabs(vx), vy) * 180 / M_PI;
 	if (roll > MASK_MAX_ROLL) {
-		mask_err(err, errlen, "the face is turned by %.0f degrees (at "
+		err_set(err, errlen, "the face is turned by %.0f degrees (at "
 		    "most %.0f): from the eyes (3.5 3.6 3.7 3.8 3.11 3.12) to "
 		    "the mouth (8.1 8.2 8.3 8.4)", roll, MASK_MAX_ROLL);
 		return -1;
@@ -614,7 +603,7 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 			j = mask_chains[t].p[k];
 			if (a[j] - a[i] >= gap)
 				continue;
-			mask_err(err, errlen, "%s out of order: %s must be "
+			err_set(err, errlen, "%s out of order: %s must be "
 			    "on the image's left of %s", mask_chains[t].what,
 			    mask_points[i].fdp, mask_points[j].fdp);
 			return -1;
@@ -622,7 +611,7 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 	for (i = MASK_FP_11_4; i <= MASK_FP_11_1; i++)
 		if (a[i] <= fmin(a[MASK_FP_5_4], a[MASK_FP_2_14]) ||
 		    a[i] >= fmax(a[MASK_FP_5_3], a[MASK_FP_2_13])) {
-			mask_err(err, errlen, "point %s is beside the face "
+			err_set(err, errlen, "point %s is beside the face "
 			    "(outside 5.4 2.14 .. 5.3 2.13)",
 			    mask_points[i].fdp);
 			return -1;
@@ -635,7 +624,7 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 				    !(mask_above[t].b & B(j)) ||
 				    b[j] - b[i] >= gap)
 					continue;
-				mask_err(err, errlen, "%s (",
+				err_set(err, errlen, "%s (",
 				    mask_above[t].upper);
 				mask_setnames(err, errlen, mask_above[t].a);
 				mask_errcat(err, errlen, ") must be above %s (",
@@ -655,11 +644,10 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 		    (a[k] - a[i]) * (b[j] - b[i])) / 2;
 		if (area >= MASK_MIN_AREA * s * s)
 			continue;
-		mask_err(err, errlen, "collapsed triangle %s %s %s (%.2f "
+		return err_set(err, errlen, "collapsed triangle %s %s %s (%.2f "
 		    "square pixels, at least %.2f)", mask_points[i].fdp,
 		    mask_points[j].fdp, mask_points[k].fdp, area,
 		    MASK_MIN_AREA * s * s);
-		return -1;
 	}
 	return 0;
 }

@@ -19,11 +19,11 @@
  * Exif 2.32 section 4.5.4) with every offset checked against the buffer.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "err.h"
 #include "exif.h"
 
 #define EXIF_TAG_ORIENTATION	0x0112
@@ -35,18 +35,6 @@ struct exif_tiff {
 	size_t		 len;
 	int		 big;	/* "MM": Motorola, big-endian */
 };
-
-static void __attribute__((format(printf, 3, 4)))
-exif_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static uint32_t
 exif_u16(const struct exif_tiff *t, size_t off)
@@ -84,10 +72,8 @@ exif_orientation(const void *buf, size_t len, int *orientation, char *err,
 		p += 6;
 		len -= 6;
 	}
-	if (len < 8) {
-		exif_err(err, errlen, "EXIF: TIFF header truncated");
-		return -1;
-	}
+	if (len < 8)
+		return err_set(err, errlen, "EXIF: TIFF header truncated");
 	t.p = p;
 	t.len = len;
 	if (memcmp(p, "II", 2) == 0)
@@ -95,29 +81,24 @@ exif_orientation(const void *buf, size_t len, int *orientation, char *err,
 	else if (memcmp(p, "MM", 2) == 0)
 		t.big = 1;
 	else {
-		exif_err(err, errlen, "EXIF: bad byte order mark");
-		return -1;
+		return err_set(err, errlen, "EXIF: bad byte order mark");
 	}
-	if (exif_u16(&t, 2) != 42) {
-		exif_err(err, errlen, "EXIF: bad TIFF magic");
-		return -1;
-	}
+	if (exif_u16(&t, 2) != 42)
+		return err_set(err, errlen, "EXIF: bad TIFF magic");
 	ifd = exif_u32(&t, 4);
 	if (ifd < 8 || ifd > len || len - ifd < 2) {
-		exif_err(err, errlen, "EXIF: IFD0 offset %u outside %zu bytes",
+		err_set(err, errlen, "EXIF: IFD0 offset %u outside %zu bytes",
 		    ifd, len);
 		return -1;
 	}
 	n = exif_u16(&t, ifd);
 	if (n > EXIF_MAX_ENTRIES) {
-		exif_err(err, errlen, "EXIF: IFD0 has %u entries (at most %d)",
+		err_set(err, errlen, "EXIF: IFD0 has %u entries (at most %d)",
 		    n, EXIF_MAX_ENTRIES);
 		return -1;
 	}
-	if ((len - ifd - 2) / 12 < n) {
-		exif_err(err, errlen, "EXIF: IFD0 truncated");
-		return -1;
-	}
+	if ((len - ifd - 2) / 12 < n)
+		return err_set(err, errlen, "EXIF: IFD0 truncated");
 	for (i = 0; i < n; i++) {
 		e = ifd + 2 + (size_t)i * 12;
 		if (exif_u16(&t, e) != EXIF_TAG_ORIENTATION)
@@ -126,7 +107,7 @@ exif_orientation(const void *buf, size_t len, int *orientation, char *err,
 		count = exif_u32(&t, e + 4);
 		if (count != 1 || (type != EXIF_TYPE_SHORT &&
 		    type != EXIF_TYPE_LONG)) {
-			exif_err(err, errlen, "EXIF: Orientation has type %u "
+			err_set(err, errlen, "EXIF: Orientation has type %u "
 			    "count %u", type, count);
 			return -1;
 		}
@@ -134,7 +115,7 @@ exif_orientation(const void *buf, size_t len, int *orientation, char *err,
 		v = type == EXIF_TYPE_SHORT ? exif_u16(&t, e + 8) :
 		    exif_u32(&t, e + 8);
 		if (v < EXIF_ORIENT_NORMAL || v > EXIF_ORIENT_ROT270) {
-			exif_err(err, errlen, "EXIF: Orientation %u not 1..8",
+			err_set(err, errlen, "EXIF: Orientation %u not 1..8",
 			    v);
 			return -1;
 		}

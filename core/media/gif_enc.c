@@ -23,13 +23,13 @@
  * frame and defeat the differencing.
  */
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gif_lib.h>
 
+#include "err.h"
 #include "gif_enc.h"
 
 #define GIF_ENC_COLORS		255	/* opaque; one more is clear */
@@ -104,19 +104,6 @@ struct gif_enc {
 	int		 nshown;	/* frames through the differencer */
 };
 
-static int __attribute__((format(printf, 3, 4)))
-gif_enc_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
-
 static int
 gif_enc_giferr(struct gif_enc *enc, const char *what, char *err,
     size_t errlen)
@@ -125,7 +112,7 @@ gif_enc_giferr(struct gif_enc *enc, const char *what, char *err,
 
 	enc->failed = 1;
 	s = enc->gif != NULL ? GifErrorString(enc->gif->Error) : NULL;
-	return gif_enc_error(err, errlen, "gif: %s: %s", what,
+	return err_set(err, errlen, "gif: %s: %s", what,
 	    s != NULL ? s : "failed");
 }
 
@@ -290,7 +277,7 @@ gif_enc_palette(struct gif_enc *enc, char *err, size_t errlen)
 
 	npx = (size_t)enc->w * (size_t)enc->h * (size_t)enc->nearly;
 	if ((hist = calloc(GIF_ENC_HSIZE, sizeof(*hist))) == NULL)
-		return gif_enc_error(err, errlen, "gif: out of memory");
+		return err_set(err, errlen, "gif: out of memory");
 	for (i = 0, p = enc->early; i < npx; i++, p += 3) {
 		id = (p[0] >> 3) << 10 | (p[1] >> 3) << 5 | p[2] >> 3;
 		hist[id].count++;
@@ -303,7 +290,7 @@ gif_enc_palette(struct gif_enc *enc, char *err, size_t errlen)
 			nbins++;
 	if ((bins = calloc((size_t)nbins, sizeof(*bins))) == NULL) {
 		free(hist);
-		return gif_enc_error(err, errlen, "gif: out of memory");
+		return err_set(err, errlen, "gif: out of memory");
 	}
 	nbins = 0;
 	for (id = 0; id < GIF_ENC_HSIZE; id++) {
@@ -494,10 +481,10 @@ gif_enc_start(struct gif_enc *enc, char *err, size_t errlen)
 	for (size = 2; size < enc->ncolors + 1; size *= 2)
 		;
 	if ((map = GifMakeMapObject(size, enc->pal)) == NULL)
-		return gif_enc_error(err, errlen, "gif: out of memory");
+		return err_set(err, errlen, "gif: out of memory");
 	if ((enc->gif = EGifOpen(enc, gif_enc_write, &gerr)) == NULL) {
 		GifFreeMapObject(map);
-		return gif_enc_error(err, errlen, "gif: %s",
+		return err_set(err, errlen, "gif: %s",
 		    GifErrorString(gerr));
 	}
 	EGifSetGifVersion(enc->gif, !enc->still);
@@ -556,16 +543,16 @@ gif_enc_new(int w, int h, int fps, int loop, int still, char *err,
 	size_t		 npx, frame;
 
 	if (w <= 0 || h <= 0 || w > IMAGE_MAX_DIM || h > IMAGE_MAX_DIM) {
-		gif_enc_error(err, errlen, "gif: bad size %dx%d", w, h);
+		err_set(err, errlen, "gif: bad size %dx%d", w, h);
 		return NULL;
 	}
 	if (fps < 1 || fps > GIF_ENC_MAX_FPS) {
-		gif_enc_error(err, errlen, "gif: frame rate %d not in 1..%d",
+		err_set(err, errlen, "gif: frame rate %d not in 1..%d",
 		    fps, GIF_ENC_MAX_FPS);
 		return NULL;
 	}
 	if (loop < GIF_ENC_LOOP_NONE || loop > 65535) {
-		gif_enc_error(err, errlen, "gif: loop count %d", loop);
+		err_set(err, errlen, "gif: loop count %d", loop);
 		return NULL;
 	}
 	if ((enc = calloc(1, sizeof(*enc))) == NULL)
@@ -596,7 +583,7 @@ gif_enc_new(int w, int h, int fps, int loop, int still, char *err,
 	memset(enc->lut, 0xff, GIF_ENC_LSIZE * sizeof(*enc->lut));
 	return enc;
 nomem:
-	gif_enc_error(err, errlen, "gif: out of memory");
+	err_set(err, errlen, "gif: out of memory");
 	return NULL;
 }
 
@@ -613,15 +600,15 @@ gif_enc_frame(struct gif_enc *enc, const struct image *frame, char *err,
 	size_t	fbytes = (size_t)enc->w * (size_t)enc->h * 3;
 
 	if (enc->failed)
-		return gif_enc_error(err, errlen, "gif: encoder failed before");
+		return err_set(err, errlen, "gif: encoder failed before");
 	if (frame->w != enc->w || frame->h != enc->h ||
 	    frame->px == NULL || (frame->channels != 1 &&
 	    frame->channels != 3 && frame->channels != 4))
-		return gif_enc_error(err, errlen,
+		return err_set(err, errlen,
 		    "gif: frame %dx%d with %d channels, want %dx%d",
 		    frame->w, frame->h, frame->channels, enc->w, enc->h);
 	if (enc->still && enc->nin > 0)
-		return gif_enc_error(err, errlen, "gif: a still has one frame");
+		return err_set(err, errlen, "gif: a still has one frame");
 	if (enc->gif == NULL) {
 		gif_enc_to_rgb(frame, enc->early + (size_t)enc->nearly *
 		    fbytes);
@@ -653,10 +640,10 @@ gif_enc_close(struct gif_enc *enc, uint8_t **out, size_t *len, char *err,
 		*out = NULL;
 		*len = 0;
 		if (enc->failed)
-			rv = gif_enc_error(err, errlen,
+			rv = err_set(err, errlen,
 			    "gif: encoder failed before");
 		else if (enc->nin == 0)
-			rv = gif_enc_error(err, errlen, "gif: no frames");
+			rv = err_set(err, errlen, "gif: no frames");
 		else if (enc->gif == NULL &&
 		    gif_enc_start(enc, err, errlen) == -1)
 			rv = -1;
@@ -665,7 +652,7 @@ gif_enc_close(struct gif_enc *enc, uint8_t **out, size_t *len, char *err,
 	}
 	if (enc->gif != NULL && EGifCloseFile(enc->gif, &gerr) == GIF_ERROR &&
 	    out != NULL && rv == 0)
-		rv = gif_enc_error(err, errlen, "gif: %s",
+		rv = err_set(err, errlen, "gif: %s",
 		    GifErrorString(gerr));
 	if (out != NULL && rv == 0) {
 		*out = enc->out;

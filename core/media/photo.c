@@ -21,7 +21,6 @@
  * EXIF orientation is applied last.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,6 +33,7 @@
 #include <libavutil/pixdesc.h>
 #include <libswscale/swscale.h>
 
+#include "err.h"
 #include "exif.h"
 #include "image.h"
 #include "photo.h"
@@ -60,18 +60,6 @@ struct photo_mem {
 	const uint8_t	*p;
 	size_t		 len, pos;
 };
-
-static void __attribute__((format(printf, 3, 4)))
-photo_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static int
 photo_mem_read(void *opaque, uint8_t *buf, int size)
@@ -123,11 +111,11 @@ photo_averr(int r, const char *what, const struct photo_info *info,
 	char	msg[AV_ERROR_MAX_STRING_SIZE];
 
 	if (r == AVERROR(ENOMEM)) {
-		photo_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return PHOTO_ERR_SYSTEM;
 	}
 	av_strerror(r, msg, sizeof(msg));
-	photo_err(err, errlen, "corrupt %s: %s: %s",
+	err_set(err, errlen, "corrupt %s: %s: %s",
 	    photo_probe_format_name(info->format), what, msg);
 	return PHOTO_ERR_INPUT;
 }
@@ -154,7 +142,7 @@ photo_decode_frame(const uint8_t *buf, size_t len,
 
 	if ((ifmt = av_find_input_format(photo_demuxers[info->format])) ==
 	    NULL) {
-		photo_err(err, errlen, "no %s demuxer in libavformat",
+		err_set(err, errlen, "no %s demuxer in libavformat",
 		    photo_demuxers[info->format]);
 		return PHOTO_ERR_SYSTEM;
 	}
@@ -175,14 +163,14 @@ photo_decode_frame(const uint8_t *buf, size_t len,
 		goto out;
 	}
 	if (fc->nb_streams < 1) {
-		photo_err(err, errlen, "corrupt %s: no image stream",
+		err_set(err, errlen, "corrupt %s: no image stream",
 		    photo_probe_format_name(info->format));
 		ret = PHOTO_ERR_INPUT;
 		goto out;
 	}
 	if ((codec = avcodec_find_decoder(fc->streams[0]->codecpar->codec_id))
 	    == NULL) {
-		photo_err(err, errlen, "no %s decoder in libavcodec",
+		err_set(err, errlen, "no %s decoder in libavcodec",
 		    photo_probe_format_name(info->format));
 		goto out;
 	}
@@ -210,7 +198,7 @@ photo_decode_frame(const uint8_t *buf, size_t len,
 		}
 		if (r != AVERROR(EAGAIN) || eof) {
 			ret = r == AVERROR_EOF ?
-			    (photo_err(err, errlen, "corrupt %s: no frame "
+			    (err_set(err, errlen, "corrupt %s: no frame "
 			    "decoded", photo_probe_format_name(info->format)),
 			    PHOTO_ERR_INPUT) :
 			    photo_averr(r, "decoding", info, err, errlen);
@@ -235,7 +223,7 @@ photo_decode_frame(const uint8_t *buf, size_t len,
 	}
 	goto out;
  nomem:
-	photo_err(err, errlen, "out of memory");
+	err_set(err, errlen, "out of memory");
 	ret = PHOTO_ERR_SYSTEM;
  out:
 	av_packet_free(&pkt);
@@ -268,14 +256,14 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	uint8_t				*d;
 
 	if ((desc = av_pix_fmt_desc_get(frame->format)) == NULL) {
-		photo_err(err, errlen, "decoder gave no pixel format");
+		err_set(err, errlen, "decoder gave no pixel format");
 		return PHOTO_ERR_INPUT;
 	}
 	alpha = (desc->flags & AV_PIX_FMT_FLAG_ALPHA) != 0;
 	dfmt = alpha ? AV_PIX_FMT_RGBA : AV_PIX_FMT_RGB24;
 	if (image_alloc(&tmp, frame->width, frame->height, alpha ? 4 : 3)
 	    == -1) {
-		photo_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return PHOTO_ERR_SYSTEM;
 	}
 	sws = sws_getContext(frame->width, frame->height, frame->format,
@@ -284,7 +272,7 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	    NULL);
 	if (sws == NULL) {
 		image_free(&tmp);
-		photo_err(err, errlen, "no conversion from %s to RGB",
+		err_set(err, errlen, "no conversion from %s to RGB",
 		    desc->name);
 		return PHOTO_ERR_SYSTEM;
 	}
@@ -306,7 +294,7 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	}
 	if (image_alloc(rgb, tmp.w, tmp.h, 3) == -1) {
 		image_free(&tmp);
-		photo_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return PHOTO_ERR_SYSTEM;
 	}
 	for (y = 0; y < tmp.h; y++) {
@@ -341,14 +329,14 @@ photo_decode(const void *buf, size_t len, struct image *rgb,
 	if ((r = photo_probe(buf, len, info, err, errlen)) != PHOTO_OK)
 		return r;
 	if ((frame = av_frame_alloc()) == NULL) {
-		photo_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return PHOTO_ERR_SYSTEM;
 	}
 	if ((r = photo_decode_frame(buf, len, info, frame, err, errlen)) !=
 	    PHOTO_OK)
 		goto out;
 	if (frame->width != info->width || frame->height != info->height) {
-		photo_err(err, errlen, "corrupt %s: the decoder sees %dx%d, "
+		err_set(err, errlen, "corrupt %s: the decoder sees %dx%d, "
 		    "the header says %dx%d",
 		    photo_probe_format_name(info->format), frame->width,
 		    frame->height, info->width, info->height);
@@ -361,7 +349,7 @@ photo_decode(const void *buf, size_t len, struct image *rgb,
 		*rgb = stored;
 	else {
 		if (photo_orient(&stored, info->orientation, rgb) == -1) {
-			photo_err(err, errlen, "out of memory");
+			err_set(err, errlen, "out of memory");
 			r = PHOTO_ERR_SYSTEM;
 		}
 		image_free(&stored);
@@ -503,12 +491,12 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	*outlen = 0;
 	if ((fmt = photo_pixfmt(im->channels)) == AV_PIX_FMT_NONE ||
 	    im->px == NULL || im->w <= 0 || im->h <= 0) {
-		photo_err(err, errlen, "cannot encode a %d-channel image",
+		err_set(err, errlen, "cannot encode a %d-channel image",
 		    im->channels);
 		return PHOTO_ERR_SYSTEM;
 	}
 	if ((codec = avcodec_find_encoder(AV_CODEC_ID_MJPEG)) == NULL) {
-		photo_err(err, errlen, "no mjpeg encoder in libavcodec");
+		err_set(err, errlen, "no mjpeg encoder in libavcodec");
 		return PHOTO_ERR_SYSTEM;
 	}
 	if ((cc = avcodec_alloc_context3(codec)) == NULL ||
@@ -527,7 +515,7 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	cc->qmax = 31;
 	cc->global_quality = FF_QP2LAMBDA * photo_qscale(quality);
 	if ((r = avcodec_open2(cc, codec, NULL)) < 0) {
-		photo_err(err, errlen, "mjpeg encoder: %s", av_err2str(r));
+		err_set(err, errlen, "mjpeg encoder: %s", av_err2str(r));
 		goto out;
 	}
 	frame->format = cc->pix_fmt;
@@ -539,7 +527,7 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	if ((sws = sws_getContext(im->w, im->h, fmt, im->w, im->h,
 	    cc->pix_fmt, SWS_BILINEAR | SWS_ACCURATE_RND, NULL, NULL,
 	    NULL)) == NULL) {
-		photo_err(err, errlen, "no conversion to yuvj420p");
+		err_set(err, errlen, "no conversion to yuvj420p");
 		goto out;
 	}
 	sws_scale(sws, sp, ss, 0, im->h, frame->data, frame->linesize);
@@ -548,7 +536,7 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	if ((r = avcodec_send_frame(cc, frame)) < 0 ||
 	    (r = avcodec_send_frame(cc, NULL)) < 0 ||
 	    (r = avcodec_receive_packet(cc, pkt)) < 0) {
-		photo_err(err, errlen, "mjpeg encoder: %s", av_err2str(r));
+		err_set(err, errlen, "mjpeg encoder: %s", av_err2str(r));
 		goto out;
 	}
 	if ((*out = malloc((size_t)pkt->size)) == NULL)
@@ -558,7 +546,7 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	ret = PHOTO_OK;
 	goto out;
  nomem:
-	photo_err(err, errlen, "out of memory");
+	err_set(err, errlen, "out of memory");
 	ret = PHOTO_ERR_SYSTEM;
  out:
 	sws_freeContext(sws);

@@ -19,12 +19,12 @@
  * headers and chunk or marker structure, never pixel data.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "exif.h"
 #include "photo_probe.h"
 
@@ -58,18 +58,6 @@ static const struct photo_probe_fmt photo_probe_fmts[] = {
 };
 
 #define PHOTO_NFMTS (sizeof(photo_probe_fmts) / sizeof(photo_probe_fmts[0]))
-
-static void __attribute__((format(printf, 3, 4)))
-photo_probe_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static uint32_t
 photo_probe_be16(const uint8_t *p)
@@ -132,7 +120,7 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 		if (pos >= len)
 			goto truncated;
 		if (p[pos] != 0xff) {
-			photo_probe_err(err, errlen, "corrupt JPEG: no marker "
+			err_set(err, errlen, "corrupt JPEG: no marker "
 			    "at offset %zu", pos);
 			return PHOTO_ERR_INPUT;
 		}
@@ -144,7 +132,7 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 		if (m == 0x01 || (m >= 0xd0 && m <= 0xd7))
 			continue;	/* TEM, RSTn: no length */
 		if (m == 0x00 || m == 0xd8 || m == 0xd9) {
-			photo_probe_err(err, errlen, "corrupt JPEG: marker "
+			err_set(err, errlen, "corrupt JPEG: marker "
 			    "FF%02X before the frame header", m);
 			return PHOTO_ERR_INPUT;
 		}
@@ -152,7 +140,7 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 			goto truncated;
 		seg = photo_probe_be16(p + pos);
 		if (seg < 2) {
-			photo_probe_err(err, errlen, "corrupt JPEG: segment "
+			err_set(err, errlen, "corrupt JPEG: segment "
 			    "FF%02X length %zu", m, seg);
 			return PHOTO_ERR_INPUT;
 		}
@@ -166,14 +154,14 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 				goto next;	/* the decoder checks it */
 			/* Huffman baseline, extended, progressive, lossless. */
 			if (m > 0xc3) {
-				photo_probe_err(err, errlen, "unsupported JPEG "
+				err_set(err, errlen, "unsupported JPEG "
 				    "coding (SOF%d: arithmetic or "
 				    "hierarchical)", m - 0xc0);
 				return PHOTO_ERR_INPUT;
 			}
 			if (seg < 6 || seg < 6 + 3 * (size_t)q[5] ||
 			    q[5] == 0) {
-				photo_probe_err(err, errlen, "corrupt JPEG: "
+				err_set(err, errlen, "corrupt JPEG: "
 				    "bad frame header");
 				return PHOTO_ERR_INPUT;
 			}
@@ -189,7 +177,7 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 			exif = 1;
 		} else if (m == 0xda) {
 			if (!sof) {
-				photo_probe_err(err, errlen, "corrupt JPEG: "
+				err_set(err, errlen, "corrupt JPEG: "
 				    "scan before the frame header");
 				return PHOTO_ERR_INPUT;
 			}
@@ -202,10 +190,10 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 	for (; pos + 1 < len; pos++)
 		if (p[pos] == 0xff && p[pos + 1] == 0xd9)
 			return PHOTO_OK;
-	photo_probe_err(err, errlen, "truncated JPEG: no end-of-image marker");
+	err_set(err, errlen, "truncated JPEG: no end-of-image marker");
 	return PHOTO_ERR_INPUT;
  truncated:
-	photo_probe_err(err, errlen, "truncated JPEG header");
+	err_set(err, errlen, "truncated JPEG header");
 	return PHOTO_ERR_INPUT;
 }
 
@@ -228,11 +216,11 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 	int			 depth, ct, i, ok = 0, idat = 0;
 
 	if (len < 8 + 8 + 13 + 4) {
-		photo_probe_err(err, errlen, "truncated PNG header");
+		err_set(err, errlen, "truncated PNG header");
 		return PHOTO_ERR_INPUT;
 	}
 	if (photo_probe_be32(p + 8) != 13 || memcmp(p + 12, "IHDR", 4) != 0) {
-		photo_probe_err(err, errlen, "corrupt PNG: IHDR is not the "
+		err_set(err, errlen, "corrupt PNG: IHDR is not the "
 		    "first chunk");
 		return PHOTO_ERR_INPUT;
 	}
@@ -245,14 +233,14 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 			if (depths[ct][i] == depth && depth != 0)
 				ok = 1;
 	if (!ok || p[26] != 0 || p[27] != 0 || p[28] > 1) {
-		photo_probe_err(err, errlen, "corrupt PNG: bad IHDR (depth %d,"
+		err_set(err, errlen, "corrupt PNG: bad IHDR (depth %d,"
 		    " colour type %d)", depth, ct);
 		return PHOTO_ERR_INPUT;
 	}
 	info->width = w > PHOTO_MAX_DIM ? PHOTO_MAX_DIM + 1 : (int)w;
 	info->height = h > PHOTO_MAX_DIM ? PHOTO_MAX_DIM + 1 : (int)h;
 	if (w > PHOTO_MAX_DIM || h > PHOTO_MAX_DIM) {
-		photo_probe_err(err, errlen, "photo is %ux%u pixels (%d..%d "
+		err_set(err, errlen, "photo is %ux%u pixels (%d..%d "
 		    "allowed)", w, h, PHOTO_MIN_DIM, PHOTO_MAX_DIM);
 		return PHOTO_ERR_INPUT;
 	}
@@ -275,12 +263,12 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 		else if (memcmp(p + pos + 4, "IEND", 4) == 0) {
 			if (idat)
 				return PHOTO_OK;
-			photo_probe_err(err, errlen, "corrupt PNG: no image "
+			err_set(err, errlen, "corrupt PNG: no image "
 			    "data");
 			return PHOTO_ERR_INPUT;
 		}
 	}
-	photo_probe_err(err, errlen, "truncated PNG: no IEND chunk");
+	err_set(err, errlen, "truncated PNG: no IEND chunk");
 	return PHOTO_ERR_INPUT;
 }
 
@@ -309,11 +297,11 @@ photo_probe_gif(const uint8_t *p, size_t len, struct photo_info *info,
 	size_t	pos;
 
 	if (len < 13) {
-		photo_probe_err(err, errlen, "truncated GIF header");
+		err_set(err, errlen, "truncated GIF header");
 		return PHOTO_ERR_INPUT;
 	}
 	if (memcmp(p, "GIF87a", 6) != 0 && memcmp(p, "GIF89a", 6) != 0) {
-		photo_probe_err(err, errlen, "corrupt GIF: unknown version");
+		err_set(err, errlen, "corrupt GIF: unknown version");
 		return PHOTO_ERR_INPUT;
 	}
 	info->width = (int)photo_probe_le16(p + 6);
@@ -344,16 +332,16 @@ photo_probe_gif(const uint8_t *p, size_t len, struct photo_info *info,
 				goto truncated;
 			return PHOTO_OK;
 		case 0x3b:
-			photo_probe_err(err, errlen, "corrupt GIF: no image");
+			err_set(err, errlen, "corrupt GIF: no image");
 			return PHOTO_ERR_INPUT;
 		default:
-			photo_probe_err(err, errlen, "corrupt GIF: unknown "
+			err_set(err, errlen, "corrupt GIF: unknown "
 			    "block 0x%02x at offset %zu", p[pos], pos);
 			return PHOTO_ERR_INPUT;
 		}
 	}
  truncated:
-	photo_probe_err(err, errlen, "truncated GIF");
+	err_set(err, errlen, "truncated GIF");
 	return PHOTO_ERR_INPUT;
 }
 
@@ -372,18 +360,18 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 	uint64_t	need;
 
 	if (len < 18) {
-		photo_probe_err(err, errlen, "truncated BMP header");
+		err_set(err, errlen, "truncated BMP header");
 		return PHOTO_ERR_INPUT;
 	}
 	hsize = photo_probe_le32(p + 14);
 	off = photo_probe_le32(p + 10);
 	if (hsize != 12 && (hsize < 40 || hsize > 124)) {
-		photo_probe_err(err, errlen, "corrupt BMP: header size %u",
+		err_set(err, errlen, "corrupt BMP: header size %u",
 		    hsize);
 		return PHOTO_ERR_INPUT;
 	}
 	if (len - 14 < hsize) {
-		photo_probe_err(err, errlen, "truncated BMP header");
+		err_set(err, errlen, "truncated BMP header");
 		return PHOTO_ERR_INPUT;
 	}
 	if (hsize == 12) {
@@ -400,7 +388,7 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 		h = -h;
 	if (w < PHOTO_MIN_DIM || w > PHOTO_MAX_DIM || h < PHOTO_MIN_DIM ||
 	    h > PHOTO_MAX_DIM) {
-		photo_probe_err(err, errlen, "photo is %lldx%lld pixels "
+		err_set(err, errlen, "photo is %lldx%lld pixels "
 		    "(%d..%d allowed)", (long long)w, (long long)h,
 		    PHOTO_MIN_DIM, PHOTO_MAX_DIM);
 		return PHOTO_ERR_INPUT;
@@ -412,12 +400,12 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 	info->alpha = bpp == 32;
 	if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24 &&
 	    bpp != 32) {
-		photo_probe_err(err, errlen, "corrupt BMP: %u bits per pixel",
+		err_set(err, errlen, "corrupt BMP: %u bits per pixel",
 		    bpp);
 		return PHOTO_ERR_INPUT;
 	}
 	if (off < 14 + hsize || off > len) {
-		photo_probe_err(err, errlen, "truncated BMP: pixel data at "
+		err_set(err, errlen, "truncated BMP: pixel data at "
 		    "offset %u of %zu bytes", off, len);
 		return PHOTO_ERR_INPUT;
 	}
@@ -425,7 +413,7 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 	if (comp == 0 || comp == 3) {
 		need = ((uint64_t)w * bpp + 31) / 32 * 4 * (uint64_t)h;
 		if (need > len - off) {
-			photo_probe_err(err, errlen, "truncated BMP: %llu "
+			err_set(err, errlen, "truncated BMP: %llu "
 			    "bytes of pixels, %zu present",
 			    (unsigned long long)need, len - off);
 			return PHOTO_ERR_INPUT;
@@ -448,19 +436,19 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	uint32_t	 v;
 
 	if (len < 12 || memcmp(p + 8, "WEBP", 4) != 0) {
-		photo_probe_err(err, errlen, len < 12 ? "truncated RIFF "
+		err_set(err, errlen, len < 12 ? "truncated RIFF "
 		    "header" : "not an image: a RIFF file but not WebP");
 		return PHOTO_ERR_INPUT;
 	}
 	riff = photo_probe_le32(p + 4);
 	if (riff < 4 || riff > len - 8) {
-		photo_probe_err(err, errlen, "truncated WebP: RIFF size %zu, "
+		err_set(err, errlen, "truncated WebP: RIFF size %zu, "
 		    "%zu bytes present", riff, len - 8);
 		return PHOTO_ERR_INPUT;
 	}
 	len = riff + 8;
 	if (len < 20 || (clen = photo_probe_le32(p + 16)) > len - 20) {
-		photo_probe_err(err, errlen, "truncated WebP header");
+		err_set(err, errlen, "truncated WebP header");
 		return PHOTO_ERR_INPUT;
 	}
 	q = p + 20;
@@ -469,7 +457,7 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	if (memcmp(p + 12, "VP8 ", 4) == 0) {
 		if (clen < 10 || (q[0] & 1) != 0 ||
 		    memcmp(q + 3, "\x9d\x01\x2a", 3) != 0) {
-			photo_probe_err(err, errlen, "corrupt WebP: bad VP8 "
+			err_set(err, errlen, "corrupt WebP: bad VP8 "
 			    "key frame header");
 			return PHOTO_ERR_INPUT;
 		}
@@ -479,7 +467,7 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	}
 	if (memcmp(p + 12, "VP8L", 4) == 0) {
 		if (clen < 5 || q[0] != 0x2f) {
-			photo_probe_err(err, errlen, "corrupt WebP: bad VP8L "
+			err_set(err, errlen, "corrupt WebP: bad VP8L "
 			    "header");
 			return PHOTO_ERR_INPUT;
 		}
@@ -491,12 +479,12 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 		return PHOTO_OK;
 	}
 	if (memcmp(p + 12, "VP8X", 4) != 0 || clen < 10) {
-		photo_probe_err(err, errlen, "corrupt WebP: unknown first "
+		err_set(err, errlen, "corrupt WebP: unknown first "
 		    "chunk");
 		return PHOTO_ERR_INPUT;
 	}
 	if (q[0] & 0x02) {
-		photo_probe_err(err, errlen, "animated WebP is not supported");
+		err_set(err, errlen, "animated WebP is not supported");
 		return PHOTO_ERR_INPUT;
 	}
 	info->alpha = (q[0] & 0x10) != 0;
@@ -507,7 +495,7 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	    pos += 8 + clen + (clen & 1)) {
 		clen = photo_probe_le32(p + pos + 4);
 		if (clen > len - pos - 8) {
-			photo_probe_err(err, errlen, "truncated WebP chunk");
+			err_set(err, errlen, "truncated WebP chunk");
 			return PHOTO_ERR_INPUT;
 		}
 		if (memcmp(p + pos, "EXIF", 4) == 0)
@@ -528,11 +516,11 @@ photo_probe(const void *buf, size_t len, struct photo_info *info, char *err,
 	memset(info, 0, sizeof(*info));
 	info->orientation = EXIF_ORIENT_NORMAL;
 	if (p == NULL || len == 0) {
-		photo_probe_err(err, errlen, "empty file");
+		err_set(err, errlen, "empty file");
 		return PHOTO_ERR_INPUT;
 	}
 	if (len > PHOTO_MAX_BYTES) {
-		photo_probe_err(err, errlen, "file is %zu bytes (at most %d)",
+		err_set(err, errlen, "file is %zu bytes (at most %d)",
 		    len, PHOTO_MAX_BYTES);
 		return PHOTO_ERR_INPUT;
 	}
@@ -547,11 +535,11 @@ photo_probe(const void *buf, size_t len, struct photo_info *info, char *err,
 		for (i = 0; i < PHOTO_NFMTS; i++)
 			if (len < photo_probe_fmts[i].magiclen &&
 			    memcmp(p, photo_probe_fmts[i].magic, len) == 0) {
-				photo_probe_err(err, errlen, "truncated %s "
+				err_set(err, errlen, "truncated %s "
 				    "header", photo_probe_fmts[i].name);
 				return PHOTO_ERR_INPUT;
 			}
-		photo_probe_err(err, errlen, "not an image (JPEG, PNG, GIF, "
+		err_set(err, errlen, "not an image (JPEG, PNG, GIF, "
 		    "BMP or WebP expected)");
 		return PHOTO_ERR_INPUT;
 	}
@@ -560,7 +548,7 @@ photo_probe(const void *buf, size_t len, struct photo_info *info, char *err,
 		return r;
 	if (info->width < PHOTO_MIN_DIM || info->width > PHOTO_MAX_DIM ||
 	    info->height < PHOTO_MIN_DIM || info->height > PHOTO_MAX_DIM) {
-		photo_probe_err(err, errlen, "photo is %dx%d pixels (%d..%d "
+		err_set(err, errlen, "photo is %dx%d pixels (%d..%d "
 		    "allowed)", info->width, info->height, PHOTO_MIN_DIM,
 		    PHOTO_MAX_DIM);
 		return PHOTO_ERR_INPUT;

@@ -37,6 +37,7 @@
 #include <libswscale/swscale.h>
 #include <opencore-amrnb/interf_enc.h>
 
+#include "err.h"
 #include "video_enc.h"
 
 /* 3GPP TS 26.071: 8 kHz, 20 ms frames; MR122 is 31 bytes + the ToC. */
@@ -83,19 +84,6 @@ struct video_enc {
 	int64_t			 nin;		/* frames given */
 	int64_t			 vpts;		/* frames encoded */
 };
-
-static int __attribute__((format(printf, 3, 4)))
-video_enc_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
 
 /* A failure of enc: the reason, after the file kind, in err. */
 static int __attribute__((format(printf, 4, 5)))
@@ -722,33 +710,33 @@ video_enc_open(enum video_kind kind, int w, int h, int fps, int pcm_rate,
 	int			 ret;
 
 	if (kind != VIDEO_3GP && kind != VIDEO_MP4) {
-		video_enc_error(err, errlen, "unknown video kind %d", kind);
+		err_set(err, errlen, "unknown video kind %d", kind);
 		return NULL;
 	}
 	if (kind == VIDEO_3GP && !((w == 128 && h == 96) ||
 	    (w == 176 && h == 144) || (w == 352 && h == 288))) {
-		video_enc_error(err, errlen, "3gp: H.263 has no %dx%d "
+		err_set(err, errlen, "3gp: H.263 has no %dx%d "
 		    "(128x96, 176x144 or 352x288)", w, h);
 		return NULL;
 	}
 	if (kind == VIDEO_MP4 && (w < 16 || h < 16 || w > 4096 || h > 4096)) {
-		video_enc_error(err, errlen, "mp4: size %dx%d not in "
+		err_set(err, errlen, "mp4: size %dx%d not in "
 		    "16x16..4096x4096", w, h);
 		return NULL;
 	}
 	if (fps < 1 || fps > VIDEO_ENC_MAX_FPS) {
-		video_enc_error(err, errlen, "%s: frame rate %d not in 1..%d",
+		err_set(err, errlen, "%s: frame rate %d not in 1..%d",
 		    name, fps, VIDEO_ENC_MAX_FPS);
 		return NULL;
 	}
 	if (pcm_rate < 0 || pcm_rate > VIDEO_ENC_MAX_RATE ||
 	    (pcm_rate > 0 && pcm_rate < 4000)) {
-		video_enc_error(err, errlen, "%s: PCM rate %d Hz", name,
+		err_set(err, errlen, "%s: PCM rate %d Hz", name,
 		    pcm_rate);
 		return NULL;
 	}
 	if (path == NULL || *path == '\0') {
-		video_enc_error(err, errlen, "%s: no output path", name);
+		err_set(err, errlen, "%s: no output path", name);
 		return NULL;
 	}
 	if ((enc = calloc(1, sizeof(*enc))) == NULL ||
@@ -756,7 +744,7 @@ video_enc_open(enum video_kind kind, int w, int h, int fps, int pcm_rate,
 	    (enc->pkt = av_packet_alloc()) == NULL) {
 		if (enc != NULL)
 			video_enc_free(enc);
-		video_enc_error(err, errlen, "%s: out of memory", name);
+		err_set(err, errlen, "%s: out of memory", name);
 		return NULL;
 	}
 	enc->kind = kind;

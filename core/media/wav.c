@@ -16,11 +16,11 @@
 
 /* WAV writer (16-bit PCM mono, into memory) and an I/O-free reader. */
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "wav.h"
 
 #define WAV_FMT_PCM		0x0001
@@ -31,19 +31,6 @@ static const uint8_t wav_pcm_guid_tail[14] = {
 	0x00, 0x00, 0x00, 0x00, 0x10, 0x00, 0x80, 0x00,
 	0x00, 0xaa, 0x00, 0x38, 0x9b, 0x71
 };
-
-static int __attribute__((format(printf, 3, 4)))
-wav_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
 
 static void
 wav_put16(uint8_t *p, unsigned v)
@@ -109,12 +96,12 @@ wav_write(const int16_t *pcm, size_t n, int rate, uint8_t **out,
 	*out = NULL;
 	*len = 0;
 	if (n > 0 && pcm == NULL)
-		return wav_error(err, errlen, "wav: no samples");
+		return err_set(err, errlen, "wav: no samples");
 	if (wav_header(hdr, n, rate) == -1)
-		return wav_error(err, errlen,
+		return err_set(err, errlen,
 		    "wav: %zu samples at %d Hz do not fit a WAV file", n, rate);
 	if ((buf = malloc(WAV_HEADER_LEN + n * 2)) == NULL)
-		return wav_error(err, errlen, "wav: out of memory");
+		return err_set(err, errlen, "wav: out of memory");
 	memcpy(buf, hdr, WAV_HEADER_LEN);
 	/* Samples are little-endian whatever the host's byte order. */
 	for (i = 0, p = buf + WAV_HEADER_LEN; i < n; i++, p += 2)
@@ -132,21 +119,21 @@ wav_parse_fmt(const uint8_t *p, uint32_t size, struct wav *w, char *err,
 	uint32_t	rate, byterate;
 
 	if (size < 16)
-		return wav_error(err, errlen, "wav: fmt chunk of %u bytes",
+		return err_set(err, errlen, "wav: fmt chunk of %u bytes",
 		    (unsigned)size);
 	tag = wav_get16(p);
 	if (tag == WAV_FMT_EXTENSIBLE) {
 		/* WAVEFORMATEXTENSIBLE: cbSize 22, then the subformat. */
 		if (size < 40 || wav_get16(p + 16) < 22)
-			return wav_error(err, errlen,
+			return err_set(err, errlen,
 			    "wav: short WAVE_FORMAT_EXTENSIBLE fmt chunk");
 		if (wav_get16(p + 24) != WAV_FMT_PCM ||
 		    memcmp(p + 26, wav_pcm_guid_tail,
 		    sizeof(wav_pcm_guid_tail)) != 0)
-			return wav_error(err, errlen,
+			return err_set(err, errlen,
 			    "wav: extensible subformat is not PCM");
 	} else if (tag != WAV_FMT_PCM)
-		return wav_error(err, errlen,
+		return err_set(err, errlen,
 		    "wav: format 0x%04x is not PCM", tag);
 	w->channels = (int)wav_get16(p + 2);
 	rate = wav_get32(p + 4);
@@ -154,17 +141,17 @@ wav_parse_fmt(const uint8_t *p, uint32_t size, struct wav *w, char *err,
 	align = wav_get16(p + 12);
 	w->bits = (int)wav_get16(p + 14);
 	if (w->channels < 1 || w->channels > WAV_MAX_CHANNELS)
-		return wav_error(err, errlen, "wav: %d channels", w->channels);
+		return err_set(err, errlen, "wav: %d channels", w->channels);
 	if (rate < 1 || rate > WAV_MAX_RATE)
-		return wav_error(err, errlen, "wav: sample rate %lu",
+		return err_set(err, errlen, "wav: sample rate %lu",
 		    (unsigned long)rate);
 	if (w->bits != 8 && w->bits != 16)
-		return wav_error(err, errlen, "wav: %d bits per sample",
+		return err_set(err, errlen, "wav: %d bits per sample",
 		    w->bits);
 	w->rate = (int)rate;
 	if (align != (unsigned)(w->channels * w->bits / 8) ||
 	    byterate != rate * align)
-		return wav_error(err, errlen,
+		return err_set(err, errlen,
 		    "wav: block align %u or byte rate %lu inconsistent",
 		    align, (unsigned long)byterate);
 	return 0;
@@ -180,18 +167,18 @@ wav_parse(const void *buf, size_t len, struct wav *w, char *err,
 
 	memset(w, 0, sizeof(*w));
 	if (len > WAV_MAX_BYTES)
-		return wav_error(err, errlen, "wav: %zu bytes, limit %u", len,
+		return err_set(err, errlen, "wav: %zu bytes, limit %u", len,
 		    WAV_MAX_BYTES);
 	if (len < 12 || memcmp(p, "RIFF", 4) != 0 ||
 	    memcmp(p + 8, "WAVE", 4) != 0)
-		return wav_error(err, errlen, "wav: not a RIFF WAVE file");
+		return err_set(err, errlen, "wav: not a RIFF WAVE file");
 	/*
 	 * A RIFF size past the end means a cut file; bytes after the RIFF
 	 * chunk (tags some tools append) are ignored.
 	 */
 	riff = wav_get32(p + 4);
 	if (riff < 4 || riff > len - 8)
-		return wav_error(err, errlen,
+		return err_set(err, errlen,
 		    "wav: RIFF size %lu, file has %zu bytes",
 		    (unsigned long)riff, len);
 	end = p + 8 + riff;
@@ -200,18 +187,18 @@ wav_parse(const void *buf, size_t len, struct wav *w, char *err,
 	while (end - p >= 8) {
 		size = wav_get32(p + 4);
 		if (size > (size_t)(end - p) - 8)
-			return wav_error(err, errlen,
+			return err_set(err, errlen,
 			    "wav: chunk \"%.4s\" truncated", (const char *)p);
 		if (memcmp(p, "fmt ", 4) == 0) {
 			if (have_fmt)
-				return wav_error(err, errlen,
+				return err_set(err, errlen,
 				    "wav: two fmt chunks");
 			if (wav_parse_fmt(p + 8, size, w, err, errlen) == -1)
 				return -1;
 			have_fmt = 1;
 		} else if (memcmp(p, "data", 4) == 0) {
 			if (!have_fmt)
-				return wav_error(err, errlen,
+				return err_set(err, errlen,
 				    "wav: data chunk before fmt");
 			/* A trailing partial sample frame is dropped. */
 			w->data = p + 8;
@@ -222,7 +209,7 @@ wav_parse(const void *buf, size_t len, struct wav *w, char *err,
 		if ((size & 1) && p < end)
 			p++;
 	}
-	return wav_error(err, errlen, "wav: no %s chunk",
+	return err_set(err, errlen, "wav: no %s chunk",
 	    have_fmt ? "data" : "fmt");
 }
 
@@ -241,7 +228,7 @@ wav_decode(const struct wav *w, int16_t **pcm, size_t *n, char *err,
 	if (w->nframes == 0)
 		return 0;
 	if ((out = calloc(w->nframes, sizeof(*out))) == NULL)
-		return wav_error(err, errlen, "wav: out of memory");
+		return err_set(err, errlen, "wav: out of memory");
 	for (i = 0; i < w->nframes; i++) {
 		sum = 0;
 		for (c = 0; c < w->channels; c++) {

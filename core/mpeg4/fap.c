@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "fap.h"
 #include "wbuf.h"
 
@@ -170,19 +171,6 @@ fap_frame_nvalues(const struct fap_frame *f)
 	return n;
 }
 
-static int __attribute__((format(printf, 3, 4)))
-fap_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
-
 static int
 fap_in(long v, long lo, long hi)
 {
@@ -200,41 +188,41 @@ fap_frame_check(const struct fap_frame *f, char *err, size_t errlen)
 	if (f->set[FAP_VISEME]) {
 		if (!fap_in(v->select1, 0, FAP_VISEMES - 1) ||
 		    !fap_in(v->select2, 0, FAP_VISEMES - 1))
-			return fap_error(err, errlen, "FAP 1 (viseme): "
+			return err_set(err, errlen, "FAP 1 (viseme): "
 			    "viseme_select %d/%d out of range 0..%d",
 			    v->select1, v->select2, FAP_VISEMES - 1);
 		if (!fap_in(v->blend, 0, FAP_BLEND_MAX))
-			return fap_error(err, errlen, "FAP 1 (viseme): "
+			return err_set(err, errlen, "FAP 1 (viseme): "
 			    "viseme_blend %d out of range 0..%d", v->blend,
 			    FAP_BLEND_MAX);
 		if (!fap_in(v->def, 0, 1))
-			return fap_error(err, errlen, "FAP 1 (viseme): "
+			return err_set(err, errlen, "FAP 1 (viseme): "
 			    "viseme_def %d is not 0 or 1", v->def);
 	}
 	if (f->set[FAP_EXPRESSION]) {
 		if (!fap_in(e->select1, 0, FAP_EXPRESSIONS - 1) ||
 		    !fap_in(e->select2, 0, FAP_EXPRESSIONS - 1))
-			return fap_error(err, errlen, "FAP 2 (expression): "
+			return err_set(err, errlen, "FAP 2 (expression): "
 			    "expression_select %d/%d out of range 0..%d",
 			    e->select1, e->select2, FAP_EXPRESSIONS - 1);
 		if (!fap_in(e->intensity1, 0, FAP_BLEND_MAX) ||
 		    !fap_in(e->intensity2, 0, FAP_BLEND_MAX))
-			return fap_error(err, errlen, "FAP 2 (expression): "
+			return err_set(err, errlen, "FAP 2 (expression): "
 			    "expression_intensity %d/%d out of range 0..%d",
 			    e->intensity1, e->intensity2, FAP_BLEND_MAX);
 		if (!fap_in(e->init_face, 0, 1) || !fap_in(e->def, 0, 1))
-			return fap_error(err, errlen, "FAP 2 (expression): "
+			return err_set(err, errlen, "FAP 2 (expression): "
 			    "init_face/expression_def %d/%d not 0 or 1",
 			    e->init_face, e->def);
 	}
 	for (i = 3; i <= FAP_COUNT; i++) {
 		if (f->set[i] > 1)
-			return fap_error(err, errlen, "FAP %d (%s): mask "
+			return err_set(err, errlen, "FAP %d (%s): mask "
 			    "value %d is not 0 or 1", i, fap_defs[i].name,
 			    f->set[i]);
 		if (f->set[i] && !fap_in(f->value[i], fap_defs[i].min,
 		    fap_defs[i].max))
-			return fap_error(err, errlen, "FAP %d (%s): value "
+			return err_set(err, errlen, "FAP %d (%s): value "
 			    "%ld out of range %ld..%ld", i, fap_defs[i].name,
 			    (long)f->value[i], (long)fap_defs[i].min,
 			    (long)fap_defs[i].max);
@@ -252,16 +240,16 @@ fap_stream_init(struct fap_stream *fs, const char *name, double fps,
 	if (name == NULL)
 		name = "livemail";
 	if (strlen(name) >= sizeof(fs->name))
-		return fap_error(err, errlen, "stream name longer than %d "
+		return err_set(err, errlen, "stream name longer than %d "
 		    "bytes", FAP_FILE_NAME_MAX - 1);
 	if (!(fps >= FAP_FILE_MIN_FPS && fps <= FAP_FILE_MAX_FPS))
-		return fap_error(err, errlen, "frame rate out of range "
+		return err_set(err, errlen, "frame rate out of range "
 		    "[%g, %d]", FAP_FILE_MIN_FPS, FAP_FILE_MAX_FPS);
 	if (nframes < 1 || nframes > FAP_FILE_MAX_FRAMES)
-		return fap_error(err, errlen, "%zu frames, not 1..%d",
+		return err_set(err, errlen, "%zu frames, not 1..%d",
 		    nframes, FAP_FILE_MAX_FRAMES);
 	if ((fs->frames = calloc(nframes, sizeof(*fs->frames))) == NULL)
-		return fap_error(err, errlen, "out of memory for %zu frames",
+		return err_set(err, errlen, "out of memory for %zu frames",
 		    nframes);
 	for (i = 0; i < nframes; i++)
 		fap_frame_clear(&fs->frames[i]);
@@ -629,19 +617,19 @@ fap_file_write(const struct fap_stream *fs, char **out, size_t *outlen,
 	*out = NULL;
 	*outlen = 0;
 	if (fs->name[0] == '\0')
-		return fap_error(err, errlen, "stream without a name");
+		return err_set(err, errlen, "stream without a name");
 	for (p = fs->name; *p != '\0'; p++)
 		if (fap_space((unsigned char)*p) || *p == '\n')
-			return fap_error(err, errlen, "stream name \"%s\" "
+			return err_set(err, errlen, "stream name \"%s\" "
 			    "holds white space", fs->name);
 	if (fs->nframes < 1 || fs->nframes > FAP_FILE_MAX_FRAMES ||
 	    !(fs->fps >= FAP_FILE_MIN_FPS && fs->fps <= FAP_FILE_MAX_FPS))
-		return fap_error(err, errlen, "%zu frames at %g fps: not "
+		return err_set(err, errlen, "%zu frames at %g fps: not "
 		    "1..%d frames at [%g, %d] fps", fs->nframes, fs->fps,
 		    FAP_FILE_MAX_FRAMES, FAP_FILE_MIN_FPS, FAP_FILE_MAX_FPS);
 	for (i = 0; i < fs->nframes; i++)
 		if (fap_frame_check(&fs->frames[i], why, sizeof(why)) == -1)
-			return fap_error(err, errlen, "frame %zu: %s", i, why);
+			return err_set(err, errlen, "frame %zu: %s", i, why);
 
 	wbuf_init(&b);
 	wbuf_addstr(&b, FAP_FILE_VERSION " ");
@@ -675,7 +663,7 @@ fap_file_write(const struct fap_stream *fs, char **out, size_t *outlen,
 	}
 	if (wbuf_failed(&b)) {
 		wbuf_free(&b);
-		return fap_error(err, errlen, "out of memory writing %zu "
+		return err_set(err, errlen, "out of memory writing %zu "
 		    "frames", fs->nframes);
 	}
 	*out = (char *)wbuf_take(&b, &len);

@@ -19,12 +19,13 @@
  * concatenation of 3GPP TS 23.040.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "err.h"
 #include "gsm.h"
+#include "utf8.h"
 
 /* TS 23.038 §6.2.1: the default alphabet, septet to Unicode. */
 static const uint16_t gsm_default[128] = {
@@ -60,64 +61,6 @@ static const struct {
 #define GSM_NEXT	(sizeof(gsm_ext) / sizeof(gsm_ext[0]))
 #define GSM_REPLACEMENT	0xFFFD
 
-static void	gsm_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-gsm_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
-
-/*
- * The next code point of strict UTF-8 (RFC 3629: no overlong forms, no
- * surrogates, nothing past U+10FFFF); -1 on bad input.
- */
-static int
-gsm_utf8_next(const uint8_t *s, size_t len, size_t *i, uint32_t *cp)
-{
-	uint32_t	c = s[*i], min;
-	size_t		n, k;
-
-	if (c < 0x80) {
-		*cp = c;
-		(*i)++;
-		return 0;
-	}
-	if (c >= 0xC2 && c <= 0xDF) {
-		n = 1;
-		c &= 0x1F;
-		min = 0x80;
-	} else if (c >= 0xE0 && c <= 0xEF) {
-		n = 2;
-		c &= 0x0F;
-		min = 0x800;
-	} else if (c >= 0xF0 && c <= 0xF4) {
-		n = 3;
-		c &= 0x07;
-		min = 0x10000;
-	} else
-		return -1;
-	if (len - *i <= n)
-		return -1;
-	for (k = 1; k <= n; k++) {
-		if ((s[*i + k] & 0xC0) != 0x80)
-			return -1;
-		c = c << 6 | (s[*i + k] & 0x3F);
-	}
-	if (c < min || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF))
-		return -1;
-	*cp = c;
-	*i += n + 1;
-	return 0;
-}
-
 /* The septets of cp: 1, 2 (escape first) or 0 when it has none. */
 static int
 gsm_lookup(uint32_t cp, uint8_t out[2])
@@ -146,11 +89,12 @@ gsm_septets(const char *s, size_t len)
 	uint32_t	 cp;
 	size_t		 i = 0;
 	long		 n = 0;
-	int		 k;
+	int		 k, m;
 
 	while (i < len) {
-		if (gsm_utf8_next(u, len, &i, &cp) == -1)
+		if ((m = utf8_decode(u + i, len - i, &cp)) < 0)
 			return -1;
+		i += (size_t)m;
 		if ((k = gsm_lookup(cp, sept)) == 0)
 			return -1;
 		n += k;
@@ -161,13 +105,7 @@ gsm_septets(const char *s, size_t len)
 int
 gsm_utf8_valid(const char *s, size_t len)
 {
-	uint32_t	cp;
-	size_t		i = 0;
-
-	while (i < len)
-		if (gsm_utf8_next((const uint8_t *)s, len, &i, &cp) == -1)
-			return 0;
-	return 1;
+	return utf8_bad(s, len) < 0;
 }
 
 enum gsm_coding
@@ -183,22 +121,20 @@ gsm_encode(const char *s, size_t len, uint8_t *out, size_t outsz,
 	const uint8_t	*u = (const uint8_t *)s;
 	uint8_t		 sept[2];
 	uint32_t	 cp;
-	size_t		 i = 0, at, n = 0;
-	int		 k;
+	size_t		 i = 0, n = 0;
+	int		 k, m;
 
 	while (i < len) {
-		at = i;
-		if (gsm_utf8_next(u, len, &i, &cp) == -1) {
-			gsm_err(err, errlen, "bad UTF-8 at octet %zu", at);
-			return -1;
-		}
+		if ((m = utf8_decode(u + i, len - i, &cp)) < 0)
+			return err_set(err, errlen, "bad UTF-8 at octet %zu", i);
+		i += (size_t)m;
 		if ((k = gsm_lookup(cp, sept)) == 0) {
-			gsm_err(err, errlen, "U+%04X is not in the GSM 7-bit "
+			err_set(err, errlen, "U+%04X is not in the GSM 7-bit "
 			    "alphabet", (unsigned)cp);
 			return -1;
 		}
 		if ((size_t)k > outsz - n) {
-			gsm_err(err, errlen, "more than %zu septets", outsz);
+			err_set(err, errlen, "more than %zu septets", outsz);
 			return -1;
 		}
 		memcpy(out + n, sept, (size_t)k);
@@ -337,16 +273,15 @@ gsm_ucs2_encode(const char *s, size_t len, uint8_t *out, size_t outsz,
 {
 	const uint8_t	*u = (const uint8_t *)s;
 	uint32_t	 cp, hi, lo;
-	size_t		 i = 0, at, n = 0;
+	size_t		 i = 0, n = 0;
+	int		 m;
 
 	while (i < len) {
-		at = i;
-		if (gsm_utf8_next(u, len, &i, &cp) == -1) {
-			gsm_err(err, errlen, "bad UTF-8 at octet %zu", at);
-			return -1;
-		}
+		if ((m = utf8_decode(u + i, len - i, &cp)) < 0)
+			return err_set(err, errlen, "bad UTF-8 at octet %zu", i);
+		i += (size_t)m;
 		if (outsz < n || outsz - n < (cp > 0xFFFF ? 4u : 2u)) {
-			gsm_err(err, errlen, "more than %zu octets of UCS-2",
+			err_set(err, errlen, "more than %zu octets of UCS-2",
 			    outsz);
 			return -1;
 		}
@@ -480,23 +415,19 @@ gsm_split(enum gsm_coding coding, const uint8_t *payload, size_t len,
 
 	if (maxparts > GSM_PARTS_MAX)
 		maxparts = GSM_PARTS_MAX;
-	if (coding == GSM_CODING_UCS2 && len % 2 != 0) {
-		gsm_err(err, errlen, "UCS-2 of an odd %zu octets", len);
-		return -1;
-	}
+	if (coding == GSM_CODING_UCS2 && len % 2 != 0)
+		return err_set(err, errlen, "UCS-2 of an odd %zu octets", len);
 	cie = ref < 256 ? 5 : 6;
 	if (ies_len > GSM_UD_MAX - 2 - 1 - cie) {
-		gsm_err(err, errlen, "a UDH of %zu octets leaves no room",
+		err_set(err, errlen, "a UDH of %zu octets leaves no room",
 		    1 + ies_len + cie);
 		return -1;
 	}
 	udh1 = ies_len ? 1 + ies_len : 0;
 	udhn = 1 + ies_len + cie;
 	if (len <= gsm_capacity(coding, udh1)) {
-		if (maxparts < 1) {
-			gsm_err(err, errlen, "no room for a part");
-			return -1;
-		}
+		if (maxparts < 1)
+			return err_set(err, errlen, "no room for a part");
 		memset(&parts[0], 0, sizeof(parts[0]));
 		if (udh1) {
 			parts[0].udh[0] = (uint8_t)ies_len;
@@ -520,7 +451,7 @@ gsm_split(enum gsm_coding coding, const uint8_t *payload, size_t len,
 				take -= 2;
 		}
 		if (n == maxparts) {
-			gsm_err(err, errlen, "more than %zu parts", maxparts);
+			err_set(err, errlen, "more than %zu parts", maxparts);
 			return -1;
 		}
 		memset(&parts[n], 0, sizeof(parts[n]));

@@ -19,15 +19,17 @@
  * columns, RFC 2047 encoded-words, quoted-printable and base64 bodies.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 #include <time.h>
 
+#include "err.h"
 #include "mail.h"
+#include "mime.h"
 #include "rand.h"
+#include "utf8.h"
 #include "wbuf.h"
 
 #define MAIL_QP_LINE	76	/* RFC 2045 §6.7 (5), the '=' included */
@@ -40,62 +42,6 @@
 #define MAIL_EW_OCTETS	42
 /* A word longer than this cannot be folded onto a line of 78. */
 #define MAIL_WORD_MAX	69
-
-static void	mail_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-mail_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
-
-/* Offset of the first octet that is not strict UTF-8 (RFC 3629), or -1. */
-static long
-mail_utf8_bad(const uint8_t *s, size_t len)
-{
-	size_t		i = 0, n, k;
-	uint32_t	cp, min;
-
-	while (i < len) {
-		if (s[i] < 0x80) {
-			i++;
-			continue;
-		}
-		if ((s[i] & 0xE0) == 0xC0) {
-			n = 1;
-			cp = s[i] & 0x1F;
-			min = 0x80;
-		} else if ((s[i] & 0xF0) == 0xE0) {
-			n = 2;
-			cp = s[i] & 0x0F;
-			min = 0x800;
-		} else if ((s[i] & 0xF8) == 0xF0) {
-			n = 3;
-			cp = s[i] & 0x07;
-			min = 0x10000;
-		} else
-			return (long)i;
-		if (len - i <= n)
-			return (long)i;
-		for (k = 1; k <= n; k++) {
-			if ((s[i + k] & 0xC0) != 0x80)
-				return (long)i;
-			cp = cp << 6 | (s[i + k] & 0x3F);
-		}
-		/* Overlong forms, surrogates and past U+10FFFF. */
-		if (cp < min || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
-			return (long)i;
-		i += n + 1;
-	}
-	return -1;
-}
 
 /* RFC 5322 §3.2.3 atext. */
 static int
@@ -221,35 +167,6 @@ mail_hdr_end(struct mail_hdr *h)
 	wbuf_addstr(h->b, "\r\n");
 }
 
-static const char mail_b64[] =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-/* Base64 of n octets (RFC 4648 §4) into out, which holds 4 per 3. */
-static size_t
-mail_b64_enc(const uint8_t *p, size_t n, char *out)
-{
-	size_t		i, o = 0;
-	uint32_t	v;
-
-	for (i = 0; i + 2 < n; i += 3) {
-		v = (uint32_t)p[i] << 16 | (uint32_t)p[i + 1] << 8 | p[i + 2];
-		out[o++] = mail_b64[v >> 18];
-		out[o++] = mail_b64[(v >> 12) & 63];
-		out[o++] = mail_b64[(v >> 6) & 63];
-		out[o++] = mail_b64[v & 63];
-	}
-	if (i < n) {
-		v = (uint32_t)p[i] << 16;
-		if (i + 1 < n)
-			v |= (uint32_t)p[i + 1] << 8;
-		out[o++] = mail_b64[v >> 18];
-		out[o++] = mail_b64[(v >> 12) & 63];
-		out[o++] = i + 1 < n ? mail_b64[(v >> 6) & 63] : '=';
-		out[o++] = '=';
-	}
-	return o;
-}
-
 /*
  * UTF-8 as "=?UTF-8?B?...?=" words (RFC 2047 §4.1), each of whole
  * characters (§5 (3)); the space between two words is not part of the
@@ -268,7 +185,7 @@ mail_hdr_encoded(struct mail_hdr *h, const char *s, size_t len)
 		    ((unsigned char)s[i + n] & 0xC0) == 0x80)
 			n--;
 		memcpy(word, "=?UTF-8?B?", 10);
-		w = 10 + mail_b64_enc((const uint8_t *)s + i, n, word + 10);
+		w = 10 + mime_base64(s + i, n, word + 10);
 		memcpy(word + w, "?=", 2);
 		mail_hdr_token(h, word, w + 2);
 		i += n;
@@ -355,21 +272,6 @@ mail_qp(struct wbuf *b, const char *s, size_t len)
 	}
 }
 
-static void
-mail_base64(struct wbuf *b, const uint8_t *p, size_t len)
-{
-	char	line[MAIL_B64_LINE];
-	size_t	i, n;
-
-	/* 57 octets make one line of 76. */
-	for (i = 0; i < len; i += n) {
-		n = len - i < MAIL_B64_LINE / 4 * 3 ? len - i :
-		    MAIL_B64_LINE / 4 * 3;
-		wbuf_add(b, line, mail_b64_enc(p + i, n, line));
-		wbuf_addstr(b, "\r\n");
-	}
-}
-
 /* HTML text: the five specials escaped, line breaks as <br>. */
 static void
 mail_html_text(struct wbuf *b, const char *s, size_t len)
@@ -433,16 +335,16 @@ mail_check_text(const char *what, const char *s, size_t max, int controls,
 	long	bad;
 
 	if (len > max) {
-		mail_err(err, errlen, "%s: longer than %zu octets", what, max);
+		err_set(err, errlen, "%s: longer than %zu octets", what, max);
 		return -1;
 	}
-	if ((bad = mail_utf8_bad((const uint8_t *)s, len)) >= 0) {
-		mail_err(err, errlen, "%s: bad UTF-8 at octet %ld", what, bad);
+	if ((bad = utf8_bad(s, len)) >= 0) {
+		err_set(err, errlen, "%s: bad UTF-8 at octet %ld", what, bad);
 		return -1;
 	}
 	for (i = 0; i < len && !controls; i++)
 		if ((unsigned char)s[i] < 0x20 || s[i] == 0x7F) {
-			mail_err(err, errlen, "%s: control character 0x%02x at "
+			err_set(err, errlen, "%s: control character 0x%02x at "
 			    "octet %zu", what, (unsigned char)s[i], i);
 			return -1;
 		}
@@ -527,69 +429,53 @@ mail_check(const struct mail_msg *m, char *err, size_t errlen)
 		missing = "message_id_domain";
 	else if (m->date <= 0)
 		missing = "date";
-	if (missing != NULL) {
-		mail_err(err, errlen, "missing field: %s", missing);
-		return -1;
-	}
+	if (missing != NULL)
+		return err_set(err, errlen, "missing field: %s", missing);
 	if (mail_split_from(m->from, &name, &namelen, &addr, &addrlen) == -1 ||
 	    mail_addr_valid_n(addr, addrlen) == -1 ||
-	    addr + addrlen + (addr != m->from) != m->from + strlen(m->from)) {
-		mail_err(err, errlen, "From: not an address we send to");
-		return -1;
-	}
-	if (namelen > MAIL_NAME_MAX) {
-		mail_err(err, errlen, "From: display name longer than %d "
+	    addr + addrlen + (addr != m->from) != m->from + strlen(m->from))
+		return err_set(err, errlen, "From: not an address we send to");
+	if (namelen > MAIL_NAME_MAX)
+		return err_set(err, errlen, "From: display name longer than %d "
 		    "octets", MAIL_NAME_MAX);
-		return -1;
-	}
 	for (n = 0; n < namelen; n++)
 		if ((unsigned char)name[n] < 0x20 || name[n] == 0x7F ||
 		    name[n] == '"' || name[n] == '\\') {
-			mail_err(err, errlen, "From: display name holds 0x%02x",
+			err_set(err, errlen, "From: display name holds 0x%02x",
 			    (unsigned char)name[n]);
 			return -1;
 		}
-	if (mail_utf8_bad((const uint8_t *)name, namelen) >= 0) {
-		mail_err(err, errlen, "From: display name: bad UTF-8");
-		return -1;
-	}
-	if (mail_addr_valid(m->to) == -1) {
-		mail_err(err, errlen, "To: not an address we send to");
-		return -1;
-	}
+	if (utf8_bad(name, namelen) >= 0)
+		return err_set(err, errlen, "From: display name: bad UTF-8");
+	if (mail_addr_valid(m->to) == -1)
+		return err_set(err, errlen, "To: not an address we send to");
 	if (mail_check_text("subject", m->subject, MAIL_SUBJECT_MAX, 0, err,
 	    errlen) == -1 ||
 	    mail_check_text("text", m->text, MAIL_TEXT_MAX, 1, err,
 	    errlen) == -1)
 		return -1;
 	n = strnlen(m->link, MAIL_LINK_MAX + 1);
-	if (n > MAIL_LINK_MAX) {
-		mail_err(err, errlen, "link: longer than %d octets",
+	if (n > MAIL_LINK_MAX)
+		return err_set(err, errlen, "link: longer than %d octets",
 		    MAIL_LINK_MAX);
-		return -1;
-	}
 	if (strncasecmp(m->link, "http://", 7) != 0 &&
 	    strncasecmp(m->link, "https://", 8) != 0) {
-		mail_err(err, errlen, "link: not an http:// or https:// URL");
+		err_set(err, errlen, "link: not an http:// or https:// URL");
 		return -1;
 	}
 	for (n = 0; m->link[n] != '\0'; n++)
 		if ((unsigned char)m->link[n] < 0x21 ||
-		    (unsigned char)m->link[n] > 0x7E) {
-			mail_err(err, errlen, "link: octet 0x%02x at %zu",
+		    (unsigned char)m->link[n] > 0x7E)
+			return err_set(err, errlen, "link: octet 0x%02x at %zu",
 			    (unsigned char)m->link[n], n);
-			return -1;
-		}
 	if (!mail_domain_valid(m->message_id_domain,
 	    strnlen(m->message_id_domain, 254))) {
-		mail_err(err, errlen, "message_id_domain: not a host name");
+		err_set(err, errlen, "message_id_domain: not a host name");
 		return -1;
 	}
-	if (m->gif != NULL && m->gif_len > MAIL_GIF_MAX) {
-		mail_err(err, errlen, "picture: larger than %u octets",
+	if (m->gif != NULL && m->gif_len > MAIL_GIF_MAX)
+		return err_set(err, errlen, "picture: larger than %u octets",
 		    MAIL_GIF_MAX);
-		return -1;
-	}
 	return 0;
 }
 
@@ -606,24 +492,18 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 	size_t		 namelen, addrlen, n, start;
 	int		 w = 0, hgt = 0, with_gif;
 
-	if (out == NULL || wbuf_failed(out)) {
-		mail_err(err, errlen, "the output buffer has failed");
-		return -1;
-	}
+	if (out == NULL || wbuf_failed(out))
+		return err_set(err, errlen, "the output buffer has failed");
 	start = out->len;
 	if (mail_check(m, err, errlen) == -1)
 		return -1;
 	with_gif = m->gif != NULL;
-	if (with_gif && mail_gif_size(m->gif, m->gif_len, &w, &hgt) == -1) {
-		mail_err(err, errlen, "picture: not a GIF");
-		return -1;
-	}
+	if (with_gif && mail_gif_size(m->gif, m->gif_len, &w, &hgt) == -1)
+		return err_set(err, errlen, "picture: not a GIF");
 	if (rand_token(tok, sizeof(tok)) == -1 ||
 	    rand_token(mid, sizeof(mid)) == -1 ||
-	    rand_token(cid, sizeof(cid)) == -1) {
-		mail_err(err, errlen, "no random bytes");
-		return -1;
-	}
+	    rand_token(cid, sizeof(cid)) == -1)
+		return err_set(err, errlen, "no random bytes");
 	/*
 	 * "=_" cannot occur in quoted-printable or base64 (RFC 2045 §5.1's
 	 * advice), so the boundaries never appear in a body.
@@ -633,7 +513,7 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 	mail_split_from(m->from, &name, &namelen, &addr, &addrlen);
 
 	if (mail_date(out, m->date) == -1) {
-		mail_err(err, errlen, "date: not representable");
+		err_set(err, errlen, "date: not representable");
 		out->len = start;
 		return -1;
 	}
@@ -721,11 +601,11 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 		    "Content-ID: <%s@%s>\r\n"
 		    "Content-Disposition: inline; filename=\"livemail.gif\"\r\n"
 		    "\r\n", cid, m->message_id_domain);
-		mail_base64(out, m->gif, m->gif_len);
+		mime_base64_lines(out, m->gif, m->gif_len, MAIL_B64_LINE);
 		wbuf_printf(out, "--%s--\r\n", rel);
 	}
 	if (wbuf_failed(out)) {
-		mail_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		/* The sticky error belongs to this call: undo it too. */
 		out->failed = 0;
 		out->len = start < out->len ? start : out->len;

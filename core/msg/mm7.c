@@ -21,7 +21,6 @@
  */
 
 #include <limits.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -31,7 +30,10 @@
 #include <libxml/tree.h>
 #include <libxml/xmlversion.h>
 
+#include "err.h"
+#include "mime.h"
 #include "mm7.h"
+#include "utf8.h"
 #include "wbuf.h"
 
 #define MM7_LINE_MAX	998	/* RFC 2045 §2.8: 7bit/8bit lines */
@@ -50,60 +52,6 @@ enum mm7_cte {
 
 static const char *const mm7_cte_names[] = { "7bit", "8bit", "base64" };
 
-static void	mm7_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-mm7_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
-
-/*
- * The code point at s (RFC 3629 strict: no overlong forms, surrogates
- * or values over U+10FFFF) and its length in *n; -1 when s is not UTF-8.
- */
-static long
-mm7_utf8(const uint8_t *s, size_t len, size_t *n)
-{
-	static const long	 min[] = { 0, 0, 0x80, 0x800, 0x10000 };
-	long			 c;
-	size_t			 k, i;
-
-	if (len == 0)
-		return -1;
-	if (s[0] < 0x80) {
-		*n = 1;
-		return s[0];
-	}
-	if (s[0] >= 0xc2 && s[0] <= 0xdf)
-		k = 2;
-	else if (s[0] >= 0xe0 && s[0] <= 0xef)
-		k = 3;
-	else if (s[0] >= 0xf0 && s[0] <= 0xf4)
-		k = 4;
-	else
-		return -1;
-	if (len < k)
-		return -1;
-	c = s[0] & (0x7f >> k);
-	for (i = 1; i < k; i++) {
-		if ((s[i] & 0xc0) != 0x80)
-			return -1;
-		c = (c << 6) | (s[i] & 0x3f);
-	}
-	if (c < min[k] || c > 0x10ffff || (c >= 0xd800 && c <= 0xdfff))
-		return -1;
-	*n = k;
-	return c;
-}
-
 /*
  * 0 when s is UTF-8 of XML 1.0 Chars (§2.2) on one line: no control
  * characters at all (identifiers, the subject). -1 with a reason.
@@ -113,21 +61,21 @@ mm7_text_ok(const char *what, const char *s, size_t max, char *err,
     size_t errlen)
 {
 	const uint8_t	*p = (const uint8_t *)s;
-	size_t		 len = strlen(s), i, n;
-	long		 c;
+	size_t		 len = strlen(s), i;
+	uint32_t	 c;
+	int		 n;
 
 	if (len > max) {
-		mm7_err(err, errlen, "%s is longer than %zu octets", what, max);
+		err_set(err, errlen, "%s is longer than %zu octets", what, max);
 		return -1;
 	}
-	for (i = 0; i < len; i += n) {
-		if ((c = mm7_utf8(p + i, len - i, &n)) == -1) {
-			mm7_err(err, errlen, "%s is not UTF-8", what);
-			return -1;
-		}
+	for (i = 0; i < len; i += (size_t)n) {
+		if ((n = utf8_decode(p + i, len - i, &c)) < 0)
+			return err_set(err, errlen, "%s is not UTF-8", what);
 		if (c < 0x20 || c == 0x7f || c == 0xfffe || c == 0xffff) {
-			mm7_err(err, errlen, "%s has a character XML or a "
-			    "header cannot carry (U+%04lX)", what, c);
+			err_set(err, errlen, "%s has a character XML or a "
+			    "header cannot carry (U+%04lX)", what,
+			    (unsigned long)c);
 			return -1;
 		}
 	}
@@ -142,13 +90,12 @@ mm7_id_ok(const char *what, const char *s, int need, char *err,
 	if (s == NULL || *s == '\0') {
 		if (!need)
 			return 0;
-		mm7_err(err, errlen, "%s is missing", what);
-		return -1;
+		return err_set(err, errlen, "%s is missing", what);
 	}
 	if (mm7_text_ok(what, s, MM7_ID_MAX, err, errlen) == -1)
 		return -1;
 	if (s[0] == ' ' || s[strlen(s) - 1] == ' ') {
-		mm7_err(err, errlen, "%s has leading or trailing spaces", what);
+		err_set(err, errlen, "%s has leading or trailing spaces", what);
 		return -1;
 	}
 	return 0;
@@ -338,32 +285,6 @@ mm7_cte(const struct mms_part *p)
 	return high ? MM7_CTE_8BIT : MM7_CTE_7BIT;
 }
 
-static void
-mm7_base64(struct wbuf *b, const uint8_t *p, size_t len)
-{
-	static const char	 a[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-				    "abcdefghijklmnopqrstuvwxyz0123456789+/";
-	uint32_t		 v;
-	size_t			 i, col = 0;
-
-	for (i = 0; i < len; i += 3) {
-		if (col == MM7_B64_COLS) {
-			wbuf_addstr(b, "\r\n");
-			col = 0;
-		}
-		v = (uint32_t)p[i] << 16;
-		if (i + 1 < len)
-			v |= (uint32_t)p[i + 1] << 8;
-		if (i + 2 < len)
-			v |= p[i + 2];
-		wbuf_addc(b, a[v >> 18]);
-		wbuf_addc(b, a[(v >> 12) & 63]);
-		wbuf_addc(b, i + 1 < len ? a[(v >> 6) & 63] : '=');
-		wbuf_addc(b, i + 2 < len ? a[v & 63] : '=');
-		col += 4;
-	}
-}
-
 /* 1 when needle occurs in the len octets at p. */
 static int
 mm7_contains(const uint8_t *p, size_t len, const char *needle)
@@ -474,26 +395,20 @@ mm7_check(const struct mm7_submit *s, const char *ns, const char *version,
 	if (s->service_code != NULL && mm7_id_ok("service_code",
 	    s->service_code, 1, err, errlen) == -1)
 		return -1;
-	if (s->to == NULL) {
-		mm7_err(err, errlen, "to is missing");
-		return -1;
-	}
-	if (!mm7_e164(s->to)) {
-		mm7_err(err, errlen, "to is not an E.164 number "
+	if (s->to == NULL)
+		return err_set(err, errlen, "to is missing");
+	if (!mm7_e164(s->to))
+		return err_set(err, errlen, "to is not an E.164 number "
 		    "(+ and 1 to 15 digits)");
-		return -1;
-	}
 	if (s->subject != NULL && mm7_text_ok("subject", s->subject,
 	    MM7_SUBJECT_MAX, err, errlen) == -1)
 		return -1;
 	if (!mm7_ns_ok(ns)) {
-		mm7_err(err, errlen, "mm7_ns is not an MM7 schema namespace");
+		err_set(err, errlen, "mm7_ns is not an MM7 schema namespace");
 		return -1;
 	}
-	if (!mm7_version_ok(version)) {
-		mm7_err(err, errlen, "mm7_version is not x.y.z");
-		return -1;
-	}
+	if (!mm7_version_ok(version))
+		return err_set(err, errlen, "mm7_version is not x.y.z");
 	return 0;
 }
 
@@ -503,56 +418,44 @@ mm7_check_parts(const struct mm7_submit *s, char cid[][MM7_ID_MAX + 1],
     enum mm7_cte *cte, char *err, size_t errlen)
 {
 	const struct mms_part	*p;
-	size_t			 i, j, n, total = 0;
+	size_t			 i, j, total = 0;
 
-	if (s->parts == NULL || s->nparts == 0) {
-		mm7_err(err, errlen, "a message needs parts");
-		return -1;
-	}
+	if (s->parts == NULL || s->nparts == 0)
+		return err_set(err, errlen, "a message needs parts");
 	if (s->nparts > MM7_PARTS_MAX) {
-		mm7_err(err, errlen, "more than %d parts", MM7_PARTS_MAX);
+		err_set(err, errlen, "more than %d parts", MM7_PARTS_MAX);
 		return -1;
 	}
 	for (i = 0; i < s->nparts; i++) {
 		p = &s->parts[i];
-		if (!mm7_media_type(p->content_type)) {
-			mm7_err(err, errlen, "part %zu: no or a bad "
+		if (!mm7_media_type(p->content_type))
+			return err_set(err, errlen, "part %zu: no or a bad "
 			    "content type (type/subtype)", i + 1);
-			return -1;
-		}
 		if (i == 0 && strcasecmp(p->content_type,
-		    "application/smil") != 0) {
-			mm7_err(err, errlen, "part 1 must be the SMIL "
+		    "application/smil") != 0)
+			return err_set(err, errlen, "part 1 must be the SMIL "
 			    "(application/smil)");
-			return -1;
-		}
 		if (p->charset != NULL && !mm7_token(p->charset,
 		    strlen(p->charset))) {
-			mm7_err(err, errlen, "part %zu: bad charset", i + 1);
+			err_set(err, errlen, "part %zu: bad charset", i + 1);
 			return -1;
 		}
-		if (p->data == NULL && p->len > 0) {
-			mm7_err(err, errlen, "part %zu: no data", i + 1);
-			return -1;
-		}
+		if (p->data == NULL && p->len > 0)
+			return err_set(err, errlen, "part %zu: no data", i + 1);
 		if (p->len > MM7_CONTENT_MAX - total) {
-			mm7_err(err, errlen, "the parts are over %u octets",
+			err_set(err, errlen, "the parts are over %u octets",
 			    MM7_CONTENT_MAX);
 			return -1;
 		}
 		total += p->len;
 		if (p->charset != NULL && (strcasecmp(p->charset, "utf-8") ==
 		    0 || strcasecmp(p->charset, "utf8") == 0)) {
-			for (j = 0; j < p->len; j += n)
-				if (mm7_utf8(p->data + j, p->len - j, &n) ==
-				    -1) {
-					mm7_err(err, errlen, "part %zu: text "
-					    "is not UTF-8", i + 1);
-					return -1;
-				}
+			if (utf8_bad(p->data, p->len) >= 0)
+				return err_set(err, errlen, "part %zu: text "
+				    "is not UTF-8", i + 1);
 		}
 		if (p->location != NULL && !mm7_location_ok(p->location)) {
-			mm7_err(err, errlen, "part %zu: bad Content-Location "
+			err_set(err, errlen, "part %zu: bad Content-Location "
 			    "(printable ASCII, no blanks or quotes)", i + 1);
 			return -1;
 		}
@@ -560,20 +463,19 @@ mm7_check_parts(const struct mm7_submit *s, char cid[][MM7_ID_MAX + 1],
 			snprintf(cid[i], MM7_ID_MAX + 1, i == 0 ? "<smil>" :
 			    "<part%zu>", i + 1);
 		else if (!mm7_cid_ok(p->content_id)) {
-			mm7_err(err, errlen, "part %zu: bad Content-ID "
+			return err_set(err, errlen, "part %zu: bad Content-ID "
 			    "(<id> of printable ASCII)", i + 1);
-			return -1;
 		} else
 			snprintf(cid[i], MM7_ID_MAX + 1, "%s", p->content_id);
 		if (strcmp(cid[i], MM7_SOAP_CID) == 0 ||
 		    strcmp(cid[i], MM7_CONTENT_CID) == 0) {
-			mm7_err(err, errlen, "part %zu: Content-ID %s is "
+			err_set(err, errlen, "part %zu: Content-ID %s is "
 			    "reserved", i + 1, cid[i]);
 			return -1;
 		}
 		for (j = 0; j < i; j++)
 			if (strcmp(cid[i], cid[j]) == 0) {
-				mm7_err(err, errlen, "part %zu: Content-ID %s "
+				err_set(err, errlen, "part %zu: Content-ID %s "
 				    "is used twice", i + 1, cid[i]);
 				return -1;
 			}
@@ -606,8 +508,7 @@ mm7_submit_req(const struct mm7_submit *s, struct wbuf *out, char *ctype,
 	mm7_envelope(s, ns, version, &soap);
 	if (wbuf_failed(&soap)) {
 		wbuf_free(&soap);
-		mm7_err(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	/* The same transaction and media give the same boundaries. */
 	h = mm7_hash(0xcbf29ce484222325ull, s->transaction_id,
@@ -620,7 +521,7 @@ mm7_submit_req(const struct mm7_submit *s, struct wbuf *out, char *ctype,
 	    mm7_boundary(inner, sizeof(inner), MM7_BOUNDARY_INNER, h,
 	    s->parts, cte, s->nparts, &soap) == -1) {
 		wbuf_free(&soap);
-		mm7_err(err, errlen, "the text holds every boundary tried");
+		err_set(err, errlen, "the text holds every boundary tried");
 		return -1;
 	}
 
@@ -628,8 +529,7 @@ mm7_submit_req(const struct mm7_submit *s, struct wbuf *out, char *ctype,
 	    "type=\"text/xml\"; start=\"%s\"", outer, MM7_SOAP_CID);
 	if (n < 0 || (size_t)n >= ctypelen) {
 		wbuf_free(&soap);
-		mm7_err(err, errlen, "ctype needs %d octets", n + 1);
-		return -1;
+		return err_set(err, errlen, "ctype needs %d octets", n + 1);
 	}
 
 	/* The root part first: SOAP with attachments §3. */
@@ -656,18 +556,19 @@ mm7_submit_req(const struct mm7_submit *s, struct wbuf *out, char *ctype,
 			wbuf_printf(out, "Content-Location: %s\r\n",
 			    p->location);
 		wbuf_addstr(out, "\r\n");
-		if (cte[i] == MM7_CTE_BASE64)
-			mm7_base64(out, p->data, p->len);
-		else if (p->len > 0)
-			wbuf_add(out, p->data, p->len);
 		/* The CRLF before a delimiter is the delimiter's (§5.1.1). */
-		wbuf_addstr(out, "\r\n");
+		if (cte[i] == MM7_CTE_BASE64 && p->len > 0)
+			mime_base64_lines(out, p->data, p->len, MM7_B64_COLS);
+		else {
+			if (p->len > 0)
+				wbuf_add(out, p->data, p->len);
+			wbuf_addstr(out, "\r\n");
+		}
 	}
 	wbuf_printf(out, "--%s--\r\n--%s--\r\n", inner, outer);
 	if (wbuf_failed(out)) {
 		out->len = start;
-		mm7_err(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	return 0;
 }
@@ -836,15 +737,13 @@ mm7_status_parse(const xmlNode *rsp, struct mm7_submit_rsp *r, char *err,
 	long		 v;
 
 	if ((st = mm7_child(rsp, "Status", MM7_IN_MM7)) == NULL ||
-	    (code = mm7_child(st, "StatusCode", MM7_IN_MM7)) == NULL) {
-		mm7_err(err, errlen, "%s has no Status/StatusCode",
+	    (code = mm7_child(st, "StatusCode", MM7_IN_MM7)) == NULL)
+		return err_set(err, errlen, "%s has no Status/StatusCode",
 		    (const char *)rsp->name);
-		return -1;
-	}
 	if (mm7_text(code, buf, sizeof(buf), 0) == -1 || buf[0] < '0' ||
 	    buf[0] > '9' || (v = strtol(buf, &end, 10)) > 9999 ||
 	    *end != '\0') {
-		mm7_err(err, errlen, "StatusCode is not a number of 1 to 4 "
+		err_set(err, errlen, "StatusCode is not a number of 1 to 4 "
 		    "digits");
 		return -1;
 	}
@@ -885,10 +784,8 @@ mm7_fault_parse(const xmlNode *fault, struct mm7_submit_rsp *r, char *err,
 				return 0;
 	}
 	r->status_text[0] = '\0';
-	if ((n = mm7_child(fault, "faultcode", MM7_IN_FAULT)) == NULL) {
-		mm7_err(err, errlen, "Fault has no faultcode");
-		return -1;
-	}
+	if ((n = mm7_child(fault, "faultcode", MM7_IN_FAULT)) == NULL)
+		return err_set(err, errlen, "Fault has no faultcode");
 	mm7_text(n, code, sizeof(code), 1);
 	/* A QName: env:Client or env:Client.Something (§4.4.1). */
 	local = strchr(code, ':') != NULL ? strchr(code, ':') + 1 : code;
@@ -933,23 +830,17 @@ mm7_rsp_tree(const xmlDoc *doc, struct mm7_submit_rsp *r, char *err,
 	xmlNode	*root, *header, *body, *n, *rsp;
 
 	root = xmlDocGetRootElement(doc);
-	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV)) {
-		mm7_err(err, errlen, "not a SOAP 1.1 Envelope");
-		return -1;
-	}
+	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV))
+		return err_set(err, errlen, "not a SOAP 1.1 Envelope");
 	if ((header = mm7_child(root, "Header", MM7_IN_ENV)) != NULL &&
 	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) != NULL &&
 	    mm7_text(n, r->transaction_id, sizeof(r->transaction_id), 0) ==
-	    -1) {
-		mm7_err(err, errlen, "TransactionID is over %zu octets",
+	    -1)
+		return err_set(err, errlen, "TransactionID is over %zu octets",
 		    sizeof(r->transaction_id) - 1);
-		return -1;
-	}
 	if ((body = mm7_child(root, "Body", MM7_IN_ENV)) == NULL ||
-	    (rsp = mm7_first_element(body)) == NULL) {
-		mm7_err(err, errlen, "no SOAP Body or an empty one");
-		return -1;
-	}
+	    (rsp = mm7_first_element(body)) == NULL)
+		return err_set(err, errlen, "no SOAP Body or an empty one");
 	if (mm7_elem_is(rsp, "Fault", MM7_IN_ENV))
 		return mm7_fault_parse(rsp, r, err, errlen);
 	if (mm7_elem_is(rsp, "RSErrorRsp", MM7_IN_MM7)) {
@@ -957,18 +848,16 @@ mm7_rsp_tree(const xmlDoc *doc, struct mm7_submit_rsp *r, char *err,
 		return mm7_status_parse(rsp, r, err, errlen);
 	}
 	if (!mm7_elem_is(rsp, "SubmitRsp", MM7_IN_MM7)) {
-		mm7_err(err, errlen, "the Body holds %.64s, not a SubmitRsp",
+		err_set(err, errlen, "the Body holds %.64s, not a SubmitRsp",
 		    (const char *)rsp->name);
 		return -1;
 	}
 	if (mm7_status_parse(rsp, r, err, errlen) == -1)
 		return -1;
 	if ((n = mm7_child(rsp, "MessageID", MM7_IN_MM7)) != NULL &&
-	    mm7_text(n, r->message_id, sizeof(r->message_id), 0) == -1) {
-		mm7_err(err, errlen, "MessageID is over %zu octets",
+	    mm7_text(n, r->message_id, sizeof(r->message_id), 0) == -1)
+		return err_set(err, errlen, "MessageID is over %zu octets",
 		    sizeof(r->message_id) - 1);
-		return -1;
-	}
 	return 0;
 }
 
@@ -1016,7 +905,7 @@ mm7_xml_read(const uint8_t *in, size_t len, const char *what, char *err,
 
 	xmlInitParser();
 	if ((ctxt = xmlNewParserCtxt()) == NULL) {
-		mm7_err(err, errlen, "out of memory");
+		err_set(err, errlen, "out of memory");
 		return NULL;
 	}
 	ctxt->_private = &dtd;
@@ -1026,13 +915,13 @@ mm7_xml_read(const uint8_t *in, size_t len, const char *what, char *err,
 	doc = xmlCtxtReadMemory(ctxt, (const char *)in, (int)len, NULL, NULL,
 	    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
 	if (dtd) {
-		mm7_err(err, errlen, "the %s has a DTD (SOAP 1.1 §3 "
+		err_set(err, errlen, "the %s has a DTD (SOAP 1.1 §3 "
 		    "forbids one)", what);
 		xmlFreeDoc(doc);
 		doc = NULL;
 	} else if (doc == NULL) {
 		e = xmlCtxtGetLastError(ctxt);
-		mm7_err(err, errlen, "not well-formed XML: line %d: %.100s",
+		err_set(err, errlen, "not well-formed XML: line %d: %.100s",
 		    e != NULL ? e->line : 0, e != NULL && e->message != NULL ?
 		    e->message : "?");
 		/* libxml2's messages end with a newline. */
@@ -1053,18 +942,14 @@ mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
 	int			 rv = -1;
 
 	memset(r, 0, sizeof(*r));
-	if (len == 0) {
-		mm7_err(err, errlen, "empty answer");
-		return -1;
-	}
-	if (len > MM7_RSP_MAX) {
-		mm7_err(err, errlen, "the answer is over %u octets",
+	if (len == 0)
+		return err_set(err, errlen, "empty answer");
+	if (len > MM7_RSP_MAX)
+		return err_set(err, errlen, "the answer is over %u octets",
 		    MM7_RSP_MAX);
-		return -1;
-	}
 	if (len > 2 && memcmp(in, "--", 2) == 0 &&
 	    mm7_first_part(&in, &len) == -1) {
-		mm7_err(err, errlen, "a multipart answer without a first part");
+		err_set(err, errlen, "a multipart answer without a first part");
 		return -1;
 	}
 	if ((doc = mm7_xml_read(in, len, "answer", err, errlen)) != NULL)
@@ -1247,7 +1132,7 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 
 	if (mm7_ctype_param(ctype, "boundary", bnd, sizeof(bnd)) == -1 ||
 	    strlen(bnd) > 70) {
-		mm7_err(err, errlen, "multipart/related without a boundary "
+		err_set(err, errlen, "multipart/related without a boundary "
 		    "of 1 to 70 characters");
 		return -1;
 	}
@@ -1288,11 +1173,9 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 			    memcmp(q + 1, dash, dl) == 0)
 				break;
 		}
-		if (++nparts > MM7_PARTS_MAX + 2) {
-			mm7_err(err, errlen, "more than %d parts",
+		if (++nparts > MM7_PARTS_MAX + 2)
+			return err_set(err, errlen, "more than %d parts",
 			    MM7_PARTS_MAX + 2);
-			return -1;
-		}
 		/* Its head ends at the first empty line. */
 		if (body < q && (body[0] == '\n' || (body[0] == '\r' &&
 		    body + 1 < q && body[1] == '\n')))
@@ -1300,7 +1183,7 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 		else if ((hend = mm7_find(body, (size_t)(q + 1 - body),
 		    "\n\r\n", 3)) == NULL && (hend = mm7_find(body,
 		    (size_t)(q + 1 - body), "\n\n", 2)) == NULL) {
-			mm7_err(err, errlen, "multipart part %d has no empty "
+			err_set(err, errlen, "multipart part %d has no empty "
 			    "line after its header", nparts);
 			return -1;
 		} else
@@ -1310,7 +1193,7 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 			if (mm7_part_header(body, hend, "Content-Type", hv,
 			    sizeof(hv)) == 0 && !mm7_ctype_is(hv, "text/xml") &&
 			    !mm7_ctype_is(hv, "application/xml")) {
-				mm7_err(err, errlen, "the SOAP part is %.64s, "
+				err_set(err, errlen, "the SOAP part is %.64s, "
 				    "not text/xml", hv);
 				return -1;
 			}
@@ -1319,7 +1202,7 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 			    strcasecmp(hv, "7bit") != 0 &&
 			    strcasecmp(hv, "8bit") != 0 &&
 			    strcasecmp(hv, "binary") != 0) {
-				mm7_err(err, errlen, "the SOAP part comes in "
+				err_set(err, errlen, "the SOAP part comes in "
 				    "%.32s, not 7bit, 8bit or binary", hv);
 				return -1;
 			}
@@ -1333,14 +1216,13 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 		q++;
 	}
 	if (have_start)
-		mm7_err(err, errlen, "no part has the start Content-ID %s",
+		err_set(err, errlen, "no part has the start Content-ID %s",
 		    start);
 	else
-		mm7_err(err, errlen, "a multipart body without parts");
+		err_set(err, errlen, "a multipart body without parts");
 	return -1;
 nodelim:
-	mm7_err(err, errlen, "a multipart body without its delimiters");
-	return -1;
+	return err_set(err, errlen, "a multipart body without its delimiters");
 }
 
 /* Days from 1970-01-01 to y-m-d, proleptic Gregorian. */
@@ -1447,35 +1329,26 @@ mm7_report_tree(const xmlDoc *doc, struct mm7_report *r, char *err,
 	size_t		 i;
 
 	root = xmlDocGetRootElement(doc);
-	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV)) {
-		mm7_err(err, errlen, "not a SOAP 1.1 Envelope");
-		return -1;
-	}
+	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV))
+		return err_set(err, errlen, "not a SOAP 1.1 Envelope");
 	if ((header = mm7_child(root, "Header", MM7_IN_ENV)) == NULL ||
-	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) == NULL) {
-		mm7_err(err, errlen, "no Header/TransactionID");
-		return -1;
-	}
+	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) == NULL)
+		return err_set(err, errlen, "no Header/TransactionID");
 	/* Only one the answer can echo (mm7_report_rsp() checks alike). */
 	if (mm7_text(n, r->transaction_id, sizeof(r->transaction_id), 0) ==
 	    -1 || mm7_id_ok("TransactionID", r->transaction_id, 1, NULL, 0) ==
 	    -1) {
 		r->transaction_id[0] = '\0';
-		mm7_err(err, errlen, "TransactionID is empty, over %zu "
+		return err_set(err, errlen, "TransactionID is empty, over %zu "
 		    "octets or has outer blanks", sizeof(r->transaction_id) -
 		    1);
-		return -1;
 	}
 	if ((body = mm7_child(root, "Body", MM7_IN_ENV)) == NULL ||
-	    (req = mm7_first_element(body)) == NULL) {
-		mm7_err(err, errlen, "no SOAP Body or an empty one");
-		return -1;
-	}
-	if (!mm7_elem_is(req, "DeliveryReportReq", MM7_IN_MM7)) {
-		mm7_err(err, errlen, "the Body holds %.64s, not a "
+	    (req = mm7_first_element(body)) == NULL)
+		return err_set(err, errlen, "no SOAP Body or an empty one");
+	if (!mm7_elem_is(req, "DeliveryReportReq", MM7_IN_MM7))
+		return err_set(err, errlen, "the Body holds %.64s, not a "
 		    "DeliveryReportReq", (const char *)req->name);
-		return -1;
-	}
 	/* Echoed in the answer: only a namespace the answer may carry. */
 	href = req->ns != NULL && req->ns->href != NULL ?
 	    (const char *)req->ns->href : "";
@@ -1483,24 +1356,20 @@ mm7_report_tree(const xmlDoc *doc, struct mm7_report *r, char *err,
 		snprintf(r->mm7_ns, sizeof(r->mm7_ns), "%s", href);
 	if ((n = mm7_child(req, "MM7Version", MM7_IN_MM7)) != NULL &&
 	    (mm7_text(n, r->mm7_version, sizeof(r->mm7_version), 0) == -1 ||
-	    !mm7_version_ok(r->mm7_version))) {
-		mm7_err(err, errlen, "MM7Version is not x.y.z");
-		return -1;
-	}
+	    !mm7_version_ok(r->mm7_version)))
+		return err_set(err, errlen, "MM7Version is not x.y.z");
 	if ((n = mm7_child(req, "MessageID", MM7_IN_MM7)) == NULL ||
 	    mm7_text(n, r->message_id, sizeof(r->message_id), 0) == -1 ||
 	    r->message_id[0] == '\0') {
-		mm7_err(err, errlen, "no MessageID, an empty one or one over "
+		err_set(err, errlen, "no MessageID, an empty one or one over "
 		    "%zu octets", sizeof(r->message_id) - 1);
 		return -1;
 	}
 	if ((n = mm7_child(req, "Recipient", MM7_IN_MM7)) == NULL ||
-	    mm7_address(n, r->recipient, sizeof(r->recipient)) == -1) {
-		mm7_err(err, errlen, "no Recipient with a Number, "
+	    mm7_address(n, r->recipient, sizeof(r->recipient)) == -1)
+		return err_set(err, errlen, "no Recipient with a Number, "
 		    "RFC2822Address or ShortCode of 1 to %zu octets",
 		    sizeof(r->recipient) - 1);
-		return -1;
-	}
 	/* The schema wants a Sender; the receipt does not need one. */
 	if ((n = mm7_child(req, "Sender", MM7_IN_MM7)) != NULL &&
 	    mm7_address(n, r->sender, sizeof(r->sender)) == -1)
@@ -1508,19 +1377,17 @@ mm7_report_tree(const xmlDoc *doc, struct mm7_report *r, char *err,
 	if ((n = mm7_child(req, "Date", MM7_IN_MM7)) != NULL &&
 	    (mm7_text(n, date, sizeof(date), 0) == -1 ||
 	    mm7_datetime(date, &r->date) == -1)) {
-		mm7_err(err, errlen, "Date is not an xs:dateTime from 1970");
+		err_set(err, errlen, "Date is not an xs:dateTime from 1970");
 		return -1;
 	}
 	if ((n = mm7_child(req, "MMStatus", MM7_IN_MM7)) == NULL ||
-	    mm7_text(n, r->status, sizeof(r->status), 0) == -1) {
-		mm7_err(err, errlen, "no MMStatus");
-		return -1;
-	}
+	    mm7_text(n, r->status, sizeof(r->status), 0) == -1)
+		return err_set(err, errlen, "no MMStatus");
 	for (i = 0; i < sizeof(mm7_mmstatus) / sizeof(mm7_mmstatus[0]); i++)
 		if (strcasecmp(r->status, mm7_mmstatus[i].name) == 0)
 			break;
 	if (i == sizeof(mm7_mmstatus) / sizeof(mm7_mmstatus[0])) {
-		mm7_err(err, errlen, "MMStatus %.32s is not one of 23.140's",
+		err_set(err, errlen, "MMStatus %.32s is not one of 23.140's",
 		    r->status);
 		return -1;
 	}
@@ -1542,15 +1409,11 @@ mm7_report_parse(const void *buf, size_t len, const char *content_type,
 	int		 rv = -1;
 
 	memset(r, 0, sizeof(*r));
-	if (len == 0) {
-		mm7_err(err, errlen, "empty request");
-		return -1;
-	}
-	if (len > MM7_RSP_MAX) {
-		mm7_err(err, errlen, "the request is over %u octets",
+	if (len == 0)
+		return err_set(err, errlen, "empty request");
+	if (len > MM7_RSP_MAX)
+		return err_set(err, errlen, "the request is over %u octets",
 		    MM7_RSP_MAX);
-		return -1;
-	}
 	/* evhttp gives no header as NULL, some callers as "". */
 	if (content_type != NULL && content_type[strspn(content_type,
 	    " \t")] == '\0')
@@ -1561,14 +1424,12 @@ mm7_report_parse(const void *buf, size_t len, const char *content_type,
 			return -1;
 	} else if (content_type != NULL && !mm7_ctype_is(content_type,
 	    "text/xml") && !mm7_ctype_is(content_type, "application/xml")) {
-		mm7_err(err, errlen, "Content-Type %.64s is not text/xml or "
+		err_set(err, errlen, "Content-Type %.64s is not text/xml or "
 		    "multipart/related", content_type);
 		return -1;
 	}
-	if (len == 0) {
-		mm7_err(err, errlen, "an empty SOAP part");
-		return -1;
-	}
+	if (len == 0)
+		return err_set(err, errlen, "an empty SOAP part");
 	if ((doc = mm7_xml_read(in, len, "request", err, errlen)) != NULL)
 		rv = mm7_report_tree(doc, r, err, errlen);
 	xmlFreeDoc(doc);
@@ -1592,14 +1453,14 @@ mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
 
 	ns = mm7_ns != NULL && *mm7_ns != '\0' ? mm7_ns : MM7_NS_DEFAULT;
 	if (!mm7_ns_ok(ns)) {
-		mm7_err(err, errlen, "mm7_ns is not an MM7 schema namespace");
+		err_set(err, errlen, "mm7_ns is not an MM7 schema namespace");
 		return -1;
 	}
 	if (mm7_id_ok("transaction_id", transaction_id, 0, err, errlen) ==
 	    -1)
 		return -1;
 	if (status_code < 1000 || status_code > 4999) {
-		mm7_err(err, errlen, "status_code %d is not 1000 to 4999",
+		err_set(err, errlen, "status_code %d is not 1000 to 4999",
 		    status_code);
 		return -1;
 	}
@@ -1630,8 +1491,7 @@ mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
 	    "</env:Envelope>\r\n");
 	if (wbuf_failed(out)) {
 		out->len = start;
-		mm7_err(err, errlen, "out of memory");
-		return -1;
+		return err_set(err, errlen, "out of memory");
 	}
 	return 0;
 }

@@ -19,15 +19,15 @@
  * multipart body of WAP-230 §8.5.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 #include <time.h>
 
-#include "gsm.h"
+#include "err.h"
 #include "mms.h"
+#include "utf8.h"
 #include "wbuf.h"
 #include "wsp.h"
 
@@ -57,21 +57,6 @@
 #define WSP_P_CHARSET		0x01
 #define WSP_P_TYPE		0x09	/* of multipart/related */
 #define WSP_P_START		0x0A
-
-static void	mms_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-mms_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 static int
 mms_ascii(const char *s)
@@ -193,13 +178,11 @@ mms_check(const char *what, const char *s, int need, char *err,
 {
 	if (s == NULL) {
 		if (need)
-			mms_err(err, errlen, "no %s", what);
+			err_set(err, errlen, "no %s", what);
 		return need ? -1 : 0;
 	}
-	if (!gsm_utf8_valid(s, strlen(s))) {
-		mms_err(err, errlen, "%s is not UTF-8", what);
-		return -1;
-	}
+	if (utf8_bad(s, strlen(s)) >= 0)
+		return err_set(err, errlen, "%s is not UTF-8", what);
 	return 0;
 }
 
@@ -248,10 +231,8 @@ mms_notification_ind(const struct mms_notification *n, struct wbuf *out,
 	wbuf_free(&e);
 	mms_field(out, MMS_H_CONTENT_LOCATION);
 	wsp_text(out, n->location);
-	if (wbuf_failed(out)) {
-		mms_err(err, errlen, "out of memory");
-		return -1;
-	}
+	if (wbuf_failed(out))
+		return err_set(err, errlen, "out of memory");
 	return 0;
 }
 
@@ -264,10 +245,8 @@ mms_body(const struct mms_message *m, struct wbuf *out, char *err,
 	struct wbuf		 v, h;
 	size_t			 i;
 
-	if (m->nparts == 0) {
-		mms_err(err, errlen, "a message needs parts");
-		return -1;
-	}
+	if (m->nparts == 0)
+		return err_set(err, errlen, "a message needs parts");
 	mms_field(out, MMS_H_CONTENT_TYPE);
 	if (m->start == NULL)
 		wsp_short_int(out, WSP_CT_MULTIPART_MIXED);
@@ -290,7 +269,7 @@ mms_body(const struct mms_message *m, struct wbuf *out, char *err,
 		    mms_check("Content-ID", p->content_id, 0, err, errlen) ||
 		    mms_check("Content-Location", p->location, 0, err,
 		    errlen)) {
-			mms_err(err, errlen, "part %zu is incomplete", i + 1);
+			err_set(err, errlen, "part %zu is incomplete", i + 1);
 			return -1;
 		}
 		wbuf_init(&h);
@@ -345,10 +324,8 @@ mms_message(int type, const struct mms_message *m, struct wbuf *out,
 	wbuf_addc(out, MMS_CLASS_PERSONAL);
 	if (mms_body(m, out, err, errlen) == -1)
 		return -1;
-	if (wbuf_failed(out)) {
-		mms_err(err, errlen, "out of memory");
-		return -1;
-	}
+	if (wbuf_failed(out))
+		return err_set(err, errlen, "out of memory");
 	return 0;
 }
 
@@ -371,7 +348,7 @@ static int
 mms_smil_name(const char *s)
 {
 	return s != NULL && *s != '\0' && strpbrk(s, "\"'<>&") == NULL &&
-	    gsm_utf8_valid(s, strlen(s));
+	    utf8_bad(s, strlen(s)) < 0;
 }
 
 int
@@ -382,10 +359,8 @@ mms_smil(struct wbuf *out, const char *media, int is_video,
 	unsigned	th = text_src ? height / 6 : 0;
 
 	if (!mms_smil_name(media) || (text_src && !mms_smil_name(text_src)) ||
-	    width == 0 || height <= th) {
-		mms_err(err, errlen, "bad SMIL source name or size");
-		return -1;
-	}
+	    width == 0 || height <= th)
+		return err_set(err, errlen, "bad SMIL source name or size");
 	wbuf_printf(out, "<smil><head><layout><root-layout width=\"%u\" "
 	    "height=\"%u\"/><region id=\"Image\" top=\"0\" left=\"0\" "
 	    "width=\"%u\" height=\"%u\" fit=\"meet\"/>", width, height,
@@ -400,9 +375,7 @@ mms_smil(struct wbuf *out, const char *media, int is_video,
 		wbuf_printf(out, "<text src=\"%s\" region=\"Text\"/>",
 		    text_src);
 	wbuf_addstr(out, "</par></body></smil>");
-	if (wbuf_failed(out)) {
-		mms_err(err, errlen, "out of memory");
-		return -1;
-	}
+	if (wbuf_failed(out))
+		return err_set(err, errlen, "out of memory");
 	return 0;
 }

@@ -19,13 +19,14 @@
  * Push SI and the MMS notification over SMS.
  */
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
+#include "err.h"
 #include "gsm.h"
+#include "utf8.h"
 #include "wbuf.h"
 #include "wsp.h"
 
@@ -45,21 +46,6 @@
 #define SI_ATTR_HREF		0x0B
 #define SI_ATTR_SI_EXPIRES	0x10
 #define SI_ATTR_SI_ID		0x11
-
-static void	wsp_err(char *, size_t, const char *, ...)
-		    __attribute__((format(printf, 3, 4)));
-
-static void
-wsp_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
 
 void
 wsp_uintvar(struct wbuf *b, uint32_t v)
@@ -203,17 +189,15 @@ wsp_si_encode(const struct wsp_si *si, struct wbuf *out, char *err,
 	size_t			i;
 
 	if (si->href == NULL || si->text == NULL ||
-	    !gsm_utf8_valid(si->href, strlen(si->href)) ||
-	    !gsm_utf8_valid(si->text, strlen(si->text)) ||
-	    (si->si_id && !gsm_utf8_valid(si->si_id, strlen(si->si_id)))) {
-		wsp_err(err, errlen, "an SI needs an href and a text, in "
+	    utf8_bad(si->href, strlen(si->href)) >= 0 ||
+	    utf8_bad(si->text, strlen(si->text)) >= 0 ||
+	    (si->si_id && utf8_bad(si->si_id, strlen(si->si_id)) >= 0)) {
+		err_set(err, errlen, "an SI needs an href and a text, in "
 		    "UTF-8");
 		return -1;
 	}
-	if ((unsigned)si->action >= sizeof(actions)) {
-		wsp_err(err, errlen, "bad SI action");
-		return -1;
-	}
+	if ((unsigned)si->action >= sizeof(actions))
+		return err_set(err, errlen, "bad SI action");
 	wbuf_addc(out, WBXML_VERSION_12);
 	wsp_uintvar(out, SI_PUBLIC_ID);
 	wsp_uintvar(out, WSP_CHARSET_UTF8);
@@ -240,10 +224,8 @@ wsp_si_encode(const struct wsp_si *si, struct wbuf *out, char *err,
 		wsp_wbxml_str(out, si->text);
 	wbuf_addc(out, WBXML_END);			/* indication */
 	wbuf_addc(out, WBXML_END);			/* si */
-	if (wbuf_failed(out)) {
-		wsp_err(err, errlen, "out of memory");
-		return -1;
-	}
+	if (wbuf_failed(out))
+		return err_set(err, errlen, "out of memory");
 	return 0;
 }
 

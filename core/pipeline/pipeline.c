@@ -22,10 +22,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "anim.h"
+#include "clock.h"
 #include "gif_enc.h"
 #include "pipeline.h"
 #include "png.h"
@@ -296,15 +296,6 @@ pipeline_view_frame(struct pipeline_view *v, const struct mesh *cur,
 	return face_render_frame(&v->fr, &v->cur, err, errlen);
 }
 
-static double
-pipeline_now(void)
-{
-	struct timespec	ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
-
 /* Write a whole file through a temporary name, so no half file shows. */
 static int
 pipeline_write(const char *path, const void *buf, size_t len, char *err,
@@ -550,16 +541,16 @@ pipeline_run(const struct character *c, const struct fap_stream *fs,
 		snprintf(err, errlen, "out of memory");
 		goto done;
 	}
-	t1 = pipeline_now();
+	t1 = clock_mono_sec();
 	if (pipeline_open(&run, v.fr.t.color.w, v.fr.t.color.h, out_fps, pcm,
 	    nsamples, rate, err, errlen) == -1)
 		goto done;
-	t_open = pipeline_now() - t1;
+	t_open = clock_mono_sec() - t1;
 	/* As many frames as the stream lasts at the output's rate. */
 	n = (size_t)llround((double)fs->nframes / fs->fps * out_fps);
 	if (n == 0)
 		n = 1;
-	t0 = pipeline_now();
+	t0 = clock_mono_sec();
 	for (i = 0; i < n; i++) {
 		if (!moving && (!still || i != n / 2))
 			continue;
@@ -582,18 +573,18 @@ pipeline_run(const struct character *c, const struct fap_stream *fs,
 		    (need_mms && pipeline_view_frame(&vm, &cur, err,
 		    errlen) == -1))
 			goto done;
-		t1 = pipeline_now();
+		t1 = clock_mono_sec();
 		if (pipeline_frame(&run, &v.fr.t.color, mms, i == n / 2, err,
 		    errlen) == -1)
 			goto done;
-		t_enc += pipeline_now() - t1;
+		t_enc += clock_mono_sec() - t1;
 	}
-	t1 = pipeline_now();
+	t1 = clock_mono_sec();
 	if (pipeline_close(&run, fs, pcm, nsamples, rate, err, errlen) == -1)
 		goto done;
-	t_enc += pipeline_now() - t1;
+	t_enc += clock_mono_sec() - t1;
 	if (st != NULL) {
-		st->t_frames = pipeline_now() - t0 - t_enc;
+		st->t_frames = clock_mono_sec() - t0 - t_enc;
 		st->t_encode = t_enc + t_open;
 		st->nframes = n;
 		st->duration = (double)fs->nframes / fs->fps;
@@ -645,7 +636,7 @@ pipeline_say(const struct character *c, const char *text,
 		/* Only emoticons: a pause to show the face on. */
 		snprintf(spoken, len + 1, "%s", ".");
 	}
-	t0 = pipeline_now();
+	t0 = clock_mono_sec();
 	memset(&sr, 0, sizeof(sr));
 	if (speech_synth(spoken, &o->speech, &sr, err, errlen) == -1) {
 		free(spoken);
@@ -654,8 +645,8 @@ pipeline_say(const struct character *c, const char *text,
 	}
 	free(spoken);
 	if (st != NULL)
-		st->t_speech = pipeline_now() - t0;
-	t0 = pipeline_now();
+		st->t_speech = clock_mono_sec() - t0;
+	t0 = clock_mono_sec();
 	anim_opts_init(&ao);
 	ao.fps = o->fps;
 	ao.seed = o->seed;
@@ -665,7 +656,7 @@ pipeline_say(const struct character *c, const char *text,
 		return -1;
 	}
 	if (st != NULL)
-		st->t_anim = pipeline_now() - t0;
+		st->t_anim = clock_mono_sec() - t0;
 	rv = pipeline_run(c, &fs, o->fps, sr.pcm, sr.nsamples,
 	    SPEECH_SAMPLE_RATE, o, outs, nouts, st, err, errlen);
 	if (st != NULL)

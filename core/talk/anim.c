@@ -22,12 +22,12 @@
  */
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "anim.h"
+#include "err.h"
 #include "viseme.h"
 
 #ifndef M_PI
@@ -107,19 +107,6 @@ anim_rand(struct anim_rng *r)
 	return (r->s >> 8) / 16777216.0;
 }
 
-static int __attribute__((format(printf, 3, 4)))
-anim_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
-
 void
 anim_opts_init(struct anim_opts *o)
 {
@@ -165,7 +152,7 @@ anim_strip_emoticons(const char *text, char *out, size_t outlen,
 
 	*nemo = 0;
 	if (outlen == 0)
-		return anim_error(err, errlen, "no room for the text");
+		return err_set(err, errlen, "no room for the text");
 	while (*p != '\0') {
 		hit = 0;
 		for (i = 0; i < sizeof(anim_emoticons) /
@@ -198,7 +185,7 @@ anim_strip_emoticons(const char *text, char *out, size_t outlen,
 		if (hit)
 			continue;
 		if (o + 1 >= outlen)
-			return anim_error(err, errlen, "text longer than %zu "
+			return err_set(err, errlen, "text longer than %zu "
 			    "bytes", outlen - 1);
 		if (((unsigned char)*p & 0xc0) != 0x80)
 			cp++;
@@ -742,7 +729,7 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 		o = &def;
 	}
 	if (o->fps < ANIM_FPS_MIN || o->fps > ANIM_FPS_MAX)
-		return anim_error(err, errlen, "frame rate %d out of range "
+		return err_set(err, errlen, "frame rate %d out of range "
 		    "%d..%d", o->fps, ANIM_FPS_MIN, ANIM_FPS_MAX);
 	if (nemo > ANIM_EMOTICONS_MAX)
 		nemo = ANIM_EMOTICONS_MAX;
@@ -788,7 +775,7 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 	rv = 0;
 	goto out;
 nomem:
-	anim_error(err, errlen, "out of memory");
+	err_set(err, errlen, "out of memory");
 out:
 	free(ks.k);
 	free(ev.blink);

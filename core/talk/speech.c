@@ -24,7 +24,6 @@
 #include <sys/wait.h>
 
 #include <errno.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +31,7 @@
 
 #include <espeak-ng/speak_lib.h>
 
+#include "err.h"
 #include "speech.h"
 #include "valid.h"
 
@@ -68,19 +68,6 @@ static struct {
 	int	ready;		/* and a voice selected */
 	char	voice[SPEECH_VOICE_MAX];
 } speech_state;
-
-static int __attribute__((format(printf, 3, 4)))
-speech_error(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err != NULL && errlen > 0) {
-		va_start(ap, fmt);
-		vsnprintf(err, errlen, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
-}
 
 static int
 speech_callback(short *wav, int n, espeak_EVENT *ev)
@@ -154,12 +141,12 @@ speech_init(const char *voice, char *err, size_t errlen)
 	int	rate;
 
 	if (speech_state.ready)
-		return speech_error(err, errlen, "speech_init: espeak-ng is "
+		return err_set(err, errlen, "speech_init: espeak-ng is "
 		    "initialised once per process");
 	if (voice == NULL)
 		voice = "en";
 	if (strlen(voice) == 0 || strlen(voice) >= SPEECH_VOICE_MAX)
-		return speech_error(err, errlen, "voice name must be 1..%d "
+		return err_set(err, errlen, "voice name must be 1..%d "
 		    "bytes", SPEECH_VOICE_MAX - 1);
 	/*
 	 * DONT_EXIT: without it espeak-ng calls exit() if data is missing.
@@ -170,14 +157,14 @@ speech_init(const char *voice, char *err, size_t errlen)
 		    espeakINITIALIZE_PHONEME_EVENTS |
 		    espeakINITIALIZE_DONT_EXIT);
 		if (rate != SPEECH_SAMPLE_RATE)
-			return speech_error(err, errlen, "espeak-ng failed to "
+			return err_set(err, errlen, "espeak-ng failed to "
 			    "start (sample rate %d; is espeak-ng-data "
 			    "installed?)", rate);
 		espeak_SetSynthCallback(speech_callback);
 		speech_state.started = 1;
 	}
 	if (espeak_SetVoiceByName(voice) != EE_OK)
-		return speech_error(err, errlen, "unknown voice \"%s\" (see "
+		return err_set(err, errlen, "unknown voice \"%s\" (see "
 		    "espeak-ng --voices)", voice);
 	snprintf(speech_state.voice, sizeof(speech_state.voice), "%s", voice);
 	speech_state.ready = 1;
@@ -199,19 +186,19 @@ speech_check_text(const char *text, char *err, size_t errlen)
 	long	n;
 
 	if (text == NULL || (len = strlen(text)) == 0)
-		return speech_error(err, errlen, "text is empty");
+		return err_set(err, errlen, "text is empty");
 	/* Bound the work before decoding: 4 bytes per code point at most. */
 	if (len > 4 * SPEECH_TEXT_MAX)
-		return speech_error(err, errlen, "text is too long (%zu bytes;"
+		return err_set(err, errlen, "text is too long (%zu bytes;"
 		    " at most %d characters)", len, SPEECH_TEXT_MAX);
 	if ((n = valid_utf8(text, len)) < 0)
-		return speech_error(err, errlen, "text is not valid UTF-8 "
+		return err_set(err, errlen, "text is not valid UTF-8 "
 		    "(bad, overlong or truncated sequence, or a surrogate)");
 	if (n > SPEECH_TEXT_MAX)
-		return speech_error(err, errlen, "text is too long (%ld "
+		return err_set(err, errlen, "text is too long (%ld "
 		    "characters; at most %d)", n, SPEECH_TEXT_MAX);
 	if (strspn(text, " \t\r\n\v\f") == len)
-		return speech_error(err, errlen, "text is empty (only white "
+		return err_set(err, errlen, "text is empty (only white "
 		    "space)");
 	return n;
 }
@@ -346,7 +333,7 @@ speech_build(struct speech_ctx *c, struct speech_result *r, char *err,
 	r->phonemes = calloc(np ? np : 1, sizeof(*r->phonemes));
 	r->words = calloc(nw ? nw : 1, sizeof(*r->words));
 	if (r->phonemes == NULL || r->words == NULL)
-		return speech_error(err, errlen, "out of memory for %zu "
+		return err_set(err, errlen, "out of memory for %zu "
 		    "events", c->nev);
 	for (i = 0; i < c->nev; i++) {
 		e = &c->ev[i];
@@ -412,7 +399,7 @@ speech_synth(const char *text, const struct speech_opts *o,
 
 	memset(r, 0, sizeof(*r));
 	if (!speech_state.ready)
-		return speech_error(err, errlen, "speech_init() was not "
+		return err_set(err, errlen, "speech_init() was not "
 		    "called");
 	if (o == NULL) {
 		speech_opts_init(&def);
@@ -422,17 +409,17 @@ speech_synth(const char *text, const struct speech_opts *o,
 		return -1;
 	voice = o->voice != NULL ? o->voice : speech_state.voice;
 	if (strlen(voice) == 0 || strlen(voice) >= SPEECH_VOICE_MAX)
-		return speech_error(err, errlen, "voice name must be 1..%d "
+		return err_set(err, errlen, "voice name must be 1..%d "
 		    "bytes", SPEECH_VOICE_MAX - 1);
 	if (o->rate < SPEECH_RATE_MIN || o->rate > SPEECH_RATE_MAX)
-		return speech_error(err, errlen, "rate %d out of range %d..%d "
+		return err_set(err, errlen, "rate %d out of range %d..%d "
 		    "words per minute", o->rate, SPEECH_RATE_MIN,
 		    SPEECH_RATE_MAX);
 	if (o->pitch < 0 || o->pitch > 100)
-		return speech_error(err, errlen, "pitch %d out of range "
+		return err_set(err, errlen, "pitch %d out of range "
 		    "0..100", o->pitch);
 	if (espeak_SetVoiceByName(voice) != EE_OK)
-		return speech_error(err, errlen, "unknown voice \"%s\" (see "
+		return err_set(err, errlen, "unknown voice \"%s\" (see "
 		    "espeak-ng --voices)", voice);
 	/* Global parameters: set every time, a voice change may reset them. */
 	espeak_SetParameter(espeakRATE, o->rate, 0);
@@ -444,7 +431,7 @@ speech_synth(const char *text, const struct speech_opts *o,
 	espeak_SetParameter(espeakWORDGAP, 0, 0);
 
 	if ((clean = speech_sanitise(text)) == NULL)
-		return speech_error(err, errlen, "out of memory");
+		return err_set(err, errlen, "out of memory");
 	memset(&c, 0, sizeof(c));
 	c.maxsamples = (size_t)SPEECH_MAX_SECONDS * SPEECH_SAMPLE_RATE;
 	if ((tf = open_memstream(&trace, &tracelen)) != NULL)
@@ -460,12 +447,12 @@ speech_synth(const char *text, const struct speech_opts *o,
 	free(clean);
 	if (rv != EE_OK || c.failed) {
 		if (c.failed == SPEECH_FAIL_LONG)
-			speech_error(err, errlen, "speech longer than %d s",
+			err_set(err, errlen, "speech longer than %d s",
 			    SPEECH_MAX_SECONDS);
 		else if (c.failed == SPEECH_FAIL_MEMORY)
-			speech_error(err, errlen, "out of memory for speech");
+			err_set(err, errlen, "out of memory for speech");
 		else
-			speech_error(err, errlen, "espeak-ng synthesis failed "
+			err_set(err, errlen, "espeak-ng synthesis failed "
 			    "(error %d)", (int)rv);
 		goto fail;
 	}
@@ -567,16 +554,16 @@ speech_synth_fork(const char *text, const struct speech_opts *o,
 
 	memset(r, 0, sizeof(*r));
 	if (!speech_state.ready)
-		return speech_error(err, errlen, "speech_init() was not "
+		return err_set(err, errlen, "speech_init() was not "
 		    "called");
 	if (speech_check_text(text, err, errlen) < 0)
 		return -1;
 	if (pipe(fd) == -1)
-		return speech_error(err, errlen, "pipe: %s", strerror(errno));
+		return err_set(err, errlen, "pipe: %s", strerror(errno));
 	if ((pid = fork()) == -1) {
 		close(fd[0]);
 		close(fd[1]);
-		return speech_error(err, errlen, "fork: %s", strerror(errno));
+		return err_set(err, errlen, "fork: %s", strerror(errno));
 	}
 	if (pid == 0) {
 		close(fd[0]);
@@ -617,14 +604,14 @@ speech_synth_fork(const char *text, const struct speech_opts *o,
 	if (!ok) {
 		speech_result_free(r);
 		if (WIFSIGNALED(status))
-			return speech_error(err, errlen, "speech process "
+			return err_set(err, errlen, "speech process "
 			    "killed by signal %d", WTERMSIG(status));
-		return speech_error(err, errlen, "speech process failed "
+		return err_set(err, errlen, "speech process failed "
 		    "(exit %d)", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
 	}
 	if (h.rv != 0) {
 		h.err[sizeof(h.err) - 1] = '\0';
-		return speech_error(err, errlen, "%s", h.err);
+		return err_set(err, errlen, "%s", h.err);
 	}
 	return 0;
 }
@@ -642,13 +629,13 @@ speech_voices(struct speech_voice **out, size_t *nout, char *err,
 	*out = NULL;
 	*nout = 0;
 	if (!speech_state.ready)
-		return speech_error(err, errlen, "speech_init() was not "
+		return err_set(err, errlen, "speech_init() was not "
 		    "called");
 	v = espeak_ListVoices(NULL);
 	for (n = 0; v != NULL && v[n] != NULL; n++)
 		;
 	if ((sv = calloc(n + 1, sizeof(*sv))) == NULL)
-		return speech_error(err, errlen, "out of memory");
+		return err_set(err, errlen, "out of memory");
 	for (i = 0; i < n; i++, k++) {
 		snprintf(sv[k].name, sizeof(sv[k].name), "%s",
 		    v[i]->name ? v[i]->name : "");
@@ -671,7 +658,7 @@ speech_voices(struct speech_voice **out, size_t *nout, char *err,
 
 		if ((p = realloc(sv, (n + nv) * sizeof(*sv))) == NULL) {
 			free(sv);
-			return speech_error(err, errlen, "out of memory");
+			return err_set(err, errlen, "out of memory");
 		}
 		sv = p;
 		for (i = 0; i < nv; i++, k++) {

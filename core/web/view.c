@@ -32,6 +32,7 @@
 #include <libxslt/xsltInternals.h>
 #include <libxslt/xsltutils.h>
 
+#include "utf8.h"
 #include "view.h"
 
 #define VIEW_NSHEETS	3
@@ -161,42 +162,6 @@ view_close(struct view *v)
 	free(v);
 }
 
-/* Decode one UTF-8 sequence at s (n bytes left); 0 if malformed. */
-static size_t
-view_utf8(const unsigned char *s, size_t n, uint32_t *cp)
-{
-	size_t		len, i;
-	uint32_t	c;
-
-	if (s[0] < 0x80) {
-		*cp = s[0];
-		return 1;
-	}
-	if (s[0] >= 0xc2 && s[0] <= 0xdf) {
-		len = 2;
-		c = s[0] & 0x1f;
-	} else if (s[0] >= 0xe0 && s[0] <= 0xef) {
-		len = 3;
-		c = s[0] & 0x0f;
-	} else if (s[0] >= 0xf0 && s[0] <= 0xf4) {
-		len = 4;
-		c = s[0] & 0x07;
-	} else
-		return 0;
-	if (len > n)
-		return 0;
-	for (i = 1; i < len; i++) {
-		if ((s[i] & 0xc0) != 0x80)
-			return 0;
-		c = (c << 6) | (s[i] & 0x3f);
-	}
-	if ((len == 3 && c < 0x800) || (len == 4 && (c < 0x10000 ||
-	    c > 0x10ffff)) || (c >= 0xd800 && c <= 0xdfff))
-		return 0;
-	*cp = c;
-	return len;
-}
-
 /* XML 1.0 section 2.2 Char. */
 static int
 view_xml_char(uint32_t c)
@@ -214,6 +179,7 @@ view_clean(const struct view_doc *d, const char *s, size_t len)
 	xmlChar			*out, *o;
 	uint32_t		 c;
 	size_t			 i, n;
+	int			 k;
 
 	/* At worst each byte becomes U+FFFD (3 bytes) or "$$". */
 	if (len > (SIZE_MAX - 1) / 3 ||
@@ -221,7 +187,8 @@ view_clean(const struct view_doc *d, const char *s, size_t len)
 		return NULL;
 	o = out;
 	for (i = 0; i < len; i += n) {
-		n = view_utf8(p + i, len - i, &c);
+		k = utf8_decode(p + i, len - i, &c);
+		n = k < 0 ? 0 : (size_t)k;
 		if (n == 0 || !view_xml_char(c)) {
 			*o++ = 0xef;
 			*o++ = 0xbf;
