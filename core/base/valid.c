@@ -45,22 +45,77 @@ valid_msisdn(const char *s, const char **why)
 }
 
 int
+valid_atext(int c)
+{
+	if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+	    (c >= '0' && c <= '9'))
+		return 1;
+	return c != '\0' && strchr("!#$%&'*+-/=?^_`{|}~", c) != NULL;
+}
+
+int
+valid_host(const char *d, size_t len)
+{
+	size_t	i, label = 0;
+
+	if (len == 0 || len > 253)
+		return 0;
+	for (i = 0; i < len; i++) {
+		if (d[i] == '.') {
+			if (label == 0 || d[i - 1] == '-')
+				return 0;
+			label = 0;
+			continue;
+		}
+		if (d[i] == '-') {
+			if (label == 0)
+				return 0;
+		} else if (!((d[i] >= 'a' && d[i] <= 'z') ||
+		    (d[i] >= 'A' && d[i] <= 'Z') ||
+		    (d[i] >= '0' && d[i] <= '9')))
+			return 0;
+		if (++label > 63)
+			return 0;
+	}
+	return label > 0 && d[len - 1] != '-';
+}
+
+int
+valid_addr_spec(const char *s, size_t len)
+{
+	const char	*at;
+	size_t		 i, local;
+
+	if (len == 0 || len > VALID_ADDR_MAX ||
+	    (at = memchr(s, '@', len)) == NULL)
+		return 0;
+	local = (size_t)(at - s);
+	if (local == 0 || local > VALID_LOCAL_MAX || s[0] == '.' ||
+	    s[local - 1] == '.')
+		return 0;
+	/* A dot-atom (RFC 5322 §3.4.1): no quoted local parts. */
+	for (i = 0; i < local; i++)
+		if (!(valid_atext((unsigned char)s[i]) ||
+		    (s[i] == '.' && s[i + 1] != '.')))
+			return 0;
+	return valid_host(at + 1, len - local - 1);
+}
+
+int
 valid_email(const char *s, const char **why)
 {
-	const char	*at = strchr(s, '@');
-	size_t		 n = strlen(s);
+	const char	*at = strchr(s, '@'), *p;
 
-	if (n == 0 || n > 254 || at == NULL || at == s || at[1] == '\0' ||
-	    strchr(at + 1, '@') != NULL || strchr(at + 1, '.') == NULL ||
-	    at[1] == '.' || s[n - 1] == '.') {
-		*why = "not an e-mail address (name@domain)";
-		return 0;
-	}
-	for (; *s != '\0'; s++)
-		if (!isgraph((unsigned char)*s) || strchr("<>()[],;:\\\"", *s)) {
+	for (p = s; *p != '\0'; p++)
+		if (!isgraph((unsigned char)*p) || strchr("<>()[],;:\\\"", *p)) {
 			*why = "e-mail address with a character not allowed";
 			return 0;
 		}
+	/* What delivery takes (mail_addr_valid()), at an Internet host. */
+	if (!valid_addr_spec(s, strlen(s)) || strchr(at + 1, '.') == NULL) {
+		*why = "not an e-mail address (name@domain)";
+		return 0;
+	}
 	return 1;
 }
 

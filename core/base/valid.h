@@ -27,7 +27,22 @@
 
 /* "+" and 7 to 15 digits, the first not 0 (ITU-T E.164). */
 int	valid_msisdn(const char *s, const char **why);
-/* local@domain, printable ASCII, at most 254 bytes, one "@". */
+#define VALID_ADDR_MAX		254	/* RFC 5321 §4.5.3.1.3, less <> */
+#define VALID_LOCAL_MAX		64	/* RFC 5321 §4.5.3.1.1 */
+
+/*
+ * 1 when the len bytes at s are an addr-spec we send to: a dot-atom
+ * local part (RFC 5322 §3.4.1, no quoted forms) of at most 64 octets,
+ * "@", a host name of letters, digits and inner hyphens in labels of 1
+ * to 63 (RFC 1035); at most 254 octets in all. 0 otherwise. The one
+ * check behind both valid_email() and mail_addr_valid().
+ */
+int	valid_addr_spec(const char *s, size_t len);
+/* RFC 5322 §3.2.3 atext: a letter, digit or one of !#$%&'*+-/=?^_`{|}~. */
+int	valid_atext(int c);
+/* A host name: labels of letters, digits and inner hyphens (RFC 1035). */
+int	valid_host(const char *s, size_t len);
+/* A valid_addr_spec() whose domain has a dot (a user's mailbox). */
 int	valid_email(const char *s, const char **why);
 /* 4 to 8 digits. */
 int	valid_pin(const char *s, const char **why);

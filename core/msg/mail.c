@@ -30,6 +30,7 @@
 #include "mime.h"
 #include "rand.h"
 #include "utf8.h"
+#include "valid.h"
 #include "wbuf.h"
 
 #define MAIL_QP_LINE	76	/* RFC 2045 §6.7 (5), the '=' included */
@@ -43,71 +44,12 @@
 /* A word longer than this cannot be folded onto a line of 78. */
 #define MAIL_WORD_MAX	69
 
-/* RFC 5322 §3.2.3 atext. */
-static int
-mail_atext(int c)
-{
-	if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-	    (c >= '0' && c <= '9'))
-		return 1;
-	return c != '\0' && strchr("!#$%&'*+-/=?^_`{|}~", c) != NULL;
-}
-
-/* A host name: labels of letters, digits and inner hyphens (RFC 1035). */
-static int
-mail_domain_valid(const char *d, size_t len)
-{
-	size_t	i, label = 0;
-
-	if (len == 0 || len > 253)
-		return 0;
-	for (i = 0; i < len; i++) {
-		if (d[i] == '.') {
-			if (label == 0 || d[i - 1] == '-')
-				return 0;
-			label = 0;
-			continue;
-		}
-		if (d[i] == '-') {
-			if (label == 0)
-				return 0;
-		} else if (!((d[i] >= 'a' && d[i] <= 'z') ||
-		    (d[i] >= 'A' && d[i] <= 'Z') ||
-		    (d[i] >= '0' && d[i] <= '9')))
-			return 0;
-		if (++label > 63)
-			return 0;
-	}
-	return label > 0 && d[len - 1] != '-';
-}
-
-static int
-mail_addr_valid_n(const char *s, size_t len)
-{
-	const char	*at;
-	size_t		 i, local;
-
-	if (len == 0 || len > MAIL_ADDR_MAX ||
-	    (at = memchr(s, '@', len)) == NULL)
-		return -1;
-	local = (size_t)(at - s);
-	if (local == 0 || local > MAIL_LOCAL_MAX || s[0] == '.' ||
-	    s[local - 1] == '.')
-		return -1;
-	/* A dot-atom (RFC 5322 §3.4.1): no quoted local parts. */
-	for (i = 0; i < local; i++)
-		if (!(mail_atext((unsigned char)s[i]) ||
-		    (s[i] == '.' && s[i + 1] != '.')))
-			return -1;
-	return mail_domain_valid(at + 1, len - local - 1) ? 0 : -1;
-}
-
 int
 mail_addr_valid(const char *s)
 {
 	if (s == NULL)
 		return -1;
-	return mail_addr_valid_n(s, strnlen(s, MAIL_ADDR_MAX + 1));
+	return valid_addr_spec(s, strnlen(s, MAIL_ADDR_MAX + 1)) ? 0 : -1;
 }
 
 static int	mail_split_from(const char *, const char **, size_t *,
@@ -120,7 +62,7 @@ mail_from_addr(const char *from, char *out, size_t outsz)
 	size_t		 namelen, addrlen;
 
 	if (from == NULL || mail_split_from(from, &name, &namelen, &addr,
-	    &addrlen) == -1 || mail_addr_valid_n(addr, addrlen) == -1 ||
+	    &addrlen) == -1 || !valid_addr_spec(addr, addrlen) ||
 	    addr + addrlen + (addr != from) != from + strlen(from) ||
 	    addrlen >= outsz)
 		return -1;
@@ -209,7 +151,7 @@ mail_hdr_words(struct mail_hdr *h, const char *s, size_t len, int phrase)
 			word = 0;
 			continue;
 		}
-		if (c < 0x21 || c > 0x7E || (phrase && !mail_atext(c)) ||
+		if (c < 0x21 || c > 0x7E || (phrase && !valid_atext(c)) ||
 		    ++word > MAIL_WORD_MAX ||
 		    (c == '=' && i + 1 < len && s[i + 1] == '?'))
 			plain = 0;
@@ -432,7 +374,7 @@ mail_check(const struct mail_msg *m, char *err, size_t errlen)
 	if (missing != NULL)
 		return err_set(err, errlen, "missing field: %s", missing);
 	if (mail_split_from(m->from, &name, &namelen, &addr, &addrlen) == -1 ||
-	    mail_addr_valid_n(addr, addrlen) == -1 ||
+	    !valid_addr_spec(addr, addrlen) ||
 	    addr + addrlen + (addr != m->from) != m->from + strlen(m->from))
 		return err_set(err, errlen, "From: not an address we send to");
 	if (namelen > MAIL_NAME_MAX)
@@ -468,7 +410,7 @@ mail_check(const struct mail_msg *m, char *err, size_t errlen)
 		    (unsigned char)m->link[n] > 0x7E)
 			return err_set(err, errlen, "link: octet 0x%02x at %zu",
 			    (unsigned char)m->link[n], n);
-	if (!mail_domain_valid(m->message_id_domain,
+	if (!valid_host(m->message_id_domain,
 	    strnlen(m->message_id_domain, 254))) {
 		err_set(err, errlen, "message_id_domain: not a host name");
 		return -1;

@@ -27,11 +27,12 @@
 #include <stdint.h>
 #include <time.h>
 
+#include "valid.h"
 #include "wbuf.h"
 
 /* Limits in octets: the address as RFC 5321 §4.5.3.1.3 (without <>). */
-#define MAIL_ADDR_MAX		254
-#define MAIL_LOCAL_MAX		64	/* RFC 5321 §4.5.3.1.1 */
+#define MAIL_ADDR_MAX		VALID_ADDR_MAX
+#define MAIL_LOCAL_MAX		VALID_LOCAL_MAX
 #define MAIL_NAME_MAX		128	/* From's display name */
 #define MAIL_SUBJECT_MAX	512
 #define MAIL_TEXT_MAX		(64u * 1024)
@@ -77,7 +78,8 @@ int	mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
  * 0 when s is an addr-spec we send to: local@domain in printable ASCII
  * with no spaces, CR, LF, "<>()[],;:\ or quotes; a dot-atom local part
  * of at most 64 octets; a domain of letters, digits, '-' and dots in
- * labels of 1 to 63; at most 254 octets in all. -1 otherwise.
+ * labels of 1 to 63; at most 254 octets in all (valid_addr_spec()).
+ * -1 otherwise.
  */
 int	mail_addr_valid(const char *s);
 

@@ -23,6 +23,39 @@
 #include "tap.h"
 #include "valid.h"
 
+/*
+ * Sign-up takes only what delivery takes: one validator for both
+ * (valid_addr_spec), with a dotted domain for a user's mailbox.
+ */
+static void
+test_email_as_delivery(void)
+{
+	static const char	*good[] = {
+		"alice@example.net", "first.last+tag@sub.example.org",
+		"o'brien@x-y.example", "a1@b2.c3",
+	};
+	static const char	*bad[] = {
+		"user@my_host.example", "a..b@example.com",
+		"x@-bad.example.com", "x@bad-.example.com", ".a@example.com",
+		"a.@example.com", "a@example..com", "a@example.com.",
+	};
+	const char		*why;
+	size_t			 i;
+
+	for (i = 0; i < sizeof(good) / sizeof(good[0]); i++)
+		tap_ok(valid_email(good[i], &why) &&
+		    valid_addr_spec(good[i], strlen(good[i])),
+		    "e-mail ok: %s", good[i]);
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		why = NULL;
+		tap_ok(!valid_email(bad[i], &why) && why != NULL &&
+		    !valid_addr_spec(bad[i], strlen(bad[i])),
+		    "e-mail refused: %s", bad[i]);
+	}
+	tap_ok(valid_addr_spec("a@b", 3) && !valid_email("a@b", &why),
+	    "a@b: an addr-spec, not a user's mailbox");
+}
+
 int
 main(void)
 {
@@ -42,6 +75,7 @@ main(void)
 	tap_ok(!valid_email("a@@example.org", &why), "two @");
 	tap_ok(!valid_email("a b@example.org", &why), "space in e-mail");
 	tap_ok(!valid_email("a<b>@example.org", &why), "angle brackets");
+	test_email_as_delivery();
 	tap_ok(valid_pin("4321", &why) && valid_pin("12345678", &why),
 	    "PINs of 4 and 8 digits");
 	tap_ok(!valid_pin("123", &why) && !valid_pin("123456789", &why) &&
