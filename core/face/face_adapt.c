@@ -270,26 +270,17 @@ face_adapt_map(const struct face_adapt_tri *net, size_t nt,
 	    l2 * mn[net[best].p[2]][1];
 }
 
-int
-face_adapt(const struct face_model *generic, const struct mask *mask,
-    int w, int h, struct face_model *out, char *err, size_t errlen)
+/*
+ * The mask's feature points in gp (on the generic model) and mp (on
+ * the photo, y up); 0 or a FACE_ADAPT_ERR_* with the reason in err.
+ */
+static int
+face_adapt_points(const struct face_model *generic, const struct mask *mask,
+    int h, double gp[][2], double mp[][2], char *err, size_t errlen)
 {
-	const struct face_adapt_tri	*net;
-	struct face_adapt_frame		 gf, mf;
-	double				 gp[MASK_NPOINTS][2];
-	double				 mp[MASK_NPOINTS][2];
-	double				 gn[FACE_ADAPT_NPOINTS][2];
-	double				 mn[FACE_ADAPT_NPOINTS][2];
-	double				 inv[FACE_ADAPT_NTRIS], q[2], r[2], sz;
-	const struct mesh		*gm = &generic->mesh;
-	size_t				 nt, i;
-	int				 k, v;
+	const struct mesh	*gm = &generic->mesh;
+	int			 k, v;
 
-	memset(out, 0, sizeof(*out));
-	if (w < 1 || h < 1) {
-		snprintf(err, errlen, "photo size %dx%d", w, h);
-		return FACE_ADAPT_ERR_OTHER;
-	}
 	for (k = 0; k < MASK_NPOINTS; k++) {
 		v = face_model_fdp_vertex(generic, mask_points[k].group,
 		    mask_points[k].index);
@@ -309,6 +300,67 @@ face_adapt(const struct face_model *generic, const struct mask *mask,
 			return FACE_ADAPT_ERR_MASK;
 		}
 	}
+	return 0;
+}
+
+/*
+ * 1 / (2 area) of each triangle of the net on the generic points gn,
+ * for face_adapt_map(); a triangle folded over on either side is an
+ * error of the model (gn) or of the mask (mn).
+ */
+static int
+face_adapt_inverses(const struct face_adapt_tri *net, size_t nt,
+    const double gn[][2], const double mn[][2], double *inv, char *err,
+    size_t errlen)
+{
+	size_t	i;
+
+	for (i = 0; i < nt; i++) {
+		double	ag = face_adapt_area(gn, &net[i]);
+		double	am = face_adapt_area(mn, &net[i]);
+
+		if (!(ag > 1e-9)) {
+			snprintf(err, errlen, "model: points %s %s %s fold "
+			    "over", face_adapt_name(net[i].p[0]),
+			    face_adapt_name(net[i].p[1]),
+			    face_adapt_name(net[i].p[2]));
+			return FACE_ADAPT_ERR_OTHER;
+		}
+		if (!(am > 1e-9)) {
+			snprintf(err, errlen, "points %s %s %s fold the face "
+			    "over", face_adapt_name(net[i].p[0]),
+			    face_adapt_name(net[i].p[1]),
+			    face_adapt_name(net[i].p[2]));
+			return FACE_ADAPT_ERR_MASK;
+		}
+		inv[i] = 1 / (2 * ag);
+	}
+	return 0;
+}
+
+int
+face_adapt(const struct face_model *generic, const struct mask *mask,
+    int w, int h, struct face_model *out, char *err, size_t errlen)
+{
+	const struct face_adapt_tri	*net;
+	struct face_adapt_frame		 gf, mf;
+	double				 gp[MASK_NPOINTS][2];
+	double				 mp[MASK_NPOINTS][2];
+	double				 gn[FACE_ADAPT_NPOINTS][2];
+	double				 mn[FACE_ADAPT_NPOINTS][2];
+	double				 inv[FACE_ADAPT_NTRIS], q[2], r[2], sz;
+	const struct mesh		*gm = &generic->mesh;
+	size_t				 nt, i;
+	int				 k, v, r0;
+
+	memset(out, 0, sizeof(*out));
+	if (w < 1 || h < 1) {
+		snprintf(err, errlen, "photo size %dx%d", w, h);
+		return FACE_ADAPT_ERR_OTHER;
+	}
+	if ((r0 = face_adapt_points(generic, mask, h, gp, mp, err,
+	    errlen)) != 0)
+		return r0;
 	if (face_adapt_frame(gp, &gf) == -1) {
 		snprintf(err, errlen, "model: 11.4, 2.1, 5.3 and 5.4 give no "
 		    "frame");
@@ -330,26 +382,8 @@ face_adapt(const struct face_model *generic, const struct mask *mask,
 		gn[B(k)][1] = mn[B(k)][1] = face_adapt_borders[k][1];
 	}
 	net = face_adapt_net(&nt);
-	for (i = 0; i < nt; i++) {
-		double	ag = face_adapt_area(gn, &net[i]);
-		double	am = face_adapt_area(mn, &net[i]);
-
-		if (!(ag > 1e-9)) {
-			snprintf(err, errlen, "model: points %s %s %s fold "
-			    "over", face_adapt_name(net[i].p[0]),
-			    face_adapt_name(net[i].p[1]),
-			    face_adapt_name(net[i].p[2]));
-			return FACE_ADAPT_ERR_OTHER;
-		}
-		if (!(am > 1e-9)) {
-			snprintf(err, errlen, "points %s %s %s fold the face "
-			    "over", face_adapt_name(net[i].p[0]),
-			    face_adapt_name(net[i].p[1]),
-			    face_adapt_name(net[i].p[2]));
-			return FACE_ADAPT_ERR_MASK;
-		}
-		inv[i] = 1 / (2 * ag);
-	}
+	if ((r0 = face_adapt_inverses(net, nt, gn, mn, inv, err, errlen)) != 0)
+		return r0;
 	if (face_model_copy(out, generic) == -1) {
 		snprintf(err, errlen, "out of memory");
 		return FACE_ADAPT_ERR_OTHER;

@@ -34,16 +34,16 @@
 #include "face_model.h"
 #include "wbuf.h"
 
-#define FM_MAX_TOKENS	80
+#define FACE_MODEL_MAX_TOKENS	80
 
 /* A d or w line while its FAP block is read. */
-struct fm_entry {
+struct face_model_entry {
 	uint32_t	vert;
 	int		seg;
 	double		v[3];
 };
 
-struct fm_parser {
+struct face_model_parser {
 	struct face_model	*m;
 	int			 lineno;
 	char			*err;
@@ -57,15 +57,15 @@ struct fm_parser {
 	int			 fap;		/* open block, 0 if none */
 	int			 nseg;
 	float			 border[FACE_MODEL_MAX_KEYS];
-	struct fm_entry		*ent;
+	struct face_model_entry		*ent;
 	size_t			 nent, capent, total;
 };
 
 /* The order rotations are applied in: eyeballs, then the head. */
-static const int fm_rot_order[] = { 25, 23, 26, 24, 47, 50, 48, 49 };
+static const int face_model_rot_order[] = { 25, 23, 26, 24, 47, 50, 48, 49 };
 
 static int __attribute__((format(printf, 2, 3)))
-fm_fail(struct fm_parser *p, const char *fmt, ...)
+face_model_fail(struct face_model_parser *p, const char *fmt, ...)
 {
 	char	msg[256];
 	va_list	ap;
@@ -85,7 +85,7 @@ fm_fail(struct fm_parser *p, const char *fmt, ...)
  * parsed without strtod so the C locale never matters.
  */
 static int
-fm_number(const char *s, double *out)
+face_model_number(const char *s, double *out)
 {
 	double	 v = 0, scale = 1;
 	int	 neg = 0, digits = 0, frac = 0;
@@ -116,7 +116,7 @@ fm_number(const char *s, double *out)
 }
 
 static int
-fm_uint(const char *s, long max, long *out)
+face_model_uint(const char *s, long max, long *out)
 {
 	long	v = 0;
 
@@ -134,29 +134,31 @@ fm_uint(const char *s, long max, long *out)
 }
 
 static int
-fm_num(struct fm_parser *p, const char *s, const char *what, double *v)
+face_model_num(struct face_model_parser *p, const char *s, const char *what,
+    double *v)
 {
-	if (fm_number(s, v) == -1 || fabs(*v) > 1e9)
-		return fm_fail(p, "%s \"%.32s\" is not a number", what, s);
+	if (face_model_number(s, v) == -1 || fabs(*v) > 1e9)
+		return face_model_fail(p, "%s \"%.32s\" is not a number", what,
+		    s);
 	return 0;
 }
 
 static int
-fm_vertex(struct fm_parser *p, const char *s, uint32_t *v)
+face_model_vertex(struct face_model_parser *p, const char *s, uint32_t *v)
 {
 	long	n;
 
 	if (p->nverts < 0)
-		return fm_fail(p, "\"vertices\" must come first");
-	if (fm_uint(s, p->nverts - 1, &n) == -1)
-		return fm_fail(p, "vertex \"%.32s\" is not 0 to %ld", s,
+		return face_model_fail(p, "\"vertices\" must come first");
+	if (face_model_uint(s, p->nverts - 1, &n) == -1)
+		return face_model_fail(p, "vertex \"%.32s\" is not 0 to %ld", s,
 		    p->nverts - 1);
 	*v = (uint32_t)n;
 	return 0;
 }
 
 static int
-fm_word(const char *s)
+face_model_word(const char *s)
 {
 	size_t	n = strlen(s);
 
@@ -169,32 +171,33 @@ fm_word(const char *s)
 }
 
 static int
-fm_alloc(struct fm_parser *p)
+face_model_alloc(struct face_model_parser *p)
 {
 	struct face_model	*m = p->m;
 
 	if (mesh_alloc(&m->mesh, (size_t)p->nverts, (size_t)p->ntris) == -1)
-		return fm_fail(p, "out of memory");
+		return face_model_fail(p, "out of memory");
 	m->anchor = calloc((size_t)p->nverts * 2, sizeof(float));
 	p->anchor_set = calloc((size_t)p->nverts, 1);
 	p->stamp = calloc((size_t)p->nverts, sizeof(uint32_t));
 	if (m->anchor == NULL || p->anchor_set == NULL || p->stamp == NULL)
-		return fm_fail(p, "out of memory");
+		return face_model_fail(p, "out of memory");
 	return 0;
 }
 
 static int
-fm_need_mesh(struct fm_parser *p)
+face_model_need_mesh(struct face_model_parser *p)
 {
 	if (p->nverts < 0 || p->ntris < 0)
-		return fm_fail(p, "\"vertices\" and \"triangles\" must come "
-		    "first");
+		return face_model_fail(p, "\"vertices\" and \"triangles\" must "
+		    "come first");
 	return 0;
 }
 
 /* Integral of the segment slopes from 0 to b, for entry slopes s[]. */
 static double
-fm_integral(const float *border, int nseg, const double *slope, double b)
+face_model_integral(const float *border, int nseg, const double *slope,
+    double b)
 {
 	double	lo = b < 0 ? b : 0, hi = b < 0 ? 0 : b, sum = 0, a, z;
 	int	j;
@@ -210,7 +213,7 @@ fm_integral(const float *border, int nseg, const double *slope, double b)
 
 /* Turn the entries of the open block into its target table. */
 static int
-fm_close_block(struct fm_parser *p)
+face_model_close_block(struct face_model_parser *p)
 {
 	struct face_model_target	*t;
 	double				 slope[FACE_MODEL_MAX_KEYS];
@@ -222,9 +225,9 @@ fm_close_block(struct fm_parser *p)
 		return 0;
 	t = &p->m->target[p->fap];
 	if (t->kind == FACE_MODEL_MORPH && p->nseg == 0)
-		return fm_fail(p, "fap %d has no segment", p->fap);
+		return face_model_fail(p, "fap %d has no segment", p->fap);
 	if ((slot = malloc((size_t)p->nverts * sizeof(int))) == NULL)
-		return fm_fail(p, "out of memory");
+		return face_model_fail(p, "out of memory");
 	for (i = 0; i < (size_t)p->nverts; i++)
 		slot[i] = -1;
 	for (i = 0; i < p->nent; i++)
@@ -266,7 +269,7 @@ fm_close_block(struct fm_parser *p)
 					slope[k] = sl[(j * ns + k) * 3 + c];
 				for (k = 0; k < t->nkeys; k++)
 					t->disp[(k * n + j) * 3 + c] =
-					    fm_integral(t->key,
+					    face_model_integral(t->key,
 					    (int)ns, slope, t->key[k]);
 			}
 	}
@@ -278,27 +281,28 @@ fm_close_block(struct fm_parser *p)
 oom:
 	free(sl);
 	free(slot);
-	return fm_fail(p, "out of memory");
+	return face_model_fail(p, "out of memory");
 }
 
 static int
-fm_entry(struct fm_parser *p, uint32_t v, int seg, const double *val)
+face_model_add_entry(struct face_model_parser *p, uint32_t v, int seg,
+    const double *val)
 {
-	struct fm_entry	*e;
+	struct face_model_entry	*e;
 	uint32_t	 st = (p->block << 5) | (uint32_t)seg;
 
 	if (p->stamp[v] == st)
-		return fm_fail(p, "vertex %u listed twice", v);
+		return face_model_fail(p, "vertex %u listed twice", v);
 	p->stamp[v] = st;
 	if (++p->total > FACE_MODEL_MAX_ENTRIES)
-		return fm_fail(p, "more than %d d and w lines",
+		return face_model_fail(p, "more than %d d and w lines",
 		    FACE_MODEL_MAX_ENTRIES);
 	if (p->nent == p->capent) {
 		size_t	ncap = p->capent ? p->capent * 2 : 256;
 
 		e = realloc(p->ent, ncap * sizeof(*e));
 		if (e == NULL)
-			return fm_fail(p, "out of memory");
+			return face_model_fail(p, "out of memory");
 		p->ent = e;
 		p->capent = ncap;
 	}
@@ -312,7 +316,7 @@ fm_entry(struct fm_parser *p, uint32_t v, int seg, const double *val)
 }
 
 static int
-fm_material(struct fm_parser *p, char **tok, int ntok)
+face_model_read_material(struct face_model_parser *p, char **tok, int ntok)
 {
 	struct mesh		*me = &p->m->mesh;
 	struct mesh_material	*mat;
@@ -321,28 +325,30 @@ fm_material(struct fm_parser *p, char **tok, int ntok)
 	int			 k;
 
 	if (ntok != 7)
-		return fm_fail(p, "material needs NAME textured|plain R G B A");
-	if (fm_need_mesh(p) == -1)
+		return face_model_fail(p, "material needs NAME textured|plain "
+		    "R G B A");
+	if (face_model_need_mesh(p) == -1)
 		return -1;
 	if (me->nmaterials == MESH_MAX_MATERIALS)
-		return fm_fail(p, "more than %d materials", MESH_MAX_MATERIALS);
-	if (fm_word(tok[1]) == -1)
-		return fm_fail(p, "bad material name");
+		return face_model_fail(p, "more than %d materials",
+		    MESH_MAX_MATERIALS);
+	if (face_model_word(tok[1]) == -1)
+		return face_model_fail(p, "bad material name");
 	for (i = 0; i < me->nmaterials; i++)
 		if (strcmp(me->materials[i].name, tok[1]) == 0)
-			return fm_fail(p, "material \"%s\" defined twice",
-			    tok[1]);
+			return face_model_fail(p, "material \"%s\" defined "
+			    "twice", tok[1]);
 	mat = &me->materials[me->nmaterials];
 	if (strcmp(tok[2], "textured") == 0)
 		mat->textured = 1;
 	else if (strcmp(tok[2], "plain") != 0)
-		return fm_fail(p, "material is textured or plain, not "
+		return face_model_fail(p, "material is textured or plain, not "
 		    "\"%.32s\"", tok[2]);
 	for (k = 0; k < 4; k++) {
-		if (fm_num(p, tok[3 + k], "colour", &c) == -1)
+		if (face_model_num(p, tok[3 + k], "colour", &c) == -1)
 			return -1;
 		if (c < 0 || c > 1)
-			return fm_fail(p, "colour %g is not 0 to 1", c);
+			return face_model_fail(p, "colour %g is not 0 to 1", c);
 		mat->rgba[k] = (float)c;
 	}
 	snprintf(mat->name, sizeof(mat->name), "%s", tok[1]);
@@ -351,15 +357,15 @@ fm_material(struct fm_parser *p, char **tok, int ntok)
 }
 
 static int
-fm_fapnum(struct fm_parser *p, const char *s, long *n)
+face_model_fapnum(struct face_model_parser *p, const char *s, long *n)
 {
-	if (fm_uint(s, 68, n) == -1 || *n < 3)
-		return fm_fail(p, "FAP \"%.32s\" is not 3 to 68", s);
+	if (face_model_uint(s, 68, n) == -1 || *n < 3)
+		return face_model_fail(p, "FAP \"%.32s\" is not 3 to 68", s);
 	return 0;
 }
 
 static int
-fm_fap(struct fm_parser *p, char **tok, int ntok)
+face_model_read_fap(struct face_model_parser *p, char **tok, int ntok)
 {
 	struct face_model		*m = p->m;
 	struct face_model_target	*t;
@@ -369,31 +375,32 @@ fm_fap(struct fm_parser *p, char **tok, int ntok)
 	size_t				 i;
 	int				 ax;
 
-	if (fm_close_block(p) == -1)
+	if (face_model_close_block(p) == -1)
 		return -1;
 	if (ntok < 3)
-		return fm_fail(p, "fap needs N morph|rotate");
-	if (fm_fapnum(p, tok[1], &n) == -1)
+		return face_model_fail(p, "fap needs N morph|rotate");
+	if (face_model_fapnum(p, tok[1], &n) == -1)
 		return -1;
 	t = &m->target[n];
 	if (t->kind != FACE_MODEL_NONE)
-		return fm_fail(p, "fap %ld defined twice", n);
+		return face_model_fail(p, "fap %ld defined twice", n);
 	p->block++;
 	p->nseg = 0;
 	if (strcmp(tok[2], "morph") == 0) {
 		if (ntok != 3)
-			return fm_fail(p, "fap N morph takes nothing more");
+			return face_model_fail(p, "fap N morph takes nothing "
+			    "more");
 		t->kind = FACE_MODEL_MORPH;
 		p->fap = (int)n;
 		return 0;
 	}
 	if (strcmp(tok[2], "rotate") != 0)
-		return fm_fail(p, "fap %ld is morph or rotate", n);
+		return face_model_fail(p, "fap %ld is morph or rotate", n);
 	info = fdp_fap_get((int)n);
 	if (info->unit != FDP_UNIT_AU)
-		return fm_fail(p, "fap %ld is not an angle", n);
+		return face_model_fail(p, "fap %ld is not an angle", n);
 	if (ntok != 7)
-		return fm_fail(p, "fap N rotate AXIS PIVOT LO HI");
+		return face_model_fail(p, "fap N rotate AXIS PIVOT LO HI");
 	t->sign = 1;
 	if (tok[3][0] == '-' && tok[3][1] != '\0') {
 		t->sign = -1;
@@ -406,20 +413,20 @@ fm_fap(struct fm_parser *p, char **tok, int ntok)
 	else if (strcmp(tok[3], "z") == 0)
 		ax = 2;
 	else
-		return fm_fail(p, "axis is x, y or z (or -x, -y, -z)");
+		return face_model_fail(p, "axis is x, y or z (or -x, -y, -z)");
 	t->axis = ax;
 	t->pivot = -1;
 	for (i = 0; i < m->npivots; i++)
 		if (strcmp(m->pivot[i].name, tok[4]) == 0)
 			t->pivot = (int)i;
 	if (t->pivot == -1)
-		return fm_fail(p, "no pivot \"%.32s\" before this line",
+		return face_model_fail(p, "no pivot \"%.32s\" before this line",
 		    tok[4]);
-	if (fm_num(p, tok[5], "range", &lo) == -1 ||
-	    fm_num(p, tok[6], "range", &hi) == -1)
+	if (face_model_num(p, tok[5], "range", &lo) == -1 ||
+	    face_model_num(p, tok[6], "range", &hi) == -1)
 		return -1;
 	if (!(lo <= 0 && 0 <= hi && lo < hi))
-		return fm_fail(p, "range %g %g must hold 0", lo, hi);
+		return face_model_fail(p, "range %g %g must hold 0", lo, hi);
 	t->lo = (float)lo;
 	t->hi = (float)hi;
 	t->kind = FACE_MODEL_ROTATE;
@@ -428,58 +435,61 @@ fm_fap(struct fm_parser *p, char **tok, int ntok)
 }
 
 static int
-fm_seg(struct fm_parser *p, char **tok, int ntok)
+face_model_read_seg(struct face_model_parser *p, char **tok, int ntok)
 {
 	double	lo, hi;
 
 	if (p->fap == 0 || p->m->target[p->fap].kind != FACE_MODEL_MORPH)
-		return fm_fail(p, "seg outside a \"fap N morph\" block");
+		return face_model_fail(p, "seg outside a \"fap N morph\" "
+		    "block");
 	if (ntok != 3)
-		return fm_fail(p, "seg needs LO HI");
-	if (fm_num(p, tok[1], "border", &lo) == -1 ||
-	    fm_num(p, tok[2], "border", &hi) == -1)
+		return face_model_fail(p, "seg needs LO HI");
+	if (face_model_num(p, tok[1], "border", &lo) == -1 ||
+	    face_model_num(p, tok[2], "border", &hi) == -1)
 		return -1;
 	if (lo >= hi)
-		return fm_fail(p, "seg %g %g is empty", lo, hi);
+		return face_model_fail(p, "seg %g %g is empty", lo, hi);
 	if (p->nseg + 1 >= FACE_MODEL_MAX_KEYS)
-		return fm_fail(p, "more than %d segments",
+		return face_model_fail(p, "more than %d segments",
 		    FACE_MODEL_MAX_KEYS - 1);
 	if (p->nseg == 0) {
 		if (lo > 0)
-			return fm_fail(p, "first segment must start at 0 or "
-			    "below");
+			return face_model_fail(p, "first segment must start at "
+			    "0 or below");
 		p->border[0] = (float)lo;
 	} else if ((float)lo != p->border[p->nseg])
-		return fm_fail(p, "seg %g does not follow %g", lo,
+		return face_model_fail(p, "seg %g does not follow %g", lo,
 		    p->border[p->nseg]);
 	p->border[++p->nseg] = (float)hi;
 	return 0;
 }
 
+/* "viseme N FAP=V ..." or "expression N ...": one row of the table. */
 static int
-fm_mix(struct fm_parser *p, char **tok, int ntok, int expr)
+face_model_read_mix(struct face_model_parser *p, char **tok, int ntok)
 {
 	float	*row;
 	double	 v;
 	long	 k, n = 0;
 	char	*eq;
-	int	 i;
+	int	 i, expr = tok[0][0] == 'e';
 
 	if (ntok < 2)
-		return fm_fail(p, "%s needs a number",
+		return face_model_fail(p, "%s needs a number",
 		    expr ? "expression" : "viseme");
-	if (fm_uint(tok[1], expr ? FAP_EXPRESSIONS - 1 : FAP_VISEMES - 1,
-	    &k) == -1 || k < 1)
-		return fm_fail(p, "%s \"%.32s\" is not 1 to %d",
+	if (face_model_uint(tok[1], expr ? FAP_EXPRESSIONS - 1 :
+	    FAP_VISEMES - 1, &k) == -1 || k < 1)
+		return face_model_fail(p, "%s \"%.32s\" is not 1 to %d",
 		    expr ? "expression" : "viseme", tok[1],
 		    expr ? FAP_EXPRESSIONS - 1 : FAP_VISEMES - 1);
 	row = expr ? p->m->expression[k] : p->m->viseme[k];
 	for (i = 2; i < ntok; i++) {
 		if ((eq = strchr(tok[i], '=')) == NULL)
-			return fm_fail(p, "\"%.32s\" is not FAP=VALUE", tok[i]);
+			return face_model_fail(p, "\"%.32s\" is not FAP=VALUE",
+			    tok[i]);
 		*eq = '\0';
-		if (fm_fapnum(p, tok[i], &n) == -1 ||
-		    fm_num(p, eq + 1, "value", &v) == -1)
+		if (face_model_fapnum(p, tok[i], &n) == -1 ||
+		    face_model_num(p, eq + 1, "value", &v) == -1)
 			return -1;
 		row[n] = (float)v;
 	}
@@ -487,164 +497,235 @@ fm_mix(struct fm_parser *p, char **tok, int ntok, int expr)
 }
 
 static int
-fm_line(struct fm_parser *p, char **tok, int ntok)
+face_model_read_name(struct face_model_parser *p, char **tok, int ntok)
+{
+	if (ntok != 2 || face_model_word(tok[1]) == -1)
+		return face_model_fail(p, "name needs one word");
+	snprintf(p->m->name, sizeof(p->m->name), "%s", tok[1]);
+	return 0;
+}
+
+/* "vertices N" or "triangles N": the mesh is allocated once both come. */
+static int
+face_model_read_count(struct face_model_parser *p, char **tok, int ntok)
+{
+	int	vx = tok[0][0] == 'v';
+	long	max = vx ? FACE_MODEL_MAX_VERTS : FACE_MODEL_MAX_TRIS, n;
+
+	if ((vx ? p->nverts : p->ntris) >= 0)
+		return face_model_fail(p, "%s given twice", tok[0]);
+	if (ntok != 2 || face_model_uint(tok[1], max, &n) == -1 || n < 1)
+		return face_model_fail(p, "%s must be 1 to %ld", tok[0], max);
+	if (vx)
+		p->nverts = n;
+	else
+		p->ntris = n;
+	if (p->nverts >= 0 && p->ntris >= 0 && face_model_alloc(p) == -1)
+		return -1;
+	return 0;
+}
+
+static int
+face_model_read_v(struct face_model_parser *p, char **tok, int ntok)
 {
 	struct face_model	*m = p->m;
-	struct mesh		*me = &m->mesh;
 	double			 v[5];
-	uint32_t		 a[3];
-	long			 n;
 	size_t			 i;
-	int			 k, fdp;
+	int			 k;
+
+	if (ntok != 6)
+		return face_model_fail(p, "v needs X Y Z U V");
+	if (p->vseen == (size_t)p->nverts)
+		return face_model_fail(p, "more than %ld vertices", p->nverts);
+	for (k = 0; k < 5; k++)
+		if (face_model_num(p, tok[1 + k], "coordinate", &v[k]) == -1)
+			return -1;
+	i = p->vseen++;
+	for (k = 0; k < 3; k++)
+		m->mesh.pos[3 * i + k] = (float)v[k];
+	m->mesh.uv[2 * i] = (float)v[3];
+	m->mesh.uv[2 * i + 1] = (float)v[4];
+	if (!p->anchor_set[i]) {
+		m->anchor[2 * i] = (float)v[0];
+		m->anchor[2 * i + 1] = (float)v[1];
+	}
+	return 0;
+}
+
+static int
+face_model_read_f(struct face_model_parser *p, char **tok, int ntok)
+{
+	struct mesh	*me = &p->m->mesh;
+	uint32_t	 a[3];
+	size_t		 i;
+	int		 k;
+
+	if (ntok != 5)
+		return face_model_fail(p, "f needs A B C MATERIAL");
+	if (p->tseen == (size_t)p->ntris)
+		return face_model_fail(p, "more than %ld triangles", p->ntris);
+	for (k = 0; k < 3; k++)
+		if (face_model_vertex(p, tok[1 + k], &a[k]) == -1)
+			return -1;
+	if (a[0] == a[1] || a[1] == a[2] || a[0] == a[2])
+		return face_model_fail(p, "triangle uses a vertex twice");
+	for (i = 0; i < me->nmaterials; i++)
+		if (strcmp(me->materials[i].name, tok[4]) == 0)
+			break;
+	if (i == me->nmaterials)
+		return face_model_fail(p, "no material \"%.32s\" before this "
+		    "line", tok[4]);
+	memcpy(&me->tris[3 * p->tseen], a, sizeof(a));
+	me->mat[p->tseen++] = (uint8_t)i;
+	return 0;
+}
+
+static int
+face_model_read_anchor(struct face_model_parser *p, char **tok, int ntok)
+{
+	double		x, y;
+	uint32_t	v;
+
+	if (ntok != 4)
+		return face_model_fail(p, "anchor needs VERTEX X Y");
+	if (face_model_vertex(p, tok[1], &v) == -1 ||
+	    face_model_num(p, tok[2], "coordinate", &x) == -1 ||
+	    face_model_num(p, tok[3], "coordinate", &y) == -1)
+		return -1;
+	p->m->anchor[2 * v] = (float)x;
+	p->m->anchor[2 * v + 1] = (float)y;
+	p->anchor_set[v] = 1;
+	return 0;
+}
+
+static int
+face_model_read_fdp(struct face_model_parser *p, char **tok, int ntok)
+{
+	uint32_t	v;
+	int		fdp;
+
+	if (ntok != 3)
+		return face_model_fail(p, "fdp needs G.I VERTEX");
+	if ((fdp = fdp_parse(tok[1], strlen(tok[1]))) == -1)
+		return face_model_fail(p, "\"%.16s\" is not a feature point",
+		    tok[1]);
+	if (p->m->fdp[fdp] != -1)
+		return face_model_fail(p, "feature point %s tied twice",
+		    tok[1]);
+	if (face_model_vertex(p, tok[2], &v) == -1)
+		return -1;
+	p->m->fdp[fdp] = (int)v;
+	return 0;
+}
+
+static int
+face_model_read_pivot(struct face_model_parser *p, char **tok, int ntok)
+{
+	struct face_model	*m = p->m;
+	double			 v[3];
+	size_t			 i;
+	int			 k;
+
+	if (ntok != 5 || face_model_word(tok[1]) == -1)
+		return face_model_fail(p, "pivot needs NAME X Y Z");
+	if (m->npivots == FACE_MODEL_MAX_PIVOTS)
+		return face_model_fail(p, "more than %d pivots",
+		    FACE_MODEL_MAX_PIVOTS);
+	for (i = 0; i < m->npivots; i++)
+		if (strcmp(m->pivot[i].name, tok[1]) == 0)
+			return face_model_fail(p, "pivot \"%s\" defined twice",
+			    tok[1]);
+	for (k = 0; k < 3; k++)
+		if (face_model_num(p, tok[2 + k], "coordinate", &v[k]) == -1)
+			return -1;
+	snprintf(m->pivot[m->npivots].name, FACE_MODEL_NAME, "%s", tok[1]);
+	memcpy(m->pivot[m->npivots++].p, v, 3 * sizeof(double));
+	return 0;
+}
+
+/* "d VERTEX DX DY DZ" in a morph block, "w VERTEX WEIGHT" in a rotation. */
+static int
+face_model_read_dw(struct face_model_parser *p, char **tok, int ntok)
+{
+	double		v[3];
+	uint32_t	vert;
+	int		d = tok[0][0] == 'd', k;
+
+	if (p->fap == 0 || p->m->target[p->fap].kind !=
+	    (d ? FACE_MODEL_MORPH : FACE_MODEL_ROTATE))
+		return face_model_fail(p, "%s outside a \"fap N %s\" block",
+		    tok[0], d ? "morph" : "rotate");
+	if (d && p->nseg == 0)
+		return face_model_fail(p, "d before the first seg");
+	if (ntok != (d ? 5 : 3))
+		return face_model_fail(p, d ? "d needs VERTEX DX DY DZ" :
+		    "w needs VERTEX WEIGHT");
+	if (face_model_vertex(p, tok[1], &vert) == -1)
+		return -1;
+	v[1] = v[2] = 0;
+	for (k = 0; k < (d ? 3 : 1); k++)
+		if (face_model_num(p, tok[2 + k], "value", &v[k]) == -1)
+			return -1;
+	if (!d && (v[0] < 0 || v[0] > 1))
+		return face_model_fail(p, "weight %g is not 0 to 1", v[0]);
+	return face_model_add_entry(p, vert, d ? p->nseg - 1 : 0, v);
+}
+
+/*
+ * The lines of livemail-model(5) after "lmm 1", by keyword; mesh: the
+ * line needs "vertices" and "triangles" before it.
+ */
+static const struct {
+	const char	*kw;
+	int		 mesh;
+	int		(*read)(struct face_model_parser *, char **, int);
+} face_model_keywords[] = {
+	{ "name", 0, face_model_read_name },
+	{ "vertices", 0, face_model_read_count },
+	{ "triangles", 0, face_model_read_count },
+	{ "material", 0, face_model_read_material },
+	{ "v", 1, face_model_read_v },
+	{ "f", 1, face_model_read_f },
+	{ "anchor", 1, face_model_read_anchor },
+	{ "fdp", 0, face_model_read_fdp },
+	{ "pivot", 0, face_model_read_pivot },
+	{ "fap", 1, face_model_read_fap },
+	{ "seg", 0, face_model_read_seg },
+	{ "d", 0, face_model_read_dw },
+	{ "w", 0, face_model_read_dw },
+	{ "viseme", 0, face_model_read_mix },
+	{ "expression", 0, face_model_read_mix },
+};
+
+static int
+face_model_line(struct face_model_parser *p, char **tok, int ntok)
+{
+	size_t	i;
 
 	if (!p->magic) {
 		if (ntok != 2 || strcmp(tok[0], "lmm") != 0)
-			return fm_fail(p, "not a LiveMail model (no \"lmm "
-			    "1\")");
+			return face_model_fail(p, "not a LiveMail model (no "
+			    "\"lmm 1\")");
 		if (strcmp(tok[1], "1") != 0)
-			return fm_fail(p, "version %.16s not supported",
+			return face_model_fail(p, "version %.16s not supported",
 			    tok[1]);
 		p->magic = 1;
 		return 0;
 	}
-	if (strcmp(tok[0], "name") == 0) {
-		if (ntok != 2 || fm_word(tok[1]) == -1)
-			return fm_fail(p, "name needs one word");
-		snprintf(m->name, sizeof(m->name), "%s", tok[1]);
-	} else if (strcmp(tok[0], "vertices") == 0 ||
-	    strcmp(tok[0], "triangles") == 0) {
-		int	vx = tok[0][0] == 'v';
-		long	max = vx ? FACE_MODEL_MAX_VERTS : FACE_MODEL_MAX_TRIS;
-
-		if ((vx ? p->nverts : p->ntris) >= 0)
-			return fm_fail(p, "%s given twice", tok[0]);
-		if (ntok != 2 || fm_uint(tok[1], max, &n) == -1 || n < 1)
-			return fm_fail(p, "%s must be 1 to %ld", tok[0], max);
-		if (vx)
-			p->nverts = n;
-		else
-			p->ntris = n;
-		if (p->nverts >= 0 && p->ntris >= 0 && fm_alloc(p) == -1)
+	for (i = 0; i < sizeof(face_model_keywords) /
+	    sizeof(face_model_keywords[0]); i++) {
+		if (strcmp(tok[0], face_model_keywords[i].kw) != 0)
+			continue;
+		if (face_model_keywords[i].mesh &&
+		    face_model_need_mesh(p) == -1)
 			return -1;
-	} else if (strcmp(tok[0], "material") == 0) {
-		return fm_material(p, tok, ntok);
-	} else if (strcmp(tok[0], "v") == 0) {
-		if (fm_need_mesh(p) == -1)
-			return -1;
-		if (ntok != 6)
-			return fm_fail(p, "v needs X Y Z U V");
-		if (p->vseen == (size_t)p->nverts)
-			return fm_fail(p, "more than %ld vertices", p->nverts);
-		for (k = 0; k < 5; k++)
-			if (fm_num(p, tok[1 + k], "coordinate", &v[k]) == -1)
-				return -1;
-		i = p->vseen++;
-		for (k = 0; k < 3; k++)
-			me->pos[3 * i + k] = (float)v[k];
-		me->uv[2 * i] = (float)v[3];
-		me->uv[2 * i + 1] = (float)v[4];
-		if (!p->anchor_set[i]) {
-			m->anchor[2 * i] = (float)v[0];
-			m->anchor[2 * i + 1] = (float)v[1];
-		}
-	} else if (strcmp(tok[0], "f") == 0) {
-		if (fm_need_mesh(p) == -1)
-			return -1;
-		if (ntok != 5)
-			return fm_fail(p, "f needs A B C MATERIAL");
-		if (p->tseen == (size_t)p->ntris)
-			return fm_fail(p, "more than %ld triangles", p->ntris);
-		for (k = 0; k < 3; k++)
-			if (fm_vertex(p, tok[1 + k], &a[k]) == -1)
-				return -1;
-		if (a[0] == a[1] || a[1] == a[2] || a[0] == a[2])
-			return fm_fail(p, "triangle uses a vertex twice");
-		for (i = 0; i < me->nmaterials; i++)
-			if (strcmp(me->materials[i].name, tok[4]) == 0)
-				break;
-		if (i == me->nmaterials)
-			return fm_fail(p, "no material \"%.32s\" before this "
-			    "line", tok[4]);
-		memcpy(&me->tris[3 * p->tseen], a, sizeof(a));
-		me->mat[p->tseen++] = (uint8_t)i;
-	} else if (strcmp(tok[0], "anchor") == 0) {
-		if (fm_need_mesh(p) == -1)
-			return -1;
-		if (ntok != 4)
-			return fm_fail(p, "anchor needs VERTEX X Y");
-		if (fm_vertex(p, tok[1], &a[0]) == -1 ||
-		    fm_num(p, tok[2], "coordinate", &v[0]) == -1 ||
-		    fm_num(p, tok[3], "coordinate", &v[1]) == -1)
-			return -1;
-		m->anchor[2 * a[0]] = (float)v[0];
-		m->anchor[2 * a[0] + 1] = (float)v[1];
-		p->anchor_set[a[0]] = 1;
-	} else if (strcmp(tok[0], "fdp") == 0) {
-		if (ntok != 3)
-			return fm_fail(p, "fdp needs G.I VERTEX");
-		if ((fdp = fdp_parse(tok[1], strlen(tok[1]))) == -1)
-			return fm_fail(p, "\"%.16s\" is not a feature point",
-			    tok[1]);
-		if (m->fdp[fdp] != -1)
-			return fm_fail(p, "feature point %s tied twice",
-			    tok[1]);
-		if (fm_vertex(p, tok[2], &a[0]) == -1)
-			return -1;
-		m->fdp[fdp] = (int)a[0];
-	} else if (strcmp(tok[0], "pivot") == 0) {
-		if (ntok != 5 || fm_word(tok[1]) == -1)
-			return fm_fail(p, "pivot needs NAME X Y Z");
-		if (m->npivots == FACE_MODEL_MAX_PIVOTS)
-			return fm_fail(p, "more than %d pivots",
-			    FACE_MODEL_MAX_PIVOTS);
-		for (i = 0; i < m->npivots; i++)
-			if (strcmp(m->pivot[i].name, tok[1]) == 0)
-				return fm_fail(p, "pivot \"%s\" defined twice",
-				    tok[1]);
-		for (k = 0; k < 3; k++)
-			if (fm_num(p, tok[2 + k], "coordinate", &v[k]) == -1)
-				return -1;
-		snprintf(m->pivot[m->npivots].name, FACE_MODEL_NAME, "%s",
-		    tok[1]);
-		memcpy(m->pivot[m->npivots++].p, v, 3 * sizeof(double));
-	} else if (strcmp(tok[0], "fap") == 0) {
-		if (fm_need_mesh(p) == -1)
-			return -1;
-		return fm_fap(p, tok, ntok);
-	} else if (strcmp(tok[0], "seg") == 0) {
-		return fm_seg(p, tok, ntok);
-	} else if (strcmp(tok[0], "d") == 0 || strcmp(tok[0], "w") == 0) {
-		int	d = tok[0][0] == 'd';
-
-		if (p->fap == 0 || m->target[p->fap].kind !=
-		    (d ? FACE_MODEL_MORPH : FACE_MODEL_ROTATE))
-			return fm_fail(p, "%s outside a \"fap N %s\" block",
-			    tok[0], d ? "morph" : "rotate");
-		if (d && p->nseg == 0)
-			return fm_fail(p, "d before the first seg");
-		if (ntok != (d ? 5 : 3))
-			return fm_fail(p, d ? "d needs VERTEX DX DY DZ" :
-			    "w needs VERTEX WEIGHT");
-		if (fm_vertex(p, tok[1], &a[0]) == -1)
-			return -1;
-		v[1] = v[2] = 0;
-		for (k = 0; k < (d ? 3 : 1); k++)
-			if (fm_num(p, tok[2 + k], "value", &v[k]) == -1)
-				return -1;
-		if (!d && (v[0] < 0 || v[0] > 1))
-			return fm_fail(p, "weight %g is not 0 to 1", v[0]);
-		return fm_entry(p, a[0], d ? p->nseg - 1 : 0, v);
-	} else if (strcmp(tok[0], "viseme") == 0) {
-		return fm_mix(p, tok, ntok, 0);
-	} else if (strcmp(tok[0], "expression") == 0) {
-		return fm_mix(p, tok, ntok, 1);
-	} else
-		return fm_fail(p, "unknown keyword \"%.32s\"", tok[0]);
-	return 0;
+		return face_model_keywords[i].read(p, tok, ntok);
+	}
+	return face_model_fail(p, "unknown keyword \"%.32s\"", tok[0]);
 }
 
 static void
-fm_init(struct face_model *m)
+face_model_init(struct face_model *m)
 {
 	int	i;
 
@@ -657,21 +738,22 @@ int
 face_model_parse(const void *buf, size_t len, struct face_model *m,
     char *err, size_t errlen)
 {
-	struct fm_parser	 p;
+	struct face_model_parser	 p;
 	const char		*s = buf, *end = s + len, *nl;
 	char			 line[FACE_MODEL_MAX_LINE + 1];
-	char			*tok[FM_MAX_TOKENS];
+	char			*tok[FACE_MODEL_MAX_TOKENS];
 	size_t			 n, i;
 	int			 ntok, rv = -1;
 
-	fm_init(m);
+	face_model_init(m);
 	memset(&p, 0, sizeof(p));
 	p.m = m;
 	p.err = err;
 	p.errlen = errlen;
 	p.nverts = p.ntris = -1;
 	if (len > FACE_MODEL_MAX_BYTES) {
-		fm_fail(&p, "model larger than %d bytes", FACE_MODEL_MAX_BYTES);
+		face_model_fail(&p, "model larger than %d bytes",
+		    FACE_MODEL_MAX_BYTES);
 		goto done;
 	}
 	while (s < end) {
@@ -679,7 +761,7 @@ face_model_parse(const void *buf, size_t len, struct face_model *m,
 		nl = memchr(s, '\n', (size_t)(end - s));
 		n = (size_t)((nl ? nl : end) - s);
 		if (n > FACE_MODEL_MAX_LINE) {
-			fm_fail(&p, "line longer than %d bytes",
+			face_model_fail(&p, "line longer than %d bytes",
 			    FACE_MODEL_MAX_LINE);
 			goto done;
 		}
@@ -687,7 +769,7 @@ face_model_parse(const void *buf, size_t len, struct face_model *m,
 		line[n] = '\0';
 		s += n + (nl ? 1 : 0);
 		if (memchr(line, '\0', n) != NULL) {
-			fm_fail(&p, "NUL byte");
+			face_model_fail(&p, "NUL byte");
 			goto done;
 		}
 		if (n > 0 && line[n - 1] == '\r')
@@ -703,9 +785,9 @@ face_model_parse(const void *buf, size_t len, struct face_model *m,
 				line[i++] = '\0';
 			if (line[i] == '\0')
 				break;
-			if (ntok == FM_MAX_TOKENS) {
-				fm_fail(&p, "more than %d words",
-				    FM_MAX_TOKENS);
+			if (ntok == FACE_MODEL_MAX_TOKENS) {
+				face_model_fail(&p, "more than %d words",
+				    FACE_MODEL_MAX_TOKENS);
 				goto done;
 			}
 			tok[ntok++] = &line[i];
@@ -713,31 +795,31 @@ face_model_parse(const void *buf, size_t len, struct face_model *m,
 			    line[i] != '\t')
 				i++;
 		}
-		if (ntok > 0 && fm_line(&p, tok, ntok) == -1)
+		if (ntok > 0 && face_model_line(&p, tok, ntok) == -1)
 			goto done;
 	}
 	p.lineno = 0;
-	if (fm_close_block(&p) == -1)
+	if (face_model_close_block(&p) == -1)
 		goto done;
 	if (!p.magic) {
-		fm_fail(&p, "empty model");
+		face_model_fail(&p, "empty model");
 		goto done;
 	}
 	if (p.nverts < 0 || p.ntris < 0) {
-		fm_fail(&p, "no \"vertices\" and \"triangles\"");
+		face_model_fail(&p, "no \"vertices\" and \"triangles\"");
 		goto done;
 	}
 	if (p.vseen != (size_t)p.nverts || p.tseen != (size_t)p.ntris) {
-		fm_fail(&p, "%zu of %ld vertices and %zu of %ld triangles",
-		    p.vseen, p.nverts, p.tseen, p.ntris);
+		face_model_fail(&p, "%zu of %ld vertices and %zu of %ld "
+		    "triangles", p.vseen, p.nverts, p.tseen, p.ntris);
 		goto done;
 	}
 	for (i = 0; i < FDP_COUNT; i++) {
 		const struct fdp_point	*fp = fdp_get((int)i);
 
 		if (fp->required && m->fdp[i] == -1) {
-			fm_fail(&p, "feature point %d.%d is not tied to a "
-			    "vertex", fp->group, fp->index);
+			face_model_fail(&p, "feature point %d.%d is not tied "
+			    "to a vertex", fp->group, fp->index);
 			goto done;
 		}
 	}
@@ -763,7 +845,7 @@ face_model_load(const char *path, struct face_model *m, char *err,
 	size_t		 got = 0;
 	int		 fd, rv;
 
-	fm_init(m);
+	face_model_init(m);
 	if ((fd = open(path, O_RDONLY | O_CLOEXEC)) == -1) {
 		snprintf(err, errlen, "%s: %s", path, strerror(errno));
 		return -1;
@@ -806,7 +888,7 @@ face_model_load(const char *path, struct face_model *m, char *err,
 }
 
 static const float *
-fm_pos(const struct face_model *m, int group, int index)
+face_model_pos(const struct face_model *m, int group, int index)
 {
 	int	i = fdp_find(group, index);
 
@@ -834,8 +916,8 @@ face_model_update(struct face_model *m, char *err, size_t errlen)
 	size_t		 i, j, k;
 	int		 n, c, e;
 
-	top = fm_pos(m, 11, 4);
-	chin = fm_pos(m, 2, 1);
+	top = face_model_pos(m, 11, 4);
+	chin = face_model_pos(m, 2, 1);
 	if (top == NULL || chin == NULL) {
 		snprintf(err, errlen, "feature points 11.4 and 2.1 needed");
 		return -1;
@@ -859,8 +941,8 @@ face_model_update(struct face_model *m, char *err, size_t errlen)
 	m->fapu[FDP_UNIT_NONE] = 0;
 	m->fapu[FDP_UNIT_AU] = 1e-5;
 	for (i = 0; i < sizeof(def) / sizeof(def[0]); i++) {
-		a = fm_pos(m, def[i].g1, def[i].i1);
-		b = fm_pos(m, def[i].g2, def[i].i2);
+		a = face_model_pos(m, def[i].g1, def[i].i1);
+		b = face_model_pos(m, def[i].g2, def[i].i2);
 		if (a == NULL || b == NULL) {
 			snprintf(err, errlen, "FAPU %s: point missing",
 			    def[i].what);
@@ -912,11 +994,11 @@ face_model_free(struct face_model *m)
 		free(m->target[n].scaled);
 		free(m->target[n].weight);
 	}
-	fm_init(m);
+	face_model_init(m);
 }
 
 static void *
-fm_dup(const void *p, size_t n)
+face_model_dup(const void *p, size_t n)
 {
 	void	*q;
 
@@ -943,7 +1025,7 @@ face_model_copy(struct face_model *dst, const struct face_model *src)
 	}
 	if (mesh_copy(&dst->mesh, &src->mesh) == -1)
 		goto fail;
-	if ((dst->anchor = fm_dup(src->anchor, src->mesh.nverts * 2 *
+	if ((dst->anchor = face_model_dup(src->anchor, src->mesh.nverts * 2 *
 	    sizeof(float))) == NULL)
 		goto fail;
 	for (n = 3; n <= FDP_FAP_COUNT; n++) {
@@ -953,16 +1035,17 @@ face_model_copy(struct face_model *dst, const struct face_model *src)
 
 		if (s->kind == FACE_MODEL_NONE)
 			continue;
-		if ((d->vert = fm_dup(s->vert, s->n * sizeof(uint32_t))) ==
-		    NULL)
+		if ((d->vert = face_model_dup(s->vert,
+		    s->n * sizeof(uint32_t))) == NULL)
 			goto fail;
 		if (s->kind == FACE_MODEL_MORPH &&
-		    ((d->disp = fm_dup(s->disp, nd * sizeof(double))) == NULL ||
-		    (d->scaled = fm_dup(s->scaled, nd * sizeof(float))) ==
-		    NULL))
+		    ((d->disp = face_model_dup(s->disp,
+		    nd * sizeof(double))) == NULL ||
+		    (d->scaled = face_model_dup(s->scaled,
+		    nd * sizeof(float))) == NULL))
 			goto fail;
 		if (s->kind == FACE_MODEL_ROTATE && (d->weight =
-		    fm_dup(s->weight, s->n * sizeof(float))) == NULL)
+		    face_model_dup(s->weight, s->n * sizeof(float))) == NULL)
 			goto fail;
 	}
 	return 0;
@@ -979,7 +1062,7 @@ face_model_mesh_init(const struct face_model *m, struct mesh *out)
 
 /* Rotation matrix about unit axis a by angle t (Rodrigues). */
 static void
-fm_rotmat(const double *a, double t, float r[9])
+face_model_rotmat(const double *a, double t, float r[9])
 {
 	double	c = cos(t), s = sin(t), k = 1 - c;
 
@@ -995,7 +1078,7 @@ fm_rotmat(const double *a, double t, float r[9])
 }
 
 static void
-fm_rotate(const struct face_model *m, const struct face_model_target *t,
+face_model_rotate(const struct face_model *m, const struct face_model_target *t,
     double value, float *pos)
 {
 	const double	*pv = m->pivot[t->pivot].p;
@@ -1011,7 +1094,7 @@ fm_rotate(const struct face_model *m, const struct face_model_target *t,
 	angle = value * m->fapu[FDP_UNIT_AU];
 	for (c = 0; c < 3; c++)
 		axis[c] = m->axes[t->axis][c] * t->sign;
-	fm_rotmat(axis, angle, r1);
+	face_model_rotmat(axis, angle, r1);
 	for (i = 0; i < t->n; i++) {
 		float	*p = &pos[3 * t->vert[i]];
 
@@ -1021,7 +1104,7 @@ fm_rotate(const struct face_model *m, const struct face_model_target *t,
 		if (w == 1)
 			r = r1;
 		else {
-			fm_rotmat(axis, angle * w, rw);
+			face_model_rotmat(axis, angle * w, rw);
 			r = rw;
 		}
 		x = p[0] - (float)pv[0];
@@ -1034,7 +1117,7 @@ fm_rotate(const struct face_model *m, const struct face_model_target *t,
 }
 
 static int
-fm_clampi(int v, int lo, int hi)
+face_model_clampi(int v, int lo, int hi)
 {
 	return v < lo ? lo : v > hi ? hi : v;
 }
@@ -1058,21 +1141,25 @@ face_model_deform(const struct face_model *m, const struct fap_frame *f,
 	for (n = 0; n <= FDP_FAP_COUNT; n++)
 		eff[n] = (n >= 3 && f->set[n]) ? (float)f->value[n] : 0;
 	if (f->set[1]) {
-		int	s1 = fm_clampi(f->viseme.select1, 0, FAP_VISEMES - 1);
-		int	s2 = fm_clampi(f->viseme.select2, 0, FAP_VISEMES - 1);
-		float	w = fm_clampi(f->viseme.blend, 0, 63) / 63.0f;
+		int	s1 = face_model_clampi(f->viseme.select1, 0,
+		    FAP_VISEMES - 1);
+		int	s2 = face_model_clampi(f->viseme.select2, 0,
+		    FAP_VISEMES - 1);
+		float	w = face_model_clampi(f->viseme.blend, 0, 63) / 63.0f;
 
 		for (n = 3; n <= FDP_FAP_COUNT; n++)
 			vis[n] = w * m->viseme[s1][n] +
 			    (1 - w) * m->viseme[s2][n];
 	}
 	if (f->set[2]) {
-		int	s1 = fm_clampi(f->expression.select1, 0,
+		int	s1 = face_model_clampi(f->expression.select1, 0,
 			    FAP_EXPRESSIONS - 1);
-		int	s2 = fm_clampi(f->expression.select2, 0,
+		int	s2 = face_model_clampi(f->expression.select2, 0,
 			    FAP_EXPRESSIONS - 1);
-		float	i1 = fm_clampi(f->expression.intensity1, 0, 63) / 63.0f;
-		float	i2 = fm_clampi(f->expression.intensity2, 0, 63) / 63.0f;
+		float	i1 = face_model_clampi(f->expression.intensity1, 0,
+		    63) / 63.0f;
+		float	i2 = face_model_clampi(f->expression.intensity2, 0,
+		    63) / 63.0f;
 
 		for (n = 3; n <= FDP_FAP_COUNT; n++)
 			ex[n] = i1 * m->expression[s1][n] +
@@ -1107,10 +1194,11 @@ face_model_deform(const struct face_model *m, const struct fap_frame *f,
 				    u * (d1[3 * i + j] - d0[3 * i + j]);
 		}
 	}
-	for (k = 0; k < (int)(sizeof(fm_rot_order) / sizeof(int)); k++) {
-		n = fm_rot_order[k];
+	for (k = 0; k < (int)(sizeof(face_model_rot_order) /
+	    sizeof(int)); k++) {
+		n = face_model_rot_order[k];
 		if (m->target[n].kind == FACE_MODEL_ROTATE && eff[n] != 0)
-			fm_rotate(m, &m->target[n], eff[n], out->pos);
+			face_model_rotate(m, &m->target[n], eff[n], out->pos);
 	}
 	return 0;
 }
@@ -1148,155 +1236,155 @@ face_model_fdp_vertex(const struct face_model *m, int group, int index)
 /* The writer: the inverse of the parser, numbers without the locale. */
 
 static void
-fm_wnum(struct wbuf *b, double v, int decimals)
+face_model_wnum(struct wbuf *b, double v, int decimals)
 {
 	wbuf_addc(b, ' ');
 	wbuf_fixed(b, v, decimals);
 }
 
 static void
-fm_wword(struct wbuf *b, const char *s)
+face_model_wword(struct wbuf *b, const char *s)
 {
 	wbuf_addc(b, ' ');
 	wbuf_addstr(b, s);
 }
 
-int
-face_model_write(const struct face_model *m, uint8_t **out, size_t *outlen,
-    char *err, size_t errlen)
+/* The mesh: counts, materials, v and f lines, anchors, fdp ties. */
+static void
+face_model_write_mesh(struct wbuf *b, const struct face_model *m)
 {
 	const struct mesh	*me = &m->mesh;
-	struct wbuf		 b;
 	char			 lab[8];
-	size_t			 i, j, k;
+	size_t			 i;
 	int			 n, c;
 
-	wbuf_init(&b);
-	wbuf_addstr(&b, "# LiveMail face model, see livemail-model(5)\n"
-	    "lmm 1\n");
-	if (m->name[0] != '\0') {
-		wbuf_addstr(&b, "name");
-		fm_wword(&b, m->name);
-		wbuf_addc(&b, '\n');
-	}
-	wbuf_addstr(&b, "vertices ");
-	wbuf_uint(&b, me->nverts);
-	wbuf_addstr(&b, "\ntriangles ");
-	wbuf_uint(&b, me->ntris);
-	wbuf_addc(&b, '\n');
+	wbuf_addstr(b, "vertices ");
+	wbuf_uint(b, me->nverts);
+	wbuf_addstr(b, "\ntriangles ");
+	wbuf_uint(b, me->ntris);
+	wbuf_addc(b, '\n');
 	for (i = 0; i < me->nmaterials; i++) {
-		wbuf_addstr(&b, "material");
-		fm_wword(&b, me->materials[i].name);
-		fm_wword(&b, me->materials[i].textured ? "textured" : "plain");
+		wbuf_addstr(b, "material");
+		face_model_wword(b, me->materials[i].name);
+		face_model_wword(b, me->materials[i].textured ? "textured" :
+		    "plain");
 		for (c = 0; c < 4; c++)
-			fm_wnum(&b, me->materials[i].rgba[c], 4);
-		wbuf_addc(&b, '\n');
+			face_model_wnum(b, me->materials[i].rgba[c], 4);
+		wbuf_addc(b, '\n');
 	}
 	for (i = 0; i < me->nverts; i++) {
-		wbuf_addc(&b, 'v');
+		wbuf_addc(b, 'v');
 		for (c = 0; c < 3; c++)
-			fm_wnum(&b, me->pos[3 * i + c], 4);
-		fm_wnum(&b, me->uv[2 * i], 6);
-		fm_wnum(&b, me->uv[2 * i + 1], 6);
-		wbuf_addc(&b, '\n');
+			face_model_wnum(b, me->pos[3 * i + c], 4);
+		face_model_wnum(b, me->uv[2 * i], 6);
+		face_model_wnum(b, me->uv[2 * i + 1], 6);
+		wbuf_addc(b, '\n');
 	}
 	for (i = 0; i < me->ntris; i++) {
-		wbuf_addc(&b, 'f');
+		wbuf_addc(b, 'f');
 		for (c = 0; c < 3; c++) {
-			wbuf_addc(&b, ' ');
-			wbuf_uint(&b, me->tris[3 * i + c]);
+			wbuf_addc(b, ' ');
+			wbuf_uint(b, me->tris[3 * i + c]);
 		}
-		fm_wword(&b, me->materials[me->mat[i]].name);
-		wbuf_addc(&b, '\n');
+		face_model_wword(b, me->materials[me->mat[i]].name);
+		wbuf_addc(b, '\n');
 	}
 	for (i = 0; i < me->nverts; i++) {
 		if (m->anchor[2 * i] == me->pos[3 * i] &&
 		    m->anchor[2 * i + 1] == me->pos[3 * i + 1])
 			continue;
-		wbuf_addstr(&b, "anchor ");
-		wbuf_uint(&b, i);
-		fm_wnum(&b, m->anchor[2 * i], 4);
-		fm_wnum(&b, m->anchor[2 * i + 1], 4);
-		wbuf_addc(&b, '\n');
+		wbuf_addstr(b, "anchor ");
+		wbuf_uint(b, i);
+		face_model_wnum(b, m->anchor[2 * i], 4);
+		face_model_wnum(b, m->anchor[2 * i + 1], 4);
+		wbuf_addc(b, '\n');
 	}
 	for (n = 0; n < FDP_COUNT; n++) {
 		if (m->fdp[n] < 0)
 			continue;
-		wbuf_addstr(&b, "fdp");
-		fm_wword(&b, fdp_label(n, lab, sizeof(lab)));
-		wbuf_addc(&b, ' ');
-		wbuf_uint(&b, (uint64_t)m->fdp[n]);
-		wbuf_addc(&b, '\n');
+		wbuf_addstr(b, "fdp");
+		face_model_wword(b, fdp_label(n, lab, sizeof(lab)));
+		wbuf_addc(b, ' ');
+		wbuf_uint(b, (uint64_t)m->fdp[n]);
+		wbuf_addc(b, '\n');
 	}
-	for (i = 0; i < m->npivots; i++) {
-		wbuf_addstr(&b, "pivot");
-		fm_wword(&b, m->pivot[i].name);
-		for (c = 0; c < 3; c++)
-			fm_wnum(&b, m->pivot[i].p[c], 4);
-		wbuf_addc(&b, '\n');
+}
+
+/* "fap N rotate AXIS PIVOT LO HI" and its w lines. */
+static void
+face_model_write_rotate(struct wbuf *b, const struct face_model *m, int n)
+{
+	static const char		*ax[] = { "x", "y", "z" };
+	const struct face_model_target	*t = &m->target[n];
+	size_t				 i;
+
+	wbuf_addstr(b, " rotate ");
+	if (t->sign < 0)
+		wbuf_addc(b, '-');
+	wbuf_addstr(b, ax[t->axis]);
+	face_model_wword(b, m->pivot[t->pivot].name);
+	face_model_wnum(b, t->lo, 0);
+	face_model_wnum(b, t->hi, 0);
+	wbuf_addstr(b, "  # ");
+	wbuf_addstr(b, fdp_fap_get(n)->name);
+	wbuf_addc(b, '\n');
+	for (i = 0; i < t->n; i++) {
+		wbuf_addstr(b, "w ");
+		wbuf_uint(b, t->vert[i]);
+		face_model_wnum(b, t->weight[i], 6);
+		wbuf_addc(b, '\n');
 	}
-	for (n = 3; n <= FDP_FAP_COUNT; n++) {
-		const struct face_model_target	*t = &m->target[n];
+}
 
-		if (t->kind == FACE_MODEL_NONE)
-			continue;
-		wbuf_addstr(&b, "fap ");
-		wbuf_uint(&b, (uint64_t)n);
-		if (t->kind == FACE_MODEL_ROTATE) {
-			static const char	*ax[] = { "x", "y", "z" };
+/* "fap N morph", then per segment its seg line and d lines (slopes). */
+static void
+face_model_write_morph(struct wbuf *b, const struct face_model *m, int n)
+{
+	const struct face_model_target	*t = &m->target[n];
+	size_t				 j, k;
+	int				 c;
 
-			wbuf_addstr(&b, " rotate ");
-			if (t->sign < 0)
-				wbuf_addc(&b, '-');
-			wbuf_addstr(&b, ax[t->axis]);
-			fm_wword(&b, m->pivot[t->pivot].name);
-			fm_wnum(&b, t->lo, 0);
-			fm_wnum(&b, t->hi, 0);
-			wbuf_addstr(&b, "  # ");
-			wbuf_addstr(&b, fdp_fap_get(n)->name);
-			wbuf_addc(&b, '\n');
-			for (i = 0; i < t->n; i++) {
-				wbuf_addstr(&b, "w ");
-				wbuf_uint(&b, t->vert[i]);
-				fm_wnum(&b, t->weight[i], 6);
-				wbuf_addc(&b, '\n');
+	wbuf_addstr(b, " morph  # ");
+	wbuf_addstr(b, fdp_fap_get(n)->name);
+	wbuf_addc(b, '\n');
+	for (k = 0; k + 1 < t->nkeys; k++) {
+		double	span = (double)t->key[k + 1] - t->key[k];
+
+		wbuf_addstr(b, "seg");
+		face_model_wnum(b, t->key[k], 3);
+		face_model_wnum(b, t->key[k + 1], 3);
+		wbuf_addc(b, '\n');
+		for (j = 0; j < t->n; j++) {
+			const double	*d0 = &t->disp[(k * t->n + j) * 3];
+			const double	*d1 = d0 + t->n * 3;
+			double		 s[3];
+			int		 nz = 0;
+
+			for (c = 0; c < 3; c++) {
+				s[c] = (d1[c] - d0[c]) / span;
+				/* 1e-6 FAPU a unit is below any use. */
+				if (fabs(s[c]) < 5e-7)
+					s[c] = 0;
+				nz |= s[c] != 0;
 			}
-			continue;
-		}
-		wbuf_addstr(&b, " morph  # ");
-		wbuf_addstr(&b, fdp_fap_get(n)->name);
-		wbuf_addc(&b, '\n');
-		for (k = 0; k + 1 < t->nkeys; k++) {
-			double	span = (double)t->key[k + 1] - t->key[k];
-
-			wbuf_addstr(&b, "seg");
-			fm_wnum(&b, t->key[k], 3);
-			fm_wnum(&b, t->key[k + 1], 3);
-			wbuf_addc(&b, '\n');
-			for (j = 0; j < t->n; j++) {
-				const double	*d0 =
-				    &t->disp[(k * t->n + j) * 3];
-				const double	*d1 = d0 + t->n * 3;
-				double		 s[3];
-				int		 nz = 0;
-
-				for (c = 0; c < 3; c++) {
-					s[c] = (d1[c] - d0[c]) / span;
-					/* 1e-6 FAPU a unit is below any use. */
-					if (fabs(s[c]) < 5e-7)
-						s[c] = 0;
-					nz |= s[c] != 0;
-				}
-				if (!nz)
-					continue;
-				wbuf_addstr(&b, "d ");
-				wbuf_uint(&b, t->vert[j]);
-				for (c = 0; c < 3; c++)
-					fm_wnum(&b, s[c], 6);
-				wbuf_addc(&b, '\n');
-			}
+			if (!nz)
+				continue;
+			wbuf_addstr(b, "d ");
+			wbuf_uint(b, t->vert[j]);
+			for (c = 0; c < 3; c++)
+				face_model_wnum(b, s[c], 6);
+			wbuf_addc(b, '\n');
 		}
 	}
+}
+
+/* The viseme and expression tables, one row a line. */
+static void
+face_model_write_mix(struct wbuf *b, const struct face_model *m)
+{
+	size_t	k;
+	int	n, c;
+
 	for (c = 0; c < 2; c++) {
 		int	 rows = c ? FAP_EXPRESSIONS : FAP_VISEMES;
 
@@ -1304,19 +1392,56 @@ face_model_write(const struct face_model *m, uint8_t **out, size_t *outlen,
 			const float	*row = c ? m->expression[k] :
 			    m->viseme[k];
 
-			wbuf_addstr(&b, c ? "expression " : "viseme ");
-			wbuf_uint(&b, k);
+			wbuf_addstr(b, c ? "expression " : "viseme ");
+			wbuf_uint(b, k);
 			for (n = 3; n <= FDP_FAP_COUNT; n++) {
 				if (row[n] == 0)
 					continue;
-				wbuf_addc(&b, ' ');
-				wbuf_uint(&b, (uint64_t)n);
-				wbuf_addc(&b, '=');
-				wbuf_fixed(&b, row[n], 3);
+				wbuf_addc(b, ' ');
+				wbuf_uint(b, (uint64_t)n);
+				wbuf_addc(b, '=');
+				wbuf_fixed(b, row[n], 3);
 			}
-			wbuf_addc(&b, '\n');
+			wbuf_addc(b, '\n');
 		}
 	}
+}
+
+int
+face_model_write(const struct face_model *m, uint8_t **out, size_t *outlen,
+    char *err, size_t errlen)
+{
+	struct wbuf	b;
+	size_t		i;
+	int		n, c;
+
+	wbuf_init(&b);
+	wbuf_addstr(&b, "# LiveMail face model, see livemail-model(5)\n"
+	    "lmm 1\n");
+	if (m->name[0] != '\0') {
+		wbuf_addstr(&b, "name");
+		face_model_wword(&b, m->name);
+		wbuf_addc(&b, '\n');
+	}
+	face_model_write_mesh(&b, m);
+	for (i = 0; i < m->npivots; i++) {
+		wbuf_addstr(&b, "pivot");
+		face_model_wword(&b, m->pivot[i].name);
+		for (c = 0; c < 3; c++)
+			face_model_wnum(&b, m->pivot[i].p[c], 4);
+		wbuf_addc(&b, '\n');
+	}
+	for (n = 3; n <= FDP_FAP_COUNT; n++) {
+		if (m->target[n].kind == FACE_MODEL_NONE)
+			continue;
+		wbuf_addstr(&b, "fap ");
+		wbuf_uint(&b, (uint64_t)n);
+		if (m->target[n].kind == FACE_MODEL_ROTATE)
+			face_model_write_rotate(&b, m, n);
+		else
+			face_model_write_morph(&b, m, n);
+	}
+	face_model_write_mix(&b, m);
 	if (wbuf_failed(&b)) {
 		wbuf_free(&b);
 		snprintf(err, errlen, "cannot write the model (out of memory "

@@ -186,24 +186,283 @@ gltf_material(struct wbuf *j, const struct mesh_material *mt, int lit)
 	wbuf_addc(j, '}');
 }
 
-int
-gltf_write(const struct mesh *m, const struct gltf_opts *o, uint8_t **out,
-    size_t *outlen, char *err, size_t errlen)
+/* One file being written: the mesh, its options and the BIN layout. */
+struct gltf_doc {
+	const struct mesh	*m;
+	const struct gltf_opts	*o;
+	size_t			 used[MESH_MAX_MATERIALS];	/* triangles */
+	size_t			 ioff[MESH_MAX_MATERIALS];	/* in vidx */
+	int			 gmat[MESH_MAX_MATERIALS];	/* or -1 */
+	int			 textured, ushort;
+	struct gltf_view	 vpos, vnorm, vuv, vidx, vimg;
+	float			 uvlo[2], uvhi[2];
+	size_t			 binlen;	/* without the padding */
+};
+
+/* The materials triangles use, and whether the PNG a texture needs is. */
+static int
+gltf_plan(struct gltf_doc *d, char *err, size_t errlen)
 {
 	static const uint8_t	 pngsig[8] = {
 		0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'
 	};
-	struct gltf_opts	 def;
-	struct gltf_view	 vpos, vnorm, vuv, vidx, vimg;
-	struct wbuf		 j, bin, b;
-	size_t			 used[MESH_MAX_MATERIALS];
-	size_t			 ioff[MESH_MAX_MATERIALS];
-	int			 gmat[MESH_MAX_MATERIALS];
-	float			 lo[3], hi[3], uvlo[2], uvhi[2], f, s;
-	size_t			 i, t, binlen;
-	int			 k, ushort, textured = 0, first, acc;
+	const struct mesh	*m = d->m;
+	size_t			 i, t;
 	int			 ngmat = 0;
+
+	for (t = 0; t < m->ntris; t++)
+		d->used[m->mat[t]]++;
+	for (i = 0; i < m->nmaterials; i++) {
+		d->gmat[i] = -1;
+		if (d->used[i] == 0)
+			continue;
+		d->gmat[i] = ngmat++;
+		if (m->materials[i].textured)
+			d->textured = 1;
+	}
+	if (d->textured && (d->o->png == NULL || d->o->pnglen <
+	    sizeof(pngsig) || memcmp(d->o->png, pngsig, sizeof(pngsig)) != 0)) {
+		snprintf(err, errlen, "gltf: a textured material needs the "
+		    "texture as PNG");
+		return -1;
+	}
+	if (d->textured && d->o->pnglen > WBUF_MAX / 2) {
+		snprintf(err, errlen, "gltf: texture too large");
+		return -1;
+	}
+	/*
+	 * "Meshes": indices must not hold the type's largest value (65535
+	 * for UNSIGNED_SHORT, kept for primitive restart).
+	 */
+	d->ushort = m->nverts <= 65535;
+	return 0;
+}
+
+/* BIN: positions, normals, uv, indices, image; each 4-aligned. */
+static void
+gltf_bin(struct gltf_doc *d, struct wbuf *bin)
+{
+	const struct mesh	*m = d->m;
+	size_t			 i, t;
+	float			 f;
+	int			 k;
+
+	d->vpos.off = 0;
+	for (i = 0; i < 3 * m->nverts; i++)
+		wbuf_lef32(bin, m->pos[i]);
+	d->vpos.len = bin->len;
+	d->vpos.target = GLTF_ARRAY_BUFFER;
+	d->vnorm.off = bin->len;
+	gltf_normals(m, bin);
+	d->vnorm.len = bin->len - d->vnorm.off;
+	d->vnorm.target = GLTF_ARRAY_BUFFER;
+	d->uvlo[0] = d->uvlo[1] = INFINITY;
+	d->uvhi[0] = d->uvhi[1] = -INFINITY;
+	d->vuv.off = bin->len;
+	if (d->textured)
+		for (i = 0; i < m->nverts; i++)
+			for (k = 0; k < 2; k++) {
+				/* "Images": uv (0, 0) is the top-left. */
+				f = k == 0 ? m->uv[2 * i] :
+				    1.0f - m->uv[2 * i + 1];
+				wbuf_lef32(bin, f);
+				if (f < d->uvlo[k])
+					d->uvlo[k] = f;
+				if (f > d->uvhi[k])
+					d->uvhi[k] = f;
+			}
+	d->vuv.len = bin->len - d->vuv.off;
+	d->vuv.target = GLTF_ARRAY_BUFFER;
+	d->vidx.off = bin->len;
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		d->ioff[i] = bin->len - d->vidx.off;
+		for (t = 0; t < m->ntris; t++) {
+			if (m->mat[t] != i)
+				continue;
+			for (k = 0; k < 3; k++)
+				if (d->ushort)
+					wbuf_le16(bin,
+					    (uint16_t)m->tris[3 * t + k]);
+				else
+					wbuf_le32(bin, m->tris[3 * t + k]);
+		}
+		gltf_align(bin, 0);
+	}
+	d->vidx.len = bin->len - d->vidx.off;
+	d->vidx.target = GLTF_ELEMENT_ARRAY;
+	d->vimg.off = bin->len;
+	d->vimg.len = 0;
+	d->vimg.target = 0;
+	if (d->textured) {
+		wbuf_add(bin, d->o->png, d->o->pnglen);
+		d->vimg.len = d->o->pnglen;
+	}
+	/* GLB "Binary buffer": byteLength is the data, without padding. */
+	d->binlen = bin->len;
+	gltf_align(bin, 0);
+}
+
+/* The node: centred and scaled to o->size metres when that is > 0. */
+static void
+gltf_node(const struct gltf_doc *d, struct wbuf *j, const char *name)
+{
+	float	lo[3], hi[3], ext = 0, tr[3], s;
+	int	k;
+
+	wbuf_addstr(j, ",\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+	    "\"nodes\":[{\"name\":");
+	gltf_string(j, name, 256);
+	wbuf_addstr(j, ",\"mesh\":0");
+	if (d->o->size > 0) {
+		mesh_bounds(d->m, lo, hi);
+		for (k = 0; k < 3; k++)
+			if (hi[k] - lo[k] > ext)
+				ext = hi[k] - lo[k];
+		s = ext > 0 ? (float)(d->o->size / ext) : 1.0f;
+		for (k = 0; k < 3; k++)
+			tr[k] = -s * (lo[k] + hi[k]) / 2;
+		wbuf_addstr(j, ",\"translation\":");
+		gltf_floats(j, tr, 3);
+		wbuf_addstr(j, ",\"scale\":");
+		gltf_floats(j, (float[3]){ s, s, s }, 3);
+	}
+	wbuf_addstr(j, "}]");
+}
+
+/* The mesh, a primitive per material used; the materials; the texture. */
+static void
+gltf_meshes(const struct gltf_doc *d, struct wbuf *j, const char *name)
+{
+	const struct mesh	*m = d->m;
+	size_t			 i;
+	int			 first = 1, acc = d->textured ? 3 : 2;
+
+	wbuf_addstr(j, ",\"meshes\":[{\"name\":");
+	gltf_string(j, name, 256);
+	wbuf_addstr(j, ",\"primitives\":[");
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		wbuf_addstr(j, first ? "" : ",");
+		wbuf_addstr(j, "{\"attributes\":{\"POSITION\":0,"
+		    "\"NORMAL\":1");
+		if (m->materials[i].textured)
+			wbuf_addstr(j, ",\"TEXCOORD_0\":2");
+		wbuf_addstr(j, "},\"indices\":");
+		wbuf_uint(j, (uint64_t)acc++);
+		wbuf_addstr(j, ",\"material\":");
+		wbuf_uint(j, (uint64_t)d->gmat[i]);
+		wbuf_addstr(j, ",\"mode\":4}");
+		first = 0;
+	}
+	wbuf_addstr(j, "]}],\"materials\":[");
+	first = 1;
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		wbuf_addstr(j, first ? "" : ",");
+		gltf_material(j, &m->materials[i], d->o->lit);
+		first = 0;
+	}
+	wbuf_addc(j, ']');
+	if (d->textured) {
+		/* Clamped: the photo's border must not wrap round. */
+		wbuf_addstr(j, ",\"textures\":[{\"sampler\":0,\"source\":0}],"
+		    "\"images\":[{\"bufferView\":4,"
+		    "\"mimeType\":\"image/png\"}]");
+		wbuf_printf(j, ",\"samplers\":[{\"magFilter\":%d,"
+		    "\"minFilter\":%d,\"wrapS\":%d,\"wrapT\":%d}]",
+		    GLTF_LINEAR, GLTF_LINEAR_MIPMAP, GLTF_CLAMP, GLTF_CLAMP);
+	}
+}
+
+/* Accessors: 0 POSITION, 1 NORMAL, [2 TEXCOORD_0], then indices. */
+static void
+gltf_accessors(const struct gltf_doc *d, struct wbuf *j)
+{
+	const struct mesh	*m = d->m;
+	float			 lo[3], hi[3];
+	size_t			 i;
+
+	mesh_bounds(m, lo, hi);
+	wbuf_addstr(j, ",\"accessors\":[{\"bufferView\":0,\"componentType\":");
+	wbuf_printf(j, "%d,\"count\":%zu,\"type\":\"VEC3\",\"min\":",
+	    GLTF_FLOAT, m->nverts);
+	gltf_floats(j, lo, 3);
+	wbuf_addstr(j, ",\"max\":");
+	gltf_floats(j, hi, 3);
+	wbuf_printf(j, "},{\"bufferView\":1,\"componentType\":%d,"
+	    "\"count\":%zu,\"type\":\"VEC3\"}", GLTF_FLOAT, m->nverts);
+	if (d->textured) {
+		wbuf_printf(j, ",{\"bufferView\":2,\"componentType\":%d,"
+		    "\"count\":%zu,\"type\":\"VEC2\",\"min\":", GLTF_FLOAT,
+		    m->nverts);
+		gltf_floats(j, d->uvlo, 2);
+		wbuf_addstr(j, ",\"max\":");
+		gltf_floats(j, d->uvhi, 2);
+		wbuf_addc(j, '}');
+	}
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		wbuf_printf(j, ",{\"bufferView\":%d,\"byteOffset\":%zu,"
+		    "\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\"}",
+		    d->textured ? 3 : 2, d->ioff[i],
+		    d->ushort ? GLTF_UNSIGNED_SHORT : GLTF_UNSIGNED_INT,
+		    3 * d->used[i]);
+	}
+	/*
+	 * Views: 0 positions, 1 normals, then uv, indices and image when
+	 * textured (2, 3, 4), or indices alone (2): views are never empty.
+	 */
+	wbuf_addstr(j, "],\"bufferViews\":[");
+	gltf_view(j, &d->vpos, 1);
+	gltf_view(j, &d->vnorm, 0);
+	if (d->textured)
+		gltf_view(j, &d->vuv, 0);
+	gltf_view(j, &d->vidx, 0);
+	if (d->textured)
+		gltf_view(j, &d->vimg, 0);
+	wbuf_printf(j, "],\"buffers\":[{\"byteLength\":%zu}]}", d->binlen);
+}
+
+/* GLB "Header", then the "Chunks": JSON first, then BIN. */
+static int
+gltf_glb(const struct wbuf *j, const struct wbuf *bin, uint8_t **out,
+    size_t *outlen, char *err, size_t errlen)
+{
+	struct wbuf	b;
+
+	wbuf_init(&b);
+	wbuf_le32(&b, GLTF_MAGIC);
+	wbuf_le32(&b, GLTF_VERSION);
+	wbuf_le32(&b, (uint32_t)(12 + 8 + j->len + 8 + bin->len));
+	wbuf_le32(&b, (uint32_t)j->len);
+	wbuf_le32(&b, GLTF_CHUNK_JSON);
+	wbuf_add(&b, j->data, j->len);
+	wbuf_le32(&b, (uint32_t)bin->len);
+	wbuf_le32(&b, GLTF_CHUNK_BIN);
+	wbuf_add(&b, bin->data, bin->len);
+	if (wbuf_failed(&b)) {
+		wbuf_free(&b);
+		snprintf(err, errlen, "gltf: out of memory");
+		return -1;
+	}
+	*out = wbuf_take(&b, outlen);
+	return 0;
+}
+
+int
+gltf_write(const struct mesh *m, const struct gltf_opts *o, uint8_t **out,
+    size_t *outlen, char *err, size_t errlen)
+{
+	struct gltf_opts	 def;
+	struct gltf_doc		 d;
+	struct wbuf		 j, bin;
 	const char		*name, *gen;
+	int			 rv;
 
 	*out = NULL;
 	*outlen = 0;
@@ -217,227 +476,35 @@ gltf_write(const struct mesh *m, const struct gltf_opts *o, uint8_t **out,
 		snprintf(err, errlen, "gltf: bad size");
 		return -1;
 	}
-	memset(used, 0, sizeof(used));
-	for (t = 0; t < m->ntris; t++)
-		used[m->mat[t]]++;
-	for (i = 0; i < m->nmaterials; i++) {
-		gmat[i] = -1;
-		if (used[i] == 0)
-			continue;
-		gmat[i] = ngmat++;
-		if (m->materials[i].textured)
-			textured = 1;
-	}
-	if (textured && (o->png == NULL || o->pnglen < sizeof(pngsig) ||
-	    memcmp(o->png, pngsig, sizeof(pngsig)) != 0)) {
-		snprintf(err, errlen, "gltf: a textured material needs the "
-		    "texture as PNG");
+	memset(&d, 0, sizeof(d));
+	d.m = m;
+	d.o = o;
+	if (gltf_plan(&d, err, errlen) == -1)
 		return -1;
-	}
-	if (textured && o->pnglen > WBUF_MAX / 2) {
-		snprintf(err, errlen, "gltf: texture too large");
-		return -1;
-	}
 	name = o->name ? o->name : "face";
 	gen = o->generator ? o->generator : "LiveMail " PACKAGE_VERSION;
-	/*
-	 * "Meshes": indices must not hold the type's largest value (65535
-	 * for UNSIGNED_SHORT, kept for primitive restart).
-	 */
-	ushort = m->nverts <= 65535;
 
-	/* BIN: positions, normals, uv, indices, image; each 4-aligned. */
 	wbuf_init(&bin);
-	vpos.off = 0;
-	for (i = 0; i < 3 * m->nverts; i++)
-		wbuf_lef32(&bin, m->pos[i]);
-	vpos.len = bin.len;
-	vpos.target = GLTF_ARRAY_BUFFER;
-	vnorm.off = bin.len;
-	gltf_normals(m, &bin);
-	vnorm.len = bin.len - vnorm.off;
-	vnorm.target = GLTF_ARRAY_BUFFER;
-	uvlo[0] = uvlo[1] = INFINITY;
-	uvhi[0] = uvhi[1] = -INFINITY;
-	vuv.off = bin.len;
-	if (textured)
-		for (i = 0; i < m->nverts; i++)
-			for (k = 0; k < 2; k++) {
-				/* "Images": uv (0, 0) is the top-left. */
-				f = k == 0 ? m->uv[2 * i] :
-				    1.0f - m->uv[2 * i + 1];
-				wbuf_lef32(&bin, f);
-				if (f < uvlo[k])
-					uvlo[k] = f;
-				if (f > uvhi[k])
-					uvhi[k] = f;
-			}
-	vuv.len = bin.len - vuv.off;
-	vuv.target = GLTF_ARRAY_BUFFER;
-	vidx.off = bin.len;
-	for (i = 0; i < m->nmaterials; i++) {
-		if (used[i] == 0)
-			continue;
-		ioff[i] = bin.len - vidx.off;
-		for (t = 0; t < m->ntris; t++) {
-			if (m->mat[t] != i)
-				continue;
-			for (k = 0; k < 3; k++)
-				if (ushort)
-					wbuf_le16(&bin,
-					    (uint16_t)m->tris[3 * t + k]);
-				else
-					wbuf_le32(&bin, m->tris[3 * t + k]);
-		}
-		gltf_align(&bin, 0);
-	}
-	vidx.len = bin.len - vidx.off;
-	vidx.target = GLTF_ELEMENT_ARRAY;
-	vimg.off = bin.len;
-	vimg.len = 0;
-	vimg.target = 0;
-	if (textured) {
-		wbuf_add(&bin, o->png, o->pnglen);
-		vimg.len = o->pnglen;
-	}
-	/* GLB "Binary buffer": byteLength is the data, without padding. */
-	binlen = bin.len;
-	gltf_align(&bin, 0);
-
+	gltf_bin(&d, &bin);
 	wbuf_init(&j);
 	wbuf_addstr(&j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
 	gltf_string(&j, gen, 256);
 	wbuf_addc(&j, '}');
-	if (textured && !o->lit)
+	if (d.textured && !o->lit)
 		wbuf_addstr(&j, ",\"extensionsUsed\":"
 		    "[\"KHR_materials_unlit\"]");
-	wbuf_addstr(&j, ",\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-	    "\"nodes\":[{\"name\":");
-	gltf_string(&j, name, 256);
-	wbuf_addstr(&j, ",\"mesh\":0");
-	if (o->size > 0) {
-		float	ext = 0, tr[3];
-
-		mesh_bounds(m, lo, hi);
-		for (k = 0; k < 3; k++)
-			if (hi[k] - lo[k] > ext)
-				ext = hi[k] - lo[k];
-		s = ext > 0 ? (float)(o->size / ext) : 1.0f;
-		for (k = 0; k < 3; k++)
-			tr[k] = -s * (lo[k] + hi[k]) / 2;
-		wbuf_addstr(&j, ",\"translation\":");
-		gltf_floats(&j, tr, 3);
-		wbuf_addstr(&j, ",\"scale\":");
-		gltf_floats(&j, (float[3]){ s, s, s }, 3);
-	}
-	wbuf_addstr(&j, "}],\"meshes\":[{\"name\":");
-	gltf_string(&j, name, 256);
-	wbuf_addstr(&j, ",\"primitives\":[");
-	acc = textured ? 3 : 2;
-	first = 1;
-	for (i = 0; i < m->nmaterials; i++) {
-		if (used[i] == 0)
-			continue;
-		wbuf_addstr(&j, first ? "" : ",");
-		wbuf_addstr(&j, "{\"attributes\":{\"POSITION\":0,"
-		    "\"NORMAL\":1");
-		if (m->materials[i].textured)
-			wbuf_addstr(&j, ",\"TEXCOORD_0\":2");
-		wbuf_addstr(&j, "},\"indices\":");
-		wbuf_uint(&j, (uint64_t)acc++);
-		wbuf_addstr(&j, ",\"material\":");
-		wbuf_uint(&j, (uint64_t)gmat[i]);
-		wbuf_addstr(&j, ",\"mode\":4}");
-		first = 0;
-	}
-	wbuf_addstr(&j, "]}],\"materials\":[");
-	first = 1;
-	for (i = 0; i < m->nmaterials; i++) {
-		if (used[i] == 0)
-			continue;
-		wbuf_addstr(&j, first ? "" : ",");
-		gltf_material(&j, &m->materials[i], o->lit);
-		first = 0;
-	}
-	wbuf_addc(&j, ']');
-	if (textured) {
-		/* Clamped: the photo's border must not wrap round. */
-		wbuf_addstr(&j, ",\"textures\":[{\"sampler\":0,\"source\":0}],"
-		    "\"images\":[{\"bufferView\":4,"
-		    "\"mimeType\":\"image/png\"}]");
-		wbuf_printf(&j, ",\"samplers\":[{\"magFilter\":%d,"
-		    "\"minFilter\":%d,\"wrapS\":%d,\"wrapT\":%d}]",
-		    GLTF_LINEAR, GLTF_LINEAR_MIPMAP, GLTF_CLAMP, GLTF_CLAMP);
-	}
-
-	/* Accessors: 0 POSITION, 1 NORMAL, [2 TEXCOORD_0], then indices. */
-	mesh_bounds(m, lo, hi);
-	wbuf_addstr(&j, ",\"accessors\":[{\"bufferView\":0,\"componentType\":");
-	wbuf_printf(&j, "%d,\"count\":%zu,\"type\":\"VEC3\",\"min\":",
-	    GLTF_FLOAT, m->nverts);
-	gltf_floats(&j, lo, 3);
-	wbuf_addstr(&j, ",\"max\":");
-	gltf_floats(&j, hi, 3);
-	wbuf_printf(&j, "},{\"bufferView\":1,\"componentType\":%d,"
-	    "\"count\":%zu,\"type\":\"VEC3\"}", GLTF_FLOAT, m->nverts);
-	if (textured) {
-		wbuf_printf(&j, ",{\"bufferView\":2,\"componentType\":%d,"
-		    "\"count\":%zu,\"type\":\"VEC2\",\"min\":", GLTF_FLOAT,
-		    m->nverts);
-		gltf_floats(&j, uvlo, 2);
-		wbuf_addstr(&j, ",\"max\":");
-		gltf_floats(&j, uvhi, 2);
-		wbuf_addc(&j, '}');
-	}
-	for (i = 0; i < m->nmaterials; i++) {
-		if (used[i] == 0)
-			continue;
-		wbuf_printf(&j, ",{\"bufferView\":%d,\"byteOffset\":%zu,"
-		    "\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\"}",
-		    textured ? 3 : 2, ioff[i],
-		    ushort ? GLTF_UNSIGNED_SHORT : GLTF_UNSIGNED_INT,
-		    3 * used[i]);
-	}
-	/*
-	 * Views: 0 positions, 1 normals, then uv, indices and image when
-	 * textured (2, 3, 4), or indices alone (2): views are never empty.
-	 */
-	wbuf_addstr(&j, "],\"bufferViews\":[");
-	gltf_view(&j, &vpos, 1);
-	gltf_view(&j, &vnorm, 0);
-	if (textured)
-		gltf_view(&j, &vuv, 0);
-	gltf_view(&j, &vidx, 0);
-	if (textured)
-		gltf_view(&j, &vimg, 0);
-	wbuf_printf(&j, "],\"buffers\":[{\"byteLength\":%zu}]}", binlen);
+	gltf_node(&d, &j, name);
+	gltf_meshes(&d, &j, name);
+	gltf_accessors(&d, &j);
 	gltf_align(&j, ' ');
 
 	if (wbuf_failed(&j) || wbuf_failed(&bin) ||
 	    12 + 8 + j.len + 8 + bin.len > 0xffffffffu) {
-		wbuf_free(&j);
-		wbuf_free(&bin);
 		snprintf(err, errlen, "gltf: out of memory or too large");
-		return -1;
-	}
-	/* GLB "Header", then the "Chunks": JSON first, then BIN. */
-	wbuf_init(&b);
-	wbuf_le32(&b, GLTF_MAGIC);
-	wbuf_le32(&b, GLTF_VERSION);
-	wbuf_le32(&b, (uint32_t)(12 + 8 + j.len + 8 + bin.len));
-	wbuf_le32(&b, (uint32_t)j.len);
-	wbuf_le32(&b, GLTF_CHUNK_JSON);
-	wbuf_add(&b, j.data, j.len);
-	wbuf_le32(&b, (uint32_t)bin.len);
-	wbuf_le32(&b, GLTF_CHUNK_BIN);
-	wbuf_add(&b, bin.data, bin.len);
+		rv = -1;
+	} else
+		rv = gltf_glb(&j, &bin, out, outlen, err, errlen);
 	wbuf_free(&j);
 	wbuf_free(&bin);
-	if (wbuf_failed(&b)) {
-		wbuf_free(&b);
-		snprintf(err, errlen, "gltf: out of memory");
-		return -1;
-	}
-	*out = wbuf_take(&b, outlen);
-	return 0;
+	return rv;
 }

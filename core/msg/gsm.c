@@ -126,7 +126,8 @@ gsm_encode(const char *s, size_t len, uint8_t *out, size_t outsz,
 
 	while (i < len) {
 		if ((m = utf8_decode(u + i, len - i, &cp)) < 0)
-			return err_set(err, errlen, "bad UTF-8 at octet %zu", i);
+			return err_set(err, errlen, "bad UTF-8 at octet %zu",
+			    i);
 		i += (size_t)m;
 		if ((k = gsm_lookup(cp, sept)) == 0) {
 			err_set(err, errlen, "U+%04X is not in the GSM 7-bit "
@@ -278,7 +279,8 @@ gsm_ucs2_encode(const char *s, size_t len, uint8_t *out, size_t outsz,
 
 	while (i < len) {
 		if ((m = utf8_decode(u + i, len - i, &cp)) < 0)
-			return err_set(err, errlen, "bad UTF-8 at octet %zu", i);
+			return err_set(err, errlen, "bad UTF-8 at octet %zu",
+			    i);
 		i += (size_t)m;
 		if (outsz < n || outsz - n < (cp > 0xFFFF ? 4u : 2u)) {
 			err_set(err, errlen, "more than %zu octets of UCS-2",

@@ -421,44 +421,17 @@ mail_check(const struct mail_msg *m, char *err, size_t errlen)
 	return 0;
 }
 
-int
-mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
-    size_t errlen)
+/* The message header (RFC 5322 §3.6), folded, and the preamble. */
+static void
+mail_headers(struct wbuf *out, const struct mail_msg *m, const char *mid,
+    const char *rel, const char *alt, int with_gif)
 {
 	struct mail_hdr	 h;
-	struct wbuf	 html;
-	char		 tok[RAND_TOKEN_LEN + 1], rel[48], alt[48];
-	char		 mid[RAND_TOKEN_LEN + 1], cid[RAND_TOKEN_LEN + 1];
 	char		 buf[MAIL_ADDR_MAX + 3];	/* "<addr>" */
 	const char	*name, *addr;
-	size_t		 namelen, addrlen, n, start;
-	int		 w = 0, hgt = 0, with_gif;
+	size_t		 namelen, addrlen;
 
-	if (out == NULL || wbuf_failed(out))
-		return err_set(err, errlen, "the output buffer has failed");
-	start = out->len;
-	if (mail_check(m, err, errlen) == -1)
-		return -1;
-	with_gif = m->gif != NULL;
-	if (with_gif && mail_gif_size(m->gif, m->gif_len, &w, &hgt) == -1)
-		return err_set(err, errlen, "picture: not a GIF");
-	if (rand_token(tok, sizeof(tok)) == -1 ||
-	    rand_token(mid, sizeof(mid)) == -1 ||
-	    rand_token(cid, sizeof(cid)) == -1)
-		return err_set(err, errlen, "no random bytes");
-	/*
-	 * "=_" cannot occur in quoted-printable or base64 (RFC 2045 §5.1's
-	 * advice), so the boundaries never appear in a body.
-	 */
-	snprintf(rel, sizeof(rel), "=_lm_r_%s", tok);
-	snprintf(alt, sizeof(alt), "=_lm_a_%s", tok);
 	mail_split_from(m->from, &name, &namelen, &addr, &addrlen);
-
-	if (mail_date(out, m->date) == -1) {
-		err_set(err, errlen, "date: not representable");
-		out->len = start;
-		return -1;
-	}
 	mail_hdr_start(&h, out, "From");
 	if (namelen > 0) {
 		mail_hdr_words(&h, name, namelen, 1);
@@ -491,12 +464,14 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 	mail_hdr_end(&h);
 	wbuf_addstr(out, "\r\nThis is a MIME message with a LiveMail message "
 	    "in it.\r\n");
+}
 
-	if (with_gif) {
-		wbuf_printf(out, "\r\n--%s\r\nContent-Type: "
-		    "multipart/alternative;\r\n boundary=\"%s\"\r\n", rel,
-		    alt);
-	}
+/* The text/plain part: the text, then the link unless the text has it. */
+static void
+mail_text_part(struct wbuf *out, const struct mail_msg *m, const char *alt)
+{
+	size_t	n;
+
 	mail_part_head(out, alt, "text/plain; charset=UTF-8");
 	wbuf_addstr(out, "Content-Transfer-Encoding: quoted-printable\r\n"
 	    "\r\n");
@@ -507,6 +482,14 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 		    m->text[n - 1] == '\r') ? "\r\n" : "\r\n\r\n");
 		mail_qp(out, m->link, strlen(m->link));
 	}
+}
+
+/* The text/html part; with a picture, cid names it (RFC 2392). */
+static void
+mail_html_part(struct wbuf *out, const struct mail_msg *m, const char *alt,
+    const char *cid, int w, int hgt)
+{
+	struct wbuf	 html;
 
 	wbuf_init(&html);
 	wbuf_addstr(&html, "<!DOCTYPE html>\n<html><head>"
@@ -515,7 +498,7 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 	wbuf_addstr(&html, "</title></head>\n<body>\n<p>");
 	mail_html_text(&html, m->text, strlen(m->text));
 	wbuf_addstr(&html, "</p>\n");
-	if (with_gif) {
+	if (cid != NULL) {
 		wbuf_addstr(&html, "<p><a href=\"");
 		mail_html_text(&html, m->link, strlen(m->link));
 		wbuf_printf(&html, "\"><img src=\"cid:%s@%s\" width=\"%d\" "
@@ -535,6 +518,49 @@ mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
 	else
 		mail_qp(out, (const char *)html.data, html.len);
 	wbuf_free(&html);
+}
+
+int
+mail_build(const struct mail_msg *m, struct wbuf *out, char *err,
+    size_t errlen)
+{
+	char		 tok[RAND_TOKEN_LEN + 1], rel[48], alt[48];
+	char		 mid[RAND_TOKEN_LEN + 1], cid[RAND_TOKEN_LEN + 1];
+	size_t		 start;
+	int		 w = 0, hgt = 0, with_gif;
+
+	if (out == NULL || wbuf_failed(out))
+		return err_set(err, errlen, "the output buffer has failed");
+	start = out->len;
+	if (mail_check(m, err, errlen) == -1)
+		return -1;
+	with_gif = m->gif != NULL;
+	if (with_gif && mail_gif_size(m->gif, m->gif_len, &w, &hgt) == -1)
+		return err_set(err, errlen, "picture: not a GIF");
+	if (rand_token(tok, sizeof(tok)) == -1 ||
+	    rand_token(mid, sizeof(mid)) == -1 ||
+	    rand_token(cid, sizeof(cid)) == -1)
+		return err_set(err, errlen, "no random bytes");
+	/*
+	 * "=_" cannot occur in quoted-printable or base64 (RFC 2045 §5.1's
+	 * advice), so the boundaries never appear in a body.
+	 */
+	snprintf(rel, sizeof(rel), "=_lm_r_%s", tok);
+	snprintf(alt, sizeof(alt), "=_lm_a_%s", tok);
+
+	if (mail_date(out, m->date) == -1) {
+		err_set(err, errlen, "date: not representable");
+		out->len = start;
+		return -1;
+	}
+	mail_headers(out, m, mid, rel, alt, with_gif);
+	if (with_gif) {
+		wbuf_printf(out, "\r\n--%s\r\nContent-Type: "
+		    "multipart/alternative;\r\n boundary=\"%s\"\r\n", rel,
+		    alt);
+	}
+	mail_text_part(out, m, alt);
+	mail_html_part(out, m, alt, with_gif ? cid : NULL, w, hgt);
 	wbuf_printf(out, "\r\n--%s--\r\n", alt);
 
 	if (with_gif) {
