@@ -487,6 +487,79 @@ face_render_relax(struct face_render_level *l, int iters)
 		}
 }
 
+/* Level b, half of a: each pixel the mean of the known ones below it. */
+static void
+face_render_level_down(const struct face_render_level *a,
+    struct face_render_level *b)
+{
+	int	x, y, i, j, k;
+
+	for (y = 0; y < b->h; y++)
+		for (x = 0; x < b->w; x++) {
+			float	s[3] = { 0, 0, 0 };
+			int	cnt = 0;
+			size_t	q = (size_t)y * b->w + x;
+
+			for (j = 2 * y; j < 2 * y + 2 && j < a->h; j++)
+				for (i = 2 * x; i < 2 * x + 2 && i < a->w;
+				    i++) {
+					size_t	r = (size_t)j * a->w + i;
+
+					if (!a->known[r])
+						continue;
+					for (k = 0; k < 3; k++)
+						s[k] += a->c[3 * r + k];
+					cnt++;
+				}
+			b->known[q] = cnt > 0;
+			for (k = 0; k < 3; k++)
+				b->c[3 * q + k] = cnt ? s[k] / cnt : 128;
+			if (!cnt) {
+				b->nb[b->ntodo] = face_render_nb(b,
+				    (int32_t)q);
+				b->todo[b->ntodo++] = (int32_t)q;
+			}
+		}
+}
+
+/* The unknown pixels of a, bilinear from the coarser level b. */
+static void
+face_render_level_up(struct face_render_level *a,
+    const struct face_render_level *b)
+{
+	int	w = b->w, h = b->h, k;
+	size_t	t;
+
+	for (t = 0; t < a->ntodo; t++) {
+		int32_t	q = a->todo[t];
+		float	fx = ((q % a->w) + 0.5f) / 2 - 0.5f;
+		float	fy = ((q / a->w) + 0.5f) / 2 - 0.5f;
+		int	x0, y0, x1, y1;
+		float	gx, gy;
+
+		fx = fx < 0 ? 0 : fx > w - 1 ? (float)(w - 1) : fx;
+		fy = fy < 0 ? 0 : fy > h - 1 ? (float)(h - 1) : fy;
+		x0 = (int)fx;
+		y0 = (int)fy;
+		x1 = x0 + 1 < w ? x0 + 1 : x0;
+		y1 = y0 + 1 < h ? y0 + 1 : y0;
+		gx = fx - x0;
+		gy = fy - y0;
+		for (k = 0; k < 3; k++) {
+			const float	*r0 = b->c + 3 * (size_t)y0 * w;
+			const float	*r1 = b->c + 3 * (size_t)y1 * w;
+			float		 c00 = r0[3 * x0 + k];
+			float		 c01 = r0[3 * x1 + k];
+			float		 c10 = r1[3 * x0 + k];
+			float		 c11 = r1[3 * x1 + k];
+
+			a->c[3 * (size_t)q + k] =
+			    (c00 * (1 - gx) + c01 * gx) * (1 - gy) +
+			    (c10 * (1 - gx) + c11 * gx) * gy;
+		}
+	}
+}
+
 /*
  * Fill the pixels of im (RGBA) where fill is set from the others:
  * pull (average the known pixels down a pyramid), then push (each level's
@@ -498,7 +571,7 @@ static int
 face_render_inpaint(struct image *im, const uint8_t *fill)
 {
 	struct face_render_level	 lv[16];
-	int				 n = 0, x, y, k, i, j, w, h;
+	int				 n = 0, x, y, k, i;
 	size_t				 t;
 
 	memset(lv, 0, sizeof(lv));
@@ -528,69 +601,13 @@ face_render_inpaint(struct image *im, const uint8_t *fill)
 		    (a->h + 1) / 2) == -1)
 			goto fail;
 		n++;
-		for (y = 0; y < b->h; y++)
-			for (x = 0; x < b->w; x++) {
-				float	s[3] = { 0, 0, 0 };
-				int	cnt = 0;
-				size_t	q = (size_t)y * b->w + x;
-
-				for (j = 2 * y; j < 2 * y + 2 && j < a->h; j++)
-					for (i = 2 * x; i < 2 * x + 2 &&
-					    i < a->w; i++) {
-						size_t	r = (size_t)j *
-						    a->w + i;
-
-						if (!a->known[r])
-							continue;
-						for (k = 0; k < 3; k++)
-							s[k] += a->c[3 * r + k];
-						cnt++;
-					}
-				b->known[q] = cnt > 0;
-				for (k = 0; k < 3; k++)
-					b->c[3 * q + k] = cnt ?
-					    s[k] / cnt : 128;
-				if (!cnt) {
-					b->nb[b->ntodo] = face_render_nb(b,
-					    (int32_t)q);
-					b->todo[b->ntodo++] = (int32_t)q;
-				}
-			}
+		face_render_level_down(a, b);
 	}
 	/* Nothing known at all: the grey of the no-information case stays. */
 	for (i = n - 2; i >= 0; i--) {
 		struct face_render_level	*a = &lv[i], *b = &lv[i + 1];
 
-		w = b->w;
-		h = b->h;
-		for (t = 0; t < a->ntodo; t++) {
-			int32_t	q = a->todo[t];
-			float	fx = ((q % a->w) + 0.5f) / 2 - 0.5f;
-			float	fy = ((q / a->w) + 0.5f) / 2 - 0.5f;
-			int	x0, y0, x1, y1;
-			float	gx, gy;
-
-			fx = fx < 0 ? 0 : fx > w - 1 ? (float)(w - 1) : fx;
-			fy = fy < 0 ? 0 : fy > h - 1 ? (float)(h - 1) : fy;
-			x0 = (int)fx;
-			y0 = (int)fy;
-			x1 = x0 + 1 < w ? x0 + 1 : x0;
-			y1 = y0 + 1 < h ? y0 + 1 : y0;
-			gx = fx - x0;
-			gy = fy - y0;
-			for (k = 0; k < 3; k++) {
-				const float	*r0 = b->c + 3 * (size_t)y0 * w;
-				const float	*r1 = b->c + 3 * (size_t)y1 * w;
-				float		 c00 = r0[3 * x0 + k];
-				float		 c01 = r0[3 * x1 + k];
-				float		 c10 = r1[3 * x0 + k];
-				float		 c11 = r1[3 * x1 + k];
-
-				a->c[3 * (size_t)q + k] =
-				    (c00 * (1 - gx) + c01 * gx) * (1 - gy) +
-				    (c10 * (1 - gx) + c11 * gx) * gy;
-			}
-		}
+		face_render_level_up(a, b);
 		/*
 		 * The coarse levels carry the long-range shape; the fine
 		 * ones start from a smooth guess and need few sweeps.
@@ -692,13 +709,82 @@ face_render_spans(struct face_render *fr)
 	return 0;
 }
 
+/* The bounding box of the face's region, [rx0, rx1) x [ry0, ry1). */
+static void
+face_render_region_box(struct face_render *fr, int w, int h)
+{
+	int	x, y;
+
+	fr->rx0 = w;
+	fr->ry0 = h;
+	fr->rx1 = fr->ry1 = 0;
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++)
+			if (fr->region[(size_t)y * w + x]) {
+				if (x < fr->rx0)
+					fr->rx0 = x;
+				if (x >= fr->rx1)
+					fr->rx1 = x + 1;
+				if (y < fr->ry0)
+					fr->ry0 = y;
+				if (y >= fr->ry1)
+					fr->ry1 = y + 1;
+			}
+}
+
+/*
+ * The band either side of the region's outline, reach thirds of a pixel
+ * (face_render_chamfer()'s unit) each way, marked in the region; fill
+ * gets the region and its outer band, for the inpainting.
+ */
+static void
+face_render_band(struct face_render *fr, uint8_t *fill, int w, int h,
+    int reach)
+{
+	int	bx0, by0, bx1, by1, x, y, r = fr->margin + fr->feather;
+	size_t	i;
+
+	bx0 = fr->rx0 - r < 0 ? 0 : fr->rx0 - r;
+	by0 = fr->ry0 - r < 0 ? 0 : fr->ry0 - r;
+	bx1 = fr->rx1 + r > w ? w : fr->rx1 + r;
+	by1 = fr->ry1 + r > h ? h : fr->ry1 + r;
+	/* Outside: the fill reaches reach / 3 pixels out. */
+	for (y = by0; y < by1; y++)
+		for (x = bx0; x < bx1; x++)
+			fr->dist[FACE_RENDER_PAD(x, y)] =
+			    fr->region[(size_t)y * w + x] ? 0 :
+			    FACE_RENDER_FAR;
+	face_render_chamfer(fr->dist, w + 2, bx0, by0, bx1, by1);
+	for (y = by0; y < by1; y++)
+		for (x = bx0; x < bx1; x++) {
+			i = (size_t)y * w + x;
+			fill[i] = fr->dist[FACE_RENDER_PAD(x, y)] <= reach;
+			if (fill[i] && !fr->region[i])
+				fr->region[i] |= FACE_RENDER_BAND;
+		}
+	/* Inside: as deep as a vacated pixel can matter outside. */
+	for (y = by0; y < by1; y++)
+		for (x = bx0; x < bx1; x++)
+			fr->dist[FACE_RENDER_PAD(x, y)] =
+			    fr->region[(size_t)y * w + x] & FACE_RENDER_IN ?
+			    FACE_RENDER_FAR : 0;
+	face_render_chamfer(fr->dist, w + 2, bx0, by0, bx1, by1);
+	for (y = by0; y < by1; y++)
+		for (x = bx0; x < bx1; x++) {
+			i = (size_t)y * w + x;
+			if ((fr->region[i] & FACE_RENDER_IN) &&
+			    fr->dist[FACE_RENDER_PAD(x, y)] <= reach)
+				fr->region[i] |= FACE_RENDER_BAND;
+		}
+}
+
 int
 face_render_plate(struct face_render *fr, char *err, size_t errlen)
 {
 	struct raster_opts	 ro;
 	uint8_t			*fill = NULL;
 	size_t			 n, i;
-	int			 w, h, x, y, size, reach;
+	int			 w, h, size, reach;
 
 	if (fr->plated)
 		return 0;
@@ -727,21 +813,7 @@ face_render_plate(struct face_render *fr, char *err, size_t errlen)
 		fr->region[i] = fr->t.covered[i] != 0;
 	if (face_render_fill_holes(fr->region, w, h) == -1)
 		goto oom;
-	fr->rx0 = w;
-	fr->ry0 = h;
-	fr->rx1 = fr->ry1 = 0;
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++)
-			if (fr->region[(size_t)y * w + x]) {
-				if (x < fr->rx0)
-					fr->rx0 = x;
-				if (x >= fr->rx1)
-					fr->rx1 = x + 1;
-				if (y < fr->ry0)
-					fr->ry0 = y;
-				if (y >= fr->ry1)
-					fr->ry1 = y + 1;
-			}
+	face_render_region_box(fr, w, h);
 
 	/*
 	 * The margin takes in what straddles the face's outline in the
@@ -762,42 +834,8 @@ face_render_plate(struct face_render *fr, char *err, size_t errlen)
 	if (image_copy(&fr->plate, &fr->backdrop) == -1)
 		goto oom;
 	if (size > 0) {
-		int	bx0, by0, bx1, by1, r = fr->margin + fr->feather;
-
-		bx0 = fr->rx0 - r < 0 ? 0 : fr->rx0 - r;
-		by0 = fr->ry0 - r < 0 ? 0 : fr->ry0 - r;
-		bx1 = fr->rx1 + r > w ? w : fr->rx1 + r;
-		by1 = fr->ry1 + r > h ? h : fr->ry1 + r;
 		memset(fill, 0, n);
-		/* Outside: the fill reaches reach / 3 pixels out. */
-		for (y = by0; y < by1; y++)
-			for (x = bx0; x < bx1; x++)
-				fr->dist[FACE_RENDER_PAD(x, y)] =
-				    fr->region[(size_t)y * w + x] ? 0 :
-				    FACE_RENDER_FAR;
-		face_render_chamfer(fr->dist, w + 2, bx0, by0, bx1, by1);
-		for (y = by0; y < by1; y++)
-			for (x = bx0; x < bx1; x++) {
-				i = (size_t)y * w + x;
-				fill[i] = fr->dist[FACE_RENDER_PAD(x, y)] <=
-				    reach;
-				if (fill[i] && !fr->region[i])
-					fr->region[i] |= FACE_RENDER_BAND;
-			}
-		/* Inside: as deep as a vacated pixel can matter outside. */
-		for (y = by0; y < by1; y++)
-			for (x = bx0; x < bx1; x++)
-				fr->dist[FACE_RENDER_PAD(x, y)] =
-				    fr->region[(size_t)y * w + x] &
-				    FACE_RENDER_IN ? FACE_RENDER_FAR : 0;
-		face_render_chamfer(fr->dist, w + 2, bx0, by0, bx1, by1);
-		for (y = by0; y < by1; y++)
-			for (x = bx0; x < bx1; x++) {
-				i = (size_t)y * w + x;
-				if ((fr->region[i] & FACE_RENDER_IN) &&
-				    fr->dist[FACE_RENDER_PAD(x, y)] <= reach)
-					fr->region[i] |= FACE_RENDER_BAND;
-			}
+		face_render_band(fr, fill, w, h, reach);
 		if (face_render_inpaint(&fr->plate, fill) == -1 ||
 		    face_render_spans(fr) == -1)
 			goto oom;

@@ -495,18 +495,13 @@ mask_setnames(char *err, size_t errlen, uint32_t set)
 		}
 }
 
-int
-mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
+/* Every point finite and on the w x h photo; the first few listed. */
+static int
+mask_check_inside(const struct mask *m, int w, int h, char *err,
+    size_t errlen)
 {
-	double		 a[MASK_NPOINTS], b[MASK_NPOINTS];
-	double		 cx, cy, mx, my, vx, vy, vl, s, gap, d, area, roll;
-	const int	 eyes[6] = { MASK_FP_3_5, MASK_FP_3_6, MASK_FP_3_7,
-			    MASK_FP_3_8, MASK_FP_3_11, MASK_FP_3_12 };
-	int		 i, j, k, bad = 0;
-	size_t		 t;
+	int	i, bad = 0;
 
-	if (err != NULL && errlen > 0)
-		err[0] = '\0';
 	for (i = 0; i < MASK_NPOINTS; i++)
 		if (!isfinite(m->x[i]) || !isfinite(m->y[i]) ||
 		    m->x[i] < 0 || m->x[i] > w || m->y[i] < 0 ||
@@ -518,39 +513,58 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 				mask_errcat(err, errlen, " %s (%.6g, %.6g)",
 				    mask_points[i].fdp, m->x[i], m->y[i]);
 		}
-	if (bad)
-		return -1;
+	return bad ? -1 : 0;
+}
 
-	s = hypot(m->x[MASK_FP_3_5] - m->x[MASK_FP_3_6],
+/*
+ * No two points closer than *gap, a share of the pupils' distance *s,
+ * which must itself be large enough.
+ */
+static int
+mask_check_gaps(const struct mask *m, double *s, double *gap, char *err,
+    size_t errlen)
+{
+	double	d;
+	int	i, j;
+
+	*s = hypot(m->x[MASK_FP_3_5] - m->x[MASK_FP_3_6],
 	    m->y[MASK_FP_3_5] - m->y[MASK_FP_3_6]);
-	gap = fmax(0.5, MASK_MIN_GAP * s);
+	*gap = fmax(0.5, MASK_MIN_GAP * *s);
 	for (i = 0; i < MASK_NPOINTS; i++)
 		for (j = i + 1; j < MASK_NPOINTS; j++) {
 			d = hypot(m->x[i] - m->x[j], m->y[i] - m->y[j]);
-			if (d >= gap)
+			if (d >= *gap)
 				continue;
 			if (d == 0)
-				err_set(err, errlen, "points %s and %s "
+				return err_set(err, errlen, "points %s and %s "
 				    "coincide", mask_points[i].fdp,
 				    mask_points[j].fdp);
-			else
-				err_set(err, errlen, "points %s and %s are "
-				    "too close (%.2f pixels, at least %.2f)",
-				    mask_points[i].fdp, mask_points[j].fdp, d,
-				    gap);
-			return -1;
+			return err_set(err, errlen, "points %s and %s are "
+			    "too close (%.2f pixels, at least %.2f)",
+			    mask_points[i].fdp, mask_points[j].fdp, d, *gap);
 		}
-	if (s < MASK_MIN_EYES) {
-		err_set(err, errlen, "pupils 3.5 and 3.6 are %.2f pixels "
-		    "apart (at least %.0f)", s, MASK_MIN_EYES);
-		return -1;
-	}
+	if (*s < MASK_MIN_EYES)
+		return err_set(err, errlen, "pupils 3.5 and 3.6 are %.2f "
+		    "pixels apart (at least %.0f)", *s, MASK_MIN_EYES);
+	return 0;
+}
 
-	/*
-	 * The face's axes: down from the eyes' centroid to the mouth's,
-	 * across at right angles. Both centroids are symmetric, so
-	 * swapped left and right labels do not move them.
-	 */
+/*
+ * The points in the face's own axes: a across (to the image's right
+ * when upright), b down from the eyes' centroid to the mouth's. Both
+ * centroids are symmetric, so swapped left and right labels do not
+ * move them. -1 when the face is upside down or turned too far.
+ */
+static int
+mask_axes(const struct mask *m, double gap, double *a, double *b, char *err,
+    size_t errlen)
+{
+	static const int	 eyes[6] = { MASK_FP_3_5, MASK_FP_3_6,
+				    MASK_FP_3_7, MASK_FP_3_8, MASK_FP_3_11,
+				    MASK_FP_3_12 };
+	double			 cx, cy, mx, my, vx, vy, vl, roll;
+	int			 i;
+
 	cx = cy = mx = my = 0;
 	for (i = 0; i < 6; i++) {
 		cx += m->x[eyes[i]] / 6;
@@ -563,24 +577,30 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 	vx = mx - cx;
 	vy = my - cy;
 	vl = hypot(vx, vy);
-	if (vl < gap || vy <= 0) {
-		err_set(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) "
-		    "must be above the mouth (8.1 8.2 8.3 8.4)");
-		return -1;
-	}
+	if (vl < gap || vy <= 0)
+		return err_set(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 "
+		    "3.12) must be above the mouth (8.1 8.2 8.3 8.4)");
 	roll = atan2(fabs(vx), vy) * 180 / M_PI;
-	if (roll > MASK_MAX_ROLL) {
-		err_set(err, errlen, "the face is turned by %.0f degrees (at "
-		    "most %.0f): from the eyes (3.5 3.6 3.7 3.8 3.11 3.12) to "
-		    "the mouth (8.1 8.2 8.3 8.4)", roll, MASK_MAX_ROLL);
-		return -1;
-	}
+	if (roll > MASK_MAX_ROLL)
+		return err_set(err, errlen, "the face is turned by %.0f "
+		    "degrees (at most %.0f): from the eyes (3.5 3.6 3.7 3.8 "
+		    "3.11 3.12) to the mouth (8.1 8.2 8.3 8.4)", roll,
+		    MASK_MAX_ROLL);
 	vx /= vl;
 	vy /= vl;
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		a[i] = (m->x[i] - cx) * vy - (m->y[i] - cy) * vx;
 		b[i] = (m->x[i] - cx) * vx + (m->y[i] - cy) * vy;
 	}
+	return 0;
+}
+
+/* Left and right across the face: mirror pairs, chains, the nose line. */
+static int
+mask_check_across(const double *a, double gap, char *err, size_t errlen)
+{
+	size_t	t;
+	int	i, j, k, bad = 0;
 
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		if (mask_points[i].side != MASK_SIDE_LEFT)
@@ -596,26 +616,34 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 	}
 	if (bad)
 		return -1;
-
 	for (t = 0; t < nitems(mask_chains); t++)
 		for (k = 1; k < mask_chains[t].n; k++) {
 			i = mask_chains[t].p[k - 1];
 			j = mask_chains[t].p[k];
 			if (a[j] - a[i] >= gap)
 				continue;
-			err_set(err, errlen, "%s out of order: %s must be "
-			    "on the image's left of %s", mask_chains[t].what,
-			    mask_points[i].fdp, mask_points[j].fdp);
-			return -1;
+			return err_set(err, errlen, "%s out of order: %s must "
+			    "be on the image's left of %s",
+			    mask_chains[t].what, mask_points[i].fdp,
+			    mask_points[j].fdp);
 		}
 	for (i = MASK_FP_11_4; i <= MASK_FP_11_1; i++)
 		if (a[i] <= fmin(a[MASK_FP_5_4], a[MASK_FP_2_14]) ||
-		    a[i] >= fmax(a[MASK_FP_5_3], a[MASK_FP_2_13])) {
-			err_set(err, errlen, "point %s is beside the face "
-			    "(outside 5.4 2.14 .. 5.3 2.13)",
+		    a[i] >= fmax(a[MASK_FP_5_3], a[MASK_FP_2_13]))
+			return err_set(err, errlen, "point %s is beside the "
+			    "face (outside 5.4 2.14 .. 5.3 2.13)",
 			    mask_points[i].fdp);
-			return -1;
-		}
+	return 0;
+}
+
+/* Above and below down the face, and no triangle collapsed. */
+static int
+mask_check_down(const double *a, const double *b, double gap, double s,
+    char *err, size_t errlen)
+{
+	double	area;
+	size_t	t;
+	int	i, j, k;
 
 	for (t = 0; t < nitems(mask_above); t++)
 		for (i = 0; i < MASK_NPOINTS; i++)
@@ -635,7 +663,6 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 				    mask_points[j].fdp);
 				return -1;
 			}
-
 	for (t = 0; t < nitems(mask_tris); t++) {
 		i = mask_tris[t][0];
 		j = mask_tris[t][1];
@@ -649,6 +676,22 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 		    mask_points[j].fdp, mask_points[k].fdp, area,
 		    MASK_MIN_AREA * s * s);
 	}
+	return 0;
+}
+
+int
+mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
+{
+	double	a[MASK_NPOINTS], b[MASK_NPOINTS], s, gap;
+
+	if (err != NULL && errlen > 0)
+		err[0] = '\0';
+	if (mask_check_inside(m, w, h, err, errlen) == -1 ||
+	    mask_check_gaps(m, &s, &gap, err, errlen) == -1 ||
+	    mask_axes(m, gap, a, b, err, errlen) == -1 ||
+	    mask_check_across(a, gap, err, errlen) == -1 ||
+	    mask_check_down(a, b, gap, s, err, errlen) == -1)
+		return -1;
 	return 0;
 }
 

@@ -506,6 +506,71 @@ raster_last(int64_t e, int64_t s, int64_t len)
 }
 
 /*
+ * Vertex v to the screen, in fixed point, with what the spans
+ * interpolate; -1 when the triangle is not to be drawn.
+ */
+static inline int
+raster_project(const struct raster_ctx *x, const struct raster_vtx *v,
+    struct raster_svtx *s)
+{
+	const float	*c = v->c;
+	double		 iw, sx, sy;
+
+	if (!(c[3] > 0))
+		return -1;
+	iw = 1.0 / c[3];
+	sx = (c[0] * iw + 1) * 0.5 * x->w;
+	sy = (1 - c[1] * iw) * 0.5 * x->h;
+	/*
+	 * Clipping keeps vertices in the guard band; only rounding in
+	 * degenerate cameras (huge coordinates, w near 0) gets past it,
+	 * and such triangles are not worth an overflow.
+	 */
+	if (!(fabs(sx) < RASTER_LIMIT && fabs(sy) < RASTER_LIMIT))
+		return -1;
+	s->x = llrint(sx * RASTER_ONE);
+	s->y = llrint(sy * RASTER_ONE);
+	s->z = (float)(c[2] * iw);
+	if (x->persp) {
+		s->iw = (float)iw;
+		s->u = (float)(v->u * iw);
+		s->v = (float)(v->v * iw);
+		s->l = (float)(v->l * iw);
+	} else {
+		s->iw = 1;
+		s->u = v->u;
+		s->v = v->v;
+		s->l = v->l;
+	}
+	return 0;
+}
+
+/* The attributes at vertex 0 and their differences to 1 and 2. */
+static inline void
+raster_setup_init(struct raster_setup *q, const struct raster_svtx *s,
+    int64_t area, const int64_t *st)
+{
+	q->ia = 1.0f / (float)area;
+	q->z0 = s[0].z;
+	q->dz1 = s[1].z - s[0].z;
+	q->dz2 = s[2].z - s[0].z;
+	q->w0 = s[0].iw;
+	q->dw1 = s[1].iw - s[0].iw;
+	q->dw2 = s[2].iw - s[0].iw;
+	q->u0 = s[0].u;
+	q->du1 = s[1].u - s[0].u;
+	q->du2 = s[2].u - s[0].u;
+	q->v0 = s[0].v;
+	q->dv1 = s[1].v - s[0].v;
+	q->dv2 = s[2].v - s[0].v;
+	q->l0 = s[0].l;
+	q->dl1 = s[1].l - s[0].l;
+	q->dl2 = s[2].l - s[0].l;
+	q->st1 = st[1];
+	q->st2 = st[2];
+}
+
+/*
  * Rasterise one triangle whose vertices lie inside the near plane and
  * the guard band. Edge function i belongs to the edge opposite vertex
  * i and is evaluated exactly in 64-bit fixed point at pixel centres.
@@ -524,37 +589,9 @@ raster_tri(const struct raster_ctx *x, const struct raster_vtx *v0,
 	int64_t			 lx, hx, lo, hi, k, px0, py0;
 	int			 i, xmin, xmax, ymin, ymax, y;
 
-	for (i = 0; i < 3; i++) {
-		const float	*c = v[i]->c;
-		double		 iw, sx, sy;
-
-		if (!(c[3] > 0))
+	for (i = 0; i < 3; i++)
+		if (raster_project(x, v[i], &s[i]) == -1)
 			return;
-		iw = 1.0 / c[3];
-		sx = (c[0] * iw + 1) * 0.5 * x->w;
-		sy = (1 - c[1] * iw) * 0.5 * x->h;
-		/*
-		 * Clipping keeps vertices in the guard band; only rounding in
-		 * degenerate cameras (huge coordinates, w near 0) gets past
-		 * it, and such triangles are not worth an overflow.
-		 */
-		if (!(fabs(sx) < RASTER_LIMIT && fabs(sy) < RASTER_LIMIT))
-			return;
-		s[i].x = llrint(sx * RASTER_ONE);
-		s[i].y = llrint(sy * RASTER_ONE);
-		s[i].z = (float)(c[2] * iw);
-		if (x->persp) {
-			s[i].iw = (float)iw;
-			s[i].u = (float)(v[i]->u * iw);
-			s[i].v = (float)(v[i]->v * iw);
-			s[i].l = (float)(v[i]->l * iw);
-		} else {
-			s[i].iw = 1;
-			s[i].u = v[i]->u;
-			s[i].v = v[i]->v;
-			s[i].l = v[i]->l;
-		}
-	}
 	area = (s[1].x - s[0].x) * (s[2].y - s[0].y) -
 	    (s[1].y - s[0].y) * (s[2].x - s[0].x);
 	if (area == 0)
@@ -618,24 +655,7 @@ raster_tri(const struct raster_ctx *x, const struct raster_vtx *v0,
 		st[i] = a[i] * RASTER_ONE;
 	}
 
-	q.ia = 1.0f / (float)area;
-	q.z0 = s[0].z;
-	q.dz1 = s[1].z - s[0].z;
-	q.dz2 = s[2].z - s[0].z;
-	q.w0 = s[0].iw;
-	q.dw1 = s[1].iw - s[0].iw;
-	q.dw2 = s[2].iw - s[0].iw;
-	q.u0 = s[0].u;
-	q.du1 = s[1].u - s[0].u;
-	q.du2 = s[2].u - s[0].u;
-	q.v0 = s[0].v;
-	q.dv1 = s[1].v - s[0].v;
-	q.dv2 = s[2].v - s[0].v;
-	q.l0 = s[0].l;
-	q.dl1 = s[1].l - s[0].l;
-	q.dl2 = s[2].l - s[0].l;
-	q.st1 = st[1];
-	q.st2 = st[2];
+	raster_setup_init(&q, s, area, st);
 	span = raster_spans[(x->persp ? 4 : 0) | (x->textured ? 2 : 0) |
 	    (x->lit ? 1 : 0)];
 
@@ -801,6 +821,96 @@ raster_check(const struct raster_target *t, const struct raster_camera *c,
 	return 0;
 }
 
+/* What every triangle of one raster_draw() shares. */
+static void
+raster_ctx_init(struct raster_ctx *x, struct raster_target *t,
+    const struct raster_camera *c, const struct raster_opts *o)
+{
+	const struct image	*tex = o->tex;
+
+	memset(x, 0, sizeof(*x));
+	x->px = t->color.px;
+	x->stride = t->color.stride;
+	x->depth = t->depth;
+	x->cov = t->covered;
+	x->w = t->color.w;
+	x->h = t->color.h;
+	/* Keep |screen coordinates| < 2^21 px, so edge products fit 2^63. */
+	x->guard = (float)((1 << 21) / (double)(x->w > x->h ? x->w : x->h));
+	x->cull = (o->flags & RASTER_CULL_BACK) != 0;
+	x->ztest = (o->flags & RASTER_NO_DEPTH) == 0;
+	x->persp = c->perspective;
+	x->lit = (o->flags & RASTER_LIGHT) != 0;
+	if (tex != NULL) {
+		x->tpx = tex->px;
+		x->tstride = tex->stride;
+		x->tw = tex->w;
+		x->th = tex->h;
+		x->tch = tex->channels;
+	}
+}
+
+/* The mesh's materials in sRGB bytes; without any, one light grey. */
+static void
+raster_materials(struct raster_mat *mats, const struct mesh *m,
+    const struct image *tex)
+{
+	size_t	i;
+	int	k;
+
+	if (m->nmaterials == 0) {
+		mats[0].textured = tex != NULL;
+		mats[0].rgb[0] = mats[0].rgb[1] = mats[0].rgb[2] = 200;
+	}
+	for (i = 0; i < m->nmaterials; i++) {
+		mats[i].textured = m->materials[i].textured && tex != NULL;
+		for (k = 0; k < 3; k++)
+			mats[i].rgb[k] = raster_srgb(m->materials[i].rgba[k]);
+	}
+}
+
+/*
+ * Every vertex in clip space with its texel coordinates and light
+ * (nrm: the vertex normals, or NULL unlit), and its outcode in oc.
+ */
+static void
+raster_vertices(const struct raster_ctx *x, const struct raster_camera *c,
+    const struct mesh *m, const struct raster_opts *o, const float *nrm,
+    struct raster_vtx *vt, uint8_t *oc)
+{
+	float	mf[16], lv[3], ln;
+	size_t	i;
+	int	k;
+
+	for (k = 0; k < 16; k++)
+		mf[k] = (float)c->m[k];
+	lv[0] = o->light[0];
+	lv[1] = o->light[1];
+	lv[2] = o->light[2];
+	ln = sqrtf(lv[0] * lv[0] + lv[1] * lv[1] + lv[2] * lv[2]);
+	if (ln > 0)
+		for (k = 0; k < 3; k++)
+			lv[k] /= ln;
+	for (i = 0; i < m->nverts; i++) {
+		const float	*p = m->pos + 3 * i;
+		struct raster_vtx *q = &vt[i];
+
+		for (k = 0; k < 4; k++)
+			q->c[k] = mf[4 * k] * p[0] + mf[4 * k + 1] * p[1] +
+			    mf[4 * k + 2] * p[2] + mf[4 * k + 3];
+		q->u = m->uv[2 * i] * x->tw - 0.5f;
+		q->v = (1 - m->uv[2 * i + 1]) * x->th - 0.5f;
+		q->l = 1;
+		if (nrm != NULL) {
+			float	d = nrm[3 * i] * lv[0] +
+			    nrm[3 * i + 1] * lv[1] + nrm[3 * i + 2] * lv[2];
+
+			q->l = o->ambient + o->diffuse * (d > 0 ? d : 0);
+		}
+		oc[i] = (uint8_t)raster_outcode(q, x->guard);
+	}
+}
+
 int
 raster_draw(struct raster_target *t, const struct raster_camera *c,
     const struct mesh *m, const struct raster_opts *o, char *err,
@@ -810,7 +920,7 @@ raster_draw(struct raster_target *t, const struct raster_camera *c,
 	struct raster_mat	 mats[MESH_MAX_MATERIALS];
 	struct raster_vtx	*vt, poly[RASTER_POLY];
 	const struct image	*tex = o->tex;
-	float			 mf[16], *nrm = NULL, lv[3], ln;
+	float			*nrm = NULL;
 	uint8_t			*oc;
 	size_t			 need, i, j;
 	int			 n, k;
@@ -844,64 +954,9 @@ raster_draw(struct raster_target *t, const struct raster_camera *c,
 		raster_normals(m, nrm);
 	}
 
-	memset(&x, 0, sizeof(x));
-	x.px = t->color.px;
-	x.stride = t->color.stride;
-	x.depth = t->depth;
-	x.cov = t->covered;
-	x.w = t->color.w;
-	x.h = t->color.h;
-	/* Keep |screen coordinates| < 2^21 px, so edge products fit 2^63. */
-	x.guard = (float)((1 << 21) / (double)(x.w > x.h ? x.w : x.h));
-	x.cull = (o->flags & RASTER_CULL_BACK) != 0;
-	x.ztest = (o->flags & RASTER_NO_DEPTH) == 0;
-	x.persp = c->perspective;
-	x.lit = (o->flags & RASTER_LIGHT) != 0;
-	if (tex != NULL) {
-		x.tpx = tex->px;
-		x.tstride = tex->stride;
-		x.tw = tex->w;
-		x.th = tex->h;
-		x.tch = tex->channels;
-	}
-
-	if (m->nmaterials == 0) {
-		mats[0].textured = tex != NULL;
-		mats[0].rgb[0] = mats[0].rgb[1] = mats[0].rgb[2] = 200;
-	}
-	for (i = 0; i < m->nmaterials; i++) {
-		mats[i].textured = m->materials[i].textured && tex != NULL;
-		for (k = 0; k < 3; k++)
-			mats[i].rgb[k] = raster_srgb(m->materials[i].rgba[k]);
-	}
-
-	for (k = 0; k < 16; k++)
-		mf[k] = (float)c->m[k];
-	lv[0] = o->light[0];
-	lv[1] = o->light[1];
-	lv[2] = o->light[2];
-	ln = sqrtf(lv[0] * lv[0] + lv[1] * lv[1] + lv[2] * lv[2]);
-	if (ln > 0)
-		for (k = 0; k < 3; k++)
-			lv[k] /= ln;
-	for (i = 0; i < m->nverts; i++) {
-		const float	*p = m->pos + 3 * i;
-		struct raster_vtx *q = &vt[i];
-
-		for (k = 0; k < 4; k++)
-			q->c[k] = mf[4 * k] * p[0] + mf[4 * k + 1] * p[1] +
-			    mf[4 * k + 2] * p[2] + mf[4 * k + 3];
-		q->u = m->uv[2 * i] * x.tw - 0.5f;
-		q->v = (1 - m->uv[2 * i + 1]) * x.th - 0.5f;
-		q->l = 1;
-		if (nrm != NULL) {
-			float	d = nrm[3 * i] * lv[0] +
-			    nrm[3 * i + 1] * lv[1] + nrm[3 * i + 2] * lv[2];
-
-			q->l = o->ambient + o->diffuse * (d > 0 ? d : 0);
-		}
-		oc[i] = (uint8_t)raster_outcode(q, x.guard);
-	}
+	raster_ctx_init(&x, t, c, o);
+	raster_materials(mats, m, tex);
+	raster_vertices(&x, c, m, o, nrm, vt, oc);
 
 	for (i = 0; i < m->ntris; i++) {
 		const uint32_t		*tr = m->tris + 3 * i;
