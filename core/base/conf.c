@@ -19,19 +19,16 @@
  * and "}", with one table of every key, its type and its bounds.
  */
 
-#include <sys/stat.h>
-
 #include <ctype.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "conf.h"
+#include "file.h"
 #include "log.h"
 
 enum conf_type {
@@ -600,42 +597,17 @@ conf_set_key(struct conf *c, const char *section, const char *key,
 int
 conf_load(struct conf *c, const char *path, char *err, size_t errlen)
 {
-	struct stat	 st;
-	char		*buf;
-	ssize_t		 n;
-	size_t		 got = 0;
-	int		 fd, rv;
+	char	*buf;
+	size_t	 len;
+	int	 rv;
 
-	if ((fd = open(path, O_RDONLY | O_CLOEXEC)) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+	if (file_read(path, CONF_MAX_FILE, &buf, &len, err, errlen) == -1) {
+		if (errno == EFBIG)
+			snprintf(err, errlen, "%s:0: file larger than %d bytes",
+			    path, CONF_MAX_FILE);
 		return -1;
 	}
-	if (fstat(fd, &st) == -1 || !S_ISREG(st.st_mode)) {
-		snprintf(err, errlen, "%s: not a regular file", path);
-		close(fd);
-		return -1;
-	}
-	if (st.st_size > CONF_MAX_FILE) {
-		snprintf(err, errlen, "%s:0: file larger than %d bytes", path,
-		    CONF_MAX_FILE);
-		close(fd);
-		return -1;
-	}
-	if ((buf = malloc((size_t)st.st_size + 1)) == NULL) {
-		snprintf(err, errlen, "%s: out of memory", path);
-		close(fd);
-		return -1;
-	}
-	while (got < (size_t)st.st_size) {
-		n = read(fd, buf + got, (size_t)st.st_size - got);
-		if (n == -1 && errno == EINTR)
-			continue;
-		if (n <= 0)
-			break;
-		got += (size_t)n;
-	}
-	close(fd);
-	rv = conf_parse(c, buf, got, path, err, errlen);
+	rv = conf_parse(c, buf, len, path, err, errlen);
 	free(buf);
 	if (rv == 0)
 		snprintf(c->path, sizeof(c->path), "%s", path);

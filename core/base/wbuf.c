@@ -108,6 +108,25 @@ wbuf_addstr(struct wbuf *b, const char *s)
 }
 
 void
+wbuf_addesc(struct wbuf *b, const char *s, size_t n,
+    const char *const esc[256])
+{
+	size_t	i, run = 0;
+
+	/* Unescaped runs go in whole, so plain text costs one copy. */
+	for (i = 0; i < n; i++) {
+		const char	*e = esc[(unsigned char)s[i]];
+
+		if (e == NULL)
+			continue;
+		wbuf_add(b, s + run, i - run);
+		wbuf_addstr(b, e);
+		run = i + 1;
+	}
+	wbuf_add(b, s + run, n - run);
+}
+
+void
 wbuf_addc(struct wbuf *b, int c)
 {
 	uint8_t	ch = (uint8_t)c;

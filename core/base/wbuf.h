@@ -56,6 +56,12 @@ void	wbuf_addstr(struct wbuf *b, const char *s);
 void	wbuf_addc(struct wbuf *b, int c);
 /* n copies of byte c (padding). */
 void	wbuf_fill(struct wbuf *b, int c, size_t n);
+/*
+ * The n bytes of s, each byte c that has a string esc[c] replaced by
+ * it: an escaping table (HTML, XML) indexed by byte.
+ */
+void	wbuf_addesc(struct wbuf *b, const char *s, size_t n,
+	    const char *const esc[256]);
 void	wbuf_le32(struct wbuf *b, uint32_t v);
 void	wbuf_le16(struct wbuf *b, uint16_t v);
 void	wbuf_lef32(struct wbuf *b, float v);

@@ -20,18 +20,15 @@
  * rotations) of ISO/IEC 14496-2 Annex C.
  */
 
-#include <sys/stat.h>
-
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "face_model.h"
+#include "file.h"
 #include "wbuf.h"
 
 #define FACE_MODEL_MAX_TOKENS	80
@@ -839,44 +836,19 @@ int
 face_model_load(const char *path, struct face_model *m, char *err,
     size_t errlen)
 {
-	struct stat	 st;
-	char		*buf;
-	ssize_t		 r;
-	size_t		 got = 0;
-	int		 fd, rv;
+	char	*buf;
+	size_t	 len;
+	int	 rv;
 
 	face_model_init(m);
-	if ((fd = open(path, O_RDONLY | O_CLOEXEC)) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+	if (file_read(path, FACE_MODEL_MAX_BYTES, &buf, &len, err,
+	    errlen) == -1) {
+		if (errno == EINVAL || errno == EFBIG)
+			snprintf(err, errlen, "%s: not a regular file of at "
+			    "most %d bytes", path, FACE_MODEL_MAX_BYTES);
 		return -1;
 	}
-	if (fstat(fd, &st) == -1 || !S_ISREG(st.st_mode) ||
-	    st.st_size > FACE_MODEL_MAX_BYTES) {
-		snprintf(err, errlen, "%s: not a regular file of at most %d "
-		    "bytes", path, FACE_MODEL_MAX_BYTES);
-		close(fd);
-		return -1;
-	}
-	if ((buf = malloc((size_t)st.st_size + 1)) == NULL) {
-		snprintf(err, errlen, "%s: out of memory", path);
-		close(fd);
-		return -1;
-	}
-	while (got < (size_t)st.st_size) {
-		r = read(fd, buf + got, (size_t)st.st_size - got);
-		if (r == -1 && errno == EINTR)
-			continue;
-		if (r <= 0)
-			break;
-		got += (size_t)r;
-	}
-	close(fd);
-	if (got != (size_t)st.st_size) {
-		snprintf(err, errlen, "%s: short read", path);
-		free(buf);
-		return -1;
-	}
-	rv = face_model_parse(buf, got, m, err, errlen);
+	rv = face_model_parse(buf, len, m, err, errlen);
 	free(buf);
 	if (rv == -1) {
 		char	tmp[512];

@@ -215,38 +215,23 @@ mail_qp(struct wbuf *b, const char *s, size_t len)
 }
 
 /* HTML text: the five specials escaped, line breaks as <br>. */
+static const char *const mail_html_esc[256] = {
+	['&'] = "&amp;", ['<'] = "&lt;", ['>'] = "&gt;", ['"'] = "&quot;",
+	['\''] = "&#39;", ['\r'] = "<br>\n", ['\n'] = "<br>\n",
+};
+
 static void
 mail_html_text(struct wbuf *b, const char *s, size_t len)
 {
-	size_t	i;
+	const char	*cr;
 
-	for (i = 0; i < len; i++)
-		switch (s[i]) {
-		case '&':
-			wbuf_addstr(b, "&amp;");
-			break;
-		case '<':
-			wbuf_addstr(b, "&lt;");
-			break;
-		case '>':
-			wbuf_addstr(b, "&gt;");
-			break;
-		case '"':
-			wbuf_addstr(b, "&quot;");
-			break;
-		case '\'':
-			wbuf_addstr(b, "&#39;");
-			break;
-		case '\r':
-			if (i + 1 < len && s[i + 1] == '\n')
-				i++;
-			/* FALLTHROUGH */
-		case '\n':
-			wbuf_addstr(b, "<br>\n");
-			break;
-		default:
-			wbuf_addc(b, s[i]);
-		}
+	/* CRLF is one line break, not two. */
+	while ((cr = memmem(s, len, "\r\n", 2)) != NULL) {
+		wbuf_addesc(b, s, (size_t)(cr - s), mail_html_esc);
+		len -= (size_t)(cr + 1 - s);
+		s = cr + 1;
+	}
+	wbuf_addesc(b, s, len, mail_html_esc);
 }
 
 /* RFC 5322 §3.3 in UTC, with English names whatever the locale. */

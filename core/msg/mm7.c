@@ -214,27 +214,15 @@ mm7_ns_ok(const char *s)
 }
 
 /* Element content: &, <, > escaped (">" for "]]>"), CR kept as CR. */
+static const char *const mm7_xml_esc[256] = {
+	['&'] = "&amp;", ['<'] = "&lt;", ['>'] = "&gt;",
+	['\r'] = "&#13;",	/* XML 1.0 §2.11 would turn it into LF */
+};
+
 static void
 mm7_xml_escape(struct wbuf *b, const char *s)
 {
-	for (; *s; s++) {
-		switch (*s) {
-		case '&':
-			wbuf_addstr(b, "&amp;");
-			break;
-		case '<':
-			wbuf_addstr(b, "&lt;");
-			break;
-		case '>':
-			wbuf_addstr(b, "&gt;");
-			break;
-		case '\r':	/* XML 1.0 §2.11 would turn it into LF */
-			wbuf_addstr(b, "&#13;");
-			break;
-		default:
-			wbuf_addc(b, *s);
-		}
-	}
+	wbuf_addesc(b, s, strlen(s), mm7_xml_esc);
 }
 
 static void
@@ -285,20 +273,11 @@ mm7_cte(const struct mms_part *p)
 	return high ? MM7_CTE_8BIT : MM7_CTE_7BIT;
 }
 
-/* 1 when needle occurs in the len octets at p. */
+/* 1 when needle occurs in the len octets at p (which may be NULL if 0). */
 static int
-mm7_contains(const uint8_t *p, size_t len, const char *needle)
+mm7_has(const uint8_t *p, size_t len, const char *needle)
 {
-	size_t		 n = strlen(needle);
-	const uint8_t	*q, *end = p + len;
-
-	while (n <= (size_t)(end - p) &&
-	    (q = memchr(p, needle[0], (size_t)(end - p) - n + 1)) != NULL) {
-		if (memcmp(q, needle, n) == 0)
-			return 1;
-		p = q + 1;
-	}
-	return 0;
+	return len > 0 && memmem(p, len, needle, strlen(needle)) != NULL;
 }
 
 /* FNV-1a, 64 bits: the boundaries follow the message, not a clock. */
@@ -330,10 +309,10 @@ mm7_boundary(char *out, size_t outlen, const char *prefix, uint64_t h,
 	for (n = 0; n < MM7_BOUNDARY_TRIES; n++) {
 		snprintf(out, outlen, "%s%016llx", prefix,
 		    (unsigned long long)h);
-		clash = mm7_contains(soap->data, soap->len, out);
+		clash = mm7_has(soap->data, soap->len, out);
 		for (i = 0; i < nparts && !clash; i++)
 			if (cte[i] != MM7_CTE_BASE64)
-				clash = mm7_contains(parts[i].data,
+				clash = mm7_has(parts[i].data,
 				    parts[i].len, out);
 		if (!clash)
 			return 0;
@@ -1042,17 +1021,6 @@ mm7_ctype_is(const char *ct, const char *type)
 	    ct[n] == ';' || ct[n] == ' ' || ct[n] == '\t');
 }
 
-static const uint8_t *
-mm7_find(const uint8_t *p, size_t len, const char *needle, size_t n)
-{
-	size_t	i;
-
-	for (i = 0; n <= len && i <= len - n; i++)
-		if (p[i] == (uint8_t)needle[0] && memcmp(p + i, needle, n) == 0)
-			return p + i;
-	return NULL;
-}
-
 /*
  * The value of header name in the part head [h, end) into buf, folded
  * lines joined (RFC 5322 §2.2.3), blanks trimmed; -1 when absent or
@@ -1143,8 +1111,8 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 	if (*len >= dl && memcmp(p, dash, dl) == 0)
 		q = p;
 	else {
-		for (q = p; (q = mm7_find(q, (size_t)(end - q), "\n",
-		    1)) != NULL; q++)
+		for (q = p; (q = memchr(q, '\n', (size_t)(end - q))) != NULL;
+		    q++)
 			if ((size_t)(end - q - 1) >= dl &&
 			    memcmp(q + 1, dash, dl) == 0)
 				break;
@@ -1166,8 +1134,7 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 		body = ++q;
 		/* The next delimiter ends this part. */
 		for (;; q++) {
-			if ((q = mm7_find(q, (size_t)(end - q), "\n", 1)) ==
-			    NULL)
+			if ((q = memchr(q, '\n', (size_t)(end - q))) == NULL)
 				goto nodelim;
 			if ((size_t)(end - q - 1) >= dl &&
 			    memcmp(q + 1, dash, dl) == 0)
@@ -1180,8 +1147,8 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 		if (body < q && (body[0] == '\n' || (body[0] == '\r' &&
 		    body + 1 < q && body[1] == '\n')))
 			hend = body;
-		else if ((hend = mm7_find(body, (size_t)(q + 1 - body),
-		    "\n\r\n", 3)) == NULL && (hend = mm7_find(body,
+		else if ((hend = memmem(body, (size_t)(q + 1 - body),
+		    "\n\r\n", 3)) == NULL && (hend = memmem(body,
 		    (size_t)(q + 1 - body), "\n\n", 2)) == NULL) {
 			err_set(err, errlen, "multipart part %d has no empty "
 			    "line after its header", nparts);

@@ -70,6 +70,27 @@ comma_locale(void)
 	return NULL;
 }
 
+/* An escaping table replaces its bytes and copies the rest as they are. */
+static void
+test_addesc(void)
+{
+	static const char *const esc[256] = {
+		['&'] = "&amp;", ['<'] = "&lt;", ['\0'] = "\\0",
+	};
+	struct wbuf	 b;
+
+	wbuf_init(&b);
+	wbuf_addesc(&b, "a<b & c", 7, esc);
+	wbuf_addesc(&b, "", 0, esc);
+	wbuf_addesc(&b, "<<", 2, esc);
+	wbuf_addesc(&b, "x\0y", 3, esc);
+	wbuf_addc(&b, '\0');
+	tap_ok(!wbuf_failed(&b) && strcmp((char *)b.data,
+	    "a&lt;b &amp; c&lt;&lt;x\\0y") == 0, "addesc: %s",
+	    (char *)b.data);
+	wbuf_free(&b);
+}
+
 int
 main(void)
 {
@@ -81,6 +102,7 @@ main(void)
 	int		 bad = 0, shown = 0;
 	const char	*loc;
 
+	test_addesc();
 	wbuf_init(&b);
 	for (i = 0; i < 100000; i++)
 		wbuf_addstr(&b, "0123456789");
