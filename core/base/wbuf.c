@@ -127,6 +127,20 @@ wbuf_addesc(struct wbuf *b, const char *s, size_t n,
 }
 
 void
+wbuf_uintvar(struct wbuf *b, uint32_t v)
+{
+	uint8_t	o[5];
+	int	n = 0, i;
+
+	do {
+		o[n++] = v & 0x7F;
+		v >>= 7;
+	} while (v != 0);
+	for (i = n - 1; i >= 0; i--)
+		wbuf_addc(b, o[i] | (i ? 0x80 : 0));
+}
+
+void
 wbuf_addc(struct wbuf *b, int c)
 {
 	uint8_t	ch = (uint8_t)c;

@@ -62,6 +62,12 @@ void	wbuf_fill(struct wbuf *b, int c, size_t n);
  */
 void	wbuf_addesc(struct wbuf *b, const char *s, size_t n,
 	    const char *const esc[256]);
+/*
+ * WAP's multi-byte integer (WAP-230 §8.1.2 uintvar, the WBMP header's
+ * of WAP-237): 7 bits an octet, most significant first, the top bit
+ * set on all but the last.
+ */
+void	wbuf_uintvar(struct wbuf *b, uint32_t v);
 void	wbuf_le32(struct wbuf *b, uint32_t v);
 void	wbuf_le16(struct wbuf *b, uint16_t v);
 void	wbuf_lef32(struct wbuf *b, float v);

@@ -304,6 +304,43 @@ face_render_ropts(const struct face_render *fr, struct raster_opts *ro,
 		ro->flags |= RASTER_LIGHT;
 }
 
+#define FR_MIN(a, b)	do { if ((b) < (a)) (a) = (b); } while (0)
+
+/* The forward pass over n pixels of a row from p, left to right. */
+static inline void
+face_render_chamfer_fwd(uint16_t *p, int ds, int n)
+{
+	int	v;
+
+	for (; n > 0; n--, p++) {
+		if ((v = *p) == 0)
+			continue;
+		FR_MIN(v, p[-1] + 3);
+		FR_MIN(v, p[-ds] + 3);
+		FR_MIN(v, p[-ds - 1] + 4);
+		FR_MIN(v, p[-ds + 1] + 4);
+		*p = (uint16_t)(v > FACE_RENDER_FAR ? FACE_RENDER_FAR : v);
+	}
+}
+
+/* The backward pass over n pixels of a row ending at p, right to left. */
+static inline void
+face_render_chamfer_back(uint16_t *p, int ds, int n)
+{
+	int	v;
+
+	for (; n > 0; n--, p--) {
+		if ((v = *p) == 0)
+			continue;
+		FR_MIN(v, p[1] + 3);
+		FR_MIN(v, p[ds] + 3);
+		FR_MIN(v, p[ds + 1] + 4);
+		FR_MIN(v, p[ds - 1] + 4);
+		*p = (uint16_t)(v > FACE_RENDER_FAR ? FACE_RENDER_FAR : v);
+	}
+}
+#undef FR_MIN
+
 /*
  * Two-pass 3-4 chamfer distance (Borgefors 1986) inside the rectangle
  * x0..x1-1, y0..y1-1 of the padded map d (pixel x, y at (y + 1) * ds +
@@ -314,8 +351,7 @@ face_render_ropts(const struct face_render *fr, struct raster_opts *ro,
 static void
 face_render_chamfer(uint16_t *d, int ds, int x0, int y0, int x1, int y1)
 {
-	uint16_t	*p;
-	int		 x, y, v;
+	int	x, y;
 
 	for (x = x0 - 1; x <= x1; x++) {
 		d[(size_t)y0 * ds + x + 1] = FACE_RENDER_FAR;
@@ -325,34 +361,12 @@ face_render_chamfer(uint16_t *d, int ds, int x0, int y0, int x1, int y1)
 		d[(size_t)(y + 1) * ds + x0] = FACE_RENDER_FAR;
 		d[(size_t)(y + 1) * ds + x1 + 1] = FACE_RENDER_FAR;
 	}
-#define FR_MIN(a, b)	do { if ((b) < (a)) (a) = (b); } while (0)
-	for (y = y0; y < y1; y++) {
-		p = d + (size_t)(y + 1) * ds + x0 + 1;
-		for (x = x0; x < x1; x++, p++) {
-			if ((v = *p) == 0)
-				continue;
-			FR_MIN(v, p[-1] + 3);
-			FR_MIN(v, p[-ds] + 3);
-			FR_MIN(v, p[-ds - 1] + 4);
-			FR_MIN(v, p[-ds + 1] + 4);
-			*p = (uint16_t)(v > FACE_RENDER_FAR ?
-			    FACE_RENDER_FAR : v);
-		}
-	}
-	for (y = y1 - 1; y >= y0; y--) {
-		p = d + (size_t)(y + 1) * ds + x1;
-		for (x = x1 - 1; x >= x0; x--, p--) {
-			if ((v = *p) == 0)
-				continue;
-			FR_MIN(v, p[1] + 3);
-			FR_MIN(v, p[ds] + 3);
-			FR_MIN(v, p[ds + 1] + 4);
-			FR_MIN(v, p[ds - 1] + 4);
-			*p = (uint16_t)(v > FACE_RENDER_FAR ?
-			    FACE_RENDER_FAR : v);
-		}
-	}
-#undef FR_MIN
+	for (y = y0; y < y1; y++)
+		face_render_chamfer_fwd(d + (size_t)(y + 1) * ds + x0 + 1, ds,
+		    x1 - x0);
+	for (y = y1 - 1; y >= y0; y--)
+		face_render_chamfer_back(d + (size_t)(y + 1) * ds + x1, ds,
+		    x1 - x0);
 }
 
 /*
@@ -860,42 +874,21 @@ oom:
 static void
 face_render_chamfer_spans(const struct face_render *fr)
 {
-	uint16_t	*d = fr->dist, *p;
-	int		 ds = fr->t.color.w + 2, x, v;
-	size_t		 k;
+	const struct face_render_span	*sp;
+	uint16_t			*row;
+	int				 ds = fr->t.color.w + 2;
+	size_t				 k;
 
-#define FR_MIN(a, b)	do { if ((b) < (a)) (a) = (b); } while (0)
 	for (k = 0; k < fr->nspans; k++) {
-		const struct face_render_span *sp = &fr->spans[k];
-
-		p = d + (size_t)(sp->y + 1) * ds + sp->x0 + 1;
-		for (x = sp->x0; x < sp->x1; x++, p++) {
-			if ((v = *p) == 0)
-				continue;
-			FR_MIN(v, p[-1] + 3);
-			FR_MIN(v, p[-ds] + 3);
-			FR_MIN(v, p[-ds - 1] + 4);
-			FR_MIN(v, p[-ds + 1] + 4);
-			*p = (uint16_t)(v > FACE_RENDER_FAR ?
-			    FACE_RENDER_FAR : v);
-		}
+		sp = &fr->spans[k];
+		row = fr->dist + (size_t)(sp->y + 1) * ds;
+		face_render_chamfer_fwd(row + sp->x0 + 1, ds, sp->x1 - sp->x0);
 	}
 	for (k = fr->nspans; k-- > 0;) {
-		const struct face_render_span *sp = &fr->spans[k];
-
-		p = d + (size_t)(sp->y + 1) * ds + sp->x1;
-		for (x = sp->x1 - 1; x >= sp->x0; x--, p--) {
-			if ((v = *p) == 0)
-				continue;
-			FR_MIN(v, p[1] + 3);
-			FR_MIN(v, p[ds] + 3);
-			FR_MIN(v, p[ds + 1] + 4);
-			FR_MIN(v, p[ds - 1] + 4);
-			*p = (uint16_t)(v > FACE_RENDER_FAR ?
-			    FACE_RENDER_FAR : v);
-		}
+		sp = &fr->spans[k];
+		row = fr->dist + (size_t)(sp->y + 1) * ds;
+		face_render_chamfer_back(row + sp->x1, ds, sp->x1 - sp->x0);
 	}
-#undef FR_MIN
 }
 
 int

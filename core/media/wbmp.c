@@ -32,21 +32,6 @@
 /* A multi-byte integer takes 7 bits a byte; 4 bytes reach 2^28. */
 #define WBMP_MBINT_MAX_BYTES	4
 
-/* Multi-byte integer: 7 bits a byte, most significant first, bit 7 "more". */
-static void
-wbmp_mbint(struct wbuf *b, uint32_t v)
-{
-	uint8_t	tmp[5];
-	int	n = 0, i;
-
-	do {
-		tmp[n++] = v & 0x7f;
-		v >>= 7;
-	} while (v != 0);
-	for (i = n - 1; i >= 0; i--)
-		wbuf_addc(b, tmp[i] | (i > 0 ? 0x80 : 0));
-}
-
 /* Luma (ITU-R BT.601 weights) of pixel x, alpha composited over white. */
 static int
 wbmp_luma(const struct image *im, const uint8_t *row, int x)
@@ -104,10 +89,10 @@ wbmp_encode(const struct image *im, int flags, uint8_t **out,
 		return -1;
 	}
 	wbuf_init(&b);
-	wbmp_mbint(&b, 0);		/* TypeField: type 0 */
+	wbuf_uintvar(&b, 0);		/* TypeField: type 0 */
 	wbuf_addc(&b, 0);		/* FixHeaderField: no ext headers */
-	wbmp_mbint(&b, (uint32_t)im->w);
-	wbmp_mbint(&b, (uint32_t)im->h);
+	wbuf_uintvar(&b, (uint32_t)im->w);
+	wbuf_uintvar(&b, (uint32_t)im->h);
 	for (y = 0; y < im->h; y++) {
 		const uint8_t	*row = im->px + (size_t)y * im->stride;
 
