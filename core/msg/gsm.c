@@ -155,28 +155,11 @@ struct gsm_out {
 static void
 gsm_put(struct gsm_out *o, uint32_t cp)
 {
-	uint8_t	b[4];
+	char	b[4];
 	size_t	n;
 
-	if (cp < 0x80) {
-		b[0] = (uint8_t)cp;
-		n = 1;
-	} else if (cp < 0x800) {
-		b[0] = (uint8_t)(0xC0 | cp >> 6);
-		b[1] = (uint8_t)(0x80 | (cp & 0x3F));
-		n = 2;
-	} else if (cp < 0x10000) {
-		b[0] = (uint8_t)(0xE0 | cp >> 12);
-		b[1] = (uint8_t)(0x80 | (cp >> 6 & 0x3F));
-		b[2] = (uint8_t)(0x80 | (cp & 0x3F));
-		n = 3;
-	} else {
-		b[0] = (uint8_t)(0xF0 | cp >> 18);
-		b[1] = (uint8_t)(0x80 | (cp >> 12 & 0x3F));
-		b[2] = (uint8_t)(0x80 | (cp >> 6 & 0x3F));
-		b[3] = (uint8_t)(0x80 | (cp & 0x3F));
-		n = 4;
-	}
+	/* Every caller passes a scalar value; surrogates became U+FFFD. */
+	n = (size_t)utf8_encode(cp, b);
 	if (o->full || o->size == 0 || o->size - 1 - o->len < n) {
 		o->full = 1;
 		return;
