@@ -501,7 +501,8 @@ conf_parse(struct conf *c, const char *buf, size_t len, const char *fname,
 		    "file larger than %d bytes", CONF_MAX_FILE);
 	while (pos < len) {
 		const char	*nl = memchr(buf + pos, '\n', len - pos);
-		size_t		 ll = nl ? (size_t)(nl - (buf + pos)) : len - pos;
+		size_t		 ll = nl ? (size_t)(nl - (buf + pos)) :
+		    len - pos;
 
 		lineno++;
 		if (ll > CONF_MAX_LINE)

@@ -41,8 +41,9 @@ struct daemon_state {
 static void __attribute__((noreturn))
 daemon_usage(const struct daemon_ops *ops)
 {
-	fprintf(stderr, "usage: %s [-dnv] [-D dir] [-f file] [-u base-url]%s%s\n",
-	    ops->name, ops->usage[0] ? " " : "", ops->usage);
+	fprintf(stderr, "usage: %s [-dnv] [-D dir] [-f file] "
+	    "[-u base-url]%s%s\n", ops->name, ops->usage[0] ? " " : "",
+	    ops->usage);
 	exit(2);
 }
 

@@ -44,7 +44,8 @@ priv_drop(const char *user, const char *data_dir, char *err, size_t errlen)
 	}
 	if (data_dir != NULL && chown(data_dir, pw->pw_uid, pw->pw_gid) == -1 &&
 	    errno != ENOENT) {
-		snprintf(err, errlen, "chown %s: %s", data_dir, strerror(errno));
+		snprintf(err, errlen, "chown %s: %s", data_dir,
+		    strerror(errno));
 		return -1;
 	}
 	if (setgroups(1, &pw->pw_gid) == -1 ||

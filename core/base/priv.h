@@ -25,8 +25,9 @@
 #include <stddef.h>
 
 /*
- * If running as root and user is not empty, switch to user (groups, gid, uid; checked after),
- * first giving it the data folder. Not root: nothing to do. 0 or -1.
+ * If running as root and user is not empty, switch to user (groups,
+ * gid, uid; checked after), first giving it the data folder. Not root:
+ * nothing to do. 0 or -1.
  */
 int	priv_drop(const char *user, const char *data_dir, char *err,
 	    size_t errlen);

@@ -107,8 +107,8 @@ valid_email(const char *s, const char **why)
 	const char	*at = strchr(s, '@'), *p;
 
 	for (p = s; *p != '\0'; p++)
-		if (!isgraph((unsigned char)*p) || strchr("<>()[],;:\\\"",
-		    *p)) {
+		if (!isgraph((unsigned char)*p) ||
+		    strchr("<>()[],;:\\\"", *p) != NULL) {
 			*why = "e-mail address with a character not allowed";
 			return 0;
 		}

@@ -139,7 +139,8 @@ character_preview(const struct image *photo, const struct mask *m,
 {
 	struct image	crop;
 	double		x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cw, ch;
-	double		aspect = (double)CHARACTER_PREVIEW_W / CHARACTER_PREVIEW_H;
+	double		aspect = (double)CHARACTER_PREVIEW_W /
+	    CHARACTER_PREVIEW_H;
 	int		k, cx, cy, iw, ih, y, rv;
 
 	for (k = 0; k < MASK_NPOINTS; k++) {

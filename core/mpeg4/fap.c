@@ -398,7 +398,8 @@ fap_fps(const char *s, size_t len, double *fps)
 			v += (s[i] - '0') * scale;
 			digits++;
 		}
-	if (digits == 0 || i != len || !(v >= FAP_FILE_MIN_FPS && v <= FAP_FILE_MAX_FPS))
+	if (digits == 0 || i != len || !(v >= FAP_FILE_MIN_FPS &&
+	    v <= FAP_FILE_MAX_FPS))
 		return -1;
 	*fps = v;
 	return 0;

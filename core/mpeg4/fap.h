@@ -39,7 +39,8 @@ struct fap_viseme {
 
 /* FAP 2 (expression): the 6 values of the standard, in file order. */
 struct fap_expression {
-	int	select1;	/* 0..6: joy sadness anger fear disgust surprise */
+	/* 0..6: neutral joy sadness anger fear disgust surprise */
+	int	select1;
 	int	intensity1;	/* 0..63 */
 	int	select2;
 	int	intensity2;
@@ -152,7 +153,8 @@ size_t	fap_frame_nvalues(const struct fap_frame *f);
 #define FAP_FILE_MAX_LINE	4096	/* bytes, without the line end */
 #define FAP_FILE_NAME_MAX	256	/* bytes of the name and NUL */
 #define FAP_FILE_MAX_FPS	1000
-#define FAP_FILE_MIN_FPS	0.01	/* slower cannot be written back exactly */
+/* Slower cannot be written back exactly. */
+#define FAP_FILE_MIN_FPS	0.01
 
 struct fap_stream {
 	char			 name[FAP_FILE_NAME_MAX];

@@ -130,11 +130,12 @@ struct mm7_submit_rsp {
  * an RSErrorRsp in the Body; as XML, or as the first part of a
  * multipart body. MM7 elements may be in any MM7_NS_PREFIX namespace or
  * in none. A Fault with no usable MM7 status gets 2000 (faultcode
- * Client) or 3000 (Server, or anything else). A success with no MessageID is still a
- * success (message_id ""): refusing it would only send the message
- * twice. libxml2 with no network, no DTD (SOAP 1.1 §3 forbids one; it
- * is refused before any entity is declared) and no entity expansion.
- * -1 with the reason in err on anything malformed, r zeroed.
+ * Client) or 3000 (Server, or anything else). A success with no
+ * MessageID is still a success (message_id ""): refusing it would only
+ * send the message twice. libxml2 with no network, no DTD (SOAP 1.1
+ * §3 forbids one; it is refused before any entity is declared) and no
+ * entity expansion. -1 with the reason in err on anything malformed, r
+ * zeroed.
  */
 int	mm7_submit_rsp_parse(const void *buf, size_t len,
 	    struct mm7_submit_rsp *r, char *err, size_t errlen);

@@ -517,7 +517,8 @@ pipeline_run(const struct character *c, const struct fap_stream *fs,
 	/* WAV and .fap need no frames, stills only the middle one. */
 	for (i = 0; i < nouts; i++) {
 		moving |= outs[i].kind == PIPELINE_GIF ||
-		    outs[i].kind == PIPELINE_3GP || outs[i].kind == PIPELINE_MP4;
+		    outs[i].kind == PIPELINE_3GP ||
+		    outs[i].kind == PIPELINE_MP4;
 		still |= outs[i].kind == PIPELINE_PNG ||
 		    outs[i].kind == PIPELINE_WBMP;
 	}
