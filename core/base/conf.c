@@ -28,6 +28,7 @@
 #include <string.h>
 
 #include "conf.h"
+#include "err.h"
 #include "file.h"
 #include "log.h"
 
@@ -210,13 +211,10 @@ conf_error(char *err, size_t errlen, const char *fname, int line,
     const char *fmt, ...)
 {
 	va_list	ap;
-	int	n;
 
-	n = snprintf(err, errlen, "%s:%d: ", fname, line);
-	if (n < 0 || (size_t)n >= errlen)
-		return -1;
+	err_set(err, errlen, "%s:%d: ", fname, line);
 	va_start(ap, fmt);
-	vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
+	err_vcat(err, errlen, fmt, ap);
 	va_end(ap);
 	return -1;
 }

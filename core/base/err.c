@@ -17,6 +17,7 @@
 /* The error formatter every library function shares (err.h). */
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "err.h"
 
@@ -25,6 +26,30 @@ err_vset(char *err, size_t errlen, const char *fmt, va_list ap)
 {
 	if (err != NULL && errlen > 0)
 		vsnprintf(err, errlen, fmt, ap);
+	return -1;
+}
+
+int
+err_vcat(char *err, size_t errlen, const char *fmt, va_list ap)
+{
+	size_t	n;
+
+	if (err == NULL || errlen == 0)
+		return -1;
+	n = strnlen(err, errlen);
+	if (n + 1 < errlen)
+		vsnprintf(err + n, errlen - n, fmt, ap);
+	return -1;
+}
+
+int
+err_cat(char *err, size_t errlen, const char *fmt, ...)
+{
+	va_list	ap;
+
+	va_start(ap, fmt);
+	err_vcat(err, errlen, fmt, ap);
+	va_end(ap);
 	return -1;
 }
 

@@ -37,4 +37,13 @@ int	err_code(int rv, char *err, size_t errlen, const char *fmt, ...)
 int	err_vset(char *err, size_t errlen, const char *fmt, va_list ap)
 	    __attribute__((format(printf, 3, 0)));
 
+/*
+ * Append to what err holds, truncating quietly (a prefix such as
+ * "line 3: " first, or a list built up); returns -1.
+ */
+int	err_cat(char *err, size_t errlen, const char *fmt, ...)
+	    __attribute__((format(printf, 3, 4)));
+int	err_vcat(char *err, size_t errlen, const char *fmt, va_list ap)
+	    __attribute__((format(printf, 3, 0)));
+
 #endif

@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "face_model.h"
 #include "file.h"
 #include "wbuf.h"
@@ -64,16 +65,15 @@ static const int face_model_rot_order[] = { 25, 23, 26, 24, 47, 50, 48, 49 };
 static int __attribute__((format(printf, 2, 3)))
 face_model_fail(struct face_model_parser *p, const char *fmt, ...)
 {
-	char	msg[256];
 	va_list	ap;
 
-	va_start(ap, fmt);
-	vsnprintf(msg, sizeof(msg), fmt, ap);
-	va_end(ap);
 	if (p->lineno > 0)
-		snprintf(p->err, p->errlen, "line %d: %s", p->lineno, msg);
+		err_set(p->err, p->errlen, "line %d: ", p->lineno);
 	else
-		snprintf(p->err, p->errlen, "%s", msg);
+		err_set(p->err, p->errlen, "%s", "");
+	va_start(ap, fmt);
+	err_vcat(p->err, p->errlen, fmt, ap);
+	va_end(ap);
 	return -1;
 }
 

@@ -21,7 +21,6 @@
  */
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -114,23 +113,6 @@ static const double mask_template[MASK_NPOINTS][2] = {
 #define MASK_TPL_HALFW	1.00
 #define MASK_TPL_MOUTH	0.98	/* the lip corners' midpoint */
 #define MASK_DEFAULT_FILL 0.6	/* of the photo's height or width */
-
-/* Append to err, keeping what is there (truncating quietly). */
-static void __attribute__((format(printf, 3, 4)))
-mask_errcat(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-	size_t	n;
-
-	if (err == NULL || errlen == 0)
-		return;
-	n = strnlen(err, errlen);
-	if (n + 1 >= errlen)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err + n, errlen - n, fmt, ap);
-	va_end(ap);
-}
 
 int
 mask_lookup(const char *fdp, size_t len)
@@ -378,30 +360,30 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 		return -1;
 	}
 	if (nunk > 0) {
-		mask_errcat(err, errlen, "unknown points:");
+		err_cat(err, errlen, "unknown points:");
 		for (i = 0; i < nunk && i < MASK_MAX_LISTED; i++)
-			mask_errcat(err, errlen, " %s (line %d)", unk[i].fdp,
+			err_cat(err, errlen, " %s (line %d)", unk[i].fdp,
 			    unk[i].line);
 		if (nunk > MASK_MAX_LISTED)
-			mask_errcat(err, errlen, " and %d more",
+			err_cat(err, errlen, " and %d more",
 			    nunk - MASK_MAX_LISTED);
 	}
 	if (nrep > 0) {
-		mask_errcat(err, errlen, "%srepeated points:",
+		err_cat(err, errlen, "%srepeated points:",
 		    nunk ? "; " : "");
 		for (i = 0; i < nrep && i < MASK_MAX_LISTED; i++)
-			mask_errcat(err, errlen, " %s (lines %d and %d)",
+			err_cat(err, errlen, " %s (lines %d and %d)",
 			    rep[i].fdp, rep[i].first, rep[i].line);
 		if (nrep > MASK_MAX_LISTED)
-			mask_errcat(err, errlen, " and %d more",
+			err_cat(err, errlen, " and %d more",
 			    nrep - MASK_MAX_LISTED);
 	}
 	if (nmiss > 0) {
-		mask_errcat(err, errlen, "%smissing points:",
+		err_cat(err, errlen, "%smissing points:",
 		    nunk || nrep ? "; " : "");
 		for (i = 0; i < MASK_NPOINTS; i++)
 			if (!seen[i])
-				mask_errcat(err, errlen, " %s",
+				err_cat(err, errlen, " %s",
 				    mask_points[i].fdp);
 	}
 	return -1;
@@ -489,7 +471,7 @@ mask_setnames(char *err, size_t errlen, uint32_t set)
 
 	for (i = 0; i < MASK_NPOINTS; i++)
 		if (set & B(i)) {
-			mask_errcat(err, errlen, "%s%s", first ? "" : " ",
+			err_cat(err, errlen, "%s%s", first ? "" : " ",
 			    mask_points[i].fdp);
 			first = 0;
 		}
@@ -507,10 +489,10 @@ mask_check_inside(const struct mask *m, int w, int h, char *err,
 		    m->x[i] < 0 || m->x[i] > w || m->y[i] < 0 ||
 		    m->y[i] > h) {
 			if (bad++ == 0)
-				mask_errcat(err, errlen, "points outside the "
+				err_cat(err, errlen, "points outside the "
 				    "%dx%d photo:", w, h);
 			if (bad <= MASK_MAX_LISTED)
-				mask_errcat(err, errlen, " %s (%.6g, %.6g)",
+				err_cat(err, errlen, " %s (%.6g, %.6g)",
 				    mask_points[i].fdp, m->x[i], m->y[i]);
 		}
 	return bad ? -1 : 0;
@@ -609,9 +591,9 @@ mask_check_across(const double *a, double gap, char *err, size_t errlen)
 		if (a[i] - a[j] >= gap)
 			continue;
 		if (bad++ == 0)
-			mask_errcat(err, errlen, "left and right swapped (the "
+			err_cat(err, errlen, "left and right swapped (the "
 			    "subject's left is on the image's right):");
-		mask_errcat(err, errlen, " %s/%s", mask_points[i].fdp,
+		err_cat(err, errlen, " %s/%s", mask_points[i].fdp,
 		    mask_points[j].fdp);
 	}
 	if (bad)
@@ -655,10 +637,10 @@ mask_check_down(const double *a, const double *b, double gap, double s,
 				err_set(err, errlen, "%s (",
 				    mask_above[t].upper);
 				mask_setnames(err, errlen, mask_above[t].a);
-				mask_errcat(err, errlen, ") must be above %s (",
+				err_cat(err, errlen, ") must be above %s (",
 				    mask_above[t].lower);
 				mask_setnames(err, errlen, mask_above[t].b);
-				mask_errcat(err, errlen, "): %s is not above "
+				err_cat(err, errlen, "): %s is not above "
 				    "%s", mask_points[i].fdp,
 				    mask_points[j].fdp);
 				return -1;

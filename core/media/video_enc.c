@@ -91,18 +91,12 @@ video_enc_fail(struct video_enc *enc, char *err, size_t errlen,
     const char *fmt, ...)
 {
 	va_list	ap;
-	int	n;
 
 	enc->failed = 1;
-	if (err == NULL || errlen == 0)
-		return -1;
-	n = snprintf(err, errlen, "%s: ", enc->kind == VIDEO_3GP ? "3gp" :
-	    "mp4");
-	if (n > 0 && (size_t)n < errlen) {
-		va_start(ap, fmt);
-		vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
+	err_set(err, errlen, "%s: ", enc->kind == VIDEO_3GP ? "3gp" : "mp4");
+	va_start(ap, fmt);
+	err_vcat(err, errlen, fmt, ap);
+	va_end(ap);
 	return -1;
 }
 

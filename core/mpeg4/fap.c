@@ -280,15 +280,10 @@ static int __attribute__((format(printf, 2, 3)))
 fap_rerror(struct fap_reader *r, const char *fmt, ...)
 {
 	va_list	ap;
-	int	n;
 
-	if (r->err == NULL || r->errlen == 0)
-		return -1;
-	n = snprintf(r->err, r->errlen, "line %lu: ", r->line);
-	if (n < 0 || (size_t)n >= r->errlen)
-		return -1;
+	err_set(r->err, r->errlen, "line %lu: ", r->line);
 	va_start(ap, fmt);
-	vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
+	err_vcat(r->err, r->errlen, fmt, ap);
 	va_end(ap);
 	return -1;
 }

@@ -32,6 +32,7 @@
 #include <libxslt/xsltInternals.h>
 #include <libxslt/xsltutils.h>
 
+#include "err.h"
 #include "utf8.h"
 #include "view.h"
 
@@ -59,16 +60,12 @@ static void
 view_error(void *ctx, const char *fmt, ...)
 {
 	struct view_errbuf	*e = ctx;
-	size_t			 used;
 	va_list			 ap;
 
 	if (e == NULL || e->len == 0)
 		return;
-	used = strlen(e->buf);
-	if (used + 1 >= e->len)
-		return;
 	va_start(ap, fmt);
-	vsnprintf(e->buf + used, e->len - used, fmt, ap);
+	err_vcat(e->buf, e->len, fmt, ap);
 	va_end(ap);
 	/* Keep one line: the first message is the useful one. */
 	e->buf[strcspn(e->buf, "\n")] = '\0';

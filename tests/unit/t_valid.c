@@ -14,11 +14,12 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/valid.c, core/auth.c and core/rand.c. */
+/* Unit tests of core/valid.c, core/auth.c, core/rand.c and err_cat(). */
 
 #include <string.h>
 
 #include "auth.h"
+#include "err.h"
 #include "rand.h"
 #include "tap.h"
 #include "valid.h"
@@ -56,6 +57,22 @@ test_email_as_delivery(void)
 	    "a@b: an addr-spec, not a user's mailbox");
 }
 
+/* err_cat appends after a prefix and stops quietly at the buffer's end. */
+static void
+test_err_cat(void)
+{
+	char	e[16];
+
+	tap_ok(err_set(e, sizeof(e), "line %d: ", 7) == -1 &&
+	    err_cat(e, sizeof(e), "%s", "bad") == -1 &&
+	    strcmp(e, "line 7: bad") == 0, "err_cat after a prefix");
+	err_cat(e, sizeof(e), " and more than fits");
+	tap_ok(strcmp(e, "line 7: bad and") == 0, "err_cat truncates: %s", e);
+	err_cat(e, sizeof(e), "x");
+	tap_ok(strcmp(e, "line 7: bad and") == 0, "err_cat on a full buffer");
+	tap_ok(err_cat(NULL, 0, "x") == -1, "err_cat without a buffer");
+}
+
 int
 main(void)
 {
@@ -76,6 +93,7 @@ main(void)
 	tap_ok(!valid_email("a b@example.org", &why), "space in e-mail");
 	tap_ok(!valid_email("a<b>@example.org", &why), "angle brackets");
 	test_email_as_delivery();
+	test_err_cat();
 	tap_ok(valid_pin("4321", &why) && valid_pin("12345678", &why),
 	    "PINs of 4 and 8 digits");
 	tap_ok(!valid_pin("123", &why) && !valid_pin("123456789", &why) &&
