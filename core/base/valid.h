@@ -25,11 +25,11 @@
 
 #include <stddef.h>
 
-/* "+" and 7 to 15 digits, the first not 0 (ITU-T E.164). */
-int	valid_msisdn(const char *s, const char **why);
 #define VALID_ADDR_MAX		254	/* RFC 5321 §4.5.3.1.3, less <> */
 #define VALID_LOCAL_MAX		64	/* RFC 5321 §4.5.3.1.1 */
 
+/* "+" and 7 to 15 digits, the first not 0 (ITU-T E.164). */
+int	valid_msisdn(const char *s, const char **why);
 /*
  * 1 when the len bytes at s are an addr-spec we send to: a dot-atom
  * local part (RFC 5322 §3.4.1, no quoted forms) of at most 64 octets,
