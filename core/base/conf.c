@@ -19,19 +19,17 @@
  * and "}", with one table of every key, its type and its bounds.
  */
 
-#include <sys/stat.h>
-
 #include <ctype.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "conf.h"
+#include "err.h"
+#include "file.h"
 #include "log.h"
 
 enum conf_type {
@@ -213,13 +211,10 @@ conf_error(char *err, size_t errlen, const char *fname, int line,
     const char *fmt, ...)
 {
 	va_list	ap;
-	int	n;
 
-	n = snprintf(err, errlen, "%s:%d: ", fname, line);
-	if (n < 0 || (size_t)n >= errlen)
-		return -1;
+	err_set(err, errlen, "%s:%d: ", fname, line);
 	va_start(ap, fmt);
-	vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
+	err_vcat(err, errlen, fmt, ap);
 	va_end(ap);
 	return -1;
 }
@@ -504,7 +499,8 @@ conf_parse(struct conf *c, const char *buf, size_t len, const char *fname,
 		    "file larger than %d bytes", CONF_MAX_FILE);
 	while (pos < len) {
 		const char	*nl = memchr(buf + pos, '\n', len - pos);
-		size_t		 ll = nl ? (size_t)(nl - (buf + pos)) : len - pos;
+		size_t		 ll = nl ? (size_t)(nl - (buf + pos)) :
+		    len - pos;
 
 		lineno++;
 		if (ll > CONF_MAX_LINE)
@@ -600,42 +596,17 @@ conf_set_key(struct conf *c, const char *section, const char *key,
 int
 conf_load(struct conf *c, const char *path, char *err, size_t errlen)
 {
-	struct stat	 st;
-	char		*buf;
-	ssize_t		 n;
-	size_t		 got = 0;
-	int		 fd, rv;
+	char	*buf;
+	size_t	 len;
+	int	 rv;
 
-	if ((fd = open(path, O_RDONLY | O_CLOEXEC)) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+	if (file_read(path, CONF_MAX_FILE, &buf, &len, err, errlen) == -1) {
+		if (errno == EFBIG)
+			snprintf(err, errlen, "%s:0: file larger than %d bytes",
+			    path, CONF_MAX_FILE);
 		return -1;
 	}
-	if (fstat(fd, &st) == -1 || !S_ISREG(st.st_mode)) {
-		snprintf(err, errlen, "%s: not a regular file", path);
-		close(fd);
-		return -1;
-	}
-	if (st.st_size > CONF_MAX_FILE) {
-		snprintf(err, errlen, "%s:0: file larger than %d bytes", path,
-		    CONF_MAX_FILE);
-		close(fd);
-		return -1;
-	}
-	if ((buf = malloc((size_t)st.st_size + 1)) == NULL) {
-		snprintf(err, errlen, "%s: out of memory", path);
-		close(fd);
-		return -1;
-	}
-	while (got < (size_t)st.st_size) {
-		n = read(fd, buf + got, (size_t)st.st_size - got);
-		if (n == -1 && errno == EINTR)
-			continue;
-		if (n <= 0)
-			break;
-		got += (size_t)n;
-	}
-	close(fd);
-	rv = conf_parse(c, buf, got, path, err, errlen);
+	rv = conf_parse(c, buf, len, path, err, errlen);
 	free(buf);
 	if (rv == 0)
 		snprintf(c->path, sizeof(c->path), "%s", path);

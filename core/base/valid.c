@@ -20,6 +20,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "utf8.h"
 #include "valid.h"
 
 int
@@ -44,22 +45,78 @@ valid_msisdn(const char *s, const char **why)
 }
 
 int
+valid_atext(int c)
+{
+	if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+	    (c >= '0' && c <= '9'))
+		return 1;
+	return c != '\0' && strchr("!#$%&'*+-/=?^_`{|}~", c) != NULL;
+}
+
+int
+valid_host(const char *d, size_t len)
+{
+	size_t	i, label = 0;
+
+	if (len == 0 || len > 253)
+		return 0;
+	for (i = 0; i < len; i++) {
+		if (d[i] == '.') {
+			if (label == 0 || d[i - 1] == '-')
+				return 0;
+			label = 0;
+			continue;
+		}
+		if (d[i] == '-') {
+			if (label == 0)
+				return 0;
+		} else if (!((d[i] >= 'a' && d[i] <= 'z') ||
+		    (d[i] >= 'A' && d[i] <= 'Z') ||
+		    (d[i] >= '0' && d[i] <= '9')))
+			return 0;
+		if (++label > 63)
+			return 0;
+	}
+	return label > 0 && d[len - 1] != '-';
+}
+
+int
+valid_addr_spec(const char *s, size_t len)
+{
+	const char	*at;
+	size_t		 i, local;
+
+	if (len == 0 || len > VALID_ADDR_MAX ||
+	    (at = memchr(s, '@', len)) == NULL)
+		return 0;
+	local = (size_t)(at - s);
+	if (local == 0 || local > VALID_LOCAL_MAX || s[0] == '.' ||
+	    s[local - 1] == '.')
+		return 0;
+	/* A dot-atom (RFC 5322 §3.4.1): no quoted local parts. */
+	for (i = 0; i < local; i++)
+		if (!(valid_atext((unsigned char)s[i]) ||
+		    (s[i] == '.' && s[i + 1] != '.')))
+			return 0;
+	return valid_host(at + 1, len - local - 1);
+}
+
+int
 valid_email(const char *s, const char **why)
 {
-	const char	*at = strchr(s, '@');
-	size_t		 n = strlen(s);
+	const char	*at = strchr(s, '@'), *p;
 
-	if (n == 0 || n > 254 || at == NULL || at == s || at[1] == '\0' ||
-	    strchr(at + 1, '@') != NULL || strchr(at + 1, '.') == NULL ||
-	    at[1] == '.' || s[n - 1] == '.') {
-		*why = "not an e-mail address (name@domain)";
-		return 0;
-	}
-	for (; *s != '\0'; s++)
-		if (!isgraph((unsigned char)*s) || strchr("<>()[],;:\\\"", *s)) {
+	for (p = s; *p != '\0'; p++)
+		if (!isgraph((unsigned char)*p) ||
+		    strchr("<>()[],;:\\\"", *p) != NULL) {
 			*why = "e-mail address with a character not allowed";
 			return 0;
 		}
+	/* What delivery takes (mail_addr_valid()), at an Internet host. */
+	if (!valid_addr_spec(s, strlen(s)) || strchr(at + 1, '.') == NULL) {
+		*why = "not an e-mail address (name@domain)";
+		return 0;
+	}
 	return 1;
 }
 
@@ -122,42 +179,5 @@ valid_id(const char *s, const char **why)
 long
 valid_utf8(const char *str, size_t len)
 {
-	const unsigned char	*s = (const unsigned char *)str;
-	size_t			 i = 0;
-	long			 count = 0;
-
-	while (i < len) {
-		uint32_t	cp;
-		int		n;
-
-		if (s[i] < 0x80) {
-			i++;
-			count++;
-			continue;
-		}
-		if (s[i] >= 0xc2 && s[i] <= 0xdf) {
-			n = 1;
-			cp = s[i] & 0x1f;
-		} else if (s[i] >= 0xe0 && s[i] <= 0xef) {
-			n = 2;
-			cp = s[i] & 0x0f;
-		} else if (s[i] >= 0xf0 && s[i] <= 0xf4) {
-			n = 3;
-			cp = s[i] & 0x07;
-		} else
-			return -1;
-		if (len - i <= (size_t)n)
-			return -1;
-		for (int k = 1; k <= n; k++) {
-			if ((s[i + k] & 0xc0) != 0x80)
-				return -1;
-			cp = (cp << 6) | (s[i + k] & 0x3f);
-		}
-		if ((n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) ||
-		    cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
-			return -1;
-		i += (size_t)n + 1;
-		count++;
-	}
-	return count;
+	return utf8_count(str, len);
 }

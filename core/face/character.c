@@ -24,9 +24,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "clock.h"
 #include "file.h"
 #include "character.h"
 #include "face_adapt.h"
@@ -139,7 +139,8 @@ character_preview(const struct image *photo, const struct mask *m,
 {
 	struct image	crop;
 	double		x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30, cw, ch;
-	double		aspect = (double)CHARACTER_PREVIEW_W / CHARACTER_PREVIEW_H;
+	double		aspect = (double)CHARACTER_PREVIEW_W /
+	    CHARACTER_PREVIEW_H;
 	int		k, cx, cy, iw, ih, y, rv;
 
 	for (k = 0; k < MASK_NPOINTS; k++) {
@@ -189,13 +190,51 @@ character_generic_path(char *buf, size_t len)
 	    LM_DATADIR);
 }
 
-static double
-character_now(void)
+/* The texture: the photo as displayed, shrunk into tex if large. */
+static int
+character_texture(const struct image *rgb, struct image *tex, char *err,
+    size_t errlen)
 {
-	struct timespec	ts;
+	int	tw = rgb->w, th = rgb->h;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
+	if (tw <= CHARACTER_TEXTURE_MAX && th <= CHARACTER_TEXTURE_MAX)
+		return 0;
+	if (tw >= th) {
+		th = (int)((double)th * CHARACTER_TEXTURE_MAX / tw + 0.5);
+		tw = CHARACTER_TEXTURE_MAX;
+	} else {
+		tw = (int)((double)tw * CHARACTER_TEXTURE_MAX / th + 0.5);
+		th = CHARACTER_TEXTURE_MAX;
+	}
+	if (photo_scale(rgb, tw, th, tex) == -1) {
+		snprintf(err, errlen, "cannot scale the texture");
+		return -1;
+	}
+	return 0;
+}
+
+/* The mesh as VRML97 and as glTF 2.0, both textured by the PNG. */
+static int
+character_meshes(const struct mesh *mesh, const uint8_t *png, size_t pnglen,
+    uint8_t **wrl, size_t *wrllen, uint8_t **glb, size_t *glblen, char *err,
+    size_t errlen)
+{
+	struct vrml_opts	 vo;
+	struct gltf_opts	 go;
+
+	memset(&vo, 0, sizeof(vo));
+	vo.texture_url = "texture.png";
+	vo.title = "LiveMail character";
+	vo.size = 0.2;
+	memset(&go, 0, sizeof(go));
+	go.png = png;
+	go.pnglen = pnglen;
+	go.name = "face";
+	go.size = 0.2;
+	if (vrml_write(mesh, &vo, wrl, wrllen, err, errlen) == -1 ||
+	    gltf_write(mesh, &go, glb, glblen, err, errlen) == -1)
+		return -1;
+	return 0;
 }
 
 int
@@ -207,22 +246,20 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	struct image		 rgb, tex, prev;
 	struct photo_info	 info;
 	struct mask		 m;
-	struct vrml_opts	 vo;
-	struct gltf_opts	 go;
 	char			 mtext[MASK_FORMAT_MAX];
 	uint8_t			*png = NULL, *tpng = NULL, *wrl = NULL;
 	uint8_t			*glb = NULL, *lmm = NULL, *gif = NULL;
 	size_t			 pnglen, tpnglen = 0, wrllen, glblen, lmmlen;
 	size_t			 giflen;
 	double			 t0, t1, t2;
-	int			 r, rv = -1, n, tw, th;
+	int			 r, rv = -1, n;
 
 	memset(&rgb, 0, sizeof(rgb));
 	memset(&tex, 0, sizeof(tex));
 	memset(&prev, 0, sizeof(prev));
 	memset(&generic, 0, sizeof(generic));
 	memset(&adapted, 0, sizeof(adapted));
-	t0 = character_now();
+	t0 = clock_mono_sec();
 	r = photo_decode(photo, photolen, &rgb, &info, err, errlen);
 	if (r != PHOTO_OK)
 		return r == PHOTO_ERR_INPUT ? CHARACTER_EPHOTO : -1;
@@ -233,34 +270,20 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	}
 	if (face_model_load(model_path, &generic, err, errlen) == -1)
 		goto done;
-	t1 = character_now();
+	t1 = clock_mono_sec();
 	if ((r = face_adapt(&generic, &m, rgb.w, rgb.h, &adapted, err,
 	    errlen)) != 0) {
 		if (r == FACE_ADAPT_ERR_MASK)
 			rv = CHARACTER_EMASK;
 		goto done;
 	}
-	t2 = character_now();
+	t2 = clock_mono_sec();
 	if (mkdir(dir, 0755) == -1 && errno != EEXIST) {
 		snprintf(err, errlen, "%s: %s", dir, strerror(errno));
 		goto done;
 	}
-	/* The texture: the photo as displayed, shrunk if large. */
-	tw = rgb.w;
-	th = rgb.h;
-	if (tw > CHARACTER_TEXTURE_MAX || th > CHARACTER_TEXTURE_MAX) {
-		if (tw >= th) {
-			th = (int)((double)th * CHARACTER_TEXTURE_MAX / tw + 0.5);
-			tw = CHARACTER_TEXTURE_MAX;
-		} else {
-			tw = (int)((double)tw * CHARACTER_TEXTURE_MAX / th + 0.5);
-			th = CHARACTER_TEXTURE_MAX;
-		}
-		if (photo_scale(&rgb, tw, th, &tex) == -1) {
-			snprintf(err, errlen, "cannot scale the texture");
-			goto done;
-		}
-	}
+	if (character_texture(&rgb, &tex, err, errlen) == -1)
+		goto done;
 	if (png_encode(&rgb, &png, &pnglen, err, errlen) == -1 ||
 	    (tex.px != NULL && png_encode(&tex, &tpng, &tpnglen, err,
 	    errlen) == -1))
@@ -269,17 +292,8 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 		tpng = png;
 		tpnglen = pnglen;
 	}
-	memset(&vo, 0, sizeof(vo));
-	vo.texture_url = "texture.png";
-	vo.title = "LiveMail character";
-	vo.size = 0.2;
-	memset(&go, 0, sizeof(go));
-	go.png = tpng;
-	go.pnglen = tpnglen;
-	go.name = "face";
-	go.size = 0.2;
-	if (vrml_write(&adapted.mesh, &vo, &wrl, &wrllen, err, errlen) == -1 ||
-	    gltf_write(&adapted.mesh, &go, &glb, &glblen, err, errlen) == -1 ||
+	if (character_meshes(&adapted.mesh, tpng, tpnglen, &wrl, &wrllen, &glb,
+	    &glblen, err, errlen) == -1 ||
 	    face_model_write(&adapted, &lmm, &lmmlen, err, errlen) == -1)
 		goto done;
 	if ((n = mask_format(&m, mtext, sizeof(mtext))) == -1 ||
@@ -307,7 +321,7 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 		st->ntris = adapted.mesh.ntris;
 		st->t_decode = t1 - t0;
 		st->t_adapt = t2 - t1;
-		st->t_total = character_now() - t0;
+		st->t_total = clock_mono_sec() - t0;
 	}
 	rv = 0;
 done:

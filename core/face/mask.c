@@ -21,12 +21,12 @@
  */
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "err.h"
 #include "mask.h"
 
 #define L	MASK_SIDE_LEFT
@@ -113,35 +113,6 @@ static const double mask_template[MASK_NPOINTS][2] = {
 #define MASK_TPL_HALFW	1.00
 #define MASK_TPL_MOUTH	0.98	/* the lip corners' midpoint */
 #define MASK_DEFAULT_FILL 0.6	/* of the photo's height or width */
-
-static void __attribute__((format(printf, 3, 4)))
-mask_err(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	if (err == NULL || errlen == 0)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err, errlen, fmt, ap);
-	va_end(ap);
-}
-
-/* Append to err, keeping what is there (truncating quietly). */
-static void __attribute__((format(printf, 3, 4)))
-mask_errcat(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-	size_t	n;
-
-	if (err == NULL || errlen == 0)
-		return;
-	n = strnlen(err, errlen);
-	if (n + 1 >= errlen)
-		return;
-	va_start(ap, fmt);
-	vsnprintf(err + n, errlen - n, fmt, ap);
-	va_end(ap);
-}
 
 int
 mask_lookup(const char *fdp, size_t len)
@@ -250,7 +221,7 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		if (s[k] == '#')
 			break;
 		else if ((unsigned char)s[k] < 0x20 && s[k] != '\t') {
-			mask_err(err, errlen, "line %d: control character "
+			err_set(err, errlen, "line %d: control character "
 			    "0x%02x", lineno, (unsigned char)s[k]);
 			return -1;
 		}
@@ -266,14 +237,14 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		;
 	if (k == 0 || k == t || s[i + k] != '.' || k + 1 == t) {
 		mask_quote(s + i, t, q, sizeof(q));
-		mask_err(err, errlen, "line %d: '%s' is not a feature point "
+		err_set(err, errlen, "line %d: '%s' is not a feature point "
 		    "(expected FDP X Y, e.g. 8.3 246 141.5)", lineno, q);
 		return -1;
 	}
 	for (k++; k < t; k++)
 		if (!mask_isdigit(s[i + k])) {
 			mask_quote(s + i, t, q, sizeof(q));
-			mask_err(err, errlen, "line %d: '%s' is not a feature "
+			err_set(err, errlen, "line %d: '%s' is not a feature "
 			    "point (expected FDP X Y, e.g. 8.3 246 141.5)",
 			    lineno, q);
 			return -1;
@@ -285,14 +256,14 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 			i++;
 		mask_quote(*fdp, *fdplen, q, sizeof(q));
 		if (i == n) {
-			mask_err(err, errlen, "line %d: point %s has no %s "
+			err_set(err, errlen, "line %d: point %s has no %s "
 			    "coordinate", lineno, q, what[j]);
 			return -1;
 		}
 		t = mask_token(s + i, n - i);
 		if (mask_number(s + i, t, v[j]) == -1) {
 			mask_quote(s + i, t, q, sizeof(q));
-			mask_err(err, errlen, "line %d: bad %s coordinate '%s' "
+			err_set(err, errlen, "line %d: bad %s coordinate '%s' "
 			    "(a decimal number of pixels, e.g. 141.5)", lineno,
 			    what[j], q);
 			return -1;
@@ -303,7 +274,7 @@ mask_line(const char *s, size_t n, int lineno, int *pt, const char **fdp,
 		i++;
 	if (i < n) {
 		mask_quote(s + i, mask_token(s + i, n - i), q, sizeof(q));
-		mask_err(err, errlen, "line %d: unexpected '%s' after the "
+		err_set(err, errlen, "line %d: unexpected '%s' after the "
 		    "coordinates", lineno, q);
 		return -1;
 	}
@@ -332,7 +303,7 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 	if (buf == NULL)
 		len = 0;
 	if (len > MASK_MAX_BYTES) {
-		mask_err(err, errlen, "mask is %zu bytes (at most %d)", len,
+		err_set(err, errlen, "mask is %zu bytes (at most %d)", len,
 		    MASK_MAX_BYTES);
 		return -1;
 	}
@@ -347,7 +318,7 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 		if (n > 0 && s[n - 1] == '\r')
 			n--;
 		if (n > MASK_MAX_LINE) {
-			mask_err(err, errlen, "line %d: longer than %d bytes",
+			err_set(err, errlen, "line %d: longer than %d bytes",
 			    lineno, MASK_MAX_LINE);
 			return -1;
 		}
@@ -384,35 +355,35 @@ mask_parse(const char *buf, size_t len, struct mask *m, char *err,
 	if (nunk == 0 && nrep == 0 && nmiss == 0)
 		return 0;
 	if (nunk == 0 && nrep == 0 && nmiss == MASK_NPOINTS) {
-		mask_err(err, errlen, "no points in the mask (%d expected)",
+		err_set(err, errlen, "no points in the mask (%d expected)",
 		    MASK_NPOINTS);
 		return -1;
 	}
 	if (nunk > 0) {
-		mask_errcat(err, errlen, "unknown points:");
+		err_cat(err, errlen, "unknown points:");
 		for (i = 0; i < nunk && i < MASK_MAX_LISTED; i++)
-			mask_errcat(err, errlen, " %s (line %d)", unk[i].fdp,
+			err_cat(err, errlen, " %s (line %d)", unk[i].fdp,
 			    unk[i].line);
 		if (nunk > MASK_MAX_LISTED)
-			mask_errcat(err, errlen, " and %d more",
+			err_cat(err, errlen, " and %d more",
 			    nunk - MASK_MAX_LISTED);
 	}
 	if (nrep > 0) {
-		mask_errcat(err, errlen, "%srepeated points:",
+		err_cat(err, errlen, "%srepeated points:",
 		    nunk ? "; " : "");
 		for (i = 0; i < nrep && i < MASK_MAX_LISTED; i++)
-			mask_errcat(err, errlen, " %s (lines %d and %d)",
+			err_cat(err, errlen, " %s (lines %d and %d)",
 			    rep[i].fdp, rep[i].first, rep[i].line);
 		if (nrep > MASK_MAX_LISTED)
-			mask_errcat(err, errlen, " and %d more",
+			err_cat(err, errlen, " and %d more",
 			    nrep - MASK_MAX_LISTED);
 	}
 	if (nmiss > 0) {
-		mask_errcat(err, errlen, "%smissing points:",
+		err_cat(err, errlen, "%smissing points:",
 		    nunk || nrep ? "; " : "");
 		for (i = 0; i < MASK_NPOINTS; i++)
 			if (!seen[i])
-				mask_errcat(err, errlen, " %s",
+				err_cat(err, errlen, " %s",
 				    mask_points[i].fdp);
 	}
 	return -1;
@@ -500,68 +471,82 @@ mask_setnames(char *err, size_t errlen, uint32_t set)
 
 	for (i = 0; i < MASK_NPOINTS; i++)
 		if (set & B(i)) {
-			mask_errcat(err, errlen, "%s%s", first ? "" : " ",
+			err_cat(err, errlen, "%s%s", first ? "" : " ",
 			    mask_points[i].fdp);
 			first = 0;
 		}
 }
 
-int
-mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
+/* Every point finite and on the w x h photo; the first few listed. */
+static int
+mask_check_inside(const struct mask *m, int w, int h, char *err,
+    size_t errlen)
 {
-	double		 a[MASK_NPOINTS], b[MASK_NPOINTS];
-	double		 cx, cy, mx, my, vx, vy, vl, s, gap, d, area, roll;
-	const int	 eyes[6] = { MASK_FP_3_5, MASK_FP_3_6, MASK_FP_3_7,
-			    MASK_FP_3_8, MASK_FP_3_11, MASK_FP_3_12 };
-	int		 i, j, k, bad = 0;
-	size_t		 t;
+	int	i, bad = 0;
 
-	if (err != NULL && errlen > 0)
-		err[0] = '\0';
 	for (i = 0; i < MASK_NPOINTS; i++)
 		if (!isfinite(m->x[i]) || !isfinite(m->y[i]) ||
 		    m->x[i] < 0 || m->x[i] > w || m->y[i] < 0 ||
 		    m->y[i] > h) {
 			if (bad++ == 0)
-				mask_errcat(err, errlen, "points outside the "
+				err_cat(err, errlen, "points outside the "
 				    "%dx%d photo:", w, h);
 			if (bad <= MASK_MAX_LISTED)
-				mask_errcat(err, errlen, " %s (%.6g, %.6g)",
+				err_cat(err, errlen, " %s (%.6g, %.6g)",
 				    mask_points[i].fdp, m->x[i], m->y[i]);
 		}
-	if (bad)
-		return -1;
+	return bad ? -1 : 0;
+}
 
-	s = hypot(m->x[MASK_FP_3_5] - m->x[MASK_FP_3_6],
+/*
+ * No two points closer than *gap, a share of the pupils' distance *s,
+ * which must itself be large enough.
+ */
+static int
+mask_check_gaps(const struct mask *m, double *s, double *gap, char *err,
+    size_t errlen)
+{
+	double	d;
+	int	i, j;
+
+	*s = hypot(m->x[MASK_FP_3_5] - m->x[MASK_FP_3_6],
 	    m->y[MASK_FP_3_5] - m->y[MASK_FP_3_6]);
-	gap = fmax(0.5, MASK_MIN_GAP * s);
+	*gap = fmax(0.5, MASK_MIN_GAP * *s);
 	for (i = 0; i < MASK_NPOINTS; i++)
 		for (j = i + 1; j < MASK_NPOINTS; j++) {
 			d = hypot(m->x[i] - m->x[j], m->y[i] - m->y[j]);
-			if (d >= gap)
+			if (d >= *gap)
 				continue;
 			if (d == 0)
-				mask_err(err, errlen, "points %s and %s "
+				return err_set(err, errlen, "points %s and %s "
 				    "coincide", mask_points[i].fdp,
 				    mask_points[j].fdp);
-			else
-				mask_err(err, errlen, "points %s and %s are "
-				    "too close (%.2f pixels, at least %.2f)",
-				    mask_points[i].fdp, mask_points[j].fdp, d,
-				    gap);
-			return -1;
+			return err_set(err, errlen, "points %s and %s are "
+			    "too close (%.2f pixels, at least %.2f)",
+			    mask_points[i].fdp, mask_points[j].fdp, d, *gap);
 		}
-	if (s < MASK_MIN_EYES) {
-		mask_err(err, errlen, "pupils 3.5 and 3.6 are %.2f pixels "
-		    "apart (at least %.0f)", s, MASK_MIN_EYES);
-		return -1;
-	}
+	if (*s < MASK_MIN_EYES)
+		return err_set(err, errlen, "pupils 3.5 and 3.6 are %.2f "
+		    "pixels apart (at least %.0f)", *s, MASK_MIN_EYES);
+	return 0;
+}
 
-	/*
-	 * The face's axes: down from the eyes' centroid to the mouth's,
-	 * across at right angles. Both centroids are symmetric, so
-	 * swapped left and right labels do not move them.
-	 */
+/*
+ * The points in the face's own axes: a across (to the image's right
+ * when upright), b down from the eyes' centroid to the mouth's. Both
+ * centroids are symmetric, so swapped left and right labels do not
+ * move them. -1 when the face is upside down or turned too far.
+ */
+static int
+mask_axes(const struct mask *m, double gap, double *a, double *b, char *err,
+    size_t errlen)
+{
+	static const int	 eyes[6] = { MASK_FP_3_5, MASK_FP_3_6,
+				    MASK_FP_3_7, MASK_FP_3_8, MASK_FP_3_11,
+				    MASK_FP_3_12 };
+	double			 cx, cy, mx, my, vx, vy, vl, roll;
+	int			 i;
+
 	cx = cy = mx = my = 0;
 	for (i = 0; i < 6; i++) {
 		cx += m->x[eyes[i]] / 6;
@@ -574,24 +559,30 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 	vx = mx - cx;
 	vy = my - cy;
 	vl = hypot(vx, vy);
-	if (vl < gap || vy <= 0) {
-		mask_err(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 3.12) "
-		    "must be above the mouth (8.1 8.2 8.3 8.4)");
-		return -1;
-	}
+	if (vl < gap || vy <= 0)
+		return err_set(err, errlen, "the eyes (3.5 3.6 3.7 3.8 3.11 "
+		    "3.12) must be above the mouth (8.1 8.2 8.3 8.4)");
 	roll = atan2(fabs(vx), vy) * 180 / M_PI;
-	if (roll > MASK_MAX_ROLL) {
-		mask_err(err, errlen, "the face is turned by %.0f degrees (at "
-		    "most %.0f): from the eyes (3.5 3.6 3.7 3.8 3.11 3.12) to "
-		    "the mouth (8.1 8.2 8.3 8.4)", roll, MASK_MAX_ROLL);
-		return -1;
-	}
+	if (roll > MASK_MAX_ROLL)
+		return err_set(err, errlen, "the face is turned by %.0f "
+		    "degrees (at most %.0f): from the eyes (3.5 3.6 3.7 3.8 "
+		    "3.11 3.12) to the mouth (8.1 8.2 8.3 8.4)", roll,
+		    MASK_MAX_ROLL);
 	vx /= vl;
 	vy /= vl;
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		a[i] = (m->x[i] - cx) * vy - (m->y[i] - cy) * vx;
 		b[i] = (m->x[i] - cx) * vx + (m->y[i] - cy) * vy;
 	}
+	return 0;
+}
+
+/* Left and right across the face: mirror pairs, chains, the nose line. */
+static int
+mask_check_across(const double *a, double gap, char *err, size_t errlen)
+{
+	size_t	t;
+	int	i, j, k, bad = 0;
 
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		if (mask_points[i].side != MASK_SIDE_LEFT)
@@ -600,33 +591,41 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 		if (a[i] - a[j] >= gap)
 			continue;
 		if (bad++ == 0)
-			mask_errcat(err, errlen, "left and right swapped (the "
+			err_cat(err, errlen, "left and right swapped (the "
 			    "subject's left is on the image's right):");
-		mask_errcat(err, errlen, " %s/%s", mask_points[i].fdp,
+		err_cat(err, errlen, " %s/%s", mask_points[i].fdp,
 		    mask_points[j].fdp);
 	}
 	if (bad)
 		return -1;
-
 	for (t = 0; t < nitems(mask_chains); t++)
 		for (k = 1; k < mask_chains[t].n; k++) {
 			i = mask_chains[t].p[k - 1];
 			j = mask_chains[t].p[k];
 			if (a[j] - a[i] >= gap)
 				continue;
-			mask_err(err, errlen, "%s out of order: %s must be "
-			    "on the image's left of %s", mask_chains[t].what,
-			    mask_points[i].fdp, mask_points[j].fdp);
-			return -1;
+			return err_set(err, errlen, "%s out of order: %s must "
+			    "be on the image's left of %s",
+			    mask_chains[t].what, mask_points[i].fdp,
+			    mask_points[j].fdp);
 		}
 	for (i = MASK_FP_11_4; i <= MASK_FP_11_1; i++)
 		if (a[i] <= fmin(a[MASK_FP_5_4], a[MASK_FP_2_14]) ||
-		    a[i] >= fmax(a[MASK_FP_5_3], a[MASK_FP_2_13])) {
-			mask_err(err, errlen, "point %s is beside the face "
-			    "(outside 5.4 2.14 .. 5.3 2.13)",
+		    a[i] >= fmax(a[MASK_FP_5_3], a[MASK_FP_2_13]))
+			return err_set(err, errlen, "point %s is beside the "
+			    "face (outside 5.4 2.14 .. 5.3 2.13)",
 			    mask_points[i].fdp);
-			return -1;
-		}
+	return 0;
+}
+
+/* Above and below down the face, and no triangle collapsed. */
+static int
+mask_check_down(const double *a, const double *b, double gap, double s,
+    char *err, size_t errlen)
+{
+	double	area;
+	size_t	t;
+	int	i, j, k;
 
 	for (t = 0; t < nitems(mask_above); t++)
 		for (i = 0; i < MASK_NPOINTS; i++)
@@ -635,18 +634,17 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 				    !(mask_above[t].b & B(j)) ||
 				    b[j] - b[i] >= gap)
 					continue;
-				mask_err(err, errlen, "%s (",
+				err_set(err, errlen, "%s (",
 				    mask_above[t].upper);
 				mask_setnames(err, errlen, mask_above[t].a);
-				mask_errcat(err, errlen, ") must be above %s (",
+				err_cat(err, errlen, ") must be above %s (",
 				    mask_above[t].lower);
 				mask_setnames(err, errlen, mask_above[t].b);
-				mask_errcat(err, errlen, "): %s is not above "
+				err_cat(err, errlen, "): %s is not above "
 				    "%s", mask_points[i].fdp,
 				    mask_points[j].fdp);
 				return -1;
 			}
-
 	for (t = 0; t < nitems(mask_tris); t++) {
 		i = mask_tris[t][0];
 		j = mask_tris[t][1];
@@ -655,12 +653,27 @@ mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
 		    (a[k] - a[i]) * (b[j] - b[i])) / 2;
 		if (area >= MASK_MIN_AREA * s * s)
 			continue;
-		mask_err(err, errlen, "collapsed triangle %s %s %s (%.2f "
+		return err_set(err, errlen, "collapsed triangle %s %s %s (%.2f "
 		    "square pixels, at least %.2f)", mask_points[i].fdp,
 		    mask_points[j].fdp, mask_points[k].fdp, area,
 		    MASK_MIN_AREA * s * s);
-		return -1;
 	}
+	return 0;
+}
+
+int
+mask_validate(const struct mask *m, int w, int h, char *err, size_t errlen)
+{
+	double	a[MASK_NPOINTS], b[MASK_NPOINTS], s, gap;
+
+	if (err != NULL && errlen > 0)
+		err[0] = '\0';
+	if (mask_check_inside(m, w, h, err, errlen) == -1 ||
+	    mask_check_gaps(m, &s, &gap, err, errlen) == -1 ||
+	    mask_axes(m, gap, a, b, err, errlen) == -1 ||
+	    mask_check_across(a, gap, err, errlen) == -1 ||
+	    mask_check_down(a, b, gap, s, err, errlen) == -1)
+		return -1;
 	return 0;
 }
 

@@ -14,14 +14,64 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/valid.c, core/auth.c and core/rand.c. */
+/* Unit tests of core/valid.c, core/auth.c, core/rand.c and err_cat(). */
 
 #include <string.h>
 
 #include "auth.h"
+#include "err.h"
 #include "rand.h"
 #include "tap.h"
 #include "valid.h"
+
+/*
+ * Sign-up takes only what delivery takes: one validator for both
+ * (valid_addr_spec), with a dotted domain for a user's mailbox.
+ */
+static void
+test_email_as_delivery(void)
+{
+	static const char	*good[] = {
+		"alice@example.net", "first.last+tag@sub.example.org",
+		"o'brien@x-y.example", "a1@b2.c3",
+	};
+	static const char	*bad[] = {
+		"user@my_host.example", "a..b@example.com",
+		"x@-bad.example.com", "x@bad-.example.com", ".a@example.com",
+		"a.@example.com", "a@example..com", "a@example.com.",
+	};
+	const char		*why;
+	size_t			 i;
+
+	for (i = 0; i < sizeof(good) / sizeof(good[0]); i++)
+		tap_ok(valid_email(good[i], &why) &&
+		    valid_addr_spec(good[i], strlen(good[i])),
+		    "e-mail ok: %s", good[i]);
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		why = NULL;
+		tap_ok(!valid_email(bad[i], &why) && why != NULL &&
+		    !valid_addr_spec(bad[i], strlen(bad[i])),
+		    "e-mail refused: %s", bad[i]);
+	}
+	tap_ok(valid_addr_spec("a@b", 3) && !valid_email("a@b", &why),
+	    "a@b: an addr-spec, not a user's mailbox");
+}
+
+/* err_cat appends after a prefix and stops quietly at the buffer's end. */
+static void
+test_err_cat(void)
+{
+	char	e[16];
+
+	tap_ok(err_set(e, sizeof(e), "line %d: ", 7) == -1 &&
+	    err_cat(e, sizeof(e), "%s", "bad") == -1 &&
+	    strcmp(e, "line 7: bad") == 0, "err_cat after a prefix");
+	err_cat(e, sizeof(e), " and more than fits");
+	tap_ok(strcmp(e, "line 7: bad and") == 0, "err_cat truncates: %s", e);
+	err_cat(e, sizeof(e), "x");
+	tap_ok(strcmp(e, "line 7: bad and") == 0, "err_cat on a full buffer");
+	tap_ok(err_cat(NULL, 0, "x") == -1, "err_cat without a buffer");
+}
 
 int
 main(void)
@@ -42,6 +92,8 @@ main(void)
 	tap_ok(!valid_email("a@@example.org", &why), "two @");
 	tap_ok(!valid_email("a b@example.org", &why), "space in e-mail");
 	tap_ok(!valid_email("a<b>@example.org", &why), "angle brackets");
+	test_email_as_delivery();
+	test_err_cat();
 	tap_ok(valid_pin("4321", &why) && valid_pin("12345678", &why),
 	    "PINs of 4 and 8 digits");
 	tap_ok(!valid_pin("123", &why) && !valid_pin("123456789", &why) &&
