@@ -1,11 +1,11 @@
 # gateway/: livemail-gateway(8), line protocol, SMPP, Kannel hooks, delivery.
 sbin_PROGRAMS += livemail-gateway
-livemail_gateway_SOURCES = gateway/gateway.c gateway/server.h
+livemail_gateway_SOURCES = gateway/gateway.c gateway/gateway_state.h
 
 # Everything of the daemon but its main (gateway.c): sessions and verbs,
 # the carrier side and the delivery queue, for the daemon and the tests.
 noinst_LIBRARIES += gateway/libgateway.a
-gateway_libgateway_a_SOURCES = gateway/server.h \
+gateway_libgateway_a_SOURCES = gateway/gateway_state.h \
 	gateway/session.c gateway/session.h gateway/linep_run.c \
 	gateway/linep_run.h gateway/work.c gateway/work.h gateway/carrier.c \
 	gateway/carrier.h gateway/mo.c gateway/mo.h gateway/deliver.c \

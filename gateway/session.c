@@ -38,9 +38,9 @@
 
 #include "bucket.h"
 #include "clock.h"
+#include "gateway_state.h"
 #include "linep.h"
 #include "log.h"
-#include "server.h"
 #include "session.h"
 
 static void	session_pump(struct session *);

@@ -33,10 +33,10 @@
 #include <event2/bufferevent.h>
 #include <event2/http.h>
 
+#include "gateway_state.h"
 #include "linep.h"
 #include "mask.h"
 #include "pool.h"
-#include "server.h"
 #include "store.h"
 
 /* For logs: "L12" is TCP session 12, "H7" HTTP request 7. */

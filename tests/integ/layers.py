@@ -75,6 +75,20 @@ def folder_of(path):
     return os.path.dirname(path)
 
 
+def check_names(src):
+    """Every header name once on the include path: "x.h" means one file."""
+    seen, bad = {}, []
+    for d in SEARCH:
+        full = os.path.join(src, d)
+        for f in sorted(os.listdir(full)) if os.path.isdir(full) else []:
+            if f.endswith(".h"):
+                if f in seen:
+                    bad.append("%s/%s and %s/%s" % (seen[f], f, d, f))
+                else:
+                    seen[f] = d
+    ok(not bad, "every header name is unique on the include path", bad)
+
+
 def check_includes(src, graph):
     bad = []
     for f in sources(src):
@@ -187,6 +201,7 @@ def check_lengths(src):
 def main():
     src, build = sys.argv[1], sys.argv[2]
     graph = {}
+    check_names(src)
     check_includes(src, graph)
     check_calls(src, build, graph)
     found = cycles(graph)

@@ -100,3 +100,7 @@ EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
 # Every bench of bench/ (built by make check too) run once, briefly.
 TESTS += tests/integ/bench_smoke.sh
 EXTRA_DIST += tests/integ/bench_smoke.sh
+
+# The layering rule, circles and function lengths (docs/ARCHITECTURE.md).
+TESTS += tests/integ/layers.sh
+EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py

@@ -23,7 +23,7 @@
 #include <string.h>
 
 #include "bucket.h"
-#include "server.h"
+#include "gateway_state.h"
 #include "tap.h"
 
 int

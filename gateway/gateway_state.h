@@ -20,8 +20,8 @@
  * sits on top and fills in the hooks the others call upward.
  */
 
-#ifndef LM_SERVER_H
-#define LM_SERVER_H
+#ifndef LM_GATEWAY_STATE_H
+#define LM_GATEWAY_STATE_H
 
 #include <sys/queue.h>
 
