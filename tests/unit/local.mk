@@ -132,3 +132,7 @@ check_PROGRAMS += tests/unit/t_url tests/unit/t_pool
 TESTS += tests/unit/t_url tests/unit/t_pool
 check_PROGRAMS += tests/unit/t_bucket
 TESTS += tests/unit/t_bucket
+
+# The shared helpers of core/base: err.h, utf8.h, clock.h, mime.h.
+check_PROGRAMS += tests/unit/t_base
+TESTS += tests/unit/t_base
