@@ -239,7 +239,12 @@ test_bad(void)
 	    "URL with an unknown kind");
 	tap_ok(parse("URL abc") == 400 && parse("URL %% gif") == 400,
 	    "URL without a kind or with a bad id");
+}
 
+/* MASK and CREATE: what to read after a refused command line. */
+static void
+test_bad_upload(void)
+{
 	tap_ok(parse("MASK") == 400 && req.nbytes == 0 && !req.close,
 	    "MASK without nbytes");
 	tap_ok(parse("MASK abc") == 400 && req.nbytes == 0 && !req.close,
@@ -431,6 +436,7 @@ main(void)
 	test_frame();
 	test_good();
 	test_bad();
+	test_bad_upload();
 	test_states();
 	test_table();
 	test_stuff();

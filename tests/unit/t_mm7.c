@@ -896,6 +896,100 @@ t_report_soap(void)
 }
 
 /* Reports refused, each with its reason. */
+static const struct report_bad {
+	const char	*what, *ctype, *body, *want;
+} report_bad[] = {
+	{ "empty", "text/xml", "", "empty request" },
+	{ "not XML", "text/xml", "hello",
+	    "not well-formed XML: line 1: Start tag expected, "
+	    "'<' not found" },
+	{ "billion laughs", "text/xml", "<!DOCTYPE e:Envelope "
+	    "[<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;"
+	    "&a;&a;&a;\">]>" ENV_OPEN "<DeliveryReportReq>&b;"
+	    "</DeliveryReportReq>" ENV_CLOSE,
+	    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
+	{ "external entity", "text/xml", "<!DOCTYPE x SYSTEM "
+	    "\"file:///etc/passwd\"><x/>",
+	    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
+	{ "undefined entity", "text/xml", DR_HEAD DR_OPEN
+	    "&xxe;" DR_TAIL, "not well-formed XML: line 2: "
+	    "Entity 'xxe' not defined" },
+	{ "SOAP 1.2 type", "application/soap+xml",
+	    "<x/>", "Content-Type application/soap+xml is not "
+	    "text/xml or multipart/related" },
+	{ "a SubmitRsp", "text/xml", DR_HEAD "<SubmitRsp/>"
+	    "</env:Body></env:Envelope>", "the Body holds "
+	    "SubmitRsp, not a DeliveryReportReq" },
+	{ "a ReadReplyReq", "text/xml", DR_HEAD
+	    "<ReadReplyReq/></env:Body></env:Envelope>",
+	    "the Body holds ReadReplyReq, not a "
+	    "DeliveryReportReq" },
+	{ "DeliveryReportReq of another namespace", "text/xml",
+	    DR_HEAD "<DeliveryReportReq xmlns=\"urn:x\"/>"
+	    "</env:Body></env:Envelope>", "the Body holds "
+	    "DeliveryReportReq, not a DeliveryReportReq" },
+	{ "no MessageID", "text/xml", DR_HEAD DR_OPEN
+	    "<Recipient><Number>1</Number></Recipient>"
+	    "<MMStatus>Retrieved</MMStatus>" DR_TAIL,
+	    "no MessageID, an empty one or one over 127 "
+	    "octets" },
+	{ "empty MessageID", "text/xml", DR_HEAD DR_OPEN
+	    "<MessageID> </MessageID>" DR_TAIL,
+	    "no MessageID, an empty one or one over 127 "
+	    "octets" },
+	{ "no Recipient", "text/xml", DR_HEAD DR_OPEN
+	    "<MessageID>m</MessageID><MMStatus>Retrieved"
+	    "</MMStatus>" DR_TAIL, "no Recipient with a "
+	    "Number, RFC2822Address or ShortCode of 1 to 127 "
+	    "octets" },
+	{ "Recipient without an address", "text/xml", DR_HEAD
+	    DR_OPEN "<MessageID>m</MessageID><Recipient>1"
+	    "</Recipient>" DR_TAIL, "no Recipient with a "
+	    "Number, RFC2822Address or ShortCode of 1 to 127 "
+	    "octets" },
+	{ "no MMStatus", "text/xml", DR_HEAD DR_OPEN
+	    "<MessageID>m</MessageID><Recipient><Number>1"
+	    "</Number></Recipient>" DR_TAIL, "no MMStatus" },
+	{ "unknown MMStatus", "text/xml", NULL,
+	    "MMStatus Delivered is not one of 23.140's" },
+	{ "30 February", "text/xml", NULL,
+	    "Date is not an xs:dateTime from 1970" },
+	{ "Date without T", "text/xml", NULL,
+	    "Date is not an xs:dateTime from 1970" },
+	{ "Date before 1970", "text/xml", NULL,
+	    "Date is not an xs:dateTime from 1970" },
+	{ "bad MM7Version", "text/xml", DR_HEAD
+	    "<DeliveryReportReq><MM7Version>6</MM7Version>"
+	    DR_TAIL, "MM7Version is not x.y.z" },
+	{ "multipart without boundary",
+	    "multipart/related; start=\"<a>\"", "--b\r\n",
+	    "multipart/related without a boundary of 1 to 70 "
+	    "characters" },
+	{ "multipart without delimiters",
+	    "multipart/related; boundary=zz", "<x/>",
+	    "a multipart body without its delimiters" },
+	{ "multipart not closed", "multipart/related; "
+	    "boundary=zz", "--zz\r\nContent-Type: text/xml"
+	    "\r\n\r\n<x/>", "a multipart body without its "
+	    "delimiters" },
+	{ "multipart start not found", "multipart/related; "
+	    "boundary=zz; start=\"<s>\"", "--zz\r\nContent-ID: "
+	    "<t>\r\n\r\n<x/>\r\n--zz--\r\n",
+	    "no part has the start Content-ID <s>" },
+	{ "SOAP part in base64", "multipart/related; "
+	    "boundary=zz", "--zz\r\nContent-Transfer-Encoding: "
+	    "base64\r\n\r\nPHgvPg==\r\n--zz--\r\n",
+	    "the SOAP part comes in base64, not 7bit, 8bit or "
+	    "binary" },
+	{ "SOAP part not XML", "multipart/related; "
+	    "boundary=zz", "--zz\r\nContent-Type: image/gif"
+	    "\r\n\r\nGIF\r\n--zz--\r\n",
+	    "the SOAP part is image/gif, not text/xml" },
+	{ "SOAP part empty", "multipart/related; boundary=zz",
+	    "--zz\r\n\r\n\r\n--zz--\r\n",
+	    "an empty SOAP part" },
+};
+
 static void
 t_report_bad(void)
 {
@@ -903,122 +997,27 @@ t_report_bad(void)
 	char			 err[256];
 	size_t			 i;
 
-	{
-		static const struct {
-			const char	*what, *ctype, *body, *want;
-		} bad[] = {
-			{ "empty", "text/xml", "", "empty request" },
-			{ "not XML", "text/xml", "hello",
-			    "not well-formed XML: line 1: Start tag expected, "
-			    "'<' not found" },
-			{ "billion laughs", "text/xml", "<!DOCTYPE e:Envelope "
-			    "[<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;"
-			    "&a;&a;&a;\">]>" ENV_OPEN "<DeliveryReportReq>&b;"
-			    "</DeliveryReportReq>" ENV_CLOSE,
-			    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
-			{ "external entity", "text/xml", "<!DOCTYPE x SYSTEM "
-			    "\"file:///etc/passwd\"><x/>",
-			    "the request has a DTD (SOAP 1.1 §3 forbids one)" },
-			{ "undefined entity", "text/xml", DR_HEAD DR_OPEN
-			    "&xxe;" DR_TAIL, "not well-formed XML: line 2: "
-			    "Entity 'xxe' not defined" },
-			{ "SOAP 1.2 type", "application/soap+xml",
-			    "<x/>", "Content-Type application/soap+xml is not "
-			    "text/xml or multipart/related" },
-			{ "a SubmitRsp", "text/xml", DR_HEAD "<SubmitRsp/>"
-			    "</env:Body></env:Envelope>", "the Body holds "
-			    "SubmitRsp, not a DeliveryReportReq" },
-			{ "a ReadReplyReq", "text/xml", DR_HEAD
-			    "<ReadReplyReq/></env:Body></env:Envelope>",
-			    "the Body holds ReadReplyReq, not a "
-			    "DeliveryReportReq" },
-			{ "DeliveryReportReq of another namespace", "text/xml",
-			    DR_HEAD "<DeliveryReportReq xmlns=\"urn:x\"/>"
-			    "</env:Body></env:Envelope>", "the Body holds "
-			    "DeliveryReportReq, not a DeliveryReportReq" },
-			{ "no MessageID", "text/xml", DR_HEAD DR_OPEN
-			    "<Recipient><Number>1</Number></Recipient>"
-			    "<MMStatus>Retrieved</MMStatus>" DR_TAIL,
-			    "no MessageID, an empty one or one over 127 "
-			    "octets" },
-			{ "empty MessageID", "text/xml", DR_HEAD DR_OPEN
-			    "<MessageID> </MessageID>" DR_TAIL,
-			    "no MessageID, an empty one or one over 127 "
-			    "octets" },
-			{ "no Recipient", "text/xml", DR_HEAD DR_OPEN
-			    "<MessageID>m</MessageID><MMStatus>Retrieved"
-			    "</MMStatus>" DR_TAIL, "no Recipient with a "
-			    "Number, RFC2822Address or ShortCode of 1 to 127 "
-			    "octets" },
-			{ "Recipient without an address", "text/xml", DR_HEAD
-			    DR_OPEN "<MessageID>m</MessageID><Recipient>1"
-			    "</Recipient>" DR_TAIL, "no Recipient with a "
-			    "Number, RFC2822Address or ShortCode of 1 to 127 "
-			    "octets" },
-			{ "no MMStatus", "text/xml", DR_HEAD DR_OPEN
-			    "<MessageID>m</MessageID><Recipient><Number>1"
-			    "</Number></Recipient>" DR_TAIL, "no MMStatus" },
-			{ "unknown MMStatus", "text/xml", NULL,
-			    "MMStatus Delivered is not one of 23.140's" },
-			{ "30 February", "text/xml", NULL,
-			    "Date is not an xs:dateTime from 1970" },
-			{ "Date without T", "text/xml", NULL,
-			    "Date is not an xs:dateTime from 1970" },
-			{ "Date before 1970", "text/xml", NULL,
-			    "Date is not an xs:dateTime from 1970" },
-			{ "bad MM7Version", "text/xml", DR_HEAD
-			    "<DeliveryReportReq><MM7Version>6</MM7Version>"
-			    DR_TAIL, "MM7Version is not x.y.z" },
-			{ "multipart without boundary",
-			    "multipart/related; start=\"<a>\"", "--b\r\n",
-			    "multipart/related without a boundary of 1 to 70 "
-			    "characters" },
-			{ "multipart without delimiters",
-			    "multipart/related; boundary=zz", "<x/>",
-			    "a multipart body without its delimiters" },
-			{ "multipart not closed", "multipart/related; "
-			    "boundary=zz", "--zz\r\nContent-Type: text/xml"
-			    "\r\n\r\n<x/>", "a multipart body without its "
-			    "delimiters" },
-			{ "multipart start not found", "multipart/related; "
-			    "boundary=zz; start=\"<s>\"", "--zz\r\nContent-ID: "
-			    "<t>\r\n\r\n<x/>\r\n--zz--\r\n",
-			    "no part has the start Content-ID <s>" },
-			{ "SOAP part in base64", "multipart/related; "
-			    "boundary=zz", "--zz\r\nContent-Transfer-Encoding: "
-			    "base64\r\n\r\nPHgvPg==\r\n--zz--\r\n",
-			    "the SOAP part comes in base64, not 7bit, 8bit or "
-			    "binary" },
-			{ "SOAP part not XML", "multipart/related; "
-			    "boundary=zz", "--zz\r\nContent-Type: image/gif"
-			    "\r\n\r\nGIF\r\n--zz--\r\n",
-			    "the SOAP part is image/gif, not text/xml" },
-			{ "SOAP part empty", "multipart/related; boundary=zz",
-			    "--zz\r\n\r\n\r\n--zz--\r\n",
-			    "an empty SOAP part" },
-		};
+	for (i = 0; i < sizeof(report_bad) / sizeof(report_bad[0]); i++) {
+		const struct report_bad	*rb = &report_bad[i];
+		const char		*b = rb->body;
 
-		for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
-			const char	*b = bad[i].body;
-
-			if (strcmp(bad[i].what, "unknown MMStatus") == 0)
-				b = dr("Delivered", NULL, NULL);
-			else if (strcmp(bad[i].what, "30 February") == 0)
-				b = dr("Retrieved", "2026-02-30T00:00:00Z",
-				    NULL);
-			else if (strcmp(bad[i].what, "Date without T") == 0)
-				b = dr("Retrieved", "2026-03-01 12:00:00Z",
-				    NULL);
-			else if (strcmp(bad[i].what, "Date before 1970") == 0)
-				b = dr("Retrieved", "1969-12-31T23:59:59Z",
-				    NULL);
-			memset(&r, 0xaa, sizeof(r));
-			tap_ok(report(b, bad[i].ctype, &r, err,
-			    sizeof(err)) == -1 && strcmp(err, bad[i].want) ==
-			    0 && r.message_id[0] == '\0' && r.status[0] ==
-			    '\0' && r.final == 0 && r.date == 0,
-			    "report refused: %s (%s)", bad[i].what, err);
-		}
+		if (strcmp(rb->what, "unknown MMStatus") == 0)
+			b = dr("Delivered", NULL, NULL);
+		else if (strcmp(rb->what, "30 February") == 0)
+			b = dr("Retrieved", "2026-02-30T00:00:00Z",
+			    NULL);
+		else if (strcmp(rb->what, "Date without T") == 0)
+			b = dr("Retrieved", "2026-03-01 12:00:00Z",
+			    NULL);
+		else if (strcmp(rb->what, "Date before 1970") == 0)
+			b = dr("Retrieved", "1969-12-31T23:59:59Z",
+			    NULL);
+		memset(&r, 0xaa, sizeof(r));
+		tap_ok(report(b, rb->ctype, &r, err,
+		    sizeof(err)) == -1 && strcmp(err, rb->want) ==
+		    0 && r.message_id[0] == '\0' && r.status[0] ==
+		    '\0' && r.final == 0 && r.date == 0,
+		    "report refused: %s (%s)", rb->what, err);
 	}
 }
 

@@ -325,11 +325,6 @@ test_npm_bytes(void)
 static void
 test_bad(void)
 {
-	struct smpp_pdu	p;
-	char		err[256];
-	uint32_t	len, st;
-	size_t		n;
-
 	bad("0000001000000015000000", SMPP_ESME_RINVCMDLEN,
 	    "fewer than a header", "11 octets");
 	bad("000000108000000400000000000000", SMPP_ESME_RINVCMDLEN,
@@ -414,6 +409,16 @@ test_bad(void)
 	    "3030303030303030303030303030303030303030303030303030303030303030"
 	    "30", SMPP_ESME_RINVPARLEN, "receipted_message_id longer than 64",
 	    "receipted_message_id of 65 octets, no NUL");
+}
+
+/* Errors keep the header; the frame limit; unknown TLVs. */
+static void
+test_bad_frame(void)
+{
+	struct smpp_pdu	p;
+	char		err[256];
+	uint32_t	len, st;
+	size_t		n;
 
 	/* The header survives an error: the session nacks with it. */
 	n = unhex("00000010000000990000000000002a2a", buf);
@@ -506,6 +511,7 @@ main(void)
 	test_roundtrips();
 	test_npm_bytes();
 	test_bad();
+	test_bad_frame();
 	test_pack_errors();
 	return tap_done();
 }
