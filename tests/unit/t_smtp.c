@@ -384,85 +384,79 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 static const char ehlo_size[] = "250-relay.test\r\n250-PIPELINING\r\n"
     "250-SIZE 100000\r\n250 8BITMIME\r\n";
 
+/* The relay scripts: what the fake relay says to each line. */
+static const struct step	happy[] = {
+	{ NULL, "220-relay.test ESMTP|\r\n220 ready\r\n" },
+	{ "EHLO gw.test", ehlo_size },
+	{ "MAIL FROM:<lm@example.org> SIZE=", "250 2.1.0 ok\r\n" },
+	{ "RCPT TO:<alice@example.net>", "250 2.1.5 ok\r\n" },
+	{ "DATA", "354 go ahead\r\n" },
+	{ NULL, "250 2.0.0 queued as 4711\r\n" },
+	{ "QUIT", "221 bye\r\n" },
+	{ NULL, NULL }
+};
+static const struct step	helo[] = {
+	{ NULL, "220 old relay\r\n" },
+	{ "EHLO", "502 5.5.1 what?\r\n" },
+	{ "HELO gw.test", "250 hi\r\n" },
+	{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
+	{ "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" },
+	{ NULL, "250 ok\r\n" },
+	{ "QUIT", "221 bye\r\n" },
+	{ NULL, NULL }
+};
+static const struct step	g554[] = {
+	{ NULL, "554 5.7.1 no service for you\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	g421[] = {
+	{ NULL, "421 4.3.2 busy, try later\r\n" },
+	{ "QUIT", NULL }, { NULL, NULL }
+};
+static const struct step	r550[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
+	{ "RCPT", "550-5.1.1 no such user\r\n550 5.1.1 really\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	r451[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" },
+	{ "RCPT", "451 4.7.1 greylisted\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	d552[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" }, { NULL, "552 5.3.4 too big\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	small[] = {
+	{ NULL, "220 hi\r\n" },
+	{ "EHLO", "250-relay\r\n250 SIZE 10\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	junk[] = {
+	{ NULL, "hello there\r\n" }, { NULL, NULL }
+};
+static const struct step	drop[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", NULL }, { NULL, NULL }
+};
+static const struct step	silent[] = {
+	{ NULL, "" }, { NULL, NULL }
+};
+static const struct step	noquit[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" }, { NULL, "250 ok\r\n" },
+	{ "QUIT", "" }, { NULL, NULL }
+};
+
 static void
 test_sessions(void)
 {
-	const struct step	happy[] = {
-		{ NULL, "220-relay.test ESMTP|\r\n220 ready\r\n" },
-		{ "EHLO gw.test", ehlo_size },
-		{ "MAIL FROM:<lm@example.org> SIZE=", "250 2.1.0 ok\r\n" },
-		{ "RCPT TO:<alice@example.net>", "250 2.1.5 ok\r\n" },
-		{ "DATA", "354 go ahead\r\n" },
-		{ NULL, "250 2.0.0 queued as 4711\r\n" },
-		{ "QUIT", "221 bye\r\n" },
-		{ NULL, NULL }
-	};
-	const struct step	helo[] = {
-		{ NULL, "220 old relay\r\n" },
-		{ "EHLO", "502 5.5.1 what?\r\n" },
-		{ "HELO gw.test", "250 hi\r\n" },
-		{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
-		{ "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" },
-		{ NULL, "250 ok\r\n" },
-		{ "QUIT", "221 bye\r\n" },
-		{ NULL, NULL }
-	};
-	const struct step	g554[] = {
-		{ NULL, "554 5.7.1 no service for you\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	g421[] = {
-		{ NULL, "421 4.3.2 busy, try later\r\n" },
-		{ "QUIT", NULL }, { NULL, NULL }
-	};
-	const struct step	r550[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
-		{ "RCPT", "550-5.1.1 no such user\r\n550 5.1.1 really\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	r451[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" },
-		{ "RCPT", "451 4.7.1 greylisted\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	d552[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" }, { NULL, "552 5.3.4 too big\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	small[] = {
-		{ NULL, "220 hi\r\n" },
-		{ "EHLO", "250-relay\r\n250 SIZE 10\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	junk[] = {
-		{ NULL, "hello there\r\n" }, { NULL, NULL }
-	};
-	const struct step	drop[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", NULL }, { NULL, NULL }
-	};
-	const struct step	silent[] = {
-		{ NULL, "" }, { NULL, NULL }
-	};
-	const struct step	noquit[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" }, { NULL, "250 ok\r\n" },
-		{ "QUIT", "" }, { NULL, NULL }
-	};
-	struct sockaddr_in	 sin;
-	struct smtp_conf	 c;
-	struct smtp_txn		*t;
-	struct event		*stop;
-	struct timeval		 tv = { 0, 100000 };
-	char			 err[128];
-	int			 closed_port, s;
-
 	run(happy, "Subject: x\n\n.one\n..two\nend", 2000, 0, NULL);
 	tap_ok(got.calls == 1 && got.r == SMTP_OK && got.code == 250,
 	    "a message goes through (%s)", got.reply);
@@ -525,8 +519,15 @@ test_sessions(void)
 	run(noquit, "x", 200, 0, NULL);
 	tap_ok(got.calls == 1 && got.r == SMTP_OK && got.code == 250,
 	    "no reply to QUIT: still ok, once (%s)", got.reply);
+}
 
-	/* A port where nothing listens. */
+/* A port where nothing listens; a host name resolved. */
+static void
+test_sessions_connect(void)
+{
+	struct sockaddr_in	 sin;
+	int			 closed_port, s;
+
 	s = socket(AF_INET, SOCK_STREAM, 0);
 	memset(&sin, 0, sizeof(sin));
 	sin.sin_family = AF_INET;
@@ -547,8 +548,18 @@ test_sessions(void)
 	run(happy, "x", 2000, 0, "localhost");
 	tap_ok(got.calls == 1 && got.r == SMTP_OK,
 	    "a host name through evdns and /etc/hosts (%s)", got.reply);
+}
 
-	/* Cancelled: no callback. */
+/* Cancelled sessions; sessions refused before they start. */
+static void
+test_sessions_cancel(void)
+{
+	struct smtp_conf	 c;
+	struct smtp_txn		*t;
+	struct event		*stop;
+	struct timeval		 tv = { 0, 100000 };
+	char			 err[128];
+
 	memset(&got, 0, sizeof(got));
 	fk.steps = happy;
 	smtp_conf_defaults(&c);
@@ -620,6 +631,8 @@ main(void)
 	    &sl);
 	fk.port = ntohs(sin.sin_port);
 	test_sessions();
+	test_sessions_connect();
+	test_sessions_cancel();
 	evconnlistener_free(fk.lis);
 	event_free(fk.later);
 	event_base_free(fk.base);
