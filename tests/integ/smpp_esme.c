@@ -163,59 +163,12 @@ count_ok(int from, int *dups)
 	return n;
 }
 
+/* MOs of every kind, a redelivery and a deferred acknowledgement. */
 static void
-test_trx(void)
+test_trx_mo(struct smpp *s)
 {
-	struct smpp		*s;
 	struct smpp_stats	 st;
-	char			 err[256], text[400];
-	int			 i, r0, e0, dups, ok, distinct;
-	long			 t0;
-
-	s = open_session(SMPP_BIND_TRX, "secret", 0, 3000);
-	tap_ok(s != NULL && wait_int(&links_up, 1, 5000) &&
-	    wait_events(0, "\"bind\"", NULL, 1, 3000),
-	    "trx: binds to npm smpp");
-	tap_ok(peer_count(0, "\"bind\"", "\"transceiver\"",
-	    "\"system_id\":\"livemail\"", NULL) == 1,
-	    "the SMSC saw one bind_transceiver as livemail");
-
-	/* 30 texts with receipts. */
-	e0 = peer.nev;
-	r0 = nresults;
-	for (i = 0; i < 30; i++)
-		smpp_submit(s, NULL, "+447700900123", "Hello from LiveMail", 19,
-		    1, (void *)(intptr_t)(i + 1), err, sizeof(err));
-	ok = wait_int(&nresults, r0 + 30, 5000);
-	tap_ok(ok && count_ok(r0, &dups) == 30 && dups == 0,
-	    "30 submit_sm acknowledged with message ids, none a duplicate");
-	/* The SMSC's lines may trail its responses: wait, then count. */
-	(void)wait_events(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
-	    30, 5000);
-	tap_ok(peer_count(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
-	    NULL) == 30 && peer_count(e0, "\"to_ton\":1", "\"from\":\"1234\"",
-	    NULL) == 30, "the SMSC got 30, to 447700900123 TON 1 from 1234");
-	tap_ok(wait_int(&nreceipts, 30, 5000) &&
-	    strcmp(receipt_ids[0], results[r0].id) == 0,
-	    "30 delivery receipts matched to their message ids (%d)",
-	    nreceipts);
-
-	/* A long text in 2 parts, and UCS-2. */
-	e0 = peer.nev;
-	r0 = nresults;
-	memset(text, 'x', 200);
-	smpp_submit(s, NULL, "+447700900123", text, 200, 0, (void *)100, err,
-	    sizeof(err));
-	smpp_submit(s, NULL, "+447700900123", "caf\xc3\xa7 \xf0\x9f\x98\x80",
-	    11, 0, (void *)101, err, sizeof(err));
-	ok = wait_int(&nresults, r0 + 3, 5000);
-	tap_ok(ok && results[r0].nparts == 2 && results[r0 + 1].part == 2,
-	    "200 characters go as 2 parts");
-	/* npm smpp shows the elements without the UDHL octet. */
-	tap_ok(peer_count(e0, "\"udh\":\"0003", "\"esm\":64", NULL) == 2,
-	    "with 05 00 03 UDHs and esm_class UDHI");
-	tap_ok(peer_count(e0, "\"dc\":8", "caf\xc3\xa7 \xf0\x9f\x98\x80",
-	    NULL) == 1, "UCS-2 text arrives as UCS-2 (data_coding 8)");
+	int			 e0, ok;
 
 	/* MOs: plain, national, UCS-2, two parts, a redelivery. */
 	peer_cmd("mo 447700900123 1234 LIST");
@@ -265,6 +218,16 @@ test_trx(void)
 	peer_cmd("mo 447700900123 1234 DEFER me");
 	wait_events(e0, "deliver_resp", "\"status\":0", 2, 3000);
 	tap_ok(ndeferred == 2, "a third copy after that is a duplicate");
+}
+
+/* A dropped link with submits in flight; throttling. */
+static void
+test_trx_link(struct smpp *s)
+{
+	struct smpp_stats	 st;
+	char			 err[256];
+	int			 i, r0, e0, dups, ok, distinct;
+	long			 t0;
 
 	/* The link drops with submits in flight: resent, none lost. */
 	peer_cmd("hold");
@@ -319,6 +282,14 @@ test_trx(void)
 	tap_ok(ok && results[r0].status == 0 && now_ms() - t0 >= 150 + 300 -
 	    20, "throttled twice in a row: 150 + 300 ms (%ld ms)",
 	    now_ms() - t0);
+}
+
+/* Bad PDUs, enquire_link, an unbind from the SMSC and our close. */
+static void
+test_trx_bad(struct smpp *s)
+{
+	char			 err[256];
+	int			 r0, e0, ok;
 
 	/* Bad PDUs: generic_nack, and the session goes on. */
 	e0 = peer.nev;
@@ -365,6 +336,62 @@ test_trx(void)
 	ok = wait_int(&closed, 1, 5000);
 	tap_ok(ok && wait_events(e0, "\"event\":\"unbind\"", NULL, 1, 3000),
 	    "smpp_close unbinds and reports closed");
+}
+
+static void
+test_trx(void)
+{
+	struct smpp		*s;
+	char			 err[256], text[400];
+	int			 i, r0, e0, dups, ok;
+
+	s = open_session(SMPP_BIND_TRX, "secret", 0, 3000);
+	tap_ok(s != NULL && wait_int(&links_up, 1, 5000) &&
+	    wait_events(0, "\"bind\"", NULL, 1, 3000),
+	    "trx: binds to npm smpp");
+	tap_ok(peer_count(0, "\"bind\"", "\"transceiver\"",
+	    "\"system_id\":\"livemail\"", NULL) == 1,
+	    "the SMSC saw one bind_transceiver as livemail");
+
+	/* 30 texts with receipts. */
+	e0 = peer.nev;
+	r0 = nresults;
+	for (i = 0; i < 30; i++)
+		smpp_submit(s, NULL, "+447700900123", "Hello from LiveMail", 19,
+		    1, (void *)(intptr_t)(i + 1), err, sizeof(err));
+	ok = wait_int(&nresults, r0 + 30, 5000);
+	tap_ok(ok && count_ok(r0, &dups) == 30 && dups == 0,
+	    "30 submit_sm acknowledged with message ids, none a duplicate");
+	/* The SMSC's lines may trail its responses: wait, then count. */
+	(void)wait_events(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
+	    30, 5000);
+	tap_ok(peer_count(e0, "\"event\":\"submit\"", "\"to\":\"447700900123\"",
+	    NULL) == 30 && peer_count(e0, "\"to_ton\":1", "\"from\":\"1234\"",
+	    NULL) == 30, "the SMSC got 30, to 447700900123 TON 1 from 1234");
+	tap_ok(wait_int(&nreceipts, 30, 5000) &&
+	    strcmp(receipt_ids[0], results[r0].id) == 0,
+	    "30 delivery receipts matched to their message ids (%d)",
+	    nreceipts);
+
+	/* A long text in 2 parts, and UCS-2. */
+	e0 = peer.nev;
+	r0 = nresults;
+	memset(text, 'x', 200);
+	smpp_submit(s, NULL, "+447700900123", text, 200, 0, (void *)100, err,
+	    sizeof(err));
+	smpp_submit(s, NULL, "+447700900123", "caf\xc3\xa7 \xf0\x9f\x98\x80",
+	    11, 0, (void *)101, err, sizeof(err));
+	ok = wait_int(&nresults, r0 + 3, 5000);
+	tap_ok(ok && results[r0].nparts == 2 && results[r0 + 1].part == 2,
+	    "200 characters go as 2 parts");
+	/* npm smpp shows the elements without the UDHL octet. */
+	tap_ok(peer_count(e0, "\"udh\":\"0003", "\"esm\":64", NULL) == 2,
+	    "with 05 00 03 UDHs and esm_class UDHI");
+	tap_ok(peer_count(e0, "\"dc\":8", "caf\xc3\xa7 \xf0\x9f\x98\x80",
+	    NULL) == 1, "UCS-2 text arrives as UCS-2 (data_coding 8)");
+	test_trx_mo(s);
+	test_trx_link(s);
+	test_trx_bad(s);
 }
 
 static void
