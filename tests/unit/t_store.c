@@ -70,26 +70,14 @@ count_dlv(void *arg, const struct store_delivery *d)
 	return strcmp(d->state, "waiting") != 0;
 }
 
-int
-main(void)
+/* Migrations: an old database is upgraded with its data kept. */
+static struct store *
+t_migrate(const char *path)
 {
-	char			 dir[] = "/tmp/t_store.XXXXXX", path[256], err[512];
+	char			 err[512];
 	struct store		*s;
 	struct store_user	 u;
-	struct store_character	 c, c2, pub;
-	struct store_message	 m, m2;
-	struct store_delivery	 d[2];
-	struct store_job	 j;
-	struct store_media	 md;
-	struct names		 nm;
-	int64_t			 alice, bob, g0;
-	int			 n, rv;
 
-	if (mkdtemp(dir) == NULL)
-		return 1;
-	snprintf(path, sizeof(path), "%s/lm.db", dir);
-
-	/* Migrations: an old database is upgraded with its data kept. */
 	s = store_open_version(path, 1, err, sizeof(err));
 	tap_ok(s != NULL && store_schema_version(s) == 1,
 	    "database at schema version 1");
@@ -107,7 +95,7 @@ main(void)
 	tap_ok(s != NULL, "reopen migrates");
 	if (s == NULL) {
 		tap_diag("%s", err);
-		return tap_done();
+		return NULL;
 	}
 	tap_ok(store_schema_version(s) == store_schema_latest() &&
 	    store_schema_latest() >= 3, "schema at the latest version");
@@ -118,58 +106,75 @@ main(void)
 	s = store_open(path, err, sizeof(err));
 	tap_ok(s != NULL && store_schema_version(s) == store_schema_latest(),
 	    "reopen at latest is a no-op");
+	return s;
+}
 
-	/* Users. */
+/* Users. */
+static void
+t_users(struct store *s, int64_t *alice, int64_t *bob)
+{
+	struct store_user	 u;
+	int			 n;
+
 	tap_ok(store_user_add(s, "+385911234567", NULL, "pinhash", NULL,
-	    &alice) == 0 && alice > 0, "user add by msisdn");
+	    alice) == 0 && *alice > 0, "user add by msisdn");
 	tap_ok(store_user_add(s, NULL, "Bob@Example.org", NULL, "pwhash",
-	    &bob) == 0, "user add by email");
+	    bob) == 0, "user add by email");
 	tap_ok(store_user_add(s, "+385911234567", NULL, "x", NULL, NULL) ==
 	    STORE_CONFLICT, "duplicate msisdn conflicts");
 	tap_ok(store_user_add(s, NULL, "bob@example.ORG", NULL, "x", NULL) ==
 	    STORE_CONFLICT, "email unique ignoring case");
 	tap_ok(store_user_add(s, NULL, NULL, "x", NULL, NULL) == -1,
 	    "user without msisdn or email refused");
-	tap_ok(store_user_get(s, alice, &u) == 0 &&
+	tap_ok(store_user_get(s, *alice, &u) == 0 &&
 	    strcmp(u.msisdn, "+385911234567") == 0 &&
 	    strcmp(u.pin_hash, "pinhash") == 0 && u.verified == 0,
 	    "user get");
 	tap_ok(store_user_by_email(s, "BOB@example.org", &u) == 0 &&
-	    u.id == bob && strcmp(u.pw_hash, "pwhash") == 0,
+	    u.id == *bob && strcmp(u.pw_hash, "pwhash") == 0,
 	    "user by email");
 	tap_ok(store_user_by_msisdn(s, "+999", &u) == STORE_NOTFOUND,
 	    "unknown msisdn not found");
 	tap_ok(store_user_get(s, 99999, &u) == STORE_NOTFOUND,
 	    "unknown id not found");
-	tap_ok(store_user_set_flags(s, alice, 1, 0) == 0 &&
-	    store_user_get(s, alice, &u) == 0 && u.verified == 1,
+	tap_ok(store_user_set_flags(s, *alice, 1, 0) == 0 &&
+	    store_user_get(s, *alice, &u) == 0 && u.verified == 1,
 	    "user verified");
 	tap_ok(store_user_set_flags(s, 99999, 1, 0) == STORE_NOTFOUND,
 	    "flags of unknown user");
 	n = 0;
 	tap_ok(store_user_list(s, count_user, &n) == 0 && n == 3,
 	    "user list");
+}
 
-	/* Characters and the page-cache generation. */
+/* Characters and the page-cache generation. */
+static void
+t_characters(struct store *s, int64_t alice, int64_t bob,
+    struct store_character *c, struct store_character *pub)
+{
+	struct store_character	 c2;
+	struct names		 nm;
+	int64_t			 g0;
+
 	g0 = store_generation(s);
-	memset(&c, 0, sizeof(c));
-	c.owner = alice;
-	snprintf(c.name, sizeof(c.name), "Zed private");
-	tap_ok(store_character_add(s, &c) == 0 && c.id > 0,
+	memset(c, 0, sizeof(*c));
+	c->owner = alice;
+	snprintf(c->name, sizeof(c->name), "Zed private");
+	tap_ok(store_character_add(s, c) == 0 && c->id > 0,
 	    "character add");
 	tap_ok(store_generation(s) > g0, "adding bumps the generation");
-	memset(&pub, 0, sizeof(pub));
-	pub.owner = bob;
-	pub.public = 1;
-	snprintf(pub.name, sizeof(pub.name), "Anna public");
-	tap_ok(store_character_add(s, &pub) == 0, "public character add");
+	memset(pub, 0, sizeof(*pub));
+	pub->owner = bob;
+	pub->public = 1;
+	snprintf(pub->name, sizeof(pub->name), "Anna public");
+	tap_ok(store_character_add(s, pub) == 0, "public character add");
 	memset(&c2, 0, sizeof(c2));
 	c2.owner = 424242;
 	snprintf(c2.name, sizeof(c2.name), "orphan");
 	tap_ok(store_character_add(s, &c2) == STORE_CONFLICT,
 	    "character of unknown owner refused (foreign key)");
-	tap_ok(store_character_set_model(s, c.id, "characters/1",
-	    "8.3 1 2\n") == 0 && store_character_get(s, c.id, &c2) == 0 &&
+	tap_ok(store_character_set_model(s, c->id, "characters/1",
+	    "8.3 1 2\n") == 0 && store_character_get(s, c->id, &c2) == 0 &&
 	    strcmp(c2.model, "characters/1") == 0 &&
 	    strcmp(c2.mask, "8.3 1 2\n") == 0, "character model set");
 	memset(&nm, 0, sizeof(nm));
@@ -186,13 +191,23 @@ main(void)
 	store_character_list(s, alice, 1, 1, collect_char, &nm);
 	tap_ok(nm.n == 1 && strcmp(nm.first, "Anna public") == 0,
 	    "list paging with offset and limit");
-	tap_ok(store_character_delete(s, pub.id, alice) == STORE_CONFLICT,
+	tap_ok(store_character_delete(s, pub->id, alice) == STORE_CONFLICT,
 	    "cannot delete another's character");
+}
 
-	/* Messages, jobs, deliveries. */
+/* Messages, jobs, deliveries. */
+static void
+t_jobs(struct store *s, int64_t alice, int64_t pub_id)
+{
+	char			 err[512];
+	struct store_message	 m, m2;
+	struct store_delivery	 d[2];
+	struct store_job	 j;
+	int			 n, rv;
+
 	memset(&m, 0, sizeof(m));
 	m.sender = alice;
-	m.character = pub.id;
+	m.character = pub_id;
 	snprintf(m.recipient, sizeof(m.recipient), "+385917654321");
 	snprintf(m.text, sizeof(m.text), "Hello there");
 	snprintf(m.voice, sizeof(m.voice), "en");
@@ -238,20 +253,29 @@ main(void)
 	    "last attempt fails job and message with reason");
 	tap_ok(store_job_fail(s, 777777, "x", 2) == STORE_NOTFOUND,
 	    "fail of unknown job");
+}
 
-	memset(&m2, 0, sizeof(m2));
-	m2.sender = alice;
-	m2.character = c.id;
-	snprintf(m2.recipient, sizeof(m2.recipient), "-");
-	snprintf(m2.text, sizeof(m2.text), "second");
-	snprintf(m2.voice, sizeof(m2.voice), "en");
-	tap_ok(store_message_submit(s, &m2, NULL, 0) == 0, "second message");
+/* Job leases and progress; m2 is left for the media tests. */
+static void
+t_leases(struct store *s, int64_t alice, int64_t c_id,
+    struct store_message *m2)
+{
+	struct store_message	 m;
+	struct store_job	 j;
+
+	memset(m2, 0, sizeof(*m2));
+	m2->sender = alice;
+	m2->character = c_id;
+	snprintf(m2->recipient, sizeof(m2->recipient), "-");
+	snprintf(m2->text, sizeof(m2->text), "second");
+	snprintf(m2->voice, sizeof(m2->voice), "en");
+	tap_ok(store_message_submit(s, m2, NULL, 0) == 0, "second message");
 	tap_ok(store_job_claim(s, "w1", 0, &j) == 0, "claim with no lease");
 	sleep(1);
 	tap_ok(store_job_claim(s, "w3", 60, &j) == 0 &&
 	    strcmp(j.worker, "w3") == 0, "expired lease is reclaimed");
-	tap_ok(store_message_progress(s, m2.id, STORE_MSG_RENDERING, 40,
-	    NULL) == 0 && store_message_get(s, m2.token, &m) == 0 &&
+	tap_ok(store_message_progress(s, m2->id, STORE_MSG_RENDERING, 40,
+	    NULL) == 0 && store_message_get(s, m2->token, &m) == 0 &&
 	    m.progress == 40 && m.state == STORE_MSG_RENDERING,
 	    "progress recorded");
 	tap_ok(store_job_renew(s, j.id, "w3", 60) == 0, "lease renewed");
@@ -261,14 +285,20 @@ main(void)
 	tap_ok(store_job_release(s, "w9") == 0, "release of an idle worker");
 	tap_ok(store_job_complete(s, j.id) == 0 && store_job_get(s, j.id, &j) ==
 	    0 && j.state == STORE_JOB_DONE &&
-	    store_message_get(s, m2.token, &m) == 0 &&
+	    store_message_get(s, m2->token, &m) == 0 &&
 	    m.state == STORE_MSG_READY && m.progress == 100,
 	    "job complete marks the message ready");
+}
 
-	/* Media. */
-	tap_ok(store_media_put(s, m2.id, 0, "gif", "image/gif", "GIF89a",
+/* Media. */
+static void
+t_media(struct store *s, int64_t m2_id, int64_t c_id)
+{
+	struct store_media	 md;
+
+	tap_ok(store_media_put(s, m2_id, 0, "gif", "image/gif", "GIF89a",
 	    6) == 0, "media put");
-	tap_ok(store_media_get(s, m2.id, 0, "gif", &md) == 0 && md.len == 6 &&
+	tap_ok(store_media_get(s, m2_id, 0, "gif", &md) == 0 && md.len == 6 &&
 	    memcmp(md.bytes, "GIF89a", 6) == 0 &&
 	    strcmp(md.mime, "image/gif") == 0 && strlen(md.etag) == 26,
 	    "media get with etag");
@@ -277,111 +307,158 @@ main(void)
 
 		snprintf(etag, sizeof(etag), "%s", md.etag);
 		store_media_free(&md);
-		store_media_put(s, m2.id, 0, "gif", "image/gif", "GIF87a", 6);
-		tap_ok(store_media_get(s, m2.id, 0, "gif", &md) == 0 &&
+		store_media_put(s, m2_id, 0, "gif", "image/gif", "GIF87a", 6);
+		tap_ok(store_media_get(s, m2_id, 0, "gif", &md) == 0 &&
 		    strcmp(md.etag, etag) != 0 &&
 		    memcmp(md.bytes, "GIF87a", 6) == 0,
 		    "replacing media changes its etag");
 		store_media_free(&md);
 	}
-	tap_ok(store_media_get(s, m2.id, 0, "3gp", &md) == STORE_NOTFOUND,
+	tap_ok(store_media_get(s, m2_id, 0, "3gp", &md) == STORE_NOTFOUND,
 	    "missing media not found");
-	tap_ok(store_media_put(s, 0, c.id, "preview", "image/gif", "x", 1) ==
-	    0 && store_media_get(s, 0, c.id, "preview", &md) == 0,
+	tap_ok(store_media_put(s, 0, c_id, "preview", "image/gif", "x", 1) ==
+	    0 && store_media_get(s, 0, c_id, "preview", &md) == 0,
 	    "character media");
 	store_media_free(&md);
-	tap_ok(store_media_put(s, m2.id, c.id, "x", "x", "x", 1) == -1,
+	tap_ok(store_media_put(s, m2_id, c_id, "x", "x", "x", 1) == -1,
 	    "media with two owners refused");
+}
 
-	/* Deletion checks ownership and cascades. */
-	tap_ok(store_message_delete(s, m2.id, bob) == STORE_CONFLICT,
+/* Deletion checks ownership and cascades. */
+static void
+t_delete(struct store *s, int64_t m2_id, int64_t c_id, int64_t alice,
+    int64_t bob)
+{
+	struct store_character	 c2;
+	struct store_media	 md;
+
+	tap_ok(store_message_delete(s, m2_id, bob) == STORE_CONFLICT,
 	    "cannot delete another's message");
-	tap_ok(store_message_delete(s, m2.id, alice) == 0 &&
-	    store_media_get(s, m2.id, 0, "gif", &md) == STORE_NOTFOUND,
+	tap_ok(store_message_delete(s, m2_id, alice) == 0 &&
+	    store_media_get(s, m2_id, 0, "gif", &md) == STORE_NOTFOUND,
 	    "message delete cascades to media");
-	tap_ok(store_character_delete(s, c.id, alice) == 0 &&
-	    store_character_get(s, c.id, &c2) == STORE_NOTFOUND,
+	tap_ok(store_character_delete(s, c_id, alice) == 0 &&
+	    store_character_get(s, c_id, &c2) == STORE_NOTFOUND,
 	    "owner deletes character");
-	/* Sessions, one-time codes, devices. */
-	{
-		struct store_session	ses;
-		struct store_device	dev, dev2;
-		char			hash[64];
-		int			tries = -1;
+}
 
-		tap_ok(store_session_add(s, "tok1", alice, "web", "csrf1",
-		    3600) == 0, "session add");
-		tap_ok(store_session_get(s, "tok1", &ses) == 0 &&
-		    ses.user == alice && strcmp(ses.csrf, "csrf1") == 0 &&
-		    strcmp(ses.kind, "web") == 0, "session get");
-		tap_ok(store_session_add(s, "tok1", bob, "web", "", 60) ==
-		    STORE_CONFLICT, "session tokens are unique");
-		tap_ok(store_session_add(s, "old", alice, "lmp", "", -1) == 0 &&
-		    store_session_get(s, "old", &ses) == STORE_NOTFOUND,
-		    "expired session not returned");
-		tap_ok(store_session_purge(s) == 0, "purge");
-		tap_ok(store_session_delete(s, "tok1") == 0 &&
-		    store_session_get(s, "tok1", &ses) == STORE_NOTFOUND,
-		    "session delete");
-		tap_ok(store_otp_put(s, "+385911234567", "h1", 300) == 0 &&
-		    store_otp_get(s, "+385911234567", hash, sizeof(hash),
-		    &tries) == 0 && strcmp(hash, "h1") == 0 && tries == 0,
-		    "one-time code stored");
-		tap_ok(store_otp_get(s, "+385911234567", hash, sizeof(hash),
-		    &tries) == 0 && tries == 1, "each get counts a try");
-		tap_ok(store_otp_put(s, "+385911234568", "h2", -1) == 0 &&
-		    store_otp_get(s, "+385911234568", hash, sizeof(hash),
-		    &tries) == STORE_NOTFOUND, "expired code not returned");
-		tap_ok(store_otp_delete(s, "+385911234567") == 0 &&
-		    store_otp_get(s, "+385911234567", hash, sizeof(hash),
-		    &tries) == STORE_NOTFOUND, "code deleted");
-		memset(&dev, 0, sizeof(dev));
-		snprintf(dev.user_agent, sizeof(dev.user_agent), "Nokia6600");
-		snprintf(dev.uaprof, sizeof(dev.uaprof),
-		    "http://nds.nokia.com/uaprof/N6600r100.xml");
-		tap_ok(store_device_put(s, "+385911234567", &dev) == 0 &&
-		    store_device_get(s, "+385911234567", &dev2) == 0 &&
-		    strcmp(dev2.user_agent, "Nokia6600") == 0 &&
-		    dev2.seen > 0, "device remembered per MSISDN");
-		tap_ok(store_device_get(s, "+1555", &dev2) == STORE_NOTFOUND,
-		    "unknown device");
-	}
+/* Sessions, one-time codes, devices. */
+static void
+t_sessions(struct store *s, int64_t alice, int64_t bob)
+{
+	struct store_session	ses;
+	struct store_device	dev, dev2;
+	char			hash[64];
+	int			tries = -1;
+
+	tap_ok(store_session_add(s, "tok1", alice, "web", "csrf1",
+	    3600) == 0, "session add");
+	tap_ok(store_session_get(s, "tok1", &ses) == 0 &&
+	    ses.user == alice && strcmp(ses.csrf, "csrf1") == 0 &&
+	    strcmp(ses.kind, "web") == 0, "session get");
+	tap_ok(store_session_add(s, "tok1", bob, "web", "", 60) ==
+	    STORE_CONFLICT, "session tokens are unique");
+	tap_ok(store_session_add(s, "old", alice, "lmp", "", -1) == 0 &&
+	    store_session_get(s, "old", &ses) == STORE_NOTFOUND,
+	    "expired session not returned");
+	tap_ok(store_session_purge(s) == 0, "purge");
+	tap_ok(store_session_delete(s, "tok1") == 0 &&
+	    store_session_get(s, "tok1", &ses) == STORE_NOTFOUND,
+	    "session delete");
+	tap_ok(store_otp_put(s, "+385911234567", "h1", 300) == 0 &&
+	    store_otp_get(s, "+385911234567", hash, sizeof(hash),
+	    &tries) == 0 && strcmp(hash, "h1") == 0 && tries == 0,
+	    "one-time code stored");
+	tap_ok(store_otp_get(s, "+385911234567", hash, sizeof(hash),
+	    &tries) == 0 && tries == 1, "each get counts a try");
+	tap_ok(store_otp_put(s, "+385911234568", "h2", -1) == 0 &&
+	    store_otp_get(s, "+385911234568", hash, sizeof(hash),
+	    &tries) == STORE_NOTFOUND, "expired code not returned");
+	tap_ok(store_otp_delete(s, "+385911234567") == 0 &&
+	    store_otp_get(s, "+385911234567", hash, sizeof(hash),
+	    &tries) == STORE_NOTFOUND, "code deleted");
+	memset(&dev, 0, sizeof(dev));
+	snprintf(dev.user_agent, sizeof(dev.user_agent), "Nokia6600");
+	snprintf(dev.uaprof, sizeof(dev.uaprof),
+	    "http://nds.nokia.com/uaprof/N6600r100.xml");
+	tap_ok(store_device_put(s, "+385911234567", &dev) == 0 &&
+	    store_device_get(s, "+385911234567", &dev2) == 0 &&
+	    strcmp(dev2.user_agent, "Nokia6600") == 0 &&
+	    dev2.seen > 0, "device remembered per MSISDN");
+	tap_ok(store_device_get(s, "+1555", &dev2) == STORE_NOTFOUND,
+	    "unknown device");
+}
+
+/* A database from a newer program is refused, not damaged. */
+static void
+t_newer(const char *path)
+{
+	char		 err[512];
+	struct store	*s;
+	sqlite3		*db;
+
+	sqlite3_open(path, &db);
+	sqlite3_exec(db, "PRAGMA user_version = 999", NULL, NULL, NULL);
+	sqlite3_close(db);
+	s = store_open(path, err, sizeof(err));
+	tap_ok(s == NULL && strstr(err, "newer") != NULL,
+	    "newer schema refused");
+}
+
+/* Regression: daemons migrating a new database at the same moment. */
+static void
+t_race(const char *dir)
+{
+	char		 err[512];
+	char	race[300];
+	pid_t	kids[6];
+	int	i, st, good = 0;
+
+	snprintf(race, sizeof(race), "%s/race.db", dir);
+	for (i = 0; i < 6; i++)
+		if ((kids[i] = fork()) == 0) {
+			struct store *rs = store_open(race, err,
+			    sizeof(err));
+
+			_exit(rs != NULL && store_schema_version(rs) ==
+			    store_schema_latest() ? 0 : 1);
+		}
+	for (i = 0; i < 6; i++)
+		if (waitpid(kids[i], &st, 0) == kids[i] &&
+		    WIFEXITED(st) && WEXITSTATUS(st) == 0)
+			good++;
+	tap_ok(good == 6, "six processes migrating a new database at "
+	    "once all succeed (%d of 6)", good);
+}
+
+int
+main(void)
+{
+	char			 dir[] = "/tmp/t_store.XXXXXX";
+	char			 path[256], err[512];
+	struct store		*s;
+	struct store_character	 c, pub;
+	struct store_message	 m2;
+	int64_t			 alice, bob;
+
+	if (mkdtemp(dir) == NULL)
+		return 1;
+	snprintf(path, sizeof(path), "%s/lm.db", dir);
+
+	if ((s = t_migrate(path)) == NULL)
+		return tap_done();
+	t_users(s, &alice, &bob);
+	t_characters(s, alice, bob, &c, &pub);
+	t_jobs(s, alice, pub.id);
+	t_leases(s, alice, c.id, &m2);
+	t_media(s, m2.id, c.id);
+	t_delete(s, m2.id, c.id, alice, bob);
+	t_sessions(s, alice, bob);
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store still sound");
 	store_close(s);
 
-	/* A database from a newer program is refused, not damaged. */
-	{
-		sqlite3	*db;
-
-		sqlite3_open(path, &db);
-		sqlite3_exec(db, "PRAGMA user_version = 999", NULL, NULL, NULL);
-		sqlite3_close(db);
-		s = store_open(path, err, sizeof(err));
-		tap_ok(s == NULL && strstr(err, "newer") != NULL,
-		    "newer schema refused");
-	}
-	/* Regression: daemons migrating a new database at the same moment. */
-	{
-		char	race[300];
-		pid_t	kids[6];
-		int	i, st, good = 0;
-
-		snprintf(race, sizeof(race), "%s/race.db", dir);
-		for (i = 0; i < 6; i++)
-			if ((kids[i] = fork()) == 0) {
-				struct store *rs = store_open(race, err,
-				    sizeof(err));
-
-				_exit(rs != NULL && store_schema_version(rs) ==
-				    store_schema_latest() ? 0 : 1);
-			}
-		for (i = 0; i < 6; i++)
-			if (waitpid(kids[i], &st, 0) == kids[i] &&
-			    WIFEXITED(st) && WEXITSTATUS(st) == 0)
-				good++;
-		tap_ok(good == 6, "six processes migrating a new database at "
-		    "once all succeed (%d of 6)", good);
-	}
+	t_newer(path);
+	t_race(dir);
 	s = store_open("/nonexistent/dir/lm.db", err, sizeof(err));
 	tap_ok(s == NULL && strstr(err, "/nonexistent/dir/lm.db") != NULL,
 	    "unopenable path names the path");
