@@ -742,6 +742,113 @@ measure_cavities(const struct image *skin, int x0, int y0, int x1, int y1,
 }
 
 /*
+ * The measure has teeth: two naive renderers must fail it; without the
+ * clean plate the renderer's own frame must come out.
+ */
+static void
+cmd_jaw_naive(struct face_render *fr, struct character *c,
+    struct mesh *cur, struct image *neu, struct image *jaw,
+    const uint8_t *band, const char *dump)
+{
+	struct mesh		 proj;
+	struct image		 naive, projected, half;
+	double			 rp, rh, rn, s0, s1;
+	long			 diff = 0;
+	int			 x, y, i, w, h;
+
+	w = c->photo.w;
+	h = c->photo.h;
+	/* Naive renderer 1: the photo projected onto the moved mesh. */
+	if (mesh_copy(&proj, cur) == -1)
+		die("out of memory");
+	for (i = 0; i < (int)proj.nverts; i++) {
+		proj.uv[2 * i] = proj.pos[3 * i] / w;
+		proj.uv[2 * i + 1] = proj.pos[3 * i + 1] / h;
+	}
+	measure_over_photo(fr, &proj, &c->photo, &projected);
+	measure_dump(dump, "naive-projected.png", &projected);
+	rp = measure_corr(neu, &projected, band, &s0, &s1);
+	check(rp >= MEASURE_GHOST_SIM, "the measure has teeth: a renderer "
+	    "that projects the photo onto the moved mesh correlates %.2f",
+	    rp);
+	/* Naive renderer 2: the neutral frame showing through, half. */
+	measure_mix(neu, jaw, &half);
+	rh = measure_corr(neu, &half, band, &s0, &s1);
+	check(rh >= MEASURE_GHOST_SIM, "the measure has teeth: half a "
+	    "ghost correlates %.2f", rh);
+	/*
+	 * Without the clean plate: the moved face over the raw photo. Here
+	 * the open jaw covers everything the neutral face did, so it must
+	 * come out as the renderer's frame (the plate shows in head turns).
+	 */
+	measure_over_photo(fr, cur, &c->photo, &naive);
+	measure_dump(dump, "naive-noplate.png", &naive);
+	rn = measure_corr(neu, &naive, band, &s0, &s1);
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++)
+			for (i = 0; i < 3; i++)
+				if (abs(at(&naive, x, y)[i] -
+				    at(jaw, x, y)[i]) > 8) {
+					diff++;
+					break;
+				}
+	check(rn <= MEASURE_GHOST_CORR, "without the plate the band "
+	    "correlates %.2f (%ld px differ from the renderer's)", rn, diff);
+
+	image_free(&naive);
+	image_free(&projected);
+	image_free(&half);
+	mesh_free(&proj);
+}
+
+/* One mouth where the jaw opens, none on the skin, no second row of teeth. */
+static void
+cmd_jaw_mouth(const struct mask *m, struct image *skin,
+    struct image *skin0, struct image *neu, struct image *jaw, double d,
+    int w, int h)
+{
+	double			 mw;
+	long			 dk0, dk1, big, tot;
+	int			 x0, y0, x1, y1, ncav;
+
+	mw = m->x[MASK_FP_8_3] - m->x[MASK_FP_8_4];
+	x0 = (int)(m->x[MASK_FP_8_4] - mw / 4);
+	x1 = (int)(m->x[MASK_FP_8_3] + mw / 4) + 1;
+	y0 = (int)m->y[MASK_FP_9_3];
+	y1 = (int)(m->y[MASK_FP_2_1] + 2 * d) + 1;
+	x0 = x0 < 0 ? 0 : x0;
+	y0 = y0 < 0 ? 0 : y0;
+	x1 = x1 > w ? w : x1;
+	y1 = y1 > h ? h : y1;
+	ncav = measure_cavities(skin, x0, y0, x1, y1, &big, &tot);
+	check(ncav >= 1 && big >= tot * 0.95 && big >= (long)(mw * mw / 8),
+	    "jaw open: one mouth opening (%d parts, the largest %ld of "
+	    "%ld px)", ncav, big, tot);
+	dk0 = measure_dark_on_skin(neu, skin0, m, x0, y0, x1, y1);
+	dk1 = measure_dark_on_skin(jaw, skin, m, x0, y0, x1, y1);
+	check(dk1 <= dk0 + tot / 20, "no second opening on the skin: %ld "
+	    "dark px on the skin around the mouth (neutral %ld)", dk1, dk0);
+	ncav = measure_cavities(skin0, x0, y0, x1, y1, &big, &tot);
+	check(tot <= (long)(mw * mw / 50), "neutral: the mouth is shut "
+	    "(%ld px of its inside show)", tot);
+	/*
+	 * The photo's own teeth, if it shows them, must not ride down on
+	 * the lower lip as a second row under the model's teeth.
+	 */
+	x0 = (int)m->x[MASK_FP_8_4];
+	x1 = (int)m->x[MASK_FP_8_3] + 1;
+	dk0 = measure_teeth_on_skin(neu, skin0, x0, y0, x1, y1);
+	dk1 = measure_teeth_on_skin(jaw, skin, x0, y0, x1, y1);
+	/*
+	 * Known defect: the mask has no inner lip points, so the mesh shuts
+	 * the mouth across a smile's teeth and the lower lip carries their
+	 * lower part down when the jaw opens.
+	 */
+	check_todo(dk1 <= dk0 / 10, "no second row of teeth: %ld px of the "
+	    "photo's teeth on the lips (neutral %ld)", dk1, dk0);
+}
+
+/*
  * The jaw fully open in photo mode: no ghost of the original chin, one
  * mouth. The same measures on two renderers that do leave a ghost (the
  * photo projected onto the moved mesh instead of carried by it, and the
@@ -756,13 +863,13 @@ cmd_jaw(const char *dir, const char *maskf, const char *fapf,
 	struct face_render_opts	 fo;
 	struct face_render	 fr;
 	struct mask		 m;
-	struct mesh		 cur, proj;
-	struct image		 neu, jaw, skin, skin0, naive, projected, half;
+	struct mesh		 cur;
+	struct image		 neu, jaw, skin, skin0;
 	uint8_t			*band;
 	char			 err[256];
-	double			 d, r, rp, rh, rn, s0, s1, mw, psnr;
-	long			 n, all, diff = 0, dk0, dk1, big, tot;
-	int			 x, y, i, x0, y0, x1, y1, ncav, w, h;
+	double			 d, r, s0, s1, psnr;
+	long			 n, all;
+	int			 x, y, w, h;
 
 	measure_character(dir, &c, &cam);
 	w = c.photo.w;
@@ -812,90 +919,15 @@ cmd_jaw(const char *dir, const char *maskf, const char *fapf,
 		image_free(&show);
 	}
 
-	/* Naive renderer 1: the photo projected onto the moved mesh. */
-	if (mesh_copy(&proj, &cur) == -1)
-		die("out of memory");
-	for (i = 0; i < (int)proj.nverts; i++) {
-		proj.uv[2 * i] = proj.pos[3 * i] / w;
-		proj.uv[2 * i + 1] = proj.pos[3 * i + 1] / h;
-	}
-	measure_over_photo(&fr, &proj, &c.photo, &projected);
-	measure_dump(dump, "naive-projected.png", &projected);
-	rp = measure_corr(&neu, &projected, band, &s0, &s1);
-	check(rp >= MEASURE_GHOST_SIM, "the measure has teeth: a renderer "
-	    "that projects the photo onto the moved mesh correlates %.2f",
-	    rp);
-	/* Naive renderer 2: the neutral frame showing through, half. */
-	measure_mix(&neu, &jaw, &half);
-	rh = measure_corr(&neu, &half, band, &s0, &s1);
-	check(rh >= MEASURE_GHOST_SIM, "the measure has teeth: half a "
-	    "ghost correlates %.2f", rh);
-	/*
-	 * Without the clean plate: the moved face over the raw photo. Here
-	 * the open jaw covers everything the neutral face did, so it must
-	 * come out as the renderer's frame (the plate shows in head turns).
-	 */
-	measure_over_photo(&fr, &cur, &c.photo, &naive);
-	measure_dump(dump, "naive-noplate.png", &naive);
-	rn = measure_corr(&neu, &naive, band, &s0, &s1);
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++)
-			for (i = 0; i < 3; i++)
-				if (abs(at(&naive, x, y)[i] -
-				    at(&jaw, x, y)[i]) > 8) {
-					diff++;
-					break;
-				}
-	check(rn <= MEASURE_GHOST_CORR, "without the plate the band "
-	    "correlates %.2f (%ld px differ from the renderer's)", rn, diff);
-
-	/* One mouth: the box of the outer lips and the chin below. */
-	mw = m.x[MASK_FP_8_3] - m.x[MASK_FP_8_4];
-	x0 = (int)(m.x[MASK_FP_8_4] - mw / 4);
-	x1 = (int)(m.x[MASK_FP_8_3] + mw / 4) + 1;
-	y0 = (int)m.y[MASK_FP_9_3];
-	y1 = (int)(m.y[MASK_FP_2_1] + 2 * d) + 1;
-	x0 = x0 < 0 ? 0 : x0;
-	y0 = y0 < 0 ? 0 : y0;
-	x1 = x1 > w ? w : x1;
-	y1 = y1 > h ? h : y1;
-	ncav = measure_cavities(&skin, x0, y0, x1, y1, &big, &tot);
-	check(ncav >= 1 && big >= tot * 0.95 && big >= (long)(mw * mw / 8),
-	    "jaw open: one mouth opening (%d parts, the largest %ld of "
-	    "%ld px)", ncav, big, tot);
-	dk0 = measure_dark_on_skin(&neu, &skin0, &m, x0, y0, x1, y1);
-	dk1 = measure_dark_on_skin(&jaw, &skin, &m, x0, y0, x1, y1);
-	check(dk1 <= dk0 + tot / 20, "no second opening on the skin: %ld "
-	    "dark px on the skin around the mouth (neutral %ld)", dk1, dk0);
-	ncav = measure_cavities(&skin0, x0, y0, x1, y1, &big, &tot);
-	check(tot <= (long)(mw * mw / 50), "neutral: the mouth is shut "
-	    "(%ld px of its inside show)", tot);
-	/*
-	 * The photo's own teeth, if it shows them, must not ride down on
-	 * the lower lip as a second row under the model's teeth.
-	 */
-	x0 = (int)m.x[MASK_FP_8_4];
-	x1 = (int)m.x[MASK_FP_8_3] + 1;
-	dk0 = measure_teeth_on_skin(&neu, &skin0, x0, y0, x1, y1);
-	dk1 = measure_teeth_on_skin(&jaw, &skin, x0, y0, x1, y1);
-	/*
-	 * Known defect: the mask has no inner lip points, so the mesh shuts
-	 * the mouth across a smile's teeth and the lower lip carries their
-	 * lower part down when the jaw opens.
-	 */
-	check_todo(dk1 <= dk0 / 10, "no second row of teeth: %ld px of the "
-	    "photo's teeth on the lips (neutral %ld)", dk1, dk0);
+	cmd_jaw_naive(&fr, &c, &cur, &neu, &jaw, band, dump);
+	cmd_jaw_mouth(&m, &skin, &skin0, &neu, &jaw, d, w, h);
 
 	free(band);
 	image_free(&neu);
 	image_free(&jaw);
 	image_free(&skin);
 	image_free(&skin0);
-	image_free(&naive);
-	image_free(&projected);
-	image_free(&half);
 	mesh_free(&cur);
-	mesh_free(&proj);
 	face_render_free(&fr);
 	character_free(&c);
 }

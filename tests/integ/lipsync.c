@@ -55,6 +55,34 @@ pearson(const double *a, const double *b, size_t n)
 	return saa > 0 && sbb > 0 ? sab / sqrt(saa * sbb) : 0;
 }
 
+/*
+ * The lag of mouth motion behind loudness, -2 to +2 frames, whose
+ * correlation is best; each lag's r is shown.
+ */
+static double
+lag_best(const double *motion, const double *loud, size_t n, int *best_lag)
+{
+	double	best = -2;
+	int	lag;
+
+	*best_lag = 99;
+	for (lag = -2; lag <= 2; lag++) {
+		size_t	off = (size_t)(lag < 0 ? -lag : lag);
+		double	r;
+
+		if (off >= n)
+			continue;
+		r = lag >= 0 ? pearson(motion + off, loud, n - off) :
+		    pearson(motion, loud + off, n - off);
+		tap_diag("lag %+d frames: r = %.3f", lag, r);
+		if (r > best) {
+			best = r;
+			*best_lag = lag;
+		}
+	}
+	return best;
+}
+
 int
 main(int argc, char *argv[])
 {
@@ -68,9 +96,9 @@ main(int argc, char *argv[])
 	struct mask		 m;
 	struct image		 neutral;
 	char			 err[1024], path[4096], *buf;
-	double			*motion, *loud, best = -2;
+	double			*motion, *loud, best;
 	size_t			 n, i, len;
-	int			 x0, x1, y0, y1, best_lag = 99, lag;
+	int			 x0, x1, y0, y1, best_lag;
 	FILE			*fp;
 
 	if (argc != 3)
@@ -157,20 +185,7 @@ main(int argc, char *argv[])
 			sum += (double)sr.pcm[k] * sr.pcm[k];
 		loud[i] = s1 > s0 ? sqrt(sum / (double)(s1 - s0)) : 0;
 	}
-	for (lag = -2; lag <= 2; lag++) {
-		size_t	off = (size_t)(lag < 0 ? -lag : lag);
-		double	r;
-
-		if (off >= n)
-			continue;
-		r = lag >= 0 ? pearson(motion + off, loud, n - off) :
-		    pearson(motion, loud + off, n - off);
-		tap_diag("lag %+d frames: r = %.3f", lag, r);
-		if (r > best) {
-			best = r;
-			best_lag = lag;
-		}
-	}
+	best = lag_best(motion, loud, n, &best_lag);
 	tap_ok(n > 10, "%zu frames rendered in photo mode at %dx%d", n,
 	    c.photo.w, c.photo.h);
 	tap_ok(best >= 0.5, "mouth motion follows loudness: r = %.3f "
