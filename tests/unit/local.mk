@@ -125,6 +125,7 @@ check_PROGRAMS += tests/unit/t_smtp
 TESTS += tests/unit/t_smtp
 EXTRA_DIST += tests/unit/testfile.h
 EXTRA_DIST += tests/unit/testmms.h
+EXTRA_DIST += tests/unit/teststore.h
 
 # core/base helpers the gateway and wapd share: URLs, the thread pool, the
 # in-memory rate-limit buckets.

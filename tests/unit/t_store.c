@@ -28,13 +28,13 @@
 
 #include "store.h"
 #include "tap.h"
+#include "teststore.h"
 
 static int
 count_user(void *arg, const struct store_user *u)
 {
 	(void)u;
-	(*(int *)arg)++;
-	return 0;
+	return teststore_count(arg);
 }
 
 struct names {
@@ -59,8 +59,7 @@ static int
 count_msg(void *arg, const struct store_message *m)
 {
 	(void)m;
-	(*(int *)arg)++;
-	return 0;
+	return teststore_count(arg);
 }
 
 static int
@@ -205,17 +204,10 @@ t_jobs(struct store *s, int64_t alice, int64_t pub_id)
 	struct store_job	 j;
 	int			 n, rv;
 
-	memset(&m, 0, sizeof(m));
-	m.sender = alice;
-	m.character = pub_id;
-	snprintf(m.recipient, sizeof(m.recipient), "+385917654321");
-	snprintf(m.text, sizeof(m.text), "Hello there");
-	snprintf(m.voice, sizeof(m.voice), "en");
+	teststore_message(&m, alice, pub_id, "+385917654321", "Hello there");
 	memset(d, 0, sizeof(d));
-	snprintf(d[0].channel, sizeof(d[0].channel), "sms");
-	snprintf(d[0].address, sizeof(d[0].address), "+385917654321");
-	snprintf(d[1].channel, sizeof(d[1].channel), "link");
-	snprintf(d[1].address, sizeof(d[1].address), "-");
+	teststore_delivery(&d[0], "sms", "+385917654321");
+	teststore_delivery(&d[1], "link", "-");
 	tap_ok(store_message_submit(s, &m, d, 2) == 0 && m.id > 0 &&
 	    strlen(m.token) == 26, "message submit with 128-bit token");
 	tap_ok(store_message_get(s, m.token, &m2) == 0 && m2.id == m.id &&
@@ -263,12 +255,7 @@ t_leases(struct store *s, int64_t alice, int64_t c_id,
 	struct store_message	 m;
 	struct store_job	 j;
 
-	memset(m2, 0, sizeof(*m2));
-	m2->sender = alice;
-	m2->character = c_id;
-	snprintf(m2->recipient, sizeof(m2->recipient), "-");
-	snprintf(m2->text, sizeof(m2->text), "second");
-	snprintf(m2->voice, sizeof(m2->voice), "en");
+	teststore_message(m2, alice, c_id, "-", "second");
 	tap_ok(store_message_submit(s, m2, NULL, 0) == 0, "second message");
 	tap_ok(store_job_claim(s, "w1", 0, &j) == 0, "claim with no lease");
 	sleep(1);

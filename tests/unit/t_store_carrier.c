@@ -31,6 +31,7 @@
 
 #include "store.h"
 #include "tap.h"
+#include "teststore.h"
 
 #define IDS_MAX	64
 
@@ -41,33 +42,31 @@ struct ids {
 };
 
 static int
-ids_mo(void *arg, const struct store_mo *mo)
+ids_add(void *arg, int64_t id)
 {
 	struct ids	*l = arg;
 
 	if (l->n < IDS_MAX)
-		l->id[l->n++] = mo->id;
+		l->id[l->n++] = id;
 	return 0;
+}
+
+static int
+ids_mo(void *arg, const struct store_mo *mo)
+{
+	return ids_add(arg, mo->id);
 }
 
 static int
 ids_mt(void *arg, const struct store_mt *mt)
 {
-	struct ids	*l = arg;
-
-	if (l->n < IDS_MAX)
-		l->id[l->n++] = mt->id;
-	return 0;
+	return ids_add(arg, mt->id);
 }
 
 static int
 ids_dlv(void *arg, const struct store_delivery *d)
 {
-	struct ids	*l = arg;
-
-	if (l->n < IDS_MAX)
-		l->id[l->n++] = d->id;
-	return 0;
+	return ids_add(arg, d->id);
 }
 
 static int
@@ -174,22 +173,13 @@ submit(struct store *s, struct store_message *m, int64_t user, int64_t ch,
 	size_t			nd = 0;
 	int			rv;
 
-	memset(m, 0, sizeof(*m));
+	teststore_message(m, user, ch, "+385915550002", "hello there");
 	memset(d, 0, sizeof(d));
-	m->sender = user;
-	m->character = ch;
-	snprintf(m->recipient, sizeof(m->recipient), "+385915550002");
-	snprintf(m->text, sizeof(m->text), "hello there");
-	snprintf(m->voice, sizeof(m->voice), "en");
 	if (c1 != NULL) {
-		snprintf(d[nd].channel, sizeof(d[nd].channel), "%s", c1);
-		snprintf(d[nd].address, sizeof(d[nd].address), "+385915550002");
-		nd++;
+		teststore_delivery(&d[nd++], c1, "+385915550002");
 	}
 	if (c2 != NULL) {
-		snprintf(d[nd].channel, sizeof(d[nd].channel), "%s", c2);
-		snprintf(d[nd].address, sizeof(d[nd].address), "a@example.org");
-		nd++;
+		teststore_delivery(&d[nd++], c2, "a@example.org");
 	}
 	if ((rv = store_message_submit(s, m, d, nd)) != 0)
 		return rv;
@@ -898,18 +888,6 @@ t_migrate(const char *path)
 	store_close(s);
 }
 
-static void
-cleanup(const char *dir, const char *name)
-{
-	static const char *sfx[] = { "", "-wal", "-shm", "-journal" };
-	char		 path[512];
-	size_t		 i;
-
-	for (i = 0; i < sizeof(sfx) / sizeof(sfx[0]); i++) {
-		snprintf(path, sizeof(path), "%s/%s%s", dir, name, sfx[i]);
-		unlink(path);
-	}
-}
 
 int
 main(void)
@@ -957,11 +935,11 @@ main(void)
 	store_close(s2);
 	store_close(s);
 	sqlite3_close(db);
-	cleanup(tmpl, "db");
+	teststore_remove(tmpl, "db");
 
 	snprintf(path, sizeof(path), "%s/v5", tmpl);
 	t_migrate(path);
-	cleanup(tmpl, "v5");
+	teststore_remove(tmpl, "v5");
 	rmdir(tmpl);
 	return tap_done();
 }

@@ -35,6 +35,7 @@
 
 #include "store.h"
 #include "tap.h"
+#include "teststore.h"
 
 static char	 db_path[256];
 static int64_t	 char_id, user_id;
@@ -54,17 +55,11 @@ crash_submit(struct store *s, struct store_message *m)
 {
 	struct store_delivery	d[2];
 
-	memset(m, 0, sizeof(*m));
+	teststore_message(m, user_id, char_id, "+385911111111",
+	    "crash test message");
 	memset(d, 0, sizeof(d));
-	m->sender = user_id;
-	m->character = char_id;
-	snprintf(m->recipient, sizeof(m->recipient), "+385911111111");
-	snprintf(m->text, sizeof(m->text), "crash test message");
-	snprintf(m->voice, sizeof(m->voice), "en");
-	snprintf(d[0].channel, sizeof(d[0].channel), "sms");
-	snprintf(d[0].address, sizeof(d[0].address), "+385911111111");
-	snprintf(d[1].channel, sizeof(d[1].channel), "email");
-	snprintf(d[1].address, sizeof(d[1].address), "a@example.org");
+	teststore_delivery(&d[0], "sms", "+385911111111");
+	teststore_delivery(&d[1], "email", "a@example.org");
 	return store_message_submit(s, m, d, 2);
 }
 
@@ -98,8 +93,7 @@ static int
 count_dlv(void *arg, const struct store_delivery *d)
 {
 	(void)d;
-	(*(int *)arg)++;
-	return 0;
+	return teststore_count(arg);
 }
 
 /* Check that the message the child reported as line is whole. */

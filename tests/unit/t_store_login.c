@@ -24,6 +24,7 @@
 
 #include "store.h"
 #include "tap.h"
+#include "teststore.h"
 
 int
 main(void)
@@ -78,11 +79,7 @@ main(void)
 	tap_ok(store_login_purge(s) == 0, "nothing left to purge");
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store still sound");
 	store_close(s);
-	unlink(path);
-	snprintf(path, sizeof(path), "%s/db-wal", tmpl);
-	unlink(path);
-	snprintf(path, sizeof(path), "%s/db-shm", tmpl);
-	unlink(path);
+	teststore_remove(tmpl, "db");
 	rmdir(tmpl);
 	return tap_done();
 }

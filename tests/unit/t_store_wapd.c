@@ -26,6 +26,7 @@
 
 #include "store.h"
 #include "tap.h"
+#include "teststore.h"
 
 struct seen {
 	int	n;
@@ -133,11 +134,7 @@ main(void)
 	    "expired sessions are not found");
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store sound");
 	store_close(s);
-	unlink(db);
-	snprintf(db, sizeof(db), "%s/t.db-wal", path);
-	unlink(db);
-	snprintf(db, sizeof(db), "%s/t.db-shm", path);
-	unlink(db);
+	teststore_remove(path, "t.db");
 	rmdir(path);
 	return tap_done();
 }
