@@ -346,6 +346,18 @@ stop_cb(evutil_socket_t fd, short ev, void *arg)
 	event_base_loopbreak(fk.base);
 }
 
+/* Run the event loop for tv. */
+static void
+spin(const struct timeval *tv)
+{
+	struct event	*stop;
+
+	stop = evtimer_new(fk.base, stop_cb, NULL);
+	evtimer_add(stop, tv);
+	event_base_dispatch(fk.base);
+	event_free(stop);
+}
+
 /* Run one transaction against steps; the outcome goes to got. */
 static void
 run(const struct step *steps, const char *msg, int timeout_ms, int port,
@@ -353,7 +365,6 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 {
 	struct smtp_conf	 c;
 	struct smtp_txn		*t;
-	struct event		*stop;
 	struct timeval		 tv = { 5, 0 };
 	char			 err[128];
 
@@ -374,10 +385,7 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 		tap_diag("smtp_send: %s", err);
 		return;
 	}
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(&tv);
 	fake_drop();
 }
 
@@ -556,7 +564,6 @@ test_sessions_cancel(void)
 {
 	struct smtp_conf	 c;
 	struct smtp_txn		*t;
-	struct event		*stop;
 	struct timeval		 tv = { 0, 100000 };
 	char			 err[128];
 
@@ -569,20 +576,14 @@ test_sessions_cancel(void)
 	    NULL, err, sizeof(err));
 	tap_ok(t != NULL, "a null reverse-path is allowed");
 	smtp_cancel(t);
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(&tv);
 	fake_drop();
 	tap_ok(got.calls == 0, "cancelled: no callback");
 	snprintf(c.host, sizeof(c.host), "localhost");
 	t = smtp_send(fk.base, &c, "", "alice@example.net", "x", 1, done,
 	    NULL, err, sizeof(err));
 	smtp_cancel(t);
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(&tv);
 	tap_ok(got.calls == 0, "cancelled while resolving: no callback");
 
 	snprintf(c.host, sizeof(c.host), "127.0.0.1");
