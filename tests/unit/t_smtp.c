@@ -166,29 +166,35 @@ test_url(void)
 	tap_ok(strcmp(c.host, "mx") == 0, "a refused URL leaves c alone");
 }
 
-static void
-stuff(const char *in, const char *want, const char *name)
-{
-	struct wbuf	b;
-	char		got[256];
-
-	wbuf_init(&b);
-	smtp_dot_stuff(in, strlen(in), &b);
-	snprintf(got, sizeof(got), "%.*s", (int)b.len, (char *)b.data);
-	TAP_STREQ(got, want, name);
-	wbuf_free(&b);
-}
+/* RFC 5321 §4.5.2 transparency, and the lines made CRLF. */
+static const struct {
+	const char	*in, *want, *name;
+} stuff_cases[] = {
+	{ "a\n.b\r\n..c\rd", "a\r\n..b\r\n...c\r\nd\r\n.\r\n",
+	    "dot-stuffing, LF, CRLF and CR made CRLF, a last CRLF added" },
+	{ "", ".\r\n", "an empty message" },
+	{ "x\r\n", "x\r\n.\r\n", "a message ending in CRLF" },
+	{ ".", "..\r\n.\r\n", "a lone dot" },
+	{ "\r\n.\r\n", "\r\n..\r\n.\r\n", "the end-of-data line inside" },
+	{ "a\r\r\nb", "a\r\n\r\nb\r\n.\r\n", "CR then CRLF: two lines" },
+};
 
 static void
 test_stuff(void)
 {
-	stuff("a\n.b\r\n..c\rd", "a\r\n..b\r\n...c\r\nd\r\n.\r\n",
-	    "dot-stuffing, LF, CRLF and CR made CRLF, a last CRLF added");
-	stuff("", ".\r\n", "an empty message");
-	stuff("x\r\n", "x\r\n.\r\n", "a message ending in CRLF");
-	stuff(".", "..\r\n.\r\n", "a lone dot");
-	stuff("\r\n.\r\n", "\r\n..\r\n.\r\n", "the end-of-data line inside");
-	stuff("a\r\r\nb", "a\r\n\r\nb\r\n.\r\n", "CR then CRLF: two lines");
+	struct wbuf	b;
+	char		got[256];
+	size_t		i;
+
+	for (i = 0; i < sizeof(stuff_cases) / sizeof(stuff_cases[0]); i++) {
+		wbuf_init(&b);
+		smtp_dot_stuff(stuff_cases[i].in, strlen(stuff_cases[i].in),
+		    &b);
+		snprintf(got, sizeof(got), "%.*s", (int)b.len,
+		    (char *)b.data);
+		TAP_STREQ(got, stuff_cases[i].want, stuff_cases[i].name);
+		wbuf_free(&b);
+	}
 	TAP_STREQ(smtp_result_name(SMTP_OK), "ok", "result names");
 	TAP_STREQ(smtp_result_name(SMTP_PERMFAIL), "permfail", "  permfail");
 }
