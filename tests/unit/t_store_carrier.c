@@ -80,34 +80,27 @@ ids_has(const struct ids *l, int64_t id)
 	return 0;
 }
 
+/* The lists ids_due() reads. */
+enum ids_list {
+	IDS_MO,		/* store_mo_pending() */
+	IDS_MT,		/* store_mt_due() */
+	IDS_DLV		/* store_delivery_due() */
+};
+
+/* Whether id is on the list at now: 1 or 0, -1 when it cannot be read. */
 static int
-mo_pending_has(struct store *s, int64_t id)
+ids_due(struct store *s, enum ids_list which, int64_t now, int64_t id)
 {
 	struct ids	l = { .n = 0 };
+	int		rv;
 
-	if (store_mo_pending(s, IDS_MAX, ids_mo, &l) != 0)
-		return -1;
-	return ids_has(&l, id);
-}
-
-static int
-mt_due_has(struct store *s, int64_t now, int64_t id)
-{
-	struct ids	l = { .n = 0 };
-
-	if (store_mt_due(s, now, IDS_MAX, ids_mt, &l) != 0)
-		return -1;
-	return ids_has(&l, id);
-}
-
-static int
-dlv_due_has(struct store *s, int64_t now, int64_t id)
-{
-	struct ids	l = { .n = 0 };
-
-	if (store_delivery_due(s, now, IDS_MAX, ids_dlv, &l) != 0)
-		return -1;
-	return ids_has(&l, id);
+	if (which == IDS_MO)
+		rv = store_mo_pending(s, IDS_MAX, ids_mo, &l);
+	else if (which == IDS_MT)
+		rv = store_mt_due(s, now, IDS_MAX, ids_mt, &l);
+	else
+		rv = store_delivery_due(s, now, IDS_MAX, ids_dlv, &l);
+	return rv != 0 ? -1 : ids_has(&l, id);
 }
 
 /* One integer from a second, raw handle (what is really on disk). */
@@ -243,8 +236,10 @@ t_mo(struct store *s, sqlite3 *db)
 	l.n = 0;
 	tap_ok(store_mo_pending(s, 1, ids_mo, &l) == 0 && l.n == 1 &&
 	    l.id[0] == a.id, "mo: pending honours its limit");
-	tap_ok(store_mo_done(s, a.id) == 0 && mo_pending_has(s, a.id) == 0 &&
-	    mo_pending_has(s, c.id) == 1, "mo: done leaves the pending list");
+	tap_ok(store_mo_done(s, a.id) == 0 &&
+	    ids_due(s, IDS_MO, 0, a.id) == 0 &&
+	    ids_due(s, IDS_MO, 0, c.id) == 1,
+	    "mo: done leaves the pending list");
 	store_mo_done(s, c.id);
 	store_mo_done(s, e.id);
 	l.n = 0;
@@ -327,7 +322,7 @@ t_tx(struct store *s, struct store *s2, sqlite3 *db, int64_t user,
 	tap_ok(store_mt_get(s2, mt.id, &gotmt) == 0 && gotmt.mo == mo.id &&
 	    strcmp(gotmt.state, "waiting") == 0, "tx: the MT too, with its MO");
 	tap_ok(store_mo_count(s2, "+385912000001", 0) == 1 &&
-	    mo_pending_has(s2, mo.id) == 0, "tx: the MO too, and done");
+	    ids_due(s2, IDS_MO, 0, mo.id) == 0, "tx: the MO too, and done");
 
 	/* Rollback: none of it, in either handle. */
 	tap_ok(store_tx_begin(s) == 0, "tx: begin again after commit");
@@ -390,22 +385,22 @@ t_mt(struct store *s)
 	    mt.id > 0 && strcmp(mt.state, "waiting") == 0,
 	    "mt: add queues a waiting MT");
 	now = (int64_t)time(NULL);
-	tap_ok(mt_due_has(s, now, mt.id) == 1, "mt: due at once");
+	tap_ok(ids_due(s, IDS_MT, now, mt.id) == 1, "mt: due at once");
 	tap_ok(store_mt_attempt(s, mt.id, 60) == 0, "mt: attempt");
 	tap_ok(store_mt_get(s, mt.id, &got) == 0 &&
 	    strcmp(got.state, "sending") == 0 && got.attempts == 1,
 	    "mt: attempt -> sending, one attempt");
 	now = (int64_t)time(NULL);
-	tap_ok(mt_due_has(s, now, mt.id) == 0, "mt: not due while leased");
+	tap_ok(ids_due(s, IDS_MT, now, mt.id) == 0, "mt: not due while leased");
 	tap_ok(store_mt_attempt(s, mt.id, 60) == STORE_CONFLICT,
 	    "mt: a second attempt while leased conflicts");
-	tap_ok(mt_due_has(s, now + 61, mt.id) == 1,
+	tap_ok(ids_due(s, IDS_MT, now + 61, mt.id) == 1,
 	    "mt: due again when the lease ran out");
 
 	/* Lease 0: the sender died mid-attempt; another picks it up. */
 	mt_add(s, &mt2, "notice", "your message is ready", 0);
 	tap_ok(store_mt_attempt(s, mt2.id, 0) == 0 &&
-	    mt_due_has(s, (int64_t)time(NULL), mt2.id) == 1,
+	    ids_due(s, IDS_MT, (int64_t)time(NULL), mt2.id) == 1,
 	    "mt: a lapsed lease makes it due again");
 	tap_ok(store_mt_attempt(s, mt2.id, 60) == 0 &&
 	    store_mt_get(s, mt2.id, &got) == 0 && got.attempts == 2,
@@ -415,10 +410,10 @@ t_mt(struct store *s)
 	    "throttled") == 0 && store_mt_get(s, mt2.id, &got) == 0 &&
 	    strcmp(got.state, "waiting") == 0 && got.next_try == now + 100 &&
 	    strcmp(got.reason, "throttled") == 0, "mt: result waiting");
-	tap_ok(mt_due_has(s, now, mt2.id) == 0 &&
-	    mt_due_has(s, now + 99, mt2.id) == 0,
+	tap_ok(ids_due(s, IDS_MT, now, mt2.id) == 0 &&
+	    ids_due(s, IDS_MT, now + 99, mt2.id) == 0,
 	    "mt: not due before its next try");
-	tap_ok(mt_due_has(s, now + 100, mt2.id) == 1,
+	tap_ok(ids_due(s, IDS_MT, now + 100, mt2.id) == 1,
 	    "mt: due when now reaches its next try");
 	tap_ok(store_mt_result(s, mt2.id, "sent", 0, "smsc-7", NULL) == 0 &&
 	    store_mt_get(s, mt2.id, &got) == 0 &&
@@ -426,7 +421,7 @@ t_mt(struct store *s)
 	    strcmp(got.smsc_id, "smsc-7") == 0 &&
 	    strcmp(got.text, "your message is ready") == 0,
 	    "mt: result sent keeps the SMSC id (and a notice's text)");
-	tap_ok(mt_due_has(s, now + 1000000, mt2.id) == 0,
+	tap_ok(ids_due(s, IDS_MT, now + 1000000, mt2.id) == 0,
 	    "mt: a sent MT is never due");
 	tap_ok(store_mt_result(s, 987654, "sent", 0, "", "") ==
 	    STORE_NOTFOUND, "mt: result of an unknown MT");
@@ -480,16 +475,16 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	tap_ok(submit(s, &m, user, ch, "sms", "email", dl) == 0 &&
 	    dl[0] > 0 && dl[1] > 0, "dlv: a message with two deliveries");
 	now = (int64_t)time(NULL);
-	tap_ok(dlv_due_has(s, now + 1000, dl[0]) == 0 &&
-	    dlv_due_has(s, now + 1000, dl[1]) == 0,
+	tap_ok(ids_due(s, IDS_DLV, now + 1000, dl[0]) == 0 &&
+	    ids_due(s, IDS_DLV, now + 1000, dl[1]) == 0,
 	    "dlv: not due while the message is queued");
 	store_message_progress(s, m.id, STORE_MSG_RENDERING, 50, NULL);
-	tap_ok(dlv_due_has(s, now + 1000, dl[0]) == 0,
+	tap_ok(ids_due(s, IDS_DLV, now + 1000, dl[0]) == 0,
 	    "dlv: not due while it renders");
 	tap_ok(store_message_progress(s, m.id, STORE_MSG_READY, 100, NULL) ==
-	    0 && dlv_due_has(s, now, dl[0]) == 1 &&
-	    dlv_due_has(s, now, dl[1]) == 1, "dlv: due once the message is "
-	    "ready");
+	    0 && ids_due(s, IDS_DLV, now, dl[0]) == 1 &&
+	    ids_due(s, IDS_DLV, now, dl[1]) == 1,
+	    "dlv: due once the message is ready");
 
 	tap_ok(store_delivery_attempt(s, dl[0], "wappush", 60) == 0 &&
 	    store_delivery_get(s, dl[0], &d) == 0 &&
@@ -498,8 +493,8 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	    "dlv: attempt records the channel chosen for the device");
 	tap_ok(store_delivery_attempt(s, dl[0], NULL, 60) == STORE_CONFLICT,
 	    "dlv: a second attempt while leased conflicts");
-	tap_ok(dlv_due_has(s, (int64_t)time(NULL), dl[0]) == 0 &&
-	    dlv_due_has(s, (int64_t)time(NULL) + 61, dl[0]) == 1,
+	tap_ok(ids_due(s, IDS_DLV, (int64_t)time(NULL), dl[0]) == 0 &&
+	    ids_due(s, IDS_DLV, (int64_t)time(NULL) + 61, dl[0]) == 1,
 	    "dlv: due again only when the lease ran out");
 	tap_ok(store_delivery_attempt(s, dl[1], "fax", 60) == -1 &&
 	    store_errmsg(s)[0] != '\0', "dlv: a bad channel is an error");
@@ -511,19 +506,19 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	tap_ok(store_delivery_attempt(s, dl[1], NULL, 0) == 0 &&
 	    store_delivery_get(s, dl[1], &d) == 0 &&
 	    strcmp(d.channel, "email") == 0 && d.attempts == 1 &&
-	    dlv_due_has(s, (int64_t)time(NULL), dl[1]) == 1,
+	    ids_due(s, IDS_DLV, (int64_t)time(NULL), dl[1]) == 1,
 	    "dlv: no channel keeps it; a lapsed lease is due again");
 	now = (int64_t)time(NULL);
 	tap_ok(store_delivery_result(s, dl[1], "waiting", now + 300, NULL,
-	    "relay down") == 0 && dlv_due_has(s, now, dl[1]) == 0 &&
-	    dlv_due_has(s, now + 300, dl[1]) == 1 &&
+	    "relay down") == 0 && ids_due(s, IDS_DLV, now, dl[1]) == 0 &&
+	    ids_due(s, IDS_DLV, now + 300, dl[1]) == 1 &&
 	    store_delivery_get(s, dl[1], &d) == 0 &&
 	    strcmp(d.reason, "relay down") == 0 && d.next_try == now + 300,
 	    "dlv: result waiting defers it to its next try");
 	tap_ok(store_delivery_result(s, dl[0], "sent", 0, "smsc-d1", NULL) ==
 	    0 && store_delivery_get(s, dl[0], &d) == 0 &&
 	    strcmp(d.state, "sent") == 0 && strcmp(d.smsc_id, "smsc-d1") == 0
-	    && dlv_due_has(s, now + 1000000, dl[0]) == 0,
+	    && ids_due(s, IDS_DLV, now + 1000000, dl[0]) == 0,
 	    "dlv: result sent, never due again");
 	tap_ok(store_delivery_result(s, 987654, "sent", 0, NULL, NULL) ==
 	    STORE_NOTFOUND && store_delivery_get(s, 987654, &d) ==
@@ -535,7 +530,7 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	submit(s, &m3, user, ch, "link", NULL, dl3);
 	store_message_progress(s, m2.id, STORE_MSG_FAILED, 0,
 	    "espeak-ng crashed");
-	tap_ok(dlv_due_has(s, now + 1000, dl2[0]) == 0,
+	tap_ok(ids_due(s, IDS_DLV, now + 1000, dl2[0]) == 0,
 	    "dlv: a failed message's delivery is not due");
 	tap_ok(store_delivery_expire(s) == 2, "dlv: expire fails the two "
 	    "deliveries of the failed message");
@@ -553,7 +548,7 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	    "dlv: those of queued and ready messages are left alone");
 	tap_ok(store_delivery_expire(s) == 0, "dlv: expire again: none");
 	store_message_progress(s, m3.id, STORE_MSG_READY, 100, NULL);
-	tap_ok(dlv_due_has(s, now + 1000, dl3[0]) == 0 &&
+	tap_ok(ids_due(s, IDS_DLV, now + 1000, dl3[0]) == 0 &&
 	    store_delivery_get(s, dl3[0], &d) == 0 &&
 	    strcmp(d.state, "waiting") == 0,
 	    "dlv: a link is never due, ready or not: nothing to send");
@@ -876,7 +871,7 @@ t_migrate(const char *path)
 	tap_ok(store_delivery_list(s, 1, ids_dlv, &l) == 0 && l.n == 1,
 	    "migrate: its delivery survives");
 	tap_ok(store_message_progress(s, 1, STORE_MSG_READY, 100, NULL) == 0 &&
-	    dlv_due_has(s, (int64_t)time(NULL), l.id[0]) == 1,
+	    ids_due(s, IDS_DLV, (int64_t)time(NULL), l.id[0]) == 1,
 	    "migrate: and goes out through the new queue");
 	tap_ok(mo_add(s, &mo, "m1", "+385914000001", "LIST", 60) == 0 &&
 	    store_block_set(s, "+385914000001", 1, "smpp") == 0,
