@@ -352,16 +352,33 @@ stop_cb(evutil_socket_t fd, short ev, void *arg)
 	event_base_loopbreak(fk.base);
 }
 
-/* Run the event loop for tv. */
+/* Run the event loop for ms milliseconds. */
 static void
-spin(const struct timeval *tv)
+spin(int ms)
 {
 	struct event	*stop;
+	struct timeval	 tv = { ms / 1000, ms % 1000 * 1000 };
 
 	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, tv);
+	evtimer_add(stop, &tv);
 	event_base_dispatch(fk.base);
 	event_free(stop);
+}
+
+/* Reset the outcome and the fake relay to steps; c to reach it. */
+static void
+setup(struct smtp_conf *c, const struct step *steps, const char *host,
+    int port)
+{
+	memset(&got, 0, sizeof(got));
+	fk.steps = steps;
+	fk.at = fk.in_data = fk.mismatch = 0;
+	fk.data_len = 0;
+	fk.lines[0] = '\0';
+	fk.rest = NULL;
+	smtp_conf_defaults(c);
+	snprintf(c->host, sizeof(c->host), "%s", host ? host : "127.0.0.1");
+	c->port = port ? port : fk.port;
 }
 
 /* Run one transaction against steps; the outcome goes to got. */
@@ -371,18 +388,9 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 {
 	struct smtp_conf	 c;
 	struct smtp_txn		*t;
-	struct timeval		 tv = { 5, 0 };
 	char			 err[128];
 
-	memset(&got, 0, sizeof(got));
-	fk.steps = steps;
-	fk.at = fk.in_data = fk.mismatch = 0;
-	fk.data_len = 0;
-	fk.lines[0] = '\0';
-	fk.rest = NULL;
-	smtp_conf_defaults(&c);
-	snprintf(c.host, sizeof(c.host), "%s", host ? host : "127.0.0.1");
-	c.port = port ? port : fk.port;
+	setup(&c, steps, host, port);
 	c.timeout_ms = timeout_ms;
 	snprintf(c.helo, sizeof(c.helo), "gw.test");
 	t = smtp_send(fk.base, &c, "lm@example.org", "alice@example.net", msg,
@@ -391,7 +399,7 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 		tap_diag("smtp_send: %s", err);
 		return;
 	}
-	spin(&tv);
+	spin(5000);
 	fake_drop();
 }
 
@@ -570,26 +578,21 @@ test_sessions_cancel(void)
 {
 	struct smtp_conf	 c;
 	struct smtp_txn		*t;
-	struct timeval		 tv = { 0, 100000 };
 	char			 err[128];
 
-	memset(&got, 0, sizeof(got));
-	fk.steps = happy;
-	smtp_conf_defaults(&c);
-	snprintf(c.host, sizeof(c.host), "127.0.0.1");
-	c.port = fk.port;
+	setup(&c, happy, NULL, 0);
 	t = smtp_send(fk.base, &c, "", "alice@example.net", "x", 1, done,
 	    NULL, err, sizeof(err));
 	tap_ok(t != NULL, "a null reverse-path is allowed");
 	smtp_cancel(t);
-	spin(&tv);
+	spin(100);
 	fake_drop();
 	tap_ok(got.calls == 0, "cancelled: no callback");
 	snprintf(c.host, sizeof(c.host), "localhost");
 	t = smtp_send(fk.base, &c, "", "alice@example.net", "x", 1, done,
 	    NULL, err, sizeof(err));
 	smtp_cancel(t);
-	spin(&tv);
+	spin(100);
 	tap_ok(got.calls == 0, "cancelled while resolving: no callback");
 
 	snprintf(c.host, sizeof(c.host), "127.0.0.1");
