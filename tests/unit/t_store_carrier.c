@@ -103,19 +103,25 @@ ids_due(struct store *s, enum ids_list which, int64_t now, int64_t id)
 	return rv != 0 ? -1 : ids_has(&l, id);
 }
 
+/* sqlite3_exec() callback: the first column of the first row. */
+static int
+sql_int_row(void *arg, int ncol, char **val, char **name)
+{
+	(void)name;
+	*(int64_t *)arg = ncol > 0 && val[0] != NULL ?
+	    strtoll(val[0], NULL, 10) : 0;
+	return 1;	/* the first row is all we want: SQLITE_ABORT */
+}
+
 /* One integer from a second, raw handle (what is really on disk). */
 static int64_t
 sql_int(sqlite3 *db, const char *sql)
 {
-	sqlite3_stmt	*st;
-	int64_t		 v = -1;
+	int64_t	v = -1;
+	int	rv;
 
-	if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK)
-		return -1;
-	if (sqlite3_step(st) == SQLITE_ROW)
-		v = sqlite3_column_int64(st, 0);
-	sqlite3_finalize(st);
-	return v;
+	rv = sqlite3_exec(db, sql, sql_int_row, &v, NULL);
+	return rv == SQLITE_OK || rv == SQLITE_ABORT ? v : -1;
 }
 
 static int
