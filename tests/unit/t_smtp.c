@@ -166,29 +166,35 @@ test_url(void)
 	tap_ok(strcmp(c.host, "mx") == 0, "a refused URL leaves c alone");
 }
 
-static void
-stuff(const char *in, const char *want, const char *name)
-{
-	struct wbuf	b;
-	char		got[256];
-
-	wbuf_init(&b);
-	smtp_dot_stuff(in, strlen(in), &b);
-	snprintf(got, sizeof(got), "%.*s", (int)b.len, (char *)b.data);
-	TAP_STREQ(got, want, name);
-	wbuf_free(&b);
-}
+/* RFC 5321 §4.5.2 transparency, and the lines made CRLF. */
+static const struct {
+	const char	*in, *want, *name;
+} stuff_cases[] = {
+	{ "a\n.b\r\n..c\rd", "a\r\n..b\r\n...c\r\nd\r\n.\r\n",
+	    "dot-stuffing, LF, CRLF and CR made CRLF, a last CRLF added" },
+	{ "", ".\r\n", "an empty message" },
+	{ "x\r\n", "x\r\n.\r\n", "a message ending in CRLF" },
+	{ ".", "..\r\n.\r\n", "a lone dot" },
+	{ "\r\n.\r\n", "\r\n..\r\n.\r\n", "the end-of-data line inside" },
+	{ "a\r\r\nb", "a\r\n\r\nb\r\n.\r\n", "CR then CRLF: two lines" },
+};
 
 static void
 test_stuff(void)
 {
-	stuff("a\n.b\r\n..c\rd", "a\r\n..b\r\n...c\r\nd\r\n.\r\n",
-	    "dot-stuffing, LF, CRLF and CR made CRLF, a last CRLF added");
-	stuff("", ".\r\n", "an empty message");
-	stuff("x\r\n", "x\r\n.\r\n", "a message ending in CRLF");
-	stuff(".", "..\r\n.\r\n", "a lone dot");
-	stuff("\r\n.\r\n", "\r\n..\r\n.\r\n", "the end-of-data line inside");
-	stuff("a\r\r\nb", "a\r\n\r\nb\r\n.\r\n", "CR then CRLF: two lines");
+	struct wbuf	b;
+	char		got[256];
+	size_t		i;
+
+	for (i = 0; i < sizeof(stuff_cases) / sizeof(stuff_cases[0]); i++) {
+		wbuf_init(&b);
+		smtp_dot_stuff(stuff_cases[i].in, strlen(stuff_cases[i].in),
+		    &b);
+		snprintf(got, sizeof(got), "%.*s", (int)b.len,
+		    (char *)b.data);
+		TAP_STREQ(got, stuff_cases[i].want, stuff_cases[i].name);
+		wbuf_free(&b);
+	}
 	TAP_STREQ(smtp_result_name(SMTP_OK), "ok", "result names");
 	TAP_STREQ(smtp_result_name(SMTP_PERMFAIL), "permfail", "  permfail");
 }
@@ -346,6 +352,35 @@ stop_cb(evutil_socket_t fd, short ev, void *arg)
 	event_base_loopbreak(fk.base);
 }
 
+/* Run the event loop for ms milliseconds. */
+static void
+spin(int ms)
+{
+	struct event	*stop;
+	struct timeval	 tv = { ms / 1000, ms % 1000 * 1000 };
+
+	stop = evtimer_new(fk.base, stop_cb, NULL);
+	evtimer_add(stop, &tv);
+	event_base_dispatch(fk.base);
+	event_free(stop);
+}
+
+/* Reset the outcome and the fake relay to steps; c to reach it. */
+static void
+setup(struct smtp_conf *c, const struct step *steps, const char *host,
+    int port)
+{
+	memset(&got, 0, sizeof(got));
+	fk.steps = steps;
+	fk.at = fk.in_data = fk.mismatch = 0;
+	fk.data_len = 0;
+	fk.lines[0] = '\0';
+	fk.rest = NULL;
+	smtp_conf_defaults(c);
+	snprintf(c->host, sizeof(c->host), "%s", host ? host : "127.0.0.1");
+	c->port = port ? port : fk.port;
+}
+
 /* Run one transaction against steps; the outcome goes to got. */
 static void
 run(const struct step *steps, const char *msg, int timeout_ms, int port,
@@ -353,19 +388,9 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 {
 	struct smtp_conf	 c;
 	struct smtp_txn		*t;
-	struct event		*stop;
-	struct timeval		 tv = { 5, 0 };
 	char			 err[128];
 
-	memset(&got, 0, sizeof(got));
-	fk.steps = steps;
-	fk.at = fk.in_data = fk.mismatch = 0;
-	fk.data_len = 0;
-	fk.lines[0] = '\0';
-	fk.rest = NULL;
-	smtp_conf_defaults(&c);
-	snprintf(c.host, sizeof(c.host), "%s", host ? host : "127.0.0.1");
-	c.port = port ? port : fk.port;
+	setup(&c, steps, host, port);
 	c.timeout_ms = timeout_ms;
 	snprintf(c.helo, sizeof(c.helo), "gw.test");
 	t = smtp_send(fk.base, &c, "lm@example.org", "alice@example.net", msg,
@@ -374,95 +399,86 @@ run(const struct step *steps, const char *msg, int timeout_ms, int port,
 		tap_diag("smtp_send: %s", err);
 		return;
 	}
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(5000);
 	fake_drop();
 }
 
 static const char ehlo_size[] = "250-relay.test\r\n250-PIPELINING\r\n"
     "250-SIZE 100000\r\n250 8BITMIME\r\n";
 
+/* The relay scripts: what the fake relay says to each line. */
+static const struct step	happy[] = {
+	{ NULL, "220-relay.test ESMTP|\r\n220 ready\r\n" },
+	{ "EHLO gw.test", ehlo_size },
+	{ "MAIL FROM:<lm@example.org> SIZE=", "250 2.1.0 ok\r\n" },
+	{ "RCPT TO:<alice@example.net>", "250 2.1.5 ok\r\n" },
+	{ "DATA", "354 go ahead\r\n" },
+	{ NULL, "250 2.0.0 queued as 4711\r\n" },
+	{ "QUIT", "221 bye\r\n" },
+	{ NULL, NULL }
+};
+static const struct step	helo[] = {
+	{ NULL, "220 old relay\r\n" },
+	{ "EHLO", "502 5.5.1 what?\r\n" },
+	{ "HELO gw.test", "250 hi\r\n" },
+	{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
+	{ "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" },
+	{ NULL, "250 ok\r\n" },
+	{ "QUIT", "221 bye\r\n" },
+	{ NULL, NULL }
+};
+static const struct step	g554[] = {
+	{ NULL, "554 5.7.1 no service for you\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	g421[] = {
+	{ NULL, "421 4.3.2 busy, try later\r\n" },
+	{ "QUIT", NULL }, { NULL, NULL }
+};
+static const struct step	r550[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
+	{ "RCPT", "550-5.1.1 no such user\r\n550 5.1.1 really\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	r451[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" },
+	{ "RCPT", "451 4.7.1 greylisted\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	d552[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" }, { NULL, "552 5.3.4 too big\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	small[] = {
+	{ NULL, "220 hi\r\n" },
+	{ "EHLO", "250-relay\r\n250 SIZE 10\r\n" },
+	{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
+};
+static const struct step	junk[] = {
+	{ NULL, "hello there\r\n" }, { NULL, NULL }
+};
+static const struct step	drop[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", NULL }, { NULL, NULL }
+};
+static const struct step	silent[] = {
+	{ NULL, "" }, { NULL, NULL }
+};
+static const struct step	noquit[] = {
+	{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
+	{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
+	{ "DATA", "354 go\r\n" }, { NULL, "250 ok\r\n" },
+	{ "QUIT", "" }, { NULL, NULL }
+};
+
 static void
 test_sessions(void)
 {
-	const struct step	happy[] = {
-		{ NULL, "220-relay.test ESMTP|\r\n220 ready\r\n" },
-		{ "EHLO gw.test", ehlo_size },
-		{ "MAIL FROM:<lm@example.org> SIZE=", "250 2.1.0 ok\r\n" },
-		{ "RCPT TO:<alice@example.net>", "250 2.1.5 ok\r\n" },
-		{ "DATA", "354 go ahead\r\n" },
-		{ NULL, "250 2.0.0 queued as 4711\r\n" },
-		{ "QUIT", "221 bye\r\n" },
-		{ NULL, NULL }
-	};
-	const struct step	helo[] = {
-		{ NULL, "220 old relay\r\n" },
-		{ "EHLO", "502 5.5.1 what?\r\n" },
-		{ "HELO gw.test", "250 hi\r\n" },
-		{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
-		{ "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" },
-		{ NULL, "250 ok\r\n" },
-		{ "QUIT", "221 bye\r\n" },
-		{ NULL, NULL }
-	};
-	const struct step	g554[] = {
-		{ NULL, "554 5.7.1 no service for you\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	g421[] = {
-		{ NULL, "421 4.3.2 busy, try later\r\n" },
-		{ "QUIT", NULL }, { NULL, NULL }
-	};
-	const struct step	r550[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL FROM:<lm@example.org>", "250 ok\r\n" },
-		{ "RCPT", "550-5.1.1 no such user\r\n550 5.1.1 really\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	r451[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" },
-		{ "RCPT", "451 4.7.1 greylisted\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	d552[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" }, { NULL, "552 5.3.4 too big\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	small[] = {
-		{ NULL, "220 hi\r\n" },
-		{ "EHLO", "250-relay\r\n250 SIZE 10\r\n" },
-		{ "QUIT", "221 bye\r\n" }, { NULL, NULL }
-	};
-	const struct step	junk[] = {
-		{ NULL, "hello there\r\n" }, { NULL, NULL }
-	};
-	const struct step	drop[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", NULL }, { NULL, NULL }
-	};
-	const struct step	silent[] = {
-		{ NULL, "" }, { NULL, NULL }
-	};
-	const struct step	noquit[] = {
-		{ NULL, "220 hi\r\n" }, { "EHLO", "250 relay\r\n" },
-		{ "MAIL", "250 ok\r\n" }, { "RCPT", "250 ok\r\n" },
-		{ "DATA", "354 go\r\n" }, { NULL, "250 ok\r\n" },
-		{ "QUIT", "" }, { NULL, NULL }
-	};
-	struct sockaddr_in	 sin;
-	struct smtp_conf	 c;
-	struct smtp_txn		*t;
-	struct event		*stop;
-	struct timeval		 tv = { 0, 100000 };
-	char			 err[128];
-	int			 closed_port, s;
-
 	run(happy, "Subject: x\n\n.one\n..two\nend", 2000, 0, NULL);
 	tap_ok(got.calls == 1 && got.r == SMTP_OK && got.code == 250,
 	    "a message goes through (%s)", got.reply);
@@ -525,8 +541,15 @@ test_sessions(void)
 	run(noquit, "x", 200, 0, NULL);
 	tap_ok(got.calls == 1 && got.r == SMTP_OK && got.code == 250,
 	    "no reply to QUIT: still ok, once (%s)", got.reply);
+}
 
-	/* A port where nothing listens. */
+/* A port where nothing listens; a host name resolved. */
+static void
+test_sessions_connect(void)
+{
+	struct sockaddr_in	 sin;
+	int			 closed_port, s;
+
 	s = socket(AF_INET, SOCK_STREAM, 0);
 	memset(&sin, 0, sizeof(sin));
 	sin.sin_family = AF_INET;
@@ -547,31 +570,29 @@ test_sessions(void)
 	run(happy, "x", 2000, 0, "localhost");
 	tap_ok(got.calls == 1 && got.r == SMTP_OK,
 	    "a host name through evdns and /etc/hosts (%s)", got.reply);
+}
 
-	/* Cancelled: no callback. */
-	memset(&got, 0, sizeof(got));
-	fk.steps = happy;
-	smtp_conf_defaults(&c);
-	snprintf(c.host, sizeof(c.host), "127.0.0.1");
-	c.port = fk.port;
+/* Cancelled sessions; sessions refused before they start. */
+static void
+test_sessions_cancel(void)
+{
+	struct smtp_conf	 c;
+	struct smtp_txn		*t;
+	char			 err[128];
+
+	setup(&c, happy, NULL, 0);
 	t = smtp_send(fk.base, &c, "", "alice@example.net", "x", 1, done,
 	    NULL, err, sizeof(err));
 	tap_ok(t != NULL, "a null reverse-path is allowed");
 	smtp_cancel(t);
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(100);
 	fake_drop();
 	tap_ok(got.calls == 0, "cancelled: no callback");
 	snprintf(c.host, sizeof(c.host), "localhost");
 	t = smtp_send(fk.base, &c, "", "alice@example.net", "x", 1, done,
 	    NULL, err, sizeof(err));
 	smtp_cancel(t);
-	stop = evtimer_new(fk.base, stop_cb, NULL);
-	evtimer_add(stop, &tv);
-	event_base_dispatch(fk.base);
-	event_free(stop);
+	spin(100);
 	tap_ok(got.calls == 0, "cancelled while resolving: no callback");
 
 	snprintf(c.host, sizeof(c.host), "127.0.0.1");
@@ -620,6 +641,8 @@ main(void)
 	    &sl);
 	fk.port = ntohs(sin.sin_port);
 	test_sessions();
+	test_sessions_connect();
+	test_sessions_cancel();
 	evconnlistener_free(fk.lis);
 	event_free(fk.later);
 	event_base_free(fk.base);
