@@ -24,7 +24,6 @@
 
 #include <sys/stat.h>
 
-#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <inttypes.h>
@@ -41,6 +40,7 @@
 #include "bucket.h"
 #include "character.h"
 #include "clock.h"
+#include "file.h"
 #include "gateway_state.h"
 #include "linep.h"
 #include "linep_run.h"
@@ -812,24 +812,6 @@ linep_run_mask(struct ses_req *r)
 	session_body(r, linep_run_mask_photo);
 }
 
-/* Remove a character folder that was built but is not kept. */
-static void
-linep_run_rmdir(const char *dir)
-{
-	struct dirent	*de;
-	DIR		*d;
-	char		 path[PATH_MAX];
-
-	if ((d = opendir(dir)) == NULL)
-		return;
-	while ((de = readdir(d)) != NULL)
-		if (de->d_name[0] != '.' && (size_t)snprintf(path,
-		    sizeof(path), "%s/%s", dir, de->d_name) < sizeof(path))
-			(void)unlink(path);
-	closedir(d);
-	(void)rmdir(dir);
-}
-
 /*
  * Adapt the face into a fresh folder (core/character.h), named by a
  * random token until the store gives the character its id.
@@ -878,7 +860,7 @@ linep_run_create_run(struct pool_job *w, void *ctx)
 	else if (rv != 0)
 		R_FAIL(r, LINEP_ERR_INTERNAL, "character build: %s", err);
 	if (rv != 0)
-		linep_run_rmdir(r->r_tmp);
+		file_rmdir(r->r_tmp);
 }
 
 /* Keep the stored preview (for lists) as livemail character add does. */
@@ -917,12 +899,12 @@ linep_run_create_store(struct pool_job *w, void *ctx)
 	snprintf(c.name, sizeof(c.name), "%s", r->r_lp.argv[0]);
 	if (mask_format(&r->r_mask, c.mask, sizeof(c.mask)) == -1) {
 		linep_run_internal(r, NULL, "mask too long for the store");
-		linep_run_rmdir(r->r_tmp);
+		file_rmdir(r->r_tmp);
 		return;
 	}
 	if (store_character_add(s, &c) != 0) {
 		linep_run_internal(r, s, "character add");
-		linep_run_rmdir(r->r_tmp);
+		file_rmdir(r->r_tmp);
 		return;
 	}
 	/* DATA/characters/<id>, as livemail character add makes it. */
@@ -931,14 +913,14 @@ linep_run_create_store(struct pool_job *w, void *ctx)
 	if (rename(r->r_tmp, dir) == -1) {
 		R_FAIL(r, LINEP_ERR_INTERNAL, "rename: %s", strerror(errno));
 		(void)store_character_delete(s, c.id, c.owner);
-		linep_run_rmdir(r->r_tmp);
+		file_rmdir(r->r_tmp);
 		return;
 	}
 	if (linep_run_preview(s, c.id, dir) == -1 ||
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		linep_run_internal(r, s, "character media");
 		(void)store_character_delete(s, c.id, c.owner);
-		linep_run_rmdir(dir);
+		file_rmdir(dir);
 		return;
 	}
 	snprintf(r->r_msg, sizeof(r->r_msg), "%" PRId64, c.id);

@@ -34,6 +34,7 @@
 #include "action.h"
 #include "auth.h"
 #include "create.h"
+#include "file.h"
 #include "http.h"
 #include "limit.h"
 #include "log.h"
@@ -325,7 +326,7 @@ action_run_delete_character(struct wreq *wr, struct store *s)
 	if (strcmp(ch.model, model) == 0) {
 		snprintf(dir, sizeof(dir), "%s/%" PRId64, wr->w->chars_dir,
 		    wr->a_id);
-		create_rmdir(dir);
+		file_rmdir(dir);
 	}
 	snprintf(wr->a_log, sizeof(wr->a_log), "character-deleted id=%"
 	    PRId64 " user=%" PRId64, wr->a_id, wr->user.id);

@@ -238,25 +238,6 @@ create_clean_tmp(const char *tmp_dir)
 	closedir(d);
 }
 
-void
-create_rmdir(const char *dir)
-{
-	struct dirent	*de;
-	DIR		*d;
-	char		 path[PATH_MAX];
-
-	if ((d = opendir(dir)) == NULL)
-		return;
-	while ((de = readdir(d)) != NULL)
-		if (strcmp(de->d_name, ".") != 0 &&
-		    strcmp(de->d_name, "..") != 0 &&
-		    (size_t)snprintf(path, sizeof(path), "%s/%s", dir,
-		    de->d_name) < sizeof(path))
-			(void)unlink(path);
-	closedir(d);
-	(void)rmdir(dir);
-}
-
 /* Read at most max bytes of file path (core/file.h). */
 static int
 create_slurp(const char *path, size_t max, uint8_t **buf, size_t *len)
@@ -413,7 +394,7 @@ create_run_build(struct create_job *cj, struct store *s)
 	    err, sizeof(err));
 	free(photo);
 	if (rv != 0) {
-		create_rmdir(tmp);
+		file_rmdir(tmp);
 		if (rv == CHARACTER_EMASK)
 			create_fail(cj, 400, "Please move the points: %s.",
 			    err);
@@ -432,7 +413,7 @@ create_run_build(struct create_job *cj, struct store *s)
 	snprintf(c.name, sizeof(c.name), "%s", cj->name);
 	if (mask_format(&cj->mask, c.mask, sizeof(c.mask)) == -1 ||
 	    store_character_add(s, &c) != 0) {
-		create_rmdir(tmp);
+		file_rmdir(tmp);
 		create_fail(cj, 500, "Please try again later.");
 		snprintf(cj->log, sizeof(cj->log), "character-add-failed "
 		    "reason=\"%s\"", store_errmsg(s));
@@ -446,8 +427,8 @@ create_run_build(struct create_job *cj, struct store *s)
 		snprintf(cj->log, sizeof(cj->log), "character-store-failed "
 		    "id=%" PRId64 " reason=\"%s\"", c.id, store_errmsg(s));
 		(void)store_character_delete(s, c.id, c.owner);
-		create_rmdir(tmp);
-		create_rmdir(dir);
+		file_rmdir(tmp);
+		file_rmdir(dir);
 		create_fail(cj, 500, "Please try again later.");
 		return;
 	}

@@ -38,7 +38,5 @@ void			 create_drafts_free(struct create_drafts *);
 void	create_expire(struct wapd *, time_t now);
 /* At start: remove draft files left over by a wapd that died. */
 void	create_clean_tmp(const char *tmp_dir);
-/* Remove folder dir and the files in it (a character's). */
-void	create_rmdir(const char *dir);
 
 #endif

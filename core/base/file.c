@@ -14,12 +14,14 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Bounded whole-file reads (core/file.h). */
+/* Bounded whole-file reads and flat-folder removal (core/file.h). */
 
 #include <sys/stat.h>
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,4 +83,23 @@ file_read(const char *path, size_t max, char **buf, size_t *len, char *err,
 	*buf = p;
 	*len = got;
 	return 0;
+}
+
+void
+file_rmdir(const char *dir)
+{
+	struct dirent	*de;
+	DIR		*d;
+	char		 path[PATH_MAX];
+
+	if ((d = opendir(dir)) == NULL)
+		return;
+	while ((de = readdir(d)) != NULL)
+		if (strcmp(de->d_name, ".") != 0 &&
+		    strcmp(de->d_name, "..") != 0 &&
+		    (size_t)snprintf(path, sizeof(path), "%s/%s", dir,
+		    de->d_name) < sizeof(path))
+			(void)unlink(path);
+	closedir(d);
+	(void)rmdir(dir);
 }

@@ -16,7 +16,8 @@
 
 /*
  * Reading a whole small file, bounded before anything is allocated: the
- * one way LiveMail's programs read photos, masks, models and streams.
+ * one way LiveMail's programs read photos, masks, models and streams;
+ * and removing a flat folder of such files.
  */
 
 #ifndef LM_FILE_H
@@ -31,5 +32,11 @@
  */
 int	file_read(const char *path, size_t max, char **buf, size_t *len,
 	    char *err, size_t errlen);
+
+/*
+ * Remove folder dir and the files directly in it (a character's or a
+ * draft's folder: flat, no subfolders); best effort, errors ignored.
+ */
+void	file_rmdir(const char *dir);
 
 #endif
