@@ -661,7 +661,13 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 {
 	const struct conf	*cf = &gw->conf;
 	struct carrier		*c;
-	struct smsc_cb		 cb;
+	struct smsc_cb		 cb = {
+		.sent = carrier_smsc_sent,
+		.mo = carrier_smsc_mo,
+		.receipt = carrier_smsc_receipt,
+		.link = carrier_smsc_link,
+		.closed = carrier_smsc_closed,
+	};
 	struct outmsg_url	 mmsc;
 	char			 why[512];
 	const char		*host;
@@ -689,12 +695,6 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	    "http://[%s]:%d/kannel/dlr" : "http://%s:%d/kannel/dlr", host,
 	    cf->gateway.http_listen.port);
 
-	memset(&cb, 0, sizeof(cb));
-	cb.sent = carrier_smsc_sent;
-	cb.mo = carrier_smsc_mo;
-	cb.receipt = carrier_smsc_receipt;
-	cb.link = carrier_smsc_link;
-	cb.closed = carrier_smsc_closed;
 	cb.arg = c;
 	if (cf->gateway.smpp[0] != '\0') {
 		if ((c->smsc = smsc_open_smpp(gw->base, cf->gateway.smpp,

@@ -230,7 +230,13 @@ smsc_open_smpp(struct event_base *base, const char *url, const char *cc,
 {
 	struct smsc		*s;
 	struct smsc_smpp	*p;
-	struct smpp_cb		 scb;
+	struct smpp_cb		 scb = {
+		.link = smsc_smpp_link,
+		.submitted = smsc_smpp_submitted,
+		.mo = smsc_smpp_mo,
+		.receipt = smsc_smpp_receipt,
+		.closed = smsc_smpp_closed,
+	};
 
 	if ((s = calloc(1, sizeof(*s))) == NULL ||
 	    (p = calloc(1, sizeof(*p))) == NULL) {
@@ -249,12 +255,6 @@ smsc_open_smpp(struct event_base *base, const char *url, const char *cc,
 		goto fail;
 	snprintf(s->desc, sizeof(s->desc), "smpp %.15s@%.60s:%d",
 	    p->conf.system_id, p->conf.host, p->conf.port);
-	memset(&scb, 0, sizeof(scb));
-	scb.link = smsc_smpp_link;
-	scb.submitted = smsc_smpp_submitted;
-	scb.mo = smsc_smpp_mo;
-	scb.receipt = smsc_smpp_receipt;
-	scb.closed = smsc_smpp_closed;
 	scb.arg = s;
 	if ((p->smpp = smpp_open(base, &p->conf, &scb, err, errlen)) == NULL)
 		goto fail;
