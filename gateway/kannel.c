@@ -21,6 +21,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <stddef.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -34,16 +35,17 @@
 #include "url.h"
 
 
+/* The value of hex digit c (either case), or -1. */
 static int
 kannel_hex(int c)
 {
-	if (c >= '0' && c <= '9')
-		return c - '0';
-	if (c >= 'a' && c <= 'f')
-		return c - 'a' + 10;
-	if (c >= 'A' && c <= 'F')
-		return c - 'A' + 10;
-	return -1;
+	static const char	 digits[] = "0123456789abcdef";
+	const char		*d;
+
+	if (c == '\0' ||
+	    (d = strchr(digits, tolower((unsigned char)c))) == NULL)
+		return -1;
+	return (int)(d - digits);
 }
 
 /*
@@ -166,14 +168,34 @@ kannel_coding(const char *v, int *coding)
 	return 0;
 }
 
+/*
+ * The get-url's plain string fields, as the sms-service's escapes write
+ * them (Kannel's userguide, "get-url"); id is %I, a UUID that stays the
+ * same when smsbox tries again.
+ */
+static const struct kannel_mo_field {
+	const char	*key;
+	size_t		 off, size;
+} kannel_mo_fields[] = {
+#define KANNEL_MO_FIELD(k) { #k, offsetof(struct kannel_mo, k), \
+	sizeof(((struct kannel_mo *)0)->k) }
+	KANNEL_MO_FIELD(from),
+	KANNEL_MO_FIELD(to),
+	KANNEL_MO_FIELD(smsc),
+	KANNEL_MO_FIELD(charset),
+	KANNEL_MO_FIELD(id),
+#undef KANNEL_MO_FIELD
+	{ NULL, 0, 0 }
+};
+
 int
 kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
     char *err, size_t errlen)
 {
 	const char	*p = query, *end = query + len, *amp, *eq;
 	char		 key[32], v[512];
+	const struct kannel_mo_field	*f;
 	long		 n;
-	int		 have_from = 0;
 
 	memset(mo, 0, sizeof(*mo));
 	for (; p < end; p = amp + 1) {
@@ -211,40 +233,19 @@ kannel_mo_query(struct kannel_mo *mo, const char *query, size_t len,
 		if ((strcmp(key, "from") == 0 || strcmp(key, "to") == 0) &&
 		    v[0] == ' ')
 			v[0] = '+';
-		if (strcmp(key, "from") == 0) {
-			if (strlen(v) >= sizeof(mo->from))
-				goto toolong;
-			strcpy(mo->from, v);
-			have_from = 1;
-		} else if (strcmp(key, "to") == 0) {
-			if (strlen(v) >= sizeof(mo->to))
-				goto toolong;
-			strcpy(mo->to, v);
-		} else if (strcmp(key, "smsc") == 0) {
-			if (strlen(v) >= sizeof(mo->smsc))
-				goto toolong;
-			strcpy(mo->smsc, v);
-		} else if (strcmp(key, "charset") == 0) {
-			if (strlen(v) >= sizeof(mo->charset))
-				goto toolong;
-			strcpy(mo->charset, v);
-		} else if (strcmp(key, "id") == 0) {
-			/* %I, a UUID: the same when smsbox tries again. */
-			if (strlen(v) >= sizeof(mo->id))
-				goto toolong;
-			strcpy(mo->id, v);
-		} else if (strcmp(key, "coding") == 0) {
-			if (kannel_coding(v, &mo->coding) == -1) {
-				err_set(err, errlen, "coding must be 0, 1 "
-				    "or 2");
-				return -1;
-			}
-		}
-		continue;
-toolong:
-		return err_set(err, errlen, "%s too long", key);
+		if (strcmp(key, "coding") == 0 &&
+		    kannel_coding(v, &mo->coding) == -1)
+			return err_set(err, errlen, "coding must be 0, 1 or 2");
+		for (f = kannel_mo_fields; f->key != NULL; f++)
+			if (strcmp(key, f->key) == 0)
+				break;
+		if (f->key == NULL)
+			continue;
+		if (strlen(v) >= f->size)
+			return err_set(err, errlen, "%s too long", key);
+		strcpy((char *)mo + f->off, v);
 	}
-	if (!have_from || mo->from[0] == '\0')
+	if (mo->from[0] == '\0')
 		return err_set(err, errlen, "no from");
 	return kannel_mo_text(mo, err, errlen);
 }
