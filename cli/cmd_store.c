@@ -59,6 +59,21 @@ cmd_store_open(struct cli *cli)
 	return s;
 }
 
+/* Open the store, run one listing of it (saying why it failed), close. */
+static int
+cmd_store_list(struct cli *cli, int (*list)(struct store *))
+{
+	struct store	*s;
+	int		 rv;
+
+	if ((s = cmd_store_open(cli)) == NULL)
+		return CLI_FAIL;
+	if ((rv = list(s)) != 0)
+		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
+	store_close(s);
+	return rv == 0 ? CLI_OK : CLI_FAIL;
+}
+
 static int
 cmd_user_add(struct cli *cli, int argc, char *argv[])
 {
@@ -149,35 +164,23 @@ cmd_user_print(void *arg, const struct store_user *u)
 	return 0;
 }
 
+static int
+cmd_user_list(struct store *s)
+{
+	return store_user_list(s, cmd_user_print, NULL);
+}
+
 int
 cmd_user(struct cli *cli, int argc, char *argv[])
 {
-	struct store	*s;
-	int		 rv;
-
 	if (argc >= 2 && strcmp(argv[1], "add") == 0)
 		return cmd_user_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0) {
-		if ((s = cmd_store_open(cli)) == NULL)
-			return CLI_FAIL;
-		rv = store_user_list(s, cmd_user_print, NULL);
-		if (rv != 0)
-			fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
-		return rv == 0 ? CLI_OK : CLI_FAIL;
-	}
+	if (argc == 2 && strcmp(argv[1], "list") == 0)
+		return cmd_store_list(cli, cmd_user_list);
 	fprintf(stderr, "usage: livemail user add --msisdn MSISDN --pin PIN "
 	    "[--email ADDR --password PW]\n"
 	    "       livemail user list\n");
 	return CLI_USAGE;
-}
-
-/* Read a whole small file; -1 with the reason (names the file). */
-static int
-cmd_read_file(const char *path, size_t max, char **out, size_t *len,
-    char *err, size_t errlen)
-{
-	return file_read(path, max, out, len, err, errlen);
 }
 
 /* The stored copies a page needs: the preview for lists. */
@@ -189,7 +192,7 @@ cmd_character_media(struct store *s, int64_t id, const char *dir)
 	int	rv;
 
 	snprintf(path, sizeof(path), "%s/preview.gif", dir);
-	if (cmd_read_file(path, 1024 * 1024, &buf, &len, err,
+	if (file_read(path, 1024 * 1024, &buf, &len, err,
 	    sizeof(err)) == -1)
 		return -1;
 	rv = store_media_put(s, 0, id, "preview", "image/gif", buf, len);
@@ -212,7 +215,7 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	const char		*maskf = NULL, *why;
 	struct store_character	 c;
 	struct store_user	 u;
-	struct store		*s;
+	struct store		*s = NULL;
 	char			*photo_buf = NULL, *mask_buf = NULL;
 	char			 err[1024], model[STORE_PATH_MAX];
 	char			 dir[CONF_PATH + STORE_PATH_MAX + 2];
@@ -239,9 +242,9 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		fprintf(stderr, "livemail: --name: %s\n", why);
 		return CLI_USAGE;
 	}
-	if (cmd_read_file(photo, 10 * 1024 * 1024, &photo_buf, &photo_len,
+	if (file_read(photo, 10 * 1024 * 1024, &photo_buf, &photo_len,
 	    err, sizeof(err)) == -1 ||
-	    cmd_read_file(maskf, CMD_MASK_MAX, &mask_buf, &mask_len, err,
+	    file_read(maskf, CMD_MASK_MAX, &mask_buf, &mask_len, err,
 	    sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);
 		rv = CLI_USAGE;
@@ -257,7 +260,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		goto done;
 	if (store_user_by_msisdn(s, owner, &u) != 0) {
 		fprintf(stderr, "livemail: --owner %s: no such user\n", owner);
-		store_close(s);
 		rv = CLI_USAGE;
 		goto done;
 	}
@@ -268,7 +270,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	snprintf(c.mask, sizeof(c.mask), "%s", mask_buf);
 	if (store_character_add(s, &c) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
 		goto done;
 	}
 	/* Adapt the face into DATA/characters/<id>. */
@@ -287,7 +288,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 			fprintf(stderr, "livemail: %s: %s\n",
 			    r == CHARACTER_EPHOTO ? photo : maskf, err);
 		store_character_delete(s, c.id, u.id);
-		store_close(s);
 		rv = r == -1 ? CLI_FAIL : CLI_USAGE;
 		goto done;
 	}
@@ -295,13 +295,13 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 		store_character_delete(s, c.id, u.id);
-		store_close(s);
 		goto done;
 	}
 	printf("%" PRId64 "\n", c.id);
-	store_close(s);
 	rv = CLI_OK;
 done:
+	if (s != NULL)
+		store_close(s);
 	free(photo_buf);
 	free(mask_buf);
 	return rv;
@@ -320,24 +320,20 @@ cmd_character_print(void *arg, const struct store_character *c)
 	return 0;
 }
 
+/* The operator sees every character: a list per owner. */
+static int
+cmd_character_list(struct store *s)
+{
+	return store_character_list_all(s, cmd_character_print, NULL);
+}
+
 int
 cmd_character(struct cli *cli, int argc, char *argv[])
 {
-	struct store	*s;
-	int		 rv;
-
 	if (argc >= 2 && strcmp(argv[1], "add") == 0)
 		return cmd_character_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0) {
-		if ((s = cmd_store_open(cli)) == NULL)
-			return CLI_FAIL;
-		/* The operator sees every character: a list per owner. */
-		rv = store_character_list_all(s, cmd_character_print, NULL);
-		if (rv != 0)
-			fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
-		return rv == 0 ? CLI_OK : CLI_FAIL;
-	}
+	if (argc == 2 && strcmp(argv[1], "list") == 0)
+		return cmd_store_list(cli, cmd_character_list);
 	fprintf(stderr, "usage: livemail character add --owner MSISDN "
 	    "--name NAME --photo FILE --mask FILE [--public]\n"
 	    "       livemail character list\n");
