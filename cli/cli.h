@@ -47,6 +47,22 @@ struct cli {
 int	cli_read_input(const char *path, size_t max, uint8_t **buf,
 	    size_t *len, char *err, size_t errlen);
 
+/* A command's long option: its argument kept in *arg, or else *flag = 1. */
+struct cli_opt {
+	const char	  *name;
+	const char	 **arg;		/* required_argument; NULL: a flag */
+	int		  *flag;	/* no_argument */
+};
+
+/*
+ * getopt_long(3) over opts (at most CLI_OPTS_MAX, ended by a NULL name),
+ * each argument kept where its entry says. Returns 0 with optind after
+ * the options, or -1 at the first unknown option or missing argument
+ * (getopt has said which).
+ */
+#define CLI_OPTS_MAX	16
+int	cli_opts(int argc, char *argv[], const struct cli_opt *opts);
+
 int	cmd_adapt(struct cli *, int, char *[]);		/* cli/cmd_adapt.c */
 int	cmd_render(struct cli *, int, char *[]);	/* cli/cmd_render.c */
 int	cmd_mask(struct cli *, int, char *[]);		/* cli/cmd_mask.c */

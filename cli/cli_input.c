@@ -14,12 +14,16 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Reading the files a user names on the command line (cli/cli.h). */
+/*
+ * Reading the options and the files a user names on the command line
+ * (cli/cli.h).
+ */
 
 #include <sys/stat.h>
 
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -86,5 +90,32 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 	}
 	*buf = p;
 	*len = n;
+	return 0;
+}
+
+int
+cli_opts(int argc, char *argv[], const struct cli_opt *opts)
+{
+	struct option	lo[CLI_OPTS_MAX + 1];
+	size_t		n;
+	int		ch;
+
+	/* Values past any character, so none is taken for getopt's '?'. */
+	for (n = 0; n < CLI_OPTS_MAX && opts[n].name != NULL; n++) {
+		lo[n].name = opts[n].name;
+		lo[n].has_arg = opts[n].arg != NULL ? required_argument :
+		    no_argument;
+		lo[n].flag = NULL;
+		lo[n].val = 256 + (int)n;
+	}
+	memset(&lo[n], 0, sizeof(lo[n]));
+	while ((ch = getopt_long(argc, argv, "", lo, NULL)) != -1) {
+		if (ch < 256 || (size_t)(ch - 256) >= n)
+			return -1;
+		if (opts[ch - 256].arg != NULL)
+			*opts[ch - 256].arg = optarg;
+		else
+			*opts[ch - 256].flag = 1;
+	}
 	return 0;
 }

@@ -97,40 +97,23 @@ adapt_usage(void)
 int
 cmd_adapt(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "photo", required_argument, NULL, 'p' },
-		{ "mask", required_argument, NULL, 'm' },
-		{ "out", required_argument, NULL, 'o' },
-		{ "model", required_argument, NULL, 'M' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct character_build_stats	 st;
 	const char			*photo = NULL, *maskf = NULL;
 	const char			*dir = NULL, *model = NULL;
 	char				 err[1024], mpath[4096];
 	uint8_t				*pbuf = NULL, *mbuf = NULL;
 	size_t				 plen, mlen;
-	int				 ch, r;
+	int				 r;
+	const struct cli_opt		 opts[] = {
+		{ "photo", &photo, NULL },
+		{ "mask", &maskf, NULL },
+		{ "out", &dir, NULL },
+		{ "model", &model, NULL },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'p':
-			photo = optarg;
-			break;
-		case 'm':
-			maskf = optarg;
-			break;
-		case 'o':
-			dir = optarg;
-			break;
-		case 'M':
-			model = optarg;
-			break;
-		default:
-			return adapt_usage();
-		}
-	}
-	if (photo == NULL || maskf == NULL || dir == NULL || optind != argc)
+	if (cli_opts(argc, argv, opts) == -1 || photo == NULL ||
+	    maskf == NULL || dir == NULL || optind != argc)
 		return adapt_usage();
 	av_log_set_level(cli->verbose > 1 ? AV_LOG_VERBOSE :
 	    cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);

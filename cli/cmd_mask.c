@@ -49,10 +49,6 @@ mask_usage(void)
 int
 cmd_mask(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "photo", required_argument, NULL, 'p' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct image		 rgb;
 	struct photo_info	 info;
 	struct mask		 m;
@@ -60,18 +56,14 @@ cmd_mask(struct cli *cli, int argc, char *argv[])
 	char			 err[256], out[MASK_FORMAT_MAX];
 	uint8_t			*buf;
 	size_t			 len;
-	int			 ch, r, n, found;
+	int			 r, n, found;
+	const struct cli_opt	 opts[] = {
+		{ "photo", &photo, NULL },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'p':
-			photo = optarg;
-			break;
-		default:
-			return mask_usage();
-		}
-	}
-	if (photo == NULL || optind != argc)
+	if (cli_opts(argc, argv, opts) == -1 || photo == NULL ||
+	    optind != argc)
 		return mask_usage();
 	/* libav* logs through one global: quiet unless asked. */
 	av_log_set_level(cli->verbose > 1 ? AV_LOG_VERBOSE :

@@ -77,31 +77,21 @@ cmd_store_list(struct cli *cli, int (*list)(struct store *))
 static int
 cmd_user_add(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "msisdn", required_argument, NULL, 'm' },
-		{ "pin", required_argument, NULL, 'p' },
-		{ "email", required_argument, NULL, 'e' },
-		{ "password", required_argument, NULL, 'w' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const char	*msisdn = NULL, *pin = NULL, *email = NULL, *pw = NULL;
 	const char	*why;
 	char		 pin_hash[AUTH_HASH_MAX] = "", pw_hash[AUTH_HASH_MAX] = "";
 	struct store	*s;
 	int64_t		 id;
-	int		 ch, rv;
+	int		 rv;
+	const struct cli_opt	 opts[] = {
+		{ "msisdn", &msisdn, NULL },
+		{ "pin", &pin, NULL },
+		{ "email", &email, NULL },
+		{ "password", &pw, NULL },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'm': msisdn = optarg; break;
-		case 'p': pin = optarg; break;
-		case 'e': email = optarg; break;
-		case 'w': pw = optarg; break;
-		default:
-			goto usage;
-		}
-	}
-	if (optind != argc || msisdn == NULL || pin == NULL ||
+	if (cli_opts(argc, argv, opts) == -1 || optind != argc || msisdn == NULL || pin == NULL ||
 	    (email == NULL) != (pw == NULL))
 		goto usage;
 	if (!valid_msisdn(msisdn, &why)) {
@@ -203,14 +193,6 @@ cmd_character_media(struct store *s, int64_t id, const char *dir)
 static int
 cmd_character_add(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "owner", required_argument, NULL, 'o' },
-		{ "name", required_argument, NULL, 'n' },
-		{ "photo", required_argument, NULL, 'p' },
-		{ "mask", required_argument, NULL, 'm' },
-		{ "public", no_argument, NULL, 'P' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const char		*owner = NULL, *name = NULL, *photo = NULL;
 	const char		*maskf = NULL, *why;
 	struct store_character	 c;
@@ -222,20 +204,17 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	char			 generic[4096];
 	int			 r;
 	size_t			 photo_len, mask_len;
-	int			 ch, pub = 0, rv = CLI_FAIL;
+	int			 pub = 0, rv = CLI_FAIL;
+	const struct cli_opt	 opts[] = {
+		{ "owner", &owner, NULL },
+		{ "name", &name, NULL },
+		{ "photo", &photo, NULL },
+		{ "mask", &maskf, NULL },
+		{ "public", NULL, &pub },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'o': owner = optarg; break;
-		case 'n': name = optarg; break;
-		case 'p': photo = optarg; break;
-		case 'm': maskf = optarg; break;
-		case 'P': pub = 1; break;
-		default:
-			goto usage;
-		}
-	}
-	if (optind != argc || owner == NULL || name == NULL ||
+	if (cli_opts(argc, argv, opts) == -1 || optind != argc || owner == NULL || name == NULL ||
 	    photo == NULL || maskf == NULL)
 		goto usage;
 	if (!valid_name(name, &why)) {
