@@ -261,29 +261,23 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 
 /* Start-up. */
 
+/* The daemon's own flags: each takes an argument, so two bytes each. */
+#define GATEWAY_OPTS	"L:H:S:K:M:"
+
 static int
 gateway_flag(void *arg, int ch, const char *optarg)
 {
 	struct gateway	*gw = arg;
+	/* Each flag keeps its argument; in the order of GATEWAY_OPTS. */
+	const char	**keep[] = { &gw->line_listen, &gw->http_listen,
+	    &gw->smpp_url, &gw->kannel_url, &gw->smtp_url };
+	const char	*p;
 
-	switch (ch) {
-	case 'L':
-		gw->line_listen = optarg;
-		return 0;
-	case 'H':
-		gw->http_listen = optarg;
-		return 0;
-	case 'S':
-		gw->smpp_url = optarg;
-		return 0;
-	case 'K':
-		gw->kannel_url = optarg;
-		return 0;
-	case 'M':
-		gw->smtp_url = optarg;
-		return 0;
-	}
-	return -1;
+	if (ch == '\0' || ch == ':' ||
+	    (p = strchr(GATEWAY_OPTS, ch)) == NULL)
+		return -1;
+	*keep[(p - GATEWAY_OPTS) / 2] = optarg;
+	return 0;
 }
 
 static int
@@ -536,7 +530,7 @@ main(int argc, char *argv[])
 {
 	static const struct daemon_ops ops = {
 		.name = "livemail-gateway",
-		.opts = "L:H:S:K:M:",
+		.opts = GATEWAY_OPTS,
 		.usage = "[-H address:port] [-K sendsms-url] [-L address:port] "
 		    "[-M smtp://host:port] [-S smpp://...]",
 		.flag = gateway_flag,
