@@ -31,6 +31,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "file.h"
 
 /*
  * Read at most max bytes of path. Returns 0, or CLI_USAGE (missing, not
@@ -42,7 +43,7 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 {
 	struct stat	 st;
 	uint8_t		*p;
-	size_t		 n = 0;
+	size_t		 n;
 	ssize_t		 r;
 	int		 fd;
 
@@ -68,21 +69,15 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 		close(fd);
 		return CLI_FAIL;
 	}
-	while (n <= max) {
-		r = read(fd, p + n, max + 1 - n);
-		if (r == -1 && errno == EINTR)
-			continue;
-		if (r <= 0)
-			break;
-		n += (size_t)r;
-	}
-	if (r == -1) {
+	/* One byte past max tells a pipe or a growing file too large. */
+	if ((r = file_read_fd(fd, p, max + 1)) == -1) {
 		snprintf(err, errlen, "%s", strerror(errno));
 		free(p);
 		close(fd);
 		return CLI_FAIL;
 	}
 	close(fd);
+	n = (size_t)r;
 	if (n > max) {
 		snprintf(err, errlen, "file is more than %zu bytes", max);
 		free(p);

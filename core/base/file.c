@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Bounded whole-file reads and flat-folder removal (core/file.h). */
+/* Bounded whole-file reads and flat-folder removal (core/base/file.h). */
 
 #include <sys/stat.h>
 
@@ -29,14 +29,32 @@
 
 #include "file.h"
 
+ssize_t
+file_read_fd(int fd, void *buf, size_t len)
+{
+	size_t	got = 0;
+	ssize_t	n;
+
+	while (got < len) {
+		n = read(fd, (char *)buf + got, len - got);
+		if (n == -1 && errno == EINTR)
+			continue;
+		if (n == -1)
+			return -1;
+		if (n == 0)
+			break;
+		got += (size_t)n;
+	}
+	return (ssize_t)got;
+}
+
 int
 file_read(const char *path, size_t max, char **buf, size_t *len, char *err,
     size_t errlen)
 {
 	struct stat	 st;
 	char		*p;
-	ssize_t		 n = 0;
-	size_t		 got = 0;
+	ssize_t		 n;
 	int		 fd, saved;
 
 	*buf = NULL;
@@ -62,15 +80,7 @@ file_read(const char *path, size_t max, char **buf, size_t *len, char *err,
 		errno = ENOMEM;
 		return -1;
 	}
-	while (got < (size_t)st.st_size) {
-		n = read(fd, p + got, (size_t)st.st_size - got);
-		if (n == -1 && errno == EINTR)
-			continue;
-		if (n <= 0)
-			break;
-		got += (size_t)n;
-	}
-	if (n == -1) {
+	if ((n = file_read_fd(fd, p, (size_t)st.st_size)) == -1) {
 		saved = errno;
 		snprintf(err, errlen, "%s: %s", path, strerror(errno));
 		free(p);
@@ -79,9 +89,9 @@ file_read(const char *path, size_t max, char **buf, size_t *len, char *err,
 		return -1;
 	}
 	close(fd);
-	p[got] = '\0';
+	p[n] = '\0';
 	*buf = p;
-	*len = got;
+	*len = (size_t)n;
 	return 0;
 }
 

@@ -23,6 +23,8 @@
 #ifndef LM_FILE_H
 #define LM_FILE_H
 
+#include <sys/types.h>
+
 #include <stddef.h>
 
 /*
@@ -32,6 +34,13 @@
  */
 int	file_read(const char *path, size_t max, char **buf, size_t *len,
 	    char *err, size_t errlen);
+
+/*
+ * Read from fd until len bytes are in buf or the end of the file (a
+ * read(2) that EINTR cut short is tried again). Returns the bytes read,
+ * or -1 with errno set.
+ */
+ssize_t	file_read_fd(int fd, void *buf, size_t len);
 
 /*
  * Remove folder dir and the files directly in it (a character's or a
