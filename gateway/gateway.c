@@ -261,23 +261,30 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 
 /* Start-up. */
 
-/* The daemon's own flags: each takes an argument, so two bytes each. */
-#define GATEWAY_OPTS	"L:H:S:K:M:"
+/*
+ * The daemon's own flags: each sets one key of [gateway] over the file
+ * (livemail-gateway(8), livemail.conf(5)).
+ */
+static const struct gateway_opt {
+	int		 ch;
+	const char	*key;
+} gateway_flags[GATEWAY_NFLAGS] = {
+	{ 'L', "listen" }, { 'H', "http-listen" }, { 'S', "smpp" },
+	{ 'K', "kannel" }, { 'M', "smtp" },
+};
 
 static int
 gateway_flag(void *arg, int ch, const char *optarg)
 {
 	struct gateway	*gw = arg;
-	/* Each flag keeps its argument; in the order of GATEWAY_OPTS. */
-	const char	**keep[] = { &gw->line_listen, &gw->http_listen,
-	    &gw->smpp_url, &gw->kannel_url, &gw->smtp_url };
-	const char	*p;
+	size_t		 i;
 
-	if (ch == '\0' || ch == ':' ||
-	    (p = strchr(GATEWAY_OPTS, ch)) == NULL)
-		return -1;
-	*keep[(p - GATEWAY_OPTS) / 2] = optarg;
-	return 0;
+	for (i = 0; i < GATEWAY_NFLAGS; i++)
+		if (gateway_flags[i].ch == ch) {
+			gw->flags[i] = optarg;
+			return 0;
+		}
+	return -1;
 }
 
 static int
@@ -285,32 +292,16 @@ gateway_apply(void *arg, struct conf *c, char *err, size_t errlen)
 {
 	struct gateway	*gw = arg;
 	char		 why[512];
+	size_t		 i;
 
-	if (gw->line_listen != NULL && conf_set_key(c, "gateway", "listen",
-	    gw->line_listen, why, sizeof(why)) == -1) {
-		snprintf(err, errlen, "-L %s: %s", gw->line_listen, why);
-		return -1;
-	}
-	if (gw->http_listen != NULL && conf_set_key(c, "gateway",
-	    "http-listen", gw->http_listen, why, sizeof(why)) == -1) {
-		snprintf(err, errlen, "-H %s: %s", gw->http_listen, why);
-		return -1;
-	}
-	if (gw->smpp_url != NULL && conf_set_key(c, "gateway", "smpp",
-	    gw->smpp_url, why, sizeof(why)) == -1) {
-		snprintf(err, errlen, "-S %s: %s", gw->smpp_url, why);
-		return -1;
-	}
-	if (gw->kannel_url != NULL && conf_set_key(c, "gateway", "kannel",
-	    gw->kannel_url, why, sizeof(why)) == -1) {
-		snprintf(err, errlen, "-K %s: %s", gw->kannel_url, why);
-		return -1;
-	}
-	if (gw->smtp_url != NULL && conf_set_key(c, "gateway", "smtp",
-	    gw->smtp_url, why, sizeof(why)) == -1) {
-		snprintf(err, errlen, "-M %s: %s", gw->smtp_url, why);
-		return -1;
-	}
+	for (i = 0; i < GATEWAY_NFLAGS; i++)
+		if (gw->flags[i] != NULL && conf_set_key(c, "gateway",
+		    gateway_flags[i].key, gw->flags[i], why,
+		    sizeof(why)) == -1) {
+			snprintf(err, errlen, "-%c %s: %s", gateway_flags[i].ch,
+			    gw->flags[i], why);
+			return -1;
+		}
 	return 0;
 }
 
@@ -530,7 +521,7 @@ main(int argc, char *argv[])
 {
 	static const struct daemon_ops ops = {
 		.name = "livemail-gateway",
-		.opts = GATEWAY_OPTS,
+		.opts = "L:H:S:K:M:",
 		.usage = "[-H address:port] [-K sendsms-url] [-L address:port] "
 		    "[-M smtp://host:port] [-S smpp://...]",
 		.flag = gateway_flag,

@@ -65,6 +65,9 @@ struct server_hooks {
 	void	(*poll)(struct gateway *);
 };
 
+/* The daemon's own flags, as gateway.c's gateway_flags lists them. */
+#define GATEWAY_NFLAGS	5
+
 struct gateway {
 	struct server_hooks	 hooks;
 	struct conf		 conf;
@@ -87,11 +90,7 @@ struct gateway {
 	char			 notify_path[256];
 	char			 notify_dir[CONF_PATH + 16];
 	char			 db_path[CONF_PATH + 32];
-	const char		*line_listen;	/* -L */
-	const char		*http_listen;	/* -H */
-	const char		*smpp_url;	/* -S */
-	const char		*kannel_url;	/* -K */
-	const char		*smtp_url;	/* -M */
+	const char		*flags[GATEWAY_NFLAGS];	/* -L -H -S -K -M */
 	unsigned long		 next_id;
 	int			 nsessions;	/* TCP sessions, HTTP requests */
 	int			 max_sessions;	/* the cap in force */
