@@ -43,6 +43,19 @@
 
 #define CMD_MASK_MAX	(64 * 1024)
 
+#define CMD_USER_ADD	"livemail user add --msisdn MSISDN --pin PIN " \
+	"[--email ADDR --password PW]"
+#define CMD_CHARACTER_ADD "livemail character add --owner MSISDN " \
+	"--name NAME --photo FILE --mask FILE [--public]"
+
+/* A stored thing's two verbs: add, with its own flags, and list. */
+struct cmd_noun {
+	const char	*name;
+	const char	*add_usage;
+	int		(*add)(struct cli *, int, char *[]);
+	int		(*list)(struct store *);
+};
+
 static struct store *
 cmd_store_open(struct cli *cli)
 {
@@ -72,6 +85,18 @@ cmd_store_list(struct cli *cli, int (*list)(struct store *))
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 	store_close(s);
 	return rv == 0 ? CLI_OK : CLI_FAIL;
+}
+
+static int
+cmd_noun(struct cli *cli, const struct cmd_noun *n, int argc, char *argv[])
+{
+	if (argc >= 2 && strcmp(argv[1], "add") == 0)
+		return n->add(cli, argc - 1, argv + 1);
+	if (argc == 2 && strcmp(argv[1], "list") == 0)
+		return cmd_store_list(cli, n->list);
+	fprintf(stderr, "usage: %s\n       livemail %s list\n", n->add_usage,
+	    n->name);
+	return CLI_USAGE;
 }
 
 static int
@@ -138,8 +163,7 @@ cmd_user_add(struct cli *cli, int argc, char *argv[])
 	store_close(s);
 	return CLI_OK;
 usage:
-	fprintf(stderr, "usage: livemail user add --msisdn MSISDN --pin PIN "
-	    "[--email ADDR --password PW]\n");
+	fprintf(stderr, "usage: " CMD_USER_ADD "\n");
 	return CLI_USAGE;
 }
 
@@ -163,14 +187,10 @@ cmd_user_list(struct store *s)
 int
 cmd_user(struct cli *cli, int argc, char *argv[])
 {
-	if (argc >= 2 && strcmp(argv[1], "add") == 0)
-		return cmd_user_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0)
-		return cmd_store_list(cli, cmd_user_list);
-	fprintf(stderr, "usage: livemail user add --msisdn MSISDN --pin PIN "
-	    "[--email ADDR --password PW]\n"
-	    "       livemail user list\n");
-	return CLI_USAGE;
+	static const struct cmd_noun	user = { "user", CMD_USER_ADD,
+	    cmd_user_add, cmd_user_list };
+
+	return cmd_noun(cli, &user, argc, argv);
 }
 
 /* The stored copies a page needs: the preview for lists. */
@@ -285,8 +305,7 @@ done:
 	free(mask_buf);
 	return rv;
 usage:
-	fprintf(stderr, "usage: livemail character add --owner MSISDN "
-	    "--name NAME --photo FILE --mask FILE [--public]\n");
+	fprintf(stderr, "usage: " CMD_CHARACTER_ADD "\n");
 	return CLI_USAGE;
 }
 
@@ -309,14 +328,10 @@ cmd_character_list(struct store *s)
 int
 cmd_character(struct cli *cli, int argc, char *argv[])
 {
-	if (argc >= 2 && strcmp(argv[1], "add") == 0)
-		return cmd_character_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0)
-		return cmd_store_list(cli, cmd_character_list);
-	fprintf(stderr, "usage: livemail character add --owner MSISDN "
-	    "--name NAME --photo FILE --mask FILE [--public]\n"
-	    "       livemail character list\n");
-	return CLI_USAGE;
+	static const struct cmd_noun	character = { "character",
+	    CMD_CHARACTER_ADD, cmd_character_add, cmd_character_list };
+
+	return cmd_noun(cli, &character, argc, argv);
 }
 
 int
