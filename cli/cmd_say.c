@@ -64,6 +64,36 @@ cmd_size(const char *s, int *w, int *h)
 	return 0;
 }
 
+/* --size: WxH, or "photo" (0x0, the photo's own) where photo is set. */
+static int
+cmd_size_arg(const char *arg, int photo, int *w, int *h)
+{
+	if (photo && strcmp(arg, "photo") == 0) {
+		*w = *h = 0;
+		return 0;
+	}
+	if (cmd_size(arg, w, h) == 0)
+		return 0;
+	fprintf(stderr, "livemail: --size %s: want WxH (16 to 4096)%s\n", arg,
+	    photo ? " or photo" : "");
+	return -1;
+}
+
+/* --mode: photo or 3d, and face too where face is set (a still). */
+static int
+cmd_mode_arg(const char *arg, int face, enum face_render_mode *mode)
+{
+	int	k = face_render_mode_parse(arg);
+
+	if (k == -1 || (!face && k == FACE_RENDER_FACE)) {
+		fprintf(stderr, "livemail: --mode %s: want %s\n", arg, face ?
+		    "photo, face or 3d" : "photo or 3d");
+		return -1;
+	}
+	*mode = (enum face_render_mode)k;
+	return 0;
+}
+
 /* An output we could not write is the caller's input: check first. */
 static int
 cmd_writable(const char *path)
@@ -146,7 +176,6 @@ static int
 cmd_say_flag(struct cmd_say_args *a, int ch, const char *arg)
 {
 	char	*end;
-	int	 k;
 
 	switch (ch) {
 	case 'm':
@@ -164,14 +193,7 @@ cmd_say_flag(struct cmd_say_args *a, int ch, const char *arg)
 		a->voice = arg;
 		return 0;
 	case 's':
-		if (strcmp(arg, "photo") == 0)
-			a->po.w = a->po.h = 0;
-		else if (cmd_size(arg, &a->po.w, &a->po.h) == -1) {
-			fprintf(stderr, "livemail: --size %s: want WxH "
-			    "(16 to 4096) or photo\n", arg);
-			return -1;
-		}
-		return 0;
+		return cmd_size_arg(arg, 1, &a->po.w, &a->po.h);
 	case 'r':
 		a->po.fps = (int)strtol(arg, &end, 10);
 		if (*arg == '\0' || *end != '\0' || a->po.fps < 10 ||
@@ -182,14 +204,7 @@ cmd_say_flag(struct cmd_say_args *a, int ch, const char *arg)
 		}
 		return 0;
 	case 'M':
-		k = face_render_mode_parse(arg);
-		if (k == -1 || k == FACE_RENDER_FACE) {
-			fprintf(stderr, "livemail: --mode %s: want photo or "
-			    "3d\n", arg);
-			return -1;
-		}
-		a->po.mode = (enum face_render_mode)k;
-		return 0;
+		return cmd_mode_arg(arg, 0, &a->po.mode);
 	}
 	return 1;
 }
@@ -337,7 +352,6 @@ static int
 cmd_render_flag(struct cmd_render_args *a, int ch, const char *arg)
 {
 	char	*end;
-	int	 k;
 
 	switch (ch) {
 	case 'm':
@@ -347,20 +361,9 @@ cmd_render_flag(struct cmd_render_args *a, int ch, const char *arg)
 		a->out = arg;
 		return 0;
 	case 's':
-		if (cmd_size(arg, &a->fo.w, &a->fo.h) == -1) {
-			fprintf(stderr, "livemail: --size %s: want WxH "
-			    "(16 to 4096)\n", arg);
-			return -1;
-		}
-		return 0;
+		return cmd_size_arg(arg, 0, &a->fo.w, &a->fo.h);
 	case 'M':
-		if ((k = face_render_mode_parse(arg)) == -1) {
-			fprintf(stderr, "livemail: --mode %s: want photo, face "
-			    "or 3d\n", arg);
-			return -1;
-		}
-		a->fo.mode = (enum face_render_mode)k;
-		return 0;
+		return cmd_mode_arg(arg, 1, &a->fo.mode);
 	case 'F':
 		a->fap = arg;
 		return 0;
