@@ -14,12 +14,16 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Reading the files a user names on the command line (cli/cli.h). */
+/*
+ * Reading the options and the files a user names on the command line
+ * (cli/cli.h).
+ */
 
 #include <sys/stat.h>
 
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +31,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "file.h"
 
 /*
  * Read at most max bytes of path. Returns 0, or CLI_USAGE (missing, not
@@ -38,7 +43,7 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 {
 	struct stat	 st;
 	uint8_t		*p;
-	size_t		 n = 0;
+	size_t		 n;
 	ssize_t		 r;
 	int		 fd;
 
@@ -64,21 +69,15 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 		close(fd);
 		return CLI_FAIL;
 	}
-	while (n <= max) {
-		r = read(fd, p + n, max + 1 - n);
-		if (r == -1 && errno == EINTR)
-			continue;
-		if (r <= 0)
-			break;
-		n += (size_t)r;
-	}
-	if (r == -1) {
+	/* One byte past max tells a pipe or a growing file too large. */
+	if ((r = file_read_fd(fd, p, max + 1)) == -1) {
 		snprintf(err, errlen, "%s", strerror(errno));
 		free(p);
 		close(fd);
 		return CLI_FAIL;
 	}
 	close(fd);
+	n = (size_t)r;
 	if (n > max) {
 		snprintf(err, errlen, "file is more than %zu bytes", max);
 		free(p);
@@ -86,5 +85,32 @@ cli_read_input(const char *path, size_t max, uint8_t **buf, size_t *len,
 	}
 	*buf = p;
 	*len = n;
+	return 0;
+}
+
+int
+cli_opts(int argc, char *argv[], const struct cli_opt *opts)
+{
+	struct option	lo[CLI_OPTS_MAX + 1];
+	size_t		n;
+	int		ch;
+
+	/* Values past any character, so none is taken for getopt's '?'. */
+	for (n = 0; n < CLI_OPTS_MAX && opts[n].name != NULL; n++) {
+		lo[n].name = opts[n].name;
+		lo[n].has_arg = opts[n].arg != NULL ? required_argument :
+		    no_argument;
+		lo[n].flag = NULL;
+		lo[n].val = 256 + (int)n;
+	}
+	memset(&lo[n], 0, sizeof(lo[n]));
+	while ((ch = getopt_long(argc, argv, "", lo, NULL)) != -1) {
+		if (ch < 256 || (size_t)(ch - 256) >= n)
+			return -1;
+		if (opts[ch - 256].arg != NULL)
+			*opts[ch - 256].arg = optarg;
+		else
+			*opts[ch - 256].flag = 1;
+	}
 	return 0;
 }

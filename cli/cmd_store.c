@@ -43,6 +43,19 @@
 
 #define CMD_MASK_MAX	(64 * 1024)
 
+#define CMD_USER_ADD	"livemail user add --msisdn MSISDN --pin PIN " \
+	"[--email ADDR --password PW]"
+#define CMD_CHARACTER_ADD "livemail character add --owner MSISDN " \
+	"--name NAME --photo FILE --mask FILE [--public]"
+
+/* A stored thing's two verbs: add, with its own flags, and list. */
+struct cmd_noun {
+	const char	*name;
+	const char	*add_usage;
+	int		(*add)(struct cli *, int, char *[]);
+	int		(*list)(struct store *);
+};
+
 static struct store *
 cmd_store_open(struct cli *cli)
 {
@@ -59,34 +72,51 @@ cmd_store_open(struct cli *cli)
 	return s;
 }
 
+/* Open the store, run one listing of it (saying why it failed), close. */
+static int
+cmd_store_list(struct cli *cli, int (*list)(struct store *))
+{
+	struct store	*s;
+	int		 rv;
+
+	if ((s = cmd_store_open(cli)) == NULL)
+		return CLI_FAIL;
+	if ((rv = list(s)) != 0)
+		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
+	store_close(s);
+	return rv == 0 ? CLI_OK : CLI_FAIL;
+}
+
+static int
+cmd_noun(struct cli *cli, const struct cmd_noun *n, int argc, char *argv[])
+{
+	if (argc >= 2 && strcmp(argv[1], "add") == 0)
+		return n->add(cli, argc - 1, argv + 1);
+	if (argc == 2 && strcmp(argv[1], "list") == 0)
+		return cmd_store_list(cli, n->list);
+	fprintf(stderr, "usage: %s\n       livemail %s list\n", n->add_usage,
+	    n->name);
+	return CLI_USAGE;
+}
+
 static int
 cmd_user_add(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "msisdn", required_argument, NULL, 'm' },
-		{ "pin", required_argument, NULL, 'p' },
-		{ "email", required_argument, NULL, 'e' },
-		{ "password", required_argument, NULL, 'w' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const char	*msisdn = NULL, *pin = NULL, *email = NULL, *pw = NULL;
 	const char	*why;
 	char		 pin_hash[AUTH_HASH_MAX] = "", pw_hash[AUTH_HASH_MAX] = "";
 	struct store	*s;
 	int64_t		 id;
-	int		 ch, rv;
+	int		 rv;
+	const struct cli_opt	 opts[] = {
+		{ "msisdn", &msisdn, NULL },
+		{ "pin", &pin, NULL },
+		{ "email", &email, NULL },
+		{ "password", &pw, NULL },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'm': msisdn = optarg; break;
-		case 'p': pin = optarg; break;
-		case 'e': email = optarg; break;
-		case 'w': pw = optarg; break;
-		default:
-			goto usage;
-		}
-	}
-	if (optind != argc || msisdn == NULL || pin == NULL ||
+	if (cli_opts(argc, argv, opts) == -1 || optind != argc || msisdn == NULL || pin == NULL ||
 	    (email == NULL) != (pw == NULL))
 		goto usage;
 	if (!valid_msisdn(msisdn, &why)) {
@@ -133,8 +163,7 @@ cmd_user_add(struct cli *cli, int argc, char *argv[])
 	store_close(s);
 	return CLI_OK;
 usage:
-	fprintf(stderr, "usage: livemail user add --msisdn MSISDN --pin PIN "
-	    "[--email ADDR --password PW]\n");
+	fprintf(stderr, "usage: " CMD_USER_ADD "\n");
 	return CLI_USAGE;
 }
 
@@ -149,35 +178,19 @@ cmd_user_print(void *arg, const struct store_user *u)
 	return 0;
 }
 
+static int
+cmd_user_list(struct store *s)
+{
+	return store_user_list(s, cmd_user_print, NULL);
+}
+
 int
 cmd_user(struct cli *cli, int argc, char *argv[])
 {
-	struct store	*s;
-	int		 rv;
+	static const struct cmd_noun	user = { "user", CMD_USER_ADD,
+	    cmd_user_add, cmd_user_list };
 
-	if (argc >= 2 && strcmp(argv[1], "add") == 0)
-		return cmd_user_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0) {
-		if ((s = cmd_store_open(cli)) == NULL)
-			return CLI_FAIL;
-		rv = store_user_list(s, cmd_user_print, NULL);
-		if (rv != 0)
-			fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
-		return rv == 0 ? CLI_OK : CLI_FAIL;
-	}
-	fprintf(stderr, "usage: livemail user add --msisdn MSISDN --pin PIN "
-	    "[--email ADDR --password PW]\n"
-	    "       livemail user list\n");
-	return CLI_USAGE;
-}
-
-/* Read a whole small file; -1 with the reason (names the file). */
-static int
-cmd_read_file(const char *path, size_t max, char **out, size_t *len,
-    char *err, size_t errlen)
-{
-	return file_read(path, max, out, len, err, errlen);
+	return cmd_noun(cli, &user, argc, argv);
 }
 
 /* The stored copies a page needs: the preview for lists. */
@@ -189,7 +202,7 @@ cmd_character_media(struct store *s, int64_t id, const char *dir)
 	int	rv;
 
 	snprintf(path, sizeof(path), "%s/preview.gif", dir);
-	if (cmd_read_file(path, 1024 * 1024, &buf, &len, err,
+	if (file_read(path, 1024 * 1024, &buf, &len, err,
 	    sizeof(err)) == -1)
 		return -1;
 	rv = store_media_put(s, 0, id, "preview", "image/gif", buf, len);
@@ -200,48 +213,37 @@ cmd_character_media(struct store *s, int64_t id, const char *dir)
 static int
 cmd_character_add(struct cli *cli, int argc, char *argv[])
 {
-	static const struct option opts[] = {
-		{ "owner", required_argument, NULL, 'o' },
-		{ "name", required_argument, NULL, 'n' },
-		{ "photo", required_argument, NULL, 'p' },
-		{ "mask", required_argument, NULL, 'm' },
-		{ "public", no_argument, NULL, 'P' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const char		*owner = NULL, *name = NULL, *photo = NULL;
 	const char		*maskf = NULL, *why;
 	struct store_character	 c;
 	struct store_user	 u;
-	struct store		*s;
+	struct store		*s = NULL;
 	char			*photo_buf = NULL, *mask_buf = NULL;
 	char			 err[1024], model[STORE_PATH_MAX];
 	char			 dir[CONF_PATH + STORE_PATH_MAX + 2];
 	char			 generic[4096];
 	int			 r;
 	size_t			 photo_len, mask_len;
-	int			 ch, pub = 0, rv = CLI_FAIL;
+	int			 pub = 0, rv = CLI_FAIL;
+	const struct cli_opt	 opts[] = {
+		{ "owner", &owner, NULL },
+		{ "name", &name, NULL },
+		{ "photo", &photo, NULL },
+		{ "mask", &maskf, NULL },
+		{ "public", NULL, &pub },
+		{ NULL, NULL, NULL }
+	};
 
-	while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-		switch (ch) {
-		case 'o': owner = optarg; break;
-		case 'n': name = optarg; break;
-		case 'p': photo = optarg; break;
-		case 'm': maskf = optarg; break;
-		case 'P': pub = 1; break;
-		default:
-			goto usage;
-		}
-	}
-	if (optind != argc || owner == NULL || name == NULL ||
+	if (cli_opts(argc, argv, opts) == -1 || optind != argc || owner == NULL || name == NULL ||
 	    photo == NULL || maskf == NULL)
 		goto usage;
 	if (!valid_name(name, &why)) {
 		fprintf(stderr, "livemail: --name: %s\n", why);
 		return CLI_USAGE;
 	}
-	if (cmd_read_file(photo, 10 * 1024 * 1024, &photo_buf, &photo_len,
+	if (file_read(photo, 10 * 1024 * 1024, &photo_buf, &photo_len,
 	    err, sizeof(err)) == -1 ||
-	    cmd_read_file(maskf, CMD_MASK_MAX, &mask_buf, &mask_len, err,
+	    file_read(maskf, CMD_MASK_MAX, &mask_buf, &mask_len, err,
 	    sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);
 		rv = CLI_USAGE;
@@ -257,7 +259,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		goto done;
 	if (store_user_by_msisdn(s, owner, &u) != 0) {
 		fprintf(stderr, "livemail: --owner %s: no such user\n", owner);
-		store_close(s);
 		rv = CLI_USAGE;
 		goto done;
 	}
@@ -268,7 +269,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	snprintf(c.mask, sizeof(c.mask), "%s", mask_buf);
 	if (store_character_add(s, &c) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
 		goto done;
 	}
 	/* Adapt the face into DATA/characters/<id>. */
@@ -287,7 +287,6 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 			fprintf(stderr, "livemail: %s: %s\n",
 			    r == CHARACTER_EPHOTO ? photo : maskf, err);
 		store_character_delete(s, c.id, u.id);
-		store_close(s);
 		rv = r == -1 ? CLI_FAIL : CLI_USAGE;
 		goto done;
 	}
@@ -295,19 +294,18 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 		store_character_delete(s, c.id, u.id);
-		store_close(s);
 		goto done;
 	}
 	printf("%" PRId64 "\n", c.id);
-	store_close(s);
 	rv = CLI_OK;
 done:
+	if (s != NULL)
+		store_close(s);
 	free(photo_buf);
 	free(mask_buf);
 	return rv;
 usage:
-	fprintf(stderr, "usage: livemail character add --owner MSISDN "
-	    "--name NAME --photo FILE --mask FILE [--public]\n");
+	fprintf(stderr, "usage: " CMD_CHARACTER_ADD "\n");
 	return CLI_USAGE;
 }
 
@@ -320,28 +318,20 @@ cmd_character_print(void *arg, const struct store_character *c)
 	return 0;
 }
 
+/* The operator sees every character: a list per owner. */
+static int
+cmd_character_list(struct store *s)
+{
+	return store_character_list_all(s, cmd_character_print, NULL);
+}
+
 int
 cmd_character(struct cli *cli, int argc, char *argv[])
 {
-	struct store	*s;
-	int		 rv;
+	static const struct cmd_noun	character = { "character",
+	    CMD_CHARACTER_ADD, cmd_character_add, cmd_character_list };
 
-	if (argc >= 2 && strcmp(argv[1], "add") == 0)
-		return cmd_character_add(cli, argc - 1, argv + 1);
-	if (argc == 2 && strcmp(argv[1], "list") == 0) {
-		if ((s = cmd_store_open(cli)) == NULL)
-			return CLI_FAIL;
-		/* The operator sees every character: a list per owner. */
-		rv = store_character_list_all(s, cmd_character_print, NULL);
-		if (rv != 0)
-			fprintf(stderr, "livemail: %s\n", store_errmsg(s));
-		store_close(s);
-		return rv == 0 ? CLI_OK : CLI_FAIL;
-	}
-	fprintf(stderr, "usage: livemail character add --owner MSISDN "
-	    "--name NAME --photo FILE --mask FILE [--public]\n"
-	    "       livemail character list\n");
-	return CLI_USAGE;
+	return cmd_noun(cli, &character, argc, argv);
 }
 
 int

@@ -16,11 +16,14 @@
 
 /*
  * Reading a whole small file, bounded before anything is allocated: the
- * one way LiveMail's programs read photos, masks, models and streams.
+ * one way LiveMail's programs read photos, masks, models and streams;
+ * and removing a flat folder of such files.
  */
 
 #ifndef LM_FILE_H
 #define LM_FILE_H
+
+#include <sys/types.h>
 
 #include <stddef.h>
 
@@ -31,5 +34,18 @@
  */
 int	file_read(const char *path, size_t max, char **buf, size_t *len,
 	    char *err, size_t errlen);
+
+/*
+ * Read from fd until len bytes are in buf or the end of the file (a
+ * read(2) that EINTR cut short is tried again). Returns the bytes read,
+ * or -1 with errno set.
+ */
+ssize_t	file_read_fd(int fd, void *buf, size_t len);
+
+/*
+ * Remove folder dir and the files directly in it (a character's or a
+ * draft's folder: flat, no subfolders); best effort, errors ignored.
+ */
+void	file_rmdir(const char *dir);
 
 #endif
