@@ -3,5 +3,5 @@
 noinst_LIBRARIES += core/web/libweb.a
 core_web_libweb_a_CPPFLAGS = $(LM_CPPFLAGS) $(XML_CFLAGS) $(XSLT_CFLAGS)
 core_web_libweb_a_SOURCES = \
-	core/web/negotiate.c core/web/negotiate.h \
-	core/web/view.c core/web/view.h
+	core/web/negotiate.c core/web/negotiate.h core/web/view.c \
+	core/web/view.h
