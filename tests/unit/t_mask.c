@@ -148,46 +148,39 @@ test_parse_syntax(char *big)
 	struct mask	 m;
 	char		 err[512];
 	char		*text, line[400];
-	size_t		 len;
+	size_t		 len, i;
 
-	/* Syntax errors, each with its line. */
-	parse_bad(edit(2, "2.1 1e2 3"), strlen(edit(2, "2.1 1e2 3")),
-	    "line 3: bad X coordinate '1e2'", "an exponent");
-	text = edit(2, "2.1 inf 3");
-	parse_bad(text, strlen(text), "line 3: bad X", "inf");
-	text = edit(2, "2.1 3 nan");
-	parse_bad(text, strlen(text), "line 3: bad Y coordinate 'nan'", "nan");
-	text = edit(2, "2.1 0x10 3");
-	parse_bad(text, strlen(text), "bad X", "hexadecimal");
-	text = edit(2, "2.1 +3 3");
-	parse_bad(text, strlen(text), "bad X", "a plus sign");
-	text = edit(2, "2.1 3,5 3");
-	parse_bad(text, strlen(text), "bad X", "a decimal comma");
-	text = edit(2, "2.1 -. 3");
-	parse_bad(text, strlen(text), "bad X", "a lone point");
-	text = edit(2, "2.1 1234567890 3");
-	parse_bad(text, strlen(text), "bad X", "ten integer digits");
-	text = edit(2, "2.1 3");
-	parse_bad(text, strlen(text), "line 3: point 2.1 has no Y", "no Y");
-	text = edit(2, "2.1");
-	parse_bad(text, strlen(text), "has no X", "no X");
-	text = edit(2, "2.1 3 4 5");
-	parse_bad(text, strlen(text), "line 3: unexpected '5'",
-	    "a third number");
-	text = edit(2, "chin 3 4");
-	parse_bad(text, strlen(text), "line 3: 'chin' is not a feature point",
-	    "a name for a point");
-	text = edit(2, "2 3 4");
-	parse_bad(text, strlen(text), "not a feature point", "2 for 2.1");
-	text = edit(2, "2. 3 4");
-	parse_bad(text, strlen(text), "not a feature point", "2. for 2.1");
-	text = edit(2, ".1 3 4");
-	parse_bad(text, strlen(text), "not a feature point", ".1 for 2.1");
-	text = edit(2, "2.1a 3 4");
-	parse_bad(text, strlen(text), "not a feature point", "2.1a");
-	text = edit(2, "2.1 3\r4");
-	parse_bad(text, strlen(text), "line 3: control character 0x0d",
-	    "a CR inside a line");
+	/* Syntax errors, each with its line: the edit of line 3, the error
+	 * it must give, the TAP name. */
+	static const struct {
+		const char	*with, *want, *name;
+	} syntax[] = {
+		{ "2.1 1e2 3", "line 3: bad X coordinate '1e2'",
+		    "an exponent" },
+		{ "2.1 inf 3", "line 3: bad X", "inf" },
+		{ "2.1 3 nan", "line 3: bad Y coordinate 'nan'", "nan" },
+		{ "2.1 0x10 3", "bad X", "hexadecimal" },
+		{ "2.1 +3 3", "bad X", "a plus sign" },
+		{ "2.1 3,5 3", "bad X", "a decimal comma" },
+		{ "2.1 -. 3", "bad X", "a lone point" },
+		{ "2.1 1234567890 3", "bad X", "ten integer digits" },
+		{ "2.1 3", "line 3: point 2.1 has no Y", "no Y" },
+		{ "2.1", "has no X", "no X" },
+		{ "2.1 3 4 5", "line 3: unexpected '5'", "a third number" },
+		{ "chin 3 4", "line 3: 'chin' is not a feature point",
+		    "a name for a point" },
+		{ "2 3 4", "not a feature point", "2 for 2.1" },
+		{ "2. 3 4", "not a feature point", "2. for 2.1" },
+		{ ".1 3 4", "not a feature point", ".1 for 2.1" },
+		{ "2.1a 3 4", "not a feature point", "2.1a" },
+		{ "2.1 3\r4", "line 3: control character 0x0d",
+		    "a CR inside a line" },
+	};
+
+	for (i = 0; i < sizeof(syntax) / sizeof(syntax[0]); i++) {
+		text = edit(2, syntax[i].with);
+		parse_bad(text, strlen(text), syntax[i].want, syntax[i].name);
+	}
 	text = edit(2, "2.1 3 4X");
 	len = strlen(text);
 	*strchr(text, 'X') = '\0';

@@ -231,34 +231,48 @@ test_formats(void)
 	size_t			 len;
 	char			 err[256];
 	int			 q;
+	size_t			 i;
+	/* file, format, the quadrant colours, PSNR floor (dB), TAP name */
+	const struct {
+		const char		*file;
+		enum photo_format	 fmt;
+		const uint8_t		(*want)[3];
+		double			 tol;
+		const char		*name;
+	} card[] = {
+		{ "jpeg-baseline.jpg", PHOTO_FORMAT_JPEG, quad, 12,
+		    "baseline JPEG" },
+		{ "jpeg-progressive.jpg", PHOTO_FORMAT_JPEG, quad, 12,
+		    "progressive JPEG" },
+		{ "jpeg-gray.jpg", PHOTO_FORMAT_JPEG, gray, 6, "grey JPEG" },
+		{ "jpeg-cmyk.jpg", PHOTO_FORMAT_JPEG, quad, 12, "CMYK JPEG" },
+		{ "png-rgb.png", PHOTO_FORMAT_PNG, quad, 1, "RGB PNG" },
+		{ "png-gray.png", PHOTO_FORMAT_PNG, gray, 1, "grey PNG" },
+		{ "png-palette.png", PHOTO_FORMAT_PNG, quad, 1, "palette PNG" },
+		{ "png-rgb16.png", PHOTO_FORMAT_PNG, quad, 1, "16-bit PNG" },
+		{ "png-alpha.png", PHOTO_FORMAT_PNG, white_left, 1,
+		    "alpha PNG over white" },
+		{ "png-rgba16.png", PHOTO_FORMAT_PNG, white_left, 1,
+		    "16-bit alpha PNG over white" },
+		{ "gif.gif", PHOTO_FORMAT_GIF, quad, 1, "GIF" },
+		{ "gif-anim.gif", PHOTO_FORMAT_GIF, quad, 1,
+		    "animated GIF, first frame" },
+		{ "bmp-24.bmp", PHOTO_FORMAT_BMP, quad, 1, "24-bit BMP" },
+		{ "bmp-8.bmp", PHOTO_FORMAT_BMP, quad, 1, "8-bit BMP" },
+		{ "webp-lossy.webp", PHOTO_FORMAT_WEBP, quad, 12,
+		    "lossy WebP" },
+		{ "webp-lossless.webp", PHOTO_FORMAT_WEBP, quad, 1,
+		    "lossless WebP" },
+		{ "webp-alpha.webp", PHOTO_FORMAT_WEBP, white_left, 1,
+		    "alpha WebP over white" },
+	};
 
 	for (q = 0; q < 4; q++)
 		gray[q][0] = gray[q][1] = gray[q][2] = (uint8_t)lround(0.299 *
 		    quad[q][0] + 0.587 * quad[q][1] + 0.114 * quad[q][2]);
-	decodes("jpeg-baseline.jpg", PHOTO_FORMAT_JPEG, quad, 12,
-	    "baseline JPEG");
-	decodes("jpeg-progressive.jpg", PHOTO_FORMAT_JPEG, quad, 12,
-	    "progressive JPEG");
-	decodes("jpeg-gray.jpg", PHOTO_FORMAT_JPEG, gray, 6, "grey JPEG");
-	decodes("jpeg-cmyk.jpg", PHOTO_FORMAT_JPEG, quad, 12, "CMYK JPEG");
-	decodes("png-rgb.png", PHOTO_FORMAT_PNG, quad, 1, "RGB PNG");
-	decodes("png-gray.png", PHOTO_FORMAT_PNG, gray, 1, "grey PNG");
-	decodes("png-palette.png", PHOTO_FORMAT_PNG, quad, 1, "palette PNG");
-	decodes("png-rgb16.png", PHOTO_FORMAT_PNG, quad, 1, "16-bit PNG");
-	decodes("png-alpha.png", PHOTO_FORMAT_PNG, white_left, 1,
-	    "alpha PNG over white");
-	decodes("png-rgba16.png", PHOTO_FORMAT_PNG, white_left, 1,
-	    "16-bit alpha PNG over white");
-	decodes("gif.gif", PHOTO_FORMAT_GIF, quad, 1, "GIF");
-	decodes("gif-anim.gif", PHOTO_FORMAT_GIF, quad, 1,
-	    "animated GIF, first frame");
-	decodes("bmp-24.bmp", PHOTO_FORMAT_BMP, quad, 1, "24-bit BMP");
-	decodes("bmp-8.bmp", PHOTO_FORMAT_BMP, quad, 1, "8-bit BMP");
-	decodes("webp-lossy.webp", PHOTO_FORMAT_WEBP, quad, 12, "lossy WebP");
-	decodes("webp-lossless.webp", PHOTO_FORMAT_WEBP, quad, 1,
-	    "lossless WebP");
-	decodes("webp-alpha.webp", PHOTO_FORMAT_WEBP, white_left, 1,
-	    "alpha WebP over white");
+	for (i = 0; i < sizeof(card) / sizeof(card[0]); i++)
+		decodes(card[i].file, card[i].fmt, card[i].want, card[i].tol,
+		    card[i].name);
 
 	buf = slurp("jpeg-progressive.jpg", &len);
 	tap_ok(photo_probe(buf, len, &info, err, sizeof(err)) == 0 &&

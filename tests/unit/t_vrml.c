@@ -73,6 +73,25 @@ points(const char *after, float *v, size_t n)
 	return *p == ']' ? 0 : -1;
 }
 
+/* Read n numbers as points() does; *maxd: their largest distance from want. */
+static int
+points_diff(const char *after, const float *want, size_t n, double *maxd)
+{
+	float	*v = calloc(n, sizeof(*v));
+	size_t	 i;
+	int	 rv;
+
+	*maxd = 0;
+	if (v == NULL)
+		return -1;
+	rv = points(after, v, n);
+	for (i = 0; rv == 0 && i < n; i++)
+		if (fabs(v[i] - want[i]) > *maxd)
+			*maxd = fabs(v[i] - want[i]);
+	free(v);
+	return rv;
+}
+
 static void
 bad(const struct mesh *m, const struct vrml_opts *o, const char *want,
     const char *name)
@@ -177,8 +196,7 @@ main(void)
 {
 	struct mesh		 m;
 	char			 err[256], *p;
-	float			*v;
-	double			 maxd = 0;
+	double			 maxd;
 	size_t			 i, ntex = 0;
 	int			 digitcomma = 0, rv;
 
@@ -228,21 +246,12 @@ main(void)
 			digitcomma++;
 	tap_ok(digitcomma == 0, "no comma between digits");
 
-	v = calloc(m.nverts * 3, sizeof(*v));
-	rv = points("Coordinate {", v, m.nverts * 3);
-	for (i = 0; rv == 0 && i < m.nverts * 3; i++)
-		if (fabs(v[i] - m.pos[i]) > maxd)
-			maxd = fabs(v[i] - m.pos[i]);
+	rv = points_diff("Coordinate {", m.pos, m.nverts * 3, &maxd);
 	tap_ok(rv == 0 && maxd <= 0.0006, "points read back within 0.0006 "
 	    "(max %g)", maxd);
-	maxd = 0;
-	rv = points("TextureCoordinate {", v, m.nverts * 2);
-	for (i = 0; rv == 0 && i < m.nverts * 2; i++)
-		if (fabs(v[i] - m.uv[i]) > maxd)
-			maxd = fabs(v[i] - m.uv[i]);
+	rv = points_diff("TextureCoordinate {", m.uv, m.nverts * 2, &maxd);
 	tap_ok(rv == 0 && maxd <= 0.000005, "uv read back within 5e-6 "
 	    "(max %g)", maxd);
-	free(v);
 
 	t_same(&m);
 	t_options(&m);
