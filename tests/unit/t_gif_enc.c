@@ -67,6 +67,47 @@ slurp(const uint8_t *buf, size_t len, struct mem *m)
 	return gif;
 }
 
+/* An encoded GIF and its decoded reading. */
+struct readback {
+	uint8_t		*buf;
+	size_t		 len;
+	struct mem	 m;
+	GifFileType	*gif;
+};
+
+/*
+ * Read back what enc made (gif_enc_close) or, with enc NULL, the still
+ * of im (gif_enc_still); or fail the check `what`.
+ */
+static int
+readback(struct gif_enc *enc, const struct image *im, struct readback *r,
+    const char *what)
+{
+	char	err[256] = "";
+	int	rv;
+
+	r->buf = NULL;
+	if (enc != NULL)
+		rv = gif_enc_close(enc, &r->buf, &r->len, err, sizeof(err));
+	else
+		rv = gif_enc_still(im, &r->buf, &r->len, err, sizeof(err));
+	if (rv == -1 || (r->gif = slurp(r->buf, r->len, &r->m)) == NULL) {
+		tap_ok(0, "%s: %s", what, err);
+		free(r->buf);
+		return -1;
+	}
+	return 0;
+}
+
+static void
+readback_free(struct readback *r)
+{
+	int	e;
+
+	DGifCloseFile(r->gif, &e);
+	free(r->buf);
+}
+
 /* NETSCAPE2.0 loop count, or -1 when the block is absent. */
 static int
 loop_count(const GifFileType *gif)
@@ -293,14 +334,12 @@ check_merge(void)
 {
 	struct gif_enc		*enc;
 	struct image		 im;
+	struct readback		 r;
 	GifFileType		*gif;
 	GraphicsControlBlock	 gcb;
-	struct mem		 m;
-	uint8_t			*buf;
-	size_t			 len;
 	char			 err[256];
 	long			 sum = 0;
-	int			 i, e;
+	int			 i;
 
 	image_alloc(&im, 16, 8, 3);
 	memset(im.px, 200, im.stride * 8);
@@ -309,12 +348,11 @@ check_merge(void)
 		gif_enc_frame(enc, &im, err, sizeof(err));
 	im.px[0] = 0;
 	gif_enc_frame(enc, &im, err, sizeof(err));
-	if (gif_enc_close(enc, &buf, &len, err, sizeof(err)) == -1 ||
-	    (gif = slurp(buf, len, &m)) == NULL) {
-		tap_ok(0, "equal frames: %s", err);
+	if (readback(enc, NULL, &r, "equal frames") == -1) {
 		image_free(&im);
 		return;
 	}
+	gif = r.gif;
 	DGifSavedExtensionToGCB(gif, 0, &gcb);
 	tap_ok(gif->ImageCount == 2 && gcb.DelayTime == 50,
 	    "5 equal frames at 10 fps: one image of 50 cs");
@@ -322,18 +360,16 @@ check_merge(void)
 	    1 && gif->SavedImages[1].ImageDesc.Height == 1,
 	    "one changed pixel: a 1x1 image");
 	tap_ok(loop_count(gif) == 3, "loop count 3 written");
-	DGifCloseFile(gif, &e);
-	free(buf);
+	readback_free(&r);
 
 	enc = gif_enc_open(16, 8, 1, GIF_ENC_LOOP_NONE, err, sizeof(err));
 	for (i = 0; i < 700; i++)
 		gif_enc_frame(enc, &im, err, sizeof(err));
-	if (gif_enc_close(enc, &buf, &len, err, sizeof(err)) == -1 ||
-	    (gif = slurp(buf, len, &m)) == NULL) {
-		tap_ok(0, "700 s hold: %s", err);
+	if (readback(enc, NULL, &r, "700 s hold") == -1) {
 		image_free(&im);
 		return;
 	}
+	gif = r.gif;
 	for (i = 0; i < gif->ImageCount; i++) {
 		DGifSavedExtensionToGCB(gif, i, &gcb);
 		sum += gcb.DelayTime;
@@ -341,8 +377,7 @@ check_merge(void)
 	tap_ok(gif->ImageCount == 2 && sum == 70000,
 	    "700 s hold: 2 images, 70000 cs (%d, %ld)", gif->ImageCount, sum);
 	tap_ok(loop_count(gif) == -1, "GIF_ENC_LOOP_NONE: no loop block");
-	DGifCloseFile(gif, &e);
-	free(buf);
+	readback_free(&r);
 	image_free(&im);
 }
 
@@ -350,31 +385,25 @@ static void
 check_still(void)
 {
 	struct image	 im;
+	struct readback	 r;
 	GifFileType	*gif;
-	struct mem	 m;
-	uint8_t		*buf;
-	size_t		 len;
-	char		 err[256];
 	double		 p;
-	int		 e;
 
 	image_alloc(&im, 176, 144, 3);
 	media_synth_face(&im, 0, 12, 0);
-	if (gif_enc_still(&im, &buf, &len, err, sizeof(err)) == -1 ||
-	    (gif = slurp(buf, len, &m)) == NULL) {
-		tap_ok(0, "still: %s", err);
+	if (readback(NULL, &im, &r, "still") == -1) {
 		image_free(&im);
 		return;
 	}
+	gif = r.gif;
 	tap_ok(gif->ImageCount == 1 && loop_count(gif) == -1 &&
 	    gif->SavedImages[0].ExtensionBlockCount == 0,
-	    "still: one image, no extensions (%zu bytes)", len);
+	    "still: one image, no extensions (%zu bytes)", r.len);
 	tap_ok(gif->SavedImages[0].ImageDesc.Width == 176 &&
 	    gif->SavedImages[0].ImageDesc.Height == 144, "still: full frame");
 	p = first_psnr(gif, &im);
 	tap_ok(p >= 32, "still: PSNR %.1f dB >= 32", p);
-	DGifCloseFile(gif, &e);
-	free(buf);
+	readback_free(&r);
 	image_free(&im);
 }
 
@@ -383,13 +412,9 @@ static void
 check_colours(void)
 {
 	struct image	 im;
-	GifFileType	*gif;
-	struct mem	 m;
-	uint8_t		*buf;
-	size_t		 len;
-	char		 err[256];
+	struct readback	 r;
 	double		 p;
-	int		 x, y, e;
+	int		 x, y;
 
 	image_alloc(&im, 128, 128, 1 + 2);
 	for (y = 0; y < 128; y++)
@@ -399,16 +424,13 @@ check_colours(void)
 			im.px[y * im.stride + x * 3 + 2] = (uint8_t)(255 - x -
 			    y);
 		}
-	if (gif_enc_still(&im, &buf, &len, err, sizeof(err)) == -1 ||
-	    (gif = slurp(buf, len, &m)) == NULL) {
-		tap_ok(0, "ramp: %s", err);
+	if (readback(NULL, &im, &r, "ramp") == -1) {
 		image_free(&im);
 		return;
 	}
-	p = first_psnr(gif, &im);
+	p = first_psnr(r.gif, &im);
 	tap_ok(p >= 30, "16384-colour ramp: PSNR %.1f dB", p);
-	DGifCloseFile(gif, &e);
-	free(buf);
+	readback_free(&r);
 	image_free(&im);
 }
 
@@ -418,10 +440,8 @@ check_late_colours(void)
 {
 	struct gif_enc	*enc;
 	struct image	 im;
-	GifFileType	*gif;
-	struct mem	 m;
-	uint8_t		*buf, *canvas, *p;
-	size_t		 len;
+	struct readback	 r;
+	uint8_t		*canvas, *p;
 	char		 err[256];
 	int		 i, k, x, y, e, worst = 0;
 
@@ -438,15 +458,13 @@ check_late_colours(void)
 			}
 		gif_enc_frame(enc, &im, err, sizeof(err));
 	}
-	if (gif_enc_close(enc, &buf, &len, err, sizeof(err)) == -1 ||
-	    (gif = slurp(buf, len, &m)) == NULL) {
-		tap_ok(0, "late colours: %s", err);
+	if (readback(enc, NULL, &r, "late colours") == -1) {
 		image_free(&im);
 		return;
 	}
 	canvas = calloc(176 * 144, 3);
-	for (i = 0; i < gif->ImageCount; i++)
-		paint(gif, i, canvas);
+	for (i = 0; i < r.gif->ImageCount; i++)
+		paint(r.gif, i, canvas);
 	for (y = 100; y < 106; y++)
 		for (x = 78; x < 98; x++)
 			for (k = 0; k < 3; k++) {
@@ -458,8 +476,7 @@ check_late_colours(void)
 	tap_ok(worst <= 32, "teeth first seen in frame %d: off by <= %d",
 	    GIF_ENC_PALETTE_FRAMES, worst);
 	free(canvas);
-	DGifCloseFile(gif, &e);
-	free(buf);
+	readback_free(&r);
 	image_free(&im);
 }
 
