@@ -106,6 +106,47 @@ move1(const struct face_model *m, struct mesh *cur, int fap, int value,
 		d[k] = b[k] - a[k];
 }
 
+/* A FAP moving its feature point along an axis, sign +1 or -1. */
+struct fapmove {
+	int		 fap, value;
+	const char	*fdp;
+	int		 axis, sign;
+};
+
+/* One or two such moves (fap 0: none) and the check's name. */
+struct fapdir {
+	struct fapmove	 a, b;
+	const char	*name;
+};
+
+enum { X, Y, Z };
+
+static int
+fapmoved(const struct face_model *m, struct mesh *cur,
+    const struct fapmove *mv)
+{
+	double	d[3];
+
+	if (mv->fap == 0)
+		return 1;
+	move1(m, cur, mv->fap, mv->value, mv->fdp, d);
+	return mv->sign > 0 ? d[mv->axis] > 0 : d[mv->axis] < 0;
+}
+
+static void
+fapdirs(const struct face_model *m, struct mesh *cur,
+    const struct fapdir *t, size_t n)
+{
+	size_t	i;
+	int	a, b;
+
+	for (i = 0; i < n; i++) {
+		a = fapmoved(m, cur, &t[i].a);
+		b = fapmoved(m, cur, &t[i].b);
+		tap_ok(a && b, "%s", t[i].name);
+	}
+}
+
 static int
 cmpd(const void *a, const void *b)
 {
@@ -259,6 +300,36 @@ t_mouth(struct face_model *m, struct mesh *cur)
 {
 	double			d[3], d2[3];
 	float			lo, hi;
+	static const struct fapdir	jaw[] = {
+		{ { 14, 200, "2.1", Z, +1 }, { 0 },
+		    "FAP 14 thrusts the jaw forward" },
+		{ { 15, 200, "2.1", X, -1 }, { 0 },
+		    "FAP 15 shifts the jaw to the right (-x)" },
+		{ { 18, 200, "2.10", Y, +1 }, { 0 },
+		    "FAP 18 pushes the chin boss up" },
+	};
+	static const struct fapdir	lips[] = {
+		{ { 8, 100, "2.6", Y, -1 },
+		    { 10, 100, "2.8", Y, +1 },
+		    "FAPs 8 and 10: top lip down, bottom up" },
+		{ { 12, 100, "2.4", Y, +1 }, { 0 },
+		    "FAP 12 raises the left inner corner" },
+		{ { 16, 100, "2.3", Z, +1 },
+		    { 17, 100, "2.2", Z, +1 },
+		    "FAPs 16 and 17 push the lips forward" },
+		{ { 51, 100, "8.1", Y, -1 },
+		    { 52, 100, "8.2", Y, +1 },
+		    "FAPs 51 and 52: outer lips" },
+		{ { 53, 100, "8.3", X, +1 },
+		    { 54, 100, "8.4", X, -1 },
+		    "FAPs 53 and 54 stretch outer corners" },
+		{ { 55, 100, "8.5", Y, -1 },
+		    { 57, 100, "8.7", Y, +1 },
+		    "FAPs 55 and 57" },
+		{ { 59, 100, "8.3", Y, +1 },
+		    { 60, 100, "8.4", Y, +1 },
+		    "FAPs 59 and 60 raise the outer corners" },
+	};
 
 	/* Jaw, Table C-1: open_jaw is MNS, positive down. */
 	move1(m, cur, 3, 512, "2.1", d);
@@ -274,12 +345,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(d[1] == d2[1] && hi > 1024, "FAP 3 clamps at %g", hi);
 	move1(m, cur, 3, -500, "2.1", d);
 	tap_ok(d[1] == 0, "FAP 3 is unidirectional");
-	move1(m, cur, 14, 200, "2.1", d);
-	tap_ok(d[2] > 0, "FAP 14 thrusts the jaw forward");
-	move1(m, cur, 15, 200, "2.1", d);
-	tap_ok(d[0] < 0, "FAP 15 shifts the jaw to the right (-x)");
-	move1(m, cur, 18, 200, "2.10", d);
-	tap_ok(d[1] > 0, "FAP 18 pushes the chin boss up");
+	fapdirs(m, cur, jaw, sizeof(jaw) / sizeof(jaw[0]));
 
 	/* Lips. */
 	move1(m, cur, 4, 100, "2.2", d);
@@ -293,26 +359,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(fabs(d[0] - 100 * m->fapu[FDP_UNIT_MW]) < 0.01 &&
 	    fabs(d2[0] + 100 * m->fapu[FDP_UNIT_MW]) < 0.01,
 	    "FAPs 6 and 7 stretch the corners outward (MW)");
-	move1(m, cur, 8, 100, "2.6", d);
-	move1(m, cur, 10, 100, "2.8", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 8 and 10: top lip down, bottom up");
-	move1(m, cur, 12, 100, "2.4", d);
-	tap_ok(d[1] > 0, "FAP 12 raises the left inner corner");
-	move1(m, cur, 16, 100, "2.3", d);
-	move1(m, cur, 17, 100, "2.2", d2);
-	tap_ok(d[2] > 0 && d2[2] > 0, "FAPs 16 and 17 push the lips forward");
-	move1(m, cur, 51, 100, "8.1", d);
-	move1(m, cur, 52, 100, "8.2", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 51 and 52: outer lips");
-	move1(m, cur, 53, 100, "8.3", d);
-	move1(m, cur, 54, 100, "8.4", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 53 and 54 stretch outer corners");
-	move1(m, cur, 55, 100, "8.5", d);
-	move1(m, cur, 57, 100, "8.7", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 55 and 57");
-	move1(m, cur, 59, 100, "8.3", d);
-	move1(m, cur, 60, 100, "8.4", d2);
-	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 59 and 60 raise the outer corners");
+	fapdirs(m, cur, lips, sizeof(lips) / sizeof(lips[0]));
 }
 
 /* Eyes. */
@@ -322,6 +369,19 @@ t_eyes(struct face_model *m, struct mesh *cur)
 	struct fap_frame	f;
 	size_t			i;
 	double			d[3], d2[3];
+	static const struct fapdir	eyes[] = {
+		{ { 21, 300, "3.3", Y, +1 },
+		    { 22, 300, "3.4", Y, +1 },
+		    "FAPs 21 and 22 raise the lower lids" },
+		{ { 23, 20000, "3.5", X, +1 }, { 0 },
+		    "FAP 23 turns the left eye to the left (+x)" },
+		{ { 24, 20000, "3.6", X, +1 }, { 0 },
+		    "FAP 24 turns the right eye to the left too" },
+		{ { 25, 20000, "3.5", Y, -1 }, { 0 },
+		    "FAP 25 turns the left eye down" },
+		{ { 27, 30, "3.5", Z, +1 }, { 0 },
+		    "FAP 27 thrusts the left eyeball" },
+	};
 
 	/* Eyes. */
 	move1(m, cur, 19, 1024, "3.1", d);
@@ -335,17 +395,7 @@ t_eyes(struct face_model *m, struct mesh *cur)
 	move1(m, cur, 20, 1024, "3.2", d);
 	tap_ok(fabs(pos(cur, m, "3.2")[1] - pos(&m->mesh, m, "3.4")[1]) <
 	    0.05, "FAP 20 closes the right upper lid");
-	move1(m, cur, 21, 300, "3.3", d);
-	move1(m, cur, 22, 300, "3.4", d2);
-	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 21 and 22 raise the lower lids");
-	move1(m, cur, 23, 20000, "3.5", d);
-	tap_ok(d[0] > 0, "FAP 23 turns the left eye to the left (+x)");
-	move1(m, cur, 24, 20000, "3.6", d);
-	tap_ok(d[0] > 0, "FAP 24 turns the right eye to the left too");
-	move1(m, cur, 25, 20000, "3.5", d);
-	tap_ok(d[1] < 0, "FAP 25 turns the left eye down");
-	move1(m, cur, 27, 30, "3.5", d);
-	tap_ok(d[2] > 0, "FAP 27 thrusts the left eyeball");
+	fapdirs(m, cur, eyes, sizeof(eyes) / sizeof(eyes[0]));
 	{
 		/* The pupil ring: a vertex of the eye near 3.5. */
 		const float	*c = pos(&m->mesh, m, "3.5");
@@ -379,26 +429,29 @@ t_brows_head(struct face_model *m, struct mesh *cur)
 	size_t			i;
 	double			d[3], d2[3];
 	int			k;
+	static const struct fapdir	brows[] = {
+		{ { 37, 100, "4.1", X, -1 },
+		    { 38, 100, "4.2", X, +1 },
+		    "FAPs 37 and 38 squeeze to the middle" },
+		{ { 39, 100, "5.1", X, +1 },
+		    { 40, 100, "5.2", X, -1 },
+		    "FAPs 39 and 40 puff the cheeks out" },
+		{ { 41, 100, "5.3", Y, +1 }, { 0 },
+		    "FAP 41 lifts the left cheek" },
+		{ { 61, 100, "9.1", X, +1 },
+		    { 62, 100, "9.2", X, -1 },
+		    "FAPs 61 and 62 widen the nostrils" },
+		{ { 63, 100, "9.3", Y, +1 },
+		    { 64, 100, "9.3", X, -1 },
+		    "FAP 63 raises, FAP 64 bends right" },
+	};
 
 	/* Brows, cheeks, nose. */
 	move1(m, cur, 31, 100, "4.1", d);
 	move1(m, cur, 36, 100, "4.6", d2);
 	tap_ok(fabs(d[1] - 100 * m->fapu[FDP_UNIT_ENS]) < 0.01 && d2[1] > 0,
 	    "FAPs 31 and 36 raise the brows (ENS)");
-	move1(m, cur, 37, 100, "4.1", d);
-	move1(m, cur, 38, 100, "4.2", d2);
-	tap_ok(d[0] < 0 && d2[0] > 0, "FAPs 37 and 38 squeeze to the middle");
-	move1(m, cur, 39, 100, "5.1", d);
-	move1(m, cur, 40, 100, "5.2", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 39 and 40 puff the cheeks out");
-	move1(m, cur, 41, 100, "5.3", d);
-	tap_ok(d[1] > 0, "FAP 41 lifts the left cheek");
-	move1(m, cur, 61, 100, "9.1", d);
-	move1(m, cur, 62, 100, "9.2", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 61 and 62 widen the nostrils");
-	move1(m, cur, 63, 100, "9.3", d);
-	move1(m, cur, 64, 100, "9.3", d2);
-	tap_ok(d[1] > 0 && d2[0] < 0, "FAP 63 raises, FAP 64 bends right");
+	fapdirs(m, cur, brows, sizeof(brows) / sizeof(brows[0]));
 
 	/* Head: AU, pitch down, yaw left, roll right. */
 	move1(m, cur, 48, 20000, "9.3", d);
