@@ -106,6 +106,15 @@ move1(const struct face_model *m, struct mesh *cur, int fap, int value,
 		d[k] = b[k] - a[k];
 }
 
+/* Deform by f and return the feature point's move along y. */
+static double
+deform_dy(const struct face_model *m, const struct fap_frame *f,
+    struct mesh *cur, const char *fdp)
+{
+	face_model_deform(m, f, cur);
+	return pos(cur, m, fdp)[1] - pos(&m->mesh, m, fdp)[1];
+}
+
 /* A FAP moving its feature point along an axis, sign +1 or -1. */
 struct fapmove {
 	int		 fap, value;
@@ -508,34 +517,28 @@ t_high_level(struct face_model *m, struct mesh *cur)
 	f.set[1] = 1;
 	f.viseme.select1 = 10;
 	f.viseme.blend = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	d[1] = deform_dy(m, &f, cur, "2.1");
 	f.viseme.select2 = 10;
 	f.viseme.select1 = 1;
 	f.viseme.blend = 0;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	d2[1] = deform_dy(m, &f, cur, "2.1");
 	tap_ok(d[1] < -10 && d[1] == d2[1], "viseme 10 (A:) opens the jaw, "
 	    "by select1 or select2");
 	f.viseme.blend = 32;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	d2[1] = deform_dy(m, &f, cur, "2.1");
 	tap_ok(d2[1] < 0 && d2[1] > d[1], "blend between visemes 1 and 10");
 	memset(&f, 0, sizeof(f));
 	f.set[2] = 1;
 	f.expression.select1 = 1;
 	f.expression.intensity1 = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
+	d[1] = deform_dy(m, &f, cur, "8.3");
 	f.expression.intensity1 = 20;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
+	d2[1] = deform_dy(m, &f, cur, "8.3");
 	tap_ok(d[1] > 0 && d2[1] > 0 && d2[1] < d[1],
 	    "joy raises the lip corners, less at lower intensity");
 	f.expression.select1 = 6;
 	f.expression.intensity1 = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "4.3")[1] - pos(&m->mesh, m, "4.3")[1];
+	d[1] = deform_dy(m, &f, cur, "4.3");
 	tap_ok(d[1] > 0, "surprise raises the brows");
 }
 

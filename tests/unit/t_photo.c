@@ -123,13 +123,18 @@ refuses(const void *buf, size_t len, int want_r, const char *want,
 	image_free(&im);
 }
 
+/* The file, with byte `at` set to `to` when at is not NOPOKE, is refused. */
+#define NOPOKE	SIZE_MAX
 static void
-refuses_file(const char *file, const char *want, const char *name)
+refuses_file(const char *file, size_t at, uint8_t to, const char *want,
+    const char *name)
 {
 	uint8_t	*buf;
 	size_t	 len;
 
 	buf = slurp(file, &len);
+	if (at != NOPOKE)
+		buf[at] = to;
 	refuses(buf, len, PHOTO_ERR_INPUT, want, name);
 	free(buf);
 }
@@ -232,38 +237,38 @@ test_formats(void)
 	char			 err[256];
 	int			 q;
 	size_t			 i;
-	/* file, format, the quadrant colours, PSNR floor (dB), TAP name */
+	/* format, file, the quadrant colours, PSNR floor (dB), TAP name */
 	const struct {
-		const char		*file;
 		enum photo_format	 fmt;
+		const char		*file;
 		const uint8_t		(*want)[3];
 		double			 tol;
 		const char		*name;
 	} card[] = {
-		{ "jpeg-baseline.jpg", PHOTO_FORMAT_JPEG, quad, 12,
+		{ PHOTO_FORMAT_JPEG, "jpeg-baseline.jpg", quad, 12,
 		    "baseline JPEG" },
-		{ "jpeg-progressive.jpg", PHOTO_FORMAT_JPEG, quad, 12,
+		{ PHOTO_FORMAT_JPEG, "jpeg-progressive.jpg", quad, 12,
 		    "progressive JPEG" },
-		{ "jpeg-gray.jpg", PHOTO_FORMAT_JPEG, gray, 6, "grey JPEG" },
-		{ "jpeg-cmyk.jpg", PHOTO_FORMAT_JPEG, quad, 12, "CMYK JPEG" },
-		{ "png-rgb.png", PHOTO_FORMAT_PNG, quad, 1, "RGB PNG" },
-		{ "png-gray.png", PHOTO_FORMAT_PNG, gray, 1, "grey PNG" },
-		{ "png-palette.png", PHOTO_FORMAT_PNG, quad, 1, "palette PNG" },
-		{ "png-rgb16.png", PHOTO_FORMAT_PNG, quad, 1, "16-bit PNG" },
-		{ "png-alpha.png", PHOTO_FORMAT_PNG, white_left, 1,
+		{ PHOTO_FORMAT_JPEG, "jpeg-gray.jpg", gray, 6, "grey JPEG" },
+		{ PHOTO_FORMAT_JPEG, "jpeg-cmyk.jpg", quad, 12, "CMYK JPEG" },
+		{ PHOTO_FORMAT_PNG, "png-rgb.png", quad, 1, "RGB PNG" },
+		{ PHOTO_FORMAT_PNG, "png-gray.png", gray, 1, "grey PNG" },
+		{ PHOTO_FORMAT_PNG, "png-palette.png", quad, 1, "palette PNG" },
+		{ PHOTO_FORMAT_PNG, "png-rgb16.png", quad, 1, "16-bit PNG" },
+		{ PHOTO_FORMAT_PNG, "png-alpha.png", white_left, 1,
 		    "alpha PNG over white" },
-		{ "png-rgba16.png", PHOTO_FORMAT_PNG, white_left, 1,
+		{ PHOTO_FORMAT_PNG, "png-rgba16.png", white_left, 1,
 		    "16-bit alpha PNG over white" },
-		{ "gif.gif", PHOTO_FORMAT_GIF, quad, 1, "GIF" },
-		{ "gif-anim.gif", PHOTO_FORMAT_GIF, quad, 1,
+		{ PHOTO_FORMAT_GIF, "gif.gif", quad, 1, "GIF" },
+		{ PHOTO_FORMAT_GIF, "gif-anim.gif", quad, 1,
 		    "animated GIF, first frame" },
-		{ "bmp-24.bmp", PHOTO_FORMAT_BMP, quad, 1, "24-bit BMP" },
-		{ "bmp-8.bmp", PHOTO_FORMAT_BMP, quad, 1, "8-bit BMP" },
-		{ "webp-lossy.webp", PHOTO_FORMAT_WEBP, quad, 12,
+		{ PHOTO_FORMAT_BMP, "bmp-24.bmp", quad, 1, "24-bit BMP" },
+		{ PHOTO_FORMAT_BMP, "bmp-8.bmp", quad, 1, "8-bit BMP" },
+		{ PHOTO_FORMAT_WEBP, "webp-lossy.webp", quad, 12,
 		    "lossy WebP" },
-		{ "webp-lossless.webp", PHOTO_FORMAT_WEBP, quad, 1,
+		{ PHOTO_FORMAT_WEBP, "webp-lossless.webp", quad, 1,
 		    "lossless WebP" },
-		{ "webp-alpha.webp", PHOTO_FORMAT_WEBP, white_left, 1,
+		{ PHOTO_FORMAT_WEBP, "webp-alpha.webp", white_left, 1,
 		    "alpha WebP over white" },
 	};
 
@@ -361,9 +366,10 @@ test_refusals(void)
 
 	refuses(NULL, 0, PHOTO_ERR_INPUT, "empty", "an empty file");
 	refuses("", 0, PHOTO_ERR_INPUT, "empty", "zero bytes");
-	refuses_file("not-an-image.txt", "not an image", "a text file");
-	refuses_file("too-small.png", "16x16", "a 16x16 photo");
-	refuses_file("bomb-100000.png", "100000x100000",
+	refuses_file("not-an-image.txt", NOPOKE, 0, "not an image",
+	    "a text file");
+	refuses_file("too-small.png", NOPOKE, 0, "16x16", "a 16x16 photo");
+	refuses_file("bomb-100000.png", NOPOKE, 0, "100000x100000",
 	    "a PNG header claiming 100000x100000");
 	refuses("\xff\xd8", 2, PHOTO_ERR_INPUT, "truncated JPEG",
 	    "a bare JPEG SOI");
@@ -419,31 +425,22 @@ test_refusals(void)
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt PNG",
 	    "a PNG with a flipped bit");
 	free(buf);
-	buf = slurp("jpeg-baseline.jpg", &len);
-	buf[3] = 0x00;
-	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt JPEG",
+	refuses_file("jpeg-baseline.jpg", 3, 0x00, "corrupt JPEG",
 	    "a JPEG with garbage after SOI");
-	free(buf);
 	buf = slurp("jpeg-baseline.jpg", &len);
 	memset(buf + len / 2, 0xff, 16);	/* markers in the scan */
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt JPEG",
 	    "a JPEG with garbage in the scan");
 	free(buf);
-	buf = slurp("webp-lossless.webp", &len);
-	buf[20] = 0;
-	refuses(buf, len, PHOTO_ERR_INPUT, "VP8L", "a WebP with a bad VP8L "
-	    "header");
-	free(buf);
+	refuses_file("webp-lossless.webp", 20, 0, "VP8L", "a WebP with a bad "
+	    "VP8L header");
 	buf = slurp("gif.gif", &len);
 	buf[13 + (buf[10] & 0x80 ? 3 << ((buf[10] & 7) + 1) : 0)] = 0x42;
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt GIF", "a GIF with an "
 	    "unknown block");
 	free(buf);
-	buf = slurp("bmp-24.bmp", &len);
-	buf[14] = 20;
-	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt BMP", "a BMP with a bad "
+	refuses_file("bmp-24.bmp", 14, 20, "corrupt BMP", "a BMP with a bad "
 	    "header size");
-	free(buf);
 
 	truncations("jpeg-baseline.jpg", 1, 0);
 	truncations("jpeg-progressive.jpg", 1, 0);
