@@ -29,6 +29,7 @@
 #include "face_adapt.h"
 #include "face_model.h"
 #include "mask.h"
+#include "synth_face.h"
 
 #define RUNS		1001
 #define PAPER_ADAPT	7.16	/* s, Athlon XP 2800+ (MobiSys 2005) */
@@ -43,7 +44,7 @@ main(int argc, char *argv[])
 	struct mesh		 cur;
 	const char		*dir = getenv("LM_DATADIR");
 	char			 path[1024], err[256];
-	int			 i, k;
+	int			 i;
 
 	if (argc > 1)
 		snprintf(path, sizeof(path), "%s", argv[1]);
@@ -73,17 +74,7 @@ main(int argc, char *argv[])
 	    PAPER_ADAPT / t[RUNS / 2], PAPER_ADAPT);
 
 	/* One frame of the player: a viseme, an expression, 60 FAPs. */
-	memset(&f, 0, sizeof(f));
-	for (k = 3; k <= 64; k++) {
-		f.set[k] = 1;
-		f.value[k] = (k * 37) % 200 - 60;
-	}
-	f.set[1] = f.set[2] = 1;
-	f.viseme.select1 = 10;
-	f.viseme.select2 = 11;
-	f.viseme.blend = 40;
-	f.expression.select1 = 1;
-	f.expression.intensity1 = 50;
+	synth_face_busy_frame(&f, 10, 40, 50);
 	face_model_mesh_init(&a, &cur);
 	for (i = 0; i < RUNS; i++) {
 		double	t0 = clock_mono_sec();

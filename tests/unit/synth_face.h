@@ -27,6 +27,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "fap.h"
 #include "image.h"
 #include "mesh.h"
 
@@ -205,6 +206,30 @@ synth_face_yaw(const struct synth_face *s, struct mesh *m, double deg)
 		p[0] = (float)(s->cx + c * x + sn * z);
 		p[2] = (float)(-sn * x + c * z);
 	}
+}
+
+
+/*
+ * A busy frame of the player: low-level FAPs 3..64 all set, a blend of
+ * viseme select1 into 11 and expression 1 (joy) at intensity.
+ */
+static void __attribute__((unused))
+synth_face_busy_frame(struct fap_frame *f, int select1, int blend,
+    int intensity)
+{
+	int	k;
+
+	memset(f, 0, sizeof(*f));
+	for (k = 3; k <= 64; k++) {
+		f->set[k] = 1;
+		f->value[k] = (k * 37) % 200 - 60;
+	}
+	f->set[1] = f->set[2] = 1;
+	f->viseme.select1 = select1;
+	f->viseme.select2 = 11;
+	f->viseme.blend = blend;
+	f->expression.select1 = 1;
+	f->expression.intensity1 = intensity;
 }
 
 #endif

@@ -29,6 +29,7 @@
 #include "clock.h"
 #include "face_model.h"
 #include "tap.h"
+#include "synth_face.h"
 #include "testfile.h"
 
 static char	*head_text;
@@ -550,17 +551,7 @@ t_player(struct face_model *m, struct mesh *cur)
 	double			t[101];
 	int			k, n;
 
-	memset(&f, 0, sizeof(f));
-	for (k = 3; k <= 64; k++) {
-		f.set[k] = 1;
-		f.value[k] = (k * 37) % 200 - 60;
-	}
-	f.set[1] = f.set[2] = 1;
-	f.viseme.select1 = 3;
-	f.viseme.select2 = 11;
-	f.viseme.blend = 20;
-	f.expression.select1 = 1;
-	f.expression.intensity1 = 40;
+	synth_face_busy_frame(&f, 3, 20, 40);
 	for (n = 0; n < 101; n++) {
 		double	t0 = clock_mono_sec();
 
