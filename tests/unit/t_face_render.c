@@ -266,14 +266,10 @@ t_3d(const struct synth_face *s, const struct image *photo,
 			if (!cov0[y * W + x])
 				continue;
 			ncov++;
-			if (x < x0)
-				x0 = x;
-			if (x > x1)
-				x1 = x;
-			if (y < y0)
-				y0 = y;
-			if (y > y1)
-				y1 = y;
+			x0 = x < x0 ? x : x0;
+			x1 = x > x1 ? x : x1;
+			y0 = y < y0 ? y : y0;
+			y1 = y > y1 ? y : y1;
 			if (x < W / 2) {
 				left += lum(at(&fr.t.color, x, y));
 				nl++;
