@@ -87,14 +87,43 @@ window(const struct speech_phoneme *ph, int fps, size_t nframes,
 		*f1 = nframes - 1;
 }
 
+/* Does a frame within one frame of the phoneme satisfy want()? */
+static int
+any_near(const struct speech_phoneme *ph, int fps,
+    const struct fap_stream *fs, int (*want)(const struct fap_frame *))
+{
+	size_t	k, f0, f1;
+
+	window(ph, fps, fs->nframes, &f0, &f1);
+	for (k = f0; k <= f1; k++)
+		if (want(&fs->frames[k]))
+			return 1;
+	return 0;
+}
+
+/* Lips closed: viseme 1 (p, b, m) and no gap. */
+static int
+closed_pp(const struct fap_frame *f)
+{
+	return anim_frame_viseme(f) == VISEME_PP && anim_lip_gap(f) <= 0;
+}
+
+/* Lips rounded: viseme OH or OU, or rounded by the FAPs. */
+static int
+rounded(const struct fap_frame *f)
+{
+	int	v = anim_frame_viseme(f);
+
+	return v == VISEME_OH || v == VISEME_OU || anim_lips_rounded(f);
+}
+
 static void
 test_bilabial(int fps)
 {
 	struct speech_result	 sr;
 	struct fap_stream	 fs;
-	const struct fap_frame	*f;
-	size_t			 i, k, f0, f1, n = 0, ok = 0;
-	int			 found, maxjaw = 0;
+	size_t			 i, k, n = 0, ok = 0;
+	int			 maxjaw = 0;
 
 	if (build(pbm_text, fps, &sr, &fs, NULL, 0) == -1) {
 		tap_ok(0, "build at %d fps", fps);
@@ -104,15 +133,7 @@ test_bilabial(int fps)
 		if (!viseme_is_bilabial(sr.phonemes[i].name))
 			continue;
 		n++;
-		window(&sr.phonemes[i], fps, fs.nframes, &f0, &f1);
-		found = 0;
-		for (k = f0; k <= f1; k++) {
-			f = &fs.frames[k];
-			if (anim_frame_viseme(f) == VISEME_PP &&
-			    anim_lip_gap(f) <= 0)
-				found = 1;
-		}
-		if (found)
+		if (any_near(&sr.phonemes[i], fps, &fs, closed_pp))
 			ok++;
 		else
 			tap_diag("%d fps: no closed PP frame near %s at %.3f s",
@@ -138,9 +159,7 @@ test_rounded(int fps)
 	struct speech_result	 sr;
 	struct fap_stream	 fs;
 	struct viseme_info	 vi;
-	const struct fap_frame	*f;
-	size_t			 i, k, f0, f1, n = 0, ok = 0;
-	int			 found, v;
+	size_t			 i, n = 0, ok = 0;
 
 	if (build(round_text, fps, &sr, &fs, NULL, 0) == -1) {
 		tap_ok(0, "build at %d fps", fps);
@@ -152,16 +171,7 @@ test_rounded(int fps)
 		    !viseme_is_rounded(sr.phonemes[i].name))
 			continue;
 		n++;
-		window(&sr.phonemes[i], fps, fs.nframes, &f0, &f1);
-		found = 0;
-		for (k = f0; k <= f1; k++) {
-			f = &fs.frames[k];
-			v = anim_frame_viseme(f);
-			if (v == VISEME_OH || v == VISEME_OU ||
-			    anim_lips_rounded(f))
-				found = 1;
-		}
-		if (found)
+		if (any_near(&sr.phonemes[i], fps, &fs, rounded))
 			ok++;
 		else
 			tap_diag("%d fps: no rounding near %s at %.3f s", fps,
