@@ -1,5 +1,11 @@
 # tests/integ/: the real programs on loopback against real peers.
 
+# Small programs the scripts below drive: encoders, a line-protocol
+# client, the Kannel hook, WAP/MMS and MM7 samples, an SMTP sender.
+check_PROGRAMS += tests/integ/encode_sample tests/integ/linep_helper \
+	tests/integ/kannel_hook tests/integ/wap_sample tests/integ/mm7_sample \
+	tests/integ/smtp_send
+
 TESTS += tests/integ/man_lint.sh
 EXTRA_DIST += tests/integ/man_lint.sh
 
@@ -18,18 +24,15 @@ EXTRA_DIST += tests/integ/vrml_view3dscene.sh tests/integ/gltf_validator.sh \
 	tests/integ/gltf-validate.mjs tests/integ/stills_imagemagick.sh \
 	tests/package.json tests/package-lock.json
 
-check_PROGRAMS += tests/integ/encode_sample
 TESTS += tests/integ/encoders_ffprobe.sh
 EXTRA_DIST += tests/integ/encoders_ffprobe.sh
 
-check_PROGRAMS += tests/integ/linep_helper
-TESTS += tests/integ/linep_tcp.sh tests/integ/linep_http.sh \
+LM_LINEP_TESTS = tests/integ/linep_tcp.sh tests/integ/linep_http.sh \
 	tests/integ/linep_load.sh tests/integ/linep_render.sh
-EXTRA_DIST += tests/integ/linep_tcp.sh tests/integ/linep_http.sh \
-	tests/integ/linep_load.sh tests/integ/linep_render.sh \
-	tests/integ/linep_lib.py tests/integ/linep_tcp.py \
-	tests/integ/linep_http.py tests/integ/linep_load.py \
-	tests/integ/linep_render.py
+TESTS += $(LM_LINEP_TESTS)
+EXTRA_DIST += $(LM_LINEP_TESTS) tests/integ/linep_lib.py \
+	tests/integ/linep_tcp.py tests/integ/linep_http.py \
+	tests/integ/linep_load.py tests/integ/linep_render.py
 
 # The media pipeline end to end: say, play, render (tests/integ/say.sh),
 # with lip sync measured from the rendered pixels (tests/integ/lipsync).
@@ -71,14 +74,12 @@ TESTS += tests/integ/adapt.sh
 EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
 
 # The Kannel hooks against Debian's Kannel (bearerbox, smsbox, fakesmsc).
-check_PROGRAMS += tests/integ/kannel_hook
 TESTS += tests/integ/kannel_sms.sh
 EXTRA_DIST += tests/integ/kannel_sms.sh tests/integ/kannel_lib.sh
 
 # WAP Push SI and MMS PDUs (core/wsp.c, core/mms.c) through tshark's
 # WSP and MMSE dissectors and libwbxml.
 # wapd's GET /mms/TOKEN of a message renderd rendered, through tshark.
-check_PROGRAMS += tests/integ/wap_sample
 TESTS += tests/integ/mms_tshark.sh
 EXTRA_DIST += tests/integ/mms_tshark.sh
 TESTS += tests/integ/wapd_mms.sh
@@ -86,13 +87,11 @@ EXTRA_DIST += tests/integ/wapd_mms.sh tests/integ/wapd_mms.py
 
 # Our SubmitReq with a real GIF and 3GP against a test MMSC (python3
 # stdlib) that checks its SOAP and MIME structure and decodes the media.
-check_PROGRAMS += tests/integ/mm7_sample
 TESTS += tests/integ/mm7_mmsc.sh
 EXTRA_DIST += tests/integ/mm7_mmsc.sh tests/integ/mmsc.py
 
 # E-mail delivery (core/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
-check_PROGRAMS += tests/integ/smtp_send
 TESTS += tests/integ/smtp_aiosmtpd.sh
 EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \
 	tests/integ/smtp_check.py
