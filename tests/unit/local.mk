@@ -119,10 +119,8 @@ TESTS += tests/unit/t_smscmd
 
 # E-mail delivery (core/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
-check_PROGRAMS += tests/unit/t_mail
-TESTS += tests/unit/t_mail
-check_PROGRAMS += tests/unit/t_smtp
-TESTS += tests/unit/t_smtp
+check_PROGRAMS += tests/unit/t_mail tests/unit/t_smtp
+TESTS += tests/unit/t_mail tests/unit/t_smtp
 EXTRA_DIST += tests/unit/testfile.h
 EXTRA_DIST += tests/unit/testmms.h
 
