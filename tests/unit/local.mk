@@ -2,6 +2,7 @@
 
 check_PROGRAMS += tests/unit/t_conf
 TESTS += tests/unit/t_conf
+EXTRA_DIST += tests/unit/t_conf_bad.def
 
 check_PROGRAMS += tests/unit/t_pipeline
 TESTS += tests/unit/t_pipeline

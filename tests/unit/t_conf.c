@@ -47,45 +47,19 @@ bad(const char *text, const char *want, const char *name)
 static void
 t_bad(void)
 {
+	static const struct {
+		const char	*text, *want, *name;
+	} refused[] = {
+#define BAD(text, want, name)	{ text, want, name },
+#include "t_conf_bad.def"
+#undef BAD
+	};
 	struct conf	c;
 	char		err[512];
+	size_t		i;
 
-	bad("nosuchkey 1\n", "t.conf:1: unknown key \"nosuchkey\"",
-	    "unknown key with file:line");
-	bad("\n\nwapd {\n  bogus 1\n}\n", "t.conf:4: unknown key \"bogus\"",
-	    "unknown key in section, line 4");
-	bad("listen 1.2.3.4:5\n", "t.conf:1: unknown key \"listen\"",
-	    "section key at top level");
-	bad("nosection {\n}\n", "unknown section", "unknown section");
-	bad("wapd {\nlisten 1.1.1.1:1\n", "t.conf:1: section \"wapd\" not "
-	    "closed", "unclosed section");
-	bad("}\n", "without an open section", "stray brace");
-	bad("wapd {\ngateway {\n", "inside section", "nested section");
-	bad("user\n", "needs a value", "key without value");
-	bad("user a b\n", "takes one value", "two values");
-	bad("user a b c d\n", "too many words", "four words");
-	bad("user \"abc\n", "unterminated", "unterminated quote");
-	bad("user \"abc\"x\n", "after closing quote", "text after quote");
-	bad("user a\nuser b\n", "t.conf:2: \"user\" set twice", "duplicate");
-	bad("wapd {\nlisten 1.2.3.4\n}\n", "not ADDRESS:PORT", "no port");
-	bad("wapd {\nlisten 1.2.3.4:99999\n}\n", "not ADDRESS:PORT",
-	    "port out of range");
-	bad("wapd {\nlisten :80\n}\n", "not ADDRESS:PORT", "empty host");
-	bad("wapd {\nmax-body 12Q\n}\n", "is not a size", "bad size unit");
-	bad("wapd {\nmax-body 100\n}\n", "out of range", "size too small");
-	bad("wapd {\ntimeout -1\n}\n", "is not a duration", "negative");
-	bad("wapd {\npage-cache maybe\n}\n", "not yes or no", "bad bool");
-	bad("wapd {\ndefault-markup pdf\n}\n", "not one of", "bad choice");
-	bad("base-url ftp://x\n", "scheme \"ftp\" not allowed",
-	    "bad URL scheme");
-	bad("base-url nourl\n", "is not a URL", "not a URL");
-	bad("render {\nworkers 1000\n}\n", "out of range", "too many workers");
-	bad("limits {\nmax-upload 20M\n}\n", "out of range",
-	    "upload over 10 MB");
-	bad("data-dir relative/path\n", "absolute", "relative path");
-	bad("user \"a\tb\"\n", "control character", "control character");
-	bad("render {\nworkers 99999999999999999999\n}\n", "not a number",
-	    "number overflow");
+	for (i = 0; i < sizeof(refused) / sizeof(refused[0]); i++)
+		bad(refused[i].text, refused[i].want, refused[i].name);
 
 	{
 		char	big[CONF_MAX_LINE + 20];
