@@ -38,9 +38,7 @@ bad(const char *text, const char *want, const char *name)
 	int		rv;
 
 	rv = parse(&c, text, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 }
 
 /* What the parser refuses, each with file:line; listen addresses. */

@@ -44,9 +44,7 @@ bad(const char *text, const char *want, const char *name)
 
 	err[0] = '\0';
 	rv = face_model_parse(text, strlen(text), &m, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 	if (rv == 0)
 		face_model_free(&m);
 }

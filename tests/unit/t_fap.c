@@ -57,9 +57,7 @@ bad_len(const char *text, size_t len, const char *want, const char *name)
 
 	err[0] = '\0';
 	rv = fap_file_parse(text, len, &fs, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 	if (rv == 0)
 		fap_stream_free(&fs);
 }

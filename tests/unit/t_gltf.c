@@ -122,10 +122,7 @@ bad(const struct mesh *m, const struct gltf_opts *o, const char *want,
 	char	 err[256] = "";
 	int	 rv = gltf_write(m, o, &out, &len, err, sizeof(err));
 
-	tap_ok(rv == -1 && out == NULL && strstr(err, want) != NULL,
-	    "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(out == NULL, rv, err, want, name);
 	free(out);
 }
 

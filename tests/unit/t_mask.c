@@ -59,9 +59,7 @@ parse_bad(const char *text, size_t len, const char *want, const char *name)
 	int		r;
 
 	r = mask_parse(text, len, &m, err, sizeof(err));
-	tap_ok(r == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (!(r == -1 && strstr(err, want) != NULL))
-		tap_diag("r %d err \"%s\", want \"%s\"", r, err, want);
+	tap_refuses(1, r, err, want, name);
 }
 
 /* The hand mask as text with line `line` (0-based) replaced. */
@@ -276,9 +274,7 @@ valid_bad(const struct mask *m, int w, int h, const char *want,
 	int	r;
 
 	r = mask_validate(m, w, h, err, sizeof(err));
-	tap_ok(r == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (!(r == -1 && strstr(err, want) != NULL))
-		tap_diag("r %d err \"%s\", want \"%s\"", r, err, want);
+	tap_refuses(1, r, err, want, name);
 }
 
 /* Rotate m by deg degrees about (cx, cy). */

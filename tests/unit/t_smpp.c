@@ -36,9 +36,7 @@ url_bad(const char *url, const char *want)
 
 	smpp_conf_defaults(&c);
 	rv = smpp_url_parse(&c, url, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", url);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, url);
 }
 
 static void

@@ -35,10 +35,7 @@ bad(const char *text, const struct speech_opts *o, const char *want,
 	int			rv;
 
 	rv = speech_synth(text, o, &r, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL && r.pcm == NULL,
-	    "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(r.pcm == NULL, rv, err, want, name);
 	if (rv == 0)
 		speech_result_free(&r);
 }

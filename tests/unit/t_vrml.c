@@ -99,9 +99,7 @@ bad(const struct mesh *m, const struct vrml_opts *o, const char *want,
 	char	err[256];
 	int	rv = write(m, o, err, sizeof(err));
 
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 }
 
 /* The same bytes again, and in a comma-decimal locale. */

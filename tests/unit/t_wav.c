@@ -75,9 +75,7 @@ bad(const uint8_t *buf, size_t len, const char *want, const char *name)
 
 	err[0] = '\0';
 	rv = wav_parse(buf, len, &w, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 }
 
 int

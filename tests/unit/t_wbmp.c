@@ -58,10 +58,7 @@ refuse(const char *bytes, size_t len, const char *want, const char *name)
 	char		err[256] = "";
 	int		rv = wbmp_parse(bytes, len, &im, err, sizeof(err));
 
-	tap_ok(rv == -1 && im.px == NULL && strstr(err, want) != NULL,
-	    "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(im.px == NULL, rv, err, want, name);
 	if (rv == 0)
 		image_free(&im);
 }

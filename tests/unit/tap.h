@@ -78,6 +78,20 @@ tap_done(void)
 	return tap_failed ? 1 : 0;
 }
 
+/*
+ * A refusal: ok (what else the caller checks), rv -1 and err holding want;
+ * the check "refuses NAME", and on failure what came instead.
+ */
+static void __attribute__((unused))
+tap_refuses(int ok, int rv, const char *err, const char *want,
+    const char *name)
+{
+	ok = ok && rv == -1 && strstr(err, want) != NULL;
+	tap_ok(ok, "refuses %s", name);
+	if (!ok)
+		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+}
+
 #define TAP_STREQ(a, b, name) do {					\
 	const char *tap_a_ = (a), *tap_b_ = (b);			\
 	tap_ok(tap_a_ && tap_b_ && strcmp(tap_a_, tap_b_) == 0, "%s", name);\
