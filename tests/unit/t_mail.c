@@ -41,16 +41,17 @@ static char	 hbuf[8192];
 static void
 base_msg(struct mail_msg *m)
 {
-	memset(m, 0, sizeof(*m));
-	m->from = "LiveMail <livemail@example.org>";
-	m->to = "alice@example.net";
-	m->subject = "A message from Bob";
-	m->text = "Hello Alice,\nsee you at 8.\n";
-	m->link = "https://lm.example.org/m/abc?x=1&y=2";
-	m->gif = gif;
-	m->gif_len = gif_len;
-	m->message_id_domain = "example.org";
-	m->date = T_DATE;
+	*m = (struct mail_msg){
+		.from = "LiveMail <livemail@example.org>",
+		.to = "alice@example.net",
+		.subject = "A message from Bob",
+		.text = "Hello Alice,\nsee you at 8.\n",
+		.link = "https://lm.example.org/m/abc?x=1&y=2",
+		.gif = gif,
+		.gif_len = gif_len,
+		.message_id_domain = "example.org",
+		.date = T_DATE,
+	};
 }
 
 /* Build into msg (NUL-terminated); 0 or -1 with err. */
@@ -370,6 +371,17 @@ test_structure(void)
 }
 
 /* Display names: atoms plain, the rest encoded. */
+/* m with its From set to from, built: the From header it got. */
+static const char *
+from_header(struct mail_msg *m, const char *from)
+{
+	char	err[256];
+
+	m->from = from;
+	build(m, err, sizeof(err));
+	return header(msg, "From");
+}
+
 static void
 test_names(void)
 {
@@ -380,23 +392,16 @@ test_names(void)
 	/* Display names: atoms plain, the rest encoded. */
 	m = (struct mail_msg){ 0 };
 	base_msg(&m);
-	m.from = "Live Mail Service <lm@example.org>";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "Live Mail Service <lm@example.org>",
-	    "From: atoms as they are");
-	m.from = "J\xc3\xb6rg, M. <lm@example.org>";
-	build(&m, err, sizeof(err));
-	v = header(msg, "From");
+	TAP_STREQ(from_header(&m, "Live Mail Service <lm@example.org>"),
+	    "Live Mail Service <lm@example.org>", "From: atoms as they are");
+	v = from_header(&m, "J\xc3\xb6rg, M. <lm@example.org>");
 	tap_ok(v && strncmp(v, "=?UTF-8?B?", 10) == 0 &&
 	    strstr(v, "?= <lm@example.org>") != NULL, "From: a name with "
 	    "UTF-8 and specials is encoded (%s)", v ? v : "");
-	m.from = "\"LiveMail\" <lm@example.org>";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "LiveMail <lm@example.org>",
+	TAP_STREQ(from_header(&m, "\"LiveMail\" <lm@example.org>"),
+	    "LiveMail <lm@example.org>",
 	    "From: a quoted name loses its quotes");
-	m.from = "lm@example.org";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "lm@example.org",
+	TAP_STREQ(from_header(&m, "lm@example.org"), "lm@example.org",
 	    "From: a bare address");
 	m.from = "<lm@example.org>";
 	tap_ok(build(&m, err, sizeof(err)) == 0 &&
@@ -670,6 +675,9 @@ test_errors(void)
 		    "message_id_domain: not a host name" },
 	};
 	struct mail_msg	 m;
+	/* The field a case sets, by its number. */
+	const char	**field[] = { &m.from, &m.to, &m.subject, &m.text,
+	    &m.link, &m.message_id_domain };
 	struct wbuf	 b;
 	char		 err[256];
 	size_t		 i;
@@ -681,27 +689,10 @@ test_errors(void)
 
 	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
 		base_msg(&m);
-		switch (cases[i].field) {
-		case 0:
-			m.from = cases[i].value;
-			break;
-		case 1:
-			m.to = cases[i].value;
-			break;
-		case 2:
-			m.subject = cases[i].value;
-			break;
-		case 3:
-			m.text = cases[i].value;
-			break;
-		case 4:
-			m.link = cases[i].value ? cases[i].value :
-			    cases[i].want ? longlink : NULL;
-			break;
-		case 5:
-			m.message_id_domain = cases[i].value;
-			break;
-		}
+		*field[cases[i].field] = cases[i].value;
+		/* Link NULL: too long (want set) or missing. */
+		if (field[cases[i].field] == &m.link && m.link == NULL)
+			m.link = cases[i].want ? longlink : NULL;
 		wbuf_init(&b);
 		wbuf_addstr(&b, "keep");
 		err[0] = '\0';
