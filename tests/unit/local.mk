@@ -57,6 +57,7 @@ check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
+EXTRA_DIST += tests/unit/t_fap_bad.def
 
 # Line protocol (gateway/linep, rate limits; core/notify; store login
 # tokens): unit tests, the fuzz target, and the integration tests that
@@ -71,7 +72,7 @@ TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
 check_PROGRAMS += tests/unit/t_face_model tests/unit/t_face_adapt
 TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
 	tests/unit/t_headgen.sh
-EXTRA_DIST += tests/unit/t_headgen.sh
+EXTRA_DIST += tests/unit/t_headgen.sh tests/unit/t_face_model_bad.def
 
 # Carrier links (gateway/libcarrier.a: SMPP PDUs and session, Kannel).
 check_PROGRAMS += tests/unit/t_smpp_pdu

@@ -45,12 +45,8 @@ bad(const char *text, const char *want, const char *name)
 static void
 t_bad(void)
 {
-	static const struct {
-		const char	*text, *want, *name;
-	} refused[] = {
-#define BAD(text, want, name)	{ text, want, name },
+	static const struct tap_bad	refused[] = {
 #include "t_conf_bad.def"
-#undef BAD
 	};
 	struct conf	c;
 	char		err[512];

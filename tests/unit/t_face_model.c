@@ -574,73 +574,13 @@ t_player(struct face_model *m, struct mesh *cur)
 static void
 t_errors(void)
 {
-	bad("", "empty model", "empty input");
-	bad("# nothing\n\n", "empty model", "only comments");
-	bad("lmm 2\n", "version 2 not supported", "other version");
-	bad("solid x\n", "no \"lmm 1\"", "not a model");
-	bad("lmm 1\nv 0 0 0 0 0\n", "must come first", "v before counts");
-	bad("lmm 1\nvertices 0\n", "vertices must be 1 to", "zero vertices");
-	bad("lmm 1\nvertices 99999999\n", "vertices must be 1 to",
-	    "too many vertices");
-	bad("lmm 1\nvertices 3\nvertices 3\n", "given twice", "counts twice");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 x 0 0 0\n", "not a number",
-	    "bad number");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 1e5 0 0 0\n", "not a number",
-	    "exponent");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 0 0 0 0\nv 0 0 0 0 0\n",
-	    "more than 1 vertices", "extra vertex");
-	bad("lmm 1\nvertices 3\ntriangles 1\nf 0 1 2 skin\n", "no material",
-	    "unknown material");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "material a plain 1 1 1 1\n", "defined twice", "material twice");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a shiny 1 1 1 1\n",
-	    "textured or plain", "material kind");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 2 1 1 1\n",
-	    "not 0 to 1", "colour range");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "f 0 1 3 a\n", "vertex \"3\" is not 0 to 2", "index out of range");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "f 0 1 1 a\n", "a vertex twice", "degenerate triangle");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfdp 12.1 0\n",
-	    "not a feature point", "unknown feature point");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfdp 2.1 0\nfdp 2.1 1\n",
-	    "tied twice", "feature point twice");
-	bad("lmm 1\nvertices 3\ntriangles 1\nwobble\n", "unknown keyword",
-	    "unknown keyword");
-	bad("lmm 1\nvertices 3\ntriangles 1\nseg 0 1\n", "outside a",
-	    "seg outside a block");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 2 morph\n", "not 3 to 68",
-	    "table for FAP 2");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 69 morph\n", "not 3 to 68",
-	    "table for FAP 69");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nd 0 0 0 0\n",
-	    "before the first seg", "d before seg");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 5 9\n",
-	    "start at 0 or below", "first segment after 0");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 0 9\n"
-	    "seg 10 20\n", "does not follow", "segments with a gap");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 9 0\n",
-	    "is empty", "empty segment");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 0 9\n"
-	    "d 1 0 1 0\nd 1 0 1 0\n", "listed twice", "vertex twice in seg");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nfap 4 morph\n",
-	    "no segment", "empty morph");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 3 rotate x h -1 1\n", "not an angle", "rotating a length FAP");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 48 rotate x h -1 1\n",
-	    "no pivot", "unknown pivot");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate q h -1 1\n", "axis is x, y or z", "bad axis");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate x h 1 2\n", "must hold 0", "range without 0");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate x h -1 1\nw 0 2\n", "not 0 to 1", "weight over 1");
-	bad("lmm 1\nvertices 3\ntriangles 1\nviseme 15 3=1\n", "not 1 to 14",
-	    "viseme 15");
-	bad("lmm 1\nvertices 3\ntriangles 1\nexpression 2 3:1\n",
-	    "not FAP=VALUE", "bad expression entry");
-	bad("lmm 1\nvertices 3\ntriangles 1\n", "0 of 3 vertices",
-	    "vertices missing at the end");
+	static const struct tap_bad	refused[] = {
+#include "t_face_model_bad.def"
+	};
+	size_t	i;
+
+	for (i = 0; i < sizeof(refused) / sizeof(refused[0]); i++)
+		bad(refused[i].text, refused[i].want, refused[i].name);
 }
 
 /* Errors: long lines, NUL, the head broken; CRLF and loading. */

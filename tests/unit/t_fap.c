@@ -189,22 +189,17 @@ test_foreign(void)
 static void
 test_bad(void)
 {
+	static const struct tap_bad	refused[] = {
+#include "t_fap_bad.def"
+	};
 	char	m1[256], m3[256], text[8192], big[6000];
+	size_t	i;
 
 	mask(m1, sizeof(m1), 1, 0, 0);
 	mask(m3, sizeof(m3), 3, 0, 0);
 
-	bad("", "no header", "an empty file");
-	bad("# only a comment\n", "no header", "comments only");
-	bad("2.1 x 25\n", "header has 3 words", "a short header");
-	bad("2.0 x 25 1\n", "version", "version 2.0");
-	bad("2.1 x 0 1\n", "frame rate", "0 fps");
-	bad("2.1 x fast 1\n", "frame rate", "a word for the frame rate");
-	bad("2.1 x 25 0\n", "frame count", "0 frames");
-	bad("2.1 x 25 100001\n", "frame count", "too many frames");
-	bad("2.1 x 25 5000\n0 0\n", "cannot hold them",
-	    "a count the file cannot hold");
-	bad("\x01\x02\xff\xfe garbage\n", "header", "garbage");
+	for (i = 0; i < sizeof(refused) / sizeof(refused[0]); i++)
+		bad(refused[i].text, refused[i].want, refused[i].name);
 	bad_len("2.1 x 25 1\n\0\n", 13, "line 2: NUL", "a NUL byte");
 
 	snprintf(text, sizeof(text), "2.1 x 25 1\n0 0 1\n0\n");

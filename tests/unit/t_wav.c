@@ -70,11 +70,9 @@ static void
 bad(const uint8_t *buf, size_t len, const char *want, const char *name)
 {
 	struct wav	w;
-	char		err[256];
-	int		rv;
+	char		err[256] = "";
+	int		rv = wav_parse(buf, len, &w, err, sizeof(err));
 
-	err[0] = '\0';
-	rv = wav_parse(buf, len, &w, err, sizeof(err));
 	tap_refuses(1, rv, err, want, name);
 }
 

@@ -92,6 +92,12 @@ tap_refuses(int ok, int rv, const char *err, const char *want,
 		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
 }
 
+/* A row of a table of refused inputs, tests/unit/t_*_bad.def. */
+struct tap_bad {
+	const char	*text, *want, *name;
+};
+#define TAP_BAD(text, want, name)	{ text, want, name },
+
 #define TAP_STREQ(a, b, name) do {					\
 	const char *tap_a_ = (a), *tap_b_ = (b);			\
 	tap_ok(tap_a_ && tap_b_ && strcmp(tap_a_, tap_b_) == 0, "%s", name);\
