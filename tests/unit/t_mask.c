@@ -143,40 +143,16 @@ test_parse_complete(void)
 static void
 test_parse_syntax(char *big)
 {
+	static const struct tap_bad	syntax[] = {
+#include "t_mask_bad.def"
+	};
 	struct mask	 m;
 	char		 err[512];
 	char		*text, line[400];
 	size_t		 len, i;
 
-	/* Syntax errors, each with its line: the edit of line 3, the error
-	 * it must give, the TAP name. */
-	static const struct {
-		const char	*with, *want, *name;
-	} syntax[] = {
-		{ "2.1 1e2 3", "line 3: bad X coordinate '1e2'",
-		    "an exponent" },
-		{ "2.1 inf 3", "line 3: bad X", "inf" },
-		{ "2.1 3 nan", "line 3: bad Y coordinate 'nan'", "nan" },
-		{ "2.1 0x10 3", "bad X", "hexadecimal" },
-		{ "2.1 +3 3", "bad X", "a plus sign" },
-		{ "2.1 3,5 3", "bad X", "a decimal comma" },
-		{ "2.1 -. 3", "bad X", "a lone point" },
-		{ "2.1 1234567890 3", "bad X", "ten integer digits" },
-		{ "2.1 3", "line 3: point 2.1 has no Y", "no Y" },
-		{ "2.1", "has no X", "no X" },
-		{ "2.1 3 4 5", "line 3: unexpected '5'", "a third number" },
-		{ "chin 3 4", "line 3: 'chin' is not a feature point",
-		    "a name for a point" },
-		{ "2 3 4", "not a feature point", "2 for 2.1" },
-		{ "2. 3 4", "not a feature point", "2. for 2.1" },
-		{ ".1 3 4", "not a feature point", ".1 for 2.1" },
-		{ "2.1a 3 4", "not a feature point", "2.1a" },
-		{ "2.1 3\r4", "line 3: control character 0x0d",
-		    "a CR inside a line" },
-	};
-
 	for (i = 0; i < sizeof(syntax) / sizeof(syntax[0]); i++) {
-		text = edit(2, syntax[i].with);
+		text = edit(2, syntax[i].text);
 		parse_bad(text, strlen(text), syntax[i].want, syntax[i].name);
 	}
 	text = edit(2, "2.1 3 4X");
@@ -277,6 +253,16 @@ valid_bad(const struct mask *m, int w, int h, const char *want,
 	tap_refuses(1, r, err, want, name);
 }
 
+/* The hand mask with point p's y set to point from's + dy is refused. */
+static void
+y_bad(int p, int from, double dy, const char *want, const char *name)
+{
+	struct mask	m = hand;
+
+	m.y[p] = hand.y[from] + dy;
+	valid_bad(&m, 256, 256, want, name);
+}
+
 /* Rotate m by deg degrees about (cx, cy). */
 static void
 rotate(struct mask *m, double deg, double cx, double cy)
@@ -330,23 +316,16 @@ test_validate_order(void)
 	valid_bad(&m, 256, 256, "pupils 3.5 and 3.6 are 2.72 pixels apart",
 	    "a face of 3 pixels between the pupils");
 
-	m = hand;
-	m.y[MASK_FP_8_1] = hand.y[MASK_FP_3_5] - 2;
-	valid_bad(&m, 256, 256, "the nose (9.1 9.2 9.3) must be above the "
-	    "mouth", "the upper lip above the eyes");
-	m = hand;
-	m.y[MASK_FP_2_1] = hand.y[MASK_FP_8_2] - 1;
-	valid_bad(&m, 256, 256, "the mouth (8.1 8.2 8.3 8.4) must be above "
-	    "the chin (2.1): 8.2 is not above 2.1", "the chin above the lip");
-	m = hand;
-	m.y[MASK_FP_11_4] = hand.y[MASK_FP_11_1] + 2;
-	valid_bad(&m, 256, 256, "the top of the skull (11.4) must be above the "
-	    "hairline (11.1)", "11.4 below 11.1");
-	m = hand;
-	m.y[MASK_FP_4_3] = hand.y[MASK_FP_3_5] + 3;
-	valid_bad(&m, 256, 256, "the left eyebrow (4.1 4.3 4.5) must be above "
-	    "the left eye (3.5 3.7 3.11): 4.3 is not above", "a brow under its "
-	    "eye");
+	y_bad(MASK_FP_8_1, MASK_FP_3_5, -2, "the nose (9.1 9.2 9.3) must be "
+	    "above the mouth", "the upper lip above the eyes");
+	y_bad(MASK_FP_2_1, MASK_FP_8_2, -1, "the mouth (8.1 8.2 8.3 8.4) must "
+	    "be above the chin (2.1): 8.2 is not above 2.1",
+	    "the chin above the lip");
+	y_bad(MASK_FP_11_4, MASK_FP_11_1, 2, "the top of the skull (11.4) must "
+	    "be above the hairline (11.1)", "11.4 below 11.1");
+	y_bad(MASK_FP_4_3, MASK_FP_3_5, 3, "the left eyebrow (4.1 4.3 4.5) must "
+	    "be above the left eye (3.5 3.7 3.11): 4.3 is not above",
+	    "a brow under its eye");
 	m = hand;
 	m.y[MASK_FP_9_3] = hand.y[MASK_FP_3_6] - 2;
 	m.y[MASK_FP_9_1] = m.y[MASK_FP_9_2] = hand.y[MASK_FP_3_6] - 1;
