@@ -29,6 +29,7 @@
 
 #include "fap.h"
 #include "image.h"
+#include "mask.h"
 #include "mesh.h"
 
 struct synth_face {
@@ -230,6 +231,22 @@ synth_face_busy_frame(struct fap_frame *f, int select1, int blend,
 	f->viseme.blend = blend;
 	f->expression.select1 = 1;
 	f->expression.intensity1 = intensity;
+}
+
+
+/* Rotate the mask's points by ang radians about (cx, cy). */
+static void __attribute__((unused))
+synth_face_rotate_mask(struct mask *m, double cx, double cy, double ang)
+{
+	double	x, y;
+	int	k;
+
+	for (k = 0; k < MASK_NPOINTS; k++) {
+		x = m->x[k] - cx;
+		y = m->y[k] - cy;
+		m->x[k] = cx + x * cos(ang) - y * sin(ang);
+		m->y[k] = cy + x * sin(ang) + y * cos(ang);
+	}
 }
 
 #endif

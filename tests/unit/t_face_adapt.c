@@ -30,6 +30,7 @@
 
 #include "clock.h"
 #include "face_adapt.h"
+#include "synth_face.h"
 #include "tap.h"
 
 static struct face_model	generic;
@@ -139,15 +140,7 @@ check(const struct mask *mk, int w, int h, const char *name)
 static void
 rotate(struct mask *mk, double cx, double cy, double ang)
 {
-	double	x, y;
-	int	k;
-
-	for (k = 0; k < MASK_NPOINTS; k++) {
-		x = mk->x[k] - cx;
-		y = mk->y[k] - cy;
-		mk->x[k] = cx + x * cos(ang) - y * sin(ang);
-		mk->y[k] = cy + x * sin(ang) + y * cos(ang);
-	}
+	synth_face_rotate_mask(mk, cx, cy, ang);
 }
 
 /* The net over the generic face tiles the border's rectangle. */

@@ -32,6 +32,7 @@
 #include "mask.h"
 #include "mask_detect.h"
 #include "photo.h"
+#include "synth_face.h"
 #include "tap.h"
 #include "testfile.h"
 
@@ -267,15 +268,7 @@ y_bad(int p, int from, double dy, const char *want, const char *name)
 static void
 rotate(struct mask *m, double deg, double cx, double cy)
 {
-	double	t = deg * M_PI / 180, x, y;
-	int	i;
-
-	for (i = 0; i < MASK_NPOINTS; i++) {
-		x = m->x[i] - cx;
-		y = m->y[i] - cy;
-		m->x[i] = cx + x * cos(t) - y * sin(t);
-		m->y[i] = cy + x * sin(t) + y * cos(t);
-	}
+	synth_face_rotate_mask(m, cx, cy, deg * M_PI / 180);
 }
 
 /* Points out of order: sides swapped, eyes, lips and chin misplaced. */
@@ -323,8 +316,8 @@ test_validate_order(void)
 	    "the chin above the lip");
 	y_bad(MASK_FP_11_4, MASK_FP_11_1, 2, "the top of the skull (11.4) must "
 	    "be above the hairline (11.1)", "11.4 below 11.1");
-	y_bad(MASK_FP_4_3, MASK_FP_3_5, 3, "the left eyebrow (4.1 4.3 4.5) must "
-	    "be above the left eye (3.5 3.7 3.11): 4.3 is not above",
+	y_bad(MASK_FP_4_3, MASK_FP_3_5, 3, "the left eyebrow (4.1 4.3 4.5) "
+	    "must be above the left eye (3.5 3.7 3.11): 4.3 is not above",
 	    "a brow under its eye");
 	m = hand;
 	m.y[MASK_FP_9_3] = hand.y[MASK_FP_3_6] - 2;
