@@ -845,9 +845,10 @@ headgen_normal(const struct headgen *g, int a, int b, int c, double *n)
 		u[k] = B[k] - A[k];
 		w[k] = C[k] - A[k];
 	}
-	n[0] = u[1] * w[2] - u[2] * w[1];
-	n[1] = u[2] * w[0] - u[0] * w[2];
-	n[2] = u[0] * w[1] - u[1] * w[0];
+	/* n = u x w, component k from the other two. */
+	for (k = 0; k < 3; k++)
+		n[k] = u[(k + 1) % 3] * w[(k + 2) % 3] -
+		    u[(k + 2) % 3] * w[(k + 1) % 3];
 }
 
 /* A triangle facing away from point q (or toward it when toward). */

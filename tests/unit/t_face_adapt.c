@@ -57,9 +57,10 @@ facing(const struct mesh *me, size_t i)
 		u[k] = b[k] - a[k];
 		v[k] = c[k] - a[k];
 	}
-	n[0] = u[1] * v[2] - u[2] * v[1];
-	n[1] = u[2] * v[0] - u[0] * v[2];
-	n[2] = u[0] * v[1] - u[1] * v[0];
+	/* n = u x v, component k from the other two. */
+	for (k = 0; k < 3; k++)
+		n[k] = u[(k + 1) % 3] * v[(k + 2) % 3] -
+		    u[(k + 2) % 3] * v[(k + 1) % 3];
 	return n[2] / (sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) + 1e-30);
 }
 
