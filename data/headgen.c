@@ -838,17 +838,15 @@ static void
 headgen_normal(const struct headgen *g, int a, int b, int c, double *n)
 {
 	const double	*A = g->v[a].p, *B = g->v[b].p, *C = g->v[c].p;
-	double		 u[3], w[3];
-	int		 k;
+	int		 i, j, k;
 
+	/* n = (B - A) x (C - A), component k from the other two, i and j. */
 	for (k = 0; k < 3; k++) {
-		u[k] = B[k] - A[k];
-		w[k] = C[k] - A[k];
+		i = (k + 1) % 3;
+		j = (k + 2) % 3;
+		n[k] = (B[i] - A[i]) * (C[j] - A[j]) -
+		    (B[j] - A[j]) * (C[i] - A[i]);
 	}
-	/* n = u x w, component k from the other two. */
-	for (k = 0; k < 3; k++)
-		n[k] = u[(k + 1) % 3] * w[(k + 2) % 3] -
-		    u[(k + 2) % 3] * w[(k + 1) % 3];
 }
 
 /* A triangle facing away from point q (or toward it when toward). */
