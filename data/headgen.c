@@ -1153,6 +1153,19 @@ headgen_bump(double dx, double dy, double rx, double ry)
 	return r2 >= 1 ? 0 : (1 - r2) * (1 - r2);
 }
 
+/*
+ * A bump of radii rx, ry at (x, y) on the left cheek's skin: 0 for other
+ * parts, right of the middle (x < 0) or behind z.
+ */
+static double
+headgen_cheek(const struct headgen_vert *v, double z, double x, double y,
+    double rx, double ry)
+{
+	if (v->part != HEADGEN_SKIN || v->p[2] < z || v->p[0] < 0)
+		return 0;
+	return headgen_bump(v->p[0] - x, v->p[1] - y, rx, ry);
+}
+
 /* Piecewise-linear y(x) through points sorted by x. */
 static double
 headgen_pl(const double (*pt)[2], int n, double x)
@@ -1693,10 +1706,7 @@ headgen_upper(struct face_model *m, const struct headgen *g)
 	for (i = 0; i < g->nv; i++) {
 		const struct headgen_vert	*v = &g->v[i];
 
-		headgen_w[i] = 0;
-		if (v->part != HEADGEN_SKIN || v->p[2] < -60 || v->p[0] < 0)
-			continue;
-		headgen_w[i] = headgen_bump(v->p[0] - 40, v->p[1] + 38, 26, 26);
+		headgen_w[i] = headgen_cheek(v, -60, 40, -38, 26, 26);
 		/* Keep the lips and the nose out. */
 		headgen_w[i] *= headgen_lin(14, 24, hypot(v->p[0],
 		    (v->p[1] - HEADGEN_MOUTH) * 1.6));
@@ -1707,10 +1717,7 @@ headgen_upper(struct face_model *m, const struct headgen *g)
 	for (i = 0; i < g->nv; i++) {
 		const struct headgen_vert	*v = &g->v[i];
 
-		headgen_w[i] = 0;
-		if (v->part != HEADGEN_SKIN || v->p[2] < -70 || v->p[0] < 0)
-			continue;
-		headgen_w[i] = headgen_bump(v->p[0] - 56, v->p[1] + 22, 32, 24);
+		headgen_w[i] = headgen_cheek(v, -70, 56, -22, 32, 24);
 		if (v->p[1] > -6)
 			headgen_w[i] *= 0.35 * (1 - headgen_lin(-6, 4,
 			    v->p[1]));
