@@ -105,13 +105,14 @@ main(int argc, char *argv[])
 		fprintf(stderr, "usage: wap_sample DIR\n");
 		return 2;
 	}
-	memset(&si, 0, sizeof(si));
-	si.href = "http://lm.example/m/42";
-	si.si_id = "lm-42";
-	si.text = "Alice sent you a talking face \xc3\xa7" "a va";
-	si.created = 1767225600;		/* 2026-01-01T00:00:00Z */
-	si.expires = 1767225600 + 7 * 86400 + 3600 + 60;
-	si.action = WSP_SI_SIGNAL_HIGH;
+	si = (struct wsp_si){
+		.href = "http://lm.example/m/42",
+		.si_id = "lm-42",
+		.text = "Alice sent you a talking face \xc3\xa7" "a va",
+		.created = 1767225600,		/* 2026-01-01T00:00:00Z */
+		.expires = 1767225600 + 7 * 86400 + 3600 + 60,
+		.action = WSP_SI_SIGNAL_HIGH,
+	};
 	wbuf_init(&b);
 	wbuf_init(&push);
 	if (wsp_si_encode(&si, &b, err, sizeof(err)) == -1) {
@@ -123,13 +124,14 @@ main(int argc, char *argv[])
 	wsp_push_encode(&push, 1, WSP_CT_SIC, WSP_APP_WML_UA, b.data, b.len);
 	testfile_write(argv[1], "si.push", push.data, push.len);
 
-	memset(&n, 0, sizeof(n));
-	n.transaction_id = "lm-tx-42";
-	n.from = "+447700900123/TYPE=PLMN";
-	n.subject = "A message from Alice \xe2\x98\xba";
-	n.size = 24000;
-	n.expiry = 7 * 86400;
-	n.location = "http://lm.example/mms/42";
+	n = (struct mms_notification){
+		.transaction_id = "lm-tx-42",
+		.from = "+447700900123/TYPE=PLMN",
+		.subject = "A message from Alice \xe2\x98\xba",
+		.size = 24000,
+		.expiry = 7 * 86400,
+		.location = "http://lm.example/mms/42",
+	};
 	wbuf_free(&b);
 	wbuf_init(&b);
 	if (mms_notification_ind(&n, &b, err, sizeof(err)) == -1) {
