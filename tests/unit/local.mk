@@ -36,6 +36,7 @@ check_PROGRAMS += tests/unit/mkmesh tests/unit/mkstill
 
 check_PROGRAMS += tests/unit/t_valid
 TESTS += tests/unit/t_valid
+EXTRA_DIST += tests/unit/t_valid_cases.def
 
 # Encoders (core/gif_enc.c, core/video_enc.c, core/wav.c): unit tests
 # read back with giflib and libavformat; encoders_ffprobe.sh asks ffprobe

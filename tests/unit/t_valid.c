@@ -76,22 +76,22 @@ test_err_cat(void)
 int
 main(void)
 {
+	static const struct {
+		int		(*valid)(const char *, const char **);
+		int		 ok;
+		const char	*in, *name;
+	} cases[] = {
+#define VALID(fn, ok, in, name)	{ fn, ok, in, name },
+#include "t_valid_cases.def"
+#undef VALID
+	};
+	size_t		 i;
 	const char	*why = NULL;
 	char		 h[AUTH_HASH_MAX], t1[32], t2[32];
 
-	tap_ok(valid_msisdn("+385911234567", &why), "E.164 number");
-	tap_ok(!valid_msisdn("385911234567", &why), "number without +");
-	tap_ok(!valid_msisdn("+0385911234", &why), "country code 0");
-	tap_ok(!valid_msisdn("+123456", &why), "too short");
-	tap_ok(!valid_msisdn("+1234567890123456", &why), "too long");
-	tap_ok(!valid_msisdn("+38591 234567", &why), "space in number");
-	tap_ok(!valid_msisdn("+", &why), "lone plus");
-	tap_ok(valid_email("a.b@example.org", &why), "e-mail");
-	tap_ok(!valid_email("a@b", &why), "domain without dot");
-	tap_ok(!valid_email("@example.org", &why), "empty local part");
-	tap_ok(!valid_email("a@@example.org", &why), "two @");
-	tap_ok(!valid_email("a b@example.org", &why), "space in e-mail");
-	tap_ok(!valid_email("a<b>@example.org", &why), "angle brackets");
+	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++)
+		tap_ok(!cases[i].valid(cases[i].in, &why) == !cases[i].ok, "%s",
+		    cases[i].name);
 	test_email_as_delivery();
 	test_err_cat();
 	tap_ok(valid_pin("4321", &why) && valid_pin("12345678", &why),
