@@ -124,6 +124,56 @@ want_send(const char *in, int short_form, const char *who, const char *to,
 		tap_diag("text \"%s\"", c.req.text);
 }
 
+/* A row of t_smscmd_cases.def. */
+enum { CASE_VERB, CASE_ERR, CASE_SEND };
+
+static const struct smscase {
+	int			 group, kind;
+	const char		*in;
+	enum smscmd_verb	 verb;
+	enum linep_verb		 lv;
+	int			 len, code;	/* len -1: strlen(in) */
+	const char		*reply;
+	int			 short_form;
+	const char		*who, *to;
+	enum linep_rcpt		 rcpt;
+	const char		*text, *name;
+} smscases[] = {
+#define VERB(g, a, b, c, n)	{ .group = g, .kind = CASE_VERB, .in = a, \
+	.verb = b, .lv = c, .name = n },
+#define ERR(g, a, b, c, d, n)	{ .group = g, .kind = CASE_ERR, .in = a, \
+	.len = b, .code = c, .reply = d, .name = n },
+#define SEND(g, a, b, c, d, e, f, n) { .group = g, .kind = CASE_SEND, \
+	.in = a, .short_form = b, .who = c, .to = d, .rcpt = e, .text = f, \
+	.name = n },
+#include "t_smscmd_cases.def"
+#undef VERB
+#undef ERR
+#undef SEND
+};
+
+/* The rows of one group, each checked by its want_*(). */
+static void
+cases(int group)
+{
+	const struct smscase	*k;
+	size_t			 i;
+
+	for (i = 0; i < sizeof(smscases) / sizeof(smscases[0]); i++) {
+		k = &smscases[i];
+		if (k->group != group)
+			continue;
+		if (k->kind == CASE_VERB)
+			want_verb(k->in, k->verb, k->lv, k->name);
+		else if (k->kind == CASE_ERR)
+			want_err_n(k->in, k->len == -1 ? strlen(k->in) :
+			    (size_t)k->len, k->code, k->reply, k->name);
+		else
+			want_send(k->in, k->short_form, k->who, k->to,
+			    k->rcpt, k->text, k->name);
+	}
+}
+
 /* Each word as written, lower, capitalised, and with extras after it. */
 static void
 test_keywords(void)
@@ -133,18 +183,9 @@ test_keywords(void)
 		enum smscmd_verb	 verb;
 		enum linep_verb		 lv;
 	} kw[] = {
-		{ "HELP", SMSCMD_HELP, LINEP_VERB_HELP },
-		{ "INFO", SMSCMD_HELP, LINEP_VERB_HELP },
-		{ "LIST", SMSCMD_LIST, LINEP_VERB_LIST },
-		{ "STOP", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "STOPALL", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "UNSUBSCRIBE", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "CANCEL", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "END", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "QUIT", SMSCMD_STOP, LINEP_VERB_MAX },
-		{ "START", SMSCMD_START, LINEP_VERB_MAX },
-		{ "UNSTOP", SMSCMD_START, LINEP_VERB_MAX },
-		{ "YES", SMSCMD_START, LINEP_VERB_MAX },
+#define KEYWORD(w, v, l)	{ w, v, l },
+#include "t_smscmd_keywords.def"
+#undef KEYWORD
 	};
 	char	in[128], name[160];
 	size_t	i, j;
@@ -172,42 +213,20 @@ test_keywords(void)
 		snprintf(in, sizeof(in), "%s.", kw[i].word);
 		want_verb(in, kw[i].verb, kw[i].lv, in);
 	}
-	want_verb("help?", SMSCMD_HELP, LINEP_VERB_HELP, "help?");
-	want_verb("Stop sending me these!!", SMSCMD_STOP, LINEP_VERB_MAX,
-	    "Stop sending me these!!");
-	want_verb("STOP \xff\xfe garbage", SMSCMD_STOP, LINEP_VERB_MAX,
-	    "STOP stops even before bad UTF-8");
-	want_err("LIST\x01", LINEP_ERR_SYNTAX, R_UNREAD,
-	    "a control character ends no word");
+	cases(1);
 }
 
 static void
 test_keywords_not(void)
 {
 	/* Only the whole word counts; punctuation only at its end. */
-	want_err("STOPPED", LINEP_ERR_SYNTAX, R_UNKNOWN, "STOPPED is no STOP");
-	want_err("unstoppable", LINEP_ERR_SYNTAX, R_UNKNOWN,
-	    "unstoppable is no UNSTOP");
-	want_err("!STOP", LINEP_ERR_SYNTAX, R_UNKNOWN, "!STOP is no STOP");
-	want_err("ST OP", LINEP_ERR_SYNTAX, R_UNKNOWN, "ST OP is no STOP");
-	want_err("YES.please", LINEP_ERR_SYNTAX, R_UNKNOWN,
-	    "YES.please is no YES");
-	want_err("?", LINEP_ERR_SYNTAX, R_UNKNOWN, "a lone ?");
-	/* A character named like a keyword is shadowed: SEND takes it. */
-	want_verb("End - see you", SMSCMD_STOP, LINEP_VERB_MAX,
-	    "End - ...: the keyword wins over the short form");
-	want_send("SEND End - see you", 0, "End", "-", LINEP_RCPT_LINK,
-	    "see you", "SEND End - ...: SEND reaches that character");
+	cases(2);
 }
 
 static void
 test_blank(void)
 {
-	want_verb("", SMSCMD_HELP, LINEP_VERB_HELP, "empty MO");
-	want_verb("   ", SMSCMD_HELP, LINEP_VERB_HELP, "blank MO");
-	want_verb("\r\n\r\n\t", SMSCMD_HELP, LINEP_VERB_HELP, "CR LF tab MO");
-	want_verb("\xc2\xa0\xe3\x80\x80", SMSCMD_HELP, LINEP_VERB_HELP,
-	    "no-break and ideographic spaces only");
+	cases(3);
 	tap_ok(smscmd_parse(NULL, 0, NULL, &c, err, sizeof(err)) == 0 &&
 	    c.verb == SMSCMD_HELP, "NULL text of 0 bytes is HELP");
 }
@@ -215,10 +234,7 @@ test_blank(void)
 static void
 test_list_status(void)
 {
-	want_verb("LIST please", SMSCMD_LIST, LINEP_VERB_LIST,
-	    "LIST ignores the words after it");
-	want_verb("list\r\n-- \r\nAna", SMSCMD_LIST, LINEP_VERB_LIST,
-	    "list and a signature");
+	cases(4);
 
 	tap_ok(parse("STATUS " EXAMPLE_ID) == 0 && c.verb == SMSCMD_STATUS &&
 	    c.req.verb == LINEP_VERB_STATUS && c.req.argc == 1 &&
@@ -229,154 +245,31 @@ test_list_status(void)
 	    "status id and a signature: the id only");
 	tap_ok(parse("Status abc_1-2") == 0 &&
 	    strcmp(c.req.argv[0], "abc_1-2") == 0, "Status of a short id");
-	want_err("STATUS", LINEP_ERR_SYNTAX, R_STATUSUSAGE, "STATUS alone");
-	want_err("status  \r\n", LINEP_ERR_SYNTAX, R_STATUSUSAGE,
-	    "status and blanks");
-	want_err("STATUS what?", LINEP_ERR_SYNTAX, R_STATUSID,
-	    "STATUS of a bad id");
-	want_err("STATUS 0123456789012345678901234567890123", LINEP_ERR_SYNTAX,
-	    R_STATUSID, "STATUS of a 34-character id");
-	want_err("STATUS? " EXAMPLE_ID, LINEP_ERR_SYNTAX, R_UNKNOWN,
-	    "STATUS? is not STATUS");
+	cases(5);
 }
 
 static void
 test_send(void)
 {
-	want_send("SEND Eileen +447700900123 Hello there", 0, "Eileen",
-	    "+447700900123", LINEP_RCPT_MSISDN, "Hello there", "SEND MSISDN");
-	want_send("send 1 ana@example.com Hi!", 0, "1", "ana@example.com",
-	    LINEP_RCPT_EMAIL, "Hi!", "send e-mail");
-	want_send("Send ana_2 - Just a link", 0, "ana_2", "-",
-	    LINEP_RCPT_LINK, "Just a link", "Send link only");
-	want_send("SEND Eileen +447700900123 STOP", 0, "Eileen",
-	    "+447700900123", LINEP_RCPT_MSISDN, "STOP",
-	    "SEND with the text STOP is a SEND");
-	want_send("SEND Eileen - Hi\r\n--\r\nBob", 0, "Eileen", "-",
-	    LINEP_RCPT_LINK, "Hi -- Bob", "SEND keeps the signature");
-
-	want_err("SEND", LINEP_ERR_SYNTAX, R_SENDUSAGE, "SEND alone");
-	want_err("send Eileen", LINEP_ERR_SYNTAX, R_SENDUSAGE,
-	    "send and a character");
-	want_err("SEND Eileen +447700900123", LINEP_ERR_SYNTAX, R_SENDUSAGE,
-	    "SEND without a text");
-	want_err("SEND Eileen 07700900123 Hi", LINEP_ERR_SYNTAX, R_RCPT,
-	    "SEND to a national number");
-	want_err("SEND Eileen Bob Hi", LINEP_ERR_SYNTAX, R_RCPT,
-	    "SEND to a name");
-	want_err("SEND Eileen +12 Hi", LINEP_ERR_SYNTAX, "Bad number: a phone "
-	    "number has 7 to 15 digits after the +, e.g. +447700900123.",
-	    "SEND to a short number");
-	want_err("SEND Eileen +0447700900123 Hi", LINEP_ERR_SYNTAX, "Bad "
-	    "number: a country code does not start with 0, e.g. "
-	    "+447700900123.", "SEND to +0...");
-	want_err("SEND Eileen +44-7700 Hi", LINEP_ERR_SYNTAX, "Bad number: "
-	    "a phone number has 7 to 15 digits after the +, e.g. "
-	    "+447700900123.", "SEND to a number with a dash");
-	want_err("SEND Eileen ana@ Hi", LINEP_ERR_SYNTAX, R_EMAIL,
-	    "SEND to ana@");
-	want_err("SEND Eileen a@b@c Hi", LINEP_ERR_SYNTAX, R_EMAIL,
-	    "SEND to a@b@c");
-	want_err("SEND Zo\xc3\xab - Hi", LINEP_ERR_SYNTAX, R_CHARACTER,
-	    "SEND with a non-ASCII name");
-	want_err("SEND a234567890123456789012345678901234 - Hi",
-	    LINEP_ERR_SYNTAX, R_CHARACTER, "SEND with a 34-letter name");
+	cases(6);
 }
 
 static void
 test_short(void)
 {
-	want_send("Eileen +447700900123 Happy birthday!", 1, "Eileen",
-	    "+447700900123", LINEP_RCPT_MSISDN, "Happy birthday!",
-	    "short form to an MSISDN");
-	want_send("eileen ana@example.com See you at 8", 1, "eileen",
-	    "ana@example.com", LINEP_RCPT_EMAIL, "See you at 8",
-	    "short form to an e-mail address");
-	want_send("1 - Hi", 1, "1", "-", LINEP_RCPT_LINK, "Hi",
-	    "short form by id, link only");
-	want_send("Ana - stop", 1, "Ana", "-", LINEP_RCPT_LINK, "stop",
-	    "short form whose text is a keyword");
-	want_send("Help_bot - hi", 1, "Help_bot", "-", LINEP_RCPT_LINK, "hi",
-	    "short form of a name that starts like a keyword");
-
-	want_err("Hi", LINEP_ERR_SYNTAX, R_UNKNOWN, "one word");
-	want_err("Hello world", LINEP_ERR_SYNTAX, R_UNKNOWN, "two words");
-	want_err("Hello there, how are you?", LINEP_ERR_SYNTAX, R_UNKNOWN,
-	    "a chat message");
-	want_err("Zo\xc3\xab says hi", LINEP_ERR_SYNTAX, R_UNKNOWN,
-	    "a chat message with a non-ASCII first word");
-	want_err("Eileen +447700900123", LINEP_ERR_SYNTAX, R_NOTEXT,
-	    "short form without a text");
-	want_err("Eileen -", LINEP_ERR_SYNTAX, R_NOTEXT,
-	    "short form, link only, without a text");
-	want_err("Eileen 07700900123 Hi", LINEP_ERR_SYNTAX, R_RCPT,
-	    "short form to a national number");
-	want_err("Eileen +1 Hi", LINEP_ERR_SYNTAX, "Bad number: a phone "
-	    "number has 7 to 15 digits after the +, e.g. +447700900123.",
-	    "short form to +1");
-	want_err("Eileen ana@ Hi", LINEP_ERR_SYNTAX, R_EMAIL,
-	    "short form to ana@");
-	want_err("Zo\xc3\xab +447700900123 Hi", LINEP_ERR_SYNTAX, R_CHARACTER,
-	    "short form with a non-ASCII name");
-	want_err("Mary-Jane's - Hi", LINEP_ERR_SYNTAX, R_CHARACTER,
-	    "short form with an apostrophe in the name");
+	cases(7);
 }
 
 static void
 test_texts(void)
 {
-	want_send("Eileen +447700900123 Caf\xc3\xa9 cr\xc3\xa8me", 1,
-	    "Eileen", "+447700900123", LINEP_RCPT_MSISDN,
-	    "Caf\xc3\xa9 cr\xc3\xa8me", "text with accents");
-	want_send("Eileen - \xe7\x94\x9f\xe6\x97\xa5\xe5\xbf\xab\xe4\xb9\x90",
-	    1, "Eileen", "-", LINEP_RCPT_LINK,
-	    "\xe7\x94\x9f\xe6\x97\xa5\xe5\xbf\xab\xe4\xb9\x90",
-	    "Chinese text");
-	want_send("SEND Eileen - \xf0\x9f\x8e\x82\xf0\x9f\x8e\x89 :-)", 0,
-	    "Eileen", "-", LINEP_RCPT_LINK,
-	    "\xf0\x9f\x8e\x82\xf0\x9f\x8e\x89 :-)", "emoji text");
-	/* UCS-2 phones: CJK keyboards type U+3000 between words. */
-	want_send("Eileen\xe3\x80\x80+447700900123\xe3\x80\x80"
-	    "\xe4\xbd\xa0\xe5\xa5\xbd\xe3\x80\x80\xe4\xb8\x96", 1, "Eileen",
-	    "+447700900123", LINEP_RCPT_MSISDN,
-	    "\xe4\xbd\xa0\xe5\xa5\xbd \xe4\xb8\x96",
-	    "ideographic spaces separate words");
-	want_send("SEND\xc2\xa0" "Eileen - a\xc2\xa0" "b", 0, "Eileen", "-",
-	    LINEP_RCPT_LINK, "a b", "no-break spaces separate words");
-	want_send("Eileen - \xe3\x80\x81\xe3\x80\x82", 1, "Eileen", "-",
-	    LINEP_RCPT_LINK, "\xe3\x80\x81\xe3\x80\x82",
-	    "CJK punctuation is not white space");
-
-	want_err("Eileen - \xff", LINEP_ERR_SYNTAX, R_UNREAD, "byte 0xff");
-	want_err("SEND Eileen - \xc0\xaf", LINEP_ERR_SYNTAX, R_UNREAD,
-	    "overlong slash");
-	want_err("Eileen - \xe4\xbd", LINEP_ERR_SYNTAX, R_UNREAD,
-	    "truncated sequence at the end");
-	want_err("Eileen - \xed\xa0\xbd\xed\xb8\x80", LINEP_ERR_SYNTAX,
-	    R_UNREAD, "CESU-8 surrogates of an emoji");
-	want_err("Eileen - \xe4\xbd\xc2\xa0x", LINEP_ERR_SYNTAX, R_UNREAD,
-	    "a truncated sequence before a no-break space stays invalid");
-	want_err("STATUS \xf4\x90\x80\x80", LINEP_ERR_SYNTAX, R_UNREAD,
-	    "STATUS of a code point above U+10FFFF");
-	want_err("Eileen - Hi\x1b", LINEP_ERR_SYNTAX, R_UNREAD, "ESC in text");
-	want_err_n("Eileen - Hi\0there", 17, LINEP_ERR_SYNTAX, R_UNREAD,
-	    "NUL in text");
-	want_err("Eileen - Hi\x7f", LINEP_ERR_SYNTAX, R_UNREAD, "DEL in text");
+	cases(8);
 }
 
 static void
 test_space(void)
 {
-	want_send("  \r\n SEND\tEileen\r\n+447700900123  Hello\r\nworld \r\n",
-	    0, "Eileen", "+447700900123", LINEP_RCPT_MSISDN, "Hello world",
-	    "tabs, CR LF and runs of blanks are single spaces");
-	want_send("Eileen\r-\rline one\rline two\n\nline three", 1,
-	    "Eileen", "-", LINEP_RCPT_LINK, "line one line two line three",
-	    "bare CR and LF are spaces");
-	want_send("Eileen\v-\fpage", 1, "Eileen", "-", LINEP_RCPT_LINK,
-	    "page", "VT and FF are spaces");
-	want_verb("\t\tHELP\r\n", SMSCMD_HELP, LINEP_VERB_HELP,
-	    "tab HELP CR LF");
+	cases(9);
 }
 
 static void
