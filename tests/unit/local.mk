@@ -51,7 +51,7 @@ EXTRA_DIST += tests/unit/media_synth.h
 # test photos in tests/data/photo (make-photos.sh made them).
 check_PROGRAMS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 TESTS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
-EXTRA_DIST += tests/unit/t_mask_bad.def
+EXTRA_DIST += tests/unit/t_mask_bad.def tests/unit/t_photo_decodes.def
 
 # Speech and animation (core/fap.c, viseme.c, speech.c, anim.c). t_speech
 # and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.

@@ -237,7 +237,6 @@ test_formats(void)
 	char			 err[256];
 	int			 q;
 	size_t			 i;
-	/* format, file, the quadrant colours, PSNR floor (dB), TAP name */
 	const struct {
 		enum photo_format	 fmt;
 		const char		*file;
@@ -245,31 +244,9 @@ test_formats(void)
 		double			 tol;
 		const char		*name;
 	} card[] = {
-		{ PHOTO_FORMAT_JPEG, "jpeg-baseline.jpg", quad, 12,
-		    "baseline JPEG" },
-		{ PHOTO_FORMAT_JPEG, "jpeg-progressive.jpg", quad, 12,
-		    "progressive JPEG" },
-		{ PHOTO_FORMAT_JPEG, "jpeg-gray.jpg", gray, 6, "grey JPEG" },
-		{ PHOTO_FORMAT_JPEG, "jpeg-cmyk.jpg", quad, 12, "CMYK JPEG" },
-		{ PHOTO_FORMAT_PNG, "png-rgb.png", quad, 1, "RGB PNG" },
-		{ PHOTO_FORMAT_PNG, "png-gray.png", gray, 1, "grey PNG" },
-		{ PHOTO_FORMAT_PNG, "png-palette.png", quad, 1, "palette PNG" },
-		{ PHOTO_FORMAT_PNG, "png-rgb16.png", quad, 1, "16-bit PNG" },
-		{ PHOTO_FORMAT_PNG, "png-alpha.png", white_left, 1,
-		    "alpha PNG over white" },
-		{ PHOTO_FORMAT_PNG, "png-rgba16.png", white_left, 1,
-		    "16-bit alpha PNG over white" },
-		{ PHOTO_FORMAT_GIF, "gif.gif", quad, 1, "GIF" },
-		{ PHOTO_FORMAT_GIF, "gif-anim.gif", quad, 1,
-		    "animated GIF, first frame" },
-		{ PHOTO_FORMAT_BMP, "bmp-24.bmp", quad, 1, "24-bit BMP" },
-		{ PHOTO_FORMAT_BMP, "bmp-8.bmp", quad, 1, "8-bit BMP" },
-		{ PHOTO_FORMAT_WEBP, "webp-lossy.webp", quad, 12,
-		    "lossy WebP" },
-		{ PHOTO_FORMAT_WEBP, "webp-lossless.webp", quad, 1,
-		    "lossless WebP" },
-		{ PHOTO_FORMAT_WEBP, "webp-alpha.webp", white_left, 1,
-		    "alpha WebP over white" },
+#define DECODES(f, file, want, tol, name)	{ f, file, want, tol, name },
+#include "t_photo_decodes.def"
+#undef DECODES
 	};
 
 	for (q = 0; q < 4; q++)
