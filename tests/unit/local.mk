@@ -74,7 +74,8 @@ TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
 check_PROGRAMS += tests/unit/t_face_model tests/unit/t_face_adapt
 TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
 	tests/unit/t_headgen.sh
-EXTRA_DIST += tests/unit/t_headgen.sh tests/unit/t_face_model_bad.def
+EXTRA_DIST += tests/unit/t_headgen.sh tests/unit/t_face_model_bad.def \
+	tests/unit/t_face_model_dirs.def
 
 # Carrier links (gateway/libcarrier.a: SMPP PDUs and session, Kannel).
 check_PROGRAMS += tests/unit/t_smpp_pdu

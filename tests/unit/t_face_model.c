@@ -121,13 +121,20 @@ struct fapmove {
 	int		 axis, sign;
 };
 
+enum { X, Y, Z };
+enum { FAPDIR_JAW, FAPDIR_LIPS, FAPDIR_EYES, FAPDIR_BROWS };
+
 /* One or two such moves (fap 0: none) and the check's name. */
-struct fapdir {
+static const struct fapdir {
+	int		 group;
 	struct fapmove	 a, b;
 	const char	*name;
+} fapdir[] = {
+#define FAPDIR(g, f, v, p, x, s, f2, v2, p2, x2, s2, n) \
+	{ FAPDIR_##g, { f, v, p, x, s }, { f2, v2, p2, x2, s2 }, n },
+#include "t_face_model_dirs.def"
+#undef FAPDIR
 };
-
-enum { X, Y, Z };
 
 static int
 fapmoved(const struct face_model *m, struct mesh *cur,
@@ -141,17 +148,21 @@ fapmoved(const struct face_model *m, struct mesh *cur,
 	return mv->sign > 0 ? d[mv->axis] > 0 : d[mv->axis] < 0;
 }
 
+/* The rows of one group of t_face_model_dirs.def, each a check. */
 static void
-fapdirs(const struct face_model *m, struct mesh *cur,
-    const struct fapdir *t, size_t n)
+fapdirs(const struct face_model *m, struct mesh *cur, int group)
 {
-	size_t	i;
-	int	a, b;
+	const struct fapdir	*t;
+	size_t			 i;
+	int			 a, b;
 
-	for (i = 0; i < n; i++) {
-		a = fapmoved(m, cur, &t[i].a);
-		b = fapmoved(m, cur, &t[i].b);
-		tap_ok(a && b, "%s", t[i].name);
+	for (i = 0; i < sizeof(fapdir) / sizeof(fapdir[0]); i++) {
+		t = &fapdir[i];
+		if (t->group != group)
+			continue;
+		a = fapmoved(m, cur, &t->a);
+		b = fapmoved(m, cur, &t->b);
+		tap_ok(a && b, "%s", t->name);
 	}
 }
 
@@ -308,36 +319,6 @@ t_mouth(struct face_model *m, struct mesh *cur)
 {
 	double			d[3], d2[3];
 	float			lo, hi;
-	static const struct fapdir	jaw[] = {
-		{ { 14, 200, "2.1", Z, +1 }, { 0 },
-		    "FAP 14 thrusts the jaw forward" },
-		{ { 15, 200, "2.1", X, -1 }, { 0 },
-		    "FAP 15 shifts the jaw to the right (-x)" },
-		{ { 18, 200, "2.10", Y, +1 }, { 0 },
-		    "FAP 18 pushes the chin boss up" },
-	};
-	static const struct fapdir	lips[] = {
-		{ { 8, 100, "2.6", Y, -1 },
-		    { 10, 100, "2.8", Y, +1 },
-		    "FAPs 8 and 10: top lip down, bottom up" },
-		{ { 12, 100, "2.4", Y, +1 }, { 0 },
-		    "FAP 12 raises the left inner corner" },
-		{ { 16, 100, "2.3", Z, +1 },
-		    { 17, 100, "2.2", Z, +1 },
-		    "FAPs 16 and 17 push the lips forward" },
-		{ { 51, 100, "8.1", Y, -1 },
-		    { 52, 100, "8.2", Y, +1 },
-		    "FAPs 51 and 52: outer lips" },
-		{ { 53, 100, "8.3", X, +1 },
-		    { 54, 100, "8.4", X, -1 },
-		    "FAPs 53 and 54 stretch outer corners" },
-		{ { 55, 100, "8.5", Y, -1 },
-		    { 57, 100, "8.7", Y, +1 },
-		    "FAPs 55 and 57" },
-		{ { 59, 100, "8.3", Y, +1 },
-		    { 60, 100, "8.4", Y, +1 },
-		    "FAPs 59 and 60 raise the outer corners" },
-	};
 
 	/* Jaw, Table C-1: open_jaw is MNS, positive down. */
 	move1(m, cur, 3, 512, "2.1", d);
@@ -353,7 +334,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(d[1] == d2[1] && hi > 1024, "FAP 3 clamps at %g", hi);
 	move1(m, cur, 3, -500, "2.1", d);
 	tap_ok(d[1] == 0, "FAP 3 is unidirectional");
-	fapdirs(m, cur, jaw, sizeof(jaw) / sizeof(jaw[0]));
+	fapdirs(m, cur, FAPDIR_JAW);
 
 	/* Lips. */
 	move1(m, cur, 4, 100, "2.2", d);
@@ -367,7 +348,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(fabs(d[0] - 100 * m->fapu[FDP_UNIT_MW]) < 0.01 &&
 	    fabs(d2[0] + 100 * m->fapu[FDP_UNIT_MW]) < 0.01,
 	    "FAPs 6 and 7 stretch the corners outward (MW)");
-	fapdirs(m, cur, lips, sizeof(lips) / sizeof(lips[0]));
+	fapdirs(m, cur, FAPDIR_LIPS);
 }
 
 /* Eyes. */
@@ -377,19 +358,6 @@ t_eyes(struct face_model *m, struct mesh *cur)
 	struct fap_frame	f;
 	size_t			i;
 	double			d[3], d2[3];
-	static const struct fapdir	eyes[] = {
-		{ { 21, 300, "3.3", Y, +1 },
-		    { 22, 300, "3.4", Y, +1 },
-		    "FAPs 21 and 22 raise the lower lids" },
-		{ { 23, 20000, "3.5", X, +1 }, { 0 },
-		    "FAP 23 turns the left eye to the left (+x)" },
-		{ { 24, 20000, "3.6", X, +1 }, { 0 },
-		    "FAP 24 turns the right eye to the left too" },
-		{ { 25, 20000, "3.5", Y, -1 }, { 0 },
-		    "FAP 25 turns the left eye down" },
-		{ { 27, 30, "3.5", Z, +1 }, { 0 },
-		    "FAP 27 thrusts the left eyeball" },
-	};
 
 	/* Eyes. */
 	move1(m, cur, 19, 1024, "3.1", d);
@@ -403,7 +371,7 @@ t_eyes(struct face_model *m, struct mesh *cur)
 	move1(m, cur, 20, 1024, "3.2", d);
 	tap_ok(fabs(pos(cur, m, "3.2")[1] - pos(&m->mesh, m, "3.4")[1]) <
 	    0.05, "FAP 20 closes the right upper lid");
-	fapdirs(m, cur, eyes, sizeof(eyes) / sizeof(eyes[0]));
+	fapdirs(m, cur, FAPDIR_EYES);
 	{
 		/* The pupil ring: a vertex of the eye near 3.5. */
 		const float	*c = pos(&m->mesh, m, "3.5");
@@ -437,29 +405,13 @@ t_brows_head(struct face_model *m, struct mesh *cur)
 	size_t			i;
 	double			d[3], d2[3];
 	int			k;
-	static const struct fapdir	brows[] = {
-		{ { 37, 100, "4.1", X, -1 },
-		    { 38, 100, "4.2", X, +1 },
-		    "FAPs 37 and 38 squeeze to the middle" },
-		{ { 39, 100, "5.1", X, +1 },
-		    { 40, 100, "5.2", X, -1 },
-		    "FAPs 39 and 40 puff the cheeks out" },
-		{ { 41, 100, "5.3", Y, +1 }, { 0 },
-		    "FAP 41 lifts the left cheek" },
-		{ { 61, 100, "9.1", X, +1 },
-		    { 62, 100, "9.2", X, -1 },
-		    "FAPs 61 and 62 widen the nostrils" },
-		{ { 63, 100, "9.3", Y, +1 },
-		    { 64, 100, "9.3", X, -1 },
-		    "FAP 63 raises, FAP 64 bends right" },
-	};
 
 	/* Brows, cheeks, nose. */
 	move1(m, cur, 31, 100, "4.1", d);
 	move1(m, cur, 36, 100, "4.6", d2);
 	tap_ok(fabs(d[1] - 100 * m->fapu[FDP_UNIT_ENS]) < 0.01 && d2[1] > 0,
 	    "FAPs 31 and 36 raise the brows (ENS)");
-	fapdirs(m, cur, brows, sizeof(brows) / sizeof(brows[0]));
+	fapdirs(m, cur, FAPDIR_BROWS);
 
 	/* Head: AU, pitch down, yaw left, roll right. */
 	move1(m, cur, 48, 20000, "9.3", d);
@@ -512,10 +464,8 @@ t_high_level(struct face_model *m, struct mesh *cur)
 	struct fap_frame	f;
 	double			d[3], d2[3];
 
-	memset(&f, 0, sizeof(f));
-	f.set[1] = 1;
-	f.viseme.select1 = 10;
-	f.viseme.blend = 63;
+	f = (struct fap_frame){ .set[1] = 1,
+	    .viseme = { .select1 = 10, .blend = 63 } };
 	d[1] = deform_dy(m, &f, cur, "2.1");
 	f.viseme.select2 = 10;
 	f.viseme.select1 = 1;
@@ -526,10 +476,8 @@ t_high_level(struct face_model *m, struct mesh *cur)
 	f.viseme.blend = 32;
 	d2[1] = deform_dy(m, &f, cur, "2.1");
 	tap_ok(d2[1] < 0 && d2[1] > d[1], "blend between visemes 1 and 10");
-	memset(&f, 0, sizeof(f));
-	f.set[2] = 1;
-	f.expression.select1 = 1;
-	f.expression.intensity1 = 63;
+	f = (struct fap_frame){ .set[2] = 1,
+	    .expression = { .select1 = 1, .intensity1 = 63 } };
 	d[1] = deform_dy(m, &f, cur, "8.3");
 	f.expression.intensity1 = 20;
 	d2[1] = deform_dy(m, &f, cur, "8.3");
