@@ -83,9 +83,7 @@ helper_character(struct store *s, int64_t owner, const char *name, int pub)
 {
 	struct store_character	c;
 
-	memset(&c, 0, sizeof(c));
-	c.owner = owner;
-	c.public = pub;
+	c = (struct store_character){ .owner = owner, .public = pub };
 	snprintf(c.name, sizeof(c.name), "%s", name);
 	if (store_character_add(s, &c) != 0) {
 		fprintf(stderr, "linep_helper: %s\n", store_errmsg(s));

@@ -182,16 +182,12 @@ main(int argc, char *argv[])
 		perror(argv[3]);
 		return 3;
 	}
-	memset(&m, 0, sizeof(m));
-	m.from = "LiveMail <lm@example.org>";
-	m.to = rcpt;
-	m.subject = SUBJECT;
-	m.text = TEXT;
-	m.link = LINK;
-	m.gif = gif;
-	m.gif_len = gif_len;
-	m.message_id_domain = "lm.example.org";
-	m.date = time(NULL);
+	m = (struct mail_msg){
+		.from = "LiveMail <lm@example.org>", .to = rcpt,
+		.subject = SUBJECT, .text = TEXT, .link = LINK,
+		.gif = gif, .gif_len = gif_len,
+		.message_id_domain = "lm.example.org", .date = time(NULL),
+	};
 	wbuf_init(&b);
 	if (mail_build(&m, &b, err, sizeof(err)) == -1) {
 		fprintf(stderr, "mail_build: %s\n", err);
