@@ -180,6 +180,22 @@ file_size(const char *dir, const char *name)
 	return stat(path, &st) == 0 ? (long)st.st_size : -1;
 }
 
+/* Seconds of one synthesis by synth (in process or forked). */
+static int
+timed_synth(int (*synth)(const char *, const struct speech_opts *,
+    struct speech_result *, char *, size_t), const char *text,
+    const struct speech_opts *o, double *secs, char *err, size_t errlen)
+{
+	struct speech_result	sr;
+	double			t0 = clock_mono_sec();
+
+	if (synth(text, o, &sr, err, errlen) == -1)
+		return -1;
+	*secs = clock_mono_sec() - t0;
+	speech_result_free(&sr);
+	return 0;
+}
+
 /* Table 1: each size on one core, interleaved with espeak-ng alone. */
 static int
 bench_sizes(struct bench *b, int runs)
@@ -188,7 +204,6 @@ bench_sizes(struct bench *b, int runs)
 	static double		 an[MAXRUNS], fr[MAXRUNS], en[MAXRUNS];
 	static double		 es[MAXRUNS], fk[MAXRUNS];
 	struct pipeline_stats	 st;
-	struct speech_result	 sr;
 	char			 text[512], err[256];
 	double			 t0, c0, m, p, msp, man, mfr, men, other;
 	int			 w, r, interp;
@@ -201,18 +216,11 @@ bench_sizes(struct bench *b, int runs)
 	for (w = 5; w <= 25; w += 5) {
 		text_of(w, text, sizeof(text));
 		for (r = 0; r < runs; r++) {
-			t0 = clock_mono_sec();
-			if (speech_synth(text, &b->po.speech, &sr, err,
-			    sizeof(err)) == -1)
+			if (timed_synth(speech_synth, text, &b->po.speech,
+			    &es[r], err, sizeof(err)) == -1 ||
+			    timed_synth(speech_synth_fork, text, &b->po.speech,
+			    &fk[r], err, sizeof(err)) == -1)
 				goto fail;
-			es[r] = clock_mono_sec() - t0;
-			speech_result_free(&sr);
-			t0 = clock_mono_sec();
-			if (speech_synth_fork(text, &b->po.speech, &sr, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			fk[r] = clock_mono_sec() - t0;
-			speech_result_free(&sr);
 			t0 = clock_mono_sec();
 			c0 = bench_cpu();
 			if (say(b, text, "sizes", 3, &st) != 0)
