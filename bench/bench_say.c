@@ -406,6 +406,15 @@ pair_ms(const struct pair *p, int runs, size_t off)
 	return bench_median(v, runs) * 1e3;
 }
 
+/* A row of the two-at-once table: the member's median for m and l. */
+static void
+pair_row(const char *label, const struct pair *m, const struct pair *l,
+    int runs, size_t off)
+{
+	printf("   %-30s %10.1f %10.1f\n", label, pair_ms(m, runs, off),
+	    pair_ms(l, runs, off));
+}
+
 /* Table 3: a job per forked child, then two at once on two cores. */
 static int
 bench_parallel(struct bench *b, int runs)
@@ -427,27 +436,22 @@ bench_parallel(struct bench *b, int runs)
 	snprintf(label, sizeof(label), "two at once (cpu %d and %d)",
 	    b->cpu[0], b->cpu[1]);
 	printf("   %-30s %10s %10s\n", "", "messages", "cpu loop");
-	printf("   %-30s %10.1f %10.1f\n", "one job (fork, run, exit)",
-	    pair_ms(m, runs, offsetof(struct pair, one)),
-	    pair_ms(l, runs, offsetof(struct pair, one)));
-	printf("   %-30s %10.1f %10.1f\n", "two one after the other",
-	    pair_ms(m, runs, offsetof(struct pair, seq)),
-	    pair_ms(l, runs, offsetof(struct pair, seq)));
-	printf("   %-30s %10.1f %10.1f\n", label,
-	    pair_ms(m, runs, offsetof(struct pair, par)),
-	    pair_ms(l, runs, offsetof(struct pair, par)));
+	pair_row("one job (fork, run, exit)", m, l, runs,
+	    offsetof(struct pair, one));
+	pair_row("two one after the other", m, l, runs,
+	    offsetof(struct pair, seq));
+	pair_row(label, m, l, runs,
+	    offsetof(struct pair, par));
 	printf("   %-30s %10.2f %10.2f (target >= 1.7)\n",
 	    "ratio sequential/parallel",
 	    pair_ms(m, runs, offsetof(struct pair, seq)) /
 	    pair_ms(m, runs, offsetof(struct pair, par)),
 	    pair_ms(l, runs, offsetof(struct pair, seq)) /
 	    pair_ms(l, runs, offsetof(struct pair, par)));
-	printf("   %-30s %10.1f %10.1f\n", "CPU of both, one after other",
-	    pair_ms(m, runs, offsetof(struct pair, cseq)),
-	    pair_ms(l, runs, offsetof(struct pair, cseq)));
-	printf("   %-30s %10.1f %10.1f\n", "CPU of both, at once",
-	    pair_ms(m, runs, offsetof(struct pair, cpar)),
-	    pair_ms(l, runs, offsetof(struct pair, cpar)));
+	pair_row("CPU of both, one after other", m, l, runs,
+	    offsetof(struct pair, cseq));
+	pair_row("CPU of both, at once", m, l, runs,
+	    offsetof(struct pair, cpar));
 	printf("   the cpu loop shares nothing: its ratio is what the host's "
 	    "two cores give right now;\n   equal CPU at once and one after "
 	    "the other means the jobs do not slow each other\n\n");
