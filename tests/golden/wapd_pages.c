@@ -293,129 +293,95 @@ render_one(struct render *r, const char *name, enum negotiate_markup m,
 	r->n++;
 }
 
-/* Adapters: each page with the arguments of one golden case. */
-static int
-g_home(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+/*
+ * Adapters: each page with the arguments of one golden case, of the type
+ * render_one() takes; a is the case's argument when it has one.
+ */
+#define G_PAGE(name)							\
+static int								\
+name(const struct page_ctx *c, struct page_out *o, char *e, size_t l,	\
+    void *a __attribute__((unused)))
+
+G_PAGE(g_home)
 {
-	(void)a;
 	return page_home(c, o, e, l);
 }
 
-static int
-g_signin(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_signin)
 {
-	(void)a;
 	return page_sign(c, "signin", NULL, NULL, NULL, 200, o, e, l);
 }
 
-static int
-g_signin_error(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_signin_error)
 {
-	(void)a;
 	return page_sign(c, "signin", "+385911234567", "", "Wrong number or "
 	    "PIN.", 401, o, e, l);
 }
 
-static int
-g_signup(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_signup)
 {
-	(void)a;
 	return page_sign(c, "signup", NULL, NULL, NULL, 200, o, e, l);
 }
 
-static int
-g_verify(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_verify)
 {
-	(void)a;
 	return page_verify(c, "+385911234567", NULL, 200, o, e, l);
 }
 
-static int
-g_characters(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_characters)
 {
 	return page_characters(c, *(int *)a, o, e, l);
 }
 
-static int
-g_compose(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_compose)
 {
 	return page_compose(c, *(int64_t *)a, NULL, NULL, NULL, 200, o, e, l);
 }
 
-static int
-g_compose_error(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_compose_error)
 {
 	return page_compose(c, *(int64_t *)a, "12345", "Price: $10",
 	    "Send to a number with its country code, or an e-mail address.",
 	    400, o, e, l);
 }
 
-static int
-g_progress(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_progress)
 {
 	return page_progress(c, a, o, e, l);
 }
 
-static int
-g_message(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_message)
 {
 	return page_message(c, a, 0, o, e, l);
 }
 
-static int
-g_message_part(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_message_part)
 {
 	return page_message(c, a, 500, o, e, l);
 }
 
-static int
-g_inbox(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_inbox)
 {
-	(void)a;
 	return page_box(c, 0, 0, o, e, l);
 }
 
-static int
-g_outbox(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_outbox)
 {
-	(void)a;
 	return page_box(c, 1, 0, o, e, l);
 }
 
-static int
-g_notice(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_notice)
 {
-	(void)a;
 	return page_notice(c, 404, "There is no such page.", o, e, l);
 }
 
-static int
-g_create(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_create)
 {
-	(void)a;
 	return page_create(c, NULL, 0, 10L * 1024 * 1024, NULL, 200, o, e, l);
 }
 
-static int
-g_create_error(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_create_error)
 {
-	(void)a;
 	return page_create(c, "Eileen <3 $5", 1, 10L * 1024 * 1024,
 	    "That photo cannot be used: not an image.", 400, o, e, l);
 }
@@ -434,26 +400,20 @@ g_draft(struct page_draft *pd, struct mask *m, int detected)
 	m->y[MASK_FP_2_1] += 1.5;
 }
 
-static int
-g_mask(const struct page_ctx *c, struct page_out *o, char *e, size_t l,
-    void *a)
+G_PAGE(g_mask)
 {
 	struct page_draft	pd;
 	struct mask		m;
 
-	(void)a;
 	g_draft(&pd, &m, 1);
 	return page_mask(c, &pd, &m, NULL, NULL, 200, o, e, l);
 }
 
-static int
-g_mask_error(const struct page_ctx *c, struct page_out *o, char *e,
-    size_t l, void *a)
+G_PAGE(g_mask_error)
 {
 	struct page_draft	pd;
 	struct mask		m;
 
-	(void)a;
 	g_draft(&pd, &m, 0);
 	return page_mask(c, &pd, &m, "2.1 10 10\n<b>&amp;</b>\n",
 	    "Please check the points: missing points: 11.4 11.1.", 400, o, e,
@@ -468,6 +428,18 @@ cmd_render(const char *wmldir, const char *out)
 	char		 db[4096], err[512], path[4096];
 	int		 m, zero = 0, ten = 10, o;
 	int64_t		 none = 0;
+	size_t		 i;
+	const struct {
+		const char	*name;
+		enum who	 who;
+		int		(*fn)(const struct page_ctx *, struct page_out *,
+		    char *, size_t, void *);
+		void		*arg;
+	} page[] = {
+#define PAGE(name, who, fn, arg)	{ name, who, fn, arg },
+#include "wapd_pages.def"
+#undef PAGE
+	};
 
 	snprintf(db, sizeof(db), "%s/golden.db", out);
 	unlink(db);
@@ -486,59 +458,13 @@ cmd_render(const char *wmldir, const char *out)
 		perror(path);
 		return 1;
 	}
+	o = 1000;
 	for (m = NEGOTIATE_WML; m <= NEGOTIATE_HTML; m++) {
 		enum negotiate_markup mk = (enum negotiate_markup)m;
 
-		render_one(&r, "home-anon", mk, ANON, g_home, NULL);
-		render_one(&r, "home-user", mk, ANN, g_home, NULL);
-		render_one(&r, "signin", mk, ANON, g_signin, NULL);
-		render_one(&r, "signin-error", mk, ANON, g_signin_error, NULL);
-		render_one(&r, "signup", mk, ANON, g_signup, NULL);
-		render_one(&r, "verify", mk, ANON, g_verify, NULL);
-		render_one(&r, "characters-anon", mk, ANON, g_characters,
-		    &zero);
-		render_one(&r, "characters-user", mk, ANN, g_characters,
-		    &zero);
-		render_one(&r, "characters-more", mk, ANN, g_characters, &ten);
-		o = 1000;
-		render_one(&r, "characters-end", mk, ANN, g_characters, &o);
-		render_one(&r, "compose", mk, ANN, g_compose, &f.ann);
-		render_one(&r, "compose-private", mk, ANN, g_compose,
-		    &f.secret);
-		render_one(&r, "compose-foreign", mk, ANN, g_compose,
-		    &f.hidden);
-		render_one(&r, "compose-anon", mk, ANON, g_compose, &f.ann);
-		render_one(&r, "compose-none", mk, ANN, g_compose, &none);
-		render_one(&r, "compose-error", mk, ANN, g_compose_error,
-		    &f.bob);
-		render_one(&r, "progress-ready", mk, ANON, g_progress,
-		    f.tok[0]);
-		render_one(&r, "progress-rendering", mk, ANN, g_progress,
-		    f.tok[1]);
-		render_one(&r, "progress-queued", mk, ANN, g_progress,
-		    f.tok[2]);
-		render_one(&r, "progress-failed", mk, ANN, g_progress,
-		    f.tok[3]);
-		render_one(&r, "message", mk, ANON, g_message, f.tok[0]);
-		render_one(&r, "message-rendering", mk, ANON, g_message,
-		    f.tok[1]);
-		render_one(&r, "message-long", mk, ANON, g_message, f.tok[4]);
-		render_one(&r, "message-long-part", mk, ANON, g_message_part,
-		    f.tok[4]);
-		render_one(&r, "message-unknown", mk, ANON, g_message,
-		    "aaaaaaaaaaaaaaaaaaaaaaaaaa");
-		render_one(&r, "message-sender", mk, ANN, g_message, f.tok[0]);
-		render_one(&r, "message-recipient", mk, BOB, g_message,
-		    f.tok[0]);
-		render_one(&r, "inbox", mk, BOB, g_inbox, NULL);
-		render_one(&r, "outbox", mk, ANN, g_outbox, NULL);
-		render_one(&r, "inbox-anon", mk, ANON, g_inbox, NULL);
-		render_one(&r, "notice", mk, ANON, g_notice, NULL);
-		render_one(&r, "create", mk, ANN, g_create, NULL);
-		render_one(&r, "create-anon", mk, ANON, g_create, NULL);
-		render_one(&r, "create-error", mk, ANN, g_create_error, NULL);
-		render_one(&r, "mask", mk, ANN, g_mask, NULL);
-		render_one(&r, "mask-error", mk, ANN, g_mask_error, NULL);
+		for (i = 0; i < sizeof(page) / sizeof(page[0]); i++)
+			render_one(&r, page[i].name, mk, page[i].who,
+			    page[i].fn, page[i].arg);
 	}
 	fclose(r.est);
 	view_close(r.v);
