@@ -132,11 +132,11 @@ header(const char *s, const char *name)
 static int
 qp_hex(int c)
 {
-	if (c >= '0' && c <= '9')
-		return c - '0';
-	if (c >= 'A' && c <= 'F')
-		return c - 'A' + 10;
-	return -1;
+	/* RFC 2045 6.7: the hexadecimal digits of =XX are upper case. */
+	static const char	 hex[] = "0123456789ABCDEF";
+	const char		*p = c != '\0' ? strchr(hex, c) : NULL;
+
+	return p != NULL ? (int)(p - hex) : -1;
 }
 
 /* Quoted-printable to octets (CRLF hard breaks kept as "\n"). */
