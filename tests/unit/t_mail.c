@@ -99,6 +99,16 @@ lines_ok(const char *s, size_t *longest)
 	return col == 0 && *longest <= MAIL_LINE_MAX;
 }
 
+/* Build m into msg and check its lines as lines_ok() does. */
+static int
+build_lines_ok(const struct mail_msg *m, size_t *longest)
+{
+	char	err[256];
+
+	build(m, err, sizeof(err));
+	return lines_ok(msg, longest);
+}
+
 /* A header's unfolded value (CRLFs removed), or NULL. */
 static const char *
 header(const char *s, const char *name)
@@ -425,8 +435,7 @@ test_text(void)
 	memcpy(longtext + 200, " trailing \r\n= equals\rFrom here\n.dot", 36);
 	longtext[236] = '\0';
 	m.text = longtext;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok, "a 200-octet line is soft-broken "
 	    "(longest %zu)", longest);
 	hdrs = NULL;
@@ -512,8 +521,7 @@ test_encodings(void)
 		memcpy(longsub + i, "\xc3\xa9", 2);
 	longsub[200] = '\0';
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok, "a long UTF-8 subject folds to <= 78 "
 	    "(%zu)", longest);
 	v = header(msg, "Subject");
@@ -534,8 +542,7 @@ test_encodings(void)
 		strcat(longsub, i ? " word" : "Subject");
 	strcat(longsub, "  two spaces");
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok && strstr(msg, "Subject: Subject word")
 	    != NULL, "a long ASCII subject folds (longest %zu)", longest);
 	TAP_STREQ(header(msg, "Subject"), longsub, "  and unfolds to itself");
@@ -547,8 +554,7 @@ test_encodings(void)
 	memset(longsub, 'x', 100);
 	longsub[100] = '\0';
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok && (v = header(msg, "Subject")) &&
 	    ew_decode(v, dec, sizeof(dec)) == 0 && strcmp(dec, longsub) == 0,
 	    "a 100-octet word is encoded to fold");
