@@ -41,6 +41,14 @@ static const uint8_t gif[] = {
 	2, 2, 0x84, 0x51, 0, 0x3b
 };
 
+/* Say what failed; 1, the exit status of a failure. */
+static int
+fail(const char *what, const char *err)
+{
+	fprintf(stderr, "%s: %s\n", what, err);
+	return 1;
+}
+
 static int
 message(const char *dir, const char *name, int send, int video)
 {
@@ -56,10 +64,8 @@ message(const char *dir, const char *name, int send, int video)
 	wbuf_init(&smil);
 	wbuf_init(&out);
 	if (mms_smil(&smil, video ? "face.3gp" : "face.gif", video,
-	    "text.txt", 8000, 176, 144, err, sizeof(err)) == -1) {
-		fprintf(stderr, "smil: %s\n", err);
-		return -1;
-	}
+	    "text.txt", 8000, 176, 144, err, sizeof(err)) == -1)
+		return fail("smil", err);
 	if (video) {
 		/* Any octets: tshark hands video/3gpp parts on as data. */
 		memcpy(fake3gp, "\0\0\0\x18" "ftyp3gp4", 12);
@@ -80,10 +86,8 @@ message(const char *dir, const char *name, int send, int video)
 	m.start = "<smil>";
 	rv = send ? mms_send_req(&m, &out, err, sizeof(err)) :
 	    mms_retrieve_conf(&m, &out, err, sizeof(err));
-	if (rv == -1) {
-		fprintf(stderr, "%s: %s\n", name, err);
-		return -1;
-	}
+	if (rv == -1)
+		return fail(name, err);
 	rv = testfile_write(dir, name, out.data, out.len);
 	wbuf_free(&smil);
 	wbuf_free(&out);
@@ -115,10 +119,8 @@ main(int argc, char *argv[])
 	};
 	wbuf_init(&b);
 	wbuf_init(&push);
-	if (wsp_si_encode(&si, &b, err, sizeof(err)) == -1) {
-		fprintf(stderr, "si: %s\n", err);
-		return 1;
-	}
+	if (wsp_si_encode(&si, &b, err, sizeof(err)) == -1)
+		return fail("si", err);
 	testfile_write(argv[1], "si.wbxml", b.data, b.len);
 	printf("SI %zu octets, ", b.len);
 	wsp_push_encode(&push, 1, WSP_CT_SIC, WSP_APP_WML_UA, b.data, b.len);
@@ -134,10 +136,8 @@ main(int argc, char *argv[])
 	};
 	wbuf_free(&b);
 	wbuf_init(&b);
-	if (mms_notification_ind(&n, &b, err, sizeof(err)) == -1) {
-		fprintf(stderr, "notification: %s\n", err);
-		return 1;
-	}
+	if (mms_notification_ind(&n, &b, err, sizeof(err)) == -1)
+		return fail("notification", err);
 	testfile_write(argv[1], "notification.mms", b.data, b.len);
 	wbuf_free(&push);
 	wbuf_init(&push);
@@ -159,9 +159,9 @@ main(int argc, char *argv[])
 	    push.len, nparts);
 	wbuf_free(&b);
 	wbuf_free(&push);
-	if (message(argv[1], "retrieve-gif.mms", 0, 0) == -1 ||
-	    message(argv[1], "retrieve-3gp.mms", 0, 1) == -1 ||
-	    message(argv[1], "send.mms", 1, 0) == -1)
+	if (message(argv[1], "retrieve-gif.mms", 0, 0) != 0 ||
+	    message(argv[1], "retrieve-3gp.mms", 0, 1) != 0 ||
+	    message(argv[1], "send.mms", 1, 0) != 0)
 		return 1;
 	return 0;
 }
