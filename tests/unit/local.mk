@@ -121,7 +121,8 @@ TESTS += tests/unit/t_carrier
 # both in libcarrier.a.
 check_PROGRAMS += tests/unit/t_smscmd
 TESTS += tests/unit/t_smscmd
-EXTRA_DIST += tests/unit/t_smscmd_cases.def tests/unit/t_smscmd_keywords.def
+EXTRA_DIST += tests/unit/t_smscmd_cases.def tests/unit/t_smscmd_keywords.def \
+	tests/unit/t_smscmd_lineonly.def
 
 # E-mail delivery (core/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.

@@ -369,14 +369,9 @@ test_line_only(void)
 	static const struct {
 		const char	*in, *verb;
 	} lo[] = {
-		{ "LOGIN +447700900123 1234", "LOGIN" },
-		{ "login", "LOGIN" },
-		{ "Mask 1024", "MASK" },
-		{ "CREATE Ana 1024", "CREATE" },
-		{ "wait " EXAMPLE_ID " 60", "WAIT" },
-		{ "URL " EXAMPLE_ID " gif", "URL" },
-		{ "ping", "PING" },
-		{ "PING\xff", NULL },
+#define LINE_ONLY(in, verb)	{ in, verb },
+#include "t_smscmd_lineonly.def"
+#undef LINE_ONLY
 	};
 	char	reply[256], name[128];
 	size_t	i;
