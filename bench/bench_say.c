@@ -180,6 +180,22 @@ file_size(const char *dir, const char *name)
 	return stat(path, &st) == 0 ? (long)st.st_size : -1;
 }
 
+/* Seconds of one synthesis by synth (in process or forked). */
+static int
+timed_synth(int (*synth)(const char *, const struct speech_opts *,
+    struct speech_result *, char *, size_t), const char *text,
+    const struct speech_opts *o, double *secs, char *err, size_t errlen)
+{
+	struct speech_result	sr;
+	double			t0 = clock_mono_sec();
+
+	if (synth(text, o, &sr, err, errlen) == -1)
+		return -1;
+	*secs = clock_mono_sec() - t0;
+	speech_result_free(&sr);
+	return 0;
+}
+
 /* Table 1: each size on one core, interleaved with espeak-ng alone. */
 static int
 bench_sizes(struct bench *b, int runs)
@@ -188,7 +204,6 @@ bench_sizes(struct bench *b, int runs)
 	static double		 an[MAXRUNS], fr[MAXRUNS], en[MAXRUNS];
 	static double		 es[MAXRUNS], fk[MAXRUNS];
 	struct pipeline_stats	 st;
-	struct speech_result	 sr;
 	char			 text[512], err[256];
 	double			 t0, c0, m, p, msp, man, mfr, men, other;
 	int			 w, r, interp;
@@ -201,18 +216,11 @@ bench_sizes(struct bench *b, int runs)
 	for (w = 5; w <= 25; w += 5) {
 		text_of(w, text, sizeof(text));
 		for (r = 0; r < runs; r++) {
-			t0 = clock_mono_sec();
-			if (speech_synth(text, &b->po.speech, &sr, err,
-			    sizeof(err)) == -1)
+			if (timed_synth(speech_synth, text, &b->po.speech,
+			    &es[r], err, sizeof(err)) == -1 ||
+			    timed_synth(speech_synth_fork, text, &b->po.speech,
+			    &fk[r], err, sizeof(err)) == -1)
 				goto fail;
-			es[r] = clock_mono_sec() - t0;
-			speech_result_free(&sr);
-			t0 = clock_mono_sec();
-			if (speech_synth_fork(text, &b->po.speech, &sr, err,
-			    sizeof(err)) == -1)
-				goto fail;
-			fk[r] = clock_mono_sec() - t0;
-			speech_result_free(&sr);
 			t0 = clock_mono_sec();
 			c0 = bench_cpu();
 			if (say(b, text, "sizes", 3, &st) != 0)
@@ -398,6 +406,15 @@ pair_ms(const struct pair *p, int runs, size_t off)
 	return bench_median(v, runs) * 1e3;
 }
 
+/* A row of the two-at-once table: the member's median for m and l. */
+static void
+pair_row(const char *label, const struct pair *m, const struct pair *l,
+    int runs, size_t off)
+{
+	printf("   %-30s %10.1f %10.1f\n", label, pair_ms(m, runs, off),
+	    pair_ms(l, runs, off));
+}
+
 /* Table 3: a job per forked child, then two at once on two cores. */
 static int
 bench_parallel(struct bench *b, int runs)
@@ -419,27 +436,22 @@ bench_parallel(struct bench *b, int runs)
 	snprintf(label, sizeof(label), "two at once (cpu %d and %d)",
 	    b->cpu[0], b->cpu[1]);
 	printf("   %-30s %10s %10s\n", "", "messages", "cpu loop");
-	printf("   %-30s %10.1f %10.1f\n", "one job (fork, run, exit)",
-	    pair_ms(m, runs, offsetof(struct pair, one)),
-	    pair_ms(l, runs, offsetof(struct pair, one)));
-	printf("   %-30s %10.1f %10.1f\n", "two one after the other",
-	    pair_ms(m, runs, offsetof(struct pair, seq)),
-	    pair_ms(l, runs, offsetof(struct pair, seq)));
-	printf("   %-30s %10.1f %10.1f\n", label,
-	    pair_ms(m, runs, offsetof(struct pair, par)),
-	    pair_ms(l, runs, offsetof(struct pair, par)));
+	pair_row("one job (fork, run, exit)", m, l, runs,
+	    offsetof(struct pair, one));
+	pair_row("two one after the other", m, l, runs,
+	    offsetof(struct pair, seq));
+	pair_row(label, m, l, runs,
+	    offsetof(struct pair, par));
 	printf("   %-30s %10.2f %10.2f (target >= 1.7)\n",
 	    "ratio sequential/parallel",
 	    pair_ms(m, runs, offsetof(struct pair, seq)) /
 	    pair_ms(m, runs, offsetof(struct pair, par)),
 	    pair_ms(l, runs, offsetof(struct pair, seq)) /
 	    pair_ms(l, runs, offsetof(struct pair, par)));
-	printf("   %-30s %10.1f %10.1f\n", "CPU of both, one after other",
-	    pair_ms(m, runs, offsetof(struct pair, cseq)),
-	    pair_ms(l, runs, offsetof(struct pair, cseq)));
-	printf("   %-30s %10.1f %10.1f\n", "CPU of both, at once",
-	    pair_ms(m, runs, offsetof(struct pair, cpar)),
-	    pair_ms(l, runs, offsetof(struct pair, cpar)));
+	pair_row("CPU of both, one after other", m, l, runs,
+	    offsetof(struct pair, cseq));
+	pair_row("CPU of both, at once", m, l, runs,
+	    offsetof(struct pair, cpar));
 	printf("   the cpu loop shares nothing: its ratio is what the host's "
 	    "two cores give right now;\n   equal CPU at once and one after "
 	    "the other means the jobs do not slow each other\n\n");

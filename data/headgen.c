@@ -838,16 +838,15 @@ static void
 headgen_normal(const struct headgen *g, int a, int b, int c, double *n)
 {
 	const double	*A = g->v[a].p, *B = g->v[b].p, *C = g->v[c].p;
-	double		 u[3], w[3];
-	int		 k;
+	int		 i, j, k;
 
+	/* n = (B - A) x (C - A), component k from the other two, i and j. */
 	for (k = 0; k < 3; k++) {
-		u[k] = B[k] - A[k];
-		w[k] = C[k] - A[k];
+		i = (k + 1) % 3;
+		j = (k + 2) % 3;
+		n[k] = (B[i] - A[i]) * (C[j] - A[j]) -
+		    (B[j] - A[j]) * (C[i] - A[i]);
 	}
-	n[0] = u[1] * w[2] - u[2] * w[1];
-	n[1] = u[2] * w[0] - u[0] * w[2];
-	n[2] = u[0] * w[1] - u[1] * w[0];
 }
 
 /* A triangle facing away from point q (or toward it when toward). */
@@ -1152,6 +1151,19 @@ headgen_bump(double dx, double dy, double rx, double ry)
 	double	r2 = (dx / rx) * (dx / rx) + (dy / ry) * (dy / ry);
 
 	return r2 >= 1 ? 0 : (1 - r2) * (1 - r2);
+}
+
+/*
+ * A bump of radii rx, ry at (x, y) on the left cheek's skin: 0 for other
+ * parts, right of the middle (x < 0) or behind z.
+ */
+static double
+headgen_cheek(const struct headgen_vert *v, double z, double x, double y,
+    double rx, double ry)
+{
+	if (v->part != HEADGEN_SKIN || v->p[2] < z || v->p[0] < 0)
+		return 0;
+	return headgen_bump(v->p[0] - x, v->p[1] - y, rx, ry);
 }
 
 /* Piecewise-linear y(x) through points sorted by x. */
@@ -1694,10 +1706,7 @@ headgen_upper(struct face_model *m, const struct headgen *g)
 	for (i = 0; i < g->nv; i++) {
 		const struct headgen_vert	*v = &g->v[i];
 
-		headgen_w[i] = 0;
-		if (v->part != HEADGEN_SKIN || v->p[2] < -60 || v->p[0] < 0)
-			continue;
-		headgen_w[i] = headgen_bump(v->p[0] - 40, v->p[1] + 38, 26, 26);
+		headgen_w[i] = headgen_cheek(v, -60, 40, -38, 26, 26);
 		/* Keep the lips and the nose out. */
 		headgen_w[i] *= headgen_lin(14, 24, hypot(v->p[0],
 		    (v->p[1] - HEADGEN_MOUTH) * 1.6));
@@ -1708,10 +1717,7 @@ headgen_upper(struct face_model *m, const struct headgen *g)
 	for (i = 0; i < g->nv; i++) {
 		const struct headgen_vert	*v = &g->v[i];
 
-		headgen_w[i] = 0;
-		if (v->part != HEADGEN_SKIN || v->p[2] < -70 || v->p[0] < 0)
-			continue;
-		headgen_w[i] = headgen_bump(v->p[0] - 56, v->p[1] + 22, 32, 24);
+		headgen_w[i] = headgen_cheek(v, -70, 56, -22, 32, 24);
 		if (v->p[1] > -6)
 			headgen_w[i] *= 0.35 * (1 - headgen_lin(-6, 4,
 			    v->p[1]));

@@ -2,6 +2,7 @@
 
 check_PROGRAMS += tests/unit/t_conf
 TESTS += tests/unit/t_conf
+EXTRA_DIST += tests/unit/t_conf_bad.def
 
 check_PROGRAMS += tests/unit/t_pipeline
 TESTS += tests/unit/t_pipeline
@@ -35,6 +36,7 @@ check_PROGRAMS += tests/unit/mkmesh tests/unit/mkstill
 
 check_PROGRAMS += tests/unit/t_valid
 TESTS += tests/unit/t_valid
+EXTRA_DIST += tests/unit/t_valid_cases.def
 
 # Encoders (core/gif_enc.c, core/video_enc.c, core/wav.c): unit tests
 # read back with giflib and libavformat; encoders_ffprobe.sh asks ffprobe
@@ -49,6 +51,7 @@ EXTRA_DIST += tests/unit/media_synth.h
 # test photos in tests/data/photo (make-photos.sh made them).
 check_PROGRAMS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 TESTS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
+EXTRA_DIST += tests/unit/t_mask_bad.def tests/unit/t_photo_decodes.def
 
 # Speech and animation (core/fap.c, viseme.c, speech.c, anim.c). t_speech
 # and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.
@@ -56,6 +59,7 @@ check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
+EXTRA_DIST += tests/unit/t_fap_bad.def
 
 # Line protocol (gateway/linep, rate limits; core/notify; store login
 # tokens): unit tests, the fuzz target, and the integration tests that
@@ -70,7 +74,8 @@ TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
 check_PROGRAMS += tests/unit/t_face_model tests/unit/t_face_adapt
 TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
 	tests/unit/t_headgen.sh
-EXTRA_DIST += tests/unit/t_headgen.sh
+EXTRA_DIST += tests/unit/t_headgen.sh tests/unit/t_face_model_bad.def \
+	tests/unit/t_face_model_dirs.def
 
 # Carrier links (gateway/libcarrier.a: SMPP PDUs and session, Kannel).
 check_PROGRAMS += tests/unit/t_smpp_pdu
@@ -116,13 +121,13 @@ TESTS += tests/unit/t_carrier
 # both in libcarrier.a.
 check_PROGRAMS += tests/unit/t_smscmd
 TESTS += tests/unit/t_smscmd
+EXTRA_DIST += tests/unit/t_smscmd_cases.def tests/unit/t_smscmd_keywords.def \
+	tests/unit/t_smscmd_lineonly.def
 
 # E-mail delivery (core/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
-check_PROGRAMS += tests/unit/t_mail
-TESTS += tests/unit/t_mail
-check_PROGRAMS += tests/unit/t_smtp
-TESTS += tests/unit/t_smtp
+check_PROGRAMS += tests/unit/t_mail tests/unit/t_smtp
+TESTS += tests/unit/t_mail tests/unit/t_smtp
 EXTRA_DIST += tests/unit/testfile.h
 EXTRA_DIST += tests/unit/testmms.h
 EXTRA_DIST += tests/unit/teststore.h

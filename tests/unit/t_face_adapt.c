@@ -30,6 +30,7 @@
 
 #include "clock.h"
 #include "face_adapt.h"
+#include "synth_face.h"
 #include "tap.h"
 
 static struct face_model	generic;
@@ -56,9 +57,10 @@ facing(const struct mesh *me, size_t i)
 		u[k] = b[k] - a[k];
 		v[k] = c[k] - a[k];
 	}
-	n[0] = u[1] * v[2] - u[2] * v[1];
-	n[1] = u[2] * v[0] - u[0] * v[2];
-	n[2] = u[0] * v[1] - u[1] * v[0];
+	/* n = u x v, component k from the other two. */
+	for (k = 0; k < 3; k++)
+		n[k] = u[(k + 1) % 3] * v[(k + 2) % 3] -
+		    u[(k + 2) % 3] * v[(k + 1) % 3];
 	return n[2] / (sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) + 1e-30);
 }
 
@@ -139,15 +141,7 @@ check(const struct mask *mk, int w, int h, const char *name)
 static void
 rotate(struct mask *mk, double cx, double cy, double ang)
 {
-	double	x, y;
-	int	k;
-
-	for (k = 0; k < MASK_NPOINTS; k++) {
-		x = mk->x[k] - cx;
-		y = mk->y[k] - cy;
-		mk->x[k] = cx + x * cos(ang) - y * sin(ang);
-		mk->y[k] = cy + x * sin(ang) + y * cos(ang);
-	}
+	synth_face_rotate_mask(mk, cx, cy, ang);
 }
 
 /* The net over the generic face tiles the border's rectangle. */

@@ -29,6 +29,7 @@
 #include "clock.h"
 #include "face_model.h"
 #include "tap.h"
+#include "synth_face.h"
 #include "testfile.h"
 
 static char	*head_text;
@@ -43,9 +44,7 @@ bad(const char *text, const char *want, const char *name)
 
 	err[0] = '\0';
 	rv = face_model_parse(text, strlen(text), &m, err, sizeof(err));
-	tap_ok(rv == -1 && strstr(err, want) != NULL, "refuses %s", name);
-	if (rv != -1 || strstr(err, want) == NULL)
-		tap_diag("rv %d err \"%s\", want \"%s\"", rv, err, want);
+	tap_refuses(1, rv, err, want, name);
 	if (rv == 0)
 		face_model_free(&m);
 }
@@ -104,6 +103,67 @@ move1(const struct face_model *m, struct mesh *cur, int fap, int value,
 	b = pos(cur, m, fdp);
 	for (k = 0; k < 3; k++)
 		d[k] = b[k] - a[k];
+}
+
+/* Deform by f and return the feature point's move along y. */
+static double
+deform_dy(const struct face_model *m, const struct fap_frame *f,
+    struct mesh *cur, const char *fdp)
+{
+	face_model_deform(m, f, cur);
+	return pos(cur, m, fdp)[1] - pos(&m->mesh, m, fdp)[1];
+}
+
+/* A FAP moving its feature point along an axis, sign +1 or -1. */
+struct fapmove {
+	int		 fap, value;
+	const char	*fdp;
+	int		 axis, sign;
+};
+
+enum { X, Y, Z };
+enum { FAPDIR_JAW, FAPDIR_LIPS, FAPDIR_EYES, FAPDIR_BROWS };
+
+/* One or two such moves (fap 0: none) and the check's name. */
+static const struct fapdir {
+	int		 group;
+	struct fapmove	 a, b;
+	const char	*name;
+} fapdir[] = {
+#define FAPDIR(g, f, v, p, x, s, f2, v2, p2, x2, s2, n) \
+	{ FAPDIR_##g, { f, v, p, x, s }, { f2, v2, p2, x2, s2 }, n },
+#include "t_face_model_dirs.def"
+#undef FAPDIR
+};
+
+static int
+fapmoved(const struct face_model *m, struct mesh *cur,
+    const struct fapmove *mv)
+{
+	double	d[3];
+
+	if (mv->fap == 0)
+		return 1;
+	move1(m, cur, mv->fap, mv->value, mv->fdp, d);
+	return mv->sign > 0 ? d[mv->axis] > 0 : d[mv->axis] < 0;
+}
+
+/* The rows of one group of t_face_model_dirs.def, each a check. */
+static void
+fapdirs(const struct face_model *m, struct mesh *cur, int group)
+{
+	const struct fapdir	*t;
+	size_t			 i;
+	int			 a, b;
+
+	for (i = 0; i < sizeof(fapdir) / sizeof(fapdir[0]); i++) {
+		t = &fapdir[i];
+		if (t->group != group)
+			continue;
+		a = fapmoved(m, cur, &t->a);
+		b = fapmoved(m, cur, &t->b);
+		tap_ok(a && b, "%s", t->name);
+	}
 }
 
 static int
@@ -274,12 +334,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(d[1] == d2[1] && hi > 1024, "FAP 3 clamps at %g", hi);
 	move1(m, cur, 3, -500, "2.1", d);
 	tap_ok(d[1] == 0, "FAP 3 is unidirectional");
-	move1(m, cur, 14, 200, "2.1", d);
-	tap_ok(d[2] > 0, "FAP 14 thrusts the jaw forward");
-	move1(m, cur, 15, 200, "2.1", d);
-	tap_ok(d[0] < 0, "FAP 15 shifts the jaw to the right (-x)");
-	move1(m, cur, 18, 200, "2.10", d);
-	tap_ok(d[1] > 0, "FAP 18 pushes the chin boss up");
+	fapdirs(m, cur, FAPDIR_JAW);
 
 	/* Lips. */
 	move1(m, cur, 4, 100, "2.2", d);
@@ -293,26 +348,7 @@ t_mouth(struct face_model *m, struct mesh *cur)
 	tap_ok(fabs(d[0] - 100 * m->fapu[FDP_UNIT_MW]) < 0.01 &&
 	    fabs(d2[0] + 100 * m->fapu[FDP_UNIT_MW]) < 0.01,
 	    "FAPs 6 and 7 stretch the corners outward (MW)");
-	move1(m, cur, 8, 100, "2.6", d);
-	move1(m, cur, 10, 100, "2.8", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 8 and 10: top lip down, bottom up");
-	move1(m, cur, 12, 100, "2.4", d);
-	tap_ok(d[1] > 0, "FAP 12 raises the left inner corner");
-	move1(m, cur, 16, 100, "2.3", d);
-	move1(m, cur, 17, 100, "2.2", d2);
-	tap_ok(d[2] > 0 && d2[2] > 0, "FAPs 16 and 17 push the lips forward");
-	move1(m, cur, 51, 100, "8.1", d);
-	move1(m, cur, 52, 100, "8.2", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 51 and 52: outer lips");
-	move1(m, cur, 53, 100, "8.3", d);
-	move1(m, cur, 54, 100, "8.4", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 53 and 54 stretch outer corners");
-	move1(m, cur, 55, 100, "8.5", d);
-	move1(m, cur, 57, 100, "8.7", d2);
-	tap_ok(d[1] < 0 && d2[1] > 0, "FAPs 55 and 57");
-	move1(m, cur, 59, 100, "8.3", d);
-	move1(m, cur, 60, 100, "8.4", d2);
-	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 59 and 60 raise the outer corners");
+	fapdirs(m, cur, FAPDIR_LIPS);
 }
 
 /* Eyes. */
@@ -335,17 +371,7 @@ t_eyes(struct face_model *m, struct mesh *cur)
 	move1(m, cur, 20, 1024, "3.2", d);
 	tap_ok(fabs(pos(cur, m, "3.2")[1] - pos(&m->mesh, m, "3.4")[1]) <
 	    0.05, "FAP 20 closes the right upper lid");
-	move1(m, cur, 21, 300, "3.3", d);
-	move1(m, cur, 22, 300, "3.4", d2);
-	tap_ok(d[1] > 0 && d2[1] > 0, "FAPs 21 and 22 raise the lower lids");
-	move1(m, cur, 23, 20000, "3.5", d);
-	tap_ok(d[0] > 0, "FAP 23 turns the left eye to the left (+x)");
-	move1(m, cur, 24, 20000, "3.6", d);
-	tap_ok(d[0] > 0, "FAP 24 turns the right eye to the left too");
-	move1(m, cur, 25, 20000, "3.5", d);
-	tap_ok(d[1] < 0, "FAP 25 turns the left eye down");
-	move1(m, cur, 27, 30, "3.5", d);
-	tap_ok(d[2] > 0, "FAP 27 thrusts the left eyeball");
+	fapdirs(m, cur, FAPDIR_EYES);
 	{
 		/* The pupil ring: a vertex of the eye near 3.5. */
 		const float	*c = pos(&m->mesh, m, "3.5");
@@ -385,20 +411,7 @@ t_brows_head(struct face_model *m, struct mesh *cur)
 	move1(m, cur, 36, 100, "4.6", d2);
 	tap_ok(fabs(d[1] - 100 * m->fapu[FDP_UNIT_ENS]) < 0.01 && d2[1] > 0,
 	    "FAPs 31 and 36 raise the brows (ENS)");
-	move1(m, cur, 37, 100, "4.1", d);
-	move1(m, cur, 38, 100, "4.2", d2);
-	tap_ok(d[0] < 0 && d2[0] > 0, "FAPs 37 and 38 squeeze to the middle");
-	move1(m, cur, 39, 100, "5.1", d);
-	move1(m, cur, 40, 100, "5.2", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 39 and 40 puff the cheeks out");
-	move1(m, cur, 41, 100, "5.3", d);
-	tap_ok(d[1] > 0, "FAP 41 lifts the left cheek");
-	move1(m, cur, 61, 100, "9.1", d);
-	move1(m, cur, 62, 100, "9.2", d2);
-	tap_ok(d[0] > 0 && d2[0] < 0, "FAPs 61 and 62 widen the nostrils");
-	move1(m, cur, 63, 100, "9.3", d);
-	move1(m, cur, 64, 100, "9.3", d2);
-	tap_ok(d[1] > 0 && d2[0] < 0, "FAP 63 raises, FAP 64 bends right");
+	fapdirs(m, cur, FAPDIR_BROWS);
 
 	/* Head: AU, pitch down, yaw left, roll right. */
 	move1(m, cur, 48, 20000, "9.3", d);
@@ -451,38 +464,28 @@ t_high_level(struct face_model *m, struct mesh *cur)
 	struct fap_frame	f;
 	double			d[3], d2[3];
 
-	memset(&f, 0, sizeof(f));
-	f.set[1] = 1;
-	f.viseme.select1 = 10;
-	f.viseme.blend = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	f = (struct fap_frame){ .set[1] = 1,
+	    .viseme = { .select1 = 10, .blend = 63 } };
+	d[1] = deform_dy(m, &f, cur, "2.1");
 	f.viseme.select2 = 10;
 	f.viseme.select1 = 1;
 	f.viseme.blend = 0;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	d2[1] = deform_dy(m, &f, cur, "2.1");
 	tap_ok(d[1] < -10 && d[1] == d2[1], "viseme 10 (A:) opens the jaw, "
 	    "by select1 or select2");
 	f.viseme.blend = 32;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "2.1")[1] - pos(&m->mesh, m, "2.1")[1];
+	d2[1] = deform_dy(m, &f, cur, "2.1");
 	tap_ok(d2[1] < 0 && d2[1] > d[1], "blend between visemes 1 and 10");
-	memset(&f, 0, sizeof(f));
-	f.set[2] = 1;
-	f.expression.select1 = 1;
-	f.expression.intensity1 = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
+	f = (struct fap_frame){ .set[2] = 1,
+	    .expression = { .select1 = 1, .intensity1 = 63 } };
+	d[1] = deform_dy(m, &f, cur, "8.3");
 	f.expression.intensity1 = 20;
-	face_model_deform(m, &f, cur);
-	d2[1] = pos(cur, m, "8.3")[1] - pos(&m->mesh, m, "8.3")[1];
+	d2[1] = deform_dy(m, &f, cur, "8.3");
 	tap_ok(d[1] > 0 && d2[1] > 0 && d2[1] < d[1],
 	    "joy raises the lip corners, less at lower intensity");
 	f.expression.select1 = 6;
 	f.expression.intensity1 = 63;
-	face_model_deform(m, &f, cur);
-	d[1] = pos(cur, m, "4.3")[1] - pos(&m->mesh, m, "4.3")[1];
+	d[1] = deform_dy(m, &f, cur, "4.3");
 	tap_ok(d[1] > 0, "surprise raises the brows");
 }
 
@@ -494,17 +497,7 @@ t_player(struct face_model *m, struct mesh *cur)
 	double			t[101];
 	int			k, n;
 
-	memset(&f, 0, sizeof(f));
-	for (k = 3; k <= 64; k++) {
-		f.set[k] = 1;
-		f.value[k] = (k * 37) % 200 - 60;
-	}
-	f.set[1] = f.set[2] = 1;
-	f.viseme.select1 = 3;
-	f.viseme.select2 = 11;
-	f.viseme.blend = 20;
-	f.expression.select1 = 1;
-	f.expression.intensity1 = 40;
+	synth_face_busy_frame(&f, 3, 20, 40);
 	for (n = 0; n < 101; n++) {
 		double	t0 = clock_mono_sec();
 
@@ -529,73 +522,13 @@ t_player(struct face_model *m, struct mesh *cur)
 static void
 t_errors(void)
 {
-	bad("", "empty model", "empty input");
-	bad("# nothing\n\n", "empty model", "only comments");
-	bad("lmm 2\n", "version 2 not supported", "other version");
-	bad("solid x\n", "no \"lmm 1\"", "not a model");
-	bad("lmm 1\nv 0 0 0 0 0\n", "must come first", "v before counts");
-	bad("lmm 1\nvertices 0\n", "vertices must be 1 to", "zero vertices");
-	bad("lmm 1\nvertices 99999999\n", "vertices must be 1 to",
-	    "too many vertices");
-	bad("lmm 1\nvertices 3\nvertices 3\n", "given twice", "counts twice");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 x 0 0 0\n", "not a number",
-	    "bad number");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 1e5 0 0 0\n", "not a number",
-	    "exponent");
-	bad("lmm 1\nvertices 1\ntriangles 1\nv 0 0 0 0 0\nv 0 0 0 0 0\n",
-	    "more than 1 vertices", "extra vertex");
-	bad("lmm 1\nvertices 3\ntriangles 1\nf 0 1 2 skin\n", "no material",
-	    "unknown material");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "material a plain 1 1 1 1\n", "defined twice", "material twice");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a shiny 1 1 1 1\n",
-	    "textured or plain", "material kind");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 2 1 1 1\n",
-	    "not 0 to 1", "colour range");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "f 0 1 3 a\n", "vertex \"3\" is not 0 to 2", "index out of range");
-	bad("lmm 1\nvertices 3\ntriangles 1\nmaterial a plain 1 1 1 1\n"
-	    "f 0 1 1 a\n", "a vertex twice", "degenerate triangle");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfdp 12.1 0\n",
-	    "not a feature point", "unknown feature point");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfdp 2.1 0\nfdp 2.1 1\n",
-	    "tied twice", "feature point twice");
-	bad("lmm 1\nvertices 3\ntriangles 1\nwobble\n", "unknown keyword",
-	    "unknown keyword");
-	bad("lmm 1\nvertices 3\ntriangles 1\nseg 0 1\n", "outside a",
-	    "seg outside a block");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 2 morph\n", "not 3 to 68",
-	    "table for FAP 2");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 69 morph\n", "not 3 to 68",
-	    "table for FAP 69");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nd 0 0 0 0\n",
-	    "before the first seg", "d before seg");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 5 9\n",
-	    "start at 0 or below", "first segment after 0");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 0 9\n"
-	    "seg 10 20\n", "does not follow", "segments with a gap");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 9 0\n",
-	    "is empty", "empty segment");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nseg 0 9\n"
-	    "d 1 0 1 0\nd 1 0 1 0\n", "listed twice", "vertex twice in seg");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 3 morph\nfap 4 morph\n",
-	    "no segment", "empty morph");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 3 rotate x h -1 1\n", "not an angle", "rotating a length FAP");
-	bad("lmm 1\nvertices 3\ntriangles 1\nfap 48 rotate x h -1 1\n",
-	    "no pivot", "unknown pivot");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate q h -1 1\n", "axis is x, y or z", "bad axis");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate x h 1 2\n", "must hold 0", "range without 0");
-	bad("lmm 1\nvertices 3\ntriangles 1\npivot h 0 0 0\n"
-	    "fap 48 rotate x h -1 1\nw 0 2\n", "not 0 to 1", "weight over 1");
-	bad("lmm 1\nvertices 3\ntriangles 1\nviseme 15 3=1\n", "not 1 to 14",
-	    "viseme 15");
-	bad("lmm 1\nvertices 3\ntriangles 1\nexpression 2 3:1\n",
-	    "not FAP=VALUE", "bad expression entry");
-	bad("lmm 1\nvertices 3\ntriangles 1\n", "0 of 3 vertices",
-	    "vertices missing at the end");
+	static const struct tap_bad	refused[] = {
+#include "t_face_model_bad.def"
+	};
+	size_t	i;
+
+	for (i = 0; i < sizeof(refused) / sizeof(refused[0]); i++)
+		bad(refused[i].text, refused[i].want, refused[i].name);
 }
 
 /* Errors: long lines, NUL, the head broken; CRLF and loading. */

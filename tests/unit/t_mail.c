@@ -41,16 +41,17 @@ static char	 hbuf[8192];
 static void
 base_msg(struct mail_msg *m)
 {
-	memset(m, 0, sizeof(*m));
-	m->from = "LiveMail <livemail@example.org>";
-	m->to = "alice@example.net";
-	m->subject = "A message from Bob";
-	m->text = "Hello Alice,\nsee you at 8.\n";
-	m->link = "https://lm.example.org/m/abc?x=1&y=2";
-	m->gif = gif;
-	m->gif_len = gif_len;
-	m->message_id_domain = "example.org";
-	m->date = T_DATE;
+	*m = (struct mail_msg){
+		.from = "LiveMail <livemail@example.org>",
+		.to = "alice@example.net",
+		.subject = "A message from Bob",
+		.text = "Hello Alice,\nsee you at 8.\n",
+		.link = "https://lm.example.org/m/abc?x=1&y=2",
+		.gif = gif,
+		.gif_len = gif_len,
+		.message_id_domain = "example.org",
+		.date = T_DATE,
+	};
 }
 
 /* Build into msg (NUL-terminated); 0 or -1 with err. */
@@ -98,6 +99,16 @@ lines_ok(const char *s, size_t *longest)
 	return col == 0 && *longest <= MAIL_LINE_MAX;
 }
 
+/* Build m into msg and check its lines as lines_ok() does. */
+static int
+build_lines_ok(const struct mail_msg *m, size_t *longest)
+{
+	char	err[256];
+
+	build(m, err, sizeof(err));
+	return lines_ok(msg, longest);
+}
+
 /* A header's unfolded value (CRLFs removed), or NULL. */
 static const char *
 header(const char *s, const char *name)
@@ -131,11 +142,11 @@ header(const char *s, const char *name)
 static int
 qp_hex(int c)
 {
-	if (c >= '0' && c <= '9')
-		return c - '0';
-	if (c >= 'A' && c <= 'F')
-		return c - 'A' + 10;
-	return -1;
+	/* RFC 2045 6.7: the hexadecimal digits of =XX are upper case. */
+	static const char	 hex[] = "0123456789ABCDEF";
+	const char		*p = c != '\0' ? strchr(hex, c) : NULL;
+
+	return p != NULL ? (int)(p - hex) : -1;
 }
 
 /* Quoted-printable to octets (CRLF hard breaks kept as "\n"). */
@@ -370,6 +381,17 @@ test_structure(void)
 }
 
 /* Display names: atoms plain, the rest encoded. */
+/* m with its From set to from, built: the From header it got. */
+static const char *
+from_header(struct mail_msg *m, const char *from)
+{
+	char	err[256];
+
+	m->from = from;
+	build(m, err, sizeof(err));
+	return header(msg, "From");
+}
+
 static void
 test_names(void)
 {
@@ -380,23 +402,16 @@ test_names(void)
 	/* Display names: atoms plain, the rest encoded. */
 	m = (struct mail_msg){ 0 };
 	base_msg(&m);
-	m.from = "Live Mail Service <lm@example.org>";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "Live Mail Service <lm@example.org>",
-	    "From: atoms as they are");
-	m.from = "J\xc3\xb6rg, M. <lm@example.org>";
-	build(&m, err, sizeof(err));
-	v = header(msg, "From");
+	TAP_STREQ(from_header(&m, "Live Mail Service <lm@example.org>"),
+	    "Live Mail Service <lm@example.org>", "From: atoms as they are");
+	v = from_header(&m, "J\xc3\xb6rg, M. <lm@example.org>");
 	tap_ok(v && strncmp(v, "=?UTF-8?B?", 10) == 0 &&
 	    strstr(v, "?= <lm@example.org>") != NULL, "From: a name with "
 	    "UTF-8 and specials is encoded (%s)", v ? v : "");
-	m.from = "\"LiveMail\" <lm@example.org>";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "LiveMail <lm@example.org>",
+	TAP_STREQ(from_header(&m, "\"LiveMail\" <lm@example.org>"),
+	    "LiveMail <lm@example.org>",
 	    "From: a quoted name loses its quotes");
-	m.from = "lm@example.org";
-	build(&m, err, sizeof(err));
-	TAP_STREQ(header(msg, "From"), "lm@example.org",
+	TAP_STREQ(from_header(&m, "lm@example.org"), "lm@example.org",
 	    "From: a bare address");
 	m.from = "<lm@example.org>";
 	tap_ok(build(&m, err, sizeof(err)) == 0 &&
@@ -420,8 +435,7 @@ test_text(void)
 	memcpy(longtext + 200, " trailing \r\n= equals\rFrom here\n.dot", 36);
 	longtext[236] = '\0';
 	m.text = longtext;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok, "a 200-octet line is soft-broken "
 	    "(longest %zu)", longest);
 	hdrs = NULL;
@@ -507,8 +521,7 @@ test_encodings(void)
 		memcpy(longsub + i, "\xc3\xa9", 2);
 	longsub[200] = '\0';
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok, "a long UTF-8 subject folds to <= 78 "
 	    "(%zu)", longest);
 	v = header(msg, "Subject");
@@ -529,8 +542,7 @@ test_encodings(void)
 		strcat(longsub, i ? " word" : "Subject");
 	strcat(longsub, "  two spaces");
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok && strstr(msg, "Subject: Subject word")
 	    != NULL, "a long ASCII subject folds (longest %zu)", longest);
 	TAP_STREQ(header(msg, "Subject"), longsub, "  and unfolds to itself");
@@ -542,8 +554,7 @@ test_encodings(void)
 	memset(longsub, 'x', 100);
 	longsub[100] = '\0';
 	m.subject = longsub;
-	build(&m, err, sizeof(err));
-	lok = lines_ok(msg, &longest);
+	lok = build_lines_ok(&m, &longest);
 	tap_ok(lok && (v = header(msg, "Subject")) &&
 	    ew_decode(v, dec, sizeof(dec)) == 0 && strcmp(dec, longsub) == 0,
 	    "a 100-octet word is encoded to fold");
@@ -670,6 +681,9 @@ test_errors(void)
 		    "message_id_domain: not a host name" },
 	};
 	struct mail_msg	 m;
+	/* The field a case sets, by its number. */
+	const char	**field[] = { &m.from, &m.to, &m.subject, &m.text,
+	    &m.link, &m.message_id_domain };
 	struct wbuf	 b;
 	char		 err[256];
 	size_t		 i;
@@ -681,27 +695,10 @@ test_errors(void)
 
 	for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
 		base_msg(&m);
-		switch (cases[i].field) {
-		case 0:
-			m.from = cases[i].value;
-			break;
-		case 1:
-			m.to = cases[i].value;
-			break;
-		case 2:
-			m.subject = cases[i].value;
-			break;
-		case 3:
-			m.text = cases[i].value;
-			break;
-		case 4:
-			m.link = cases[i].value ? cases[i].value :
-			    cases[i].want ? longlink : NULL;
-			break;
-		case 5:
-			m.message_id_domain = cases[i].value;
-			break;
-		}
+		*field[cases[i].field] = cases[i].value;
+		/* Link NULL: too long (want set) or missing. */
+		if (field[cases[i].field] == &m.link && m.link == NULL)
+			m.link = cases[i].want ? longlink : NULL;
 		wbuf_init(&b);
 		wbuf_addstr(&b, "keep");
 		err[0] = '\0';

@@ -123,13 +123,18 @@ refuses(const void *buf, size_t len, int want_r, const char *want,
 	image_free(&im);
 }
 
+/* The file, with byte `at` set to `to` when at is not NOPOKE, is refused. */
+#define NOPOKE	SIZE_MAX
 static void
-refuses_file(const char *file, const char *want, const char *name)
+refuses_file(const char *file, size_t at, uint8_t to, const char *want,
+    const char *name)
 {
 	uint8_t	*buf;
 	size_t	 len;
 
 	buf = slurp(file, &len);
+	if (at != NOPOKE)
+		buf[at] = to;
 	refuses(buf, len, PHOTO_ERR_INPUT, want, name);
 	free(buf);
 }
@@ -231,34 +236,25 @@ test_formats(void)
 	size_t			 len;
 	char			 err[256];
 	int			 q;
+	size_t			 i;
+	const struct {
+		enum photo_format	 fmt;
+		const char		*file;
+		const uint8_t		(*want)[3];
+		double			 tol;
+		const char		*name;
+	} card[] = {
+#define DECODES(f, file, want, tol, name)	{ f, file, want, tol, name },
+#include "t_photo_decodes.def"
+#undef DECODES
+	};
 
 	for (q = 0; q < 4; q++)
 		gray[q][0] = gray[q][1] = gray[q][2] = (uint8_t)lround(0.299 *
 		    quad[q][0] + 0.587 * quad[q][1] + 0.114 * quad[q][2]);
-	decodes("jpeg-baseline.jpg", PHOTO_FORMAT_JPEG, quad, 12,
-	    "baseline JPEG");
-	decodes("jpeg-progressive.jpg", PHOTO_FORMAT_JPEG, quad, 12,
-	    "progressive JPEG");
-	decodes("jpeg-gray.jpg", PHOTO_FORMAT_JPEG, gray, 6, "grey JPEG");
-	decodes("jpeg-cmyk.jpg", PHOTO_FORMAT_JPEG, quad, 12, "CMYK JPEG");
-	decodes("png-rgb.png", PHOTO_FORMAT_PNG, quad, 1, "RGB PNG");
-	decodes("png-gray.png", PHOTO_FORMAT_PNG, gray, 1, "grey PNG");
-	decodes("png-palette.png", PHOTO_FORMAT_PNG, quad, 1, "palette PNG");
-	decodes("png-rgb16.png", PHOTO_FORMAT_PNG, quad, 1, "16-bit PNG");
-	decodes("png-alpha.png", PHOTO_FORMAT_PNG, white_left, 1,
-	    "alpha PNG over white");
-	decodes("png-rgba16.png", PHOTO_FORMAT_PNG, white_left, 1,
-	    "16-bit alpha PNG over white");
-	decodes("gif.gif", PHOTO_FORMAT_GIF, quad, 1, "GIF");
-	decodes("gif-anim.gif", PHOTO_FORMAT_GIF, quad, 1,
-	    "animated GIF, first frame");
-	decodes("bmp-24.bmp", PHOTO_FORMAT_BMP, quad, 1, "24-bit BMP");
-	decodes("bmp-8.bmp", PHOTO_FORMAT_BMP, quad, 1, "8-bit BMP");
-	decodes("webp-lossy.webp", PHOTO_FORMAT_WEBP, quad, 12, "lossy WebP");
-	decodes("webp-lossless.webp", PHOTO_FORMAT_WEBP, quad, 1,
-	    "lossless WebP");
-	decodes("webp-alpha.webp", PHOTO_FORMAT_WEBP, white_left, 1,
-	    "alpha WebP over white");
+	for (i = 0; i < sizeof(card) / sizeof(card[0]); i++)
+		decodes(card[i].file, card[i].fmt, card[i].want, card[i].tol,
+		    card[i].name);
 
 	buf = slurp("jpeg-progressive.jpg", &len);
 	tap_ok(photo_probe(buf, len, &info, err, sizeof(err)) == 0 &&
@@ -347,9 +343,10 @@ test_refusals(void)
 
 	refuses(NULL, 0, PHOTO_ERR_INPUT, "empty", "an empty file");
 	refuses("", 0, PHOTO_ERR_INPUT, "empty", "zero bytes");
-	refuses_file("not-an-image.txt", "not an image", "a text file");
-	refuses_file("too-small.png", "16x16", "a 16x16 photo");
-	refuses_file("bomb-100000.png", "100000x100000",
+	refuses_file("not-an-image.txt", NOPOKE, 0, "not an image",
+	    "a text file");
+	refuses_file("too-small.png", NOPOKE, 0, "16x16", "a 16x16 photo");
+	refuses_file("bomb-100000.png", NOPOKE, 0, "100000x100000",
 	    "a PNG header claiming 100000x100000");
 	refuses("\xff\xd8", 2, PHOTO_ERR_INPUT, "truncated JPEG",
 	    "a bare JPEG SOI");
@@ -405,31 +402,22 @@ test_refusals(void)
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt PNG",
 	    "a PNG with a flipped bit");
 	free(buf);
-	buf = slurp("jpeg-baseline.jpg", &len);
-	buf[3] = 0x00;
-	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt JPEG",
+	refuses_file("jpeg-baseline.jpg", 3, 0x00, "corrupt JPEG",
 	    "a JPEG with garbage after SOI");
-	free(buf);
 	buf = slurp("jpeg-baseline.jpg", &len);
 	memset(buf + len / 2, 0xff, 16);	/* markers in the scan */
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt JPEG",
 	    "a JPEG with garbage in the scan");
 	free(buf);
-	buf = slurp("webp-lossless.webp", &len);
-	buf[20] = 0;
-	refuses(buf, len, PHOTO_ERR_INPUT, "VP8L", "a WebP with a bad VP8L "
-	    "header");
-	free(buf);
+	refuses_file("webp-lossless.webp", 20, 0, "VP8L", "a WebP with a bad "
+	    "VP8L header");
 	buf = slurp("gif.gif", &len);
 	buf[13 + (buf[10] & 0x80 ? 3 << ((buf[10] & 7) + 1) : 0)] = 0x42;
 	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt GIF", "a GIF with an "
 	    "unknown block");
 	free(buf);
-	buf = slurp("bmp-24.bmp", &len);
-	buf[14] = 20;
-	refuses(buf, len, PHOTO_ERR_INPUT, "corrupt BMP", "a BMP with a bad "
+	refuses_file("bmp-24.bmp", 14, 20, "corrupt BMP", "a BMP with a bad "
 	    "header size");
-	free(buf);
 
 	truncations("jpeg-baseline.jpg", 1, 0);
 	truncations("jpeg-progressive.jpg", 1, 0);
