@@ -54,17 +54,6 @@ err_cat(char *err, size_t errlen, const char *fmt, ...)
 }
 
 int
-err_set(char *err, size_t errlen, const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	err_vset(err, errlen, fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
-int
 err_code(int rv, char *err, size_t errlen, const char *fmt, ...)
 {
 	va_list	ap;

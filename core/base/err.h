@@ -25,13 +25,16 @@
 #include <stdarg.h>
 #include <stddef.h>
 
-/* Format into err; returns -1, so "return err_set(err, errlen, ...);". */
-int	err_set(char *err, size_t errlen, const char *fmt, ...)
-	    __attribute__((format(printf, 3, 4)));
-
-/* The same, returning rv (a parser's own error code). */
+/* Format into err; returns rv (a parser's own error code). */
 int	err_code(int rv, char *err, size_t errlen, const char *fmt, ...)
 	    __attribute__((format(printf, 4, 5)));
+
+/*
+ * The same returning -1, so "return err_set(err, errlen, ...);"; a macro
+ * because a variadic function cannot pass its arguments on.
+ */
+#define err_set(err, errlen, ...) \
+	err_code(-1, (err), (errlen), __VA_ARGS__)
 
 /* The va_list form, returning -1. */
 int	err_vset(char *err, size_t errlen, const char *fmt, va_list ap)
