@@ -88,10 +88,7 @@ log_with_errno(enum log_level level, int saved, const char *fmt,
 
 	vsnprintf(buf, sizeof(buf), fmt, ap);
 	log_quote(err, sizeof(err), strerror(saved));
-	if (level == LOG_LEVEL_WARN)
-		log_warnx("%s error=%s", buf, err);
-	else
-		log_info("%s error=%s", buf, err);
+	log_log(level, "%s error=%s", buf, err);
 }
 
 void
@@ -107,32 +104,12 @@ log_warn(const char *fmt, ...)
 }
 
 void
-log_warnx(const char *fmt, ...)
+log_log(enum log_level level, const char *fmt, ...)
 {
 	va_list	ap;
 
 	va_start(ap, fmt);
-	log_vlog(LOG_LEVEL_WARN, fmt, ap);
-	va_end(ap);
-}
-
-void
-log_info(const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	log_vlog(LOG_LEVEL_INFO, fmt, ap);
-	va_end(ap);
-}
-
-void
-log_debug(const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	log_vlog(LOG_LEVEL_DEBUG, fmt, ap);
+	log_vlog(level, fmt, ap);
 	va_end(ap);
 }
 

@@ -43,9 +43,11 @@ int	log_getverbose(void);
 
 /* log_warn appends ": strerror(errno)"; the x forms do not. */
 void	log_warn(const char *fmt, ...) LM_PRINTF(1, 2);
-void	log_warnx(const char *fmt, ...) LM_PRINTF(1, 2);
-void	log_info(const char *fmt, ...) LM_PRINTF(1, 2);
-void	log_debug(const char *fmt, ...) LM_PRINTF(1, 2);
+void	log_log(enum log_level level, const char *fmt, ...) LM_PRINTF(2, 3);
+/* Macros over log_log: a variadic function cannot pass its arguments on. */
+#define log_warnx(...)	log_log(LOG_LEVEL_WARN, __VA_ARGS__)
+#define log_info(...)	log_log(LOG_LEVEL_INFO, __VA_ARGS__)
+#define log_debug(...)	log_log(LOG_LEVEL_DEBUG, __VA_ARGS__)
 void	log_vlog(enum log_level level, const char *fmt, va_list ap)
 	    LM_PRINTF(2, 0);
 
