@@ -342,38 +342,39 @@ mask_detect_extreme(const float *src, float *dst, int w, int h, int r,
 		}
 }
 
-/* One pass of the binomial kernel 1 4 6 4 1 along x and y. */
+/*
+ * The binomial kernel 1 4 6 4 1 along one axis: n lines of len samples,
+ * a sample step apart and the lines line apart; weights renormalised at
+ * the edges.
+ */
+static void
+mask_detect_pass(const float *in, float *out, int n, int len, int step,
+    int line)
+{
+	static const float	 k[5] = { 1, 4, 6, 4, 1 };
+	int			 l, i, t, ii;
+	float			 s, ws;
+
+	for (l = 0; l < n; l++)
+		for (i = 0; i < len; i++) {
+			s = ws = 0;
+			for (t = -2; t <= 2; t++) {
+				ii = i + t;
+				if (ii < 0 || ii >= len)
+					continue;
+				s += k[t + 2] * in[l * line + ii * step];
+				ws += k[t + 2];
+			}
+			out[l * line + i * step] = s / ws;
+		}
+}
+
+/* One pass of the kernel along x and y. */
 static void
 mask_detect_smooth(float *v, float *tmp, int w, int h)
 {
-	static const float	 k[5] = { 1, 4, 6, 4, 1 };
-	int			 x, y, t, xx;
-	float			 s, ws;
-
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++) {
-			s = ws = 0;
-			for (t = -2; t <= 2; t++) {
-				xx = x + t;
-				if (xx < 0 || xx >= w)
-					continue;
-				s += k[t + 2] * v[y * w + xx];
-				ws += k[t + 2];
-			}
-			tmp[y * w + x] = s / ws;
-		}
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++) {
-			s = ws = 0;
-			for (t = -2; t <= 2; t++) {
-				xx = y + t;
-				if (xx < 0 || xx >= h)
-					continue;
-				s += k[t + 2] * tmp[xx * w + x];
-				ws += k[t + 2];
-			}
-			v[y * w + x] = s / ws;
-		}
+	mask_detect_pass(v, tmp, h, w, 1, w);
+	mask_detect_pass(tmp, v, w, h, w, 1);
 }
 
 static int
