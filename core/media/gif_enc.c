@@ -72,6 +72,7 @@ struct gif_enc_bin {
 	uint32_t	count;
 	uint16_t	id;
 	uint8_t		c[3];		/* mean colour of the bin */
+	uint8_t		key;		/* c[] on the axis being sorted */
 };
 
 struct gif_enc_box {
@@ -149,33 +150,14 @@ gif_enc_time(const struct gif_enc *enc, int k)
 	return ((long long)k * 100 + enc->fps / 2) / enc->fps;
 }
 
+/* By the colour on the axis being cut, then by bin for a stable order. */
 static int
-gif_enc_cmp0(const void *a, const void *b)
+gif_enc_cmp(const void *a, const void *b)
 {
 	const struct gif_enc_bin *x = a, *y = b;
 
-	if (x->c[0] != y->c[0])
-		return x->c[0] < y->c[0] ? -1 : 1;
-	return x->id < y->id ? -1 : x->id > y->id;
-}
-
-static int
-gif_enc_cmp1(const void *a, const void *b)
-{
-	const struct gif_enc_bin *x = a, *y = b;
-
-	if (x->c[1] != y->c[1])
-		return x->c[1] < y->c[1] ? -1 : 1;
-	return x->id < y->id ? -1 : x->id > y->id;
-}
-
-static int
-gif_enc_cmp2(const void *a, const void *b)
-{
-	const struct gif_enc_bin *x = a, *y = b;
-
-	if (x->c[2] != y->c[2])
-		return x->c[2] < y->c[2] ? -1 : 1;
+	if (x->key != y->key)
+		return x->key < y->key ? -1 : 1;
 	return x->id < y->id ? -1 : x->id > y->id;
 }
 
@@ -214,9 +196,6 @@ static int
 gif_enc_median_cut(struct gif_enc *enc, const struct gif_enc_hist *hist,
     struct gif_enc_bin *bins, int nbins, int maxbox)
 {
-	static int	(*const cmp[3])(const void *, const void *) = {
-		gif_enc_cmp0, gif_enc_cmp1, gif_enc_cmp2
-	};
 	struct gif_enc_box	box[GIF_ENC_COLORS];
 	uint64_t		total, half, run, s[3], n;
 	int			nbox = 1, best, i, m, a;
@@ -232,8 +211,10 @@ gif_enc_median_cut(struct gif_enc *enc, const struct gif_enc_hist *hist,
 				best = i;
 		if (best == -1)
 			break;
+		for (i = box[best].lo; i < box[best].hi; i++)
+			bins[i].key = bins[i].c[box[best].axis];
 		qsort(bins + box[best].lo, (size_t)(box[best].hi -
-		    box[best].lo), sizeof(*bins), cmp[box[best].axis]);
+		    box[best].lo), sizeof(*bins), gif_enc_cmp);
 		total = 0;
 		for (i = box[best].lo; i < box[best].hi; i++)
 			total += bins[i].count;
