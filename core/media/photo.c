@@ -111,13 +111,11 @@ photo_averr(int r, const char *what, const struct photo_info *info,
 	char	msg[AV_ERROR_MAX_STRING_SIZE];
 
 	if (r == AVERROR(ENOMEM)) {
-		err_set(err, errlen, "out of memory");
-		return PHOTO_ERR_SYSTEM;
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen, "out of memory");
 	}
 	av_strerror(r, msg, sizeof(msg));
-	err_set(err, errlen, "corrupt %s: %s: %s",
+	return err_code(PHOTO_ERR_INPUT, err, errlen, "corrupt %s: %s: %s",
 	    photo_probe_format_name(info->format), what, msg);
-	return PHOTO_ERR_INPUT;
 }
 
 /*
@@ -142,9 +140,9 @@ photo_decode_frame(const uint8_t *buf, size_t len,
 
 	if ((ifmt = av_find_input_format(photo_demuxers[info->format])) ==
 	    NULL) {
-		err_set(err, errlen, "no %s demuxer in libavformat",
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen,
+		    "no %s demuxer in libavformat",
 		    photo_demuxers[info->format]);
-		return PHOTO_ERR_SYSTEM;
 	}
 	if ((iobuf = av_malloc(PHOTO_IOBUF)) == NULL)
 		goto nomem;
@@ -256,15 +254,14 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	uint8_t				*d;
 
 	if ((desc = av_pix_fmt_desc_get(frame->format)) == NULL) {
-		err_set(err, errlen, "decoder gave no pixel format");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "decoder gave no pixel format");
 	}
 	alpha = (desc->flags & AV_PIX_FMT_FLAG_ALPHA) != 0;
 	dfmt = alpha ? AV_PIX_FMT_RGBA : AV_PIX_FMT_RGB24;
 	if (image_alloc(&tmp, frame->width, frame->height, alpha ? 4 : 3)
 	    == -1) {
-		err_set(err, errlen, "out of memory");
-		return PHOTO_ERR_SYSTEM;
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen, "out of memory");
 	}
 	sws = sws_getContext(frame->width, frame->height, frame->format,
 	    frame->width, frame->height, dfmt,
@@ -272,9 +269,9 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	    NULL);
 	if (sws == NULL) {
 		image_free(&tmp);
-		err_set(err, errlen, "no conversion from %s to RGB",
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen,
+		    "no conversion from %s to RGB",
 		    desc->name);
-		return PHOTO_ERR_SYSTEM;
 	}
 	/* JPEG's YCbCr is full range (JFIF section 7) whatever its name. */
 	if (frame->color_range == AVCOL_RANGE_JPEG &&
@@ -294,8 +291,7 @@ photo_to_rgb(const AVFrame *frame, struct image *rgb, char *err,
 	}
 	if (image_alloc(rgb, tmp.w, tmp.h, 3) == -1) {
 		image_free(&tmp);
-		err_set(err, errlen, "out of memory");
-		return PHOTO_ERR_SYSTEM;
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen, "out of memory");
 	}
 	for (y = 0; y < tmp.h; y++) {
 		s = tmp.px + (size_t)y * tmp.stride;
@@ -329,8 +325,7 @@ photo_decode(const void *buf, size_t len, struct image *rgb,
 	if ((r = photo_probe(buf, len, info, err, errlen)) != PHOTO_OK)
 		return r;
 	if ((frame = av_frame_alloc()) == NULL) {
-		err_set(err, errlen, "out of memory");
-		return PHOTO_ERR_SYSTEM;
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen, "out of memory");
 	}
 	if ((r = photo_decode_frame(buf, len, info, frame, err, errlen)) !=
 	    PHOTO_OK)
@@ -491,13 +486,13 @@ photo_encode_jpeg(const struct image *im, int quality, uint8_t **out,
 	*outlen = 0;
 	if ((fmt = photo_pixfmt(im->channels)) == AV_PIX_FMT_NONE ||
 	    im->px == NULL || im->w <= 0 || im->h <= 0) {
-		err_set(err, errlen, "cannot encode a %d-channel image",
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen,
+		    "cannot encode a %d-channel image",
 		    im->channels);
-		return PHOTO_ERR_SYSTEM;
 	}
 	if ((codec = avcodec_find_encoder(AV_CODEC_ID_MJPEG)) == NULL) {
-		err_set(err, errlen, "no mjpeg encoder in libavcodec");
-		return PHOTO_ERR_SYSTEM;
+		return err_code(PHOTO_ERR_SYSTEM, err, errlen,
+		    "no mjpeg encoder in libavcodec");
 	}
 	if ((cc = avcodec_alloc_context3(codec)) == NULL ||
 	    (frame = av_frame_alloc()) == NULL ||

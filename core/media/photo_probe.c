@@ -120,9 +120,8 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 		if (pos >= len)
 			goto truncated;
 		if (p[pos] != 0xff) {
-			err_set(err, errlen, "corrupt JPEG: no marker "
-			    "at offset %zu", pos);
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt JPEG: no marker at offset %zu", pos);
 		}
 		while (pos < len && p[pos] == 0xff)
 			pos++;
@@ -132,17 +131,16 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 		if (m == 0x01 || (m >= 0xd0 && m <= 0xd7))
 			continue;	/* TEM, RSTn: no length */
 		if (m == 0x00 || m == 0xd8 || m == 0xd9) {
-			err_set(err, errlen, "corrupt JPEG: marker "
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt JPEG: marker "
 			    "FF%02X before the frame header", m);
-			return PHOTO_ERR_INPUT;
 		}
 		if (len - pos < 2)
 			goto truncated;
 		seg = photo_probe_be16(p + pos);
 		if (seg < 2) {
-			err_set(err, errlen, "corrupt JPEG: segment "
-			    "FF%02X length %zu", m, seg);
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt JPEG: segment FF%02X length %zu", m, seg);
 		}
 		if (len - pos < seg)
 			goto truncated;
@@ -154,16 +152,15 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 				goto next;	/* the decoder checks it */
 			/* Huffman baseline, extended, progressive, lossless. */
 			if (m > 0xc3) {
-				err_set(err, errlen, "unsupported JPEG "
+				return err_code(PHOTO_ERR_INPUT, err, errlen,
+				    "unsupported JPEG "
 				    "coding (SOF%d: arithmetic or "
 				    "hierarchical)", m - 0xc0);
-				return PHOTO_ERR_INPUT;
 			}
 			if (seg < 6 || seg < 6 + 3 * (size_t)q[5] ||
 			    q[5] == 0) {
-				err_set(err, errlen, "corrupt JPEG: "
-				    "bad frame header");
-				return PHOTO_ERR_INPUT;
+				return err_code(PHOTO_ERR_INPUT, err, errlen,
+				    "corrupt JPEG: bad frame header");
 			}
 			info->depth = q[0];
 			info->height = (int)photo_probe_be16(q + 1);
@@ -177,9 +174,9 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 			exif = 1;
 		} else if (m == 0xda) {
 			if (!sof) {
-				err_set(err, errlen, "corrupt JPEG: "
+				return err_code(PHOTO_ERR_INPUT, err, errlen,
+				    "corrupt JPEG: "
 				    "scan before the frame header");
-				return PHOTO_ERR_INPUT;
 			}
 			pos += seg + 2;
 			break;
@@ -190,11 +187,10 @@ photo_probe_jpeg(const uint8_t *p, size_t len, struct photo_info *info,
 	for (; pos + 1 < len; pos++)
 		if (p[pos] == 0xff && p[pos + 1] == 0xd9)
 			return PHOTO_OK;
-	err_set(err, errlen, "truncated JPEG: no end-of-image marker");
-	return PHOTO_ERR_INPUT;
+	return err_code(PHOTO_ERR_INPUT, err, errlen,
+	    "truncated JPEG: no end-of-image marker");
  truncated:
-	err_set(err, errlen, "truncated JPEG header");
-	return PHOTO_ERR_INPUT;
+	return err_code(PHOTO_ERR_INPUT, err, errlen, "truncated JPEG header");
 }
 
 /*
@@ -216,13 +212,12 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 	int			 depth, ct, i, ok = 0, idat = 0;
 
 	if (len < 8 + 8 + 13 + 4) {
-		err_set(err, errlen, "truncated PNG header");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated PNG header");
 	}
 	if (photo_probe_be32(p + 8) != 13 || memcmp(p + 12, "IHDR", 4) != 0) {
-		err_set(err, errlen, "corrupt PNG: IHDR is not the "
-		    "first chunk");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt PNG: IHDR is not the first chunk");
 	}
 	w = photo_probe_be32(p + 16);
 	h = photo_probe_be32(p + 20);
@@ -233,16 +228,16 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 			if (depths[ct][i] == depth && depth != 0)
 				ok = 1;
 	if (!ok || p[26] != 0 || p[27] != 0 || p[28] > 1) {
-		err_set(err, errlen, "corrupt PNG: bad IHDR (depth %d,"
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt PNG: bad IHDR (depth %d,"
 		    " colour type %d)", depth, ct);
-		return PHOTO_ERR_INPUT;
 	}
 	info->width = w > PHOTO_MAX_DIM ? PHOTO_MAX_DIM + 1 : (int)w;
 	info->height = h > PHOTO_MAX_DIM ? PHOTO_MAX_DIM + 1 : (int)h;
 	if (w > PHOTO_MAX_DIM || h > PHOTO_MAX_DIM) {
-		err_set(err, errlen, "photo is %ux%u pixels (%d..%d "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "photo is %ux%u pixels (%d..%d "
 		    "allowed)", w, h, PHOTO_MIN_DIM, PHOTO_MAX_DIM);
-		return PHOTO_ERR_INPUT;
 	}
 	info->depth = depth;
 	info->components = chans[ct];
@@ -263,13 +258,12 @@ photo_probe_png(const uint8_t *p, size_t len, struct photo_info *info,
 		else if (memcmp(p + pos + 4, "IEND", 4) == 0) {
 			if (idat)
 				return PHOTO_OK;
-			err_set(err, errlen, "corrupt PNG: no image "
-			    "data");
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt PNG: no image data");
 		}
 	}
-	err_set(err, errlen, "truncated PNG: no IEND chunk");
-	return PHOTO_ERR_INPUT;
+	return err_code(PHOTO_ERR_INPUT, err, errlen,
+	    "truncated PNG: no IEND chunk");
 }
 
 /* Skip GIF data sub-blocks (GIF89a section 15); 0 at the terminator. */
@@ -297,12 +291,12 @@ photo_probe_gif(const uint8_t *p, size_t len, struct photo_info *info,
 	size_t	pos;
 
 	if (len < 13) {
-		err_set(err, errlen, "truncated GIF header");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated GIF header");
 	}
 	if (memcmp(p, "GIF87a", 6) != 0 && memcmp(p, "GIF89a", 6) != 0) {
-		err_set(err, errlen, "corrupt GIF: unknown version");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt GIF: unknown version");
 	}
 	info->width = (int)photo_probe_le16(p + 6);
 	info->height = (int)photo_probe_le16(p + 8);
@@ -332,17 +326,16 @@ photo_probe_gif(const uint8_t *p, size_t len, struct photo_info *info,
 				goto truncated;
 			return PHOTO_OK;
 		case 0x3b:
-			err_set(err, errlen, "corrupt GIF: no image");
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt GIF: no image");
 		default:
-			err_set(err, errlen, "corrupt GIF: unknown "
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt GIF: unknown "
 			    "block 0x%02x at offset %zu", p[pos], pos);
-			return PHOTO_ERR_INPUT;
 		}
 	}
  truncated:
-	err_set(err, errlen, "truncated GIF");
-	return PHOTO_ERR_INPUT;
+	return err_code(PHOTO_ERR_INPUT, err, errlen, "truncated GIF");
 }
 
 /*
@@ -360,19 +353,19 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 	uint64_t	need;
 
 	if (len < 18) {
-		err_set(err, errlen, "truncated BMP header");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated BMP header");
 	}
 	hsize = photo_probe_le32(p + 14);
 	off = photo_probe_le32(p + 10);
 	if (hsize != 12 && (hsize < 40 || hsize > 124)) {
-		err_set(err, errlen, "corrupt BMP: header size %u",
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt BMP: header size %u",
 		    hsize);
-		return PHOTO_ERR_INPUT;
 	}
 	if (len - 14 < hsize) {
-		err_set(err, errlen, "truncated BMP header");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated BMP header");
 	}
 	if (hsize == 12) {
 		w = photo_probe_le16(p + 18);
@@ -388,10 +381,10 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 		h = -h;
 	if (w < PHOTO_MIN_DIM || w > PHOTO_MAX_DIM || h < PHOTO_MIN_DIM ||
 	    h > PHOTO_MAX_DIM) {
-		err_set(err, errlen, "photo is %lldx%lld pixels "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "photo is %lldx%lld pixels "
 		    "(%d..%d allowed)", (long long)w, (long long)h,
 		    PHOTO_MIN_DIM, PHOTO_MAX_DIM);
-		return PHOTO_ERR_INPUT;
 	}
 	info->width = (int)w;
 	info->height = (int)h;
@@ -400,23 +393,22 @@ photo_probe_bmp(const uint8_t *p, size_t len, struct photo_info *info,
 	info->alpha = bpp == 32;
 	if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24 &&
 	    bpp != 32) {
-		err_set(err, errlen, "corrupt BMP: %u bits per pixel",
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt BMP: %u bits per pixel",
 		    bpp);
-		return PHOTO_ERR_INPUT;
 	}
 	if (off < 14 + hsize || off > len) {
-		err_set(err, errlen, "truncated BMP: pixel data at "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated BMP: pixel data at "
 		    "offset %u of %zu bytes", off, len);
-		return PHOTO_ERR_INPUT;
 	}
 	/* BI_RGB and BI_BITFIELDS: rows padded to 4 bytes. */
 	if (comp == 0 || comp == 3) {
 		need = ((uint64_t)w * bpp + 31) / 32 * 4 * (uint64_t)h;
 		if (need > len - off) {
-			err_set(err, errlen, "truncated BMP: %llu "
-			    "bytes of pixels, %zu present",
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "truncated BMP: %llu bytes of pixels, %zu present",
 			    (unsigned long long)need, len - off);
-			return PHOTO_ERR_INPUT;
 		}
 	}
 	return PHOTO_OK;
@@ -436,20 +428,20 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	uint32_t	 v;
 
 	if (len < 12 || memcmp(p + 8, "WEBP", 4) != 0) {
-		err_set(err, errlen, len < 12 ? "truncated RIFF "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    len < 12 ? "truncated RIFF "
 		    "header" : "not an image: a RIFF file but not WebP");
-		return PHOTO_ERR_INPUT;
 	}
 	riff = photo_probe_le32(p + 4);
 	if (riff < 4 || riff > len - 8) {
-		err_set(err, errlen, "truncated WebP: RIFF size %zu, "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated WebP: RIFF size %zu, "
 		    "%zu bytes present", riff, len - 8);
-		return PHOTO_ERR_INPUT;
 	}
 	len = riff + 8;
 	if (len < 20 || (clen = photo_probe_le32(p + 16)) > len - 20) {
-		err_set(err, errlen, "truncated WebP header");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "truncated WebP header");
 	}
 	q = p + 20;
 	info->components = 3;
@@ -457,9 +449,8 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	if (memcmp(p + 12, "VP8 ", 4) == 0) {
 		if (clen < 10 || (q[0] & 1) != 0 ||
 		    memcmp(q + 3, "\x9d\x01\x2a", 3) != 0) {
-			err_set(err, errlen, "corrupt WebP: bad VP8 "
-			    "key frame header");
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt WebP: bad VP8 key frame header");
 		}
 		info->width = (int)(photo_probe_le16(q + 6) & 0x3fff);
 		info->height = (int)(photo_probe_le16(q + 8) & 0x3fff);
@@ -467,9 +458,8 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	}
 	if (memcmp(p + 12, "VP8L", 4) == 0) {
 		if (clen < 5 || q[0] != 0x2f) {
-			err_set(err, errlen, "corrupt WebP: bad VP8L "
-			    "header");
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "corrupt WebP: bad VP8L header");
 		}
 		v = photo_probe_le32(q + 1);
 		info->width = (int)(v & 0x3fff) + 1;
@@ -479,13 +469,12 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 		return PHOTO_OK;
 	}
 	if (memcmp(p + 12, "VP8X", 4) != 0 || clen < 10) {
-		err_set(err, errlen, "corrupt WebP: unknown first "
-		    "chunk");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "corrupt WebP: unknown first chunk");
 	}
 	if (q[0] & 0x02) {
-		err_set(err, errlen, "animated WebP is not supported");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "animated WebP is not supported");
 	}
 	info->alpha = (q[0] & 0x10) != 0;
 	info->width = (int)photo_probe_le24(q + 4) + 1;
@@ -495,8 +484,8 @@ photo_probe_webp(const uint8_t *p, size_t len, struct photo_info *info,
 	    pos += 8 + clen + (clen & 1)) {
 		clen = photo_probe_le32(p + pos + 4);
 		if (clen > len - pos - 8) {
-			err_set(err, errlen, "truncated WebP chunk");
-			return PHOTO_ERR_INPUT;
+			return err_code(PHOTO_ERR_INPUT, err, errlen,
+			    "truncated WebP chunk");
 		}
 		if (memcmp(p + pos, "EXIF", 4) == 0)
 			photo_probe_exif(p + pos + 8, clen, info);
@@ -516,13 +505,12 @@ photo_probe(const void *buf, size_t len, struct photo_info *info, char *err,
 	memset(info, 0, sizeof(*info));
 	info->orientation = EXIF_ORIENT_NORMAL;
 	if (p == NULL || len == 0) {
-		err_set(err, errlen, "empty file");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen, "empty file");
 	}
 	if (len > PHOTO_MAX_BYTES) {
-		err_set(err, errlen, "file is %zu bytes (at most %d)",
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "file is %zu bytes (at most %d)",
 		    len, PHOTO_MAX_BYTES);
-		return PHOTO_ERR_INPUT;
 	}
 	for (i = 0; i < PHOTO_NFMTS; i++)
 		if (len >= photo_probe_fmts[i].magiclen &&
@@ -535,23 +523,22 @@ photo_probe(const void *buf, size_t len, struct photo_info *info, char *err,
 		for (i = 0; i < PHOTO_NFMTS; i++)
 			if (len < photo_probe_fmts[i].magiclen &&
 			    memcmp(p, photo_probe_fmts[i].magic, len) == 0) {
-				err_set(err, errlen, "truncated %s "
+				return err_code(PHOTO_ERR_INPUT, err, errlen,
+				    "truncated %s "
 				    "header", photo_probe_fmts[i].name);
-				return PHOTO_ERR_INPUT;
 			}
-		err_set(err, errlen, "not an image (JPEG, PNG, GIF, "
-		    "BMP or WebP expected)");
-		return PHOTO_ERR_INPUT;
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "not an image (JPEG, PNG, GIF, BMP or WebP expected)");
 	}
 	info->format = f->format;
 	if ((r = f->probe(p, len, info, err, errlen)) != PHOTO_OK)
 		return r;
 	if (info->width < PHOTO_MIN_DIM || info->width > PHOTO_MAX_DIM ||
 	    info->height < PHOTO_MIN_DIM || info->height > PHOTO_MAX_DIM) {
-		err_set(err, errlen, "photo is %dx%d pixels (%d..%d "
+		return err_code(PHOTO_ERR_INPUT, err, errlen,
+		    "photo is %dx%d pixels (%d..%d "
 		    "allowed)", info->width, info->height, PHOTO_MIN_DIM,
 		    PHOTO_MAX_DIM);
-		return PHOTO_ERR_INPUT;
 	}
 	info->display_w = info->width;
 	info->display_h = info->height;
