@@ -91,6 +91,16 @@ mms_encoded_string(struct wbuf *b, const char *s)
 	wsp_text(b, s);
 }
 
+/* An optional Encoded-string-value header: nothing when s is NULL. */
+static void
+mms_encoded_field(struct wbuf *b, int field, const char *s)
+{
+	if (s == NULL)
+		return;
+	mms_field(b, field);
+	mms_encoded_string(b, s);
+}
+
 static size_t
 mms_encoded_len(const char *s)
 {
@@ -213,10 +223,7 @@ mms_notification_ind(const struct mms_notification *n, struct wbuf *out,
 	mms_start(out, MMS_M_NOTIFICATION_IND, n->transaction_id);
 	if (n->from)
 		mms_from(out, n->from);
-	if (n->subject) {
-		mms_field(out, MMS_H_SUBJECT);
-		mms_encoded_string(out, n->subject);
-	}
+	mms_encoded_field(out, MMS_H_SUBJECT, n->subject);
 	mms_field(out, MMS_H_MESSAGE_CLASS);
 	wbuf_addc(out, MMS_CLASS_PERSONAL);
 	mms_field(out, MMS_H_MESSAGE_SIZE);
@@ -312,14 +319,8 @@ mms_message(int type, const struct mms_message *m, struct wbuf *out,
 	mms_field(out, MMS_H_DATE);
 	wsp_long_int(out, (uint64_t)(m->date > 0 ? m->date : 0));
 	mms_from(out, m->from);
-	if (m->to) {
-		mms_field(out, MMS_H_TO);
-		mms_encoded_string(out, m->to);
-	}
-	if (m->subject) {
-		mms_field(out, MMS_H_SUBJECT);
-		mms_encoded_string(out, m->subject);
-	}
+	mms_encoded_field(out, MMS_H_TO, m->to);
+	mms_encoded_field(out, MMS_H_SUBJECT, m->subject);
 	mms_field(out, MMS_H_MESSAGE_CLASS);
 	wbuf_addc(out, MMS_CLASS_PERSONAL);
 	if (mms_body(m, out, err, errlen) == -1)
