@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Bounded whole-file reads (core/file.h). */
+/* Bounded whole-file reads and whole-buffer I/O (core/base/file.h). */
 
 #include <sys/stat.h>
 
@@ -81,4 +81,30 @@ file_read(const char *path, size_t max, char **buf, size_t *len, char *err,
 	*buf = p;
 	*len = got;
 	return 0;
+}
+
+int
+file_all(ssize_t (*f)(int, void *, size_t), int fd, void *buf, size_t len)
+{
+	char	*p = buf;
+	ssize_t	 n;
+
+	while (len > 0) {
+		if ((n = f(fd, p, len)) == -1) {
+			if (errno == EINTR)
+				continue;
+			return -1;
+		}
+		if (n == 0)
+			return -1;
+		p += n;
+		len -= (size_t)n;
+	}
+	return 0;
+}
+
+ssize_t
+file_vwrite(int fd, void *buf, size_t len)
+{
+	return write(fd, buf, len);
 }

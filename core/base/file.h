@@ -22,6 +22,8 @@
 #ifndef LM_FILE_H
 #define LM_FILE_H
 
+#include <sys/types.h>
+
 #include <stddef.h>
 
 /*
@@ -31,5 +33,15 @@
  */
 int	file_read(const char *path, size_t max, char **buf, size_t *len,
 	    char *err, size_t errlen);
+
+/*
+ * All len bytes through f, read(2) or file_vwrite, across EINTR and
+ * short counts (OpenSSH's atomicio). Returns 0, or -1 on an error (errno
+ * tells) or at end of file.
+ */
+int	file_all(ssize_t (*f)(int, void *, size_t), int fd, void *buf,
+	    size_t len);
+/* write(2) in read(2)'s type, for file_all. */
+ssize_t	file_vwrite(int fd, void *buf, size_t len);
 
 #endif

@@ -32,6 +32,7 @@
 #include <espeak-ng/speak_lib.h>
 
 #include "err.h"
+#include "file.h"
 #include "speech.h"
 #include "valid.h"
 
@@ -483,44 +484,6 @@ struct speech_fork_hdr {
 	char		err[256];
 };
 
-static int
-speech_write_all(int fd, const void *buf, size_t len)
-{
-	const char	*p = buf;
-	ssize_t		 n;
-
-	while (len > 0) {
-		if ((n = write(fd, p, len)) == -1) {
-			if (errno == EINTR)
-				continue;
-			return -1;
-		}
-		p += n;
-		len -= (size_t)n;
-	}
-	return 0;
-}
-
-static int
-speech_read_all(int fd, void *buf, size_t len)
-{
-	char	*p = buf;
-	ssize_t	 n;
-
-	while (len > 0) {
-		if ((n = read(fd, p, len)) == -1) {
-			if (errno == EINTR)
-				continue;
-			return -1;
-		}
-		if (n == 0)
-			return -1;
-		p += n;
-		len -= (size_t)n;
-	}
-	return 0;
-}
-
 static void __attribute__((noreturn))
 speech_fork_child(int fd, const char *text, const struct speech_opts *o)
 {
@@ -535,11 +498,12 @@ speech_fork_child(int fd, const char *text, const struct speech_opts *o)
 		h.nphonemes = r.nphonemes;
 		h.nwords = r.nwords;
 	}
-	if (speech_write_all(fd, &h, sizeof(h)) == -1 || (h.rv == 0 &&
-	    (speech_write_all(fd, r.pcm, r.nsamples * sizeof(*r.pcm)) ==
-	    -1 || speech_write_all(fd, r.phonemes, r.nphonemes *
-	    sizeof(*r.phonemes)) == -1 || speech_write_all(fd, r.words,
-	    r.nwords * sizeof(*r.words)) == -1)))
+	if (file_all(file_vwrite, fd, &h, sizeof(h)) == -1 || (h.rv == 0 &&
+	    (file_all(file_vwrite, fd, r.pcm, r.nsamples *
+	    sizeof(*r.pcm)) == -1 || file_all(file_vwrite, fd, r.phonemes,
+	    r.nphonemes * sizeof(*r.phonemes)) == -1 ||
+	    file_all(file_vwrite, fd, r.words, r.nwords *
+	    sizeof(*r.words)) == -1)))
 		_exit(1);
 	_exit(0);
 }
@@ -570,7 +534,7 @@ speech_synth_fork(const char *text, const struct speech_opts *o,
 		speech_fork_child(fd[1], text, o);
 	}
 	close(fd[1]);
-	ok = speech_read_all(fd[0], &h, sizeof(h)) == 0 &&
+	ok = file_all(read, fd[0], &h, sizeof(h)) == 0 &&
 	    h.magic == SPEECH_FORK_MAGIC;
 	if (ok && h.rv == 0) {
 		/* Trust but bound: the child is us, yet counts size memory. */
@@ -590,11 +554,11 @@ speech_synth_fork(const char *text, const struct speech_opts *o,
 			    sizeof(*r->words) : 1);
 			ok = r->pcm != NULL && r->phonemes != NULL &&
 			    r->words != NULL &&
-			    speech_read_all(fd[0], r->pcm, r->nsamples *
+			    file_all(read, fd[0], r->pcm, r->nsamples *
 			    sizeof(*r->pcm)) == 0 &&
-			    speech_read_all(fd[0], r->phonemes, r->nphonemes *
+			    file_all(read, fd[0], r->phonemes, r->nphonemes *
 			    sizeof(*r->phonemes)) == 0 &&
-			    speech_read_all(fd[0], r->words, r->nwords *
+			    file_all(read, fd[0], r->words, r->nwords *
 			    sizeof(*r->words)) == 0;
 		}
 	}
