@@ -114,18 +114,6 @@ log_log(enum log_level level, const char *fmt, ...)
 }
 
 void
-fatal(const char *fmt, ...)
-{
-	va_list	ap;
-	int	saved = errno;
-
-	va_start(ap, fmt);
-	log_with_errno(LOG_LEVEL_WARN, saved, fmt, ap);
-	va_end(ap);
-	exit(1);
-}
-
-void
 fatalx(const char *fmt, ...)
 {
 	va_list	ap;

@@ -52,11 +52,9 @@ void	log_vlog(enum log_level level, const char *fmt, va_list ap)
 	    LM_PRINTF(2, 0);
 
 /*
- * Only programs call these, at start-up or on a broken invariant: the
+ * Only programs call this, at start-up or on a broken invariant: the
  * library returns errors instead.
  */
-void	fatal(const char *fmt, ...) LM_PRINTF(1, 2)
-	    __attribute__((noreturn));
 void	fatalx(const char *fmt, ...) LM_PRINTF(1, 2)
 	    __attribute__((noreturn));
 
