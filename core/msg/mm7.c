@@ -840,6 +840,18 @@ mm7_rsp_tree(const xmlDoc *doc, struct mm7_submit_rsp *r, char *err,
 	return 0;
 }
 
+/* A body to parse: not empty, at most MM7_RSP_MAX octets. */
+static int
+mm7_body_len(size_t len, const char *what, char *err, size_t errlen)
+{
+	if (len == 0)
+		return err_set(err, errlen, "empty %s", what);
+	if (len > MM7_RSP_MAX)
+		return err_set(err, errlen, "the %s is over %u octets", what,
+		    MM7_RSP_MAX);
+	return 0;
+}
+
 /*
  * An answer sent as SOAP with attachments: the first part's body (the
  * root, §3 of the Note), from its blank line to the next delimiter.
@@ -921,11 +933,8 @@ mm7_submit_rsp_parse(const void *buf, size_t len, struct mm7_submit_rsp *r,
 	int			 rv = -1;
 
 	memset(r, 0, sizeof(*r));
-	if (len == 0)
-		return err_set(err, errlen, "empty answer");
-	if (len > MM7_RSP_MAX)
-		return err_set(err, errlen, "the answer is over %u octets",
-		    MM7_RSP_MAX);
+	if (mm7_body_len(len, "answer", err, errlen) == -1)
+		return -1;
 	if (len > 2 && memcmp(in, "--", 2) == 0 &&
 	    mm7_first_part(&in, &len) == -1) {
 		err_set(err, errlen, "a multipart answer without a first part");
@@ -1376,11 +1385,8 @@ mm7_report_parse(const void *buf, size_t len, const char *content_type,
 	int		 rv = -1;
 
 	memset(r, 0, sizeof(*r));
-	if (len == 0)
-		return err_set(err, errlen, "empty request");
-	if (len > MM7_RSP_MAX)
-		return err_set(err, errlen, "the request is over %u octets",
-		    MM7_RSP_MAX);
+	if (mm7_body_len(len, "request", err, errlen) == -1)
+		return -1;
 	/* evhttp gives no header as NULL, some callers as "". */
 	if (content_type != NULL && content_type[strspn(content_type,
 	    " \t")] == '\0')
