@@ -20,6 +20,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -107,4 +108,30 @@ ssize_t
 file_vwrite(int fd, void *buf, size_t len)
 {
 	return write(fd, buf, len);
+}
+
+int
+file_write(const char *path, const char *tmp, const void *buf, size_t len,
+    char *err, size_t errlen)
+{
+	int	fd;
+
+	if ((fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
+	    0644)) == -1) {
+		snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+		return -1;
+	}
+	/* file_vwrite only reads the buffer. */
+	if (file_all(file_vwrite, fd, (void *)(uintptr_t)buf, len) == -1) {
+		snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+		close(fd);
+		unlink(tmp);
+		return -1;
+	}
+	if (close(fd) == -1 || rename(tmp, path) == -1) {
+		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+		unlink(tmp);
+		return -1;
+	}
+	return 0;
 }

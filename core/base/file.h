@@ -44,4 +44,12 @@ int	file_all(ssize_t (*f)(int, void *, size_t), int fd, void *buf,
 /* write(2) in read(2)'s type, for file_all. */
 ssize_t	file_vwrite(int fd, void *buf, size_t len);
 
+/*
+ * Write buf to path through tmp, a name in the same folder, renamed over
+ * path at the end (rename(2) is atomic), so no reader sees half a file.
+ * Returns 0, or -1 with "file: reason" in err.
+ */
+int	file_write(const char *path, const char *tmp, const void *buf,
+	    size_t len, char *err, size_t errlen);
+
 #endif

@@ -91,10 +91,7 @@ static int
 character_write(const char *dir, const char *name, const void *buf, size_t len,
     char *err, size_t errlen)
 {
-	char		 path[4096], tmp[4096];
-	const uint8_t	*p = buf;
-	ssize_t		 r;
-	int		 fd;
+	char	path[4096], tmp[4096];
 
 	if ((size_t)snprintf(path, sizeof(path), "%s/%s", dir, name) >=
 	    sizeof(path) || (size_t)snprintf(tmp, sizeof(tmp), "%s/.%s.tmp",
@@ -102,31 +99,7 @@ character_write(const char *dir, const char *name, const void *buf, size_t len,
 		snprintf(err, errlen, "%s: path too long", dir);
 		return -1;
 	}
-	if ((fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-	    0644)) == -1) {
-		snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
-		return -1;
-	}
-	while (len > 0) {
-		r = write(fd, p, len);
-		if (r == -1 && errno == EINTR)
-			continue;
-		if (r <= 0) {
-			snprintf(err, errlen, "%s: %s", tmp,
-			    r == -1 ? strerror(errno) : "short write");
-			close(fd);
-			unlink(tmp);
-			return -1;
-		}
-		p += r;
-		len -= (size_t)r;
-	}
-	if (close(fd) == -1 || rename(tmp, path) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
-		unlink(tmp);
-		return -1;
-	}
-	return 0;
+	return file_write(path, tmp, buf, len, err, errlen);
 }
 
 /*

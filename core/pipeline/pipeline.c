@@ -26,6 +26,7 @@
 
 #include "anim.h"
 #include "clock.h"
+#include "file.h"
 #include "gif_enc.h"
 #include "pipeline.h"
 #include "png.h"
@@ -301,33 +302,10 @@ static int
 pipeline_write(const char *path, const void *buf, size_t len, char *err,
     size_t errlen)
 {
-	char		 tmp[4096];
-	const char	*p = buf;
-	ssize_t		 n;
-	int		 fd;
+	char	tmp[4096];
 
 	snprintf(tmp, sizeof(tmp), "%s.tmp%ld", path, (long)getpid());
-	if ((fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-	    0644)) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
-		return -1;
-	}
-	while (len > 0) {
-		if ((n = write(fd, p, len)) <= 0) {
-			snprintf(err, errlen, "%s: %s", path, strerror(errno));
-			close(fd);
-			unlink(tmp);
-			return -1;
-		}
-		p += n;
-		len -= (size_t)n;
-	}
-	if (close(fd) == -1 || rename(tmp, path) == -1) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
-		unlink(tmp);
-		return -1;
-	}
-	return 0;
+	return file_write(path, tmp, buf, len, err, errlen);
 }
 
 static void
