@@ -14,9 +14,10 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* base64 for MIME bodies and RFC 2047 encoded-words (mime.h). */
+/* base64 for MIME bodies and RFC 2047 encoded-words; header tokens. */
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "mime.h"
 #include "wbuf.h"
@@ -65,4 +66,20 @@ mime_base64_lines(struct wbuf *b, const void *src, size_t len, size_t cols)
 		wbuf_add(b, line, mime_base64(p + i, n, line));
 		wbuf_addstr(b, "\r\n");
 	}
+}
+
+int
+mime_tchar(int c)
+{
+	return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
+	    (c >= 'A' && c <= 'Z') || (c != '\0' &&
+	    strchr("!#$%&'*+-.^_`|~", c) != NULL);
+}
+
+const char *
+mime_ows(const char *p, const char *end)
+{
+	while (p < end && (*p == ' ' || *p == '\t'))
+		p++;
+	return p;
 }

@@ -16,7 +16,8 @@
 
 /*
  * MIME content transfer encodings shared by e-mail (msg/mail) and MM7
- * (msg/mm7): base64 (RFC 2045 §6.8). Multipart bodies are multipart.h.
+ * (msg/mm7): base64 (RFC 2045 §6.8); the header token syntax shared by
+ * multipart.c and web/negotiate.c. Multipart bodies are multipart.h.
  */
 #ifndef LM_MIME_H
 #define LM_MIME_H
@@ -39,5 +40,11 @@ size_t	mime_base64(const void *p, size_t n, char *out);
  */
 void	mime_base64_lines(struct wbuf *b, const void *p, size_t len,
 	    size_t cols);
+
+/* RFC 7230 §3.2.6 tchar: what a header token or a bare value holds. */
+int	mime_tchar(int c);
+
+/* p past optional white space (RFC 7230 §3.2.3 OWS), at most to end. */
+const char *mime_ows(const char *p, const char *end);
 
 #endif

@@ -26,6 +26,7 @@
 #include <strings.h>
 
 #include "err.h"
+#include "mime.h"
 #include "multipart.h"
 
 /* RFC 2046 bchars: DIGIT / ALPHA / "'()+_,-./:=?" and space. */
@@ -35,23 +36,6 @@ multipart_bchar(int ch)
 	return (ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'z') ||
 	    (ch >= 'A' && ch <= 'Z') || (ch != '\0' &&
 	    strchr("'()+_,-./:=? ", ch) != NULL);
-}
-
-/* RFC 7230 tchar: what a header name or a bare parameter value holds. */
-static int
-multipart_tchar(int ch)
-{
-	return (ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'z') ||
-	    (ch >= 'A' && ch <= 'Z') || (ch != '\0' &&
-	    strchr("!#$%&'*+-.^_`|~", ch) != NULL);
-}
-
-static const char *
-multipart_ows(const char *p, const char *end)
-{
-	while (p < end && (*p == ' ' || *p == '\t'))
-		p++;
-	return p;
 }
 
 /*
@@ -66,24 +50,24 @@ static int
 multipart_param(const char **pp, const char *end, char *key, size_t klen,
     char *val, size_t vlen)
 {
-	const char	*p = multipart_ows(*pp, end), *q;
+	const char	*p = mime_ows(*pp, end), *q;
 	size_t		 n;
 
 	if (p == end)
 		return 0;
 	if (*p != ';')
 		return -1;
-	p = multipart_ows(p + 1, end);
-	for (q = p; q < end && multipart_tchar((unsigned char)*q); q++)
+	p = mime_ows(p + 1, end);
+	for (q = p; q < end && mime_tchar((unsigned char)*q); q++)
 		;
 	if ((n = (size_t)(q - p)) == 0 || n >= klen)
 		return -1;
 	memcpy(key, p, n);
 	key[n] = '\0';
-	p = multipart_ows(q, end);
+	p = mime_ows(q, end);
 	if (p == end || *p != '=')
 		return -1;
-	p = multipart_ows(p + 1, end);
+	p = mime_ows(p + 1, end);
 	if (p < end && *p == '"') {
 		p++;
 		if ((q = memchr(p, '"', (size_t)(end - p))) == NULL)
@@ -91,7 +75,7 @@ multipart_param(const char **pp, const char *end, char *key, size_t klen,
 		n = (size_t)(q - p);
 		q++;
 	} else {
-		for (q = p; q < end && multipart_tchar((unsigned char)*q); q++)
+		for (q = p; q < end && mime_tchar((unsigned char)*q); q++)
 			;
 		n = (size_t)(q - p);
 	}
@@ -116,7 +100,7 @@ multipart_boundary(const char *ctype, char *buf, size_t len, char *err,
 	if (ctype == NULL || strlen(ctype) > 1024)
 		return err_code(-1, err, errlen, "no Content-Type");
 	end = ctype + strlen(ctype);
-	p = multipart_ows(ctype, end);
+	p = mime_ows(ctype, end);
 	if ((size_t)(end - p) < sizeof(mt) - 1 ||
 	    strncasecmp(p, mt, sizeof(mt) - 1) != 0 ||
 	    (p[sizeof(mt) - 1] != ';' && p[sizeof(mt) - 1] != ' ' &&
@@ -158,7 +142,7 @@ multipart_value(const char *p, const char *end, char *buf, size_t len)
 {
 	size_t	n;
 
-	p = multipart_ows(p, end);
+	p = mime_ows(p, end);
 	while (end > p && (end[-1] == ' ' || end[-1] == '\t'))
 		end--;
 	if ((n = (size_t)(end - p)) >= len)
@@ -177,7 +161,7 @@ multipart_disposition(const char *p, const char *end,
 	char			 key[32], val[MULTIPART_FILENAME_MAX];
 	int			 rv, named = 0;
 
-	p = multipart_ows(p, end);
+	p = mime_ows(p, end);
 	if ((size_t)(end - p) < sizeof(fd) - 1 ||
 	    strncasecmp(p, fd, sizeof(fd) - 1) != 0)
 		return err_code(-1, err, errlen, "a part that is not "
@@ -228,7 +212,7 @@ multipart_header(const char *p, const char *end, struct multipart_part *pt,
 		return err_code(-1, err, errlen, "a part header without "
 		    "a name");
 	for (q = p; q < colon; q++)
-		if (!multipart_tchar((unsigned char)*q))
+		if (!mime_tchar((unsigned char)*q))
 			return err_code(-1, err, errlen, "a malformed "
 			    "part header name");
 	n = (size_t)(colon - p);
@@ -333,7 +317,7 @@ multipart_parse(const void *body, size_t len, const char *boundary,
 		/* After a delimiter: "--" closes, else padding and CRLF. */
 		if (end - p >= 2 && p[0] == '-' && p[1] == '-')
 			return MULTIPART_OK;
-		p = multipart_ows(p, end);
+		p = mime_ows(p, end);
 		if (end - p < 2 || p[0] != '\r' || p[1] != '\n')
 			return err_code(MULTIPART_ERR_SYNTAX, err, errlen,
 			    "a malformed boundary line");

@@ -24,6 +24,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "mime.h"
 #include "negotiate.h"
 
 static const char *negotiate_types[NEGOTIATE_T_MAX] = {
@@ -99,21 +100,6 @@ static const struct negotiate_hint negotiate_uaprof_table[] = {
 	{ NULL, NEGOTIATE_NONE }
 };
 
-static int
-negotiate_istoken(int c)
-{
-	/* RFC 7230 section 3.2.6 tchar. */
-	return isalnum(c) || (c != 0 && strchr("!#$%&'*+-.^_`|~", c) != NULL);
-}
-
-static const char *
-negotiate_ows(const char *p, const char *end)
-{
-	while (p < end && (*p == ' ' || *p == '\t'))
-		p++;
-	return p;
-}
-
 /* A qvalue: "0" ["." 0*3DIGIT] or "1" ["." 0*3("0")]; -1 if malformed. */
 static int
 negotiate_qvalue(const char *p, const char *end)
@@ -145,7 +131,7 @@ negotiate_skip_value(const char *p, const char *end)
 				p++;
 		return p < end ? p + 1 : p;
 	}
-	while (p < end && negotiate_istoken((unsigned char)*p))
+	while (p < end && mime_tchar((unsigned char)*p))
 		p++;
 	return p;
 }
@@ -201,7 +187,7 @@ negotiate_parse(const void *buf, size_t len, struct negotiate_acc *out)
 	int		 q, n = 0, bad;
 
 	while (p < end && n < NEGOTIATE_RANGES_MAX) {
-		p = negotiate_ows(p, end);
+		p = mime_ows(p, end);
 		if (p < end && *p == ',') {
 			p++;
 			continue;
@@ -210,7 +196,7 @@ negotiate_parse(const void *buf, size_t len, struct negotiate_acc *out)
 		bad = 0;
 		q = 1000;
 		type = p;
-		while (p < end && negotiate_istoken((unsigned char)*p))
+		while (p < end && mime_tchar((unsigned char)*p))
 			p++;
 		tlen = (size_t)(p - type);
 		if (p < end && *p == '/')
@@ -218,19 +204,19 @@ negotiate_parse(const void *buf, size_t len, struct negotiate_acc *out)
 		else
 			bad = 1;
 		sub = p;
-		while (p < end && negotiate_istoken((unsigned char)*p))
+		while (p < end && mime_tchar((unsigned char)*p))
 			p++;
 		slen = (size_t)(p - sub);
 		if (tlen == 0 || slen == 0)
 			bad = 1;
 		/* Parameters; q ends the media range (accept-ext follow). */
 		for (;;) {
-			p = negotiate_ows(p, end);
+			p = mime_ows(p, end);
 			if (p >= end || *p != ';')
 				break;
-			p = negotiate_ows(p + 1, end);
+			p = mime_ows(p + 1, end);
 			name = p;
-			while (p < end && negotiate_istoken((unsigned char)*p))
+			while (p < end && mime_tchar((unsigned char)*p))
 				p++;
 			nlen = (size_t)(p - name);
 			if (p >= end || *p != '=' || nlen == 0) {
@@ -243,7 +229,7 @@ negotiate_parse(const void *buf, size_t len, struct negotiate_acc *out)
 			    (q = negotiate_qvalue(val, p)) == -1)
 				bad = 1;
 		}
-		p = negotiate_ows(p, end);
+		p = mime_ows(p, end);
 		if (p < end && *p != ',') {
 			bad = 1;
 			/* Resynchronise at the next comma outside quotes. */
@@ -341,7 +327,7 @@ negotiate_uaprof(const char *profile, const struct negotiate_hint *table)
 	if (profile == NULL || strlen(profile) > NEGOTIATE_HEADER_MAX)
 		return NEGOTIATE_NONE;
 	end = profile + strlen(profile);
-	p = negotiate_ows(profile, end);
+	p = mime_ows(profile, end);
 	/* profile = 1#( "\"" URL "\"" | URL | profile-diff-name ) */
 	if (p < end && *p == '"') {
 		url = ++p;
@@ -516,15 +502,15 @@ negotiate_range(const void *buf, size_t len, uint64_t size, uint64_t *first,
 
 	if (len > NEGOTIATE_HEADER_MAX)
 		return NEGOTIATE_RANGE_NONE;
-	p = negotiate_ows(p, end);
+	p = mime_ows(p, end);
 	if ((size_t)(end - p) < 6 || strncasecmp(p, "bytes=", 6) != 0)
 		return NEGOTIATE_RANGE_NONE;
-	p = negotiate_ows(p + 6, end);
+	p = mime_ows(p + 6, end);
 	if (p < end && *p == '-') {
 		/* suffix-byte-range-spec: the last b bytes. */
 		p++;
 		if (negotiate_uint(&p, end, &b) == -1 ||
-		    negotiate_ows(p, end) != end)
+		    mime_ows(p, end) != end)
 			return NEGOTIATE_RANGE_NONE;
 		if (b == 0 || size == 0)
 			return NEGOTIATE_RANGE_UNSATISFIABLE;
@@ -539,7 +525,7 @@ negotiate_range(const void *buf, size_t len, uint64_t size, uint64_t *first,
 			return NEGOTIATE_RANGE_NONE;
 	} else
 		b = UINT64_MAX;
-	if (negotiate_ows(p, end) != end)
+	if (mime_ows(p, end) != end)
 		return NEGOTIATE_RANGE_NONE;	/* several ranges: all */
 	if (a >= size)
 		return NEGOTIATE_RANGE_UNSATISFIABLE;
@@ -556,11 +542,11 @@ negotiate_etag_match(const void *buf, size_t len, const char *etag)
 
 	if (len > NEGOTIATE_HEADER_MAX)
 		return 0;
-	p = negotiate_ows(p, end);
+	p = mime_ows(p, end);
 	if (p < end && *p == '*')
-		return negotiate_ows(p + 1, end) == end;
+		return mime_ows(p + 1, end) == end;
 	while (p < end) {
-		p = negotiate_ows(p, end);
+		p = mime_ows(p, end);
 		if (p < end && *p == ',') {
 			p++;
 			continue;
