@@ -55,15 +55,22 @@ face_render_opts_defaults(struct face_render_opts *o)
 	o->bg[0] = o->bg[1] = o->bg[2] = 96;
 }
 
+/* The names face_render_mode_parse knows, by enum face_render_mode. */
+static const char *const face_render_modes[] = {
+	[FACE_RENDER_PHOTO] = "photo",
+	[FACE_RENDER_FACE] = "face",
+	[FACE_RENDER_3D] = "3d",
+};
+
 int
 face_render_mode_parse(const char *name)
 {
-	if (strcmp(name, "photo") == 0)
-		return FACE_RENDER_PHOTO;
-	if (strcmp(name, "face") == 0)
-		return FACE_RENDER_FACE;
-	if (strcmp(name, "3d") == 0)
-		return FACE_RENDER_3D;
+	size_t	i;
+
+	for (i = 0; i < sizeof(face_render_modes) /
+	    sizeof(face_render_modes[0]); i++)
+		if (strcmp(name, face_render_modes[i]) == 0)
+			return (int)i;
 	return -1;
 }
 
