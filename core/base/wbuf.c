@@ -65,6 +65,17 @@ wbuf_take(struct wbuf *b, size_t *len)
 	return p;
 }
 
+int
+wbuf_finish(struct wbuf *b, uint8_t **out, size_t *len)
+{
+	if (b->failed) {
+		wbuf_free(b);
+		return -1;
+	}
+	*out = wbuf_take(b, len);
+	return 0;
+}
+
 /* Make room for n more bytes; 0 or -1 (and the buffer marked failed). */
 static int
 wbuf_reserve(struct wbuf *b, size_t n)

@@ -50,6 +50,11 @@ void	wbuf_free(struct wbuf *b);
 int	wbuf_failed(const struct wbuf *b);
 /* Hand the bytes to the caller (free() them); the buffer is empty again. */
 uint8_t	*wbuf_take(struct wbuf *b, size_t *len);
+/*
+ * The end of a writer that builds a whole output: the bytes to *out as
+ * wbuf_take gives them, or, if any append failed, freed and -1.
+ */
+int	wbuf_finish(struct wbuf *b, uint8_t **out, size_t *len);
 
 void	wbuf_add(struct wbuf *b, const void *p, size_t n);
 void	wbuf_addstr(struct wbuf *b, const char *s);

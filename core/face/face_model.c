@@ -1414,12 +1414,10 @@ face_model_write(const struct face_model *m, uint8_t **out, size_t *outlen,
 			face_model_write_morph(&b, m, n);
 	}
 	face_model_write_mix(&b, m);
-	if (wbuf_failed(&b)) {
-		wbuf_free(&b);
+	if (wbuf_finish(&b, out, outlen) == -1) {
 		snprintf(err, errlen, "cannot write the model (out of memory "
 		    "or a non-finite number)");
 		return -1;
 	}
-	*out = wbuf_take(&b, outlen);
 	return 0;
 }

@@ -445,12 +445,10 @@ gltf_glb(const struct wbuf *j, const struct wbuf *bin, uint8_t **out,
 	wbuf_le32(&b, (uint32_t)bin->len);
 	wbuf_le32(&b, GLTF_CHUNK_BIN);
 	wbuf_add(&b, bin->data, bin->len);
-	if (wbuf_failed(&b)) {
-		wbuf_free(&b);
+	if (wbuf_finish(&b, out, outlen) == -1) {
 		snprintf(err, errlen, "gltf: out of memory");
 		return -1;
 	}
-	*out = wbuf_take(&b, outlen);
 	return 0;
 }
 

@@ -285,12 +285,10 @@ vrml_write(const struct mesh *m, const struct vrml_opts *o, uint8_t **out,
 		    &tc_done);
 	}
 	wbuf_addstr(&b, "\t]\n}\n");
-	if (wbuf_failed(&b)) {
-		wbuf_free(&b);
+	if (wbuf_finish(&b, out, outlen) == -1) {
 		snprintf(err, errlen, "vrml: out of memory or a number out "
 		    "of range");
 		return -1;
 	}
-	*out = wbuf_take(&b, outlen);
 	return 0;
 }

@@ -128,12 +128,10 @@ wbmp_encode(const struct image *im, int flags, uint8_t **out,
 	free(cur);
 	free(nxt);
 	free(bits);
-	if (wbuf_failed(&b)) {
-		wbuf_free(&b);
+	if (wbuf_finish(&b, out, outlen) == -1) {
 		snprintf(err, errlen, "wbmp: out of memory");
 		return -1;
 	}
-	*out = wbuf_take(&b, outlen);
 	return 0;
 }
 
