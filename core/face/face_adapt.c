@@ -303,6 +303,17 @@ face_adapt_points(const struct face_model *generic, const struct mask *mask,
 	return 0;
 }
 
+/* The reason a triangle of the net folds over; returns rv. */
+static int
+face_adapt_folded(const struct face_adapt_tri *t, int rv, const char *who,
+    const char *what, char *err, size_t errlen)
+{
+	snprintf(err, errlen, "%spoints %s %s %s fold %sover", who,
+	    face_adapt_name(t->p[0]), face_adapt_name(t->p[1]),
+	    face_adapt_name(t->p[2]), what);
+	return rv;
+}
+
 /*
  * 1 / (2 area) of each triangle of the net on the generic points gn,
  * for face_adapt_map(); a triangle folded over on either side is an
@@ -319,20 +330,12 @@ face_adapt_inverses(const struct face_adapt_tri *net, size_t nt,
 		double	ag = face_adapt_area(gn, &net[i]);
 		double	am = face_adapt_area(mn, &net[i]);
 
-		if (!(ag > 1e-9)) {
-			snprintf(err, errlen, "model: points %s %s %s fold "
-			    "over", face_adapt_name(net[i].p[0]),
-			    face_adapt_name(net[i].p[1]),
-			    face_adapt_name(net[i].p[2]));
-			return FACE_ADAPT_ERR_OTHER;
-		}
-		if (!(am > 1e-9)) {
-			snprintf(err, errlen, "points %s %s %s fold the face "
-			    "over", face_adapt_name(net[i].p[0]),
-			    face_adapt_name(net[i].p[1]),
-			    face_adapt_name(net[i].p[2]));
-			return FACE_ADAPT_ERR_MASK;
-		}
+		if (!(ag > 1e-9))
+			return face_adapt_folded(&net[i], FACE_ADAPT_ERR_OTHER,
+			    "model: ", "", err, errlen);
+		if (!(am > 1e-9))
+			return face_adapt_folded(&net[i], FACE_ADAPT_ERR_MASK,
+			    "", "the face ", err, errlen);
 		inv[i] = 1 / (2 * ag);
 	}
 	return 0;
