@@ -177,6 +177,13 @@ fap_in(long v, long lo, long hi)
 	return v >= lo && v <= hi;
 }
 
+/* Both values of a pair (select1/2, intensity1/2, ...) in 0..hi. */
+static int
+fap_pair_in(long a, long b, long hi)
+{
+	return fap_in(a, 0, hi) && fap_in(b, 0, hi);
+}
+
 int
 fap_frame_check(const struct fap_frame *f, char *err, size_t errlen)
 {
@@ -186,8 +193,7 @@ fap_frame_check(const struct fap_frame *f, char *err, size_t errlen)
 
 	/* Table C-5 (visemes 0..14) and Table C-3 (expressions 0..6). */
 	if (f->set[FAP_VISEME]) {
-		if (!fap_in(v->select1, 0, FAP_VISEMES - 1) ||
-		    !fap_in(v->select2, 0, FAP_VISEMES - 1))
+		if (!fap_pair_in(v->select1, v->select2, FAP_VISEMES - 1))
 			return err_set(err, errlen, "FAP 1 (viseme): "
 			    "viseme_select %d/%d out of range 0..%d",
 			    v->select1, v->select2, FAP_VISEMES - 1);
@@ -200,17 +206,15 @@ fap_frame_check(const struct fap_frame *f, char *err, size_t errlen)
 			    "viseme_def %d is not 0 or 1", v->def);
 	}
 	if (f->set[FAP_EXPRESSION]) {
-		if (!fap_in(e->select1, 0, FAP_EXPRESSIONS - 1) ||
-		    !fap_in(e->select2, 0, FAP_EXPRESSIONS - 1))
+		if (!fap_pair_in(e->select1, e->select2, FAP_EXPRESSIONS - 1))
 			return err_set(err, errlen, "FAP 2 (expression): "
 			    "expression_select %d/%d out of range 0..%d",
 			    e->select1, e->select2, FAP_EXPRESSIONS - 1);
-		if (!fap_in(e->intensity1, 0, FAP_BLEND_MAX) ||
-		    !fap_in(e->intensity2, 0, FAP_BLEND_MAX))
+		if (!fap_pair_in(e->intensity1, e->intensity2, FAP_BLEND_MAX))
 			return err_set(err, errlen, "FAP 2 (expression): "
 			    "expression_intensity %d/%d out of range 0..%d",
 			    e->intensity1, e->intensity2, FAP_BLEND_MAX);
-		if (!fap_in(e->init_face, 0, 1) || !fap_in(e->def, 0, 1))
+		if (!fap_pair_in(e->init_face, e->def, 1))
 			return err_set(err, errlen, "FAP 2 (expression): "
 			    "init_face/expression_def %d/%d not 0 or 1",
 			    e->init_face, e->def);
