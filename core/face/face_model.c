@@ -140,6 +140,19 @@ face_model_num(struct face_model_parser *p, const char *s, const char *what,
 	return 0;
 }
 
+/* n numbers from tok[0 .. n - 1] into v, as face_model_num. */
+static int
+face_model_nums(struct face_model_parser *p, char **tok, int n,
+    const char *what, double *v)
+{
+	int	k;
+
+	for (k = 0; k < n; k++)
+		if (face_model_num(p, tok[k], what, &v[k]) == -1)
+			return -1;
+	return 0;
+}
+
 static int
 face_model_vertex(struct face_model_parser *p, const char *s, uint32_t *v)
 {
@@ -534,9 +547,8 @@ face_model_read_v(struct face_model_parser *p, char **tok, int ntok)
 		return face_model_fail(p, "v needs X Y Z U V");
 	if (p->vseen == (size_t)p->nverts)
 		return face_model_fail(p, "more than %ld vertices", p->nverts);
-	for (k = 0; k < 5; k++)
-		if (face_model_num(p, tok[1 + k], "coordinate", &v[k]) == -1)
-			return -1;
+	if (face_model_nums(p, tok + 1, 5, "coordinate", v) == -1)
+		return -1;
 	i = p->vseen++;
 	for (k = 0; k < 3; k++)
 		m->mesh.pos[3 * i + k] = (float)v[k];
@@ -621,7 +633,6 @@ face_model_read_pivot(struct face_model_parser *p, char **tok, int ntok)
 	struct face_model	*m = p->m;
 	double			 v[3];
 	size_t			 i;
-	int			 k;
 
 	if (ntok != 5 || face_model_word(tok[1]) == -1)
 		return face_model_fail(p, "pivot needs NAME X Y Z");
@@ -632,9 +643,8 @@ face_model_read_pivot(struct face_model_parser *p, char **tok, int ntok)
 		if (strcmp(m->pivot[i].name, tok[1]) == 0)
 			return face_model_fail(p, "pivot \"%s\" defined twice",
 			    tok[1]);
-	for (k = 0; k < 3; k++)
-		if (face_model_num(p, tok[2 + k], "coordinate", &v[k]) == -1)
-			return -1;
+	if (face_model_nums(p, tok + 2, 3, "coordinate", v) == -1)
+		return -1;
 	snprintf(m->pivot[m->npivots].name, FACE_MODEL_NAME, "%s", tok[1]);
 	memcpy(m->pivot[m->npivots++].p, v, 3 * sizeof(double));
 	return 0;
@@ -646,7 +656,7 @@ face_model_read_dw(struct face_model_parser *p, char **tok, int ntok)
 {
 	double		v[3];
 	uint32_t	vert;
-	int		d = tok[0][0] == 'd', k;
+	int		d = tok[0][0] == 'd';
 
 	if (p->fap == 0 || p->m->target[p->fap].kind !=
 	    (d ? FACE_MODEL_MORPH : FACE_MODEL_ROTATE))
@@ -660,9 +670,8 @@ face_model_read_dw(struct face_model_parser *p, char **tok, int ntok)
 	if (face_model_vertex(p, tok[1], &vert) == -1)
 		return -1;
 	v[1] = v[2] = 0;
-	for (k = 0; k < (d ? 3 : 1); k++)
-		if (face_model_num(p, tok[2 + k], "value", &v[k]) == -1)
-			return -1;
+	if (face_model_nums(p, tok + 2, d ? 3 : 1, "value", v) == -1)
+		return -1;
 	if (!d && (v[0] < 0 || v[0] > 1))
 		return face_model_fail(p, "weight %g is not 0 to 1", v[0]);
 	return face_model_add_entry(p, vert, d ? p->nseg - 1 : 0, v);
