@@ -74,6 +74,22 @@ face_render_mode_parse(const char *name)
 	return -1;
 }
 
+/*
+ * Output cell j of a shrink by r covers [a, b) of the source, which
+ * touches source cells i0 .. i1 - 1 (of n).
+ */
+static void
+face_render_span(int j, double r, int n, double *a, double *b, int *i0,
+    int *i1)
+{
+	*a = j * r;
+	*b = *a + r;
+	*i0 = (int)*a;
+	*i1 = (int)ceil(*b);
+	if (*i1 > n)
+		*i1 = n;
+}
+
 /* Area-average src into a dw x dh image (separable box filter). */
 static int
 face_render_shrink(const struct image *src, struct image *dst, int dw,
@@ -101,12 +117,7 @@ face_render_shrink(const struct image *src, struct image *dst, int dw,
 		float		*out = tmp + (size_t)y * dw * ch;
 
 		for (x = 0; x < dw; x++) {
-			a = x * rx;
-			b = a + rx;
-			i0 = (int)a;
-			i1 = (int)ceil(b);
-			if (i1 > src->w)
-				i1 = src->w;
+			face_render_span(x, rx, src->w, &a, &b, &i0, &i1);
 			for (k = 0; k < ch; k++)
 				out[x * ch + k] = 0;
 			for (i = i0; i < i1; i++) {
@@ -122,12 +133,7 @@ face_render_shrink(const struct image *src, struct image *dst, int dw,
 	for (y = 0; y < dh; y++) {
 		uint8_t	*row = dst->px + (size_t)y * dst->stride;
 
-		a = y * ry;
-		b = a + ry;
-		i0 = (int)a;
-		i1 = (int)ceil(b);
-		if (i1 > src->h)
-			i1 = src->h;
+		face_render_span(y, ry, src->h, &a, &b, &i0, &i1);
 		memset(acc, 0, (size_t)dw * ch * sizeof(float));
 		for (i = i0; i < i1; i++) {
 			const float	*in = tmp + (size_t)i * dw * ch;
