@@ -16,7 +16,8 @@
 
 /*
  * Reading a whole small file, bounded before anything is allocated: the
- * one way LiveMail's programs read photos, masks, models and streams.
+ * one way LiveMail's programs read photos, masks, models and streams;
+ * whole-buffer I/O on a descriptor, and writing a file atomically.
  */
 
 #ifndef LM_FILE_H
