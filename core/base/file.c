@@ -14,7 +14,10 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Bounded whole-file reads and flat-folder removal (core/base/file.h). */
+/*
+ * Bounded whole-file reads, whole-buffer I/O, atomic writes and flat-folder
+ * removal (core/base/file.h).
+ */
 
 #include <sys/stat.h>
 
@@ -22,6 +25,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,4 +116,56 @@ file_rmdir(const char *dir)
 			(void)unlink(path);
 	closedir(d);
 	(void)rmdir(dir);
+}
+
+int
+file_all(ssize_t (*f)(int, void *, size_t), int fd, void *buf, size_t len)
+{
+	char	*p = buf;
+	ssize_t	 n;
+
+	while (len > 0) {
+		if ((n = f(fd, p, len)) == -1) {
+			if (errno == EINTR)
+				continue;
+			return -1;
+		}
+		if (n == 0)
+			return -1;
+		p += n;
+		len -= (size_t)n;
+	}
+	return 0;
+}
+
+ssize_t
+file_vwrite(int fd, void *buf, size_t len)
+{
+	return write(fd, buf, len);
+}
+
+int
+file_write(const char *path, const char *tmp, const void *buf, size_t len,
+    char *err, size_t errlen)
+{
+	int	fd;
+
+	if ((fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
+	    0644)) == -1) {
+		snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+		return -1;
+	}
+	/* file_vwrite only reads the buffer. */
+	if (file_all(file_vwrite, fd, (void *)(uintptr_t)buf, len) == -1) {
+		snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
+		close(fd);
+		unlink(tmp);
+		return -1;
+	}
+	if (close(fd) == -1 || rename(tmp, path) == -1) {
+		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+		unlink(tmp);
+		return -1;
+	}
+	return 0;
 }

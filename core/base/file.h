@@ -17,7 +17,8 @@
 /*
  * Reading a whole small file, bounded before anything is allocated: the
  * one way LiveMail's programs read photos, masks, models and streams;
- * and removing a flat folder of such files.
+ * whole-buffer I/O on a descriptor, writing a file atomically, and
+ * removing a flat folder of such files.
  */
 
 #ifndef LM_FILE_H
@@ -47,5 +48,23 @@ ssize_t	file_read_fd(int fd, void *buf, size_t len);
  * draft's folder: flat, no subfolders); best effort, errors ignored.
  */
 void	file_rmdir(const char *dir);
+
+/*
+ * All len bytes through f, read(2) or file_vwrite, across EINTR and
+ * short counts (OpenSSH's atomicio). Returns 0, or -1 on an error (errno
+ * tells) or at end of file.
+ */
+int	file_all(ssize_t (*f)(int, void *, size_t), int fd, void *buf,
+	    size_t len);
+/* write(2) in read(2)'s type, for file_all. */
+ssize_t	file_vwrite(int fd, void *buf, size_t len);
+
+/*
+ * Write buf to path through tmp, a name in the same folder, renamed over
+ * path at the end (rename(2) is atomic), so no reader sees half a file.
+ * Returns 0, or -1 with "file: reason" in err.
+ */
+int	file_write(const char *path, const char *tmp, const void *buf,
+	    size_t len, char *err, size_t errlen);
 
 #endif
