@@ -813,7 +813,7 @@ linep_run_mask(struct ses_req *r)
 }
 
 /*
- * Adapt the face into a fresh folder (core/character.h), named by a
+ * Adapt the face into a fresh folder (core/face/character.h), named by a
  * random token until the store gives the character its id.
  */
 static void

@@ -288,7 +288,7 @@ action_run_send(struct wreq *wr, struct store *s)
 		    "reason=\"%.100s\"", store_errmsg(s));
 		return;
 	}
-	/* Wake renderd now rather than at its next look (core/notify.h). */
+	/* Wake renderd now rather than at its next look (core/base/notify.h). */
 	(void)notify_post(wr->w->notify_dir, wr->a_msg->token, err,
 	    sizeof(err));
 	wr->a_status = 0;

@@ -238,7 +238,7 @@ create_clean_tmp(const char *tmp_dir)
 	closedir(d);
 }
 
-/* Read at most max bytes of file path (core/file.h). */
+/* Read at most max bytes of file path (core/base/file.h). */
 static int
 create_slurp(const char *path, size_t max, uint8_t **buf, size_t *len)
 {

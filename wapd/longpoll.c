@@ -17,7 +17,7 @@
 /*
  * The progress page's long poll: GET /p/TOKEN/wait parks the request
  * until the message leaves the state the page shows. renderd posts
- * each message it changes to the notify folder (core/notify.h), which
+ * each message it changes to the notify folder (core/base/notify.h), which
  * wakes the waiters of that token at once; the store is also polled
  * each second, for progress renderd does not announce and for lost
  * datagrams.

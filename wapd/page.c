@@ -16,7 +16,7 @@
 
 /*
  * The pages of livemail-wapd(8) as XML documents built from the store
- * (their vocabulary is in wml/README), transformed by core/view. No
+ * (their vocabulary is in wml/README), transformed by core/web/view. No
  * HTTP here: the daemon and the golden tests call the same functions.
  */
 

@@ -107,7 +107,7 @@ int	page_mask(const struct page_ctx *, const struct page_draft *,
 
 /* The user's label on pages: the number, else the e-mail address. */
 const char	*page_user_label(const struct store_user *);
-/* 1 if s is a capability or session token (core/rand.h alphabet). */
+/* 1 if s is a capability or session token (core/base/rand.h alphabet). */
 int		 page_token_ok(const char *s);
 
 #endif

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* The log API of core/log.h: stderr with a timestamp, or syslog. */
+/* The log API of core/base/log.h: stderr with a timestamp, or syslog. */
 
 #include <errno.h>
 #include <stdio.h>

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unix datagram wake-ups between processes (core/notify.h). */
+/* Unix datagram wake-ups between processes (core/base/notify.h). */
 
 #include <sys/socket.h>
 #include <sys/stat.h>

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Dropping privileges and detaching (core/priv.h). */
+/* Dropping privileges and detaching (core/base/priv.h). */
 
 #include <sys/types.h>
 #include <sys/stat.h>

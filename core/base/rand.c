@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Random bytes and capability tokens (core/rand.h). */
+/* Random bytes and capability tokens (core/base/rand.h). */
 
 #include <sys/random.h>
 

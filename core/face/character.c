@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Loading a character folder (core/character.h). */
+/* Loading a character folder (core/face/character.h). */
 
 #include <sys/stat.h>
 

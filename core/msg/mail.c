@@ -15,7 +15,7 @@
  */
 
 /*
- * The message as an e-mail (core/mail.h): RFC 5322 headers folded to 78
+ * The message as an e-mail (core/msg/mail.h): RFC 5322 headers folded to 78
  * columns, RFC 2047 encoded-words, quoted-printable and base64 bodies.
  */
 

@@ -65,7 +65,7 @@ struct mail_msg {
  * Without a picture the message is the multipart/alternative alone.
  * Date (UTC), From, To, Subject (RFC 2047 B encoded-words when not
  * plain printable ASCII or too long to fold), Message-ID, MIME-Version.
- * Boundaries and ids are random (core/rand.h). -1 with the reason in
+ * Boundaries and ids are random (core/base/rand.h). -1 with the reason in
  * err, out as it was: a missing field, an address mail_addr_valid()
  * refuses, a display name or subject with control characters, bad
  * UTF-8, a link that is not an http(s) URL of printable ASCII, a

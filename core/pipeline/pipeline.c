@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* The media pipeline (core/pipeline.h). */
+/* The media pipeline (core/pipeline/pipeline.h). */
 
 #include <errno.h>
 #include <fcntl.h>

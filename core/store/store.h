@@ -264,7 +264,7 @@ int	store_login_delete(struct store *, const char *token);
 int	store_login_purge(struct store *);
 
 /*
- * Sessions: a random token (core/rand.h) for user, of kind "web"
+ * Sessions: a random token (core/base/rand.h) for user, of kind "web"
  * (cookie) or "wap" (in the URL), living ttl
  * seconds. Expired sessions are never returned; purge deletes them.
  */

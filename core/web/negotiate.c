@@ -15,7 +15,7 @@
  */
 
 /*
- * Content negotiation (core/negotiate.h): Accept q-values, the local
+ * Content negotiation (core/web/negotiate.h): Accept q-values, the local
  * User-Agent and UAProf tables, Range and If-None-Match. Pure functions.
  */
 

@@ -15,7 +15,7 @@
  */
 
 /*
- * Views (core/view.h): page documents with sanitised strings, the three
+ * Views (core/web/view.h): page documents with sanitised strings, the three
  * precompiled stylesheets of wml/ and the WBXML size bound of a deck.
  */
 

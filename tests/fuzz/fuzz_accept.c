@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Fuzz target: the request-header parsers of core/negotiate.c. */
+/* Fuzz target: the request-header parsers of core/web/negotiate.c. */
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Fuzz target: the EXIF Orientation parser (core/exif.c). */
+/* Fuzz target: the EXIF Orientation parser (core/media/exif.c). */
 
 #include <stdint.h>
 #include <string.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: core/gsm.c's decoders (septets, UCS-2, Latin-1, the UDH)
+ * Fuzz target: core/msg/gsm.c's decoders (septets, UCS-2, Latin-1, the UDH)
  * on any octets, and its encoders on what they produce: decoded text
  * is valid UTF-8, text the alphabet takes encodes and decodes to
  * itself, and split parts join to the whole.

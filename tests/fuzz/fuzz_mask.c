@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: the mask parser and checks (core/mask.c). A mask that
+ * Fuzz target: the mask parser and checks (core/face/mask.c). A mask that
  * parses must survive mask_validate() and come back unchanged from its
  * canonical text (to the 0.01 pixel the writer keeps).
  */

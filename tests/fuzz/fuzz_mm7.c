@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: core/mm7.c's SubmitRsp parser on any octets (what an
+ * Fuzz target: core/msg/mm7.c's SubmitRsp parser on any octets (what an
  * MMSC answers), and the SubmitReq encoder on strings cut from them:
  * whatever it accepts must give a well-formed SOAP envelope and a MIME
  * body whose inner boundary occurs exactly once per part plus one. The

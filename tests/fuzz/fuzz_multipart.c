@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: core/multipart.c. The input is a Content-Type line, LF,
+ * Fuzz target: core/base/multipart.c. The input is a Content-Type line, LF,
  * then the body; a fixed boundary is tried as well, so that bodies in
  * the corpus reach the part parser even when the first line is broken.
  */

@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: the whole photo decoder (core/photo.c over libav*), and
+ * Fuzz target: the whole photo decoder (core/media/photo.c over libav*), and
  * mask detection on what it decodes. Inputs over 64 KiB are skipped to
  * keep runs fast; the size limits have their own unit tests.
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Fuzz target: the photo header sniffer (core/photo_probe.c). */
+/* Fuzz target: the photo header sniffer (core/media/photo_probe.c). */
 
 #include <stdint.h>
 #include <string.h>

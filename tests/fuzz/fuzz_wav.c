@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Fuzz target: the WAV reader (core/wav.c), parse then decode. */
+/* Fuzz target: the WAV reader (core/media/wav.c), parse then decode. */
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Fuzz target: core/wsp.c's one decoder (uintvar) against its encoder,
+ * Fuzz target: core/msg/wsp.c's one decoder (uintvar) against its encoder,
  * and the SI and MMS encoders on any strings (user text and names end
  * up there): they must refuse or produce a well-formed frame.
  */

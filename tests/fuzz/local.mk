@@ -50,7 +50,7 @@ tests_fuzz_fuzz_photo_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/photo_probe.dict tests/fuzz/exif.dict \
 	tests/fuzz/mask.dict tests/fuzz/photo.dict
 
-# Speech and animation (core/fap.c, viseme.c, speech.c, anim.c). t_speech
+# Speech and animation (core/mpeg4/fap.c, viseme.c, speech.c, anim.c). t_speech
 # and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.
 check_PROGRAMS += tests/fuzz/fuzz_fap
 tests_fuzz_fuzz_fap_SOURCES = tests/fuzz/fuzz_fap.c $(FUZZ_MAIN)
@@ -82,7 +82,7 @@ tests_fuzz_fuzz_accept_SOURCES = tests/fuzz/fuzz_accept.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_accept_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/accept.dict
 
-# The web's photo upload: multipart/form-data (core/multipart).
+# The web's photo upload: multipart/form-data (core/base/multipart).
 # Character creation, deleting and the long poll against the real wapd;
 # the whole web client in headless Chromium with wapd and renderd.
 check_PROGRAMS += tests/fuzz/fuzz_multipart
@@ -116,7 +116,7 @@ tests_fuzz_fuzz_smscmd_SOURCES = tests/fuzz/fuzz_smscmd.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_smscmd_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/smscmd.dict
 
-# E-mail delivery (core/mail.c, gateway/smtp.c).
+# E-mail delivery (core/msg/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
 check_PROGRAMS += tests/fuzz/fuzz_smtp
 tests_fuzz_fuzz_smtp_SOURCES = tests/fuzz/fuzz_smtp.c $(FUZZ_MAIN)

@@ -40,7 +40,7 @@ check_PROGRAMS += tests/integ/lipsync
 TESTS += tests/integ/say.sh
 EXTRA_DIST += tests/integ/say.sh
 
-# The web's photo upload: multipart/form-data (core/multipart).
+# The web's photo upload: multipart/form-data (core/base/multipart).
 # Character creation, deleting and the long poll against the real wapd;
 # the whole web client in headless Chromium with wapd and renderd.
 TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
@@ -77,7 +77,7 @@ EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
 TESTS += tests/integ/kannel_sms.sh
 EXTRA_DIST += tests/integ/kannel_sms.sh tests/integ/kannel_lib.sh
 
-# WAP Push SI and MMS PDUs (core/wsp.c, core/mms.c) through tshark's
+# WAP Push SI and MMS PDUs (core/msg/wsp.c, core/msg/mms.c) through tshark's
 # WSP and MMSE dissectors and libwbxml.
 # wapd's GET /mms/TOKEN of a message renderd rendered, through tshark.
 TESTS += tests/integ/mms_tshark.sh
@@ -90,7 +90,7 @@ EXTRA_DIST += tests/integ/wapd_mms.sh tests/integ/wapd_mms.py
 TESTS += tests/integ/mm7_mmsc.sh
 EXTRA_DIST += tests/integ/mm7_mmsc.sh tests/integ/mmsc.py
 
-# E-mail delivery (core/mail.c, gateway/smtp.c).
+# E-mail delivery (core/msg/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
 TESTS += tests/integ/smtp_aiosmtpd.sh
 EXTRA_DIST += tests/integ/smtp_aiosmtpd.sh tests/integ/smtp_server.py \

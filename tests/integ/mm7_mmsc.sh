@@ -1,5 +1,5 @@
 #!/bin/sh
-# MM7 SubmitReq (core/mm7.c, written by tests/integ/mm7_sample with a
+# MM7 SubmitReq (core/msg/mm7.c, written by tests/integ/mm7_sample with a
 # real animated GIF and a real 3GP) posted over HTTP on loopback to
 # tests/integ/mmsc.py, a test MMSC that checks the SOAP envelope and the
 # MIME structure strictly and decodes the media; its answers are read

@@ -16,8 +16,8 @@
 
 /*
  * The C side of tests/integ/mm7_mmsc.sh. "req gif|3gp DIR" writes an MM7
- * SubmitReq (core/mm7.c) with a real animated GIF (core/gif_enc.c) or
- * 3GP (core/video_enc.c) of the synthetic face as DIR/body and its
+ * SubmitReq (core/msg/mm7.c) with a real animated GIF (core/media/gif_enc.c) or
+ * 3GP (core/media/video_enc.c) of the synthetic face as DIR/body and its
  * Content-Type as DIR/ctype; "rsp FILE" reads an MMSC's answer with
  * mm7_submit_rsp_parse() and prints what it found, one key=value each.
  * "parse-report CTYPE" reads a DeliveryReportReq from stdin with

@@ -1,5 +1,5 @@
 #!/bin/sh
-# WAP Push and MMS PDUs (core/wsp.c, core/mms.c, written by
+# WAP Push and MMS PDUs (core/msg/wsp.c, core/msg/mms.c, written by
 # tests/integ/wap_sample) through readers LiveMail did not write:
 # tshark's MMSE dissector (each PDU the body of an HTTP POST in a
 # synthetic capture), its WSP and WBXML dissectors (the push PDUs as

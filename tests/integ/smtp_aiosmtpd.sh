@@ -1,5 +1,5 @@
 #!/bin/sh
-# E-mail delivery (core/mail.c, gateway/smtp.c) to Debian's aiosmtpd
+# E-mail delivery (core/msg/mail.c, gateway/smtp.c) to Debian's aiosmtpd
 # (tests/integ/smtp_server.py) on loopback, driven by
 # tests/integ/smtp_send: the relay down (tempfail, naming the refusal)
 # and the same message going out once it is back; the message read back

@@ -16,7 +16,7 @@
 
 /*
  * The e-mail delivery end to end for tests/integ/smtp_aiosmtpd.sh: an
- * animated GIF from core/gif_enc.c, the e-mail from core/mail.c, sent
+ * animated GIF from core/media/gif_enc.c, the e-mail from core/msg/mail.c, sent
  * with gateway/smtp.c to the relay. With -r N a TEMPFAIL is tried
  * again every 200 ms, up to N attempts, with the same message (as the
  * gateway's delivery queue does). One line per attempt on stdout:

@@ -15,7 +15,7 @@
  */
 
 /*
- * Writes the WAP Push and MMS PDUs of core/wsp.c and core/mms.c into
+ * Writes the WAP Push and MMS PDUs of core/msg/wsp.c and core/msg/mms.c into
  * DIR for tests/integ/mms_tshark.sh to give to tshark and libwbxml:
  * si.wbxml, si.push, notification.mms, notification.push,
  * retrieve-gif.mms, retrieve-3gp.mms, send.mms, and the SMS parts of

@@ -18,11 +18,11 @@ TESTS += tests/unit/t_store
 check_PROGRAMS += tests/unit/t_store_crash
 TESTS += tests/unit/t_store_crash
 
-# The carrier tables of migration 6 and store_tx_*() (core/store.c).
+# The carrier tables of migration 6 and store_tx_*() (core/store/store.c).
 check_PROGRAMS += tests/unit/t_store_carrier
 TESTS += tests/unit/t_store_carrier
 
-# Writers: VRML97, glTF 2.0, PNG, WBMP (core/vrml, gltf, png, wbmp, wbuf).
+# Writers: VRML97, glTF 2.0, PNG, WBMP (core/face/vrml, gltf, png, wbmp, wbuf).
 EXTRA_DIST += tests/unit/testmesh.h
 check_PROGRAMS += tests/unit/t_wbuf tests/unit/t_vrml tests/unit/t_gltf \
 	tests/unit/t_png tests/unit/t_wbmp
@@ -38,7 +38,7 @@ check_PROGRAMS += tests/unit/t_valid
 TESTS += tests/unit/t_valid
 EXTRA_DIST += tests/unit/t_valid_cases.def
 
-# Encoders (core/gif_enc.c, core/video_enc.c, core/wav.c): unit tests
+# Encoders (core/media/gif_enc.c, video_enc.c, wav.c): unit tests
 # read back with giflib and libavformat; encoders_ffprobe.sh asks ffprobe
 # about the files encode_sample writes.
 check_PROGRAMS += tests/unit/t_gif_enc tests/unit/t_video_enc \
@@ -47,13 +47,13 @@ TESTS += tests/unit/t_gif_enc tests/unit/t_video_enc \
 	tests/unit/t_wav
 EXTRA_DIST += tests/unit/media_synth.h
 
-# Photos and masks (core/photo_probe, exif, photo, mask, mask_detect):
+# Photos and masks (core/media/photo_probe, exif, photo, mask, mask_detect):
 # test photos in tests/data/photo (make-photos.sh made them).
 check_PROGRAMS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 TESTS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 EXTRA_DIST += tests/unit/t_mask_bad.def tests/unit/t_photo_decodes.def
 
-# Speech and animation (core/fap.c, viseme.c, speech.c, anim.c). t_speech
+# Speech and animation (core/mpeg4/fap.c, viseme.c, speech.c, anim.c). t_speech
 # and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.
 check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
@@ -61,7 +61,7 @@ TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 EXTRA_DIST += tests/unit/t_fap_bad.def
 
-# Line protocol (gateway/linep, rate limits; core/notify; store login
+# Line protocol (gateway/linep, rate limits; core/base/notify; store login
 # tokens): unit tests, the fuzz target, and the integration tests that
 # drive the real livemail-gateway over TCP and HTTP; linep_helper plays
 # the renderer through the store API.
@@ -70,7 +70,7 @@ check_PROGRAMS += tests/unit/t_linep tests/unit/t_ratelimit \
 TESTS += tests/unit/t_linep tests/unit/t_ratelimit tests/unit/t_notify \
 	tests/unit/t_store_login
 
-# Face model and adaptation (core/face_model.c, core/face_adapt.c).
+# Face model and adaptation (core/face/face_model.c, core/face/face_adapt.c).
 check_PROGRAMS += tests/unit/t_face_model tests/unit/t_face_adapt
 TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
 	tests/unit/t_headgen.sh
@@ -97,7 +97,7 @@ tests_unit_t_wapd_SOURCES = tests/unit/t_wapd.c
 TESTS += tests/unit/t_negotiate tests/unit/t_view tests/unit/t_wapd \
 	tests/unit/t_store_wapd tests/unit/t_wapd_routes
 
-# The web's photo upload: multipart/form-data (core/multipart).
+# The web's photo upload: multipart/form-data (core/base/multipart).
 # Character creation, deleting and the long poll against the real wapd;
 # the whole web client in headless Chromium with wapd and renderd.
 check_PROGRAMS += tests/unit/t_multipart
@@ -109,7 +109,7 @@ TESTS += tests/unit/t_kannel
 check_PROGRAMS += tests/unit/t_wsp
 TESTS += tests/unit/t_wsp
 
-# MM7 SubmitReq and its answer (core/mm7.c).
+# MM7 SubmitReq and its answer (core/msg/mm7.c).
 check_PROGRAMS += tests/unit/t_mm7
 TESTS += tests/unit/t_mm7
 
@@ -124,7 +124,7 @@ TESTS += tests/unit/t_smscmd
 EXTRA_DIST += tests/unit/t_smscmd_cases.def tests/unit/t_smscmd_keywords.def \
 	tests/unit/t_smscmd_lineonly.def
 
-# E-mail delivery (core/mail.c, gateway/smtp.c).
+# E-mail delivery (core/msg/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
 check_PROGRAMS += tests/unit/t_mail tests/unit/t_smtp
 TESTS += tests/unit/t_mail tests/unit/t_smtp

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/anim.c, lip sync measured on the FAP track: closed
+ * Unit tests of core/talk/anim.c, lip sync measured on the FAP track: closed
  * lips at every p/b/m espeak-ng reports, rounding at rounded vowels, the
  * viseme sequence against `espeak-ng -x`, blinks, head, emoticons.
  */

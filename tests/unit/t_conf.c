@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/conf.c: defaults, every type, every error. */
+/* Unit tests of core/base/conf.c: defaults, every type, every error. */
 
 #include <stdio.h>
 #include <string.h>

@@ -14,7 +14,10 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/exif.c: both byte orders, every value, every refusal. */
+/*
+ * Unit tests of core/media/exif.c: both byte orders, every value, every
+ * refusal.
+ */
 
 #include <stdint.h>
 #include <stdio.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/face_adapt.c: the net tiles its space, synthetic
+ * Unit tests of core/face/face_adapt.c: the net tiles its space, synthetic
  * masks (default, jittered, rolled, stretched) put every feature vertex
  * within 1 pixel of its point with finite vertices and unturned
  * triangles, the FAP units follow, folded masks are refused, and the

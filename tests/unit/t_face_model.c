@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/face_model.c with the generic head data/head.lmm:
+ * Unit tests of core/face/face_model.c with the generic head data/head.lmm:
  * parse errors, FAP units, feature points, the writer's round trip, and
  * the direction of every FAP group the model shows (Annex C, Table C-1).
  */

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/face_render.c on a synthetic character: face mode
+ * Unit tests of core/face/face_render.c on a synthetic character: face mode
  * reproduces the photo on transparency, photo mode shows no ghost of the
  * chin or a second mouth when the jaw moves, 3d mode frames and lights.
  */

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/fap.c: the FAP table, the .fap reader on a file
+ * Unit tests of core/mpeg4/fap.c: the FAP table, the .fap reader on a file
  * written by hand and on bad input, the writer by round trip.
  */
 

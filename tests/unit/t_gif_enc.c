@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/gif_enc.c, read back with giflib's own decoder
+ * Unit tests of core/media/gif_enc.c, read back with giflib's own decoder
  * (DGifSlurp): size, frame count, loop block, delays that add up to the
  * frames' duration, disposal, every displayed frame close to its
  * source, the size budget, byte-identical output, errors.

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/gltf.c: the GLB container, the data, errors. */
+/* Unit tests of core/face/gltf.c: the GLB container, the data, errors. */
 
 #include <math.h>
 #include <stdio.h>

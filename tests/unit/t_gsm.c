@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/gsm.c: the 7-bit alphabet both ways, packing,
+ * Unit tests of core/msg/gsm.c: the 7-bit alphabet both ways, packing,
  * UCS-2 with surrogates, the UDH and splitting into parts.
  */
 

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/mail.c: the MIME structure, the encodings read
+ * Unit tests of core/msg/mail.c: the MIME structure, the encodings read
  * back by decoders written here, line lengths, and each refusal with
  * its reason. tests/integ/smtp_aiosmtpd.sh reads it with Python too.
  */

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/mask.c and core/mask_detect.c: the livemail-mask(5)
+ * Unit tests of core/face/mask.c and mask_detect.c: the livemail-mask(5)
  * syntax and every refusal, the geometric checks, the canonical writer,
  * the default face, and detection on a real portrait against points
  * placed by hand.

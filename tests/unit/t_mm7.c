@@ -15,7 +15,7 @@
  */
 
 /*
- * core/mm7.c: the SubmitReq taken apart again (MIME split here, the SOAP
+ * core/msg/mm7.c: the SubmitReq taken apart again (MIME split here, the SOAP
  * envelope read by libxml2 with XPath and namespaces), the refusals with
  * their messages, and the SubmitRsp / fault parser.
  */

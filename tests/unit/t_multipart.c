@@ -15,7 +15,7 @@
  */
 
 /*
- * core/multipart: boundaries from Content-Type, the bodies Chromium,
+ * core/base/multipart: boundaries from Content-Type, the bodies Chromium,
  * Firefox and curl send, and bad input of every kind: cut short,
  * malformed, oversized, ambiguous.
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/negotiate.c: Accept, hints, Range, If-None-Match. */
+/* Unit tests of core/web/negotiate.c: Accept, hints, Range, If-None-Match. */
 
 #include <stdint.h>
 #include <string.h>

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* core/notify.c: wake-ups over unix datagram sockets in a folder. */
+/* core/base/notify.c: wake-ups over unix datagram sockets in a folder. */
 
 #include <sys/stat.h>
 

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/photo_probe.c and core/photo.c: every format the
+ * Unit tests of core/media/photo_probe.c and photo.c: every format the
  * decoder takes, EXIF orientations, and every refusal (too small, too
  * large, too many bytes, truncated, corrupt, empty, not an image).
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/pipeline.c: output kinds by extension, and the
+/* Unit tests of core/pipeline/pipeline.c: output kinds by extension, and the
  * framing of the head (aspect kept, inside the photo, head in view). */
 
 #include <math.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/png.c: every channel count, read back through
+ * Unit tests of core/media/png.c: every channel count, read back through
  * libavcodec's PNG decoder pixel for pixel; the chunks written; errors.
  */
 

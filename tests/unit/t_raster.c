@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/raster.c: exact texture reproduction, the fill rule
+ * Unit tests of core/face/raster.c: exact texture reproduction, the fill rule
  * (no cracks, no pixel twice), depth, culling, near-plane clipping,
  * perspective-correct interpolation, bilinear filtering, lighting.
  */

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/speech.c with the real espeak-ng: audio and events,
+ * Unit tests of core/talk/speech.c with the real espeak-ng: audio and events,
  * determinism through speech_synth_fork(), every refusal, markup.
  */
 

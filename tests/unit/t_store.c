@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/store.c: every query, migrations, ownership. */
+/* Unit tests of core/store/store.c: every query, migrations, ownership. */
 
 #include <sys/stat.h>
 #include <sys/wait.h>

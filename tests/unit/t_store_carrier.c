@@ -15,7 +15,7 @@
  */
 
 /*
- * core/store.c: the carrier tables of migration 6 (MOs and their
+ * core/store/store.c: the carrier tables of migration 6 (MOs and their
  * duplicate keys, the MT and delivery queues, parts and receipts, the
  * block list) and store_tx_*(), against a real SQLite file.
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* core/store.c: the login tokens of migration 3. */
+/* core/store/store.c: the login tokens of migration 3. */
 
 #include <stdio.h>
 #include <string.h>

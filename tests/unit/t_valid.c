@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/valid.c, core/auth.c, core/rand.c and err_cat(). */
+/* Unit tests of core/base/valid.c, auth.c, rand.c and err_cat(). */
 
 #include <string.h>
 

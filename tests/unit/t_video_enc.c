@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/video_enc.c, read back with libavformat and
+ * Unit tests of core/media/video_enc.c, read back with libavformat and
  * libavcodec's decoders: codecs, sizes, sample rates, channels, track
  * durations against the speech, every frame decodable, moov before
  * mdat, the 3GP size budget, byte-identical output, cut and pad, errors.

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/view.c with the real stylesheets of wml/: every
+ * Unit tests of core/web/view.c with the real stylesheets of wml/: every
  * markup renders, user strings are escaped (including '$' in WML), bad
  * UTF-8 is replaced, and the WBXML size bound behaves.
  */

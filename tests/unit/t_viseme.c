@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/viseme.c. Every English phoneme is taken from
+ * Unit tests of core/mpeg4/viseme.c. Every English phoneme is taken from
  * espeak-ng itself: its compiled phoneme tables (phontab: en, en-* and
  * the tables they include) and what `espeak-ng -x` prints for a text.
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/vrml.c: structure, numbers, options, errors. */
+/* Unit tests of core/face/vrml.c: structure, numbers, options, errors. */
 
 #include <locale.h>
 #include <math.h>

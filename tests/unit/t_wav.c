@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/wav.c: the writer's exact bytes, round trips, every
+/* Unit tests of core/media/wav.c: the writer's exact bytes, round trips, every
  * reader error. */
 
 #include <stdio.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/wbmp.c: the header bytes, bit order and padding,
+ * Unit tests of core/media/wbmp.c: the header bytes, bit order and padding,
  * dithering keeps the grey level, the reader round-trips and refuses
  * every malformed header.
  */

@@ -14,7 +14,7 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/wbuf.c: growth, the sticky error, number output. */
+/* Unit tests of core/base/wbuf.c: growth, the sticky error, number output. */
 
 #include <float.h>
 #include <locale.h>

@@ -15,7 +15,7 @@
  */
 
 /*
- * Unit tests of core/wsp.c and core/mms.c: the WSP encodings, the SI
+ * Unit tests of core/msg/wsp.c and core/msg/mms.c: the WSP encodings, the SI
  * in WBXML and the push PDU byte for byte, the MMS headers, and the
  * errors. tests/integ/mms_tshark.sh has tshark and libwbxml read them.
  */
