@@ -243,6 +243,10 @@ static const char *store_migrations[] = {
 	"CREATE INDEX part_mt ON part(mt);",
 };
 
+/* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */
+#define STORE_WAL_TRIES		500
+#define STORE_WAL_SLEEP_MS	10
+
 #define STORE_NMIGRATIONS \
 	((int)(sizeof(store_migrations) / sizeof(store_migrations[0])))
 
@@ -694,6 +698,30 @@ store_schema_latest(void)
 	return STORE_NMIGRATIONS;
 }
 
+/*
+ * WAL lets readers in other processes go on while one writes. Turning a
+ * new database to WAL needs its exclusive lock, and SQLite answers
+ * SQLITE_BUSY at once, without the busy handler, to a connection that
+ * would deadlock waiting for it (another process converting it at the
+ * same moment): try again for as long as the busy timeout would wait.
+ */
+static int
+store_open_wal(struct store *s, char **msg)
+{
+	int	rc, tries;
+
+	for (tries = 0; tries < STORE_WAL_TRIES; tries++) {
+		rc = sqlite3_exec(s->db, "PRAGMA journal_mode = WAL;", NULL,
+		    NULL, msg);
+		if (rc != SQLITE_BUSY && rc != SQLITE_LOCKED)
+			return rc;
+		sqlite3_free(*msg);
+		*msg = NULL;
+		sqlite3_sleep(STORE_WAL_SLEEP_MS);
+	}
+	return rc;
+}
+
 struct store *
 store_open_version(const char *path, int version, char *err, size_t errlen)
 {
@@ -713,12 +741,9 @@ store_open_version(const char *path, int version, char *err, size_t errlen)
 	}
 	sqlite3_busy_timeout(s->db, 5000);
 	sqlite3_extended_result_codes(s->db, 0);
-	/*
-	 * WAL lets readers in other processes go on while one writes;
-	 * synchronous=FULL makes every commit durable before we answer.
-	 */
-	if (sqlite3_exec(s->db, "PRAGMA journal_mode = WAL;"
-	    "PRAGMA synchronous = FULL;"
+	/* synchronous=FULL makes every commit durable before we answer. */
+	if (store_open_wal(s, &msg) != SQLITE_OK ||
+	    sqlite3_exec(s->db, "PRAGMA synchronous = FULL;"
 	    "PRAGMA foreign_keys = ON;", NULL, NULL, &msg) != SQLITE_OK) {
 		snprintf(err, errlen, "%s: %s", path, msg ? msg : "pragma");
 		sqlite3_free(msg);

@@ -407,8 +407,15 @@ t_race(const char *dir)
 			struct store *rs = store_open(race, err,
 			    sizeof(err));
 
-			_exit(rs != NULL && store_schema_version(rs) ==
-			    store_schema_latest() ? 0 : 1);
+			int v = rs ? store_schema_version(rs) : -1;
+
+			if (rs == NULL || v != store_schema_latest()) {
+				/* _exit() flushes nothing: say it now. */
+				printf("# child %d: version %d: %s\n", i, v,
+				    rs ? "" : err);
+				fflush(stdout);
+			}
+			_exit(v == store_schema_latest() ? 0 : 1);
 		}
 	for (i = 0; i < 6; i++)
 		if (waitpid(kids[i], &st, 0) == kids[i] &&
