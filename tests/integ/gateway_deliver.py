@@ -17,6 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from linep_lib import (PAGE, Gateway, Tap, free_port, helper,  # noqa
                        make_character)
 from carrier_lib import Db, missing  # noqa
+from wait_lib import wait_log  # noqa
 
 T = os.environ.get("top_srcdir", ".")
 t = Tap()
@@ -142,6 +143,8 @@ t.eq(db.until(q2, [("delivered", "Retrieved", 1)], mms_tok),
      [("delivered", "Retrieved", 1)],
      "the MMSC's delivery report (MM7 DeliveryReportReq to /mm7) is "
      "stored and marks the MMS delivered")
+# The row commits before our answer reaches the MMSC, which logs it then.
+wait_log(mlog, "report-answered")
 with open(mlog) as f:
     rep = [json.loads(l) for l in f if "report-answered" in l]
 t.ok(rep and rep[-1]["ok"], "the MMSC found our DeliveryReportRsp right",
