@@ -5,8 +5,10 @@
 #     includes or calls something of B while B, directly or through
 #     others, includes or calls something of A. Calls come from the
 #     object files' symbols (nm), includes from the sources;
-#  3. no function longer than MAX_LINES lines (house style: the return
-#     type on its own line, the name at column 0, "}" at column 0).
+#  3. no function longer than MAX_LINES lines, tests included (house
+#     style: the return type on its own line, the name at column 0, "}"
+#     at column 0);
+#  4. every header name once on the include path.
 # Usage: layers.py SRCDIR BUILDDIR. Prints TAP.
 import os
 import re
@@ -181,7 +183,11 @@ def cycles(graph):
 def check_lengths(src):
     long_ = []
     start = name = None
-    for f in sources(src):
+    tests = ["tests/unit", "tests/integ", "tests/golden", "tests/fuzz"]
+    files = list(sources(src)) + [d + "/" + f for d in tests
+                                  for f in sorted(os.listdir(
+                                      os.path.join(src, d)))]
+    for f in files:
         if not f.endswith(".c"):
             continue
         for i, line in enumerate(open(os.path.join(src, f),
@@ -194,7 +200,7 @@ def check_lengths(src):
                     long_.append("%s:%d %s is %d lines" %
                                  (f, start, name, i - start + 1))
                 start = None
-    ok(not long_, "no function over %d lines outside tests" % MAX_LINES,
+    ok(not long_, "no function over %d lines, tests included" % MAX_LINES,
        long_)
 
 
