@@ -38,9 +38,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	char			*s, err[256], out[1200];
 	size_t			 half;
 
-	/* The parser sees a C string: up to the first NUL. */
-	if (size > 4096 || (s = strndup((const char *)data, size)) == NULL)
+	if (size > 4096 || (s = malloc(size + 1)) == NULL)
 		return 0;
+	memcpy(s, data, size);
+	s[size] = '\0';
 	err[0] = '\0';
 	if (outmsg_url_parse(s, &u, err, sizeof(err)) == 0) {
 		fuzz_valid = 1;

@@ -35,9 +35,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	struct url	 u;
 	char		*s, err[256];
 
-	/* The parser sees a C string: up to the first NUL. */
-	if (size > 8192 || (s = strndup((const char *)data, size)) == NULL)
+	if (size > 8192 || (s = malloc(size + 1)) == NULL)
 		return 0;
+	memcpy(s, data, size);
+	s[size] = '\0';
 	err[0] = '\0';
 	if (url_parse(s, &u, err, sizeof(err)) == 0) {
 		if (u.scheme[0] == '\0' || strpbrk(u.host, "[]@/?#") != NULL ||
