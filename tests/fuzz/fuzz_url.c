@@ -27,6 +27,7 @@
 
 #include "url.h"
 
+int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
 
 int
@@ -41,6 +42,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	s[size] = '\0';
 	err[0] = '\0';
 	if (url_parse(s, &u, err, sizeof(err)) == 0) {
+		fuzz_valid = 1;
 		if (u.scheme[0] == '\0' || strpbrk(u.host, "[]@/?#") != NULL ||
 		    u.port < -1 || u.port > 65535 ||
 		    (u.path[0] != '\0' && u.path[0] != '/') ||
