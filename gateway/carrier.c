@@ -28,16 +28,21 @@
 #include <string.h>
 #include <time.h>
 
+#include <sodium.h>
+
 #include <event2/buffer.h>
 #include <event2/event.h>
 #include <event2/http.h>
 #include <event2/keyvalq_struct.h>
 
+#include "allow.h"
 #include "carrier.h"
 #include "charging.h"
 #include "clock.h"
 #include "conf.h"
+#include "err.h"
 #include "gateway_state.h"
+#include "hdrcheck.h"
 #include "kannel.h"
 #include "log.h"
 #include "mm7.h"
@@ -68,6 +73,7 @@ struct rcpt_work {
 	struct carrier		*c;
 	struct smsc_receipt	 r;
 	int64_t			 delivery, mt;	/* Kannel: our own id */
+	char			 via[16];	/* the link it came by */
 	int			 rv;
 	struct evhttp_request	*req;
 	int			 mm7;		/* answer a DeliveryReportRsp */
@@ -165,19 +171,23 @@ carrier_mo_work_done(struct pool_job *w)
 	struct carrier		*c = mw->c;
 	struct mo_result	*r = &mw->res;
 	struct kannel_reply	 kr;
-	char			 err[128];
+	char			 err[128], from[2 * SMSC_ADDR_MAX];
+	char			 to[2 * SMSC_ADDR_MAX], verb[40], why[300];
 
 	if (r->stored && !r->duplicate) {
 		c->mo++;
 		carrier_charge(c, "mo", r->mo, mw->mo.from, mw->mo.to, "sms",
 		    r->verb, mw->mo.via);
 	}
+	/* Every value from outside quoted as log_quote() does. */
 	log_info("- gateway mo via=%s from=%s to=%s verb=%s stored=%d%s%s "
-	    "mo=%" PRId64 " mt=%" PRId64 " ms=%ld%s%.200s%s", mw->mo.via,
-	    mw->mo.from, mw->mo.to, r->verb, r->stored,
+	    "mo=%" PRId64 " mt=%" PRId64 " ms=%ld%s%s", mw->mo.via,
+	    log_quote(from, sizeof(from), mw->mo.from),
+	    log_quote(to, sizeof(to), mw->mo.to),
+	    log_quote(verb, sizeof(verb), r->verb), r->stored,
 	    r->duplicate ? " duplicate=1" : "", r->quiet ? " quiet=1" : "",
-	    r->mo, r->mt, clock_mono_ms() - mw->t0, r->why[0] ? " reason=\"" :
-	    "", r->why, r->why[0] ? "\"" : "");
+	    r->mo, r->mt, clock_mono_ms() - mw->t0, r->why[0] ? " reason=" :
+	    "", r->why[0] ? log_quote(why, sizeof(why), r->why) : "");
 	if (mw->req != NULL) {
 		/* Kannel sends our answer as the reply SMS. */
 		if (!r->stored)
@@ -278,13 +288,35 @@ carrier_mo_work(struct carrier *c, const struct smsc_mo *mo, int queue)
 	return mw;
 }
 
+/*
+ * The sender as E.164 into out, or -1 with a log line (the sender as
+ * log_quote() writes it): such an MO is stored nowhere.
+ */
+static int
+carrier_mo_sender(struct carrier *c, const char *via, const char *from,
+    char *out, size_t outsz)
+{
+	char	err[128], q[2 * SMSC_ADDR_MAX];
+
+	if (mo_sender(from, c->gw->conf.gateway.country_code, out, outsz, err,
+	    sizeof(err)) == 0)
+		return 0;
+	log_warnx("- gateway mo-refused via=%s from=%s reason=\"%s\"", via,
+	    log_quote(q, sizeof(q), from), err);
+	return -1;
+}
+
 static int
 carrier_smsc_mo(void *arg, const struct smsc_mo *mo)
 {
 	struct carrier	*c = arg;
 	struct mo_work	*mw;
+	struct smsc_mo	 m = *mo;
 
-	if (c->stopping || (mw = carrier_mo_work(c, mo, 1)) == NULL)
+	if (carrier_mo_sender(c, m.via, mo->from, m.from, sizeof(m.from)) ==
+	    -1)
+		return 0;	/* taken, and dropped: no one to answer */
+	if (c->stopping || (mw = carrier_mo_work(c, &m, 1)) == NULL)
 		return 1;	/* the SMSC tries again later */
 	if (carrier_mo_submit(c, mw) == -1) {
 		free(mw);
@@ -301,7 +333,8 @@ carrier_rcpt_run(struct pool_job *w, void *ctx)
 	struct store		*s = ctx;
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 
-	rw->rv = store_receipt_add(s, rw->r.smsc_id, rw->delivery, rw->mt,
+	rw->rv = store_receipt_add(s, rw->via, rw->r.smsc_id, rw->delivery,
+	    rw->mt,
 	    rw->r.status, rw->r.final, rw->r.delivered, rw->r.text);
 }
 
@@ -310,25 +343,34 @@ carrier_rcpt_done(struct pool_job *w)
 {
 	struct rcpt_work	*rw = (struct rcpt_work *)w;
 	struct carrier		*c = rw->c;
+	char			 id[2 * SMSC_ID_MAX], st[80];
+	int			 mine = rw->rv == 0, busy = rw->rv == -1;
 
-	c->receipts++;
-	log_info("- gateway receipt smsc-id=%s delivery=%" PRId64 " mt=%"
-	    PRId64 " status=%s final=%d matched=%d", rw->r.smsc_id,
-	    rw->delivery, rw->mt, rw->r.status, rw->r.final, rw->rv == 0);
-	carrier_charge(c, "receipt", rw->delivery ? rw->delivery : rw->mt,
-	    rw->r.handset, rw->r.smsc_id, rw->mm7 ? "mms" : "sms",
-	    rw->r.status, rw->mm7 ? "mm7" : rw->req ? "kannel" : "smpp");
+	log_info("- gateway receipt via=%s smsc-id=%s delivery=%" PRId64
+	    " mt=%" PRId64 " status=%s final=%d matched=%d%s", rw->via,
+	    log_quote(id, sizeof(id), rw->r.smsc_id), rw->delivery, rw->mt,
+	    log_quote(st, sizeof(st), rw->r.status), rw->r.final, mine,
+	    mine || busy ? "" : " stored=0 reason=\"not sent by this link\"");
+	if (mine) {
+		c->receipts++;
+		carrier_charge(c, "receipt", rw->delivery ? rw->delivery :
+		    rw->mt, rw->r.handset, rw->r.smsc_id, rw->mm7 ? "mms" :
+		    "sms", rw->r.status, rw->via);
+	}
+	/*
+	 * Not ours: stored nowhere, yet answered as taken (Kannel's 200,
+	 * SMPP's ack) so that it is not sent again; MM7 says 4004.
+	 */
 	if (rw->req != NULL && rw->mm7)
-		carrier_mm7_answer(rw->req, rw->tid, rw->ns,
-		    rw->rv == -1 ? 3000 : 1000, rw->rv == -1 ?
-		    "the store cannot take it now" : NULL);
+		carrier_mm7_answer(rw->req, rw->tid, rw->ns, busy ? 3000 :
+		    mine ? 1000 : 4004, busy ? "the store cannot take it now" :
+		    mine ? NULL : "no such message was sent to this MMSC");
 	else if (rw->req != NULL)
-		carrier_http_text(rw->req, rw->rv == -1 ? 503 : 200,
-		    rw->rv == -1 ? "Service Unavailable" : "OK",
-		    "text/plain; charset=UTF-8", NULL, rw->rv == -1 ? "" :
-		    "ok\n");
+		carrier_http_text(rw->req, busy ? 503 : 200, busy ?
+		    "Service Unavailable" : "OK", "text/plain; charset=UTF-8",
+		    NULL, mine ? "ok\n" : "");
 	else if (c->smsc != NULL)
-		c->smsc->ops->ack(c->smsc, rw->r.token, rw->rv != -1);
+		c->smsc->ops->ack(c->smsc, rw->r.token, !busy);
 	free(rw);
 }
 
@@ -342,6 +384,8 @@ carrier_smsc_receipt(void *arg, const struct smsc_receipt *r)
 		return 1;
 	rw->c = c;
 	rw->r = *r;
+	snprintf(rw->via, sizeof(rw->via), "%s", c->smsc != NULL ?
+	    c->smsc->ops->name : "");
 	if (pool_submit(c->db, &rw->w, carrier_rcpt_run,
 	    carrier_rcpt_done) == -1) {
 		free(rw);
@@ -417,7 +461,7 @@ carrier_http_mo(struct evhttp_request *req, void *arg)
 	struct smsc_mo		 mo;
 	struct mo_work		*mw;
 	const char		*q;
-	char			 err[256];
+	char			 err[256], q2[600];
 	size_t			 len;
 	int			 rv;
 
@@ -447,7 +491,8 @@ carrier_http_mo(struct evhttp_request *req, void *arg)
 		    sizeof(err));
 	}
 	if (rv == -1) {
-		log_warnx("- gateway kannel-mo-refused reason=\"%s\"", err);
+		log_warnx("- gateway kannel-mo-refused reason=%s",
+		    log_quote(q2, sizeof(q2), err));
 		/* 400 with the reason; smsbox logs it, no SMS goes back. */
 		carrier_http_text(req, 400, "Bad Request",
 		    "text/plain; charset=UTF-8", NULL, err);
@@ -456,7 +501,14 @@ carrier_http_mo(struct evhttp_request *req, void *arg)
 	}
 	memset(&mo, 0, sizeof(mo));
 	snprintf(mo.via, sizeof(mo.via), "kannel");
-	snprintf(mo.from, sizeof(mo.from), "%s", k->from);
+	if (carrier_mo_sender(c, mo.via, k->from, mo.from,
+	    sizeof(mo.from)) == -1) {
+		carrier_http_text(req, 400, "Bad Request",
+		    "text/plain; charset=UTF-8", NULL,
+		    "from is not an E.164 number\n");
+		free(k);
+		return;
+	}
 	snprintf(mo.to, sizeof(mo.to), "%s", k->to);
 	mo.text_len = k->text_len < sizeof(mo.text) ? k->text_len :
 	    sizeof(mo.text) - 1;
@@ -511,6 +563,7 @@ carrier_http_dlr(struct evhttp_request *req, void *arg)
 	}
 	rw->c = c;
 	rw->req = req;
+	snprintf(rw->via, sizeof(rw->via), "kannel");
 	if (d.id[0] == 'd')
 		rw->delivery = id;
 	else
@@ -573,7 +626,7 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	const char		*ct;
 	struct mm7_report	 rep;
 	struct rcpt_work	*rw;
-	char			 err[256];
+	char			 err[256], q[600];
 	size_t			 len = evbuffer_get_length(in);
 
 	if (c == NULL || c->stopping) {
@@ -598,7 +651,8 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	if (mm7_report_parse(evbuffer_pullup(in, -1), len, ct ? ct : "",
 	    &rep, err, sizeof(err)) == -1) {
 		/* 4004 Validation error, in the request's own terms. */
-		log_warnx("- gateway mm7-refused reason=\"%s\"", err);
+		log_warnx("- gateway mm7-refused reason=%s",
+		    log_quote(q, sizeof(q), err));
 		carrier_mm7_answer(req, rep.transaction_id, rep.mm7_ns, 4004,
 		    err);
 		return;
@@ -611,6 +665,7 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	rw->c = c;
 	rw->req = req;
 	rw->mm7 = 1;
+	snprintf(rw->via, sizeof(rw->via), "mm7");
 	snprintf(rw->tid, sizeof(rw->tid), "%s", rep.transaction_id);
 	snprintf(rw->ns, sizeof(rw->ns), "%s", rep.mm7_ns);
 	snprintf(rw->r.smsc_id, sizeof(rw->r.smsc_id), "%.*s",
@@ -630,17 +685,139 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	}
 	return;
 bad:
-	log_warnx("- gateway mm7-refused reason=\"%s\"", err);
+	log_warnx("- gateway mm7-refused reason=%s",
+	    log_quote(q, sizeof(q), err));
 	carrier_http_text(req, 400, "Bad Request",
 	    "text/plain; charset=UTF-8", NULL, err);
 }
 
-void
-carrier_http(struct gateway *gw, struct evhttp *http)
+/*
+ * The carrier listener (-C) and its doors, each with its proof: Kannel's
+ * hooks the secret= of the sms-service's URLs and our dlr-url, MM7 the
+ * MMSC's HTTP Basic credentials (livemail-gateway(8), CARRIER HOOKS).
+ */
+enum carrier_proof { CARRIER_PROOF_SECRET, CARRIER_PROOF_BASIC };
+
+static const struct carrier_route {
+	const char		*path;
+	void			(*fn)(struct evhttp_request *, void *);
+	enum carrier_proof	 proof;
+} carrier_routes[] = {
+	{ "/kannel/mo", carrier_http_mo, CARRIER_PROOF_SECRET },
+	{ "/kannel/dlr", carrier_http_dlr, CARRIER_PROOF_SECRET },
+	{ "/mm7", carrier_http_mm7, CARRIER_PROOF_BASIC },
+};
+
+/* A refusal; the connection closes, so nothing after it is read. */
+static void
+carrier_refuse(struct evhttp_request *req, int code, const char *reason,
+    const char *body)
 {
-	evhttp_set_cb(http, "/kannel/mo", carrier_http_mo, gw);
-	evhttp_set_cb(http, "/kannel/dlr", carrier_http_dlr, gw);
-	evhttp_set_cb(http, "/mm7", carrier_http_mm7, gw);
+	struct evkeyvalq	*h = evhttp_request_get_output_headers(req);
+
+	evhttp_add_header(h, "Connection", "close");
+	if (code == 401)
+		evhttp_add_header(h, "WWW-Authenticate",
+		    "Basic realm=\"livemail-carrier\"");
+	carrier_http_text(req, code, reason, "text/plain; charset=UTF-8",
+	    NULL, body);
+}
+
+/* 1 when req proves it comes from the carrier, as r asks. */
+static int
+carrier_proved(const struct gateway *gw, const struct carrier_route *r,
+    struct evhttp_request *req)
+{
+	const struct conf_gateway	*g = &gw->conf.gateway;
+	const struct evhttp_uri		*uri = evhttp_request_get_evhttp_uri(req);
+	const char			*q;
+	char				 given[CONF_STR + 1];
+	int				 ok;
+
+	if (r->proof == CARRIER_PROOF_BASIC) {
+		if (g->carrier_mm7_user[0] == '\0')
+			/* A secret for Kannel, none for MM7: MM7 is shut. */
+			return g->carrier_secret[0] == '\0';
+		return allow_basic_eq(evhttp_find_header(
+		    evhttp_request_get_input_headers(req), "Authorization"),
+		    g->carrier_mm7_user, g->carrier_mm7_password);
+	}
+	if (g->carrier_secret[0] == '\0')
+		return 1;
+	q = uri != NULL ? evhttp_uri_get_query(uri) : NULL;
+	if (q == NULL || kannel_secret(q, strlen(q), given,
+	    sizeof(given)) == -1)
+		return 0;
+	ok = allow_secret_eq(given, strlen(given), g->carrier_secret);
+	sodium_memzero(given, sizeof(given));
+	return ok;
+}
+
+void
+carrier_http_dispatch(struct evhttp_request *req, void *arg)
+{
+	struct gateway		*gw = arg;
+	struct carrier		*c = carrier_of(gw);
+	struct evhttp_connection *evcon = evhttp_request_get_connection(req);
+	const struct evhttp_uri	*uri = evhttp_request_get_evhttp_uri(req);
+	const struct sockaddr	*sa = evcon != NULL ?
+				    evhttp_connection_get_addr(evcon) : NULL;
+	const char		*path = uri ? evhttp_uri_get_path(uri) : NULL;
+	char			 addr[64], err[128], p[160];
+	size_t			 i;
+
+	/* The peer first, before anything it sent is looked at. */
+	allow_addr_text(sa, sizeof(struct sockaddr_storage), addr,
+	    sizeof(addr));
+	if (c == NULL || !allow_match(&c->allow, sa,
+	    sizeof(struct sockaddr_storage))) {
+		log_warnx("- gateway carrier-refused addr=%s code=403 "
+		    "reason=\"not in carrier-allow\"", addr);
+		carrier_refuse(req, 403, "Forbidden", "forbidden\n");
+		return;
+	}
+	if (hdrcheck_framing(evhttp_request_get_input_headers(req), err,
+	    sizeof(err)) == -1) {
+		log_warnx("- gateway carrier-refused addr=%s code=400 "
+		    "reason=\"%s\"", addr, err);
+		carrier_refuse(req, 400, "Bad Request", "bad framing\n");
+		return;
+	}
+	for (i = 0; path != NULL && i < sizeof(carrier_routes) /
+	    sizeof(carrier_routes[0]); i++)
+		if (strcmp(path, carrier_routes[i].path) == 0)
+			break;
+	if (path == NULL || i == sizeof(carrier_routes) /
+	    sizeof(carrier_routes[0])) {
+		carrier_http_text(req, 404, "Not Found",
+		    "text/plain; charset=UTF-8", NULL, "not found\n");
+		return;
+	}
+	if (!carrier_proved(gw, &carrier_routes[i], req)) {
+		/* Who, never what: the secret given stays out of the log. */
+		log_warnx("- gateway carrier-refused addr=%s path=%s code=401 "
+		    "reason=\"%s\"", addr, log_quote(p, sizeof(p), path),
+		    carrier_routes[i].proof == CARRIER_PROOF_BASIC ?
+		    "wrong or missing MM7 credentials" :
+		    "wrong or missing secret");
+		carrier_refuse(req, 401, "Unauthorized", "unauthorized\n");
+		return;
+	}
+	carrier_routes[i].fn(req, gw);
+}
+
+/* The listener's allow list, from carrier-allow; -1 with err. */
+static int
+carrier_allow_load(struct carrier *c, char *err, size_t errlen)
+{
+	struct allow	a;
+	char		why[256];
+
+	if (allow_parse(&a, c->gw->conf.gateway.carrier_allow, why,
+	    sizeof(why)) == -1)
+		return err_set(err, errlen, "carrier-allow: %s", why);
+	c->allow = a;
+	return 0;
 }
 
 /* Life. */
@@ -687,13 +864,23 @@ carrier_start(struct gateway *gw, char *err, size_t errlen)
 	    (c->charging = charging_open(cf->gateway.charging_log, err,
 	    errlen)) == NULL)
 		return -1;
-	/* Kannel calls back to our own -H listener. */
-	host = cf->gateway.http_listen.host;
+	if (carrier_allow_load(c, err, errlen) == -1)
+		return -1;
+	/* Kannel calls back to our carrier listener, with the secret. */
+	host = cf->gateway.carrier_listen.host;
 	if (strcmp(host, "0.0.0.0") == 0 || strcmp(host, "::") == 0)
 		host = "127.0.0.1";
 	snprintf(c->dlr_url, sizeof(c->dlr_url), strchr(host, ':') ?
-	    "http://[%s]:%d/kannel/dlr" : "http://%s:%d/kannel/dlr", host,
-	    cf->gateway.http_listen.port);
+	    "http://[%s]:%d/kannel/dlr%s%s" : "http://%s:%d/kannel/dlr%s%s",
+	    host, cf->gateway.carrier_listen.port,
+	    cf->gateway.carrier_secret[0] ? "?secret=" : "",
+	    cf->gateway.carrier_secret);
+	if (cf->gateway.carrier_secret[0] == '\0')
+		log_warnx("- gateway carrier-open reason=\"no carrier-secret: "
+		    "the hooks trust every address of carrier-allow\"");
+	else if (cf->gateway.carrier_mm7_user[0] == '\0')
+		log_info("- gateway carrier-mm7-shut reason=\"a carrier-secret "
+		    "and no carrier-mm7-user: /mm7 answers 401\"");
 
 	cb.arg = c;
 	if (cf->gateway.smpp[0] != '\0') {
@@ -763,6 +950,8 @@ carrier_reload(struct gateway *gw)
 	if (c != NULL && c->charging != NULL &&
 	    charging_reopen(c->charging, err, sizeof(err)) == -1)
 		log_warnx("- gateway charging-reopen reason=\"%s\"", err);
+	if (c != NULL && carrier_allow_load(c, err, sizeof(err)) == -1)
+		log_warnx("- gateway carrier-allow-kept reason=\"%s\"", err);
 }
 
 int

@@ -16,7 +16,7 @@
 
 /*
  * livemail-gateway's carrier side: the SMSC (-S SMPP or -K Kannel), the
- * Kannel hooks /kannel/mo and /kannel/dlr on -H, MOs as commands, the
+ * hooks /kannel/mo, /kannel/dlr and /mm7 on -C, MOs as commands, the
  * outbound queue of deliveries and MTs (gateway/deliver.c), receipts and
  * the charging log. One store thread of its own keeps its store work in
  * order: an SMS part's id is stored before its receipt can be.
@@ -30,6 +30,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "allow.h"
 #include "deliver.h"
 #include "smtp.h"
 
@@ -52,7 +53,8 @@ struct carrier {
 	struct pool		*db;		/* one thread: in order */
 	struct smtp_conf	 smtp;
 	int			 have_smtp;	/* -M */
-	char			 dlr_url[512];
+	char			 dlr_url[512];	/* with the secret */
+	struct allow		 allow;		/* carrier-allow */
 	struct deliver		 dl;		/* the outbound queue */
 	struct mo_list		 mo_q;		/* MOs for the next batch */
 	int			 mo_queued;
@@ -64,8 +66,14 @@ struct carrier {
 /* From the configuration and -S -K -M: open the SMSC and the log. */
 int	carrier_start(struct gateway *, char *err, size_t errlen);
 
-/* Routes on the -H listener: /kannel/mo and /kannel/dlr. */
-void	carrier_http(struct gateway *, struct evhttp *);
+/*
+ * The carrier listener's (-C) one callback: the peer against
+ * carrier-allow (403), the request's framing (400), the door (404),
+ * its secret or MM7 credentials (401), then /kannel/mo, /kannel/dlr or
+ * /mm7. arg is the gateway.
+ */
+struct evhttp_request;
+void	carrier_http_dispatch(struct evhttp_request *, void *arg);
 
 /* Answer req: code, reason, body as ctype, X-Kannel-Coding if coding. */
 struct evhttp_request;

@@ -126,6 +126,7 @@ struct deliver_claim {
 	struct deliver		*dl;
 	int			 slots;
 	int			 smsc;		/* an SMSC is configured */
+	char			 smsc_name[16];	/* its ops' name: smpp, kannel */
 	struct out_list		 outs;
 	int64_t			 ids[DELIVER_OUT_MAX];
 	int			 nids;
@@ -165,6 +166,22 @@ deliver_scan_out(struct deliver_claim *sc, enum out_kind kind, int64_t id)
 	return o;
 }
 
+/*
+ * The link o's attempt goes out by, recorded with the attempt so that
+ * only that link's receipts count: mail and MMSC requests name their
+ * own, SMS (text, WAP Push, MMS by push) go by the SMSC. NULL: none.
+ */
+static const char *
+deliver_via(const struct deliver_claim *sc, const struct out *o)
+{
+	if (o->ready != OUT_READY || o->ops == NULL ||
+	    strcmp(o->via, "none") == 0)
+		return NULL;
+	if (o->via[0] != '\0' && strcmp(o->via, "push") != 0)
+		return o->via;
+	return sc->smsc_name[0] != '\0' ? sc->smsc_name : NULL;
+}
+
 static void
 deliver_scan_run(struct pool_job *w, void *ctx)
 {
@@ -173,6 +190,7 @@ deliver_scan_run(struct pool_job *w, void *ctx)
 	struct store_mt		 mt;
 	struct store_delivery	 d;
 	struct out		*o;
+	const char		*via;
 	int64_t			 now = (int64_t)time(NULL);
 	int			 i, n, tx;
 
@@ -199,8 +217,11 @@ deliver_scan_run(struct pool_job *w, void *ctx)
 				deliver_out_fail(o, "the recipient sent STOP");
 			else if ((o->text = strdup(mt.text)) == NULL)
 				deliver_out_wait(o, "out of memory");
-			else
+			else {
 				o->ops = &deliver_sms_text_ops;
+				(void)store_attempt_via(s, 0, mt.id,
+				    sc->smsc_name);
+			}
 		}
 	sc->nids = 0;
 	if (sc->slots > 0 && store_delivery_due(s, now, sc->slots,
@@ -222,6 +243,8 @@ deliver_scan_run(struct pool_job *w, void *ctx)
 				continue;
 			}
 			o->attempts = d.attempts + 1;
+			if ((via = deliver_via(sc, o)) != NULL)
+				(void)store_attempt_via(s, d.id, 0, via);
 		}
 	if (tx && store_tx_commit(s) == -1) {
 		/* Nothing was claimed: send nothing, the rows stay due. */
@@ -339,6 +362,9 @@ deliver_scan(struct deliver *dl)
 	sc->dl = dl;
 	sc->slots = DELIVER_OUT_MAX - dl->nouts;
 	sc->smsc = dl->smsc != NULL;
+	if (dl->smsc != NULL)
+		snprintf(sc->smsc_name, sizeof(sc->smsc_name), "%s",
+		    dl->smsc->ops->name);
 	TAILQ_INIT(&sc->outs);
 	dl->scanning = 1;
 	if (pool_submit(dl->db, &sc->w, deliver_scan_run,

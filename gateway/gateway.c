@@ -18,7 +18,8 @@
  * livemail-gateway(8): the midlet line protocol livemail-protocol(7) on
  * TCP (-L) and as POST /lmp on the HTTP listener (-H), and the carrier
  * side (gateway/carrier.c): the SMSC by SMPP (-S) or Kannel (-K), the
- * Kannel hooks on -H, the delivery queue, mail through -M.
+ * Kannel and MM7 hooks on a listener of their own (-C), the delivery
+ * queue, mail through -M.
  */
 
 #include <sys/resource.h>
@@ -49,6 +50,7 @@
 #include "conf.h"
 #include "daemon.h"
 #include "gateway_state.h"
+#include "hdrcheck.h"
 #include "linep.h"
 #include "linep_run.h"
 #include "log.h"
@@ -60,6 +62,7 @@
 
 #define GATEWAY_RESUME_MS	250	/* retry accept after EMFILE */
 #define GATEWAY_RL_KEYS	100000	/* rate-limit keys held at most */
+#define GATEWAY_CARRIER_BODY	(256 * 1024) /* a post-url MO, an MM7 report */
 
 static void
 gateway_limits(struct gateway *gw)
@@ -90,6 +93,9 @@ gateway_listeners(struct gateway *gw, int on)
 	if (gw->http_lst != NULL)
 		(on ? evconnlistener_enable : evconnlistener_disable)
 		    (gw->http_lst);
+	if (gw->carrier_lst != NULL)
+		(on ? evconnlistener_enable : evconnlistener_disable)
+		    (gw->carrier_lst);
 }
 
 static void
@@ -176,11 +182,33 @@ gateway_http_reply(struct evhttp_request *req, int code, const char *reason,
 	    NULL, body);
 }
 
+/*
+ * A request framed two ways (two Content-Length, or one with
+ * Transfer-Encoding: RFC 9112 §6.3) is refused whole, and the
+ * connection closed so that what follows is never read as a request.
+ */
+static int
+gateway_http_framed(struct evhttp_request *req)
+{
+	char	err[128];
+
+	if (hdrcheck_framing(evhttp_request_get_input_headers(req), err,
+	    sizeof(err)) == 0)
+		return 1;
+	log_warnx("- gateway http-refused code=400 reason=\"%s\"", err);
+	evhttp_add_header(evhttp_request_get_output_headers(req),
+	    "Connection", "close");
+	gateway_http_reply(req, 400, "Bad Request", "ERR 400 bad framing\r\n");
+	return 0;
+}
+
 static void
 gateway_http_lmp(struct evhttp_request *req, void *arg)
 {
 	struct gateway	*gw = arg;
 
+	if (!gateway_http_framed(req))
+		return;
 	if (evhttp_request_get_command(req) != EVHTTP_REQ_POST) {
 		evhttp_add_header(evhttp_request_get_output_headers(req),
 		    "Allow", "POST");
@@ -194,11 +222,13 @@ gateway_http_lmp(struct evhttp_request *req, void *arg)
 		    "ERR 503 busy\r\n");
 }
 
+/* Everything else, the carrier's hooks too: they are on -C only. */
 static void
 gateway_http_other(struct evhttp_request *req, void *arg)
 {
 	(void)arg;
-	gateway_http_reply(req, 404, "Not Found", "not found\n");
+	if (gateway_http_framed(req))
+		gateway_http_reply(req, 404, "Not Found", "not found\n");
 }
 
 /* Notifications, the tick, tokens. */
@@ -270,7 +300,7 @@ static const struct gateway_opt {
 	const char	*key;
 } gateway_flags[GATEWAY_NFLAGS] = {
 	{ 'L', "listen" }, { 'H', "http-listen" }, { 'S', "smpp" },
-	{ 'K', "kannel" }, { 'M', "smtp" },
+	{ 'K', "kannel" }, { 'M', "smtp" }, { 'C', "carrier-listen" },
 };
 
 static int
@@ -358,7 +388,6 @@ gateway_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
 	    EVHTTP_REQ_POST | EVHTTP_REQ_HEAD | EVHTTP_REQ_PUT |
 	    EVHTTP_REQ_DELETE | EVHTTP_REQ_OPTIONS);
 	evhttp_set_cb(gw->http, "/lmp", gateway_http_lmp, gw);
-	carrier_http(gw, gw->http);
 	evhttp_set_gencb(gw->http, gateway_http_other, gw);
 	if ((bs = evhttp_bind_socket_with_handle(gw->http, l->host,
 	    (ev_uint16_t)l->port)) == NULL) {
@@ -368,6 +397,38 @@ gateway_bind_http(struct gateway *gw, const struct conf_listen *l, char *err,
 	}
 	gw->http_lst = evhttp_bound_socket_get_listener(bs);
 	evconnlistener_set_error_cb(gw->http_lst, gateway_accept_error);
+	return 0;
+}
+
+/*
+ * -C: the carrier's listener, apart from the phones' -H: Kannel's
+ * sms-service and dlr-url, the MMSC's MM7 requests. Small bodies (an MO
+ * of post-url, an MM7 DeliveryReportReq), short timeouts.
+ */
+static int
+gateway_bind_carrier(struct gateway *gw, const struct conf_listen *l,
+    char *err, size_t errlen)
+{
+	struct evhttp_bound_socket	*bs;
+
+	if ((gw->carrier_http = evhttp_new(gw->base)) == NULL) {
+		snprintf(err, errlen, "evhttp_new failed");
+		return -1;
+	}
+	evhttp_set_max_body_size(gw->carrier_http, GATEWAY_CARRIER_BODY);
+	evhttp_set_max_headers_size(gw->carrier_http, 8192);
+	evhttp_set_timeout(gw->carrier_http, 30);
+	evhttp_set_allowed_methods(gw->carrier_http, EVHTTP_REQ_GET |
+	    EVHTTP_REQ_POST | EVHTTP_REQ_HEAD);
+	evhttp_set_gencb(gw->carrier_http, carrier_http_dispatch, gw);
+	if ((bs = evhttp_bind_socket_with_handle(gw->carrier_http, l->host,
+	    (ev_uint16_t)l->port)) == NULL) {
+		snprintf(err, errlen, "cannot listen on %s:%d (-C)", l->host,
+		    l->port);
+		return -1;
+	}
+	gw->carrier_lst = evhttp_bound_socket_get_listener(bs);
+	evconnlistener_set_error_cb(gw->carrier_lst, gateway_accept_error);
 	return 0;
 }
 
@@ -435,7 +496,9 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	}
 
 	if (gateway_bind_line(gw, &c->gateway.line_listen, err, errlen) == -1 ||
-	    gateway_bind_http(gw, &c->gateway.http_listen, err, errlen) == -1)
+	    gateway_bind_http(gw, &c->gateway.http_listen, err, errlen) == -1 ||
+	    gateway_bind_carrier(gw, &c->gateway.carrier_listen, err,
+	    errlen) == -1)
 		return -1;
 	if ((gw->ev_resume = evtimer_new(base, gateway_resume, gw)) == NULL ||
 	    (gw->ev_stop = evtimer_new(base, gateway_finish, gw)) == NULL ||
@@ -446,10 +509,11 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	}
 	if (carrier_start(gw, err, errlen) == -1)
 		return -1;
-	log_info("- gateway listening line=%s:%d http=%s:%d sessions=%d",
-	    c->gateway.line_listen.host, c->gateway.line_listen.port,
-	    c->gateway.http_listen.host, c->gateway.http_listen.port,
-	    gw->max_sessions);
+	log_info("- gateway listening line=%s:%d http=%s:%d carrier=%s:%d "
+	    "sessions=%d", c->gateway.line_listen.host,
+	    c->gateway.line_listen.port, c->gateway.http_listen.host,
+	    c->gateway.http_listen.port, c->gateway.carrier_listen.host,
+	    c->gateway.carrier_listen.port, gw->max_sessions);
 	return 0;
 }
 
@@ -484,6 +548,10 @@ gateway_finish(evutil_socket_t fd, short ev, void *arg)
 		evhttp_free(gw->http);
 	gw->http = NULL;
 	gw->http_lst = NULL;
+	if (gw->carrier_http != NULL)
+		evhttp_free(gw->carrier_http);
+	gw->carrier_http = NULL;
+	gw->carrier_lst = NULL;
 	if (gw->ev_notify != NULL)
 		event_free(gw->ev_notify);
 	notify_close(gw->notify_fd, gw->notify_path);
@@ -507,6 +575,8 @@ gateway_stop(void *arg)
 	gw->lst = NULL;
 	if (gw->http_lst != NULL)
 		evconnlistener_disable(gw->http_lst);
+	if (gw->carrier_lst != NULL)
+		evconnlistener_disable(gw->carrier_lst);
 	/* Finish what is in flight (a SEND commits), then close. */
 	session_shutdown_all(gw);
 	carrier_stop(gw);
@@ -521,9 +591,9 @@ main(int argc, char *argv[])
 {
 	static const struct daemon_ops ops = {
 		.name = "livemail-gateway",
-		.opts = "L:H:S:K:M:",
-		.usage = "[-H address:port] [-K sendsms-url] [-L address:port] "
-		    "[-M smtp://host:port] [-S smpp://...]",
+		.opts = "L:H:S:K:M:C:",
+		.usage = "[-C address:port] [-H address:port] [-K sendsms-url] "
+		    "[-L address:port] [-M smtp://host:port] [-S smpp://...]",
 		.flag = gateway_flag,
 		.apply = gateway_apply,
 		.start = gateway_start,

@@ -66,7 +66,7 @@ struct server_hooks {
 };
 
 /* The daemon's own flags, as gateway.c's gateway_flags lists them. */
-#define GATEWAY_NFLAGS	5
+#define GATEWAY_NFLAGS	6
 
 struct gateway {
 	struct server_hooks	 hooks;
@@ -76,6 +76,8 @@ struct gateway {
 	struct evconnlistener	*lst;		/* -L */
 	struct evhttp		*http;		/* -H */
 	struct evconnlistener	*http_lst;
+	struct evhttp		*carrier_http;	/* -C: Kannel, MM7 */
+	struct evconnlistener	*carrier_lst;
 	struct event		*ev_resume;	/* accept again after EMFILE */
 	struct event		*ev_tick;	/* WAIT poll, limits, tokens */
 	struct event		*ev_notify;
@@ -90,7 +92,7 @@ struct gateway {
 	char			 notify_path[256];
 	char			 notify_dir[CONF_PATH + 16];
 	char			 db_path[CONF_PATH + 32];
-	const char		*flags[GATEWAY_NFLAGS];	/* -L -H -S -K -M */
+	const char		*flags[GATEWAY_NFLAGS];	/* -L -H -S -K -M -C */
 	unsigned long		 next_id;
 	int			 nsessions;	/* TCP sessions, HTTP requests */
 	int			 max_sessions;	/* the cap in force */

@@ -513,6 +513,34 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 	return 0;
 }
 
+int
+kannel_secret(const char *query, size_t len, char *out, size_t outsz)
+{
+	const char	*p = query, *end = query + len, *amp, *eq;
+	char		 key[32];
+	int		 n = 0;
+
+	if (outsz == 0)
+		return -1;
+	out[0] = '\0';
+	for (; p < end; p = amp + 1) {
+		if ((amp = memchr(p, '&', (size_t)(end - p))) == NULL)
+			amp = end;
+		if ((eq = memchr(p, '=', (size_t)(amp - p))) == NULL)
+			eq = amp;
+		if (kannel_str(p, (size_t)(eq - p), key, sizeof(key)) == -1 ||
+		    strcmp(key, "secret") != 0)
+			continue;
+		/* Two of them: which one would smsbox have meant? */
+		if (++n > 1 || eq == amp || kannel_str(eq + 1,
+		    (size_t)(amp - eq - 1), out, outsz) == -1) {
+			out[0] = '\0';
+			return -1;
+		}
+	}
+	return n == 1 ? 0 : -1;
+}
+
 const char *
 kannel_dlr_name(int type)
 {

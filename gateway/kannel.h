@@ -162,6 +162,14 @@ struct kannel_dlr {
 int	kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 	    char *err, size_t errlen);
 
+/*
+ * The secret= parameter the sms-service's get-url or post-url and our
+ * dlr-url carry (livemail-gateway(8)), decoded into out: 0 when there
+ * is exactly one, -1 when there is none, more than one, or a bad one.
+ */
+int	kannel_secret(const char *query, size_t len, char *out,
+	    size_t outsz);
+
 /* "delivered", "failed", "buffered", "smsc-ack", "smsc-nack". */
 const char	*kannel_dlr_name(int type);
 

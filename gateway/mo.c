@@ -29,6 +29,7 @@
 #include <time.h>
 
 #include "conf.h"
+#include "err.h"
 #include "mo.h"
 #include "smscmd.h"
 #include "store.h"
@@ -412,4 +413,42 @@ fail:
 	r->stored = 0;
 	r->mo = r->mt = r->message = 0;
 	r->reply[0] = '\0';
+}
+
+/* Digits only, 8 to 15 of them, the first not 0. */
+static int
+mo_e164_digits(const char *d)
+{
+	size_t	n = strspn(d, "0123456789");
+
+	return d[n] == '\0' && n >= 8 && n <= 15 && d[0] != '0';
+}
+
+int
+mo_sender(const char *in, const char *cc, char *out, size_t outsz,
+    char *err, size_t errlen)
+{
+	char	d[40];
+	int	n;
+
+	if (in[0] == '+')
+		n = snprintf(d, sizeof(d), "%s", in + 1);
+	else if (in[0] == '0' && in[1] == '0')
+		n = snprintf(d, sizeof(d), "%s", in + 2);
+	else if (in[0] == '0') {
+		/* National: 0 and the number, the country code before it. */
+		if (cc == NULL || *cc == '\0' || strspn(cc, "0123456789") !=
+		    strlen(cc))
+			return err_set(err, errlen, "a national number and "
+			    "no country-code");
+		n = snprintf(d, sizeof(d), "%s%s", cc, in + 1);
+	} else
+		n = snprintf(d, sizeof(d), "%s", in);
+	if (n < 0 || (size_t)n >= sizeof(d) || !mo_e164_digits(d))
+		return err_set(err, errlen, "the sender is not an E.164 "
+		    "number (+ and 8 to 15 digits)");
+	if ((size_t)n + 2 > outsz)
+		return err_set(err, errlen, "the sender is too long");
+	snprintf(out, outsz, "+%s", d);
+	return 0;
 }

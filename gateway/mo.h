@@ -57,6 +57,16 @@ struct mo_result {
 };
 
 /*
+ * The MO's sender as E.164 ("+" and 8 to 15 digits, the first not 0;
+ * ITU-T E.164 §6), from the forms SMSCs and Kannel pass it in
+ * (Kannel's unified-prefix: +CC..., 00CC..., 0 and a national number
+ * with cc, CC... without the +). -1 with err for anything else: an
+ * alphanumeric sender, spaces, too short or too long.
+ */
+int	mo_sender(const char *in, const char *cc, char *out, size_t outsz,
+	    char *err, size_t errlen);
+
+/*
  * Do what the MO in asks, in a transaction of its own, or (in_tx) under
  * a mark in the caller's, which then commits (a batch of MOs). out->
  * stored says whether the SMSC may be told it is ours, once that

@@ -43,6 +43,7 @@
 #include "conf.h"
 #include "create.h"
 #include "err.h"
+#include "hdrcheck.h"
 #include "http.h"
 #include "limit.h"
 #include "log.h"
@@ -156,8 +157,20 @@ server_request(struct evhttp_request *req, void *arg)
 {
 	struct wapd	*w = arg;
 	struct wreq	*wr;
-	char		 key[96];
+	char		 key[96], err[128];
 
+	/*
+	 * Framed two ways (RFC 9112 §6.3: request smuggling): 400, and
+	 * the connection closes so that the rest is never a request.
+	 */
+	if (hdrcheck_framing(evhttp_request_get_input_headers(req), err,
+	    sizeof(err)) == -1) {
+		log_info("- wapd http-refused code=400 reason=\"%s\"", err);
+		evhttp_add_header(evhttp_request_get_output_headers(req),
+		    "Connection", "close");
+		evhttp_send_error(req, 400, "Bad Request");
+		return;
+	}
 	if ((wr = calloc(1, sizeof(*wr))) == NULL) {
 		evhttp_send_error(req, 503, "Service Unavailable");
 		return;

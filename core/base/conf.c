@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "allow.h"
 #include "conf.h"
 #include "err.h"
 #include "file.h"
@@ -116,6 +117,16 @@ static const struct conf_key conf_keys[] = {
 	    7 * 86400, NULL },
 	{ "gateway", "delivery-attempts", CONF_T_INT,
 	    O(gateway.delivery_attempts), 1, 1000, NULL },
+	{ "gateway", "carrier-listen", CONF_T_LISTEN,
+	    O(gateway.carrier_listen), 0, 0, NULL },
+	{ "gateway", "carrier-allow", CONF_T_STR, O(gateway.carrier_allow),
+	    0, 0, NULL },
+	{ "gateway", "carrier-secret", CONF_T_STR,
+	    O(gateway.carrier_secret), 0, 0, NULL },
+	{ "gateway", "carrier-mm7-user", CONF_T_STR,
+	    O(gateway.carrier_mm7_user), 0, 0, NULL },
+	{ "gateway", "carrier-mm7-password", CONF_T_STR,
+	    O(gateway.carrier_mm7_password), 0, 0, NULL },
 
 	{ "render", "workers", CONF_T_INT, O(render.workers), 0, 64, NULL },
 	{ "render", "max-attempts", CONF_T_INT, O(render.max_attempts), 1,
@@ -189,6 +200,11 @@ conf_defaults(struct conf *c)
 	c->gateway.retry_min = 30;
 	c->gateway.retry_max = 3600;
 	c->gateway.delivery_attempts = 20;
+	snprintf(c->gateway.carrier_listen.host,
+	    sizeof(c->gateway.carrier_listen.host), "127.0.0.1");
+	c->gateway.carrier_listen.port = 8082;
+	snprintf(c->gateway.carrier_allow, sizeof(c->gateway.carrier_allow),
+	    "127.0.0.1/8 ::1");
 
 	c->render.workers = 0;
 	c->render.max_attempts = 3;
@@ -317,11 +333,30 @@ conf_word_in(const char *word, const char *list)
 	return 0;
 }
 
+/*
+ * The carrier listener's keys (livemail-gateway(8)): an allow list that
+ * parses, a secret that sits in a URL as it is.
+ */
+static int
+conf_check_carrier(const char *key, const char *v, char *why, size_t len)
+{
+	struct allow	a;
+
+	if (strcmp(key, "carrier-allow") == 0)
+		return allow_parse(&a, v, why, len);
+	if (strcmp(key, "carrier-secret") == 0 && v[strspn(v,
+	    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+	    "0123456789-._~")] != '\0')
+		return err_set(why, len, "only letters, digits and - . _ ~");
+	return 0;
+}
+
 static int
 conf_set(struct conf *c, const struct conf_key *k, const char *v,
     const char *fname, int line, char *err, size_t errlen)
 {
 	char	*dst = (char *)c + k->off;
+	char	 why[256];
 	long	 n;
 
 	switch (k->type) {
@@ -340,6 +375,9 @@ conf_set(struct conf *c, const struct conf_key *k, const char *v,
 			if ((unsigned char)*p < 0x20)
 				return conf_error(err, errlen, fname, line,
 				    "%s: control character in value", k->key);
+		if (conf_check_carrier(k->key, v, why, sizeof(why)) == -1)
+			return conf_error(err, errlen, fname, line, "%s: %s",
+			    k->key, why);
 		memcpy(dst, v, strlen(v) + 1);
 		return 0;
 	case CONF_T_CHOICE:

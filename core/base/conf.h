@@ -67,6 +67,11 @@ struct conf_gateway {
 	int			retry_min;	   /* seconds, doubling */
 	int			retry_max;
 	int			delivery_attempts;
+	struct conf_listen	carrier_listen;	   /* -C: Kannel, MM7 */
+	char			carrier_allow[1024]; /* addresses, CIDRs */
+	char			carrier_secret[CONF_STR];
+	char			carrier_mm7_user[CONF_STR];
+	char			carrier_mm7_password[CONF_STR];
 };
 
 struct conf_render {

@@ -16,3 +16,6 @@ core_base_libbase_a_SOURCES = \
 	core/base/priv.h core/base/rand.c core/base/rand.h core/base/url.c \
 	core/base/url.h core/base/utf8.c core/base/utf8.h core/base/valid.c \
 	core/base/valid.h core/base/wbuf.c core/base/wbuf.h
+# Who may reach a door (allow lists, shared secrets); HTTP framing.
+core_base_libbase_a_SOURCES += core/base/allow.c core/base/allow.h \
+	core/base/hdrcheck.c core/base/hdrcheck.h

@@ -241,6 +241,14 @@ static const char *store_migrations[] = {
 	"CREATE INDEX receipt_smsc ON receipt(smsc_id);"
 	"CREATE INDEX part_delivery ON part(delivery);"
 	"CREATE INDEX part_mt ON part(mt);",
+
+	/*
+	 * The link each delivery and MT went out by (smpp, kannel, mm7,
+	 * mm1, smtp), recorded with its attempt: a receipt counts only
+	 * from the link it went to (livemail-gateway(8), RECEIPTS).
+	 */
+	"ALTER TABLE delivery ADD COLUMN via TEXT NOT NULL DEFAULT '';"
+	"ALTER TABLE mt ADD COLUMN via TEXT NOT NULL DEFAULT '';",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

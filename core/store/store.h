@@ -428,17 +428,27 @@ int	store_part_add(struct store *, const char *smsc_id, int64_t delivery,
 	    int64_t mt);
 
 /*
- * Store a delivery receipt: found by smsc_id through the parts, or for
- * the delivery or MT given (Kannel's dlr-url carries our own id). A
- * final failed one (delivered 0) moves its delivery or MT to "failed".
- * A final delivered one (delivered 1) moves one without parts to
- * "delivered"; one sent as parts becomes "delivered" only once every
- * part has such a receipt and its result "sent" is recorded, whichever
- * comes last. STORE_NOTFOUND when it matches nothing; it is kept anyway.
+ * The link (smpp, kannel, mm7, mm1, smtp) the attempt of a delivery or
+ * an MT (one of the two is 0) goes out by, before it is made.
  */
-int	store_receipt_add(struct store *, const char *smsc_id,
-	    int64_t delivery, int64_t mt, const char *status, int final,
-	    int delivered, const char *text);
+int	store_attempt_via(struct store *, int64_t delivery, int64_t mt,
+	    const char *via);
+
+/*
+ * Store a delivery receipt that came from the link via: found by
+ * smsc_id through the parts, or for the delivery or MT given (Kannel's
+ * dlr-url carries our own id), and only when that row went out by via
+ * (store_attempt_via()); by our own id it must also have been attempted
+ * and not be waiting again. A final failed one (delivered 0) moves its
+ * delivery or MT to "failed". A final delivered one (delivered 1) moves
+ * one without parts to "delivered"; one sent as parts becomes
+ * "delivered" only once every part has such a receipt and its result
+ * "sent" is recorded, whichever comes last. STORE_NOTFOUND, with
+ * nothing stored, when it matches nothing so.
+ */
+int	store_receipt_add(struct store *, const char *via,
+	    const char *smsc_id, int64_t delivery, int64_t mt,
+	    const char *status, int final, int delivered, const char *text);
 
 /* The block list (STOP): set or clear; get is 1 when blocked, 0, -1. */
 int	store_block_set(struct store *, const char *msisdn, int blocked,

@@ -161,29 +161,42 @@ store_part_add(struct store *s, const char *smsc_id, int64_t delivery,
 	return store_run(s, Q_PART_ADD, "sII", smsc_id, delivery, mt);
 }
 
+int
+store_attempt_via(struct store *s, int64_t delivery, int64_t mt,
+    const char *via)
+{
+	return store_run(s, delivery ? Q_DLV_VIA : Q_MT_VIA, "Is",
+	    delivery ? delivery : mt, via);
+}
+
 /*
- * Whom a receipt is for (o->a a delivery, o->b an MT, one of them 0):
- * the one given, else the one whose part has smsc_id; an id of ours that
- * is gone (deleted) is kept as none. 0, or -1.
+ * Whom a receipt from via is for (o->a a delivery, o->b an MT, one of
+ * them 0): the one given, else the one whose part has smsc_id; and only
+ * when it went out by via (a part proves it was sent, our own id needs
+ * an attempt that is not waiting again). Else none. 0, or -1.
  */
 static int
-store_receipt_owner(struct store *s, const char *smsc_id,
+store_receipt_owner(struct store *s, const char *via, const char *smsc_id,
     struct store_pair *o)
 {
-	struct store_delivery	d;
-	struct store_mt		mt;
-	int			rv;
+	int64_t	one;
+	int	rv, by_part = 0;
 
 	if (o->a == 0 && o->b == 0 && smsc_id != NULL &&
-	    *smsc_id != '\0' && (rv = store_row(s, Q_PART_FIND,
-	    store_row_pair, o, "s", smsc_id)) == -1)
-		return -1;
-	if (o->a != 0 && (rv = store_delivery_get(s, o->a, &d)) != 0) {
+	    *smsc_id != '\0') {
+		if ((rv = store_row(s, Q_PART_FIND, store_row_pair, o, "s",
+		    smsc_id)) == -1)
+			return -1;
+		by_part = 1;
+	}
+	if (o->a != 0 && (rv = store_row(s, Q_DLV_SENT_BY, store_row_int64,
+	    &one, "ISi", o->a, via, by_part)) != 0) {
 		if (rv == -1)
 			return -1;
 		o->a = 0;
 	}
-	if (o->b != 0 && (rv = store_mt_get(s, o->b, &mt)) != 0) {
+	if (o->b != 0 && (rv = store_row(s, Q_MT_SENT_BY, store_row_int64,
+	    &one, "ISi", o->b, via, by_part)) != 0) {
 		if (rv == -1)
 			return -1;
 		o->b = 0;
@@ -192,9 +205,9 @@ store_receipt_owner(struct store *s, const char *smsc_id,
 }
 
 int
-store_receipt_add(struct store *s, const char *smsc_id, int64_t delivery,
-    int64_t mt, const char *status, int final, int delivered,
-    const char *text)
+store_receipt_add(struct store *s, const char *via, const char *smsc_id,
+    int64_t delivery, int64_t mt, const char *status, int final,
+    int delivered, const char *text)
 {
 	struct store_pair	o = { delivery, mt };
 	int64_t			now = store_now(), id;
@@ -202,23 +215,28 @@ store_receipt_add(struct store *s, const char *smsc_id, int64_t delivery,
 
 	if (store_begin(s) == -1)
 		return -1;
-	if ((rv = store_receipt_owner(s, smsc_id, &o)) != 0)
+	if ((rv = store_receipt_owner(s, via, smsc_id, &o)) != 0)
 		goto fail;
 	dlv = o.a != 0;
 	id = dlv ? o.a : o.b;
+	if (id == 0) {
+		/* Not ours, or not from where it went: nothing is kept. */
+		store_rollback(s);
+		return STORE_NOTFOUND;
+	}
 	delivered = final && delivered;
 	if ((rv = store_run(s, Q_RCPT_ADD, "IISSiSIi", o.a, o.b, smsc_id,
 	    status, final != 0, text, now, delivered)) != 0)
 		goto fail;
-	if (final && id != 0 && !delivered)
+	if (final && !delivered)
 		rv = store_run(s, dlv ? Q_DLV_RECEIPT : Q_MT_RECEIPT, "ISI", id,
 		    status, now);
-	else if (id != 0 && delivered)
+	else if (delivered)
 		rv = store_run(s, dlv ? Q_DLV_SETTLE : Q_MT_SETTLE, "IIi", id,
 		    now, 1);
 	if (rv != 0 || (rv = store_commit(s)) != 0)
 		goto fail;
-	return id != 0 ? 0 : STORE_NOTFOUND;
+	return 0;
 fail:
 	store_rollback(s);
 	return rv == STORE_CONFLICT ? -1 : rv;
