@@ -142,3 +142,8 @@ TESTS += tests/unit/t_bucket
 # The shared helpers of core/base: err.h, utf8.h, clock.h, mime.h.
 check_PROGRAMS += tests/unit/t_base
 TESTS += tests/unit/t_base
+
+# Who may reach the carrier listener, and HTTP framing (core/base/allow.c,
+# hdrcheck.c).
+check_PROGRAMS += tests/unit/t_allow
+TESTS += tests/unit/t_allow

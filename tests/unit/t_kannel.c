@@ -25,6 +25,7 @@
 #include <strings.h>
 
 #include "kannel.h"
+#include "mo.h"
 #include "tap.h"
 
 static struct kannel_mo	mo;
@@ -263,9 +264,85 @@ test_dlr(void)
 	    "an escape Kannel left unfilled refused");
 }
 
+/* The secret= of get-url, post-url and our dlr-url. */
+static void
+test_secret(void)
+{
+	char		 out[32];
+	const char	*s;
+
+	s = "from=%2B385911&secret=s3cret&text=hi";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == 0 &&
+	    strcmp(out, "s3cret") == 0, "secret= among the parameters");
+	s = "secret=a%2Db";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == 0 &&
+	    strcmp(out, "a-b") == 0, "secret= %%-decoded");
+	s = "from=%2B385911&text=hi";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == -1 &&
+	    out[0] == '\0', "no secret= refused");
+	s = "secret=wrong&secret=s3cret";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == -1 &&
+	    out[0] == '\0', "two secret= refused, neither kept");
+	s = "secret";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == -1,
+	    "secret without a value refused");
+	s = "secret=%0a";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == -1,
+	    "a control character refused");
+	s = "secret=0123456789012345678901234567890123456789";
+	tap_ok(kannel_secret(s, strlen(s), out, sizeof(out)) == -1,
+	    "a secret longer than the buffer refused, not cut");
+	s = "secret=s3cret";
+	tap_ok(kannel_secret(s, 9, out, sizeof(out)) == 0 &&
+	    strcmp(out, "s3") == 0, "only len octets are read");
+}
+
+/* MO senders as E.164, from the forms Kannel and SMSCs pass. */
+static void
+test_sender(void)
+{
+	static const struct { const char *in, *want; } good[] = {
+		{ "+385911234567", "+385911234567" },
+		{ "00385911234567", "+385911234567" },
+		{ "0911234567", "+385911234567" },
+		{ "385911234567", "+385911234567" },
+		{ "+12025550123", "+12025550123" },
+		{ "+12345678", "+12345678" },
+		{ "+123456789012345", "+123456789012345" },
+	};
+	static const char *bad[] = {
+		"", "+", "abc", "LiveMail", "+385 91 1234567",
+		"+385919999004 stored=1 verb=fake", "+385-91-1234567",
+		"+1234567", "+1234567890123456", "+0385911234567", "000385911",
+		"0", "+385911234567\t", "\"+385911234567\"", "++385911234567",
+	};
+	char	out[40], err[128];
+	size_t	i;
+
+	for (i = 0; i < sizeof(good) / sizeof(good[0]); i++) {
+		err[0] = '\0';
+		tap_ok(mo_sender(good[i].in, "385", out, sizeof(out), err,
+		    sizeof(err)) == 0 && strcmp(out, good[i].want) == 0,
+		    "sender %s is %s (%s)", good[i].in, good[i].want, err);
+	}
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		err[0] = '\0';
+		tap_ok(mo_sender(bad[i], "385", out, sizeof(out), err,
+		    sizeof(err)) == -1 && err[0] != '\0',
+		    "sender \"%s\" refused (%s)", bad[i], err);
+	}
+	tap_ok(mo_sender("0911234567", "", out, sizeof(out), err,
+	    sizeof(err)) == -1 && strstr(err, "country-code") != NULL,
+	    "a national number without a country code refused");
+	tap_ok(mo_sender("+385911234567", "385", out, 10, err,
+	    sizeof(err)) == -1, "no room for the number refused");
+}
+
 int
 main(void)
 {
+	test_secret();
+	test_sender();
 	test_get_url();
 	test_post_url();
 	test_reply();

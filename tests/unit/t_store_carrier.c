@@ -459,7 +459,9 @@ t_mt(struct store *s)
 	/* Kannel's dlr-url can fail it before we record the result. */
 	mt_add(s, &otp3, "otp", "LiveMail code 636363", 0);
 	store_mt_attempt(s, otp3.id, 60);
-	tap_ok(store_receipt_add(s, "", 0, otp3.id, "16", 1, 0, "") == 0 &&
+	store_attempt_via(s, 0, otp3.id, "kannel");
+	tap_ok(store_receipt_add(s, "kannel", "", 0, otp3.id, "16", 1, 0,
+	    "") == 0 &&
 	    store_mt_get(s, otp3.id, &got) == 0 &&
 	    strcmp(got.state, "failed") == 0, "mt: a failed receipt fails "
 	    "an OTP being sent");
@@ -560,6 +562,65 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	    "dlv: a link is never due, ready or not: nothing to send");
 }
 
+/* Nothing of the row or the receipts changed since before. */
+static int
+unchanged(sqlite3 *db, int64_t dlv, const char *state, int64_t nrcpt)
+{
+	char	q[128];
+
+	snprintf(q, sizeof(q), "SELECT count(*) FROM delivery WHERE id ="
+	    " %lld AND state = '%s'", (long long)dlv, state);
+	return sql_int(db, q) == 1 && sql_int(db, "SELECT count(*) FROM"
+	    " receipt") == nrcpt;
+}
+
+/*
+ * Receipts for what never went, or went by another link, are stored
+ * nowhere and change nothing (livemail-gateway(8), RECEIPTS).
+ */
+static void
+t_receipt_forged(struct store *s, sqlite3 *db, int64_t user, int64_t ch)
+{
+	struct store_message	m;
+	int64_t			dl[2], n = sql_int(db, "SELECT count(*) FROM"
+				    " receipt");
+
+	submit(s, &m, user, ch, "sms", "email", dl);
+	store_message_progress(s, m.id, STORE_MSG_READY, 100, NULL);
+	tap_ok(store_receipt_add(s, "kannel", NULL, dl[0], 0, "1", 1, 1,
+	    "") == STORE_NOTFOUND && unchanged(db, dl[0], "waiting", n),
+	    "rcpt: a delivery never attempted is not delivered by a DLR");
+	store_delivery_attempt(s, dl[1], NULL, 60);
+	store_attempt_via(s, dl[1], 0, "smtp");
+	tap_ok(store_receipt_add(s, "kannel", NULL, dl[1], 0, "2", 1, 0,
+	    "") == STORE_NOTFOUND && unchanged(db, dl[1], "sending", n),
+	    "rcpt: an e-mail delivery is not failed by an SMS DLR");
+	store_delivery_attempt(s, dl[0], NULL, 60);
+	store_attempt_via(s, dl[0], 0, "kannel");
+	store_delivery_result(s, dl[0], "waiting", 0, "", "Kannel: 503");
+	tap_ok(store_receipt_add(s, "kannel", NULL, dl[0], 0, "1", 1, 1,
+	    "") == STORE_NOTFOUND && unchanged(db, dl[0], "waiting", n),
+	    "rcpt: a delivery waiting again after its attempt failed is not "
+	    "delivered by our id");
+	tap_ok(store_receipt_add(s, "smpp", NULL, dl[0], 0, "1", 1, 1, "") ==
+	    STORE_NOTFOUND && unchanged(db, dl[0], "waiting", n),
+	    "rcpt: nor by another SMSC's");
+	store_part_add(s, "MMSC-7", dl[1], 0);
+	tap_ok(store_receipt_add(s, "mm7", "MMSC-7", 0, 0, "Retrieved", 1, 1,
+	    "") == STORE_NOTFOUND && store_receipt_add(s, "smpp", "MMSC-7", 0,
+	    0, "DELIVRD", 1, 1, "") == STORE_NOTFOUND &&
+	    unchanged(db, dl[1], "sending", n),
+	    "rcpt: a part of an e-mail gets no MM7 or SMPP receipt");
+	store_attempt_via(s, dl[1], 0, "mm7");
+	store_delivery_result(s, dl[1], "sent", 0, "MMSC-7", NULL);
+	tap_ok(store_receipt_add(s, "smpp", "MMSC-7", 0, 0, "DELIVRD", 1, 1,
+	    "") == STORE_NOTFOUND && unchanged(db, dl[1], "sent", n),
+	    "rcpt: an MMS sent by MM7 gets no SMPP receipt for its id");
+	tap_ok(store_receipt_add(s, "mm7", "MMSC-7", 0, 0, "Retrieved", 1, 1,
+	    "") == 0 && unchanged(db, dl[1], "delivered", n + 1),
+	    "rcpt: its MMSC's report counts");
+}
+
 static void
 t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
     int64_t sent_dlv)
@@ -569,18 +630,19 @@ t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
 	struct store_mt		mt, mt2, got;
 	int64_t			dl[2], n;
 
-	tap_ok(store_part_add(s, "SMSC-1", sent_dlv, 0) == 0,
-	    "rcpt: part of a delivery");
-	tap_ok(store_receipt_add(s, "SMSC-1", 0, 0, "DELIVRD", 1, 1,
+	tap_ok(store_attempt_via(s, sent_dlv, 0, "smpp") == 0 &&
+	    store_part_add(s, "SMSC-1", sent_dlv, 0) == 0,
+	    "rcpt: part of a delivery sent by SMPP");
+	tap_ok(store_receipt_add(s, "smpp", "SMSC-1", 0, 0, "DELIVRD", 1, 1,
 	    "id:SMSC-1 stat:DELIVRD") == 0 &&
 	    store_delivery_get(s, sent_dlv, &d) == 0 &&
 	    strcmp(d.state, "delivered") == 0,
 	    "rcpt: a final receipt by SMSC id -> delivered");
-	tap_ok(store_receipt_add(s, "SMSC-1", 0, 0, "ENROUTE", 0, 0, "") ==
+	tap_ok(store_receipt_add(s, "smpp", "SMSC-1", 0, 0, "ENROUTE", 0, 0, "") ==
 	    0 && store_delivery_get(s, sent_dlv, &d) == 0 &&
 	    strcmp(d.state, "delivered") == 0,
 	    "rcpt: a later non-final receipt does not undo delivered");
-	tap_ok(store_receipt_add(s, "SMSC-1", 0, 0, "UNDELIV", 1, 0, "") ==
+	tap_ok(store_receipt_add(s, "smpp", "SMSC-1", 0, 0, "UNDELIV", 1, 0, "") ==
 	    0 && store_delivery_get(s, sent_dlv, &d) == 0 &&
 	    strcmp(d.state, "delivered") == 0 && d.reason[0] == '\0',
 	    "rcpt: a later failed receipt does not undo delivered");
@@ -592,11 +654,15 @@ t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
 	store_message_progress(s, m.id, STORE_MSG_READY, 100, NULL);
 	store_delivery_attempt(s, dl[0], NULL, 60);
 	store_delivery_attempt(s, dl[1], NULL, 60);
-	tap_ok(store_receipt_add(s, NULL, dl[0], 0, "1", 1, 1, "") == 0 &&
+	store_attempt_via(s, dl[0], 0, "kannel");
+	store_attempt_via(s, dl[1], 0, "kannel");
+	tap_ok(store_receipt_add(s, "kannel", NULL, dl[0], 0, "1", 1, 1, "") ==
+	    0 &&
 	    store_delivery_get(s, dl[0], &d) == 0 &&
 	    strcmp(d.state, "delivered") == 0,
 	    "rcpt: by delivery id (Kannel) -> delivered");
-	tap_ok(store_receipt_add(s, "", dl[1], 0, "16", 1, 0, "rejected") ==
+	tap_ok(store_receipt_add(s, "kannel", "", dl[1], 0, "16", 1, 0,
+	    "rejected") ==
 	    0 && store_delivery_get(s, dl[1], &d) == 0 &&
 	    strcmp(d.state, "failed") == 0 && strcmp(d.reason, "16") == 0,
 	    "rcpt: by delivery id, failed with the status as reason");
@@ -605,36 +671,39 @@ t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
 	mt_add(s, &mt, "reply", "ok", 0);
 	store_mt_attempt(s, mt.id, 60);
 	store_mt_result(s, mt.id, "sent", 0, "", NULL);
-	tap_ok(store_receipt_add(s, "", 0, mt.id, "1", 1, 1, "") == 0 &&
+	store_attempt_via(s, 0, mt.id, "kannel");
+	tap_ok(store_receipt_add(s, "kannel", "", 0, mt.id, "1", 1, 1, "") ==
+	    0 &&
 	    store_mt_get(s, mt.id, &got) == 0 &&
 	    strcmp(got.state, "delivered") == 0,
 	    "rcpt: by MT id -> delivered");
 	mt_add(s, &mt2, "reply", "ok", 0);
 	store_mt_attempt(s, mt2.id, 60);
+	store_attempt_via(s, 0, mt2.id, "smpp");
 	tap_ok(store_part_add(s, "SMSC-MT-a", 0, mt2.id) == 0 &&
 	    store_part_add(s, "SMSC-MT-b", 0, mt2.id) == 0,
 	    "rcpt: two parts of an MT");
 	store_mt_result(s, mt2.id, "sent", 0, "SMSC-MT-a", NULL);
-	tap_ok(store_receipt_add(s, "SMSC-MT-b", 0, 0, "REJECTD", 1, 0, "")
+	tap_ok(store_receipt_add(s, "smpp", "SMSC-MT-b", 0, 0, "REJECTD", 1, 0, "")
 	    == 0 && store_mt_get(s, mt2.id, &got) == 0 &&
 	    strcmp(got.state, "failed") == 0 &&
 	    strcmp(got.reason, "REJECTD") == 0,
 	    "rcpt: by the SMSC id of its second part -> failed");
-	tap_ok(store_receipt_add(s, "SMSC-MT-a", 0, 0, "DELIVRD", 1, 1, "")
+	tap_ok(store_receipt_add(s, "smpp", "SMSC-MT-a", 0, 0, "DELIVRD", 1, 1, "")
 	    == 0 && store_mt_get(s, mt2.id, &got) == 0 &&
 	    strcmp(got.state, "failed") == 0,
 	    "rcpt: a final state is never undone, failed either");
 
 	n = sql_int(db, "SELECT count(*) FROM receipt");
-	tap_ok(store_receipt_add(s, "NOSUCH", 0, 0, "DELIVRD", 1, 1,
+	tap_ok(store_receipt_add(s, "smpp", "NOSUCH", 0, 0, "DELIVRD", 1, 1,
 	    "id:NOSUCH") == STORE_NOTFOUND, "rcpt: an unknown SMSC id");
-	tap_ok(sql_int(db, "SELECT count(*) FROM receipt") == n + 1 &&
-	    sql_int(db, "SELECT count(*) FROM receipt WHERE smsc_id ="
-	    " 'NOSUCH' AND delivery IS NULL AND mt IS NULL") == 1,
-	    "rcpt: ... is kept anyway");
-	tap_ok(store_receipt_add(s, NULL, 987654, 0, "1", 1, 1, "") ==
-	    STORE_NOTFOUND && sql_int(db, "SELECT count(*) FROM receipt") ==
-	    n + 2, "rcpt: an unknown delivery id: not found, kept");
+	tap_ok(sql_int(db, "SELECT count(*) FROM receipt") == n,
+	    "rcpt: ... is stored nowhere");
+	tap_ok(store_receipt_add(s, "kannel", NULL, 987654, 0, "1", 1, 1,
+	    "") == STORE_NOTFOUND && sql_int(db, "SELECT count(*) FROM"
+	    " receipt") == n, "rcpt: an unknown delivery id: not found, "
+	    "not kept");
+	t_receipt_forged(s, db, user, ch);
 	tap_ok(store_part_add(s, "SMSC-X", 0, 0) != 0 &&
 	    store_part_add(s, "SMSC-Y", 987654, 0) != 0,
 	    "rcpt: a part of nothing, or of an unknown delivery, is refused");
@@ -649,7 +718,8 @@ mp_mt(struct store *s, const char *tag, int n)
 	int		i;
 
 	if (mt_add(s, &mt, "reply", "a reply too long for one SMS", 0) != 0 ||
-	    store_mt_attempt(s, mt.id, 60) != 0)
+	    store_mt_attempt(s, mt.id, 60) != 0 ||
+	    store_attempt_via(s, 0, mt.id, "smpp") != 0)
 		return 0;
 	for (i = 0; i < n; i++) {
 		snprintf(id, sizeof(id), "%s-%d", tag, i);
@@ -665,7 +735,7 @@ mp_rcpt(struct store *s, const char *tag, int part, int delivered)
 	char	id[32];
 
 	snprintf(id, sizeof(id), "%s-%d", tag, part);
-	return store_receipt_add(s, id, 0, 0, delivered ? "DELIVRD" :
+	return store_receipt_add(s, "smpp", id, 0, 0, delivered ? "DELIVRD" :
 	    "UNDELIV", 1, delivered, "");
 }
 
@@ -745,7 +815,8 @@ t_multipart(struct store *s)
 	id = mp_mt(s, "MPN", 2);
 	tap_ok(id != 0 && store_mt_result(s, id, "sent", 0, "", NULL) == 0 &&
 	    mp_rcpt(s, "MPN", 0, 1) == 0 &&
-	    store_receipt_add(s, "MPN-1", 0, 0, "ENROUTE", 0, 0, "") == 0 &&
+	    store_receipt_add(s, "smpp", "MPN-1", 0, 0, "ENROUTE", 0, 0, "") ==
+	    0 &&
 	    mp_is(s, id, "sent", NULL) && mp_rcpt(s, "MPN", 1, 1) == 0 &&
 	    mp_is(s, id, "delivered", NULL),
 	    "multipart: a part's non-final receipt does not count");
@@ -762,6 +833,7 @@ t_multipart_delivery(struct store *s, int64_t user, int64_t ch)
 	submit(s, &m, user, ch, "sms", NULL, dl);
 	store_message_progress(s, m.id, STORE_MSG_READY, 100, NULL);
 	tap_ok(store_delivery_attempt(s, dl[0], NULL, 60) == 0 &&
+	    store_attempt_via(s, dl[0], 0, "smpp") == 0 &&
 	    store_part_add(s, "MPD-0", dl[0], 0) == 0 &&
 	    store_part_add(s, "MPD-1", dl[0], 0) == 0 &&
 	    store_delivery_result(s, dl[0], "sent", 0, "MPD-0", NULL) == 0 &&
