@@ -276,7 +276,7 @@ main(int argc, char *argv[])
 {
 	const char	*gateway = "./livemail-gateway";
 	char		 data[] = "/tmp/bench_linep.XXXXXX", conf[64];
-	char		 lflag[64], hflag[64], cmd[128];
+	char		 lflag[64], hflag[64], cflag[64], cmd[128];
 	struct rlimit	 rl;
 	pid_t		 pid;
 	long		 before, after;
@@ -304,6 +304,7 @@ main(int argc, char *argv[])
 	lport = free_port();
 	snprintf(lflag, sizeof(lflag), "127.0.0.1:%d", lport);
 	snprintf(hflag, sizeof(hflag), "127.0.0.1:%d", free_port());
+	snprintf(cflag, sizeof(cflag), "127.0.0.1:%d", free_port());
 	memset(&addr, 0, sizeof(addr));
 	addr.sin_family = AF_INET;
 	addr.sin_port = htons((uint16_t)lport);
@@ -313,7 +314,7 @@ main(int argc, char *argv[])
 
 		dup2(devnull, 2);
 		execl(gateway, gateway, "-d", "-f", conf, "-D", data, "-L",
-		    lflag, "-H", hflag, (char *)NULL);
+		    lflag, "-H", hflag, "-C", cflag, (char *)NULL);
 		_exit(127);
 	}
 	if (wait_ready() == -1) {

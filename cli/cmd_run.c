@@ -155,11 +155,14 @@ cmd_run(struct cli *cli, int argc, char *argv[])
 	    "  WAP (WML):      %s/ with Accept: text/vnd.wap.wml\n"
 	    "  line protocol:  %s:%d (telnet or nc)\n"
 	    "  gateway HTTP:   http://%s:%d/lmp\n"
+	    "  carrier hooks:  http://%s:%d/kannel/mo, /kannel/dlr, /mm7\n"
 	    "Stop with Ctrl-C.\n", cli->conf.data_dir, cli->conf.base_url,
 	    cli->conf.base_url, cli->conf.gateway.line_listen.host,
 	    cli->conf.gateway.line_listen.port,
 	    cli->conf.gateway.http_listen.host,
-	    cli->conf.gateway.http_listen.port);
+	    cli->conf.gateway.http_listen.port,
+	    cli->conf.gateway.carrier_listen.host,
+	    cli->conf.gateway.carrier_listen.port);
 	fflush(stdout);
 
 	while (!run_quit) {

@@ -70,12 +70,15 @@ fi
 
 lp=$(free_port)
 hp=$(free_port)
+cp=$(free_port)
 "$B/livemail-gateway" -d -D "$tmp/d" -L "127.0.0.1:$lp" -H "127.0.0.1:$hp" \
-    2>"$tmp/gw.log" &
+    -C "127.0.0.1:$cp" 2>"$tmp/gw.log" &
 gpid=$!
 pids="$pids $gpid"
 wait_port "$lp" 10
 ok $? "livemail-gateway listens on -L"
+wait_port "$cp" 10
+ok $? "and on -C, the carrier's listener"
 out=$(line_chat "$lp" 'PING\r\nping\nNOSUCH\r\nQUIT\r\n')
 echo "$out" | head -1 | grep -q '^LM 1 livemail ready'
 ok $? "greeting LM 1 <server-name> ready"
@@ -101,8 +104,9 @@ ok $? "SIGTERM stops livemail-renderd with status 0"
 wp=$(free_port)
 lp=$(free_port)
 hp=$(free_port)
-printf 'wapd {\n listen 127.0.0.1:%s\n}\ngateway {\n listen 127.0.0.1:%s\n http-listen 127.0.0.1:%s\n}\n' \
-    "$wp" "$lp" "$hp" >"$tmp/run.conf"
+cp=$(free_port)
+printf 'wapd {\n listen 127.0.0.1:%s\n}\ngateway {\n listen 127.0.0.1:%s\n http-listen 127.0.0.1:%s\n carrier-listen 127.0.0.1:%s\n}\n' \
+    "$wp" "$lp" "$hp" "$cp" >"$tmp/run.conf"
 "$B/livemail" -f "$tmp/run.conf" -D "$tmp/run" run >"$tmp/run.out" 2>"$tmp/run.log" &
 runpid=$!
 pids="$pids $runpid"

@@ -31,7 +31,9 @@ gw = Gateway(users=1, gateway='retry-min 1\nretry-max 2\n'
              'default-device "3gp"\nshort-code "12345"\n'
              'mail-from "livemail@lm.test"\n'
              'mmsc "http://127.0.0.1:%d/mm7"\nmmsc-interface mm7\n'
-             'mm7-vasp-id "lmvasp"\nmm7-vas-id "lmvas"\n' % mport,
+             'mm7-vasp-id "lmvasp"\nmm7-vas-id "lmvas"\n'
+             'carrier-secret "k4nnel-s3cret"\ncarrier-mm7-user "mmsc"\n'
+             'carrier-mm7-password "mm7-pass"\n' % mport,
              args=["-M", "smtp://127.0.0.1:%d" % sport])
 t.ok(gw.up, "livemail-gateway up with -M and an MM7 MMSC", gw.log())
 db = Db(gw.data)
@@ -39,7 +41,8 @@ mlog = os.path.join(gw.tmp, "mmsc.log")
 mmsc = subprocess.Popen([sys.executable, os.path.join(T, "tests", "integ",
                          "mmsc.py"), "--port", str(mport), "--log", mlog,
                          "--down", "--report-url",
-                         "http://127.0.0.1:%d/mm7" % gw.hport],
+                         "http://127.0.0.1:%d/mm7" % gw.cport,
+                         "--report-auth", "mmsc:mm7-pass"],
                         stdout=subprocess.DEVNULL)
 rd = gw.renderd()
 
@@ -151,15 +154,59 @@ t.ok(rep and rep[-1]["ok"], "the MMSC found our DeliveryReportRsp right",
      rep)
 import urllib.request  # noqa
 import urllib.error  # noqa
-try:
-    urllib.request.urlopen(urllib.request.Request(
-        "http://127.0.0.1:%d/mm7" % gw.hport, data=b"<not-soap/>",
-        headers={"Content-Type": "text/xml"}), timeout=10)
-    code, body = 200, ""
-except urllib.error.HTTPError as e:
-    code, body = e.code, e.read().decode("utf-8", "replace")
+import base64  # noqa
+
+
+def mm7(body, port=None, auth="mmsc:mm7-pass"):
+    """POST body to the gateway's /mm7 (on -C unless port); code, body."""
+    h = {"Content-Type": "text/xml"}
+    if auth:
+        h["Authorization"] = "Basic " + base64.b64encode(
+            auth.encode()).decode()
+    try:
+        r = urllib.request.urlopen(urllib.request.Request(
+            "http://127.0.0.1:%d/mm7" % (port or gw.cport), data=body,
+            headers=h), timeout=10)
+        return r.status, r.read().decode("utf-8", "replace")
+    except urllib.error.HTTPError as e:
+        return e.code, e.read().decode("utf-8", "replace")
+
+
+code, body = mm7(b"<not-soap/>")
 t.ok(code == 500 and "4004" in body,
      "a malformed MM7 request gets a 4004 DeliveryReportRsp", code, body)
+
+# Forged reports: for a MessageID never sent, with wrong credentials,
+# on the phones' -H: stored nowhere, the store the same byte for byte.
+sys.path.insert(0, os.path.join(T, "tests", "integ"))
+import mmsc as mmsc_mod  # noqa
+
+
+def dump():
+    return subprocess.run(["sqlite3", db.path, ".dump"], check=True,
+                          capture_output=True, text=True).stdout
+
+
+ns = mmsc_mod.MM7_PREFIX + "REL-5-MM7-1-0"
+forged = mmsc_mod.report_req(ns, "5.3.0", "forged-1", "mmsc-999",
+                             "+385991230000", "", "Retrieved")
+mine = mmsc_mod.report_req(ns, "5.3.0", "forged-2", sid, "+385991230000",
+                           "", "Rejected")
+before = dump()
+code, body = mm7(forged)
+t.ok(code == 500 and "4004" in body and "forged-1" in body,
+     "a report for a MessageID the gateway never sent gets 4004", code,
+     body)
+code, body = mm7(mine, auth="mmsc:wrong")
+t.eq(code, 401, "a report with the wrong MM7 password gets 401")
+code, body = mm7(mine, auth=None)
+t.eq(code, 401, "a report without credentials gets 401")
+code, body = mm7(mine, port=gw.hport)
+t.eq(code, 404, "/mm7 on the phones' -H answers 404")
+t.ok(dump() == before, "none of them changed a row of the store")
+t.ok("mmsc:wrong" not in gw.log() and "bW1zYzp3cm9uZw" not in gw.log()
+     and "carrier-refused addr=127.0.0.1 path=/mm7 code=401" in gw.log(),
+     "the refusals are logged with the address, never the credentials")
 
 t.eq(c.cmd("QUIT"), "OK bye", "QUIT")
 rd.send_signal(signal.SIGTERM)

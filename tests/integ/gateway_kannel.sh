@@ -4,7 +4,11 @@
 # gateway's /kannel/mo, answered in the HTTP reply; a rendered message
 # delivered by SMS through -K (sendsms) with its reports at /kannel/dlr;
 # smsbox down, then back: the delivery waits and goes. Bad hook requests
-# get 400 naming the problem.
+# get 400 naming the problem. The hooks are on the carrier listener (-C)
+# only, behind carrier-allow and carrier-secret: smsbox's get-url,
+# post-url and our dlr-url carry secret=; forged MOs and reports (from
+# 127.0.0.9, with a wrong secret, for deliveries never sent) change no
+# row of the store.
 . "$top_srcdir/tests/integ/lib.sh"
 . "$top_srcdir/tests/integ/kannel_lib.sh"
 
@@ -12,13 +16,16 @@ helper="$top_builddir/tests/integ/linep_helper"
 data="$tmp/data"
 mkdir -p "$data"
 "$helper" setup "$data" 1 >"$tmp/ids" || { echo "Bail out! setup"; exit 1; }
-line=$(free_port); http=$(free_port)
+line=$(free_port); http=$(free_port); cport=$(free_port)
+secret=kannel-hook-s3cret
 cat >"$tmp/gw.conf" <<EOF
 gateway {
 	retry-min 1
 	retry-max 2
 	short-code "1234"
 	charging-log "$tmp/charging.csv"
+	carrier-allow "127.0.0.1/32 ::1"
+	carrier-secret "$secret"
 }
 limits {
 	rate-limits no
@@ -26,12 +33,13 @@ limits {
 EOF
 "$top_builddir/livemail-gateway" -d -v -f "$tmp/gw.conf" -D "$data" \
     -u http://lm.test:99 -L "127.0.0.1:$line" -H "127.0.0.1:$http" \
+    -C "127.0.0.1:$cport" \
     -K "http://lm:secret@127.0.0.1:$sendsms/cgi-bin/sendsms" \
     2>"$tmp/gw.log" &
 gwpid=$!
 pids="$gwpid"
-wait_port "$http" 10
-ok $? "livemail-gateway up with -K"
+wait_port "$http" 10 && wait_port "$cport" 10
+ok $? "livemail-gateway up with -K and -C"
 
 sql() {
 	python3 - "$data/livemail.db" "$1" <<'EOF'
@@ -52,7 +60,7 @@ sql_until() {
 	[ "$(sql "$1")" = "$2" ]
 }
 
-up "get-url = \"http://127.0.0.1:$http/kannel/mo?$moq&id=%I\""
+up "get-url = \"http://127.0.0.1:$cport/kannel/mo?$moq&id=%I&secret=$secret\""
 ok $? "bearerbox, smsbox and fakesmsc are up"
 
 # 1. LIST by 7-bit MO; the answer is the reply SMS.
@@ -92,13 +100,14 @@ kill "$smsboxpid"
 wait "$smsboxpid" 2>/dev/null
 pids=$(echo $pids | sed "s/ $smsboxpid / /")
 mo_direct() {	# the hook without Kannel
-	python3 - "$http" "$1" <<'EOF'
+	python3 - "$cport" "$1" <<'EOF'
 import sys, urllib.parse, urllib.request, urllib.error
 q = urllib.parse.urlencode({"from": "+385990000001", "to": "1234",
                             "text": sys.argv[2], "smsc": "carrier",
                             "coding": "0", "charset": "UTF-8"})
 try:
-    r = urllib.request.urlopen("http://127.0.0.1:%s/kannel/mo?%s" %
+    r = urllib.request.urlopen("http://127.0.0.1:%s/kannel/mo?%s"
+                               "&secret=kannel-hook-s3cret" %
                                (sys.argv[1], q), timeout=10)
     print(r.status, r.read().decode())
 except urllib.error.HTTPError as e:
@@ -123,7 +132,7 @@ ok $? "and is delivered"
 r=$(python3 -c "
 import urllib.request, urllib.error
 try:
-    urllib.request.urlopen('http://127.0.0.1:$http/kannel/mo?to=1234&text=hi', timeout=5)
+    urllib.request.urlopen('http://127.0.0.1:$cport/kannel/mo?to=1234&text=hi&secret=$secret', timeout=5)
 except urllib.error.HTTPError as e:
     print(e.code, e.read().decode())")
 case $r in "400 "*from*) true ;; *) false ;; esac
@@ -131,18 +140,103 @@ ok $? "an MO without from gets 400 naming it" "$r"
 r=$(python3 -c "
 import urllib.request, urllib.error
 try:
-    urllib.request.urlopen('http://127.0.0.1:$http/kannel/dlr?id=x9&type=1', timeout=5)
+    urllib.request.urlopen('http://127.0.0.1:$cport/kannel/dlr?id=x9&type=1&secret=$secret', timeout=5)
 except urllib.error.HTTPError as e:
     print(e.code, e.read().decode())")
 case $r in "400 "*) true ;; *) false ;; esac
 ok $? "a report with an id that is not ours gets 400" "$r"
 
 # 6. post-url.
-kannel_again "$gwpid" "http://127.0.0.1:$http/kannel/mo"
+kannel_again "$gwpid" "http://127.0.0.1:$cport/kannel/mo?secret=$secret"
 # (Not "LIST" again: the same text within 120 s is taken for a copy.)
 mo "+385990000001" 1234 text "list please"
 wait_log "$tmp/fakesmsc.out" "Characters:" 10
 ok $? "post-url: LIST is answered"
+
+# 7. Forgeries: each answered, none changes a row of the store.
+dump() { sqlite3 "$data/livemail.db" .dump; }
+# hook SRC PORT PATH [BODY]: "CODE BODY" of a request from address SRC
+hook() {
+	python3 - "$@" <<'EOF'
+import socket, sys
+src, port, path = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+body = sys.argv[4].encode() if len(sys.argv) > 4 else b""
+s = socket.socket()
+s.bind((src, 0))
+s.settimeout(10)
+s.connect(("127.0.0.1", port))
+s.sendall(("%s %s HTTP/1.1\r\nHost: lm\r\nConnection: close\r\n"
+           "Content-Length: %d\r\n\r\n" % ("POST" if body else "GET", path,
+                                         len(body))).encode() + body)
+r = b""
+while True:
+    x = s.recv(65536)
+    if not x:
+        break
+    r += x
+head, _, b = r.partition(b"\r\n\r\n")
+print(head.split(b" ")[1].decode(), b.decode("utf-8", "replace").strip())
+EOF
+}
+# What forged reports aim at: a delivery by SMS (sent, delivered), one by
+# e-mail that never went (no -M).
+r=$(mo_direct "Ana friend@example.org Hello by mail")
+case $r in "200 "*) true ;; *) false ;; esac
+ok $? "an MO sends a message to an e-mail address" "$r"
+sms=$(sql "SELECT id FROM delivery WHERE address = '+385997770002'")
+mail=$(sql "SELECT d.id FROM delivery d JOIN message m ON m.id = d.message WHERE d.channel = 'email' LIMIT 1")
+before=$(dump)
+mo_list="/kannel/mo?from=%2B385990000001&to=1234&text=LIST+again"
+r=$(hook 127.0.0.9 "$cport" "$mo_list&secret=$secret")
+case $r in "403 "*) true ;; *) false ;; esac
+ok $? "an MO from 127.0.0.9 (not in carrier-allow) gets 403" "$r"
+r=$(hook 127.0.0.9 "$cport" "/kannel/dlr?id=d$sms&type=2&secret=$secret")
+case $r in "403 "*) true ;; *) false ;; esac
+ok $? "a report from 127.0.0.9 gets 403" "$r"
+r=$(hook 127.0.0.1 "$cport" "$mo_list&secret=wrong")
+case $r in "401 "*) true ;; *) false ;; esac
+ok $? "an MO with a wrong secret gets 401" "$r"
+r=$(hook 127.0.0.1 "$cport" "$mo_list&secret=wrong&secret=$secret")
+case $r in "401 "*) true ;; *) false ;; esac
+ok $? "an MO with two secrets gets 401" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/mo?secret=wrong" "STOP")
+case $r in "401 "*) true ;; *) false ;; esac
+ok $? "a post-url STOP with a wrong secret gets 401" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/dlr?id=d$sms&type=2")
+case $r in "401 "*) true ;; *) false ;; esac
+ok $? "a report without the secret gets 401" "$r"
+r=$(hook 127.0.0.1 "$http" "$mo_list&secret=$secret")
+case $r in "404 "*) true ;; *) false ;; esac
+ok $? "/kannel/mo on the phones' -H answers 404" "$r"
+r=$(hook 127.0.0.1 "$http" "/kannel/dlr?id=d$sms&type=2&secret=$secret")
+case $r in "404 "*) true ;; *) false ;; esac
+ok $? "/kannel/dlr on -H answers 404" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/dlr?id=d999999&type=1&secret=$secret")
+[ "$r" = "200 " ]
+ok $? "with the secret, a report for an id never sent gets 200, empty" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/dlr?id=d${mail:-0}&type=2&secret=$secret")
+[ -n "$mail" ] && [ "$r" = "200 " ]
+ok $? "a report failing an e-mail delivery (d$mail) gets 200, empty" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/mo?from=%2B385919999004+stored%3D1+verb%3Dfake&to=1234&text=HELP&secret=$secret")
+case $r in "400 "*E.164*) true ;; *) false ;; esac
+ok $? "an MO from a sender that is not E.164 gets 400" "$r"
+r=$(hook 127.0.0.1 "$cport" "/kannel/mo?from=LiveMail&to=1234&text=HELP&secret=$secret")
+case $r in "400 "*E.164*) true ;; *) false ;; esac
+ok $? "an MO from an alphanumeric sender gets 400" "$r"
+[ "$(dump)" = "$before" ]
+ok $? "none of them changed a row of the store (sqlite3 .dump)"
+grep -q 'mo-refused via=kannel from="+385919999004 stored=1 verb=fake"' "$tmp/gw.log" &&
+    ! grep -q "from=+385919999004 stored=1" "$tmp/gw.log"
+ok $? "the forged sender is logged quoted, as one value"
+grep -q "carrier-refused addr=127.0.0.9 code=403" "$tmp/gw.log" &&
+    grep -q "carrier-refused addr=127.0.0.1 path=/kannel/mo code=401" "$tmp/gw.log" &&
+    ! grep -q "secret=wrong\|$secret" "$tmp/gw.log"
+ok $? "refusals are logged with the address, never the secret"
+r=$(hook 127.0.0.1 "$cport" "/kannel/mo?from=00385990000001&to=1234&text=help+me&secret=$secret")
+case $r in "200 "*) true ;; *) false ;; esac
+ok $? "an MO from 00385... is taken" "$r"
+[ "$(sql "SELECT source FROM mo ORDER BY id DESC LIMIT 1")" = "+385990000001" ]
+ok $? "its sender stored as E.164"
 
 grep -q ",mo,.*,+385990000001,1234,sms,1,LIST,kannel" "$tmp/charging.csv"
 ok $? "MOs are in the charging log"

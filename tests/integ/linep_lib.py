@@ -81,6 +81,8 @@ class Gateway:
                 k, v = kv.split("=")
                 self.ids[k] = v
         self.lport, self.hport = free_port(), free_port()
+        # The carrier's hooks (-C): Kannel's /kannel/*, the MMSC's /mm7.
+        self.cport = free_port()
         self.conf = os.path.join(self.tmp, "gw.conf")
         with open(self.conf, "w") as f:
             f.write('server-name "lm-test"\n'
@@ -93,10 +95,12 @@ class Gateway:
         self.proc = subprocess.Popen(
             [GATEWAY, "-d", "-v", "-f", self.conf, "-D", self.data,
              "-u", BASE, "-L", "127.0.0.1:%d" % self.lport,
-             "-H", "127.0.0.1:%d" % self.hport] + list(args),
+             "-H", "127.0.0.1:%d" % self.hport,
+             "-C", "127.0.0.1:%d" % self.cport] + list(args),
             stderr=open(self.logpath, "w"), preexec_fn=pre, env=env)
         atexit.register(self.kill)
-        self.up = wait_port(self.lport) and wait_port(self.hport)
+        self.up = wait_port(self.lport) and wait_port(self.hport) and \
+            wait_port(self.cport)
 
     def kill(self):
         if self.proc.poll() is None:

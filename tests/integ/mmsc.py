@@ -559,8 +559,14 @@ def send_report(st, ns, version, mid, number, sender):
         tid = "mmsc-dr-%d" % st.reports
     body = report_req(ns, version, tid, mid, number, sender,
                       st.args.report_status)
-    req = urllib.request.Request(st.args.report_url, data=body, headers={
-        "Content-Type": 'text/xml; charset="utf-8"', "SOAPAction": '""'})
+    headers = {"Content-Type": 'text/xml; charset="utf-8"',
+               "SOAPAction": '""'}
+    if st.args.report_auth:
+        # The VASP's credentials, as RFC 7617 §2 sends them.
+        headers["Authorization"] = "Basic " + base64.b64encode(
+            st.args.report_auth.encode("utf-8")).decode("ascii")
+    req = urllib.request.Request(st.args.report_url, data=body,
+                                 headers=headers)
     try:
         r = urllib.request.urlopen(req, timeout=5)
         code, data = r.status, r.read()
@@ -586,6 +592,8 @@ def main():
     ap.add_argument("--ns", default=MM7_PREFIX + "REL-5-MM7-1-0")
     ap.add_argument("--report-url")
     ap.add_argument("--report-status", default="Retrieved")
+    ap.add_argument("--report-auth", metavar="USER:PASSWORD",
+                    help="HTTP Basic credentials for --report-url")
     args = ap.parse_args()
     srv = ThreadingHTTPServer(("127.0.0.1", args.port), Handler)
     srv.daemon_threads = True
