@@ -98,6 +98,11 @@ main(void)
 	TAP_STREQ(c.base_url, "http://127.0.0.1:8080", "default base-url");
 	tap_ok(c.gateway.line_listen.port == 7070 &&
 	    c.gateway.http_listen.port == 8081, "default gateway ports");
+	tap_ok(c.gateway.carrier_listen.port == 8082 &&
+	    strcmp(c.gateway.carrier_listen.host, "127.0.0.1") == 0 &&
+	    strcmp(c.gateway.carrier_allow, "127.0.0.1/8 ::1") == 0 &&
+	    c.gateway.carrier_secret[0] == '\0',
+	    "the carrier listener: 127.0.0.1:8082, loopback, no secret");
 	tap_ok(c.limits.max_upload == 10L * 1024 * 1024,
 	    "default upload limit 10 MB");
 
