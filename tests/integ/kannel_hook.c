@@ -133,7 +133,7 @@ on_dlr(struct evhttp_request *req, void *arg)
 {
 	struct kannel_dlr	 d;
 	const char		*query;
-	char			 err[256];
+	char			 err[256], secret[64];
 
 	query = evhttp_uri_get_query(evhttp_request_get_evhttp_uri(req));
 	if (kannel_dlr_parse(&d, query ? query : "", query ? strlen(query) :
@@ -150,6 +150,12 @@ on_dlr(struct evhttp_request *req, void *arg)
 		json_str(d.to);
 		printf("\",\"answer\":\"");
 		json_str(d.answer);
+		/* The secret= our dlr-url carries, as Kannel calls it. */
+		if (query == NULL || kannel_secret(query, strlen(query), secret,
+		    sizeof(secret)) == -1)
+			snprintf(secret, sizeof(secret), "(none)");
+		printf("\",\"secret\":\"");
+		json_str(secret);
 		printf("\"}\n");
 		evhttp_send_reply(req, 200, "OK", NULL);
 	}
@@ -275,7 +281,7 @@ main(int argc, char *argv[])
 	evhttp_set_max_body_size(http, 64 * 1024);
 	evhttp_set_allowed_methods(http, EVHTTP_REQ_GET | EVHTTP_REQ_POST);
 	snprintf(kconf.dlr_url, sizeof(kconf.dlr_url),
-	    "http://127.0.0.1:%s/kannel/dlr", argv[1]);
+	    "http://127.0.0.1:%s/kannel/dlr?secret=hook-s3cret", argv[1]);
 	evhttp_set_cb(http, "/kannel/mo", on_mo, NULL);
 	evhttp_set_cb(http, "/kannel/dlr", on_dlr, NULL);
 	if (evhttp_bind_socket(http, "127.0.0.1",

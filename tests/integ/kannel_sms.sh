@@ -75,6 +75,9 @@ wait_log "$tmp/hook.out" '"id":"d1","type":1' 10
 grep -q '"event":"dlr","id":"d1","type":1,"name":"delivered","final":1,"to":"+447700900999"' \
     "$tmp/hook.out"
 ok $? "then the delivered report, final, for +447700900999"
+grep '"event":"dlr","id":"d1"' "$tmp/hook.out" | grep -vq '"secret":"hook-s3cret"'
+[ $? -ne 0 ]
+ok $? "each report keeps the dlr-url's secret= (livemail-gateway(8))"
 printf 'send +447700900999 Tr\303\250s bien \303\247a\n' >&3
 wait_log "$tmp/hook.out" '"id":"d2","status":202' 10
 wait_log "$tmp/fakesmsc.out" "ucs-2 %00T%00r%00%E8%00s" 10

@@ -103,3 +103,8 @@ EXTRA_DIST += tests/integ/bench_smoke.sh
 # The layering rule, circles and function lengths (docs/ARCHITECTURE.md).
 TESTS += tests/integ/layers.sh
 EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py
+
+# Request smuggling: two Content-Length, or one with Transfer-Encoding,
+# refused by wapd and both gateway listeners (core/base/hdrcheck.c).
+TESTS += tests/integ/http_framing.sh
+EXTRA_DIST += tests/integ/http_framing.sh
