@@ -729,7 +729,7 @@ carrier_proved(const struct gateway *gw, const struct carrier_route *r,
     struct evhttp_request *req)
 {
 	const struct conf_gateway	*g = &gw->conf.gateway;
-	const struct evhttp_uri		*uri = evhttp_request_get_evhttp_uri(req);
+	const struct evhttp_uri		*uri;
 	const char			*q;
 	char				 given[CONF_STR + 1];
 	int				 ok;
@@ -744,6 +744,7 @@ carrier_proved(const struct gateway *gw, const struct carrier_route *r,
 	}
 	if (g->carrier_secret[0] == '\0')
 		return 1;
+	uri = evhttp_request_get_evhttp_uri(req);
 	q = uri != NULL ? evhttp_uri_get_query(uri) : NULL;
 	if (q == NULL || kannel_secret(q, strlen(q), given,
 	    sizeof(given)) == -1)

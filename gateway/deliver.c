@@ -126,7 +126,7 @@ struct deliver_claim {
 	struct deliver		*dl;
 	int			 slots;
 	int			 smsc;		/* an SMSC is configured */
-	char			 smsc_name[16];	/* its ops' name: smpp, kannel */
+	char			 smsc_name[16];	/* smpp, kannel */
 	struct out_list		 outs;
 	int64_t			 ids[DELIVER_OUT_MAX];
 	int			 nids;

@@ -62,7 +62,7 @@
 
 #define GATEWAY_RESUME_MS	250	/* retry accept after EMFILE */
 #define GATEWAY_RL_KEYS	100000	/* rate-limit keys held at most */
-#define GATEWAY_CARRIER_BODY	(256 * 1024) /* a post-url MO, an MM7 report */
+#define GATEWAY_CARRIER_BODY	(256 * 1024) /* post-url MOs, MM7 reports */
 
 static void
 gateway_limits(struct gateway *gw)

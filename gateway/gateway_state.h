@@ -92,7 +92,7 @@ struct gateway {
 	char			 notify_path[256];
 	char			 notify_dir[CONF_PATH + 16];
 	char			 db_path[CONF_PATH + 32];
-	const char		*flags[GATEWAY_NFLAGS];	/* -L -H -S -K -M -C */
+	const char		*flags[GATEWAY_NFLAGS];	/* -LHSKMC */
 	unsigned long		 next_id;
 	int			 nsessions;	/* TCP sessions, HTTP requests */
 	int			 max_sessions;	/* the cap in force */

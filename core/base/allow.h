@@ -31,7 +31,7 @@
 
 struct allow_net {
 	int		v6;		/* 0: IPv4 in addr[0..3] */
-	unsigned char	addr[16];	/* network order, host bits zero */
+	unsigned char	addr[16];	/* network order, no host bits */
 	int		prefix;		/* 0..32 or 0..128 */
 };
 
@@ -54,7 +54,8 @@ int	allow_parse(struct allow *, const char *spec, char *err,
  * (::ffff:a.b.c.d) is taken as the IPv4 address it carries.
  */
 struct sockaddr;
-int	allow_match(const struct allow *, const struct sockaddr *, size_t len);
+int	allow_match(const struct allow *, const struct sockaddr *,
+	    size_t len);
 
 /* The peer's numeric address as text, for logs ("?" when unknown). */
 void	allow_addr_text(const struct sockaddr *, size_t len, char *out,

@@ -67,7 +67,7 @@ struct conf_gateway {
 	int			retry_min;	   /* seconds, doubling */
 	int			retry_max;
 	int			delivery_attempts;
-	struct conf_listen	carrier_listen;	   /* -C: Kannel, MM7 */
+	struct conf_listen	carrier_listen;	   /* -C: carrier */
 	char			carrier_allow[1024]; /* addresses, CIDRs */
 	char			carrier_secret[CONF_STR];
 	char			carrier_mm7_user[CONF_STR];

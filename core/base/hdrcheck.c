@@ -53,7 +53,7 @@ hdrcheck_framing(const struct evkeyvalq *h, char *err, size_t errlen)
 			if (++nte > 1)
 				return err_set(err, errlen,
 				    "more than one Transfer-Encoding");
-			/* evhttp knows chunked only: anything else misframes. */
+			/* evhttp knows chunked only: the rest misframes. */
 			if (strcasecmp(kv->value, "chunked") != 0)
 				return err_set(err, errlen,
 				    "Transfer-Encoding other than chunked");

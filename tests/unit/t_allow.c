@@ -42,7 +42,8 @@ static const struct tap_bad	allow_bad[] = {
 	TAP_BAD("", "no address", "an empty list")
 	TAP_BAD("   \t ", "no address", "spaces only")
 	TAP_BAD("localhost", "not a numeric", "a name")
-	TAP_BAD("127.0.0.1/33", "prefix must be 0 to 32", "an IPv4 prefix over 32")
+	TAP_BAD("127.0.0.1/33", "prefix must be 0 to 32",
+	    "an IPv4 prefix over 32")
 	TAP_BAD("::1/129", "prefix must be 0 to 128", "an IPv6 prefix over 128")
 	TAP_BAD("10.0.0.0/", "prefix", "a slash and no prefix")
 	TAP_BAD("10.0.0.0/-1", "prefix", "a negative prefix")
@@ -60,7 +61,8 @@ static const struct tap_bad	allow_bad[] = {
 	TAP_BAD(":::1", "not a numeric", "three colons")
 	TAP_BAD("[::1]", "not a numeric", "brackets")
 	TAP_BAD("127.0.0.1/8 nonsense", "nonsense", "a bad second word")
-	TAP_BAD("1111:2222:3333:4444:5555:6666:7777:8888:9999:aaaa:bbbb:cccc:dddd:eeee"
+	TAP_BAD("1111:2222:3333:4444:5555:6666:7777:8888:9999:aaaa:bbbb:"
+	    "cccc:dddd:eeee"
 	    "/128", "too long", "a word over 64 octets")
 };
 
