@@ -45,6 +45,7 @@
 
 #define CMD_USER_ADD	"livemail user add --msisdn MSISDN --pin PIN " \
 	"[--email ADDR --password PW]"
+#define CMD_USER_VERIFY	"livemail user verify --email ADDR | --msisdn MSISDN"
 #define CMD_CHARACTER_ADD "livemail character add --owner MSISDN " \
 	"--name NAME --photo FILE --mask FILE [--public]"
 
@@ -184,12 +185,51 @@ cmd_user_list(struct store *s)
 	return store_user_list(s, cmd_user_print, NULL);
 }
 
+/*
+ * livemail user verify --email ADDR | --msisdn MSISDN: the operator
+ * proves an address or number by hand (no mail relay, or a call).
+ */
+static int
+cmd_user_verify(struct cli *cli, int argc, char *argv[])
+{
+	const char		*email = NULL, *msisdn = NULL;
+	struct store_user	 u;
+	struct store		*s;
+	int			 rv;
+	const struct cli_opt	 opts[] = {
+		{ "email", &email, NULL },
+		{ "msisdn", &msisdn, NULL },
+		{ NULL, NULL, NULL }
+	};
+
+	if (cli_opts(argc, argv, opts) == -1 || optind != argc ||
+	    (email == NULL) == (msisdn == NULL)) {
+		fprintf(stderr, "usage: " CMD_USER_VERIFY "\n");
+		return CLI_USAGE;
+	}
+	if ((s = cmd_store_open(cli)) == NULL)
+		return CLI_FAIL;
+	rv = email != NULL ? store_user_by_email(s, email, &u) :
+	    store_user_by_msisdn(s, msisdn, &u);
+	if (rv == 0)
+		rv = store_user_verify(s, u.id);
+	if (rv == STORE_NOTFOUND)
+		fprintf(stderr, "livemail: no user %s\n", email ? email :
+		    msisdn);
+	else if (rv != 0)
+		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
+	store_close(s);
+	return rv == 0 ? CLI_OK : rv == STORE_NOTFOUND ? CLI_USAGE : CLI_FAIL;
+}
+
 int
 cmd_user(struct cli *cli, int argc, char *argv[])
 {
 	static const struct cmd_noun	user = { "user", CMD_USER_ADD,
 	    cmd_user_add, cmd_user_list };
 
+	if (argc >= 2 && strcmp(argv[1], "verify") == 0)
+		return cmd_user_verify(cli, argc - 1, argv + 1);
 	return cmd_noun(cli, &user, argc, argv);
 }
 

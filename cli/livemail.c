@@ -36,7 +36,8 @@ struct cli_command {
 
 static const struct cli_command cli_commands[] = {
 	{ "user", cmd_user, "user add --msisdn MSISDN --pin PIN "
-	    "[--email ADDR --password PW] | user list" },
+	    "[--email ADDR --password PW] | user list | "
+	    "user verify --email ADDR | --msisdn MSISDN" },
 	{ "character", cmd_character, "character add --owner MSISDN "
 	    "--name NAME --photo FILE --mask FILE [--public] | "
 	    "character list" },

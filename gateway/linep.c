@@ -161,12 +161,13 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 		req->argv[2][--n] = '\0';
 	req->text = req->argv[2];
 	req->textlen = n;
-	if ((cps = valid_utf8(req->text, n)) < 0)
-		return err_code(LINEP_ERR_SYNTAX, err, errlen,
-		    "text is not UTF-8");
-	if (cps > lim->max_text)
+	/* The one check of a message's text (core/base/valid.h). */
+	if ((cps = valid_message_text(req->text, n, lim->max_text,
+	    &why)) == VALID_TEXT_LONG)
 		return err_code(LINEP_ERR_TOOLONG, err, errlen,
 		    "text longer than %d characters", lim->max_text);
+	if (cps < 0)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "%s", why);
 	return LINEP_OK;
 }
 
@@ -274,7 +275,7 @@ linep_parse(const void *buf, size_t len, const struct linep_limits *lim,
 	for (i = 0; i < len; i++)
 		if ((u[i] < 0x20 && u[i] != '\t') || u[i] == 0x7f)
 			return err_code(LINEP_ERR_SYNTAX, err, errlen,
-			    "control character in line");
+			    "%s", VALID_TEXT_CONTROL);
 	if (valid_utf8(buf, len) < 0)
 		return err_code(LINEP_ERR_SYNTAX, err, errlen,
 		    "line is not UTF-8");

@@ -53,6 +53,7 @@
 #include "rand.h"
 #include "session.h"
 #include "store.h"
+#include "store_limit.h"
 #include "valid.h"
 
 static void	linep_run_login(struct ses_req *);
@@ -155,24 +156,19 @@ linep_run_db(struct ses_req *r, pool_run_fn run, pool_done_fn done)
 	    done != NULL ? done : linep_run_answer);
 }
 
+/* Over an account's hourly limit (store_limit.h): 1, answered 429. */
 static int
-linep_run_limited(struct ses_req *r, const char *kind, const char *who,
-    int limit, int window)
+linep_run_over(struct ses_req *r, struct store *s, const char *kind)
 {
-	struct gateway	*gw = r->r_ses->ses_gw;
-	char		 key[SERVER_RL_KEY_MAX];
+	int	rv;
 
-	if (!gw->conf.limits.rate_limits)
-		return 0;
-	snprintf(key, sizeof(key), "%s:%s", kind, who);
-	if (bucket_take(gw->rl, key, limit, window,
-	    clock_mono_ms() / 1000))
-		return 0;
-	log_info(SES_FMT " linep rate-limited what=%s", SES_ARGS(r->r_ses),
-	    kind);
-	R_FAIL(r, LINEP_ERR_RATE, "rate limited");
-	session_answer(r);
-	return 1;
+	rv = store_limit_account(s, &r->r_ses->ses_gw->conf.limits, kind,
+	    r->r_user);
+	if (rv == -1)
+		linep_run_internal(r, s, "limit");
+	else if (rv == 0)
+		R_FAIL(r, LINEP_ERR_RATE, "rate limited");
+	return rv != 1;
 }
 
 void
@@ -272,13 +268,22 @@ linep_run_login_find(struct pool_job *w, void *ctx)
 	struct store_user	 u;
 	int			 rv;
 
-	rv = store_user_by_msisdn(s, r->r_lp.argv[0], &u);
+	/* Counted with wapd's, known number or not (store_limit.h). */
+	rv = store_guess_take(s, &r->r_ses->ses_gw->conf.limits,
+	    r->r_lp.argv[0], r->r_ses->ses_addr);
+	if (rv == 0) {
+		R_FAIL(r, LINEP_ERR_RATE, "rate limited");
+		return;
+	}
+	if (rv == 1)
+		rv = store_user_by_msisdn(s, r->r_lp.argv[0], &u);
 	if (rv == -1) {
 		linep_run_internal(r, s, "user lookup");
 		return;
 	}
 	if (rv == 0 && !u.blocked && u.pin_hash[0] != '\0') {
 		r->r_user = u.id;
+		r->r_verified = u.verified;
 		snprintf(r->r_hash, sizeof(r->r_hash), "%s", u.pin_hash);
 	}
 }
@@ -294,8 +299,14 @@ linep_run_login_verify(struct pool_job *w, void *ctx)
 		pthread_once(&linep_run_dummy_once, linep_run_dummy_init);
 		if (linep_run_dummy[0] != '\0')
 			(void)auth_verify(linep_run_dummy, r->r_lp.argv[1]);
-	} else if (auth_verify(r->r_hash, r->r_lp.argv[1]) == 1)
+	} else if (auth_verify(r->r_hash, r->r_lp.argv[1]) == 1) {
+		/* Said only to whoever knows the PIN: no enumeration. */
+		if (!r->r_verified) {
+			r->r_user = 0;
+			R_FAIL(r, LINEP_ERR_NOTYOURS, "number not verified");
+		}
 		return;
+	}
 	r->r_user = 0;
 	R_FAIL(r, LINEP_ERR_LOGIN, "bad msisdn or pin");
 }
@@ -306,7 +317,11 @@ linep_run_login_token(struct pool_job *w, void *ctx)
 	struct store	*s = ctx;
 	struct ses_req	*r = (struct ses_req *)w;
 
-	if (store_login_add(s, r->r_user, SERVER_LOGIN_TTL, r->r_token,
+	/* The right PIN: this pair's guesses are forgotten. */
+	if (store_guess_right(s, r->r_lp.argv[0], r->r_ses->ses_addr) != 0)
+		linep_run_internal(r, s, "guess count");
+	else if ((r->r_ses->ses_flags & SES_F_HTTP) &&
+	    store_login_add(s, r->r_user, SERVER_LOGIN_TTL, r->r_token,
 	    sizeof(r->r_token)) != 0)
 		linep_run_internal(r, s, "login token");
 }
@@ -353,10 +368,8 @@ linep_run_login_verified(struct pool_job *w)
 		    ses->ses_addr);
 	if (r->r_code != 0)
 		linep_run_finish(r);
-	else if (ses->ses_flags & SES_F_HTTP)
-		linep_run_db(r, linep_run_login_token, linep_run_login_ok);
 	else
-		linep_run_login_success(r);
+		linep_run_db(r, linep_run_login_token, linep_run_login_ok);
 }
 
 static void
@@ -372,14 +385,9 @@ linep_run_login_found(struct pool_job *w)
 static void
 linep_run_login(struct ses_req *r)
 {
-	struct gateway	*gw = r->r_ses->ses_gw;
-	int		 lpm = gw->conf.limits.logins_per_minute;
-
-	/* Per address and per account, before any Argon2id is spent. */
-	if (linep_run_limited(r, "l", r->r_ses->ses_addr, lpm, 60) ||
-	    linep_run_limited(r, "u", r->r_lp.argv[0], lpm, 60))
-		return;
+	/* Guesses are counted in the store, before any Argon2id is spent. */
 	r->r_ses->ses_user = 0;
+	r->r_verified = 0;
 	linep_run_db(r, linep_run_login_find, linep_run_login_found);
 }
 
@@ -511,6 +519,8 @@ linep_run_send_run(struct pool_job *w, void *ctx)
 	char			 err[256];
 	int			 rv;
 
+	if (linep_run_over(r, s, "send"))
+		return;
 	rv = id == 0 ? STORE_NOTFOUND : store_character_get(s, id, &c);
 	if (rv == STORE_NOTFOUND) {
 		R_FAIL(r, LINEP_ERR_NOTFOUND, "no such character");
@@ -575,12 +585,7 @@ linep_run_send(struct ses_req *r)
 	struct session	*ses = r->r_ses;
 	struct gateway	*gw = ses->ses_gw;
 	const char	*dev = gw->conf.gateway.default_device;
-	char		 who[32];
 
-	snprintf(who, sizeof(who), "%" PRId64, ses->ses_user);
-	if (linep_run_limited(r, "m", who, gw->conf.limits.messages_per_hour,
-	    3600))
-		return;
 	r->r_user = ses->ses_user;
 	snprintf(r->r_aux, sizeof(r->r_aux), "%s",
 	    gw->conf.render.default_voice);
@@ -947,10 +952,26 @@ linep_run_create_checked(struct pool_job *w)
 }
 
 static void
+linep_run_create_limit(struct pool_job *w, void *ctx)
+{
+	/* Counted as the web's new characters, before any work is done. */
+	(void)linep_run_over((struct ses_req *)w, ctx, "character");
+}
+
+static void
+linep_run_create_allowed(struct pool_job *w)
+{
+	struct ses_req	*r;
+
+	if ((r = linep_run_next(w)) != NULL)
+		(void)session_submit(r, r->r_ses->ses_gw->cpu,
+		    linep_run_create_run, linep_run_create_checked);
+}
+
+static void
 linep_run_create_photo(struct ses_req *r)
 {
-	(void)session_submit(r, r->r_ses->ses_gw->cpu, linep_run_create_run,
-	    linep_run_create_checked);
+	linep_run_db(r, linep_run_create_limit, linep_run_create_allowed);
 }
 
 static void

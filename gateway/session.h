@@ -78,6 +78,7 @@ struct ses_req {
 	char			*r_points;	/* CREATE's points line */
 	ses_next_fn		 r_next;	/* once the photo is read */
 	int64_t			 r_user;	/* LOGIN: who */
+	int			 r_verified;	/* LOGIN: its number is */
 	char			 r_hash[STORE_HASH_MAX];
 	char			 r_token[STORE_TOKEN_MAX];
 	int			 r_final;	/* WAIT: ready or failed */

@@ -36,7 +36,6 @@
 #include "create.h"
 #include "file.h"
 #include "http.h"
-#include "limit.h"
 #include "log.h"
 #include "notify.h"
 #include "page.h"
@@ -44,12 +43,14 @@
 #include "reply.h"
 #include "route.h"
 #include "store.h"
+#include "store_limit.h"
 #include "valid.h"
 #include "viewer.h"
 #include "workers.h"
 
 #define ACTION_OTP_TTL		600	/* seconds a code lives */
 #define ACTION_OTP_TRIES	5
+#define ACTION_LINK_TTL		86400	/* seconds an e-mail link lives */
 
 /* The hash of a one-time code, bound to its number. */
 static void
@@ -139,6 +140,15 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
 	char	code[16], err[256], msg[NOTIFY_MSG_MAX];
 	int	rv;
 
+	snprintf(wr->a_location, sizeof(wr->a_location), "/verify?n=%%2B%s",
+	    msisdn + 1);
+	/* One code per code-interval, codes-per-day: the last one holds. */
+	if ((rv = store_limit_code(s, &wr->w->conf.limits, msisdn)) != 1) {
+		wr->a_status = rv == 0 ? 0 : 500;
+		snprintf(wr->a_log, sizeof(wr->a_log), "otp-limited "
+		    "msisdn=%s", msisdn);
+		return;
+	}
 	rv = action_otp(s, msisdn, code, sizeof(code), &wr->a_mt);
 	/* The code lives on in the SMS only: never in memory or a log. */
 	explicit_bzero(code, sizeof(code));
@@ -154,17 +164,64 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
 	wr->a_woke = notify_post_name(wr->w->notify_dir, NOTIFY_NAME_GATEWAY,
 	    msg, err, sizeof(err));
 	wr->a_status = 0;
-	snprintf(wr->a_location, sizeof(wr->a_location), "/verify?n=%%2B%s",
-	    msisdn + 1);
+}
+
+/*
+ * A link that proves wr->a_email for user, kept hashed; with no mail
+ * relay the operator proves it by hand (livemail user verify --email).
+ */
+static void
+action_email_link(struct wreq *wr, struct store *s, int64_t user)
+{
+	char	token[STORE_TOKEN_MAX];
+	int	rv;
+
+	rv = store_limit_code(s, &wr->w->conf.limits, wr->a_email);
+	if (rv == 1 && store_email_link_add(s, user, ACTION_LINK_TTL, token,
+	    sizeof(token)) != 0)
+		rv = -1;
+	explicit_bzero(token, sizeof(token));
+	snprintf(wr->a_log, sizeof(wr->a_log), "email-link %s user=%" PRId64,
+	    rv == 1 ? "issued" : rv == 0 ? "limited" : "failed", user);
+	if (rv == -1) {
+		action_set(wr, 500, "Please try again later.");
+		return;
+	}
+	action_set(wr, 202, "Follow the link sent to that address to use "
+	    "it (it lives 24 hours).");
+}
+
+/*
+ * In a worker: count a guess of account's secret from wr->addr in the
+ * store, with the gateway's (store_limit.h); 0 when limited (answered
+ * 429 alike whether the account exists or not).
+ */
+static int
+action_guess(struct wreq *wr, struct store *s, const char *account)
+{
+	int	rv;
+
+	rv = store_guess_take(s, &wr->w->conf.limits, account, wr->addr);
+	if (rv == 1)
+		return 1;
+	if (rv == 0)
+		snprintf(wr->a_log, sizeof(wr->a_log), "login-rate-limited "
+		    "addr=%s", wr->addr);
+	action_set(wr, rv == 0 ? 429 : 500, rv == 0 ? "Too many tries; "
+	    "wait a while." : "Please try again later.");
+	return 0;
 }
 
 static void
 action_run_signin(struct wreq *wr, struct store *s)
 {
 	struct store_user	 u;
-	const char		*hash;
+	const char		*hash, *account;
 	int			 found, ok;
 
+	account = wr->a_email[0] ? wr->a_email : wr->a_msisdn;
+	if (!action_guess(wr, s, account))
+		return;
 	if (wr->a_email[0] != '\0') {
 		found = store_user_by_email(s, wr->a_email, &u) == 0;
 		hash = found && u.pw_hash[0] ? u.pw_hash : wr->w->dummy_hash;
@@ -182,8 +239,16 @@ action_run_signin(struct wreq *wr, struct store *s)
 		    "Wrong number or PIN.");
 		return;
 	}
+	(void)store_guess_right(s, account, wr->addr);
 	if (wr->a_email[0] == '\0' && !u.verified) {
 		action_verify_code(wr, s, wr->a_msisdn);
+		return;
+	}
+	/* An address not yet proved sees nothing: a link again. */
+	if (!u.verified) {
+		action_email_link(wr, s, u.id);
+		if (wr->a_status == 202)
+			wr->a_status = 403;
 		return;
 	}
 	action_sign_in_as(wr, s, u.id);
@@ -213,9 +278,8 @@ action_run_signup(struct wreq *wr, struct store *s)
 			action_set(wr, 500, "Please try again later.");
 			return;
 		}
-		snprintf(wr->a_log, sizeof(wr->a_log), "user-added "
-		    "email=%s", wr->a_email);
-		action_sign_in_as(wr, s, id);
+		/* Nothing of the address is shown before it is proved. */
+		action_email_link(wr, s, id);
 		return;
 	}
 	rv = store_user_by_msisdn(s, wr->a_msisdn, &u);
@@ -223,10 +287,15 @@ action_run_signup(struct wreq *wr, struct store *s)
 		action_set(wr, 409, "That number has an account: sign in.");
 		return;
 	}
-	/* An unverified number may start over: only its owner gets in. */
-	if (rv == 0)
-		rv = store_user_set_pin(s, u.id, hash);
-	else if (rv == STORE_NOTFOUND)
+	/*
+	 * A pending sign-up keeps its PIN (no one resets another's) and
+	 * gets at most the codes store_limit_code() allows.
+	 */
+	if (rv == 0) {
+		action_verify_code(wr, s, wr->a_msisdn);
+		return;
+	}
+	if (rv == STORE_NOTFOUND)
 		rv = store_user_add(s, wr->a_msisdn, NULL, hash, "", &id);
 	if (rv != 0) {
 		action_set(wr, 500, "Please try again later.");
@@ -244,6 +313,8 @@ action_run_verify(struct wreq *wr, struct store *s)
 	char			want[80], got[65];
 	int			tries = 0;
 
+	if (!action_guess(wr, s, wr->a_msisdn))
+		return;
 	if (store_otp_get(s, wr->a_msisdn, want, sizeof(want), &tries) != 0) {
 		action_set(wr, 400, "That code has expired: sign in again "
 		    "for a new one.");
@@ -277,6 +348,18 @@ action_run_send(struct wreq *wr, struct store *s)
 	struct store_delivery	d;
 	char			err[256];
 
+	int			rv;
+
+	/* Counted with the line protocol's SENDs (store_limit.h). */
+	if ((rv = store_limit_account(s, &wr->w->conf.limits, "send",
+	    wr->user.id)) != 1) {
+		if (rv == 0)
+			snprintf(wr->a_log, sizeof(wr->a_log), "send-rate-"
+			    "limited user=%" PRId64, wr->user.id);
+		action_set(wr, rv == 0 ? 429 : 500, rv == 0 ? "That is enough "
+		    "messages for this hour." : "Please try again later.");
+		return;
+	}
 	memset(&d, 0, sizeof(d));
 	snprintf(d.channel, sizeof(d.channel), "%s",
 	    wr->a_msg->recipient[0] == '+' ? "sms" : "email");
@@ -352,6 +435,23 @@ action_run_delete_message(struct wreq *wr, struct store *s)
 	    STORE_CONFLICT ? "That is not yours." : "Please try again later.");
 }
 
+/* GET /confirm?t=TOKEN: the e-mail link, used up (store.h). */
+static void
+action_run_confirm(struct wreq *wr, struct store *s)
+{
+	int64_t	user;
+	int	rv;
+
+	rv = store_email_link_take(s, wr->a_secret, &user);
+	if (rv == 0)
+		snprintf(wr->a_log, sizeof(wr->a_log), "email-verified "
+		    "user=%" PRId64, user);
+	action_set(wr, rv == 0 ? 200 : rv == STORE_NOTFOUND ? 404 : 500,
+	    rv == 0 ? "Your address is proved: sign in." : rv ==
+	    STORE_NOTFOUND ? "That link is used or has expired: sign in for "
+	    "a new one." : "Please try again later.");
+}
+
 /* What each action does in its worker, with the worker's store. */
 static void (*const action_runs[])(struct wreq *, struct store *) = {
 	[WREQ_SIGNIN] = action_run_signin,
@@ -361,6 +461,7 @@ static void (*const action_runs[])(struct wreq *, struct store *) = {
 	[WREQ_SEND] = action_run_send,
 	[WREQ_DELETE_CHARACTER] = action_run_delete_character,
 	[WREQ_DELETE_MESSAGE] = action_run_delete_message,
+	[WREQ_CONFIRM] = action_run_confirm,
 };
 
 static void
@@ -470,30 +571,6 @@ action_submit(struct wreq *wr, enum wreq_action act)
 	}
 }
 
-/* Count a login try by address and by account; 0 after replying. */
-static int
-action_login_limit(struct wreq *wr, const char *account)
-{
-	const struct conf	*c = &wr->w->conf;
-	char			 key[STORE_EMAIL_MAX + 16];
-	time_t			 now = time(NULL);
-
-	if (!c->limits.rate_limits)
-		return 1;
-	snprintf(key, sizeof(key), "login:%s", wr->addr);
-	if (limit_hit(wr->w->limits, key, c->limits.logins_per_minute, 60,
-	    now)) {
-		snprintf(key, sizeof(key), "account:%s", account);
-		if (limit_hit(wr->w->limits, key, c->limits.logins_per_minute,
-		    60, now))
-			return 1;
-	}
-	log_info("%" PRIu64 " wapd login-rate-limited addr=%s", wr->id,
-	    wr->addr);
-	action_refuse(wr, 429, "Too many tries; wait a minute.");
-	return 0;
-}
-
 static void
 action_lower(char *s)
 {
@@ -536,8 +613,7 @@ action_credentials(struct wreq *wr, int signup)
 		action_refuse(wr, 400, why);
 		return 0;
 	}
-	return action_login_limit(wr, wr->a_email[0] ? wr->a_email :
-	    wr->a_msisdn);
+	return 1;
 }
 
 /* POST /signin and /signup: the same form, to two ends. */
@@ -573,9 +649,24 @@ action_verify(struct wreq *wr, const char *arg, const char *ext)
 	}
 	/* The code tried is a secret: wiped after the worker. */
 	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", code);
-	if (!action_login_limit(wr, wr->a_msisdn))
-		return;
 	action_submit(wr, WREQ_VERIFY);
+}
+
+static void
+action_confirm(struct wreq *wr, const char *arg, const char *ext)
+{
+	const char	*t = http_param(wr, "t");
+
+	(void)arg;
+	(void)ext;
+	wr->act = WREQ_CONFIRM;
+	if (t == NULL || !page_token_ok(t)) {
+		reply_notice(wr, 404, "That link is used or has expired: sign "
+		    "in for a new one.");
+		return;
+	}
+	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", t);
+	action_submit(wr, WREQ_CONFIRM);
 }
 
 static void
@@ -586,6 +677,36 @@ action_signout(struct wreq *wr, const char *arg, const char *ext)
 	action_submit(wr, WREQ_SIGNOUT);
 }
 
+/*
+ * The text of /send by the one rule of every interface (valid.h), its
+ * wording the line protocol's; NULL when it passes. A textarea's line
+ * breaks are blanks, as a phone's keyboard's would be.
+ */
+static const char *
+action_text(struct wreq *wr, const char *text)
+{
+	char		*why = wr->a_notice;
+	const char	*w;
+	char		*t = wr->a_msg->text, *p;
+	long		 rv;
+	size_t		 n;
+
+	if (text == NULL || strlen(text) >= STORE_TEXT_MAX)
+		return "Type a text (it may be long, but not too long).";
+	for (p = t; *p != '\0'; p++)
+		if (*p == '\r' || *p == '\n')
+			*p = ' ';
+	/* A %00 stays in: the text is refused, never cut there. */
+	n = strlen(t) + (strcmp(wr->form_nul, "text") == 0);
+	rv = valid_message_text(t, n, wr->w->conf.limits.max_text, &w);
+	if (rv == VALID_TEXT_LONG)
+		snprintf(why, sizeof(wr->a_notice), "text longer than %d "
+		    "characters", wr->w->conf.limits.max_text);
+	else if (rv < 0)
+		snprintf(why, sizeof(wr->a_notice), "%s", w);
+	return rv < 0 ? why : NULL;
+}
+
 static void
 action_send(struct wreq *wr, const char *arg, const char *ext)
 {
@@ -594,13 +715,16 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	const char		*to = http_param(wr, "to");
 	const char		*text = http_param(wr, "text");
 	const char		*cs = http_param(wr, "c"), *why = NULL;
-	char			 key[64];
-	long			 cps;
 	int64_t			 id = 0;
 
 	(void)arg;
 	(void)ext;
 	wr->act = WREQ_SEND;
+	/* Only a proved number or address sends. */
+	if (!wr->user.verified) {
+		reply_notice(wr, 403, "Verify your number or address first.");
+		return;
+	}
 	if ((wr->a_msg = calloc(1, sizeof(*wr->a_msg))) == NULL) {
 		reply_busy(wr);
 		return;
@@ -632,24 +756,11 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	    sizeof(wr->a_msg->recipient)) == -1)
 		why = "Send to a number with its country code, or an e-mail "
 		    "address.";
-	if (why == NULL && (text == NULL || strlen(text) >= STORE_TEXT_MAX ||
-	    (cps = valid_utf8(text, strlen(text))) <= 0 ||
-	    cps > c->limits.max_text))
-		why = "Type a text (it may be long, but not too long).";
+	if (why == NULL)
+		why = action_text(wr, text);
 	if (why != NULL) {
 		action_refuse(wr, 400, why);
 		return;
-	}
-	if (c->limits.rate_limits) {
-		snprintf(key, sizeof(key), "msg:%" PRId64, wr->user.id);
-		if (!limit_hit(wr->w->limits, key, c->limits.messages_per_hour,
-		    3600, time(NULL))) {
-			log_info("%" PRIu64 " wapd send-rate-limited user=%"
-			    PRId64, wr->id, wr->user.id);
-			action_refuse(wr, 429, "That is enough messages for "
-			    "this hour.");
-			return;
-		}
 	}
 	action_submit(wr, WREQ_SEND);
 }
@@ -710,6 +821,7 @@ const struct route action_routes[] = {
 	    action_sign },
 	{ ROUTE_POST, "/verify", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
 	    action_verify },
+	{ ROUTE_GET, "/confirm", ROUTE_ARG_NONE, "", 0, action_confirm },
 	{ ROUTE_POST, "/signout", ROUTE_ARG_NONE, "", ROUTE_FORM |
 	    ROUTE_CSRF_SESSION, action_signout },
 	{ ROUTE_POST, "/send", ROUTE_ARG_NONE, "", ROUTE_FORM |

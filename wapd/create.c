@@ -44,7 +44,6 @@
 #include "file.h"
 #include "http.h"
 #include "image.h"
-#include "limit.h"
 #include "log.h"
 #include "mask.h"
 #include "mask_detect.h"
@@ -56,6 +55,7 @@
 #include "reply.h"
 #include "route.h"
 #include "store.h"
+#include "store_limit.h"
 #include "valid.h"
 #include "workers.h"
 
@@ -65,8 +65,13 @@
  * metadata (PNG, or JPEG when a PNG would pass PHOTO_MAX_BYTES), wait
  * in DATA/tmp/draft-TOKEN; the uploaded bytes never reach the disk.
  */
-#define CREATE_DRAFTS_MAX	64
-#define CREATE_DRAFTS_USER	3	/* a user's; the oldest goes first */
+/*
+ * Room for many accounts' drafts: each account holds at most
+ * drafts-per-account and uploads at most uploads-per-hour (both counted
+ * per account, the uploads in the store), so a few accounts cannot fill
+ * it; when it is full all the same the oldest waiting draft goes.
+ */
+#define CREATE_DRAFTS_MAX	1024
 #define CREATE_DRAFT_TTL	3600	/* seconds */
 
 enum create_draft_state {
@@ -155,10 +160,26 @@ create_release(struct wapd *w, int slot)
 	memset(&w->drafts->d[slot], 0, sizeof(w->drafts->d[slot]));
 }
 
+/* The oldest waiting draft (of user, or of anyone if user is 0), or -1. */
+static int
+create_oldest(struct wapd *w, int64_t user)
+{
+	int	i, oldest = -1;
+
+	for (i = 0; i < CREATE_DRAFTS_MAX; i++)
+		if (w->drafts->d[i].state == CREATE_DRAFT_READY &&
+		    (user == 0 || w->drafts->d[i].user == user) &&
+		    (oldest == -1 || w->drafts->d[i].created <
+		    w->drafts->d[oldest].created))
+			oldest = i;
+	return oldest;
+}
+
 /*
- * A free slot for user's next draft, or -1 when every slot is taken
- * (no one else's draft is evicted for it). A user keeps at most
- * CREATE_DRAFTS_USER: the oldest waiting one goes first.
+ * A free slot for user's next draft. A user keeps at most
+ * drafts-per-account: their oldest waiting one goes first; when every
+ * slot is taken, the oldest waiting draft of all goes. -1 only when
+ * every draft is in a job.
  */
 static int
 create_slot(struct wapd *w, int64_t user)
@@ -178,7 +199,7 @@ create_slot(struct wapd *w, int64_t user)
 			    w->drafts->d[oldest].created))
 				oldest = i;
 		}
-		if (mine < CREATE_DRAFTS_USER)
+		if (mine < w->conf.limits.drafts_per_account)
 			break;
 		if (oldest == -1)
 			return -1;
@@ -187,7 +208,10 @@ create_slot(struct wapd *w, int64_t user)
 	for (i = 0; i < CREATE_DRAFTS_MAX; i++)
 		if (w->drafts->d[i].state == CREATE_DRAFT_FREE)
 			return i;
-	return -1;
+	if ((oldest = create_oldest(w, 0)) == -1)
+		return -1;
+	create_release(w, oldest);
+	return oldest;
 }
 
 struct create_drafts *
@@ -674,9 +698,9 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 	struct multipart		 mp;
 	const struct multipart_part	*photo;
 	const char			*why;
-	char				 key[64], csrf[STORE_TOKEN_MAX];
+	char				 csrf[STORE_TOKEN_MAX];
 	char				 name[STORE_NAME_MAX], pub[8];
-	int				 public;
+	int				 public, rv;
 
 	(void)arg;
 	(void)ext;
@@ -702,14 +726,13 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 		    public);
 		return;
 	}
-	if (w->conf.limits.rate_limits) {
-		snprintf(key, sizeof(key), "create:%" PRId64, wr->user.id);
-		if (!limit_hit(w->limits, key, w->conf.limits.messages_per_hour,
-		    3600, time(NULL))) {
-			create_form(wr, 429, "That is enough new characters "
-			    "for this hour.", name, public);
-			return;
-		}
+	/* Per account in the store, as the line protocol's (store_limit.h). */
+	if ((rv = store_limit_account(w->store, &w->conf.limits, "upload",
+	    wr->user.id)) != 1) {
+		create_form(wr, rv == 0 ? 429 : 500, rv == 0 ? "That is enough "
+		    "uploads for this hour." : "Please try again later.", name,
+		    public);
+		return;
 	}
 	create_start(wr, name, public, photo);
 }
@@ -779,7 +802,7 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 	struct mask		 m;
 	const char		*text;
 	char			 err[512], notice[600];
-	int			 slot;
+	int			 slot, rv;
 
 	(void)ext;
 	if ((slot = create_find(w, arg, wr->user.id)) == -1 ||
@@ -809,6 +832,14 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 		snprintf(notice, sizeof(notice), "Please move the points: "
 		    "%s.", err);
 		create_editor(wr, slot, &m, text, notice, 400);
+		return;
+	}
+	/* A new character counts as the line protocol's CREATE does. */
+	if ((rv = store_limit_account(w->store, &w->conf.limits, "character",
+	    wr->user.id)) != 1) {
+		create_editor(wr, slot, &m, text, rv == 0 ? "That is enough new "
+		    "characters for this hour." : "Please try again later.",
+		    rv == 0 ? 429 : 500);
 		return;
 	}
 	if ((cj = create_job_new(wr, CREATE_JOB_BUILD, slot)) == NULL) {

@@ -95,6 +95,27 @@ http_cookie(struct wreq *wr, const char *name, char *buf, size_t len)
 	return NULL;
 }
 
+/* Name the first field whose value decodes with a NUL in it. */
+static void
+http_form_nul(struct wreq *wr, char *body)
+{
+	char	*pair, *last = NULL, *eq, *v;
+	size_t	 n;
+
+	for (pair = strtok_r(body, "&", &last); pair != NULL;
+	    pair = strtok_r(NULL, "&", &last)) {
+		if ((eq = strchr(pair, '=')) == NULL)
+			continue;
+		*eq = '\0';
+		if ((v = evhttp_uridecode(eq + 1, 1, &n)) == NULL)
+			continue;
+		if (memchr(v, '\0', n) != NULL && wr->form_nul[0] == '\0')
+			snprintf(wr->form_nul, sizeof(wr->form_nul), "%s",
+			    pair);
+		free(v);
+	}
+}
+
 int
 http_form(struct wreq *wr, const char **why)
 {
@@ -124,6 +145,8 @@ http_form(struct wreq *wr, const char **why)
 	body[len] = '\0';
 	rv = strlen(body) != len || evhttp_parse_query_str(body,
 	    &wr->form) == -1;
+	if (!rv)
+		http_form_nul(wr, body);
 	free(body);
 	if (rv) {
 		*why = "The form did not arrive whole.";

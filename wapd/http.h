@@ -45,7 +45,7 @@
 
 struct assets;
 struct create_drafts;
-struct limit;
+struct bucket;
 struct longpoll;
 struct pcache;
 struct route;
@@ -60,7 +60,7 @@ struct wapd {
 	struct store			*store;	/* the loop's own */
 	struct view			*view;
 	struct pcache			*cache;
-	struct limit			*limits;
+	struct bucket			*limits;	/* requests */
 	struct workers			*workers;
 	struct event			*tick;	/* 1 s: expiry, drain */
 	enum negotiate_markup		 dflt;
@@ -94,7 +94,8 @@ enum wreq_action {
 	WREQ_SIGNOUT,
 	WREQ_SEND,
 	WREQ_DELETE_CHARACTER,
-	WREQ_DELETE_MESSAGE
+	WREQ_DELETE_MESSAGE,
+	WREQ_CONFIRM
 };
 
 #define WREQ_PATH_MAX	512
@@ -116,6 +117,7 @@ struct wreq {
 	int			 url_session;	/* links carry s= */
 	char			 pre[STORE_TOKEN_MAX]; /* form cookie */
 	char			 cookie[CONF_STR + 128]; /* Set-Cookie */
+	char			 form_nul[32];	/* a field that had %00 */
 
 	/* An action (action.c): its input, then its result. */
 	enum wreq_action	 act;
@@ -144,7 +146,8 @@ const char	*http_cookie(struct wreq *, const char *name, char *buf,
 		    size_t len);
 /*
  * Read the urlencoded form body into wr->form: 0, or the HTTP status
- * to refuse it with and the text for the notice page.
+ * to refuse it with and the text for the notice page. A field whose
+ * value held %00 is named in wr->form_nul (its value reads cut there).
  */
 int		 http_form(struct wreq *, const char **why);
 

@@ -8,7 +8,7 @@ wapd_libwapd_a_SOURCES = wapd/server.c wapd/server.h \
 	wapd/pageget.c wapd/pageget.h wapd/viewer.c wapd/viewer.h \
 	wapd/route.c wapd/route.h wapd/reply.c wapd/reply.h \
 	wapd/http.c wapd/http.h wapd/page.c wapd/page.h \
-	wapd/pcache.c wapd/pcache.h wapd/limit.c wapd/limit.h \
+	wapd/pcache.c wapd/pcache.h \
 	wapd/workers.c wapd/workers.h
 
 sbin_PROGRAMS += livemail-wapd

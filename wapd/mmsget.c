@@ -170,6 +170,21 @@ mmsget_address(const char *a, char *buf, size_t len)
 		snprintf(buf, len, "%s", a);
 }
 
+/*
+ * Does the request prove it comes from the recipient's phone? Only the
+ * trusted MSISDN header (wapd msisdn-header, set by the operator's WAP
+ * gateway, which strips it from what phones send) naming the recipient.
+ */
+static int
+mmsget_recipient(struct wreq *wr, const struct store_message *m)
+{
+	const char	*hdr = wr->w->conf.wapd.msisdn_header;
+
+	return hdr[0] != '\0' && wr->signed_in && m->recipient[0] == '+' &&
+	    evhttp_find_header(evhttp_request_get_input_headers(wr->req),
+	    hdr) != NULL && strcmp(wr->user.msisdn, m->recipient) == 0;
+}
+
 /* The m-retrieve-conf of m with medium mm (bytes in md) into out. */
 static int
 mmsget_pdu(struct wreq *wr, const struct store_message *m,
@@ -185,9 +200,15 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 	char			 to[STORE_ADDR_MAX + 16];
 	char			 subject[STORE_NAME_MAX + 32];
 	unsigned		 w, h;
-	int			 have_from = 0, rv;
+	int			 have_from = 0, rv, mine;
 
-	if (m->sender != 0 && store_user_get(wr->w->store, m->sender,
+	/*
+	 * Numbers only for the recipient's own phone, as its operator's
+	 * gateway vouches (livemail-wapd(8), MMS): the link alone proves
+	 * nothing about who holds it.
+	 */
+	mine = mmsget_recipient(wr, m);
+	if (mine && m->sender != 0 && store_user_get(wr->w->store, m->sender,
 	    &u) == 0 && u.msisdn[0] != '\0') {
 		mmsget_address(u.msisdn, from, sizeof(from));
 		snprintf(subject, sizeof(subject), "LiveMail from %s",
@@ -217,7 +238,8 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 	    "text.txt", (const uint8_t *)m->text, strlen(m->text) };
 	mms = (struct mms_message){ .message_id = m->token,
 	    .date = (time_t)m->created, .from = have_from ? from : NULL,
-	    .to = m->recipient[0] != '\0' ? to : NULL, .subject = subject,
+	    .to = mine &&
+	    m->recipient[0] != '\0' ? to : NULL, .subject = subject,
 	    .parts = parts, .nparts = 3, .start = "<smil>" };
 	rv = mms_retrieve_conf(&mms, out, err, errlen);
 	wbuf_free(&smil);
@@ -333,8 +355,8 @@ mmsget_get(struct wreq *wr, const char *token, const char *ext)
 		return;
 	}
 	/* The PDU varies with the medium chosen: it is in the tag. */
-	snprintf(tag, sizeof(tag), "mms%s-%s-%s", MMSGET_ETAG_VERSION,
-	    mm->kind, md.etag);
+	snprintf(tag, sizeof(tag), "mms%s-%s-%s%s", MMSGET_ETAG_VERSION,
+	    mm->kind, md.etag, mmsget_recipient(wr, m) ? "-r" : "");
 	snprintf(etag, sizeof(etag), "\"%s\"", tag);
 	if ((hdr = wr->w->conf.wapd.msisdn_header)[0] != '\0')
 		snprintf(vary, sizeof(vary), "Accept, %s", hdr);

@@ -639,8 +639,11 @@ page_box(const struct page_ctx *c, int outbox, int offset,
 		rv = store_message_list(c->store, c->user->id, offset,
 		    limit + 1, page_msgs_cb, &pm);
 	else
-		rv = store_message_inbox(c->store, c->user->msisdn,
-		    c->user->email, offset, limit + 1, page_msgs_cb, &pm);
+		/* Messages to an address show once it is proved. */
+		rv = store_message_inbox(c->store, c->user->verified ?
+		    c->user->msisdn : NULL, c->user->verified ?
+		    c->user->email : NULL, offset, limit + 1, page_msgs_cb,
+		    &pm);
 	if (rv == -1) {
 		snprintf(err, errlen, "%s", store_errmsg(c->store));
 		free(v);

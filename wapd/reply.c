@@ -72,6 +72,18 @@ reply_reason(int status)
 	return "Internal Server Error";
 }
 
+/*
+ * The policy of the HTML and XHTML pages: scripts only from files of
+ * this server, the two inline style sheets of wml/html5.xsl by their
+ * hashes (CSP Level 2 §4.2.4; tests/integ/accounts.py checks they match
+ * what the pages carry), no framing anywhere (clickjacking).
+ */
+#define REPLY_CSP "default-src 'none'; script-src 'self'; style-src" \
+	" 'self' 'sha256-teWf5ShkfF7s9/ml+HcP+drnRnMu/7eNVP4hJNJoPZo='" \
+	" 'sha256-0/DQO5KJ2fyU2Z37hM3FrESYLKx18IfCCpitlDmf35Q='; img-src" \
+	" 'self' data:; media-src 'self'; connect-src 'self'; form-action" \
+	" 'self'; base-uri 'none'; frame-ancestors 'none'"
+
 static void
 reply_headers(struct wreq *wr, const char *ctype)
 {
@@ -79,6 +91,12 @@ reply_headers(struct wreq *wr, const char *ctype)
 
 	if (ctype != NULL)
 		evhttp_add_header(h, "Content-Type", ctype);
+	if (ctype != NULL && (strncmp(ctype, "text/html", 9) == 0 ||
+	    strncmp(ctype, "application/xhtml+xml", 21) == 0 ||
+	    strncmp(ctype, "application/vnd.wap.xhtml+xml", 29) == 0)) {
+		evhttp_add_header(h, "Content-Security-Policy", REPLY_CSP);
+		evhttp_add_header(h, "X-Frame-Options", "DENY");
+	}
 	evhttp_add_header(h, "X-Content-Type-Options", "nosniff");
 	/* Session ids and capabilities travel in URLs: never refer. */
 	evhttp_add_header(h, "Referrer-Policy", "no-referrer");

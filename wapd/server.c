@@ -39,12 +39,12 @@
 #include "action.h"
 #include "asset.h"
 #include "auth.h"
+#include "bucket.h"
 #include "cmdline.h"
 #include "conf.h"
 #include "create.h"
 #include "err.h"
 #include "http.h"
-#include "limit.h"
 #include "log.h"
 #include "longpoll.h"
 #include "media.h"
@@ -57,6 +57,7 @@
 #include "route.h"
 #include "server.h"
 #include "store.h"
+#include "store_limit.h"
 #include "view.h"
 #include "viewer.h"
 #include "workers.h"
@@ -67,6 +68,7 @@
 #define SERVER_PHOTO_QUEUE	8	/* each may hold a 10 MB photo */
 #define SERVER_CACHE_BYTES	(16 * 1024 * 1024)
 #define SERVER_LIMIT_KEYS	65536
+#define SERVER_LIMIT_KEY_MAX	79	/* longer keys are cut */
 
 /*
  * Every URL of livemail-wapd(8), URLS: each handler file's table. The
@@ -170,8 +172,8 @@ server_request(struct evhttp_request *req, void *arg)
 	    wr->id, (int)evhttp_request_get_command(req), wr->path, wr->addr);
 	if (w->conf.limits.rate_limits) {
 		snprintf(key, sizeof(key), "req:%s", wr->addr);
-		if (!limit_hit(w->limits, key,
-		    w->conf.limits.requests_per_minute, 60, time(NULL))) {
+		if (!bucket_take(w->limits, key,
+		    w->conf.limits.requests_per_minute, 60, (long)time(NULL))) {
 			log_info("%" PRIu64 " wapd rate-limited addr=%s",
 			    wr->id, wr->addr);
 			reply_notice(wr, 429, "Too many requests; wait a "
@@ -265,7 +267,8 @@ server_open(struct wapd *w, struct event_base *base, const struct conf *c,
 	    sizeof(w->dummy_hash)) == -1)
 		return err_set(err, errlen, "Argon2id failed");
 	if ((w->cache = pcache_new(SERVER_CACHE_BYTES)) == NULL ||
-	    (w->limits = limit_new(SERVER_LIMIT_KEYS)) == NULL)
+	    (w->limits = bucket_new(SERVER_LIMIT_KEYS,
+	    SERVER_LIMIT_KEY_MAX)) == NULL)
 		return err_set(err, errlen, "out of memory");
 	if ((w->workers = workers_new(base, SERVER_THREADS, w->db_path,
 	    SERVER_QUEUE_MAX, err, errlen)) == NULL)
@@ -317,8 +320,9 @@ server_tick(struct wapd *w, time_t now)
 	create_expire(w, now);
 	if (now - w->last_purge >= 60) {
 		w->last_purge = now;
-		limit_expire(w->limits, now);
+		bucket_expire(w->limits, (long)now);
 		store_session_purge(w->store);
+		(void)store_limit_purge(w->store);
 		create_clean_tmp(w->tmp_dir);
 	}
 }
@@ -344,7 +348,7 @@ server_close(struct wapd *w)
 	create_drafts_free(w->drafts);
 	asset_free(w->assets);
 	pcache_free(w->cache);
-	limit_free(w->limits);
+	bucket_free(w->limits);
 	view_close(w->view);
 	store_close(w->store);
 	free((void *)w->routes);

@@ -140,9 +140,11 @@ viewer_trusted_msisdn(struct wreq *wr, const char *value)
 		wr->signed_in = 1;
 		return;
 	}
-	/* A bookmark without s= reuses the number's session. */
-	if (store_session_find(s, wr->user.id, "wap", &wr->ses) == 0 ||
-	    viewer_session_new(s, wr->user.id, "wap", &wr->ses) == 0)
+	/*
+	 * A bookmark without s= gets a new session: stored sessions are
+	 * hashes, so an old one's token cannot be handed out again.
+	 */
+	if (viewer_session_new(s, wr->user.id, "wap", &wr->ses) == 0)
 		wr->signed_in = 1;
 }
 

@@ -67,3 +67,17 @@ auth_streq(const char *a, const char *b)
 		return 0;
 	return sodium_memcmp(a, b, la) == 0;
 }
+
+int
+auth_token_hash(const char *token, char *hex, size_t len)
+{
+	unsigned char	h[32];
+
+	if (len < AUTH_TOKEN_HASH_MAX)
+		return -1;
+	/* BLAKE2b: tokens are random, so no salt or stretching is needed. */
+	crypto_generichash(h, sizeof(h), (const unsigned char *)token,
+	    strlen(token), NULL, 0);
+	sodium_bin2hex(hex, len, h, sizeof(h));
+	return 0;
+}

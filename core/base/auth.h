@@ -26,6 +26,7 @@
 
 #define AUTH_HASH_MAX	128	/* crypto_pwhash_STRBYTES */
 #define AUTH_SECRET_MAX	256
+#define AUTH_TOKEN_HASH_MAX	65	/* 64 hex digits and the NUL */
 
 enum auth_cost {
 	AUTH_COST_INTERACTIVE = 0,	/* 64 MiB, the default */
@@ -44,5 +45,13 @@ int	auth_verify(const char *hash, const char *secret);
 
 /* Constant-time comparison of two NUL-terminated strings. */
 int	auth_streq(const char *a, const char *b);
+
+/*
+ * The hash kept in place of a random token (sessions, login tokens,
+ * e-mail links): BLAKE2b-256 in hex, len at least AUTH_TOKEN_HASH_MAX.
+ * A stolen database then holds nothing that signs anyone in. -1 if len
+ * is too short.
+ */
+int	auth_token_hash(const char *token, char *hex, size_t len);
 
 #endif

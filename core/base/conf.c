@@ -139,6 +139,22 @@ static const struct conf_key conf_keys[] = {
 	    NULL },
 	{ "limits", "sms-per-hour", CONF_T_INT, O(limits.sms_per_hour), 1,
 	    1000000, NULL },
+	{ "limits", "login-guesses", CONF_T_INT, O(limits.login_guesses), 1,
+	    1000, NULL },
+	{ "limits", "login-window", CONF_T_TIME, O(limits.login_window), 1,
+	    86400, NULL },
+	{ "limits", "account-guesses", CONF_T_INT,
+	    O(limits.account_guesses), 1, 100000, NULL },
+	{ "limits", "characters-per-hour", CONF_T_INT,
+	    O(limits.characters_per_hour), 1, 1000000, NULL },
+	{ "limits", "uploads-per-hour", CONF_T_INT,
+	    O(limits.uploads_per_hour), 1, 1000000, NULL },
+	{ "limits", "drafts-per-account", CONF_T_INT,
+	    O(limits.drafts_per_account), 1, 16, NULL },
+	{ "limits", "codes-per-day", CONF_T_INT, O(limits.codes_per_day), 1,
+	    1000, NULL },
+	{ "limits", "code-interval", CONF_T_TIME, O(limits.code_interval), 0,
+	    86400, NULL },
 };
 
 static const char *conf_sections[] = { "wapd", "gateway", "render",
@@ -204,6 +220,14 @@ conf_defaults(struct conf *c)
 	c->limits.max_upload = 10L * 1024 * 1024;
 	c->limits.max_text = 1000;
 	c->limits.sms_per_hour = 30;
+	c->limits.login_guesses = 5;
+	c->limits.login_window = 900;
+	c->limits.account_guesses = 20;
+	c->limits.characters_per_hour = 10;
+	c->limits.uploads_per_hour = 20;
+	c->limits.drafts_per_account = 2;
+	c->limits.codes_per_day = 3;
+	c->limits.code_interval = 600;
 }
 
 static int LM_PRINTF(5, 6)

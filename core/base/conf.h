@@ -85,6 +85,14 @@ struct conf_limits {
 	long	max_upload;		/* bytes */
 	int	max_text;		/* characters */
 	int	sms_per_hour;		/* MOs answered per number */
+	int	login_guesses;		/* per account and address */
+	int	login_window;		/* seconds */
+	int	account_guesses;	/* per account, every address */
+	int	characters_per_hour;	/* per account */
+	int	uploads_per_hour;	/* per account */
+	int	drafts_per_account;
+	int	codes_per_day;		/* one-time codes per number */
+	int	code_interval;		/* seconds between two */
 };
 
 struct conf {

@@ -144,7 +144,7 @@ valid_text(const char *s, size_t min, size_t max, const char **why,
 	}
 	for (; *s != '\0'; s++)
 		if ((unsigned char)*s < 0x20 || *s == 0x7f) {
-			*why = "control character not allowed";
+			*why = VALID_TEXT_CONTROL;
 			return 0;
 		}
 	return 1;
@@ -180,4 +180,34 @@ long
 valid_utf8(const char *str, size_t len)
 {
 	return utf8_count(str, len);
+}
+
+long
+valid_message_text(const char *s, size_t len, long max, const char **why)
+{
+	size_t	i, blank = 0;
+	long	cps;
+
+	for (i = 0; i < len; i++) {
+		if (((unsigned char)s[i] < 0x20 && s[i] != '\t') ||
+		    s[i] == 0x7f) {
+			*why = VALID_TEXT_CONTROL;
+			return VALID_TEXT_BAD;
+		}
+		if (s[i] == ' ' || s[i] == '\t')
+			blank++;
+	}
+	if (blank == len) {
+		*why = "text is empty";
+		return VALID_TEXT_BAD;
+	}
+	if ((cps = utf8_count(s, len)) < 0) {
+		*why = "text is not UTF-8";
+		return VALID_TEXT_BAD;
+	}
+	if (cps > max) {
+		*why = "text longer than the limit";
+		return VALID_TEXT_LONG;
+	}
+	return cps;
 }

@@ -52,6 +52,18 @@ int	valid_password(const char *s, const char **why);
 int	valid_name(const char *s, const char **why);
 /* 1 to 32 letters, digits, "-" and "_" (livemail-protocol(7)). */
 int	valid_id(const char *s, const char **why);
+/*
+ * The text of a message, in every interface (web, WAP, line protocol,
+ * SMS): the len bytes at s, NULs counted (a form's %00 is refused, never
+ * cut at), are UTF-8 without control characters but the tab, are not
+ * only blanks, and hold at most max code points. Returns the code
+ * points, or VALID_TEXT_BAD or VALID_TEXT_LONG with the reason in why.
+ */
+#define VALID_TEXT_BAD		(-1)
+#define VALID_TEXT_LONG		(-2)
+#define VALID_TEXT_CONTROL	"control character not allowed"
+long	valid_message_text(const char *s, size_t len, long max,
+	    const char **why);
 /* Well-formed UTF-8 (no overlongs, surrogates or code points > U+10FFFF);
  * returns the number of code points, or -1. */
 long	valid_utf8(const char *s, size_t len);

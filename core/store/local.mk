@@ -6,4 +6,5 @@ core_store_libstore_a_SOURCES = \
 	core/store/store.c core/store/store.h core/store/store_int.h \
 	core/store/store_sql.def core/store/store_user.c \
 	core/store/store_character.c core/store/store_message.c \
-	core/store/store_delivery.c core/store/store_carrier.c
+	core/store/store_delivery.c core/store/store_carrier.c \
+	core/store/store_limit.c core/store/store_limit.h

@@ -241,6 +241,28 @@ static const char *store_migrations[] = {
 	"CREATE INDEX receipt_smsc ON receipt(smsc_id);"
 	"CREATE INDEX part_delivery ON part(delivery);"
 	"CREATE INDEX part_mt ON part(mt);",
+
+	/*
+	 * The limiter (store_limit.h) that every process counts in, the
+	 * links that prove an e-mail address (their tokens hashed), and
+	 * sessions and login tokens kept as hashes from now on: the ones
+	 * stored in the clear are void (everyone signs in again).
+	 */
+	"CREATE TABLE limiter ("
+	"  key TEXT PRIMARY KEY,"
+	"  n INTEGER NOT NULL,"
+	"  since INTEGER NOT NULL,"
+	"  until INTEGER NOT NULL DEFAULT 0,"
+	"  strikes INTEGER NOT NULL DEFAULT 0,"
+	"  expires INTEGER NOT NULL);"
+	"CREATE INDEX limiter_expires ON limiter(expires);"
+	"CREATE TABLE email_link ("
+	"  token_hash TEXT PRIMARY KEY,"
+	"  user INTEGER NOT NULL REFERENCES user(id) ON DELETE CASCADE,"
+	"  expires INTEGER NOT NULL);"
+	"CREATE INDEX email_link_user ON email_link(user);"
+	"DELETE FROM session;"
+	"DELETE FROM login;",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

@@ -267,6 +267,8 @@ int	store_login_purge(struct store *);
  * Sessions: a random token (core/base/rand.h) for user, of kind "web"
  * (cookie) or "wap" (in the URL), living ttl
  * seconds. Expired sessions are never returned; purge deletes them.
+ * Sessions and login tokens are kept as hashes (auth_token_hash()):
+ * the token itself is only ever the client's.
  */
 int	store_session_add(struct store *, const char *token, int64_t user,
 	    const char *kind, const char *csrf, int ttl);
@@ -307,15 +309,31 @@ int	store_message_inbox(struct store *, const char *msisdn,
 int	store_media_stat(struct store *, int64_t message, int64_t character,
 	    const char *kind, struct store_media *md);
 
-/*
- * The session of user and kind that lives longest, for a phone the
- * trusted gateway header signs in (STORE_NOTFOUND if none).
- */
-int	store_session_find(struct store *, int64_t user, const char *kind,
-	    struct store_session *);
 
-/* A new PIN hash for a number not yet verified (sign-up again). */
+/* A new PIN hash (the operator's tools). */
 int	store_user_set_pin(struct store *, int64_t id, const char *pin_hash);
+
+/*
+ * The carrier saw an MO from msisdn: its account (if any, not blocked)
+ * is verified, and a pending sign-up's one-time code and PIN are void
+ * (whoever signed up need not be the number's owner). Returns 1
+ * when an account became verified, 0 when none did, -1 on error.
+ */
+int	store_user_proved(struct store *, const char *msisdn);
+/* Mark user verified (the address or number is proved); its links go. */
+int	store_user_verify(struct store *, int64_t id);
+
+/*
+ * Links that prove an e-mail address (livemail-wapd(8)): add writes a
+ * fresh token for user (at least STORE_TOKEN_MAX bytes) valid ttl
+ * seconds, kept hashed, voiding the user's earlier ones; take uses one
+ * up: the user it proves is verified and *user set, STORE_NOTFOUND
+ * when the token is unknown, used or expired.
+ */
+int	store_email_link_add(struct store *, int64_t user, int ttl,
+	    char *token, size_t len);
+int	store_email_link_take(struct store *, const char *token,
+	    int64_t *user);
 
 /*
  * Check the database: SQLite's integrity and foreign-key checks, and the

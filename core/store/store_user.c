@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "auth.h"
 #include "rand.h"
 #include "store.h"
 #include "store_int.h"
@@ -110,13 +111,16 @@ int
 store_login_add(struct store *s, int64_t user, int ttl, char *token,
     size_t len)
 {
+	char	h[AUTH_TOKEN_HASH_MAX];
 	int	rv;
 
 	if (len < STORE_TOKEN_MAX || ttl <= 0)
 		return store_err(s, "bad login token arguments");
 	if (rand_token(token, len) == -1)
 		return store_err(s, "getrandom: %s", strerror(errno));
-	rv = store_run(s, Q_LOGIN_ADD, "sIIi", token, user, store_now(), ttl);
+	/* Only the hash is kept: the token is the client's alone. */
+	(void)auth_token_hash(token, h, sizeof(h));
+	rv = store_run(s, Q_LOGIN_ADD, "sIIi", h, user, store_now(), ttl);
 	if (rv == STORE_CONFLICT)
 		store_err(s, "no such user");
 	if (rv != 0)
@@ -127,14 +131,20 @@ store_login_add(struct store *s, int64_t user, int ttl, char *token,
 int
 store_login_get(struct store *s, const char *token, int64_t *user)
 {
-	return store_row(s, Q_LOGIN_GET, store_row_int64, user, "sI", token,
+	char	h[AUTH_TOKEN_HASH_MAX];
+
+	(void)auth_token_hash(token, h, sizeof(h));
+	return store_row(s, Q_LOGIN_GET, store_row_int64, user, "sI", h,
 	    store_now());
 }
 
 int
 store_login_delete(struct store *s, const char *token)
 {
-	return store_change(s, STORE_NOTFOUND, Q_LOGIN_DELETE, "s", token);
+	char	h[AUTH_TOKEN_HASH_MAX];
+
+	(void)auth_token_hash(token, h, sizeof(h));
+	return store_change(s, STORE_NOTFOUND, Q_LOGIN_DELETE, "s", h);
 }
 
 int
@@ -149,7 +159,10 @@ int
 store_session_add(struct store *s, const char *token, int64_t user,
     const char *kind, const char *csrf, int ttl)
 {
-	return store_run(s, Q_SES_ADD, "sIsSIi", token, user, kind, csrf,
+	char	h[AUTH_TOKEN_HASH_MAX];
+
+	(void)auth_token_hash(token, h, sizeof(h));
+	return store_run(s, Q_SES_ADD, "sIsSIi", h, user, kind, csrf,
 	    store_now(), ttl);
 }
 
@@ -168,10 +181,12 @@ store_session_get(struct store *s, const char *token,
     struct store_session *ses)
 {
 	struct store_session	r;
+	char			h[AUTH_TOKEN_HASH_MAX];
 	int			rv;
 
 	memset(&r, 0, sizeof(r));
-	rv = store_row(s, Q_SES_GET, store_row_session, &r, "sI", token,
+	(void)auth_token_hash(token, h, sizeof(h));
+	rv = store_row(s, Q_SES_GET, store_row_session, &r, "sI", h,
 	    store_now());
 	if (rv == 0) {
 		snprintf(r.token, sizeof(r.token), "%s", token);
@@ -180,38 +195,13 @@ store_session_get(struct store *s, const char *token,
 	return rv;
 }
 
-/* SES_FIND's row: user and kind are the caller's. */
-static void
-store_row_session_find(sqlite3_stmt *st, void *p)
-{
-	struct store_session	*ses = p;
-
-	store_cols(st, "ssI", STORE_STR(ses->token), STORE_STR(ses->csrf),
-	    &ses->expires);
-}
-
-int
-store_session_find(struct store *s, int64_t user, const char *kind,
-    struct store_session *ses)
-{
-	struct store_session	r;
-	int			rv;
-
-	memset(&r, 0, sizeof(r));
-	rv = store_row(s, Q_SES_FIND, store_row_session_find, &r, "IsI",
-	    user, kind, store_now());
-	if (rv == 0) {
-		r.user = user;
-		snprintf(r.kind, sizeof(r.kind), "%s", kind);
-		*ses = r;
-	}
-	return rv;
-}
-
 int
 store_session_delete(struct store *s, const char *token)
 {
-	return store_run(s, Q_SES_DELETE, "s", token);
+	char	h[AUTH_TOKEN_HASH_MAX];
+
+	(void)auth_token_hash(token, h, sizeof(h));
+	return store_run(s, Q_SES_DELETE, "s", h);
 }
 
 int
@@ -292,4 +282,82 @@ int
 store_device_get(struct store *s, const char *msisdn, struct store_device *d)
 {
 	return store_row(s, Q_DEV_GET, store_row_device, d, "s", msisdn);
+}
+
+/* Proving a number or an address. */
+
+int
+store_user_proved(struct store *s, const char *msisdn)
+{
+	int	rv;
+
+	/* The number's owner sent an SMS: no code is needed any more. */
+	if (store_begin(s) == -1)
+		return -1;
+	if ((rv = store_count(s, Q_USER_PROVED, "s", msisdn)) == -1 ||
+	    store_run(s, Q_OTP_DELETE, "s", msisdn) != 0) {
+		store_rollback(s);
+		return -1;
+	}
+	if (store_commit(s) == -1)
+		return -1;
+	return rv;
+}
+
+int
+store_email_link_add(struct store *s, int64_t user, int ttl, char *token,
+    size_t len)
+{
+	char	h[AUTH_TOKEN_HASH_MAX];
+	int	rv;
+
+	if (len < STORE_TOKEN_MAX || ttl <= 0)
+		return store_err(s, "bad e-mail link arguments");
+	if (rand_token(token, len) == -1)
+		return store_err(s, "getrandom: %s", strerror(errno));
+	(void)auth_token_hash(token, h, sizeof(h));
+	/* One link at a time: a new one voids the old. */
+	if (store_begin(s) == -1)
+		return -1;
+	if (store_run(s, Q_ELINK_CLEAR, "II", user, store_now()) != 0 ||
+	    (rv = store_run(s, Q_ELINK_ADD, "sII", h, user,
+	    store_now() + ttl)) != 0) {
+		store_rollback(s);
+		token[0] = '\0';
+		return -1;
+	}
+	return store_commit(s);
+}
+
+int
+store_email_link_take(struct store *s, const char *token, int64_t *user)
+{
+	char	h[AUTH_TOKEN_HASH_MAX];
+	int	rv;
+
+	(void)auth_token_hash(token, h, sizeof(h));
+	if (store_begin(s) == -1)
+		return -1;
+	rv = store_row(s, Q_ELINK_TAKE, store_row_int64, user, "sI", h,
+	    store_now());
+	if (rv == 0 && (rv = store_user_verify(s, *user)) != 0)
+		rv = rv == STORE_NOTFOUND ? STORE_NOTFOUND : -1;
+	if (rv == -1) {
+		store_rollback(s);
+		return -1;
+	}
+	return store_commit(s) == -1 ? -1 : rv;
+}
+
+int
+store_user_verify(struct store *s, int64_t id)
+{
+	struct store_user	u;
+	int			rv;
+
+	if ((rv = store_user_get(s, id, &u)) != 0)
+		return rv;
+	if (store_run(s, Q_ELINK_CLEAR, "II", id, store_now()) != 0)
+		return -1;
+	return store_user_set_flags(s, id, 1, u.blocked);
 }

@@ -69,7 +69,9 @@ helper_user(struct store *s, const char *msisdn, const char *hash)
 	struct store_user	u;
 	int64_t			id;
 
-	if (store_user_add(s, msisdn, NULL, hash, NULL, &id) == 0)
+	/* An operator's users: their numbers are verified. */
+	if (store_user_add(s, msisdn, NULL, hash, NULL, &id) == 0 &&
+	    store_user_set_flags(s, id, 1, 0) == 0)
 		return id;
 	if (store_user_by_msisdn(s, msisdn, &u) != 0) {
 		fprintf(stderr, "linep_helper: %s\n", store_errmsg(s));

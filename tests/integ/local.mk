@@ -103,3 +103,8 @@ EXTRA_DIST += tests/integ/bench_smoke.sh
 # The layering rule, circles and function lengths (docs/ARCHITECTURE.md).
 TESTS += tests/integ/layers.sh
 EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py
+
+# Acting for a number or address that is not yours: wapd and the
+# gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
+TESTS += tests/integ/accounts.sh
+EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py

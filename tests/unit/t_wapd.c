@@ -19,7 +19,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "limit.h"
+#include "bucket.h"
 #include "pcache.h"
 #include "tap.h"
 
@@ -63,20 +63,21 @@ test_pcache(void)
 static void
 test_limit(void)
 {
-	struct limit	*l = limit_new(2);
+	/* wapd's request limit: the bucket of core/base, as it uses it. */
+	struct bucket	*l = bucket_new(2, 79);
 	int		 i, ok = 1;
 
 	tap_ok(l != NULL, "limits made");
 	for (i = 0; i < 3; i++)
-		ok &= limit_hit(l, "a", 3, 60, 1000);
+		ok &= bucket_take(l, "a", 3, 60, 1000);
 	tap_ok(ok, "three in a window pass");
-	tap_ok(!limit_hit(l, "a", 3, 60, 1001), "the fourth does not");
-	tap_ok(limit_hit(l, "b", 3, 60, 1001), "another key has its own");
-	tap_ok(limit_hit(l, "c", 1, 60, 1001) && limit_hit(l, "c", 1, 60,
+	tap_ok(!bucket_take(l, "a", 3, 60, 1001), "the fourth does not");
+	tap_ok(bucket_take(l, "b", 3, 60, 1001), "another key has its own");
+	tap_ok(bucket_take(l, "c", 1, 60, 1001) && limit_hit(l, "c", 1, 60,
 	    1001), "full table: new keys pass uncounted");
-	tap_ok(limit_hit(l, "a", 3, 60, 1060), "a new window");
-	tap_ok(limit_expire(l, 2000) == 2, "ended windows expire");
-	limit_free(l);
+	tap_ok(bucket_take(l, "a", 3, 60, 1060), "a new window");
+	tap_ok(bucket_expire(l, 2000) == 2, "ended windows expire");
+	bucket_free(l);
 }
 
 int
