@@ -22,6 +22,10 @@ TESTS += tests/unit/t_store_crash
 check_PROGRAMS += tests/unit/t_store_carrier
 TESTS += tests/unit/t_store_carrier
 
+# The limiter and the proofs of numbers and addresses (store_limit.c).
+check_PROGRAMS += tests/unit/t_store_limit
+TESTS += tests/unit/t_store_limit
+
 # Writers: VRML97, glTF 2.0, PNG, WBMP (core/face/vrml, gltf, png, wbmp, wbuf).
 EXTRA_DIST += tests/unit/testmesh.h
 check_PROGRAMS += tests/unit/t_wbuf tests/unit/t_vrml tests/unit/t_gltf \

@@ -118,20 +118,13 @@ main(void)
 	tap_ok(store_user_set_pin(s, 9999, "x") == STORE_NOTFOUND,
 	    "no such user");
 
-	tap_ok(store_session_find(s, a, "wap", &ses) == STORE_NOTFOUND,
-	    "no session yet");
 	store_session_add(s, "aaaaaaaaaaaaaaaaaaaaaaaaaa", a, "wap", "c1", 60);
-	store_session_add(s, "bbbbbbbbbbbbbbbbbbbbbbbbbb", a, "wap", "c2",
-	    3600);
-	store_session_add(s, "cccccccccccccccccccccccccc", a, "web", "c3",
-	    7200);
-	tap_ok(store_session_find(s, a, "wap", &ses) == 0 &&
-	    strcmp(ses.token, "bbbbbbbbbbbbbbbbbbbbbbbbbb") == 0 &&
-	    strcmp(ses.csrf, "c2") == 0 && ses.user == a,
-	    "the session of that kind that lives longest");
+	tap_ok(store_session_get(s, "aaaaaaaaaaaaaaaaaaaaaaaaaa", &ses) == 0 &&
+	    strcmp(ses.csrf, "c1") == 0 && ses.user == a,
+	    "a session is found by its token");
 	store_session_add(s, "dddddddddddddddddddddddddd", b, "wap", "c4", -1);
-	tap_ok(store_session_find(s, b, "wap", &ses) == STORE_NOTFOUND,
-	    "expired sessions are not found");
+	tap_ok(store_session_get(s, "dddddddddddddddddddddddddd", &ses) ==
+	    STORE_NOTFOUND, "expired sessions are not found");
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store sound");
 	store_close(s);
 	teststore_remove(path, "t.db");

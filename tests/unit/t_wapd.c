@@ -73,7 +73,7 @@ test_limit(void)
 	tap_ok(ok, "three in a window pass");
 	tap_ok(!bucket_take(l, "a", 3, 60, 1001), "the fourth does not");
 	tap_ok(bucket_take(l, "b", 3, 60, 1001), "another key has its own");
-	tap_ok(bucket_take(l, "c", 1, 60, 1001) && limit_hit(l, "c", 1, 60,
+	tap_ok(bucket_take(l, "c", 1, 60, 1001) && bucket_take(l, "c", 1, 60,
 	    1001), "full table: new keys pass uncounted");
 	tap_ok(bucket_take(l, "a", 3, 60, 1060), "a new window");
 	tap_ok(bucket_expire(l, 2000) == 2, "ended windows expire");
