@@ -377,16 +377,18 @@ linep_run_login_found(struct pool_job *w)
 {
 	struct ses_req	*r;
 
-	if ((r = linep_run_next(w)) != NULL)
+	/* A refused guess (429) leaves the session as it was. */
+	if ((r = linep_run_next(w)) != NULL) {
+		r->r_ses->ses_user = 0;
 		(void)session_submit(r, r->r_ses->ses_gw->cpu,
 		    linep_run_login_verify, linep_run_login_verified);
+	}
 }
 
 static void
 linep_run_login(struct ses_req *r)
 {
 	/* Guesses are counted in the store, before any Argon2id is spent. */
-	r->r_ses->ses_user = 0;
 	r->r_verified = 0;
 	linep_run_db(r, linep_run_login_find, linep_run_login_found);
 }

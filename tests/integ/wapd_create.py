@@ -10,6 +10,7 @@ import signal
 import socket
 import sqlite3
 import struct
+import subprocess
 import sys
 import threading
 import time
@@ -71,10 +72,20 @@ def csrf_of(text):
 
 
 def signup(email):
+    """Sign up, prove the address by hand (livemail user verify, as an
+    operator without a mail relay does), sign in."""
     w = Web()
     f = csrf_of(w.get("/signup").text)
     r = w.post("/signup", {"email": email, "password": "long enough pw",
                            "csrf": f})
+    v = subprocess.run([os.path.join(os.environ["top_builddir"], "livemail"),
+                        "-D", DATA, "user", "verify", "--email", email],
+                       capture_output=True, text=True)
+    f = csrf_of(w.get("/signin").text)
+    r = w.post("/signin", {"email": email, "password": "long enough pw",
+                           "csrf": f})
+    if v.returncode != 0:
+        r.status = -v.returncode
     w.csrf = csrf_of(w.get("/").text)
     return w, r
 

@@ -7,6 +7,7 @@ import os
 import re
 import signal
 import socket
+import subprocess
 import sqlite3
 import sys
 import threading
@@ -193,7 +194,8 @@ r = post(A, "/signin", {"n": "+38598111222", "pin": "2468"}, accept=WML)
 ok(r.status == 302 and "/verify" in r.h("Location"),
    "an unverified number signs in only through a code", r)
 mts = otp_mts("+38598111222")
-ok(len(mts) == 2 and otp_code(mts[1]), "... and a new code goes out by SMS", mts)
+ok(len(mts) == 1, "... with the code still pending: no second SMS within "
+   "code-interval", mts)
 code = otp_code(mts[-1]) if mts else None
 otp_codes.append(code)
 wrong = "%06d" % ((int(code or 0) + 1) % 1000000)
@@ -211,7 +213,17 @@ web = Web(A)
 f = csrf_of(web.get("/signup").text)
 r = web.post("/signup", {"email": "new@example.org", "password": "long enough",
                          "csrf": f})
-ok(r.status == 303 and web.jar.get("lm"), "web sign-up with e-mail and password", r)
+ok(r.status == 202 and not web.jar.get("lm"),
+   "web sign-up with e-mail and password: a link to prove it first", r)
+cli = subprocess.run([os.path.join(os.environ["top_builddir"], "livemail"),
+                      "-D", os.path.dirname(os.environ["DB_a"]), "user",
+                      "verify", "--email", "new@example.org"],
+                     capture_output=True, text=True)
+f = csrf_of(web.get("/signin").text)
+r = web.post("/signin", {"email": "new@example.org", "password": "long enough",
+                         "csrf": f})
+ok(cli.returncode == 0 and r.status == 303 and web.jar.get("lm"),
+   "proved by hand, it signs in", (cli.stderr, r))
 
 # --- CSRF on signed-in forms -------------------------------------------------
 r = post(A, "/send?s=%s&c=%s" % (bob_s, SEED["CHAR_BOB"]),
@@ -411,7 +423,11 @@ r2 = get(PC, "/c?s=" + (s.group(1) if s else ""), accept=WML,
          headers={"X-MSISDN": "385911234567"})
 ok("Secret" in r2.text and s.group(1) in r2.text, "... keeping its session", r2)
 r3 = get(PC, "/", accept=WML, headers={"X-MSISDN": "385911234567"})
-ok(s and s.group(1) in r3.text, "a bookmark without s= gets the same session", r3)
+# Sessions are stored as hashes: an old one's token cannot be handed out.
+s3 = re.search(r"s=([a-z2-7]{26})", r3.text)
+ok(r3.status == 200 and "+385911234567" in r3.text and s3 and
+   get(PC, "/c?s=" + s3.group(1), accept=WML).status == 200,
+   "a bookmark without s= signs in with a fresh session", r3)
 r = get(PC, "/", accept=WML, headers={"X-MSISDN": "+38599000111"})
 ok("+38599000111" in r.text, "a new number gets an account", r)
 r = get(PA, "/", accept=WML, headers={"X-MSISDN": "+385911234567"})

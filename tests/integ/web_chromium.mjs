@@ -5,6 +5,7 @@
 // number of lines printed goes to the file TAP_COUNT). Screenshots go to
 // SHOTS. Exit 0 when every check passed, 1 when one failed, 2 when the
 // browser could not run at all.
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join } from 'node:path';
@@ -103,6 +104,12 @@ const page = context.pages()[0] || await context.newPage();
 page.setDefaultTimeout(15000);
 const consoleErrors = [];
 page.on('pageerror', (e) => consoleErrors.push(String(e)));
+// What the pages' Content-Security-Policy blocks, as Chromium reports it.
+const cspBlocked = [];
+page.on('console', (m) => {
+	if (/Content Security Policy/i.test(m.text()))
+		cspBlocked.push(m.text());
+});
 const failures = [];
 page.on('response', (r) => {
 	// The browser asks for /favicon.ico on its own; wapd has none.
@@ -126,9 +133,19 @@ try {
 	const su = page.locator('form', { has: page.locator('input[name=email]') });
 	await su.locator('input[name=email]').fill('eileen@example.org');
 	await su.locator('input[name=password]').fill('correct horse battery');
-	await Promise.all([page.waitForURL(`${BASE}/`), su.locator('button').click()]);
+	await su.locator('button').click();
+	await page.waitForSelector('text=Follow the link');
+	ok(true, 'signed up: the address is to be proved first');
+	// No mail relay here: the operator proves it (livemail(1)).
+	execFileSync(`${process.env.top_builddir}/livemail`, ['-D', process.env.DATA,
+	    'user', 'verify', '--email', 'eileen@example.org']);
+	await page.goto(`${BASE}/signin`);
+	const si = page.locator('form', { has: page.locator('input[name=email]') });
+	await si.locator('input[name=email]').fill('eileen@example.org');
+	await si.locator('input[name=password]').fill('correct horse battery');
+	await Promise.all([page.waitForURL(`${BASE}/`), si.locator('button').click()]);
 	ok((await page.textContent('body')).includes('eileen@example.org'),
-	    'signed up and in: the home page names her');
+	    'proved and signed in: the home page names her');
 
 	// Upload a photo.
 	await page.click('text=New character from a photo');
@@ -241,6 +258,8 @@ try {
 	await page.screenshot({ path: join(SHOTS, 'message.png'), fullPage: true });
 	ok(offsite.length === 0, 'nothing was fetched from anywhere but wapd', offsite.join('\n'));
 	ok(consoleErrors.length === 0, 'no script errors', consoleErrors.join('\n'));
+	ok(cspBlocked.length === 0, 'the pages\' CSP blocked nothing they use',
+	    cspBlocked.join('\n'));
 	ok(failures.length === 0, 'every request the pages made succeeded',
 	    failures.join('\n'));
 } catch (e) {
