@@ -97,6 +97,10 @@ linep_run_internal(struct ses_req *r, struct store *s, const char *what)
 static void
 linep_run_finish(struct ses_req *r)
 {
+	if (r->r_code == LINEP_ERR_RATE)
+		log_info(SES_FMT " linep rate-limited verb=%s addr=%s",
+		    SES_ARGS(r->r_ses), linep_verbs[r->r_lp.verb].name,
+		    r->r_ses->ses_addr);
 	if (r->r_code == LINEP_ERR_INTERNAL) {
 		log_warnx(SES_FMT " linep internal-error verb=%s reason=\"%s\"",
 		    SES_ARGS(r->r_ses), linep_verbs[r->r_lp.verb].name,

@@ -337,6 +337,7 @@ action_run_verify(struct wreq *wr, struct store *s)
 		action_set(wr, 500, "Please try again later.");
 		return;
 	}
+	(void)store_guess_right(s, wr->a_msisdn, wr->addr);
 	snprintf(wr->a_log, sizeof(wr->a_log), "user-verified msisdn=%s",
 	    wr->a_msisdn);
 	action_sign_in_as(wr, s, u.id);
@@ -347,7 +348,6 @@ action_run_send(struct wreq *wr, struct store *s)
 {
 	struct store_delivery	d;
 	char			err[256];
-
 	int			rv;
 
 	/* Counted with the line protocol's SENDs (store_limit.h). */

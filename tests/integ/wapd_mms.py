@@ -62,7 +62,9 @@ def parts_of(tree):
     return parts
 
 
-def check_pdu(label, body, media_type, media_loc):
+def check_pdu(label, body, media_type, media_loc, mine=False):
+    """mine: fetched by the recipient's phone (the trusted header names
+    it), which alone is shown the numbers."""
     tree, bad = dissect(label, body)
     ok(bad == "" and "m-retrieve-conf" in tree,
        "%s: tshark decodes it, nothing malformed, no warning" % label, bad or tree[-800:])
@@ -73,14 +75,21 @@ def check_pdu(label, body, media_type, media_loc):
             "X-Mms-MMS-Version: 1.0",
             "Message-Id: " + T1,
             "Date: %s.000000000 UTC" % date,
-            "From: +385911234567/TYPE=PLMN",
-            "To: +385917654321/TYPE=PLMN",
-            "Subject: LiveMail from +385911234567",
             "Content-Type: application/vnd.wap.multipart.related; "
             "type=application/smil; Start=<smil>"]
+    nums = ["From: +385911234567/TYPE=PLMN", "To: +385917654321/TYPE=PLMN",
+            "Subject: LiveMail from +385911234567"]
+    if mine:
+        want += nums
+    else:
+        want.append("Subject: LiveMail from Eileen")
     miss = [w for w in want if w not in tree]
-    ok(not miss, "%s: Message-Id the token, Date, From, To, Subject, "
-       "multipart.related starting with the SMIL" % label, miss)
+    ok(not miss, "%s: Message-Id the token, Date, %sSubject, "
+       "multipart.related starting with the SMIL" %
+       (label, "From, To, " if mine else ""), miss)
+    if not mine:
+        ok(b"+38591" not in body and b"38591" not in body,
+           "%s: no MSISDN for whoever has the link" % label)
     ps = parts_of(tree)
     types = [p["type"] for p in ps]
     ok(types == ["application/smil", media_type, "text/plain"],
@@ -167,8 +176,10 @@ ok(r.status == 200 and r.body == v.body, "now */* gets the 3GP (its device recor
 r = get("/mms/" + T1)
 ok(r.status == 200 and r.body == v.body, "... and so does no Accept at all", r)
 r = get("/mms/" + T1, Accept="*/*", X_MSISDN="385917654321")
-ok(r.status == 200 and r.body == v.body, "the fetcher named by the trusted header: "
-   "its record", r)
+ok(r.status == 200 and b"video/3gpp" in r.body and r.body != v.body,
+   "the fetcher named by the trusted header: its record", r)
+check_pdu("3gp, by the recipient's phone", r.body, "video/3gpp", "face.3gp",
+          mine=True)
 r = get("/mms/" + T1, Accept="*/*", X_MSISDN="385911234567")
 ok(r.status == 200 and r.body == g.body, "another number without a record: the GIF", r)
 dev = db.execute("SELECT accept FROM device WHERE msisdn = '+385917654321'").fetchone()
