@@ -382,8 +382,8 @@ mo_exec(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
 		return;
 	}
 	/* An MO proves its number (livemail-gateway(8)): verified. */
-	if (rv != 0 || store_user_proved(s, mo.source) == -1 ||
-	    mo_command(s, env, in, r) == -1)
+	if (rv != 0 || mo_command(s, env, in, r) == -1 ||
+	    store_user_proved(s, mo.source) == -1)
 		goto fail;
 	r->mo = mo.id;
 	if (!r->quiet && r->reply[0] != '\0') {

@@ -71,10 +71,12 @@ action_code_hash(const char *msisdn, const char *code, char *hex, size_t len)
  * kind "otp" and forgets their text once sent), both in one
  * transaction: a code nobody is told of, or an SMS with a code that
  * does not verify, never exists. *mt_id is the SMS's id; -1 on failure.
+ * pin_hash, when not NULL, is the PIN the code will set once it proves
+ * the number (a sign-up for an account that exists).
  */
 static int
-action_otp(struct store *s, const char *msisdn, char *code, size_t len,
-    int64_t *mt_id)
+action_otp(struct store *s, const char *msisdn, const char *pin_hash,
+    char *code, size_t len, int64_t *mt_id)
 {
 	struct store_mt	*mt;
 	uint32_t	 r;
@@ -94,7 +96,7 @@ action_otp(struct store *s, const char *msisdn, char *code, size_t len,
 	snprintf(mt->text, sizeof(mt->text), "LiveMail code: %s. It expires "
 	    "in %d minutes.", code, ACTION_OTP_TTL / 60);
 	if (store_tx_begin(s) == -1 ||
-	    store_otp_put(s, msisdn, hex, ACTION_OTP_TTL) != 0 ||
+	    store_otp_pending(s, msisdn, hex, pin_hash, ACTION_OTP_TTL) != 0 ||
 	    store_mt_add(s, mt) != 0) {
 		store_tx_rollback(s);
 		explicit_bzero(mt, sizeof(*mt));
@@ -135,7 +137,8 @@ action_sign_in_as(struct wreq *wr, struct store *s, int64_t user)
 }
 
 static void
-action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
+action_verify_code(struct wreq *wr, struct store *s, const char *msisdn,
+    const char *pin_hash)
 {
 	char	code[16], err[256], msg[NOTIFY_MSG_MAX];
 	int	rv;
@@ -149,7 +152,7 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn)
 		    "msisdn=%s", msisdn);
 		return;
 	}
-	rv = action_otp(s, msisdn, code, sizeof(code), &wr->a_mt);
+	rv = action_otp(s, msisdn, pin_hash, code, sizeof(code), &wr->a_mt);
 	/* The code lives on in the SMS only: never in memory or a log. */
 	explicit_bzero(code, sizeof(code));
 	if (rv == -1) {
@@ -241,7 +244,7 @@ action_run_signin(struct wreq *wr, struct store *s)
 	}
 	(void)store_guess_right(s, account, wr->addr);
 	if (wr->a_email[0] == '\0' && !u.verified) {
-		action_verify_code(wr, s, wr->a_msisdn);
+		action_verify_code(wr, s, wr->a_msisdn, NULL);
 		return;
 	}
 	/* An address not yet proved sees nothing: a link again. */
@@ -283,16 +286,18 @@ action_run_signup(struct wreq *wr, struct store *s)
 		return;
 	}
 	rv = store_user_by_msisdn(s, wr->a_msisdn, &u);
-	if (rv == 0 && (u.verified || u.blocked)) {
+	if (rv == 0 && ((u.verified && u.pin_hash[0] != '\0') || u.blocked)) {
 		action_set(wr, 409, "That number has an account: sign in.");
 		return;
 	}
 	/*
-	 * A pending sign-up keeps its PIN (no one resets another's) and
-	 * gets at most the codes store_limit_code() allows.
+	 * An account without a verified PIN (a pending sign-up, or one an
+	 * SMS made): its PIN stays; the one asked for waits with the code
+	 * and is set only when the code proves the number (no one resets
+	 * another's), at most as often as store_limit_code() allows.
 	 */
 	if (rv == 0) {
-		action_verify_code(wr, s, wr->a_msisdn);
+		action_verify_code(wr, s, wr->a_msisdn, hash);
 		return;
 	}
 	if (rv == STORE_NOTFOUND)
@@ -303,14 +308,14 @@ action_run_signup(struct wreq *wr, struct store *s)
 	}
 	snprintf(wr->a_log, sizeof(wr->a_log), "user-added msisdn=%s "
 	    "verified=0", wr->a_msisdn);
-	action_verify_code(wr, s, wr->a_msisdn);
+	action_verify_code(wr, s, wr->a_msisdn, NULL);
 }
 
 static void
 action_run_verify(struct wreq *wr, struct store *s)
 {
 	struct store_user	u;
-	char			want[80], got[65];
+	char			want[80], got[65], pin[STORE_HASH_MAX] = "";
 	int			tries = 0;
 
 	if (!action_guess(wr, s, wr->a_msisdn))
@@ -331,7 +336,10 @@ action_run_verify(struct wreq *wr, struct store *s)
 		action_set(wr, 400, "Wrong code.");
 		return;
 	}
+	/* The code proved the number: the PIN its sign-up asked for. */
 	if (store_user_by_msisdn(s, wr->a_msisdn, &u) != 0 || u.blocked ||
+	    store_otp_pin(s, wr->a_msisdn, pin, sizeof(pin)) == -1 ||
+	    (pin[0] != '\0' && store_user_set_pin(s, u.id, pin) != 0) ||
 	    store_otp_delete(s, wr->a_msisdn) != 0 ||
 	    store_user_set_flags(s, u.id, 1, 0) != 0) {
 		action_set(wr, 500, "Please try again later.");

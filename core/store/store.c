@@ -244,7 +244,9 @@ static const char *store_migrations[] = {
 
 	/*
 	 * The limiter (store_limit.h) that every process counts in, the
-	 * links that prove an e-mail address (their tokens hashed), and
+	 * links that prove an e-mail address (their tokens hashed), the
+	 * PIN a sign-up asks for, kept with its code until the code proves
+	 * the number, and
 	 * sessions and login tokens kept as hashes from now on: the ones
 	 * stored in the clear are void (everyone signs in again).
 	 */
@@ -261,6 +263,7 @@ static const char *store_migrations[] = {
 	"  user INTEGER NOT NULL REFERENCES user(id) ON DELETE CASCADE,"
 	"  expires INTEGER NOT NULL);"
 	"CREATE INDEX email_link_user ON email_link(user);"
+	"ALTER TABLE otp ADD COLUMN pin_hash TEXT NOT NULL DEFAULT '';"
 	"DELETE FROM session;"
 	"DELETE FROM login;",
 };

@@ -286,6 +286,15 @@ int	store_otp_put(struct store *, const char *msisdn,
 int	store_otp_get(struct store *, const char *msisdn, char *code_hash,
 	    size_t len, int *tries);
 int	store_otp_delete(struct store *, const char *msisdn);
+/*
+ * As store_otp_put, with the PIN hash a sign-up asked for: it becomes
+ * the account's only once the code proves the number (pin reads it
+ * back, "" if none). No one resets another's PIN by signing up.
+ */
+int	store_otp_pending(struct store *, const char *msisdn,
+	    const char *code_hash, const char *pin_hash, int ttl);
+int	store_otp_pin(struct store *, const char *msisdn, char *pin_hash,
+	    size_t len);
 
 /* The device an MSISDN was last seen with, through the WAP gateway. */
 int	store_device_put(struct store *, const char *msisdn,

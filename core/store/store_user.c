@@ -253,6 +253,36 @@ store_otp_get(struct store *s, const char *msisdn, char *code_hash,
 }
 
 int
+store_otp_pending(struct store *s, const char *msisdn, const char *code_hash,
+    const char *pin_hash, int ttl)
+{
+	return store_run(s, Q_OTP_PENDING, "ssIS", msisdn, code_hash,
+	    store_now() + ttl, pin_hash);
+}
+
+static void
+store_row_pin(sqlite3_stmt *st, void *p)
+{
+	struct store_user	*u = p;
+
+	store_cols(st, "s", STORE_STR(u->pin_hash));
+}
+
+int
+store_otp_pin(struct store *s, const char *msisdn, char *pin_hash,
+    size_t len)
+{
+	struct store_user	u;
+	int			rv;
+
+	u.pin_hash[0] = '\0';
+	if ((rv = store_row(s, Q_OTP_PIN, store_row_pin, &u, "s",
+	    msisdn)) == 0)
+		snprintf(pin_hash, len, "%s", u.pin_hash);
+	return rv;
+}
+
+int
 store_otp_delete(struct store *s, const char *msisdn)
 {
 	return store_run(s, Q_OTP_DELETE, "s", msisdn);

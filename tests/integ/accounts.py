@@ -154,6 +154,23 @@ def attack_unverified_login():
     ok(a == "ERR 401 bad msisdn or pin",
        "and the PIN the sign-up set is void (whose was it?)", a)
     c.close()
+    # The owner signs up: the PIN waits with the code, set once it is in.
+    db("DELETE FROM limiter WHERE key LIKE 'code%'")
+    w = Web()
+    w.get("/signup")
+    r = w.post("/signup", {"n": n, "pin": "8642"})
+    ok(r.status in (302, 303) and "/verify" in r.h("Location") and
+       db("SELECT pin_hash FROM user WHERE msisdn = ?", (n,))[0][0] == "",
+       "the owner's sign-up leaves the PIN unset until the code", r)
+    text = db("SELECT text FROM mt WHERE kind = 'otp' AND dest = ?"
+              " ORDER BY id DESC LIMIT 1", (n,))
+    code = re.search(r"(\d{6})", text[0][0] if text else "")
+    r = w.post("/verify?n=%2B" + n[1:], {"code": code.group(1) if code
+                                         else "000000"})
+    c = line()
+    a = c.cmd("LOGIN %s 8642" % n)
+    c.close()
+    ok(a == "OK", "the code in, the owner's PIN logs in", (r, a))
 
 
 def attack_email_signup():

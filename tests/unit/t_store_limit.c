@@ -220,6 +220,15 @@ test_proofs(struct store *s)
 	    "a verified account's PIN is left alone");
 	tap_ok(store_user_proved(s, "+385916666666") == 0,
 	    "no account: nothing");
+	tap_ok(store_otp_pending(s, "+385915555555", "c2", "$argon2id$new",
+	    600) == 0 && store_otp_pin(s, "+385915555555", tok,
+	    sizeof(tok)) == 0 && strcmp(tok, "$argon2id$new") == 0 &&
+	    store_user_get(s, id, &u) == 0 &&
+	    strcmp(u.pin_hash, "$argon2id$mine") == 0,
+	    "a sign-up's PIN waits with its code, the account's untouched");
+	tap_ok(store_user_proved(s, "+385915555555") == 0 &&
+	    store_otp_pin(s, "+385915555555", tok, sizeof(tok)) ==
+	    STORE_NOTFOUND, "an MO voids it with the code");
 	store_user_add(s, NULL, "ann@example.org", "", "$argon2id$pw", &e);
 	tap_ok(store_email_link_add(s, e, 86400, tok, sizeof(tok)) == 0 &&
 	    store_email_link_add(s, e, 86400, tok2, sizeof(tok2)) == 0,
