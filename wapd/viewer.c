@@ -123,8 +123,12 @@ viewer_trusted_msisdn(struct wreq *wr, const char *value)
 		return;
 	if (wr->user.blocked)
 		return;
-	if (!wr->user.verified)
-		store_user_set_flags(s, wr->user.id, 1, 0);
+	/*
+	 * The gateway proves the number, as an MO does: a PIN set by a
+	 * sign-up nobody proved is void (store_user_proved()).
+	 */
+	if (!wr->user.verified && store_user_proved(s, msisdn) == 1)
+		wr->user.verified = 1;
 	/*
 	 * An MMS client's fetch tells less about the phone than its
 	 * browser (often no Accept at all), and mmsget.c reads the record
