@@ -344,4 +344,17 @@ for t in sys.argv[1:] or ["unverified_login", "email_signup", "guesses",
         globals()["attack_" + t]()
     except Exception as e:  # an attack that broke the test is a failure
         ok(False, "attack %s ran" % t, repr(e))
+# Both daemons stop cleanly, and no sanitizer spoke (under ASan).
+for pid in (os.environ.get("WAPD_PID"), os.environ.get("GW_PID")):
+    if pid:
+        os.kill(int(pid), 15)
+        for _ in range(100):
+            if not os.path.exists("/proc/%s" % pid) or \
+                    open("/proc/%s/stat" % pid).read().split()[2] == "Z":
+                break
+            time.sleep(0.1)
+reports = [f for f in os.environ.get("LOGS", "").split()
+           if re.search(r"AddressSanitizer|runtime error|LeakSanitizer",
+                        open(f, errors="replace").read())]
+ok(not reports, "no sanitizer report from either daemon", reports)
 sys.exit(done())

@@ -32,7 +32,7 @@ CONF
 export LIVEMAIL_WML_DIR="$top_srcdir/wml"
 "$B/livemail-wapd" -d -v -f "$tmp/lm.conf" -D "$DATA" \
     -u "http://127.0.0.1:$PW" 2>"$tmp/wapd.log" &
-pids="$pids $!"
+pids="$pids $!" WAPD_PID=$!
 # The carrier's own listener where the gateway has one (-C).
 if "$B/livemail-gateway" -n -f "$tmp/lm.conf" -D "$DATA" \
     -C "127.0.0.1:$PC" >/dev/null 2>&1; then
@@ -43,8 +43,9 @@ fi
 "$B/livemail-gateway" -d -v -f "$tmp/lm.conf" -D "$DATA" \
     -u "http://127.0.0.1:$PW" -L "127.0.0.1:$PL" -H "127.0.0.1:$PH" \
     $carrier 2>"$tmp/gw.log" &
-pids="$pids $!"
-export DATA CONF="$tmp/lm.conf" PW PL PH PC SEEDS
+pids="$pids $!" GW_PID=$!
+export DATA CONF="$tmp/lm.conf" PW PL PH PC SEEDS WAPD_PID GW_PID
+export LOGS="$tmp/wapd.log $tmp/gw.log"
 python3 "$top_srcdir/tests/integ/accounts.py" "$@"
 rv=$?
 [ $rv -eq 0 ] || [ -z "${ACCOUNTS_KEEP:-}" ] || cp "$tmp"/*.log /tmp/
