@@ -52,14 +52,20 @@
 #define ACTION_OTP_TRIES	5
 #define ACTION_LINK_TTL		86400	/* seconds an e-mail link lives */
 
-/* The hash of a one-time code, bound to its number. */
+/*
+ * The hash of a one-time code, bound to its number and to the nonce of
+ * the page that asked for it: the code proves the phone, the nonce that
+ * whoever types it is the one who signed up (not someone who signed up
+ * for another's number and hopes its owner types the code in).
+ */
 static void
-action_code_hash(const char *msisdn, const char *code, char *hex, size_t len)
+action_code_hash(const char *msisdn, const char *nonce, const char *code,
+    char *hex, size_t len)
 {
 	unsigned char	h[32];
-	char		in[STORE_MSISDN_MAX + 16];
+	char		in[STORE_MSISDN_MAX + STORE_TOKEN_MAX + 16];
 
-	snprintf(in, sizeof(in), "%s:%s", msisdn, code);
+	snprintf(in, sizeof(in), "%s:%s:%s", msisdn, nonce, code);
 	crypto_generichash(h, sizeof(h), (const unsigned char *)in,
 	    strlen(in), NULL, 0);
 	sodium_bin2hex(hex, len, h, sizeof(h));
@@ -75,8 +81,8 @@ action_code_hash(const char *msisdn, const char *code, char *hex, size_t len)
  * the number (a sign-up for an account that exists).
  */
 static int
-action_otp(struct store *s, const char *msisdn, const char *pin_hash,
-    char *code, size_t len, int64_t *mt_id)
+action_otp(struct store *s, const char *msisdn, const char *nonce,
+    const char *pin_hash, char *code, size_t len, int64_t *mt_id)
 {
 	struct store_mt	*mt;
 	uint32_t	 r;
@@ -88,7 +94,7 @@ action_otp(struct store *s, const char *msisdn, const char *pin_hash,
 			return -1;
 	} while (r >= 4294000000u);
 	snprintf(code, len, "%06u", (unsigned)(r % 1000000));
-	action_code_hash(msisdn, code, hex, sizeof(hex));
+	action_code_hash(msisdn, nonce, code, hex, sizeof(hex));
 	if ((mt = calloc(1, sizeof(*mt))) == NULL)
 		return -1;
 	snprintf(mt->kind, sizeof(mt->kind), "otp");
@@ -143,16 +149,23 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn,
 	char	code[16], err[256], msg[NOTIFY_MSG_MAX];
 	int	rv;
 
-	snprintf(wr->a_location, sizeof(wr->a_location), "/verify?n=%%2B%s",
-	    msisdn + 1);
 	/* One code per code-interval, codes-per-day: the last one holds. */
 	if ((rv = store_limit_code(s, &wr->w->conf.limits, msisdn)) != 1) {
-		wr->a_status = rv == 0 ? 0 : 500;
+		action_set(wr, rv == 0 ? 429 : 500, rv == 0 ? "A code went "
+		    "out a short while ago: type it where it was asked for, "
+		    "or try again later." : "Please try again later.");
 		snprintf(wr->a_log, sizeof(wr->a_log), "otp-limited "
 		    "msisdn=%s", msisdn);
 		return;
 	}
-	rv = action_otp(s, msisdn, pin_hash, code, sizeof(code), &wr->a_mt);
+	if (rand_token(wr->a_nonce, sizeof(wr->a_nonce)) == -1) {
+		action_set(wr, 500, "Please try again later.");
+		return;
+	}
+	snprintf(wr->a_location, sizeof(wr->a_location), "/verify?n=%%2B%s"
+	    "&p=%s", msisdn + 1, wr->a_nonce);
+	rv = action_otp(s, msisdn, wr->a_nonce, pin_hash, code, sizeof(code),
+	    &wr->a_mt);
 	/* The code lives on in the SMS only: never in memory or a log. */
 	explicit_bzero(code, sizeof(code));
 	if (rv == -1) {
@@ -331,7 +344,8 @@ action_run_verify(struct wreq *wr, struct store *s)
 		    "new code.");
 		return;
 	}
-	action_code_hash(wr->a_msisdn, wr->a_secret, got, sizeof(got));
+	action_code_hash(wr->a_msisdn, wr->a_nonce, wr->a_secret, got,
+	    sizeof(got));
 	if (!auth_streq(want, got)) {
 		action_set(wr, 400, "Wrong code.");
 		return;
@@ -509,8 +523,8 @@ action_refuse(struct wreq *wr, int status, const char *notice)
 		    err, sizeof(err));
 		break;
 	case WREQ_VERIFY:
-		rv = page_verify(&c, wr->a_msisdn, notice, status, &po, err,
-		    sizeof(err));
+		rv = page_verify_for(&c, wr->a_msisdn, wr->a_nonce, notice,
+		    status, &po, err, sizeof(err));
 		break;
 	case WREQ_SEND:
 		rv = page_compose(&c, wr->a_msg ? wr->a_msg->character : 0,
@@ -641,7 +655,7 @@ static void
 action_verify(struct wreq *wr, const char *arg, const char *ext)
 {
 	const char	*n = http_param(wr, "n");
-	const char	*code = http_param(wr, "code");
+	const char	*code = http_param(wr, "code"), *p;
 
 	(void)arg;
 	(void)ext;
@@ -655,6 +669,9 @@ action_verify(struct wreq *wr, const char *arg, const char *ext)
 		action_refuse(wr, 400, "The code is six digits.");
 		return;
 	}
+	/* The page that asked for the code (action_code_hash()). */
+	if ((p = http_param(wr, "p")) != NULL && page_token_ok(p))
+		snprintf(wr->a_nonce, sizeof(wr->a_nonce), "%s", p);
 	/* The code tried is a secret: wiped after the worker. */
 	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", code);
 	action_submit(wr, WREQ_VERIFY);

@@ -124,6 +124,7 @@ struct wreq {
 	char			 a_msisdn[STORE_MSISDN_MAX];
 	char			 a_email[STORE_EMAIL_MAX + 1];
 	char			 a_secret[AUTH_SECRET_MAX + 1];
+	char			 a_nonce[STORE_TOKEN_MAX]; /* a code's page */
 	int64_t			 a_mt;		/* the code's SMS or 0 */
 	int			 a_woke;	/* gateways woken */
 	int64_t			 a_id;

@@ -228,9 +228,19 @@ int
 page_verify(const struct page_ctx *c, const char *msisdn, const char *notice,
     int status, struct page_out *out, char *err, size_t errlen)
 {
+	return page_verify_for(c, msisdn, NULL, notice, status, out, err,
+	    errlen);
+}
+
+int
+page_verify_for(const struct page_ctx *c, const char *msisdn,
+    const char *nonce, const char *notice, int status, struct page_out *out,
+    char *err, size_t errlen)
+{
 	struct view_doc	d;
 	xmlNodePtr	n;
-	char		q[3 * STORE_MSISDN_MAX + 1];
+	char		q[3 * STORE_MSISDN_MAX + STORE_TOKEN_MAX + 4];
+	size_t		len;
 
 	if (page_start(c, "verify", &d, err, errlen) == -1)
 		return -1;
@@ -238,6 +248,10 @@ page_verify(const struct page_ctx *c, const char *msisdn, const char *notice,
 	n = view_node(&d, NULL, "verify");
 	view_attr(&d, n, "msisdn", msisdn);
 	page_qencode(msisdn, q, sizeof(q));
+	/* The nonce is a token (base32): safe in a query as it is. */
+	len = strlen(q);
+	if (nonce != NULL && nonce[0] != '\0' && page_token_ok(nonce))
+		snprintf(q + len, sizeof(q) - len, "&p=%s", nonce);
 	view_attr(&d, n, "q", q);
 	return page_finish(c, &d, status, out, err, errlen);
 }

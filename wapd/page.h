@@ -67,6 +67,14 @@ int	page_sign(const struct page_ctx *, const char *which,
 int	page_verify(const struct page_ctx *, const char *msisdn,
 	    const char *notice, int status, struct page_out *, char *err,
 	    size_t errlen);
+/*
+ * As page_verify, for the sign-up that asked for the code with nonce
+ * (its page's form carries it back: a code proves the phone only
+ * together with the page that asked for it).
+ */
+int	page_verify_for(const struct page_ctx *, const char *msisdn,
+	    const char *nonce, const char *notice, int status,
+	    struct page_out *, char *err, size_t errlen);
 int	page_characters(const struct page_ctx *, int offset,
 	    struct page_out *, char *err, size_t errlen);
 int	page_compose(const struct page_ctx *, int64_t character,

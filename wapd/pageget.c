@@ -154,8 +154,8 @@ pageget_verify(struct wreq *wr, const char *arg, const char *ext)
 	}
 	viewer_form_token(wr);
 	reply_page_ctx(wr, &c);
-	reply_built(wr, page_verify(&c, n, NULL, 200, &po, err, sizeof(err)),
-	    &po, err);
+	reply_built(wr, page_verify_for(&c, n, http_param(wr, "p"), NULL, 200,
+	    &po, err, sizeof(err)), &po, err);
 }
 
 static int

@@ -165,8 +165,9 @@ def attack_unverified_login():
     text = db("SELECT text FROM mt WHERE kind = 'otp' AND dest = ?"
               " ORDER BY id DESC LIMIT 1", (n,))
     code = re.search(r"(\d{6})", text[0][0] if text else "")
-    r = w.post("/verify?n=%2B" + n[1:], {"code": code.group(1) if code
-                                         else "000000"})
+    vpath = "/verify" + r.h("Location").split("/verify", 1)[-1]
+    w.get(vpath)
+    r = w.post(vpath, {"code": code.group(1) if code else "000000"})
     c = line()
     a = c.cmd("LOGIN %s 8642" % n)
     c.close()

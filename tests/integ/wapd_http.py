@@ -179,8 +179,12 @@ ok(r.status == 401, "wrong PIN: 401", r)
 # --- Sign-up with a one-time code ------------------------------------------
 gw_sock, gw_path = gateway_socket()
 r = post(A, "/signup", {"n": "+38598111222", "pin": "2468"}, accept=WML)
-ok(r.status == 302 and "/verify?n=%2B38598111222" in r.h("Location"),
-   "WAP sign-up goes to the code", r)
+ok(r.status == 302 and "/verify?n=%2B38598111222&p=" in r.h("Location"),
+   "WAP sign-up goes to the code, on a page of its own", r)
+vpath = "/verify" + r.h("Location").split("/verify", 1)[-1]
+r = get(A, vpath, accept=WML)
+ok(r.status == 200 and vpath.split("?")[1].replace("&", "&amp;") in r.text,
+   "the code's page carries its nonce in the form", r)
 mts = otp_mts("+38598111222")
 ok(len(mts) == 1 and mts[0][2] == "waiting" and otp_code(mts[0]),
    "one SMS of kind otp to the number is queued, its text the code", mts)
@@ -191,19 +195,22 @@ except OSError as e:
     woke = repr(e)
 ok(mts and woke == "mt %d" % mts[0][0], "the gateway is woken: \"%s\"" % woke)
 r = post(A, "/signin", {"n": "+38598111222", "pin": "2468"}, accept=WML)
-ok(r.status == 302 and "/verify" in r.h("Location"),
-   "an unverified number signs in only through a code", r)
+ok(r.status == 429 and "A code went out" in r.text,
+   "an unverified number signs in only through a code: the pending one", r)
 mts = otp_mts("+38598111222")
 ok(len(mts) == 1, "... with the code still pending: no second SMS within "
    "code-interval", mts)
 code = otp_code(mts[-1]) if mts else None
 otp_codes.append(code)
 wrong = "%06d" % ((int(code or 0) + 1) % 1000000)
-r = post(A, "/verify?n=%2B38598111222", {"code": wrong}, accept=WML)
+r = post(A, vpath, {"code": wrong}, accept=WML)
 ok(r.status == 400, "wrong code refused", r)
 r = post(A, "/verify?n=%2B38598111222", {"code": code}, accept=WML)
+ok(r.status == 400, "the right code without the page that asked for it "
+   "refused", r)
+r = post(A, vpath, {"code": code}, accept=WML)
 ok(r.status == 302 and session_of(r.h("Location")), "right code: signed in", r)
-r = post(A, "/verify?n=%2B38598111222", {"code": code}, accept=WML)
+r = post(A, vpath, {"code": code}, accept=WML)
 ok(r.status == 400, "a code works once", r)
 gw_sock.close()
 os.unlink(gw_path)
