@@ -249,6 +249,31 @@ static const char *store_migrations[] = {
 	 */
 	"ALTER TABLE delivery ADD COLUMN via TEXT NOT NULL DEFAULT '';"
 	"ALTER TABLE mt ADD COLUMN via TEXT NOT NULL DEFAULT '';",
+
+	/*
+	 * The limiter (store_limit.h) that every process counts in, the
+	 * links that prove an e-mail address (their tokens hashed), the
+	 * PIN a sign-up asks for, kept with its code until the code proves
+	 * the number, and
+	 * sessions and login tokens kept as hashes from now on: the ones
+	 * stored in the clear are void (everyone signs in again).
+	 */
+	"CREATE TABLE limiter ("
+	"  key TEXT PRIMARY KEY,"
+	"  n INTEGER NOT NULL,"
+	"  since INTEGER NOT NULL,"
+	"  until INTEGER NOT NULL DEFAULT 0,"
+	"  strikes INTEGER NOT NULL DEFAULT 0,"
+	"  expires INTEGER NOT NULL);"
+	"CREATE INDEX limiter_expires ON limiter(expires);"
+	"CREATE TABLE email_link ("
+	"  token_hash TEXT PRIMARY KEY,"
+	"  user INTEGER NOT NULL REFERENCES user(id) ON DELETE CASCADE,"
+	"  expires INTEGER NOT NULL);"
+	"CREATE INDEX email_link_user ON email_link(user);"
+	"ALTER TABLE otp ADD COLUMN pin_hash TEXT NOT NULL DEFAULT '';"
+	"DELETE FROM session;"
+	"DELETE FROM login;",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

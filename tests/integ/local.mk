@@ -108,3 +108,8 @@ EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py
 # refused by wapd and both gateway listeners (core/base/hdrcheck.c).
 TESTS += tests/integ/http_framing.sh
 EXTRA_DIST += tests/integ/http_framing.sh
+
+# Acting for a number or address that is not yours: wapd and the
+# gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
+TESTS += tests/integ/accounts.sh
+EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
