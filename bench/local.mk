@@ -58,3 +58,9 @@ LM_BENCHES += bench/bench_adapt_cmd
 # (target ratio >= 1.7), submit-to-ready latency, render time and CPU
 # per message. Run from the build folder: bench/bench_render_pool [-r 3].
 LM_BENCHES += bench/bench_render_pool
+
+# The 3D message: the 25-word FAP track as .fba (bit rate, PSNR of the 3D
+# render against the unquantised track), and for 10 s of speech the bytes
+# of model, stream and Opus speech against the paper and 3GP/MP4.
+LM_BENCHES += bench/bench_fba
+bench_bench_fba_SOURCES = bench/bench_fba.c tests/unit/fba_psnr.h

@@ -74,5 +74,6 @@ int	cmd_db(struct cli *, int, char *[]);		/* cli/cmd_store.c */
 int	cmd_send(struct cli *, int, char *[]);		/* cli/cmd_store.c */
 int	cmd_status(struct cli *, int, char *[]);	/* cli/cmd_store.c */
 int	cmd_run(struct cli *, int, char *[]);		/* cli/cmd_run.c */
+int	cmd_fap(struct cli *, int, char *[]);		/* cli/cmd_fap.c */
 
 #endif

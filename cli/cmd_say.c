@@ -37,6 +37,7 @@
 #include "cli.h"
 #include "face_render.h"
 #include "fap.h"
+#include "fba.h"
 #include "pipeline.h"
 #include "png.h"
 #include "speech.h"
@@ -127,7 +128,7 @@ cmd_load_fap(const char *path, struct fap_stream *fs)
 
 	if (cmd_read(path, CMD_FAP_MAX, &buf, &len) == -1)
 		return -1;
-	rv = fap_file_parse(buf, len, fs, err, sizeof(err));
+	rv = fba_parse_any(buf, len, fs, err, sizeof(err));
 	free(buf);
 	if (rv == -1) {
 		fprintf(stderr, "livemail: %s: %s\n", path, err);

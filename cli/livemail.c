@@ -54,6 +54,8 @@ static const struct cli_command cli_commands[] = {
 	    "[--mode photo|3d]" },
 	{ "play", cmd_play, "play --model DIR --fap FILE --out FILE "
 	    "[--out FILE ...] [--size WxH|photo] [--mode photo|3d]" },
+	{ "fap", cmd_fap, "fap --in FILE --out FILE.fba|FILE.fap "
+	    "[--lossless]" },
 	{ "run", cmd_run, "run" },
 };
 

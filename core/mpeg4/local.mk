@@ -4,5 +4,6 @@
 noinst_LIBRARIES += core/mpeg4/libmpeg4.a
 core_mpeg4_libmpeg4_a_CPPFLAGS = $(LM_CPPFLAGS)
 core_mpeg4_libmpeg4_a_SOURCES = \
-	core/mpeg4/fap.c core/mpeg4/fap.h core/mpeg4/fdp.c core/mpeg4/fdp.h \
+	core/mpeg4/fap.c core/mpeg4/fap.h core/mpeg4/fba.c core/mpeg4/fba.h \
+	core/mpeg4/fdp.c core/mpeg4/fdp.h \
 	core/mpeg4/viseme.c core/mpeg4/viseme.h
