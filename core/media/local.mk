@@ -9,4 +9,5 @@ core_media_libmedia_a_SOURCES = \
 	core/media/photo.c core/media/photo.h core/media/photo_probe.c \
 	core/media/photo_probe.h core/media/png.c core/media/png.h \
 	core/media/video_enc.c core/media/video_enc.h core/media/wav.c \
+	core/media/audio_enc.c core/media/audio_enc.h \
 	core/media/wav.h core/media/wbmp.c core/media/wbmp.h

@@ -602,6 +602,32 @@ video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 	return 0;
 }
 
+/*
+ * FFmpeg's AAC coder with its "fast" search: "twoloop", the default,
+ * spends 20 times the CPU for speech nobody tells apart at 32 kbit/s
+ * (livemail-renderd(8), the render budget).
+ */
+static const char	*video_enc_coder = "fast";
+
+void
+video_enc_aac_coder(const char *name)
+{
+	video_enc_coder = name != NULL ? name : "fast";
+}
+
+static int
+video_enc_aac_open(AVCodecContext *ctx, const AVCodec *codec)
+{
+	AVDictionary	*d = NULL;
+	int		 ret;
+
+	if ((ret = av_dict_set(&d, "aac_coder", video_enc_coder, 0)) < 0)
+		return ret;
+	ret = avcodec_open2(ctx, codec, &d);
+	av_dict_free(&d);
+	return ret;
+}
+
 /* AAC keeps the PCM rate when AAC has it (22050 does), else 44.1 kHz. */
 static int
 video_enc_aac_rate(const AVCodec *codec, int rate)
@@ -666,7 +692,7 @@ video_enc_open_audio(struct video_enc *enc, int pcm_rate, char *err,
 			enc->actx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
 		if ((ret = av_channel_layout_copy(&enc->actx->ch_layout,
 		    &mono)) < 0 ||
-		    (ret = avcodec_open2(enc->actx, codec, NULL)) < 0)
+		    (ret = video_enc_aac_open(enc->actx, codec)) < 0)
 			return video_enc_averr(enc, "open audio encoder", ret,
 			    err, errlen);
 		enc->frame_size = enc->actx->frame_size;

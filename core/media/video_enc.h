@@ -82,6 +82,13 @@ int	video_enc_audio(struct video_enc *enc, const int16_t *pcm, size_t n,
  */
 int	video_enc_close(struct video_enc *enc, char *err, size_t errlen);
 
+/*
+ * FFmpeg's AAC coder for the files opened from now on: "fast" (the
+ * default), or "twoloop" (FFmpeg's own default, 20 times the CPU) for
+ * a bench to compare. NULL: the default.
+ */
+void	video_enc_aac_coder(const char *name);
+
 /* Free enc and remove its unfinished file. */
 void	video_enc_abort(struct video_enc *enc);
 

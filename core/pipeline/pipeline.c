@@ -25,7 +25,9 @@
 #include <unistd.h>
 
 #include "anim.h"
+#include "audio_enc.h"
 #include "clock.h"
+#include "fba.h"
 #include "file.h"
 #include "gif_enc.h"
 #include "pipeline.h"
@@ -45,6 +47,9 @@ static const struct {
 	[PIPELINE_FAP] = { "fap", "text/plain" },
 	[PIPELINE_PNG] = { "png", "image/png" },
 	[PIPELINE_WBMP] = { "wbmp", "image/vnd.wap.wbmp" },
+	[PIPELINE_FBA] = { "fba", "application/x-livemail-fba" },
+	[PIPELINE_OGG] = { "ogg", "audio/ogg; codecs=opus" },
+	[PIPELINE_M4A] = { "m4a", "audio/mp4" },
 };
 
 /*
@@ -388,6 +393,41 @@ pipeline_frame(struct pipeline_run *run, const struct image *frame,
 	return 0;
 }
 
+/*
+ * The speech alone: Opus in Ogg, or AAC in M4A, remuxed from the MP4
+ * of this run when there is one (closed by then), else coded.
+ * A FAP stream has no speech: silence as long as the stream.
+ */
+static int
+pipeline_audio(struct pipeline_run *run, const struct pipeline_out *o,
+    const struct fap_stream *fs, const int16_t *pcm, size_t nsamples,
+    int rate, char *err, size_t errlen)
+{
+	int16_t	*z = NULL;
+	size_t	 i;
+	int	 rv;
+
+	if (o->kind == PIPELINE_M4A)
+		for (i = 0; i < run->nouts; i++)
+			if (run->outs[i].kind == PIPELINE_MP4)
+				return audio_enc_remux(run->outs[i].path,
+				    o->path, err, errlen);
+	if (pcm == NULL) {
+		nsamples = (size_t)llround((double)fs->nframes / fs->fps *
+		    SPEECH_SAMPLE_RATE);
+		rate = SPEECH_SAMPLE_RATE;
+		if ((z = calloc(nsamples ? nsamples : 1, sizeof(*z))) == NULL) {
+			snprintf(err, errlen, "out of memory");
+			return -1;
+		}
+		pcm = z;
+	}
+	rv = audio_enc_write(o->kind == PIPELINE_OGG ? AUDIO_OPUS : AUDIO_AAC,
+	    pcm, nsamples, rate, o->path, err, errlen);
+	free(z);
+	return rv;
+}
+
 static int
 pipeline_close(struct pipeline_run *run, const struct fap_stream *fs,
     const int16_t *pcm, size_t nsamples, int rate, char *err, size_t errlen)
@@ -439,6 +479,12 @@ pipeline_close(struct pipeline_run *run, const struct fap_stream *fs,
 			rv = fap_file_write(fs, &text, &len, err, errlen);
 			buf = (uint8_t *)text;
 			break;
+		case PIPELINE_FBA:
+			rv = fba_encode(fs, NULL, &buf, &len, err, errlen);
+			break;
+		case PIPELINE_OGG:
+		case PIPELINE_M4A:
+			continue;	/* below, after the MP4 */
 		case PIPELINE_PNG:
 			rv = png_encode(&run->still, &buf, &len, err, errlen);
 			break;
@@ -457,6 +503,12 @@ pipeline_close(struct pipeline_run *run, const struct fap_stream *fs,
 		if (rv == -1)
 			return -1;
 	}
+	for (i = 0; i < run->nouts; i++)
+		if ((run->outs[i].kind == PIPELINE_OGG ||
+		    run->outs[i].kind == PIPELINE_M4A) &&
+		    pipeline_audio(run, &run->outs[i], fs, pcm, nsamples, rate,
+		    err, errlen) == -1)
+			return -1;
 	image_free(&run->still);
 	return 0;
 }

@@ -45,6 +45,9 @@ enum pipeline_kind {
 	PIPELINE_FAP,
 	PIPELINE_PNG,
 	PIPELINE_WBMP,
+	PIPELINE_FBA,		/* the binary FAP stream, livemail-fba(5) */
+	PIPELINE_OGG,		/* the speech as Opus in Ogg */
+	PIPELINE_M4A,		/* the speech as AAC in MP4 (the MP4's own) */
 	PIPELINE_NKINDS
 };
 

@@ -1,0 +1,548 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The .fba decoder (livemail-fba(5)) in plain JavaScript, for the page's
+ * player and for node: LmFba.decode(Uint8Array) gives the frames exactly
+ * as core/mpeg4/fba.c's fba_decode() does, or throws an Error.
+ */
+(function (root) {
+	"use strict";
+
+	var NFAP = 68, NVIS = 15, NEXPR = 7, EXP_MAX = 20, CODED_CTX = 16;
+	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 1 + 4 + 4 + 1 + 1 + 9 + 4 +
+	    5 + 4, MAX_FRAMES = 100000, MAX_FPS = 1000;
+	/* Table C-1: group, quantisation step, |max| = step x qmax. */
+	var GROUP = [0, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
+	    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5,
+	    5, 5, 6, 6, 6, 6, 6, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 9, 9,
+	    9, 9, 10, 10, 10, 10];
+	var STEP = [0, 1, 1, 4, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1,
+	    1, 1, 1, 1, 128, 128, 128, 128, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 1,
+	    1, 2, 2, 2, 2, 1, 1, 1, 1, 512, 170, 170, 170, 2, 2, 2, 2, 2, 2,
+	    2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1];
+	var QMAX = [0, 0, 0, 1080, 600, 1860, 600, 600, 600, 600, 1860, 1860,
+	    600, 600, 600, 1080, 1080, 1080, 420, 1080, 1080, 600, 600, 1200,
+	    1200, 900, 900, 600, 600, 420, 420, 900, 900, 900, 900, 900, 900,
+	    900, 900, 900, 900, 600, 600, 1080, 1080, 1080, 1080, 300, 1860,
+	    1860, 1860, 600, 1860, 600, 600, 600, 600, 1860, 1860, 600, 600,
+	    540, 540, 680, 900, 900, 900, 900, 900];
+
+	function fail(msg) {
+		throw new Error("fba: " + msg);
+	}
+
+	var crcTable = null;
+	function crc32(u8, n) {
+		var c, i, k;
+		if (crcTable === null) {
+			crcTable = new Int32Array(256);
+			for (i = 0; i < 256; i++) {
+				c = i;
+				for (k = 0; k < 8; k++)
+					c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+				crcTable[i] = c;
+			}
+		}
+		c = -1;
+		for (i = 0; i < n; i++)
+			c = crcTable[(c ^ u8[i]) & 0xff] ^ (c >>> 8);
+		return (c ^ -1) >>> 0;
+	}
+
+	function get32(u8, p) {
+		return ((u8[p] << 24) >>> 0) + (u8[p + 1] << 16) +
+		    (u8[p + 2] << 8) + u8[p + 3];
+	}
+
+	function probs(n) {
+		var a = new Uint16Array(n);
+		a.fill(1024);
+		return a;
+	}
+
+	function imodel() {
+		return { zero: probs(1), sign: probs(1), exp: probs(EXP_MAX),
+		    mant: probs(EXP_MAX + 1) };
+	}
+
+	function models() {
+		var m = { coded: probs(CODED_CTX), smooth: probs(2),
+		    maskSame: probs(1), mask: [], abs: [], dif: [], vpred: [],
+		    visSame: probs(2), visS1p2: probs(1), visS1p1: probs(1),
+		    visS1: probs(16), visS2eq: probs(1), visS2p: probs(1),
+		    visS2: probs(16), visBp: probs(1), visBlend: probs(64),
+		    visDef: probs(1), expSame: probs(1), expFsame: probs(6),
+		    expSel: [probs(8), probs(8)], expInt: [probs(64),
+		    probs(64)], expBit: probs(2) }, j;
+		for (j = 0; j <= NFAP; j++) {
+			m.mask.push(probs(2));
+			m.abs.push(imodel());
+			m.dif.push(imodel());
+			m.vpred.push(imodel());
+		}
+		return m;
+	}
+
+	/* LZMA's binary range decoder, as fba_bit(). */
+	function Rc(u8, pos, len) {
+		this.u8 = u8;
+		this.pos = pos;
+		this.end = pos + len;
+		this.bad = 0;
+		this.range = 0xffffffff;
+		this.code = 0;
+	}
+	Rc.prototype.byte = function () {
+		if (this.pos >= this.end) {
+			this.bad = 1;
+			return 0;
+		}
+		return this.u8[this.pos++];
+	};
+	Rc.prototype.bit = function (p, k) {
+		var bound = (this.range >>> 11) * p[k], b;
+		if (this.code >= bound) {
+			this.code -= bound;
+			this.range -= bound;
+			p[k] -= p[k] >>> 5;
+			b = 1;
+		} else {
+			this.range = bound;
+			p[k] += (2048 - p[k]) >>> 5;
+			b = 0;
+		}
+		while (this.range < 0x1000000) {
+			this.range = (this.range * 256) >>> 0;
+			this.code = ((this.code * 256) >>> 0) + this.byte();
+		}
+		return b;
+	};
+	Rc.prototype.tree = function (p, nbits) {
+		var m = 1, i;
+		for (i = 0; i < nbits; i++)
+			m = (m << 1) | this.bit(p, m);
+		return m - (1 << nbits);
+	};
+	Rc.prototype.int = function (m) {
+		var neg, e, t, r;
+		if (!this.bit(m.zero, 0))
+			return 0;
+		neg = this.bit(m.sign, 0);
+		for (t = 0; t < EXP_MAX; t++)
+			if (!this.bit(m.exp, t))
+				break;
+		e = t;
+		r = 1;
+		for (t = e - 1; t >= 0; t--)
+			r = r * 2 + this.bit(m.mant, e);
+		return neg ? -r : r;
+	};
+
+	/* Round half away from zero of num / den, den > 0 (exact below 2^53). */
+	function divRound(num, den) {
+		return num >= 0 ? Math.floor((2 * num + den) / (2 * den)) :
+		    -Math.floor((-2 * num + den) / (2 * den));
+	}
+
+	function interp(va, vb, a, b, i, smooth) {
+		var k = i - a, n = b - a;
+		if (!smooth)
+			return va + divRound((vb - va) * k, n);
+		return va + divRound((vb - va) * k * k * (3 * n - 2 * k),
+		    n * n * n);
+	}
+
+	function mouth(j) {
+		var g = GROUP[j];
+		return g === 2 || g === 6 || g === 8;
+	}
+
+	function newFrame() {
+		return { set: new Uint8Array(NFAP + 1),
+		    value: new Int32Array(NFAP + 1), coded: 0,
+		    viseme: { select1: 0, select2: 0, blend: 0, def: 0 },
+		    expression: { select1: 0, intensity1: 0, select2: 0,
+		    intensity2: 0, init_face: 0, def: 0 } };
+	}
+
+	function header(u8, len, c) {
+		var pos, n, name = "", fpsm, nframes, two, j, k, paylen;
+		if (u8[4] !== 1)
+			fail("version " + u8[4] + ", not 1");
+		n = u8[5];
+		if (n < 1 || 6 + n + 4 + 4 + 2 + MAP_BYTES + 4 + 5 + 4 > len)
+			fail("name length " + n + ": not 1..255 or past the end");
+		for (j = 0; j < n; j++) {
+			if (u8[6 + j] < 0x21 || u8[6 + j] > 0x7e)
+				fail("name: not printable bytes without white " +
+				    "space");
+			name += String.fromCharCode(u8[6 + j]);
+		}
+		pos = 6 + n;
+		fpsm = get32(u8, pos);
+		nframes = get32(u8, pos + 4);
+		c.intra = u8[pos + 8];
+		c.gap = u8[pos + 9];
+		pos += 10;
+		if (fpsm < 10 || fpsm > 1000 * MAX_FPS)
+			fail("frame rate " + fpsm + "/1000 out of range");
+		if (nframes < 1 || nframes > MAX_FRAMES)
+			fail(nframes + " frames, not 1.." + MAX_FRAMES);
+		two = Math.max(1, Math.floor(2 * fpsm / 1000));
+		if (c.intra < 1 || c.intra > two)
+			fail("intra period " + c.intra + ": not 1.." + two +
+			    " frames (2 s)");
+		if (c.gap < 1 || c.gap > c.intra)
+			fail("gap " + c.gap + ": not 1.." + c.intra);
+		for (j = 1; j <= NFAP; j++)
+			c.map[j] = (u8[pos + ((j - 1) >> 3)] >>
+			    (7 - (j - 1) % 8)) & 1;
+		if ((u8[pos + MAP_BYTES - 1] & 0x0f) !== 0)
+			fail("FAP map: bits past FAP 68");
+		pos += MAP_BYTES;
+		for (j = 3; j <= NFAP; j++) {
+			if (!c.map[j])
+				continue;
+			if (pos >= len)
+				fail("FAP steps past the end");
+			k = u8[pos] & 0x7f;
+			if (u8[pos++] & 0x80) {
+				if (k < 3 || k >= j || !c.map[k] || c.copy[k])
+					fail("FAP " + j + ": copy of FAP " + k +
+					    ", not an earlier coded one");
+				c.copy[j] = k;
+				c.step[j] = c.step[k];
+			} else
+				c.step[j] = k ? k * STEP[j] : 1;
+		}
+		if (pos + 4 > len - 4)
+			fail("no payload length");
+		paylen = get32(u8, pos);
+		pos += 4;
+		if (paylen < 5 || paylen !== len - 4 - pos)
+			fail("payload of " + paylen + " bytes where " +
+			    (len - 4 - pos) + " are left");
+		c.name = name;
+		c.fps = fpsm / 1000;
+		c.nframes = nframes;
+		return pos;
+	}
+
+	function symViseme(c, v) {
+		var m = c.m, rc = c.rc, p = c.pv;
+		if (rc.bit(m.visSame, c.pvchanged)) {
+			v.select1 = p.select1; v.select2 = p.select2;
+			v.blend = p.blend; v.def = p.def;
+			c.pvchanged = 0;
+			return;
+		}
+		c.pvchanged = 1;
+		if (rc.bit(m.visS1p2, 0))
+			v.select1 = p.select2;
+		else if (rc.bit(m.visS1p1, 0))
+			v.select1 = p.select1;
+		else
+			v.select1 = rc.tree(m.visS1, 4);
+		if (v.select1 >= NVIS) {
+			rc.bad = 2;
+			v.select1 = 0;
+		}
+		if (rc.bit(m.visS2eq, 0))
+			v.select2 = v.select1;
+		else if (rc.bit(m.visS2p, 0))
+			v.select2 = p.select2;
+		else
+			v.select2 = rc.tree(m.visS2, 4);
+		if (v.select2 >= NVIS) {
+			rc.bad = 2;
+			v.select2 = 0;
+		}
+		v.blend = rc.bit(m.visBp, 0) ? p.blend : rc.tree(m.visBlend, 6);
+		v.def = rc.bit(m.visDef, 0);
+		c.pv = { select1: v.select1, select2: v.select2,
+		    blend: v.blend, def: v.def };
+	}
+
+	var EFIELDS = ["select1", "intensity1", "select2", "intensity2",
+	    "init_face", "def"];
+	function symExpression(c, e) {
+		var m = c.m, rc = c.rc, p = c.pe, k, f;
+		if (rc.bit(m.expSame, 0)) {
+			for (k = 0; k < 6; k++)
+				e[EFIELDS[k]] = p[EFIELDS[k]];
+			return;
+		}
+		for (k = 0; k < 6; k++) {
+			f = EFIELDS[k];
+			if (rc.bit(m.expFsame, k)) {
+				e[f] = p[f];
+				continue;
+			}
+			if (k === 0 || k === 2) {
+				e[f] = rc.tree(m.expSel[k >> 1], 3);
+				if (e[f] >= NEXPR) {
+					rc.bad = 2;
+					e[f] = 0;
+				}
+			} else if (k === 1 || k === 3)
+				e[f] = rc.tree(m.expInt[k >> 1], 6);
+			else
+				e[f] = rc.bit(m.expBit, k - 4);
+		}
+		for (k = 0; k < 6; k++)
+			p[EFIELDS[k]] = e[EFIELDS[k]];
+	}
+
+	function vpredict(c, f, j) {
+		var v = f.viseme, b = v.blend;
+		if (!f.set[1] || !mouth(j) || !c.vknown[v.select1][j] ||
+		    !c.vknown[v.select2][j])
+			return null;
+		/* As C's int64 division: truncation toward zero. */
+		return Math.trunc((c.vtab[v.select1][j] * b +
+		    c.vtab[v.select2][j] * (63 - b) + 31) / 63);
+	}
+
+	function vlearn(c, f, q) {
+		var v = f.viseme, j, k;
+		if (!f.set[1])
+			return;
+		if (v.select1 === v.select2 || v.blend === 63)
+			k = v.select1;
+		else if (v.blend === 0)
+			k = v.select2;
+		else
+			return;
+		for (j = 3; j <= NFAP; j++)
+			if (f.set[j] && !c.copy[j] && mouth(j)) {
+				c.vtab[k][j] = q[j];
+				c.vknown[k][j] = 1;
+			}
+	}
+
+	function symCoded(c, i, f, q) {
+		var m = c.m, rc = c.rc, j, same, pred, intra = i % c.intra === 0;
+		same = rc.bit(m.maskSame, 0);
+		for (j = 1; j <= NFAP; j++) {
+			if (same)
+				f.set[j] = c.pset[j];
+			else if (c.map[j])
+				f.set[j] = rc.bit(m.mask[j], c.pset[j]);
+			else
+				f.set[j] = 0;
+		}
+		if (f.set[1])
+			symViseme(c, f.viseme);
+		if (f.set[2])
+			symExpression(c, f.expression);
+		for (j = 3; j <= NFAP; j++) {
+			if (!f.set[j] || c.copy[j])
+				continue;
+			if (intra)
+				q[j] = rc.int(m.abs[j]);
+			else if ((pred = vpredict(c, f, j)) !== null)
+				q[j] = pred + rc.int(m.vpred[j]);
+			else if (c.pset[j])
+				q[j] = c.pq[j] + rc.int(m.dif[j]);
+			else
+				q[j] = rc.int(m.abs[j]);
+		}
+		vlearn(c, f, q);
+		c.pset.set(f.set);
+		c.pq = q.slice();
+		c.last = i;
+	}
+
+	function symFrame(c, i, f, q) {
+		var since = i - c.last, coded, smooth = 0;
+		if (i > 0 && !(i % c.intra === 0 || i + 1 === c.nframes ||
+		    since >= c.gap))
+			coded = c.rc.bit(c.m.coded, since < CODED_CTX ? since :
+			    CODED_CTX - 1);
+		else
+			coded = 1;
+		if (!coded) {
+			f.set.set(c.pset);
+			f.coded = 0;
+			return;
+		}
+		if (since > 1) {
+			smooth = c.rc.bit(c.m.smooth, c.psmooth);
+			c.psmooth = smooth;
+		}
+		symCoded(c, i, f, q);
+		f.coded = 1 + smooth;
+	}
+
+	function checkDecoded(c, i, f, q) {
+		var j, v;
+		if (c.rc.bad === 1)
+			fail("frame " + i + ": the payload ends early");
+		if (c.rc.bad)
+			fail("frame " + i + ": corrupt payload");
+		if (!f.coded)
+			return;
+		for (j = 3; j <= NFAP; j++) {
+			if (!f.set[j] || c.copy[j])
+				continue;
+			v = q[j] * c.step[j];
+			if (v > STEP[j] * QMAX[j] || v < -STEP[j] * QMAX[j])
+				fail("frame " + i + ": FAP " + j +
+				    " out of range");
+			f.value[j] = v;
+		}
+	}
+
+	function runEnds(fa, fb) {
+		var j, va = fa.viseme, vb = fb.viseme, ea = fa.expression,
+		    eb = fb.expression;
+		for (j = 1; j <= NFAP; j++)
+			if (fa.set[j] !== fb.set[j])
+				return false;
+		if (fa.set[1] && (va.select1 !== vb.select1 ||
+		    va.select2 !== vb.select2 || va.def !== vb.def))
+			return false;
+		if (fa.set[2] && (ea.select1 !== eb.select1 ||
+		    ea.select2 !== eb.select2 ||
+		    ea.init_face !== eb.init_face || ea.def !== eb.def))
+			return false;
+		return true;
+	}
+
+	function rebuildOne(c, fa, fb, f, a, b, i) {
+		var j, sm = fb.coded === 2, k;
+		for (k in fa.viseme)
+			f.viseme[k] = fa.viseme[k];
+		f.viseme.blend = interp(fa.viseme.blend, fb.viseme.blend, a, b,
+		    i, sm);
+		for (k in fa.expression)
+			f.expression[k] = fa.expression[k];
+		f.expression.intensity1 = interp(fa.expression.intensity1,
+		    fb.expression.intensity1, a, b, i, sm);
+		f.expression.intensity2 = interp(fa.expression.intensity2,
+		    fb.expression.intensity2, a, b, i, sm);
+		for (j = 3; j <= NFAP; j++)
+			if (fa.set[j] && !c.copy[j])
+				f.value[j] = interp(fa.value[j], fb.value[j], a, b,
+				    i, sm);
+	}
+
+	function rebuild(c, frames) {
+		var a = 0, b, i, j, k, f;
+		for (b = 1; b < frames.length; b++) {
+			if (!frames[b].coded)
+				continue;
+			if (b > a + 1 && !runEnds(frames[a], frames[b]))
+				fail("frames " + a + ".." + b + ": the mask or a " +
+				    "viseme changes over skipped frames");
+			for (i = a + 1; i < b; i++)
+				rebuildOne(c, frames[a], frames[b], frames[i], a,
+				    b, i);
+			a = b;
+		}
+		for (i = 0; i < frames.length; i++) {
+			f = frames[i];
+			delete f.coded;
+			if (!f.set[1])
+				f.viseme = { select1: 0, select2: 0, blend: 0,
+				    def: 0 };
+			if (!f.set[2])
+				f.expression = { select1: 0, intensity1: 0,
+				    select2: 0, intensity2: 0, init_face: 0,
+				    def: 0 };
+			for (j = 3; j <= NFAP; j++) {
+				if (!f.set[j] || !(k = c.copy[j]))
+					continue;
+				if (!f.set[k])
+					fail("frame " + i + ": FAP " + j +
+					    " copies FAP " + k + ", which is " +
+					    "not set");
+				f.value[j] = f.value[k];
+			}
+			checkFrame(f, i);
+		}
+	}
+
+	/* fap_frame_check(): what interpolation could still break. */
+	function checkFrame(f, i) {
+		var v = f.viseme, e = f.expression, j;
+		if (f.set[1] && (v.blend < 0 || v.blend > 63))
+			fail("frame " + i + ": viseme_blend out of range");
+		if (f.set[2] && (e.intensity1 < 0 || e.intensity1 > 63 ||
+		    e.intensity2 < 0 || e.intensity2 > 63))
+			fail("frame " + i + ": expression_intensity out of " +
+			    "range");
+		for (j = 3; j <= NFAP; j++)
+			if (f.set[j] && (f.value[j] > STEP[j] * QMAX[j] ||
+			    f.value[j] < -STEP[j] * QMAX[j]))
+				fail("frame " + i + ": FAP " + j +
+				    " out of range");
+	}
+
+	function decode(u8) {
+		var len, c, pos, i, frames = [], q, f;
+		if (!(u8 instanceof Uint8Array))
+			u8 = new Uint8Array(u8);
+		len = u8.length;
+		if (len < 4 || u8[0] !== 0x4c || u8[1] !== 0x46 ||
+		    u8[2] !== 0x42 || u8[3] !== 0x41)
+			fail("not a .fba stream (no magic)");
+		if (len < MIN_BYTES || len > 16 * 1024 * 1024)
+			fail(len + " bytes: not " + MIN_BYTES + "..16 MiB");
+		if (get32(u8, len - 4) !== crc32(u8, len - 4))
+			fail("check sum mismatch: truncated or corrupt");
+		c = { map: new Uint8Array(NFAP + 1),
+		    copy: new Uint8Array(NFAP + 1),
+		    step: new Int32Array(NFAP + 1),
+		    pset: new Uint8Array(NFAP + 1),
+		    pq: new Int32Array(NFAP + 1),
+		    pv: { select1: 0, select2: 0, blend: 0, def: 0 },
+		    pe: { select1: 0, intensity1: 0, select2: 0,
+		    intensity2: 0, init_face: 0, def: 0 },
+		    pvchanged: 0, psmooth: 0, last: 0, vtab: [], vknown: [] };
+		for (i = 0; i < NVIS; i++) {
+			c.vtab.push(new Int32Array(NFAP + 1));
+			c.vknown.push(new Uint8Array(NFAP + 1));
+		}
+		pos = header(u8, len, c);
+		c.m = models();
+		c.rc = new Rc(u8, pos, len - 4 - pos);
+		if (c.rc.byte() !== 0)
+			fail("payload: bad first byte");
+		for (i = 0; i < 4; i++)
+			c.rc.code = ((c.rc.code * 256) >>> 0) + c.rc.byte();
+		for (i = 0; i < c.nframes; i++) {
+			f = newFrame();
+			q = new Int32Array(NFAP + 1);
+			symFrame(c, i, f, q);
+			checkDecoded(c, i, f, q);
+			frames.push(f);
+		}
+		if (c.rc.pos !== c.rc.end)
+			fail("payload: " + (c.rc.end - c.rc.pos) +
+			    " bytes left over");
+		rebuild(c, frames);
+		return { name: c.name, fps: c.fps, nframes: c.nframes,
+		    frames: frames };
+	}
+
+	var LmFba = { decode: decode, crc32: crc32 };
+	if (typeof module !== "undefined" && module.exports)
+		module.exports = LmFba;
+	else
+		root.LmFba = LmFba;
+})(typeof window !== "undefined" ? window : this);
