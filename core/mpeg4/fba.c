@@ -18,10 +18,13 @@
  * The .fba stream (core/mpeg4/fba.h, livemail-fba(5)). One syntax
  * serves both ways: each fba_sym_*() codes a value when encoding and
  * returns the decoded one when decoding, so writer and reader cannot
- * drift apart.
+ * drift apart. The FAPs fall into tracks (the mouth with FAP 1 and 2,
+ * the eyes, the brows, the head, the rest), each with key frames of its
+ * own; between keys a track is rebuilt by interpolation.
  */
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -35,12 +38,15 @@
 #define FBA_TOP		(1u << 24)
 #define FBA_EXP_MAX	20		/* magnitudes below 2^21 */
 #define FBA_MAP_BYTES	9		/* 68 bits, FAP 1 first */
-#define FBA_COPY	0x80		/* the FAP byte: a copy of FAP k */
-#define FBA_CODED_CTX	16
-/* magic, version, name length, 1 name byte, fps, frames, intra, gap,
- * map, payload length, the coder's 5 flushed bytes, the check sum */
-#define FBA_MIN_BYTES	(4 + 1 + 1 + 1 + 4 + 4 + 1 + 1 + FBA_MAP_BYTES + \
-			    4 + 5 + 4)
+#define FBA_TRACKS	6	/* FAP 1-2, mouth, eyes, brows, head, rest */
+#define FBA_BLEND_STEP	9	/* viseme_blend in 8 steps, 0..63 */
+#define FBA_DEFAULT_NAME "livemail"	/* a name of length 0 */
+/* magic, version, name length, fps, frames, intra, gap, map, payload
+ * length, the coder's 5 flushed bytes, the check sum */
+#define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + FBA_MAP_BYTES + 3 + \
+			    5 + 4)
+/* Most error of a rebuilt viseme (63ths of a mouth) or intensity. */
+#define FBA_BLEND_TOL	12
 
 struct fba_rc {
 	int		 dec;
@@ -53,7 +59,7 @@ struct fba_rc {
 	const uint8_t	*in;
 	size_t		 len, pos;
 	uint32_t	 code;
-	int		 bad;		/* read past the payload */
+	int		 bad;		/* 1 past the payload, 2 corrupt */
 	uint32_t	 range;
 };
 
@@ -65,17 +71,19 @@ struct fba_imodel {
 };
 
 struct fba_models {
-	uint16_t		coded[FBA_CODED_CTX];
-	uint16_t		smooth[2];
+	uint16_t		copy[2];
+	struct fba_imodel	copyk, mult, bstep;
 	uint16_t		mask_same;
 	uint16_t		mask[FAP_COUNT + 1][2];
+	uint16_t		smooth[FBA_TRACKS][2];
+	struct fba_imodel	dist[FBA_TRACKS];
 	struct fba_imodel	abs[FAP_COUNT + 1], dif[FAP_COUNT + 1];
+	struct fba_imodel	vpred[FAP_COUNT + 1];
 	uint16_t		vis_same[2], vis_s1p2, vis_s1p1, vis_s1[16];
 	uint16_t		vis_s2eq, vis_s2p, vis_s2[16];
 	uint16_t		vis_bp, vis_blend[64], vis_def;
 	uint16_t		exp_same, exp_fsame[6];
 	uint16_t		exp_sel[2][8], exp_int[2][64], exp_bit[2];
-	struct fba_imodel	vpred[FAP_COUNT + 1];
 };
 
 /* What both sides know while coding a stream. */
@@ -86,20 +94,25 @@ struct fba_codec {
 	int			 intra, gap;
 	uint8_t			 map[FAP_COUNT + 1];	/* FAP occurs */
 	uint8_t			 copy[FAP_COUNT + 1];	/* of FAP k, or 0 */
-	uint8_t			 qbyte[FAP_COUNT + 1];	/* header byte */
+	uint8_t			 mult[FAP_COUNT + 1];	/* step multiplier */
 	int32_t			 step[FAP_COUNT + 1];
-	/* the previous coded frame: its mask and quantised values */
-	uint8_t			 pset[FAP_COUNT + 1];
+	int			 bstep;			/* viseme_blend */
+	uint8_t			 pset[FAP_COUNT + 1];	/* previous frame */
+	/* per FAP: its value at its track's last key, if set there */
 	int32_t			 pq[FAP_COUNT + 1];
-	/* the previous frame's FAP 1 and 2 */
+	uint8_t			 pknown[FAP_COUNT + 1];
+	/* per track: the last key, the next, the last mode */
+	size_t			 lastkey[FBA_TRACKS], next[FBA_TRACKS];
+	int			 psmooth[FBA_TRACKS];
+	/* the previous key's FAP 1 and 2 */
 	struct fap_viseme	 pv;
 	struct fap_expression	 pe;
 	int			 pvchanged;
-	int			 psmooth;
-	size_t			 last;			/* coded frame */
 	/* the mouth of each viseme where last held, quantised */
 	int32_t			 vtab[FAP_VISEMES][FAP_COUNT + 1];
 	uint8_t			 vknown[FAP_VISEMES][FAP_COUNT + 1];
+	/* per frame and track: 0 no key, 1 key after a linear run, 2 smooth */
+	uint8_t			*key;
 };
 
 static const uint32_t *
@@ -138,14 +151,6 @@ int
 fba_sniff(const void *buf, size_t len)
 {
 	return len >= 4 && memcmp(buf, FBA_MAGIC, 4) == 0;
-}
-
-void
-fba_opts_init(struct fba_opts *o)
-{
-	memset(o, 0, sizeof(*o));
-	o->gap = 25;
-	o->tol = 6;
 }
 
 /* The range coder (LZMA's): low carries into the bytes already out. */
@@ -250,12 +255,76 @@ fba_models_init(struct fba_models *m)
 		p[i] = FBA_PROB_INIT;
 }
 
-/* Whether frame i must be coded, whatever the encoder wants. */
+/* The track of FAP j: 0 FAP 1 and 2, 1 the mouth (groups 2, 6, 8),
+ * 2 eyes, 3 brows, 4 head, 5 the rest (cheeks, nose, ears). */
 static int
-fba_forced(const struct fba_codec *c, size_t i)
+fba_track(int j)
 {
-	return i % (size_t)c->intra == 0 || i + 1 == c->nframes ||
-	    i - c->last >= (size_t)c->gap;
+	switch (fap_def(j)->group) {
+	case 1:
+		return 0;
+	case 2:
+	case 6:
+	case 8:
+		return 1;
+	case 3:
+		return 2;
+	case 4:
+		return 3;
+	case 7:
+		return 4;
+	default:
+		return 5;
+	}
+}
+
+/* The farthest next key after a key at frame i: within the gap, at
+ * the next I-frame at the latest, at the last frame at the latest. */
+static size_t
+fba_key_limit(const struct fba_codec *c, size_t i)
+{
+	size_t	lim = (i / (size_t)c->intra + 1) * (size_t)c->intra;
+
+	if (lim > c->nframes - 1)
+		lim = c->nframes - 1;
+	if (lim > i + (size_t)c->gap)
+		lim = i + (size_t)c->gap;
+	return lim;
+}
+
+/* Round half away from zero of num / den, den > 0. */
+static int64_t
+fba_div_round(int64_t num, int64_t den)
+{
+	return num >= 0 ? (2 * num + den) / (2 * den) :
+	    -((-2 * num + den) / (2 * den));
+}
+
+/*
+ * A value at frame i between coded a and b: linear, or smooth (the
+ * cubic u^2 (3 - 2u) of u = (i - a) / (b - a), flat at both ends).
+ */
+static int32_t
+fba_interp(int32_t va, int32_t vb, size_t a, size_t b, size_t i, int smooth)
+{
+	int64_t	k = (int64_t)(i - a), n = (int64_t)(b - a);
+
+	if (!smooth)
+		return (int32_t)(va + fba_div_round((int64_t)(vb - va) * k, n));
+	return (int32_t)(va + fba_div_round((int64_t)(vb - va) * k * k *
+	    (3 * n - 2 * k), n * n * n));
+}
+
+static int32_t
+fba_quant(int32_t v, int32_t step, int32_t max)
+{
+	int64_t	q = fba_div_round(v, step);
+
+	while (q * step > max)
+		q--;
+	while (q * step < -max)
+		q++;
+	return (int32_t)q;
 }
 
 /* FAP 1 of a frame: each field the previous one or coded afresh. */
@@ -265,7 +334,12 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	struct fba_models	*m = &c->m;
 	struct fba_rc		*rc = &c->rc;
 	struct fap_viseme	*p = &c->pv;
-	int			 same;
+	int			 same, bq;
+
+	/* Both sides see the blend as the step leaves it. */
+	if (!rc->dec)
+		v->blend = (int)fmin(FAP_BLEND_MAX, (double)c->bstep *
+		    lround((double)v->blend / c->bstep));
 
 	same = fba_bit(rc, &m->vis_same[c->pvchanged], !rc->dec &&
 	    memcmp(v, p, sizeof(*v)) == 0);
@@ -298,7 +372,16 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	if (fba_bit(rc, &m->vis_bp, v->blend == p->blend))
 		v->blend = p->blend;
 	else
-		v->blend = fba_tree(rc, m->vis_blend, 6, v->blend);
+	{
+		bq = fba_tree(rc, m->vis_blend, 6, v->blend / c->bstep +
+		    (v->blend == FAP_BLEND_MAX && FAP_BLEND_MAX % c->bstep));
+		if ((bq - 1) * c->bstep >= FAP_BLEND_MAX) {
+			rc->bad = 2;
+			bq = 0;
+		}
+		v->blend = bq * c->bstep > FAP_BLEND_MAX ? FAP_BLEND_MAX :
+		    bq * c->bstep;
+	}
 	v->def = fba_bit(rc, &m->vis_def, v->def);
 	*p = *v;
 }
@@ -345,9 +428,7 @@ fba_sym_expression(struct fba_codec *c, struct fap_expression *e)
 static int
 fba_mouth(int j)
 {
-	int	g = fap_def(j)->group;
-
-	return g == 2 || g == 6 || g == 8;
+	return fba_track(j) == 1;
 }
 
 /*
@@ -393,138 +474,179 @@ fba_vlearn(struct fba_codec *c, const struct fap_frame *f, const int32_t *q)
 }
 
 /*
- * The mask, FAP 1 and 2 and the quantised low-level values of coded
- * frame i (q: the encoder's, or filled when decoding). An I-frame's
- * values stand alone; a P-frame's are predicted from the viseme table
- * or the previous coded frame.
+ * The FAP table at the head of the payload: for each FAP of the map,
+ * a copy of an earlier FAP k (the MPEG-4 FIT's simplest rule) or its
+ * step multiplier (0: step 1), each as a change from the previous.
  */
 static void
-fba_sym_coded(struct fba_codec *c, size_t i, struct fap_frame *f,
+fba_sym_table(struct fba_codec *c)
+{
+	struct fba_rc	*rc = &c->rc;
+	int		 j, k, prevc = 0, prevm = 0, v;
+
+	if (c->map[FAP_VISEME]) {
+		c->bstep = 1 + fba_int(rc, &c->m.bstep, c->bstep - 1);
+		if (c->bstep < 1 || c->bstep > FAP_BLEND_MAX) {
+			rc->bad = 2;
+			c->bstep = 1;
+		}
+	}
+	for (j = 3; j <= FAP_COUNT; j++) {
+		if (!c->map[j])
+			continue;
+		prevc = fba_bit(rc, &c->m.copy[prevc], c->copy[j] != 0);
+		if (prevc) {
+			k = j - 1 - fba_int(rc, &c->m.copyk, j - 1 - c->copy[j]);
+			if (k < 3 || k >= j || !c->map[k] || c->copy[k]) {
+				rc->bad = 2;
+				k = 3;
+			}
+			c->copy[j] = (uint8_t)k;
+			c->step[j] = c->step[k];
+			continue;
+		}
+		v = prevm + fba_int(rc, &c->m.mult, c->mult[j] - prevm);
+		if (v < 0 || v > FBA_MAX_QUANT) {
+			rc->bad = 2;
+			v = 1;
+		}
+		c->mult[j] = (uint8_t)v;
+		c->step[j] = v ? v * fap_def(j)->step : 1;
+		prevm = v;
+	}
+}
+
+/* The mask of frame i: the previous frame's, or each FAP of the map. */
+static void
+fba_sym_mask(struct fba_codec *c, size_t i, struct fap_frame *f)
+{
+	struct fba_rc	*rc = &c->rc;
+	int		 j, same = 0;
+
+	if (i > 0)
+		same = fba_bit(rc, &c->m.mask_same, !rc->dec &&
+		    memcmp(f->set, c->pset, sizeof(c->pset)) == 0);
+	for (j = 1; j <= FAP_COUNT; j++) {
+		if (same)
+			f->set[j] = c->pset[j];
+		else if (c->map[j])
+			f->set[j] = (uint8_t)fba_bit(rc,
+			    &c->m.mask[j][c->pset[j]], f->set[j]);
+		else
+			f->set[j] = 0;
+	}
+	memcpy(c->pset, f->set, sizeof(c->pset));
+}
+
+/*
+ * The values of track t at its key frame i (q: quantised, the
+ * encoder's or filled when decoding). An I-frame's stand alone; else
+ * each is predicted by the viseme table (the mouth) or its last key.
+ */
+static void
+fba_sym_values(struct fba_codec *c, size_t i, int t, struct fap_frame *f,
     int32_t *q)
 {
 	struct fba_models	*m = &c->m;
 	struct fba_rc		*rc = &c->rc;
 	int32_t			 pred;
-	int			 j, same, intra = i % (size_t)c->intra == 0;
+	int			 j, intra = i % (size_t)c->intra == 0;
+	int			 vis = c->lastkey[0] == i && f->set[FAP_VISEME];
 
-	same = fba_bit(rc, &m->mask_same, !rc->dec &&
-	    memcmp(f->set, c->pset, sizeof(c->pset)) == 0);
-	for (j = 1; j <= FAP_COUNT; j++) {
-		if (same)
-			f->set[j] = c->pset[j];
-		else if (c->map[j])
-			f->set[j] = (uint8_t)fba_bit(rc, &m->mask[j][c->pset[j]],
-			    f->set[j]);
-		else
-			f->set[j] = 0;
-	}
-	if (f->set[FAP_VISEME])
+	if (t == 0 && f->set[FAP_VISEME])
 		fba_sym_viseme(c, &f->viseme);
-	if (f->set[FAP_EXPRESSION])
+	if (t == 0 && f->set[FAP_EXPRESSION])
 		fba_sym_expression(c, &f->expression);
 	for (j = 3; j <= FAP_COUNT; j++) {
-		if (!f->set[j] || c->copy[j])
+		if (fba_track(j) != t || !f->set[j] || c->copy[j])
 			continue;
 		if (intra)
 			q[j] = fba_int(rc, &m->abs[j], q[j]);
-		else if (fba_vpredict(c, f, j, &pred) == 0)
+		else if (vis && fba_vpredict(c, f, j, &pred) == 0)
 			q[j] = pred + fba_int(rc, &m->vpred[j], q[j] - pred);
-		else if (c->pset[j])
+		else if (c->pknown[j])
 			q[j] = c->pq[j] + fba_int(rc, &m->dif[j],
 			    q[j] - c->pq[j]);
 		else
 			q[j] = fba_int(rc, &m->abs[j], q[j]);
+		c->pq[j] = q[j];
 	}
-	fba_vlearn(c, f, q);
-	memcpy(c->pset, f->set, sizeof(c->pset));
-	memcpy(c->pq, q, sizeof(c->pq));
-	c->last = i;
+	for (j = 3; j <= FAP_COUNT; j++)
+		if (fba_track(j) == t)
+			c->pknown[j] = f->set[j];
+	if (t == 1 && vis)
+		fba_vlearn(c, f, q);
 }
 
 /*
- * One frame: whether it is coded, and for a coded one after skipped
- * frames how they are rebuilt (linear or smooth), then what it carries.
- * mode: the encoder's 0 skipped, 1 coded linear, 2 coded smooth; the
- * decoder leaves it in f->value[0].
+ * Frame i: its mask, then each track with a key here: how the frames
+ * since its last key are rebuilt (linear or smooth), its values, and
+ * how far its next key is. key[t] is the encoder's plan (1 linear, 2
+ * smooth, 0 none) and the decoder's result.
  */
 static void
 fba_sym_frame(struct fba_codec *c, size_t i, struct fap_frame *f,
-    int32_t *q, int mode)
+    int32_t *q, uint8_t *key, const size_t *dist)
 {
-	size_t	since = i - c->last;
-	int	coded = mode != 0, smooth = mode == 2;
+	struct fba_rc	*rc = &c->rc;
+	size_t		 d, lim;
+	int		 t, smooth;
 
-	if (i > 0 && !fba_forced(c, i))
-		coded = fba_bit(&c->rc, &c->m.coded[since < FBA_CODED_CTX ?
-		    since : FBA_CODED_CTX - 1], coded);
-	else
-		coded = 1;
-	if (!coded) {
-		if (c->rc.dec) {
-			memcpy(f->set, c->pset, sizeof(f->set));
-			f->value[0] = 0;
+	fba_sym_mask(c, i, f);
+	for (t = 0; t < FBA_TRACKS; t++) {
+		if (i != c->next[t]) {
+			key[t] = 0;
+			continue;
 		}
-		return;
+		smooth = key[t] == 2;
+		if (i > 0 && i - c->lastkey[t] > 1) {
+			smooth = fba_bit(rc, &c->m.smooth[t][c->psmooth[t]],
+			    smooth);
+			c->psmooth[t] = smooth;
+		} else
+			smooth = 0;
+		key[t] = (uint8_t)(1 + smooth);
+		fba_sym_values(c, i, t, f, q);
+		c->lastkey[t] = i;
+		if (i + 1 == c->nframes)
+			continue;
+		lim = fba_key_limit(c, i);
+		d = 1 + (size_t)fba_int(rc, &c->m.dist[t], rc->dec ? 0 :
+		    (int32_t)(dist[t] - 1));
+		if (d < 1 || d > lim - i) {
+			rc->bad = 2;
+			d = lim - i;
+		}
+		c->next[t] = i + d;
 	}
-	if (since > 1) {
-		smooth = fba_bit(&c->rc, &c->m.smooth[c->psmooth], smooth);
-		c->psmooth = smooth;
-	} else
-		smooth = 0;
-	fba_sym_coded(c, i, f, q);
-	if (c->rc.dec)
-		f->value[0] = 1 + smooth;
 }
 
-/* Round half away from zero of num / den, den > 0. */
-static int64_t
-fba_div_round(int64_t num, int64_t den)
+void
+fba_opts_init(struct fba_opts *o)
 {
-	return num >= 0 ? (2 * num + den) / (2 * den) :
-	    -((-2 * num + den) / (2 * den));
-}
-
-/*
- * A value at frame i between coded a and b: linear, or smooth (the
- * cubic u^2 (3 - 2u) of u = (i - a) / (b - a), flat at both ends).
- */
-static int32_t
-fba_interp(int32_t va, int32_t vb, size_t a, size_t b, size_t i, int smooth)
-{
-	int64_t	k = (int64_t)(i - a), n = (int64_t)(b - a);
-
-	if (!smooth)
-		return (int32_t)(va + fba_div_round((int64_t)(vb - va) * k, n));
-	return (int32_t)(va + fba_div_round((int64_t)(vb - va) * k * k *
-	    (3 * n - 2 * k), n * n * n));
-}
-
-static int32_t
-fba_quant(int32_t v, int32_t step, int32_t max)
-{
-	int64_t	q = fba_div_round(v, step);
-
-	while (q * step > max)
-		q--;
-	while (q * step < -max)
-		q++;
-	return (int32_t)q;
+	memset(o, 0, sizeof(*o));
+	o->gap = FBA_MAX_INTRA;
+	o->tol = 4;
 }
 
 static void
-fba_be32(struct wbuf *b, uint32_t v)
+fba_be24(struct wbuf *b, uint32_t v)
 {
-	wbuf_addc(b, (int)(v >> 24));
 	wbuf_addc(b, (int)(v >> 16) & 0xff);
 	wbuf_addc(b, (int)(v >> 8) & 0xff);
 	wbuf_addc(b, (int)v & 0xff);
 }
 
 static uint32_t
+fba_get24(const uint8_t *p)
+{
+	return (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+}
+
+static uint32_t
 fba_get32(const uint8_t *p)
 {
-	return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 |
-	    (uint32_t)p[2] << 8 | p[3];
+	return (uint32_t)p[0] << 24 | fba_get24(p + 1);
 }
 
 /*
@@ -591,7 +713,7 @@ fba_same_fap(const struct fap_stream *fs, int j, int k)
 	return 1;
 }
 
-/* The map, steps and copies of the header (fba_encode()). */
+/* The map, steps and copies (fba_encode()). */
 static void
 fba_plan_faps(struct fba_codec *c, const struct fap_stream *fs,
     const struct fba_opts *o)
@@ -602,6 +724,7 @@ fba_plan_faps(struct fba_codec *c, const struct fap_stream *fs,
 	for (i = 0; i < fs->nframes; i++)
 		for (j = 1; j <= FAP_COUNT; j++)
 			c->map[j] |= fs->frames[i].set[j];
+	c->bstep = o->lossless ? 1 : FBA_BLEND_STEP;
 	for (j = 3; j <= FAP_COUNT; j++) {
 		if (!c->map[j])
 			continue;
@@ -610,85 +733,148 @@ fba_plan_faps(struct fba_codec *c, const struct fap_stream *fs,
 				break;
 		if (k < j) {
 			c->copy[j] = (uint8_t)k;
-			c->qbyte[j] = (uint8_t)(FBA_COPY | k);
 			c->step[j] = c->step[k];
 			continue;
 		}
 		mult = o->lossless ? 0 : o->quant[j] ? o->quant[j] :
 		    fba_default_quant(j);
-		c->qbyte[j] = (uint8_t)mult;
+		c->mult[j] = (uint8_t)mult;
 		c->step[j] = mult ? mult * fap_def(j)->step : 1;
 	}
 }
 
-/* Most error of a rebuilt viseme blend or expression intensity. */
-#define FBA_BLEND_TOL	3
+/* A viseme as weights of the 15 visemes, in 63ths. */
+static void
+fba_vweights(const struct fap_viseme *v, int w[FAP_VISEMES])
+{
+	memset(w, 0, FAP_VISEMES * sizeof(*w));
+	w[v->select1] += v->blend;
+	w[v->select2] += FAP_BLEND_MAX - v->blend;
+}
 
-/* May FAP 1 and 2 of frame f be rebuilt from fa and fb? */
+/* The viseme one selects whole, or -1 for a mix. */
+static int
+fba_vpure(const struct fap_viseme *v)
+{
+	if (v->select1 == v->select2 || v->blend == FAP_BLEND_MAX)
+		return v->select1;
+	if (v->blend == 0)
+		return v->select2;
+	return -1;
+}
+
+/*
+ * FAP 1 at frame i rebuilt from keys a and b (livemail-fba(5)): from
+ * one whole viseme to another, a blend between them; else the keys'
+ * selects kept and their blend interpolated. -1 if neither applies.
+ */
+static int
+fba_vrebuild(const struct fap_viseme *va, const struct fap_viseme *vb,
+    size_t a, size_t b, size_t i, int smooth, struct fap_viseme *out)
+{
+	int	pa = fba_vpure(va), pb = fba_vpure(vb);
+
+	if (va->def != vb->def)
+		return -1;
+	out->def = va->def;
+	if (pa >= 0 && pb >= 0) {
+		out->select1 = pa;
+		out->select2 = pb;
+		out->blend = pa == pb ? FAP_BLEND_MAX : fba_interp(FAP_BLEND_MAX,
+		    0, a, b, i, smooth);
+		return 0;
+	}
+	if (va->select1 != vb->select1 || va->select2 != vb->select2)
+		return -1;
+	out->select1 = va->select1;
+	out->select2 = va->select2;
+	out->blend = fba_interp(va->blend, vb->blend, a, b, i, smooth);
+	return 0;
+}
+
+/* FAP 2 at frame i rebuilt from keys a and b; -1 if it cannot be. */
+static int
+fba_erebuild(const struct fap_expression *ea, const struct fap_expression *eb,
+    size_t a, size_t b, size_t i, int smooth, struct fap_expression *out)
+{
+	if (ea->select1 != eb->select1 || ea->select2 != eb->select2 ||
+	    ea->init_face != eb->init_face || ea->def != eb->def)
+		return -1;
+	*out = *ea;
+	out->intensity1 = fba_interp(ea->intensity1, eb->intensity1, a, b, i,
+	    smooth);
+	out->intensity2 = fba_interp(ea->intensity2, eb->intensity2, a, b, i,
+	    smooth);
+	return 0;
+}
+
+/* Is the rebuilt FAP 1 and 2 of frame f close enough (exact: tol 0)? */
 static int
 fba_high_ok(const struct fap_frame *fa, const struct fap_frame *fb,
-    const struct fap_frame *f, size_t a, size_t b, size_t i, int smooth)
+    const struct fap_frame *f, size_t a, size_t b, size_t i, int smooth,
+    int tol)
 {
-	const struct fap_viseme		*va = &fa->viseme, *vb = &fb->viseme;
-	const struct fap_expression	*ea = &fa->expression;
-	const struct fap_expression	*eb = &fb->expression;
-	int				 v;
+	struct fap_viseme	v;
+	struct fap_expression	e;
+	int			wa[FAP_VISEMES], wb[FAP_VISEMES], k, d = 0;
 
 	if (f->set[FAP_VISEME]) {
-		if (va->select1 != vb->select1 || va->select2 != vb->select2 ||
-		    va->def != vb->def || f->viseme.select1 != va->select1 ||
-		    f->viseme.select2 != va->select2 || f->viseme.def !=
-		    va->def)
+		if (fba_vrebuild(&fa->viseme, &fb->viseme, a, b, i, smooth,
+		    &v) == -1)
 			return 0;
-		v = fba_interp(va->blend, vb->blend, a, b, i, smooth);
-		if (abs(v - f->viseme.blend) > FBA_BLEND_TOL)
+		if (tol == 0 && memcmp(&v, &f->viseme, sizeof(v)) != 0)
+			return 0;
+		fba_vweights(&v, wa);
+		fba_vweights(&f->viseme, wb);
+		for (k = 0; k < FAP_VISEMES; k++)
+			d += abs(wa[k] - wb[k]);
+		if (d / 2 > FBA_BLEND_TOL || v.def != f->viseme.def)
 			return 0;
 	}
 	if (f->set[FAP_EXPRESSION]) {
-		if (ea->select1 != eb->select1 || ea->select2 != eb->select2 ||
-		    ea->init_face != eb->init_face || ea->def != eb->def ||
-		    f->expression.select1 != ea->select1 ||
-		    f->expression.select2 != ea->select2 ||
-		    f->expression.init_face != ea->init_face ||
-		    f->expression.def != ea->def)
+		if (fba_erebuild(&fa->expression, &fb->expression, a, b, i,
+		    smooth, &e) == -1 || e.select1 != f->expression.select1 ||
+		    e.select2 != f->expression.select2 || e.init_face !=
+		    f->expression.init_face || e.def != f->expression.def)
 			return 0;
-		v = fba_interp(ea->intensity1, eb->intensity1, a, b, i, smooth);
-		if (abs(v - f->expression.intensity1) > FBA_BLEND_TOL)
-			return 0;
-		v = fba_interp(ea->intensity2, eb->intensity2, a, b, i, smooth);
-		if (abs(v - f->expression.intensity2) > FBA_BLEND_TOL)
+		d = tol ? FBA_BLEND_TOL : 0;
+		if (abs(e.intensity1 - f->expression.intensity1) > d ||
+		    abs(e.intensity2 - f->expression.intensity2) > d)
 			return 0;
 	}
 	return 1;
 }
 
-/* May frames a+1 .. b-1 be rebuilt from coded a and b? */
+/* The FAPs of track t (FAP 1 and 2 with the mouth) set alike? */
 static int
-fba_run_ok(const struct fba_codec *c, const struct fap_stream *fs,
-    const int32_t *q, size_t a, size_t b, int tol, int smooth)
+fba_track_mask_eq(const struct fap_frame *x, const struct fap_frame *y,
+    int t)
+{
+	int	j;
+
+	for (j = 1; j <= FAP_COUNT; j++)
+		if (fba_track(j) == t && x->set[j] != y->set[j])
+			return 0;
+	return 1;
+}
+
+/* May track t at frames a+1 .. b-1 be rebuilt from keys a and b? */
+static int
+fba_seg_ok(const struct fba_codec *c, const struct fap_stream *fs,
+    const int32_t *q, int t, size_t a, size_t b, int tol, int smooth)
 {
 	const struct fap_frame	*fa = &fs->frames[a], *fb = &fs->frames[b];
 	size_t			 i, nq = FAP_COUNT + 1;
 	int32_t			 v, lim;
 	int			 j;
 
-	if (memcmp(fa->set, fb->set, sizeof(fa->set)) != 0)
-		return 0;
 	for (i = a + 1; i < b; i++) {
 		const struct fap_frame	*f = &fs->frames[i];
 
-		if (memcmp(fa->set, f->set, sizeof(f->set)) != 0 ||
-		    !fba_high_ok(fa, fb, f, a, b, i, tol ? smooth : 0))
-			return 0;
-		if (tol == 0 && (memcmp(&f->viseme, &fa->viseme,
-		    sizeof(f->viseme)) != 0 || memcmp(&f->expression,
-		    &fa->expression, sizeof(f->expression)) != 0 ||
-		    memcmp(&fb->viseme, &fa->viseme, sizeof(f->viseme)) != 0 ||
-		    memcmp(&fb->expression, &fa->expression,
-		    sizeof(f->expression)) != 0))
+		if (t == 0 && !fba_high_ok(fa, fb, f, a, b, i, smooth, tol))
 			return 0;
 		for (j = 3; j <= FAP_COUNT; j++) {
-			if (!f->set[j] || c->copy[j])
+			if (fba_track(j) != t || !f->set[j] || c->copy[j])
 				continue;
 			v = fba_interp(q[a * nq + j] * c->step[j],
 			    q[b * nq + j] * c->step[j], a, b, i, smooth);
@@ -701,38 +887,35 @@ fba_run_ok(const struct fba_codec *c, const struct fap_stream *fs,
 }
 
 /*
- * Which frames are coded, and how the skipped ones before each are
- * rebuilt (mode[i]: 0 skipped, 1 linear, 2 smooth): from each coded
- * frame, the farthest next one (within the gap, not past an I-frame)
- * whose run rebuilds within the tolerance either way.
+ * The keys of track t (c->key, 1 linear or 2 smooth before them): from
+ * each key the farthest next one whose run rebuilds within the
+ * tolerance, never across a change of the track's mask.
  */
 static void
-fba_plan_frames(struct fba_codec *c, const struct fap_stream *fs,
-    const int32_t *q, const struct fba_opts *o, uint8_t *mode)
+fba_plan_track(struct fba_codec *c, const struct fap_stream *fs,
+    const int32_t *q, int t, int tol)
 {
-	size_t	a = 0, b, best, lim, n = fs->nframes, next;
-	int	tol = o->lossless ? 0 : o->tol, bm, m;
+	size_t	a = 0, b, best, lim, n = fs->nframes;
+	int	bm, m;
 
-	mode[0] = 1;
+	c->key[t] = 1;
 	while (a + 1 < n) {
-		lim = a + (size_t)c->gap;
-		if (lim > n - 1)
-			lim = n - 1;
-		next = (a / (size_t)c->intra + 1) * (size_t)c->intra;
-		if (next < lim)
-			lim = next;
+		lim = fba_key_limit(c, a);
 		best = a + 1;
 		bm = 1;
 		for (b = a + 2; b <= lim; b++) {
+			if (!fba_track_mask_eq(&fs->frames[a], &fs->frames[b],
+			    t))
+				break;
 			for (m = 1; m <= 2; m++)
-				if (fba_run_ok(c, fs, q, a, b, tol, m - 1))
+				if (fba_seg_ok(c, fs, q, t, a, b, tol, m - 1))
 					break;
 			if (m > 2)
 				break;
 			best = b;
 			bm = m;
 		}
-		mode[best] = (uint8_t)bm;
+		c->key[best * FBA_TRACKS + (size_t)t] = (uint8_t)bm;
 		a = best;
 	}
 }
@@ -755,14 +938,15 @@ fba_header(struct wbuf *b, const struct fba_codec *c,
     const struct fap_stream *fs, uint32_t fpsm)
 {
 	uint8_t	map[FBA_MAP_BYTES];
-	int	j;
+	int	j, dflt = strcmp(fs->name, FBA_DEFAULT_NAME) == 0;
 
 	wbuf_add(b, FBA_MAGIC, 4);
 	wbuf_addc(b, FBA_VERSION);
-	wbuf_addc(b, (int)strlen(fs->name));
-	wbuf_addstr(b, fs->name);
-	fba_be32(b, fpsm);
-	fba_be32(b, (uint32_t)fs->nframes);
+	wbuf_addc(b, dflt ? 0 : (int)strlen(fs->name));
+	if (!dflt)
+		wbuf_addstr(b, fs->name);
+	fba_be24(b, fpsm);
+	fba_be24(b, (uint32_t)fs->nframes);
 	wbuf_addc(b, c->intra);
 	wbuf_addc(b, c->gap);
 	memset(map, 0, sizeof(map));
@@ -770,51 +954,47 @@ fba_header(struct wbuf *b, const struct fba_codec *c,
 		if (c->map[j])
 			map[(j - 1) / 8] |= (uint8_t)(0x80 >> ((j - 1) % 8));
 	wbuf_add(b, map, sizeof(map));
-	for (j = 3; j <= FAP_COUNT; j++)
-		if (c->map[j])
-			wbuf_addc(b, c->qbyte[j]);
 }
 
-/* The payload of fs: every frame through the coder, then the flush. */
+/* The payload of fs: the FAP table, every frame, the coder's flush. */
 static void
 fba_payload(struct fba_codec *c, const struct fap_stream *fs,
-    int32_t *q, const uint8_t *coded, struct wbuf *pay)
+    int32_t *q, struct wbuf *pay)
 {
 	struct fap_frame	f;
-	size_t			i;
+	size_t			i, k, t, dist[FBA_TRACKS];
+	uint8_t			key[FBA_TRACKS];
 
 	c->rc.out = pay;
 	c->rc.range = 0xffffffffu;
 	c->rc.cache_size = 1;
+	fba_sym_table(c);
 	for (i = 0; i < fs->nframes; i++) {
 		f = fs->frames[i];
-		fba_sym_frame(c, i, &f, &q[i * (FAP_COUNT + 1)], coded[i]);
+		for (t = 0; t < FBA_TRACKS; t++) {
+			key[t] = c->key[i * FBA_TRACKS + t];
+			for (k = i + 1; k < fs->nframes &&
+			    !c->key[k * FBA_TRACKS + t]; k++)
+				;
+			dist[t] = k - i;
+		}
+		fba_sym_frame(c, i, &f, &q[i * (FAP_COUNT + 1)], key, dist);
 	}
 	for (i = 0; i < 5; i++)
 		fba_rc_shift(&c->rc);
 }
 
-int
-fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
-    uint8_t **out, size_t *outlen, char *err, size_t errlen)
+/* The arguments fba_encode() takes; 0 or -1 with the reason. */
+static int
+fba_encode_check(const struct fap_stream *fs, const struct fba_opts *o,
+    char *err, size_t errlen)
 {
-	struct fba_opts		 def;
-	struct fba_codec	*c;
-	struct wbuf		 b, pay;
-	int32_t			*q;
-	uint8_t			*coded;
-	size_t			 i, nq = FAP_COUNT + 1;
-	double			 fpsm;
-	int			 j, rv = -1;
+	double	fpsm = fs->fps * 1000;
+	size_t	i;
 
-	if (o == NULL) {
-		fba_opts_init(&def);
-		o = &def;
-	}
 	if (fs->nframes < 1 || fs->nframes > FAP_FILE_MAX_FRAMES)
 		return err_set(err, errlen, "%zu frames, not 1..%d",
 		    fs->nframes, FAP_FILE_MAX_FRAMES);
-	fpsm = fs->fps * 1000;
 	if (!(fs->fps >= FAP_FILE_MIN_FPS && fs->fps <= FAP_FILE_MAX_FPS) ||
 	    fabs(fpsm - round(fpsm)) > 1e-6)
 		return err_set(err, errlen, "frame rate %g: not a multiple of "
@@ -828,12 +1008,32 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 	for (i = 0; i < fs->nframes; i++)
 		if (fap_frame_check(&fs->frames[i], err, errlen) == -1)
 			return -1;
+	return 0;
+}
+
+int
+fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
+    uint8_t **out, size_t *outlen, char *err, size_t errlen)
+{
+	struct fba_opts		 def;
+	struct fba_codec	*c;
+	struct wbuf		 b, pay;
+	int32_t			*q;
+	size_t			 i, nq = FAP_COUNT + 1;
+	int			 j, t, rv = -1;
+
+	if (o == NULL) {
+		fba_opts_init(&def);
+		o = &def;
+	}
+	if (fba_encode_check(fs, o, err, errlen) == -1)
+		return -1;
 	c = calloc(1, sizeof(*c));
 	q = calloc(fs->nframes, nq * sizeof(*q));
-	coded = calloc(fs->nframes, 1);
 	wbuf_init(&b);
 	wbuf_init(&pay);
-	if (c == NULL || q == NULL || coded == NULL) {
+	if (c == NULL || q == NULL ||
+	    (c->key = calloc(fs->nframes, FBA_TRACKS)) == NULL) {
 		err_set(err, errlen, "out of memory");
 		goto done;
 	}
@@ -849,14 +1049,19 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 			if (fs->frames[i].set[j] && !c->copy[j])
 				q[i * nq + j] = fba_quant(fs->frames[i].value[j],
 				    c->step[j], fap_def(j)->max);
-	fba_plan_frames(c, fs, q, o, coded);
+	for (t = 0; t < FBA_TRACKS; t++)
+		fba_plan_track(c, fs, q, t, o->lossless ? 0 : o->tol);
 	fba_models_init(&c->m);
-	fba_payload(c, fs, q, coded, &pay);
-	fba_header(&b, c, fs, (uint32_t)llround(fpsm));
-	fba_be32(&b, (uint32_t)pay.len);
+	fba_payload(c, fs, q, &pay);
+	fba_header(&b, c, fs, (uint32_t)llround(fs->fps * 1000));
+	fba_be24(&b, (uint32_t)pay.len);
 	wbuf_add(&b, pay.data, pay.len);
-	if (!wbuf_failed(&b))
-		fba_be32(&b, fba_crc32(b.data, b.len));
+	if (!wbuf_failed(&b)) {
+		uint32_t	crc = fba_crc32(b.data, b.len);
+
+		wbuf_addc(&b, (int)(crc >> 24));
+		fba_be24(&b, crc);
+	}
 	if (wbuf_finish(&b, out, outlen) == -1) {
 		err_set(err, errlen, "out of memory");
 		goto done;
@@ -865,9 +1070,10 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 done:
 	wbuf_free(&b);
 	wbuf_free(&pay);
+	if (c != NULL)
+		free(c->key);
 	free(c);
 	free(q);
-	free(coded);
 	return rv;
 }
 
@@ -878,27 +1084,29 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 {
 	size_t		pos, n, nframes, paylen;
 	uint32_t	fpsm;
-	int		j, two, k;
+	int		j, two;
 	char		name[256];
 
 	if (p[4] != FBA_VERSION)
 		return err_set(err, errlen, "version %d, not %d", p[4],
 		    FBA_VERSION);
 	n = p[5];
-	if (n < 1 || 6 + n + 4 + 4 + 2 + FBA_MAP_BYTES + 4 + 5 + 4 > len)
-		return err_set(err, errlen, "name length %zu: not 1..255 or "
-		    "past the end", n);
+	if (n + FBA_MIN_BYTES > len)
+		return err_set(err, errlen, "name of %zu bytes past the end",
+		    n);
 	memcpy(name, p + 6, n);
 	name[n] = '\0';
+	if (n == 0)
+		snprintf(name, sizeof(name), "%s", FBA_DEFAULT_NAME);
 	if (!fba_name_ok(name))
 		return err_set(err, errlen, "name: not printable bytes "
 		    "without white space");
 	pos = 6 + n;
-	fpsm = fba_get32(p + pos);
-	nframes = fba_get32(p + pos + 4);
-	c->intra = p[pos + 8];
-	c->gap = p[pos + 9];
-	pos += 10;
+	fpsm = fba_get24(p + pos);
+	nframes = fba_get24(p + pos + 3);
+	c->intra = p[pos + 6];
+	c->gap = p[pos + 7];
+	pos += 8;
 	if (fpsm < 10 || fpsm > 1000u * FAP_FILE_MAX_FPS)
 		return err_set(err, errlen, "frame rate %u/1000 out of range "
 		    "0.01..%d", fpsm, FAP_FILE_MAX_FPS);
@@ -919,26 +1127,8 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 	if ((p[pos + FBA_MAP_BYTES - 1] & 0x0f) != 0)
 		return err_set(err, errlen, "FAP map: bits past FAP 68");
 	pos += FBA_MAP_BYTES;
-	for (j = 3; j <= FAP_COUNT; j++) {
-		if (!c->map[j])
-			continue;
-		if (pos >= len)
-			return err_set(err, errlen, "FAP steps past the end");
-		c->qbyte[j] = p[pos++];
-		k = c->qbyte[j] & ~FBA_COPY;
-		if (c->qbyte[j] & FBA_COPY) {
-			if (k < 3 || k >= j || !c->map[k] || c->copy[k])
-				return err_set(err, errlen, "FAP %d: copy of "
-				    "FAP %d, not an earlier coded one", j, k);
-			c->copy[j] = (uint8_t)k;
-			c->step[j] = c->step[k];
-		} else
-			c->step[j] = k ? k * fap_def(j)->step : 1;
-	}
-	if (pos + 4 > len - 4)
-		return err_set(err, errlen, "no payload length");
-	paylen = fba_get32(p + pos);
-	pos += 4;
+	paylen = fba_get24(p + pos);
+	pos += 3;
 	if (paylen < 5 || paylen != len - 4 - pos)
 		return err_set(err, errlen, "payload of %zu bytes where %zu "
 		    "are left", paylen, len - 4 - pos);
@@ -947,10 +1137,10 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 	return fap_stream_init(fs, name, fpsm / 1000.0, nframes, err, errlen);
 }
 
-/* Frame i decoded: values from steps, FAP 1 and 2 in range. */
+/* Frame i's values decoded at its keys: in range, from steps. */
 static int
 fba_check_decoded(const struct fba_codec *c, size_t i, struct fap_frame *f,
-    const int32_t *q, char *err, size_t errlen)
+    const int32_t *q, const uint8_t *key, char *err, size_t errlen)
 {
 	int	j;
 
@@ -959,19 +1149,8 @@ fba_check_decoded(const struct fba_codec *c, size_t i, struct fap_frame *f,
 		    "early", i);
 	if (c->rc.bad)
 		return err_set(err, errlen, "frame %zu: corrupt payload", i);
-	if (f->set[FAP_VISEME] && (f->viseme.select1 >= FAP_VISEMES ||
-	    f->viseme.select2 >= FAP_VISEMES))
-		return err_set(err, errlen, "frame %zu: viseme %d/%d out of "
-		    "range", i, f->viseme.select1, f->viseme.select2);
-	if (f->set[FAP_EXPRESSION] && (f->expression.select1 >=
-	    FAP_EXPRESSIONS || f->expression.select2 >= FAP_EXPRESSIONS))
-		return err_set(err, errlen, "frame %zu: expression %d/%d out "
-		    "of range", i, f->expression.select1,
-		    f->expression.select2);
-	if (!f->value[0])
-		return 0;
 	for (j = 3; j <= FAP_COUNT; j++) {
-		if (!f->set[j] || c->copy[j])
+		if (!f->set[j] || c->copy[j] || !key[fba_track(j)])
 			continue;
 		if ((int64_t)q[j] * c->step[j] > fap_def(j)->max ||
 		    (int64_t)q[j] * c->step[j] < fap_def(j)->min)
@@ -982,77 +1161,65 @@ fba_check_decoded(const struct fba_codec *c, size_t i, struct fap_frame *f,
 	return 0;
 }
 
-/* Frame i of the run from coded fa to fb, FAP 1 and 2 and values. */
-static void
-fba_rebuild_one(const struct fba_codec *c, const struct fap_frame *fa,
-    const struct fap_frame *fb, struct fap_frame *f, size_t a, size_t b,
-    size_t i)
-{
-	int	j, sm = fb->value[0] == 2;
-
-	f->viseme = fa->viseme;
-	f->viseme.blend = fba_interp(fa->viseme.blend, fb->viseme.blend, a, b,
-	    i, sm);
-	f->expression = fa->expression;
-	f->expression.intensity1 = fba_interp(fa->expression.intensity1,
-	    fb->expression.intensity1, a, b, i, sm);
-	f->expression.intensity2 = fba_interp(fa->expression.intensity2,
-	    fb->expression.intensity2, a, b, i, sm);
-	for (j = 3; j <= FAP_COUNT; j++)
-		if (fa->set[j] && !c->copy[j])
-			f->value[j] = fba_interp(fa->value[j], fb->value[j], a,
-			    b, i, sm);
-}
-
-/* Do the run's ends agree on what a skipped frame cannot change? */
+/* Track t over frames a+1 .. b-1 from its keys a and b. */
 static int
-fba_run_ends(const struct fap_frame *fa, const struct fap_frame *fb)
+fba_rebuild_seg(const struct fba_codec *c, struct fap_stream *fs, int t,
+    size_t a, size_t b, int sm)
 {
-	const struct fap_viseme		*va = &fa->viseme, *vb = &fb->viseme;
-	const struct fap_expression	*ea = &fa->expression;
-	const struct fap_expression	*eb = &fb->expression;
+	const struct fap_frame	*fa = &fs->frames[a], *fb = &fs->frames[b];
+	struct fap_frame	*f;
+	size_t			 i;
+	int			 j;
 
-	if (memcmp(fa->set, fb->set, sizeof(fa->set)) != 0)
-		return 0;
-	if (fa->set[FAP_VISEME] && (va->select1 != vb->select1 ||
-	    va->select2 != vb->select2 || va->def != vb->def))
-		return 0;
-	if (fa->set[FAP_EXPRESSION] && (ea->select1 != eb->select1 ||
-	    ea->select2 != eb->select2 || ea->init_face != eb->init_face ||
-	    ea->def != eb->def))
-		return 0;
-	return 1;
+	for (i = a + 1; i <= b; i++)
+		if (!fba_track_mask_eq(fa, &fs->frames[i], t))
+			return -1;
+	for (i = a + 1; i < b; i++) {
+		f = &fs->frames[i];
+		if (t == 0 && fa->set[FAP_VISEME] && fba_vrebuild(&fa->viseme,
+		    &fb->viseme, a, b, i, sm, &f->viseme) == -1)
+			return -1;
+		if (t == 0 && fa->set[FAP_EXPRESSION] && fba_erebuild(
+		    &fa->expression, &fb->expression, a, b, i, sm,
+		    &f->expression) == -1)
+			return -1;
+		for (j = 3; j <= FAP_COUNT; j++)
+			if (fba_track(j) == t && fa->set[j] && !c->copy[j])
+				f->value[j] = fba_interp(fa->value[j],
+				    fb->value[j], a, b, i, sm);
+	}
+	return 0;
 }
 
-/* The skipped frames from their coded neighbours, then the copies. */
+/* The frames between keys, track by track, then the copies. */
 static int
 fba_rebuild(const struct fba_codec *c, struct fap_stream *fs, char *err,
     size_t errlen)
 {
-	struct fap_frame	*fa, *fb, *f;
-	size_t			 a = 0, b, i;
-	int			 j, k;
+	struct fap_frame	*f;
+	size_t			 a, b, i;
+	int			 j, k, t, m;
 
-	for (b = 1; b < fs->nframes; b++) {
-		fb = &fs->frames[b];
-		if (!fb->value[0])
-			continue;
-		fa = &fs->frames[a];
-		if (b > a + 1 && !fba_run_ends(fa, fb))
-			return err_set(err, errlen, "frames %zu..%zu: the mask "
-			    "or a viseme changes over skipped frames", a, b);
-		for (i = a + 1; i < b; i++)
-			fba_rebuild_one(c, fa, fb, &fs->frames[i], a, b, i);
-		a = b;
-	}
+	for (t = 0; t < FBA_TRACKS; t++)
+		for (a = 0, b = 1; b < fs->nframes; b++) {
+			if ((m = c->key[b * FBA_TRACKS + (size_t)t]) == 0)
+				continue;
+			if (b > a + 1 && fba_rebuild_seg(c, fs, t, a, b,
+			    m == 2) == -1)
+				return err_set(err, errlen, "frames %zu..%zu: "
+				    "the mask or a viseme changes between "
+				    "keys", a, b);
+			a = b;
+		}
 	for (i = 0; i < fs->nframes; i++) {
 		f = &fs->frames[i];
-		f->value[0] = 0;
 		if (!f->set[FAP_VISEME])
 			memset(&f->viseme, 0, sizeof(f->viseme));
 		if (!f->set[FAP_EXPRESSION])
 			memset(&f->expression, 0, sizeof(f->expression));
 		for (j = 3; j <= FAP_COUNT; j++) {
+			if (!f->set[j])
+				f->value[j] = 0;
 			if (!f->set[j] || !(k = c->copy[j]))
 				continue;
 			if (!f->set[k])
@@ -1066,18 +1233,49 @@ fba_rebuild(const struct fba_codec *c, struct fap_stream *fs, char *err,
 	return 0;
 }
 
+/* The payload after the header: the FAP table, then every frame. */
+static int
+fba_decode_payload(struct fba_codec *c, struct fap_stream *fs, char *err,
+    size_t errlen)
+{
+	int32_t	q[FAP_COUNT + 1];
+	size_t	i;
+	uint8_t	*key;
+
+	c->rc.dec = 1;
+	c->rc.range = 0xffffffffu;
+	if (fba_rc_byte(&c->rc) != 0)
+		return err_set(err, errlen, "payload: bad first byte");
+	for (i = 0; i < 4; i++)
+		c->rc.code = (c->rc.code << 8) | fba_rc_byte(&c->rc);
+	fba_sym_table(c);
+	if (c->rc.bad)
+		return err_set(err, errlen, "payload: corrupt FAP table");
+	for (i = 0; i < fs->nframes; i++) {
+		memset(q, 0, sizeof(q));
+		key = &c->key[i * FBA_TRACKS];
+		fba_sym_frame(c, i, &fs->frames[i], q, key, NULL);
+		if (fba_check_decoded(c, i, &fs->frames[i], q, key, err,
+		    errlen) == -1)
+			return -1;
+	}
+	if (c->rc.pos != c->rc.len)
+		return err_set(err, errlen, "payload: %zu bytes left over",
+		    c->rc.len - c->rc.pos);
+	return fba_rebuild(c, fs, err, errlen);
+}
+
 int
 fba_decode(const void *buf, size_t len, struct fap_stream *fs, char *err,
     size_t errlen)
 {
 	const uint8_t		*p = buf;
 	struct fba_codec	*c;
-	int32_t			 q[FAP_COUNT + 1];
-	size_t			 pos = 0, i;
+	size_t			 pos = 0;
 	int			 rv = -1;
 
 	memset(fs, 0, sizeof(*fs));
-	if (len < 4 || !fba_sniff(buf, len))
+	if (!fba_sniff(buf, len))
 		return err_set(err, errlen, "not a .fba stream (no magic)");
 	if (len < FBA_MIN_BYTES || len > FBA_MAX_BYTES)
 		return err_set(err, errlen, "%zu bytes: not %d..%u", len,
@@ -1089,33 +1287,19 @@ fba_decode(const void *buf, size_t len, struct fap_stream *fs, char *err,
 		return err_set(err, errlen, "out of memory");
 	if (fba_parse_header(c, p, len, fs, &pos, err, errlen) == -1)
 		goto done;
+	if ((c->key = calloc(c->nframes, FBA_TRACKS)) == NULL) {
+		err_set(err, errlen, "out of memory");
+		goto done;
+	}
 	fba_models_init(&c->m);
-	c->rc.dec = 1;
 	c->rc.in = p + pos;
 	c->rc.len = len - 4 - pos;
-	c->rc.range = 0xffffffffu;
-	if (fba_rc_byte(&c->rc) != 0) {
-		err_set(err, errlen, "payload: bad first byte");
-		goto done;
-	}
-	for (i = 0; i < 4; i++)
-		c->rc.code = (c->rc.code << 8) | fba_rc_byte(&c->rc);
-	for (i = 0; i < fs->nframes; i++) {
-		memset(q, 0, sizeof(q));
-		fba_sym_frame(c, i, &fs->frames[i], q, 0);
-		if (fba_check_decoded(c, i, &fs->frames[i], q, err,
-		    errlen) == -1)
-			goto done;
-	}
-	if (c->rc.pos != c->rc.len) {
-		err_set(err, errlen, "payload: %zu bytes left over",
-		    c->rc.len - c->rc.pos);
-		goto done;
-	}
-	rv = fba_rebuild(c, fs, err, errlen);
+	rv = fba_decode_payload(c, fs, err, errlen);
 done:
 	if (rv == -1)
 		fap_stream_free(fs);
+	if (c != NULL)
+		free(c->key);
 	free(c);
 	return rv;
 }
