@@ -22,9 +22,9 @@
 (function (root) {
 	"use strict";
 
-	var NFAP = 68, NVIS = 15, NEXPR = 7, EXP_MAX = 20, CODED_CTX = 16;
-	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 1 + 4 + 4 + 1 + 1 + 9 + 4 +
-	    5 + 4, MAX_FRAMES = 100000, MAX_FPS = 1000;
+	var NFAP = 68, NVIS = 15, NEXPR = 7, EXP_MAX = 20, NTRACKS = 6;
+	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 3 + 3 + 1 + 1 + 9 + 3 + 5 +
+	    4, MAX_FRAMES = 100000, MAX_FPS = 1000, BLEND_MAX = 63;
 	/* Table C-1: group, quantisation step, |max| = step x qmax. */
 	var GROUP = [0, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
 	    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5,
@@ -63,9 +63,12 @@
 		return (c ^ -1) >>> 0;
 	}
 
+	function get24(u8, p) {
+		return (u8[p] << 16) + (u8[p + 1] << 8) + u8[p + 2];
+	}
+
 	function get32(u8, p) {
-		return ((u8[p] << 24) >>> 0) + (u8[p + 1] << 16) +
-		    (u8[p + 2] << 8) + u8[p + 3];
+		return u8[p] * 16777216 + get24(u8, p + 1);
 	}
 
 	function probs(n) {
@@ -80,8 +83,9 @@
 	}
 
 	function models() {
-		var m = { coded: probs(CODED_CTX), smooth: probs(2),
-		    maskSame: probs(1), mask: [], abs: [], dif: [], vpred: [],
+		var m = { copy: probs(2), copyk: imodel(), mult: imodel(),
+		    bstep: imodel(), maskSame: probs(1), mask: [], smooth: [],
+		    dist: [], abs: [], dif: [], vpred: [],
 		    visSame: probs(2), visS1p2: probs(1), visS1p1: probs(1),
 		    visS1: probs(16), visS2eq: probs(1), visS2p: probs(1),
 		    visS2: probs(16), visBp: probs(1), visBlend: probs(64),
@@ -93,6 +97,10 @@
 			m.abs.push(imodel());
 			m.dif.push(imodel());
 			m.vpred.push(imodel());
+		}
+		for (j = 0; j < NTRACKS; j++) {
+			m.smooth.push(probs(2));
+			m.dist.push(imodel());
 		}
 		return m;
 	}
@@ -166,38 +174,60 @@
 		    n * n * n);
 	}
 
+	/* As fba_track(): 0 FAP 1-2, 1 mouth, 2 eyes, 3 brows, 4 head, 5 rest. */
+	function track(j) {
+		switch (GROUP[j]) {
+		case 1: return 0;
+		case 2: case 6: case 8: return 1;
+		case 3: return 2;
+		case 4: return 3;
+		case 7: return 4;
+		default: return 5;
+		}
+	}
+
 	function mouth(j) {
-		var g = GROUP[j];
-		return g === 2 || g === 6 || g === 8;
+		return track(j) === 1;
+	}
+
+	function keyLimit(c, i) {
+		var lim = (Math.floor(i / c.intra) + 1) * c.intra;
+		if (lim > c.nframes - 1)
+			lim = c.nframes - 1;
+		if (lim > i + c.gap)
+			lim = i + c.gap;
+		return lim;
 	}
 
 	function newFrame() {
 		return { set: new Uint8Array(NFAP + 1),
-		    value: new Int32Array(NFAP + 1), coded: 0,
+		    value: new Int32Array(NFAP + 1),
 		    viseme: { select1: 0, select2: 0, blend: 0, def: 0 },
 		    expression: { select1: 0, intensity1: 0, select2: 0,
 		    intensity2: 0, init_face: 0, def: 0 } };
 	}
 
 	function header(u8, len, c) {
-		var pos, n, name = "", fpsm, nframes, two, j, k, paylen;
+		var pos, n, name = "", fpsm, nframes, two, j, paylen;
 		if (u8[4] !== 1)
 			fail("version " + u8[4] + ", not 1");
 		n = u8[5];
-		if (n < 1 || 6 + n + 4 + 4 + 2 + MAP_BYTES + 4 + 5 + 4 > len)
-			fail("name length " + n + ": not 1..255 or past the end");
+		if (n + MIN_BYTES > len)
+			fail("name of " + n + " bytes past the end");
 		for (j = 0; j < n; j++) {
 			if (u8[6 + j] < 0x21 || u8[6 + j] > 0x7e)
 				fail("name: not printable bytes without white " +
 				    "space");
 			name += String.fromCharCode(u8[6 + j]);
 		}
+		if (n === 0)
+			name = "livemail";
 		pos = 6 + n;
-		fpsm = get32(u8, pos);
-		nframes = get32(u8, pos + 4);
-		c.intra = u8[pos + 8];
-		c.gap = u8[pos + 9];
-		pos += 10;
+		fpsm = get24(u8, pos);
+		nframes = get24(u8, pos + 3);
+		c.intra = u8[pos + 6];
+		c.gap = u8[pos + 7];
+		pos += 8;
 		if (fpsm < 10 || fpsm > 1000 * MAX_FPS)
 			fail("frame rate " + fpsm + "/1000 out of range");
 		if (nframes < 1 || nframes > MAX_FRAMES)
@@ -214,25 +244,8 @@
 		if ((u8[pos + MAP_BYTES - 1] & 0x0f) !== 0)
 			fail("FAP map: bits past FAP 68");
 		pos += MAP_BYTES;
-		for (j = 3; j <= NFAP; j++) {
-			if (!c.map[j])
-				continue;
-			if (pos >= len)
-				fail("FAP steps past the end");
-			k = u8[pos] & 0x7f;
-			if (u8[pos++] & 0x80) {
-				if (k < 3 || k >= j || !c.map[k] || c.copy[k])
-					fail("FAP " + j + ": copy of FAP " + k +
-					    ", not an earlier coded one");
-				c.copy[j] = k;
-				c.step[j] = c.step[k];
-			} else
-				c.step[j] = k ? k * STEP[j] : 1;
-		}
-		if (pos + 4 > len - 4)
-			fail("no payload length");
-		paylen = get32(u8, pos);
-		pos += 4;
+		paylen = get24(u8, pos);
+		pos += 3;
 		if (paylen < 5 || paylen !== len - 4 - pos)
 			fail("payload of " + paylen + " bytes where " +
 			    (len - 4 - pos) + " are left");
@@ -242,8 +255,57 @@
 		return pos;
 	}
 
+	/* As fba_sym_table(): copies and step multipliers. */
+	function symTable(c) {
+		var rc = c.rc, m = c.m, j, k, prevc = 0, prevm = 0, v;
+		if (c.map[1]) {
+			c.bstep = 1 + rc.int(m.bstep);
+			if (c.bstep < 1 || c.bstep > BLEND_MAX) {
+				rc.bad = 2;
+				c.bstep = 1;
+			}
+		}
+		for (j = 3; j <= NFAP; j++) {
+			if (!c.map[j])
+				continue;
+			prevc = rc.bit(m.copy, prevc);
+			if (prevc) {
+				k = j - 1 - rc.int(m.copyk);
+				if (k < 3 || k >= j || !c.map[k] || c.copy[k]) {
+					rc.bad = 2;
+					k = 3;
+				}
+				c.copy[j] = k;
+				c.step[j] = c.step[k];
+				continue;
+			}
+			v = prevm + rc.int(m.mult);
+			if (v < 0 || v > 127) {
+				rc.bad = 2;
+				v = 1;
+			}
+			c.step[j] = v ? v * STEP[j] : 1;
+			prevm = v;
+		}
+	}
+
+	function symMask(c, i, f) {
+		var rc = c.rc, j, same = 0;
+		if (i > 0)
+			same = rc.bit(c.m.maskSame, 0);
+		for (j = 1; j <= NFAP; j++) {
+			if (same)
+				f.set[j] = c.pset[j];
+			else if (c.map[j])
+				f.set[j] = rc.bit(c.m.mask[j], c.pset[j]);
+			else
+				f.set[j] = 0;
+		}
+		c.pset.set(f.set);
+	}
+
 	function symViseme(c, v) {
-		var m = c.m, rc = c.rc, p = c.pv;
+		var m = c.m, rc = c.rc, p = c.pv, bq;
 		if (rc.bit(m.visSame, c.pvchanged)) {
 			v.select1 = p.select1; v.select2 = p.select2;
 			v.blend = p.blend; v.def = p.def;
@@ -271,7 +333,16 @@
 			rc.bad = 2;
 			v.select2 = 0;
 		}
-		v.blend = rc.bit(m.visBp, 0) ? p.blend : rc.tree(m.visBlend, 6);
+		if (rc.bit(m.visBp, 0))
+			v.blend = p.blend;
+		else {
+			bq = rc.tree(m.visBlend, 6);
+			if ((bq - 1) * c.bstep >= BLEND_MAX) {
+				rc.bad = 2;
+				bq = 0;
+			}
+			v.blend = Math.min(BLEND_MAX, bq * c.bstep);
+		}
 		v.def = rc.bit(m.visDef, 0);
 		c.pv = { select1: v.select1, select2: v.select2,
 		    blend: v.blend, def: v.def };
@@ -334,70 +405,70 @@
 			}
 	}
 
-	function symCoded(c, i, f, q) {
-		var m = c.m, rc = c.rc, j, same, pred, intra = i % c.intra === 0;
-		same = rc.bit(m.maskSame, 0);
-		for (j = 1; j <= NFAP; j++) {
-			if (same)
-				f.set[j] = c.pset[j];
-			else if (c.map[j])
-				f.set[j] = rc.bit(m.mask[j], c.pset[j]);
-			else
-				f.set[j] = 0;
-		}
-		if (f.set[1])
+	function symValues(c, i, t, f, q) {
+		var m = c.m, rc = c.rc, j, pred, intra = i % c.intra === 0,
+		    vis = c.lastkey[0] === i && f.set[1];
+		if (t === 0 && f.set[1])
 			symViseme(c, f.viseme);
-		if (f.set[2])
+		if (t === 0 && f.set[2])
 			symExpression(c, f.expression);
 		for (j = 3; j <= NFAP; j++) {
-			if (!f.set[j] || c.copy[j])
+			if (track(j) !== t || !f.set[j] || c.copy[j])
 				continue;
 			if (intra)
 				q[j] = rc.int(m.abs[j]);
-			else if ((pred = vpredict(c, f, j)) !== null)
+			else if (vis && (pred = vpredict(c, f, j)) !== null)
 				q[j] = pred + rc.int(m.vpred[j]);
-			else if (c.pset[j])
+			else if (c.pknown[j])
 				q[j] = c.pq[j] + rc.int(m.dif[j]);
 			else
 				q[j] = rc.int(m.abs[j]);
+			c.pq[j] = q[j];
 		}
-		vlearn(c, f, q);
-		c.pset.set(f.set);
-		c.pq = q.slice();
-		c.last = i;
+		for (j = 3; j <= NFAP; j++)
+			if (track(j) === t)
+				c.pknown[j] = f.set[j];
+		if (t === 1 && vis)
+			vlearn(c, f, q);
 	}
 
-	function symFrame(c, i, f, q) {
-		var since = i - c.last, coded, smooth = 0;
-		if (i > 0 && !(i % c.intra === 0 || i + 1 === c.nframes ||
-		    since >= c.gap))
-			coded = c.rc.bit(c.m.coded, since < CODED_CTX ? since :
-			    CODED_CTX - 1);
-		else
-			coded = 1;
-		if (!coded) {
-			f.set.set(c.pset);
-			f.coded = 0;
-			return;
+	/* As fba_sym_frame(): key[t] 0 none, 1 linear, 2 smooth. */
+	function symFrame(c, i, f, q, key) {
+		var rc = c.rc, t, smooth, d, lim;
+		symMask(c, i, f);
+		for (t = 0; t < NTRACKS; t++) {
+			if (i !== c.next[t]) {
+				key[t] = 0;
+				continue;
+			}
+			smooth = 0;
+			if (i > 0 && i - c.lastkey[t] > 1) {
+				smooth = rc.bit(c.m.smooth[t], c.psmooth[t]);
+				c.psmooth[t] = smooth;
+			}
+			key[t] = 1 + smooth;
+			symValues(c, i, t, f, q);
+			c.lastkey[t] = i;
+			if (i + 1 === c.nframes)
+				continue;
+			lim = keyLimit(c, i);
+			d = 1 + rc.int(c.m.dist[t]);
+			if (d < 1 || d > lim - i) {
+				rc.bad = 2;
+				d = lim - i;
+			}
+			c.next[t] = i + d;
 		}
-		if (since > 1) {
-			smooth = c.rc.bit(c.m.smooth, c.psmooth);
-			c.psmooth = smooth;
-		}
-		symCoded(c, i, f, q);
-		f.coded = 1 + smooth;
 	}
 
-	function checkDecoded(c, i, f, q) {
+	function checkDecoded(c, i, f, q, key) {
 		var j, v;
 		if (c.rc.bad === 1)
 			fail("frame " + i + ": the payload ends early");
 		if (c.rc.bad)
 			fail("frame " + i + ": corrupt payload");
-		if (!f.coded)
-			return;
 		for (j = 3; j <= NFAP; j++) {
-			if (!f.set[j] || c.copy[j])
+			if (!f.set[j] || c.copy[j] || !key[track(j)])
 				continue;
 			v = q[j] * c.step[j];
 			if (v > STEP[j] * QMAX[j] || v < -STEP[j] * QMAX[j])
@@ -407,56 +478,93 @@
 		}
 	}
 
-	function runEnds(fa, fb) {
-		var j, va = fa.viseme, vb = fb.viseme, ea = fa.expression,
-		    eb = fb.expression;
-		for (j = 1; j <= NFAP; j++)
-			if (fa.set[j] !== fb.set[j])
-				return false;
-		if (fa.set[1] && (va.select1 !== vb.select1 ||
-		    va.select2 !== vb.select2 || va.def !== vb.def))
+	function vpure(v) {
+		if (v.select1 === v.select2 || v.blend === BLEND_MAX)
+			return v.select1;
+		if (v.blend === 0)
+			return v.select2;
+		return -1;
+	}
+
+	/* As fba_vrebuild(); false where it cannot be rebuilt. */
+	function vrebuild(va, vb, a, b, i, sm, out) {
+		var pa = vpure(va), pb = vpure(vb);
+		if (va.def !== vb.def)
 			return false;
-		if (fa.set[2] && (ea.select1 !== eb.select1 ||
-		    ea.select2 !== eb.select2 ||
-		    ea.init_face !== eb.init_face || ea.def !== eb.def))
+		out.def = va.def;
+		if (pa >= 0 && pb >= 0) {
+			out.select1 = pa;
+			out.select2 = pb;
+			out.blend = pa === pb ? BLEND_MAX :
+			    interp(BLEND_MAX, 0, a, b, i, sm);
+			return true;
+		}
+		if (va.select1 !== vb.select1 || va.select2 !== vb.select2)
 			return false;
+		out.select1 = va.select1;
+		out.select2 = va.select2;
+		out.blend = interp(va.blend, vb.blend, a, b, i, sm);
 		return true;
 	}
 
-	function rebuildOne(c, fa, fb, f, a, b, i) {
-		var j, sm = fb.coded === 2, k;
-		for (k in fa.viseme)
-			f.viseme[k] = fa.viseme[k];
-		f.viseme.blend = interp(fa.viseme.blend, fb.viseme.blend, a, b,
-		    i, sm);
-		for (k in fa.expression)
-			f.expression[k] = fa.expression[k];
-		f.expression.intensity1 = interp(fa.expression.intensity1,
-		    fb.expression.intensity1, a, b, i, sm);
-		f.expression.intensity2 = interp(fa.expression.intensity2,
-		    fb.expression.intensity2, a, b, i, sm);
-		for (j = 3; j <= NFAP; j++)
-			if (fa.set[j] && !c.copy[j])
-				f.value[j] = interp(fa.value[j], fb.value[j], a, b,
-				    i, sm);
+	function erebuild(ea, eb, a, b, i, sm, out) {
+		var k;
+		if (ea.select1 !== eb.select1 || ea.select2 !== eb.select2 ||
+		    ea.init_face !== eb.init_face || ea.def !== eb.def)
+			return false;
+		for (k in ea)
+			out[k] = ea[k];
+		out.intensity1 = interp(ea.intensity1, eb.intensity1, a, b, i,
+		    sm);
+		out.intensity2 = interp(ea.intensity2, eb.intensity2, a, b, i,
+		    sm);
+		return true;
 	}
 
-	function rebuild(c, frames) {
-		var a = 0, b, i, j, k, f;
-		for (b = 1; b < frames.length; b++) {
-			if (!frames[b].coded)
-				continue;
-			if (b > a + 1 && !runEnds(frames[a], frames[b]))
-				fail("frames " + a + ".." + b + ": the mask or a " +
-				    "viseme changes over skipped frames");
-			for (i = a + 1; i < b; i++)
-				rebuildOne(c, frames[a], frames[b], frames[i], a,
-				    b, i);
-			a = b;
-		}
-		for (i = 0; i < frames.length; i++) {
+	function trackMaskEq(x, y, t) {
+		var j;
+		for (j = 1; j <= NFAP; j++)
+			if (track(j) === t && x.set[j] !== y.set[j])
+				return false;
+		return true;
+	}
+
+	function rebuildSeg(c, frames, t, a, b, sm) {
+		var fa = frames[a], fb = frames[b], f, i, j;
+		for (i = a + 1; i <= b; i++)
+			if (!trackMaskEq(fa, frames[i], t))
+				return false;
+		for (i = a + 1; i < b; i++) {
 			f = frames[i];
-			delete f.coded;
+			if (t === 0 && fa.set[1] && !vrebuild(fa.viseme,
+			    fb.viseme, a, b, i, sm, f.viseme))
+				return false;
+			if (t === 0 && fa.set[2] && !erebuild(fa.expression,
+			    fb.expression, a, b, i, sm, f.expression))
+				return false;
+			for (j = 3; j <= NFAP; j++)
+				if (track(j) === t && fa.set[j] && !c.copy[j])
+					f.value[j] = interp(fa.value[j],
+					    fb.value[j], a, b, i, sm);
+		}
+		return true;
+	}
+
+	function rebuild(c, frames, keys) {
+		var a, b, i, j, k, t, m, f, n = frames.length;
+		for (t = 0; t < NTRACKS; t++)
+			for (a = 0, b = 1; b < n; b++) {
+				if ((m = keys[b * NTRACKS + t]) === 0)
+					continue;
+				if (b > a + 1 && !rebuildSeg(c, frames, t, a, b,
+				    m === 2))
+					fail("frames " + a + ".." + b + ": the " +
+					    "mask or a viseme changes between " +
+					    "keys");
+				a = b;
+			}
+		for (i = 0; i < n; i++) {
+			f = frames[i];
 			if (!f.set[1])
 				f.viseme = { select1: 0, select2: 0, blend: 0,
 				    def: 0 };
@@ -465,6 +573,8 @@
 				    select2: 0, intensity2: 0, init_face: 0,
 				    def: 0 };
 			for (j = 3; j <= NFAP; j++) {
+				if (!f.set[j])
+					f.value[j] = 0;
 				if (!f.set[j] || !(k = c.copy[j]))
 					continue;
 				if (!f.set[k])
@@ -494,7 +604,7 @@
 	}
 
 	function decode(u8) {
-		var len, c, pos, i, frames = [], q, f;
+		var len, c, pos, i, frames = [], q, f, keys, key;
 		if (!(u8 instanceof Uint8Array))
 			u8 = new Uint8Array(u8);
 		len = u8.length;
@@ -507,13 +617,17 @@
 			fail("check sum mismatch: truncated or corrupt");
 		c = { map: new Uint8Array(NFAP + 1),
 		    copy: new Uint8Array(NFAP + 1),
-		    step: new Int32Array(NFAP + 1),
+		    step: new Int32Array(NFAP + 1), bstep: 0,
 		    pset: new Uint8Array(NFAP + 1),
 		    pq: new Int32Array(NFAP + 1),
+		    pknown: new Uint8Array(NFAP + 1),
+		    lastkey: new Array(NTRACKS).fill(0),
+		    next: new Array(NTRACKS).fill(0),
+		    psmooth: new Array(NTRACKS).fill(0),
 		    pv: { select1: 0, select2: 0, blend: 0, def: 0 },
 		    pe: { select1: 0, intensity1: 0, select2: 0,
 		    intensity2: 0, init_face: 0, def: 0 },
-		    pvchanged: 0, psmooth: 0, last: 0, vtab: [], vknown: [] };
+		    pvchanged: 0, vtab: [], vknown: [] };
 		for (i = 0; i < NVIS; i++) {
 			c.vtab.push(new Int32Array(NFAP + 1));
 			c.vknown.push(new Uint8Array(NFAP + 1));
@@ -525,17 +639,22 @@
 			fail("payload: bad first byte");
 		for (i = 0; i < 4; i++)
 			c.rc.code = ((c.rc.code * 256) >>> 0) + c.rc.byte();
+		symTable(c);
+		if (c.rc.bad)
+			fail("payload: corrupt FAP table");
+		keys = new Uint8Array(c.nframes * NTRACKS);
 		for (i = 0; i < c.nframes; i++) {
 			f = newFrame();
 			q = new Int32Array(NFAP + 1);
-			symFrame(c, i, f, q);
-			checkDecoded(c, i, f, q);
+			key = keys.subarray(i * NTRACKS, (i + 1) * NTRACKS);
+			symFrame(c, i, f, q, key);
+			checkDecoded(c, i, f, q, key);
 			frames.push(f);
 		}
 		if (c.rc.pos !== c.rc.end)
 			fail("payload: " + (c.rc.end - c.rc.pos) +
 			    " bytes left over");
-		rebuild(c, frames);
+		rebuild(c, frames, keys);
 		return { name: c.name, fps: c.fps, nframes: c.nframes,
 		    frames: frames };
 	}

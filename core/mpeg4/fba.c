@@ -903,10 +903,12 @@ fba_plan_track(struct fba_codec *c, const struct fap_stream *fs,
 		lim = fba_key_limit(c, a);
 		best = a + 1;
 		bm = 1;
-		for (b = a + 2; b <= lim; b++) {
+		for (b = a + 1; b <= lim; b++) {
 			if (!fba_track_mask_eq(&fs->frames[a], &fs->frames[b],
 			    t))
 				break;
+			if (b == a + 1)
+				continue;
 			for (m = 1; m <= 2; m++)
 				if (fba_seg_ok(c, fs, q, t, a, b, tol, m - 1))
 					break;

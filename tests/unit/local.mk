@@ -61,6 +61,12 @@ TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 EXTRA_DIST += tests/unit/t_fap_bad.def
 
+# The .fba stream (core/mpeg4/fba.c): round trips, bad input; t_fba_psnr
+# renders the 25-word message in 3D from the decoded and the exact FAPs.
+check_PROGRAMS += tests/unit/t_fba tests/unit/t_fba_psnr
+tests_unit_t_fba_psnr_SOURCES = tests/unit/t_fba_psnr.c tests/unit/fba_psnr.h
+TESTS += tests/unit/t_fba tests/unit/t_fba_psnr
+
 # Line protocol (gateway/linep, rate limits; core/base/notify; store login
 # tokens): unit tests, the fuzz target, and the integration tests that
 # drive the real livemail-gateway over TCP and HTTP; linep_helper plays
