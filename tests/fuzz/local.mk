@@ -129,3 +129,9 @@ check_PROGRAMS += tests/fuzz/fuzz_url
 tests_fuzz_fuzz_url_SOURCES = tests/fuzz/fuzz_url.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_url_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/url.dict
+
+FUZZ_TARGETS += fba
+check_PROGRAMS += tests/fuzz/fuzz_fba
+tests_fuzz_fuzz_fba_SOURCES = tests/fuzz/fuzz_fba.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_fba_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/fba.dict
