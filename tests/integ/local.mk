@@ -103,3 +103,8 @@ EXTRA_DIST += tests/integ/bench_smoke.sh
 # The layering rule, circles and function lengths (docs/ARCHITECTURE.md).
 TESTS += tests/integ/layers.sh
 EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py
+
+# The 3D message's files: .fba, .ogg, .m4a from say; play/render/fap read
+# .fba; wml/fba.js against the C decoder under node (tests/integ/fba.sh).
+TESTS += tests/integ/fba.sh
+EXTRA_DIST += tests/integ/fba.sh tests/integ/fba_js.js
