@@ -50,7 +50,7 @@ const struct linep_verb_info linep_verbs[LINEP_VERB_MAX] = {
 };
 
 static const char *linep_media_names[LINEP_MEDIA_MAX] = {
-	"gif", "3gp", "mp4", "fap", "wav", "page"
+	"gif", "3gp", "mp4", "fap", "wav", "page", "3d"
 };
 
 static const char *linep_state_names[LINEP_STATE_MAX] = {

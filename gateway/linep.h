@@ -97,6 +97,7 @@ enum linep_media {
 	LINEP_MEDIA_FAP,
 	LINEP_MEDIA_WAV,
 	LINEP_MEDIA_PAGE,
+	LINEP_MEDIA_3D,		/* model, FAP stream and speech: 3 URLs */
 	LINEP_MEDIA_MAX
 };
 

@@ -726,6 +726,35 @@ linep_run_wait(struct ses_req *r)
 	linep_run_wait_check(r);
 }
 
+/*
+ * URL <id> 3d: the character's model at its hash, the FAP stream and
+ * the Opus speech, on one line (livemail-protocol(7)).
+ */
+static void
+linep_run_url_3d(struct ses_req *r, struct store *s,
+    const struct store_message *m)
+{
+	struct store_media	md;
+	char			model[STORE_TOKEN_MAX];
+	size_t			n = strlen(r->r_aux);
+
+	if (store_media_stat(s, 0, m->character, "glb", &md) != 0) {
+		R_FAIL(r, LINEP_ERR_NOTREADY, "no 3D model");
+		return;
+	}
+	snprintf(model, sizeof(model), "%s", md.etag);
+	if (store_media_stat(s, m->id, 0, "fba", &md) != 0 ||
+	    store_media_stat(s, m->id, 0, "ogg", &md) != 0) {
+		R_FAIL(r, LINEP_ERR_NOTREADY, "no 3D media");
+		return;
+	}
+	while (n > 0 && r->r_aux[n - 1] == '/')
+		n--;
+	snprintf(r->r_msg, sizeof(r->r_msg), "%.*s/g/%s.glb %.*s/m/%s.fba "
+	    "%.*s/m/%s.ogg", (int)n, r->r_aux, model, (int)n, r->r_aux,
+	    m->token, (int)n, r->r_aux, m->token);
+}
+
 static void
 linep_run_url_run(struct pool_job *w, void *ctx)
 {
@@ -745,6 +774,8 @@ linep_run_url_run(struct pool_job *w, void *ctx)
 		linep_run_internal(r, s, "message get");
 	else if (m->state != STORE_MSG_READY)
 		R_FAIL(r, LINEP_ERR_NOTREADY, "not ready");
+	else if (r->r_lp.media == LINEP_MEDIA_3D)
+		linep_run_url_3d(r, s, m);
 	else
 		linep_run_url_of(r, m->token, r->r_lp.media, r->r_msg,
 		    sizeof(r->r_msg));

@@ -32,6 +32,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <sodium.h>
+
 #include "character.h"
 #include "clock.h"
 #include "log.h"
@@ -43,8 +45,10 @@
 /* What every message gets: the outputs its pages and deliveries use. */
 static const enum pipeline_kind job_kinds[] = {
 	PIPELINE_GIF, PIPELINE_3GP, PIPELINE_MP4, PIPELINE_WAV, PIPELINE_FAP,
-	PIPELINE_PNG, PIPELINE_WBMP
+	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
 };
+/* The model's address: the first 128 bits of its SHA-256, in hex. */
+#define JOB_MODEL_HASH	32
 #define JOB_NKINDS	(sizeof(job_kinds) / sizeof(job_kinds[0]))
 
 int
@@ -97,6 +101,45 @@ job_slurp(const char *path, uint8_t **buf, size_t *len)
 		got += (size_t)n;
 	close(fd);
 	*len = got;
+	return 0;
+}
+
+/*
+ * The character's glTF model as character media "glb" under its hash
+ * (livemail-wapd(8), /g/HASH.glb), unless it is there already: the
+ * page's 3D player loads it once for all the character's messages.
+ */
+static int
+job_model(struct store *s, int64_t character, const char *mdir, char *err,
+    size_t errlen)
+{
+	struct store_media	 md;
+	unsigned char		 h[crypto_hash_sha256_BYTES];
+	char			 path[CONF_PATH + 320], hex[2 * sizeof(h) + 1];
+	uint8_t			*buf;
+	size_t			 len;
+	int			 rv;
+
+	snprintf(path, sizeof(path), "%s/face.glb", mdir);
+	if (job_slurp(path, &buf, &len) == -1) {
+		snprintf(err, errlen, "face.glb: %s", strerror(errno));
+		return -1;
+	}
+	crypto_hash_sha256(h, buf, len);
+	sodium_bin2hex(hex, sizeof(hex), h, sizeof(h));
+	hex[JOB_MODEL_HASH] = '\0';
+	rv = store_media_stat(s, 0, character, "glb", &md);
+	if (rv == 0 && strcmp(md.etag, hex) == 0) {
+		free(buf);
+		return 0;
+	}
+	rv = store_media_put_etag(s, 0, character, "glb", "model/gltf-binary",
+	    hex, buf, len);
+	free(buf);
+	if (rv != 0) {
+		snprintf(err, errlen, "store: %s", store_errmsg(s));
+		return -1;
+	}
 	return 0;
 }
 
@@ -194,6 +237,11 @@ render_job_run(const struct conf *conf, struct store *s,
 			goto done;
 		}
 		free(buf);
+	}
+	if (job_model(s, m->character, mdir, err, sizeof(err)) == -1) {
+		/* The 2D media stand without it: say so, do not fail. */
+		log_warnx("job-%" PRId64 " render model reason=\"%s\"",
+		    job->id, err);
 	}
 	if (store_job_complete(s, job->id) != 0) {
 		snprintf(reason, reasonlen, "store: %s", store_errmsg(s));

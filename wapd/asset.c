@@ -15,7 +15,8 @@
  */
 
 /*
- * The scripts of the web pages (wml/editor.js, wml/progress.js), read
+ * The scripts of the web pages (wml/editor.js, wml/progress.js, the 3D
+ * player wml/player.js and .css with its decoder wml/fba.js), read
  * from the stylesheet folder at start and on SIGHUP and served from
  * memory with a strong ETag: wapd serves everything its pages use.
  */
@@ -23,6 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <sodium.h>
 
@@ -36,7 +38,7 @@
 #include "route.h"
 
 #define ASSET_MAX_BYTES		(256 * 1024)
-#define ASSET_N			2	/* editor.js, progress.js */
+#define ASSET_N			5
 
 struct asset {
 	char	*body;
@@ -51,9 +53,14 @@ struct assets {
 static const struct asset_file {
 	const char	*path;		/* URL path, and the file's name */
 	const char	*mime;
+	int		 optional;	/* a 404 when the file is not there */
 } asset_files[ASSET_N] = {
-	{ "/editor.js", "text/javascript; charset=utf-8" },
-	{ "/progress.js", "text/javascript; charset=utf-8" },
+	{ "/editor.js", "text/javascript; charset=utf-8", 0 },
+	{ "/progress.js", "text/javascript; charset=utf-8", 0 },
+	{ "/fba.js", "text/javascript; charset=utf-8", 0 },
+	/* The player comes with the page that opens it (wml/README). */
+	{ "/player.js", "text/javascript; charset=utf-8", 1 },
+	{ "/player.css", "text/css; charset=utf-8", 1 },
 };
 
 struct assets *
@@ -72,6 +79,8 @@ asset_load(const char *dir, char *err, size_t errlen)
 	for (i = 0; i < ASSET_N; i++) {
 		a = &as->a[i];
 		snprintf(path, sizeof(path), "%s%s", dir, asset_files[i].path);
+		if (asset_files[i].optional && access(path, F_OK) == -1)
+			continue;
 		if (file_read(path, ASSET_MAX_BYTES, &a->body, &a->len, err,
 		    errlen) == -1) {
 			asset_free(as);
@@ -139,5 +148,8 @@ asset_get(struct wreq *wr, const char *arg, const char *ext)
 const struct route asset_routes[] = {
 	{ ROUTE_GET, "/editor.js", ROUTE_ARG_NONE, "", 0, asset_get },
 	{ ROUTE_GET, "/progress.js", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ ROUTE_GET, "/fba.js", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ ROUTE_GET, "/player.js", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ ROUTE_GET, "/player.css", ROUTE_ARG_NONE, "", 0, asset_get },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
 };

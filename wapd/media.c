@@ -50,7 +50,14 @@ static const struct media_type {
 	{ "fap", "fap", "text/plain; charset=us-ascii" },
 	{ "png", "png", "image/png" },
 	{ "wbmp", "wbmp", "image/vnd.wap.wbmp" },
+	/* livemail-fba(5): the 3D message's FAP stream and its speech. */
+	{ "fba", "fba", "application/x-livemail-fba" },
+	{ "ogg", "ogg", "audio/ogg; codecs=opus" },
+	{ "m4a", "m4a", "audio/mp4" },
 };
+
+/* The hex digits of a model's address (render/job.c makes them). */
+#define MEDIA_MODEL_HASH	32
 
 static void
 media_free_bytes(const void *data, size_t len, void *arg)
@@ -197,11 +204,33 @@ media_preview(struct wreq *wr, const char *arg, const char *ext)
 	    "public, max-age=3600" : "private, max-age=3600");
 }
 
+/*
+ * A character's glTF model at its content's hash, /g/HASH.glb: the same
+ * bytes forever, so cached for a year and immutable, and no character
+ * id in sight (a private one's included: the hash is the capability).
+ */
+static void
+media_model(struct wreq *wr, const char *hash, const char *ext)
+{
+	struct store_media	md;
+	int64_t			character;
+
+	if (strlen(hash) != MEDIA_MODEL_HASH || strcmp(ext, "glb") != 0 ||
+	    store_media_find(wr->w->store, "glb", hash, &character,
+	    &md) != 0) {
+		reply_notice(wr, 404, "There is no such model.");
+		return;
+	}
+	media_send(wr, 0, character, "glb", "model/gltf-binary",
+	    "public, max-age=31536000, immutable");
+}
+
 /* livemail-wapd(8), URLS: media and previews. */
 const struct route media_routes[] = {
 	{ ROUTE_GET, "/c/", ROUTE_ARG_ID, "/preview.gif", 0, media_preview },
 	{ ROUTE_GET, "/c/", ROUTE_ARG_ID, "/preview.wbmp", 0,
 	    media_preview },
 	{ ROUTE_GET, "/m/", ROUTE_ARG_TOKEN, NULL, 0, media_message },
+	{ ROUTE_GET, "/g/", ROUTE_ARG_HEX, NULL, 0, media_model },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
 };

@@ -507,9 +507,67 @@ page_utf8_cut(const char *s, size_t len, size_t max)
 	return max;
 }
 
+/* What a message's 3D player needs, where the message has it. */
+struct page_3d {
+	char	model[STORE_TOKEN_MAX];		/* the glb's hash, or "" */
+	int	fba, ogg, m4a;
+};
+
+static void
+page_3d_get(const struct page_ctx *c, const struct store_message *m,
+    struct page_3d *p)
+{
+	struct store_media	md;
+
+	memset(p, 0, sizeof(*p));
+	if (store_media_stat(c->store, 0, m->character, "glb", &md) == 0)
+		snprintf(p->model, sizeof(p->model), "%s", md.etag);
+	p->fba = store_media_stat(c->store, m->id, 0, "fba", &md) == 0;
+	p->ogg = store_media_stat(c->store, m->id, 0, "ogg", &md) == 0;
+	p->m4a = store_media_stat(c->store, m->id, 0, "m4a", &md) == 0;
+}
+
+/*
+ * The 3D message (livemail-wapd(8)): the character's model at its
+ * hash, the FAP stream and the speech, each with its MIME type.
+ */
+static void
+page_3d_nodes(struct view_doc *d, xmlNodePtr n, const struct store_message *m,
+    const struct page_3d *p)
+{
+	xmlNodePtr	e;
+	char		href[STORE_TOKEN_MAX + 16];
+
+	if (p->model[0] != '\0') {
+		e = view_node(d, n, "model");
+		snprintf(href, sizeof(href), "/g/%s.glb", p->model);
+		view_attr(d, e, "href", href);
+		view_attr(d, e, "type", "model/gltf-binary");
+	}
+	if (p->fba) {
+		e = view_node(d, n, "fba");
+		snprintf(href, sizeof(href), "/m/%s.fba", m->token);
+		view_attr(d, e, "href", href);
+		view_attr(d, e, "type", "application/x-livemail-fba");
+	}
+	if (p->ogg) {
+		e = view_node(d, n, "speech");
+		snprintf(href, sizeof(href), "/m/%s.ogg", m->token);
+		view_attr(d, e, "href", href);
+		view_attr(d, e, "type", "audio/ogg; codecs=opus");
+	}
+	if (p->m4a) {
+		e = view_node(d, n, "speech");
+		snprintf(href, sizeof(href), "/m/%s.m4a", m->token);
+		view_attr(d, e, "href", href);
+		view_attr(d, e, "type", "audio/mp4");
+	}
+}
+
 static int
 page_message_doc(const struct page_ctx *c, const struct store_message *m,
-    const char *character, const char *kinds[], int nkinds,
+    const struct page_3d *p3, const char *character, const char *kinds[],
+    int nkinds,
     const struct store_delivery *dlvs, int ndlvs, size_t offset,
     size_t shown, struct page_out *out, char *err, size_t errlen)
 {
@@ -532,6 +590,7 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
 		md = view_node(&d, n, "media");
 		view_attr(&d, md, "kind", kinds[i]);
 	}
+	page_3d_nodes(&d, n, m, p3);
 	page_dlvs_nodes(&d, n, dlvs, ndlvs, 1);
 	return page_finish(c, &d, 200, out, err, errlen);
 }
@@ -545,6 +604,7 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	const char		*kinds[sizeof(page_media_kinds) /
 				    sizeof(page_media_kinds[0])];
 	struct store_delivery	 dlvs[PAGE_DELIVERIES];
+	struct page_3d		 p3;
 	char			 name[STORE_NAME_MAX];
 	size_t			 len, off, shown, i;
 	int			 nk = 0, nd = 0, rv;
@@ -566,6 +626,7 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 		if (store_media_stat(c->store, m->id, 0, page_media_kinds[i],
 		    &md) == 0)
 			kinds[nk++] = page_media_kinds[i];
+	page_3d_get(c, m, &p3);
 	len = strlen(m->text);
 	off = offset < 0 || (size_t)offset >= len ? 0 : (size_t)offset;
 	/* Start on a character, not inside one. */
@@ -577,7 +638,7 @@ page_message(const struct page_ctx *c, const char *token, int offset,
 	memset(out, 0, sizeof(*out));
 	for (;;) {
 		page_out_free(out);
-		if ((rv = page_message_doc(c, m, name, kinds, nk, dlvs, nd,
+		if ((rv = page_message_doc(c, m, &p3, name, kinds, nk, dlvs, nd,
 		    off, shown, out, err, errlen)) == -1 || shown <= 16 ||
 		    page_fits(c, out))
 			break;

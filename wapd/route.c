@@ -56,6 +56,9 @@ route_match(const struct route *r, const char *path, char *arg, char *ext)
 	if (r->arg == ROUTE_ARG_ID) {
 		if (n > 18 || strspn(arg, "0123456789") != n)
 			return 0;
+	} else if (r->arg == ROUTE_ARG_HEX) {
+		if (strspn(arg, "0123456789abcdef") != n)
+			return 0;
 	} else if (!page_token_ok(arg))
 		return 0;
 	if (r->suffix != NULL)

@@ -35,7 +35,8 @@
 enum route_arg {
 	ROUTE_ARG_NONE = 0,	/* the path is the prefix */
 	ROUTE_ARG_ID,		/* prefix, a character id, suffix */
-	ROUTE_ARG_TOKEN		/* prefix, a capability token, suffix */
+	ROUTE_ARG_TOKEN,	/* prefix, a capability token, suffix */
+	ROUTE_ARG_HEX		/* prefix, a content hash in hex, suffix */
 };
 
 /*

@@ -3,4 +3,6 @@
 wmldir = $(pkgdatadir)/wml
 dist_wml_DATA = wml/wml11.xsl wml/xhtmlmp.xsl wml/html5.xsl \
 	wml/editor.js wml/progress.js
+# The .fba decoder of the 3D player (livemail-fba(5)).
+dist_wml_DATA += wml/fba.js
 EXTRA_DIST += wml/README

@@ -241,6 +241,12 @@ static const char *store_migrations[] = {
 	"CREATE INDEX receipt_smsc ON receipt(smsc_id);"
 	"CREATE INDEX part_delivery ON part(delivery);"
 	"CREATE INDEX part_mt ON part(mt);",
+
+	/*
+	 * A character's glTF model is served at its content's hash
+	 * (livemail-wapd(8), /g/): media found by kind and ETag.
+	 */
+	"CREATE INDEX media_etag ON media(kind, etag);",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

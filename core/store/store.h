@@ -306,6 +306,17 @@ int	store_message_inbox(struct store *, const char *msisdn,
  */
 int	store_media_stat(struct store *, int64_t message, int64_t character,
 	    const char *kind, struct store_media *md);
+/*
+ * Media under an ETag of the caller's (a hash of the bytes, at most
+ * STORE_TOKEN_MAX - 1 characters) instead of a random one, and the
+ * character media of kind under etag, without the bytes, its character
+ * in *character (STORE_NOTFOUND if none): content-addressed models.
+ */
+int	store_media_put_etag(struct store *, int64_t message,
+	    int64_t character, const char *kind, const char *mime,
+	    const char *etag, const void *bytes, size_t len);
+int	store_media_find(struct store *, const char *kind, const char *etag,
+	    int64_t *character, struct store_media *md);
 
 /*
  * The session of user and kind that lives longest, for a phone the

@@ -215,6 +215,51 @@ store_media_stat(struct store *s, int64_t message, int64_t character,
 	    message, character, kind);
 }
 
+int
+store_media_put_etag(struct store *s, int64_t message, int64_t character,
+    const char *kind, const char *mime, const char *etag, const void *bytes,
+    size_t len)
+{
+	int	rv;
+
+	if ((message == 0) == (character == 0) || len > 64 * 1024 * 1024 ||
+	    strlen(etag) >= STORE_TOKEN_MAX)
+		return store_err(s, "media needs one owner, at most 64 MiB "
+		    "and an ETag of at most %d characters",
+		    STORE_TOKEN_MAX - 1);
+	rv = store_run(s, Q_MEDIA_PUT, "IIsssbI", message, character, kind,
+	    mime, etag, bytes, len, store_now());
+	if (rv == STORE_CONFLICT)
+		store_err(s, "no such message or character");
+	return rv;
+}
+
+struct store_media_found {
+	struct store_media	*md;
+	int64_t			*character;
+};
+
+static void
+store_row_media_found(sqlite3_stmt *st, void *p)
+{
+	struct store_media_found	*f = p;
+
+	store_row_media_stat(st, f->md);
+	*f->character = sqlite3_column_int64(st, 5);
+}
+
+int
+store_media_find(struct store *s, const char *kind, const char *etag,
+    int64_t *character, struct store_media *md)
+{
+	struct store_media_found	f = { md, character };
+
+	memset(md, 0, sizeof(*md));
+	*character = 0;
+	return store_row(s, Q_MEDIA_FIND, store_row_media_found, &f, "ss",
+	    kind, etag);
+}
+
 void
 store_media_free(struct store_media *md)
 {

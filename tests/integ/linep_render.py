@@ -32,6 +32,12 @@ t.eq(st, "OK ready 100 %s%s delivery=link:waiting" % (PAGE, msg),
      "WAIT until livemail-renderd has rendered it (%.2f s)" %
      (time.time() - t0))
 t.eq(c.cmd("URL %s gif" % msg), "OK %s%s.gif" % (PAGE, msg), "URL gif")
+base = PAGE[:-len("/m/")]
+r = c.cmd("URL %s 3d" % msg)
+m3 = re.match(r"^OK (\S+)/g/([0-9a-f]{32})\.glb (\S+)/m/%s\.fba (\S+)/m/%s\.ogg$"
+              % (msg, msg), r)
+t.ok(m3 and m3.group(1) == base == m3.group(3) == m3.group(4),
+     "URL 3d: one line, OK model-url fba-url speech-url", r)
 t.eq(c.cmd("QUIT"), "OK bye", "QUIT")
 rd.send_signal(signal.SIGTERM)
 t.eq(rd.wait(20), 0, "livemail-renderd stops")

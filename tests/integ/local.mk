@@ -108,3 +108,8 @@ EXTRA_DIST += tests/integ/layers.sh tests/integ/layers.py
 # .fba; wml/fba.js against the C decoder under node (tests/integ/fba.sh).
 TESTS += tests/integ/fba.sh
 EXTRA_DIST += tests/integ/fba.sh tests/integ/fba_js.js
+
+# livemail-wapd serves the 3D message: /m/TOKEN.fba .ogg .m4a, /g/HASH.glb,
+# /fba.js and the view's <model>, <fba>, <speech> (tests/integ/wapd_3d.sh).
+TESTS += tests/integ/wapd_3d.sh
+EXTRA_DIST += tests/integ/wapd_3d.sh tests/integ/wapd_3d.py

@@ -133,6 +133,9 @@ test_good(void)
 	    parse("URL abc wav") == 0 && req.media == LINEP_MEDIA_WAV &&
 	    parse("URL abc page") == 0 && req.media == LINEP_MEDIA_PAGE,
 	    "URL mp4 fap wav page");
+	tap_ok(parse("URL abc 3d") == 0 && req.media == LINEP_MEDIA_3D &&
+	    parse("URL abc 3D") == 0 && req.media == LINEP_MEDIA_3D &&
+	    parse("URL abc glb") != 0, "URL 3d (and no glb)");
 	tap_ok(parse("MASK 1000") == 0 && req.verb == LINEP_VERB_MASK &&
 	    req.nbytes == 1000 && req.points == 0 && !req.close, "MASK 1000");
 	tap_ok(parse("MASK 10485760") == 0 && req.nbytes == 10485760,
