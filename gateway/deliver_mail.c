@@ -37,10 +37,11 @@ deliver_mail_prepare(struct store *s, struct out *o,
     const struct deliver_msg *dm)
 {
 	const struct conf	*cf = o->dl->conf;
-	struct store_media	 md;
+	struct store_media	 md, fba;
 	struct mail_msg		 mail;
 	struct wbuf		 b;
-	char			 err[256], subj[96];
+	char			 err[256], subj[96], link3d[2100];
+	int			 three;
 	char			 addr[STORE_EMAIL_MAX + 1];
 
 	snprintf(o->via, sizeof(o->via), "smtp");
@@ -54,6 +55,10 @@ deliver_mail_prepare(struct store *s, struct out *o,
 	mail.subject = subj;
 	mail.text = dm->m->text;
 	mail.link = dm->url;
+	/* The 3D player of the page, once the message has its stream. */
+	three = store_media_stat(s, dm->m->id, 0, "fba", &fba) == 0;
+	snprintf(link3d, sizeof(link3d), "%s#3d", dm->url);
+	mail.link3d = three ? link3d : NULL;
 	mail.gif = md.bytes;
 	mail.gif_len = md.len;
 	if (mail_from_addr(cf->gateway.mail_from, addr, sizeof(addr)) == -1 ||

@@ -334,6 +334,27 @@ mail_part_head(struct wbuf *b, const char *bound, const char *type)
 	wbuf_printf(b, "\r\n--%s\r\nContent-Type: %s\r\n", bound, type);
 }
 
+
+/* An http(s):// URL of printable ASCII, at most MAIL_LINK_MAX octets. */
+static int
+mail_check_link(const char *what, const char *link, char *err, size_t errlen)
+{
+	size_t	n = strnlen(link, MAIL_LINK_MAX + 1);
+
+	if (n > MAIL_LINK_MAX)
+		return err_set(err, errlen, "%s: longer than %d octets", what,
+		    MAIL_LINK_MAX);
+	if (strncasecmp(link, "http://", 7) != 0 &&
+	    strncasecmp(link, "https://", 8) != 0)
+		return err_set(err, errlen, "%s: not an http:// or https:// "
+		    "URL", what);
+	for (n = 0; link[n] != '\0'; n++)
+		if ((unsigned char)link[n] < 0x21 ||
+		    (unsigned char)link[n] > 0x7E)
+			return err_set(err, errlen, "%s: octet 0x%02x at %zu",
+			    what, (unsigned char)link[n], n);
+	return 0;
+}
 static int
 mail_check(const struct mail_msg *m, char *err, size_t errlen)
 {
@@ -381,20 +402,10 @@ mail_check(const struct mail_msg *m, char *err, size_t errlen)
 	    mail_check_text("text", m->text, MAIL_TEXT_MAX, 1, err,
 	    errlen) == -1)
 		return -1;
-	n = strnlen(m->link, MAIL_LINK_MAX + 1);
-	if (n > MAIL_LINK_MAX)
-		return err_set(err, errlen, "link: longer than %d octets",
-		    MAIL_LINK_MAX);
-	if (strncasecmp(m->link, "http://", 7) != 0 &&
-	    strncasecmp(m->link, "https://", 8) != 0) {
-		err_set(err, errlen, "link: not an http:// or https:// URL");
+	if (mail_check_link("link", m->link, err, errlen) == -1 ||
+	    (m->link3d != NULL && mail_check_link("link3d", m->link3d, err,
+	    errlen) == -1))
 		return -1;
-	}
-	for (n = 0; m->link[n] != '\0'; n++)
-		if ((unsigned char)m->link[n] < 0x21 ||
-		    (unsigned char)m->link[n] > 0x7E)
-			return err_set(err, errlen, "link: octet 0x%02x at %zu",
-			    (unsigned char)m->link[n], n);
 	if (!valid_host(m->message_id_domain,
 	    strnlen(m->message_id_domain, 254))) {
 		err_set(err, errlen, "message_id_domain: not a host name");
@@ -467,6 +478,13 @@ mail_text_part(struct wbuf *out, const struct mail_msg *m, const char *alt)
 		    m->text[n - 1] == '\r') ? "\r\n" : "\r\n\r\n");
 		mail_qp(out, m->link, strlen(m->link));
 	}
+	if (m->link3d != NULL) {
+		char	line[sizeof(MAIL_3D_TEXT) + MAIL_LINK_MAX];
+
+		snprintf(line, sizeof(line), "%s%s", MAIL_3D_TEXT, m->link3d);
+		wbuf_addstr(out, "\r\n\r\n");
+		mail_qp(out, line, strlen(line));
+	}
 }
 
 /* The text/html part; with a picture, cid names it (RFC 2392). */
@@ -494,7 +512,15 @@ mail_html_part(struct wbuf *out, const struct mail_msg *m, const char *alt,
 	mail_html_text(&html, m->link, strlen(m->link));
 	wbuf_addstr(&html, "\">");
 	mail_html_text(&html, m->link, strlen(m->link));
-	wbuf_addstr(&html, "</a></p>\n</body></html>\n");
+	wbuf_addstr(&html, "</a></p>\n");
+	if (m->link3d != NULL) {
+		wbuf_addstr(&html, "<p><a href=\"");
+		mail_html_text(&html, m->link3d, strlen(m->link3d));
+		wbuf_addstr(&html, "\">");
+		mail_html_text(&html, MAIL_3D_HTML, strlen(MAIL_3D_HTML));
+		wbuf_addstr(&html, "</a></p>\n");
+	}
+	wbuf_addstr(&html, "</body></html>\n");
 	mail_part_head(out, alt, "text/html; charset=UTF-8");
 	wbuf_addstr(out, "Content-Transfer-Encoding: quoted-printable\r\n"
 	    "\r\n");

@@ -39,6 +39,10 @@
 #define MAIL_LINK_MAX		2048
 #define MAIL_GIF_MAX		(16u * 1024 * 1024)
 #define MAIL_LINE_MAX		78	/* RFC 5322 §2.1.1, no CRLF */
+/* Before the 3D link in the text part, and its words in the HTML. */
+#define MAIL_3D_TEXT		"Turn the head in 3D: "
+#define MAIL_3D_HTML		"Turn the head in 3D"
+
 
 struct mail_msg {
 	const char	*from;	/* "LiveMail <lm@example.org>", addr */
@@ -46,6 +50,7 @@ struct mail_msg {
 	const char	*subject;	/* UTF-8; "" is allowed */
 	const char	*text;	/* UTF-8; LF, CRLF or CR line breaks */
 	const char	*link;	/* http(s):// URL of the page */
+	const char	*link3d;	/* NULL, or the page's 3D player */
 	const uint8_t	*gif;	/* NULL: no picture */
 	size_t		 gif_len;
 	const char	*message_id_domain;	/* "example.org" */
@@ -58,7 +63,8 @@ struct mail_msg {
  *   multipart/related; type="multipart/alternative"
  *     multipart/alternative
  *       text/plain; charset=UTF-8, quoted-printable: the text, then the
- *         link on a line of its own unless the text holds it already
+ *         link on a line of its own unless the text holds it already,
+ *         then link3d after MAIL_3D_TEXT when there is one
  *       text/html; charset=UTF-8, quoted-printable: the text and the
  *         link escaped, the picture as <img src="cid:..."> in a link
  *     image/gif, base64, Content-ID, Content-Disposition: inline

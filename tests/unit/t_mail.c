@@ -772,6 +772,32 @@ test_addr(void)
 	    mail_from_addr(NULL, s, sizeof(s)) == -1, "from_addr: refusals");
 }
 
+/* The 3D player's link: in both parts when given, checked as the link. */
+static void
+test_link3d(void)
+{
+	struct mail_msg	 m;
+	char		 err[256];
+	const char	*v;
+
+	base_msg(&m);
+	tap_ok(build(&m, err, sizeof(err)) == 0 &&
+	    strstr(msg, "Turn the head") == NULL, "no link3d: no 3D link");
+	m.link3d = "https://lm.example.org/m/abc#3d";
+	tap_ok(build(&m, err, sizeof(err)) == 0, "link3d: builds (%s)", err);
+	v = strstr(msg, "text/plain");
+	tap_ok(v != NULL && strstr(v, MAIL_3D_TEXT
+	    "https://lm.example.org/m/abc#3d") != NULL, "text: \"%s\" and "
+	    "the 3D link", MAIL_3D_TEXT);
+	v = strstr(msg, "text/html");
+	tap_ok(v != NULL && strstr(v, "<a href=3D\"https://lm.example.org/m/"
+	    "abc#3d\">" MAIL_3D_HTML "</a>") != NULL, "HTML: the 3D link");
+	m.link3d = "javascript:alert(1)";
+	tap_ok(build(&m, err, sizeof(err)) == -1 && strcmp(err, "link3d: not "
+	    "an http:// or https:// URL") == 0, "a bad link3d refused (%s)",
+	    err);
+}
+
 int
 main(void)
 {
@@ -794,6 +820,7 @@ main(void)
 	test_encodings();
 	test_errors();
 	test_addr();
+	test_link3d();
 	free(gif);
 	return tap_done();
 }
