@@ -38,6 +38,8 @@
 #include "fba.h"
 #include "fba_psnr.h"
 #include "pipeline.h"
+#include "speech.h"
+#include "video_enc.h"
 
 #ifndef BENCH_SRCDIR
 #define BENCH_SRCDIR	"."
@@ -99,12 +101,141 @@ rate_psnr(const struct character *c, const struct fap_stream *fs,
 	return 0;
 }
 
-static __attribute__((unused)) long
+static long
 file_size(const char *path)
 {
 	struct stat	st;
 
 	return stat(path, &st) == 0 ? (long)st.st_size : -1;
+}
+
+/* The outputs of renderd (render/job.c): the first 7 before the 3D ones. */
+static const enum pipeline_kind kinds[] = {
+	PIPELINE_GIF, PIPELINE_3GP, PIPELINE_MP4, PIPELINE_WAV, PIPELINE_FAP,
+	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
+};
+#define NKINDS	(sizeof(kinds) / sizeof(kinds[0]))
+#define RUNS	7
+
+/* The message into dir as renderd makes it: CPU seconds, median. */
+static double
+budget(const struct character *c, const char *dir, size_t nk,
+    const char *coder)
+{
+	struct pipeline_opts	po;
+	struct pipeline_out	outs[NKINDS];
+	struct pipeline_stats	st;
+	char			paths[NKINDS][600], err[512];
+	double			cpu[RUNS], c0, sp[RUNS], fr[RUNS], en[RUNS];
+	size_t			i;
+	int			r;
+
+	video_enc_aac_coder(coder);
+	pipeline_opts_init(&po);	/* 176x144, 12 fps: renderd's */
+	for (i = 0; i < nk; i++) {
+		snprintf(paths[i], sizeof(paths[i]), "%s/budget.%s", dir,
+		    pipeline_kind_ext(kinds[i]));
+		outs[i].kind = kinds[i];
+		outs[i].path = paths[i];
+	}
+	for (r = 0; r < RUNS; r++) {
+		c0 = bench_cpu();
+		if (pipeline_say(c, FBA_PSNR_TEXT, &po, outs, nk, &st, err,
+		    sizeof(err)) != 0) {
+			fprintf(stderr, "bench_fba: %s\n", err);
+			return -1;
+		}
+		cpu[r] = bench_cpu() - c0;
+		sp[r] = st.t_speech + st.t_anim;
+		fr[r] = st.t_frames;
+		en[r] = st.t_encode;
+	}
+	video_enc_aac_coder(NULL);
+	if (nk == NKINDS && strcmp(coder, "fast") == 0)
+		printf("  (all, fast: speech+animation %.1f ms, frames %.1f ms, "
+		    "encoding %.1f ms, wall clock)\n", bench_median(sp, RUNS) *
+		    1e3, bench_median(fr, RUNS) * 1e3, bench_median(en, RUNS) *
+		    1e3);
+	return bench_median(cpu, RUNS);
+}
+
+/*
+ * Table 2, the render budget (livemail-renderd(8)): every output of a
+ * message in one process, FFmpeg's default AAC coder against "fast".
+ */
+static int
+budget_table(const struct character *c, const char *dir)
+{
+	double	b7, b10, a7, a10;
+
+	printf("2. the render budget: the 25-word message at 176x144, 12 fps, "
+	    "CPU ms (median of %d; target <= 200 ms for every output)\n",
+	    RUNS);
+	if ((b7 = budget(c, dir, 7, "twoloop")) < 0 ||
+	    (b10 = budget(c, dir, NKINDS, "twoloop")) < 0 ||
+	    (a7 = budget(c, dir, 7, "fast")) < 0 ||
+	    (a10 = budget(c, dir, NKINDS, "fast")) < 0)
+		return -1;
+	printf("%-44s %8s %8s\n", "outputs", "twoloop", "fast");
+	printf("%-44s %8.1f %8.1f\n", "gif 3gp mp4 wav fap png wbmp (before)",
+	    b7 * 1e3, a7 * 1e3);
+	printf("%-44s %8.1f %8.1f\n", "+ fba ogg m4a (m4a remuxed from the mp4)",
+	    b10 * 1e3, a10 * 1e3);
+	printf("before (7 outputs, twoloop) %.1f ms; after (10, fast) %.1f ms; "
+	    "target 200: %s\n\n", b7 * 1e3, a10 * 1e3, a10 <= 0.2 ? "met" :
+	    "NOT met");
+	return 0;
+}
+
+/* Table 3: 10 s of speech as the 3D message and as video. */
+static int
+sizes_table(const char *cdir, const char *dir, const struct fap_stream *fs,
+    double secs, const struct character *c)
+{
+	struct pipeline_opts	po;
+	struct pipeline_out	outs[4];
+	const char		*ext[4] = { "fba", "ogg", "3gp", "mp4" };
+	char			paths[4][600], err[512], glb[700];
+	long			sz[4], model;
+	double			k = 10 / secs;
+	size_t			i;
+
+	(void)fs;
+	pipeline_opts_init(&po);
+	po.fps = 25;
+	for (i = 0; i < 4; i++) {
+		snprintf(paths[i], sizeof(paths[i]), "%s/m.%s", dir, ext[i]);
+		outs[i].kind = (enum pipeline_kind)pipeline_kind_of(paths[i]);
+		outs[i].path = paths[i];
+	}
+	if (pipeline_say(c, FBA_PSNR_TEXT, &po, outs, 4, NULL, err,
+	    sizeof(err)) != 0) {
+		fprintf(stderr, "bench_fba: %s\n", err);
+		return -1;
+	}
+	for (i = 0; i < 4; i++)
+		sz[i] = file_size(paths[i]);
+	snprintf(glb, sizeof(glb), "%s/face.glb", cdir);
+	model = file_size(glb);
+	printf("3. 10 s of speech (the 25-word message, %.2f s, scaled by "
+	    "%.3f), bytes\n", secs, k);
+	printf("%-28s %9s %9s %10s\n", "part", "bytes", "kbit/s", "paper");
+	printf("%-28s %9ld %9s %10s\n", "model (face.glb, once)", model, "-",
+	    "~50 KB");
+	printf("%-28s %9.0f %9.3f %10s\n", "FAP stream (.fba, 25 fps)",
+	    sz[0] * k, sz[0] * 8 / secs / 1000, "0.3 kbit/s");
+	printf("%-28s %9.0f %9.2f %10s\n", "speech (Opus in Ogg)", sz[1] * k,
+	    sz[1] * 8 / secs / 1000, "13 kbit/s");
+	printf("%-28s %9.0f %9.2f %10s\n", "3D message (stream+speech)",
+	    (sz[0] + sz[1]) * k, (sz[0] + sz[1]) * 8 / secs / 1000, "");
+	printf("%-28s %9.0f %9.2f %10s\n", "same message as 3GP", sz[2] * k,
+	    sz[2] * 8 / secs / 1000, "");
+	printf("%-28s %9.0f %9.2f %10s\n", "same message as MP4", sz[3] * k,
+	    sz[3] * 8 / secs / 1000, "");
+	printf("first 3D message (model+stream+speech): %.0f bytes; the MP4 is "
+	    "%.1fx the stream+speech\n\n", model + (sz[0] + sz[1]) * k,
+	    (double)sz[3] / (sz[0] + sz[1]));
+	return 0;
 }
 
 int
@@ -161,6 +292,9 @@ main(int argc, char *argv[])
 	    rate_psnr(&c, &fs, secs, &o, "default") == 0)
 		rv = 0;
 	printf("\n");
+	if (rv == 0 && (budget_table(&c, dir) == -1 ||
+	    sizes_table(cdir, dir, &fs, secs, &c) == -1))
+		rv = 1;
 	fap_stream_free(&fs);
 	character_free(&c);
 	if (odir == NULL)

@@ -32,6 +32,7 @@
 
 #define AUDIO_ENC_OPUS_HZ	16000	/* wideband: speech needs no more */
 #define AUDIO_ENC_AAC_BITS	32000
+#define AUDIO_ENC_OPUS_EFFORT	"1"	/* libopus complexity, 0..10 */
 
 struct audio_enc {
 	AVFormatContext	*oc;
@@ -118,8 +119,11 @@ audio_enc_open(struct audio_enc *a, enum audio_kind kind, int rate,
 	a->ctx->flags |= AV_CODEC_FLAG_BITEXACT;
 	if (a->oc->oformat->flags & AVFMT_GLOBALHEADER)
 		a->ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-	if (kind == AUDIO_OPUS)
+	if (kind == AUDIO_OPUS) {
 		av_dict_set(&d, "application", "voip", 0);
+		/* Complexity 10 costs 4 times 1 for speech at 12 kbit/s. */
+		av_dict_set(&d, "compression_level", AUDIO_ENC_OPUS_EFFORT, 0);
+	}
 	else
 		av_dict_set(&d, "aac_coder", "fast", 0);
 	if ((ret = av_channel_layout_copy(&a->ctx->ch_layout, &mono)) < 0 ||
@@ -264,8 +268,8 @@ audio_enc_remux(const char *mp4, const char *m4a, char *err, size_t errlen)
 		err_set(err, errlen, "out of memory");
 		goto out;
 	}
-	if ((ret = avformat_open_input(&ic, mp4, NULL, NULL)) < 0 ||
-	    (ret = avformat_find_stream_info(ic, NULL)) < 0) {
+	/* The moov box says all: no probing, no decoding. */
+	if ((ret = avformat_open_input(&ic, mp4, NULL, NULL)) < 0) {
 		audio_enc_averr(mp4, ret, err, errlen);
 		goto out;
 	}

@@ -580,8 +580,9 @@ video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 		enc->vctx->colorspace = AVCOL_SPC_SMPTE170M;
 		enc->vctx->color_primaries = AVCOL_PRI_SMPTE170M;
 		enc->vctx->color_trc = AVCOL_TRC_SMPTE170M;
+		/* veryfast: half fast's time at QCIF, and a smaller file. */
 		opt[0] = "preset";
-		val[0] = "fast";
+		val[0] = "veryfast";
 		opt[1] = "crf";
 		val[1] = "23";
 	}
