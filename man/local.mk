@@ -4,6 +4,7 @@ dist_man_MANS += \
 	man/livemail.conf.5 \
 	man/livemail-mask.5 \
 	man/livemail-fap.5 \
+	man/livemail-fba.5 \
 	man/livemail-model.5 \
 	man/livemail-character.5 \
 	man/livemail-gateway.8 \
