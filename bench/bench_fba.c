@@ -21,7 +21,8 @@
  * then, for 10 s of speech, the bytes of the model, the .fba stream and
  * the Opus speech against the paper's ~50 KB, 0.3 and 13 kbit/s, and
  * the same message as 3GP and as MP4.
- * Usage: bench_fba [-g gap] [-t tol] [-q FAP=MULT,...] [-o outdir]
+ * Usage: bench_fba [-g gap] [-t tol] [-q FAP=MULT,...] [-n runs]
+ *     [-o outdir]
  */
 
 #include <sys/stat.h>
@@ -115,7 +116,9 @@ static const enum pipeline_kind kinds[] = {
 	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
 };
 #define NKINDS	(sizeof(kinds) / sizeof(kinds[0]))
-#define RUNS	7
+#define RUNS	15		/* most runs of table 2 */
+
+static int	runs = 7;
 
 /* The message into dir as renderd makes it: CPU seconds, median. */
 static double
@@ -138,7 +141,7 @@ budget(const struct character *c, const char *dir, size_t nk,
 		outs[i].kind = kinds[i];
 		outs[i].path = paths[i];
 	}
-	for (r = 0; r < RUNS; r++) {
+	for (r = 0; r < runs; r++) {
 		c0 = bench_cpu();
 		if (pipeline_say(c, FBA_PSNR_TEXT, &po, outs, nk, &st, err,
 		    sizeof(err)) != 0) {
@@ -153,10 +156,10 @@ budget(const struct character *c, const char *dir, size_t nk,
 	video_enc_aac_coder(NULL);
 	if (nk == NKINDS && strcmp(coder, "fast") == 0)
 		printf("  (all, fast: speech+animation %.1f ms, frames %.1f ms, "
-		    "encoding %.1f ms, wall clock)\n", bench_median(sp, RUNS) *
-		    1e3, bench_median(fr, RUNS) * 1e3, bench_median(en, RUNS) *
+		    "encoding %.1f ms, wall clock)\n", bench_median(sp, runs) *
+		    1e3, bench_median(fr, runs) * 1e3, bench_median(en, runs) *
 		    1e3);
-	return bench_median(cpu, RUNS);
+	return bench_median(cpu, runs);
 }
 
 /*
@@ -170,7 +173,7 @@ budget_table(const struct character *c, const char *dir)
 
 	printf("2. the render budget: the 25-word message at 176x144, 12 fps, "
 	    "CPU ms (median of %d; target <= 200 ms for every output)\n",
-	    RUNS);
+	    runs);
 	if ((b7 = budget(c, dir, 7, "twoloop")) < 0 ||
 	    (b10 = budget(c, dir, NKINDS, "twoloop")) < 0 ||
 	    (a7 = budget(c, dir, 7, "fast")) < 0 ||
@@ -251,12 +254,17 @@ main(int argc, char *argv[])
 	const struct bench_opt	 opts[] = {
 		{ .ch = 'g', .i = &gap }, { .ch = 't', .i = &tol },
 		{ .ch = 'q', .s = &quant }, { .ch = 'o', .s = &odir },
+		{ .ch = 'n', .i = &runs },
 		{ .ch = 0 }
 	};
 
 	if (bench_getopt(argc, argv, opts, "usage: bench_fba [-g gap] "
-	    "[-t tol] [-q FAP=MULT,...] [-o outdir]\n") == -1)
+	    "[-t tol] [-q FAP=MULT,...] [-n runs] [-o outdir]\n") == -1)
 		return 2;
+	if (runs < 1 || runs > RUNS) {
+		fprintf(stderr, "bench_fba: -n %d: want 1 to %d\n", runs, RUNS);
+		return 2;
+	}
 	av_log_set_level(AV_LOG_QUIET);
 	fba_opts_init(&o);
 	if (gap >= 0)
