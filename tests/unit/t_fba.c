@@ -176,8 +176,8 @@ test_round_trips(void)
 	make_stream(&fs, 300, 25);
 	fba_opts_init(&o);
 	o.lossless = 1;
-	tap_ok(fba_encode(&fs, &o, &a, &la, err, sizeof(err)) == 0,
-	    "lossless encode (%zu bytes)", la);
+	j = fba_encode(&fs, &o, &a, &la, err, sizeof(err));
+	tap_ok(j == 0, "lossless encode (%zu bytes)", j == 0 ? la : 0);
 	tap_ok(fba_decode(a, la, &dec, err, sizeof(err)) == 0,
 	    "lossless decode: %s", err);
 	tap_ok(same_stream(&fs, &dec, &bad), "lossless: every frame "
