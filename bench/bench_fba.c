@@ -89,8 +89,8 @@ rate_psnr(const struct character *c, const struct fap_stream *fs,
 	}
 	td = clock_mono_sec() - t0;
 	free(buf);
-	if (fba_psnr_compare(c, fs, &dec, 176, 144, &avg, &min, &worst, err,
-	    sizeof(err)) == -1) {
+	if (fba_psnr_compare(c, fs, &dec, 176, 144, FBA_PSNR_RENDER, &avg,
+	    &min, &worst, err, sizeof(err)) == -1) {
 		fprintf(stderr, "bench_fba: %s\n", err);
 		fap_stream_free(&dec);
 		return -1;

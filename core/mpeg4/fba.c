@@ -626,7 +626,7 @@ fba_opts_init(struct fba_opts *o)
 {
 	memset(o, 0, sizeof(*o));
 	o->gap = FBA_MAX_INTRA;
-	o->tol = 4;
+	o->tol = 3;
 }
 
 static void
@@ -662,13 +662,13 @@ fba_default_quant(int j)
 	switch (d->group) {
 	case 2:		/* jaw, inner lips */
 	case 8:		/* outer lips */
-		return 40;
+		return 48;
 	case 3:		/* eyelids; eyeballs in 128 AU */
 		return d->unit == FAP_UNIT_AU ? 4 : 32;
 	case 4:		/* eyebrows */
 		return 32;
-	case 7:		/* head: 8 x 170 AU, 0.8 degree */
-		return 8;
+	case 7:		/* head: 4 x 170 AU, 0.4 degree */
+		return 4;
 	default:
 		return 8;
 	}

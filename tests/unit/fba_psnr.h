@@ -104,15 +104,27 @@ fba_psnr_track(const char *text, int fps, struct fap_stream *fs,
 	return rv;
 }
 
-/* Frame f of the stream as the pipeline deforms it, rendered. */
+/*
+ * How a frame is deformed: as `livemail say` and `play` do (low-level
+ * lips win over the viseme, pipeline.c), or as `livemail render` and the
+ * page's 3D player do (FAP 1 and 2 averaged with the low-level FAPs,
+ * face_model_deform()).
+ */
+enum fba_psnr_rule {
+	FBA_PSNR_PIPELINE,
+	FBA_PSNR_RENDER
+};
+
+/* Frame f of the stream deformed by rule, rendered. */
 static int
 fba_psnr_render(struct face_render *fr, const struct character *c,
-    const struct fap_frame *in, struct mesh *cur, char *err, size_t errlen)
+    const struct fap_frame *in, struct mesh *cur, enum fba_psnr_rule rule,
+    char *err, size_t errlen)
 {
 	struct fap_frame	f = *in;
 
-	/* As pipeline.c: low-level lips win over the viseme. */
-	if (f.set[1] && (f.set[3] || f.set[4] || f.set[5]))
+	if (rule == FBA_PSNR_PIPELINE && f.set[1] && (f.set[3] || f.set[4] ||
+	    f.set[5]))
 		f.set[1] = 0;
 	if (face_model_deform(&c->model, &f, cur) == -1) {
 		snprintf(err, errlen, "deform failed");
@@ -152,8 +164,8 @@ fba_psnr_db(double mse)
  */
 static __attribute__((unused)) int
 fba_psnr_compare(const struct character *c, const struct fap_stream *ref,
-    const struct fap_stream *test, int w, int h, double *avg, double *min,
-    size_t *worst, char *err, size_t errlen)
+    const struct fap_stream *test, int w, int h, enum fba_psnr_rule rule,
+    double *avg, double *min, size_t *worst, char *err, size_t errlen)
 {
 	struct face_render_opts	 fo;
 	struct face_render	 fa, fb;
@@ -186,9 +198,9 @@ fba_psnr_compare(const struct character *c, const struct fap_stream *ref,
 		goto out;
 	*worst = 0;
 	for (i = 0; i < ref->nframes; i++) {
-		if (fba_psnr_render(&fa, c, &ref->frames[i], &ma, err,
+		if (fba_psnr_render(&fa, c, &ref->frames[i], &ma, rule, err,
 		    errlen) == -1 || fba_psnr_render(&fb, c, &test->frames[i],
-		    &mb, err, errlen) == -1)
+		    &mb, rule, err, errlen) == -1)
 			goto out;
 		mse = fba_psnr_mse(&fa.t.color, &fb.t.color);
 		sum += mse;

@@ -200,10 +200,10 @@ test_round_trips(void)
 			if (!fs.frames[i].set[j])
 				continue;
 			/* A key is within half a step, a rebuilt frame
-			 * within the tolerance (4 quarter steps): a step. */
-			lim = 40 * fap_def(j)->step;
+			 * within the tolerance (3 quarter steps). */
+			lim = 48 * fap_def(j)->step;
 			if (j >= FAP_HEAD_PITCH && j <= FAP_HEAD_ROLL)
-				lim = 8 * fap_def(j)->step;
+				lim = 4 * fap_def(j)->step;
 			else if (j == FAP_CLOSE_T_L_EYELID ||
 			    j == FAP_CLOSE_T_R_EYELID)
 				lim = 32 * fap_def(j)->step;
