@@ -84,6 +84,33 @@ for s in t c; do
 	ok $? "fba.js refuses $s.fba: $why"
 done
 
+# Payloads changed under a good check sum: the two decoders agree on
+# each, refusing it or giving the same frames.
+python3 - "$tmp/m.fba" "$tmp/v" <<'PY'
+import os, random, struct, sys, zlib
+b = open(sys.argv[1], "rb").read()
+os.mkdir(sys.argv[2])
+r = random.Random(7)
+for k in range(60):
+    v = bytearray(b[:-4])
+    for _ in range(1 + k % 3):
+        v[r.randrange(26, len(v))] ^= r.randrange(1, 256)
+    v += struct.pack(">I", zlib.crc32(bytes(v)))
+    open("%s/%02d.fba" % (sys.argv[2], k), "wb").write(v)
+PY
+agree=0 differ=0 took=0
+for f in "$tmp"/v/*.fba; do
+	if timeout 30 "$LM" fap --in "$f" --out "$f.fap" 2>/dev/null; then
+		took=$((took + 1))
+		timeout 30 node "$JS" same "$f" "$f.fap" >/dev/null
+	else
+		timeout 30 node "$JS" refuse "$f" >/dev/null
+	fi && agree=$((agree + 1)) || differ=$((differ + 1))
+done
+[ "$differ" -eq 0 ]
+ok $? "60 corrupt payloads under a good check sum: C and fba.js agree on \
+$agree ($took decoded, the rest refused by both), differ on $differ"
+
 # The speech for the web.
 probe() {
 	ffprobe -v error -select_streams a -show_entries "$2" -of csv=p=0 "$1" |
