@@ -274,6 +274,12 @@ static const char *store_migrations[] = {
 	"ALTER TABLE otp ADD COLUMN pin_hash TEXT NOT NULL DEFAULT '';"
 	"DELETE FROM session;"
 	"DELETE FROM login;",
+
+	/*
+	 * A character's glTF model is served at its content's hash
+	 * (livemail-wapd(8), /g/): media found by kind and ETag.
+	 */
+	"CREATE INDEX media_etag ON media(kind, etag);",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

@@ -136,3 +136,9 @@ check_PROGRAMS += tests/fuzz/fuzz_allow
 tests_fuzz_fuzz_allow_SOURCES = tests/fuzz/fuzz_allow.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_allow_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/allow.dict
+
+FUZZ_TARGETS += fba
+check_PROGRAMS += tests/fuzz/fuzz_fba
+tests_fuzz_fuzz_fba_SOURCES = tests/fuzz/fuzz_fba.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_fba_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/fba.dict

@@ -113,3 +113,13 @@ EXTRA_DIST += tests/integ/http_framing.sh
 # gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
 TESTS += tests/integ/accounts.sh
 EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
+
+# The 3D message's files: .fba, .ogg, .m4a from say; play/render/fap read
+# .fba; wml/fba.js against the C decoder under node (tests/integ/fba.sh).
+TESTS += tests/integ/fba.sh
+EXTRA_DIST += tests/integ/fba.sh tests/integ/fba_js.js
+
+# livemail-wapd serves the 3D message: /m/TOKEN.fba .ogg .m4a, /g/HASH.glb,
+# /fba.js and the view's <model>, <fba>, <speech> (tests/integ/wapd_3d.sh).
+TESTS += tests/integ/wapd_3d.sh
+EXTRA_DIST += tests/integ/wapd_3d.sh tests/integ/wapd_3d.py

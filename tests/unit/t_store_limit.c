@@ -37,15 +37,15 @@
 
 static char	tmpl[] = "/tmp/t_store_limit.XXXXXX", path[256];
 
-/* The first column of sql's row, read with SQLite itself. */
+/* The first column of sql's row in the database at p, read with SQLite. */
 static int64_t
-sql_int(const char *sql)
+sql_int_at(const char *p, const char *sql)
 {
 	sqlite3		*db;
 	sqlite3_stmt	*st;
 	int64_t		 v = -1;
 
-	if (sqlite3_open(path, &db) != SQLITE_OK)
+	if (sqlite3_open(p, &db) != SQLITE_OK)
 		return -1;
 	if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) == SQLITE_OK) {
 		if (sqlite3_step(st) == SQLITE_ROW)
@@ -54,6 +54,12 @@ sql_int(const char *sql)
 	}
 	sqlite3_close(db);
 	return v;
+}
+
+static int64_t
+sql_int(const char *sql)
+{
+	return sql_int_at(path, sql);
 }
 
 static void
@@ -250,15 +256,44 @@ test_proofs(struct store *s)
 	    store_email_link_add(s, e, 60, tok, 8) == -1, "bad arguments");
 }
 
+/*
+ * The migration that made the limiter, found by opening scratch stores
+ * at each version (later migrations may follow it): 0 if none.
+ */
+static int
+limiter_version(void)
+{
+	struct store	*s;
+	char		 err[512], scratch[300];
+	int		 v, found = 0;
+
+	snprintf(scratch, sizeof(scratch), "%s.v", path);
+	for (v = store_schema_latest(); v > 0; v--) {
+		unlink(scratch);
+		if ((s = store_open_version(scratch, v, err,
+		    sizeof(err))) == NULL)
+			break;
+		store_close(s);
+		if (!sql_int_at(scratch, "SELECT count(*) FROM sqlite_master"
+		    " WHERE name = 'limiter'"))
+			break;
+		found = v;
+	}
+	unlink(scratch);
+	return found;
+}
+
 /* The migration voids the sessions stored in the clear before it. */
 static void
 test_migration(void)
 {
 	struct store	*s;
 	char		 err[512];
+	int		 v;
 
-	s = store_open_version(path, store_schema_latest() - 1, err,
-	    sizeof(err));
+	v = limiter_version();
+	tap_ok(v > 1, "the limiter's migration is %d", v);
+	s = store_open_version(path, v - 1, err, sizeof(err));
 	tap_ok(s != NULL, "a store before the limiter");
 	if (s == NULL)
 		return;
