@@ -30,8 +30,10 @@
 #include "file.h"
 #include "character.h"
 #include "face_adapt.h"
+#include "face_render.h"
+#include "face_tex.h"
 #include "gif_enc.h"
-#include "gltf.h"
+#include "gltf_model.h"
 #include "mask.h"
 #include "photo.h"
 #include "png.h"
@@ -186,28 +188,52 @@ character_texture(const struct image *rgb, struct image *tex, char *err,
 	return 0;
 }
 
-/* The mesh as VRML97 and as glTF 2.0, both textured by the PNG. */
+/* The mesh as VRML97, textured by texture.png. */
 static int
-character_meshes(const struct mesh *mesh, const uint8_t *png, size_t pnglen,
-    uint8_t **wrl, size_t *wrllen, uint8_t **glb, size_t *glblen, char *err,
-    size_t errlen)
+character_meshes(const struct mesh *mesh, uint8_t **wrl, size_t *wrllen,
+    char *err, size_t errlen)
 {
 	struct vrml_opts	 vo;
-	struct gltf_opts	 go;
 
 	memset(&vo, 0, sizeof(vo));
 	vo.texture_url = "texture.png";
 	vo.title = "LiveMail character";
 	vo.size = 0.2;
-	memset(&go, 0, sizeof(go));
-	go.png = png;
-	go.pnglen = pnglen;
-	go.name = "face";
-	go.size = 0.2;
-	if (vrml_write(mesh, &vo, wrl, wrllen, err, errlen) == -1 ||
-	    gltf_write(mesh, &go, glb, glblen, err, errlen) == -1)
+	if (vrml_write(mesh, &vo, wrl, wrllen, err, errlen) == -1)
 		return -1;
 	return 0;
+}
+
+/*
+ * face.glb (gltf_model.h) and its texture face.jpg: the head cropped
+ * from the photo, the sides and back filled (face_tex.h), as JPEG.
+ */
+static int
+character_glb(const struct face_model *m, const struct image *rgb,
+    uint8_t **jpg, size_t *jpglen, uint8_t **glb, size_t *glblen, char *err,
+    size_t errlen)
+{
+	struct gltf_model_opts	 go;
+	struct face_render_opts	 fo;
+	struct image		 tex;
+
+	memset(&go, 0, sizeof(go));
+	if (face_tex_make(m, rgb, &tex, &go.box, err, errlen) == -1)
+		return -1;
+	if (photo_encode_jpeg(&tex, CHARACTER_JPEG_QUALITY, jpg, jpglen, err,
+	    errlen) != PHOTO_OK) {
+		image_free(&tex);
+		return -1;
+	}
+	image_free(&tex);
+	face_render_opts_defaults(&fo);
+	go.jpeg = *jpg;
+	go.jpeglen = *jpglen;
+	go.photo_w = rgb->w;
+	go.photo_h = rgb->h;
+	go.size = 0.2;
+	memcpy(go.bg, fo.bg, 3);
+	return gltf_model_write(m, &go, glb, glblen, err, errlen);
 }
 
 int
@@ -222,7 +248,9 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	char			 mtext[MASK_FORMAT_MAX];
 	uint8_t			*png = NULL, *tpng = NULL, *wrl = NULL;
 	uint8_t			*glb = NULL, *lmm = NULL, *gif = NULL;
+	uint8_t			*jpg = NULL;
 	size_t			 pnglen, tpnglen = 0, wrllen, glblen, lmmlen;
+	size_t			 jpglen = 0;
 	size_t			 giflen;
 	double			 t0, t1, t2;
 	int			 r, rv = -1, n;
@@ -265,8 +293,9 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 		tpng = png;
 		tpnglen = pnglen;
 	}
-	if (character_meshes(&adapted.mesh, tpng, tpnglen, &wrl, &wrllen, &glb,
-	    &glblen, err, errlen) == -1 ||
+	if (character_meshes(&adapted.mesh, &wrl, &wrllen, err, errlen) == -1 ||
+	    character_glb(&adapted, &rgb, &jpg, &jpglen, &glb, &glblen, err,
+	    errlen) == -1 ||
 	    face_model_write(&adapted, &lmm, &lmmlen, err, errlen) == -1)
 		goto done;
 	if ((n = mask_format(&m, mtext, sizeof(mtext))) == -1 ||
@@ -284,6 +313,7 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 	    errlen) == -1 ||
 	    character_write(dir, "face.wrl", wrl, wrllen, err, errlen) == -1 ||
 	    character_write(dir, "face.glb", glb, glblen, err, errlen) == -1 ||
+	    character_write(dir, "face.jpg", jpg, jpglen, err, errlen) == -1 ||
 	    character_write(dir, "preview.gif", gif, giflen, err,
 	    errlen) == -1)
 		goto done;
@@ -303,6 +333,7 @@ done:
 	free(png);
 	free(wrl);
 	free(glb);
+	free(jpg);
 	free(lmm);
 	free(gif);
 	image_free(&rgb);

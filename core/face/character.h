@@ -32,6 +32,7 @@
 #define CHARACTER_PHOTO		"photo.png"
 #define CHARACTER_MAX_FILE	(32 * 1024 * 1024)
 #define CHARACTER_TEXTURE_MAX	1024	/* texture.png's longest side */
+#define CHARACTER_JPEG_QUALITY	90	/* face.jpg, face.glb's texture */
 #define CHARACTER_PREVIEW_W	88	/* preview.gif, for phone lists */
 #define CHARACTER_PREVIEW_H	72
 
@@ -54,7 +55,8 @@ struct character_build_stats {
  * Make a character from a photo (bytes as uploaded) and its mask
  * (livemail-mask(5) text) with the generic model at model_path: adapt
  * the head and write dir/character.lmm, photo.png, texture.png,
- * mask.txt, face.wrl, face.glb and preview.gif (dir is created). The
+ * mask.txt, face.wrl, face.glb, face.jpg (its texture) and preview.gif
+ * (dir is created). The
  * photo is re-encoded from its pixels, so no EXIF or GPS data is kept.
  * Returns 0, CHARACTER_EPHOTO or CHARACTER_EMASK for bad input, or -1
  * on a runtime failure, with the reason in err. stats may be NULL.

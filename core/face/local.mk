@@ -10,4 +10,6 @@ core_face_libface_a_SOURCES = \
 	core/face/gltf.h core/face/mask.c core/face/mask.h \
 	core/face/mask_detect.c core/face/mask_detect.h core/face/mesh.c \
 	core/face/mesh.h core/face/raster.c core/face/raster.h \
-	core/face/vrml.c core/face/vrml.h
+	core/face/vrml.c core/face/vrml.h \
+	core/face/face_tex.c core/face/face_tex.h core/face/gltf_model.c \
+	core/face/gltf_model.h

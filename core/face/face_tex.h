@@ -1,0 +1,71 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+
+/*
+ * The head's texture for face.glb and the 3d render: the photo cropped
+ * to the box the model's texture coordinates reach, with the texels the
+ * photo does not show of the head (the sides and the back, seen at a
+ * grazing angle or not at all) filled by carrying the colours round
+ * from the part it does show.
+ */
+
+#ifndef LM_FACE_TEX_H
+#define LM_FACE_TEX_H
+
+#include "face_model.h"
+#include "image.h"
+
+#define FACE_TEX_MARGIN	2	/* pixels round the texture coordinates */
+
+/* A box of photo pixels, top-left origin, rows down. */
+struct face_tex_box {
+	int	x0, y0, w, h;
+};
+
+/*
+ * The box of a pw x ph photo that holds every textured vertex's
+ * texture coordinate, with FACE_TEX_MARGIN pixels round it, clamped to
+ * the photo. -1 when no vertex is textured or the photo is empty.
+ */
+int	face_tex_box(const struct mesh *m, int pw, int ph,
+	    struct face_tex_box *b);
+
+/*
+ * A texture coordinate of the photo (u right, v up, 0..1 over pw x ph)
+ * as one of the box (u right, v up, 0..1 over the box).
+ */
+void	face_tex_uv(const struct face_tex_box *b, int pw, int ph,
+	    const float in[2], float out[2]);
+
+/* Every vertex's uv of m made the box's (face_tex_uv()). */
+void	face_tex_remap(const struct face_tex_box *b, int pw, int ph,
+	    struct mesh *m);
+
+/*
+ * The head's texture (3 channels, b->w x b->h) from photo (the one m
+ * was adapted to, 1, 3 or 4 channels): the box of face_tex_box(), with
+ * every texel outside the triangles that face the camera (from the
+ * front within about 70 degrees, textured, not anchored on the rim)
+ * filled by a membrane interpolation of those inside, so skin and hair
+ * colour go round the sides and the back instead of the photo's
+ * background. -1 on failure with a reason in err.
+ */
+int	face_tex_make(const struct face_model *m, const struct image *photo,
+	    struct image *out, struct face_tex_box *b, char *err,
+	    size_t errlen);
+
+#endif
