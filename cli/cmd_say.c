@@ -36,7 +36,9 @@
 #include "character.h"
 #include "cli.h"
 #include "face_render.h"
+#include "face_tex.h"
 #include "fap.h"
+#include "photo.h"
 #include "pipeline.h"
 #include "png.h"
 #include "speech.h"
@@ -342,7 +344,7 @@ cmd_play(struct cli *cli, int argc, char *argv[])
 /* What render was asked for (its flags). */
 struct cmd_render_args {
 	struct face_render_opts	 fo;
-	const char		*model, *out, *fap;
+	const char		*model, *out, *fap, *texture;
 	long			 frame;
 	int			 kind;
 };
@@ -367,6 +369,9 @@ cmd_render_flag(struct cmd_render_args *a, int ch, const char *arg)
 	case 'F':
 		a->fap = arg;
 		return 0;
+	case 'T':
+		a->texture = arg;
+		return 0;
 	case 'n':
 		a->frame = strtol(arg, &end, 10);
 		if (*arg == '\0' || *end != '\0' || a->frame < 0) {
@@ -389,6 +394,7 @@ cmd_render_args(struct cmd_render_args *a, int argc, char *argv[])
 		{ "mode", required_argument, NULL, 'M' },
 		{ "fap", required_argument, NULL, 'F' },
 		{ "frame", required_argument, NULL, 'n' },
+		{ "texture", required_argument, NULL, 'T' },
 		{ NULL, 0, NULL, 0 }
 	};
 	int	ch, rv;
@@ -404,6 +410,10 @@ cmd_render_args(struct cmd_render_args *a, int argc, char *argv[])
 	if (optind != argc || a->model == NULL || a->out == NULL ||
 	    (a->fap == NULL) != (a->frame < 0))
 		return 1;
+	if (a->texture != NULL && a->fo.mode != FACE_RENDER_3D) {
+		fprintf(stderr, "livemail: --texture goes with --mode 3d\n");
+		return -1;
+	}
 	a->kind = pipeline_kind_of(a->out);
 	if (a->kind != PIPELINE_PNG && a->kind != PIPELINE_WBMP) {
 		fprintf(stderr, "livemail: --out %s: a still is .png or "
@@ -424,7 +434,8 @@ cmd_render_args(struct cmd_render_args *a, int argc, char *argv[])
  */
 static int
 cmd_render_still(const struct cmd_render_args *a, struct character *c,
-    const struct fap_frame *f, uint8_t **buf, size_t *len, char *err,
+    const struct fap_frame *f, const struct image *tex,
+    const struct face_tex_box *box, uint8_t **buf, size_t *len, char *err,
     size_t errlen)
 {
 	struct face_render	 fr;
@@ -435,14 +446,17 @@ cmd_render_still(const struct cmd_render_args *a, struct character *c,
 
 	memset(&cur, 0, sizeof(cur));
 	memset(&rgb, 0, sizeof(rgb));
-	if (face_render_init(&fr, &a->fo, &c->model.mesh, &c->photo, err,
-	    errlen) == -1)
+	if (face_render_init(&fr, &a->fo, &c->model.mesh, tex != NULL ?
+	    tex : &c->photo, err, errlen) == -1)
 		return -1;
 	if (face_model_mesh_init(&c->model, &cur) == -1 ||
 	    face_model_deform(&c->model, f, &cur) == -1) {
 		snprintf(err, errlen, "cannot deform the model");
 		goto out;
 	}
+	/* face.jpg covers the head's box of the photo: its uv are the box's. */
+	if (tex != NULL)
+		face_tex_remap(box, c->photo.w, c->photo.h, &cur);
 	if (face_render_frame(&fr, &cur, err, errlen) == -1)
 		goto out;
 	im = &fr.t.color;
@@ -479,6 +493,37 @@ cmd_render_write(const char *out, const uint8_t *buf, size_t len, char *err,
 	return 0;
 }
 
+/*
+ * --texture: the character's face.jpg (or any image of its head's box,
+ * face_tex.h), as face.glb carries it, for the 3d render.
+ */
+static int
+cmd_render_texture(const char *path, const struct character *c,
+    struct image *tex, struct face_tex_box *box, char *err, size_t errlen)
+{
+	char	*buf;
+	size_t	 len;
+	int	 r;
+
+	if (face_tex_box(&c->model.mesh, c->photo.w, c->photo.h, box) == -1) {
+		snprintf(err, errlen, "the model has no textured vertex");
+		return -1;
+	}
+	if (file_read(path, CHARACTER_MAX_FILE, &buf, &len, err, errlen) == -1)
+		return -1;
+	r = photo_decode(buf, len, tex, NULL, err, errlen);
+	free(buf);
+	if (r != PHOTO_OK)
+		return -1;
+	if (tex->w != box->w || tex->h != box->h) {
+		snprintf(err, errlen, "%dx%d, not the head's box %dx%d of this "
+		    "character's photo", tex->w, tex->h, box->w, box->h);
+		image_free(tex);
+		return -1;
+	}
+	return 0;
+}
+
 int
 cmd_render(struct cli *cli, int argc, char *argv[])
 {
@@ -487,6 +532,8 @@ cmd_render(struct cli *cli, int argc, char *argv[])
 	struct fap_stream	 fs;
 	struct fap_frame	 neutral;
 	const struct fap_frame	*f = &neutral;
+	struct image		 tex;
+	struct face_tex_box	 box;
 	char			 err[1024];
 	uint8_t			*buf = NULL;
 	size_t			 len = 0;
@@ -496,7 +543,7 @@ cmd_render(struct cli *cli, int argc, char *argv[])
 		if (rv > 0)
 			fprintf(stderr, "usage: livemail render --model DIR "
 			    "--out FILE.png [--size WxH] [--mode photo|face|3d] "
-			    "[--fap FILE --frame N]\n");
+			    "[--fap FILE --frame N] [--texture FILE]\n");
 		return CLI_USAGE;
 	}
 	cmd_quiet(cli);
@@ -520,11 +567,18 @@ cmd_render(struct cli *cli, int argc, char *argv[])
 		return CLI_USAGE;
 	}
 	rv = CLI_OK;
-	if (cmd_render_still(&a, &c, f, &buf, &len, err, sizeof(err)) == -1 ||
+	memset(&tex, 0, sizeof(tex));
+	if (a.texture != NULL && cmd_render_texture(a.texture, &c, &tex, &box,
+	    err, sizeof(err)) == -1) {
+		fprintf(stderr, "livemail: --texture %s: %s\n", a.texture, err);
+		rv = CLI_USAGE;
+	} else if (cmd_render_still(&a, &c, f, a.texture ? &tex : NULL, &box,
+	    &buf, &len, err, sizeof(err)) == -1 ||
 	    cmd_render_write(a.out, buf, len, err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);
 		rv = CLI_FAIL;
 	}
+	image_free(&tex);
 	free(buf);
 	character_free(&c);
 	if (have_fs)

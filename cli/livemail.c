@@ -48,7 +48,8 @@ static const struct cli_command cli_commands[] = {
 	{ "adapt", cmd_adapt, "adapt --photo FILE --mask FILE --out DIR "
 	    "[--model FILE]" },
 	{ "render", cmd_render, "render --model DIR --out FILE.png "
-	    "[--size WxH] [--mode photo|face|3d] [--fap FILE --frame N]" },
+	    "[--size WxH] [--mode photo|face|3d] [--fap FILE --frame N] "
+	    "[--texture FILE]" },
 	{ "say", cmd_say, "say --model DIR --text TEXT --out FILE "
 	    "[--out FILE ...] [--voice V] [--size WxH|photo] [--fps N] "
 	    "[--mode photo|3d]" },
