@@ -102,6 +102,15 @@
 				</script>
 			</xsl:if>
 			<style>body{font-family:sans-serif;max-width:40em;margin:auto;padding:0 1em}img{vertical-align:middle;margin-right:.5em}form.inline{display:inline}</style>
+			<xsl:if test="@name = 'message' and message/model">
+				<link rel="stylesheet">
+					<xsl:attribute name="href">
+						<xsl:call-template name="url">
+							<xsl:with-param name="path" select="'/player.css'"/>
+						</xsl:call-template>
+					</xsl:attribute>
+				</link>
+			</xsl:if>
 			<xsl:if test="@name = 'mask'">
 				<style>#lm-mask{display:block;width:100%;height:auto;max-height:75vh;background:#222;touch-action:none;user-select:none}#lm-mask .lm-pt{cursor:grab}#lm-mask .lm-pt:focus{outline:none}#lm-mask circle{stroke-width:2px;vector-effect:non-scaling-stroke}#lm-mask .lm-m circle{fill:rgba(255,204,0,.4);stroke:#fc0}#lm-mask .lm-l circle{fill:rgba(0,204,255,.4);stroke:#0cf}#lm-mask .lm-r circle{fill:rgba(255,0,204,.4);stroke:#f0c}#lm-mask .lm-sel circle{fill:rgba(255,0,0,.6);stroke:#fff}#lm-mask text{fill:#fff;stroke:#000;stroke-width:3px;paint-order:stroke;vector-effect:non-scaling-stroke;font-family:sans-serif;pointer-events:none}ol.lm-legend{columns:2;font-size:.9em}.lm-legend .lm-m b{color:#a70}.lm-legend .lm-l b{color:#07a}.lm-legend .lm-r b{color:#a0a}#lm-mask-text{width:100%;font-family:monospace}</style>
 			</xsl:if>
@@ -498,6 +507,21 @@
 	<xsl:variable name="u" select="concat(/page/@base, '/m/', $m/@token)"/>
 	<figure>
 		<xsl:choose>
+			<!--
+			 The photo-mode video first, muted (browsers play sound only
+			 after a gesture: its controls give it), the GIF inside it
+			 for browsers without MP4.
+			-->
+			<xsl:when test="$m/media[@kind = 'mp4'] and $m/model">
+				<video class="lm-video" controls="controls"
+				    autoplay="autoplay" muted="muted" loop="loop"
+				    playsinline="playsinline" preload="auto"
+				    src="{$u}.mp4">
+					<xsl:if test="$m/media[@kind = 'gif']">
+						<img alt="{$m/@character}" src="{$u}.gif"/>
+					</xsl:if>
+				</video>
+			</xsl:when>
 			<xsl:when test="$m/media[@kind = 'gif']">
 				<img alt="{$m/@character}" src="{$u}.gif"/>
 			</xsl:when>
@@ -512,11 +536,18 @@
 		</xsl:choose>
 		<figcaption><xsl:value-of select="$m/text"/></figcaption>
 	</figure>
-	<xsl:if test="$m/media[@kind = 'mp4']">
-		<video controls="controls" preload="none" src="{$u}.mp4">
-			<a href="{$u}.mp4">Video (MP4)</a>
-		</video>
-	</xsl:if>
+	<xsl:choose>
+		<xsl:when test="$m/model and $m/fba">
+			<xsl:call-template name="player">
+				<xsl:with-param name="m" select="$m"/>
+			</xsl:call-template>
+		</xsl:when>
+		<xsl:when test="$m/media[@kind = 'mp4']">
+			<video controls="controls" preload="none" src="{$u}.mp4">
+				<a href="{$u}.mp4">Video (MP4)</a>
+			</video>
+		</xsl:when>
+	</xsl:choose>
 	<xsl:if test="$m/media[@kind = '3gp' or @kind = 'mp4' or
 	    @kind = 'wav']">
 		<p>
@@ -547,6 +578,48 @@
 			</xsl:for-each>
 		</ul>
 	</xsl:if>
+</xsl:template>
+
+<!--
+ The 3D player (wml/player.js, which needs WebGL and scripts): the button
+ opens it in place of the video; the model, the FAP stream and the
+ speech come as data attributes. Without scripts the button stays hidden.
+-->
+<xsl:template name="player">
+	<xsl:param name="m"/>
+	<div class="lm-3d" data-model="{concat(/page/@base, $m/model/@href)}"
+	    data-fba="{concat(/page/@base, $m/fba/@href)}">
+		<xsl:for-each select="$m/speech">
+			<xsl:choose>
+				<xsl:when test="starts-with(@type, 'audio/ogg')">
+					<xsl:attribute name="data-ogg">
+						<xsl:value-of select="concat(/page/@base, @href)"/>
+					</xsl:attribute>
+				</xsl:when>
+				<xsl:when test="starts-with(@type, 'audio/mp4')">
+					<xsl:attribute name="data-m4a">
+						<xsl:value-of select="concat(/page/@base, @href)"/>
+					</xsl:attribute>
+				</xsl:when>
+			</xsl:choose>
+		</xsl:for-each>
+		<button type="button" class="lm-3d-open" hidden="hidden">Turn the
+		    head (3D)</button>
+	</div>
+	<script defer="defer">
+		<xsl:attribute name="src">
+			<xsl:call-template name="url">
+				<xsl:with-param name="path" select="'/fba.js'"/>
+			</xsl:call-template>
+		</xsl:attribute>
+	</script>
+	<script defer="defer">
+		<xsl:attribute name="src">
+			<xsl:call-template name="url">
+				<xsl:with-param name="path" select="'/player.js'"/>
+			</xsl:call-template>
+		</xsl:attribute>
+	</script>
 </xsl:template>
 
 <!-- A delivery of a message (its sender sees them): channel and state. -->

@@ -2,5 +2,6 @@
 # $(pkgdatadir)/wml where livemail-wapd(8) reads them.
 wmldir = $(pkgdatadir)/wml
 dist_wml_DATA = wml/wml11.xsl wml/xhtmlmp.xsl wml/html5.xsl \
-	wml/editor.js wml/progress.js
+	wml/editor.js wml/progress.js \
+	wml/player.js wml/player.css
 EXTRA_DIST += wml/README

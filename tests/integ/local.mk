@@ -47,6 +47,9 @@ TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
 EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
+# The 3D player in headless Chromium against livemail render --mode 3d.
+TESTS += tests/integ/web_player.sh
+EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs
 
 # The SMPP session against npm smpp as the SMSC.
 # The carrier wired into livemail-gateway (-S, -K, -M, the delivery

@@ -1,0 +1,103 @@
+#!/bin/sh
+# The 3D player (wml/player.js) against the C player: headless Chromium
+# (WebGL by SwiftShader) opens a real message from real livemail-wapd and
+# livemail-renderd, plays it, holds five frames spread over it (the mouth
+# at its widest and the head at its most turned among them) and each
+# canvas must match `livemail render --mode 3d --texture face.jpg` of the
+# same frame at 512x512: silhouettes (IoU) >= 99 %, PSNR >= 30 dB inside
+# both away from a 2-pixel band along them. The frames are the message's
+# own .fba when the page links one (with wml/fba.js); else, until wapd
+# serves the 3D message, a page of this test's own over face.glb with the
+# frames of `livemail say --out x.fap` for the same text (said as a
+# diagnostic). The browser's part is web_player.mjs. LM_SCREENSHOTS=DIR
+# keeps the frames (player-N.png, c-N.png). Missing chromium, node or the
+# package: skip, but fail in CI.
+. "$top_srcdir/tests/integ/lib.sh"
+
+. "$top_srcdir/tests/integ/node_lib.sh"
+
+CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
+[ -x "$CHROMIUM" ] || missing "no $CHROMIUM (apt-get install chromium)"
+node_modules_for playwright-core
+export CHROMIUM
+: "${LM_DATADIR:=$top_srcdir/data}"
+: "${LIVEMAIL_WML_DIR:=$top_srcdir/wml}"
+export LM_DATADIR LIVEMAIL_WML_DIR
+LM="$top_builddir/livemail"
+
+tmp=$(mktemp -d /tmp/lm-web-player.XXXXXX) || exit 1
+wpid="" rpid="" npid=""
+cleanup() {
+	for p in $npid $wpid $rpid; do kill -9 "$p" 2>/dev/null; done
+	[ -n "$rpid" ] && pkill -9 -f "livemail-renderd.*$tmp" 2>/dev/null
+	[ -n "$npid" ] && pkill -9 -f "chromium.*$tmp/profile" 2>/dev/null
+	rm -rf "$tmp"
+}
+trap cleanup EXIT
+
+P=$(free_port)
+D="$tmp/d"
+mkdir -p "$D"
+printf 'wapd {\n\tlisten 127.0.0.1:%s\n}\nlimits {\n\trate-limits no\n}\n' \
+    "$P" >"$tmp/lm.conf"
+PH="$top_srcdir/tests/data/photo"
+TEXT="Peter bought a big map of the old harbour"
+"$LM" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null
+id=$("$LM" -D "$D" character add --owner +385911234567 --name Eileen \
+    --photo "$PH/astronaut-256.jpg" --mask "$PH/astronaut-256.mask" --public)
+ok $? "character add adapts the face"
+CH="$D/characters/$id"
+[ -f "$CH/face.glb" ] && [ -f "$CH/face.jpg" ]
+ok $? "the character has face.glb and face.jpg"
+tok=$("$LM" -D "$D" send --from +385911234567 --character "$id" \
+    --text "$TEXT")
+ok $? "the message is queued ($tok)"
+
+"$top_builddir/livemail-renderd" -d -f "$tmp/lm.conf" -D "$D" -w 1 \
+    2>"$tmp/renderd.log" &
+rpid=$!
+wait_log "$tmp/renderd.log" "renderd ready" 10
+"$top_builddir/livemail-wapd" -d -f "$tmp/lm.conf" -D "$D" \
+    -u "http://127.0.0.1:$P" 2>"$tmp/wapd.log" &
+wpid=$!
+wait_port "$P" 10
+ok $? "livemail-wapd listens"
+i=0
+while ! "$LM" -D "$D" status "$tok" 2>/dev/null | grep -q "^ready "; do
+	i=$((i + 1))
+	[ $i -gt 600 ] && break
+	sleep 0.1
+done
+"$LM" -D "$D" status "$tok" | grep -q "^ready "
+ok $? "renderd rendered the message"
+
+# The frames the C side renders: the page's .fba, or our own .fap.
+"$LM" say --model "$CH" --text "$TEXT" --out "$tmp/own.fap" >/dev/null 2>&1
+ok $? "livemail say writes the message's FAPs as .fap"
+
+SHOTS=${LM_SCREENSHOTS:-$tmp/shots}
+mkdir -p "$SHOTS" "$tmp/profile"
+export BASE="http://127.0.0.1:$P" TOKEN="$tok" CHAR="$CH" LM SHOTS
+export PROFILE="$tmp/profile" TMPD="$tmp" OWNFAP="$tmp/own.fap"
+export WML="$LIVEMAIL_WML_DIR" TAP_COUNT="$tmp/count" TAP_START=$n
+node "$top_srcdir/tests/integ/web_player.mjs" &
+npid=$!
+wait "$npid"
+rc=$?
+npid=""
+n=$(cat "$tmp/count" 2>/dev/null || echo "$n")
+[ "$rc" -eq 0 ] || failures=$((failures + 1))
+[ "$rc" -le 1 ]
+ok $? "the browser's script ran to its end (exit $rc)"
+
+for p in $wpid $rpid; do kill -TERM "$p"; done
+wait "$wpid"
+ok $? "wapd stops cleanly"
+wait "$rpid"
+ok $? "renderd stops cleanly"
+wpid="" rpid=""
+if [ "${failures:-0}" -ne 0 ]; then
+	tail -8 "$tmp/wapd.log" | sed 's/^/# wapd: /'
+	tail -8 "$tmp/renderd.log" | sed 's/^/# renderd: /'
+fi
+done_testing
