@@ -6,6 +6,7 @@ dist_man_MANS += \
 	man/livemail-fap.5 \
 	man/livemail-model.5 \
 	man/livemail-character.5 \
+	man/livemail-glb.5 \
 	man/livemail-gateway.8 \
 	man/livemail-protocol.7 \
 	man/livemail-renderd.8 \

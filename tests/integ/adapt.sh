@@ -84,7 +84,7 @@ $m68
 EOF
 
 files="character.lmm photo.png texture.png mask.txt face.wrl face.glb"
-files="$files preview.gif"
+files="$files face.jpg preview.gif"
 for v in astronaut-256 astronaut-512 astronaut-256-mirror \
     astronaut-256-bright astronaut-crop astronaut-256-roll; do
 	d="$tmp/$v"
