@@ -76,6 +76,9 @@ TESTS += tests/unit/t_face_model tests/unit/t_face_adapt \
 	tests/unit/t_headgen.sh
 EXTRA_DIST += tests/unit/t_headgen.sh tests/unit/t_face_model_bad.def \
 	tests/unit/t_face_model_dirs.def
+# face.glb and its texture (core/face/gltf_model.c, core/face/face_tex.c).
+check_PROGRAMS += tests/unit/t_gltf_model
+TESTS += tests/unit/t_gltf_model
 
 # Carrier links (gateway/libcarrier.a: SMPP PDUs and session, Kannel).
 check_PROGRAMS += tests/unit/t_smpp_pdu
