@@ -10,7 +10,8 @@
 # serves the 3D message, a page of this test's own over face.glb with the
 # frames of `livemail say --out x.fap` for the same text (said as a
 # diagnostic). The browser's part is web_player.mjs. LM_SCREENSHOTS=DIR
-# keeps the frames (player-N.png, c-N.png). Missing chromium, node or the
+# keeps the frames (player-N.png, c-N.png); LM_PHOTO and LM_MASK play
+# another face. Missing chromium, node or the
 # package: skip, but fail in CI.
 . "$top_srcdir/tests/integ/lib.sh"
 
@@ -44,7 +45,8 @@ PH="$top_srcdir/tests/data/photo"
 TEXT="Peter bought a big map of the old harbour"
 "$LM" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null
 id=$("$LM" -D "$D" character add --owner +385911234567 --name Eileen \
-    --photo "$PH/astronaut-256.jpg" --mask "$PH/astronaut-256.mask" --public)
+    --photo "${LM_PHOTO:-$PH/astronaut-256.jpg}" \
+    --mask "${LM_MASK:-$PH/astronaut-256.mask}" --public)
 ok $? "character add adapts the face"
 CH="$D/characters/$id"
 [ -f "$CH/face.glb" ] && [ -f "$CH/face.jpg" ]
