@@ -590,11 +590,20 @@
 			    -TURN_YAW * r, TURN_YAW * r);
 			self.pitch = clampi(self.pitch + (e.clientY - y0) * 0.5 *
 			    r, -TURN_PITCH * r, TURN_PITCH * r);
+			self.moved = self.moved || e.clientX !== x0 ||
+			    e.clientY !== y0;
 			x0 = e.clientX;
 			y0 = e.clientY;
 			self.dirty = true;
 		});
-		c.addEventListener("pointerup", function () { on = false; });
+		c.addEventListener("pointerup", function (e) {
+			/* A tap (no drag) plays the message again, with sound. */
+			if (on && Math.abs(e.clientX - x0) + Math.abs(e.clientY - y0) <
+			    4 && !self.moved)
+				self.play();
+			on = false;
+			self.moved = false;
+		});
 		c.addEventListener("pointercancel", function () { on = false; });
 	};
 
@@ -682,9 +691,6 @@
 				fig.hidden = true;
 			}
 			box.classList.add("lm-3d-on");
-			canvas.addEventListener("dblclick", function () {
-				p.play();
-			});
 			p.run();
 			p.play();
 			LmPlayer.players.push(p);
