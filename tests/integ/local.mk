@@ -47,9 +47,12 @@ TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
 EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
-# The 3D player in headless Chromium against livemail render --mode 3d.
-TESTS += tests/integ/web_player.sh
-EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs
+# The 3D player in headless Chromium against livemail render --mode 3d,
+# and its deformation in node against face_model_deform().
+TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
+check_PROGRAMS += tests/integ/deform_dump
+EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs \
+	tests/integ/player_deform.sh tests/integ/player_deform.mjs
 
 # The SMPP session against npm smpp as the SMSC.
 # The carrier wired into livemail-gateway (-S, -K, -M, the delivery
