@@ -455,8 +455,11 @@ cmd_render_still(const struct cmd_render_args *a, struct character *c,
 		goto out;
 	}
 	/* face.jpg covers the head's box of the photo: its uv are the box's. */
-	if (tex != NULL)
-		face_tex_remap(box, c->photo.w, c->photo.h, &cur);
+	if (tex != NULL && face_tex_remap(&c->model, box, c->photo.w,
+	    c->photo.h, &cur) == -1) {
+		snprintf(err, errlen, "out of memory");
+		goto out;
+	}
 	if (face_render_frame(&fr, &cur, err, errlen) == -1)
 		goto out;
 	im = &fr.t.color;
@@ -505,7 +508,7 @@ cmd_render_texture(const char *path, const struct character *c,
 	size_t	 len;
 	int	 r;
 
-	if (face_tex_box(&c->model.mesh, c->photo.w, c->photo.h, box) == -1) {
+	if (face_tex_box(&c->model, c->photo.w, c->photo.h, box) == -1) {
 		snprintf(err, errlen, "the model has no textured vertex");
 		return -1;
 	}

@@ -27,10 +27,16 @@
 #include <string.h>
 
 #include "face_tex.h"
+#include "mask.h"
+#include "raster.h"
 
 /* A triangle counts as seen when its normal is within this of the view. */
 #define FACE_TEX_FRONT	0.5	/* cos 60 degrees */
 #define FACE_TEX_LEVELS	16
+/* Normal z: from FACE_TEX_SIDE0 on vertices go round, all at SIDE1. */
+#define FACE_TEX_SIDE0	0.35	/* 70 degrees */
+#define FACE_TEX_SIDE1	(-0.1)
+#define FACE_TEX_PUSH	0.35	/* of the face's height, at most */
 
 /* One level of the fill: colour (premultiplied while pulled) and weight. */
 struct face_tex_level {
@@ -39,21 +45,104 @@ struct face_tex_level {
 	float	*a;		/* w * h */
 };
 
-int
-face_tex_box(const struct mesh *m, int pw, int ph, struct face_tex_box *b)
+/*
+ * The head texture's coordinate of each vertex, in the photo (u = x / w,
+ * v = y / h): its texture anchor, moved out from the face's centre (the
+ * mean of the mask points) by up to FACE_TEX_PUSH of the face's height
+ * as its normal turns away from the camera past FACE_TEX_SIDE0 (the
+ * eyes, which have their own material, stay). So the
+ * sides and the back, which the photo shows foreshortened or not at
+ * all, take texels round the face that face_tex_make() fills, not a
+ * second, stretched copy of the cheek or the ear. *t gets per vertex
+ * how far it went (0 on the face). -1 when memory runs out.
+ */
+static int
+face_tex_coords(const struct face_model *m, int pw, int ph, float *uv,
+    float *t)
+{
+	const struct mesh	*me = &m->mesh;
+	double			 c[2] = { 0, 0 }, top[2] = { 0, 0 }, len, d[2];
+	float			*nrm;
+	uint8_t			*stay;
+	size_t			 i;
+	int			 k, n = 0, v, vt, vc, first = -1;
+
+	nrm = calloc(me->nverts * 3, sizeof(float));
+	stay = calloc(me->nverts + 1, 1);
+	if (nrm == NULL || stay == NULL) {
+		free(nrm);
+		free(stay);
+		return -1;
+	}
+	raster_normals(me, nrm);
+	for (i = 0; i < me->ntris; i++) {
+		int	mt = me->nmaterials > 0 ? me->mat[i] : 0;
+
+		if (me->nmaterials > 0 && !me->materials[mt].textured)
+			continue;
+		if (first < 0)
+			first = mt;
+		for (k = 0; mt != first && k < 3; k++)
+			stay[me->tris[3 * i + k]] = 1;
+	}
+	for (k = 0; k < MASK_NPOINTS; k++) {
+		if ((v = face_model_fdp_vertex(m, mask_points[k].group,
+		    mask_points[k].index)) < 0)
+			continue;
+		c[0] += me->pos[3 * v];
+		c[1] += me->pos[3 * v + 1];
+		n++;
+	}
+	if (n > 0) {
+		c[0] /= n;
+		c[1] /= n;
+	}
+	vt = face_model_fdp_vertex(m, 11, 4);
+	vc = face_model_fdp_vertex(m, 2, 1);
+	if (vt >= 0 && vc >= 0) {
+		top[0] = me->pos[3 * vt] - me->pos[3 * vc];
+		top[1] = me->pos[3 * vt + 1] - me->pos[3 * vc + 1];
+	}
+	len = hypot(top[0], top[1]) * FACE_TEX_PUSH;
+	for (i = 0; i < me->nverts; i++) {
+		double	x = m->anchor ? m->anchor[2 * i] : me->pos[3 * i];
+		double	y = m->anchor ? m->anchor[2 * i + 1] : me->pos[3 * i + 1];
+		double	s = (FACE_TEX_SIDE0 - nrm[3 * i + 2]) /
+		    (FACE_TEX_SIDE0 - FACE_TEX_SIDE1), r;
+
+		s = stay[i] || s < 0 ? 0 : s > 1 ? 1 : s;
+		d[0] = x - c[0];
+		d[1] = y - c[1];
+		r = hypot(d[0], d[1]);
+		if (r > 1e-9 && n > 0) {
+			x += d[0] / r * s * len;
+			y += d[1] / r * s * len;
+		}
+		uv[2 * i] = (float)(x / pw);
+		uv[2 * i + 1] = (float)(y / ph);
+		if (t != NULL)
+			t[i] = (float)s;
+	}
+	free(nrm);
+	free(stay);
+	return 0;
+}
+
+/* The box of the coordinates uv of m's textured vertices. */
+static int
+face_tex_bounds(const struct mesh *m, const float *uvs, int pw, int ph,
+    struct face_tex_box *b)
 {
 	double	lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
 	double	x, y;
 	size_t	t;
 	int	k, any = 0, x1, y1;
 
-	if (pw <= 0 || ph <= 0)
-		return -1;
 	for (t = 0; t < m->ntris; t++) {
 		if (m->nmaterials > 0 && !m->materials[m->mat[t]].textured)
 			continue;
 		for (k = 0; k < 3; k++) {
-			const float	*uv = m->uv + 2 * m->tris[3 * t + k];
+			const float	*uv = uvs + 2 * m->tris[3 * t + k];
 
 			if (!isfinite(uv[0]) || !isfinite(uv[1]))
 				continue;
@@ -79,6 +168,22 @@ face_tex_box(const struct mesh *m, int pw, int ph, struct face_tex_box *b)
 	return 0;
 }
 
+int
+face_tex_box(const struct face_model *m, int pw, int ph,
+    struct face_tex_box *b)
+{
+	float	*uv;
+	int	 rv;
+
+	if (pw <= 0 || ph <= 0 ||
+	    (uv = calloc(m->mesh.nverts * 2 + 1, sizeof(float))) == NULL)
+		return -1;
+	rv = face_tex_coords(m, pw, ph, uv, NULL) == -1 ? -1 :
+	    face_tex_bounds(&m->mesh, uv, pw, ph, b);
+	free(uv);
+	return rv;
+}
+
 void
 face_tex_uv(const struct face_tex_box *b, int pw, int ph, const float in[2],
     float out[2])
@@ -89,17 +194,18 @@ face_tex_uv(const struct face_tex_box *b, int pw, int ph, const float in[2],
 	out[1] = (float)(1 - (ytop - b->y0) / b->h);
 }
 
-void
-face_tex_remap(const struct face_tex_box *b, int pw, int ph, struct mesh *m)
+int
+face_tex_remap(const struct face_model *m, const struct face_tex_box *b,
+    int pw, int ph, struct mesh *out)
 {
-	float	uv[2];
 	size_t	i;
 
-	for (i = 0; i < m->nverts; i++) {
-		face_tex_uv(b, pw, ph, m->uv + 2 * i, uv);
-		m->uv[2 * i] = uv[0];
-		m->uv[2 * i + 1] = uv[1];
-	}
+	if (out->nverts != m->mesh.nverts ||
+	    face_tex_coords(m, pw, ph, out->uv, NULL) == -1)
+		return -1;
+	for (i = 0; i < out->nverts; i++)
+		face_tex_uv(b, pw, ph, out->uv + 2 * i, out->uv + 2 * i);
+	return 0;
 }
 
 /* Is vertex i where the photo shows it (not anchored elsewhere)? */
@@ -111,9 +217,9 @@ face_tex_own(const struct face_model *m, size_t i)
 	    m->anchor[2 * i + 1] == m->mesh.pos[3 * i + 1]);
 }
 
-/* Mark the texels (box coordinates) triangle t of m covers. */
+/* Mark the texels (box coordinates) triangle t of m covers at uvs. */
 static void
-face_tex_cover(const struct face_model *m, size_t t,
+face_tex_cover(const struct face_model *m, const float *uvs, size_t t,
     const struct face_tex_box *b, int pw, int ph, uint8_t *known)
 {
 	const struct mesh	*me = &m->mesh;
@@ -121,7 +227,7 @@ face_tex_cover(const struct face_model *m, size_t t,
 	int			 k, x, y, xa, xb, ya, yb;
 
 	for (k = 0; k < 3; k++) {
-		const float	*uv = me->uv + 2 * me->tris[3 * t + k];
+		const float	*uv = uvs + 2 * me->tris[3 * t + k];
 
 		px[k] = uv[0] * pw - b->x0;
 		py[k] = (1 - uv[1]) * ph - b->y0;
@@ -154,10 +260,14 @@ face_tex_cover(const struct face_model *m, size_t t,
 		}
 }
 
-/* Which texels the photo shows of the head: seen triangles, eroded. */
+/*
+ * Which texels the photo shows of the head: the triangles it sees, none
+ * of whose vertices went round (uvs, st of face_tex_coords()), eroded.
+ */
 static void
-face_tex_known(const struct face_model *m, const struct face_tex_box *b,
-    int pw, int ph, uint8_t *known, uint8_t *tmp)
+face_tex_known(const struct face_model *m, const float *uvs, const float *st,
+    const struct face_tex_box *b, int pw, int ph, uint8_t *known,
+    uint8_t *tmp)
 {
 	const struct mesh	*me = &m->mesh;
 	size_t			 t;
@@ -174,7 +284,8 @@ face_tex_known(const struct face_model *m, const struct face_tex_box *b,
 		if (me->nmaterials > 0 && !me->materials[me->mat[t]].textured)
 			continue;
 		if (!face_tex_own(m, tr[0]) || !face_tex_own(m, tr[1]) ||
-		    !face_tex_own(m, tr[2]))
+		    !face_tex_own(m, tr[2]) || st[tr[0]] > 0 || st[tr[1]] > 0 ||
+		    st[tr[2]] > 0)
 			continue;
 		for (k = 0; k < 3; k++) {
 			e1[k] = (double)p1[k] - a[k];
@@ -186,7 +297,7 @@ face_tex_known(const struct face_model *m, const struct face_tex_box *b,
 		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 		if (!(len > 0) || n[2] / len < FACE_TEX_FRONT)
 			continue;
-		face_tex_cover(m, t, b, pw, ph, tmp);
+		face_tex_cover(m, uvs, t, b, pw, ph, tmp);
 	}
 	/* One texel off the edge: the photo's background bleeds there. */
 	for (y = 0; y < b->h; y++)
@@ -346,11 +457,19 @@ face_tex_make(const struct face_model *m, const struct image *photo,
     struct image *out, struct face_tex_box *b, char *err, size_t errlen)
 {
 	uint8_t	*known = NULL, *tmp = NULL;
+	float	*uv, *st;
 	int	 x, y, k, ch = photo->channels;
 
 	memset(out, 0, sizeof(*out));
-	if (photo->px == NULL || (ch != 1 && ch != 3 && ch != 4) ||
-	    face_tex_box(&m->mesh, photo->w, photo->h, b) == -1) {
+	uv = calloc(m->mesh.nverts * 2 + 1, sizeof(float));
+	st = calloc(m->mesh.nverts + 1, sizeof(float));
+	if (uv == NULL || st == NULL || photo->px == NULL ||
+	    (ch != 1 && ch != 3 && ch != 4) || photo->w <= 0 ||
+	    photo->h <= 0 || face_tex_coords(m, photo->w, photo->h, uv,
+	    st) == -1 || face_tex_bounds(&m->mesh, uv, photo->w, photo->h,
+	    b) == -1) {
+		free(uv);
+		free(st);
 		snprintf(err, errlen, "texture: no textured vertex or no "
 		    "photo");
 		return -1;
@@ -371,15 +490,19 @@ face_tex_make(const struct face_model *m, const struct image *photo,
 	tmp = malloc((size_t)b->w * b->h);
 	if (known == NULL || tmp == NULL)
 		goto oom;
-	face_tex_known(m, b, photo->w, photo->h, known, tmp);
+	face_tex_known(m, uv, st, b, photo->w, photo->h, known, tmp);
 	if (face_tex_fill(out, known) == -1)
 		goto oom;
 	free(known);
 	free(tmp);
+	free(uv);
+	free(st);
 	return 0;
 oom:
 	free(known);
 	free(tmp);
+	free(uv);
+	free(st);
 	image_free(out);
 	snprintf(err, errlen, "texture: out of memory");
 	return -1;

@@ -37,11 +37,13 @@ struct face_tex_box {
 };
 
 /*
- * The box of a pw x ph photo that holds every textured vertex's
- * texture coordinate, with FACE_TEX_MARGIN pixels round it, clamped to
- * the photo. -1 when no vertex is textured or the photo is empty.
+ * The box of a pw x ph photo that holds the head texture's coordinate
+ * of every textured vertex of m (the photo's, with the sides and back
+ * moved round the face, see face_tex.c), with FACE_TEX_MARGIN pixels
+ * round it, clamped to the photo. -1 when no vertex is textured, the
+ * photo is empty or memory runs out.
  */
-int	face_tex_box(const struct mesh *m, int pw, int ph,
+int	face_tex_box(const struct face_model *m, int pw, int ph,
 	    struct face_tex_box *b);
 
 /*
@@ -51,18 +53,23 @@ int	face_tex_box(const struct mesh *m, int pw, int ph,
 void	face_tex_uv(const struct face_tex_box *b, int pw, int ph,
 	    const float in[2], float out[2]);
 
-/* Every vertex's uv of m made the box's (face_tex_uv()). */
-void	face_tex_remap(const struct face_tex_box *b, int pw, int ph,
-	    struct mesh *m);
+/*
+ * out's uv (out a copy of m's mesh, deformed or not) become the head
+ * texture's, in box b: what face.glb carries. -1 on a mismatch or when
+ * memory runs out.
+ */
+int	face_tex_remap(const struct face_model *m,
+	    const struct face_tex_box *b, int pw, int ph, struct mesh *out);
 
 /*
  * The head's texture (3 channels, b->w x b->h) from photo (the one m
  * was adapted to, 1, 3 or 4 channels): the box of face_tex_box(), with
- * every texel outside the triangles that face the camera (from the
- * front within about 70 degrees, textured, not anchored on the rim)
+ * every texel outside the triangles that face the camera (within 60
+ * degrees, textured, no vertex anchored on the rim or moved round)
  * filled by a membrane interpolation of those inside, so skin and hair
  * colour go round the sides and the back instead of the photo's
- * background. -1 on failure with a reason in err.
+ * background or a stretched copy of the cheek. -1 on failure with a
+ * reason in err.
  */
 int	face_tex_make(const struct face_model *m, const struct image *photo,
 	    struct image *out, struct face_tex_box *b, char *err,

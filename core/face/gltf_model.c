@@ -682,6 +682,7 @@ gm_write_mesh(struct gm_doc *d)
 	const struct mesh		*me = &d->m->mesh;
 	const struct gltf_model_opts	*o = d->o;
 	size_t				 nv = me->nverts, i, k, off;
+	struct mesh			 tm;
 	int16_t				*q;
 	float				 uv[2];
 	int				 c;
@@ -703,16 +704,22 @@ gm_write_mesh(struct gm_doc *d)
 	/* Views of vertex attributes: 4-aligned elements, hence a stride. */
 	d->views.len -= 1;
 	wbuf_addstr(&d->views, ",\"byteStride\":8}");
-	/* "Images": uv (0, 0) is the image's top-left corner. */
+	/* The head texture's uv (face_tex.h); "Images": (0, 0) top-left. */
+	memset(&tm, 0, sizeof(tm));
+	if (mesh_copy(&tm, me) == -1 || face_tex_remap(d->m, &o->box,
+	    o->photo_w, o->photo_h, &tm) == -1) {
+		mesh_free(&tm);
+		return -1;
+	}
 	off = d->bin.len;
 	for (i = 0; i < nv; i++) {
-		face_tex_uv(&o->box, o->photo_w, o->photo_h, me->uv + 2 * i,
-		    uv);
-		uv[1] = 1 - uv[1];
+		uv[0] = tm.uv[2 * i];
+		uv[1] = 1 - tm.uv[2 * i + 1];
 		for (c = 0; c < 2; c++)
 			wbuf_le16(&d->bin, (uint16_t)lrintf(
 			    fminf(1, fmaxf(0, uv[c])) * 65535));
 	}
+	mesh_free(&tm);
 	d->a_uv = gm_acc(d, gm_view(d, off, GM_ARRAY), GM_USHORT, nv, "VEC2");
 	wbuf_addstr(&d->acc, ",\"normalized\":true}");
 	d->tex_mat = -1;

@@ -26,8 +26,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "face_adapt.h"
 #include "face_model.h"
 #include "face_tex.h"
+#include "file.h"
 #include "gltf_model.h"
 #include "image.h"
 #include "tap.h"
@@ -35,6 +37,7 @@
 #define T_W	256
 #define T_H	256
 
+/* The generic head adapted to the astronaut's mask (a 256x256 photo). */
 static struct face_model	generic;
 
 /* A photo of two colours: left half red, right half blue. */
@@ -63,28 +66,40 @@ t_box(void)
 	float			 uv[2], lo = 1, hi = 0;
 	size_t			 i;
 	int			 inside = 1;
-	int			 r = face_tex_box(m, T_W, T_H, &b);
+	struct mesh		 cur;
+	int			 r = face_tex_box(&generic, T_W, T_H, &b);
 
 	tap_ok(r == 0 && b.w > 0 && b.h > 0 &&
 	    b.x0 >= 0 && b.y0 >= 0 && b.x0 + b.w <= T_W &&
 	    b.y0 + b.h <= T_H, "the box %dx%d at %d,%d is in the photo", b.w,
 	    b.h, b.x0, b.y0);
+	memset(&cur, 0, sizeof(cur));
+	if (mesh_copy(&cur, m) == -1 ||
+	    face_tex_remap(&generic, &b, T_W, T_H, &cur) == -1)
+		abort();
 	for (i = 0; i < m->ntris * 3; i++) {
 		if (!m->materials[m->mat[i / 3]].textured)
 			continue;
-		face_tex_uv(&b, T_W, T_H, m->uv + 2 * m->tris[i], uv);
+		uv[0] = cur.uv[2 * cur.tris[i]];
+		uv[1] = cur.uv[2 * cur.tris[i] + 1];
 		lo = fminf(lo, fminf(uv[0], uv[1]));
 		hi = fmaxf(hi, fmaxf(uv[0], uv[1]));
-		inside &= uv[0] >= 0 && uv[0] <= 1 && uv[1] >= 0 && uv[1] <= 1;
+		/* Beyond the box only where it meets the photo's edge. */
+		inside &= (uv[0] >= 0 || b.x0 == 0) &&
+		    (uv[0] <= 1 || b.x0 + b.w == T_W) &&
+		    (uv[1] >= 0 || b.y0 + b.h == T_H) &&
+		    (uv[1] <= 1 || b.y0 == 0);
 	}
-	tap_ok(inside, "every textured vertex maps inside it (uv %.3f to "
-	    "%.3f)", lo, hi);
+	tap_ok(inside, "every textured vertex maps inside it or past the "
+	    "photo's edge (uv %.3f to %.3f)", lo, hi);
+	mesh_free(&cur);
 	uv[0] = (float)b.x0 / T_W;
 	uv[1] = 1 - (float)b.y0 / T_H;
 	face_tex_uv(&b, T_W, T_H, uv, uv);
 	tap_ok(fabsf(uv[0]) < 1e-6 && fabsf(uv[1] - 1) < 1e-6,
 	    "its top-left corner is uv (0, 1)");
-	tap_ok(face_tex_box(m, 0, T_H, &b) == -1, "no box for an empty photo");
+	tap_ok(face_tex_box(&generic, 0, T_H, &b) == -1,
+	    "no box for an empty photo");
 }
 
 /* The fill: what the photo shows stays, the rest comes from it. */
@@ -145,7 +160,7 @@ t_glb(void)
 	o.photo_w = T_W;
 	o.photo_h = T_H;
 	o.size = 0.2;
-	face_tex_box(&generic.mesh, T_W, T_H, &o.box);
+	face_tex_box(&generic, T_W, T_H, &o.box);
 	jl = (uint32_t)gltf_model_write(&generic, &o, &out, &len, err,
 	    sizeof(err));
 	tap_ok(jl == 0, "gltf_model_write: %zu bytes", len);
@@ -194,12 +209,30 @@ main(void)
 	struct image		 tex;
 	struct face_tex_box	 b;
 
+	const char		*src = getenv("top_srcdir");
+	struct face_model	 head;
+	struct mask		 mask;
+	char			*mt;
+	size_t			 ml;
+
 	snprintf(path, sizeof(path), "%s/head.lmm", dir ? dir : "data");
-	if (face_model_load(path, &generic, err, sizeof(err)) == -1) {
+	if (face_model_load(path, &head, err, sizeof(err)) == -1) {
 		tap_ok(0, "load %s", path);
 		tap_diag("%s", err);
 		return tap_done();
 	}
+	snprintf(path, sizeof(path), "%s/tests/data/photo/astronaut-256.mask",
+	    src ? src : ".");
+	if (file_read(path, 65536, &mt, &ml, err, sizeof(err)) == -1 ||
+	    mask_parse(mt, ml, &mask, err, sizeof(err)) == -1 ||
+	    face_adapt(&head, &mask, T_W, T_H, &generic, err,
+	    sizeof(err)) != 0) {
+		tap_ok(0, "adapt the head to %s", path);
+		tap_diag("%s", err);
+		return tap_done();
+	}
+	free(mt);
+	face_model_free(&head);
 	t_box();
 	t_fill(&tex, &b);
 	t_glb();
