@@ -603,8 +603,9 @@
 				</xsl:when>
 			</xsl:choose>
 		</xsl:for-each>
-		<button type="button" class="lm-3d-open" hidden="hidden">Turn the
-		    head (3D)</button>
+		<button type="button" class="lm-3d-open" hidden="hidden">
+			<xsl:text>Turn the head (3D)</xsl:text>
+		</button>
 	</div>
 	<script defer="defer">
 		<xsl:attribute name="src">
