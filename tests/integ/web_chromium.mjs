@@ -230,31 +230,20 @@ try {
 	    `the progress page long-polled (${waits.length} waits) and went on ` +
 	    `to the message in ${secs.toFixed(1)} s`);
 
-	// The finished GIF is shown and plays.
-	await page.waitForFunction(() => {
-		const i = document.querySelector('figure img');
-		return i && i.complete && i.naturalWidth > 0;
-	});
-	const img = await page.evaluate(() => {
-		const i = document.querySelector('figure img');
-		return { src: i.src, w: i.naturalWidth, h: i.naturalHeight };
-	});
-	ok(img.src === `${BASE}/m/${tok}.gif` && img.w > 0,
-	    `the <img> is the message's GIF and loaded (${img.w}x${img.h})`);
-	const gif = await context.request.get(img.src);
+	// The finished message is shown and plays: the photo-mode video
+	// first (muted, so it may start alone) where the message has a 3D
+	// model, else the GIF; the GIF is there either way.
+	const hasVideo = await page.evaluate(() =>
+	    document.querySelector('figure video') !== null);
+	if (hasVideo)
+		await checkMessageVideo(page, tok);
+	else
+		await checkMessageImg(page, tok);
+	const gif = await context.request.get(`${BASE}/m/${tok}.gif`);
 	const body = await gif.body();
 	const frames = gifFrames(body);
 	ok(gif.status() === 200 && gif.headers()['content-type'] === 'image/gif' &&
 	    frames > 1, `the GIF has ${frames} frames (${body.length} bytes)`);
-	// Playing: what the page shows of the <img> changes while we look
-	// (a canvas would only ever get the first frame: HTML 4.12.5.1.14).
-	const seen = new Set();
-	const el = page.locator('figure img');
-	for (let k = 0; k < 10; k++) {
-		seen.add((await el.screenshot()).toString('base64'));
-		await page.waitForTimeout(120);
-	}
-	ok(seen.size > 1, `the GIF plays: ${seen.size} different pictures in 10 looks`);
 	await page.screenshot({ path: join(SHOTS, 'message.png'), fullPage: true });
 	ok(offsite.length === 0, 'nothing was fetched from anywhere but wapd', offsite.join('\n'));
 	ok(consoleErrors.length === 0, 'no script errors', consoleErrors.join('\n'));
@@ -274,3 +263,52 @@ try {
 await context.close();
 writeFileSync(process.env.TAP_COUNT, `${n}\n`);
 process.exit(failed ? 1 : 0);
+
+// The message's <video>: the MP4, muted, and it plays (its time goes on).
+async function checkMessageVideo(page, tok) {
+	const v = await page.evaluate(() => {
+		const e = document.querySelector('figure video');
+		return { src: e.currentSrc || e.src, muted: e.muted,
+		    gif: e.querySelector('img') ? e.querySelector('img').src : '' };
+	});
+	ok(v.src === `${BASE}/m/${tok}.mp4` && v.muted &&
+	    v.gif === `${BASE}/m/${tok}.gif`,
+	    `the <video> is the message's MP4, muted, the GIF inside it (${v.src})`);
+	let t0 = -1, t1 = -1;
+	try {
+		await page.waitForFunction(() => {
+			const e = document.querySelector('figure video');
+			return e && e.readyState >= 2 && e.currentTime > 0;
+		}, null, { timeout: 10000 });
+		t0 = await page.evaluate(() =>
+		    document.querySelector('figure video').currentTime);
+		await page.waitForTimeout(400);
+		t1 = await page.evaluate(() =>
+		    document.querySelector('figure video').currentTime);
+	} catch (e) {
+		diag(`the video did not start: ${e.message}`);
+	}
+	ok(t1 > t0 && t0 >= 0, `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s`);
+}
+
+// The message's <img>: the GIF, loaded, and what the page shows changes
+// while we look (a canvas would only ever get the first frame).
+async function checkMessageImg(page, tok) {
+	await page.waitForFunction(() => {
+		const i = document.querySelector('figure img');
+		return i && i.complete && i.naturalWidth > 0;
+	});
+	const img = await page.evaluate(() => {
+		const i = document.querySelector('figure img');
+		return { src: i.src, w: i.naturalWidth, h: i.naturalHeight };
+	});
+	ok(img.src === `${BASE}/m/${tok}.gif` && img.w > 0,
+	    `the <img> is the message's GIF and loaded (${img.w}x${img.h})`);
+	const seen = new Set();
+	const el = page.locator('figure img');
+	for (let k = 0; k < 10; k++) {
+		seen.add((await el.screenshot()).toString('base64'));
+		await page.waitForTimeout(120);
+	}
+	ok(seen.size > 1, `the GIF plays: ${seen.size} different pictures in 10 looks`);
+}
