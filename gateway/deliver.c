@@ -126,6 +126,7 @@ struct deliver_claim {
 	struct deliver		*dl;
 	int			 slots;
 	int			 smsc;		/* an SMSC is configured */
+	int			 smtp;		/* a mail relay is */
 	char			 smsc_name[16];	/* smpp, kannel */
 	struct out_list		 outs;
 	int64_t			 ids[DELIVER_OUT_MAX];
@@ -182,12 +183,59 @@ deliver_via(const struct deliver_claim *sc, const struct out *o)
 	return sc->smsc_name[0] != '\0' ? sc->smsc_name : NULL;
 }
 
+/*
+ * Due MTs: SMS by the SMSC; a one-time link to an e-mail address (an
+ * "otp" MT whose dest holds '@', livemail-wapd's sign-up) by the mail
+ * relay. One whose way out is not configured is left as it is.
+ */
+static void
+deliver_scan_mts(struct store *s, struct deliver_claim *sc, int64_t now)
+{
+	struct store_mt	 mt;
+	struct out	*o;
+	int		 i, n, mail;
+
+	sc->nids = 0;
+	if ((!sc->smsc && !sc->smtp) || store_mt_due(s, now, sc->slots,
+	    deliver_scan_mt_cb, sc) != 0)
+		return;
+	for (i = 0, n = sc->nids; i < n; i++) {
+		if (store_mt_get(s, sc->ids[i], &mt) != 0)
+			continue;
+		mail = strchr(mt.dest, '@') != NULL;
+		if ((mail ? !sc->smtp || strcmp(mt.kind, "otp") != 0 :
+		    !sc->smsc) ||
+		    store_mt_attempt(s, sc->ids[i], DELIVER_LEASE) != 0 ||
+		    (o = deliver_scan_out(sc, OUT_MT, mt.id)) == NULL)
+			continue;
+		sc->slots--;
+		o->attempts = mt.attempts + 1;
+		snprintf(o->channel, sizeof(o->channel), mail ? "email" :
+		    "sms");
+		snprintf(o->mtkind, sizeof(o->mtkind), "%s", mt.kind);
+		snprintf(o->address, sizeof(o->address), "%s", mt.dest);
+		if (!mail && store_block_get(s, mt.dest) == 1 &&
+		    strcmp(mt.kind, "reply") != 0)
+			deliver_out_fail(o, "the recipient sent STOP");
+		else if ((o->text = strdup(mt.text)) == NULL)
+			deliver_out_wait(o, "out of memory");
+		else if (mail) {
+			o->ops = &deliver_mail_link_ops;
+			o->ops->prepare(s, o, NULL);
+			(void)store_attempt_via(s, 0, mt.id, o->via);
+		} else {
+			o->ops = &deliver_sms_text_ops;
+			(void)store_attempt_via(s, 0, mt.id, sc->smsc_name);
+		}
+	}
+	explicit_bzero(&mt, sizeof(mt));
+}
+
 static void
 deliver_scan_run(struct pool_job *w, void *ctx)
 {
 	struct store		*s = ctx;
 	struct deliver_claim		*sc = (struct deliver_claim *)w;
-	struct store_mt		 mt;
 	struct store_delivery	 d;
 	struct out		*o;
 	const char		*via;
@@ -198,31 +246,7 @@ deliver_scan_run(struct pool_job *w, void *ctx)
 	tx = store_tx_begin(s) == 0;
 	(void)store_delivery_expire(s);
 	/* MTs (replies, codes) first: someone waits for them. */
-	sc->nids = 0;
-	if (sc->smsc && store_mt_due(s, now, sc->slots, deliver_scan_mt_cb,
-	    sc) == 0)
-		for (i = 0, n = sc->nids; i < n; i++) {
-			if (store_mt_attempt(s, sc->ids[i], DELIVER_LEASE) !=
-			    0 ||
-			    store_mt_get(s, sc->ids[i], &mt) != 0 ||
-			    (o = deliver_scan_out(sc, OUT_MT, mt.id)) == NULL)
-				continue;
-			sc->slots--;
-			o->attempts = mt.attempts;
-			snprintf(o->channel, sizeof(o->channel), "sms");
-			snprintf(o->mtkind, sizeof(o->mtkind), "%s", mt.kind);
-			snprintf(o->address, sizeof(o->address), "%s", mt.dest);
-			if (store_block_get(s, mt.dest) == 1 &&
-			    strcmp(mt.kind, "reply") != 0)
-				deliver_out_fail(o, "the recipient sent STOP");
-			else if ((o->text = strdup(mt.text)) == NULL)
-				deliver_out_wait(o, "out of memory");
-			else {
-				o->ops = &deliver_sms_text_ops;
-				(void)store_attempt_via(s, 0, mt.id,
-				    sc->smsc_name);
-			}
-		}
+	deliver_scan_mts(s, sc, now);
 	sc->nids = 0;
 	if (sc->slots > 0 && store_delivery_due(s, now, sc->slots,
 	    deliver_scan_dlv_cb, sc) == 0)
@@ -362,6 +386,7 @@ deliver_scan(struct deliver *dl)
 	sc->dl = dl;
 	sc->slots = DELIVER_OUT_MAX - dl->nouts;
 	sc->smsc = dl->smsc != NULL;
+	sc->smtp = dl->smtp != NULL;
 	if (dl->smsc != NULL)
 		snprintf(sc->smsc_name, sizeof(sc->smsc_name), "%s",
 		    dl->smsc->ops->name);

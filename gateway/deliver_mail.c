@@ -32,6 +32,16 @@
 #include "smtp.h"
 #include "wbuf.h"
 
+/* The Message-ID's domain: the From address's, else localhost's. */
+static const char *
+deliver_mail_domain(const struct conf *cf, char *addr, size_t len)
+{
+	if (mail_from_addr(cf->gateway.mail_from, addr, len) == -1 ||
+	    strchr(addr, '@') == NULL)
+		snprintf(addr, len, "livemail@localhost");
+	return strchr(addr, '@') + 1;
+}
+
 static void
 deliver_mail_prepare(struct store *s, struct out *o,
     const struct deliver_msg *dm)
@@ -56,10 +66,7 @@ deliver_mail_prepare(struct store *s, struct out *o,
 	mail.link = dm->url;
 	mail.gif = md.bytes;
 	mail.gif_len = md.len;
-	if (mail_from_addr(cf->gateway.mail_from, addr, sizeof(addr)) == -1 ||
-	    strchr(addr, '@') == NULL)
-		snprintf(addr, sizeof(addr), "livemail@localhost");
-	mail.message_id_domain = strchr(addr, '@') + 1;
+	mail.message_id_domain = deliver_mail_domain(cf, addr, sizeof(addr));
 	mail.date = time(NULL);
 	wbuf_init(&b);
 	if (mail_build(&mail, &b, err, sizeof(err)) == -1)
@@ -70,6 +77,41 @@ deliver_mail_prepare(struct store *s, struct out *o,
 	store_media_free(&md);
 }
 
+/*
+ * A sign-up's one-time link (an "otp" MT to an address, o->text the
+ * link livemail-wapd made): a mail with no picture. The link is a
+ * secret: the body is wiped once sent (deliver_mail_done()).
+ */
+static void
+deliver_mail_link_prepare(struct store *s, struct out *o,
+    const struct deliver_msg *dm)
+{
+	const struct conf	*cf = o->dl->conf;
+	struct mail_msg		 mail;
+	struct wbuf		 b;
+	char			 err[256], addr[STORE_EMAIL_MAX + 1];
+
+	(void)s;
+	(void)dm;
+	snprintf(o->via, sizeof(o->via), "smtp");
+	memset(&mail, 0, sizeof(mail));
+	mail.from = cf->gateway.mail_from;
+	mail.to = o->address;
+	mail.subject = "Prove your LiveMail address";
+	mail.text = "Someone, we hope you, signed up to LiveMail with this "
+	    "address. Follow the link within 24 hours to use it; if it was "
+	    "not you, do nothing.";
+	mail.link = o->text;
+	mail.message_id_domain = deliver_mail_domain(cf, addr, sizeof(addr));
+	mail.date = time(NULL);
+	wbuf_init(&b);
+	if (mail_build(&mail, &b, err, sizeof(err)) == -1)
+		deliver_out_fail(o, "e-mail: %s", err);
+	else
+		deliver_out_body(o, &b);
+	wbuf_free(&b);
+}
+
 static void
 deliver_mail_done(void *arg, enum smtp_result r, int code, const char *reply)
 {
@@ -77,6 +119,8 @@ deliver_mail_done(void *arg, enum smtp_result r, int code, const char *reply)
 
 	(void)code;
 	o->smtp = NULL;
+	if (o->kind == OUT_MT && o->body != NULL)
+		explicit_bzero(o->body, o->bodylen);
 	o->reported = o->nparts = 1;
 	if (r == SMTP_OK)
 		deliver_out_end(o, SMSC_OK, NULL);
@@ -110,5 +154,11 @@ deliver_mail_send(struct out *o)
 const struct deliver_ops deliver_mail_ops = {
 	.channel = "email",
 	.prepare = deliver_mail_prepare,
+	.send = deliver_mail_send,
+};
+
+const struct deliver_ops deliver_mail_link_ops = {
+	.channel = "email",
+	.prepare = deliver_mail_link_prepare,
 	.send = deliver_mail_send,
 };

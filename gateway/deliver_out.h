@@ -142,6 +142,7 @@ extern const struct deliver_ops	deliver_mms_push_ops;
 extern const struct deliver_ops	deliver_mms_mm7_ops;
 extern const struct deliver_ops	deliver_mms_mm1_ops;
 extern const struct deliver_ops	deliver_mail_ops;
+extern const struct deliver_ops	deliver_mail_link_ops;	/* "otp" MTs */
 
 /* Send o's binary parts through the SMSC (WAP Push, MMS push). */
 void	deliver_sms_binary_send(struct out *o);

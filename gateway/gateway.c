@@ -57,6 +57,7 @@
 #include "notify.h"
 #include "session.h"
 #include "store.h"
+#include "store_limit.h"
 #include "valid.h"
 #include "work.h"
 
@@ -255,13 +256,22 @@ gateway_notify(evutil_socket_t fd, short ev, void *arg)
 
 struct gateway_purge {
 	struct pool_job	w;
+	int		logins;	/* the hourly purge of login tokens too */
 };
 
+/*
+ * The limiter's spent counts every minute, as livemail-wapd does, so a
+ * gateway alone (no wapd on the store) keeps the table small; login
+ * tokens every hour.
+ */
 static void
 gateway_purge_run(struct pool_job *w, void *ctx)
 {
-	(void)w;
-	(void)store_login_purge(ctx);
+	struct gateway_purge	*p = (struct gateway_purge *)w;
+
+	(void)store_limit_purge(ctx);
+	if (p->logins)
+		(void)store_login_purge(ctx);
 }
 
 static void
@@ -283,10 +293,12 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 	carrier_tick(gw);
 	if (gw->ticks % 60 == 0)
 		bucket_expire(gw->rl, clock_mono_ms() / 1000);
-	if (gw->ticks % 3600 == 1 && (p = malloc(sizeof(*p))) != NULL &&
-	    pool_submit(gw->db, &p->w, gateway_purge_run,
-	    gateway_purge_done) == -1)
-		free(p);
+	if (gw->ticks % 60 == 1 && (p = malloc(sizeof(*p))) != NULL) {
+		p->logins = gw->ticks % 3600 == 1;
+		if (pool_submit(gw->db, &p->w, gateway_purge_run,
+		    gateway_purge_done) == -1)
+			free(p);
+	}
 }
 
 /* Start-up. */

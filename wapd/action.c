@@ -183,25 +183,74 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn,
 }
 
 /*
- * A link that proves wr->a_email for user, kept hashed; with no mail
- * relay the operator proves it by hand (livemail user verify --email).
+ * With a mail relay (the smtp key of the gateway block), the link's
+ * mail is queued for the gateway in the transaction that makes the
+ * link, as action_otp() does a code's SMS: an MT of kind "otp" to the
+ * address, its text the link, forgotten once sent (store.h). 0 or -1.
+ */
+static int
+action_link_mail(struct wreq *wr, struct store *s, int64_t user)
+{
+	struct store_mt	*mt;
+	char		 token[STORE_TOKEN_MAX];
+	int		 rv = -1;
+
+	if ((mt = calloc(1, sizeof(*mt))) == NULL)
+		return -1;
+	if (store_tx_begin(s) == -1)
+		goto out;
+	if (store_email_link_add(s, user, ACTION_LINK_TTL, token,
+	    sizeof(token)) == 0) {
+		snprintf(mt->kind, sizeof(mt->kind), "otp");
+		snprintf(mt->dest, sizeof(mt->dest), "%s", wr->a_email);
+		snprintf(mt->text, sizeof(mt->text), "%s/confirm?t=%s",
+		    wr->w->base_url, token);
+		rv = store_mt_add(s, mt) == 0 ? 0 : -1;
+	}
+	if (rv == 0 && store_tx_commit(s) == 0)
+		wr->a_mt = mt->id;
+	else {
+		store_tx_rollback(s);
+		rv = -1;
+	}
+out:
+	explicit_bzero(token, sizeof(token));
+	explicit_bzero(mt, sizeof(*mt));
+	free(mt);
+	return rv;
+}
+
+/*
+ * A link that proves wr->a_email for user, kept hashed and mailed by
+ * the gateway; with no mail relay the operator proves it by hand
+ * (livemail user verify --email).
  */
 static void
 action_email_link(struct wreq *wr, struct store *s, int64_t user)
 {
-	char	token[STORE_TOKEN_MAX];
+	char	token[STORE_TOKEN_MAX], err[256], msg[NOTIFY_MSG_MAX];
 	int	rv;
 
 	rv = store_limit_code(s, &wr->w->conf.limits, wr->a_email);
-	if (rv == 1 && store_email_link_add(s, user, ACTION_LINK_TTL, token,
-	    sizeof(token)) != 0)
+	if (rv == 1 && wr->w->conf.gateway.smtp[0] != '\0') {
+		if (action_link_mail(wr, s, user) == -1)
+			rv = -1;
+	} else if (rv == 1 && store_email_link_add(s, user, ACTION_LINK_TTL,
+	    token, sizeof(token)) != 0)
 		rv = -1;
 	explicit_bzero(token, sizeof(token));
-	snprintf(wr->a_log, sizeof(wr->a_log), "email-link %s user=%" PRId64,
-	    rv == 1 ? "issued" : rv == 0 ? "limited" : "failed", user);
+	snprintf(wr->a_log, sizeof(wr->a_log), "email-link %s user=%" PRId64
+	    " mt=%" PRId64, rv == 1 ? "issued" : rv == 0 ? "limited" :
+	    "failed", user, wr->a_mt);
 	if (rv == -1) {
 		action_set(wr, 500, "Please try again later.");
 		return;
+	}
+	if (wr->a_mt != 0) {
+		snprintf(msg, sizeof(msg), "%s %" PRId64, NOTIFY_MT, wr->a_mt);
+		wr->a_woke = notify_post_name(wr->w->notify_dir,
+		    NOTIFY_NAME_GATEWAY, msg, err, sizeof(err));
+		wr->a_mt = 0;	/* not a code's SMS (action_done()) */
 	}
 	action_set(wr, 202, "Follow the link sent to that address to use "
 	    "it (it lives 24 hours).");

@@ -403,7 +403,7 @@ struct store_mt {
 	int64_t	id;
 	char	kind[16];			/* reply otp notice */
 	char	source[STORE_MSISDN_MAX];	/* "": the short code */
-	char	dest[STORE_MSISDN_MAX];
+	char	dest[STORE_ADDR_MAX];	/* MSISDN; an "otp" link: e-mail */
 	char	text[STORE_TEXT_MAX];
 	int64_t	mo;				/* the MO answered, or 0 */
 	char	state[16];	/* waiting sending sent delivered failed */

@@ -112,4 +112,6 @@ EXTRA_DIST += tests/integ/http_framing.sh
 # Acting for a number or address that is not yours: wapd and the
 # gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
 TESTS += tests/integ/accounts.sh
+TESTS += tests/integ/email_link.sh
+EXTRA_DIST += tests/integ/email_link.sh tests/integ/email_link.py
 EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
