@@ -66,6 +66,7 @@ struct wapd {
 	enum negotiate_markup		 dflt;
 	char				 base_url[CONF_STR];
 	char				 cookie_path[CONF_STR];
+	int				 secure_cookie;	/* https or the key */
 	char				 db_path[CONF_PATH + 32];
 	char				 wml_dir[CONF_PATH];
 	char				 dummy_hash[AUTH_HASH_MAX];

@@ -123,8 +123,10 @@ reply_error(struct wreq *wr, int status)
 void
 reply_fail(struct wreq *wr, const char *why)
 {
+	char	q[2 * WREQ_PATH_MAX + 3];
+
 	log_warnx("%" PRIu64 " wapd error path=%s reason=\"%s\"", wr->id,
-	    wr->path, why);
+	    log_quote(q, sizeof(q), wr->path), why);
 	reply_error(wr, 500);
 }
 
@@ -265,5 +267,5 @@ reply_cookie(struct wreq *wr, const char *name, const char *value,
 		snprintf(age, sizeof(age), "; Max-Age=%d", max_age);
 	snprintf(wr->cookie, sizeof(wr->cookie), "%s=%s; Path=%s%s; HttpOnly; "
 	    "SameSite=Lax%s", name, value, wr->w->cookie_path, age,
-	    wr->w->conf.wapd.secure_cookies ? "; Secure" : "");
+	    wr->w->secure_cookie ? "; Secure" : "");
 }

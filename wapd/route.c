@@ -89,8 +89,10 @@ route_csrf_ok(struct wreq *wr, const char *t, int need_session)
 void
 route_csrf_refuse(struct wreq *wr)
 {
+	char	q[2 * WREQ_PATH_MAX + 3];
+
 	log_info("%" PRIu64 " wapd csrf-refused path=%s addr=%s", wr->id,
-	    wr->path, wr->addr);
+	    log_quote(q, sizeof(q), wr->path), wr->addr);
 	reply_notice(wr, 403, "This form has expired; please try again.");
 }
 

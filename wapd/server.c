@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <time.h>
 
 #include <event2/event.h>
@@ -159,7 +160,7 @@ server_request(struct evhttp_request *req, void *arg)
 {
 	struct wapd	*w = arg;
 	struct wreq	*wr;
-	char		 key[96], err[128];
+	char		 key[96], err[128], qpath[2 * WREQ_PATH_MAX + 3];
 
 	/*
 	 * Framed two ways (RFC 9112 §6.3: request smuggling): 400, and
@@ -181,8 +182,10 @@ server_request(struct evhttp_request *req, void *arg)
 	evhttp_request_set_on_complete_cb(req, server_complete, w);
 	if (!server_wreq(w, req, wr))
 		return;
+	/* The raw path may hold quotes and tabs: quoted as log.c does. */
 	log_debug("%" PRIu64 " wapd request method=%d path=%s addr=%s",
-	    wr->id, (int)evhttp_request_get_command(req), wr->path, wr->addr);
+	    wr->id, (int)evhttp_request_get_command(req),
+	    log_quote(qpath, sizeof(qpath), wr->path), wr->addr);
 	if (w->conf.limits.rate_limits) {
 		snprintf(key, sizeof(key), "req:%s", wr->addr);
 		if (!bucket_take(w->limits, key,
@@ -213,6 +216,9 @@ server_set_conf(struct wapd *w, const struct conf *c)
 	p = strstr(w->base_url, "://");
 	p = p ? strchr(p + 3, '/') : NULL;
 	snprintf(w->cookie_path, sizeof(w->cookie_path), "%s", p ? p : "/");
+	/* Behind TLS a cookie never goes out in the clear, key or not. */
+	w->secure_cookie = c->wapd.secure_cookies ||
+	    strncasecmp(w->base_url, "https://", 8) == 0;
 	if ((w->dflt = negotiate_markup_parse(c->wapd.default_markup)) ==
 	    NEGOTIATE_NONE)
 		w->dflt = NEGOTIATE_HTML;

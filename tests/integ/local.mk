@@ -113,5 +113,7 @@ EXTRA_DIST += tests/integ/http_framing.sh
 # gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
 TESTS += tests/integ/accounts.sh
 TESTS += tests/integ/email_link.sh
+TESTS += tests/integ/wapd_attack.sh
+EXTRA_DIST += tests/integ/wapd_attack.sh tests/integ/wapd_attack.py
 EXTRA_DIST += tests/integ/email_link.sh tests/integ/email_link.py
 EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
