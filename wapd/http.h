@@ -31,6 +31,7 @@
 #include <event2/http.h>
 #include <event2/keyvalq_struct.h>
 
+#include "allow.h"
 #include "auth.h"
 #include "conf.h"
 #include "negotiate.h"
@@ -67,6 +68,7 @@ struct wapd {
 	char				 base_url[CONF_STR];
 	char				 cookie_path[CONF_STR];
 	int				 secure_cookie;	/* https or the key */
+	struct allow			 msisdn_allow;	/* who may send it */
 	char				 db_path[CONF_PATH + 32];
 	char				 wml_dir[CONF_PATH];
 	char				 dummy_hash[AUTH_HASH_MAX];
@@ -114,6 +116,7 @@ struct wreq {
 	char			 addr[64];	/* rate-limit key */
 	struct store_user	 user;
 	int			 signed_in;
+	int			 by_header;	/* the trusted MSISDN header */
 	struct store_session	 ses;		/* when signed in */
 	int			 url_session;	/* links carry s= */
 	char			 pre[STORE_TOKEN_MAX]; /* form cookie */

@@ -103,9 +103,7 @@ mmsget_wants_video(struct wreq *wr, const struct store_message *m,
 		*why = "accept";
 		return v;
 	}
-	if (wr->w->conf.wapd.msisdn_header[0] != '\0' && wr->signed_in &&
-	    wr->user.msisdn[0] != '\0' && evhttp_find_header(in,
-	    wr->w->conf.wapd.msisdn_header) != NULL)
+	if (wr->by_header && wr->user.msisdn[0] != '\0')
 		msisdn = wr->user.msisdn;
 	else if (m->recipient[0] == '+')
 		msisdn = m->recipient;
@@ -178,11 +176,8 @@ mmsget_address(const char *a, char *buf, size_t len)
 static int
 mmsget_recipient(struct wreq *wr, const struct store_message *m)
 {
-	const char	*hdr = wr->w->conf.wapd.msisdn_header;
-
-	return hdr[0] != '\0' && wr->signed_in && m->recipient[0] == '+' &&
-	    evhttp_find_header(evhttp_request_get_input_headers(wr->req),
-	    hdr) != NULL && strcmp(wr->user.msisdn, m->recipient) == 0;
+	return wr->by_header && m->recipient[0] == '+' &&
+	    strcmp(wr->user.msisdn, m->recipient) == 0;
 }
 
 /* The m-retrieve-conf of m with medium mm (bytes in md) into out. */

@@ -206,6 +206,7 @@ static void
 server_set_conf(struct wapd *w, const struct conf *c)
 {
 	const char	*p;
+	char		 err[128];
 	size_t		 n;
 
 	w->conf = *c;
@@ -216,6 +217,10 @@ server_set_conf(struct wapd *w, const struct conf *c)
 	p = strstr(w->base_url, "://");
 	p = p ? strchr(p + 3, '/') : NULL;
 	snprintf(w->cookie_path, sizeof(w->cookie_path), "%s", p ? p : "/");
+	/* Checked by conf.c: a list that does not parse trusts nobody. */
+	if (allow_parse(&w->msisdn_allow, c->wapd.msisdn_header_allow, err,
+	    sizeof(err)) == -1)
+		w->msisdn_allow.n = 0;
 	/* Behind TLS a cookie never goes out in the clear, key or not. */
 	w->secure_cookie = c->wapd.secure_cookies ||
 	    strncasecmp(w->base_url, "https://", 8) == 0;

@@ -20,6 +20,8 @@
  * the sessions and anonymous form tokens handed out.
  */
 
+#include <sys/socket.h>
+
 #include <inttypes.h>
 #include <stdio.h>
 #include <string.h>
@@ -29,6 +31,7 @@
 #include <event2/keyvalq_struct.h>
 
 #include "http.h"
+#include "allow.h"
 #include "log.h"
 #include "negotiate.h"
 #include "page.h"
@@ -152,6 +155,34 @@ viewer_trusted_msisdn(struct wreq *wr, const char *value)
 		wr->signed_in = 1;
 }
 
+/*
+ * The trusted MSISDN header's value, only from a peer in
+ * msisdn-header-allow (the operator's WAP gateway): anyone else who
+ * reaches the port could name any number. NULL otherwise.
+ */
+const char *
+viewer_msisdn_header(struct wreq *wr)
+{
+	struct wapd			*w = wr->w;
+	struct evhttp_connection	*conn;
+	const struct sockaddr		*sa;
+	const char			*h;
+
+	if (w->conf.wapd.msisdn_header[0] == '\0' ||
+	    (h = evhttp_find_header(evhttp_request_get_input_headers(wr->req),
+	    w->conf.wapd.msisdn_header)) == NULL)
+		return NULL;
+	conn = evhttp_request_get_connection(wr->req);
+	sa = conn != NULL ? evhttp_connection_get_addr(conn) : NULL;
+	if (sa == NULL || !allow_match(&w->msisdn_allow, sa,
+	    sizeof(struct sockaddr_storage))) {
+		log_info("%" PRIu64 " wapd msisdn-header-refused addr=%s "
+		    "reason=\"not in msisdn-header-allow\"", wr->id, wr->addr);
+		return NULL;
+	}
+	return h;
+}
+
 void
 viewer_identify(struct wreq *wr)
 {
@@ -162,12 +193,12 @@ viewer_identify(struct wreq *wr)
 	if (http_cookie(wr, HTTP_FORM_COOKIE, buf, sizeof(buf)) != NULL &&
 	    page_token_ok(buf))
 		memcpy(wr->pre, buf, RAND_TOKEN_LEN + 1);
-	if (w->conf.wapd.msisdn_header[0] != '\0' &&
-	    (h = evhttp_find_header(evhttp_request_get_input_headers(wr->req),
-	    w->conf.wapd.msisdn_header)) != NULL) {
+	if ((h = viewer_msisdn_header(wr)) != NULL) {
 		viewer_trusted_msisdn(wr, h);
-		if (wr->signed_in)
+		if (wr->signed_in) {
+			wr->by_header = 1;
 			return;
+		}
 	}
 	if ((t = http_cookie(wr, HTTP_COOKIE, buf, sizeof(buf))) != NULL &&
 	    page_token_ok(t) && store_session_get(w->store, t,

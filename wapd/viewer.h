@@ -28,6 +28,8 @@
 #include "http.h"
 #include "store.h"
 
+/* The msisdn-header's value from a peer in msisdn-header-allow, or NULL. */
+const char	*viewer_msisdn_header(struct wreq *);
 /* Find wr's viewer: trusted header, session cookie, or URL session. */
 void	viewer_identify(struct wreq *);
 /* A new session for user, of kind "web" or "wap"; -1 on failure. */

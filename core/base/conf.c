@@ -77,6 +77,8 @@ static const struct conf_key conf_keys[] = {
 	    0, 0, "html xhtml wml" },
 	{ "wapd", "msisdn-header", CONF_T_STR, O(wapd.msisdn_header), 0, 0,
 	    NULL },
+	{ "wapd", "msisdn-header-allow", CONF_T_STR,
+	    O(wapd.msisdn_header_allow), 0, 0, NULL },
 	{ "wapd", "secure-cookies", CONF_T_BOOL, O(wapd.secure_cookies), 0,
 	    1, NULL },
 
@@ -189,6 +191,8 @@ conf_defaults(struct conf *c)
 	c->wapd.timeout = 30;
 	c->wapd.max_connections = 4096;
 	c->wapd.page_cache = 1;
+	snprintf(c->wapd.msisdn_header_allow,
+	    sizeof(c->wapd.msisdn_header_allow), "127.0.0.1/8 ::1");
 	snprintf(c->wapd.default_markup, sizeof(c->wapd.default_markup),
 	    "html");
 
@@ -366,7 +370,8 @@ conf_check_carrier(const char *key, const char *v, char *why, size_t len)
 {
 	struct allow	a;
 
-	if (strcmp(key, "carrier-allow") == 0)
+	if (strcmp(key, "carrier-allow") == 0 ||
+	    strcmp(key, "msisdn-header-allow") == 0)
 		return allow_parse(&a, v, why, len);
 	if (strcmp(key, "carrier-secret") == 0 && v[strspn(v,
 	    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"

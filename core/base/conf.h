@@ -43,6 +43,7 @@ struct conf_wapd {
 	int			page_cache;	/* bool */
 	char			default_markup[16]; /* html, xhtml, wml */
 	char			msisdn_header[64];  /* "" = none trusted */
+	char			msisdn_header_allow[1024]; /* its senders */
 	int			secure_cookies;	/* bool */
 };
 

@@ -18,8 +18,9 @@ SEED = dict(kv.split("=") for kv in os.environ["SEEDS"].split())
 OWNER, OTHER = "+385990000001", "+385990000002"
 
 
-def req(method, path, body=None, headers=None, port=PW):
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+def req(method, path, body=None, headers=None, port=PW, src="127.0.0.1"):
+    c = http.client.HTTPConnection("127.0.0.1", port, timeout=30,
+                                   source_address=(src, 0))
     c.request(method, path, body=body, headers=headers or {})
     r = Resp(c.getresponse())
     c.close()
@@ -99,6 +100,20 @@ r = req("POST", "/signin", urllib.parse.urlencode(
      "Accept": "text/html"})
 ok(r.status == 403 and not (r.h("Set-Cookie") or "").startswith("lm="),
    "a cross-site sign-in form (no token cookie): 403, no session", r)
+
+# The trusted MSISDN header counts only from msisdn-header-allow (the
+# operator's WAP gateway, here 127.0.0.2): from anywhere else it would
+# sign anyone in as any number.
+hd = {"Accept": "text/html", "X-MSISDN": OTHER}
+r = req("GET", "/c", headers=hd, src="127.0.0.2")
+ok(r.status == 200 and "Secret of two" in r.text,
+   "X-MSISDN from the WAP gateway's address signs its number in", r)
+r = req("GET", "/c", headers=hd)
+ok("Secret of two" not in r.text and "/signout" not in r.text,
+   "X-MSISDN from another address is ignored", r.text[:300])
+ok(any("msisdn-header-refused addr=127.0.0.1" in x for x in
+       open(os.environ["LOGS"].split()[0], errors="replace")),
+   "  and logged with the peer's address")
 
 # Another user's private character, anonymous or signed in.
 for who, jar in (("anonymous", Web()), ("another user", w)):

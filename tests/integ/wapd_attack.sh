@@ -17,6 +17,8 @@ c.commit()' "$DATA/livemail.db"
 cat >"$tmp/lm.conf" <<CONF
 wapd {
 	listen 127.0.0.1:$PW
+	msisdn-header "X-MSISDN"
+	msisdn-header-allow "127.0.0.2 ::1"
 }
 limits {
 	requests-per-minute 100000
