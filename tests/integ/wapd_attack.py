@@ -174,6 +174,12 @@ ok(r.status == 200 and "<script>alert" not in r.text and
    "/m/TOKEN shows it escaped", r.text[:200])
 r = req("GET", "/m/" + tok, headers={"Accept": "text/vnd.wap.wml"})
 ok("<script>" not in r.text, "  in WML too", r.text[:200])
+r = o.post("/m/%s/delete" % tok, {})
+ok(o.get("/outbox").status == 200 and req("GET", "/m/" + tok).status == 200,
+   "another user cannot delete the owner's message", r)
+r = Web().post("/m/%s/delete" % tok, {})
+ok(r.status == 403 and req("GET", "/m/" + tok).status == 200,
+   "  nor can anyone signed out", r)
 
 # The line protocol before LOGIN: nothing that acts for anyone.
 c = Line(PL)
