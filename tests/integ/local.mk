@@ -118,6 +118,10 @@ EXTRA_DIST += tests/integ/http_framing.sh
 # Acting for a number or address that is not yours: wapd and the
 # gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
 TESTS += tests/integ/accounts.sh
+TESTS += tests/integ/email_link.sh
+TESTS += tests/integ/wapd_attack.sh
+EXTRA_DIST += tests/integ/wapd_attack.sh tests/integ/wapd_attack.py
+EXTRA_DIST += tests/integ/email_link.sh tests/integ/email_link.py
 EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
 
 # The 3D message's files: .fba, .ogg, .m4a from say; play/render/fap read
