@@ -56,5 +56,24 @@ AC_SUBST([FUZZ_LDFLAGS])
 AC_PATH_PROG([MANDOC], [mandoc], [])
 AM_CONDITIONAL([HAVE_MANDOC], [test -n "$MANDOC"])
 
+# dlib's 68-point landmarks for the test suite's judge (issue 13): a C++
+# compiler and pkg-config dlib-1, both optional; without them the tests
+# that need the judge skip (and fail under CI=true).
+AC_PROG_CXX
+have_dlib=no
+PKG_CHECK_MODULES([DLIB], [dlib-1], [have_dlib=yes], [have_dlib=no])
+AS_IF([test "x$have_dlib" = xyes], [
+  AC_LANG_PUSH([C++])
+  save_CPPFLAGS=$CPPFLAGS
+  CPPFLAGS="$CPPFLAGS $DLIB_CFLAGS"
+  AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <dlib/image_processing.h>]],
+    [[dlib::shape_predictor sp;]])], [], [have_dlib=no])
+  CPPFLAGS=$save_CPPFLAGS
+  AC_LANG_POP([C++])
+])
+AC_MSG_CHECKING([for dlib's landmarks in the test suite])
+AC_MSG_RESULT([$have_dlib])
+AM_CONDITIONAL([HAVE_DLIB], [test "x$have_dlib" = xyes])
+
 AC_CONFIG_FILES([Makefile])
 AC_OUTPUT

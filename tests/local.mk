@@ -10,7 +10,10 @@ AM_TESTS_ENVIRONMENT = \
 	LM_DATADIR='$(abs_top_srcdir)/data'; export LM_DATADIR; \
 	LIVEMAIL_WML_DIR='$(abs_top_srcdir)/wml'; export LIVEMAIL_WML_DIR;
 EXTRA_DIST += tests/unit/tap.h build-aux/tap-driver.sh \
-	tests/data/photo tests/data/fap/hand.fap
+	tests/data/photo tests/data/fap/hand.fap \
+	tests/data/fap/README.md tests/data/fap/anger.fap \
+	tests/data/fap/disgust.fap tests/data/fap/fear.fap \
+	tests/data/fap/joy.fap tests/data/fap/pride.fap
 
 include tests/unit/local.mk
 include tests/golden/local.mk

@@ -70,6 +70,26 @@ EXTRA_DIST += tests/integ/renderd.sh
 # render and mask on the astronaut and its variants, measured by
 # adapt_measure; the files go through tovrmlx3d and gltf-validator.
 check_PROGRAMS += tests/integ/adapt_measure
+
+# Issue 13: the talking face judged by dlib's 68-point landmarks
+# (lipjudge over core/face/landmark68.cc, built only with dlib) on the
+# test portraits: lip sync, lips shut on p/b/m, eyes still, the seams.
+if HAVE_DLIB
+check_PROGRAMS += tests/integ/lipjudge
+tests_integ_lipjudge_SOURCES = tests/integ/lipjudge.c \
+	core/face/landmark68.cc core/face/landmark68.h
+tests_integ_lipjudge_CXXFLAGS = $(DLIB_CFLAGS)
+tests_integ_lipjudge_LDADD = $(LDADD) $(DLIB_LIBS)
+endif
+EXTRA_DIST += tests/integ/lipjudge.c core/face/landmark68.cc \
+	core/face/landmark68.h
+TESTS += tests/integ/face_judge.sh
+EXTRA_DIST += tests/integ/face_judge.sh tests/integ/face_sheets.sh
+# make sheets: the contact sheets of tests/integ/face_sheets.sh in sheets/.
+sheets: tests/integ/lipjudge livemail
+	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' \
+	    $(SHELL) $(top_srcdir)/tests/integ/face_sheets.sh
+.PHONY: sheets
 TESTS += tests/integ/adapt.sh
 EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
 

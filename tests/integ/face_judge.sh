@@ -1,0 +1,46 @@
+#!/bin/sh
+# Issue 13's acceptance, judged by dlib's 68-point landmarks
+# (tests/integ/lipjudge): on each test face, photo mode at the photo's
+# size, a 25-word text spoken as livemail say animates it: the face is
+# found on every frame, the lip opening follows loudness (r >= 0.6 at
+# the best lag, the mouth leading by up to 5 frames or lagging by 1),
+# the lips shut on p/b/m frames (median opening <= 0.03 inter-ocular),
+# the 90th percentile opening is natural (0.15..0.35), eyes and nose
+# stay (<= 0.02), the neutral frame is the photo (PSNR >= 30 dB). The
+# seam figure (new edges where the changed pixels meet the photo) is
+# bounded too. Faces: the astronaut smiling with her teeth, Grace Hopper
+# (closed mouth, glasses), the astronaut's head rolled.
+. "$top_srcdir/tests/integ/lib.sh"
+B=$top_builddir
+LJ="$B/tests/integ/lipjudge"
+P="$top_srcdir/tests/data/photo"
+[ -x "$LJ" ] || missing "dlib for tests/integ/lipjudge (apt-get install libdlib-dev libdlib-data g++, then configure)"
+[ -r /usr/share/dlib/shape_predictor_68_face_landmarks.dat ] ||
+	missing "dlib's predictor (apt-get install libdlib-data)"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-judge.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT
+TEXT="Maria, I am sending you this message to say that the party is \
+tomorrow at my place, please bring some bread and maybe pop music."
+SEAM_MAX=${LM_SEAM_MAX:-1.0}	# mean seam length per frame, IODs
+
+for v in astronaut-512 hopper astronaut-256-roll; do
+	"$B/livemail" adapt --photo "$P/$v.jpg" --mask "$P/$v.mask" \
+	    --model "$top_srcdir/data/head.lmm" --out "$tmp/$v" 2>"$tmp/err"
+	ok $? "$v: livemail adapt"
+	"$LJ" say "$tmp/$v" "$TEXT" >"$tmp/$v.tap" 2>"$tmp/$v.err"
+	rc=$?
+	while read -r l; do
+		case $l in
+		"ok "*" - "*)	ok 0 "$v: ${l#* - }" ;;
+		"not ok "*)	ok 1 "$v: ${l#* - }" ;;
+		"# "*)		echo "# $v: ${l#\# }" ;;
+		esac
+	done <"$tmp/$v.tap"
+	[ $rc -le 1 ]
+	ok $? "$v: lipjudge exits $rc"
+	seam=$(awk '$2 == "figure" && $3 == "seam-mean" { print $4 }' \
+	    "$tmp/$v.tap")
+	awk -v s="$seam" -v m="$SEAM_MAX" 'BEGIN { exit !(s != "" && s <= m) }'
+	ok $? "$v: seams: ${seam:-?} IOD of new edges per frame (want <= $SEAM_MAX)"
+done
+done_testing
