@@ -451,8 +451,14 @@ static const enum mask_point mask_tris[][3] = {
 	{ MASK_FP_3_12, MASK_FP_3_8, MASK_FP_4_4 },
 	{ MASK_FP_3_11, MASK_FP_3_7, MASK_FP_4_3 },
 	{ MASK_FP_9_2, MASK_FP_9_1, MASK_FP_8_1 },
-	{ MASK_FP_8_4, MASK_FP_8_3, MASK_FP_8_1 },
-	{ MASK_FP_8_4, MASK_FP_8_3, MASK_FP_8_2 },
+	/*
+	 * The mouth by its halves, each corner with the lips' middle: a
+	 * closed, thin-lipped mouth has 8.1 on the corners' line (a
+	 * triangle of both corners and 8.1 would collapse), yet its halves
+	 * keep the lips' height.
+	 */
+	{ MASK_FP_8_4, MASK_FP_8_1, MASK_FP_8_2 },
+	{ MASK_FP_8_3, MASK_FP_8_2, MASK_FP_8_1 },
 	{ MASK_FP_8_4, MASK_FP_8_3, MASK_FP_2_1 },
 	{ MASK_FP_2_14, MASK_FP_2_13, MASK_FP_2_1 },
 	{ MASK_FP_5_4, MASK_FP_5_3, MASK_FP_11_1 },

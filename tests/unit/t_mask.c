@@ -342,6 +342,35 @@ test_validate_order(void)
 	    "the lip on the nostril line");
 }
 
+
+static void
+test_validate_closed_mouth(void)
+{
+	struct mask	m;
+	char		err[512];
+
+	/*
+	 * A closed, thin-lipped mouth as a landmark detector places it
+	 * (issue 13): 8.1 on the corners' line, even above it, is a mouth;
+	 * 8.1 and 8.2 all but on each other is not.
+	 */
+	m = hand;
+	m.y[MASK_FP_8_3] = m.y[MASK_FP_8_4] = 70;
+	m.y[MASK_FP_8_1] = 70;
+	m.y[MASK_FP_8_2] = 73;
+	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
+	    "a closed thin-lipped mouth is taken: %s", err);
+	m.y[MASK_FP_8_1] = 69.5;
+	m.y[MASK_FP_8_3] = m.y[MASK_FP_8_4] = 68.5;
+	tap_ok(mask_validate(&m, 256, 256, err, sizeof(err)) == 0,
+	    "its corners above the lips' middle too: %s", err);
+	m = hand;
+	m.y[MASK_FP_8_1] = 70.2;
+	m.y[MASK_FP_8_2] = 71;
+	valid_bad(&m, 256, 256, "collapsed triangle 8.4 8.1 8.2",
+	    "the lips' middle points on each other");
+}
+
 static void
 test_validate(void)
 {
@@ -399,6 +428,7 @@ test_validate(void)
 	    "the photo's edges (y 0 and 256) are inside");
 
 	test_validate_order();
+	test_validate_closed_mouth();
 }
 
 /* Mean and largest distance of a to b, in pupil distances of b. */
