@@ -286,6 +286,7 @@ face_render_free(struct face_render *fr)
 	free(fr->region);
 	free(fr->dist);
 	free(fr->spans);
+	face_warp_free(&fr->warp);
 	memset(fr, 0, sizeof(*fr));
 }
 
@@ -805,6 +806,22 @@ face_render_band(struct face_render *fr, uint8_t *fill, int w, int h,
 		}
 }
 
+/* The warp around the face and the box it reaches. */
+static int
+face_render_warp_init(struct face_render *fr, int size, int w, int h)
+{
+	int	r;
+
+	if (face_warp_init(&fr->warp, fr->neutral, &fr->cam, size) == -1)
+		return -1;
+	r = (fr->warp.reach + 1) * fr->warp.cs;
+	fr->wx0 = fr->rx0 - r < 0 ? 0 : fr->rx0 - r;
+	fr->wy0 = fr->ry0 - r < 0 ? 0 : fr->ry0 - r;
+	fr->wx1 = fr->rx1 + r > w ? w : fr->rx1 + r;
+	fr->wy1 = fr->ry1 + r > h ? h : fr->ry1 + r;
+	return 0;
+}
+
 int
 face_render_plate(struct face_render *fr, char *err, size_t errlen)
 {
@@ -870,6 +887,10 @@ face_render_plate(struct face_render *fr, char *err, size_t errlen)
 	for (i = 0; i < (size_t)(w + 2) * (h + 2); i++)
 		fr->dist[i] = FACE_RENDER_FAR;
 	free(fill);
+	if (size > 0 && face_render_warp_init(fr, size, w, h) == -1) {
+		snprintf(err, errlen, "render: out of memory for the plate");
+		return -1;
+	}
 	memcpy(fr->t.color.px, fr->backdrop.px, (size_t)h * fr->t.color.stride);
 	raster_target_clear_depth(&fr->t);
 	fr->plated = 1;
@@ -904,6 +925,70 @@ face_render_chamfer_spans(const struct face_render *fr)
 	}
 }
 
+/* Bilinear RGB of the RGBA im at continuous pixel position (x, y). */
+static void
+face_render_sample(const struct image *im, float x, float y, uint8_t *o)
+{
+	float		 fx, fy;
+	int		 x0, y0, x1, y1, c;
+	const uint8_t	*a, *b, *p, *q;
+
+	x -= 0.5f;
+	y -= 0.5f;
+	x = x < 0 ? 0 : x > im->w - 1 ? (float)(im->w - 1) : x;
+	y = y < 0 ? 0 : y > im->h - 1 ? (float)(im->h - 1) : y;
+	x0 = (int)x;
+	y0 = (int)y;
+	x1 = x0 + 1 < im->w ? x0 + 1 : x0;
+	y1 = y0 + 1 < im->h ? y0 + 1 : y0;
+	fx = x - x0;
+	fy = y - y0;
+	a = im->px + (size_t)y0 * im->stride;
+	b = im->px + (size_t)y1 * im->stride;
+	p = a + 4 * (size_t)x0;
+	q = a + 4 * (size_t)x1;
+	a = b + 4 * (size_t)x0;
+	b = b + 4 * (size_t)x1;
+	for (c = 0; c < 3; c++)
+		o[c] = (uint8_t)lrintf((p[c] * (1 - fx) + q[c] * fx) *
+		    (1 - fy) + (a[c] * (1 - fx) + b[c] * fx) * fy);
+}
+
+/*
+ * The frame where the face moved: around it, the photo displaced by the
+ * warp field; what the face vacated deep inside, the plate.
+ */
+static void
+face_render_warped(struct face_render *fr)
+{
+	const uint8_t	*reg, *cov, *pl;
+	uint8_t		*o;
+	float		 dx, dy;
+	int		 w = fr->t.color.w, x, y, in;
+
+	for (y = fr->wy0; y < fr->wy1; y++) {
+		reg = fr->region + (size_t)y * w;
+		cov = fr->t.covered + (size_t)y * w;
+		o = fr->t.color.px + (size_t)y * fr->t.color.stride;
+		pl = fr->plate.px + (size_t)y * fr->plate.stride;
+		in = y >= fr->ry0 && y < fr->ry1;
+		for (x = fr->wx0; x < fr->wx1; x++) {
+			if (cov[x])
+				continue;
+			if (in && (reg[x] & FACE_RENDER_IN) &&
+			    !(reg[x] & FACE_RENDER_BAND)) {
+				memcpy(o + 4 * x, pl + 4 * x, 3);
+				continue;
+			}
+			face_warp_at(&fr->warp, x + 0.5, y + 0.5, &dx, &dy);
+			if (fabsf(dx) + fabsf(dy) < 0.05f)
+				continue;
+			face_render_sample(&fr->backdrop, x + 0.5f - dx,
+			    y + 0.5f - dy, o + 4 * x);
+		}
+	}
+}
+
 int
 face_render_photo(struct face_render *fr, const struct mesh *cur,
     char *err, size_t errlen)
@@ -925,6 +1010,11 @@ face_render_photo(struct face_render *fr, const struct mesh *cur,
 	if (raster_draw(&fr->t, &fr->cam, cur, &ro, err, errlen) == -1)
 		return -1;
 
+	if (fr->warp.gw > 0 && face_warp_field(&fr->warp, fr->neutral, cur,
+	    &fr->cam)) {
+		face_render_warped(fr);
+		return 0;
+	}
 	/*
 	 * Vacated: covered by the neutral face, not by this one. Deep
 	 * inside the face it shows the plate outright; near the outline

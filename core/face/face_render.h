@@ -29,6 +29,7 @@
 
 #include "image.h"
 #include "mesh.h"
+#include "face_warp.h"
 #include "raster.h"
 
 enum face_render_mode {
@@ -82,6 +83,8 @@ struct face_render {
 	size_t			 nspans;
 	uint16_t		*dist;		/* per-frame work space */
 	int			 margin, feather;	/* pixels */
+	struct face_warp	 warp;		/* the photo around the face */
+	int			 wx0, wy0, wx1, wy1;	/* where it reaches */
 };
 
 /* Defaults: photo mode, the photo's size, letterbox, grey background. */
@@ -108,7 +111,10 @@ int	face_render_init(struct face_render *fr,
  * frame shows the plate only where the current face uncovers what the
  * neutral face covered (and within the margin of that), so the neutral
  * frame reproduces the photo and a moved jaw or cheek uncovers smooth
- * colour, never the photo's own features.
+ * colour, never the photo's own features. Around the face, the photo
+ * follows the face's border (face_warp.h): what the moved face leaves
+ * or covers near its outline shows the photo displaced with it, fading
+ * out a band away, so hair, neck and background never tear or smear.
  */
 int	face_render_plate(struct face_render *fr, char *err, size_t errlen);
 

@@ -325,30 +325,86 @@ lj_touched(const struct image *a, const struct image *b, int x, int y)
 	return 0;
 }
 
+/* Grow (max) or shrink (min) the set t by r pixels, a square, in place. */
+static void
+lj_morph(uint8_t *t, uint8_t *tmp, int w, int h, int r, int grow)
+{
+	int	x, y, k, v;
+
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++) {
+			v = !grow;
+			for (k = -r; k <= r; k++) {
+				int	xx = x + k < 0 ? 0 : x + k >= w ?
+				    w - 1 : x + k;
+				uint8_t	b = t[(size_t)y * w + xx];
+
+				v = grow ? v | b : v & b;
+			}
+			tmp[(size_t)y * w + x] = (uint8_t)v;
+		}
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++) {
+			v = !grow;
+			for (k = -r; k <= r; k++) {
+				int	yy = y + k < 0 ? 0 : y + k >= h ?
+				    h - 1 : y + k;
+				uint8_t	b = tmp[(size_t)yy * w + x];
+
+				v = grow ? v | b : v & b;
+			}
+			t[(size_t)y * w + x] = (uint8_t)v;
+		}
+}
+
 /*
- * The seam figure of one frame: where the changed pixels meet the
- * untouched photo (a changed pixel beside an unchanged one, and that
- * neighbour), the pixels whose gradient is LJ_EDGE above the photo's,
- * in inter-ocular distances (a seam's length). 0 for an invisible join.
+ * The changed region of a frame as one solid piece: the pixels that
+ * differ from the photo, closed by r (a texture moved by a fraction of
+ * a pixel changes some pixels and not their neighbours).
+ */
+static int
+lj_changed(const struct image *fr, const struct image *ph, uint8_t *t,
+    int r)
+{
+	uint8_t	*tmp;
+	int	 w = ph->w, h = ph->h, x, y;
+
+	if ((tmp = malloc((size_t)w * h)) == NULL)
+		return -1;
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++)
+			t[(size_t)y * w + x] = (uint8_t)lj_touched(fr, ph, x, y);
+	lj_morph(t, tmp, w, h, r, 1);
+	lj_morph(t, tmp, w, h, r, 0);
+	free(tmp);
+	return 0;
+}
+
+/*
+ * The seam figure of one frame: along the border of the changed region
+ * (where the rendered face meets the untouched photo; its pixels and
+ * their outside neighbours), the pixels whose gradient is LJ_EDGE above
+ * the photo's, in inter-ocular distances (a seam's length). 0 for an
+ * invisible join. dump, if not NULL, gets them marked.
  */
 static double
-lj_seam(const struct image *fr, const struct image *ph, double iod)
+lj_seam(const struct image *fr, const struct image *ph, double iod,
+    uint8_t *dump)
 {
 	static const int	 dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
 	uint8_t			*t, *z;
 	long			 n = 0;
-	int			 w = ph->w, h = ph->h, x, y, k;
+	int			 w = ph->w, h = ph->h, x, y, k, r;
 
+	r = (int)lrint(iod / 20);
 	t = calloc((size_t)w * h, 1);
 	z = calloc((size_t)w * h, 1);
-	if (t == NULL || z == NULL) {
+	if (t == NULL || z == NULL || lj_changed(fr, ph, t, r < 1 ? 1 :
+	    r) == -1) {
 		free(t);
 		free(z);
 		return NAN;
 	}
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++)
-			t[(size_t)y * w + x] = (uint8_t)lj_touched(fr, ph, x, y);
 	for (y = 1; y < h - 1; y++)
 		for (x = 1; x < w - 1; x++) {
 			if (!t[(size_t)y * w + x])
@@ -363,11 +419,59 @@ lj_seam(const struct image *fr, const struct image *ph, double iod)
 	for (y = 1; y < h - 1; y++)
 		for (x = 1; x < w - 1; x++)
 			if (z[(size_t)y * w + x] && lj_grad(fr, x, y) -
-			    lj_grad(ph, x, y) > LJ_EDGE)
+			    lj_grad(ph, x, y) > LJ_EDGE) {
 				n++;
+				if (dump != NULL)
+					dump[(size_t)y * w + x] = 2;
+			} else if (dump != NULL)
+				dump[(size_t)y * w + x] = t[(size_t)y * w + x];
 	free(t);
 	free(z);
 	return (double)n / iod;
+}
+
+/*
+ * LJ_SEAM_DUMP=N:FILE.png: frame N with the changed region tinted and
+ * the seam pixels green, to see what the seam figure counts.
+ */
+static void
+lj_seam_dump(const struct lj_run *r, const struct image *im, size_t i)
+{
+	const char	*e = getenv("LJ_SEAM_DUMP"), *c;
+	struct image	 o;
+	uint8_t		*m, *png;
+	size_t		 len, k;
+	char		 err[128];
+	FILE		*fp;
+
+	if (e == NULL || (c = strchr(e, ':')) == NULL ||
+	    strtoul(e, NULL, 10) != i || image_alloc(&o, im->w, im->h,
+	    3) == -1)
+		return;
+	if ((m = calloc((size_t)im->w * im->h, 1)) == NULL) {
+		image_free(&o);
+		return;
+	}
+	lj_seam(im, &r->c.photo, r->iod, m);
+	for (k = 0; k < (size_t)im->w * im->h; k++) {
+		const uint8_t	*p = im->px + (k / im->w) * im->stride +
+		    (k % im->w) * 4;
+		uint8_t		*q = o.px + (k / im->w) * o.stride +
+		    (k % im->w) * 3;
+
+		q[0] = m[k] == 2 ? 0 : m[k] ? (uint8_t)(p[0] / 2 + 100) : p[0];
+		q[1] = m[k] == 2 ? 255 : p[1];
+		q[2] = m[k] == 2 ? 0 : m[k] ? (uint8_t)(p[2] / 2 + 100) : p[2];
+	}
+	if (png_encode(&o, &png, &len, err, sizeof(err)) == 0) {
+		if ((fp = fopen(c + 1, "wb")) != NULL) {
+			fwrite(png, 1, len, fp);
+			fclose(fp);
+		}
+		free(png);
+	}
+	free(m);
+	image_free(&o);
 }
 
 /* Every 10th frame's face, cropped and doubled, into the sheet folder. */
@@ -450,7 +554,9 @@ lj_frames(struct lj_run *r, const struct fap_stream *fs)
 			return -1;
 		}
 		lj_sheet(r, &r->fr.t.color, i);
-		r->seam[i] = lj_seam(&r->fr.t.color, &r->c.photo, r->iod);
+		r->seam[i] = lj_seam(&r->fr.t.color, &r->c.photo, r->iod,
+		    NULL);
+		lj_seam_dump(r, &r->fr.t.color, i);
 		rv = landmark68_detect(r->lm, r->fr.t.color.px,
 		    r->fr.t.color.w, r->fr.t.color.h, r->fr.t.color.stride,
 		    r->fr.t.color.channels, r->near, p, NULL, err,
