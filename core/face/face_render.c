@@ -273,6 +273,13 @@ face_render_init(struct face_render *fr, const struct face_render_opts *o,
 		face_render_free(fr);
 		return -1;
 	}
+	if (o->mode != FACE_RENDER_3D && face_mouth_init(&fr->mouth, neutral,
+	    o->mode == FACE_RENDER_PHOTO ? &fr->backdrop : NULL,
+	    &fr->cam) == -1) {
+		snprintf(err, errlen, "render: out of memory");
+		face_render_free(fr);
+		return -1;
+	}
 	return 0;
 }
 
@@ -287,6 +294,7 @@ face_render_free(struct face_render *fr)
 	free(fr->dist);
 	free(fr->spans);
 	face_warp_free(&fr->warp);
+	face_mouth_free(&fr->mouth);
 	memset(fr, 0, sizeof(*fr));
 }
 
@@ -1009,7 +1017,7 @@ face_render_photo(struct face_render *fr, const struct mesh *cur,
 	face_render_ropts(fr, &ro, 0);
 	if (raster_draw(&fr->t, &fr->cam, cur, &ro, err, errlen) == -1)
 		return -1;
-
+	face_mouth_shade(&fr->mouth, &fr->t, cur, &fr->cam);
 	if (fr->warp.gw > 0 && face_warp_field(&fr->warp, fr->neutral, cur,
 	    &fr->cam)) {
 		face_render_warped(fr);
@@ -1083,7 +1091,10 @@ face_render_face(struct face_render *fr, const struct mesh *cur,
 		return -1;
 	raster_target_clear(&fr->t, clear);
 	face_render_ropts(fr, &ro, 0);
-	return raster_draw(&fr->t, &fr->cam, cur, &ro, err, errlen);
+	if (raster_draw(&fr->t, &fr->cam, cur, &ro, err, errlen) == -1)
+		return -1;
+	face_mouth_shade(&fr->mouth, &fr->t, cur, &fr->cam);
+	return 0;
 }
 
 int

@@ -29,6 +29,7 @@
 
 #include "image.h"
 #include "mesh.h"
+#include "face_mouth.h"
 #include "face_warp.h"
 #include "raster.h"
 
@@ -84,6 +85,7 @@ struct face_render {
 	uint16_t		*dist;		/* per-frame work space */
 	int			 margin, feather;	/* pixels */
 	struct face_warp	 warp;		/* the photo around the face */
+	struct face_mouth	 mouth;		/* the inner mouth's shading */
 	int			 wx0, wy0, wx1, wy1;	/* where it reaches */
 };
 

@@ -1,0 +1,337 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/* Screen-space shading of the inner mouth (face_mouth.h). */
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "face_mouth.h"
+
+/* Where the gaps between the teeth lie, from the middle (0) out (1). */
+static const float face_mouth_gaps[] = {
+	0.0f, 0.25f, 0.46f, 0.64f, 0.80f, 0.93f
+};
+
+/* The frame's teeth in output pixels: the rows' spans and heights. */
+struct face_mouth_frame {
+	float	cx, hw;			/* the teeth's middle, half width */
+	float	uy0, uy1, ly0, ly1;	/* upper and lower rows, top down */
+	float	mw;			/* the opening's scale, pixels */
+	int	x0, y0, x1, y1;		/* the inner parts' box */
+};
+
+static int
+face_mouth_mat(const struct mesh *m, const char *name)
+{
+	size_t	i;
+
+	for (i = 0; i < m->nmaterials; i++)
+		if (strcmp(m->materials[i].name, name) == 0)
+			return (int)i;
+	return -1;
+}
+
+static int
+face_mouth_inner(const struct face_mouth *fm, int mat)
+{
+	return mat >= 0 && (mat == fm->mat_mouth || mat == fm->mat_teeth ||
+	    mat == fm->mat_tongue);
+}
+
+/*
+ * The teeth's tone from the photo: inside the neutral teeth's box, the
+ * brightest, least saturated pixels, if enough of them look like teeth.
+ */
+static void
+face_mouth_tone(struct face_mouth *fm, const struct image *bd,
+    const struct face_mouth_frame *f)
+{
+	long	n = 0, hist[256] = { 0 }, cut, acc = 0;
+	double	sum[3] = { 0, 0, 0 };
+	int	x, y, c;
+
+	for (y = f->y0; y < f->y1; y++)
+		for (x = f->x0; x < f->x1; x++) {
+			const uint8_t *p = bd->px + (size_t)y * bd->stride +
+			    4 * (size_t)x;
+			int l = (p[0] + p[1] + p[2]) / 3;
+
+			hist[l]++;
+			n++;
+		}
+	if (n < 16)
+		return;
+	/* The brightest fifth. */
+	for (cut = 255; cut > 0 && acc < n / 5; cut--)
+		acc += hist[cut];
+	n = 0;
+	for (y = f->y0; y < f->y1; y++)
+		for (x = f->x0; x < f->x1; x++) {
+			const uint8_t *p = bd->px + (size_t)y * bd->stride +
+			    4 * (size_t)x;
+			int l = (p[0] + p[1] + p[2]) / 3, mx, mn;
+
+			mx = p[0] > p[1] ? p[0] : p[1];
+			mx = mx > p[2] ? mx : p[2];
+			mn = p[0] < p[1] ? p[0] : p[1];
+			mn = mn < p[2] ? mn : p[2];
+			if (l <= cut || mx - mn > 0.22 * mx || l < 140)
+				continue;
+			for (c = 0; c < 3; c++)
+				sum[c] += p[c];
+			n++;
+		}
+	/* Teeth, not a highlight on the lips: a good part of the box. */
+	if (n < 8 || n < (long)(f->x1 - f->x0) * (f->y1 - f->y0) / 25)
+		return;
+	for (c = 0; c < 3; c++)
+		fm->tooth[c] = (float)(sum[c] / n);
+	fm->toned = 1;
+}
+
+/* The teeth and the inner parts' box as cur shows them. */
+static int
+face_mouth_frame(const struct face_mouth *fm, const struct mesh *cur,
+    const struct raster_camera *cam, struct face_mouth_frame *f)
+{
+	float	tx0 = 1e9f, tx1 = -1e9f, bx0 = 1e9f, bx1 = -1e9f;
+	float	by0 = 1e9f, by1 = -1e9f;
+	size_t	i;
+
+	f->uy0 = f->ly0 = 1e9f;
+	f->uy1 = f->ly1 = -1e9f;
+	for (i = 0; i < fm->nvert; i++) {
+		const float	*p = cur->pos + 3 * fm->vert[i];
+		double		 a[3] = { p[0], p[1], p[2] }, o[3];
+		float		 x, y;
+
+		if (raster_camera_project(cam, a, o) == -1)
+			continue;
+		x = (float)o[0];
+		y = (float)o[1];
+		bx0 = fminf(bx0, x);
+		bx1 = fmaxf(bx1, x);
+		by0 = fminf(by0, y);
+		by1 = fmaxf(by1, y);
+		if (fm->upper[i] == 0)
+			continue;
+		tx0 = fminf(tx0, x);
+		tx1 = fmaxf(tx1, x);
+		if (fm->upper[i] == 1) {
+			f->uy0 = fminf(f->uy0, y);
+			f->uy1 = fmaxf(f->uy1, y);
+		} else {
+			f->ly0 = fminf(f->ly0, y);
+			f->ly1 = fmaxf(f->ly1, y);
+		}
+	}
+	if (bx1 <= bx0 || by1 <= by0)
+		return -1;
+	f->cx = tx1 > tx0 ? (tx0 + tx1) / 2 : (bx0 + bx1) / 2;
+	f->hw = tx1 > tx0 ? (tx1 - tx0) / 2 : (bx1 - bx0) / 2;
+	if (f->hw < 0.5f)
+		f->hw = 0.5f;
+	f->mw = bx1 - bx0;
+	f->x0 = (int)floorf(bx0) - 1;
+	f->y0 = (int)floorf(by0) - 1;
+	f->x1 = (int)ceilf(bx1) + 2;
+	f->y1 = (int)ceilf(by1) + 2;
+	f->x0 = f->x0 < 0 ? 0 : f->x0;
+	f->y0 = f->y0 < 0 ? 0 : f->y0;
+	f->x1 = f->x1 > cam->w ? cam->w : f->x1;
+	f->y1 = f->y1 > cam->h ? cam->h : f->y1;
+	return f->x1 > f->x0 && f->y1 > f->y0 ? 0 : -1;
+}
+
+int
+face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
+    const struct image *backdrop, const struct raster_camera *cam)
+{
+	struct face_mouth_frame	 f;
+	uint8_t			*mark;
+	float			 ymin = 1e9f, ymax = -1e9f, mid;
+	size_t			 i, k;
+
+	memset(fm, 0, sizeof(*fm));
+	fm->tooth[0] = 232;	/* the model's teeth, 0.8 0.76 0.66 linear */
+	fm->tooth[1] = 226;
+	fm->tooth[2] = 212;
+	fm->mat_mouth = face_mouth_mat(neutral, "mouth");
+	fm->mat_teeth = face_mouth_mat(neutral, "teeth");
+	fm->mat_tongue = face_mouth_mat(neutral, "tongue");
+	if ((mark = calloc(neutral->nverts, 1)) == NULL)
+		return -1;
+	/* 1 inner part, 2 upper teeth, 3 lower teeth. */
+	for (i = 0; i < neutral->ntris; i++)
+		if (neutral->mat[i] == fm->mat_teeth)
+			for (k = 0; k < 3; k++) {
+				float y = neutral->pos[3 *
+				    neutral->tris[3 * i + k] + 1];
+
+				ymin = fminf(ymin, y);
+				ymax = fmaxf(ymax, y);
+			}
+	mid = (ymin + ymax) / 2;
+	for (i = 0; i < neutral->ntris; i++) {
+		const uint32_t	*t = neutral->tris + 3 * i;
+		int		 m = neutral->mat[i], v = 1;
+
+		if (!face_mouth_inner(fm, m))
+			continue;
+		if (m == fm->mat_teeth)
+			v = (neutral->pos[3 * t[0] + 1] + neutral->pos[3 * t[1] +
+			    1] + neutral->pos[3 * t[2] + 1]) / 3 > mid ? 2 : 3;
+		for (k = 0; k < 3; k++)
+			if (mark[t[k]] < v)
+				mark[t[k]] = (uint8_t)v;
+	}
+	for (i = 0; i < neutral->nverts; i++)
+		fm->nvert += mark[i] != 0;
+	fm->vert = calloc(fm->nvert + 1, sizeof(*fm->vert));
+	fm->upper = calloc(fm->nvert + 1, 1);
+	if (fm->vert == NULL || fm->upper == NULL) {
+		free(mark);
+		face_mouth_free(fm);
+		return -1;
+	}
+	for (i = k = 0; i < neutral->nverts; i++)
+		if (mark[i]) {
+			fm->vert[k] = (uint32_t)i;
+			fm->upper[k++] = (uint8_t)(mark[i] - 1);
+		}
+	free(mark);
+	if (fm->nvert > 0 && backdrop != NULL && backdrop->px != NULL &&
+	    face_mouth_frame(fm, neutral, cam, &f) == 0)
+		face_mouth_tone(fm, backdrop, &f);
+	return 0;
+}
+
+void
+face_mouth_free(struct face_mouth *fm)
+{
+	free(fm->vert);
+	free(fm->upper);
+	memset(fm, 0, sizeof(*fm));
+}
+
+/* How dark the gaps between the teeth make pixel x of a row: 0..1. */
+static float
+face_mouth_gap(const struct face_mouth_frame *f, float x, float tip)
+{
+	float	s = fabsf(x - f->cx) / f->hw, d = 1e9f, w;
+	size_t	k;
+
+	for (k = 0; k < sizeof(face_mouth_gaps) / sizeof(face_mouth_gaps[0]);
+	    k++)
+		d = fminf(d, fabsf(s - face_mouth_gaps[k]));
+	d *= f->hw;
+	/* Gaps a third of a pixel at the gum, wider at the rounded tips. */
+	w = 0.25f + 0.6f * tip * tip + 0.005f * f->hw;
+	return expf(-(d * d) / (w * w));
+}
+
+/* One inner pixel's colour: material m, x, y, the lips' shade ao. */
+static void
+face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
+    int m, float x, float y, float ao, float open, uint8_t *o)
+{
+	float	s = (x - f->cx) / f->hw, base[3], k, tip;
+	int	c;
+
+	s = s > 1 ? 1 : s < -1 ? -1 : s;
+	if (m == fm->mat_teeth) {
+		/* The upper row stands in front of the lower one. */
+		int up = f->uy1 > f->uy0 && y <= f->uy1;
+
+		if (up)
+			tip = f->uy1 > f->uy0 ? (y - f->uy0) /
+			    (f->uy1 - f->uy0) : 0.5f;
+		else
+			tip = f->ly1 > f->ly0 ? (f->ly1 - y) /
+			    (f->ly1 - f->ly0) : 0.5f;
+		tip = tip < 0 ? 0 : tip > 1 ? 1 : tip;
+		k = (1 - 0.3f * s * s) * (up ? 1 : 0.85f) *
+		    (1 - 0.22f * face_mouth_gap(f, x, tip));
+		/* A tooth is a little brighter across its middle. */
+		k *= 0.93f + 0.07f * sinf(3.14159f * tip);
+		memcpy(base, fm->tooth, sizeof(base));
+		open = 0.75f + 0.25f * open;	/* teeth catch the light */
+		ao = 0.65f + 0.35f * ao;
+	} else if (m == fm->mat_tongue) {
+		k = 1 - 0.5f * s * s;
+		base[0] = 150;
+		base[1] = 62;
+		base[2] = 66;
+	} else {
+		k = 1 - 0.45f * s * s;
+		base[0] = 96;
+		base[1] = 34;
+		base[2] = 38;
+	}
+	k *= ao * open;
+	for (c = 0; c < 3; c++) {
+		float v = base[c] * k;
+
+		o[c] = (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : lrintf(v));
+	}
+}
+
+void
+face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
+    const struct mesh *cur, const struct raster_camera *cam)
+{
+	struct face_mouth_frame	 f;
+	float			 lt, lb, open;
+	int			 x, y, ya, yb, w = t->color.w;
+
+	if (fm->nvert == 0 || cur->nverts == 0 ||
+	    face_mouth_frame(fm, cur, cam, &f) == -1)
+		return;
+	lt = 0.10f * f.mw + 0.5f;	/* the upper lip's shadow reach */
+	lb = 0.07f * f.mw + 0.5f;
+	for (x = f.x0; x < f.x1; x++)
+		for (y = f.y0; y < f.y1; y = yb) {
+			const uint8_t *cv = t->covered + x;
+
+			/* A run of inner pixels down the column. */
+			for (; y < f.y1 && !face_mouth_inner(fm,
+			    (int)cv[(size_t)y * w] - 1); y++)
+				;
+			for (ya = yb = y; yb < f.y1 && face_mouth_inner(fm,
+			    (int)cv[(size_t)yb * w] - 1); yb++)
+				;
+			if (yb == ya) {
+				yb = y + 1;
+				continue;
+			}
+			/* A narrow opening lets little light in. */
+			open = (float)(yb - ya) / (0.22f * f.mw + 1);
+			open = 0.4f + 0.6f * (open > 1 ? 1 : open);
+			for (y = ya; y < yb; y++) {
+				float	dt = (float)(y - ya) + 0.5f;
+				float	db = (float)(yb - y) - 0.5f;
+				float	ao = (1 - 0.6f * expf(-dt / lt)) *
+				    (1 - 0.3f * expf(-db / lb));
+
+				face_mouth_pixel(fm, &f, (int)cv[(size_t)y *
+				    w] - 1, x + 0.5f, y + 0.5f, ao, open,
+				    t->color.px + (size_t)y * t->color.stride +
+				    4 * (size_t)x);
+			}
+		}
+}

@@ -1,0 +1,61 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The inside of the mouth as a recipient sees it (issue 13): the model's
+ * cavity, teeth and tongue come out of the rasteriser in flat colours;
+ * this shades them per pixel in screen space: the lips' shadow over what
+ * they part on, a narrow opening darker than a wide one, each row of
+ * teeth falling off toward the corners with the gaps between the teeth
+ * drawn, the teeth toned to the photo's own where it shows them.
+ */
+
+#ifndef LM_FACE_MOUTH_H
+#define LM_FACE_MOUTH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "image.h"
+#include "mesh.h"
+#include "raster.h"
+
+struct face_mouth {
+	int		 mat_mouth, mat_teeth, mat_tongue;	/* -1: none */
+	uint32_t	*vert;		/* the inner parts' vertices */
+	uint8_t		*upper;		/* per entry of vert: upper teeth */
+	size_t		 nvert;
+	float		 tooth[3];	/* the teeth's colour, sRGB 0..255 */
+	int		 toned;		/* tooth[] taken from the photo */
+};
+
+/*
+ * Find the inner parts of neutral (its materials named mouth, teeth and
+ * tongue) and tone the teeth to the photo's where the photo, framed in
+ * the output as backdrop (RGBA, cam's size), shows teeth between the
+ * lips. 0 (also for a mesh without a mouth: shading then does
+ * nothing), -1 on allocation failure.
+ */
+int	face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
+	    const struct image *backdrop, const struct raster_camera *cam);
+
+/* Shade the inner mouth of cur as t has it after raster_draw(). */
+void	face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
+	    const struct mesh *cur, const struct raster_camera *cam);
+
+void	face_mouth_free(struct face_mouth *fm);
+
+#endif
