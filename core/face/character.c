@@ -30,6 +30,7 @@
 #include "file.h"
 #include "character.h"
 #include "face_adapt.h"
+#include "face_lips.h"
 #include "gif_enc.h"
 #include "gltf.h"
 #include "mask.h"
@@ -250,6 +251,8 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 			rv = CHARACTER_EMASK;
 		goto done;
 	}
+	/* A smile showing its teeth: the lips apart as the photo's. */
+	(void)face_lips_fit(&adapted, &rgb);
 	t2 = clock_mono_sec();
 	if (mkdir(dir, 0755) == -1 && errno != EEXIST) {
 		snprintf(err, errlen, "%s: %s", dir, strerror(errno));

@@ -677,6 +677,23 @@ face_model_read_dw(struct face_model_parser *p, char **tok, int ntok)
 	return face_model_add_entry(p, vert, d ? p->nseg - 1 : 0, v);
 }
 
+/* "lipgap N": the photo's lips apart at rest, in model units. */
+static int
+face_model_read_lipgap(struct face_model_parser *p, char **tok, int ntok)
+{
+	double	v;
+
+	if (ntok != 2)
+		return face_model_fail(p, "lipgap needs one number");
+	if (face_model_num(p, tok[1], "lipgap", &v) == -1)
+		return -1;
+	if (v < 0 || v > FACE_MODEL_MAX_LIPGAP)
+		return face_model_fail(p, "lipgap %.4g out of range 0..%d", v,
+		    FACE_MODEL_MAX_LIPGAP);
+	p->m->lipgap = (float)v;
+	return 0;
+}
+
 /*
  * The lines of livemail-model(5) after "lmm 1", by keyword; mesh: the
  * line needs "vertices" and "triangles" before it.
@@ -701,6 +718,7 @@ static const struct {
 	{ "w", 0, face_model_read_dw },
 	{ "viseme", 0, face_model_read_mix },
 	{ "expression", 0, face_model_read_mix },
+	{ "lipgap", 0, face_model_read_lipgap },
 };
 
 static int
@@ -1103,6 +1121,35 @@ face_model_clampi(int v, int lo, int hi)
 	return v < lo ? lo : v > hi ? hi : v;
 }
 
+/*
+ * A model whose neutral lips are apart (the photo's smile) closes them
+ * as far as the FAPs press the lips (face_model.h).
+ */
+static void
+face_model_lipgap(const struct face_model *m, float *eff)
+{
+	static const int	up[] = { 4, 8, 9 }, lo[] = { 5, 10, 11 };
+	static const int	upo[] = { 51, 55, 56 }, loo[] = { 52, 57, 58 };
+	float			g, c, gap;
+	size_t			i;
+
+	if (m->lipgap <= 0 || !(m->fapu[FDP_UNIT_MNS] > 0))
+		return;
+	gap = (float)(m->lipgap / m->fapu[FDP_UNIT_MNS]);
+	g = eff[3] - eff[4] - eff[5];
+	c = -g / FACE_MODEL_PRESS;
+	if (c <= 0)
+		return;
+	if (c > 1)
+		c = 1;
+	for (i = 0; i < 3; i++) {
+		eff[up[i]] += 0.45f * c * gap;
+		eff[lo[i]] += 0.65f * c * gap;
+		eff[upo[i]] += 0.225f * c * gap;
+		eff[loo[i]] += 0.325f * c * gap;
+	}
+}
+
 int
 face_model_deform(const struct face_model *m, const struct fap_frame *f,
     struct mesh *out)
@@ -1150,6 +1197,7 @@ face_model_deform(const struct face_model *m, const struct fap_frame *f,
 	for (n = 3; n <= FDP_FAP_COUNT; n++)
 		eff[n] += (vis[n] != 0 && ex[n] != 0) ?
 		    (vis[n] + ex[n]) / 2 : vis[n] + ex[n];
+	face_model_lipgap(m, eff);
 
 	for (n = 3; n <= FDP_FAP_COUNT; n++) {
 		const struct face_model_target	*t = &m->target[n];
@@ -1423,6 +1471,11 @@ face_model_write(const struct face_model *m, uint8_t **out, size_t *outlen,
 			face_model_write_morph(&b, m, n);
 	}
 	face_model_write_mix(&b, m);
+	if (m->lipgap > 0) {
+		wbuf_addstr(&b, "lipgap");
+		face_model_wnum(&b, m->lipgap, 2);
+		wbuf_addc(&b, '\n');
+	}
 	if (wbuf_finish(&b, out, outlen) == -1) {
 		snprintf(err, errlen, "cannot write the model (out of memory "
 		    "or a non-finite number)");

@@ -38,6 +38,8 @@
 #define FACE_MODEL_MAX_PIVOTS	8
 #define FACE_MODEL_MAX_ENTRIES	(4 * 1024 * 1024) /* d and w lines */
 #define FACE_MODEL_NAME		32
+#define FACE_MODEL_PRESS	40	/* MNS: a press that shuts a lipgap */
+#define FACE_MODEL_MAX_LIPGAP	4096	/* model units */
 
 enum face_model_kind {
 	FACE_MODEL_NONE,	/* the model does not show this FAP */
@@ -88,6 +90,12 @@ struct face_model {
 	/* Low-level FAP values of each viseme and expression at full. */
 	float			 viseme[FAP_VISEMES][FDP_FAP_COUNT + 1];
 	float			 expression[FAP_EXPRESSIONS][FDP_FAP_COUNT + 1];
+	/*
+	 * The photo's own lip opening at rest (a smile showing its teeth),
+	 * in model units, 0 for a shut mouth ("lipgap" in livemail-model(5)):
+	 * face_model_deform() closes it as far as the FAPs press the lips.
+	 */
+	float			 lipgap;
 	/* Derived by face_model_update() from the feature points: */
 	double			 fapu[FDP_UNIT_COUNT];	/* model units */
 	double			 axes[3][3];	/* the face's right, up, out */
@@ -141,7 +149,14 @@ int	face_model_mesh_init(const struct face_model *m, struct mesh *out);
  * blend / 63 for select1) and FAP 2 adds its two expressions scaled by
  * intensity / 63; both give low-level FAP values, averaged where the
  * viseme and the expression move the same FAP, then added to the
- * low-level FAPs sent. Rotations come last: the eyeballs, then the head
+ * low-level FAPs sent. A model with a lipgap (its neutral lips apart,
+ * as the photo's) then closes them as the FAPs press the lips: with
+ * g = FAP 3 - FAP 4 - FAP 5 (the lip gap the FAPs ask for, MNS) and
+ * c = clamp(-g / FACE_MODEL_PRESS, 0, 1), FAPs 4, 8, 9 (and half as
+ * much 51, 55, 56) get 0.45 * c * G added and FAPs 5, 10, 11 (half as
+ * much 52, 57, 58) 0.65 * c * G, G = lipgap / MNS (a little more than the
+ * gap: lips that meet press), before the tables are applied;
+ * all of it is MORPH, no rotation. Rotations come last: the eyeballs, then the head
  * (roll, pitch, yaw) about its pivot. FAPs the model does not show are
  * ignored. Returns -1 only if out does not match the model.
  */

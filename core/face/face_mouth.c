@@ -265,13 +265,14 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 			tip = f->ly1 > f->ly0 ? (f->ly1 - y) /
 			    (f->ly1 - f->ly0) : 0.5f;
 		tip = tip < 0 ? 0 : tip > 1 ? 1 : tip;
-		k = (1 - 0.3f * s * s) * (up ? 1 : 0.85f) *
-		    (1 - 0.22f * face_mouth_gap(f, x, tip));
+		k = (1 - 0.2f * s * s) * (up ? 1 : 0.88f) *
+		    (1 - 0.15f * (0.3f + 0.7f * tip) *
+		    face_mouth_gap(f, x, tip));
 		/* A tooth is a little brighter across its middle. */
 		k *= 0.93f + 0.07f * sinf(3.14159f * tip);
 		memcpy(base, fm->tooth, sizeof(base));
-		open = 0.75f + 0.25f * open;	/* teeth catch the light */
-		ao = 0.65f + 0.35f * ao;
+		open = 0.85f + 0.15f * open;	/* teeth catch the light */
+		ao = 0.8f + 0.2f * ao;
 	} else if (m == fm->mat_tongue) {
 		k = 1 - 0.5f * s * s;
 		base[0] = 150;

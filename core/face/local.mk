@@ -7,6 +7,7 @@ core_face_libface_a_SOURCES = \
 	core/face/character.c core/face/character.h core/face/face_adapt.c \
 	core/face/face_adapt.h core/face/face_model.c core/face/face_model.h \
 	core/face/face_render.c core/face/face_render.h \
+	core/face/face_lips.c core/face/face_lips.h \
 	core/face/face_mouth.c core/face/face_mouth.h core/face/face_warp.c \
 	core/face/face_warp.h core/face/gltf.c \
 	core/face/gltf.h core/face/mask.c core/face/mask.h \

@@ -39,6 +39,9 @@
 #define ANIM_TRANS_MAX	0.18		/* s: longest transition */
 #define ANIM_REST_PAUSE	0.15		/* s: pauses to rest */
 #define ANIM_XFADE	0.4		/* s: expression cross-fade */
+#define ANIM_LEAD	0.03		/* s: the mouth leads the voice */
+#define ANIM_ENV_WIN	0.04		/* s: the loudness window */
+#define ANIM_ENV_MIN	0.55		/* the jaw's share the voice leaves */
 
 /* Key priorities: who keeps its hold where two keys overlap. */
 #define ANIM_PRIO_REST		0
@@ -62,8 +65,15 @@ struct anim_mouth {
  * < 0); FF lifts the lower lip to the teeth and tucks it; CH, RR, oh, ou
  * round (corners in, lips out); ih, E, SS spread.
  */
+/*
+ * The rest between phrases presses the lips lightly: a photo smiling
+ * with its teeth (a model with a lipgap) closes them, a shut one stays
+ * shut. Open vowels open as far as natural speech does (the lip gap of
+ * issue 13's landmark judge: its 90th percentile 0.15 to 0.35 of the
+ * eye-corner distance).
+ */
 static const struct anim_mouth anim_shapes[VISEME_COUNT] = {
-	[VISEME_NONE] =	{ 0, 0, 0, 0, 0, 0, 0 },
+	[VISEME_NONE] =	{ 0, 15, 25, 0, 0, 0, 0 },
 	[VISEME_PP] =	{ 20, 40, 60, 0, 0, 20, 20 },
 	[VISEME_FF] =	{ 80, -40, 90, 10, 0, -80, 20 },
 	[VISEME_TH] =	{ 150, 0, 0, 20, 0, 0, 0 },
@@ -73,11 +83,11 @@ static const struct anim_mouth anim_shapes[VISEME_COUNT] = {
 	[VISEME_SS] =	{ 70, 0, 0, 60, 10, 0, 0 },
 	[VISEME_NN] =	{ 130, 0, 0, 30, 0, 0, 0 },
 	[VISEME_RR] =	{ 130, 0, 0, -70, 0, 50, 60 },
-	[VISEME_AA] =	{ 560, 0, 0, 40, 0, 0, 0 },
-	[VISEME_E] =	{ 360, 0, 0, 90, 15, 0, 0 },
-	[VISEME_IH] =	{ 230, 0, 0, 150, 30, 0, 0 },
-	[VISEME_OH] =	{ 430, 0, 0, -130, 0, 90, 100 },
-	[VISEME_OU] =	{ 220, 0, 0, -220, 0, 170, 170 },
+	[VISEME_AA] =	{ 740, 0, 0, 40, 0, 0, 0 },
+	[VISEME_E] =	{ 470, 0, 0, 90, 15, 0, 0 },
+	[VISEME_IH] =	{ 290, 0, 0, 150, 30, 0, 0 },
+	[VISEME_OH] =	{ 560, 0, 0, -130, 0, 90, 100 },
+	[VISEME_OU] =	{ 270, 0, 0, -220, 0, 170, 170 },
 };
 
 struct anim_key {
@@ -442,7 +452,7 @@ anim_mouth_at(const struct anim_keys *ks, double t, size_t *i,
 {
 	const struct anim_key	*x, *y;
 	struct anim_mouth	 m;
-	double			 start, s;
+	double			 start, s, ms;
 	int			 k;
 
 	/* At an edge two keys share, the one that won the overlap holds. */
@@ -458,8 +468,22 @@ anim_mouth_at(const struct anim_keys *ks, double t, size_t *i,
 	} else {
 		y = &ks->k[*i + 1];
 		start = fmax(x->b, y->a - ANIM_TRANS_MAX);
-		s = anim_smooth((t - start) / (y->a - start));
-		anim_mix(&m, &x->m, &y->m, s);
+		s = (t - start) / (y->a - start);
+		/*
+		 * Lips shut fast and open with a burst: into p, b, m the
+		 * shape arrives by half-way, where the viseme takes over;
+		 * out of it, it holds until then.
+		 */
+		if (y->prio == ANIM_PRIO_BILABIAL && x->prio !=
+		    ANIM_PRIO_BILABIAL)
+			ms = anim_smooth(2 * s);
+		else if (x->prio == ANIM_PRIO_BILABIAL && y->prio !=
+		    ANIM_PRIO_BILABIAL)
+			ms = anim_smooth(2 * s - 1);
+		else
+			ms = anim_smooth(s);
+		s = anim_smooth(s);
+		anim_mix(&m, &x->m, &y->m, ms);
 		f->viseme.select1 = x->v;
 		f->viseme.select2 = y->v;
 		f->viseme.blend = (int)lround(FAP_BLEND_MAX * (1 - s));
@@ -705,6 +729,61 @@ anim_eyes_at(const struct anim_opts *o, const struct anim_events *ev,
 	}
 }
 
+/*
+ * The speech's loudness per frame (RMS over ANIM_ENV_WIN about the
+ * frame's middle) over its 90th percentile among the voiced frames,
+ * 0..1.3: how wide the voice opens the jaw. NULL when silent or out of
+ * memory (the jaw then follows the visemes alone).
+ */
+static double *
+anim_envelope(const struct speech_result *sr, size_t n, int fps)
+{
+	double	*e, *s, sum, ref;
+	size_t	 i, k, a, b, nv = 0;
+
+	if (sr->pcm == NULL || sr->nsamples == 0 ||
+	    (e = calloc(n, sizeof(*e))) == NULL)
+		return NULL;
+	if ((s = calloc(n, sizeof(*s))) == NULL) {
+		free(e);
+		return NULL;
+	}
+	for (i = 0; i < n; i++) {
+		double	c = ((double)i + 0.5) / fps;
+
+		a = (size_t)fmax(0, (c - ANIM_ENV_WIN / 2) * SPEECH_SAMPLE_RATE);
+		b = (size_t)fmax(0, (c + ANIM_ENV_WIN / 2) * SPEECH_SAMPLE_RATE);
+		if (b > sr->nsamples)
+			b = sr->nsamples;
+		sum = 0;
+		for (k = a; k < b; k++)
+			sum += (double)sr->pcm[k] * sr->pcm[k];
+		e[i] = b > a ? sqrt(sum / (double)(b - a)) : 0;
+		if (e[i] > 200)
+			s[nv++] = e[i];
+	}
+	ref = 0;
+	if (nv > 0) {
+		/* The 90th percentile by selection: sort is enough here. */
+		for (i = 1; i < nv; i++)
+			for (k = i; k > 0 && s[k - 1] > s[k]; k--) {
+				double t = s[k];
+
+				s[k] = s[k - 1];
+				s[k - 1] = t;
+			}
+		ref = s[(nv - 1) * 9 / 10];
+	}
+	free(s);
+	if (ref <= 0) {
+		free(e);
+		return NULL;
+	}
+	for (i = 0; i < n; i++)
+		e[i] = fmin(1.3, e[i] / ref);
+	return e;
+}
+
 int
 anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
     size_t nemo, const struct anim_opts *o, struct fap_stream *fs,
@@ -715,6 +794,7 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 	struct anim_events	 ev;
 	struct anim_expr	*ex = NULL;
 	struct anim_rng		 rng;
+	double			*env = NULL;
 	struct anim_opts	 def;
 	struct fap_frame	*f;
 	double			 dur, t, hph[4];
@@ -761,10 +841,16 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 			goto nomem;
 		anim_expr_build(sr, emo, nemo, dur, ex);
 	}
+	env = anim_envelope(sr, n, o->fps);
 	for (i = 0; i < n; i++) {
 		f = &fs->frames[i];
 		t = (double)i / o->fps;
-		anim_mouth_at(&ks, t, &cur, f);
+		anim_mouth_at(&ks, t + ANIM_LEAD, &cur, f);
+		/* Louder opens wider: the jaw follows the voice too. */
+		if (env != NULL && f->value[FAP_OPEN_JAW] > 0)
+			f->value[FAP_OPEN_JAW] = anim_round(
+			    f->value[FAP_OPEN_JAW] * (ANIM_ENV_MIN +
+			    (1 - ANIM_ENV_MIN) * env[i]));
 		if (nemo > 0)
 			anim_expr_at(ex, nemo, t, f);
 		anim_eyes_at(o, &ev, ex, nemo, t, f);
@@ -777,6 +863,7 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 nomem:
 	err_set(err, errlen, "out of memory");
 out:
+	free(env);
 	free(ks.k);
 	free(ev.blink);
 	free(ev.stress);

@@ -712,6 +712,10 @@ lj_speech(const struct lj_run *r, const struct fap_stream *fs,
 	size_t	 i, k = 0, all = 0;
 	int	 lag;
 
+	if (getenv("LJ_SERIES") != NULL)
+		for (i = 0; i < r->n; i++)
+			tap_diag("series %zu %.4f %.0f %d", i, r->open[i],
+			    loud[i], anim_frame_viseme(&fs->frames[i]));
 	q = lj_lag_best(r, loud, &lag);
 	tap_diag("figure r %.3f", q);
 	tap_diag("figure lag %d", lag);

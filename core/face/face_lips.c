@@ -1,0 +1,227 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/* The inner lips put on the photo's teeth (face_lips.h). */
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "face_lips.h"
+
+/* The inner lip points, upper then lower at the same place. */
+static const char *const face_lips_pairs[3][2] = {
+	{ "2.2", "2.3" }, { "2.6", "2.8" }, { "2.7", "2.9" }
+};
+
+struct face_lips_box {
+	const struct image	*im;
+	int			 x0, x1;	/* columns of the mouth */
+	int			 r0, r1;	/* rows: outer upper, lower lip */
+	double			 lmed;		/* the box's median lightness */
+};
+
+static int
+face_lips_vertex(const struct face_model *m, const char *name)
+{
+	int	g, i;
+
+	g = atoi(name);
+	i = atoi(strchr(name, '.') + 1);
+	return face_model_fdp_vertex(m, g, i);
+}
+
+static const uint8_t *
+face_lips_px(const struct image *im, int x, int r)
+{
+	return im->px + (size_t)r * im->stride + (size_t)x * im->channels;
+}
+
+static int
+face_lips_light(const struct image *im, const uint8_t *p)
+{
+	return im->channels < 3 ? p[0] : (p[0] + p[1] + p[2]) / 3;
+}
+
+/* Teeth (light, hardly coloured) or the dark inside of the mouth. */
+static int
+face_lips_inner(const struct face_lips_box *b, int x, int r)
+{
+	const uint8_t	*p = face_lips_px(b->im, x, r);
+	int		 l = face_lips_light(b->im, p), mx, mn;
+
+	if (b->im->channels < 3)
+		return l > 1.25 * b->lmed || l < 0.4 * b->lmed;
+	mx = p[0] > p[1] ? p[0] : p[1];
+	mx = mx > p[2] ? mx : p[2];
+	mn = p[0] < p[1] ? p[0] : p[1];
+	mn = mn < p[2] ? mn : p[2];
+	if (l < 0.4 * b->lmed)
+		return 1;
+	return l > 0.85 * b->lmed && l > 90 && mx - mn < 0.21 * mx;
+}
+
+static int
+face_lips_median(struct face_lips_box *b)
+{
+	long	hist[256] = { 0 }, n = 0, acc = 0;
+	int	x, r, l;
+
+	for (r = b->r0; r <= b->r1; r++)
+		for (x = b->x0; x <= b->x1; x++) {
+			hist[face_lips_light(b->im, face_lips_px(b->im, x,
+			    r))]++;
+			n++;
+		}
+	if (n < 16)
+		return -1;
+	for (l = 0; l < 256 && acc < n / 2; l++)
+		acc += hist[l];
+	b->lmed = l > 0 ? l : 1;
+	return 0;
+}
+
+/*
+ * In column x, the longest run of inner pixels between the outer lips
+ * that takes in the mouth line's row rm (or comes within 2 rows of it):
+ * its first and last rows. -1 if none.
+ */
+static int
+face_lips_run(const struct face_lips_box *b, int x, int rm, int *top,
+    int *bot)
+{
+	int	r, a, best = 0;
+
+	for (r = b->r0 + 1; r < b->r1; r = a + 1) {
+		for (a = r; a < b->r1 && face_lips_inner(b, x, a); a++)
+			;
+		if (a > r && r <= rm + 2 && a - 1 >= rm - 2 && a - r > best) {
+			best = a - r;
+			*top = r;
+			*bot = a - 1;
+		}
+	}
+	return best > 0 ? 0 : -1;
+}
+
+/* The run at x, the median of three columns; its height, or 0. */
+static int
+face_lips_at(const struct face_lips_box *b, double x, int rm, int *top,
+    int *bot)
+{
+	int	t[3], o[3], n = 0, k, xi;
+
+	for (k = -1; k <= 1; k++) {
+		xi = (int)lrint(x) + k;
+		if (xi < b->x0 || xi > b->x1 ||
+		    face_lips_run(b, xi, rm, &t[n], &o[n]) == -1)
+			continue;
+		n++;
+	}
+	if (n < 2)
+		return 0;
+	/* Of two or three: the middle, or the smaller of two. */
+	if (n == 3) {
+		for (k = 0; k < 3; k++)
+			if ((t[k] - t[(k + 1) % 3]) * (t[k] - t[(k + 2) % 3]) <= 0)
+				*top = t[k];
+		for (k = 0; k < 3; k++)
+			if ((o[k] - o[(k + 1) % 3]) * (o[k] - o[(k + 2) % 3]) <= 0)
+				*bot = o[k];
+	} else {
+		*top = t[0] > t[1] ? t[0] : t[1];
+		*bot = o[0] < o[1] ? o[0] : o[1];
+	}
+	return *bot >= *top ? *bot - *top + 1 : 0;
+}
+
+/* Move vertex v (and its anchor and uv) to photo-space height y. */
+static void
+face_lips_move(struct face_model *m, int v, double y, int w, int h)
+{
+	m->mesh.pos[3 * v + 1] = (float)y;
+	m->anchor[2 * v] = m->mesh.pos[3 * v];
+	m->anchor[2 * v + 1] = (float)y;
+	m->mesh.uv[2 * v] = m->mesh.pos[3 * v] / (float)w;
+	m->mesh.uv[2 * v + 1] = (float)(y / h);
+}
+
+int
+face_lips_fit(struct face_model *m, const struct image *photo)
+{
+	struct face_lips_box	 b;
+	double			 cx, cl, cr, mw, gap[3], ytop[3], ybot[3];
+	int			 v[3][2], v81, v82, v84, v83, k, i, top = 0, bot = 0;
+	int			 w = photo->w, h = photo->h, rm;
+
+	v81 = face_lips_vertex(m, "8.1");
+	v82 = face_lips_vertex(m, "8.2");
+	v83 = face_lips_vertex(m, "8.3");
+	v84 = face_lips_vertex(m, "8.4");
+	if (v81 < 0 || v82 < 0 || v83 < 0 || v84 < 0 || m->anchor == NULL)
+		return 0;
+	for (k = 0; k < 3; k++)
+		for (i = 0; i < 2; i++)
+			if ((v[k][i] = face_lips_vertex(m,
+			    face_lips_pairs[k][i])) < 0)
+				return 0;
+	memset(&b, 0, sizeof(b));
+	b.im = photo;
+	cl = m->mesh.pos[3 * v84];
+	cr = m->mesh.pos[3 * v83];
+	mw = cr - cl;
+	b.x0 = (int)floor(cl + 0.15 * mw);
+	b.x1 = (int)ceil(cr - 0.15 * mw);
+	b.r0 = (int)floor(h - m->mesh.pos[3 * v81 + 1]);
+	b.r1 = (int)ceil(h - m->mesh.pos[3 * v82 + 1]);
+	if (mw < 8 || b.x0 < 0 || b.x1 >= w || b.r0 < 0 || b.r1 >= h ||
+	    b.r1 - b.r0 < 3 || face_lips_median(&b) == -1)
+		return 0;
+	for (k = 0; k < 3; k++) {
+		cx = m->mesh.pos[3 * v[k][0]];
+		rm = (int)floor(h - m->mesh.pos[3 * v[k][0] + 1]);
+		gap[k] = face_lips_at(&b, cx, rm, &top, &bot);
+		ytop[k] = h - top;
+		ybot[k] = h - (bot + 1);
+	}
+	if (gap[0] < FACE_LIPS_MIN_GAP * mw || gap[0] < 2)
+		return 0;
+	/* The outer lips keep a pixel of lip each. */
+	if (ytop[0] > m->mesh.pos[3 * v81 + 1] - 1)
+		ytop[0] = m->mesh.pos[3 * v81 + 1] - 1;
+	if (ybot[0] < m->mesh.pos[3 * v82 + 1] + 1)
+		ybot[0] = m->mesh.pos[3 * v82 + 1] + 1;
+	if (ytop[0] - ybot[0] < 2)
+		return 0;
+	for (k = 0; k < 3; k++) {
+		double	ym = m->mesh.pos[3 * v[k][0] + 1];
+
+		/* Beside the middle: as found, or the middle's, narrowed. */
+		if (k > 0 && (gap[k] < 2 || ytop[k] < ym || ybot[k] > ym ||
+		    ytop[k] - ybot[k] > ytop[0] - ybot[0])) {
+			ytop[k] = ym + (ytop[0] - m->mesh.pos[3 * v[0][0] +
+			    1]) * 0.85;
+			ybot[k] = ym + (ybot[0] - m->mesh.pos[3 * v[0][0] +
+			    1]) * 0.85;
+		}
+		face_lips_move(m, v[k][0], ytop[k], w, h);
+		face_lips_move(m, v[k][1], ybot[k], w, h);
+	}
+	m->lipgap = (float)(ytop[0] - ybot[0]);
+	if (m->lipgap > FACE_MODEL_MAX_LIPGAP)
+		m->lipgap = FACE_MODEL_MAX_LIPGAP;
+	return 1;
+}
