@@ -32,6 +32,7 @@ struct face_lips_box {
 	int			 x0, x1;	/* columns of the mouth */
 	int			 r0, r1;	/* rows: outer upper, lower lip */
 	double			 lmed;		/* the box's median lightness */
+	double			 smed;		/* and relative saturation */
 };
 
 static int
@@ -71,7 +72,9 @@ face_lips_inner(const struct face_lips_box *b, int x, int r)
 	mn = mn < p[2] ? mn : p[2];
 	if (l < 0.4 * b->lmed)
 		return 1;
-	return l > 0.85 * b->lmed && l > 90 && mx - mn < 0.21 * mx;
+	/* Teeth are far less coloured than the lips and skin around. */
+	return l > 0.85 * b->lmed && l > 90 &&
+	    mx - mn < fmin(0.21, 0.75 * b->smed) * mx;
 }
 
 static int
@@ -91,6 +94,23 @@ face_lips_median(struct face_lips_box *b)
 	for (l = 0; l < 256 && acc < n / 2; l++)
 		acc += hist[l];
 	b->lmed = l > 0 ? l : 1;
+	memset(hist, 0, sizeof(hist));
+	for (r = b->r0; r <= b->r1; r++)
+		for (x = b->x0; x <= b->x1; x++) {
+			const uint8_t	*p = face_lips_px(b->im, x, r);
+			int		 mx, mn;
+
+			if (b->im->channels < 3)
+				break;
+			mx = p[0] > p[1] ? p[0] : p[1];
+			mx = mx > p[2] ? mx : p[2];
+			mn = p[0] < p[1] ? p[0] : p[1];
+			mn = mn < p[2] ? mn : p[2];
+			hist[mx > 0 ? 255 * (mx - mn) / mx : 0]++;
+		}
+	for (l = 0, acc = 0; l < 256 && acc < n / 2; l++)
+		acc += hist[l];
+	b->smed = l / 255.0;
 	return 0;
 }
 
@@ -159,6 +179,69 @@ face_lips_move(struct face_model *m, int v, double y, int w, int h)
 	m->mesh.uv[2 * v + 1] = (float)(y / h);
 }
 
+/*
+ * The model's teeth on the photo's: each row moved to where the photo
+ * shows it (the upper row's edge at the band's middle, the lower's at
+ * its bottom) and textured with the photo there, rows beyond the band
+ * taking its edge (the teeth carry teeth, never lip).
+ */
+static void
+face_lips_teeth(struct face_model *m, double ytop, double ybot, int w, int h)
+{
+	struct mesh	*me = &m->mesh;
+	uint8_t		*row;
+	float		 lo[3] = { 1e9f, 1e9f, 1e9f }, ymin = 1e9f, ymax = -1e9f;
+	float		 mid, shift[3];
+	size_t		 i, k;
+	int		 t = -1;
+
+	for (i = 0; i < me->nmaterials; i++)
+		if (strcmp(me->materials[i].name, "teeth") == 0)
+			t = (int)i;
+	if (t < 0 || (row = calloc(me->nverts, 1)) == NULL)
+		return;
+	for (i = 0; i < me->ntris; i++)
+		if (me->mat[i] == t)
+			for (k = 0; k < 3; k++) {
+				float y = me->pos[3 * me->tris[3 * i + k] + 1];
+
+				ymin = fminf(ymin, y);
+				ymax = fmaxf(ymax, y);
+			}
+	mid = (ymin + ymax) / 2;
+	/* 1 the upper row, 2 the lower, by their triangles' middles. */
+	for (i = 0; i < me->ntris; i++) {
+		const uint32_t	*v = me->tris + 3 * i;
+		float		 c;
+
+		if (me->mat[i] != t)
+			continue;
+		c = (me->pos[3 * v[0] + 1] + me->pos[3 * v[1] + 1] +
+		    me->pos[3 * v[2] + 1]) / 3;
+		for (k = 0; k < 3; k++)
+			row[v[k]] = c > mid ? 1 : 2;
+	}
+	for (i = 0; i < me->nverts; i++)
+		if (row[i])
+			lo[row[i]] = fminf(lo[row[i]], me->pos[3 * i + 1]);
+	shift[1] = lo[1] < 1e9f ? (float)((ytop + ybot) / 2) - lo[1] : 0;
+	/* A pixel lower, under the lip: no cavity peeks below the teeth. */
+	shift[2] = lo[2] < 1e9f ? (float)ybot - 1 - lo[2] : 0;
+	for (i = 0; i < me->nverts; i++) {
+		float	y;
+
+		if (!row[i])
+			continue;
+		y = me->pos[3 * i + 1] += shift[row[i]];
+		m->anchor[2 * i + 1] = y;
+		y = y > ytop ? (float)ytop : y < ybot ? (float)ybot : y;
+		me->uv[2 * i] = me->pos[3 * i] / (float)w;
+		me->uv[2 * i + 1] = y / (float)h;
+	}
+	me->materials[t].textured = 1;
+	free(row);
+}
+
 int
 face_lips_fit(struct face_model *m, const struct image *photo)
 {
@@ -194,8 +277,9 @@ face_lips_fit(struct face_model *m, const struct image *photo)
 		cx = m->mesh.pos[3 * v[k][0]];
 		rm = (int)floor(h - m->mesh.pos[3 * v[k][0] + 1]);
 		gap[k] = face_lips_at(&b, cx, rm, &top, &bot);
-		ytop[k] = h - top;
-		ybot[k] = h - (bot + 1);
+		/* A pixel into the lips: no fringe of teeth on them. */
+		ytop[k] = h - top + 1;
+		ybot[k] = h - (bot + 1) - 1;
 	}
 	if (gap[0] < FACE_LIPS_MIN_GAP * mw || gap[0] < 2)
 		return 0;
@@ -220,6 +304,7 @@ face_lips_fit(struct face_model *m, const struct image *photo)
 		face_lips_move(m, v[k][0], ytop[k], w, h);
 		face_lips_move(m, v[k][1], ybot[k], w, h);
 	}
+	face_lips_teeth(m, ytop[0], ybot[0], w, h);
 	m->lipgap = (float)(ytop[0] - ybot[0]);
 	if (m->lipgap > FACE_MODEL_MAX_LIPGAP)
 		m->lipgap = FACE_MODEL_MAX_LIPGAP;

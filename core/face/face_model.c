@@ -1143,10 +1143,11 @@ face_model_lipgap(const struct face_model *m, float *eff)
 	if (c > 1)
 		c = 1;
 	for (i = 0; i < 3; i++) {
-		eff[up[i]] += 0.45f * c * gap;
-		eff[lo[i]] += 0.65f * c * gap;
-		eff[upo[i]] += 0.225f * c * gap;
-		eff[loo[i]] += 0.325f * c * gap;
+		/* The FAPs' own press is for lips that start shut. */
+		eff[up[i]] = eff[up[i]] * (1 - 0.6f * c) + 0.42f * c * gap;
+		eff[lo[i]] = eff[lo[i]] * (1 - 0.6f * c) + 0.62f * c * gap;
+		eff[upo[i]] += 0.21f * c * gap;
+		eff[loo[i]] += 0.31f * c * gap;
 	}
 }
 

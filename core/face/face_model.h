@@ -152,10 +152,12 @@ int	face_model_mesh_init(const struct face_model *m, struct mesh *out);
  * low-level FAPs sent. A model with a lipgap (its neutral lips apart,
  * as the photo's) then closes them as the FAPs press the lips: with
  * g = FAP 3 - FAP 4 - FAP 5 (the lip gap the FAPs ask for, MNS) and
- * c = clamp(-g / FACE_MODEL_PRESS, 0, 1), FAPs 4, 8, 9 (and half as
- * much 51, 55, 56) get 0.45 * c * G added and FAPs 5, 10, 11 (half as
- * much 52, 57, 58) 0.65 * c * G, G = lipgap / MNS (a little more than the
- * gap: lips that meet press), before the tables are applied;
+ * c = clamp(-g / FACE_MODEL_PRESS, 0, 1) and G = lipgap / MNS, FAPs 4,
+ * 8, 9 become v * (1 - 0.6 c) + 0.42 c G and FAPs 5, 10, 11
+ * v * (1 - 0.6 c) + 0.62 c G (the FAPs' own press is for lips that
+ * start shut; a little more than the gap: lips that meet press), and
+ * 51, 55, 56 get 0.21 c G added, 52, 57, 58 0.31 c G, before the tables
+ * are applied;
  * all of it is MORPH, no rotation. Rotations come last: the eyeballs, then the head
  * (roll, pitch, yaw) about its pivot. FAPs the model does not show are
  * ignored. Returns -1 only if out does not match the model.

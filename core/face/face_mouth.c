@@ -174,6 +174,12 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 	fm->mat_mouth = face_mouth_mat(neutral, "mouth");
 	fm->mat_teeth = face_mouth_mat(neutral, "teeth");
 	fm->mat_tongue = face_mouth_mat(neutral, "tongue");
+	fm->textured = fm->mat_teeth >= 0 &&
+	    neutral->materials[fm->mat_teeth].textured;
+	fm->neutral = neutral;
+	fm->photo = backdrop != NULL && backdrop->px != NULL &&
+	    backdrop->channels == 4 && backdrop->w == cam->w &&
+	    backdrop->h == cam->h ? backdrop : NULL;
 	if ((mark = calloc(neutral->nverts, 1)) == NULL)
 		return -1;
 	/* 1 inner part, 2 upper teeth, 3 lower teeth. */
@@ -250,7 +256,7 @@ static void
 face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
     int m, float x, float y, float ao, float open, uint8_t *o)
 {
-	float	s = (x - f->cx) / f->hw, base[3], k, tip;
+	float	s = (x - f->cx) / f->hw, base[3], ref[3], k, tip;
 	int	c;
 
 	s = s > 1 ? 1 : s < -1 ? -1 : s;
@@ -270,26 +276,71 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		    face_mouth_gap(f, x, tip));
 		/* A tooth is a little brighter across its middle. */
 		k *= 0.93f + 0.07f * sinf(3.14159f * tip);
+		if (fm->textured)
+			return;
 		memcpy(base, fm->tooth, sizeof(base));
+		ref[0] = 232;	/* the model's teeth as drawn */
+		ref[1] = 226;
+		ref[2] = 212;
 		open = 0.85f + 0.15f * open;	/* teeth catch the light */
 		ao = 0.8f + 0.2f * ao;
 	} else if (m == fm->mat_tongue) {
 		k = 1 - 0.5f * s * s;
-		base[0] = 150;
-		base[1] = 62;
-		base[2] = 66;
+		base[0] = base[1] = base[2] = 1.15f;
+		ref[0] = ref[1] = ref[2] = 1;
 	} else {
+		/* The cavity a little lighter than drawn, dark in depth. */
 		k = 1 - 0.45f * s * s;
-		base[0] = 96;
-		base[1] = 34;
-		base[2] = 38;
+		base[0] = base[1] = base[2] = 1.35f;
+		ref[0] = ref[1] = ref[2] = 1;
 	}
 	k *= ao * open;
 	for (c = 0; c < 3; c++) {
-		float v = base[c] * k;
+		/* The drawn colour, retoned: black stays black. */
+		float v = o[c] * (base[c] / ref[c]) * k;
 
 		o[c] = (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : lrintf(v));
 	}
+}
+
+/*
+ * How far the inner parts moved from the neutral face, 0 (not at all)
+ * to 1 (a tenth of the mouth's width or more): a photo whose lips are
+ * apart (its teeth textured) shows its own inside until the mouth moves.
+ */
+static float
+face_mouth_moved(const struct face_mouth *fm, const struct mesh *cur,
+    const struct raster_camera *cam, float mw)
+{
+	float	d = 0;
+	size_t	i;
+
+	if (!fm->textured || fm->photo == NULL || fm->neutral == NULL ||
+	    fm->neutral->nverts != cur->nverts)
+		return 1;
+	for (i = 0; i < fm->nvert; i++) {
+		const float	*a = fm->neutral->pos + 3 * fm->vert[i];
+		const float	*b = cur->pos + 3 * fm->vert[i];
+
+		d = fmaxf(d, fabsf(a[0] - b[0]) + fabsf(a[1] - b[1]));
+	}
+	d *= (float)cam->scale / (0.1f * mw + 1e-3f);
+	return d > 1 ? 1 : d;
+}
+
+/* The inside where the mouth hardly moved: toward the photo's own. */
+static void
+face_mouth_blend(const struct face_mouth *fm, int m, float show, int x,
+    int y, uint8_t *o)
+{
+	const uint8_t	*p;
+	int		 c;
+
+	if (show >= 1 || m == fm->mat_teeth)
+		return;
+	p = fm->photo->px + (size_t)y * fm->photo->stride + 4 * (size_t)x;
+	for (c = 0; c < 3; c++)
+		o[c] = (uint8_t)lrintf(p[c] + (o[c] - p[c]) * show);
 }
 
 void
@@ -297,12 +348,13 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
     const struct mesh *cur, const struct raster_camera *cam)
 {
 	struct face_mouth_frame	 f;
-	float			 lt, lb, open;
+	float			 lt, lb, open, show;
 	int			 x, y, ya, yb, w = t->color.w;
 
 	if (fm->nvert == 0 || cur->nverts == 0 ||
 	    face_mouth_frame(fm, cur, cam, &f) == -1)
 		return;
+	show = face_mouth_moved(fm, cur, cam, f.mw);
 	lt = 0.10f * f.mw + 0.5f;	/* the upper lip's shadow reach */
 	lb = 0.07f * f.mw + 0.5f;
 	for (x = f.x0; x < f.x1; x++)
@@ -333,6 +385,9 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 				    w] - 1, x + 0.5f, y + 0.5f, ao, open,
 				    t->color.px + (size_t)y * t->color.stride +
 				    4 * (size_t)x);
+				face_mouth_blend(fm, (int)cv[(size_t)y * w] - 1,
+				    show, x, y, t->color.px + (size_t)y *
+				    t->color.stride + 4 * (size_t)x);
 			}
 		}
 }

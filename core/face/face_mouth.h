@@ -20,7 +20,12 @@
  * this shades them per pixel in screen space: the lips' shadow over what
  * they part on, a narrow opening darker than a wide one, each row of
  * teeth falling off toward the corners with the gaps between the teeth
- * drawn, the teeth toned to the photo's own where it shows them.
+ * drawn, the teeth toned to the photo's own where it shows them. It
+ * scales the colour each material was drawn in, so a render in other
+ * colours (black and white masks) keeps them; teeth textured with the
+ * photo (face_lips.h) keep their texture, and then, where the mouth
+ * has hardly moved from the photo's, the inside shows the photo's own
+ * (so the neutral frame is the photo), the model's as it opens.
  */
 
 #ifndef LM_FACE_MOUTH_H
@@ -40,14 +45,18 @@ struct face_mouth {
 	size_t		 nvert;
 	float		 tooth[3];	/* the teeth's colour, sRGB 0..255 */
 	int		 toned;		/* tooth[] taken from the photo */
+	int		 textured;	/* the teeth are the photo's own */
+	const struct mesh	*neutral;	/* borrowed */
+	const struct image	*photo;		/* framed in the output */
 };
 
 /*
  * Find the inner parts of neutral (its materials named mouth, teeth and
  * tongue) and tone the teeth to the photo's where the photo, framed in
  * the output as backdrop (RGBA, cam's size), shows teeth between the
- * lips. 0 (also for a mesh without a mouth: shading then does
- * nothing), -1 on allocation failure.
+ * lips. neutral and backdrop are borrowed and must outlive fm. 0 (also
+ * for a mesh without a mouth: shading then does nothing), -1 on
+ * allocation failure.
  */
 int	face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 	    const struct image *backdrop, const struct raster_camera *cam);

@@ -46,6 +46,8 @@ struct face_render_level {
 	size_t	 ntodo;
 };
 
+static int	face_render_backdrop(struct face_render *, char *, size_t);
+
 void
 face_render_opts_defaults(struct face_render_opts *o)
 {
@@ -273,9 +275,14 @@ face_render_init(struct face_render *fr, const struct face_render_opts *o,
 		face_render_free(fr);
 		return -1;
 	}
+	/* Face mode: the photo framed too, for the mouth's inside. */
+	if (o->mode == FACE_RENDER_FACE &&
+	    face_render_backdrop(fr, err, errlen) == -1) {
+		face_render_free(fr);
+		return -1;
+	}
 	if (o->mode != FACE_RENDER_3D && face_mouth_init(&fr->mouth, neutral,
-	    o->mode == FACE_RENDER_PHOTO ? &fr->backdrop : NULL,
-	    &fr->cam) == -1) {
+	    &fr->backdrop, &fr->cam) == -1) {
 		snprintf(err, errlen, "render: out of memory");
 		face_render_free(fr);
 		return -1;

@@ -83,11 +83,11 @@ static const struct anim_mouth anim_shapes[VISEME_COUNT] = {
 	[VISEME_SS] =	{ 70, 0, 0, 60, 10, 0, 0 },
 	[VISEME_NN] =	{ 130, 0, 0, 30, 0, 0, 0 },
 	[VISEME_RR] =	{ 130, 0, 0, -70, 0, 50, 60 },
-	[VISEME_AA] =	{ 740, 0, 0, 40, 0, 0, 0 },
-	[VISEME_E] =	{ 470, 0, 0, 90, 15, 0, 0 },
-	[VISEME_IH] =	{ 290, 0, 0, 150, 30, 0, 0 },
-	[VISEME_OH] =	{ 560, 0, 0, -130, 0, 90, 100 },
-	[VISEME_OU] =	{ 270, 0, 0, -220, 0, 170, 170 },
+	[VISEME_AA] =	{ 820, 0, 0, 40, 0, 0, 0 },
+	[VISEME_E] =	{ 520, 0, 0, 90, 15, 0, 0 },
+	[VISEME_IH] =	{ 320, 0, 0, 150, 30, 0, 0 },
+	[VISEME_OH] =	{ 620, 0, 0, -110, 0, 90, 100 },
+	[VISEME_OU] =	{ 300, 0, 0, -170, 0, 170, 170 },
 };
 
 struct anim_key {
@@ -300,7 +300,8 @@ anim_keys_build(const struct speech_result *sr, double fps, size_t nframes,
 
 	for (i = 0; i < sr->nphonemes; i++) {
 		ph = &sr->phonemes[i];
-		s = (double)ph->start / SPEECH_SAMPLE_RATE;
+		/* The mouth leads the voice a little. */
+		s = fmax(0, (double)ph->start / SPEECH_SAMPLE_RATE - ANIM_LEAD);
 		d = (double)ph->len / SPEECH_SAMPLE_RATE;
 		e = s + d;
 		viseme_lookup(ph->name, &vi);
@@ -377,8 +378,10 @@ anim_anticipate(struct anim_keys *ks)
 		k = &ks->k[i];
 		if (k->flags & VISEME_F_VOWEL)
 			continue;
-		if (k->flags & (VISEME_F_LIPFREE | VISEME_F_BILABIAL))
+		if (k->flags & VISEME_F_LIPFREE)
 			w = 0.7;
+		else if (k->flags & VISEME_F_BILABIAL)
+			w = 0.5;	/* shut lips round less: no pinch */
 		else if (k->flags & VISEME_F_LABIODENTAL)
 			w = 0.5;
 		else
@@ -845,7 +848,7 @@ anim_build(const struct speech_result *sr, const struct anim_emoticon *emo,
 	for (i = 0; i < n; i++) {
 		f = &fs->frames[i];
 		t = (double)i / o->fps;
-		anim_mouth_at(&ks, t + ANIM_LEAD, &cur, f);
+		anim_mouth_at(&ks, t, &cur, f);
 		/* Louder opens wider: the jaw follows the voice too. */
 		if (env != NULL && f->value[FAP_OPEN_JAW] > 0)
 			f->value[FAP_OPEN_JAW] = anim_round(

@@ -62,8 +62,8 @@ measure() {
 		case $verdict in
 		pass)		ok 0 "$tag: $what" ;;
 		fail)		ok 1 "$tag: $what" ;;
-		todo-pass)	todo 0 "$tag: $what" "inner lips" ;;
-		todo-fail)	todo 1 "$tag: $what" "inner lips" ;;
+		todo-pass)	todo 0 "$tag: $what" "measure blind here" ;;
+		todo-fail)	todo 1 "$tag: $what" "measure blind here" ;;
 		value)		golden "$tag" "$what" "$rest" ;;
 		esac
 	done <"$tmp/m.out"

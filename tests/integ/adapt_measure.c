@@ -85,19 +85,6 @@ check(int ok, const char *fmt, ...)
 		failed = 1;
 }
 
-/* A check of a known defect: reported, but it fails nothing. */
-static void __attribute__((format(printf, 2, 3)))
-check_todo(int ok, const char *fmt, ...)
-{
-	va_list	ap;
-
-	printf("%s\t", ok ? "todo-pass" : "todo-fail");
-	va_start(ap, fmt);
-	vprintf(fmt, ap);
-	va_end(ap);
-	putchar('\n');
-}
-
 static void
 value(const char *name, double v)
 {
@@ -488,10 +475,11 @@ measure_skin(struct face_render *fr, const struct mesh *cur,
 	for (i = 0; i < id.nmaterials; i++) {
 		int	skin = strcmp(id.materials[i].name, "skin") == 0 ||
 		    strcmp(id.materials[i].name, "eye") == 0;
+		float	v = skin;
 
 		id.materials[i].textured = 0;
 		id.materials[i].rgba[0] = id.materials[i].rgba[1] =
-		    id.materials[i].rgba[2] = skin;
+		    id.materials[i].rgba[2] = v;
 		id.materials[i].rgba[3] = 1;
 	}
 	if (face_render_face(fr, &id, err, sizeof(err)) == -1 ||
@@ -805,7 +793,7 @@ cmd_jaw_naive(struct face_render *fr, struct character *c,
 static void
 cmd_jaw_mouth(const struct mask *m, struct image *skin,
     struct image *skin0, struct image *neu, struct image *jaw, double d,
-    int w, int h)
+    double lipgap, int w, int h)
 {
 	double			 mw;
 	long			 dk0, dk1, big, tot;
@@ -828,9 +816,14 @@ cmd_jaw_mouth(const struct mask *m, struct image *skin,
 	dk1 = measure_dark_on_skin(jaw, skin, m, x0, y0, x1, y1);
 	check(dk1 <= dk0 + tot / 20, "no second opening on the skin: %ld "
 	    "dark px on the skin around the mouth (neutral %ld)", dk1, dk0);
+	/*
+	 * Shut, or as far apart as the photo's lips are (a smile showing
+	 * its teeth: the model's lipgap, face_lips.h).
+	 */
 	ncav = measure_cavities(skin0, x0, y0, x1, y1, &big, &tot);
-	check(tot <= (long)(mw * mw / 50), "neutral: the mouth is shut "
-	    "(%ld px of its inside show)", tot);
+	check(tot <= (long)(mw * mw / 50 + lipgap * mw), "neutral: the mouth "
+	    "is shut or open as the photo's (%ld px of its inside show, "
+	    "lipgap %.1f px)", tot, lipgap);
 	/*
 	 * The photo's own teeth, if it shows them, must not ride down on
 	 * the lower lip as a second row under the model's teeth.
@@ -840,12 +833,21 @@ cmd_jaw_mouth(const struct mask *m, struct image *skin,
 	dk0 = measure_teeth_on_skin(neu, skin0, x0, y0, x1, y1);
 	dk1 = measure_teeth_on_skin(jaw, skin, x0, y0, x1, y1);
 	/*
-	 * Known defect: the mask has no inner lip points, so the mesh shuts
-	 * the mouth across a smile's teeth and the lower lip carries their
-	 * lower part down when the jaw opens.
+	 * The lips open on the photo's teeth (face_lips.h), which go with
+	 * the model's teeth: none ride on the lips (issue 13).
 	 */
-	check_todo(dk1 <= dk0 / 10, "no second row of teeth: %ld px of the "
-	    "photo's teeth on the lips (neutral %ld)", dk1, dk0);
+	/*
+	 * Where the neutral face's skin itself passes for teeth (a photo
+	 * washed out to white), the measure cannot tell: reported only.
+	 */
+	if (dk0 > (long)(mw * mw / 4))
+		printf("todo-%s\tno second row of teeth: %ld px of the photo's "
+		    "teeth on the lips (neutral %ld: its skin looks like "
+		    "teeth)\n", dk1 <= dk0 / 10 ? "pass" : "fail", dk1, dk0);
+	else
+		check(dk1 <= (dk0 / 10 > 2 ? dk0 / 10 : 2), "no second row "
+		    "of teeth: %ld px of the photo's teeth on the lips "
+		    "(neutral %ld; a tenth of it, or 2 px, allowed)", dk1, dk0);
 }
 
 /*
@@ -920,7 +922,7 @@ cmd_jaw(const char *dir, const char *maskf, const char *fapf,
 	}
 
 	cmd_jaw_naive(&fr, &c, &cur, &neu, &jaw, band, dump);
-	cmd_jaw_mouth(&m, &skin, &skin0, &neu, &jaw, d, w, h);
+	cmd_jaw_mouth(&m, &skin, &skin0, &neu, &jaw, d, c.model.lipgap, w, h);
 
 	free(band);
 	image_free(&neu);
