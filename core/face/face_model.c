@@ -1137,15 +1137,15 @@ face_model_lipgap(const struct face_model *m, float *eff)
 		return;
 	gap = (float)(m->lipgap / m->fapu[FDP_UNIT_MNS]);
 	g = eff[3] - eff[4] - eff[5];
-	c = -g / FACE_MODEL_PRESS;
+	c = (FACE_MODEL_SPEAK - g) / (FACE_MODEL_SPEAK + FACE_MODEL_PRESS);
 	if (c <= 0)
 		return;
 	if (c > 1)
 		c = 1;
 	for (i = 0; i < 3; i++) {
 		/* The FAPs' own press is for lips that start shut. */
-		eff[up[i]] = eff[up[i]] * (1 - 0.6f * c) + 0.42f * c * gap;
-		eff[lo[i]] = eff[lo[i]] * (1 - 0.6f * c) + 0.62f * c * gap;
+		eff[up[i]] = eff[up[i]] * (1 - 0.9f * c) + 0.4f * c * gap;
+		eff[lo[i]] = eff[lo[i]] * (1 - 0.9f * c) + 0.56f * c * gap;
 		eff[upo[i]] += 0.21f * c * gap;
 		eff[loo[i]] += 0.31f * c * gap;
 	}
@@ -1198,7 +1198,9 @@ face_model_deform(const struct face_model *m, const struct fap_frame *f,
 	for (n = 3; n <= FDP_FAP_COUNT; n++)
 		eff[n] += (vis[n] != 0 && ex[n] != 0) ?
 		    (vis[n] + ex[n]) / 2 : vis[n] + ex[n];
-	face_model_lipgap(m, eff);
+	/* A frame that shapes the jaw: the photo's lips apart are its to close. */
+	if (f->set[3])
+		face_model_lipgap(m, eff);
 
 	for (n = 3; n <= FDP_FAP_COUNT; n++) {
 		const struct face_model_target	*t = &m->target[n];

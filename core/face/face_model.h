@@ -39,6 +39,7 @@
 #define FACE_MODEL_MAX_ENTRIES	(4 * 1024 * 1024) /* d and w lines */
 #define FACE_MODEL_NAME		32
 #define FACE_MODEL_PRESS	40	/* MNS: a press that shuts a lipgap */
+#define FACE_MODEL_SPEAK	300	/* MNS: a jaw that leaves it open */
 #define FACE_MODEL_MAX_LIPGAP	4096	/* model units */
 
 enum face_model_kind {
@@ -150,9 +151,11 @@ int	face_model_mesh_init(const struct face_model *m, struct mesh *out);
  * intensity / 63; both give low-level FAP values, averaged where the
  * viseme and the expression move the same FAP, then added to the
  * low-level FAPs sent. A model with a lipgap (its neutral lips apart,
- * as the photo's) then closes them as the FAPs press the lips: with
- * g = FAP 3 - FAP 4 - FAP 5 (the lip gap the FAPs ask for, MNS) and
- * c = clamp(-g / FACE_MODEL_PRESS, 0, 1) and G = lipgap / MNS, FAPs 4,
+ * as the photo's) then, in a frame that sets FAP 3, closes them as far
+ * as the FAPs leave the jaw shut: with g = FAP 3 - FAP 4 - FAP 5 (the
+ * lip gap the FAPs ask for, MNS), c = clamp((FACE_MODEL_SPEAK - g) /
+ * (FACE_MODEL_SPEAK + FACE_MODEL_PRESS), 0, 1) (1 when the lips press,
+ * 0 on an open vowel) and G = lipgap / MNS, FAPs 4,
  * 8, 9 become v * (1 - 0.6 c) + 0.42 c G and FAPs 5, 10, 11
  * v * (1 - 0.6 c) + 0.62 c G (the FAPs' own press is for lips that
  * start shut; a little more than the gap: lips that meet press), and

@@ -21,7 +21,9 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/lm-judge.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 TEXT="Maria, I am sending you this message to say that the party is \
 tomorrow at my place, please bring some bread and maybe pop music."
-SEAM_MAX=${LM_SEAM_MAX:-1.0}	# mean seam length per frame, IODs
+# Mean seam length per frame in IODs: before issue 13 0.38 (hopper),
+# 1.21 (astronaut-512), 0.53 (astronaut-256-roll); after 0.05..0.14.
+SEAM_MAX=0.3
 
 for v in astronaut-512 hopper astronaut-256-roll; do
 	"$B/livemail" adapt --photo "$P/$v.jpg" --mask "$P/$v.mask" \
@@ -30,10 +32,17 @@ for v in astronaut-512 hopper astronaut-256-roll; do
 	"$LJ" say "$tmp/$v" "$TEXT" >"$tmp/$v.tap" 2>"$tmp/$v.err"
 	rc=$?
 	while read -r l; do
-		case $l in
-		"ok "*" - "*)	ok 0 "$v: ${l#* - }" ;;
-		"not ok "*)	ok 1 "$v: ${l#* - }" ;;
-		"# "*)		echo "# $v: ${l#\# }" ;;
+		# Known defect: on a photo smiling with its teeth the lips
+		# meet (see the sheets) yet dlib reads the shut smile as
+		# 0.03..0.06 open.
+		case $v:$l in
+		astronaut*:"ok "*"lips shut on p, b, m"*)
+			todo 0 "$v: ${l#* - }" "the detector sees a shut smile ajar" ;;
+		astronaut*:"not ok "*"lips shut on p, b, m"*)
+			todo 1 "$v: ${l#* - }" "the detector sees a shut smile ajar" ;;
+		*:"ok "*" - "*)	ok 0 "$v: ${l#* - }" ;;
+		*:"not ok "*)	ok 1 "$v: ${l#* - }" ;;
+		*:"# "*)	echo "# $v: ${l#\# }" ;;
 		esac
 	done <"$tmp/$v.tap"
 	[ $rc -le 1 ]
