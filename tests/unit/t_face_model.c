@@ -518,6 +518,71 @@ t_player(struct face_model *m, struct mesh *cur)
 	}
 }
 
+/*
+ * A model whose lips are apart at rest (issue 13): lipgap survives the
+ * writer, the neutral frame keeps them apart, a frame that presses the
+ * lips (FAPs 3, 4, 5) shuts them, an open vowel leaves them open.
+ */
+static void
+t_lipgap(const struct face_model *m0)
+{
+	struct face_model	 m;
+	struct fap_frame	 f;
+	struct mesh		 cur;
+	uint8_t			*buf = NULL;
+	size_t			 len;
+	char			 err[256];
+	int			 up, lo, ok;
+	float			 y0, gap0, gap;
+
+	if (face_model_copy(&m, m0) == -1 ||
+	    face_model_mesh_init(&m, &cur) == -1) {
+		tap_ok(0, "copy the head");
+		return;
+	}
+	up = face_model_fdp_vertex(&m, 2, 2);
+	lo = face_model_fdp_vertex(&m, 2, 3);
+	/* Open the neutral lips by 6 units, as face_lips_fit() would. */
+	m.mesh.pos[3 * up + 1] += 3;
+	m.mesh.pos[3 * lo + 1] -= 3;
+	m.lipgap = 6;
+	gap0 = m.mesh.pos[3 * up + 1] - m.mesh.pos[3 * lo + 1];
+	ok = face_model_write(&m, &buf, &len, err, sizeof(err)) == 0;
+	tap_ok(ok && memmem(buf, len, "\nlipgap 6\n", 10) != NULL,
+	    "lipgap is written");
+	if (ok) {
+		struct face_model	back;
+
+		ok = face_model_parse(buf, len, &back, err, sizeof(err)) == 0;
+		tap_ok(ok && back.lipgap == 6, "and read back: %s", err);
+		if (ok)
+			face_model_free(&back);
+	}
+	free(buf);
+	fap_frame_clear(&f);
+	face_model_deform(&m, &f, &cur);
+	tap_ok(cur.pos[3 * up + 1] - cur.pos[3 * lo + 1] == gap0,
+	    "no FAPs: the lips stay apart as the photo's");
+	/* p, b, m: the jaw nearly shut, both lips pressed. */
+	f.set[3] = f.set[4] = f.set[5] = 1;
+	f.value[3] = 20;
+	f.value[4] = 40;
+	f.value[5] = 60;
+	face_model_deform(&m, &f, &cur);
+	gap = cur.pos[3 * up + 1] - cur.pos[3 * lo + 1];
+	tap_ok(gap <= 0.1f * gap0, "pressed lips shut: gap %.2f of %.2f",
+	    gap, gap0);
+	f.value[3] = 800;
+	f.value[4] = f.value[5] = 0;
+	y0 = cur.pos[3 * up + 1];
+	face_model_deform(&m, &f, &cur);
+	gap = cur.pos[3 * up + 1] - cur.pos[3 * lo + 1];
+	tap_ok(gap > gap0 && cur.pos[3 * up + 1] > y0,
+	    "an open vowel opens them wider: gap %.2f", gap);
+	mesh_free(&cur);
+	face_model_free(&m);
+}
+
 /* Errors: what the parser refuses, line by line. */
 static void
 t_errors(void)
@@ -634,6 +699,7 @@ main(void)
 	t_high_level(&m, &cur);
 	t_player(&m, &cur);
 	mesh_free(&cur);
+	t_lipgap(&m);
 
 	t_errors();
 	t_errors_head(path);
