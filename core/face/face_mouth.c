@@ -99,6 +99,9 @@ face_mouth_tone(struct face_mouth *fm, const struct image *bd,
 	/* Teeth, not a highlight on the lips: a good part of the box. */
 	if (n < 8 || n < (long)(f->x1 - f->x0) * (f->y1 - f->y0) / 25)
 		return;
+	/* Teeth are ivory to white, never bluer than red (a highlight). */
+	if (sum[2] > sum[0] || sum[1] > sum[0] * 1.02)
+		return;
 	for (c = 0; c < 3; c++)
 		fm->tooth[c] = (float)(sum[c] / n);
 	fm->toned = 1;
