@@ -995,8 +995,10 @@ face_render_warped(struct face_render *fr)
 				memcpy(o + 4 * x, pl + 4 * x, 3);
 				continue;
 			}
+			if (!face_warp_live(&fr->warp, x, y))
+				continue;
 			face_warp_at(&fr->warp, x + 0.5, y + 0.5, &dx, &dy);
-			if (fabsf(dx) + fabsf(dy) < 0.05f)
+			if (fabsf(dx) + fabsf(dy) < 0.25f)
 				continue;
 			face_render_sample(&fr->backdrop, x + 0.5f - dx,
 			    y + 0.5f - dy, o + 4 * x);

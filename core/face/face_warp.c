@@ -27,8 +27,9 @@
 #include "face_warp.h"
 
 #define FACE_WARP_CELLS		20	/* cells across the face */
-#define FACE_WARP_REACH		0.35	/* of the face: where it fades out */
-#define FACE_WARP_ITERS		40	/* relaxation sweeps */
+#define FACE_WARP_REACH		0.2	/* of the face: where it fades out */
+#define FACE_WARP_ITERS		12	/* relaxation sweeps */
+#define FACE_WARP_MIN		0.25f	/* px: a shift too small to see */
 
 int
 face_warp_init(struct face_warp *w, const struct mesh *neutral,
@@ -50,10 +51,11 @@ face_warp_init(struct face_warp *w, const struct mesh *neutral,
 	w->f = calloc((size_t)w->gw * w->gh * 2, sizeof(float));
 	w->acc = calloc((size_t)w->gw * w->gh * 3, sizeof(float));
 	w->near = calloc((size_t)w->gw * w->gh, 1);
+	w->live = calloc((size_t)w->gw * w->gh, 1);
 	w->front = calloc(neutral->nverts, 1);
 	n = calloc(neutral->nverts * 3, sizeof(float));
 	if (w->f == NULL || w->acc == NULL || w->near == NULL ||
-	    w->front == NULL || n == NULL) {
+	    w->live == NULL || w->front == NULL || n == NULL) {
 		free(n);
 		face_warp_free(w);
 		return -1;
@@ -81,26 +83,35 @@ face_warp_free(struct face_warp *w)
 	free(w->f);
 	free(w->acc);
 	free(w->near);
+	free(w->live);
 	free(w->front);
 	memset(w, 0, sizeof(*w));
 }
 
-/* The cells within reach of a cell the face moved (Chebyshev). */
+/*
+ * The cells within reach of a cell the face moved (Chebyshev): a
+ * square dilation, rows then columns, through live as scratch.
+ */
 static void
 face_warp_near(struct face_warp *w)
 {
-	int	x, y, i, j, r = w->reach;
+	int	x, y, k, r = w->reach, v;
 
-	memset(w->near, 0, (size_t)w->gw * w->gh);
 	for (y = 0; y < w->gh; y++)
 		for (x = 0; x < w->gw; x++) {
-			if (w->acc[3 * ((size_t)y * w->gw + x) + 2] <= 0)
-				continue;
-			for (j = y - r < 0 ? 0 : y - r; j <= y + r &&
-			    j < w->gh; j++)
-				for (i = x - r < 0 ? 0 : x - r; i <= x + r &&
-				    i < w->gw; i++)
-					w->near[(size_t)j * w->gw + i] = 1;
+			v = 0;
+			for (k = x - r < 0 ? 0 : x - r; !v && k <= x + r &&
+			    k < w->gw; k++)
+				v = w->acc[3 * ((size_t)y * w->gw + k) + 2] > 0;
+			w->live[(size_t)y * w->gw + x] = (uint8_t)v;
+		}
+	for (y = 0; y < w->gh; y++)
+		for (x = 0; x < w->gw; x++) {
+			v = 0;
+			for (k = y - r < 0 ? 0 : y - r; !v && k <= y + r &&
+			    k < w->gh; k++)
+				v = w->live[(size_t)k * w->gw + x];
+			w->near[(size_t)y * w->gw + x] = (uint8_t)v;
 		}
 }
 
@@ -123,6 +134,32 @@ face_warp_relax(struct face_warp *w)
 					    w->f[2 * (q - w->gw) + c] +
 					    w->f[2 * (q + w->gw) + c]) / 4;
 			}
+}
+
+/*
+ * A cell is live when it or a neighbour (the bilinear reach) moves by a
+ * quarter of a pixel or more.
+ */
+static void
+face_warp_mark_live(struct face_warp *w)
+{
+	int	x, y, i, j;
+
+	memset(w->live, 0, (size_t)w->gw * w->gh);
+	for (y = 0; y < w->gh; y++)
+		for (x = 0; x < w->gw; x++) {
+			size_t	q = (size_t)y * w->gw + x;
+
+			if (fabsf(w->f[2 * q]) + fabsf(w->f[2 * q + 1]) <
+			    FACE_WARP_MIN)
+				continue;
+			for (j = y - 1; j <= y + 1; j++)
+				for (i = x - 1; i <= x + 1; i++)
+					if (i >= 0 && j >= 0 && i < w->gw &&
+					    j < w->gh)
+						w->live[(size_t)j * w->gw +
+						    i] = 1;
+		}
 }
 
 int
@@ -176,8 +213,19 @@ face_warp_field(struct face_warp *w, const struct mesh *neutral,
 		return 0;
 	face_warp_near(w);
 	face_warp_relax(w);
+	face_warp_mark_live(w);
 	w->moved = 1;
 	return 1;
+}
+
+int
+face_warp_live(const struct face_warp *w, int x, int y)
+{
+	int	gx = x / w->cs, gy = y / w->cs;
+
+	if (!w->moved || gx >= w->gw || gy >= w->gh)
+		return 0;
+	return w->live[(size_t)gy * w->gw + gx];
 }
 
 void

@@ -38,6 +38,7 @@ struct face_warp {
 	float	*f;		/* 2 per cell: dx, dy in output pixels */
 	float	*acc;		/* 3 per cell: sums and weight */
 	uint8_t	*near;		/* cells within reach of the face */
+	uint8_t	*live;		/* cells whose field is worth sampling */
 	uint8_t	*front;		/* per vertex: carries the field */
 	size_t	 nverts;
 	int	 moved;		/* the last field is not all 0 */
@@ -57,6 +58,12 @@ int	face_warp_init(struct face_warp *w, const struct mesh *neutral,
  */
 int	face_warp_field(struct face_warp *w, const struct mesh *neutral,
 	    const struct mesh *cur, const struct raster_camera *cam);
+
+/*
+ * 0 where the field around output pixel (x, y) is too small to move
+ * anything (a quarter of a pixel): the caller can skip it.
+ */
+int	face_warp_live(const struct face_warp *w, int x, int y);
 
 /* The displacement at output pixel centre (x, y), bilinear. */
 void	face_warp_at(const struct face_warp *w, double x, double y,
