@@ -171,9 +171,9 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 	size_t			 i, k;
 
 	memset(fm, 0, sizeof(*fm));
-	fm->tooth[0] = 232;	/* the model's teeth, 0.8 0.76 0.66 linear */
+	fm->tooth[0] = 236;	/* ivory, a little warmer than the model's */
 	fm->tooth[1] = 226;
-	fm->tooth[2] = 212;
+	fm->tooth[2] = 204;
 	fm->mat_mouth = face_mouth_mat(neutral, "mouth");
 	fm->mat_teeth = face_mouth_mat(neutral, "teeth");
 	fm->mat_tongue = face_mouth_mat(neutral, "tongue");
@@ -286,6 +286,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		ref[1] = 226;
 		ref[2] = 212;
 		open = 0.85f + 0.15f * open;	/* teeth catch the light */
+		k *= 1.15f;	/* lit from the front: brighter than drawn */
 		ao = 0.8f + 0.2f * ao;
 	} else if (m == fm->mat_tongue) {
 		k = 1 - 0.5f * s * s;
