@@ -177,6 +177,8 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 	fm->mat_mouth = face_mouth_mat(neutral, "mouth");
 	fm->mat_teeth = face_mouth_mat(neutral, "teeth");
 	fm->mat_tongue = face_mouth_mat(neutral, "tongue");
+	if (fm->mat_mouth >= 0)
+		fm->cavity = neutral->materials[fm->mat_mouth];
 	fm->textured = fm->mat_teeth >= 0 &&
 	    neutral->materials[fm->mat_teeth].textured;
 	fm->neutral = neutral;
@@ -347,6 +349,46 @@ face_mouth_blend(const struct face_mouth *fm, int m, float show, int x,
 		o[c] = (uint8_t)lrintf(p[c] + (o[c] - p[c]) * show);
 }
 
+/*
+ * Where the lips part wider than the cavity reaches (the corners of a
+ * wide mouth), nothing is drawn: inside the face that is the cavity too,
+ * drawn in its colour and marked so (not the plate).
+ */
+static void
+face_mouth_close_gaps(const struct face_mouth *fm, struct raster_target *t,
+    const struct face_mouth_frame *f, float show)
+{
+	const struct mesh_material	*mm;
+	uint8_t				 col[3];
+	int				 x, y, a, b, c, w = t->color.w;
+
+	if (fm->mat_mouth < 0 || fm->mat_mouth >= MESH_MAX_MATERIALS)
+		return;
+	mm = &fm->cavity;
+	for (c = 0; c < 3; c++)
+		col[c] = (uint8_t)lrintf(255 * powf(mm->rgba[c], 1 / 2.2f));
+	/* The lips' corners stretch beyond the cavity: a quarter more. */
+	a = f->x0 - (f->x1 - f->x0) / 4;
+	b = f->x1 + (f->x1 - f->x0) / 4;
+	a = a < 0 ? 0 : a;
+	b = b > w ? w : b;
+	for (y = f->y0; y < f->y1; y++) {
+		uint8_t	*cv = t->covered + (size_t)y * w;
+
+		for (x = a; x < b; x++) {
+			uint8_t	*o;
+
+			if (cv[x] != 0)
+				continue;
+			cv[x] = (uint8_t)(fm->mat_mouth + 1);
+			o = t->color.px + (size_t)y * t->color.stride + 4 * x;
+			memcpy(o, col, 3);
+			o[3] = 255;
+			face_mouth_blend(fm, fm->mat_mouth, show, x, y, o);
+		}
+	}
+}
+
 void
 face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
     const struct mesh *cur, const struct raster_camera *cam)
@@ -359,6 +401,7 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 	    face_mouth_frame(fm, cur, cam, &f) == -1)
 		return;
 	show = face_mouth_moved(fm, cur, cam, f.mw);
+	face_mouth_close_gaps(fm, t, &f, show);
 	lt = 0.10f * f.mw + 0.5f;	/* the upper lip's shadow reach */
 	lb = 0.07f * f.mw + 0.5f;
 	for (x = f.x0; x < f.x1; x++)

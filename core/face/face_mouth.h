@@ -46,6 +46,7 @@ struct face_mouth {
 	float		 tooth[3];	/* the teeth's colour, sRGB 0..255 */
 	int		 toned;		/* tooth[] taken from the photo */
 	int		 textured;	/* the teeth are the photo's own */
+	struct mesh_material	 cavity;	/* the mouth's material */
 	const struct mesh	*neutral;	/* borrowed */
 	const struct image	*photo;		/* framed in the output */
 };
