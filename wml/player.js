@@ -245,8 +245,38 @@
 		for (n = 3; n <= NFAP; n++)
 			eff[n] = Math.fround(eff[n] + (vis[n] !== 0 &&
 			    ex[n] !== 0 ? (vis[n] + ex[n]) / 2 : vis[n] + ex[n]));
+		if (f.set[3] && lm.lipgap)
+			lipgap(lm.lipgap, eff);
 		return eff;
 	};
+
+	/*
+	 * A photo whose lips are apart at rest (its smile) closes them as
+	 * far as the FAPs press the lips: face_model_lipgap(), in floats.
+	 */
+	function lipgap(lg, eff) {
+		var up = [4, 8, 9], lo = [5, 10, 11], upo = [51, 55, 56];
+		var loo = [52, 57, 58], F = Math.fround, gap = F(lg.gap);
+		var g, c, i, k9 = F(0.9), k4 = F(0.4), k56 = F(0.56);
+		var k21 = F(0.21), k31 = F(0.31);
+
+		if (!(gap > 0))
+			return;
+		g = F(F(eff[3] - eff[4]) - eff[5]);
+		c = F(F(lg.speak - g) / F(lg.speak + lg.press));
+		if (c <= 0)
+			return;
+		if (c > 1)
+			c = 1;
+		for (i = 0; i < 3; i++) {
+			eff[up[i]] = F(F(eff[up[i]] * F(1 - F(k9 * c))) +
+			    F(F(k4 * c) * gap));
+			eff[lo[i]] = F(F(eff[lo[i]] * F(1 - F(k9 * c))) +
+			    F(F(k56 * c) * gap));
+			eff[upo[i]] = F(eff[upo[i]] + F(F(k21 * c) * gap));
+			eff[loo[i]] = F(eff[loo[i]] + F(F(k31 * c) * gap));
+		}
+	}
 
 	/* The part of piece t a value v covers (its target's weight). */
 	function pieceWeight(t, v) {

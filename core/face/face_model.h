@@ -38,6 +38,9 @@
 #define FACE_MODEL_MAX_PIVOTS	8
 #define FACE_MODEL_MAX_ENTRIES	(4 * 1024 * 1024) /* d and w lines */
 #define FACE_MODEL_NAME		32
+#define FACE_MODEL_PRESS	40	/* MNS: a press that shuts a lipgap */
+#define FACE_MODEL_SPEAK	300	/* MNS: a jaw that leaves it open */
+#define FACE_MODEL_MAX_LIPGAP	4096	/* model units */
 
 enum face_model_kind {
 	FACE_MODEL_NONE,	/* the model does not show this FAP */
@@ -88,6 +91,12 @@ struct face_model {
 	/* Low-level FAP values of each viseme and expression at full. */
 	float			 viseme[FAP_VISEMES][FDP_FAP_COUNT + 1];
 	float			 expression[FAP_EXPRESSIONS][FDP_FAP_COUNT + 1];
+	/*
+	 * The photo's own lip opening at rest (a smile showing its teeth),
+	 * in model units, 0 for a shut mouth ("lipgap" in livemail-model(5)):
+	 * face_model_deform() closes it as far as the FAPs press the lips.
+	 */
+	float			 lipgap;
 	/* Derived by face_model_update() from the feature points: */
 	double			 fapu[FDP_UNIT_COUNT];	/* model units */
 	double			 axes[3][3];	/* the face's right, up, out */
@@ -141,7 +150,17 @@ int	face_model_mesh_init(const struct face_model *m, struct mesh *out);
  * blend / 63 for select1) and FAP 2 adds its two expressions scaled by
  * intensity / 63; both give low-level FAP values, averaged where the
  * viseme and the expression move the same FAP, then added to the
- * low-level FAPs sent. Rotations come last: the eyeballs, then the head
+ * low-level FAPs sent. A model with a lipgap (its neutral lips apart,
+ * as the photo's) then, in a frame that sets FAP 3, closes them as far
+ * as the FAPs leave the jaw shut: with g = FAP 3 - FAP 4 - FAP 5 (the
+ * lip gap the FAPs ask for, MNS), c = clamp((FACE_MODEL_SPEAK - g) /
+ * (FACE_MODEL_SPEAK + FACE_MODEL_PRESS), 0, 1) (1 when the lips press,
+ * 0 on an open vowel) and G = lipgap / MNS, FAPs 4, 8, 9 become
+ * v * (1 - 0.9 c) + 0.4 c G and FAPs 5, 10, 11 v * (1 - 0.9 c) +
+ * 0.56 c G (the FAPs' own press is for lips that start shut), and
+ * 51, 55, 56 get 0.21 c G added, 52, 57, 58 0.31 c G, before the tables
+ * are applied; all of it is MORPH, no rotation. Rotations come last:
+ * the eyeballs, then the head
  * (roll, pitch, yaw) about its pivot. FAPs the model does not show are
  * ignored. Returns -1 only if out does not match the model.
  */

@@ -955,8 +955,16 @@ gm_extras(const struct gm_doc *d, struct wbuf *j)
 	wbuf_float(j, ro.ambient);
 	wbuf_addstr(j, ",\"diffuse\":");
 	wbuf_float(j, ro.diffuse);
-	wbuf_printf(j, "},\"background\":[%d,%d,%d]}", d->o->bg[0],
+	wbuf_printf(j, "},\"background\":[%d,%d,%d]", d->o->bg[0],
 	    d->o->bg[1], d->o->bg[2]);
+	/* The photo's lips apart at rest, closed as face_model_deform(). */
+	if (m->lipgap > 0 && m->fapu[FDP_UNIT_MNS] > 0) {
+		wbuf_addstr(j, ",\"lipgap\":{\"gap\":");
+		wbuf_float(j, (float)(m->lipgap / m->fapu[FDP_UNIT_MNS]));
+		wbuf_printf(j, ",\"speak\":%d,\"press\":%d}",
+		    FACE_MODEL_SPEAK, FACE_MODEL_PRESS);
+	}
+	wbuf_addc(j, '}');
 }
 
 static void
