@@ -22,7 +22,8 @@
  * the Opus speech against the paper's ~50 KB, 0.3 and 13 kbit/s, and
  * the same message as 3GP and as MP4.
  * Usage: bench_fba [-g gap] [-t tol] [-q FAP=MULT,...] [-n runs]
- *     [-o outdir]
+ *     [-b runs] [-o outdir]
+ * -b: only each output's own CPU in the render budget (runs of each).
  */
 
 #include <sys/stat.h>
@@ -39,6 +40,7 @@
 #include "fba.h"
 #include "fba_psnr.h"
 #include "pipeline.h"
+#include "audio_enc.h"
 #include "speech.h"
 #include "video_enc.h"
 
@@ -111,27 +113,27 @@ file_size(const char *path)
 }
 
 /* The outputs of renderd (render/job.c): the first 7 before the 3D ones. */
-static const enum pipeline_kind kinds[] = {
+static const enum pipeline_kind all_kinds[] = {
 	PIPELINE_GIF, PIPELINE_3GP, PIPELINE_MP4, PIPELINE_WAV, PIPELINE_FAP,
 	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
 };
-#define NKINDS	(sizeof(kinds) / sizeof(kinds[0]))
+#define NKINDS	(sizeof(all_kinds) / sizeof(all_kinds[0]))
 #define RUNS	15		/* most runs of table 2 */
 
 static int	runs = 7;
+static int	only_budget;	/* -b N: N runs of the 10 outputs alone */
 
-/* The message into dir as renderd makes it: CPU seconds, median. */
+/* The message into dir once as renderd makes it: CPU seconds, or -1. */
 static double
-budget(const struct character *c, const char *dir, size_t nk,
-    const char *coder)
+budget_once(const struct character *c, const char *dir,
+    const enum pipeline_kind *kinds, size_t nk, const char *coder,
+    struct pipeline_stats *st)
 {
 	struct pipeline_opts	po;
 	struct pipeline_out	outs[NKINDS];
-	struct pipeline_stats	st;
 	char			paths[NKINDS][600], err[512];
-	double			cpu[RUNS], c0, sp[RUNS], fr[RUNS], en[RUNS];
+	double			c0;
 	size_t			i;
-	int			r;
 
 	video_enc_aac_coder(coder);
 	pipeline_opts_init(&po);	/* 176x144, 12 fps: renderd's */
@@ -141,25 +143,87 @@ budget(const struct character *c, const char *dir, size_t nk,
 		outs[i].kind = kinds[i];
 		outs[i].path = paths[i];
 	}
+	c0 = bench_cpu();
+	if (pipeline_say(c, FBA_PSNR_TEXT, &po, outs, nk, st, err,
+	    sizeof(err)) != 0) {
+		fprintf(stderr, "bench_fba: %s\n", err);
+		video_enc_aac_coder(NULL);
+		return -1;
+	}
+	c0 = bench_cpu() - c0;
+	video_enc_aac_coder(NULL);
+	return c0;
+}
+
+/* Median CPU seconds of runs, or -1. */
+static double
+budget_of(const struct character *c, const char *dir,
+    const enum pipeline_kind *kinds, size_t nk, const char *coder)
+{
+	struct pipeline_stats	st;
+	double			cpu[RUNS], sp[RUNS], fr[RUNS], en[RUNS];
+	int			r;
+
 	for (r = 0; r < runs; r++) {
-		c0 = bench_cpu();
-		if (pipeline_say(c, FBA_PSNR_TEXT, &po, outs, nk, &st, err,
-		    sizeof(err)) != 0) {
-			fprintf(stderr, "bench_fba: %s\n", err);
+		if ((cpu[r] = budget_once(c, dir, kinds, nk, coder, &st)) < 0)
 			return -1;
-		}
-		cpu[r] = bench_cpu() - c0;
 		sp[r] = st.t_speech + st.t_anim;
 		fr[r] = st.t_frames;
 		en[r] = st.t_encode;
 	}
-	video_enc_aac_coder(NULL);
-	if (nk == NKINDS && strcmp(coder, "fast") == 0)
+	if (nk == NKINDS && kinds == all_kinds && strcmp(coder, "fast") == 0)
 		printf("  (all, fast: speech+animation %.1f ms, frames %.1f ms, "
 		    "encoding %.1f ms, wall clock)\n", bench_median(sp, runs) *
 		    1e3, bench_median(fr, runs) * 1e3, bench_median(en, runs) *
 		    1e3);
 	return bench_median(cpu, runs);
+}
+
+static double
+budget(const struct character *c, const char *dir, size_t nk,
+    const char *coder)
+{
+	return budget_of(c, dir, all_kinds, nk, coder);
+}
+
+/*
+ * Each output's own CPU: with the .fap against the .fap alone, runs
+ * taken in turn so the machine's load falls on all alike (the GIF, 3GP
+ * and MP4 each carry the frames, rendered once when all are made).
+ */
+static int
+budget_each(const struct character *c, const char *dir)
+{
+	enum pipeline_kind	k[2] = { PIPELINE_FAP, PIPELINE_FAP };
+	double			t[NKINDS + 1][RUNS], m[NKINDS + 1];
+	size_t			i, base = 0;
+	int			r;
+
+	for (r = 0; r < runs; r++)
+		for (i = 0; i <= NKINDS; i++) {
+			k[1] = i < NKINDS ? all_kinds[i] : PIPELINE_FAP;
+			if (i == NKINDS)
+				t[i][r] = budget_once(c, dir, all_kinds, NKINDS,
+				    "fast", NULL);
+			else
+				t[i][r] = budget_once(c, dir, k, k[1] ==
+				    PIPELINE_FAP ? 1 : 2, "fast", NULL);
+			if (t[i][r] < 0)
+				return -1;
+			if (i < NKINDS && k[1] == PIPELINE_FAP)
+				base = i;
+		}
+	for (i = 0; i <= NKINDS; i++)
+		m[i] = bench_median(t[i], runs) * 1e3;
+	printf("each output's own CPU ms, fast (with the .fap less the .fap "
+	    "alone, %.1f ms: speech, animation):", m[base]);
+	for (i = 0; i < NKINDS; i++)
+		if (i != base)
+			printf(" %s %.1f", pipeline_kind_ext(all_kinds[i]),
+			    m[i] - m[base]);
+	printf("\nall 10 together %.1f ms (target 200: %s)\n", m[NKINDS],
+	    m[NKINDS] <= 200 ? "met" : "NOT met");
+	return 0;
 }
 
 /*
@@ -185,8 +249,11 @@ budget_table(const struct character *c, const char *dir)
 	printf("%-44s %8.1f %8.1f\n", "+ fba ogg m4a (m4a remuxed from the mp4)",
 	    b10 * 1e3, a10 * 1e3);
 	printf("before (7 outputs, twoloop) %.1f ms; after (10, fast) %.1f ms; "
-	    "target 200: %s\n\n", b7 * 1e3, a10 * 1e3, a10 <= 0.2 ? "met" :
+	    "target 200: %s\n", b7 * 1e3, a10 * 1e3, a10 <= 0.2 ? "met" :
 	    "NOT met");
+	if (budget_each(c, dir) == -1)
+		return -1;
+	printf("\n");
 	return 0;
 }
 
@@ -254,12 +321,12 @@ main(int argc, char *argv[])
 	const struct bench_opt	 opts[] = {
 		{ .ch = 'g', .i = &gap }, { .ch = 't', .i = &tol },
 		{ .ch = 'q', .s = &quant }, { .ch = 'o', .s = &odir },
-		{ .ch = 'n', .i = &runs },
+		{ .ch = 'n', .i = &runs }, { .ch = 'b', .i = &only_budget },
 		{ .ch = 0 }
 	};
 
 	if (bench_getopt(argc, argv, opts, "usage: bench_fba [-g gap] "
-	    "[-t tol] [-q FAP=MULT,...] [-n runs] [-o outdir]\n") == -1)
+	    "[-t tol] [-q FAP=MULT,...] [-n runs] [-b runs] [-o outdir]\n") == -1)
 		return 2;
 	if (runs < 1 || runs > RUNS) {
 		fprintf(stderr, "bench_fba: -n %d: want 1 to %d\n", runs, RUNS);
@@ -288,6 +355,11 @@ main(int argc, char *argv[])
 		fprintf(stderr, "bench_fba: %s\n", err);
 		return 1;
 	}
+	if (only_budget > 0) {
+		runs = only_budget > RUNS ? RUNS : only_budget;
+		rv = budget_each(&c, dir) == -1;
+		goto out;
+	}
 	printf("# bench_fba: the 25-word message, %zu frames at 25 fps, "
 	    "%.2f s of speech\n", fs.nframes, secs);
 	printf("1. the FAP track as .fba (paper: 0.3 kbit/s; target PSNR "
@@ -303,6 +375,7 @@ main(int argc, char *argv[])
 	if (rv == 0 && (budget_table(&c, dir) == -1 ||
 	    sizes_table(cdir, dir, &fs, secs, &c) == -1))
 		rv = 1;
+out:
 	fap_stream_free(&fs);
 	character_free(&c);
 	if (odir == NULL)

@@ -94,8 +94,10 @@ struct gif_enc {
 	int		 ncolors;	/* opaque entries */
 	int		 clear;		/* transparent, == ncolors */
 	uint16_t	*lut;
+	uint8_t		 bygreen[256];	/* opaque entries by green */
 
 	uint8_t		*rgb;		/* frame being converted */
+	uint8_t		*last;		/* the last frame shown, RGB */
 	uint8_t		*canvas;	/* indices on screen */
 	uint8_t		*idx[2];	/* this frame's, pending's */
 	int		 pend;		/* a frame awaits its delay */
@@ -247,6 +249,8 @@ gif_enc_median_cut(struct gif_enc *enc, const struct gif_enc_hist *hist,
 	return nbox;
 }
 
+static void	gif_enc_sort_green(struct gif_enc *);
+
 static int
 gif_enc_palette(struct gif_enc *enc, char *err, size_t errlen)
 {
@@ -294,16 +298,53 @@ gif_enc_palette(struct gif_enc *enc, char *err, size_t errlen)
 	enc->clear = enc->ncolors;
 	memset(&enc->pal[enc->clear], 0, sizeof(enc->pal[0]) *
 	    (size_t)(256 - enc->clear));
+	gif_enc_sort_green(enc);
 	free(bins);
 	free(hist);
 	return 0;
 }
 
-/* Nearest palette entry, cached per 18-bit colour cell. */
+/* The opaque entries by green, then index (insertion sort, <= 256). */
+static void
+gif_enc_sort_green(struct gif_enc *enc)
+{
+	int	i, k, e;
+
+	for (i = 0; i < enc->ncolors; i++) {
+		e = i;
+		for (k = i; k > 0 &&
+		    enc->pal[enc->bygreen[k - 1]].Green > enc->pal[e].Green; k--)
+			enc->bygreen[k] = enc->bygreen[k - 1];
+		enc->bygreen[k] = (uint8_t)e;
+	}
+}
+
+/* Squared distance of (r, g, b) to entry i; lower index wins ties. */
+static void
+gif_enc_try(const struct gif_enc *enc, int i, int r, int g, int b,
+    int *best, int *bd)
+{
+	int	d;
+
+	d = (r - enc->pal[i].Red) * (r - enc->pal[i].Red) +
+	    (g - enc->pal[i].Green) * (g - enc->pal[i].Green) +
+	    (b - enc->pal[i].Blue) * (b - enc->pal[i].Blue);
+	if (*bd == -1 || d < *bd || (d == *bd && i < *best)) {
+		*bd = d;
+		*best = i;
+	}
+}
+
+/*
+ * Nearest palette entry (the lowest index of the nearest), cached per
+ * 18-bit colour cell: searched outward from the cell's green in the
+ * entries sorted by green, stopping where green alone is farther than
+ * the best, so the answer is the full search's.
+ */
 static int
 gif_enc_index(struct gif_enc *enc, const uint8_t *c)
 {
-	int	key, i, best, d, bd, r, g, b;
+	int	key, lo, hi, mid, best, bd, r, g, b, dg, up, down;
 
 	key = (c[0] >> 2) << 12 | (c[1] >> 2) << 6 | c[2] >> 2;
 	if (enc->lut[key] != GIF_ENC_LUT_UNSET)
@@ -313,13 +354,33 @@ gif_enc_index(struct gif_enc *enc, const uint8_t *c)
 	b = (c[2] & 0xfc) + 2;
 	best = 0;
 	bd = -1;
-	for (i = 0; i < enc->ncolors; i++) {
-		d = (r - enc->pal[i].Red) * (r - enc->pal[i].Red) +
-		    (g - enc->pal[i].Green) * (g - enc->pal[i].Green) +
-		    (b - enc->pal[i].Blue) * (b - enc->pal[i].Blue);
-		if (bd == -1 || d < bd) {
-			bd = d;
-			best = i;
+	lo = 0;
+	hi = enc->ncolors;
+	while (lo < hi) {		/* first entry with green >= g */
+		mid = (lo + hi) / 2;
+		if (enc->pal[enc->bygreen[mid]].Green < g)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	up = lo;
+	down = lo - 1;
+	while (up < enc->ncolors || down >= 0) {
+		if (up < enc->ncolors) {
+			dg = enc->pal[enc->bygreen[up]].Green - g;
+			if (bd != -1 && dg * dg > bd)
+				up = enc->ncolors;
+			else
+				gif_enc_try(enc, enc->bygreen[up++], r, g, b,
+				    &best, &bd);
+		}
+		if (down >= 0) {
+			dg = g - enc->pal[enc->bygreen[down]].Green;
+			if (bd != -1 && dg * dg > bd)
+				down = -1;
+			else
+				gif_enc_try(enc, enc->bygreen[down--], r, g, b,
+				    &best, &bd);
 		}
 	}
 	enc->lut[key] = (uint16_t)best;
@@ -410,6 +471,15 @@ gif_enc_show(struct gif_enc *enc, const uint8_t *rgb, char *err,
 	for (y = 0, i = 0; y < enc->h; y++)
 		for (x = 0; x < enc->w; x++, i++) {
 			c = rgb + i * 3;
+			/*
+			 * A pixel as in the last frame is what the screen
+			 * shows, or within the tolerance kept it: the test
+			 * below would give it the clear index again.
+			 */
+			if (!first && memcmp(c, enc->last + i * 3, 3) == 0) {
+				idx[i] = (uint8_t)enc->clear;
+				continue;
+			}
 			ni = gif_enc_index(enc, c);
 			ci = enc->canvas[i];
 			if (!first && (ni == ci || gif_enc_dist(enc, c, ci) <=
@@ -427,6 +497,7 @@ gif_enc_show(struct gif_enc *enc, const uint8_t *rgb, char *err,
 				y0 = y;
 			y1 = y;
 		}
+	memcpy(enc->last, rgb, (size_t)enc->w * (size_t)enc->h * 3);
 	if (first) {
 		x0 = y0 = 0;
 		x1 = enc->w - 1;
@@ -552,11 +623,13 @@ gif_enc_new(int w, int h, int fps, int loop, int still, char *err,
 		enc->maxearly = 1;
 	enc->early = malloc(frame * (size_t)enc->maxearly);
 	enc->rgb = malloc(frame);
+	enc->last = malloc(frame);
 	enc->canvas = calloc(1, npx);
 	enc->idx[0] = malloc(npx);
 	enc->idx[1] = malloc(npx);
 	enc->lut = malloc(GIF_ENC_LSIZE * sizeof(*enc->lut));
-	if (enc->early == NULL || enc->rgb == NULL || enc->canvas == NULL ||
+	if (enc->early == NULL || enc->rgb == NULL || enc->last == NULL ||
+	    enc->canvas == NULL ||
 	    enc->idx[0] == NULL || enc->idx[1] == NULL || enc->lut == NULL) {
 		gif_enc_close(enc, NULL, NULL, NULL, 0);
 		goto nomem;
@@ -643,6 +716,7 @@ gif_enc_close(struct gif_enc *enc, uint8_t **out, size_t *len, char *err,
 	free(enc->out);
 	free(enc->early);
 	free(enc->rgb);
+	free(enc->last);
 	free(enc->canvas);
 	free(enc->idx[0]);
 	free(enc->idx[1]);

@@ -52,6 +52,7 @@ bench bench_adapt_cmd '^  the command .* median [0-9.]+ ms' \
     '^  in process .* median [0-9.]+ ms' -- bench/bench_adapt_cmd -n 20
 bench bench_fba '^default +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+' \
     '^before \(7 outputs, twoloop\) [0-9.]+ ms; after \(10, fast\)' \
+    '^all 10 together [0-9.]+ ms' \
     '^FAP stream \(.fba, 25 fps\) +[0-9]+' -- bench/bench_fba -n 1
 bench bench_say '^ +25 +[0-9.]+ +[0-9.]+ +[0-9]+ \|' \
     '^gif\+3gp\+mp4 +[0-9.]+' 'ratio sequential/parallel +[0-9.]+' \
