@@ -18,10 +18,10 @@ LM_CPPFLAGS = -include $(top_builddir)/config.h \
 	-DLM_LIBEXECDIR='"$(pkglibexecdir)"' \
 	-DLM_BINDIR='"$(bindir)"' \
 	-DLM_SBINDIR='"$(sbindir)"'
-LM_DEPS_CFLAGS = $(EVENT_CFLAGS) $(SQLITE_CFLAGS) $(XML_CFLAGS) \
+LM_DEPS_CFLAGS = $(EVENT_CFLAGS) $(SQLITE_CFLAGS) $(LIBPQ_CFLAGS) $(XML_CFLAGS) \
 	$(XSLT_CFLAGS) $(ESPEAK_CFLAGS) $(AV_CFLAGS) $(GIF_CFLAGS) \
 	$(AMRNB_CFLAGS) $(SODIUM_CFLAGS)
-LM_DEPS_LIBS = $(EVENT_LIBS) $(SQLITE_LIBS) $(XSLT_LIBS) $(XML_LIBS) \
+LM_DEPS_LIBS = $(EVENT_LIBS) $(SQLITE_LIBS) $(LIBPQ_LIBS) $(XSLT_LIBS) $(XML_LIBS) \
 	$(ESPEAK_LIBS) $(AV_LIBS) $(GIF_LIBS) $(AMRNB_LIBS) $(SODIUM_LIBS) \
 	-lpthread -lm
 # Programs and tests: every dependency, and the programs' own folders

@@ -24,6 +24,10 @@ PKG_CHECK_MODULES([GIF], [libgif])
 PKG_CHECK_MODULES([AMRNB], [opencore-amrnb])
 PKG_CHECK_MODULES([SODIUM], [libsodium >= 1.0.16])
 AC_SEARCH_LIBS([sqrt], [m])
+# PostgreSQL's client for the shared store (database "postgresql://...");
+# without it the store is SQLite only.
+PKG_CHECK_MODULES([LIBPQ], [libpq], [AC_DEFINE([HAVE_LIBPQ], [1],
+  [Define to 1 with PostgreSQL's libpq.])], [LIBPQ_CFLAGS=; LIBPQ_LIBS=])
 
 # Warnings are errors where the builder asks for it (CI always does).
 AC_ARG_ENABLE([werror],

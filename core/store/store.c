@@ -334,7 +334,7 @@ store_fail(struct store *s, const char *fmt, ...)
 	va_end(ap);
 	if (n >= 0 && (size_t)n < sizeof(s->err))
 		snprintf(s->err + n, sizeof(s->err) - (size_t)n, ": %s",
-		    sqlite3_errmsg(s->db));
+		    s->drv->errmsg(s));
 	return -1;
 }
 
@@ -361,14 +361,20 @@ store_copy(char *dst, size_t len, const unsigned char *src)
 	snprintf(dst, len, "%s", src ? (const char *)src : "");
 }
 
+/* The SQLite driver: bind q's statement by spec. */
 static void
-store_vbind(sqlite3_stmt *st, const char *spec, va_list *ap)
+store_sq_bind(struct store *s, struct store_cur *c, const char *spec,
+    va_list *ap)
 {
+	sqlite3_stmt	*st = c->st;
 	const char	*v;
 	const void	*blob;
 	size_t		 len;
 	int		 i;
 
+	(void)s;
+	sqlite3_reset(st);
+	sqlite3_clear_bindings(st);
 	for (i = 1; spec[i - 1] != '\0'; i++) {
 		switch (spec[i - 1]) {
 		case 'i':
@@ -397,6 +403,90 @@ store_vbind(sqlite3_stmt *st, const char *spec, va_list *ap)
 	}
 }
 
+static int
+store_sq_step(struct store *s, struct store_cur *c)
+{
+	int	rc;
+
+	if ((rc = sqlite3_step(c->st)) == SQLITE_ROW)
+		return 1;
+	if (rc == SQLITE_DONE) {
+		s->last_id = sqlite3_last_insert_rowid(s->db);
+		return 0;
+	}
+	if (rc == SQLITE_CONSTRAINT) {
+		s->constraint = 1;
+		return STORE_CONFLICT;
+	}
+	return store_fail(s, "%s", store_qname[c->q]);
+}
+
+/* Let go of the arguments too: a blob is bound without a copy. */
+static void
+store_sq_reset(struct store_cur *c)
+{
+	sqlite3_reset(c->st);
+	sqlite3_clear_bindings(c->st);
+}
+
+static int64_t
+store_sq_int64(struct store_cur *c, int i)
+{
+	return sqlite3_column_int64(c->st, i);
+}
+
+static const char *
+store_sq_text(struct store_cur *c, int i)
+{
+	return (const char *)sqlite3_column_text(c->st, i);
+}
+
+static const void *
+store_sq_blob(struct store_cur *c, int i, size_t *len)
+{
+	const void	*b = sqlite3_column_blob(c->st, i);
+
+	*len = (size_t)sqlite3_column_bytes(c->st, i);
+	return b;
+}
+
+static int
+store_sq_changes(struct store *s)
+{
+	return sqlite3_changes(s->db);
+}
+
+static int
+store_sq_exec(struct store *s, const char *sql, const char *what)
+{
+	return sqlite3_exec(s->db, sql, NULL, NULL, NULL) == SQLITE_OK ? 0 :
+	    store_fail(s, "%s", what);
+}
+
+static const char *
+store_sq_errmsg(struct store *s)
+{
+	return sqlite3_errmsg(s->db);
+}
+
+static int
+store_sq_in_tx(struct store *s)
+{
+	return !sqlite3_get_autocommit(s->db);
+}
+
+static int	store_version_read(struct store *);
+static int	store_sq_check(struct store *, char *, size_t);
+static struct store *store_sq_open(const char *, int, char *, size_t);
+static void	store_sq_close(struct store *);
+
+static const struct store_drv store_sqlite = {
+	"sqlite", store_sq_bind, store_sq_step, store_sq_reset,
+	store_sq_int64, store_sq_text, store_sq_blob, store_sq_changes,
+	store_sq_exec, store_sq_errmsg, store_sq_in_tx, store_version_read,
+	store_sq_check, store_sq_close
+};
+
 /* st: q with the arguments after spec bound by it. */
 #define STORE_VBIND(st, s, q, spec) do {				\
 	va_list	store_ap_;						\
@@ -406,51 +496,70 @@ store_vbind(sqlite3_stmt *st, const char *spec, va_list *ap)
 	va_end(store_ap_);						\
 } while (0)
 
-static sqlite3_stmt *
+static struct store_cur *
 store_vq(struct store *s, enum store_q q, const char *spec, va_list *ap)
 {
-	sqlite3_stmt	*st = s->q[q];
+	struct store_cur	*c = &s->q[q];
 
-	sqlite3_reset(st);
-	sqlite3_clear_bindings(st);
-	store_vbind(st, spec, ap);
-	return st;
+	s->constraint = 0;
+	s->drv->bind(s, c, spec, ap);
+	return c;
 }
 
-sqlite3_stmt *
+struct store_cur *
 store_bind(struct store *s, enum store_q q, const char *spec, ...)
 {
-	sqlite3_stmt	*st;
+	struct store_cur	*st;
 
 	STORE_VBIND(st, s, q, spec);
 	return st;
 }
 
 void
-store_cols(sqlite3_stmt *st, const char *spec, ...)
+store_cols(struct store_cur *st, const char *spec, ...)
 {
-	va_list	ap;
-	char	*dst;
-	size_t	 len;
-	int	 i;
+	const struct store_drv	*drv = st->s->drv;
+	va_list			 ap;
+	char			*dst;
+	size_t			 len;
+	int			 i;
 
 	va_start(ap, spec);
 	for (i = 0; spec[i] != '\0'; i++) {
 		switch (spec[i]) {
 		case 'i':
-			*va_arg(ap, int *) = sqlite3_column_int(st, i);
+			*va_arg(ap, int *) = (int)drv->col_int64(st, i);
 			break;
 		case 'I':
-			*va_arg(ap, int64_t *) = sqlite3_column_int64(st, i);
+			*va_arg(ap, int64_t *) = drv->col_int64(st, i);
 			break;
 		default:
 			dst = va_arg(ap, char *);
 			len = va_arg(ap, size_t);
-			store_copy(dst, len, sqlite3_column_text(st, i));
+			store_copy(dst, len, (const unsigned char *)
+			    drv->col_text(st, i));
 			break;
 		}
 	}
 	va_end(ap);
+}
+
+int64_t
+store_col_int64(struct store_cur *st, int i)
+{
+	return st->s->drv->col_int64(st, i);
+}
+
+const void *
+store_col_blob(struct store_cur *st, int i, size_t *len)
+{
+	return st->s->drv->col_blob(st, i, len);
+}
+
+int64_t
+store_last_id(struct store *s)
+{
+	return s->last_id;
 }
 
 /*
@@ -458,127 +567,124 @@ store_cols(sqlite3_stmt *st, const char *spec, ...)
  * first row goes to row; the result as store_row()'s.
  */
 static int
-store_vrow(struct store *s, enum store_q q, sqlite3_stmt *st,
-    void (*row)(sqlite3_stmt *, void *), void *out)
+store_vrow(struct store *s, struct store_cur *st,
+    void (*row)(struct store_cur *, void *), void *out)
 {
 	int	rc, rv;
 
-	if ((rc = sqlite3_step(st)) == SQLITE_ROW && row != NULL)
+	if ((rc = s->drv->step(s, st)) == 1 && row != NULL)
 		row(st, out);
-	rv = rc == SQLITE_ROW || row == NULL ? 0 : STORE_NOTFOUND;
-	while (rc == SQLITE_ROW)
-		rc = sqlite3_step(st);
-	if (rc == SQLITE_CONSTRAINT)
-		rv = STORE_CONFLICT;
-	else if (rc != SQLITE_DONE)
-		rv = store_fail(s, "%s", store_qname[q]);
-	/* Let go of the arguments now: a blob is bound without a copy. */
-	sqlite3_reset(st);
-	sqlite3_clear_bindings(st);
+	rv = rc == 1 || row == NULL ? 0 : STORE_NOTFOUND;
+	while (rc == 1)
+		rc = s->drv->step(s, st);
+	if (rc != 0)
+		rv = rc;
+	s->drv->reset(st);
 	return rv;
 }
 
 int
 store_row(struct store *s, enum store_q q,
-    void (*row)(sqlite3_stmt *, void *), void *out, const char *spec, ...)
+    void (*row)(struct store_cur *, void *), void *out, const char *spec,
+    ...)
 {
-	sqlite3_stmt	*st;
+	struct store_cur	*st;
 
 	STORE_VBIND(st, s, q, spec);
-	return store_vrow(s, q, st, row, out);
+	return store_vrow(s, st, row, out);
 }
 
 int
 store_run(struct store *s, enum store_q q, const char *spec, ...)
 {
-	sqlite3_stmt	*st;
+	struct store_cur	*st;
 
 	STORE_VBIND(st, s, q, spec);
-	return store_vrow(s, q, st, NULL, NULL);
+	return store_vrow(s, st, NULL, NULL);
 }
 
 int
 store_change(struct store *s, int miss, enum store_q q, const char *spec,
     ...)
 {
-	sqlite3_stmt	*st;
-	int		 rv;
+	struct store_cur	*st;
+	int			 rv;
 
 	STORE_VBIND(st, s, q, spec);
-	if ((rv = store_vrow(s, q, st, NULL, NULL)) != 0)
+	if ((rv = store_vrow(s, st, NULL, NULL)) != 0)
 		return rv;
-	return sqlite3_changes(s->db) == 1 ? 0 : miss;
+	return s->drv->changes(s) == 1 ? 0 : miss;
 }
 
 int
 store_count(struct store *s, enum store_q q, const char *spec, ...)
 {
-	sqlite3_stmt	*st;
+	struct store_cur	*st;
 
 	STORE_VBIND(st, s, q, spec);
-	if (store_vrow(s, q, st, NULL, NULL) != 0)
+	if (store_vrow(s, st, NULL, NULL) != 0)
 		return -1;
-	return sqlite3_changes(s->db);
+	return s->drv->changes(s);
 }
 
 void
-store_row_int64(sqlite3_stmt *st, void *out)
+store_row_int64(struct store_cur *st, void *out)
 {
-	*(int64_t *)out = sqlite3_column_int64(st, 0);
+	*(int64_t *)out = store_col_int64(st, 0);
 }
 
 void
-store_row_pair(sqlite3_stmt *st, void *out)
+store_row_pair(struct store_cur *st, void *out)
 {
 	struct store_pair	*p = out;
 
-	p->a = sqlite3_column_int64(st, 0);
-	p->b = sqlite3_column_int64(st, 1);
+	p->a = store_col_int64(st, 0);
+	p->b = store_col_int64(st, 1);
 }
 
 static void
-store_row_int(sqlite3_stmt *st, void *out)
+store_row_int(struct store_cur *st, void *out)
 {
-	*(int *)out = sqlite3_column_int(st, 0);
+	*(int *)out = (int)store_col_int64(st, 0);
 }
 
 int
 store_int(struct store *s, enum store_q q, const char *spec, ...)
 {
-	sqlite3_stmt	*st;
-	int		 n = -1;
+	struct store_cur	*st;
+	int			 n = -1;
 
 	STORE_VBIND(st, s, q, spec);
-	if (store_vrow(s, q, st, store_row_int, &n) != 0)
+	if (store_vrow(s, st, store_row_int, &n) != 0)
 		return -1;
 	return n;
 }
 
 int
-store_next(struct store *s, enum store_q q, sqlite3_stmt *st,
-    void (*row)(sqlite3_stmt *, void *), void *out)
+store_next(struct store *s, enum store_q q, struct store_cur *st,
+    void (*row)(struct store_cur *, void *), void *out)
 {
 	int	rc;
 
-	if ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+	(void)q;
+	if ((rc = s->drv->step(s, st)) == 1) {
 		row(st, out);
 		return 1;
 	}
-	return rc == SQLITE_DONE ? 0 : store_fail(s, "%s", store_qname[q]);
+	return rc == 0 ? 0 : -1;
 }
 
 int
-store_end(sqlite3_stmt *st, int rc)
+store_end(struct store_cur *st, int rc)
 {
-	sqlite3_reset(st);
+	st->s->drv->reset(st);
 	return rc < 0 ? -1 : 0;
 }
 
 static int
 store_sql_exec(struct store *s, const char *sql, const char *what)
 {
-	return sqlite3_exec(s->db, sql, NULL, NULL, NULL) == SQLITE_OK ? 0 :
-	    store_fail(s, "%s", what);
+	return s->drv->exec(s, sql, what);
 }
 
 /*
@@ -607,7 +713,7 @@ store_rollback(struct store *s)
 	if (s->tx)
 		(void)store_sql_exec(s, "ROLLBACK TO store_fn;"
 		    " RELEASE store_fn", "rollback to");
-	else if (!sqlite3_get_autocommit(s->db))
+	else if (s->drv->in_tx(s))
 		(void)store_run(s, Q_ROLLBACK, "");
 }
 
@@ -755,8 +861,8 @@ store_open_wal(struct store *s, char **msg)
 	return rc;
 }
 
-struct store *
-store_open_version(const char *path, int version, char *err, size_t errlen)
+static struct store *
+store_sq_open(const char *path, int version, char *err, size_t errlen)
 {
 	struct store	*s;
 	char		*msg = NULL;
@@ -765,6 +871,11 @@ store_open_version(const char *path, int version, char *err, size_t errlen)
 	if ((s = calloc(1, sizeof(*s))) == NULL) {
 		snprintf(err, errlen, "%s: out of memory", path);
 		return NULL;
+	}
+	s->drv = &store_sqlite;
+	for (i = 0; i < Q_MAX; i++) {
+		s->q[i].s = s;
+		s->q[i].q = (enum store_q)i;
 	}
 	if (sqlite3_open_v2(path, &s->db, SQLITE_OPEN_READWRITE |
 	    SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, NULL) != SQLITE_OK) {
@@ -795,7 +906,7 @@ store_open_version(const char *path, int version, char *err, size_t errlen)
 			goto fail;
 		}
 		if (sqlite3_prepare_v3(s->db, store_sql[i], -1,
-		    SQLITE_PREPARE_PERSISTENT, &s->q[i], NULL) != SQLITE_OK) {
+		    SQLITE_PREPARE_PERSISTENT, &s->q[i].st, NULL) != SQLITE_OK) {
 			snprintf(err, errlen, "%s: statement %d: %s", path, i,
 			    sqlite3_errmsg(s->db));
 			goto fail;
@@ -807,23 +918,48 @@ fail:
 	return NULL;
 }
 
+/*
+ * Which back end path names: "postgresql://..." or "postgres://..."
+ * (libpq's URI), "sqlite:PATH", or a file's path as before.
+ */
+struct store *
+store_open_version(const char *path, int version, char *err, size_t errlen)
+{
+	if (strncmp(path, "postgresql://", 13) == 0 ||
+	    strncmp(path, "postgres://", 11) == 0)
+		return store_pg_open(path, version, err, errlen);
+	if (strncmp(path, "postgresql:", 11) == 0) {
+		snprintf(err, errlen, "database \"%s\": a postgresql:// URI "
+		    "is needed", path);
+		return NULL;
+	}
+	if (strncmp(path, "sqlite:", 7) == 0)
+		path += 7;
+	return store_sq_open(path, version, err, errlen);
+}
+
 struct store *
 store_open(const char *path, char *err, size_t errlen)
 {
 	return store_open_version(path, STORE_NMIGRATIONS, err, errlen);
 }
 
-void
-store_close(struct store *s)
+static void
+store_sq_close(struct store *s)
 {
 	int	i;
 
-	if (s == NULL)
-		return;
 	for (i = 0; i < Q_MAX; i++)
-		sqlite3_finalize(s->q[i]);
+		sqlite3_finalize(s->q[i].st);
 	sqlite3_close(s->db);
 	free(s);
+}
+
+void
+store_close(struct store *s)
+{
+	if (s != NULL)
+		s->drv->close(s);
 }
 
 const char *
@@ -835,7 +971,7 @@ store_errmsg(struct store *s)
 int
 store_schema_version(struct store *s)
 {
-	return store_version_read(s);
+	return s->drv->version(s);
 }
 
 int64_t
@@ -847,14 +983,22 @@ store_generation(struct store *s)
 	    v : -1;
 }
 
+/* SQLite only: PostgreSQL's crash tests kill the server's client. */
 void
 store_debug_progress(struct store *s, int n, int (*fn)(void *), void *arg)
 {
-	sqlite3_progress_handler(s->db, n, fn, arg);
+	if (s->db != NULL)
+		sqlite3_progress_handler(s->db, n, fn, arg);
 }
 
 int
 store_check(struct store *s, char *err, size_t errlen)
+{
+	return s->drv->check(s, err, errlen);
+}
+
+static int
+store_sq_check(struct store *s, char *err, size_t errlen)
 {
 	static const char *checks[] = {
 		"SELECT 'integrity: ' || integrity_check FROM"

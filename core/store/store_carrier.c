@@ -30,7 +30,7 @@
 /* MOs. */
 
 static void
-store_row_mo(sqlite3_stmt *st, void *p)
+store_row_mo(struct store_cur *st, void *p)
 {
 	struct store_mo	*mo = p;
 
@@ -57,7 +57,7 @@ store_mo_add(struct store *s, struct store_mo *mo, int window)
 	}
 	if (rv == STORE_NOTFOUND && (rv = store_run(s, Q_MO_ADD, "sssssI",
 	    mo->dup_key, mo->source, mo->dest, mo->via, mo->text, now)) == 0) {
-		mo->id = sqlite3_last_insert_rowid(s->db);
+		mo->id = store_last_id(s);
 		mo->received = now;
 		snprintf(mo->state, sizeof(mo->state), "new");
 		rv = store_commit(s);
@@ -83,7 +83,7 @@ int
 store_mo_pending(struct store *s, int limit,
     int (*cb)(void *, const struct store_mo *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_MO_PENDING, "i", limit);
+	struct store_cur	*st = store_bind(s, Q_MO_PENDING, "i", limit);
 
 	STORE_LIST(s, Q_MO_PENDING, st, struct store_mo, store_row_mo, cb,
 	    arg);
@@ -92,7 +92,7 @@ store_mo_pending(struct store *s, int limit,
 /* MTs. */
 
 static void
-store_row_mt(sqlite3_stmt *st, void *p)
+store_row_mt(struct store_cur *st, void *p)
 {
 	struct store_mt	*mt = p;
 
@@ -116,7 +116,7 @@ store_mt_add(struct store *s, struct store_mt *mt)
 		    mt->kind);
 	if (rv != 0)
 		return rv;
-	mt->id = sqlite3_last_insert_rowid(s->db);
+	mt->id = store_last_id(s);
 	mt->created = now;
 	snprintf(mt->state, sizeof(mt->state), "waiting");
 	return 0;
@@ -132,7 +132,7 @@ int
 store_mt_due(struct store *s, int64_t now, int limit,
     int (*cb)(void *, const struct store_mt *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_MT_DUE, "Ii", now, limit);
+	struct store_cur	*st = store_bind(s, Q_MT_DUE, "Ii", now, limit);
 
 	STORE_LIST(s, Q_MT_DUE, st, struct store_mt, store_row_mt, cb, arg);
 }

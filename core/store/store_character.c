@@ -27,7 +27,7 @@
 #include "store_int.h"
 
 static void
-store_row_character(sqlite3_stmt *st, void *p)
+store_row_character(struct store_cur *st, void *p)
 {
 	struct store_character	*c = p;
 
@@ -47,7 +47,7 @@ store_character_add(struct store *s, struct store_character *c)
 	if (rv == STORE_CONFLICT)
 		store_err(s, "no such owner");
 	if (rv == 0)
-		c->id = sqlite3_last_insert_rowid(s->db);
+		c->id = store_last_id(s);
 	return rv;
 }
 
@@ -69,7 +69,7 @@ int
 store_character_list(struct store *s, int64_t viewer, int offset, int limit,
     int (*cb)(void *, const struct store_character *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_CHAR_LIST, "Iii", viewer,
+	struct store_cur	*st = store_bind(s, Q_CHAR_LIST, "Iii", viewer,
 			    offset < 0 ? 0 : offset, limit <= 0 ? -1 : limit);
 
 	STORE_LIST(s, Q_CHAR_LIST, st, struct store_character,
@@ -80,7 +80,7 @@ int
 store_character_list_all(struct store *s,
     int (*cb)(void *, const struct store_character *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_CHAR_ALL, "");
+	struct store_cur	*st = store_bind(s, Q_CHAR_ALL, "");
 
 	STORE_LIST(s, Q_CHAR_ALL, st, struct store_character,
 	    store_row_character, cb, arg);

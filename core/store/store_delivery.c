@@ -28,7 +28,7 @@
 #include "store_int.h"
 
 static void
-store_row_delivery(sqlite3_stmt *st, void *p)
+store_row_delivery(struct store_cur *st, void *p)
 {
 	struct store_delivery	*d = p;
 
@@ -42,7 +42,7 @@ int
 store_delivery_list(struct store *s, int64_t message,
     int (*cb)(void *, const struct store_delivery *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_DLV_LIST, "I", message);
+	struct store_cur	*st = store_bind(s, Q_DLV_LIST, "I", message);
 
 	STORE_LIST(s, Q_DLV_LIST, st, struct store_delivery,
 	    store_row_delivery, cb, arg);
@@ -52,7 +52,9 @@ int
 store_delivery_due(struct store *s, int64_t now, int limit,
     int (*cb)(void *, const struct store_delivery *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_DLV_DUE, "Ii", now, limit);
+	struct store_cur	*st;
+
+	st = store_bind(s, Q_DLV_DUE, "Ii", now, limit);
 
 	STORE_LIST(s, Q_DLV_DUE, st, struct store_delivery,
 	    store_row_delivery, cb, arg);
@@ -73,7 +75,7 @@ store_delivery_attempt(struct store *s, int64_t id, const char *channel,
 	rv = store_change(s, STORE_CONFLICT, Q_DLV_ATTEMPT, "IIiz", id,
 	    store_now(), lease, channel);
 	/* A constraint here is the channel's CHECK: a bad name. */
-	if (rv == STORE_CONFLICT && sqlite3_errcode(s->db) == SQLITE_CONSTRAINT)
+	if (rv == STORE_CONFLICT && s->constraint)
 		return store_fail(s, "delivery channel \"%s\"", channel);
 	return rv;
 }

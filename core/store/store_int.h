@@ -16,13 +16,16 @@
 
 /*
  * What the files of the store share and nothing else includes: the
- * handle, the statement table's names (store_sql.def) and the one row
- * helper every query goes through.
+ * handle, the statement table's names (store_sql.def), the one row
+ * helper every query goes through and the driver under it: SQLite
+ * (store.c) or PostgreSQL (store_pg.c, store_pg_sql.def). The table
+ * families (store_user.c ...) see only cursors, never a driver.
  */
 
 #ifndef LM_STORE_INT_H
 #define LM_STORE_INT_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -35,11 +38,55 @@ enum store_q {
 	Q_MAX
 };
 
+struct store;
+struct store_pg;
+
+/*
+ * A prepared statement of the table with its current row: SQLite's
+ * statement, or PostgreSQL's result (run when bound) and a row index.
+ */
+struct store_cur {
+	struct store	*s;
+	enum store_q	 q;
+	sqlite3_stmt	*st;		/* SQLite */
+	void		*res;		/* PostgreSQL: a PGresult */
+	void		*blob;		/* PostgreSQL: a bytea, unescaped */
+	int		 row, nrows;
+};
+
+/*
+ * A back end: bind (and for PostgreSQL run) q by spec, step to the
+ * next row (1), its end (0), a constraint (STORE_CONFLICT) or an error
+ * (-1); reset lets go of the arguments and the result. Columns count
+ * from 0 on the current row.
+ */
+struct store_drv {
+	const char	*name;
+	void		(*bind)(struct store *, struct store_cur *,
+			    const char *, va_list *);
+	int		(*step)(struct store *, struct store_cur *);
+	void		(*reset)(struct store_cur *);
+	int64_t		(*col_int64)(struct store_cur *, int);
+	const char	*(*col_text)(struct store_cur *, int);
+	const void	*(*col_blob)(struct store_cur *, int, size_t *);
+	int		(*changes)(struct store *);
+	int		(*exec)(struct store *, const char *, const char *);
+	const char	*(*errmsg)(struct store *);
+	int		(*in_tx)(struct store *);
+	int		(*version)(struct store *);
+	int		(*check)(struct store *, char *, size_t);
+	void		(*close)(struct store *);
+};
+
 struct store {
-	sqlite3		*db;
-	sqlite3_stmt	*q[Q_MAX];
-	int		 tx;		/* in store_tx_begin()'s transaction */
-	char		 err[512];
+	const struct store_drv	*drv;
+	sqlite3			*db;
+	struct store_pg		*pg;
+	struct store_cur	 q[Q_MAX];
+	int			 tx;	/* in store_tx_begin()'s transaction */
+	int			 constraint; /* the last error was one */
+	int64_t			 last_id; /* of the last INSERT */
+	char			 err[512];
 };
 
 /* A char array and its size, for store_cols()'s 's'. */
@@ -53,9 +100,14 @@ struct store {
  * the same way: 'i' int *, 'I' int64_t *, 's' char *, size_t
  * (STORE_STR()).
  */
-sqlite3_stmt	*store_bind(struct store *, enum store_q, const char *spec,
+struct store_cur *store_bind(struct store *, enum store_q, const char *spec,
 		    ...);
-void		 store_cols(sqlite3_stmt *, const char *spec, ...);
+void		 store_cols(struct store_cur *, const char *spec, ...);
+/* Column i of the row as an int64_t; as a blob (its length in *len). */
+int64_t		 store_col_int64(struct store_cur *, int i);
+const void	*store_col_blob(struct store_cur *, int i, size_t *len);
+/* The id of the row the last INSERT run made. */
+int64_t		 store_last_id(struct store *);
 
 /*
  * The one row helper: bind q's parameters by spec and step it to its
@@ -65,7 +117,7 @@ void		 store_cols(sqlite3_stmt *, const char *spec, ...);
  * -1 with the reason in s->err.
  */
 int	store_row(struct store *, enum store_q q,
-	    void (*row)(sqlite3_stmt *, void *), void *out, const char *spec,
+	    void (*row)(struct store_cur *, void *), void *out, const char *spec,
 	    ...);
 /* As store_row() without a row: 0, STORE_CONFLICT or -1. */
 int	store_run(struct store *, enum store_q q, const char *spec, ...);
@@ -81,9 +133,9 @@ int	store_int(struct store *, enum store_q q, const char *spec, ...);
  * to row(st, out) and returns 1; 0 at its end, -1 on error. store_end()
  * resets st and turns the last of those into 0 or -1.
  */
-int	store_next(struct store *, enum store_q q, sqlite3_stmt *st,
-	    void (*row)(sqlite3_stmt *, void *), void *out);
-int	store_end(sqlite3_stmt *, int);
+int	store_next(struct store *, enum store_q q, struct store_cur *st,
+	    void (*row)(struct store_cur *, void *), void *out);
+int	store_end(struct store_cur *, int);
 
 /*
  * The loop of a list: each row of st, read by ROW into a T (on the
@@ -109,8 +161,8 @@ struct store_pair {
 	int64_t	a;
 	int64_t	b;
 };
-void	store_row_int64(sqlite3_stmt *, void *);
-void	store_row_pair(sqlite3_stmt *, void *);
+void	store_row_int64(struct store_cur *, void *);
+void	store_row_pair(struct store_cur *, void *);
 
 int	store_fail(struct store *, const char *, ...)
 	    __attribute__((format(printf, 2, 3)));
@@ -128,5 +180,9 @@ void	store_rollback(struct store *);
 int	store_result(struct store *, enum store_q q, int64_t id,
 	    const char *state, int64_t next_try, const char *smsc_id,
 	    const char *reason);
+
+/* The PostgreSQL back end (store_pg.c): NULL with the reason in err. */
+struct store	*store_pg_open(const char *uri, int version, char *err,
+		    size_t errlen);
 
 #endif

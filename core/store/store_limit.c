@@ -36,7 +36,7 @@ struct store_limit_row {
 };
 
 static void
-store_row_limit(sqlite3_stmt *st, void *p)
+store_row_limit(struct store_cur *st, void *p)
 {
 	struct store_limit_row	*r = p;
 

@@ -30,7 +30,7 @@
 #include "store_int.h"
 
 static void
-store_row_message(sqlite3_stmt *st, void *p)
+store_row_message(struct store_cur *st, void *p)
 {
 	struct store_message	*m = p;
 	int			 state;
@@ -54,7 +54,7 @@ store_message_add(struct store *s, struct store_message *m,
 	    m->character, m->recipient, m->text, m->voice, now,
 	    (int64_t)nd)) != 0)
 		return rv;
-	m->id = sqlite3_last_insert_rowid(s->db);
+	m->id = store_last_id(s);
 	if ((rv = store_run(s, Q_JOB_ADD, "II", m->id, now)) != 0)
 		return rv;
 	for (i = 0; i < nd; i++)
@@ -115,7 +115,7 @@ int
 store_message_list(struct store *s, int64_t sender, int offset, int limit,
     int (*cb)(void *, const struct store_message *), void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_MSG_LIST, "Iii", sender,
+	struct store_cur	*st = store_bind(s, Q_MSG_LIST, "Iii", sender,
 			    offset < 0 ? 0 : offset, limit <= 0 ? -1 : limit);
 
 	STORE_LIST(s, Q_MSG_LIST, st, struct store_message, store_row_message,
@@ -127,7 +127,7 @@ store_message_inbox(struct store *s, const char *msisdn, const char *email,
     int offset, int limit, int (*cb)(void *, const struct store_message *),
     void *arg)
 {
-	sqlite3_stmt	*st;
+	struct store_cur	*st;
 	char		 lower[STORE_EMAIL_MAX + 1];
 	size_t		 i;
 
@@ -172,24 +172,25 @@ store_media_put(struct store *s, int64_t message, int64_t character,
 
 /* MEDIA_STAT's row; MEDIA_GET's adds the bytes. */
 static void
-store_row_media_stat(sqlite3_stmt *st, void *p)
+store_row_media_stat(struct store_cur *st, void *p)
 {
 	struct store_media	*md = p;
 
 	store_cols(st, "Isss", &md->id, STORE_STR(md->kind),
 	    STORE_STR(md->mime), STORE_STR(md->etag));
-	md->len = (size_t)sqlite3_column_int64(st, 4);
+	md->len = (size_t)store_col_int64(st, 4);
 }
 
 static void
-store_row_media(sqlite3_stmt *st, void *p)
+store_row_media(struct store_cur *st, void *p)
 {
 	struct store_media	*md = p;
+	const void		*b;
 
 	store_row_media_stat(st, md);
-	md->len = (size_t)sqlite3_column_bytes(st, 4);
+	b = store_col_blob(st, 4, &md->len);
 	if ((md->bytes = malloc(md->len ? md->len : 1)) != NULL && md->len)
-		memcpy(md->bytes, sqlite3_column_blob(st, 4), md->len);
+		memcpy(md->bytes, b, md->len);
 }
 
 int
@@ -226,7 +227,7 @@ store_media_free(struct store_media *md)
 /* Jobs. */
 
 static void
-store_row_job(sqlite3_stmt *st, void *p)
+store_row_job(struct store_cur *st, void *p)
 {
 	struct store_job	*j = p;
 	int			 state;

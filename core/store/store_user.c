@@ -32,7 +32,7 @@
 /* Users. */
 
 static void
-store_row_user(sqlite3_stmt *st, void *p)
+store_row_user(struct store_cur *st, void *p)
 {
 	struct store_user	*u = p;
 
@@ -57,7 +57,7 @@ store_user_add(struct store *s, const char *msisdn, const char *email,
 	if (rv == STORE_CONFLICT)
 		store_err(s, "user exists");
 	if (rv == 0 && id != NULL)
-		*id = sqlite3_last_insert_rowid(s->db);
+		*id = store_last_id(s);
 	return rv;
 }
 
@@ -99,7 +99,7 @@ int
 store_user_list(struct store *s, int (*cb)(void *, const struct store_user *),
     void *arg)
 {
-	sqlite3_stmt	*st = store_bind(s, Q_USER_LIST, "");
+	struct store_cur	*st = store_bind(s, Q_USER_LIST, "");
 
 	STORE_LIST(s, Q_USER_LIST, st, struct store_user, store_row_user, cb,
 	    arg);
@@ -168,7 +168,7 @@ store_session_add(struct store *s, const char *token, int64_t user,
 
 /* SES_GET's row: the token is the caller's. */
 static void
-store_row_session(sqlite3_stmt *st, void *p)
+store_row_session(struct store_cur *st, void *p)
 {
 	struct store_session	*ses = p;
 
@@ -227,7 +227,7 @@ struct store_otp_row {
 };
 
 static void
-store_row_otp(sqlite3_stmt *st, void *p)
+store_row_otp(struct store_cur *st, void *p)
 {
 	struct store_otp_row	*o = p;
 
@@ -261,7 +261,7 @@ store_otp_pending(struct store *s, const char *msisdn, const char *code_hash,
 }
 
 static void
-store_row_pin(sqlite3_stmt *st, void *p)
+store_row_pin(struct store_cur *st, void *p)
 {
 	struct store_user	*u = p;
 
@@ -299,7 +299,7 @@ store_device_put(struct store *s, const char *msisdn,
 }
 
 static void
-store_row_device(sqlite3_stmt *st, void *p)
+store_row_device(struct store_cur *st, void *p)
 {
 	struct store_device	*d = p;
 

@@ -1,0 +1,537 @@
+/*
+ * Copyright (c) 2026 The LiveMail authors
+ *
+ * Permission to use, copy, modify, and distribute this software for any
+ * purpose with or without fee is hereby granted, provided that the above
+ * copyright notice and this permission notice appear in all copies.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS" AND THE AUTHOR DISCLAIMS ALL WARRANTIES
+ * WITH REGARD TO THIS SOFTWARE INCLUDING ALL IMPLIED WARRANTIES OF
+ * MERCHANTABILITY AND FITNESS. IN NO EVENT SHALL THE AUTHOR BE LIABLE FOR
+ * ANY SPECIAL, DIRECT, INDIRECT, OR CONSEQUENTIAL DAMAGES OR ANY DAMAGES
+ * WHATSOEVER RESULTING FROM LOSS OF USE, DATA OR PROFITS, WHETHER IN AN
+ * ACTION OF CONTRACT, NEGLIGENCE OR OTHER TORTIOUS ACTION, ARISING OUT OF
+ * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
+ */
+
+/*
+ * The PostgreSQL back end of the store (libpq): one connection per
+ * store handle, the statements of store_pg_sql.def prepared on it once,
+ * the migrations of store_pg_schema.def under an advisory lock, and the
+ * driver the row helper of store.c goes through. Arguments go as text
+ * (blobs as binary) and rows come back as text.
+ *
+ * The table families' transactions were written for SQLite's one
+ * writer (BEGIN IMMEDIATE: read, then write): here a transaction takes
+ * one advisory lock for the same guarantee. Claims (jobs, attempts) are
+ * single statements outside it and scale across hosts with SKIP LOCKED.
+ * A statement that may break a constraint runs inside a transaction
+ * under a savepoint, so that a conflict leaves the transaction usable
+ * as SQLite does.
+ */
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "store.h"
+#include "store_int.h"
+
+#ifndef HAVE_LIBPQ
+
+struct store *
+store_pg_open(const char *uri, int version, char *err, size_t errlen)
+{
+	(void)version;
+	snprintf(err, errlen, "database \"%.64s...\": postgresql: is not "
+	    "supported by this build (configure found no libpq)", uri);
+	return NULL;
+}
+
+#else
+
+#include <errno.h>
+#include <inttypes.h>
+#include <unistd.h>
+
+#include <libpq-fe.h>
+
+#define PG_USER_COLS "id, coalesce(msisdn,''), coalesce(email,''), " \
+	"pin_hash, pw_hash, verified, blocked, created"
+#define PG_CHAR_COLS "id, owner, name, public, model, mask, created"
+#define PG_MSG_COLS "id, token, coalesce(sender,0), " \
+	"coalesce(\"character\",0), recipient, text, voice, state, " \
+	"progress, reason, created, updated"
+#define PG_JOB_COLS "id, message, kind, state, attempts, lease_until, " \
+	"worker, reason"
+#define PG_DLV_COLS "d.id, d.message, d.channel, d.address, d.state, " \
+	"d.attempts, d.next_try, d.smsc_id, d.reason"
+#define PG_MO_COLS "id, dup_key, source, dest, via, text, state, received"
+#define PG_MT_COLS "id, kind, source, dest, text, coalesce(mo, 0), state, " \
+	"attempts, next_try, smsc_id, reason, created"
+#define PG_MEDIA_WHERE "(($1::bigint != 0 AND message = $1::bigint) OR" \
+	" ($2::bigint != 0 AND \"character\" = $2::bigint)) AND kind = $3"
+/* As store.c's STORE_SETTLE. */
+#define PG_SETTLE(t, set) "UPDATE " t " SET state = 'delivered',"	\
+	" updated = $2" set " WHERE id = $1 AND state NOT IN"		\
+	" ('delivered', 'failed') AND CASE WHEN EXISTS (SELECT 1 FROM"	\
+	" part WHERE " t " = $1) THEN state = 'sent' AND NOT EXISTS"	\
+	" (SELECT 1 FROM part p WHERE p." t " = $1 AND NOT EXISTS"	\
+	" (SELECT 1 FROM receipt r WHERE r.smsc_id = p.smsc_id AND"	\
+	" r.final = 1 AND r.delivered = 1)) ELSE $3::int != 0 END"
+
+static const char *store_pg_sql[Q_MAX] = {
+#define STORE_Q(name, sql)	[Q_##name] = sql,
+#include "store_pg_sql.def"
+#undef STORE_Q
+};
+
+static const char *store_pg_qname[Q_MAX] = {
+#define STORE_Q(name, sql)	[Q_##name] = #name,
+#include "store_sql.def"
+#undef STORE_Q
+};
+
+static const char *store_pg_migrations[] = {
+#define STORE_PG_MIGRATION(n, sql)	[(n) - 1] = sql,
+#include "store_pg_schema.def"
+#undef STORE_PG_MIGRATION
+};
+
+#define STORE_PG_NMIGRATIONS \
+	((int)(sizeof(store_pg_migrations) / sizeof(store_pg_migrations[0])))
+
+/* The advisory lock of migrations and of every transaction ("LM"). */
+#define STORE_PG_LOCK		"7610"
+#define STORE_PG_MAXARGS	16
+#define STORE_PG_TIMEOUT	"30s"	/* a statement's longest run */
+
+struct store_pg {
+	PGconn		*conn;
+	int		 changes;
+	char		 err[256];	/* the last result's error */
+	unsigned char	 wrap[Q_MAX];	/* under a savepoint in a tx */
+};
+
+static void
+store_pg_seterr(struct store_pg *pg, const char *msg)
+{
+	size_t	n;
+
+	snprintf(pg->err, sizeof(pg->err), "%s", msg ? msg : "?");
+	if ((n = strlen(pg->err)) > 0 && pg->err[n - 1] == '\n')
+		pg->err[n - 1] = '\0';
+}
+
+static int
+store_pg_run(struct store_pg *pg, const char *sql)
+{
+	PGresult	*r = PQexec(pg->conn, sql);
+	int		 ok;
+
+	ok = PQresultStatus(r) == PGRES_COMMAND_OK ||
+	    PQresultStatus(r) == PGRES_TUPLES_OK;
+	if (!ok)
+		store_pg_seterr(pg, PQerrorMessage(pg->conn));
+	PQclear(r);
+	return ok ? 0 : -1;
+}
+
+/* Every statement of the table, prepared on this connection. */
+static int
+store_pg_prepare(struct store *s)
+{
+	PGresult	*r;
+	char		 name[16];
+	int		 i, ok;
+
+	for (i = 0; i < Q_MAX; i++) {
+		if (store_pg_sql[i] == NULL)
+			return store_err(s, "statement %s has no PostgreSQL "
+			    "form (store_pg_sql.def)", store_pg_qname[i]);
+		snprintf(name, sizeof(name), "q%d", i);
+		r = PQprepare(s->pg->conn, name, store_pg_sql[i], 0, NULL);
+		ok = PQresultStatus(r) == PGRES_COMMAND_OK;
+		PQclear(r);
+		if (!ok)
+			return store_err(s, "statement %s: %s",
+			    store_pg_qname[i], PQerrorMessage(s->pg->conn));
+		s->pg->wrap[i] = strncmp(store_pg_sql[i], "INSERT", 6) == 0 ||
+		    i == Q_DLV_ATTEMPT;
+	}
+	return 0;
+}
+
+/*
+ * After a lost connection, outside a transaction: connect again (one
+ * try; the caller's next call tries again) and prepare the table.
+ */
+static int
+store_pg_revive(struct store *s)
+{
+	if (PQstatus(s->pg->conn) == CONNECTION_OK || s->tx)
+		return 0;
+	PQreset(s->pg->conn);
+	if (PQstatus(s->pg->conn) != CONNECTION_OK)
+		return -1;
+	return store_pg_prepare(s);
+}
+
+static void
+store_pg_bind(struct store *s, struct store_cur *c, const char *spec,
+    va_list *ap)
+{
+	struct store_pg	*pg = s->pg;
+	const char	*val[STORE_PG_MAXARGS];
+	int		 len[STORE_PG_MAXARGS], fmt[STORE_PG_MAXARGS];
+	char		 num[STORE_PG_MAXARGS][24], name[16];
+	const char	*v;
+	int		 i, n, wrap;
+
+	PQclear(c->res);
+	c->res = NULL;
+	c->row = -1;
+	c->nrows = 0;
+	for (n = 0; spec[n] != '\0' && n < STORE_PG_MAXARGS; n++) {
+		len[n] = fmt[n] = 0;
+		switch (spec[n]) {
+		case 'i':
+			snprintf(num[n], sizeof(num[n]), "%d",
+			    va_arg(*ap, int));
+			val[n] = num[n];
+			break;
+		case 'I':
+			snprintf(num[n], sizeof(num[n]), "%" PRId64,
+			    va_arg(*ap, int64_t));
+			val[n] = num[n];
+			break;
+		case 'b':
+			val[n] = va_arg(*ap, const char *);
+			len[n] = (int)va_arg(*ap, size_t);
+			fmt[n] = 1;
+			if (val[n] == NULL)
+				val[n] = "";
+			break;
+		default:
+			v = va_arg(*ap, const char *);
+			if (v == NULL && spec[n] == 'S')
+				v = "";
+			if (v != NULL && spec[n] == 'z' && *v == '\0')
+				v = NULL;
+			val[n] = v;
+			break;
+		}
+	}
+	(void)store_pg_revive(s);
+	snprintf(name, sizeof(name), "q%d", (int)c->q);
+	wrap = pg->wrap[c->q] &&
+	    PQtransactionStatus(pg->conn) == PQTRANS_INTRANS;
+	if (wrap)
+		(void)store_pg_run(pg, "SAVEPOINT store_q");
+	c->res = PQexecPrepared(pg->conn, name, n, val, len, fmt, 0);
+	i = PQresultStatus(c->res);
+	if (i == PGRES_TUPLES_OK || i == PGRES_COMMAND_OK) {
+		c->nrows = PQntuples(c->res);
+		if (wrap)
+			(void)store_pg_run(pg, "RELEASE store_q");
+	} else {
+		store_pg_seterr(pg, PQresultErrorMessage(c->res));
+		if (wrap)
+			(void)store_pg_run(pg, "ROLLBACK TO store_q;"
+			    " RELEASE store_q");
+	}
+	/* As SQLite's BEGIN IMMEDIATE: one writer's transaction at once. */
+	if (c->q == Q_BEGIN && i == PGRES_COMMAND_OK &&
+	    store_pg_run(pg, "SELECT pg_advisory_xact_lock("
+	    STORE_PG_LOCK ")") == -1) {
+		PQclear(c->res);
+		c->res = NULL;
+	}
+}
+
+static int
+store_pg_step(struct store *s, struct store_cur *c)
+{
+	const char	*state;
+	int		 st = c->res ? (int)PQresultStatus(c->res) :
+			    PGRES_FATAL_ERROR;
+
+	if (st != PGRES_TUPLES_OK && st != PGRES_COMMAND_OK) {
+		state = c->res ? PQresultErrorField(c->res,
+		    PG_DIAG_SQLSTATE) : NULL;
+		if (state != NULL && strncmp(state, "23", 2) == 0) {
+			s->constraint = 1;
+			return STORE_CONFLICT;
+		}
+		return store_fail(s, "%s", store_pg_qname[c->q]);
+	}
+	if (++c->row < c->nrows)
+		return 1;
+	s->pg->changes = atoi(PQcmdTuples(c->res));
+	if (c->nrows > 0 && strncmp(PQcmdStatus(c->res), "INSERT", 6) == 0)
+		s->last_id = strtoll(PQgetvalue(c->res, 0, 0), NULL, 10);
+	c->row = c->nrows;
+	return 0;
+}
+
+static void
+store_pg_reset(struct store_cur *c)
+{
+	PQclear(c->res);
+	c->res = NULL;
+	PQfreemem(c->blob);
+	c->blob = NULL;
+	c->row = -1;
+	c->nrows = 0;
+}
+
+static const char *
+store_pg_text(struct store_cur *c, int i)
+{
+	if (c->res == NULL || c->row < 0 || c->row >= c->nrows ||
+	    i >= PQnfields(c->res) || PQgetisnull(c->res, c->row, i))
+		return NULL;
+	return PQgetvalue(c->res, c->row, i);
+}
+
+static int64_t
+store_pg_int64(struct store_cur *c, int i)
+{
+	const char	*v = store_pg_text(c, i);
+
+	return v ? strtoll(v, NULL, 10) : 0;
+}
+
+static const void *
+store_pg_blob(struct store_cur *c, int i, size_t *len)
+{
+	const char	*v = store_pg_text(c, i);
+
+	PQfreemem(c->blob);
+	*len = 0;
+	if (v == NULL ||
+	    (c->blob = PQunescapeBytea((const unsigned char *)v, len)) ==
+	    NULL)
+		return "";
+	return c->blob;
+}
+
+static int
+store_pg_changes(struct store *s)
+{
+	return s->pg->changes;
+}
+
+static int
+store_pg_exec(struct store *s, const char *sql, const char *what)
+{
+	if (store_pg_run(s->pg, sql) == -1)
+		return store_fail(s, "%s", what);
+	return 0;
+}
+
+static const char *
+store_pg_errmsg(struct store *s)
+{
+	return s->pg->err;
+}
+
+static int
+store_pg_in_tx(struct store *s)
+{
+	return PQtransactionStatus(s->pg->conn) != PQTRANS_IDLE;
+}
+
+/* One value of a query without arguments, or -1. */
+static int64_t
+store_pg_value(struct store_pg *pg, const char *sql)
+{
+	PGresult	*r = PQexec(pg->conn, sql);
+	int64_t		 v = -1;
+
+	if (PQresultStatus(r) == PGRES_TUPLES_OK && PQntuples(r) == 1 &&
+	    !PQgetisnull(r, 0, 0))
+		v = strtoll(PQgetvalue(r, 0, 0), NULL, 10);
+	else if (PQresultStatus(r) != PGRES_TUPLES_OK)
+		store_pg_seterr(pg, PQerrorMessage(pg->conn));
+	PQclear(r);
+	return v;
+}
+
+static int
+store_pg_version(struct store *s)
+{
+	return (int)store_pg_value(s->pg, "SELECT max(version) FROM "
+	    "lm_schema");
+}
+
+/*
+ * Each migration in its own transaction, which reads the version again
+ * once it holds the advisory lock: programs opening a new database at
+ * once never run a step twice.
+ */
+static int
+store_pg_migrate(struct store *s, int target)
+{
+	struct store_pg	*pg = s->pg;
+	char		 sql[96];
+	int64_t		 v;
+
+	for (;;) {
+		if (store_pg_run(pg, "BEGIN") == -1 ||
+		    store_pg_run(pg, "SELECT pg_advisory_xact_lock("
+		    STORE_PG_LOCK ")") == -1 ||
+		    store_pg_run(pg, "CREATE TABLE IF NOT EXISTS lm_schema"
+		    " (version BIGINT NOT NULL)") == -1 ||
+		    (v = store_pg_value(pg, "SELECT coalesce(max(version), 0)"
+		    " FROM lm_schema")) < 0)
+			goto fail;
+		if (v > STORE_PG_NMIGRATIONS) {
+			(void)store_pg_run(pg, "ROLLBACK");
+			return store_err(s, "database schema version %" PRId64
+			    " is newer than this program's %d", v,
+			    STORE_PG_NMIGRATIONS);
+		}
+		if (v >= target)
+			return store_pg_run(pg, "COMMIT") == 0 ? 0 :
+			    store_err(s, "migration: %s", pg->err);
+		snprintf(sql, sizeof(sql), "DELETE FROM lm_schema; INSERT INTO"
+		    " lm_schema VALUES (%d)", (int)v + 1);
+		if (store_pg_run(pg, store_pg_migrations[v]) == -1 ||
+		    store_pg_run(pg, sql) == -1 ||
+		    store_pg_run(pg, "COMMIT") == -1) {
+			(void)store_err(s, "migration %d: %s", (int)v + 1,
+			    pg->err);
+			(void)store_pg_run(pg, "ROLLBACK");
+			return -1;
+		}
+	}
+fail:
+	(void)store_err(s, "migration: %s", pg->err);
+	(void)store_pg_run(pg, "ROLLBACK");
+	return -1;
+}
+
+/* store.c's checks but SQLite's integrity pragmas: the server keeps those. */
+static int
+store_pg_check(struct store *s, char *err, size_t errlen)
+{
+	static const char *checks[] = {
+		"SELECT 'message ' || m.id || ' has ' || count(j.id) || ' jobs'"
+		"  FROM message m LEFT JOIN job j ON j.message = m.id"
+		"  GROUP BY m.id HAVING count(j.id) != 1",
+		"SELECT 'message ' || m.id || ' has ' || count(d.id) ||"
+		"  ' of its ' || m.ndeliveries || ' deliveries' FROM message m"
+		"  LEFT JOIN delivery d ON d.message = m.id"
+		"  GROUP BY m.id HAVING count(d.id) != m.ndeliveries",
+		"SELECT 'job ' || id || ' without message' FROM job"
+		"  WHERE message NOT IN (SELECT id FROM message)",
+		"SELECT 'delivery ' || id || ' without message' FROM delivery"
+		"  WHERE message NOT IN (SELECT id FROM message)",
+	};
+	PGresult	*r;
+	size_t		 i;
+	int		 problems = 0;
+
+	if (errlen > 0)
+		err[0] = '\0';
+	for (i = 0; i < sizeof(checks) / sizeof(checks[0]); i++) {
+		r = PQexec(s->pg->conn, checks[i]);
+		if (PQresultStatus(r) != PGRES_TUPLES_OK) {
+			snprintf(err, errlen, "check %zu: %s", i,
+			    PQerrorMessage(s->pg->conn));
+			PQclear(r);
+			return -1;
+		}
+		if (PQntuples(r) > 0 && problems == 0)
+			snprintf(err, errlen, "%s", PQgetvalue(r, 0, 0));
+		problems += PQntuples(r);
+		PQclear(r);
+	}
+	return problems;
+}
+
+static void
+store_pg_close(struct store *s)
+{
+	int	i;
+
+	for (i = 0; i < Q_MAX; i++)
+		store_pg_reset(&s->q[i]);
+	if (s->pg != NULL) {
+		PQfinish(s->pg->conn);
+		free(s->pg);
+	}
+	free(s);
+}
+
+static const struct store_drv store_pg_drv = {
+	"postgresql", store_pg_bind, store_pg_step, store_pg_reset,
+	store_pg_int64, store_pg_text, store_pg_blob, store_pg_changes,
+	store_pg_exec, store_pg_errmsg, store_pg_in_tx, store_pg_version,
+	store_pg_check, store_pg_close
+};
+
+/*
+ * Connect by libpq's URI; the program's name is the application_name
+ * unless the URI names one, and a statement runs for STORE_PG_TIMEOUT
+ * at most unless the URI's options say otherwise.
+ */
+static PGconn *
+store_pg_connect(const char *uri)
+{
+	extern char	*program_invocation_short_name;
+	const char	*keys[] = { "dbname", "fallback_application_name",
+			    "connect_timeout", NULL };
+	const char	*vals[] = { uri, program_invocation_short_name, "10",
+			    NULL };
+
+	return PQconnectdbParams(keys, vals, 1);
+}
+
+struct store *
+store_pg_open(const char *uri, int version, char *err, size_t errlen)
+{
+	struct store	*s;
+	int		 i;
+
+	if ((s = calloc(1, sizeof(*s))) == NULL ||
+	    (s->pg = calloc(1, sizeof(*s->pg))) == NULL) {
+		free(s);
+		snprintf(err, errlen, "postgresql: out of memory");
+		return NULL;
+	}
+	s->drv = &store_pg_drv;
+	for (i = 0; i < Q_MAX; i++) {
+		s->q[i].s = s;
+		s->q[i].q = (enum store_q)i;
+	}
+	if (STORE_PG_NMIGRATIONS != store_schema_latest()) {
+		snprintf(err, errlen, "postgresql: %d migrations of %d have "
+		    "a PostgreSQL form (store_pg_schema.def)",
+		    STORE_PG_NMIGRATIONS, store_schema_latest());
+		goto fail;
+	}
+	s->pg->conn = store_pg_connect(uri);
+	if (PQstatus(s->pg->conn) != CONNECTION_OK) {
+		store_pg_seterr(s->pg, PQerrorMessage(s->pg->conn));
+		snprintf(err, errlen, "postgresql: %s", s->pg->err);
+		goto fail;
+	}
+	if (store_pg_run(s->pg, "SET client_min_messages = warning;"
+	    " SELECT set_config('statement_timeout', '" STORE_PG_TIMEOUT
+	    "', false) WHERE current_setting('statement_timeout') = '0'")
+	    == -1 || store_pg_migrate(s, version) == -1 ||
+	    (version >= STORE_PG_NMIGRATIONS && store_pg_prepare(s) == -1)) {
+		snprintf(err, errlen, "postgresql: %s", s->err[0] ? s->err :
+		    s->pg->err);
+		goto fail;
+	}
+	return s;
+fail:
+	store_pg_close(s);
+	return NULL;
+}
+
+#endif /* HAVE_LIBPQ */
