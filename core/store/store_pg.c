@@ -72,6 +72,9 @@ store_pg_open(const char *uri, int version, char *err, size_t errlen)
 	"attempts, next_try, smsc_id, reason, created"
 #define PG_MEDIA_WHERE "(($1::bigint != 0 AND message = $1::bigint) OR" \
 	" ($2::bigint != 0 AND \"character\" = $2::bigint)) AND kind = $3"
+/* SQLite's LIMIT -1 (all) is PostgreSQL's LIMIT NULL. */
+#define PG_LIMIT(n) "(CASE WHEN " n "::bigint < 0 THEN NULL ELSE " n \
+	"::bigint END)"
 /* As store.c's STORE_SETTLE. */
 #define PG_SETTLE(t, set) "UPDATE " t " SET state = 'delivered',"	\
 	" updated = $2" set " WHERE id = $1 AND state NOT IN"		\

@@ -113,3 +113,8 @@ EXTRA_DIST += tests/integ/http_framing.sh
 # gateway on one store, attacked (livemail-protocol(7), livemail-wapd(8)).
 TESTS += tests/integ/accounts.sh
 EXTRA_DIST += tests/integ/accounts.sh tests/integ/accounts.py
+
+# The store on PostgreSQL (issue 15): the store's unit tests against a
+# throwaway cluster (pg_lib.sh); skipped without PostgreSQL, not in CI.
+TESTS += tests/integ/store_pg.sh
+EXTRA_DIST += tests/integ/store_pg.sh tests/integ/pg_lib.sh

@@ -134,7 +134,7 @@ check_PROGRAMS += tests/unit/t_mail tests/unit/t_smtp
 TESTS += tests/unit/t_mail tests/unit/t_smtp
 EXTRA_DIST += tests/unit/testfile.h
 EXTRA_DIST += tests/unit/testmms.h
-EXTRA_DIST += tests/unit/teststore.h
+EXTRA_DIST += tests/unit/teststore.h tests/unit/testraw.h
 
 # core/base helpers the gateway and wapd share: URLs, the thread pool, the
 # in-memory rate-limit buckets.

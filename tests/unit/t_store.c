@@ -29,6 +29,7 @@
 #include "store.h"
 #include "tap.h"
 #include "teststore.h"
+#include "testraw.h"
 
 static int
 count_user(void *arg, const struct store_user *u)
@@ -439,8 +440,18 @@ main(void)
 		return 1;
 	snprintf(path, sizeof(path), "%s/lm.db", dir);
 
-	if ((s = t_migrate(path)) == NULL)
+	/* On PostgreSQL: the API's sections; the file's checks are SQLite's. */
+	if (teststore_pg()) {
+		/* As t_migrate()'s row of version 1. */
+		if ((s = store_open(teststore_db(path), err, sizeof(err))) !=
+		    NULL)
+			store_user_add(s, "+10000000001", NULL, "", "", NULL);
+	} else
+		s = t_migrate(path);
+	if (s == NULL) {
+		tap_ok(0, "open: %s", teststore_pg() ? err : "migrate");
 		return tap_done();
+	}
 	t_users(s, &alice, &bob);
 	t_characters(s, alice, bob, &c, &pub);
 	t_jobs(s, alice, pub.id);
@@ -450,6 +461,10 @@ main(void)
 	t_sessions(s, alice, bob);
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store still sound");
 	store_close(s);
+	if (teststore_pg()) {
+		rmdir(dir);
+		return tap_done();
+	}
 
 	t_newer(path);
 	t_race(dir);

@@ -27,11 +27,10 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <sqlite3.h>
-
 #include "store.h"
 #include "tap.h"
 #include "teststore.h"
+#include "testraw.h"
 
 #define IDS_MAX	64
 
@@ -103,38 +102,17 @@ ids_due(struct store *s, enum ids_list which, int64_t now, int64_t id)
 	return rv != 0 ? -1 : ids_has(&l, id);
 }
 
-/* sqlite3_exec() callback: the first column of the first row. */
-static int
-sql_int_row(void *arg, int ncol, char **val, char **name)
-{
-	(void)name;
-	*(int64_t *)arg = ncol > 0 && val[0] != NULL ?
-	    strtoll(val[0], NULL, 10) : 0;
-	return 1;	/* the first row is all we want: SQLITE_ABORT */
-}
-
-/* One integer from a second, raw handle (what is really on disk). */
+/* One integer from a second, raw handle (what is really stored). */
 static int64_t
-sql_int(sqlite3 *db, const char *sql)
+sql_int(struct testraw *db, const char *sql)
 {
-	int64_t	v = -1;
-	int	rv;
-
-	rv = sqlite3_exec(db, sql, sql_int_row, &v, NULL);
-	return rv == SQLITE_OK || rv == SQLITE_ABORT ? v : -1;
+	return testraw_int(db, sql);
 }
 
 static int
-sql_exec(sqlite3 *db, const char *sql)
+sql_exec(struct testraw *db, const char *sql)
 {
-	char	*msg = NULL;
-
-	if (sqlite3_exec(db, sql, NULL, NULL, &msg) != SQLITE_OK) {
-		tap_diag("sql: %s: %s", sql, msg ? msg : "?");
-		sqlite3_free(msg);
-		return -1;
-	}
-	return 0;
+	return testraw_exec(db, sql);
 }
 
 static int
@@ -195,7 +173,7 @@ submit(struct store *s, struct store_message *m, int64_t user, int64_t ch,
 }
 
 static void
-t_mo(struct store *s, sqlite3 *db)
+t_mo(struct store *s, struct testraw *db)
 {
 	struct store_mo	a, b, c, e, f, z, z2;
 	struct ids	l = { .n = 0 };
@@ -296,7 +274,7 @@ t_mark(struct store *s)
 }
 
 static void
-t_tx(struct store *s, struct store *s2, sqlite3 *db, int64_t user,
+t_tx(struct store *s, struct store *s2, struct testraw *db, int64_t user,
     int64_t ch)
 {
 	struct store_message	m, m2, got;
@@ -564,7 +542,7 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 
 /* Nothing of the row or the receipts changed since before. */
 static int
-unchanged(sqlite3 *db, int64_t dlv, const char *state, int64_t nrcpt)
+unchanged(struct testraw *db, int64_t dlv, const char *state, int64_t nrcpt)
 {
 	char	q[128];
 
@@ -579,7 +557,7 @@ unchanged(sqlite3 *db, int64_t dlv, const char *state, int64_t nrcpt)
  * nowhere and change nothing (livemail-gateway(8), RECEIPTS).
  */
 static void
-t_receipt_forged(struct store *s, sqlite3 *db, int64_t user, int64_t ch)
+t_receipt_forged(struct store *s, struct testraw *db, int64_t user, int64_t ch)
 {
 	struct store_message	m;
 	int64_t			dl[2], n = sql_int(db, "SELECT count(*) FROM"
@@ -622,7 +600,7 @@ t_receipt_forged(struct store *s, sqlite3 *db, int64_t user, int64_t ch)
 }
 
 static void
-t_receipt(struct store *s, sqlite3 *db, int64_t user, int64_t ch,
+t_receipt(struct store *s, struct testraw *db, int64_t user, int64_t ch,
     int64_t sent_dlv)
 {
 	struct store_message	m;
@@ -869,7 +847,7 @@ t_block(struct store *s)
  * accepted with and its job (a crash between them would lose some).
  */
 static void
-t_check(struct store *s, sqlite3 *db, int64_t user, int64_t ch)
+t_check(struct store *s, struct testraw *db, int64_t user, int64_t ch)
 {
 	struct store_message	m;
 	char			err[256], sql[128];
@@ -906,7 +884,7 @@ t_migrate(const char *path)
 	struct store_message	 m;
 	struct store_mo		 mo;
 	struct ids		 l = { .n = 0 };
-	sqlite3			*db;
+	struct testraw		*db;
 	char			 err[512];
 	int			 ok = 0;
 
@@ -914,7 +892,7 @@ t_migrate(const char *path)
 	tap_ok(s != NULL && store_schema_version(s) == 5,
 	    "migrate: a database at version 5");
 	store_close(s);
-	if (sqlite3_open(path, &db) == SQLITE_OK) {
+	if ((db = testraw_open(path)) != NULL) {
 		ok = sql_exec(db, "PRAGMA foreign_keys = ON;"
 		    "INSERT INTO user (id, msisdn, created)"
 		    "  VALUES (1, '+385914000001', 1);"
@@ -930,7 +908,7 @@ t_migrate(const char *path)
 		    "  VALUES (1, 'sms', '+385914000002', 1);"
 		    "INSERT INTO device (msisdn, user_agent, seen)"
 		    "  VALUES ('+385914000002', 'Nokia6600', 1);") == 0;
-		sqlite3_close(db);
+		testraw_close(db);
 	}
 	tap_ok(ok, "migrate: rows written at version 5");
 
@@ -969,20 +947,21 @@ main(void)
 	char			 path[256], err[512];
 	struct store		*s, *s2;
 	struct store_character	 c;
-	sqlite3			*db;
+	struct testraw		*db;
+	const char		*where;
 	int64_t			 user = 0, sent_dlv = 0;
 	int			 n;
 
 	if (mkdtemp(tmpl) == NULL)
 		return 1;
 	snprintf(path, sizeof(path), "%s/db", tmpl);
-	if ((s = store_open(path, err, sizeof(err))) == NULL ||
-	    (s2 = store_open(path, err, sizeof(err))) == NULL ||
-	    sqlite3_open(path, &db) != SQLITE_OK) {
+	where = teststore_db(path);
+	if ((s = store_open(where, err, sizeof(err))) == NULL ||
+	    (s2 = store_open(where, err, sizeof(err))) == NULL ||
+	    (db = testraw_open(where)) == NULL) {
 		tap_ok(0, "open: %s", err);
 		return tap_done();
 	}
-	sqlite3_busy_timeout(db, 5000);
 	tap_ok(store_schema_version(s) >= 6, "schema has the carrier tables "
 	    "(version %d)", store_schema_version(s));
 	memset(&c, 0, sizeof(c));
@@ -1007,9 +986,10 @@ main(void)
 	    n ? err : "");
 	store_close(s2);
 	store_close(s);
-	sqlite3_close(db);
+	testraw_close(db);
 	teststore_remove(tmpl, "db");
 
+	/* A SQLite file at version 5: the migrations of the embedded store. */
 	snprintf(path, sizeof(path), "%s/v5", tmpl);
 	t_migrate(path);
 	teststore_remove(tmpl, "v5");

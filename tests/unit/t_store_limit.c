@@ -25,53 +25,49 @@
 #include <inttypes.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
-
-#include <sqlite3.h>
 
 #include "conf.h"
 #include "store.h"
 #include "store_limit.h"
 #include "tap.h"
 #include "teststore.h"
+#include "testraw.h"
 
 static char	tmpl[] = "/tmp/t_store_limit.XXXXXX", path[256];
 
-/* The first column of sql's row, read with SQLite itself. */
+/* The store the raw helpers read: the SQLite file, or the test's. */
+static const char	*where = path;
+
+/* The first column of sql's row, read past the store's API. */
 static int64_t
 sql_int(const char *sql)
 {
-	sqlite3		*db;
-	sqlite3_stmt	*st;
+	struct testraw	*db;
 	int64_t		 v = -1;
 
-	if (sqlite3_open(path, &db) != SQLITE_OK)
-		return -1;
-	if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) == SQLITE_OK) {
-		if (sqlite3_step(st) == SQLITE_ROW)
-			v = sqlite3_column_int64(st, 0);
-		sqlite3_finalize(st);
-	}
-	sqlite3_close(db);
+	if ((db = testraw_open(where)) != NULL)
+		v = testraw_int(db, sql);
+	testraw_close(db);
 	return v;
 }
 
 static void
 sql_exec(const char *sql)
 {
-	sqlite3	*db;
+	struct testraw	*db;
 
-	if (sqlite3_open(path, &db) == SQLITE_OK) {
-		sqlite3_exec(db, sql, NULL, NULL, NULL);
-		sqlite3_close(db);
-	}
+	if ((db = testraw_open(where)) != NULL)
+		testraw_exec(db, sql);
+	testraw_close(db);
 }
 
 static void
 test_take(struct store *s)
 {
 	const struct store_limit	l = { 3, 60, 0 }, p = { 2, 100, 1 };
-	char				big[STORE_LIMIT_KEY_MAX + 2];
+	char				big[STORE_LIMIT_KEY_MAX + 2], sql[128];
 	int64_t				wait = 0;
 	int				i, ok = 1;
 
@@ -88,8 +84,10 @@ test_take(struct store *s)
 	    "over the max: a pause of one window");
 	tap_ok(store_limit_take(s, "p", &p, &wait) == 0 && wait <= 100 &&
 	    wait > 0, "nothing fits during the pause");
-	sql_exec("UPDATE limiter SET until = strftime('%s', 'now') - 1,"
-	    " since = strftime('%s', 'now') - 1 WHERE key = 'p'");
+	snprintf(sql, sizeof(sql), "UPDATE limiter SET until = %lld,"
+	    " since = %lld WHERE key = 'p'", (long long)time(NULL) - 1,
+	    (long long)time(NULL) - 1);
+	sql_exec(sql);
 	ok = store_limit_take(s, "p", &p, NULL) == 1 &&
 	    store_limit_take(s, "p", &p, NULL) == 1;
 	tap_ok(ok && store_limit_take(s, "p", &p, &wait) == 0 && wait == 200,
@@ -290,8 +288,9 @@ main(void)
 		return 1;
 	snprintf(path, sizeof(path), "%s/db", tmpl);
 	test_migration();
-	a = store_open(path, err, sizeof(err));
-	b = store_open(path, err, sizeof(err));
+	where = teststore_db(path);
+	a = store_open(where, err, sizeof(err));
+	b = store_open(teststore_db(path), err, sizeof(err));
 	tap_ok(a != NULL && b != NULL, "two handles on one store");
 	if (a == NULL || b == NULL)
 		return tap_done();

@@ -20,11 +20,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <sqlite3.h>
-
 #include "store.h"
 #include "tap.h"
 #include "teststore.h"
+#include "testraw.h"
 
 int
 main(void)
@@ -32,13 +31,13 @@ main(void)
 	char		 tmpl[] = "/tmp/t_store_login.XXXXXX", path[256];
 	char		 err[512], tok[STORE_TOKEN_MAX], tok2[STORE_TOKEN_MAX];
 	struct store	*s;
-	sqlite3		*db;
+	struct testraw	*db;
 	int64_t		 u1, u2, who = 0;
 
 	if (mkdtemp(tmpl) == NULL)
 		return 1;
 	snprintf(path, sizeof(path), "%s/db", tmpl);
-	s = store_open(path, err, sizeof(err));
+	s = store_open(teststore_db(path), err, sizeof(err));
 	tap_ok(s != NULL && store_schema_version(s) >= 3,
 	    "schema has the login table (version %d)",
 	    s ? store_schema_version(s) : -1);
@@ -70,9 +69,9 @@ main(void)
 	/* Expiry: age a token by hand. */
 	tap_ok(store_login_add(s, u2, 60, tok, sizeof(tok)) == 0,
 	    "another token");
-	sqlite3_open(path, &db);
-	sqlite3_exec(db, "UPDATE login SET expires = 1", NULL, NULL, NULL);
-	sqlite3_close(db);
+	if ((db = testraw_open(teststore_db(path))) != NULL)
+		testraw_exec(db, "UPDATE login SET expires = 1");
+	testraw_close(db);
 	tap_ok(store_login_get(s, tok, &who) == STORE_NOTFOUND,
 	    "an expired token does not work");
 	tap_ok(store_login_purge(s) == 2, "purge removes the expired ones");

@@ -27,6 +27,7 @@
 #include "store.h"
 #include "tap.h"
 #include "teststore.h"
+#include "testraw.h"
 
 struct seen {
 	int	n;
@@ -74,7 +75,7 @@ main(void)
 	if (mkdtemp(path) == NULL)
 		return 1;
 	snprintf(db, sizeof(db), "%s/t.db", path);
-	s = store_open(db, err, sizeof(err));
+	s = store_open(teststore_db(db), err, sizeof(err));
 	tap_ok(s != NULL, "store opens at schema %d", store_schema_latest());
 	if (s == NULL)
 		return tap_done();
