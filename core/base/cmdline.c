@@ -85,7 +85,10 @@ cmdline_conf(const struct cmdline *cl, struct conf *c, char *err,
 void
 cmdline_db_path(const struct conf *c, char *buf, size_t len)
 {
-	snprintf(buf, len, "%s/livemail.db", c->data_dir);
+	if (c->database[0] != '\0')
+		snprintf(buf, len, "%s", c->database);
+	else
+		snprintf(buf, len, "%s/livemail.db", c->data_dir);
 }
 
 int

@@ -62,6 +62,7 @@ static const struct conf_key conf_keys[] = {
 	{ NULL, "base-url", CONF_T_URL, O(base_url), 0, 0, "http https" },
 	{ NULL, "user", CONF_T_STR, O(user), 0, 0, NULL },
 	{ NULL, "server-name", CONF_T_STR, O(server_name), 0, 0, NULL },
+	{ NULL, "database", CONF_T_STR, O(database), 0, 0, NULL },
 
 	{ "wapd", "listen", CONF_T_LISTEN, O(wapd.listen), 0, 0, NULL },
 	{ "wapd", "max-body", CONF_T_SIZE, O(wapd.max_body), 1024,
@@ -368,6 +369,17 @@ conf_check_carrier(const char *key, const char *v, char *why, size_t len)
 
 	if (strcmp(key, "carrier-allow") == 0)
 		return allow_parse(&a, v, why, len);
+	/* The store (store_open()): an SQLite file or libpq's URI. */
+	if (strcmp(key, "database") == 0 && *v != '\0' &&
+	    strncmp(v, "sqlite:", 7) != 0 &&
+	    strncmp(v, "postgresql://", 13) != 0 &&
+	    strncmp(v, "postgres://", 11) != 0)
+		return err_set(why, len, "neither \"sqlite:PATH\" nor "
+		    "\"postgresql://...\"");
+	if (strcmp(key, "database") == 0 && strncmp(v, "sqlite:", 7) == 0 &&
+	    v[7] != '/' && v[7] != '.')
+		return err_set(why, len, "sqlite: path must be absolute or "
+		    "start with ./");
 	if (strcmp(key, "carrier-secret") == 0 && v[strspn(v,
 	    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
 	    "0123456789-._~")] != '\0')

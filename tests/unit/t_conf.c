@@ -153,6 +153,13 @@ main(void)
 	    strcmp(c2.gateway.smpp, c.gateway.smpp) == 0,
 	    "dump round trip keeps values");
 
+	conf_defaults(&c2);
+	tap_ok(c2.database[0] == '\0' && conf_parse(&c2, "database "
+	    "\"postgresql://lm@db.example.org:5432/livemail?sslmode=require\"\n",
+	    72, "t.conf", err, sizeof(err)) == 0 &&
+	    strcmp(c2.database, "postgresql://lm@db.example.org:5432/"
+	    "livemail?sslmode=require") == 0, "database: libpq's URI");
+
 	t_bad();
 	return tap_done();
 }
