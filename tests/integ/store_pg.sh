@@ -19,4 +19,57 @@ for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd; do
 	[ "$total" -gt 10 ]
 	ok $? "$t on PostgreSQL ran its checks ($total)"
 done
+
+# One message end to end on PostgreSQL: the CLI accepts it, renderd
+# renders it, wapd serves its GIF from the database; no SQLite file.
+B=$top_builddir
+LM="$B/livemail"
+P="$top_srcdir/tests/data/photo"
+D="$tmp/d"
+uri=$(pg_db e2e)
+wp=$(free_port)
+printf 'database "%s"\nrender {\n\tlease 5s\n}\nwapd {\n\tlisten 127.0.0.1:%s\n}\n' \
+    "$uri" "$wp" >"$tmp/lm.conf"
+"$LM" -f "$tmp/lm.conf" -D "$D" user add --msisdn +385911234567 \
+    --pin 4321 >/dev/null
+id=$("$LM" -f "$tmp/lm.conf" -D "$D" character add --owner +385911234567 \
+    --name Eileen --photo "$P/astronaut-256.jpg" \
+    --mask "$P/astronaut-256.mask" --public)
+ok $? "character add on PostgreSQL"
+tok=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 \
+    --character "$id" --to +385917654321 --text "Peter bought a big map")
+ok $? "send on PostgreSQL ($tok)"
+"$B/livemail-renderd" -d -f "$tmp/lm.conf" -D "$D" -w 1 2>"$tmp/rd.log" &
+rpid=$!
+pids="$pids $rpid"
+"$B/livemail-wapd" -d -f "$tmp/lm.conf" -D "$D" -u http://lm.test:99 \
+    2>"$tmp/wapd.log" &
+wpid=$!
+pids="$pids $wpid"
+i=0
+while [ $i -lt 600 ]; do
+	"$LM" -f "$tmp/lm.conf" -D "$D" status "$tok" 2>/dev/null |
+	    grep -q '^ready ' && break
+	sleep 0.1
+	i=$((i + 1))
+done
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$tok" | grep -q '^ready '
+ok $? "renderd renders it from PostgreSQL ($((i / 10)) s)"
+wait_port "$wp" 10
+code=$(curl -s -o "$tmp/m.gif" -w '%{http_code}' \
+    "http://127.0.0.1:$wp/m/$tok.gif")
+[ "$code" = 200 ] && [ "$(head -c 6 "$tmp/m.gif")" = GIF89a ]
+ok $? "wapd serves its GIF from PostgreSQL (HTTP $code)"
+nm=$(psql -At -h 127.0.0.1 -p "$pg_port" -U lm e2e -c \
+    "SELECT count(*) FROM media WHERE message IS NOT NULL")
+[ "${nm:-0}" -gt 0 ] && [ ! -e "$D/livemail.db" ]
+ok $? "the media are in PostgreSQL ($nm), no SQLite file in the data folder"
+"$LM" -f "$tmp/lm.conf" -D "$D" db check >"$tmp/check" 2>&1
+ok $? "livemail db check on PostgreSQL: $(head -1 "$tmp/check")"
+# SIGTERM: renderd stops its workers (a SIGKILL would leave them).
+kill -TERM "$rpid" "$wpid"
+wait "$rpid"
+ok $? "renderd stops on SIGTERM"
+wait "$wpid"
+[ -s "$tmp/rd.log" ] && grep 'warn\|fail' "$tmp/rd.log" | head -5 | sed 's/^/# /'
 done_testing
