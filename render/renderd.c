@@ -59,6 +59,8 @@ struct renderd {
 	struct event_base	*base;
 	struct event		*ev_chld;
 	struct event		*ev_notify;
+	struct store		*listen;	/* PostgreSQL: LISTEN lm_job */
+	struct event		*ev_listen;
 	struct event		*ev_tick;
 	int			 notify_fd;
 	char			 notify_path[CONF_PATH + 64];
@@ -188,6 +190,25 @@ renderd_notified(evutil_socket_t fd, short ev, void *arg)
 	renderd_wake(r);
 }
 
+/* PostgreSQL: a job was queued on some host (STORE_CHAN_JOB). */
+static void
+renderd_listened(evutil_socket_t fd, short ev, void *arg)
+{
+	struct renderd	*r = arg;
+	int		 n;
+
+	(void)fd;
+	(void)ev;
+	if ((n = store_notified(r->listen, NULL, 0)) > 0)
+		renderd_wake(r);
+	else if (n == -1) {
+		/* Lost: the workers' own polling carries on meanwhile. */
+		log_warnx("- renderd listen-lost reason=\"%s\"",
+		    store_errmsg(r->listen));
+		event_del(r->ev_listen);
+	}
+}
+
 static int
 renderd_flag(void *arg, int ch, const char *optarg)
 {
@@ -226,7 +247,13 @@ renderd_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	cmdline_db_path(c, db, sizeof(db));
 	if ((s = store_open(db, err, errlen)) == NULL)
 		return -1;
-	store_close(s);
+	if ((i = store_listen(s, STORE_CHAN_JOB)) >= 0) {
+		r->listen = s;
+		r->ev_listen = event_new(base, i, EV_READ | EV_PERSIST,
+		    renderd_listened, r);
+		event_add(r->ev_listen, NULL);
+	} else
+		store_close(s);
 	notify_dir(c->data_dir, dir, sizeof(dir));
 	r->notify_fd = notify_listen(dir, "renderd", r->notify_path,
 	    sizeof(r->notify_path), err, errlen);
@@ -257,6 +284,11 @@ renderd_stop(void *arg)
 	r->stopping = 1;
 	event_free(r->ev_notify);
 	r->ev_notify = NULL;
+	if (r->ev_listen != NULL)
+		event_free(r->ev_listen);
+	r->ev_listen = NULL;
+	store_close(r->listen);
+	r->listen = NULL;
 	notify_close(r->notify_fd, r->notify_path);
 	r->notify_fd = -1;
 	/* Each worker finishes its job in hand, then exits. */

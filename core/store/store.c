@@ -983,6 +983,18 @@ store_generation(struct store *s)
 	    v : -1;
 }
 
+int
+store_listen(struct store *s, const char *channel)
+{
+	return s->pg != NULL ? store_pg_listen(s, channel) : -1;
+}
+
+int
+store_notified(struct store *s, char *buf, size_t len)
+{
+	return s->pg != NULL ? store_pg_notified(s, buf, len) : 0;
+}
+
 /* SQLite only: PostgreSQL's crash tests kill the server's client. */
 void
 store_debug_progress(struct store *s, int n, int (*fn)(void *), void *arg)

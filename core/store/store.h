@@ -482,4 +482,17 @@ int	store_block_set(struct store *, const char *msisdn, int blocked,
 	    const char *via);
 int	store_block_get(struct store *, const char *msisdn);
 
+/*
+ * Wake-ups across hosts (PostgreSQL's LISTEN/NOTIFY): a new or requeued
+ * job notifies STORE_CHAN_JOB, a message ready or failed
+ * STORE_CHAN_MESSAGE with its token. store_listen() returns the socket
+ * to wait on, or -1 when the back end has none (SQLite: the programs
+ * keep core/base/notify.c); store_notified() consumes what came, the
+ * number of notifications (the last payload in buf), or -1.
+ */
+#define STORE_CHAN_JOB		"lm_job"
+#define STORE_CHAN_MESSAGE	"lm_message"
+int	store_listen(struct store *, const char *channel);
+int	store_notified(struct store *, char *buf, size_t len);
+
 #endif

@@ -184,5 +184,7 @@ int	store_result(struct store *, enum store_q q, int64_t id,
 /* The PostgreSQL back end (store_pg.c): NULL with the reason in err. */
 struct store	*store_pg_open(const char *uri, int version, char *err,
 		    size_t errlen);
+int		 store_pg_listen(struct store *, const char *channel);
+int		 store_pg_notified(struct store *, char *, size_t);
 
 #endif

@@ -49,6 +49,23 @@ store_pg_open(const char *uri, int version, char *err, size_t errlen)
 	return NULL;
 }
 
+int
+store_pg_listen(struct store *s, const char *channel)
+{
+	(void)s;
+	(void)channel;
+	return -1;
+}
+
+int
+store_pg_notified(struct store *s, char *buf, size_t len)
+{
+	(void)s;
+	(void)buf;
+	(void)len;
+	return 0;
+}
+
 #else
 
 #include <errno.h>
@@ -467,6 +484,38 @@ store_pg_close(struct store *s)
 		free(s->pg);
 	}
 	free(s);
+}
+
+int
+store_pg_listen(struct store *s, const char *channel)
+{
+	char	sql[64];
+
+	if (strspn(channel, "abcdefghijklmnopqrstuvwxyz_") != strlen(channel)
+	    || strlen(channel) > 32)
+		return store_err(s, "listen: bad channel");
+	snprintf(sql, sizeof(sql), "LISTEN %s", channel);
+	if (store_pg_exec(s, sql, "listen") == -1)
+		return -1;
+	return PQsocket(s->pg->conn);
+}
+
+int
+store_pg_notified(struct store *s, char *buf, size_t len)
+{
+	PGnotify	*n;
+	int		 count = 0;
+
+	if (PQconsumeInput(s->pg->conn) == 0)
+		return store_err(s, "notify: %s",
+		    PQerrorMessage(s->pg->conn));
+	while ((n = PQnotifies(s->pg->conn)) != NULL) {
+		if (buf != NULL && len > 0)
+			snprintf(buf, len, "%s", n->extra);
+		PQfreemem(n);
+		count++;
+	}
+	return count;
 }
 
 static const struct store_drv store_pg_drv = {

@@ -66,6 +66,11 @@ nm=$(psql -At -h 127.0.0.1 -p "$pg_port" -U lm e2e -c \
 ok $? "the media are in PostgreSQL ($nm), no SQLite file in the data folder"
 "$LM" -f "$tmp/lm.conf" -D "$D" db check >"$tmp/check" 2>&1
 ok $? "livemail db check on PostgreSQL: $(head -1 "$tmp/check")"
+na=$(psql -At -h 127.0.0.1 -p "$pg_port" -U lm e2e -c \
+    "SELECT count(*) FROM pg_stat_activity WHERE application_name =
+    'livemail-renderd' AND query = 'LISTEN lm_job'")
+[ "${na:-0}" -ge 1 ]
+ok $? "renderd LISTENs for jobs under its own application_name ($na)"
 # SIGTERM: renderd stops its workers (a SIGKILL would leave them).
 kill -TERM "$rpid" "$wpid"
 wait "$rpid"

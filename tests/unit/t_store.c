@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -426,6 +427,48 @@ t_race(const char *dir)
 	    "once all succeed (%d of 6)", good);
 }
 
+/*
+ * PostgreSQL: one handle LISTENs, another submits and renders; the first
+ * is woken, by the job and then by the message's token.
+ */
+static void
+t_listen(const char *db, int64_t sender, int64_t character)
+{
+	struct store		*a, *b;
+	struct store_message	 m;
+	struct store_delivery	 d;
+	struct store_job	 j;
+	struct pollfd		 pfd;
+	char			 err[512], tok[STORE_TOKEN_MAX] = "";
+	int			 fa, fb, n = 0;
+
+	a = store_open(db, err, sizeof(err));
+	b = store_open(db, err, sizeof(err));
+	fa = a ? store_listen(a, STORE_CHAN_JOB) : -1;
+	fb = b ? store_listen(b, STORE_CHAN_MESSAGE) : -1;
+	tap_ok(fa >= 0 && fb >= 0, "listen: two handles listen");
+	if (fa < 0 || fb < 0)
+		goto out;
+	teststore_message(&m, sender, character, "+385910000009", "wake");
+	teststore_delivery(&d, "link", "+385910000009");
+	pfd.fd = fa;
+	pfd.events = POLLIN;
+	if (store_message_submit(b, &m, &d, 1) == 0 && poll(&pfd, 1, 5000) == 1)
+		n = store_notified(a, NULL, 0);
+	tap_ok(n >= 1, "listen: a submit wakes the job listener (%d)", n);
+	pfd.fd = fb;
+	tap_ok(store_job_claim(a, "wl", 60, &j) == 0 &&
+	    store_job_complete(a, j.id) == 0 && poll(&pfd, 1, 5000) == 1 &&
+	    store_notified(b, tok, sizeof(tok)) >= 1 &&
+	    strcmp(tok, m.token) == 0,
+	    "listen: a ready message wakes the other with its token");
+	tap_ok(store_listen(a, "no such; channel") == -1,
+	    "listen: a bad channel name is refused");
+out:
+	store_close(a);
+	store_close(b);
+}
+
 int
 main(void)
 {
@@ -462,6 +505,7 @@ main(void)
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store still sound");
 	store_close(s);
 	if (teststore_pg()) {
+		t_listen(teststore_db(path), alice, pub.id);
 		rmdir(dir);
 		return tap_done();
 	}
