@@ -71,6 +71,7 @@ int	cmd_play(struct cli *, int, char *[]);		/* cli/cmd_say.c */
 int	cmd_user(struct cli *, int, char *[]);		/* cli/cmd_store.c */
 int	cmd_character(struct cli *, int, char *[]);	/* cli/cmd_store.c */
 int	cmd_db(struct cli *, int, char *[]);		/* cli/cmd_store.c */
+int	cmd_db_copy(struct cli *, int, char *[]);	/* cli/cmd_db.c */
 int	cmd_send(struct cli *, int, char *[]);		/* cli/cmd_store.c */
 int	cmd_status(struct cli *, int, char *[]);	/* cli/cmd_store.c */
 int	cmd_run(struct cli *, int, char *[]);		/* cli/cmd_run.c */

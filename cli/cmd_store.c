@@ -381,9 +381,12 @@ cmd_db(struct cli *cli, int argc, char *argv[])
 	char		 err[1024];
 	int		 n;
 
+	if (argc >= 2 && strcmp(argv[1], "copy") == 0)
+		return cmd_db_copy(cli, argc - 1, argv + 1);
 	if (argc != 2 || (strcmp(argv[1], "migrate") != 0 &&
 	    strcmp(argv[1], "check") != 0)) {
-		fprintf(stderr, "usage: livemail db migrate | db check\n");
+		fprintf(stderr, "usage: livemail db migrate | db check | "
+		    "db copy --to postgresql://...\n");
 		return CLI_USAGE;
 	}
 	if ((s = cmd_store_open(cli)) == NULL)

@@ -44,7 +44,7 @@ static const struct cli_command cli_commands[] = {
 	{ "send", cmd_send, "send --from MSISDN --character ID --text TEXT "
 	    "[--to RECIPIENT] [--voice V]" },
 	{ "status", cmd_status, "status MESSAGE-ID" },
-	{ "db", cmd_db, "db migrate | db check" },
+	{ "db", cmd_db, "db migrate | db check | db copy --to URI" },
 	{ "mask", cmd_mask, "mask --photo FILE" },
 	{ "adapt", cmd_adapt, "adapt --photo FILE --mask FILE --out DIR "
 	    "[--model FILE]" },

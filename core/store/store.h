@@ -495,4 +495,13 @@ int	store_block_get(struct store *, const char *msisdn);
 int	store_listen(struct store *, const char *channel);
 int	store_notified(struct store *, char *buf, size_t len);
 
+/*
+ * Moving up (livemail db copy): every row of an embedded store, media
+ * included, into an empty PostgreSQL one at the same schema version, in
+ * one transaction of the destination; ids are kept. 0, or -1 with the
+ * reason in err.
+ */
+int	store_transfer(struct store *from, struct store *to, char *err,
+	    size_t errlen);
+
 #endif

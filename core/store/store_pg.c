@@ -50,6 +50,16 @@ store_pg_open(const char *uri, int version, char *err, size_t errlen)
 }
 
 int
+store_transfer(struct store *from, struct store *to, char *err,
+    size_t errlen)
+{
+	(void)from;
+	(void)to;
+	snprintf(err, errlen, "postgresql: is not supported by this build");
+	return -1;
+}
+
+int
 store_pg_listen(struct store *s, const char *channel)
 {
 	(void)s;
@@ -516,6 +526,154 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 		count++;
 	}
 	return count;
+}
+
+/* The tables in the order their foreign keys allow; 1: an identity. */
+static const struct {
+	const char	*name;
+	int		 identity;
+} store_pg_tables[] = {
+	{ "user", 1 }, { "character", 1 }, { "message", 1 }, { "media", 1 },
+	{ "job", 1 }, { "delivery", 1 }, { "login", 0 }, { "session", 0 },
+	{ "otp", 0 }, { "device", 0 }, { "mo", 1 }, { "mt", 1 },
+	{ "part", 0 }, { "receipt", 1 }, { "blocked", 0 }, { "limiter", 0 },
+	{ "email_link", 0 }, { "generation", 0 }
+};
+
+/* INSERT INTO "t" ("a", ...) VALUES ($1, ...) for st's columns. */
+static int
+store_pg_insert_sql(sqlite3_stmt *st, const char *table, char *sql,
+    size_t len)
+{
+	size_t	n;
+	int	i, ncol = sqlite3_column_count(st);
+
+	n = (size_t)snprintf(sql, len, "INSERT INTO \"%s\" (", table);
+	for (i = 0; i < ncol && n < len; i++)
+		n += (size_t)snprintf(sql + n, len - n, "%s\"%s\"",
+		    i ? ", " : "", sqlite3_column_name(st, i));
+	n += (size_t)snprintf(sql + n, n < len ? len - n : 0, ") VALUES (");
+	for (i = 0; i < ncol && n < len; i++)
+		n += (size_t)snprintf(sql + n, len - n, "%s$%d", i ? ", " : "",
+		    i + 1);
+	if (strcmp(table, "generation") == 0)
+		n += (size_t)snprintf(sql + n, n < len ? len - n : 0, ") ON"
+		    " CONFLICT (id) DO UPDATE SET value = excluded.value");
+	else
+		n += (size_t)snprintf(sql + n, n < len ? len - n : 0, ")");
+	return n < len && ncol <= STORE_PG_MAXARGS ? 0 : -1;
+}
+
+/* One row of st into the statement prepared as "copy". */
+static int
+store_pg_copy_row(PGconn *conn, sqlite3_stmt *st)
+{
+	const char	*val[STORE_PG_MAXARGS];
+	int		 len[STORE_PG_MAXARGS], fmt[STORE_PG_MAXARGS];
+	int		 i, ok, ncol = sqlite3_column_count(st);
+	PGresult	*r;
+
+	for (i = 0; i < ncol; i++) {
+		len[i] = fmt[i] = 0;
+		switch (sqlite3_column_type(st, i)) {
+		case SQLITE_NULL:
+			val[i] = NULL;
+			break;
+		case SQLITE_BLOB:
+			val[i] = sqlite3_column_blob(st, i);
+			len[i] = sqlite3_column_bytes(st, i);
+			fmt[i] = 1;
+			if (val[i] == NULL)
+				val[i] = "";
+			break;
+		default:
+			val[i] = (const char *)sqlite3_column_text(st, i);
+			break;
+		}
+	}
+	r = PQexecPrepared(conn, "copy", ncol, val, len, fmt, 0);
+	ok = PQresultStatus(r) == PGRES_COMMAND_OK;
+	PQclear(r);
+	return ok ? 0 : -1;
+}
+
+/* Every row of table; its identity moves past the ids copied. */
+static int
+store_pg_copy_table(struct store *from, PGconn *conn, const char *table,
+    int identity, char *err, size_t errlen)
+{
+	sqlite3_stmt	*st;
+	PGresult	*r;
+	char		 sql[1024];
+	int		 rc, ok;
+	long		 rows = 0;
+
+	snprintf(sql, sizeof(sql), "SELECT * FROM \"%s\"", table);
+	if (sqlite3_prepare_v2(from->db, sql, -1, &st, NULL) != SQLITE_OK) {
+		snprintf(err, errlen, "%s: %s", table, sqlite3_errmsg(from->db));
+		return -1;
+	}
+	if (store_pg_insert_sql(st, table, sql, sizeof(sql)) == -1) {
+		sqlite3_finalize(st);
+		snprintf(err, errlen, "%s: too many columns", table);
+		return -1;
+	}
+	r = PQprepare(conn, "copy", sql, 0, NULL);
+	ok = PQresultStatus(r) == PGRES_COMMAND_OK;
+	PQclear(r);
+	while (ok && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+		ok = store_pg_copy_row(conn, st) == 0;
+		rows++;
+	}
+	sqlite3_finalize(st);
+	if (ok) {
+		snprintf(sql, sizeof(sql), "DEALLOCATE copy; SELECT setval("
+		    "pg_get_serial_sequence('\"%s\"', 'id'), coalesce((SELECT"
+		    " max(id) FROM \"%s\"), 0) + 1, false)", table, table);
+		r = PQexec(conn, identity ? sql : "DEALLOCATE copy");
+		ok = PQresultStatus(r) == PGRES_TUPLES_OK ||
+		    PQresultStatus(r) == PGRES_COMMAND_OK;
+		PQclear(r);
+	}
+	if (!ok) {
+		snprintf(err, errlen, "%s row %ld: %s", table, rows,
+		    PQerrorMessage(conn));
+		return -1;
+	}
+	return 0;
+}
+
+int
+store_transfer(struct store *from, struct store *to, char *err,
+    size_t errlen)
+{
+	size_t	i;
+
+	if (from->db == NULL || to->pg == NULL)
+		return snprintf(err, errlen, "copy: from an embedded store to "
+		    "PostgreSQL only"), -1;
+	if (store_schema_version(from) != store_schema_version(to))
+		return snprintf(err, errlen, "copy: schema versions differ "
+		    "(%d, %d)", store_schema_version(from),
+		    store_schema_version(to)), -1;
+	if (store_pg_value(to->pg, "SELECT (SELECT count(*) FROM \"user\") +"
+	    " (SELECT count(*) FROM message) + (SELECT count(*) FROM mo)") !=
+	    0)
+		return snprintf(err, errlen, "copy: the destination is not "
+		    "empty"), -1;
+	if (store_pg_run(to->pg, "BEGIN") == -1)
+		return snprintf(err, errlen, "copy: %s", to->pg->err), -1;
+	for (i = 0; i < sizeof(store_pg_tables) / sizeof(store_pg_tables[0]);
+	    i++)
+		if (store_pg_copy_table(from, to->pg->conn,
+		    store_pg_tables[i].name, store_pg_tables[i].identity, err,
+		    errlen) == -1) {
+			(void)store_pg_run(to->pg, "ROLLBACK");
+			return -1;
+		}
+	if (store_pg_run(to->pg, "COMMIT") == -1)
+		return snprintf(err, errlen, "copy: %s", to->pg->err), -1;
+	return 0;
 }
 
 static const struct store_drv store_pg_drv = {

@@ -76,5 +76,32 @@ kill -TERM "$rpid" "$wpid"
 wait "$rpid"
 ok $? "renderd stops on SIGTERM"
 wait "$wpid"
+# Moving up: an embedded store, media included, copied onto PostgreSQL.
+E="$tmp/e"
+"$LM" -D "$E" user add --msisdn +385911234568 --pin 4321 >/dev/null
+cid=$("$LM" -D "$E" character add --owner +385911234568 --name Ana \
+    --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" --public)
+etok=$("$LM" -D "$E" send --from +385911234568 --character "$cid" \
+    --to +385917654322 --text "Mama made apple pie")
+"$LM" -D "$E" db copy --to "$(pg_db moved)" >"$tmp/copy" 2>&1
+rc=$?
+grep -q '^sqlite: ok' "$tmp/copy" && grep -q '^postgresql: ok' "$tmp/copy"
+ok $((rc + $?)) "db copy --to postgresql://: both stores check ok"
+sed 's/^/# /' "$tmp/copy"
+q() { psql -At -h 127.0.0.1 -p "$pg_port" -U lm moved -c "$1"; }
+lite() { sqlite3 "$E/livemail.db" "$1"; }
+s1="SELECT count(*), coalesce(sum(length(bytes)), 0) FROM media"
+[ "$(q "$s1")" = "$(lite "$s1" | tr , '|')" ] &&
+    [ "$(q "SELECT token FROM message")" = "$etok" ] &&
+    [ "$(q "SELECT count(*) FROM job")" = 1 ]
+ok $? "the media ($(q "$s1")), the message and its job came over"
+printf 'database "postgresql://lm@127.0.0.1:%s/moved"\n' "$pg_port" \
+    >"$tmp/moved.conf"
+"$LM" -f "$tmp/moved.conf" -D "$E" status "$etok" | grep -q '^queued '
+ok $? "the moved store serves the CLI: the message waits queued"
+"$LM" -D "$E" db copy --to "postgresql://lm@127.0.0.1:$pg_port/moved" \
+    2>"$tmp/copy2"
+[ $? -ne 0 ] && grep -q 'not empty' "$tmp/copy2"
+ok $? "a second copy onto a store in use is refused"
 [ -s "$tmp/rd.log" ] && grep 'warn\|fail' "$tmp/rd.log" | head -5 | sed 's/^/# /'
 done_testing
