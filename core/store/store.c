@@ -477,7 +477,6 @@ store_sq_in_tx(struct store *s)
 
 static int	store_version_read(struct store *);
 static int	store_sq_check(struct store *, char *, size_t);
-static struct store *store_sq_open(const char *, int, char *, size_t);
 static void	store_sq_close(struct store *);
 
 static const struct store_drv store_sqlite = {
@@ -861,7 +860,7 @@ store_open_wal(struct store *s, char **msg)
 	return rc;
 }
 
-static struct store *
+struct store *
 store_sq_open(const char *path, int version, char *err, size_t errlen)
 {
 	struct store	*s;
@@ -918,32 +917,6 @@ fail:
 	return NULL;
 }
 
-/*
- * Which back end path names: "postgresql://..." or "postgres://..."
- * (libpq's URI), "sqlite:PATH", or a file's path as before.
- */
-struct store *
-store_open_version(const char *path, int version, char *err, size_t errlen)
-{
-	if (strncmp(path, "postgresql://", 13) == 0 ||
-	    strncmp(path, "postgres://", 11) == 0)
-		return store_pg_open(path, version, err, errlen);
-	if (strncmp(path, "postgresql:", 11) == 0) {
-		snprintf(err, errlen, "database \"%s\": a postgresql:// URI "
-		    "is needed", path);
-		return NULL;
-	}
-	if (strncmp(path, "sqlite:", 7) == 0)
-		path += 7;
-	return store_sq_open(path, version, err, errlen);
-}
-
-struct store *
-store_open(const char *path, char *err, size_t errlen)
-{
-	return store_open_version(path, STORE_NMIGRATIONS, err, errlen);
-}
-
 static void
 store_sq_close(struct store *s)
 {
@@ -981,18 +954,6 @@ store_generation(struct store *s)
 
 	return store_row(s, Q_GENERATION, store_row_int64, &v, "") == 0 ?
 	    v : -1;
-}
-
-int
-store_listen(struct store *s, const char *channel)
-{
-	return s->pg != NULL ? store_pg_listen(s, channel) : -1;
-}
-
-int
-store_notified(struct store *s, char *buf, size_t len)
-{
-	return s->pg != NULL ? store_pg_notified(s, buf, len) : 0;
 }
 
 /* SQLite only: PostgreSQL's crash tests kill the server's client. */

@@ -181,9 +181,12 @@ int	store_result(struct store *, enum store_q q, int64_t id,
 	    const char *state, int64_t next_try, const char *smsc_id,
 	    const char *reason);
 
-/* The PostgreSQL back end (store_pg.c): NULL with the reason in err. */
-struct store	*store_pg_open(const char *uri, int version, char *err,
+/* The SQLite back end (store.c): NULL with the reason in err. */
+struct store	*store_sq_open(const char *path, int version, char *err,
 		    size_t errlen);
+/* The PostgreSQL back end (store_pg.c): NULL with the reason in err. */
+struct store	*store_pg_open(const char *uri, int version, int latest,
+		    char *err, size_t errlen);
 int		 store_pg_listen(struct store *, const char *channel);
 int		 store_pg_notified(struct store *, char *, size_t);
 

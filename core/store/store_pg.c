@@ -38,12 +38,54 @@
 #include "store.h"
 #include "store_int.h"
 
+/*
+ * The store's doors that pick a back end (store.h), here so that this
+ * file calls store.c and never the other way round: "postgresql://..."
+ * or "postgres://..." (libpq's URI), "sqlite:PATH", or a file's path.
+ */
+struct store *
+store_open_version(const char *path, int version, char *err, size_t errlen)
+{
+	if (strncmp(path, "postgresql://", 13) == 0 ||
+	    strncmp(path, "postgres://", 11) == 0)
+		return store_pg_open(path, version, store_schema_latest(),
+		    err, errlen);
+	if (strncmp(path, "postgresql:", 11) == 0) {
+		snprintf(err, errlen, "database \"%s\": a postgresql:// URI "
+		    "is needed", path);
+		return NULL;
+	}
+	if (strncmp(path, "sqlite:", 7) == 0)
+		path += 7;
+	return store_sq_open(path, version, err, errlen);
+}
+
+struct store *
+store_open(const char *path, char *err, size_t errlen)
+{
+	return store_open_version(path, store_schema_latest(), err, errlen);
+}
+
+int
+store_listen(struct store *s, const char *channel)
+{
+	return s->pg != NULL ? store_pg_listen(s, channel) : -1;
+}
+
+int
+store_notified(struct store *s, char *buf, size_t len)
+{
+	return s->pg != NULL ? store_pg_notified(s, buf, len) : 0;
+}
+
 #ifndef HAVE_LIBPQ
 
 struct store *
-store_pg_open(const char *uri, int version, char *err, size_t errlen)
+store_pg_open(const char *uri, int version, int latest, char *err,
+    size_t errlen)
 {
 	(void)version;
+	(void)latest;
 	snprintf(err, errlen, "database \"%.64s...\": postgresql: is not "
 	    "supported by this build (configure found no libpq)", uri);
 	return NULL;
@@ -144,6 +186,21 @@ struct store_pg {
 	unsigned char	 wrap[Q_MAX];	/* under a savepoint in a tx */
 };
 
+/* As store.c's store_err(): this file calls none of store.c. */
+static int	store_pg_err(struct store *, const char *, ...)
+		    __attribute__((format(printf, 2, 3)));
+
+static int
+store_pg_err(struct store *s, const char *fmt, ...)
+{
+	va_list	ap;
+
+	va_start(ap, fmt);
+	vsnprintf(s->err, sizeof(s->err), fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
 static void
 store_pg_seterr(struct store_pg *pg, const char *msg)
 {
@@ -178,14 +235,14 @@ store_pg_prepare(struct store *s)
 
 	for (i = 0; i < Q_MAX; i++) {
 		if (store_pg_sql[i] == NULL)
-			return store_err(s, "statement %s has no PostgreSQL "
+			return store_pg_err(s, "statement %s has no PostgreSQL "
 			    "form (store_pg_sql.def)", store_pg_qname[i]);
 		snprintf(name, sizeof(name), "q%d", i);
 		r = PQprepare(s->pg->conn, name, store_pg_sql[i], 0, NULL);
 		ok = PQresultStatus(r) == PGRES_COMMAND_OK;
 		PQclear(r);
 		if (!ok)
-			return store_err(s, "statement %s: %s",
+			return store_pg_err(s, "statement %s: %s",
 			    store_pg_qname[i], PQerrorMessage(s->pg->conn));
 		s->pg->wrap[i] = strncmp(store_pg_sql[i], "INSERT", 6) == 0 ||
 		    i == Q_DLV_ATTEMPT;
@@ -294,7 +351,7 @@ store_pg_step(struct store *s, struct store_cur *c)
 			s->constraint = 1;
 			return STORE_CONFLICT;
 		}
-		return store_fail(s, "%s", store_pg_qname[c->q]);
+		return store_pg_err(s, "%s: %s", store_pg_qname[c->q], s->pg->err);
 	}
 	if (++c->row < c->nrows)
 		return 1;
@@ -357,7 +414,7 @@ static int
 store_pg_exec(struct store *s, const char *sql, const char *what)
 {
 	if (store_pg_run(s->pg, sql) == -1)
-		return store_fail(s, "%s", what);
+		return store_pg_err(s, "%s: %s", what, s->pg->err);
 	return 0;
 }
 
@@ -419,26 +476,26 @@ store_pg_migrate(struct store *s, int target)
 			goto fail;
 		if (v > STORE_PG_NMIGRATIONS) {
 			(void)store_pg_run(pg, "ROLLBACK");
-			return store_err(s, "database schema version %" PRId64
+			return store_pg_err(s, "database schema version %" PRId64
 			    " is newer than this program's %d", v,
 			    STORE_PG_NMIGRATIONS);
 		}
 		if (v >= target)
 			return store_pg_run(pg, "COMMIT") == 0 ? 0 :
-			    store_err(s, "migration: %s", pg->err);
+			    store_pg_err(s, "migration: %s", pg->err);
 		snprintf(sql, sizeof(sql), "DELETE FROM lm_schema; INSERT INTO"
 		    " lm_schema VALUES (%d)", (int)v + 1);
 		if (store_pg_run(pg, store_pg_migrations[v]) == -1 ||
 		    store_pg_run(pg, sql) == -1 ||
 		    store_pg_run(pg, "COMMIT") == -1) {
-			(void)store_err(s, "migration %d: %s", (int)v + 1,
+			(void)store_pg_err(s, "migration %d: %s", (int)v + 1,
 			    pg->err);
 			(void)store_pg_run(pg, "ROLLBACK");
 			return -1;
 		}
 	}
 fail:
-	(void)store_err(s, "migration: %s", pg->err);
+	(void)store_pg_err(s, "migration: %s", pg->err);
 	(void)store_pg_run(pg, "ROLLBACK");
 	return -1;
 }
@@ -503,7 +560,7 @@ store_pg_listen(struct store *s, const char *channel)
 
 	if (strspn(channel, "abcdefghijklmnopqrstuvwxyz_") != strlen(channel)
 	    || strlen(channel) > 32)
-		return store_err(s, "listen: bad channel");
+		return store_pg_err(s, "listen: bad channel");
 	snprintf(sql, sizeof(sql), "LISTEN %s", channel);
 	if (store_pg_exec(s, sql, "listen") == -1)
 		return -1;
@@ -517,7 +574,7 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 	int		 count = 0;
 
 	if (PQconsumeInput(s->pg->conn) == 0)
-		return store_err(s, "notify: %s",
+		return store_pg_err(s, "notify: %s",
 		    PQerrorMessage(s->pg->conn));
 	while ((n = PQnotifies(s->pg->conn)) != NULL) {
 		if (buf != NULL && len > 0)
@@ -652,10 +709,10 @@ store_transfer(struct store *from, struct store *to, char *err,
 	if (from->db == NULL || to->pg == NULL)
 		return snprintf(err, errlen, "copy: from an embedded store to "
 		    "PostgreSQL only"), -1;
-	if (store_schema_version(from) != store_schema_version(to))
+	if (from->drv->version(from) != to->drv->version(to))
 		return snprintf(err, errlen, "copy: schema versions differ "
-		    "(%d, %d)", store_schema_version(from),
-		    store_schema_version(to)), -1;
+		    "(%d, %d)", from->drv->version(from),
+		    to->drv->version(to)), -1;
 	if (store_pg_value(to->pg, "SELECT (SELECT count(*) FROM \"user\") +"
 	    " (SELECT count(*) FROM message) + (SELECT count(*) FROM mo)") !=
 	    0)
@@ -701,7 +758,8 @@ store_pg_connect(const char *uri)
 }
 
 struct store *
-store_pg_open(const char *uri, int version, char *err, size_t errlen)
+store_pg_open(const char *uri, int version, int latest, char *err,
+    size_t errlen)
 {
 	struct store	*s;
 	int		 i;
@@ -717,10 +775,10 @@ store_pg_open(const char *uri, int version, char *err, size_t errlen)
 		s->q[i].s = s;
 		s->q[i].q = (enum store_q)i;
 	}
-	if (STORE_PG_NMIGRATIONS != store_schema_latest()) {
+	if (STORE_PG_NMIGRATIONS != latest) {
 		snprintf(err, errlen, "postgresql: %d migrations of %d have "
 		    "a PostgreSQL form (store_pg_schema.def)",
-		    STORE_PG_NMIGRATIONS, store_schema_latest());
+		    STORE_PG_NMIGRATIONS, latest);
 		goto fail;
 	}
 	s->pg->conn = store_pg_connect(uri);
