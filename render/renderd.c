@@ -61,6 +61,8 @@ struct renderd {
 	struct event		*ev_notify;
 	struct store		*listen;	/* PostgreSQL: LISTEN lm_job */
 	struct event		*ev_listen;
+	struct event		*ev_relisten;	/* after a lost connection */
+	int			 relisten_secs;	/* its back-off */
 	struct event		*ev_tick;
 	int			 notify_fd;
 	char			 notify_path[CONF_PATH + 64];
@@ -190,11 +192,61 @@ renderd_notified(evutil_socket_t fd, short ev, void *arg)
 	renderd_wake(r);
 }
 
+static void	renderd_listened(evutil_socket_t, short, void *);
+
+/*
+ * LISTEN for jobs on s, kept open for it (PostgreSQL; SQLite has no
+ * LISTEN: s is closed and notify.c's socket does the waking).
+ */
+static void
+renderd_listen(struct renderd *r, struct store *s)
+{
+	int	fd;
+
+	if ((fd = store_listen(s, STORE_CHAN_JOB)) < 0) {
+		store_close(s);
+		return;
+	}
+	r->listen = s;
+	r->ev_listen = event_new(r->base, fd, EV_READ | EV_PERSIST,
+	    renderd_listened, r);
+	event_add(r->ev_listen, NULL);
+}
+
+/* Connect again after a lost LISTEN, backing off from 1 s to 32 s. */
+static void
+renderd_relisten(evutil_socket_t fd, short ev, void *arg)
+{
+	struct renderd	*r = arg;
+	struct store	*s;
+	struct timeval	 tv = { 0, 0 };
+	char		 db[CONF_PATH + 32], err[512];
+
+	(void)fd;
+	(void)ev;
+	cmdline_db_path(&r->conf, db, sizeof(db));
+	if (!r->stopping && (s = store_open(db, err, sizeof(err))) != NULL) {
+		log_info("- renderd listen-again");
+		r->relisten_secs = 0;
+		renderd_wake(r);	/* what was queued meanwhile */
+		renderd_listen(r, s);
+		return;
+	}
+	if (r->stopping)
+		return;
+	r->relisten_secs = r->relisten_secs ? r->relisten_secs * 2 : 1;
+	if (r->relisten_secs > 32)
+		r->relisten_secs = 32;
+	tv.tv_sec = r->relisten_secs;
+	event_add(r->ev_relisten, &tv);
+}
+
 /* PostgreSQL: a job was queued on some host (STORE_CHAN_JOB). */
 static void
 renderd_listened(evutil_socket_t fd, short ev, void *arg)
 {
 	struct renderd	*r = arg;
+	struct timeval	 tv = { 1, 0 };
 	int		 n;
 
 	(void)fd;
@@ -205,7 +257,14 @@ renderd_listened(evutil_socket_t fd, short ev, void *arg)
 		/* Lost: the workers' own polling carries on meanwhile. */
 		log_warnx("- renderd listen-lost reason=\"%s\"",
 		    store_errmsg(r->listen));
-		event_del(r->ev_listen);
+		event_free(r->ev_listen);
+		r->ev_listen = NULL;
+		store_close(r->listen);
+		r->listen = NULL;
+		if (r->ev_relisten == NULL)
+			r->ev_relisten = evtimer_new(r->base,
+			    renderd_relisten, r);
+		event_add(r->ev_relisten, &tv);
 	}
 }
 
@@ -247,13 +306,7 @@ renderd_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	cmdline_db_path(c, db, sizeof(db));
 	if ((s = store_open(db, err, errlen)) == NULL)
 		return -1;
-	if ((i = store_listen(s, STORE_CHAN_JOB)) >= 0) {
-		r->listen = s;
-		r->ev_listen = event_new(base, i, EV_READ | EV_PERSIST,
-		    renderd_listened, r);
-		event_add(r->ev_listen, NULL);
-	} else
-		store_close(s);
+	renderd_listen(r, s);
 	notify_dir(c->data_dir, dir, sizeof(dir));
 	r->notify_fd = notify_listen(dir, "renderd", r->notify_path,
 	    sizeof(r->notify_path), err, errlen);
@@ -271,7 +324,9 @@ renderd_start(void *arg, struct event_base *base, struct conf *c, char *err,
 			return -1;
 		}
 	}
-	log_info("- renderd ready workers=%d db=%s", r->nworkers, db);
+	/* A URI may hold a password: only the back end is logged. */
+	log_info("- renderd ready workers=%d db=%s", r->nworkers,
+	    strncmp(db, "postgres", 8) == 0 ? "postgresql" : db);
 	return 0;
 }
 
@@ -289,6 +344,9 @@ renderd_stop(void *arg)
 	r->ev_listen = NULL;
 	store_close(r->listen);
 	r->listen = NULL;
+	if (r->ev_relisten != NULL)
+		event_free(r->ev_relisten);
+	r->ev_relisten = NULL;
 	notify_close(r->notify_fd, r->notify_path);
 	r->notify_fd = -1;
 	/* Each worker finishes its job in hand, then exits. */

@@ -66,6 +66,20 @@ nm=$(psql -At -h 127.0.0.1 -p "$pg_port" -U lm e2e -c \
 ok $? "the media are in PostgreSQL ($nm), no SQLite file in the data folder"
 "$LM" -f "$tmp/lm.conf" -D "$D" db check >"$tmp/check" 2>&1
 ok $? "livemail db check on PostgreSQL: $(head -1 "$tmp/check")"
+# PostgreSQL restarts under them: renderd's worker connects again.
+pg_as "$PG_BIN/pg_ctl" -D "$pg_dir/data" -m fast -w restart >/dev/null 2>&1
+ok $? "PostgreSQL restarted"
+tok2=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 \
+    --character "$id" --to +385917654321 --text "Mama made apple pie")
+i=0
+while [ $i -lt 600 ]; do
+	"$LM" -f "$tmp/lm.conf" -D "$D" status "$tok2" 2>/dev/null |
+	    grep -q '^ready ' && break
+	sleep 0.1
+	i=$((i + 1))
+done
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$tok2" | grep -q '^ready '
+ok $? "after the restart renderd reconnects and renders the next one"
 na=$(psql -At -h 127.0.0.1 -p "$pg_port" -U lm e2e -c \
     "SELECT count(*) FROM pg_stat_activity WHERE application_name =
     'livemail-renderd' AND query = 'LISTEN lm_job'")
