@@ -153,3 +153,8 @@ EXTRA_DIST += tests/integ/fba.sh tests/integ/fba_js.js
 # /fba.js and the view's <model>, <fba>, <speech> (tests/integ/wapd_3d.sh).
 TESTS += tests/integ/wapd_3d.sh
 EXTRA_DIST += tests/integ/wapd_3d.sh tests/integ/wapd_3d.py
+
+# The store on PostgreSQL (issue 15): the store's unit tests against a
+# throwaway cluster (pg_lib.sh); skipped without PostgreSQL, not in CI.
+TESTS += tests/integ/store_pg.sh
+EXTRA_DIST += tests/integ/store_pg.sh tests/integ/pg_lib.sh
