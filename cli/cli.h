@@ -63,6 +63,18 @@ struct cli_opt {
 #define CLI_OPTS_MAX	16
 int	cli_opts(int argc, char *argv[], const struct cli_opt *opts);
 
+/*
+ * FFmpeg's messages up to level (AV_LOG_*) through core/log.c, less a
+ * known false alarm (cli/cli_env.c).
+ */
+void	cli_av_log(int level);
+
+/*
+ * Start espeak-ng with voice and refuse it unless espeak-ng lists it (it
+ * would fall back to another): 0, or -1 having said why on stderr.
+ */
+int	cli_voice(const char *voice);
+
 int	cmd_adapt(struct cli *, int, char *[]);		/* cli/cmd_adapt.c */
 int	cmd_render(struct cli *, int, char *[]);	/* cli/cmd_render.c */
 int	cmd_mask(struct cli *, int, char *[]);		/* cli/cmd_mask.c */

@@ -115,7 +115,7 @@ cmd_adapt(struct cli *cli, int argc, char *argv[])
 	if (cli_opts(argc, argv, opts) == -1 || photo == NULL ||
 	    maskf == NULL || dir == NULL || optind != argc)
 		return adapt_usage();
-	av_log_set_level(cli->verbose > 1 ? AV_LOG_VERBOSE :
+	cli_av_log(cli->verbose > 1 ? AV_LOG_VERBOSE :
 	    cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
 	if (adapt_check_out(dir, err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s: %s\n", dir, err);

@@ -66,7 +66,7 @@ cmd_mask(struct cli *cli, int argc, char *argv[])
 	    optind != argc)
 		return mask_usage();
 	/* libav* logs through one global: quiet unless asked. */
-	av_log_set_level(cli->verbose > 1 ? AV_LOG_VERBOSE :
+	cli_av_log(cli->verbose > 1 ? AV_LOG_VERBOSE :
 	    cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
 	if ((r = cli_read_input(photo, PHOTO_MAX_BYTES, &buf, &len, err,
 	    sizeof(err))) != 0) {

@@ -28,6 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <libavutil/log.h>
@@ -142,7 +143,7 @@ cmd_load_fap(const char *path, struct fap_stream *fs)
 static void
 cmd_quiet(struct cli *cli)
 {
-	av_log_set_level(cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
+	cli_av_log(cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
 }
 
 /* What say and play were asked for (their flags). */
@@ -262,11 +263,89 @@ cmd_say_voice(struct cli *cli, const struct cmd_say_args *a)
 		fprintf(stderr, "livemail: --text: %s\n", err);
 		return -1;
 	}
-	if (speech_init(voice, err, sizeof(err)) == -1) {
-		fprintf(stderr, "livemail: --voice %s: %s\n", voice, err);
-		return -1;
+	return cli_voice(voice);
+}
+
+/* Frames done on a terminal (or with -v), once the work passes 1 s. */
+struct cmd_progress {
+	const struct cmd_say_args	*a;
+	struct timespec			 t0, last;
+	int				 w, h;	/* of the frames */
+	int				 tty, verbose, shown, quarter;
+};
+
+static void	cmd_say_estimate(const struct cmd_progress *, size_t);
+
+static double
+cmd_since(const struct timespec *a, const struct timespec *b)
+{
+	return (double)(b->tv_sec - a->tv_sec) +
+	    (double)(b->tv_nsec - a->tv_nsec) / 1e9;
+}
+
+static void
+cmd_progress(void *arg, size_t done, size_t total)
+{
+	struct cmd_progress	*p = arg;
+	struct timespec		 now;
+	int			 q;
+
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	if (done == 1)
+		cmd_say_estimate(p, total);
+	if (p->tty) {
+		if (done < total && (cmd_since(&p->t0, &now) < 1.0 ||
+		    (p->shown && cmd_since(&p->last, &now) < 0.2)))
+			return;
+		if (done == total && !p->shown)
+			return;
+		fprintf(stderr, "\rlivemail: frame %zu/%zu (%d%%)%s", done,
+		    total, (int)(100 * done / total), done == total ? "\n" :
+		    "");
+		p->shown = 1;
+		p->last = now;
+	} else if (p->verbose && (q = (int)(4 * done / total)) > p->quarter) {
+		fprintf(stderr, "livemail: frame %zu/%zu (%d%%)\n", done,
+		    total, (int)(100 * done / total));
+		p->quarter = q;
 	}
-	return 0;
+}
+
+/* A GIF over 1 MB is too large for an MMS or most e-mail. */
+#define CMD_GIF_LARGE	(1024 * 1024)
+
+static void
+cmd_say_large(const struct cmd_say_args *a)
+{
+	struct stat	st;
+	size_t		i;
+
+	for (i = 0; i < a->nouts; i++)
+		if (a->outs[i].kind == PIPELINE_GIF &&
+		    stat(a->outs[i].path, &st) == 0 &&
+		    st.st_size > CMD_GIF_LARGE)
+			fprintf(stderr, "livemail: warning: %s is %.1f MB, "
+			    "large for a GIF (over 1 MB will not go by MMS or "
+			    "most e-mail): try a smaller --size or a shorter "
+			    "text\n", a->outs[i].path,
+			    (double)st.st_size / (1024 * 1024));
+}
+
+/* Before the work: a GIF of about (0.06 bytes a pixel) over 1 MB. */
+static void
+cmd_say_estimate(const struct cmd_progress *p, size_t frames)
+{
+	const struct cmd_say_args	*a = p->a;
+	double				 w = p->w, h = p->h;
+	size_t				 i;
+
+	for (i = 0; i < a->nouts; i++)
+		if (a->outs[i].kind == PIPELINE_GIF &&
+		    w * h * (double)frames * 0.06 > CMD_GIF_LARGE)
+			fprintf(stderr, "livemail: warning: %s will be about "
+			    "%.0f MB (%zu frames of %.0fx%.0f)\n",
+			    a->outs[i].path, w * h * (double)frames * 0.06 /
+			    (1024 * 1024), frames, w, h);
 }
 
 static void
@@ -290,6 +369,7 @@ cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
 	struct pipeline_stats	 st;
 	struct character	 c;
 	struct fap_stream	 fs;
+	struct cmd_progress	 prog;
 	char			 err[1024];
 	int			 rv;
 
@@ -310,6 +390,15 @@ cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
 			fap_stream_free(&fs);
 		return CLI_USAGE;
 	}
+	memset(&prog, 0, sizeof(prog));
+	prog.a = &a;
+	prog.w = a.po.w ? a.po.w : c.photo.w;
+	prog.h = a.po.h ? a.po.h : c.photo.h;
+	prog.tty = isatty(STDERR_FILENO);
+	prog.verbose = cli->verbose;
+	clock_gettime(CLOCK_MONOTONIC, &prog.t0);
+	a.po.progress = cmd_progress;
+	a.po.progress_arg = &prog;
 	if (play) {
 		rv = pipeline_play(&c, &fs, &a.po, a.outs, a.nouts, &st, err,
 		    sizeof(err));
@@ -322,6 +411,7 @@ cmd_say_play(struct cli *cli, int argc, char *argv[], int play)
 		fprintf(stderr, "livemail: %s\n", err);
 		return rv == PIPELINE_EBAD ? CLI_USAGE : CLI_FAIL;
 	}
+	cmd_say_large(&a);
 	if (cli->verbose)
 		fprintf(stderr, "livemail: %zu frames, %.3f s; speech %.1f ms, "
 		    "animation %.1f ms, frames %.1f ms, encoding %.1f ms\n",

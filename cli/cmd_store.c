@@ -62,14 +62,20 @@ cmd_store_open(struct cli *cli)
 {
 	struct store	*s;
 	char		 path[CONF_PATH + 32], err[1024];
+	int		 fresh;
 
 	if (cmdline_data_dir(&cli->conf, err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);
 		return NULL;
 	}
 	cmdline_db_path(&cli->conf, path, sizeof(path));
+	fresh = access(path, F_OK) == -1 && errno == ENOENT;
 	if ((s = store_open(path, err, sizeof(err))) == NULL)
 		fprintf(stderr, "livemail: %s\n", err);
+	else if (fresh)
+		/* A -D typo, or no -D, must not pass for an empty service. */
+		fprintf(stderr, "livemail: created a new, empty store %s\n",
+		    path);
 	return s;
 }
 
@@ -317,7 +323,7 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	mkdir(dir, 0750);
 	snprintf(dir, sizeof(dir), "%s/%s", cli->conf.data_dir, model);
 	character_generic_path(generic, sizeof(generic));
-	av_log_set_level(cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
+	cli_av_log(cli->verbose ? AV_LOG_WARNING : AV_LOG_QUIET);
 	r = character_build(photo_buf, photo_len, mask_buf, mask_len, generic,
 	    dir, NULL, err, sizeof(err));
 	if (r != 0) {
@@ -349,11 +355,18 @@ usage:
 	return CLI_USAGE;
 }
 
+/* One character: the owner by the MSISDN character add takes. */
 static int
 cmd_character_print(void *arg, const struct store_character *c)
 {
-	(void)arg;
-	printf("%" PRId64 "\t%" PRId64 "\t%s\t%s\n", c->id, c->owner,
+	struct store_user	u;
+	char			owner[STORE_MSISDN_MAX + 32];
+
+	if (store_user_get(arg, c->owner, &u) == 0 && u.msisdn[0] != '\0')
+		snprintf(owner, sizeof(owner), "%s", u.msisdn);
+	else
+		snprintf(owner, sizeof(owner), "user:%" PRId64, c->owner);
+	printf("%" PRId64 "\t%s\t%s\t%s\n", c->id, owner,
 	    c->public ? "public" : "private", c->name);
 	return 0;
 }
@@ -362,7 +375,8 @@ cmd_character_print(void *arg, const struct store_character *c)
 static int
 cmd_character_list(struct store *s)
 {
-	return store_character_list_all(s, cmd_character_print, NULL);
+	printf("ID\tOWNER\tVISIBILITY\tNAME\n");
+	return store_character_list_all(s, cmd_character_print, s);
 }
 
 int
@@ -449,6 +463,8 @@ cmd_send(struct cli *cli, int argc, char *argv[])
 	}
 	if (optind != argc || from == NULL || id < 1 || text == NULL)
 		goto usage;
+	if (voice != NULL && cli_voice(voice) == -1)
+		return CLI_USAGE;
 	n = valid_utf8(text, strlen(text));
 	if (n < 1 || n > cli->conf.limits.max_text ||
 	    strlen(text) >= STORE_TEXT_MAX) {

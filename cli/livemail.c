@@ -61,16 +61,69 @@ static const struct cli_command cli_commands[] = {
 	{ "run", cmd_run, "run" },
 };
 
-static void __attribute__((noreturn))
-usage(void)
+static void
+usage_print(FILE *fp)
 {
 	size_t	i;
 
-	fprintf(stderr, "usage: livemail [-dnv] [-D dir] [-f file] "
+	fprintf(fp, "usage: livemail [-dnv] [-D dir] [-f file] "
 	    "[-u base-url] command [args]\n");
+	fprintf(fp, "       livemail help [command] | -h | --help\n");
 	for (i = 0; i < sizeof(cli_commands) / sizeof(cli_commands[0]); i++)
-		fprintf(stderr, "       livemail %s\n", cli_commands[i].usage);
+		fprintf(fp, "       livemail %s\n", cli_commands[i].usage);
+}
+
+static void __attribute__((noreturn))
+usage(void)
+{
+	usage_print(stderr);
 	exit(CLI_USAGE);
+}
+
+static const struct cli_command *
+command_find(const char *name)
+{
+	size_t	i;
+
+	for (i = 0; i < sizeof(cli_commands) / sizeof(cli_commands[0]); i++)
+		if (strcmp(name, cli_commands[i].name) == 0)
+			return &cli_commands[i];
+	return NULL;
+}
+
+static int
+is_help(const char *arg)
+{
+	return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+/*
+ * "help [command]", "COMMAND --help" and "COMMAND VERB --help" (user add
+ * --help): the usage on stdout, exit 0. Returns -1 if argv asks none.
+ */
+static int
+help(int argc, char *argv[])
+{
+	const struct cli_command	*c;
+	const char			*name;
+
+	if (strcmp(argv[0], "help") == 0) {
+		if (argc == 1) {
+			usage_print(stdout);
+			return CLI_OK;
+		}
+		name = argv[1];
+	} else if ((argc >= 2 && is_help(argv[1])) || (argc >= 3 &&
+	    argv[1][0] != '-' && is_help(argv[2])))
+		name = argv[0];
+	else
+		return -1;
+	if ((c = command_find(name)) == NULL) {
+		fprintf(stderr, "livemail: unknown command \"%s\"\n", name);
+		usage();
+	}
+	printf("usage: livemail %s\n", c->usage);
+	return CLI_OK;
 }
 
 int
@@ -78,19 +131,25 @@ main(int argc, char *argv[])
 {
 	struct cmdline	 cl;
 	struct cli	 cli;
+	const struct cli_command	*c;
 	char		 err[1024];
-	size_t		 i;
 	int		 ch;
 
 	memset(&cl, 0, sizeof(cl));
 	memset(&cli, 0, sizeof(cli));
 	cli.progname = "livemail";
+	if (argc >= 2 && is_help(argv[1])) {
+		usage_print(stdout);
+		return CLI_OK;
+	}
 	/* "+": stop at the subcommand, whose options are its own. */
 	while ((ch = getopt(argc, argv, "+" CMDLINE_COMMON_OPTS)) != -1)
 		if (!cmdline_common(&cl, ch, optarg))
 			usage();
 	argc -= optind;
 	argv += optind;
+	if (argc >= 1 && (ch = help(argc, argv)) != -1)
+		return ch;
 	log_init("livemail", 1, cl.verbose);
 	if (cmdline_conf(&cl, &cli.conf, err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);
@@ -103,11 +162,9 @@ main(int argc, char *argv[])
 	}
 	if (argc < 1)
 		usage();
-	for (i = 0; i < sizeof(cli_commands) / sizeof(cli_commands[0]); i++) {
-		if (strcmp(argv[0], cli_commands[i].name) == 0) {
-			optind = 1;	/* reset getopt for the subcommand */
-			return cli_commands[i].fn(&cli, argc, argv);
-		}
+	if ((c = command_find(argv[0])) != NULL) {
+		optind = 1;	/* reset getopt for the subcommand */
+		return c->fn(&cli, argc, argv);
 	}
 	fprintf(stderr, "livemail: unknown command \"%s\"\n", argv[0]);
 	usage();

@@ -609,6 +609,8 @@ pipeline_run(const struct character *c, const struct fap_stream *fs,
 		    errlen) == -1)
 			goto done;
 		t_enc += clock_mono_sec() - t1;
+		if (o->progress != NULL)
+			o->progress(o->progress_arg, i + 1, n);
 	}
 	t1 = clock_mono_sec();
 	if (pipeline_close(&run, fs, pcm, nsamples, rate, err, errlen) == -1)

@@ -63,6 +63,9 @@ struct pipeline_opts {
 	struct speech_opts	 speech;
 	uint32_t		 seed;		/* blinks and head motion */
 	int			 whole_photo;	/* 1: not framed on the head */
+	/* NULL, or called after each frame with frames done and total. */
+	void			(*progress)(void *, size_t, size_t);
+	void			*progress_arg;
 };
 
 struct pipeline_stats {

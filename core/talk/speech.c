@@ -27,6 +27,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include <espeak-ng/speak_lib.h>
@@ -641,4 +642,54 @@ speech_voices(struct speech_voice **out, size_t *nout, char *err,
 	*out = sv;
 	*nout = k;
 	return 0;
+}
+
+/* name is one of espeak-ng's own voice names, without a "+variant". */
+static int
+speech_voice_match(const struct speech_voice *v, size_t n, const char *name,
+    size_t len, int variant)
+{
+	const char	*base;
+	size_t		 i;
+
+	for (i = 0; i < n; i++) {
+		if (v[i].variant != variant)
+			continue;
+		base = strrchr(v[i].id, '/');
+		base = base != NULL ? base + 1 : v[i].id;
+		if ((strlen(v[i].id) == len &&
+		    strncasecmp(v[i].id, name, len) == 0) ||
+		    (strlen(base) == len && strncasecmp(base, name, len) == 0) ||
+		    (!variant && strlen(v[i].lang) == len &&
+		    strncasecmp(v[i].lang, name, len) == 0) ||
+		    (strlen(v[i].name) == len &&
+		    strncasecmp(v[i].name, name, len) == 0))
+			return 1;
+	}
+	return 0;
+}
+
+int
+speech_voice_known(const char *name)
+{
+	struct speech_voice	*v;
+	const char		*plus;
+	size_t			 n, len;
+	char			 err[128];
+	int			 ok;
+
+	if (name == NULL || (len = strlen(name)) == 0 ||
+	    len >= SPEECH_VOICE_MAX)
+		return 0;
+	if (speech_voices(&v, &n, err, sizeof(err)) == -1)
+		return -1;
+	/* "en", "gmw/en-US", "en-us", "English (America)", "en+adam". */
+	if ((plus = strchr(name, '+')) != NULL)
+		ok = plus > name && plus[1] != '\0' &&
+		    speech_voice_match(v, n, name, (size_t)(plus - name), 0) &&
+		    speech_voice_match(v, n, plus + 1, strlen(plus + 1), 1);
+	else
+		ok = speech_voice_match(v, n, name, len, 0);
+	free(v);
+	return ok;
 }

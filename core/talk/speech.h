@@ -134,6 +134,15 @@ int	speech_synth(const char *text, const struct speech_opts *o,
 int	speech_synth_fork(const char *text, const struct speech_opts *o,
 	    struct speech_result *r, char *err, size_t errlen);
 
+/*
+ * Whether espeak-ng has the voice name: a voice's file ("gmw/en-US" or
+ * "en-US"), language ("en-us") or name ("English (America)"), any case,
+ * optionally with "+variant" ("en+adam"). espeak-ng itself takes any
+ * name and falls back to some voice, so callers refuse unknown names
+ * with this first. 1 known, 0 unknown, -1 before speech_init().
+ */
+int	speech_voice_known(const char *name);
+
 void	speech_result_free(struct speech_result *r);
 
 /* Duration of r in seconds. */

@@ -38,11 +38,35 @@ ok $(( $? != 1 )) "-u with a bad URL is refused"
 grep -q -- "-l nonsense" "$tmp/err"
 ok $? "-l with a bad address is refused, naming the flag"
 
+# Help on stdout, exit 0, in every form livemail(1) gives.
+for h in "--help" "-h" "help"; do
+	"$B/livemail" $h >"$tmp/out" 2>"$tmp/err"
+	rc=$?
+	grep -q "^usage: livemail" "$tmp/out" && grep -q "livemail say " "$tmp/out"
+	ok $(( rc || $? || $(wc -c <"$tmp/err") )) "livemail $h: usage on stdout, exit 0"
+done
+for h in "help say" "say --help" "say -h" "user add --help" "help character"; do
+	"$B/livemail" -D "$tmp/none" $h >"$tmp/out" 2>"$tmp/err"
+	rc=$?
+	set -- $h
+	[ "$1" = help ] && c=$2 || c=$1
+	grep -q "^usage: livemail $c " "$tmp/out"
+	ok $(( rc || $? || $(wc -c <"$tmp/err") )) "livemail $h: its usage on stdout, exit 0"
+done
+[ ! -e "$tmp/none" ]
+ok $? "help opens no store"
+"$B/livemail" help bogus >/dev/null 2>"$tmp/err"
+ok $(( $? != 2 )) "help of an unknown command exits 2"
+
 "$B/livemail" -D "$D" bogus 2>"$tmp/err"
 ok $(( $? != 2 )) "unknown command exits 2"
-"$B/livemail" -D "$D" db migrate >"$tmp/out"
+"$B/livemail" -D "$D" db migrate >"$tmp/out" 2>"$tmp/err"
 grep -q "^schema version [0-9]" "$tmp/out"
 ok $? "db migrate prints the schema version"
+grep -q "created a new, empty store $D/livemail.db" "$tmp/err"
+ok $? "a new empty store is told on stderr"
+"$B/livemail" -D "$D" db migrate >"$tmp/out" 2>"$tmp/err"
+ok $(( $? || $(wc -c <"$tmp/err") )) "an existing store is opened silently"
 "$B/livemail" -D "$D" db check >"$tmp/out"
 ok $? "db check of a new database"
 

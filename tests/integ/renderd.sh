@@ -29,8 +29,13 @@ ok $? "the character folder is in the data folder"
 rc=$?
 grep -q "not-an-image.txt" "$tmp/err"
 ok $(( rc != 2 || $? )) "character add refuses a bad photo, naming it"
-[ "$("$LM" -D "$D" character list | wc -l)" = 1 ]
+[ "$("$LM" -D "$D" character list | sed 1d | wc -l)" = 1 ]
 ok $? "a refused character leaves nothing behind"
+"$LM" -D "$D" character list >"$tmp/list"
+[ "$(sed -n 1p "$tmp/list")" = "$(printf 'ID\tOWNER\tVISIBILITY\tNAME')" ]
+ok $? "character list starts with a header line"
+grep -q "^$id	+385911234567	" "$tmp/list"
+ok $? "character list names the owner by MSISDN, as character add takes it"
 
 # Accepted before renderd runs: nothing is lost.
 t1=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Peter bought a big map")

@@ -156,6 +156,17 @@ bad "text" say --model "$tmp/ch" --text "" --out "$tmp/x.gif"
 bad "text" say --model "$tmp/ch" --text "$(head -c 1001 /dev/zero | tr '\0' a)" --out "$tmp/x.gif"
 bad "text" say --model "$tmp/ch" --text "$(printf 'bad \377 utf8')" --out "$tmp/x.gif"
 bad "voice" say --model "$tmp/ch" --text "hello" --voice "no-such-voice" --out "$tmp/x.gif"
+bad "en+nobody" say --model "$tmp/ch" --text "hello" --voice "en+nobody" --out "$tmp/x.gif"
+bad "en+" say --model "$tmp/ch" --text "hello" --voice "en+" --out "$tmp/x.gif"
+# espeak-ng's own names, in any of the forms it lists, speak that voice.
+"$LM" say --model "$tmp/ch" --text "hello there" --voice en-us --out "$tmp/v1.wav" &&
+"$LM" say --model "$tmp/ch" --text "hello there" --voice "English (America)" \
+    --out "$tmp/v2.wav" &&
+"$LM" say --model "$tmp/ch" --text "hello there" --voice gmw/en-US --out "$tmp/v3.wav" &&
+"$LM" say --model "$tmp/ch" --text "hello there" --voice de+adam --out "$tmp/v4.wav" &&
+cmp -s "$tmp/v1.wav" "$tmp/v2.wav" && cmp -s "$tmp/v1.wav" "$tmp/v3.wav" &&
+! cmp -s "$tmp/v1.wav" "$tmp/v4.wav"
+ok $? "a voice by file, language or name is the same voice; a variant another"
 bad "nonexistent" say --model "$tmp/ch" --text "hello" --out "/nonexistent/x.gif"
 bad "unknown kind" say --model "$tmp/ch" --text "hello" --out "$tmp/x.doc"
 bad "model" say --model "$tmp/nope" --text "hello" --out "$tmp/x.gif"
@@ -164,6 +175,19 @@ printf '0 0 1 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 
 bad "short.fap" play --model "$tmp/ch" --fap "$tmp/short.fap" --out "$tmp/x.gif"
 printf '2.1 x 25 1\n0 0 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n0 99999999\n' >"$tmp/range.fap"
 bad "range" play --model "$tmp/ch" --fap "$tmp/range.fap" --out "$tmp/x.gif"
+
+# -v: progress by quarters on a pipe; a large GIF warned before and after.
+"$LM" -v say --model "$tmp/ch" --text "Peter bought a big map, and mama made apple pie." \
+    --size 900x900 --out "$tmp/big.gif" 2>"$tmp/err" </dev/null
+rc=$?
+grep -q "^livemail: frame [0-9]*/[0-9]* (100%)$" "$tmp/err" &&
+grep -q "warning: $tmp/big.gif will be about" "$tmp/err" &&
+grep -q "warning: $tmp/big.gif is [0-9.]* MB" "$tmp/err" &&
+[ "$(stat -c %s "$tmp/big.gif")" -gt 1048576 ]
+ok $(( rc || $? )) "say -v reports frames and warns of a GIF over 1 MB"
+diag "$(cat "$tmp/err")"
+"$LM" say --model "$tmp/ch" --text "hello" --out "$tmp/q.gif" 2>"$tmp/err"
+ok $(( $? || $(wc -c <"$tmp/err") )) "a short say on a pipe says nothing"
 
 "$B/tests/integ/lipsync" "$tmp/ch" "Peter bought a big map. Mama made apple pie, and we all ate it happily by the open window." >"$tmp/lip.tap"
 rc=$?

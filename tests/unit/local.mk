@@ -64,6 +64,9 @@ check_PROGRAMS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 TESTS += tests/unit/t_fap tests/unit/t_viseme tests/unit/t_speech \
 	tests/unit/t_anim
 EXTRA_DIST += tests/unit/t_fap_bad.def
+# speech_voice_known() against the installed espeak-ng's voice list.
+check_PROGRAMS += tests/unit/t_voice
+TESTS += tests/unit/t_voice
 
 # The .fba stream (core/mpeg4/fba.c): round trips, bad input; t_fba_psnr
 # renders the 25-word message in 3D from the decoded and the exact FAPs.
