@@ -46,6 +46,7 @@
 #include "store_limit.h"
 #include "valid.h"
 #include "viewer.h"
+#include "voice_menu.h"
 #include "workers.h"
 
 #define ACTION_OTP_TTL		600	/* seconds a code lives */
@@ -529,7 +530,8 @@ action_refuse(struct wreq *wr, int status, const char *notice)
 	case WREQ_SEND:
 		rv = page_compose(&c, wr->a_msg ? wr->a_msg->character : 0,
 		    wr->a_msg ? wr->a_msg->recipient : NULL,
-		    wr->a_msg ? wr->a_msg->text : NULL, notice, status, &po,
+		    wr->a_msg ? wr->a_msg->text : NULL,
+		    wr->a_msg ? wr->a_voice : NULL, notice, status, &po,
 		    err, sizeof(err));
 		break;
 	default:
@@ -740,6 +742,7 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	const char		*to = http_param(wr, "to");
 	const char		*text = http_param(wr, "text");
 	const char		*cs = http_param(wr, "c"), *why = NULL;
+	const char		*voice = http_param(wr, "voice");
 	int64_t			 id = 0;
 
 	(void)arg;
@@ -765,7 +768,10 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	}
 	wr->a_msg->character = id;
 	wr->a_msg->sender = wr->user.id;
+	snprintf(wr->a_voice, sizeof(wr->a_voice), "%s", voice != NULL ?
+	    voice : "");
 	snprintf(wr->a_msg->voice, sizeof(wr->a_msg->voice), "%s",
+	    voice != NULL && voice[0] != '\0' ? voice :
 	    c->render.default_voice);
 	if (to != NULL)
 		snprintf(wr->a_msg->recipient, sizeof(wr->a_msg->recipient),
@@ -781,6 +787,18 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	    sizeof(wr->a_msg->recipient)) == -1)
 		why = "Send to a number with its country code, or an e-mail "
 		    "address.";
+	/* A voice of the compose pages' menu, or "" for default-voice. */
+	if (why == NULL && voice != NULL && voice[0] != '\0' &&
+	    voice_menu_find(voice) == NULL) {
+		/* Named back only when it is a plain short word. */
+		snprintf(wr->a_notice, sizeof(wr->a_notice), "Unknown voice "
+		    "\"%s\": choose one from the list.", strlen(voice) <= 32 &&
+		    strspn(voice, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMN"
+		    "OPQRSTUVWXYZ0123456789+-_/") == strlen(voice) ? voice :
+		    "?");
+		why = wr->a_notice;
+		wr->a_voice[0] = '\0';
+	}
 	if (why == NULL)
 		why = action_text(wr, text);
 	if (why != NULL) {

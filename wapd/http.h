@@ -131,6 +131,7 @@ struct wreq {
 	struct store_message	*a_msg;
 	int			 a_status;	/* 0: to a_location */
 	char			 a_notice[160];
+	char			 a_voice[64];	/* /send: as chosen, "" default */
 	char			 a_location[WREQ_PATH_MAX];
 	char			 a_log[STORE_EMAIL_MAX + 160]; /* to log */
 };

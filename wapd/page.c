@@ -32,6 +32,7 @@
 #include "rand.h"
 #include "store.h"
 #include "view.h"
+#include "voice_menu.h"
 
 #define PAGE_EXCERPT	24	/* code points of a text in a list */
 #define PAGE_TEXT_WML	600	/* text bytes a WML deck tries */
@@ -383,12 +384,13 @@ page_visible(const struct page_ctx *c, int64_t id,
 
 int
 page_compose(const struct page_ctx *c, int64_t character, const char *to,
-    const char *text, const char *notice, int status, struct page_out *out,
-    char *err, size_t errlen)
+    const char *text, const char *voice, const char *notice, int status,
+    struct page_out *out, char *err, size_t errlen)
 {
 	struct store_character	ch;
 	struct view_doc		d;
-	xmlNodePtr		n;
+	xmlNodePtr		n, v;
+	size_t			i;
 
 	if (character != 0 && !page_visible(c, character, &ch))
 		return page_notice(c, 404, "No such character.", out, err,
@@ -398,6 +400,13 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 		return -1;
 	view_attr(&d, n, "to", to ? to : "");
 	view_attr(&d, n, "text", text ? text : "");
+	/* The voices to choose from; "" is default-voice. */
+	view_attr(&d, n, "voice", voice ? voice : "");
+	for (i = 0; i < voice_menu_len; i++) {
+		v = view_node(&d, n, "voice");
+		view_attr(&d, v, "id", voice_menu[i].id);
+		view_attr(&d, v, "label", voice_menu[i].label);
+	}
 	if (character != 0 && c->user != NULL)
 		page_character_node(c, &d, n, &ch, page_thumb(c, ch.id));
 	return page_finish(c, &d, status, out, err, errlen);

@@ -78,8 +78,9 @@ int	page_verify_for(const struct page_ctx *, const char *msisdn,
 int	page_characters(const struct page_ctx *, int offset,
 	    struct page_out *, char *err, size_t errlen);
 int	page_compose(const struct page_ctx *, int64_t character,
-	    const char *to, const char *text, const char *notice, int status,
-	    struct page_out *, char *err, size_t errlen);
+	    const char *to, const char *text, const char *voice,
+	    const char *notice, int status, struct page_out *, char *err,
+	    size_t errlen);
 int	page_progress(const struct page_ctx *, const char *token,
 	    struct page_out *, char *err, size_t errlen);
 /* offset: byte offset of the text shown (WML shows it in parts). */

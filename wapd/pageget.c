@@ -182,7 +182,7 @@ pageget_page_compose(struct wreq *wr, const struct page_ctx *c,
     struct page_out *po, char *err, size_t errlen)
 {
 	return page_compose(c, http_int(wr, "c", 0, INT64_MAX / 2), NULL,
-	    NULL, NULL, 200, po, err, errlen);
+	    NULL, NULL, NULL, 200, po, err, errlen);
 }
 
 static void

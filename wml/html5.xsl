@@ -426,6 +426,18 @@
 					    required="required">
 						<xsl:value-of select="compose/@text"/>
 					</textarea><br/>
+					<label for="lm-voice">Voice:</label><br/>
+					<select id="lm-voice" name="voice">
+						<option value="">The usual voice</option>
+						<xsl:for-each select="compose/voice">
+							<option value="{@id}">
+								<xsl:if test="@id = ../@voice">
+									<xsl:attribute name="selected">selected</xsl:attribute>
+								</xsl:if>
+								<xsl:value-of select="@label"/>
+							</option>
+						</xsl:for-each>
+					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<button type="submit">Send</button>
 				</p>

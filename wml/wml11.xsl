@@ -291,10 +291,19 @@
 			<xsl:text>Text:</xsl:text><br/>
 			<input name="text" type="text" maxlength="1000"
 			    value="{compose/@text}"/><br/>
+			<xsl:text>Voice:</xsl:text><br/>
+			<select name="voice" value="{compose/@voice}">
+				<option value="">The usual voice</option>
+				<xsl:for-each select="compose/voice">
+					<option value="{@id}">
+						<xsl:value-of select="@label"/>
+					</option>
+				</xsl:for-each>
+			</select><br/>
 			<xsl:call-template name="submit">
 				<xsl:with-param name="path" select="'/send'"/>
 				<xsl:with-param name="label" select="'Send'"/>
-				<xsl:with-param name="fields" select="'to text'"/>
+				<xsl:with-param name="fields" select="'to text voice'"/>
 				<xsl:with-param name="query"
 				    select="concat('c=', $c/@id)"/>
 			</xsl:call-template>

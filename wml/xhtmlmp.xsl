@@ -311,6 +311,18 @@
 					<textarea name="text" rows="3" cols="20">
 						<xsl:value-of select="compose/@text"/>
 					</textarea><br/>
+					<xsl:text>Voice:</xsl:text><br/>
+					<select name="voice">
+						<option value="">The usual voice</option>
+						<xsl:for-each select="compose/voice">
+							<option value="{@id}">
+								<xsl:if test="@id = ../@voice">
+									<xsl:attribute name="selected">selected</xsl:attribute>
+								</xsl:if>
+								<xsl:value-of select="@label"/>
+							</option>
+						</xsl:for-each>
+					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<input type="submit" value="Send"/>
 				</p>

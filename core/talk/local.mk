@@ -5,3 +5,4 @@ core_talk_libtalk_a_CPPFLAGS = $(LM_CPPFLAGS) $(ESPEAK_CFLAGS)
 core_talk_libtalk_a_SOURCES = \
 	core/talk/anim.c core/talk/anim.h core/talk/speech.c \
 	core/talk/speech.h
+core_talk_libtalk_a_SOURCES += core/talk/voice_menu.c core/talk/voice_menu.h

@@ -335,12 +335,13 @@ G_PAGE(g_characters)
 
 G_PAGE(g_compose)
 {
-	return page_compose(c, *(int64_t *)a, NULL, NULL, NULL, 200, o, e, l);
+	return page_compose(c, *(int64_t *)a, NULL, NULL, NULL, NULL, 200, o, e,
+	    l);
 }
 
 G_PAGE(g_compose_error)
 {
-	return page_compose(c, *(int64_t *)a, "12345", "Price: $10",
+	return page_compose(c, *(int64_t *)a, "12345", "Price: $10", "fr+f3",
 	    "Send to a number with its country code, or an e-mail address.",
 	    400, o, e, l);
 }

@@ -326,6 +326,37 @@ r = ann.post("/send?c=%s" % SEED["CHAR_ANN"], {"to": "+385917654321", "text": ""
                                               "csrf": ann_csrf})
 ok(r.status == 400, "empty text: 400", r)
 
+# --- Voices: the compose pages offer a short list; /send keeps the choice --------
+row = db.execute("SELECT voice FROM message WHERE token = ?", (tok,)).fetchone()
+ok(row is not None and row[0] == "en", "no voice chosen: default-voice (en)", row)
+for acc, name in ((None, "HTML5"), (XHTML, "XHTML-MP"), (WML, "WML")):
+    r = ann.get("/compose?c=%s" % SEED["CHAR_ANN"], extra={"Accept": acc} if acc else None)
+    sel = re.search(r'<select[^>]*name="voice"[^>]*>(.*?)</select>', r.text, re.S)
+    opts = re.findall(r'<option value="([^"]*)"[^>]*>\s*([^<]*?)\s*</option>',
+                      sel.group(1) if sel else "")
+    ok(r.status == 200 and len(opts) > 10 and opts[0][0] == "" and
+       ("en+f3", "English (UK), female") in opts and ("hr", "Croatian, male") in opts,
+       "%s compose: a voice menu, the usual voice first" % name, opts[:3])
+r = ann.get("/compose?c=%s" % SEED["CHAR_ANN"], extra={"Accept": WML})
+ok('<postfield name="voice" value="$(voice)"/>' in r.text, "WML compose posts the voice", r)
+r = ann.post("/send?c=%s" % SEED["CHAR_ANN"], {"to": "+385917654321", "text": "Bonjour",
+                                              "voice": "fr+f3", "csrf": ann_csrf})
+tv = re.search(r"/p/([a-z2-7]{26})$", r.h("Location") or "")
+row = db.execute("SELECT voice FROM message WHERE token = ?",
+                 (tv.group(1) if tv else "",)).fetchone()
+ok(r.status == 303 and row is not None and row[0] == "fr+f3",
+   "send with voice=fr+f3: the message keeps it for renderd", row)
+n0 = db.execute("SELECT count(*) FROM message").fetchone()[0]
+r = ann.post("/send?c=%s" % SEED["CHAR_ANN"], {"to": "+385917654321", "text": "Qapla",
+                                              "voice": "klingonx", "csrf": ann_csrf})
+ok(r.status == 400 and 'Unknown voice "klingonx"' in r.text and "Qapla" in r.text and
+   db.execute("SELECT count(*) FROM message").fetchone()[0] == n0,
+   "an unknown voice: 400 naming it, the form kept, nothing stored", r)
+r = ann.post("/send?c=%s" % SEED["CHAR_ANN"], {"to": "+385917654321", "text": "x",
+                                              "voice": "<b>" + "x" * 300, "csrf": ann_csrf})
+ok(r.status == 400 and 'Unknown voice "?"' in r.text and "<b>" not in r.text,
+   "a voice that is no word is not echoed", r)
+
 # --- The page cache follows the store exactly ---------------------------------
 r1 = get(A, "/c?o=20")
 r2 = get(A, "/c?o=20")
@@ -404,11 +435,11 @@ ok(r.status == 405 and "GET" in r.h("Allow"), "wrong method: 405 with Allow", r)
 r = req(A, "PUT", "/")
 ok(r.status in (405, 501), "PUT refused (%d)" % r.status)
 
-# Messages: 3 an hour per account (A); Ann sent one above.
+# Messages: 3 an hour per account (A); Ann sent two above (one with a voice).
 codes = [ann.post("/send?c=%s" % SEED["CHAR_ANN"], {"to": "+385917654321",
                                                    "text": "n%d" % i, "csrf": ann_csrf}).status
-         for i in range(3)]
-ok(codes[:2] == [303, 303] and codes[2] == 429, "message rate limit: 429 (%s)" % codes)
+         for i in range(2)]
+ok(codes == [303, 429], "message rate limit: 429 (%s)" % codes)
 # B: logins 3 and requests 8 a minute per address.
 codes = [post(PB, "/signin", {"n": "+385911234567", "pin": "0000"}, accept=WML).status
          for _ in range(4)]

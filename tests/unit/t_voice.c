@@ -24,6 +24,7 @@
 
 #include "speech.h"
 #include "tap.h"
+#include "voice_menu.h"
 
 int
 main(void)
@@ -46,6 +47,14 @@ main(void)
 		tap_ok(speech_voice_known(bad[i]) == 0, "unknown: \"%s\"",
 		    bad[i]);
 	tap_ok(speech_voice_known(NULL) == 0, "unknown: NULL");
+	/* Every voice the compose pages offer is espeak-ng's. */
+	for (i = 0; i < voice_menu_len; i++)
+		tap_ok(speech_voice_known(voice_menu[i].id) == 1 &&
+		    voice_menu_find(voice_menu[i].id) == &voice_menu[i] &&
+		    voice_menu[i].label[0] != '\0', "menu: %s \"%s\"",
+		    voice_menu[i].id, voice_menu[i].label);
+	tap_ok(voice_menu_find("xyzzy") == NULL && voice_menu_find(NULL) ==
+	    NULL && voice_menu_find("EN") == NULL, "menu: only its own ids");
 	memset(long_name, 'e', sizeof(long_name) - 1);
 	long_name[sizeof(long_name) - 1] = '\0';
 	tap_ok(speech_voice_known(long_name) == 0, "unknown: %zu bytes",
