@@ -28,6 +28,7 @@
 #include "err.h"
 #include "linep.h"
 #include "valid.h"
+#include "voice_menu.h"
 
 #define LINEP_SPACE(c)	((c) == ' ' || (c) == '\t')
 
@@ -129,6 +130,44 @@ linep_check_login(struct linep_req *req, const struct linep_limits *lim,
 	return LINEP_OK;
 }
 
+/*
+ * SEND's optional first word of the text, voice=NAME: one of the compose
+ * pages' voices (core/talk/voice_menu.h). 0 (req->voice set, or NULL
+ * without the word), 1 no text after it, 2 an unknown voice (req->voice
+ * the name, cut to a printable 32 bytes for the reply).
+ */
+static int
+linep_send_voice(struct linep_req *req)
+{
+	char	*t = req->argv[2], *v;
+	size_t	 n;
+
+	req->voice = NULL;
+	if (strncmp(t, "voice=", 6) != 0)
+		return 0;
+	v = t + 6;
+	for (n = 0; v[n] != '\0' && !LINEP_SPACE(v[n]); n++)
+		;
+	t = v + n;
+	while (*t != '\0' && LINEP_SPACE(*t))
+		t++;
+	v[n] = '\0';
+	req->voice = v;
+	if (voice_menu_find(v) == NULL) {
+		for (n = 0; v[n] != '\0'; n++)
+			if (n == 32 || v[n] < 0x21 || v[n] > 0x7e ||
+			    v[n] == '"' || v[n] == '\\') {
+				v[n] = '\0';
+				break;
+			}
+		return 2;
+	}
+	if (*t == '\0')
+		return 1;
+	req->argv[2] = t;
+	return 0;
+}
+
 static int
 linep_check_send(struct linep_req *req, const struct linep_limits *lim,
     char *err, size_t errlen)
@@ -155,6 +194,10 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 	} else
 		return err_code(LINEP_ERR_SYNTAX, err, errlen, "recipient is "
 		    "an MSISDN (+ and digits), an e-mail address or -");
+	if ((n = linep_send_voice(req)) != 0)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, n == 1 ?
+		    "voice=NAME needs a text after it" : "unknown voice \"%s\" "
+		    "(livemail-protocol(7) lists them)", req->voice);
 	/* Trailing blanks are the phone's keyboard, not the message. */
 	n = strlen(req->argv[2]);
 	while (n > 0 && LINEP_SPACE(req->argv[2][n - 1]))

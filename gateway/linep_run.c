@@ -593,8 +593,9 @@ linep_run_send(struct ses_req *r)
 	const char	*dev = gw->conf.gateway.default_device;
 
 	r->r_user = ses->ses_user;
-	snprintf(r->r_aux, sizeof(r->r_aux), "%s",
-	    gw->conf.render.default_voice);
+	/* SEND voice=NAME (checked by the parser), or default-voice. */
+	snprintf(r->r_aux, sizeof(r->r_aux), "%s", r->r_lp.voice != NULL ?
+	    r->r_lp.voice : gw->conf.render.default_voice);
 	/* default-device: a link by SMS, a GIF by WAP Push, a 3GP by MMS. */
 	snprintf(r->r_channel, sizeof(r->r_channel), "%s",
 	    strcmp(dev, "gif") == 0 ? "wappush" : strcmp(dev, "3gp") == 0 ?

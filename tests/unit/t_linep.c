@@ -433,6 +433,40 @@ test_points(void)
 	    "negative and fractional numbers parse");
 }
 
+/* SEND's optional voice=NAME word (livemail-protocol(7)). */
+static void
+test_voice(void)
+{
+	tap_ok(parse("SEND 12 - Hello") == 0 && req.voice == NULL,
+	    "SEND without voice=: no voice (default-voice)");
+	tap_ok(parse("SEND 12 +385911234567 voice=fr+f3 Bonjour  toi") == 0 &&
+	    req.voice != NULL && strcmp(req.voice, "fr+f3") == 0 &&
+	    strcmp(req.text, "Bonjour  toi") == 0 &&
+	    req.textlen == strlen("Bonjour  toi"),
+	    "SEND voice=fr+f3: the voice, then the text as typed");
+	tap_ok(parse("SEND 12 - voice=en\tvoice=hr hi") == 0 &&
+	    strcmp(req.voice, "en") == 0 &&
+	    strcmp(req.text, "voice=hr hi") == 0,
+	    "a text that starts with voice= after the word is text");
+	tap_ok(parse("SEND 12 - Voice=en hi") == 0 && req.voice == NULL &&
+	    strcmp(req.text, "Voice=en hi") == 0,
+	    "the word is lower case: Voice=en is text");
+	tap_ok(parse("SEND 12 - voice=klingonx hi") == 400 &&
+	    strstr(err, "unknown voice \"klingonx\"") != NULL,
+	    "SEND with an unknown voice: 400 naming it");
+	tap_ok(parse("SEND 12 - voice=\"\\x hi") == 400 &&
+	    strstr(err, "unknown voice \"\"") != NULL,
+	    "an unknown voice is named back only up to a quote");
+	tap_ok(parse("SEND 12 - voice=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa hi")
+	    == 400 && strstr(err, "\"aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\"") != NULL,
+	    "... and to 32 bytes");
+	tap_ok(parse("SEND 12 - voice= hi") == 400, "SEND with voice= empty");
+	tap_ok(parse("SEND 12 - voice=en") == 400 &&
+	    strstr(err, "text") != NULL, "SEND voice=en without a text");
+	tap_ok(parse("SEND 12 - voice=en    ") == 400,
+	    "SEND voice=en with a blank text");
+}
+
 int
 main(void)
 {
@@ -444,5 +478,6 @@ main(void)
 	test_table();
 	test_stuff();
 	test_points();
+	test_voice();
 	return tap_done();
 }
