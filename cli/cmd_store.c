@@ -484,8 +484,10 @@ cmd_send(struct cli *cli, int argc, char *argv[])
 		    "address or -\n", to);
 		return CLI_USAGE;
 	}
-	snprintf(d.address, sizeof(d.address), "%s", to);
-	nd = strcmp(to, "-") == 0 ? 0 : 1;
+	/* A link only has a delivery too, as on the line protocol. */
+	if (strcmp(to, "-") != 0)
+		snprintf(d.address, sizeof(d.address), "%s", to);
+	nd = 1;
 	if ((s = cmd_store_open(cli)) == NULL)
 		return CLI_FAIL;
 	if (store_user_by_msisdn(s, from, &u) != 0) {

@@ -280,6 +280,21 @@ static const char *store_migrations[] = {
 	 * (livemail-wapd(8), /g/): media found by kind and ETag.
 	 */
 	"CREATE INDEX media_etag ON media(kind, etag);",
+
+	/*
+	 * A link-only delivery has nothing to send: it is sent as soon as
+	 * its message is ready (livemail-gateway(8)), not waiting for ever;
+	 * the ones already waiting on a ready message too.
+	 */
+	"CREATE TRIGGER delivery_link_ready AFTER UPDATE OF state ON message"
+	"  WHEN NEW.state = 2 BEGIN"
+	"  UPDATE delivery SET state = 'sent',"
+	"   updated = CAST(strftime('%s', 'now') AS INTEGER)"
+	"   WHERE message = NEW.id AND channel = 'link' AND state = 'waiting';"
+	" END;"
+	"UPDATE delivery SET state = 'sent' WHERE channel = 'link'"
+	"  AND state = 'waiting' AND message IN"
+	"  (SELECT id FROM message WHERE state = 2);",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

@@ -92,7 +92,7 @@ gw.wait_log("to=wait", w)
 hr = helper("state", gw.data, msg, "ready")
 t.ok(hr.returncode == 0, "the renderer marks it ready", hr.stderr)
 th.join(15)
-t.eq(res.get("lines"), ["OK ready 100 %s%s delivery=link:waiting" %
+t.eq(res.get("lines"), ["OK ready 100 %s%s delivery=link:sent" %
                         (PAGE, msg), "OK %s%s.mp4" % (PAGE, msg)],
      "WAIT holds the request until ready, then the next line runs")
 changed = float(hr.stdout.split("=")[1]) if hr.returncode == 0 else 0

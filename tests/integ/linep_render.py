@@ -28,7 +28,7 @@ for _ in range(6):
     st = c.cmd("WAIT %s 20" % msg)
     if not st.startswith(("OK queued", "OK rendering")):
         break
-t.eq(st, "OK ready 100 %s%s delivery=link:waiting" % (PAGE, msg),
+t.eq(st, "OK ready 100 %s%s delivery=link:sent" % (PAGE, msg),
      "WAIT until livemail-renderd has rendered it (%.2f s)" %
      (time.time() - t0))
 t.eq(c.cmd("URL %s gif" % msg), "OK %s%s.gif" % (PAGE, msg), "URL gif")

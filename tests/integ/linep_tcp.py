@@ -152,11 +152,11 @@ hp = subprocess.Popen([HELPER, "state", gw.data, msg, "ready"],
 r = c.get()
 woke = time.time()
 woke -= float(hp.communicate()[0].split("=")[1])
-t.eq(r, "OK ready 100 %s%s delivery=link:waiting" % (PAGE, msg),
+t.eq(r, "OK ready 100 %s%s delivery=link:sent" % (PAGE, msg),
      "WAIT answers when ready, with the page URL")
 t.ok(woke < 0.1, "woken within 100 ms of the notification (%.1f ms)" %
      (woke * 1000))
-t.eq(c.cmd("WAIT " + msg), "OK ready 100 %s%s delivery=link:waiting" %
+t.eq(c.cmd("WAIT " + msg), "OK ready 100 %s%s delivery=link:sent" %
      (PAGE, msg), "WAIT on a ready message answers at once")
 w = gw.mark("to=wait")
 c.send("WAIT %s 10\r\n" % r3[3:])

@@ -42,6 +42,8 @@ t1=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Peter bou
 t2=$("$LM" -D "$D" send --from +385911234567 --character "$id" --to +385917654321 --text "Mama made apple pie")
 "$LM" -D "$D" status "$t1" | grep -q "^queued 0 "
 ok $? "a message waits queued while no renderd runs"
+"$LM" -D "$D" status "$t1" | grep -q " delivery=link:waiting$"
+ok $? "send without --to makes a link delivery, waiting while queued"
 
 wait_state() {	# token state seconds
 	i=0
@@ -65,6 +67,8 @@ grep -q "job-1 render done secs=[0-9.]* setup=.* cpu=[0-9.]* runq=" \
 ok $? "the done line says where the job's time went"
 "$LM" -D "$D" status "$t2" | grep -q "delivery=sms:"
 ok $? "status shows the delivery"
+"$LM" -D "$D" status "$t1" | grep -q " delivery=link:sent$"
+ok $? "a link-only delivery is sent once its message is ready"
 "$LM" -D "$D" db check >/dev/null
 ok $? "store sound after rendering"
 
