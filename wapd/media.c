@@ -32,9 +32,11 @@
 #include "log.h"
 #include "media.h"
 #include "negotiate.h"
+#include "photo.h"
 #include "reply.h"
 #include "route.h"
 #include "store.h"
+#include "wbmp.h"
 
 /* The file extensions of message media: store kind and MIME type. */
 static const struct media_type {
@@ -184,6 +186,45 @@ media_message(struct wreq *wr, const char *token, const char *ext)
 	    "private, max-age=86400");
 }
 
+/*
+ * The WBMP preview, made from the GIF one the first time it is asked for
+ * (characters are made with preview.gif only): 0, or -1 (none to make
+ * it from, or it could not be made; the 404 or the log says which).
+ */
+static int
+media_preview_wbmp(struct store *s, int64_t character)
+{
+	struct store_media	md;
+	struct image		im;
+	uint8_t			*out = NULL;
+	size_t			 len;
+	char			 err[256];
+	int			 rv;
+
+	if (store_media_stat(s, 0, character, "preview-wbmp", &md) == 0)
+		return 0;
+	if (store_media_get(s, 0, character, "preview", &md) != 0)
+		return -1;
+	rv = photo_decode(md.bytes, md.len, &im, NULL, err, sizeof(err));
+	store_media_free(&md);
+	if (rv != PHOTO_OK) {
+		log_warnx("wapd preview-wbmp character=%" PRId64 " reason=\"%s\"",
+		    character, err);
+		return -1;
+	}
+	rv = wbmp_encode(&im, 0, &out, &len, err, sizeof(err));
+	image_free(&im);
+	if (rv == -1) {
+		log_warnx("wapd preview-wbmp character=%" PRId64 " reason=\"%s\"",
+		    character, err);
+		return -1;
+	}
+	rv = store_media_put(s, 0, character, "preview-wbmp",
+	    "image/vnd.wap.wbmp", out, len);
+	free(out);
+	return rv == 0 ? 0 : -1;
+}
+
 static void
 media_preview(struct wreq *wr, const char *arg, const char *ext)
 {
@@ -199,6 +240,8 @@ media_preview(struct wreq *wr, const char *arg, const char *ext)
 		reply_notice(wr, 404, "There is no such character.");
 		return;
 	}
+	if (wbmp)
+		(void)media_preview_wbmp(wr->w->store, character);
 	media_send(wr, 0, character, wbmp ? "preview-wbmp" : "preview",
 	    wbmp ? "image/vnd.wap.wbmp" : "image/gif", ch.public ?
 	    "public, max-age=3600" : "private, max-age=3600");

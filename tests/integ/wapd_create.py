@@ -339,6 +339,35 @@ ok(not os.path.exists(drafts[0]), "the draft file is gone")
 r = ann.get("/c/%s/preview.gif" % cid)
 ok(r.status == 200 and r.body[:6] in (b"GIF87a", b"GIF89a"), "its preview is in the store",
    r.status)
+gif = r.body
+
+
+def wbmp_dims(b):
+    """Type 0, fixed header 0, then width and height as multi-byte ints."""
+    if b[:2] != b"\x00\x00":
+        return None
+    i, dims = 2, []
+    for _ in range(2):
+        v = 0
+        while i < len(b):
+            v = (v << 7) | (b[i] & 0x7f)
+            i += 1
+            if not b[i - 1] & 0x80:
+                break
+        dims.append(v)
+    return dims[0], dims[1], len(b) - i
+
+
+r = ann.get("/c/%s/preview.wbmp" % cid)
+d = wbmp_dims(r.body) if r.status == 200 else None
+gw, gh = (gif[6] | gif[7] << 8, gif[8] | gif[9] << 8) if len(gif) > 10 else (0, 0)
+ok(r.status == 200 and r.h("Content-Type").startswith("image/vnd.wap.wbmp") and d and
+   d[:2] == (gw, gh) and d[2] == (gw + 7) // 8 * gh,
+   "preview.wbmp: a WBMP of the GIF preview's size, made on first request", (r.status, d, gw, gh))
+r2 = req("GET", "/c/%s/preview.wbmp" % cid)
+ok(r2.status == 200 and r2.body == r.body and r2.h("ETag") == r.h("ETag") and
+   "public" in r2.h("Cache-Control"),
+   "... kept in the store: the same bytes for anyone, the character is public", r2.status)
 r = ann.get("/compose?c=" + cid)
 ok(r.status == 200 and "Astro &lt;Ann&gt;" in r.text, "compose with it", r)
 r = ann.post("/create/" + draft, {"mask": mask_text(moved), "csrf": ann.csrf})
