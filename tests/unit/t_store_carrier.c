@@ -558,8 +558,8 @@ t_delivery(struct store *s, int64_t user, int64_t ch, int64_t *sent_dlv)
 	store_message_progress(s, m3.id, STORE_MSG_READY, 100, NULL);
 	tap_ok(ids_due(s, IDS_DLV, now + 1000, dl3[0]) == 0 &&
 	    store_delivery_get(s, dl3[0], &d) == 0 &&
-	    strcmp(d.state, "waiting") == 0,
-	    "dlv: a link is never due, ready or not: nothing to send");
+	    strcmp(d.state, "sent") == 0,
+	    "dlv: a link is never due: nothing to send; sent once ready");
 }
 
 /* Nothing of the row or the receipts changed since before. */
