@@ -29,14 +29,21 @@ ok $? "the character folder is in the data folder"
 rc=$?
 grep -q "not-an-image.txt" "$tmp/err"
 ok $(( rc != 2 || $? )) "character add refuses a bad photo, naming it"
-[ "$("$LM" -D "$D" character list | wc -l)" = 1 ]
+[ "$("$LM" -D "$D" character list | sed 1d | wc -l)" = 1 ]
 ok $? "a refused character leaves nothing behind"
+"$LM" -D "$D" character list >"$tmp/list"
+[ "$(sed -n 1p "$tmp/list")" = "$(printf 'ID\tOWNER\tVISIBILITY\tNAME')" ]
+ok $? "character list starts with a header line"
+grep -q "^$id	+385911234567	" "$tmp/list"
+ok $? "character list names the owner by MSISDN, as character add takes it"
 
 # Accepted before renderd runs: nothing is lost.
 t1=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Peter bought a big map")
 t2=$("$LM" -D "$D" send --from +385911234567 --character "$id" --to +385917654321 --text "Mama made apple pie")
 "$LM" -D "$D" status "$t1" | grep -q "^queued 0 "
 ok $? "a message waits queued while no renderd runs"
+"$LM" -D "$D" status "$t1" | grep -q " delivery=link:waiting$"
+ok $? "send without --to makes a link delivery, waiting while queued"
 
 wait_state() {	# token state seconds
 	i=0
@@ -60,6 +67,8 @@ grep -q "job-1 render done secs=[0-9.]* setup=.* cpu=[0-9.]* runq=" \
 ok $? "the done line says where the job's time went"
 "$LM" -D "$D" status "$t2" | grep -q "delivery=sms:"
 ok $? "status shows the delivery"
+"$LM" -D "$D" status "$t1" | grep -q " delivery=link:sent$"
+ok $? "a link-only delivery is sent once its message is ready"
 "$LM" -D "$D" db check >/dev/null
 ok $? "store sound after rendering"
 
