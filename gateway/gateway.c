@@ -270,6 +270,7 @@ gateway_purge_run(struct pool_job *w, void *ctx)
 	struct gateway_purge	*p = (struct gateway_purge *)w;
 
 	(void)store_limit_purge(ctx);
+	(void)store_user_unproved_purge(ctx, 86400);	/* as wapd */
 	if (p->logins)
 		(void)store_login_purge(ctx);
 }

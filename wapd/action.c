@@ -189,7 +189,8 @@ action_verify_code(struct wreq *wr, struct store *s, const char *msisdn,
  * address, its text the link, forgotten once sent (store.h). 0 or -1.
  */
 static int
-action_link_mail(struct wreq *wr, struct store *s, int64_t user)
+action_link_mail(struct wreq *wr, struct store *s, int64_t user,
+    const char *pw_hash)
 {
 	struct store_mt	*mt;
 	char		 token[STORE_TOKEN_MAX];
@@ -199,12 +200,16 @@ action_link_mail(struct wreq *wr, struct store *s, int64_t user)
 		return -1;
 	if (store_tx_begin(s) == -1)
 		goto out;
-	if (store_email_link_add(s, user, ACTION_LINK_TTL, token,
+	if (store_email_link_add(s, user, pw_hash, ACTION_LINK_TTL, token,
 	    sizeof(token)) == 0) {
 		snprintf(mt->kind, sizeof(mt->kind), "otp");
 		snprintf(mt->dest, sizeof(mt->dest), "%s", wr->a_email);
-		snprintf(mt->text, sizeof(mt->text), "%s/confirm?t=%s",
-		    wr->w->base_url, token);
+		snprintf(mt->text, sizeof(mt->text), "%s/confirm?t=%s\n\n"
+		    "Open it and type the password you chose when you signed "
+		    "up: it proves this address for that password. If "
+		    "someone else signed up with this address, your link "
+		    "still works and theirs stops; unproved sign-ups end "
+		    "after 24 hours.", wr->w->base_url, token);
 		rv = store_mt_add(s, mt) == 0 ? 0 : -1;
 	}
 	if (rv == 0 && store_tx_commit(s) == 0)
@@ -221,22 +226,27 @@ out:
 }
 
 /*
- * A link that proves wr->a_email for user, kept hashed and mailed by
- * the gateway; with no mail relay the operator proves it by hand
- * (livemail user verify --email).
+ * A link that proves wr->a_email for user with pw_hash (NULL: the
+ * account's own password), kept hashed and mailed by the gateway; with
+ * no mail relay the operator proves it by hand (livemail user verify
+ * --email). Links to an address are limited per address and source:
+ * a squatter's sign-ups never stop its owner's link.
  */
 static void
-action_email_link(struct wreq *wr, struct store *s, int64_t user)
+action_email_link(struct wreq *wr, struct store *s, int64_t user,
+    const char *pw_hash)
 {
 	char	token[STORE_TOKEN_MAX], err[256], msg[NOTIFY_MSG_MAX];
+	char	key[STORE_EMAIL_MAX + sizeof(wr->addr) + 2];
 	int	rv;
 
-	rv = store_limit_code(s, &wr->w->conf.limits, wr->a_email);
+	snprintf(key, sizeof(key), "%s %s", wr->a_email, wr->addr);
+	rv = store_limit_code(s, &wr->w->conf.limits, key);
 	if (rv == 1 && wr->w->conf.gateway.smtp[0] != '\0') {
-		if (action_link_mail(wr, s, user) == -1)
+		if (action_link_mail(wr, s, user, pw_hash) == -1)
 			rv = -1;
-	} else if (rv == 1 && store_email_link_add(s, user, ACTION_LINK_TTL,
-	    token, sizeof(token)) != 0)
+	} else if (rv == 1 && store_email_link_add(s, user, pw_hash,
+	    ACTION_LINK_TTL, token, sizeof(token)) != 0)
 		rv = -1;
 	explicit_bzero(token, sizeof(token));
 	snprintf(wr->a_log, sizeof(wr->a_log), "email-link %s user=%" PRId64
@@ -252,8 +262,9 @@ action_email_link(struct wreq *wr, struct store *s, int64_t user)
 		    NOTIFY_NAME_GATEWAY, msg, err, sizeof(err));
 		wr->a_mt = 0;	/* not a code's SMS (action_done()) */
 	}
-	action_set(wr, 202, "Follow the link sent to that address to use "
-	    "it (it lives 24 hours).");
+	action_set(wr, 202, "Follow the link sent to that address and type "
+	    "this password there to use it (the link lives 24 hours; an "
+	    "address not proved by then is free again).");
 }
 
 /*
@@ -311,12 +322,47 @@ action_run_signin(struct wreq *wr, struct store *s)
 	}
 	/* An address not yet proved sees nothing: a link again. */
 	if (!u.verified) {
-		action_email_link(wr, s, u.id);
+		action_email_link(wr, s, u.id, NULL);
 		if (wr->a_status == 202)
 			wr->a_status = 403;
 		return;
 	}
 	action_sign_in_as(wr, s, u.id);
+}
+
+/*
+ * An e-mail sign-up. An address nobody proved may have been signed up
+ * by anyone: this sign-up's password waits with its own link beside
+ * the others, and whichever link is followed with its sign-up's
+ * password sets that password (store_email_link_take()). Unproved
+ * addresses are free again after ACTION_LINK_TTL.
+ */
+static void
+action_signup_email(struct wreq *wr, struct store *s, const char *hash)
+{
+	struct store_user	u;
+	int64_t			id;
+	int			rv;
+
+	(void)store_user_unproved_purge(s, ACTION_LINK_TTL);
+	rv = store_user_add(s, NULL, wr->a_email, "", hash, &id);
+	if (rv == STORE_CONFLICT && store_user_by_email(s, wr->a_email,
+	    &u) == 0 && !u.verified && !u.blocked) {
+		snprintf(wr->a_log, sizeof(wr->a_log), "signup-pending "
+		    "user=%" PRId64, u.id);
+		action_email_link(wr, s, u.id, hash);
+		return;
+	}
+	if (rv == STORE_CONFLICT) {
+		action_set(wr, 409, "That address has an account: sign in.");
+		return;
+	}
+	if (rv != 0) {
+		action_set(wr, 500, "Please try again later.");
+		return;
+	}
+	/* Nothing of the address is shown before it is proved. */
+	action_email_link(wr, s, id, NULL);
 }
 
 static void
@@ -333,18 +379,7 @@ action_run_signup(struct wreq *wr, struct store *s)
 		return;
 	}
 	if (wr->a_email[0] != '\0') {
-		rv = store_user_add(s, NULL, wr->a_email, "", hash, &id);
-		if (rv == STORE_CONFLICT) {
-			action_set(wr, 409, "That address has an account: "
-			    "sign in.");
-			return;
-		}
-		if (rv != 0) {
-			action_set(wr, 500, "Please try again later.");
-			return;
-		}
-		/* Nothing of the address is shown before it is proved. */
-		action_email_link(wr, s, id);
+		action_signup_email(wr, s, hash);
 		return;
 	}
 	rv = store_user_by_msisdn(s, wr->a_msisdn, &u);
@@ -506,21 +541,47 @@ action_run_delete_message(struct wreq *wr, struct store *s)
 	    STORE_CONFLICT ? "That is not yours." : "Please try again later.");
 }
 
-/* GET /confirm?t=TOKEN: the e-mail link, used up (store.h). */
+/*
+ * POST /confirm t=TOKEN password=...: the e-mail link with the password
+ * its sign-up chose proves the address (store.h), then signs in.
+ */
 static void
 action_run_confirm(struct wreq *wr, struct store *s)
 {
-	int64_t	user;
-	int	rv;
+	struct store_user	u;
+	char			pw[STORE_HASH_MAX] = "";
+	const char		*hash;
+	int64_t			user = 0;
+	int			rv, ok;
 
-	rv = store_email_link_take(s, wr->a_secret, &user);
-	if (rv == 0)
-		snprintf(wr->a_log, sizeof(wr->a_log), "email-verified "
-		    "user=%" PRId64, user);
-	action_set(wr, rv == 0 ? 200 : rv == STORE_NOTFOUND ? 404 : 500,
-	    rv == 0 ? "Your address is proved: sign in." : rv ==
-	    STORE_NOTFOUND ? "That link is used or has expired: sign in for "
-	    "a new one." : "Please try again later.");
+	rv = store_email_link_get(s, wr->a_nonce, &user, pw, sizeof(pw));
+	if (rv == 0 && (rv = store_user_get(s, user, &u)) == 0 &&
+	    !action_guess(wr, s, u.email))
+		return;
+	if (rv != 0) {
+		action_set(wr, rv == STORE_NOTFOUND ? 404 : 500, rv ==
+		    STORE_NOTFOUND ? "That link is used or has expired: sign "
+		    "in for a new one." : "Please try again later.");
+		return;
+	}
+	hash = pw[0] != '\0' ? pw : u.pw_hash[0] ? u.pw_hash :
+	    wr->w->dummy_hash;
+	ok = auth_verify(hash, wr->a_secret) == 1 && hash != wr->w->dummy_hash;
+	if (!ok) {
+		action_set(wr, 401, "Wrong password for this link: type the "
+		    "one you chose when you signed up.");
+		return;
+	}
+	(void)store_guess_right(s, u.email, wr->addr);
+	if ((rv = store_email_link_take(s, wr->a_nonce, &user)) != 0) {
+		action_set(wr, rv == STORE_NOTFOUND ? 404 : 500, rv ==
+		    STORE_NOTFOUND ? "That link is used or has expired." :
+		    "Please try again later.");
+		return;
+	}
+	snprintf(wr->a_log, sizeof(wr->a_log), "email-verified user=%" PRId64,
+	    user);
+	action_sign_in_as(wr, s, user);
 }
 
 /* What each action does in its worker, with the worker's store. */
@@ -575,6 +636,10 @@ action_refuse(struct wreq *wr, int status, const char *notice)
 		rv = page_verify_for(&c, wr->a_msisdn, wr->a_nonce, notice,
 		    status, &po, err, sizeof(err));
 		break;
+	case WREQ_CONFIRM:
+		rv = page_confirm(&c, status == 404 ? NULL : wr->a_nonce,
+		    notice, status, &po, err, sizeof(err));
+		break;
 	case WREQ_SEND:
 		rv = page_compose(&c, wr->a_msg ? wr->a_msg->character : 0,
 		    wr->a_msg ? wr->a_msg->recipient : NULL,
@@ -607,6 +672,7 @@ action_done(struct workers_job *j)
 	case WREQ_SIGNIN:
 	case WREQ_SIGNUP:
 	case WREQ_VERIFY:
+	case WREQ_CONFIRM:
 		if (wr->ses.token[0] == '\0')
 			break;		/* on to the code */
 		if (store_user_get(wr->w->store, wr->a_id, &wr->user) != 0) {
@@ -726,10 +792,12 @@ action_verify(struct wreq *wr, const char *arg, const char *ext)
 	action_submit(wr, WREQ_VERIFY);
 }
 
+/* POST /confirm: the link's form (pageget_confirm()). */
 static void
 action_confirm(struct wreq *wr, const char *arg, const char *ext)
 {
 	const char	*t = http_param(wr, "t");
+	const char	*pw = http_param(wr, "password"), *why = NULL;
 
 	(void)arg;
 	(void)ext;
@@ -739,7 +807,13 @@ action_confirm(struct wreq *wr, const char *arg, const char *ext)
 		    "in for a new one.");
 		return;
 	}
-	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", t);
+	snprintf(wr->a_nonce, sizeof(wr->a_nonce), "%s", t);
+	if (pw == NULL || !valid_password(pw, &why)) {
+		action_refuse(wr, 401, "Wrong password for this link: type "
+		    "the one you chose when you signed up.");
+		return;
+	}
+	snprintf(wr->a_secret, sizeof(wr->a_secret), "%s", pw);
 	action_submit(wr, WREQ_CONFIRM);
 }
 
@@ -895,7 +969,8 @@ const struct route action_routes[] = {
 	    action_sign },
 	{ ROUTE_POST, "/verify", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
 	    action_verify },
-	{ ROUTE_GET, "/confirm", ROUTE_ARG_NONE, "", 0, action_confirm },
+	{ ROUTE_POST, "/confirm", ROUTE_ARG_NONE, "", ROUTE_FORM | ROUTE_CSRF,
+	    action_confirm },
 	{ ROUTE_POST, "/signout", ROUTE_ARG_NONE, "", ROUTE_FORM |
 	    ROUTE_CSRF_SESSION, action_signout },
 	{ ROUTE_POST, "/send", ROUTE_ARG_NONE, "", ROUTE_FORM |

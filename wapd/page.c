@@ -256,6 +256,22 @@ page_verify_for(const struct page_ctx *c, const char *msisdn,
 	return page_finish(c, &d, status, out, err, errlen);
 }
 
+int
+page_confirm(const struct page_ctx *c, const char *token, const char *notice,
+    int status, struct page_out *out, char *err, size_t errlen)
+{
+	struct view_doc	d;
+	xmlNodePtr	n;
+
+	if (page_start(c, "confirm", &d, err, errlen) == -1)
+		return -1;
+	page_notice_node(&d, notice);
+	n = view_node(&d, NULL, "confirm");
+	view_attr(&d, n, "t", token != NULL && page_token_ok(token) ? token :
+	    "");
+	return page_finish(c, &d, status, out, err, errlen);
+}
+
 /* The preview kind a character has for this markup, or NULL. */
 static const char *
 page_thumb(const struct page_ctx *c, int64_t character)

@@ -75,6 +75,13 @@ int	page_verify(const struct page_ctx *, const char *msisdn,
 int	page_verify_for(const struct page_ctx *, const char *msisdn,
 	    const char *nonce, const char *notice, int status,
 	    struct page_out *, char *err, size_t errlen);
+/*
+ * The form an e-mail link opens (GET /confirm?t=): the link's token and
+ * a password field; only its POST proves the address.
+ */
+int	page_confirm(const struct page_ctx *, const char *token,
+	    const char *notice, int status, struct page_out *, char *err,
+	    size_t errlen);
 int	page_characters(const struct page_ctx *, int offset,
 	    struct page_out *, char *err, size_t errlen);
 int	page_compose(const struct page_ctx *, int64_t character,

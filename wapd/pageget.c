@@ -158,6 +158,32 @@ pageget_verify(struct wreq *wr, const char *arg, const char *ext)
 	    &po, err, sizeof(err)), &po, err);
 }
 
+/*
+ * GET /confirm?t=TOKEN, the e-mail link: only the form that proves the
+ * address by POST with the sign-up's password. Nothing changes here, so
+ * a mail scanner that opens links proves nothing.
+ */
+static void
+pageget_confirm(struct wreq *wr, const char *arg, const char *ext)
+{
+	struct page_ctx	 c;
+	struct page_out	 po;
+	const char	*t = http_param(wr, "t");
+	char		 err[256];
+
+	(void)arg;
+	(void)ext;
+	if (t == NULL || !page_token_ok(t)) {
+		reply_notice(wr, 404, "That link is used or has expired: sign "
+		    "in for a new one.");
+		return;
+	}
+	viewer_form_token(wr);
+	reply_page_ctx(wr, &c);
+	reply_built(wr, page_confirm(&c, t, NULL, 200, &po, err,
+	    sizeof(err)), &po, err);
+}
+
 static int
 pageget_page_characters(struct wreq *wr, const struct page_ctx *c,
     struct page_out *po, char *err, size_t errlen)
@@ -244,6 +270,7 @@ const struct route pageget_routes[] = {
 	{ ROUTE_GET, "/signin", ROUTE_ARG_NONE, "", 0, pageget_sign },
 	{ ROUTE_GET, "/signup", ROUTE_ARG_NONE, "", 0, pageget_sign },
 	{ ROUTE_GET, "/verify", ROUTE_ARG_NONE, "", 0, pageget_verify },
+	{ ROUTE_GET, "/confirm", ROUTE_ARG_NONE, "", 0, pageget_confirm },
 	{ ROUTE_GET, "/c", ROUTE_ARG_NONE, "", 0, pageget_characters },
 	{ ROUTE_GET, "/compose", ROUTE_ARG_NONE, "", 0, pageget_compose },
 	{ ROUTE_GET, "/p/", ROUTE_ARG_TOKEN, "", 0, pageget_progress },

@@ -347,6 +347,7 @@ server_tick(struct wapd *w, time_t now)
 		bucket_expire(w->limits, (long)now);
 		store_session_purge(w->store);
 		(void)store_limit_purge(w->store);
+		(void)store_user_unproved_purge(w->store, 86400);
 		create_clean_tmp(w->tmp_dir);
 	}
 }

@@ -61,6 +61,7 @@
 		<xsl:when test="/page/@name = 'signin'">Sign in</xsl:when>
 		<xsl:when test="/page/@name = 'signup'">Sign up</xsl:when>
 		<xsl:when test="/page/@name = 'verify'">Your code</xsl:when>
+		<xsl:when test="/page/@name = 'confirm'">Your address</xsl:when>
 		<xsl:when test="/page/@name = 'characters'">Characters</xsl:when>
 		<xsl:when test="/page/@name = 'compose'">New message</xsl:when>
 		<xsl:when test="/page/@name = 'progress'">Sending</xsl:when>
@@ -305,6 +306,25 @@
 			<input type="text" name="code" maxlength="8"/><br/>
 			<xsl:call-template name="csrf"/>
 			<button type="submit">Confirm</button>
+		</p>
+	</form>
+</xsl:template>
+
+<xsl:template match="page[@name = 'confirm']" mode="body">
+	<form>
+		<xsl:call-template name="action">
+			<xsl:with-param name="path" select="'/confirm'"/>
+		</xsl:call-template>
+		<p>
+			<xsl:text>To prove this address, type the password you </xsl:text>
+			<xsl:text>chose when you signed up with it (the sign-up </xsl:text>
+			<xsl:text>that sent this link).</xsl:text><br/>
+			<input type="hidden" name="t" value="{confirm/@t}"/>
+			<label>Password<br/>
+			<input type="password" name="password" maxlength="256"
+			    autocomplete="current-password"/></label><br/>
+			<xsl:call-template name="csrf"/>
+			<button type="submit">Prove my address</button>
 		</p>
 	</form>
 </xsl:template>

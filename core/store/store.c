@@ -280,6 +280,14 @@ static const char *store_migrations[] = {
 	 * (livemail-wapd(8), /g/): media found by kind and ETag.
 	 */
 	"CREATE INDEX media_etag ON media(kind, etag);",
+
+	/*
+	 * Each e-mail sign-up's password waits with its own link (as a
+	 * PIN with its code): whichever link is followed sets its own;
+	 * "" for a link that proves the account's password.
+	 */
+	"ALTER TABLE email_link ADD COLUMN pw_hash TEXT NOT NULL"
+	"  DEFAULT '';",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

@@ -346,14 +346,25 @@ int	store_user_verify(struct store *, int64_t id);
 /*
  * Links that prove an e-mail address (livemail-wapd(8)): add writes a
  * fresh token for user (at least STORE_TOKEN_MAX bytes) valid ttl
- * seconds, kept hashed, voiding the user's earlier ones; take uses one
- * up: the user it proves is verified and *user set, STORE_NOTFOUND
+ * seconds, kept hashed, beside the user's other live ones, with the
+ * password hash its sign-up chose (NULL or "": the account's own); get
+ * reads a live link's user and password hash without using it; take
+ * uses one up: its password hash (if any) becomes the user's, the user
+ * is verified, its other links go and *user is set. STORE_NOTFOUND
  * when the token is unknown, used or expired.
  */
-int	store_email_link_add(struct store *, int64_t user, int ttl,
-	    char *token, size_t len);
+int	store_email_link_add(struct store *, int64_t user, const char *pw_hash,
+	    int ttl, char *token, size_t len);
+int	store_email_link_get(struct store *, const char *token,
+	    int64_t *user, char *pw_hash, size_t len);
 int	store_email_link_take(struct store *, const char *token,
 	    int64_t *user);
+/*
+ * Delete the e-mail accounts (without a number) not proved within age
+ * seconds of their sign-up that have no live link left: an address
+ * nobody proved is free again. The number deleted, or -1.
+ */
+int	store_user_unproved_purge(struct store *, int age);
 
 /*
  * Check the database: SQLite's integrity and foreign-key checks, and the

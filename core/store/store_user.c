@@ -335,8 +335,8 @@ store_user_proved(struct store *s, const char *msisdn)
 }
 
 int
-store_email_link_add(struct store *s, int64_t user, int ttl, char *token,
-    size_t len)
+store_email_link_add(struct store *s, int64_t user, const char *pw_hash,
+    int ttl, char *token, size_t len)
 {
 	char	h[AUTH_TOKEN_HASH_MAX];
 	int	rv;
@@ -346,12 +346,15 @@ store_email_link_add(struct store *s, int64_t user, int ttl, char *token,
 	if (rand_token(token, len) == -1)
 		return store_err(s, "getrandom: %s", strerror(errno));
 	(void)auth_token_hash(token, h, sizeof(h));
-	/* One link at a time: a new one voids the old. */
+	/*
+	 * Each sign-up's link waits beside the others (no one voids
+	 * another's): only the expired go.
+	 */
 	if (store_begin(s) == -1)
 		return -1;
-	if (store_run(s, Q_ELINK_CLEAR, "II", user, store_now()) != 0 ||
-	    (rv = store_run(s, Q_ELINK_ADD, "sII", h, user,
-	    store_now() + ttl)) != 0) {
+	if (store_run(s, Q_ELINK_CLEAR, "II", (int64_t)0, store_now()) != 0 ||
+	    (rv = store_run(s, Q_ELINK_ADD, "sIIs", h, user,
+	    store_now() + ttl, pw_hash != NULL ? pw_hash : "")) != 0) {
 		store_rollback(s);
 		token[0] = '\0';
 		return -1;
@@ -359,17 +362,54 @@ store_email_link_add(struct store *s, int64_t user, int ttl, char *token,
 	return store_commit(s);
 }
 
+struct store_link_row {
+	int64_t	user;
+	char	pw_hash[STORE_HASH_MAX];
+};
+
+static void
+store_row_link(sqlite3_stmt *st, void *p)
+{
+	struct store_link_row	*l = p;
+
+	store_cols(st, "Is", &l->user, STORE_STR(l->pw_hash));
+}
+
+int
+store_email_link_get(struct store *s, const char *token, int64_t *user,
+    char *pw_hash, size_t len)
+{
+	struct store_link_row	l;
+	char			h[AUTH_TOKEN_HASH_MAX];
+	int			rv;
+
+	memset(&l, 0, sizeof(l));
+	(void)auth_token_hash(token, h, sizeof(h));
+	if ((rv = store_row(s, Q_ELINK_GET, store_row_link, &l, "sI", h,
+	    store_now())) == 0) {
+		*user = l.user;
+		snprintf(pw_hash, len, "%s", l.pw_hash);
+	}
+	return rv;
+}
+
 int
 store_email_link_take(struct store *s, const char *token, int64_t *user)
 {
-	char	h[AUTH_TOKEN_HASH_MAX];
+	char	h[AUTH_TOKEN_HASH_MAX], pw[STORE_HASH_MAX] = "";
 	int	rv;
 
 	(void)auth_token_hash(token, h, sizeof(h));
 	if (store_begin(s) == -1)
 		return -1;
-	rv = store_row(s, Q_ELINK_TAKE, store_row_int64, user, "sI", h,
-	    store_now());
+	rv = store_email_link_get(s, token, user, pw, sizeof(pw));
+	if (rv == 0)
+		rv = store_row(s, Q_ELINK_TAKE, store_row_int64, user, "sI",
+		    h, store_now());
+	/* The password this link's sign-up chose; the others' links go. */
+	if (rv == 0 && pw[0] != '\0' &&
+	    store_run(s, Q_USER_PW, "Is", *user, pw) != 0)
+		rv = -1;
 	if (rv == 0 && (rv = store_user_verify(s, *user)) != 0)
 		rv = rv == STORE_NOTFOUND ? STORE_NOTFOUND : -1;
 	if (rv == -1) {
@@ -377,6 +417,13 @@ store_email_link_take(struct store *s, const char *token, int64_t *user)
 		return -1;
 	}
 	return store_commit(s) == -1 ? -1 : rv;
+}
+
+int
+store_user_unproved_purge(struct store *s, int age)
+{
+	return store_count(s, Q_USER_UNPROVED_PURGE, "II", store_now() - age,
+	    store_now());
 }
 
 int

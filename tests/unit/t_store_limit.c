@@ -210,7 +210,8 @@ test_proofs(struct store *s)
 {
 	struct store_user	u;
 	char			tok[STORE_TOKEN_MAX], tok2[STORE_TOKEN_MAX];
-	int64_t			id, e, who = 0;
+	char			pw[STORE_HASH_MAX];
+	int64_t			id, e, sq, who = 0;
 
 	store_user_add(s, "+385915555555", NULL, "$argon2id$pin", NULL, &id);
 	store_otp_put(s, "+385915555555", "codehash", 600);
@@ -236,24 +237,43 @@ test_proofs(struct store *s)
 	    store_otp_pin(s, "+385915555555", tok, sizeof(tok)) ==
 	    STORE_NOTFOUND, "an MO voids it with the code");
 	store_user_add(s, NULL, "ann@example.org", "", "$argon2id$pw", &e);
-	tap_ok(store_email_link_add(s, e, 86400, tok, sizeof(tok)) == 0 &&
-	    store_email_link_add(s, e, 86400, tok2, sizeof(tok2)) == 0,
-	    "two links for an address");
-	tap_ok(store_email_link_take(s, tok, &who) == STORE_NOTFOUND,
-	    "the newer voids the older");
+	tap_ok(store_email_link_add(s, e, NULL, 86400, tok, sizeof(tok)) ==
+	    0 && store_email_link_add(s, e, "$argon2id$second", 86400, tok2,
+	    sizeof(tok2)) == 0, "two links for an address");
 	tap_ok(sql_int("SELECT count(*) FROM email_link WHERE length("
-	    "token_hash) = 64") == 1, "a link is kept as a hash");
+	    "token_hash) = 64") == 2, "both wait, kept as hashes");
+	tap_ok(store_email_link_get(s, tok2, &who, pw, sizeof(pw)) == 0 &&
+	    who == e && strcmp(pw, "$argon2id$second") == 0 &&
+	    store_user_get(s, e, &u) == 0 && !u.verified &&
+	    strcmp(u.pw_hash, "$argon2id$pw") == 0,
+	    "get reads a link's password, changes nothing");
 	tap_ok(store_email_link_take(s, tok2, &who) == 0 && who == e &&
-	    store_user_get(s, e, &u) == 0 && u.verified,
-	    "following it proves the address");
-	tap_ok(store_email_link_take(s, tok2, &who) == STORE_NOTFOUND,
-	    "once only");
-	store_email_link_add(s, e, 86400, tok, sizeof(tok));
+	    store_user_get(s, e, &u) == 0 && u.verified &&
+	    strcmp(u.pw_hash, "$argon2id$second") == 0,
+	    "following one proves the address with its sign-up's password");
+	tap_ok(store_email_link_take(s, tok2, &who) == STORE_NOTFOUND &&
+	    store_email_link_take(s, tok, &who) == STORE_NOTFOUND,
+	    "once only, and the other link is void");
+	store_email_link_add(s, e, NULL, 86400, tok, sizeof(tok));
 	sql_exec("UPDATE email_link SET expires = 1");
 	tap_ok(store_email_link_take(s, tok, &who) == STORE_NOTFOUND,
 	    "an expired link proves nothing");
-	tap_ok(store_email_link_add(s, e, 0, tok, sizeof(tok)) == -1 &&
-	    store_email_link_add(s, e, 60, tok, 8) == -1, "bad arguments");
+	store_user_add(s, NULL, "sq@example.org", "", "$argon2id$sq", &sq);
+	store_email_link_add(s, sq, NULL, 86400, tok, sizeof(tok));
+	tap_ok(store_user_unproved_purge(s, 86400) == 0,
+	    "a fresh unproved account stays");
+	sql_exec("UPDATE user SET created = 1 WHERE email = 'sq@example.org'");
+	tap_ok(store_user_unproved_purge(s, 86400) == 0,
+	    "an old one with a live link stays");
+	sql_exec("UPDATE email_link SET expires = 1");
+	sql_exec("UPDATE user SET created = 1");
+	tap_ok(store_user_unproved_purge(s, 86400) == 1 &&
+	    store_user_get(s, sq, &u) == STORE_NOTFOUND &&
+	    store_user_get(s, e, &u) == 0 && store_user_get(s, id, &u) == 0,
+	    "an old unproved address is freed; proved ones and numbers stay");
+	tap_ok(store_email_link_add(s, e, NULL, 0, tok, sizeof(tok)) == -1 &&
+	    store_email_link_add(s, e, NULL, 60, tok, 8) == -1,
+	    "bad arguments");
 }
 
 /*
