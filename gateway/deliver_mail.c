@@ -104,8 +104,12 @@ deliver_mail_link_prepare(struct store *s, struct out *o,
 	mail.to = o->address;
 	mail.subject = "Prove your LiveMail address";
 	mail.text = "Someone, we hope you, signed up to LiveMail with this "
-	    "address. Follow the link within 24 hours to use it; if it was "
-	    "not you, do nothing.";
+	    "address. Open the link within 24 hours and type the password "
+	    "you chose when you signed up: that proves the address for that "
+	    "password. If someone else signed up with it too, the link you "
+	    "follow with your own password is the one that counts and theirs "
+	    "stops working. If it was not you, do nothing: an address nobody "
+	    "proves is free again after 24 hours.";
 	mail.link = o->text;
 	mail.message_id_domain = deliver_mail_domain(cf, addr, sizeof(addr));
 	mail.date = time(NULL);

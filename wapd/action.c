@@ -204,12 +204,8 @@ action_link_mail(struct wreq *wr, struct store *s, int64_t user,
 	    sizeof(token)) == 0) {
 		snprintf(mt->kind, sizeof(mt->kind), "otp");
 		snprintf(mt->dest, sizeof(mt->dest), "%s", wr->a_email);
-		snprintf(mt->text, sizeof(mt->text), "%s/confirm?t=%s\n\n"
-		    "Open it and type the password you chose when you signed "
-		    "up: it proves this address for that password. If "
-		    "someone else signed up with this address, your link "
-		    "still works and theirs stops; unproved sign-ups end "
-		    "after 24 hours.", wr->w->base_url, token);
+		snprintf(mt->text, sizeof(mt->text), "%s/confirm?t=%s",
+		    wr->w->base_url, token);
 		rv = store_mt_add(s, mt) == 0 ? 0 : -1;
 	}
 	if (rv == 0 && store_tx_commit(s) == 0)
