@@ -158,7 +158,7 @@ def link_mail():
 def state(a):
     return (db("SELECT id, verified, pw_hash FROM user WHERE email = ?",
                (a,)),
-            db("SELECT l.token_hash, l.pw_hash, l.expires FROM email_link l"
+            db("SELECT l.token_hash, l.expires FROM email_link l"
                " JOIN user u ON u.id = l.user WHERE u.email = ?"
                " ORDER BY 1", (a,)))
 
@@ -176,73 +176,81 @@ def signup(a, pw, src):
     return c.post("/signup", {"email": a, "password": pw})
 
 
-# The squat: an attacker signs up the victim's address first.
-ATT, VIC = "127.0.0.2", "127.0.0.3"
-victim = "squatted.person@example.org"
-r = signup(victim, "attacker pw 1", ATT)
-ok(r.status == 202, "the attacker's sign-up for the address: 202", r)
-_, atok = link_mail()
-r = signup(victim, "victim pw 22", VIC)
-ok(r.status == 202 and "24 hours" in r.text,
-   "the owner's own sign-up is not refused, the page says what happens",
-   r)
-vtext, vtok = link_mail()
-ok("password you chose" in vtext and "24 hours" in vtext,
-   "the mail says what the link does", vtext)
-before = state(victim)
-ok(len(before[1]) == 2, "two sign-ups wait, each with its link", before)
-c = Web(ATT)
-r = c.get("/confirm?t=" + vtok)
-r2 = req("GET", "/confirm?t=" + atok)
-ok(r.status == 200 and r2.status == 200 and state(victim) == before,
-   "GET /confirm (a mail scanner) changes nothing", state(victim))
-_, _, r = confirm(vtok, "attacker pw 1", ATT)
-ok(r.status == 401 and state(victim) == before,
-   "the owner's link with the attacker's password proves nothing", r)
-v, _, r = confirm(vtok, "victim pw 22", VIC)
-ok(r.status in (302, 303) and "lm" in v.jar and
-   state(victim)[0][0][1] == 1, "the owner proves it with own link and "
-   "password", r)
-a, _, r = confirm(atok, "attacker pw 1", ATT)
-ok(r.status == 404 and "lm" not in a.jar and state(victim)[1] == [],
-   "then the attacker's link fails (voided)", r)
-a = Web(ATT)
-a.get("/signin")
-r = a.post("/signin", {"email": victim, "password": "attacker pw 1"})
-ok(r.status == 401 and "lm" not in a.jar,
-   "the attacker's password does not sign in", r)
-v = Web(VIC)
-v.get("/signin")
-r = v.post("/signin", {"email": victim, "password": "victim pw 22"})
-ok(r.status in (302, 303) and "lm" in v.jar, "the owner's does", r)
-r = signup(victim, "attacker pw 3", ATT)
-ok(r.status == 409, "a proved address: a new sign-up gets 409", r)
+def attacks():
+    # The squat: an attacker signs up the victim's address first.
+    ATT, VIC = "127.0.0.2", "127.0.0.3"
+    victim = "squatted.person@example.org"
+    r = signup(victim, "attacker pw 1", ATT)
+    ok(r.status == 202, "the attacker's sign-up for the address: 202", r)
+    _, atok = link_mail()
+    r = signup(victim, "victim pw 22", VIC)
+    ok(r.status == 202 and "24 hours" in r.text,
+       "the owner's own sign-up is not refused, the page says what happens",
+       r)
+    vtext, vtok = link_mail()
+    ok("password you chose" in vtext and "24 hours" in vtext,
+       "the mail says what the link does", vtext)
+    before = state(victim)
+    ok(len(before[1]) == 2, "two sign-ups wait, each with its link", before)
+    c = Web(ATT)
+    r = c.get("/confirm?t=" + vtok)
+    r2 = req("GET", "/confirm?t=" + atok)
+    ok(r.status == 200 and r2.status == 200 and state(victim) == before,
+       "GET /confirm (a mail scanner) changes nothing", state(victim))
+    _, _, r = confirm(vtok, "attacker pw 1", ATT)
+    ok(r.status == 401 and state(victim) == before,
+       "the owner's link with the attacker's password proves nothing", r)
+    v, _, r = confirm(vtok, "victim pw 22", VIC)
+    ok(r.status in (302, 303) and "lm" in v.jar and
+       state(victim)[0][0][1] == 1, "the owner proves it with own link and "
+       "password", r)
+    a, _, r = confirm(atok, "attacker pw 1", ATT)
+    ok(r.status == 404 and "lm" not in a.jar and state(victim)[1] == [],
+       "then the attacker's link fails (voided)", r)
+    a = Web(ATT)
+    a.get("/signin")
+    r = a.post("/signin", {"email": victim, "password": "attacker pw 1"})
+    ok(r.status == 401 and "lm" not in a.jar,
+       "the attacker's password does not sign in", r)
+    v = Web(VIC)
+    v.get("/signin")
+    r = v.post("/signin", {"email": victim, "password": "victim pw 22"})
+    ok(r.status in (302, 303) and "lm" in v.jar, "the owner's does", r)
+    r = signup(victim, "attacker pw 3", ATT)
+    ok(r.status == 409, "a proved address: a new sign-up gets 409", r)
 
-# An unproved account and its links expire after 24 hours.
-gone = "expired.person@example.org"
-signup(gone, "attacker pw 1", ATT)
-_, otok = link_mail()
-old = state(gone)
-day = int(time.time()) - 86401
-c = sqlite3.connect(DB, timeout=30)
-c.execute("UPDATE user SET created = ? WHERE email = ?", (day, gone))
-c.execute("UPDATE email_link SET expires = ? WHERE user IN (SELECT id FROM"
-          " user WHERE email = ?)", (day, gone))
-c.commit()
-c.close()
-r = signup(gone, "victim pw 22", VIC)
-_, ntok = link_mail()
-new = state(gone)
-ok(r.status == 202 and old[0] and new[0] and old[1] and
-   new[0][0][2] != old[0][0][2] and len(new[1]) == 1 and
-   new[1][0][0] != old[1][0][0] and db("SELECT created > ? FROM user WHERE"
-                                       " email = ?", (day, gone)) == [(1,)],
-   "an expired unproved account is freed: the sign-up makes a new one",
-   (old, new))
-_, _, r = confirm(otok, "attacker pw 1", ATT)
-ok(r.status == 404, "the expired account's link fails", r)
-v, _, r = confirm(ntok, "victim pw 22", VIC)
-ok(r.status in (302, 303) and "lm" in v.jar, "the new one proves it", r)
+    # An unproved account and its links expire after 24 hours.
+    gone = "expired.person@example.org"
+    signup(gone, "attacker pw 1", ATT)
+    _, otok = link_mail()
+    old = state(gone)
+    day = int(time.time()) - 86401
+    c = sqlite3.connect(DB, timeout=30)
+    c.execute("UPDATE user SET created = ? WHERE email = ?", (day, gone))
+    c.execute("UPDATE email_link SET expires = ? WHERE user IN (SELECT id FROM"
+              " user WHERE email = ?)", (day, gone))
+    c.commit()
+    c.close()
+    r = signup(gone, "victim pw 22", VIC)
+    _, ntok = link_mail()
+    new = state(gone)
+    ok(r.status == 202 and old[0] and new[0] and old[1] and
+       new[0][0][2] != old[0][0][2] and len(new[1]) == 1 and
+       new[1][0][0] != old[1][0][0] and
+       db("SELECT created > ? FROM user WHERE email = ?",
+          (day, gone)) == [(1,)],
+       "an expired unproved account is freed: the sign-up makes a new one",
+       (old, new))
+    _, _, r = confirm(otok, "attacker pw 1", ATT)
+    ok(r.status == 404, "the expired account's link fails", r)
+    v, _, r = confirm(ntok, "victim pw 22", VIC)
+    ok(r.status in (302, 303) and "lm" in v.jar, "the new one proves it", r)
+
+
+try:
+    attacks()
+except Exception as e:  # a failure still stops the daemons
+    ok(False, "the squat and expiry steps ran", repr(e))
 
 for p in (wapd.pid, int(os.environ["GW_PID"])):
     os.kill(p, signal.SIGTERM)
