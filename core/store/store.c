@@ -295,6 +295,14 @@ static const char *store_migrations[] = {
 	"UPDATE delivery SET state = 'sent' WHERE channel = 'link'"
 	"  AND state = 'waiting' AND message IN"
 	"  (SELECT id FROM message WHERE state = 2);",
+
+	/*
+	 * Each e-mail sign-up's password waits with its own link (as a
+	 * PIN with its code): whichever link is followed sets its own;
+	 * "" for a link that proves the account's password.
+	 */
+	"ALTER TABLE email_link ADD COLUMN pw_hash TEXT NOT NULL"
+	"  DEFAULT '';",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */
