@@ -279,14 +279,8 @@ character_build(const void *photo, size_t photolen, const char *mtext_in,
 			rv = CHARACTER_EMASK;
 		goto done;
 	}
-	/*
-	 * A smile showing its teeth: the lips apart as the photo's. Moving
-	 * the inner lips moves 2.2 and so MNS: derive the units again, as
-	 * loading the written model does, so face.glb and character.lmm
-	 * animate alike.
-	 */
-	if (face_lips_fit(&adapted, &rgb) == 1 &&
-	    face_model_update(&adapted, err, errlen) == -1)
+	/* A smile showing its teeth: the lips apart as the photo's. */
+	if (face_lips_fit(&adapted, &rgb, err, errlen) == -1)
 		goto done;
 	t2 = clock_mono_sec();
 	if (mkdir(dir, 0755) == -1 && errno != EEXIST) {

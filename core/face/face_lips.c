@@ -243,7 +243,8 @@ face_lips_teeth(struct face_model *m, double ytop, double ybot, int w, int h)
 }
 
 int
-face_lips_fit(struct face_model *m, const struct image *photo)
+face_lips_fit(struct face_model *m, const struct image *photo, char *err,
+    size_t errlen)
 {
 	struct face_lips_box	 b;
 	double			 cx, cl, cr, mw, gap[3], ytop[3], ybot[3];
@@ -308,5 +309,12 @@ face_lips_fit(struct face_model *m, const struct image *photo)
 	m->lipgap = (float)(ytop[0] - ybot[0]);
 	if (m->lipgap > FACE_MODEL_MAX_LIPGAP)
 		m->lipgap = FACE_MODEL_MAX_LIPGAP;
+	/*
+	 * The inner lips carry 2.2, so MNS moved: derive the units again,
+	 * as loading the written model does, so every player of m (the
+	 * renderer, face.glb) animates it as the saved character.
+	 */
+	if (face_model_update(m, err, errlen) == -1)
+		return -1;
 	return 1;
 }

@@ -35,9 +35,12 @@
 
 /*
  * m: a model adapted to photo (face_adapt()). Returns 1 when the lips
- * were found apart and opened (m->lipgap set), 0 when the mouth is shut
- * or the model lacks the lip points (m unchanged).
+ * were found apart and opened (m->lipgap set, the FAP units derived
+ * again since 2.2 moved), 0 when the mouth is shut or the model lacks
+ * the lip points (m unchanged), -1 with err when the moved points leave
+ * no FAP units.
  */
-int	face_lips_fit(struct face_model *m, const struct image *photo);
+int	face_lips_fit(struct face_model *m, const struct image *photo,
+	    char *err, size_t errlen);
 
 #endif
