@@ -74,24 +74,6 @@
 #define CREATE_DRAFTS_MAX	1024
 #define CREATE_DRAFT_TTL	3600	/* seconds */
 
-enum create_draft_state {
-	CREATE_DRAFT_FREE = 0,
-	CREATE_DRAFT_DECODING,		/* upload job in the photo pool */
-	CREATE_DRAFT_READY,		/* waiting for its mask */
-	CREATE_DRAFT_BUILDING		/* build job in the photo pool */
-};
-
-struct create_draft {
-	enum create_draft_state	 state;
-	char			 token[STORE_TOKEN_MAX];
-	int64_t			 user;
-	time_t			 created;
-	int			 w, h, detected, public;
-	int			 jpeg;		/* the file's format */
-	char			 name[STORE_NAME_MAX];
-	struct mask		 mask;		/* the starting points */
-};
-
 /* Every draft the loop holds. */
 struct create_drafts {
 	struct create_draft	 d[CREATE_DRAFTS_MAX];
@@ -123,6 +105,7 @@ struct create_job {
 	int			 status;	/* 0, or the HTTP status */
 	char			 notice[512];	/* for the user */
 	int			 w, h, detected, jpeg;
+	int			 vw, vh;	/* the phone's view */
 	int64_t			 id;
 	char			 log[700];
 };
@@ -132,6 +115,13 @@ create_draft_path(const struct wapd *w, const char *token, char *buf,
     size_t len)
 {
 	snprintf(buf, len, "%s/draft-%s", w->tmp_dir, token);
+}
+
+void
+create_view_path(const struct wapd *w, const char *token, char *buf,
+    size_t len)
+{
+	snprintf(buf, len, "%s/draft-%s.view", w->tmp_dir, token);
 }
 
 /* The slot of draft token if user owns it, else -1. */
@@ -156,6 +146,8 @@ create_release(struct wapd *w, int slot)
 	char	path[CONF_PATH + 64];
 
 	create_draft_path(w, w->drafts->d[slot].token, path, sizeof(path));
+	(void)unlink(path);
+	create_view_path(w, w->drafts->d[slot].token, path, sizeof(path));
 	(void)unlink(path);
 	memset(&w->drafts->d[slot], 0, sizeof(w->drafts->d[slot]));
 }
@@ -299,6 +291,40 @@ create_write(const char *path, const uint8_t *buf, size_t len)
 	return 0;
 }
 
+/*
+ * The photo shrunk for a phone's screen (CREATE_VIEW_W x CREATE_VIEW_H
+ * at most), as raw RGB rows beside the draft: the phone editor
+ * (phonecreate.c) draws the mask on it for every look without decoding
+ * the photo again.
+ */
+static int
+create_write_view(struct create_job *cj, const struct image *rgb)
+{
+	struct image	v;
+	char		path[CONF_PATH + 80];
+	double		s;
+	int		rv;
+
+	s = (double)CREATE_VIEW_W / rgb->w;
+	if ((double)CREATE_VIEW_H / rgb->h < s)
+		s = (double)CREATE_VIEW_H / rgb->h;
+	if (s > 1)
+		s = 1;
+	cj->vw = (int)(rgb->w * s + 0.5);
+	cj->vh = (int)(rgb->h * s + 0.5);
+	if (cj->vw < 1)
+		cj->vw = 1;
+	if (cj->vh < 1)
+		cj->vh = 1;
+	memset(&v, 0, sizeof(v));
+	if (photo_scale(rgb, cj->vw, cj->vh, &v) == -1)
+		return -1;
+	snprintf(path, sizeof(path), "%s.view", cj->path);
+	rv = create_write(path, v.px, v.stride * (size_t)v.h);
+	image_free(&v);
+	return rv;
+}
+
 static void __attribute__((format(printf, 3, 4)))
 create_fail(struct create_job *cj, int status, const char *fmt, ...)
 {
@@ -343,6 +369,11 @@ create_run_decode(struct create_job *cj)
 	cj->w = rgb.w;
 	cj->h = rgb.h;
 	cj->detected = mask_detect(&rgb, &cj->mask) == 1;
+	if (create_write_view(cj, &rgb) == -1) {
+		image_free(&rgb);
+		create_fail(cj, 500, "Please try again later.");
+		return;
+	}
 	if (png_encode(&rgb, &enc, &enclen, err, sizeof(err)) == -1)
 		enc = NULL;
 	/* Noise-like photos: a lower quality until the bytes fit. */
@@ -490,6 +521,18 @@ create_form(struct wreq *wr, int status, const char *notice,
 	    sizeof(err)), &po, err);
 }
 
+void
+create_steps(const struct create_draft *d, int *small, int *large)
+{
+	int	m = d->w > d->h ? d->w : d->h;
+
+	/* About a view pixel and five: what a thumb can aim on 176 px. */
+	*small = (m + CREATE_VIEW_W / 2) / CREATE_VIEW_W;
+	if (*small < 1)
+		*small = 1;
+	*large = 5 * *small;
+}
+
 /* The mask editor over draft slot, starting from m. */
 static void
 create_editor(struct wreq *wr, int slot, const struct mask *m,
@@ -499,6 +542,7 @@ create_editor(struct wreq *wr, int slot, const struct mask *m,
 	struct page_draft		 pd;
 	struct page_ctx			 c;
 	struct page_out			 po;
+	const char			*sel;
 	char				 err[256];
 
 	memset(&pd, 0, sizeof(pd));
@@ -508,9 +552,43 @@ create_editor(struct wreq *wr, int slot, const struct mask *m,
 	pd.w = d->w;
 	pd.h = d->h;
 	pd.detected = d->detected;
+	/* The phone editor's: its view, the point picked, the steps. */
+	pd.vw = d->vw;
+	pd.vh = d->vh;
+	pd.seq = d->seq;
+	sel = http_param(wr, "p");
+	pd.sel = sel != NULL ? mask_lookup(sel, strlen(sel)) : -1;
+	create_steps(d, &pd.small, &pd.large);
 	reply_page_ctx(wr, &c);
 	reply_built(wr, page_mask(&c, &pd, m, text, notice, status, &po, err,
 	    sizeof(err)), &po, err);
+}
+
+struct create_draft *
+create_draft_get(struct wreq *wr, const char *token, int *slot)
+{
+	int	i;
+
+	if (!wr->signed_in || (i = create_find(wr->w, token,
+	    wr->user.id)) == -1 || wr->w->drafts->d[i].state ==
+	    CREATE_DRAFT_DECODING) {
+		reply_notice(wr, 404, "That photo is gone; upload it again.");
+		return NULL;
+	}
+	if (wr->w->drafts->d[i].state == CREATE_DRAFT_BUILDING) {
+		reply_notice(wr, 409, "This character is being made.");
+		return NULL;
+	}
+	if (slot != NULL)
+		*slot = i;
+	return &wr->w->drafts->d[i];
+}
+
+void
+create_show(struct wreq *wr, int slot, const char *notice, int status)
+{
+	create_editor(wr, slot, &wr->w->drafts->d[slot].mask, NULL, notice,
+	    status);
 }
 
 static void
@@ -535,6 +613,8 @@ create_done(struct workers_job *j)
 			d->h = cj->h;
 			d->detected = cj->detected;
 			d->jpeg = cj->jpeg;
+			d->vw = cj->vw;
+			d->vh = cj->vh;
 			d->mask = cj->mask;
 			log_info("%" PRIu64 " wapd photo-uploaded user=%" PRId64
 			    " bytes=%zu size=%dx%d face=%s", wr->id, d->user,
@@ -743,16 +823,8 @@ create_get_draft(struct wreq *wr, const char *arg, const char *ext)
 	int	slot;
 
 	(void)ext;
-	if ((slot = create_find(wr->w, arg, wr->user.id)) == -1 ||
-	    wr->w->drafts->d[slot].state == CREATE_DRAFT_DECODING) {
-		reply_notice(wr, 404, "That photo is gone; upload it again.");
-		return;
-	}
-	if (wr->w->drafts->d[slot].state == CREATE_DRAFT_BUILDING) {
-		reply_notice(wr, 409, "This character is being made.");
-		return;
-	}
-	create_editor(wr, slot, &wr->w->drafts->d[slot].mask, NULL, NULL, 200);
+	if (create_draft_get(wr, arg, &slot) != NULL)
+		create_show(wr, slot, NULL, 200);
 }
 
 static void
@@ -800,8 +872,9 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 	struct create_draft	*d;
 	struct create_job	*cj;
 	struct mask		 m;
-	const char		*text;
+	const char		*text, *dr;
 	char			 err[512], notice[600];
+	char			 mtext[MASK_FORMAT_MAX];
 	int			 slot, rv;
 
 	(void)ext;
@@ -816,6 +889,11 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 		return;
 	}
 	text = evhttp_find_header(&wr->form, "mask");
+	/* The phone editor posts "draft": the points as nudged. */
+	if ((text == NULL || *text == '\0') && (dr = evhttp_find_header(
+	    &wr->form, "draft")) != NULL && strcmp(dr, "1") == 0 &&
+	    mask_format(&d->mask, mtext, sizeof(mtext)) > 0)
+		text = mtext;
 	if (text == NULL || *text == '\0') {
 		create_editor(wr, slot, &d->mask, NULL, "Place the points "
 		    "first.", 400);

@@ -23,10 +23,37 @@
 #ifndef LM_WAPD_CREATE_H
 #define LM_WAPD_CREATE_H
 
+#include <stdint.h>
 #include <time.h>
 
 #include "http.h"
+#include "mask.h"
 #include "route.h"
+#include "store.h"
+
+/* The phone's view of a draft's photo, in pixels at most. */
+#define CREATE_VIEW_W	176
+#define CREATE_VIEW_H	208
+
+enum create_draft_state {
+	CREATE_DRAFT_FREE = 0,
+	CREATE_DRAFT_DECODING,		/* upload job in the photo pool */
+	CREATE_DRAFT_READY,		/* waiting for its mask */
+	CREATE_DRAFT_BUILDING		/* build job in the photo pool */
+};
+
+struct create_draft {
+	enum create_draft_state	 state;
+	char			 token[STORE_TOKEN_MAX];
+	int64_t			 user;
+	time_t			 created;
+	int			 w, h, detected, public;
+	int			 jpeg;		/* the file's format */
+	int			 vw, vh;	/* its phone view */
+	unsigned		 seq;		/* nudges so far */
+	char			 name[STORE_NAME_MAX];
+	struct mask		 mask;		/* the points (nudged) */
+};
 
 /* Their routes, ended by a NULL handler. */
 extern const struct route	create_routes[];
@@ -38,5 +65,19 @@ void			 create_drafts_free(struct create_drafts *);
 void	create_expire(struct wapd *, time_t now);
 /* At start: remove draft files left over by a wapd that died. */
 void	create_clean_tmp(const char *tmp_dir);
+
+/*
+ * For the phone editor (phonecreate.c): the viewer's own draft token,
+ * ready for its mask (its slot in *slot), else NULL after a 404 or 409
+ * reply; the mask page over it (reply_* frees wr); the path of its
+ * view (CREATE_VIEW_W x CREATE_VIEW_H RGB rows at most, vw x vh); the
+ * small and large nudges in photo pixels.
+ */
+struct create_draft	*create_draft_get(struct wreq *, const char *token,
+			    int *slot);
+void	create_show(struct wreq *, int slot, const char *notice, int status);
+void	create_view_path(const struct wapd *, const char *token, char *buf,
+	    size_t len);
+void	create_steps(const struct create_draft *, int *small, int *large);
 
 #endif

@@ -9,6 +9,7 @@ wapd_libwapd_a_SOURCES = wapd/server.c wapd/server.h \
 	wapd/route.c wapd/route.h wapd/reply.c wapd/reply.h \
 	wapd/http.c wapd/http.h wapd/page.c wapd/page.h \
 	wapd/pcache.c wapd/pcache.h \
+	wapd/phonecreate.c wapd/phonecreate.h \
 	wapd/workers.c wapd/workers.h
 
 sbin_PROGRAMS += livemail-wapd

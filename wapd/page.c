@@ -805,15 +805,24 @@ done:
 	return rv;
 }
 
-/* Characters are made on the web; phones pick one and send. */
+/*
+ * WML 1.x cannot upload: the photo goes by MMS to the short code
+ * (livemail-gateway(8), MMS PHOTOS), or the character is made on the
+ * web.
+ */
 static int
 page_web_only(const struct page_ctx *c, struct page_out *out, char *err,
     size_t errlen)
 {
-	char	text[CONF_STR + 64];
+	char	text[2 * CONF_STR + 160];
 
-	snprintf(text, sizeof(text), "New characters are made on the web: "
-	    "%s/create", c->base);
+	if (c->short_code != NULL && *c->short_code != '\0')
+		snprintf(text, sizeof(text), "Send a photo of a face by MMS "
+		    "to %s: your new character comes back by SMS. Or make it "
+		    "on the web: %s/create", c->short_code, c->base);
+	else
+		snprintf(text, sizeof(text), "New characters are made on the "
+		    "web: %s/create", c->base);
 	return page_notice(c, 200, text, out, err, errlen);
 }
 
@@ -826,7 +835,7 @@ page_create(const struct page_ctx *c, const char *name, int public,
 	xmlNodePtr	n;
 	char		max[32];
 
-	if (c->markup != NEGOTIATE_HTML)
+	if (c->markup == NEGOTIATE_WML)
 		return page_web_only(c, out, err, errlen);
 	if ((n = page_form(c, "create", "Sign in to make a character.", notice,
 	    &d, err, errlen)) == NULL)
@@ -839,6 +848,8 @@ page_create(const struct page_ctx *c, const char *name, int public,
 	else
 		snprintf(max, sizeof(max), "%ld kB", max_upload / 1024);
 	view_attr(&d, n, "max", max);
+	if (c->short_code != NULL && *c->short_code != '\0')
+		view_attr(&d, n, "mms", c->short_code);
 	return page_finish(c, &d, status, out, err, errlen);
 }
 
@@ -849,6 +860,24 @@ page_attr_num(struct view_doc *d, xmlNodePtr n, const char *name, double v)
 
 	snprintf(buf, sizeof(buf), "%.2f", v);
 	view_attr(d, n, name, buf);
+}
+
+/* The phone editor's image of the mask and its nudges (wml/README). */
+static void
+page_mask_view(struct view_doc *d, xmlNodePtr n, const struct page_draft *dr)
+{
+	xmlNodePtr	v;
+
+	v = view_node(d, n, "view");
+	view_attr_int(d, v, "w", dr->vw);
+	view_attr_int(d, v, "h", dr->vh);
+	view_attr_int(d, v, "seq", (long long)dr->seq);
+	view_attr_int(d, v, "small", dr->small);
+	view_attr_int(d, v, "large", dr->large);
+	if (dr->sel >= 0 && dr->sel < MASK_NPOINTS) {
+		view_attr(d, v, "sel", mask_points[dr->sel].fdp);
+		view_attr(d, v, "selname", mask_points[dr->sel].name);
+	}
 }
 
 int
@@ -862,7 +891,7 @@ page_mask(const struct page_ctx *c, const struct page_draft *dr,
 	int		 i, len;
 	double		 r;
 
-	if (c->markup != NEGOTIATE_HTML)
+	if (c->markup == NEGOTIATE_WML)
 		return page_web_only(c, out, err, errlen);
 	if (page_start(c, "mask", &d, err, errlen) == -1)
 		return -1;
@@ -878,6 +907,8 @@ page_mask(const struct page_ctx *c, const struct page_draft *dr,
 	p = view_node(&d, n, "photo");
 	view_attr_int(&d, p, "w", dr->w);
 	view_attr_int(&d, p, "h", dr->h);
+	if (c->markup == NEGOTIATE_XHTMLMP)
+		page_mask_view(&d, n, dr);
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		p = view_node(&d, n, "point");
 		view_attr(&d, p, "id", mask_points[i].fdp);

@@ -45,6 +45,7 @@ struct page_ctx {
 	const struct store_user	*user;		/* NULL: signed out */
 	const char		*session;	/* put in links, or NULL */
 	const char		*csrf;		/* form token or NULL */
+	const char		*short_code;	/* MMS photos; NULL: none */
 };
 
 struct page_out {
@@ -100,11 +101,13 @@ int	page_notice(const struct page_ctx *, int status, const char *text,
 void	page_out_free(struct page_out *);
 
 /*
- * The web's character creation, HTML only (other markups get a notice
- * that sends them to the web): the upload form, prefilled after an
- * error (max_upload: the size a photo may have, for the form's text),
- * and the mask editor over an uploaded photo, with points m and the
- * text of the mask field (the user's own after an error; NULL: m's).
+ * Character creation: the upload form, prefilled after an error
+ * (max_upload: the size a photo may have, for the form's text), and
+ * the mask editor over an uploaded photo, with points m and the text
+ * of the mask field (the user's own after an error; NULL: m's). HTML
+ * drags the points (editor.js), XHTML-MP nudges them with links over
+ * an image of the mask; WML 1.x, which cannot upload, is told to send
+ * the photo by MMS to the short code, or to use the web.
  */
 struct page_draft {
 	const char	*token;		/* capability of the draft */
@@ -112,6 +115,11 @@ struct page_draft {
 	int		 public;
 	int		 w, h;		/* the photo as displayed */
 	int		 detected;	/* m is mask_detect()'s, not default */
+	/* XHTML-MP (the phone editor): the image of the mask, vw x vh. */
+	int		 vw, vh;
+	unsigned	 seq;		/* changes with every nudge */
+	int		 sel;		/* the point picked, or -1 */
+	int		 small, large;	/* the nudges, photo pixels */
 };
 
 int	page_create(const struct page_ctx *, const char *name, int public,

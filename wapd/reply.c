@@ -191,6 +191,7 @@ reply_page_ctx(struct wreq *wr, struct page_ctx *c)
 	c->view = wr->w->view;
 	c->base = wr->w->base_url;
 	c->markup = wr->neg.markup;
+	c->short_code = wr->w->conf.gateway.short_code;
 	if (wr->signed_in) {
 		c->user = &wr->user;
 		c->csrf = wr->ses.csrf;

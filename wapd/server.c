@@ -55,6 +55,7 @@
 #include "notify.h"
 #include "pageget.h"
 #include "pcache.h"
+#include "phonecreate.h"
 #include "reply.h"
 #include "route.h"
 #include "server.h"
@@ -75,13 +76,15 @@
 /*
  * Every URL of livemail-wapd(8), URLS: each handler file's table. The
  * web's character creation (create.c: the photo upload, multipart/
- * form-data up to limits.max-upload, and the mask editor) is HTML only,
- * as are the scripts and the progress page's long poll.
+ * form-data up to limits.max-upload, and the mask editor) is HTML and
+ * XHTML-MP (phonecreate.c nudges the points on phones); the scripts and
+ * the progress page's long poll are HTML only.
  */
 static const struct route *const server_tables[] = {
 	pageget_routes,
 	action_routes,
 	create_routes,
+	phonecreate_routes,
 	media_routes,
 	longpoll_routes,
 	mmsget_routes,

@@ -68,6 +68,8 @@
 		<xsl:when test="/page/@name = 'message'">Message</xsl:when>
 		<xsl:when test="/page/@name = 'inbox'">Inbox</xsl:when>
 		<xsl:when test="/page/@name = 'outbox'">Sent</xsl:when>
+		<xsl:when test="/page/@name = 'create'">New character</xsl:when>
+		<xsl:when test="/page/@name = 'mask'">Place the points</xsl:when>
 		<xsl:otherwise>LiveMail</xsl:otherwise>
 	</xsl:choose>
 </xsl:template>
@@ -148,6 +150,13 @@
 					<xsl:call-template name="link">
 						<xsl:with-param name="path" select="'/outbox'"/>
 						<xsl:with-param name="label" select="'Sent'"/>
+					</xsl:call-template>
+				</li>
+				<li>
+					<xsl:call-template name="link">
+						<xsl:with-param name="path" select="'/create'"/>
+						<xsl:with-param name="label"
+						    select="'New character'"/>
 					</xsl:call-template>
 				</li>
 			</xsl:when>
@@ -483,6 +492,186 @@
 		<xsl:otherwise><p>No messages.</p></xsl:otherwise>
 	</xsl:choose>
 	<xsl:call-template name="pager"/>
+</xsl:template>
+
+<!--
+ Character creation on the phone (wml/README, "The phone editor"): the
+ upload form, then the mask drawn on the photo as an image with links
+ that pick a point and move it by a small or a large step.
+-->
+<xsl:template match="page[@name = 'create']" mode="body">
+	<xsl:variable name="c" select="create"/>
+	<xsl:choose>
+		<xsl:when test="/page/@user">
+			<form enctype="multipart/form-data">
+				<xsl:call-template name="action">
+					<xsl:with-param name="path" select="'/create'"/>
+				</xsl:call-template>
+				<p>
+					<xsl:text>Name:</xsl:text><br/>
+					<input type="text" name="name" maxlength="63"
+					    value="{$c/@name}"/><br/>
+					<xsl:value-of select="concat('Photo of a face (',
+					    $c/@max, ' at most):')"/><br/>
+					<input type="file" name="photo"
+					    accept="image/*"/><br/>
+					<input type="checkbox" name="public" value="1">
+						<xsl:if test="$c/@public = '1'">
+							<xsl:attribute name="checked">checked</xsl:attribute>
+						</xsl:if>
+					</input>
+					<xsl:text> Anyone may use it</xsl:text><br/>
+					<xsl:call-template name="csrf"/>
+					<input type="submit" value="Upload"/>
+				</p>
+			</form>
+		</xsl:when>
+		<xsl:otherwise>
+			<p>
+				<xsl:call-template name="link">
+					<xsl:with-param name="path" select="'/signin'"/>
+					<xsl:with-param name="label" select="'Sign in'"/>
+				</xsl:call-template>
+			</p>
+		</xsl:otherwise>
+	</xsl:choose>
+	<xsl:if test="$c/@mms">
+		<p>
+			<xsl:value-of select="concat('No upload on your phone? Send ',
+			    'the photo by MMS to ', $c/@mms, '.')"/>
+		</p>
+	</xsl:if>
+</xsl:template>
+
+<!-- A nudge link: label, dx, dy (photo pixels). -->
+<xsl:template name="nudge">
+	<xsl:param name="label"/>
+	<xsl:param name="dx" select="0"/>
+	<xsl:param name="dy" select="0"/>
+	<xsl:variable name="m" select="/page/mask"/>
+	<xsl:call-template name="link">
+		<xsl:with-param name="path"
+		    select="concat('/create/', $m/@token, '/nudge')"/>
+		<xsl:with-param name="query" select="concat('p=', $m/view/@sel,
+		    '&amp;dx=', $dx, '&amp;dy=', $dy)"/>
+		<xsl:with-param name="label" select="$label"/>
+	</xsl:call-template>
+</xsl:template>
+
+<xsl:template match="page[@name = 'mask']" mode="body">
+	<xsl:variable name="m" select="mask"/>
+	<xsl:variable name="v" select="$m/view"/>
+	<xsl:variable name="s" select="$v/@small"/>
+	<xsl:variable name="l" select="$v/@large"/>
+	<xsl:if test="$m/@detected = '0'">
+		<p><strong>No face found, place the points.</strong></p>
+	</xsl:if>
+	<p>
+		<img width="{$v/@w}" height="{$v/@h}"
+		    alt="The points on your photo">
+			<xsl:attribute name="src">
+				<xsl:call-template name="url">
+					<xsl:with-param name="path"
+					    select="concat('/create/', $m/@token,
+					    '/view')"/>
+					<xsl:with-param name="query"
+					    select="concat('p=', $v/@sel, '&amp;v=',
+					    $v/@seq)"/>
+				</xsl:call-template>
+			</xsl:attribute>
+		</img>
+	</p>
+	<xsl:choose>
+		<xsl:when test="$v/@sel">
+			<p>
+				<xsl:value-of select="concat('Moving ', $v/@sel, ' ',
+				    $v/@selname, ' (red) by ', $s, ' or ', $l,
+				    ' px:')"/><br/>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'Up'"/>
+					<xsl:with-param name="dy" select="-$s"/>
+				</xsl:call-template>
+				<xsl:text> </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'UP'"/>
+					<xsl:with-param name="dy" select="-$l"/>
+				</xsl:call-template>
+				<xsl:text> | </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'Down'"/>
+					<xsl:with-param name="dy" select="$s"/>
+				</xsl:call-template>
+				<xsl:text> </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'DOWN'"/>
+					<xsl:with-param name="dy" select="$l"/>
+				</xsl:call-template>
+				<br/>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'Left'"/>
+					<xsl:with-param name="dx" select="-$s"/>
+				</xsl:call-template>
+				<xsl:text> </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'LEFT'"/>
+					<xsl:with-param name="dx" select="-$l"/>
+				</xsl:call-template>
+				<xsl:text> | </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'Right'"/>
+					<xsl:with-param name="dx" select="$s"/>
+				</xsl:call-template>
+				<xsl:text> </xsl:text>
+				<xsl:call-template name="nudge">
+					<xsl:with-param name="label" select="'RIGHT'"/>
+					<xsl:with-param name="dx" select="$l"/>
+				</xsl:call-template>
+			</p>
+		</xsl:when>
+		<xsl:otherwise>
+			<p>Pick a point to move it:</p>
+		</xsl:otherwise>
+	</xsl:choose>
+	<form>
+		<xsl:call-template name="action">
+			<xsl:with-param name="path"
+			    select="concat('/create/', $m/@token)"/>
+		</xsl:call-template>
+		<p>
+			<input type="hidden" name="draft" value="1"/>
+			<xsl:call-template name="csrf"/>
+			<input type="submit">
+				<xsl:attribute name="value">
+					<xsl:value-of select="concat('Create ', $m/@name)"/>
+				</xsl:attribute>
+			</input>
+		</p>
+	</form>
+	<ol>
+		<xsl:for-each select="$m/point">
+			<li>
+				<xsl:choose>
+					<xsl:when test="@id = $v/@sel">
+						<strong>
+							<xsl:value-of select="concat(@id, ' ',
+							    @name)"/>
+						</strong>
+					</xsl:when>
+					<xsl:otherwise>
+						<xsl:call-template name="link">
+							<xsl:with-param name="path"
+							    select="concat('/create/',
+							    $m/@token)"/>
+							<xsl:with-param name="query"
+							    select="concat('p=', @id)"/>
+							<xsl:with-param name="label"
+							    select="concat(@id, ' ', @name)"/>
+						</xsl:call-template>
+					</xsl:otherwise>
+				</xsl:choose>
+			</li>
+		</xsl:for-each>
+	</ol>
 </xsl:template>
 
 <xsl:template match="page" mode="body"/>

@@ -267,6 +267,7 @@ render_one(struct render *r, const char *name, enum negotiate_markup m,
 	c.store = r->s;
 	c.view = r->v;
 	c.base = "http://wap.example.net:8080";
+	c.short_code = "54321";
 	c.markup = m;
 	if (who != ANON) {
 		c.user = who == ANN ? &r->f->a : &r->f->b;
@@ -397,6 +398,13 @@ g_draft(struct page_draft *pd, struct mask *m, int detected)
 	pd->w = 256;
 	pd->h = 192;
 	pd->detected = detected;
+	/* The phone editor's: a 176 x 132 view, 2.1 picked when found. */
+	pd->vw = 176;
+	pd->vh = 132;
+	pd->seq = 3;
+	pd->sel = detected ? MASK_FP_2_1 : -1;
+	pd->small = 1;
+	pd->large = 5;
 	mask_default(pd->w, pd->h, m);
 	m->y[MASK_FP_2_1] += 1.5;
 }
