@@ -106,6 +106,7 @@ struct create_job {
 	char			 notice[512];	/* for the user */
 	int			 w, h, detected, jpeg;
 	int			 vw, vh;	/* the phone's view */
+	int			 crop[4];	/* of the photo: x, y, w, h */
 	int64_t			 id;
 	char			 log[700];
 };
@@ -292,32 +293,72 @@ create_write(const char *path, const uint8_t *buf, size_t len)
 }
 
 /*
- * The photo shrunk for a phone's screen (CREATE_VIEW_W x CREATE_VIEW_H
- * at most), as raw RGB rows beside the draft: the phone editor
- * (phonecreate.c) draws the mask on it for every look without decoding
- * the photo again.
+ * The region of the photo a phone shows: the points' box with a third
+ * of its size round it, on the photo, so the face fills a small screen.
+ */
+static void
+create_view_crop(const struct mask *m, int w, int h, int crop[4])
+{
+	double	x0 = w, y0 = h, x1 = 0, y1 = 0, mg;
+	int	i;
+
+	for (i = 0; i < MASK_NPOINTS; i++) {
+		x0 = m->x[i] < x0 ? m->x[i] : x0;
+		y0 = m->y[i] < y0 ? m->y[i] : y0;
+		x1 = m->x[i] > x1 ? m->x[i] : x1;
+		y1 = m->y[i] > y1 ? m->y[i] : y1;
+	}
+	mg = ((x1 - x0) > (y1 - y0) ? x1 - x0 : y1 - y0) / 3 + 8;
+	x0 = x0 - mg < 0 ? 0 : x0 - mg;
+	y0 = y0 - mg < 0 ? 0 : y0 - mg;
+	x1 = x1 + mg > w ? w : x1 + mg;
+	y1 = y1 + mg > h ? h : y1 + mg;
+	crop[0] = (int)x0;
+	crop[1] = (int)y0;
+	crop[2] = (int)(x1 + 0.5) - crop[0];
+	crop[3] = (int)(y1 + 0.5) - crop[1];
+	if (crop[2] < 16 || crop[3] < 16) {
+		crop[0] = crop[1] = 0;
+		crop[2] = w;
+		crop[3] = h;
+	}
+}
+
+/*
+ * The face's region of the photo shrunk for a phone's screen
+ * (CREATE_VIEW_W x CREATE_VIEW_H at most), as raw RGB rows beside the
+ * draft: the phone editor (phonecreate.c) draws the mask on it for
+ * every look without decoding the photo again.
  */
 static int
 create_write_view(struct create_job *cj, const struct image *rgb)
 {
-	struct image	v;
+	struct image	c, v;
 	char		path[CONF_PATH + 80];
 	double		s;
-	int		rv;
+	int		rv, y;
 
-	s = (double)CREATE_VIEW_W / rgb->w;
-	if ((double)CREATE_VIEW_H / rgb->h < s)
-		s = (double)CREATE_VIEW_H / rgb->h;
-	if (s > 1)
-		s = 1;
-	cj->vw = (int)(rgb->w * s + 0.5);
-	cj->vh = (int)(rgb->h * s + 0.5);
-	if (cj->vw < 1)
-		cj->vw = 1;
-	if (cj->vh < 1)
-		cj->vh = 1;
+	create_view_crop(&cj->mask, rgb->w, rgb->h, cj->crop);
+	s = (double)CREATE_VIEW_W / cj->crop[2];
+	if ((double)CREATE_VIEW_H / cj->crop[3] < s)
+		s = (double)CREATE_VIEW_H / cj->crop[3];
+	cj->vw = (int)(cj->crop[2] * s + 0.5);
+	cj->vh = (int)(cj->crop[3] * s + 0.5);
+	cj->vw = cj->vw < 1 ? 1 : cj->vw > CREATE_VIEW_W ? CREATE_VIEW_W :
+	    cj->vw;
+	cj->vh = cj->vh < 1 ? 1 : cj->vh > CREATE_VIEW_H ? CREATE_VIEW_H :
+	    cj->vh;
+	memset(&c, 0, sizeof(c));
 	memset(&v, 0, sizeof(v));
-	if (photo_scale(rgb, cj->vw, cj->vh, &v) == -1)
+	if (image_alloc(&c, cj->crop[2], cj->crop[3], 3) == -1)
+		return -1;
+	for (y = 0; y < c.h; y++)
+		memcpy(c.px + (size_t)y * c.stride, rgb->px +
+		    (size_t)(y + cj->crop[1]) * rgb->stride +
+		    (size_t)cj->crop[0] * 3, (size_t)c.w * 3);
+	rv = photo_scale(&c, cj->vw, cj->vh, &v);
+	image_free(&c);
+	if (rv == -1)
 		return -1;
 	snprintf(path, sizeof(path), "%s.view", cj->path);
 	rv = create_write(path, v.px, v.stride * (size_t)v.h);
@@ -524,7 +565,7 @@ create_form(struct wreq *wr, int status, const char *notice,
 void
 create_steps(const struct create_draft *d, int *small, int *large)
 {
-	int	m = d->w > d->h ? d->w : d->h;
+	int	m = d->crop[2] > d->crop[3] ? d->crop[2] : d->crop[3];
 
 	/* About a view pixel and five: what a thumb can aim on 176 px. */
 	*small = (m + CREATE_VIEW_W / 2) / CREATE_VIEW_W;
@@ -615,11 +656,13 @@ create_done(struct workers_job *j)
 			d->jpeg = cj->jpeg;
 			d->vw = cj->vw;
 			d->vh = cj->vh;
+			memcpy(d->crop, cj->crop, sizeof(d->crop));
 			d->mask = cj->mask;
 			log_info("%" PRIu64 " wapd photo-uploaded user=%" PRId64
-			    " bytes=%zu size=%dx%d face=%s", wr->id, d->user,
-			    cj->photolen, d->w, d->h, d->detected ?
-			    "detected" : "default");
+			    " bytes=%zu size=%dx%d face=%s view=%dx%d+%d+%d",
+			    wr->id, d->user, cj->photolen, d->w, d->h,
+			    d->detected ? "detected" : "default", d->crop[2],
+			    d->crop[3], d->crop[0], d->crop[1]);
 			snprintf(loc, sizeof(loc), "/create/%s", d->token);
 			reply_redirect(wr, loc);
 		}

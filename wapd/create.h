@@ -50,6 +50,7 @@ struct create_draft {
 	int			 w, h, detected, public;
 	int			 jpeg;		/* the file's format */
 	int			 vw, vh;	/* its phone view */
+	int			 crop[4];	/* the view's region: x y w h */
 	unsigned		 seq;		/* nudges so far */
 	char			 name[STORE_NAME_MAX];
 	struct mask		 mask;		/* the points (nudged) */
@@ -70,8 +71,9 @@ void	create_clean_tmp(const char *tmp_dir);
  * For the phone editor (phonecreate.c): the viewer's own draft token,
  * ready for its mask (its slot in *slot), else NULL after a 404 or 409
  * reply; the mask page over it (reply_* frees wr); the path of its
- * view (CREATE_VIEW_W x CREATE_VIEW_H RGB rows at most, vw x vh); the
- * small and large nudges in photo pixels.
+ * view (the face's region crop of the photo as CREATE_VIEW_W x
+ * CREATE_VIEW_H RGB rows at most, vw x vh); the small and large nudges
+ * in photo pixels.
  */
 struct create_draft	*create_draft_get(struct wreq *, const char *token,
 			    int *slot);

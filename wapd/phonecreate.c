@@ -110,7 +110,7 @@ phonecreate_dot(struct image *im, int cx, int cy, int r, const uint8_t *rgb)
 }
 
 void
-phonecreate_draw(struct image *im, const struct mask *m, int w, int h,
+phonecreate_draw(struct image *im, const struct mask *m, const int crop[4],
     int sel)
 {
 	static const uint8_t	 black[3] = { 0, 0, 0 };
@@ -120,14 +120,15 @@ phonecreate_draw(struct image *im, const struct mask *m, int w, int h,
 		{ 60, 255, 60 }		/* the subject's right */
 	};
 	static const uint8_t	 picked[3] = { 255, 0, 40 };
-	double			 sx = (double)im->w / w, sy = (double)im->h / h;
+	double			 sx = (double)im->w / crop[2];
+	double			 sy = (double)im->h / crop[3];
 	int			 i, k, x, y, c;
 
 	for (i = 0; i < MASK_NPOINTS; i++) {
 		if (i == sel)
 			continue;
-		x = (int)(m->x[i] * sx + 0.5);
-		y = (int)(m->y[i] * sy + 0.5);
+		x = (int)((m->x[i] - crop[0]) * sx + 0.5);
+		y = (int)((m->y[i] - crop[1]) * sy + 0.5);
 		c = mask_points[i].side == MASK_SIDE_LEFT ? 1 :
 		    mask_points[i].side == MASK_SIDE_RIGHT ? 2 : 0;
 		phonecreate_dot(im, x, y, 2, black);
@@ -136,8 +137,8 @@ phonecreate_draw(struct image *im, const struct mask *m, int w, int h,
 	if (sel < 0 || sel >= MASK_NPOINTS)
 		return;
 	/* The point picked: a red cross over everything, seen at once. */
-	x = (int)(m->x[sel] * sx + 0.5);
-	y = (int)(m->y[sel] * sy + 0.5);
+	x = (int)((m->x[sel] - crop[0]) * sx + 0.5);
+	y = (int)((m->y[sel] - crop[1]) * sy + 0.5);
 	for (k = -6; k <= 6; k++) {
 		phonecreate_dot(im, x + k, y, 1, black);
 		phonecreate_dot(im, x, y + k, 1, black);
@@ -207,7 +208,7 @@ phonecreate_get_view(struct wreq *wr, const char *arg, const char *ext)
 	}
 	p = http_param(wr, "p");
 	sel = p != NULL && strlen(p) <= 8 ? mask_lookup(p, strlen(p)) : -1;
-	phonecreate_draw(&im, &d->mask, d->w, d->h, sel);
+	phonecreate_draw(&im, &d->mask, d->crop, sel);
 	if (gif_enc_still(&im, &gif, &len, err, sizeof(err)) == -1) {
 		image_free(&im);
 		reply_fail(wr, err);

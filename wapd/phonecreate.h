@@ -47,8 +47,12 @@ int	phonecreate_nudge_parse(const char *p, const char *dx,
 /* Move the point of m (on a w x h photo) by n, kept on the photo. */
 void	phonecreate_move(struct mask *m, int w, int h,
 	    const struct phonecreate_nudge *n);
-/* Draw m (in w x h photo pixels) on its view im; sel crossed, or -1. */
-void	phonecreate_draw(struct image *im, const struct mask *m, int w,
-	    int h, int sel);
+/*
+ * Draw m (photo pixels) on im, the view of the photo's region crop (x,
+ * y, w, h); the point sel crossed in red, or -1. Points off the view
+ * are not drawn.
+ */
+void	phonecreate_draw(struct image *im, const struct mask *m,
+	    const int crop[4], int sel);
 
 #endif

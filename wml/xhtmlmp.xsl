@@ -584,8 +584,11 @@
 	<xsl:choose>
 		<xsl:when test="$v/@sel">
 			<p>
+				<xsl:variable name="pt"
+				    select="$m/point[@id = $v/@sel]"/>
 				<xsl:value-of select="concat('Moving ', $v/@sel, ' ',
-				    $v/@selname, ' (red) by ', $s, ' or ', $l,
+				    $v/@selname, ' (red, at ', round($pt/@x), ',',
+				    round($pt/@y), ') by ', $s, ' or ', $l,
 				    ' px:')"/><br/>
 				<xsl:call-template name="nudge">
 					<xsl:with-param name="label" select="'Up'"/>
