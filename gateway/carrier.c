@@ -46,6 +46,7 @@
 #include "kannel.h"
 #include "log.h"
 #include "mm7.h"
+#include "mmsmo.h"
 #include "mo.h"
 #include "outmsg.h"
 #include "smsc.h"
@@ -643,6 +644,11 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	}
 	ct = evhttp_find_header(evhttp_request_get_input_headers(req),
 	    "Content-Type");
+	/* A phone's MMS to the short code: a photo (mmsmo.c). */
+	if (mmsmo_is_deliver(evbuffer_pullup(in, -1), len)) {
+		mmsmo_http(req, gw);
+		return;
+	}
 	if (len > MM7_RSP_MAX) {
 		snprintf(err, sizeof(err), "request over %u bytes",
 		    MM7_RSP_MAX);

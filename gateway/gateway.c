@@ -54,6 +54,7 @@
 #include "linep.h"
 #include "linep_run.h"
 #include "log.h"
+#include "mm7.h"
 #include "notify.h"
 #include "session.h"
 #include "store.h"
@@ -63,7 +64,8 @@
 
 #define GATEWAY_RESUME_MS	250	/* retry accept after EMFILE */
 #define GATEWAY_RL_KEYS	100000	/* rate-limit keys held at most */
-#define GATEWAY_CARRIER_BODY	(256 * 1024) /* post-url MOs, MM7 reports */
+/* post-url MOs, MM7 reports, and MM7 DeliverReqs with a photo */
+#define GATEWAY_CARRIER_BODY	MM7_DELIVER_MAX
 
 static void
 gateway_limits(struct gateway *gw)

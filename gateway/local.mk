@@ -10,7 +10,8 @@ gateway_libgateway_a_SOURCES = gateway/gateway_state.h \
 	gateway/linep_run.h gateway/work.c gateway/work.h gateway/carrier.c \
 	gateway/carrier.h gateway/mo.c gateway/mo.h gateway/deliver.c \
 	gateway/deliver.h gateway/deliver_out.c gateway/deliver_out.h \
-	gateway/deliver_sms.c gateway/deliver_mms.c gateway/deliver_mail.c
+	gateway/deliver_sms.c gateway/deliver_mms.c gateway/deliver_mail.c \
+	gateway/mmsmo.c gateway/mmsmo.h
 
 # Carrier links (SMPP 3.4 ESME, Kannel hooks) and the parsers under them
 # (the line protocol, SMS commands): a library that the daemon, the tests

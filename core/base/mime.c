@@ -51,6 +51,60 @@ mime_base64(const void *src, size_t n, char *out)
 	return o;
 }
 
+long
+mime_base64_decode(const char *p, size_t n, uint8_t *out, size_t max)
+{
+	uint32_t	v = 0;
+	size_t		i, o = 0;
+	int		k = 0, pad = 0, c;
+
+	for (i = 0; i < n; i++) {
+		c = (unsigned char)p[i];
+		if (c == '\r' || c == '\n' || c == ' ' || c == '\t')
+			continue;
+		if (c == '=') {
+			pad++;
+			continue;
+		}
+		if (pad > 0)
+			return -1;
+		if (c >= 'A' && c <= 'Z')
+			c -= 'A';
+		else if (c >= 'a' && c <= 'z')
+			c = c - 'a' + 26;
+		else if (c >= '0' && c <= '9')
+			c = c - '0' + 52;
+		else if (c == '+')
+			c = 62;
+		else if (c == '/')
+			c = 63;
+		else
+			return -1;
+		v = v << 6 | (uint32_t)c;
+		if (++k == 4) {
+			if (o + 3 > max)
+				return -1;
+			out[o++] = (uint8_t)(v >> 16);
+			out[o++] = (uint8_t)(v >> 8);
+			out[o++] = (uint8_t)v;
+			v = 0;
+			k = 0;
+		}
+	}
+	/* A last group of 2 or 3 characters: 1 or 2 octets. */
+	if (k == 1 || pad > 2 || (pad > 0 && k + pad != 4))
+		return -1;
+	if (k > 1) {
+		if (o + (size_t)(k - 1) > max)
+			return -1;
+		v <<= 6 * (4 - k);
+		out[o++] = (uint8_t)(v >> 16);
+		if (k == 3)
+			out[o++] = (uint8_t)(v >> 8);
+	}
+	return (long)o;
+}
+
 void
 mime_base64_lines(struct wbuf *b, const void *src, size_t len, size_t cols)
 {

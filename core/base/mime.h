@@ -41,6 +41,14 @@ size_t	mime_base64(const void *p, size_t n, char *out);
 void	mime_base64_lines(struct wbuf *b, const void *p, size_t len,
 	    size_t cols);
 
+/*
+ * Decode the base64 of n characters at p (RFC 2045 §6.8: line breaks
+ * and blanks skipped, '=' padding only at the end) into out, which
+ * holds max octets; the length decoded, or -1 on any other character,
+ * misplaced padding, a stray final character or more than max octets.
+ */
+long	mime_base64_decode(const char *p, size_t n, uint8_t *out, size_t max);
+
 /* RFC 7230 §3.2.6 tchar: what a header token or a bare value holds. */
 int	mime_tchar(int c);
 

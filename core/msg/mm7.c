@@ -23,6 +23,7 @@
 #include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -1416,8 +1417,8 @@ mm7_report_parse(const void *buf, size_t len, const char *content_type,
 	return rv;
 }
 
-int
-mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
+static int
+mm7_rsp(const char *element, const char *transaction_id, const char *mm7_ns,
     int status_code, const char *status_text, struct wbuf *out, char *err,
     size_t errlen)
 {
@@ -1451,7 +1452,7 @@ mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
 		mm7_xml_escape(out, transaction_id);
 		wbuf_addstr(out, "</mm7:TransactionID>\r\n</env:Header>\r\n");
 	}
-	wbuf_printf(out, "<env:Body>\r\n<DeliveryReportRsp xmlns=\"%s\">\r\n",
+	wbuf_printf(out, "<env:Body>\r\n<%s xmlns=\"%s\">\r\n", element,
 	    ns);
 	/* The version's major must be the schema's release (REL-5: 5.x). */
 	mm7_element(out, "MM7Version", strstr(ns, "/REL-5-") != NULL ?
@@ -1460,11 +1461,301 @@ mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
 	    status_code);
 	if (text != NULL && *text != '\0')
 		mm7_element(out, "StatusText", text);
-	wbuf_addstr(out, "</Status>\r\n</DeliveryReportRsp>\r\n</env:Body>\r\n"
-	    "</env:Envelope>\r\n");
+	wbuf_printf(out, "</Status>\r\n</%s>\r\n</env:Body>\r\n"
+	    "</env:Envelope>\r\n", element);
 	if (wbuf_failed(out)) {
 		out->len = start;
 		return err_set(err, errlen, "out of memory");
 	}
 	return 0;
+}
+
+int
+mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
+    int status_code, const char *status_text, struct wbuf *out, char *err,
+    size_t errlen)
+{
+	return mm7_rsp("DeliveryReportRsp", transaction_id, mm7_ns,
+	    status_code, status_text, out, err, errlen);
+}
+
+int
+mm7_deliver_rsp(const char *transaction_id, const char *mm7_ns,
+    int status_code, const char *status_text, struct wbuf *out, char *err,
+    size_t errlen)
+{
+	return mm7_rsp("DeliverRsp", transaction_id, mm7_ns, status_code,
+	    status_text, out, err, errlen);
+}
+
+/* One part of a multipart body: its head's fields and its body. */
+struct mm7_mpart {
+	char		 ctype[MM7_ID_MAX + 1];	/* "" when none */
+	char		 cid[MM7_ID_MAX + 1];
+	char		 cte[32];
+	const uint8_t	*data;
+	size_t		 len;
+};
+
+/*
+ * The parts of a multipart body of type ctype (RFC 2046 §5.1.1, CRLF or
+ * a bare LF), at most max of them, into parts; their number, or -1.
+ */
+static int
+mm7_split(const uint8_t *buf, size_t len, const char *ctype,
+    struct mm7_mpart *parts, int max, char *err, size_t errlen)
+{
+	char		 bnd[80], dash[84];
+	const uint8_t	*end = buf + len, *q, *body, *hend;
+	size_t		 dl;
+	int		 n = 0;
+
+	if (mm7_ctype_param(ctype, "boundary", bnd, sizeof(bnd)) == -1 ||
+	    strlen(bnd) > 70)
+		return err_set(err, errlen, "a multipart without a boundary "
+		    "of 1 to 70 characters");
+	dl = (size_t)snprintf(dash, sizeof(dash), "--%s", bnd);
+	if (len >= dl && memcmp(buf, dash, dl) == 0)
+		q = buf;
+	else {
+		for (q = buf; (q = memchr(q, '\n', (size_t)(end - q))) != NULL;
+		    q++)
+			if ((size_t)(end - q - 1) >= dl &&
+			    memcmp(q + 1, dash, dl) == 0)
+				break;
+		if (q == NULL)
+			goto nodelim;
+		q++;
+	}
+	for (;;) {
+		q += dl;
+		if (end - q >= 2 && q[0] == '-' && q[1] == '-')
+			return n;
+		while (q < end && (*q == ' ' || *q == '\t'))
+			q++;
+		if (q < end && *q == '\r')
+			q++;
+		if (q >= end || *q != '\n')
+			goto nodelim;
+		body = ++q;
+		for (;; q++) {
+			if ((q = memchr(q, '\n', (size_t)(end - q))) == NULL)
+				goto nodelim;
+			if ((size_t)(end - q - 1) >= dl &&
+			    memcmp(q + 1, dash, dl) == 0)
+				break;
+		}
+		if (n == max)
+			return err_set(err, errlen, "more than %d parts", max);
+		if (body < q && (body[0] == '\n' || (body[0] == '\r' &&
+		    body + 1 < q && body[1] == '\n')))
+			hend = body;
+		else if ((hend = memmem(body, (size_t)(q + 1 - body),
+		    "\n\r\n", 3)) == NULL && (hend = memmem(body,
+		    (size_t)(q + 1 - body), "\n\n", 2)) == NULL)
+			return err_set(err, errlen, "part %d has no empty line "
+			    "after its header", n + 1);
+		else
+			hend++;
+		memset(&parts[n], 0, sizeof(parts[n]));
+		(void)mm7_part_header(body, hend, "Content-Type",
+		    parts[n].ctype, sizeof(parts[n].ctype));
+		(void)mm7_part_header(body, hend, "Content-ID", parts[n].cid,
+		    sizeof(parts[n].cid));
+		(void)mm7_part_header(body, hend, "Content-Transfer-Encoding",
+		    parts[n].cte, sizeof(parts[n].cte));
+		hend += hend[0] == '\r' ? 2 : 1;
+		parts[n].data = hend;
+		parts[n].len = hend >= q ? 0 : (size_t)(q - hend) -
+		    (q[-1] == '\r');
+		n++;
+		q++;
+	}
+nodelim:
+	return err_set(err, errlen, "a multipart body without its delimiters");
+}
+
+/* The fields of the DeliverReq in doc; its Content href into cid. */
+static int
+mm7_deliver_tree(const xmlDoc *doc, struct mm7_deliver *d, char *cid,
+    size_t cidlen, char *err, size_t errlen)
+{
+	xmlNode		*root, *header, *body, *req, *n;
+	xmlChar		*href;
+	const char	*ns;
+
+	root = xmlDocGetRootElement(doc);
+	if (!mm7_elem_is(root, "Envelope", MM7_IN_ENV))
+		return err_set(err, errlen, "not a SOAP 1.1 Envelope");
+	if ((header = mm7_child(root, "Header", MM7_IN_ENV)) == NULL ||
+	    (n = mm7_child(header, "TransactionID", MM7_IN_MM7)) == NULL ||
+	    mm7_text(n, d->transaction_id, sizeof(d->transaction_id), 0) ==
+	    -1 || mm7_id_ok("TransactionID", d->transaction_id, 1, NULL, 0) ==
+	    -1) {
+		d->transaction_id[0] = '\0';
+		return err_set(err, errlen, "no usable Header/TransactionID");
+	}
+	if ((body = mm7_child(root, "Body", MM7_IN_ENV)) == NULL ||
+	    (req = mm7_first_element(body)) == NULL)
+		return err_set(err, errlen, "no SOAP Body or an empty one");
+	if (!mm7_elem_is(req, "DeliverReq", MM7_IN_MM7))
+		return err_set(err, errlen, "the Body holds %.64s, not a "
+		    "DeliverReq", (const char *)req->name);
+	ns = req->ns != NULL && req->ns->href != NULL ?
+	    (const char *)req->ns->href : "";
+	if (mm7_ns_ok(ns))
+		snprintf(d->mm7_ns, sizeof(d->mm7_ns), "%s", ns);
+	if ((n = mm7_child(req, "Sender", MM7_IN_MM7)) == NULL ||
+	    mm7_address(n, d->sender, sizeof(d->sender)) == -1)
+		return err_set(err, errlen, "no Sender with a Number, "
+		    "RFC2822Address or ShortCode of 1 to %zu octets",
+		    sizeof(d->sender) - 1);
+	if ((n = mm7_child(req, "Recipients", MM7_IN_MM7)) != NULL &&
+	    (n = mm7_first_element(n)) != NULL &&
+	    mm7_address(n, d->recipient, sizeof(d->recipient)) == -1)
+		d->recipient[0] = '\0';
+	if ((n = mm7_child(req, "LinkedID", MM7_IN_MM7)) != NULL &&
+	    mm7_text(n, d->linked_id, sizeof(d->linked_id), 0) == -1)
+		return err_set(err, errlen, "LinkedID over %zu octets",
+		    sizeof(d->linked_id) - 1);
+	if ((n = mm7_child(req, "Subject", MM7_IN_MM7)) != NULL)
+		(void)mm7_text(n, d->subject, sizeof(d->subject), 1);
+	if ((n = mm7_child(req, "Content", MM7_IN_MM7)) == NULL ||
+	    (href = xmlGetProp(n, (const xmlChar *)"href")) == NULL)
+		return err_set(err, errlen, "no Content href: a DeliverReq "
+		    "without a message");
+	if (strncasecmp((const char *)href, "cid:", 4) != 0 ||
+	    strlen((const char *)href + 4) == 0 ||
+	    strlen((const char *)href + 4) >= cidlen) {
+		xmlFree(href);
+		return err_set(err, errlen, "Content href is not a cid: URL");
+	}
+	snprintf(cid, cidlen, "%s", (const char *)href + 4);
+	xmlFree(href);
+	return 0;
+}
+
+/* Is a part's type one of the photos we read? */
+static int
+mm7_is_photo(const char *ct)
+{
+	return mm7_ctype_is(ct, "image/jpeg") || mm7_ctype_is(ct,
+	    "image/jpg") || mm7_ctype_is(ct, "image/png") ||
+	    mm7_ctype_is(ct, "image/gif") || mm7_ctype_is(ct, "image/bmp");
+}
+
+/* The photo part p decoded into d; -2 when over max octets. */
+static int
+mm7_take_photo(const struct mm7_mpart *p, size_t max, struct mm7_deliver *d,
+    char *err, size_t errlen)
+{
+	long	n;
+
+	if (p->cte[0] != '\0' && strcasecmp(p->cte, "base64") != 0 &&
+	    strcasecmp(p->cte, "binary") != 0 && strcasecmp(p->cte,
+	    "8bit") != 0)
+		return err_set(err, errlen, "the image comes in %.32s, not "
+		    "base64, binary or 8bit", p->cte);
+	if (strcasecmp(p->cte, "base64") != 0 ? p->len > max :
+	    p->len / 4 * 3 > max + max / 16 + 3) {
+		err_set(err, errlen, "the image is over %zu octets", max);
+		return -2;
+	}
+	if ((d->photo = malloc(p->len > 0 ? p->len : 1)) == NULL)
+		return err_set(err, errlen, "out of memory");
+	if (strcasecmp(p->cte, "base64") == 0) {
+		if ((n = mime_base64_decode((const char *)p->data, p->len,
+		    d->photo, p->len)) < 0) {
+			free(d->photo);
+			d->photo = NULL;
+			return err_set(err, errlen, "the image's base64 is "
+			    "broken");
+		}
+		d->photo_len = (size_t)n;
+	} else {
+		memcpy(d->photo, p->data, p->len);
+		d->photo_len = p->len;
+	}
+	if (d->photo_len > max || d->photo_len == 0) {
+		free(d->photo);
+		d->photo = NULL;
+		err_set(err, errlen, "the image is empty or over %zu octets",
+		    max);
+		return d->photo_len == 0 ? -1 : -2;
+	}
+	snprintf(d->photo_type, sizeof(d->photo_type), "%.*s",
+	    (int)strcspn(p->ctype, "; \t"), p->ctype);
+	return 0;
+}
+
+/* The message's part (content) to d: its first photo, its parts. */
+static int
+mm7_deliver_content(const struct mm7_mpart *content, size_t max,
+    struct mm7_deliver *d, char *err, size_t errlen)
+{
+	struct mm7_mpart	parts[MM7_PARTS_MAX];
+	int			n, i;
+
+	if (!mm7_ctype_is(content->ctype, "multipart/mixed") &&
+	    !mm7_ctype_is(content->ctype, "multipart/related")) {
+		d->nparts = 1;
+		return mm7_is_photo(content->ctype) ? mm7_take_photo(content,
+		    max, d, err, errlen) : 0;
+	}
+	if ((n = mm7_split(content->data, content->len, content->ctype,
+	    parts, MM7_PARTS_MAX, err, errlen)) == -1)
+		return -1;
+	d->nparts = n;
+	for (i = 0; i < n; i++)
+		if (mm7_is_photo(parts[i].ctype))
+			return mm7_take_photo(&parts[i], max, d, err, errlen);
+	return 0;
+}
+
+int
+mm7_deliver_parse(const void *buf, size_t len, const char *content_type,
+    size_t photo_max, struct mm7_deliver *d, char *err, size_t errlen)
+{
+	struct mm7_mpart	 top[MM7_PARTS_MAX + 2];
+	char			 cid[MM7_ID_MAX + 1], start[MM7_ID_MAX + 1];
+	xmlDocPtr		 doc;
+	int			 n, i, soap = 0, rv = -1;
+
+	memset(d, 0, sizeof(*d));
+	if (len == 0 || len > MM7_DELIVER_MAX)
+		return err_set(err, errlen, "a request of 1 to %u octets, not "
+		    "%zu", MM7_DELIVER_MAX, len);
+	if (content_type == NULL || !mm7_ctype_is(content_type,
+	    "multipart/related"))
+		return err_set(err, errlen, "a DeliverReq comes as "
+		    "multipart/related (SOAP with attachments)");
+	if ((n = mm7_split(buf, len, content_type, top, MM7_PARTS_MAX + 2,
+	    err, errlen)) == -1)
+		return -1;
+	if (mm7_ctype_param(content_type, "start", start, sizeof(start)) ==
+	    0) {
+		for (soap = -1, i = 0; i < n; i++)
+			if (mm7_cid_eq(top[i].cid, start))
+				soap = i;
+	}
+	if (n < 2 || soap < 0 || (!mm7_ctype_is(top[soap].ctype, "text/xml") &&
+	    !mm7_ctype_is(top[soap].ctype, "application/xml")))
+		return err_set(err, errlen, "no text/xml SOAP part and a "
+		    "message part");
+	if (top[soap].len == 0 || top[soap].len > MM7_RSP_MAX)
+		return err_set(err, errlen, "the SOAP part is empty or over "
+		    "%u octets", MM7_RSP_MAX);
+	if ((doc = mm7_xml_read(top[soap].data, top[soap].len, "request",
+	    err, errlen)) == NULL)
+		return -1;
+	rv = mm7_deliver_tree(doc, d, cid, sizeof(cid), err, errlen);
+	xmlFreeDoc(doc);
+	if (rv == -1)
+		return -1;
+	for (i = 0; i < n; i++)
+		if (i != soap && mm7_cid_eq(top[i].cid, cid))
+			return mm7_deliver_content(&top[i], photo_max, d, err,
+			    errlen);
+	return err_set(err, errlen, "no part has the Content-ID %s of the "
+	    "Content href", cid);
 }

@@ -24,6 +24,7 @@
 #define LM_MM7_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "mms.h"
 #include "wbuf.h"
@@ -240,6 +241,46 @@ int	mm7_report_parse(const void *buf, size_t len,
  * code, out of memory.
  */
 int	mm7_report_rsp(const char *transaction_id, const char *mm7_ns,
+	    int status_code, const char *status_text, struct wbuf *out,
+	    char *err, size_t errlen);
+
+/*
+ * DeliverReq (23.140 §8.7.3, MM7_deliver.REQ): a phone's MMS to our
+ * short code, SOAP with attachments (multipart/related, the SOAP part
+ * first or named by start=, its Content href="cid:..." naming the
+ * message's part: one image, or a multipart/mixed or related of at most
+ * MM7_PARTS_MAX parts). The first image/jpeg, image/png, image/gif or
+ * image/bmp part of at most photo_max octets (binary, 8bit or base64)
+ * is decoded into photo (malloc'd; NULL when the message has none).
+ */
+#define MM7_DELIVER_MAX	(MM7_CONTENT_MAX + 64u * 1024)	/* a request */
+
+struct mm7_deliver {
+	char	transaction_id[128];	/* SOAP Header TransactionID */
+	char	mm7_ns[256];		/* to echo, "" if none */
+	char	sender[128];		/* Sender/Number (or RFC2822Address,
+					 * ShortCode), as given */
+	char	recipient[128];		/* Recipients/To/..., "" if none */
+	char	linked_id[128];		/* LinkedID, "" if none */
+	char	subject[MM7_SUBJECT_MAX + 1];	/* "" if none */
+	int	nparts;			/* media parts of the message */
+	char	photo_type[64];		/* the image's, "" when none */
+	uint8_t	*photo;			/* malloc'd, NULL when none */
+	size_t	 photo_len;
+};
+
+/*
+ * 0 with d filled (free d->photo), or -1 with err: the transaction and
+ * namespace are kept in d when they were read, for the answer's 4004.
+ * A message whose parts hold no image parses: d->photo is NULL.
+ * -2: the image is over photo_max octets (d->photo NULL, d->nparts set).
+ */
+int	mm7_deliver_parse(const void *buf, size_t len,
+	    const char *content_type, size_t photo_max, struct mm7_deliver *d,
+	    char *err, size_t errlen);
+
+/* DeliverRsp (23.140 §8.7.3) for a DeliverReq, as mm7_report_rsp. */
+int	mm7_deliver_rsp(const char *transaction_id, const char *mm7_ns,
 	    int status_code, const char *status_text, struct wbuf *out,
 	    char *err, size_t errlen);
 

@@ -72,6 +72,9 @@ EXTRA_DIST += tests/integ/gateway_smpp.sh tests/integ/gateway_smpp.py \
 	tests/integ/gateway_deliver.py tests/integ/gateway_mm1.sh \
 	tests/integ/gateway_mm1.py tests/integ/tshark_lib.py \
 	tests/integ/carrier_lib.py tests/integ/node_lib.sh
+# Characters from phones' MMS: MM7 DeliverReq, the SMS reply.
+TESTS += tests/integ/gateway_mmsmo.sh
+EXTRA_DIST += tests/integ/gateway_mmsmo.sh tests/integ/gateway_mmsmo.py
 TESTS += tests/integ/renderd.sh
 EXTRA_DIST += tests/integ/renderd.sh
 

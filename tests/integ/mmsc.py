@@ -517,6 +517,50 @@ def report_req(ns, version, tid, mid, number, sender, status):
            escape(status))))
 
 
+def deliver_req(ns, tid, sender, recipient, subject, parts,
+                content_cid="mms-content"):
+    """An MMSC's DeliverReq (23.140 §8.7.3; a phone's MMS to a short
+    code) as SOAP with attachments: (content-type, body). parts is a list
+    of (content-type, bytes); a binary part goes in base64 (RFC 2045
+    §6.8), the message as a multipart/related with a SMIL first, as
+    phones send it."""
+    snd = "<Sender><Number>%s</Number></Sender>" % escape(sender)
+    subj = "<Subject>%s</Subject>" % escape(subject) if subject else ""
+    soap = envelope(ns, tid, (
+        '<DeliverReq xmlns="%s"><MM7Version>5.3.0</MM7Version>'
+        '<MMSRelayServerID>lm-test-mmsc</MMSRelayServerID>'
+        '<LinkedID>lm-linked-%s</LinkedID>%s<Recipients><To><ShortCode>%s'
+        '</ShortCode></To></Recipients>%s<Priority>Normal</Priority>'
+        '<Content href="cid:%s"/></DeliverReq>'
+        % (ns, escape(tid), snd, escape(recipient), subj,
+           escape(content_cid))))
+    inner_b = "=_lm_test_inner_" + tid
+    inner = b""
+    smil = (b'<smil><body><par dur="5s"><img src="photo"/></par></body>'
+            b'</smil>')
+    for i, (ct, data) in enumerate([("application/smil", smil)] + parts):
+        inner += ("--%s\r\nContent-Type: %s\r\nContent-ID: <p%d>\r\n"
+                  % (inner_b, ct, i)).encode()
+        if ct.startswith("text/") or ct == "application/smil":
+            inner += b"\r\n" + data + b"\r\n"
+        else:
+            inner += (b"Content-Transfer-Encoding: base64\r\n\r\n" +
+                      base64.encodebytes(data).replace(b"\n", b"\r\n") +
+                      b"\r\n")
+    inner += ("--%s--\r\n" % inner_b).encode()
+    outer_b = "=_lm_test_outer_" + tid
+    body = ("--%s\r\nContent-Type: text/xml; charset=\"utf-8\"\r\n"
+            "Content-ID: <soap-start>\r\n\r\n" % outer_b).encode()
+    body += soap + ("\r\n--%s\r\nContent-Type: multipart/related; "
+                    "boundary=\"%s\"; type=\"application/smil\"\r\n"
+                    "Content-ID: <%s>\r\n\r\n"
+                    % (outer_b, inner_b, content_cid)).encode()
+    body += inner + ("\r\n--%s--\r\n" % outer_b).encode()
+    ctype = ('multipart/related; boundary="%s"; type="text/xml"; '
+             'start="<soap-start>"' % outer_b)
+    return ctype, body
+
+
 def check_report_rsp(code, data, tid):
     """'' when data is a DeliveryReportRsp 1000 for tid, else why not."""
     if code != 200:
