@@ -33,6 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <event2/buffer.h>
 #include <event2/http.h>
@@ -173,11 +174,49 @@ mmsmo_check(struct mmsmo_job *j, struct store *s)
 	j->stage = MMSMO_BUILD;
 }
 
+/*
+ * No face found: the photo, re-encoded without its metadata, waits as
+ * DATA/tmp/mms-USER-TOKEN.jpg for its owner's phone to place the points
+ * (livemail-wapd(8), /create/mms/TOKEN), and the SMS carries that link.
+ */
+static void
+mmsmo_draft(struct mmsmo_job *j, const struct image *rgb)
+{
+	const struct conf	*cf = &j->gw->conf;
+	uint8_t			*jpg = NULL;
+	size_t			 len = 0;
+	char			 tok[STORE_TOKEN_MAX], path[CONF_PATH + 96];
+	char			 err[256], dir[CONF_PATH + 16];
+	FILE			*fp;
+	int			 ok = 0;
+
+	snprintf(dir, sizeof(dir), "%s/tmp", cf->data_dir);
+	if (rand_token(tok, sizeof(tok)) == 0 && (mkdir(dir, 0700) == 0 ||
+	    errno == EEXIST) && photo_encode_jpeg(rgb, 92, &jpg, &len, err,
+	    sizeof(err)) == PHOTO_OK) {
+		snprintf(path, sizeof(path), "%s/mms-%" PRId64 "-%s.jpg", dir,
+		    j->user, tok);
+		if ((fp = fopen(path, "wx")) != NULL) {
+			ok = fwrite(jpg, 1, len, fp) == len;
+			if (fclose(fp) != 0 || !ok) {
+				ok = 0;
+				(void)unlink(path);
+			}
+		}
+	}
+	free(jpg);
+	if (ok)
+		mmsmo_reply(j, "LiveMail: no face found in your photo, place "
+		    "the points: %s/create/mms/%s", cf->base_url, tok);
+	else
+		mmsmo_reply(j, "LiveMail: no face found in your photo, place "
+		    "the points: %s/create", cf->base_url);
+}
+
 /* On the CPU pool: the photo, its face, the adapted character. */
 static void
 mmsmo_build(struct mmsmo_job *j)
 {
-	const struct conf	*cf = &j->gw->conf;
 	struct image		 rgb;
 	char			 err[512], mtext[MASK_FORMAT_MAX];
 	char			 generic[PATH_MAX], tok[STORE_TOKEN_MAX];
@@ -195,13 +234,13 @@ mmsmo_build(struct mmsmo_job *j)
 		return;
 	}
 	rv = mask_detect(&rgb, &j->mask);
-	image_free(&rgb);
 	if (rv != 1) {
 		/* Never a generic face in silence: the user places them. */
-		mmsmo_reply(j, "LiveMail: no face found in your photo, place "
-		    "the points: %s/create", cf->base_url);
+		mmsmo_draft(j, &rgb);
+		image_free(&rgb);
 		return;
 	}
+	image_free(&rgb);
 	if ((n = mask_format(&j->mask, mtext, sizeof(mtext))) == -1 ||
 	    rand_token(tok, sizeof(tok)) == -1 || (mkdir(j->dir, 0750) == -1 &&
 	    errno != EEXIST)) {

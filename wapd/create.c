@@ -244,7 +244,9 @@ create_clean_tmp(const char *tmp_dir)
 	if ((d = opendir(tmp_dir)) == NULL)
 		return;
 	while ((de = readdir(d)) != NULL) {
-		if (strncmp(de->d_name, "draft-", 6) != 0 ||
+		/* mms-: photos of MMS with no face (livemail-gateway). */
+		if ((strncmp(de->d_name, "draft-", 6) != 0 &&
+		    strncmp(de->d_name, "mms-", 4) != 0) ||
 		    (size_t)snprintf(path, sizeof(path), "%s/%s", tmp_dir,
 		    de->d_name) >= sizeof(path))
 			continue;
@@ -772,6 +774,13 @@ static void
 create_start(struct wreq *wr, const char *name, int public,
     const struct multipart_part *photo)
 {
+	create_from_photo(wr, name, public, photo->data, photo->len);
+}
+
+void
+create_from_photo(struct wreq *wr, const char *name, int public,
+    const uint8_t *data, size_t len)
+{
 	struct wapd		*w = wr->w;
 	struct create_draft	*d;
 	struct create_job	*cj;
@@ -793,15 +802,15 @@ create_start(struct wreq *wr, const char *name, int public,
 	d->public = public;
 	snprintf(d->name, sizeof(d->name), "%s", name);
 	if ((cj = create_job_new(wr, CREATE_JOB_DECODE, slot)) == NULL ||
-	    (cj->photo = malloc(photo->len)) == NULL) {
+	    (cj->photo = malloc(len)) == NULL) {
 		free(cj);
 		memset(d, 0, sizeof(*d));
 		reply_busy(wr);
 		return;
 	}
 	/* A copy for the worker: the request's buffer is the loop's. */
-	memcpy(cj->photo, photo->data, photo->len);
-	cj->photolen = photo->len;
+	memcpy(cj->photo, data, len);
+	cj->photolen = len;
 	cj->public = public;
 	snprintf(cj->name, sizeof(cj->name), "%s", name);
 	if (workers_submit(w->photo, &cj->job, create_run, create_done) ==

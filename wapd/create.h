@@ -81,5 +81,11 @@ void	create_show(struct wreq *, int slot, const char *notice, int status);
 void	create_view_path(const struct wapd *, const char *token, char *buf,
 	    size_t len);
 void	create_steps(const struct create_draft *, int *small, int *large);
+/*
+ * A new draft of the viewer's from len bytes of a photo (copied), as an
+ * upload: decoded in the photo pool, then a redirect to its editor.
+ */
+void	create_from_photo(struct wreq *, const char *name, int public,
+	    const uint8_t *data, size_t len);
 
 #endif

@@ -31,13 +31,17 @@
 
 #include "create.h"
 #include "err.h"
+#include "file.h"
 #include "gif_enc.h"
 #include "image.h"
 #include "log.h"
 #include "mask.h"
 #include "phonecreate.h"
+#include "photo.h"
 #include "reply.h"
 #include "route.h"
+#include "store.h"
+#include "store_limit.h"
 
 /* A decimal integer of at most 5 digits, a '-' allowed; -1 if not. */
 static int
@@ -254,11 +258,48 @@ phonecreate_get_nudge(struct wreq *wr, const char *arg, const char *ext)
 	reply_redirect(wr, loc);
 }
 
+/*
+ * GET /create/mms/TOKEN: the photo of an MMS in which livemail-gateway
+ * found no face (DATA/tmp/mms-USER-TOKEN.jpg, written for its sender)
+ * becomes a draft of the viewer's, if it is theirs, once: its editor
+ * places the points. Another account's token is not found.
+ */
+static void
+phonecreate_get_mms(struct wreq *wr, const char *arg, const char *ext)
+{
+	char	 path[CONF_PATH + 96], err[128], *buf;
+	size_t	 len;
+	int	 rv;
+
+	(void)ext;
+	snprintf(path, sizeof(path), "%s/mms-%" PRId64 "-%s.jpg",
+	    wr->w->tmp_dir, wr->user.id, arg);
+	if (file_read(path, PHOTO_MAX_BYTES, &buf, &len, err,
+	    sizeof(err)) == -1) {
+		reply_notice(wr, 404, "That photo is gone; send it again.");
+		return;
+	}
+	(void)unlink(path);
+	/* Counted as an upload, as the web's. */
+	if ((rv = store_limit_account(wr->w->store, &wr->w->conf.limits,
+	    "upload", wr->user.id)) != 1) {
+		free(buf);
+		reply_notice(wr, rv == 0 ? 429 : 500, rv == 0 ? "That is "
+		    "enough uploads for this hour." : "Please try again "
+		    "later.");
+		return;
+	}
+	create_from_photo(wr, "My photo", 0, (const uint8_t *)buf, len);
+	free(buf);
+}
+
 /* livemail-wapd(8), URLS: the phone's mask editor (XHTML-MP). */
 const struct route phonecreate_routes[] = {
 	{ ROUTE_GET, "/create/", ROUTE_ARG_TOKEN, "/view", ROUTE_SESSION,
 	    phonecreate_get_view },
 	{ ROUTE_GET, "/create/", ROUTE_ARG_TOKEN, "/nudge", ROUTE_SESSION,
 	    phonecreate_get_nudge },
+	{ ROUTE_GET, "/create/mms/", ROUTE_ARG_TOKEN, "", ROUTE_SESSION,
+	    phonecreate_get_mms },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
 };

@@ -5,16 +5,20 @@
 # and the SMS reply leaves through the npm smpp SMSC; bad requests get
 # 4004, bad photos a clear SMS. TAP on stdout.
 import base64
+import http.client
 import os
+import re
+import subprocess
 import struct
 import sys
 import time
 import urllib.error
+import urllib.parse
 import urllib.request
 import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from linep_lib import Gateway, Tap  # noqa
+from linep_lib import B, Gateway, Tap, free_port, wait_port  # noqa
 from carrier_lib import Db, Smsc  # noqa
 import mmsc  # noqa
 
@@ -128,9 +132,14 @@ for tid, parts, want, what in (
     e = sms("+385910000000", want)
     t.ok(rsp_ok(code, body, tid) and e is not None,
          "%s: 1000 and an SMS saying %r" % (what, want), code, body[:300], e)
-t.ok(e is not None and "place the points" in e["text"] and
-     "/create" in e["text"], "no face: the SMS says place the points, with "
-     "a link", e)
+mt = re.search(r"/create/mms/([a-z2-7]{26})", e["text"] if e else "")
+t.ok(e is not None and "place the points" in e["text"] and mt,
+     "no face: the SMS says place the points, with the link to its draft", e)
+drafts = [f for f in os.listdir(os.path.join(gw.data, "tmp"))
+          if f.startswith("mms-")]
+t.ok(len(drafts) == 1 and drafts[0].endswith(".jpg") and
+     open(os.path.join(gw.data, "tmp", drafts[0]), "rb").read(2) ==
+     b"\xff\xd8", "the photo waits as a JPEG for its owner", drafts)
 t.eq(db.q("SELECT count(*) FROM character")[0][0], n0,
      "no character from any of them")
 
@@ -158,6 +167,57 @@ t.eq(db.q("SELECT count(*) FROM character")[0][0], n0, "nor makes a "
      "character")
 t.ok("gateway mms-mo from=+385910000000 parts=3 photo=" in gw.log() and
      "mms-mo-refused" in gw.log(), "the gateway logs each MMS and refusal")
+
+# --- The nudge page of that draft, in livemail-wapd on the same data -------
+wport = free_port()
+wapd = subprocess.Popen(
+    [os.path.join(B, "livemail-wapd"), "-d", "-v", "-D", gw.data, "-f",
+     gw.conf, "-l", "127.0.0.1:%d" % wport, "-u", "http://127.0.0.1:%d" %
+     wport], stderr=open(os.path.join(gw.tmp, "wapd.log"), "w"))
+t.ok(wait_port(wport), "livemail-wapd on the gateway's data folder")
+XH = {"Accept": "application/vnd.wap.xhtml+xml"}
+
+
+def wget(path, body=None):
+    c = http.client.HTTPConnection("127.0.0.1", wport, timeout=30)
+    h = dict(XH)
+    if body is not None:
+        h["Content-Type"] = "application/x-www-form-urlencoded"
+    c.request("POST" if body is not None else "GET", path, body=body,
+              headers=h)
+    r = c.getresponse()
+    out = (r.status, r.getheader("Location") or "",
+           r.read().decode("utf-8", "replace"))
+    c.close()
+    return out
+
+
+def session(n, pin):
+    st, loc, _ = wget("/signin", urllib.parse.urlencode({"n": n, "pin": pin}))
+    m2 = re.search(r"s=([a-z2-7]{26})", loc)
+    return m2.group(1) if m2 else ""
+
+
+subprocess.run([os.path.join(B, "livemail"), "-D", gw.data, "user", "add",
+                "--msisdn", "+385917777777", "--pin", "7777"],
+               capture_output=True)
+ses = session("+385910000000", "1234")
+other = session("+385917777777", "7777")
+tok = mt.group(1) if mt else "x"
+st, loc, body = wget("/create/mms/%s?s=%s" % (tok, other))
+t.ok(st == 404, "another account's phone: 404", st, body[:300])
+st, loc, body = wget("/create/mms/%s?s=%s" % (tok, ses))
+m2 = re.search(r"/create/([a-z2-7]{26})\?s=", loc)
+t.ok(st == 302 and m2, "the sender's phone: the photo becomes a draft", st,
+     loc, body[:300])
+st, loc, body = wget("/create/%s?s=%s" % (m2.group(1) if m2 else "x", ses))
+t.ok(st == 200 and "No face found, place the points." in body and
+     "/nudge" not in body and "?p=2.1" in body,
+     "its nudge page: no face found, place the points", st, body[:300])
+st, loc, body = wget("/create/mms/%s?s=%s" % (tok, ses))
+t.ok(st == 404, "the link works once", st)
+wapd.terminate()
+wapd.wait()
 t.eq(gw.stop(), 0, "livemail-gateway stops")
 smsc.stop()
 sys.exit(t.done())
