@@ -88,6 +88,33 @@ check_report(const void *data, size_t size, const char *ctype)
 	wbuf_free(&out);
 }
 
+/* A DeliverReq taken: its fields hold, its photo is within the cap. */
+static void
+check_deliver(const void *data, size_t size, const char *ctype)
+{
+	struct mm7_deliver	 d;
+	char			 err[256];
+	int			 rv;
+
+	rv = mm7_deliver_parse(data, size, ctype, 4096, &d, err, sizeof(err));
+	if (rv < 0) {
+		if (d.photo != NULL || err[0] == '\0')
+			abort();
+		check_str(d.transaction_id, sizeof(d.transaction_id), 1);
+		return;
+	}
+	check_str(d.transaction_id, sizeof(d.transaction_id), 0);
+	check_str(d.sender, sizeof(d.sender), 0);
+	check_str(d.recipient, sizeof(d.recipient), 1);
+	check_str(d.linked_id, sizeof(d.linked_id), 1);
+	check_str(d.subject, sizeof(d.subject), 1);
+	if (d.nparts < 0 || d.nparts > MM7_PARTS_MAX ||
+	    (d.photo == NULL) != (d.photo_len == 0) || d.photo_len > 4096 ||
+	    (d.photo != NULL && d.photo_type[0] == '\0'))
+		abort();
+	free(d.photo);
+}
+
 static void
 check_rsp(const struct mm7_submit_rsp *r)
 {
@@ -230,6 +257,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	check_report(data, size, "multipart/related; boundary=\"=_b\"; "
 	    "type=\"text/xml\"; start=\"<s>\"");
 	check_report(data, size, "multipart/related; boundary=b");
+	check_deliver(data, size, "multipart/related; boundary=\"=_b\"; "
+	    "type=\"text/xml\"; start=\"<s>\"");
+	check_deliver(data, size, "multipart/related; boundary=b");
 
 	/* Two NUL-separated strings, then the text part. */
 	for (k = 0; k < 2; k++) {

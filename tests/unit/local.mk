@@ -129,6 +129,10 @@ TESTS += tests/unit/t_wsp
 check_PROGRAMS += tests/unit/t_mm7
 TESTS += tests/unit/t_mm7
 
+# The phone editor's nudges and the image of its mask (wapd/phonecreate.c).
+check_PROGRAMS += tests/unit/t_phonecreate
+TESTS += tests/unit/t_phonecreate
+
 # The carrier's I/O-free parts: channels, link SMS, backoff, charging.
 check_PROGRAMS += tests/unit/t_carrier
 TESTS += tests/unit/t_carrier

@@ -122,6 +122,31 @@ t_clock(void)
 	    "ms and seconds read the same clock");
 }
 
+/* mime_base64_decode(): the lines back, and what it refuses. */
+static void
+t_base64_decode(const struct wbuf *b, const uint8_t *in, size_t len)
+{
+	static const char *const	 bad[] = { "Zm9v!", "Zm9vY", "Zm=9v",
+					    "Zg===", "Z===", "Zm9vYg=x" };
+	uint8_t				 out[128];
+	long				 n;
+	size_t				 i;
+
+	n = mime_base64_decode((const char *)b->data, b->len, out,
+	    sizeof(out));
+	tap_ok(n == (long)len && memcmp(out, in, len) == 0,
+	    "base64 lines decode back to the 100 octets");
+	tap_ok(mime_base64_decode("Zm9vYg==", 8, out, 4) == 4 &&
+	    memcmp(out, "foob", 4) == 0 && mime_base64_decode("Zm9vYmE", 7,
+	    out, 5) == 5 && memcmp(out, "fooba", 5) == 0,
+	    "padding optional at the end, never past the buffer");
+	tap_ok(mime_base64_decode("Zm9vYmFy", 8, out, 5) == -1,
+	    "refuses output over its buffer");
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++)
+		tap_ok(mime_base64_decode(bad[i], strlen(bad[i]), out,
+		    sizeof(out)) == -1, "refuses base64 \"%s\"", bad[i]);
+}
+
 static void
 t_mime(void)
 {
@@ -155,6 +180,7 @@ t_mime(void)
 	tap_ok(!wbuf_failed(&b) && lines == 2 && longest == 76 && run == 0 &&
 	    b.len == MIME_B64_LEN(sizeof(in)) + 2 * lines,
 	    "100 octets in lines of 76, each ended by CRLF");
+	t_base64_decode(&b, in, sizeof(in));
 	wbuf_free(&b);
 }
 

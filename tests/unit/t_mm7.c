@@ -1206,6 +1206,102 @@ t_report_rsp(void)
 #undef RSP
 }
 
+/* A DeliverReq as an MMSC posts it; content is the message part. */
+#define D_CT	"multipart/related; boundary=\"=_o\"; type=\"text/xml\"; " \
+		"start=\"<soap>\""
+#define D_SOAP	"--=_o\r\nContent-Type: text/xml\r\nContent-ID: <soap>" \
+		"\r\n\r\n<?xml version=\"1.0\"?><env:Envelope xmlns:env=\"" \
+		MM7_NS_SOAP_ENV "\"><env:Header><mm7:TransactionID " \
+		"xmlns:mm7=\"" MM7_NS_DEFAULT "\">d-1</mm7:TransactionID>" \
+		"</env:Header><env:Body><DeliverReq xmlns=\"" MM7_NS_DEFAULT \
+		"\"><MM7Version>5.3.0</MM7Version><Sender><Number>" \
+		"+385911234567</Number></Sender><Recipients><To><ShortCode>" \
+		"54321</ShortCode></To></Recipients><Subject>Me</Subject>" \
+		"<Content href=\"cid:c\"/></DeliverReq></env:Body>" \
+		"</env:Envelope>\r\n"
+#define D_MIXED	"--=_o\r\nContent-Type: multipart/mixed; boundary=i\r\n" \
+		"Content-ID: <c>\r\n\r\n--i\r\nContent-Type: text/plain\r\n" \
+		"\r\nhi\r\n--i\r\nContent-Type: image/jpeg\r\n" \
+		"Content-Transfer-Encoding: base64\r\n\r\n/9j/4AAQ\r\nSkZJ" \
+		"\r\n--i--\r\n\r\n--=_o--\r\n"
+
+static int
+t_deliver_one(const char *body, const char *ct, size_t max,
+    struct mm7_deliver *d, char *err, size_t errlen)
+{
+	return mm7_deliver_parse(body, strlen(body), ct, max, d, err, errlen);
+}
+
+static void
+t_deliver(void)
+{
+	static const struct {
+		const char	*body, *ct, *want, *name;
+	} bad[] = {
+		{ D_SOAP D_MIXED, "text/xml", "multipart/related",
+		    "a DeliverReq that is not SOAP with attachments" },
+		{ D_SOAP, D_CT, "delimiters", "a body cut after its SOAP" },
+		{ D_SOAP "--=_o\r\nContent-Type: image/jpeg\r\nContent-ID: "
+		    "<x>\r\n\r\nab\r\n--=_o--\r\n", D_CT, "Content-ID c",
+		    "a Content href to no part" },
+		{ D_SOAP "--=_o\r\nContent-Type: image/jpeg\r\nContent-ID: "
+		    "<c>\r\nContent-Transfer-Encoding: base64\r\n\r\n!!!!\r\n"
+		    "--=_o--\r\n", D_CT, "base64", "broken base64" },
+		{ D_SOAP "--=_o\r\nContent-Type: image/jpeg\r\nContent-ID: "
+		    "<c>\r\nContent-Transfer-Encoding: quoted-printable\r\n\r\n"
+		    "ab\r\n--=_o--\r\n", D_CT, "quoted-printable",
+		    "an image in quoted-printable" },
+	};
+	struct mm7_deliver	 d;
+	struct wbuf		 out;
+	char			 err[256], body[8192];
+	size_t			 i, o;
+	int			 rv;
+
+	rv = t_deliver_one(D_SOAP D_MIXED, D_CT, 1024, &d, err, sizeof(err));
+	tap_ok(rv == 0 && strcmp(d.transaction_id, "d-1") == 0 &&
+	    strcmp(d.sender, "+385911234567") == 0 &&
+	    strcmp(d.recipient, "54321") == 0 && strcmp(d.subject, "Me") ==
+	    0 && d.nparts == 2, "a DeliverReq: its transaction, sender, "
+	    "short code, subject and parts");
+	tap_ok(rv == 0 && d.photo_len == 9 && memcmp(d.photo,
+	    "\xff\xd8\xff\xe0\x00\x10JFI", 9) == 0 &&
+	    strcmp(d.photo_type, "image/jpeg") == 0,
+	    "its JPEG part decoded from base64 across lines");
+	free(d.photo);
+	rv = t_deliver_one(D_SOAP D_MIXED, D_CT, 8, &d, err, sizeof(err));
+	tap_ok(rv == -2 && d.photo == NULL && strstr(err, "over 8") != NULL,
+	    "an image over the cap: -2, no photo");
+	o = (size_t)snprintf(body, sizeof(body), "%s--=_o\r\nContent-Type: "
+	    "multipart/mixed; boundary=i\r\nContent-ID: <c>\r\n\r\n",
+	    D_SOAP);
+	for (i = 0; i < MM7_PARTS_MAX + 1; i++)
+		o += (size_t)snprintf(body + o, sizeof(body) - o, "--i\r\n"
+		    "Content-Type: text/plain\r\n\r\nx\r\n");
+	snprintf(body + o, sizeof(body) - o, "--i--\r\n\r\n--=_o--\r\n");
+	tap_refuses(1, t_deliver_one(body, D_CT, 1024, &d, err, sizeof(err)),
+	    err, "more than 16 parts", "a message of 17 parts");
+	snprintf(body, sizeof(body), "%s--=_o\r\nContent-Type: text/plain"
+	    "\r\nContent-ID: <c>\r\n\r\nno photo\r\n--=_o--\r\n", D_SOAP);
+	rv = t_deliver_one(body, D_CT, 1024, &d, err, sizeof(err));
+	tap_ok(rv == 0 && d.photo == NULL && d.nparts == 1,
+	    "a message with no image parses without a photo");
+	for (i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		rv = t_deliver_one(bad[i].body, bad[i].ct, 1024, &d, err,
+		    sizeof(err));
+		tap_refuses(d.photo == NULL, rv, err, bad[i].want,
+		    bad[i].name);
+	}
+	wbuf_init(&out);
+	tap_ok(mm7_deliver_rsp("d-1", NULL, 1000, NULL, &out, err,
+	    sizeof(err)) == 0 && !wbuf_failed(&out) && out.len > 0 &&
+	    strstr((const char *)out.data, "<DeliverRsp xmlns=") != NULL &&
+	    strstr((const char *)out.data, "</DeliverRsp>") != NULL &&
+	    strstr((const char *)out.data, "<StatusCode>1000<") != NULL,
+	    "a DeliverRsp 1000 for it");
+	wbuf_free(&out);
+}
+
 int
 main(void)
 {
@@ -1217,6 +1313,7 @@ main(void)
 	t_class();
 	t_report();
 	t_report_rsp();
+	t_deliver();
 	wbuf_free(&smil);
 	xmlCleanupParser();
 	return tap_done();
