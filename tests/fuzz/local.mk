@@ -3,7 +3,7 @@
 # With --enable-fuzzing they link libFuzzer; otherwise a small main()
 # replays the corpus in `make check` (replay.sh). To add one: append
 # NAME to FUZZ_TARGETS and add its lines below.
-FUZZ_TARGETS = conf wbmp wav photo_probe exif mask photo fap linep model gsm smpp accept multipart kannel mm7 wsp outmsg smscmd smtp
+FUZZ_TARGETS = conf wbmp wav photo_probe exif mask photo fap linep model gsm smpp accept multipart kannel mm7 wsp outmsg smscmd smtp nudge
 if FUZZING
 FUZZ_MAIN =
 FUZZ_LINK = $(FUZZ_LDFLAGS)
@@ -115,6 +115,11 @@ check_PROGRAMS += tests/fuzz/fuzz_smscmd
 tests_fuzz_fuzz_smscmd_SOURCES = tests/fuzz/fuzz_smscmd.c $(FUZZ_MAIN)
 tests_fuzz_fuzz_smscmd_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
 EXTRA_DIST += tests/fuzz/smscmd.dict
+
+check_PROGRAMS += tests/fuzz/fuzz_nudge
+tests_fuzz_fuzz_nudge_SOURCES = tests/fuzz/fuzz_nudge.c $(FUZZ_MAIN)
+tests_fuzz_fuzz_nudge_LDFLAGS = $(AM_LDFLAGS) $(FUZZ_LINK)
+EXTRA_DIST += tests/fuzz/nudge.dict
 
 # E-mail delivery (core/msg/mail.c, gateway/smtp.c).
 # The e-mail to Debian's aiosmtpd: relay down and back, 550, timeout, HELO.
