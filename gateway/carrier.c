@@ -646,7 +646,7 @@ carrier_http_mm7(struct evhttp_request *req, void *arg)
 	    "Content-Type");
 	/* A phone's MMS to the short code: a photo (mmsmo.c). */
 	if (mmsmo_is_deliver(evbuffer_pullup(in, -1), len)) {
-		mmsmo_http(req, gw);
+		mmsmo_http(req, gw, carrier_kick);
 		return;
 	}
 	if (len > MM7_RSP_MAX) {

@@ -38,7 +38,6 @@
 #include <event2/buffer.h>
 #include <event2/http.h>
 
-#include "carrier.h"
 #include "character.h"
 #include "err.h"
 #include "file.h"
@@ -68,6 +67,7 @@ struct mmsmo_job {
 	struct pool_job		 w;		/* first: w is the job */
 	struct gateway		*gw;
 	struct evhttp_request	*req;
+	void			(*kick)(struct gateway *);
 	enum mmsmo_stage	 stage;
 	struct mm7_deliver	 d;
 	int			 too_big;	/* the image was over the cap */
@@ -101,8 +101,7 @@ mmsmo_answer(struct evhttp_request *req, const char *tid, const char *ns,
 		wbuf_free(&b);
 		if (eb != NULL)
 			evbuffer_free(eb);
-		carrier_http_text(req, 500, "Internal Server Error",
-		    "text/plain; charset=UTF-8", NULL, "out of memory\n");
+		evhttp_send_error(req, 500, "Internal Server Error");
 		return;
 	}
 	evhttp_add_header(evhttp_request_get_output_headers(req),
@@ -380,8 +379,8 @@ mmsmo_next(struct mmsmo_job *j)
 	    log_quote(q, sizeof(q), j->code == 1000 ? j->reply : j->why));
 	mmsmo_answer(j->req, j->d.transaction_id, j->d.mm7_ns, j->code,
 	    NULL);
-	if (j->mt != 0)
-		carrier_kick(j->gw);
+	if (j->mt != 0 && j->kick != NULL)
+		j->kick(j->gw);
 	free(j->d.photo);
 	free(j);
 }
@@ -412,7 +411,8 @@ mmsmo_is_deliver(const void *buf, size_t len)
 }
 
 void
-mmsmo_http(struct evhttp_request *req, struct gateway *gw)
+mmsmo_http(struct evhttp_request *req, struct gateway *gw,
+    void (*kick)(struct gateway *))
 {
 	struct evbuffer		*in = evhttp_request_get_input_buffer(req);
 	struct mmsmo_job	*j;
@@ -429,6 +429,7 @@ mmsmo_http(struct evhttp_request *req, struct gateway *gw)
 	}
 	j->gw = gw;
 	j->req = req;
+	j->kick = kick;
 	ct = evhttp_find_header(evhttp_request_get_input_headers(req),
 	    "Content-Type");
 	if (max == 0 || max > MM7_CONTENT_MAX)

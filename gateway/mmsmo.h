@@ -34,8 +34,11 @@ int	mmsmo_is_deliver(const void *buf, size_t len);
  * Make a character from the DeliverReq req carries, for its sender,
  * and answer the MMSC with a DeliverRsp: 1000 once the character (or
  * the refusal) and its SMS reply are stored, 4004 for a request that
- * cannot be read, 3000 when the store or the pools fail now.
+ * cannot be read, 3000 when the store or the pools fail now. kick
+ * wakes the delivery queue for the reply (the carrier's, passed down so
+ * that this file calls nothing above it).
  */
-void	mmsmo_http(struct evhttp_request *req, struct gateway *gw);
+void	mmsmo_http(struct evhttp_request *req, struct gateway *gw,
+	    void (*kick)(struct gateway *));
 
 #endif
