@@ -49,7 +49,8 @@ EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
 # Characters from an XHTML-MP phone: upload, the mask image, nudges.
 TESTS += tests/integ/wapd_phone.sh
-EXTRA_DIST += tests/integ/wapd_phone.sh tests/integ/wapd_phone.py
+EXTRA_DIST += tests/integ/wapd_phone.sh tests/integ/wapd_phone.py \
+	tests/data/screens
 # The 3D player in headless Chromium against livemail render --mode 3d,
 # and its deformation in node against face_model_deform().
 TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
