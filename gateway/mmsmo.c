@@ -57,6 +57,14 @@
 #include "valid.h"
 #include "wbuf.h"
 
+/*
+ * MMS in the works at once (each holds its photo, up to 4 MB): more get
+ * 3000 at once, and the MMSC sends them again later.
+ */
+#define MMSMO_INFLIGHT_MAX	8
+
+static int	mmsmo_inflight;		/* one gateway a process */
+
 enum mmsmo_stage {
 	MMSMO_CHECK,		/* db: the sender, the block list, the limit */
 	MMSMO_BUILD,		/* cpu: decode, find the face, adapt */
@@ -381,6 +389,7 @@ mmsmo_next(struct mmsmo_job *j)
 	    NULL);
 	if (j->mt != 0 && j->kick != NULL)
 		j->kick(j->gw);
+	mmsmo_inflight--;
 	free(j->d.photo);
 	free(j);
 }
@@ -423,8 +432,10 @@ mmsmo_http(struct evhttp_request *req, struct gateway *gw,
 	size_t			 max = gw->limits.max_photo;
 	int			 rv;
 
-	if ((j = calloc(1, sizeof(*j))) == NULL) {
-		mmsmo_answer(req, "", NULL, 3000, "out of memory");
+	if (mmsmo_inflight >= MMSMO_INFLIGHT_MAX ||
+	    (j = calloc(1, sizeof(*j))) == NULL) {
+		log_warnx("- gateway mms-mo-busy in-flight=%d", mmsmo_inflight);
+		mmsmo_answer(req, "", NULL, 3000, "busy");
 		return;
 	}
 	j->gw = gw;
@@ -463,5 +474,6 @@ mmsmo_http(struct evhttp_request *req, struct gateway *gw,
 		memcpy(j->name, j->d.subject, strlen(j->d.subject) + 1);
 	snprintf(j->dir, sizeof(j->dir), "%s/characters", gw->conf.data_dir);
 	j->stage = MMSMO_CHECK;
+	mmsmo_inflight++;
 	mmsmo_next(j);
 }

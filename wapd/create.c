@@ -95,6 +95,7 @@ struct create_job {
 	enum create_kind	 kind;
 	int			 slot;
 	char			 path[CONF_PATH + 64];	/* the draft file */
+	char			 view[CONF_PATH + 64];	/* and its view */
 	char			 chars_dir[CONF_PATH + 16];
 	uint8_t			*photo;		/* decode: the upload */
 	size_t			 photolen;
@@ -122,7 +123,7 @@ void
 create_view_path(const struct wapd *w, const char *token, char *buf,
     size_t len)
 {
-	snprintf(buf, len, "%s/draft-%s.view", w->tmp_dir, token);
+	snprintf(buf, len, "%s/view-%s", w->tmp_dir, token);
 }
 
 /* The slot of draft token if user owns it, else -1. */
@@ -246,6 +247,7 @@ create_clean_tmp(const char *tmp_dir)
 	while ((de = readdir(d)) != NULL) {
 		/* mms-: photos of MMS with no face (livemail-gateway). */
 		if ((strncmp(de->d_name, "draft-", 6) != 0 &&
+		    strncmp(de->d_name, "view-", 5) != 0 &&
 		    strncmp(de->d_name, "mms-", 4) != 0) ||
 		    (size_t)snprintf(path, sizeof(path), "%s/%s", tmp_dir,
 		    de->d_name) >= sizeof(path))
@@ -336,7 +338,6 @@ static int
 create_write_view(struct create_job *cj, const struct image *rgb)
 {
 	struct image	c, v;
-	char		path[CONF_PATH + 80];
 	double		s;
 	int		rv, y;
 
@@ -362,8 +363,7 @@ create_write_view(struct create_job *cj, const struct image *rgb)
 	image_free(&c);
 	if (rv == -1)
 		return -1;
-	snprintf(path, sizeof(path), "%s.view", cj->path);
-	rv = create_write(path, v.px, v.stride * (size_t)v.h);
+	rv = create_write(cj->view, v.px, v.stride * (size_t)v.h);
 	image_free(&v);
 	return rv;
 }
@@ -694,6 +694,8 @@ create_job_new(struct wreq *wr, enum create_kind kind, int slot)
 	cj->user = wr->user.id;
 	create_draft_path(wr->w, wr->w->drafts->d[slot].token, cj->path,
 	    sizeof(cj->path));
+	create_view_path(wr->w, wr->w->drafts->d[slot].token, cj->view,
+	    sizeof(cj->view));
 	snprintf(cj->chars_dir, sizeof(cj->chars_dir), "%s",
 	    wr->w->chars_dir);
 	return cj;
