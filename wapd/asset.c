@@ -16,7 +16,8 @@
 
 /*
  * The scripts of the web pages (wml/editor.js, wml/progress.js, the 3D
- * player wml/player.js and .css with its decoder wml/fba.js), read
+ * player wml/player.js and .css with its decoder wml/fba.js) and their
+ * stylesheet wml/livemail.css, read
  * from the stylesheet folder at start and on SIGHUP and served from
  * memory with a strong ETag: wapd serves everything its pages use.
  */
@@ -38,7 +39,7 @@
 #include "route.h"
 
 #define ASSET_MAX_BYTES		(256 * 1024)
-#define ASSET_N			5
+#define ASSET_N			6
 
 struct asset {
 	char	*body;
@@ -61,6 +62,8 @@ static const struct asset_file {
 	/* The player comes with the page that opens it (wml/README). */
 	{ "/player.js", "text/javascript; charset=utf-8", 1 },
 	{ "/player.css", "text/css; charset=utf-8", 1 },
+	/* The look of every HTML5 page (wml/livemail.css). */
+	{ "/livemail.css", "text/css; charset=utf-8", 0 },
 };
 
 struct assets *
@@ -151,5 +154,6 @@ const struct route asset_routes[] = {
 	{ ROUTE_GET, "/fba.js", ROUTE_ARG_NONE, "", 0, asset_get },
 	{ ROUTE_GET, "/player.js", ROUTE_ARG_NONE, "", 0, asset_get },
 	{ ROUTE_GET, "/player.css", ROUTE_ARG_NONE, "", 0, asset_get },
+	{ ROUTE_GET, "/livemail.css", ROUTE_ARG_NONE, "", 0, asset_get },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }
 };

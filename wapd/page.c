@@ -610,16 +610,20 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
     const struct store_delivery *dlvs, int ndlvs, size_t offset,
     size_t shown, struct page_out *out, char *err, size_t errlen)
 {
-	struct view_doc	d;
-	xmlNodePtr	n, t, md;
-	size_t		len = strlen(m->text);
-	int		i;
+	struct store_character	ch;
+	struct view_doc		d;
+	xmlNodePtr		n, t, md;
+	size_t			len = strlen(m->text);
+	int			i;
 
 	if (page_start(c, "message", &d, err, errlen) == -1)
 		return -1;
 	n = view_node(&d, NULL, "message");
 	page_message_attrs(&d, n, m);
 	view_attr(&d, n, "character", character);
+	/* A reply may use the same face where the viewer may. */
+	if (page_visible(c, m->character, &ch))
+		view_attr_int(&d, n, "cid", m->character);
 	t = view_node(&d, n, "text");
 	view_attr_int(&d, t, "offset", (long long)offset);
 	if (offset + shown < len)

@@ -73,16 +73,15 @@ reply_reason(int status)
 }
 
 /*
- * The policy of the HTML and XHTML pages: scripts only from files of
- * this server, the two inline style sheets of wml/html5.xsl by their
- * hashes (CSP Level 2 §4.2.4; tests/integ/accounts.py checks they match
- * what the pages carry), no framing anywhere (clickjacking).
+ * The policy of the HTML and XHTML pages: scripts and style sheets only
+ * from files of this server (wml/livemail.css; the pages carry no inline
+ * style, CSP Level 2 §4.2.4, tests/integ/accounts.py), no framing
+ * anywhere (clickjacking).
  */
 #define REPLY_CSP "default-src 'none'; script-src 'self'; style-src" \
-	" 'self' 'sha256-teWf5ShkfF7s9/ml+HcP+drnRnMu/7eNVP4hJNJoPZo='" \
-	" 'sha256-0/DQO5KJ2fyU2Z37hM3FrESYLKx18IfCCpitlDmf35Q='; img-src" \
-	" 'self' data:; media-src 'self'; connect-src 'self'; form-action" \
-	" 'self'; base-uri 'none'; frame-ancestors 'none'"
+	" 'self'; img-src 'self' data:; media-src 'self'; connect-src" \
+	" 'self'; form-action 'self'; base-uri 'none'; frame-ancestors" \
+	" 'none'"
 
 static void
 reply_headers(struct wreq *wr, const char *ctype)

@@ -102,7 +102,13 @@
 					</xsl:attribute>
 				</script>
 			</xsl:if>
-			<style>body{font-family:sans-serif;max-width:40em;margin:auto;padding:0 1em}img{vertical-align:middle;margin-right:.5em}form.inline{display:inline}</style>
+			<link rel="stylesheet">
+				<xsl:attribute name="href">
+					<xsl:call-template name="url">
+						<xsl:with-param name="path" select="'/livemail.css'"/>
+					</xsl:call-template>
+				</xsl:attribute>
+			</link>
 			<xsl:if test="@name = 'message' and message/model">
 				<link rel="stylesheet">
 					<xsl:attribute name="href">
@@ -112,34 +118,35 @@
 					</xsl:attribute>
 				</link>
 			</xsl:if>
-			<xsl:if test="@name = 'mask'">
-				<style>#lm-mask{display:block;width:100%;height:auto;max-height:75vh;background:#222;touch-action:none;user-select:none}#lm-mask .lm-pt{cursor:grab}#lm-mask .lm-pt:focus{outline:none}#lm-mask circle{stroke-width:2px;vector-effect:non-scaling-stroke}#lm-mask .lm-m circle{fill:rgba(255,204,0,.4);stroke:#fc0}#lm-mask .lm-l circle{fill:rgba(0,204,255,.4);stroke:#0cf}#lm-mask .lm-r circle{fill:rgba(255,0,204,.4);stroke:#f0c}#lm-mask .lm-sel circle{fill:rgba(255,0,0,.6);stroke:#fff}#lm-mask text{fill:#fff;stroke:#000;stroke-width:3px;paint-order:stroke;vector-effect:non-scaling-stroke;font-family:sans-serif;pointer-events:none}ol.lm-legend{columns:2;font-size:.9em}.lm-legend .lm-m b{color:#a70}.lm-legend .lm-l b{color:#07a}.lm-legend .lm-r b{color:#a0a}#lm-mask-text{width:100%;font-family:monospace}</style>
-			</xsl:if>
 		</head>
-		<body>
-			<nav>
-				<xsl:call-template name="link">
-					<xsl:with-param name="path" select="'/'"/>
-					<xsl:with-param name="label" select="'LiveMail'"/>
-				</xsl:call-template>
-				<xsl:text> | </xsl:text>
+		<body class="lm-page-{@name}">
+			<header class="lm-top"><nav>
+				<a class="lm-brand">
+					<xsl:attribute name="href">
+						<xsl:call-template name="url">
+							<xsl:with-param name="path" select="'/'"/>
+						</xsl:call-template>
+					</xsl:attribute>
+					<xsl:text>LiveMail</xsl:text>
+				</a>
+				<xsl:text> </xsl:text>
 				<xsl:call-template name="link">
 					<xsl:with-param name="path" select="'/c'"/>
 					<xsl:with-param name="label" select="'Characters'"/>
 				</xsl:call-template>
 				<xsl:if test="@user">
-					<xsl:text> | </xsl:text>
+					<xsl:text> </xsl:text>
 					<xsl:call-template name="link">
 						<xsl:with-param name="path" select="'/inbox'"/>
 						<xsl:with-param name="label" select="'Inbox'"/>
 					</xsl:call-template>
-					<xsl:text> | </xsl:text>
+					<xsl:text> </xsl:text>
 					<xsl:call-template name="link">
 						<xsl:with-param name="path" select="'/outbox'"/>
 						<xsl:with-param name="label" select="'Sent'"/>
 					</xsl:call-template>
 				</xsl:if>
-			</nav>
+			</nav></header>
 			<main>
 				<h1><xsl:call-template name="title"/></h1>
 				<xsl:apply-templates select="notice"/>
@@ -150,7 +157,7 @@
 </xsl:template>
 
 <xsl:template match="notice">
-	<p><strong role="alert"><xsl:value-of select="."/></strong></p>
+	<p class="lm-notice"><strong role="alert"><xsl:value-of select="."/></strong></p>
 </xsl:template>
 
 <xsl:template name="action">
@@ -172,8 +179,8 @@
 </xsl:template>
 
 <xsl:template match="page[@name = 'home']" mode="body">
-	<p>Talking faces for your phone.</p>
-	<ul>
+	<p class="lm-hello">Talking faces for your phone.</p>
+	<ul class="lm-menu">
 		<li>
 			<xsl:call-template name="link">
 				<xsl:with-param name="path" select="'/c'"/>
@@ -223,11 +230,11 @@
 			<xsl:call-template name="action">
 				<xsl:with-param name="path" select="'/signout'"/>
 			</xsl:call-template>
-			<p>
+			<p class="lm-who">
 				<xsl:value-of select="@user"/>
 				<xsl:text> </xsl:text>
 				<xsl:call-template name="csrf"/>
-				<button type="submit">Sign out</button>
+				<button type="submit" class="lm-button lm-quiet">Sign out</button>
 			</p>
 		</form>
 	</xsl:if>
@@ -236,7 +243,7 @@
 <xsl:template match="page[@name = 'signin' or @name = 'signup']"
     mode="body">
 	<xsl:variable name="f" select="signin | signup"/>
-	<form>
+	<form class="lm-form">
 		<xsl:call-template name="action">
 			<xsl:with-param name="path" select="concat('/', @name)"/>
 		</xsl:call-template>
@@ -257,8 +264,8 @@
 			<button type="submit"><xsl:call-template name="title"/></button>
 		</p>
 	</form>
-	<p>Or with your phone number and PIN:</p>
-	<form>
+	<p class="lm-or">Or with your phone number and PIN:</p>
+	<form class="lm-form">
 		<xsl:call-template name="action">
 			<xsl:with-param name="path" select="concat('/', @name)"/>
 		</xsl:call-template>
@@ -273,7 +280,7 @@
 			<button type="submit"><xsl:call-template name="title"/></button>
 		</p>
 	</form>
-	<p>
+	<p class="lm-aside">
 		<xsl:choose>
 			<xsl:when test="@name = 'signin'">
 				<xsl:call-template name="link">
@@ -293,7 +300,7 @@
 </xsl:template>
 
 <xsl:template match="page[@name = 'verify']" mode="body">
-	<form>
+	<form class="lm-form">
 		<xsl:call-template name="action">
 			<xsl:with-param name="path" select="'/verify'"/>
 			<xsl:with-param name="query" select="concat('n=', verify/@q)"/>
@@ -302,8 +309,9 @@
 			<xsl:text>We sent a code to </xsl:text>
 			<xsl:value-of select="verify/@msisdn"/>
 			<xsl:text>.</xsl:text><br/>
-			<xsl:text>Code:</xsl:text><br/>
-			<input type="text" name="code" maxlength="8"/><br/>
+			<label>Code:<br/>
+			<input type="text" name="code" maxlength="8"
+			    inputmode="numeric" autocomplete="one-time-code"/></label><br/>
 			<xsl:call-template name="csrf"/>
 			<button type="submit">Confirm</button>
 		</p>
@@ -311,7 +319,7 @@
 </xsl:template>
 
 <xsl:template match="page[@name = 'confirm']" mode="body">
-	<form>
+	<form class="lm-form">
 		<xsl:call-template name="action">
 			<xsl:with-param name="path" select="'/confirm'"/>
 		</xsl:call-template>
@@ -342,20 +350,23 @@
 
 <xsl:template match="page[@name = 'characters']" mode="body">
 	<xsl:if test="/page/@user">
-		<p>
-			<xsl:call-template name="link">
-				<xsl:with-param name="path" select="'/create'"/>
-				<xsl:with-param name="label"
-				    select="'New character from a photo'"/>
-			</xsl:call-template>
+		<p class="lm-new">
+			<a class="lm-button">
+				<xsl:attribute name="href">
+					<xsl:call-template name="url">
+						<xsl:with-param name="path" select="'/create'"/>
+					</xsl:call-template>
+				</xsl:attribute>
+				<xsl:text>New character from a photo</xsl:text>
+			</a>
 		</p>
 	</xsl:if>
 	<xsl:choose>
 		<xsl:when test="list/character">
-			<ul>
+			<ul class="lm-gallery">
 				<xsl:for-each select="list/character">
 					<li>
-						<a>
+						<a class="lm-pick">
 							<xsl:attribute name="href">
 								<xsl:call-template name="url">
 									<xsl:with-param name="path"
@@ -364,12 +375,20 @@
 									    select="concat('c=', @id)"/>
 								</xsl:call-template>
 							</xsl:attribute>
-							<xsl:if test="@thumb">
-								<xsl:call-template name="thumb"/>
-							</xsl:if>
-							<xsl:value-of select="@name"/>
+							<xsl:choose>
+								<xsl:when test="@thumb">
+									<xsl:call-template name="thumb"/>
+								</xsl:when>
+								<xsl:otherwise>
+									<span class="lm-noface">&#9786;</span>
+								</xsl:otherwise>
+							</xsl:choose>
+							<span class="lm-name"><xsl:value-of select="@name"/></span>
+							<span class="lm-send">Send a message</span>
 						</a>
-						<xsl:if test="@public = '0'"> (private)</xsl:if>
+						<xsl:if test="@public = '0'">
+							<span class="lm-tag">Private</span>
+						</xsl:if>
 						<xsl:if test="@own = '1'">
 							<xsl:text> </xsl:text>
 							<xsl:call-template name="delete">
@@ -381,7 +400,7 @@
 				</xsl:for-each>
 			</ul>
 		</xsl:when>
-		<xsl:otherwise><p>No characters yet.</p></xsl:otherwise>
+		<xsl:otherwise><p class="lm-empty">No characters yet.</p></xsl:otherwise>
 	</xsl:choose>
 	<xsl:call-template name="pager"/>
 </xsl:template>
@@ -399,7 +418,7 @@
 
 <xsl:template name="pager">
 	<xsl:if test="list/@next or list/@prev">
-		<p>
+		<p class="lm-pager">
 			<xsl:if test="list/@prev">
 				<xsl:call-template name="link">
 					<xsl:with-param name="path"
@@ -427,17 +446,19 @@
 	<xsl:choose>
 		<xsl:when test="compose/character">
 			<xsl:variable name="c" select="compose/character"/>
-			<form>
+			<form class="lm-form lm-compose">
 				<xsl:call-template name="action">
 					<xsl:with-param name="path" select="'/send'"/>
 					<xsl:with-param name="query"
 					    select="concat('c=', $c/@id)"/>
 				</xsl:call-template>
-				<p>
+				<div class="lm-chosen">
 					<xsl:for-each select="$c[@thumb]">
 						<xsl:call-template name="thumb"/>
 					</xsl:for-each>
-					<xsl:value-of select="$c/@name"/><br/>
+					<span class="lm-name"><xsl:value-of select="$c/@name"/></span>
+				</div>
+				<p>
 					<xsl:text>To (phone or e-mail):</xsl:text><br/>
 					<input type="text" name="to" maxlength="254"
 					    value="{compose/@to}"/><br/>
@@ -537,7 +558,8 @@
 <xsl:template match="page[@name = 'message']" mode="body">
 	<xsl:variable name="m" select="message"/>
 	<xsl:variable name="u" select="concat(/page/@base, '/m/', $m/@token)"/>
-	<figure>
+	<article class="lm-card lm-message">
+	<figure class="lm-face">
 		<xsl:choose>
 			<!--
 			 The photo-mode video first, muted (browsers play sound only
@@ -580,9 +602,13 @@
 			</video>
 		</xsl:when>
 	</xsl:choose>
+	<xsl:call-template name="reply">
+		<xsl:with-param name="m" select="$m"/>
+		<xsl:with-param name="u" select="$u"/>
+	</xsl:call-template>
 	<xsl:if test="$m/media[@kind = '3gp' or @kind = 'mp4' or
 	    @kind = 'wav']">
-		<p>
+		<p class="lm-files">
 			<xsl:for-each select="$m/media[@kind = 'mp4' or
 			    @kind = '3gp' or @kind = 'wav']">
 				<xsl:if test="position() > 1">
@@ -598,9 +624,10 @@
 			</xsl:for-each>
 		</p>
 	</xsl:if>
+	</article>
 	<xsl:if test="$m/delivery">
 		<h2>Deliveries</h2>
-		<ul>
+		<ul class="lm-deliveries">
 			<xsl:for-each select="$m/delivery">
 				<li class="lm-delivery lm-{@state}">
 					<xsl:call-template name="delivery">
@@ -610,6 +637,49 @@
 			</xsl:for-each>
 		</ul>
 	</xsl:if>
+</xsl:template>
+
+<!--
+ Under the card: send one back (with the same face where the viewer may
+ use it) and pass the message's address on, by mail, SMS or by hand.
+-->
+<xsl:template name="reply">
+	<xsl:param name="m"/>
+	<xsl:param name="u"/>
+	<p class="lm-actions">
+		<a class="lm-button lm-reply">
+			<xsl:attribute name="href">
+				<xsl:choose>
+					<xsl:when test="$m/@cid">
+						<xsl:call-template name="url">
+							<xsl:with-param name="path" select="'/compose'"/>
+							<xsl:with-param name="query"
+							    select="concat('c=', $m/@cid)"/>
+						</xsl:call-template>
+					</xsl:when>
+					<xsl:otherwise>
+						<xsl:call-template name="url">
+							<xsl:with-param name="path" select="'/c'"/>
+						</xsl:call-template>
+					</xsl:otherwise>
+				</xsl:choose>
+			</xsl:attribute>
+			<xsl:text>Reply</xsl:text>
+		</a>
+		<xsl:text> </xsl:text>
+		<a class="lm-button lm-quiet lm-share-mail"
+		    href="mailto:?subject=A%20talking%20message%20for%20you&amp;body={$u}">
+			<xsl:text>Share by e-mail</xsl:text>
+		</a>
+		<xsl:text> </xsl:text>
+		<a class="lm-button lm-quiet lm-share-sms" href="sms:?body={$u}">
+			<xsl:text>Share by SMS</xsl:text>
+		</a>
+	</p>
+	<p class="lm-share">
+		<label>The message&#8217;s address
+		<input type="url" readonly="readonly" value="{$u}"/></label>
+	</p>
 </xsl:template>
 
 <!--
@@ -691,7 +761,7 @@
     mode="body">
 	<xsl:choose>
 		<xsl:when test="list/message">
-			<ul>
+			<ul class="lm-box">
 				<xsl:for-each select="list/message">
 					<li>
 						<xsl:call-template name="link">
@@ -702,7 +772,9 @@
 							    @excerpt)"/>
 						</xsl:call-template>
 						<xsl:if test="@to">
-							<xsl:value-of select="concat(' (', @to, ')')"/>
+							<span class="lm-to">
+								<xsl:value-of select="concat(' (', @to, ')')"/>
+							</span>
 						</xsl:if>
 						<xsl:for-each select="delivery">
 							<xsl:text> </xsl:text>
@@ -722,7 +794,7 @@
 				</xsl:for-each>
 			</ul>
 		</xsl:when>
-		<xsl:otherwise><p>No messages.</p></xsl:otherwise>
+		<xsl:otherwise><p class="lm-empty">No messages.</p></xsl:otherwise>
 	</xsl:choose>
 	<xsl:call-template name="pager"/>
 </xsl:template>
@@ -730,7 +802,7 @@
 <xsl:template match="page[@name = 'create']" mode="body">
 	<xsl:choose>
 		<xsl:when test="/page/@user">
-			<form enctype="multipart/form-data">
+			<form class="lm-form" enctype="multipart/form-data">
 				<xsl:call-template name="action">
 					<xsl:with-param name="path" select="'/create'"/>
 				</xsl:call-template>
@@ -758,7 +830,7 @@
 					<button type="submit">Upload</button>
 				</p>
 			</form>
-			<p>Next you place 26 points on the face. The photo is kept
+			<p class="lm-aside">Next you place 26 points on the face. The photo is kept
 			without its camera and location data.</p>
 		</xsl:when>
 		<xsl:otherwise>

@@ -297,19 +297,19 @@ def attack_headers_tokens():
     csp = r.h("Content-Security-Policy")
     ok("frame-ancestors 'none'" in csp and r.h("X-Frame-Options") == "DENY",
        "HTML pages carry a CSP and X-Frame-Options", r.headers)
-    import base64
-    import hashlib
-    styles = re.findall(r"<style>(.*?)</style>", r.text, re.S)
-    r2 = w.get("/create")
+    # The look is wml/livemail.css alone: no page (the mask editor's
+    # included) carries an inline style, and the CSP allows none.
+    pages = [r.text, w.get("/create").text]
     m = re.search(r"/create/([a-z2-7]{26})", w.upload("Csp").h("Location")
                   or "")
     if m:
-        styles += re.findall(r"<style>(.*?)</style>", w.get(
-            "/create/" + m.group(1)).text, re.S)
-    want = ["'sha256-%s'" % base64.b64encode(hashlib.sha256(
-        x.encode()).digest()).decode() for x in styles]
-    ok(len(set(styles)) == 2 and all(x in csp for x in want),
-       "the CSP names both inline style sheets by hash", (want, r2.status))
+        pages.append(w.get("/create/" + m.group(1)).text)
+    inline = [p for p in pages if re.search(r"<style|\sstyle=", p)]
+    src = re.search(r"style-src ([^;]*)", csp)
+    ok(m and not inline and src and src.group(1).strip() == "'self'" and
+       all('/livemail.css"' in p for p in pages),
+       "the pages link /livemail.css, carry no inline style, and the CSP "
+       "allows styles from wapd only", (csp, len(inline)))
     tok = w.jar.get("lm", "")
     rows = db("SELECT count(*) FROM session WHERE token = ?", (tok,))
     ok(tok and rows[0][0] == 0, "the session token is not stored as is")
