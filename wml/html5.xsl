@@ -58,6 +58,7 @@
 <xsl:template name="title">
 	<xsl:choose>
 		<xsl:when test="/page/@name = 'home'">LiveMail</xsl:when>
+		<xsl:when test="/page/@name = 'notice' and /page/@status &gt;= 400">Sorry</xsl:when>
 		<xsl:when test="/page/@name = 'signin'">Sign in</xsl:when>
 		<xsl:when test="/page/@name = 'signup'">Sign up</xsl:when>
 		<xsl:when test="/page/@name = 'verify'">Your code</xsl:when>
@@ -546,12 +547,16 @@
 			<xsl:value-of select="concat(message/@progress, '%')"/>
 		</progress></p>
 	</xsl:if>
-	<p>
-		<xsl:call-template name="link">
-			<xsl:with-param name="path"
-			    select="concat('/m/', message/@token)"/>
-			<xsl:with-param name="label" select="'View message'"/>
-		</xsl:call-template>
+	<p class="lm-next">
+		<a class="lm-button">
+			<xsl:attribute name="href">
+				<xsl:call-template name="url">
+					<xsl:with-param name="path"
+					    select="concat('/m/', message/@token)"/>
+				</xsl:call-template>
+			</xsl:attribute>
+			<xsl:text>View message</xsl:text>
+		</a>
 	</p>
 </xsl:template>
 
@@ -612,7 +617,7 @@
 			<xsl:for-each select="$m/media[@kind = 'mp4' or
 			    @kind = '3gp' or @kind = 'wav']">
 				<xsl:if test="position() > 1">
-					<xsl:text> | </xsl:text>
+					<xsl:text> </xsl:text>
 				</xsl:if>
 				<a href="{$u}.{@kind}" download="">
 					<xsl:choose>
@@ -666,18 +671,20 @@
 			</xsl:attribute>
 			<xsl:text>Reply</xsl:text>
 		</a>
+	</p>
+	<p class="lm-share">
+		<span>Share it:</span>
 		<xsl:text> </xsl:text>
 		<a class="lm-button lm-quiet lm-share-mail"
 		    href="mailto:?subject=A%20talking%20message%20for%20you&amp;body={$u}">
-			<xsl:text>Share by e-mail</xsl:text>
+			<xsl:text>E-mail</xsl:text>
 		</a>
 		<xsl:text> </xsl:text>
 		<a class="lm-button lm-quiet lm-share-sms" href="sms:?body={$u}">
-			<xsl:text>Share by SMS</xsl:text>
+			<xsl:text>SMS</xsl:text>
 		</a>
-	</p>
-	<p class="lm-share">
-		<label>The message&#8217;s address
+		<xsl:text> </xsl:text>
+		<label>or copy its address
 		<input type="url" readonly="readonly" value="{$u}"/></label>
 	</p>
 </xsl:template>
@@ -923,6 +930,29 @@
 			</xsl:call-template>
 		</xsl:attribute>
 	</script>
+</xsl:template>
+
+<!-- A notice page: the way on from where it went wrong. -->
+<xsl:template match="page[@name = 'notice']" mode="body">
+	<p class="lm-next">
+		<a class="lm-button">
+			<xsl:attribute name="href">
+				<xsl:call-template name="url">
+					<xsl:with-param name="path" select="'/'"/>
+				</xsl:call-template>
+			</xsl:attribute>
+			<xsl:text>Home</xsl:text>
+		</a>
+		<xsl:text> </xsl:text>
+		<a class="lm-button lm-quiet">
+			<xsl:attribute name="href">
+				<xsl:call-template name="url">
+					<xsl:with-param name="path" select="'/c'"/>
+				</xsl:call-template>
+			</xsl:attribute>
+			<xsl:text>Characters</xsl:text>
+		</a>
+	</p>
 </xsl:template>
 
 <xsl:template match="page" mode="body"/>

@@ -47,6 +47,9 @@ TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
 EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
+# The look of every HTML5 page (wml/livemail.css) in headless Chromium.
+TESTS += tests/integ/web_look.sh
+EXTRA_DIST += tests/integ/web_look.sh tests/integ/web_look.mjs
 # The 3D player in headless Chromium against livemail render --mode 3d,
 # and its deformation in node against face_model_deform().
 TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
