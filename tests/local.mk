@@ -14,6 +14,8 @@ EXTRA_DIST += tests/unit/tap.h build-aux/tap-driver.sh \
 	tests/data/fap/README.md tests/data/fap/anger.fap \
 	tests/data/fap/disgust.fap tests/data/fap/fear.fap \
 	tests/data/fap/joy.fap tests/data/fap/pride.fap
+# What the HTML5 pages look like (tests/integ/web_look.sh).
+EXTRA_DIST += tests/data/screens
 
 include tests/unit/local.mk
 include tests/golden/local.mk
