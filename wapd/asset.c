@@ -62,8 +62,8 @@ static const struct asset_file {
 	/* The player comes with the page that opens it (wml/README). */
 	{ "/player.js", "text/javascript; charset=utf-8", 1 },
 	{ "/player.css", "text/css; charset=utf-8", 1 },
-	/* The look of every HTML5 page (wml/livemail.css). */
-	{ "/livemail.css", "text/css; charset=utf-8", 0 },
+	/* The look of every HTML5 page (wml/livemail.css); they read without. */
+	{ "/livemail.css", "text/css; charset=utf-8", 1 },
 };
 
 struct assets *
