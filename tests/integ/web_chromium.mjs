@@ -274,7 +274,7 @@ async function checkMessageVideo(page, tok) {
 	ok(v.src === `${BASE}/m/${tok}.mp4` && v.muted &&
 	    v.gif === `${BASE}/m/${tok}.gif`,
 	    `the <video> is the message's MP4, muted, the GIF inside it (${v.src})`);
-	let t0 = -1, t1 = -1;
+	let t0 = -1, t1 = -1, d = 0;
 	try {
 		await page.waitForFunction(() => {
 			const e = document.querySelector('figure video');
@@ -283,12 +283,17 @@ async function checkMessageVideo(page, tok) {
 		t0 = await page.evaluate(() =>
 		    document.querySelector('figure video').currentTime);
 		await page.waitForTimeout(400);
-		t1 = await page.evaluate(() =>
-		    document.querySelector('figure video').currentTime);
+		[t1, d] = await page.evaluate(() => {
+			const e = document.querySelector('figure video');
+			return [e.currentTime, e.duration];
+		});
 	} catch (e) {
 		diag(`the video did not start: ${e.message}`);
 	}
-	ok(t1 > t0 && t0 >= 0, `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s`);
+	// It loops: a time that went back went round past its end (d s).
+	const on = t1 > t0 ? t1 - t0 : t1 < t0 ? t1 + d - t0 : 0;
+	ok(t0 >= 0 && t1 >= 0 && d > 0 && on > 0.05,
+	    `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s of ${d.toFixed(2)} s`);
 }
 
 // The message's <img>: the GIF, loaded, and what the page shows changes
