@@ -49,8 +49,10 @@ EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
 # Characters from an XHTML-MP phone: upload, the mask image, nudges.
 TESTS += tests/integ/wapd_phone.sh
-EXTRA_DIST += tests/integ/wapd_phone.sh tests/integ/wapd_phone.py \
-	tests/data/screens
+EXTRA_DIST += tests/integ/wapd_phone.sh tests/integ/wapd_phone.py
+# The look of every HTML5 page (wml/livemail.css) in headless Chromium.
+TESTS += tests/integ/web_look.sh
+EXTRA_DIST += tests/integ/web_look.sh tests/integ/web_look.mjs
 # The 3D player in headless Chromium against livemail render --mode 3d,
 # and its deformation in node against face_model_deform().
 TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
