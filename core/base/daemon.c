@@ -41,10 +41,27 @@ struct daemon_state {
 static void __attribute__((noreturn))
 daemon_usage(const struct daemon_ops *ops)
 {
-	fprintf(stderr, "usage: %s [-dnv] [-D dir] [-f file] "
+	fprintf(stderr, "usage: %s [-dhnv] [-D dir] [-f file] "
 	    "[-u base-url]%s%s\n", ops->name, ops->usage[0] ? " " : "",
 	    ops->usage);
 	exit(2);
+}
+
+/* -h and --help: the usage and the common flags on stdout, exit 0. */
+static void __attribute__((noreturn))
+daemon_help(const struct daemon_ops *ops)
+{
+	printf("usage: %s [-dhnv] [-D dir] [-f file] [-u base-url]%s%s\n"
+	    "  -d            stay in the foreground, log to stderr\n"
+	    "  -D dir        data folder (the store)\n"
+	    "  -f file       configuration file, livemail.conf(5)\n"
+	    "  -h, --help    this help\n"
+	    "  -n            check the configuration and exit\n"
+	    "  -u base-url   the public address every link begins with\n"
+	    "  -v            verbose\n"
+	    "Its own flags and more: %s(8).\n", ops->name,
+	    ops->usage[0] ? " " : "", ops->usage, ops->name);
+	exit(0);
 }
 
 static void
@@ -98,8 +115,13 @@ daemon_main(const struct daemon_ops *ops, void *arg, int argc, char *argv[])
 	memset(&ds, 0, sizeof(ds));
 	ds.ops = ops;
 	ds.arg = arg;
-	snprintf(opts, sizeof(opts), "%s%s", CMDLINE_COMMON_OPTS, ops->opts);
+	for (ch = 1; ch < argc && strcmp(argv[ch], "--") != 0; ch++)
+		if (strcmp(argv[ch], "--help") == 0)
+			daemon_help(ops);
+	snprintf(opts, sizeof(opts), "%s%sh", CMDLINE_COMMON_OPTS, ops->opts);
 	while ((ch = getopt(argc, argv, opts)) != -1) {
+		if (ch == 'h')
+			daemon_help(ops);
 		if (cmdline_common(&ds.cl, ch, optarg))
 			continue;
 		if (ch == '?' || ops->flag == NULL ||

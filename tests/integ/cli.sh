@@ -18,6 +18,12 @@ for p in livemail livemail-wapd livemail-gateway livemail-renderd; do
 	ok $(( rc != 0 || $? )) "$p -n: defaults with no file are OK"
 	"$B/$p" -n -f "$top_srcdir/etc/livemail.conf" 2>"$tmp/err"
 	ok $? "$p -n -f etc/livemail.conf accepts the sample"
+	for h in -h --help; do
+		"$B/$p" $h >"$tmp/out" 2>"$tmp/err"
+		rc=$?
+		grep -q "^usage: $p" "$tmp/out" && [ ! -s "$tmp/err" ]
+		ok $(( rc != 0 || $? )) "$p $h: usage on stdout, exit 0"
+	done
 done
 "$B/livemail-renderd" -w 0 -n 2>"$tmp/err"
 ok $(( $? != 2 )) "livemail-renderd -w 0 is a usage error"
