@@ -197,7 +197,7 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 	if ((n = linep_send_voice(req)) != 0)
 		return err_code(LINEP_ERR_SYNTAX, err, errlen, n == 1 ?
 		    "voice=NAME needs a text after it" : "unknown voice \"%s\" "
-		    "(livemail-protocol(7) lists them)", req->voice);
+		    "(VOICES lists them)", req->voice);
 	/* Trailing blanks are the phone's keyboard, not the message. */
 	n = strlen(req->argv[2]);
 	while (n > 0 && LINEP_SPACE(req->argv[2][n - 1]))

@@ -55,6 +55,7 @@
 #include "store.h"
 #include "store_limit.h"
 #include "valid.h"
+#include "voice_menu.h"
 
 static void	linep_run_login(struct ses_req *);
 static void	linep_run_list(struct ses_req *);
@@ -65,6 +66,7 @@ static void	linep_run_url(struct ses_req *);
 static void	linep_run_mask(struct ses_req *);
 static void	linep_run_create(struct ses_req *);
 static void	linep_run_ping(struct ses_req *);
+static void	linep_run_voices(struct ses_req *);
 static void	linep_run_help(struct ses_req *);
 static void	linep_run_quit(struct ses_req *);
 
@@ -188,6 +190,30 @@ linep_run_ping(struct ses_req *r)
 {
 	session_ok(r->r_ses, "PONG");
 	session_done(r->r_ses);
+}
+
+/*
+ * VOICES: the voices SEND's voice=NAME takes (core/talk/voice_menu.h),
+ * one "name language description" line each, like LIST.
+ */
+static void
+linep_run_voices(struct ses_req *r)
+{
+	struct session	*ses = r->r_ses;
+	const char	*id;
+	char		 line[128];
+	size_t		 i;
+	int		 n;
+
+	session_ok(ses, "%zu", voice_menu_len);
+	for (i = 0; i < voice_menu_len; i++) {
+		id = voice_menu[i].id;
+		n = snprintf(line, sizeof(line), "%s %.*s %s", id,
+		    (int)strcspn(id, "+"), id, voice_menu[i].label);
+		session_data(ses, line, (size_t)n);
+	}
+	session_end(ses);
+	session_done(ses);
 }
 
 static void
@@ -546,7 +572,9 @@ linep_run_send_run(struct pool_job *w, void *ctx)
 	m.character = id;
 	snprintf(m.recipient, sizeof(m.recipient), "%s", r->r_lp.argv[1]);
 	snprintf(m.text, sizeof(m.text), "%s", r->r_lp.text);
+	/* "=NAME" from voice=NAME; else the character's, or default-voice. */
 	snprintf(m.voice, sizeof(m.voice), "%.*s", (int)sizeof(m.voice) - 1,
+	    r->r_aux[0] == '=' ? r->r_aux + 1 : c.voice[0] != '\0' ? c.voice :
 	    r->r_aux);
 	switch (r->r_lp.rcpt) {
 	case LINEP_RCPT_LINK:
@@ -593,9 +621,11 @@ linep_run_send(struct ses_req *r)
 	const char	*dev = gw->conf.gateway.default_device;
 
 	r->r_user = ses->ses_user;
-	/* SEND voice=NAME (checked by the parser), or default-voice. */
-	snprintf(r->r_aux, sizeof(r->r_aux), "%s", r->r_lp.voice != NULL ?
-	    r->r_lp.voice : gw->conf.render.default_voice);
+	/* SEND voice=NAME (checked by the parser) as "=NAME", or
+	   default-voice for a character without its own. */
+	snprintf(r->r_aux, sizeof(r->r_aux), "%s%s", r->r_lp.voice != NULL ?
+	    "=" : "", r->r_lp.voice != NULL ? r->r_lp.voice :
+	    gw->conf.render.default_voice);
 	/* default-device: a link by SMS, a GIF by WAP Push, a 3GP by MMS. */
 	snprintf(r->r_channel, sizeof(r->r_channel), "%s",
 	    strcmp(dev, "gif") == 0 ? "wappush" : strcmp(dev, "3gp") == 0 ?

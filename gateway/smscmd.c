@@ -28,6 +28,7 @@
 #include "err.h"
 #include "smscmd.h"
 #include "valid.h"
+#include "voice_menu.h"
 
 #define SMSCMD_REST	-1	/* the whole text goes to linep_parse() */
 #define SMSCMD_PREFIX	"SEND "	/* put in front of the short form */
@@ -77,6 +78,7 @@ static const char smscmd_help_text[] =
     "LiveMail: your text, spoken by a talking face.\n"
     "LIST - your characters\n"
     "SEND <character> <to> <text> - e.g. SEND " SMSCMD_EXAMPLE "!\n"
+    "voice=<name> before the text: another voice, e.g. voice=en+f3\n"
     "Short form: " SMSCMD_EXAMPLE "!\n"
     "<to>: a number with + and country code, an e-mail, or - for a link\n"
     "STATUS <id> - how a message is doing\n"
@@ -201,6 +203,26 @@ smscmd_rcpt_err(const char *r, char *err, size_t errlen)
 }
 
 /*
+ * SEND's voice=NAME was refused (the parser keeps the name, cut): an
+ * unknown voice named, with the ones to choose from; or no text after.
+ */
+static int
+smscmd_voice_err(const char *v, char *err, size_t errlen)
+{
+	size_t	i, n;
+
+	if (voice_menu_find(v) != NULL)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "Add a text "
+		    "after voice=%s: SEND 1 +447700900123 voice=%s Hello", v,
+		    v);
+	n = (size_t)snprintf(err, errlen, "Unknown voice \"%s\". Voices:", v);
+	for (i = 0; i < voice_menu_len && n < errlen; i++)
+		n += (size_t)snprintf(err + n, errlen - n, " %s",
+		    voice_menu[i].id);
+	return LINEP_ERR_SYNTAX;
+}
+
+/*
  * The reply to a SEND that linep_parse() refused with rc. The short
  * form was perhaps no command at all: then the reply is the unknown
  * command's, unless the second word was plainly meant as a recipient.
@@ -214,6 +236,8 @@ smscmd_send_err(const struct smscmd *c, int rc,
 
 	if (rc == LINEP_ERR_TOOLONG)
 		return smscmd_toolong(lim, err, errlen);
+	if (r->argc == 3 && r->voice != NULL)
+		return smscmd_voice_err(r->voice, err, errlen);
 	if (r->argc < 3) {
 		if (!c->short_form)
 			return err_code(rc, err, errlen, "SEND needs a "

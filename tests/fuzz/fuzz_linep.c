@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "gateway/linep.h"
+#include "voice_menu.h"
 
 int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
 
@@ -50,6 +51,12 @@ fuzz_line(const char *p, size_t len)
 			if (req.argv[i] < req.line ||
 			    req.argv[i] > req.line + len)
 				abort();
+		/* VOICES has no argument; SEND's voice is a menu one. */
+		if (req.verb == LINEP_VERB_VOICES && req.argc != 0)
+			abort();
+		if (req.verb == LINEP_VERB_SEND && req.voice != NULL &&
+		    (voice_menu_find(req.voice) == NULL || req.textlen == 0))
+			abort();
 		if (req.verb == LINEP_VERB_WAIT && (req.seconds < 0 ||
 		    req.seconds > LINEP_WAIT_MAX))
 			abort();

@@ -31,8 +31,12 @@ t.ok(hdr.get("Content-Type", "").startswith("text/plain"),
 code, hdr, lines = post("PING")
 t.eq(lines, ["OK PONG"], "the last line needs no line end")
 code, _, lines = post("ping\nHELP\r\n")
-t.ok(lines[0] == "OK PONG" and lines[1] == "OK 11" and lines[-1] == "." and
-     len(lines) == 14, "several lines, several replies", lines)
+t.ok(lines[0] == "OK PONG" and lines[1] == "OK 12" and lines[-1] == "." and
+     len(lines) == 15, "several lines, several replies", lines)
+code, _, lines = post("VOICES\n")
+t.ok(code == 200 and lines[0] == "OK %d" % (len(lines) - 2) and
+     lines[-1] == "." and "en+f3 en English (UK), female" in lines,
+     "VOICES over HTTP without LOGIN: OK n, the voices, .", lines)
 _, _, lines = post("PING\r\n" * 1000)
 t.ok(lines == ["OK PONG"] * 1000, "a body of 1000 requests, answered in "
      "turns")

@@ -27,9 +27,10 @@ t.eq(c.cmd("PING"), "OK PONG", "PING")
 c.send("ping\n")
 t.eq(c.get(), "OK PONG", "verbs case-insensitive, bare LF accepted")
 first, help_lines = c.multi("HELP")
-t.eq(first, "OK 11", "HELP: OK <n>")
-t.ok(len(help_lines) == 11 and help_lines[0] == "LOGIN <msisdn> <pin>" and
-     "SEND <character-id> <recipient> <text>" in help_lines and
+t.eq(first, "OK 12", "HELP: OK <n>")
+t.ok(len(help_lines) == 12 and help_lines[0] == "LOGIN <msisdn> <pin>" and
+     "SEND <character-id> <recipient> [voice=<name>] <text>" in help_lines and
+     "VOICES" in help_lines and
      "WAIT <message-id> [<seconds>]" in help_lines and
      "CREATE <name> <nbytes>" in help_lines, "HELP lists <verb> <arguments>",
      help_lines)
@@ -62,6 +63,14 @@ names = dict(x.split(" ", 1) for x in rows)
 t.ok(names.get(ids["PUBLIC"]) == "Ana" and
      names.get(ids["DOT"]) == ".dot name", "<character-id> <name> lines",
      rows)
+
+# VOICES: no LOGIN needed; OK n, n "name language description" lines, ".".
+first, rows = c.multi("VOICES")
+t.ok(first == "OK %d" % len(rows) and len(rows) >= 10 and
+     "en+f3 en English (UK), female" in rows and
+     all(len(x.split(" ", 2)) == 3 and
+         x.split(" ")[0].split("+")[0] == x.split(" ")[1] for x in rows),
+     "VOICES before LOGIN: OK n, then name language description", rows)
 
 # LOGIN.
 t.ok(c.cmd("LOGIN 0911234567 1234").startswith("ERR 400"),
@@ -115,7 +124,7 @@ row = vdb.execute("SELECT voice FROM message WHERE token = ?", (msg,)).fetchone(
 t.ok(row == ("en",), "SEND without voice=: default-voice", row)
 vdb.close()
 t.eq(c.cmd("SEND %s - voice=klingonx Qapla" % ids["PUBLIC"]),
-     'ERR 400 unknown voice "klingonx" (livemail-protocol(7) lists them)',
+     'ERR 400 unknown voice "klingonx" (VOICES lists them)',
      "SEND with an unknown voice: 400 naming it")
 
 # STATUS and URL while queued.

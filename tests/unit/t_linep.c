@@ -332,7 +332,7 @@ test_table(void)
 			    linep_verbs[j].name) == 0)
 				ok = 0;
 	}
-	tap_ok(LINEP_VERB_MAX == 11, "eleven verbs");
+	tap_ok(LINEP_VERB_MAX == 12, "twelve verbs");
 	tap_ok(order, "table rows in enum order");
 	tap_ok(ok, "every row has a unique name, usage, spec and states");
 	TAP_STREQ(linep_media_ext(LINEP_MEDIA_3GP), "3gp", "media ext 3gp");
@@ -465,6 +465,17 @@ test_voice(void)
 	    strstr(err, "text") != NULL, "SEND voice=en without a text");
 	tap_ok(parse("SEND 12 - voice=en    ") == 400,
 	    "SEND voice=en with a blank text");
+	tap_ok(parse("VOICES") == 0 && req.verb == LINEP_VERB_VOICES &&
+	    req.argc == 0 &&
+	    linep_allowed(&req, LINEP_STATE_ANON, err, sizeof(err)) == 0 &&
+	    linep_allowed(&req, LINEP_STATE_USER, err, sizeof(err)) == 0,
+	    "VOICES needs no LOGIN");
+	tap_ok(parse("voices") == 0 && req.verb == LINEP_VERB_VOICES,
+	    "voices in lower case");
+	tap_ok(parse("VOICES en") == 400, "VOICES takes no argument");
+	tap_ok(parse("SEND 12 - voice=nope hi") == 400 &&
+	    strstr(err, "VOICES lists them") != NULL,
+	    "an unknown voice points at VOICES");
 }
 
 int

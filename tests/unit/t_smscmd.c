@@ -124,6 +124,32 @@ want_send(const char *in, int short_form, const char *who, const char *to,
 		tap_diag("text \"%s\"", c.req.text);
 }
 
+/*
+ * SEND's voice=NAME word over SMS is the line protocol's (same parser,
+ * same arguments, livemail-protocol(7)); an unknown one is named.
+ */
+static void
+test_voice(void)
+{
+	tap_ok(parse("SEND Eileen +447700900123 voice=fr+f3 Bonjour") == 0 &&
+	    c.req.voice != NULL && strcmp(c.req.voice, "fr+f3") == 0 &&
+	    strcmp(c.req.text, "Bonjour") == 0, "SEND voice=fr+f3 over SMS");
+	tap_ok(parse("Eileen +447700900123 voice=de Hallo du") == 0 &&
+	    c.short_form && c.req.voice != NULL &&
+	    strcmp(c.req.voice, "de") == 0 &&
+	    strcmp(c.req.text, "Hallo du") == 0,
+	    "the short form takes voice= too");
+	tap_ok(parse("Eileen +447700900123 Hello") == 0 && c.req.voice == NULL,
+	    "without the word: no voice (the character's)");
+	want_err("Eileen +447700900123 voice=klingon Hello", LINEP_ERR_SYNTAX,
+	    "Unknown voice \"klingon\". Voices: en en+f3 en-us en-us+f3 hr "
+	    "hr+f3 de de+f3 fr fr+f3 es it nl pl pt-br ru",
+	    "an unknown voice is named, with the ones there are");
+	want_err("SEND 3 - voice=en", LINEP_ERR_SYNTAX, "Add a text after "
+	    "voice=en: SEND 1 +447700900123 voice=en Hello",
+	    "voice=en without a text");
+}
+
 /* A row of t_smscmd_cases.def. */
 enum { CASE_VERB, CASE_ERR, CASE_SEND };
 
@@ -504,5 +530,6 @@ main(void)
 	test_errbuf();
 	test_help();
 	test_names();
+	test_voice();
 	return tap_done();
 }
