@@ -40,6 +40,7 @@
 #include "cmdline.h"
 #include "store.h"
 #include "valid.h"
+#include "voice_menu.h"
 
 #define CMD_MASK_MAX	(64 * 1024)
 
@@ -260,7 +261,7 @@ static int
 cmd_character_add(struct cli *cli, int argc, char *argv[])
 {
 	const char		*owner = NULL, *name = NULL, *photo = NULL;
-	const char		*maskf = NULL, *why;
+	const char		*maskf = NULL, *why, *voice = NULL;
 	struct store_character	 c;
 	struct store_user	 u;
 	struct store		*s = NULL;
@@ -277,12 +278,19 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		{ "photo", &photo, NULL },
 		{ "mask", &maskf, NULL },
 		{ "public", NULL, &pub },
+		{ "voice", &voice, NULL },
 		{ NULL, NULL, NULL }
 	};
 
 	if (cli_opts(argc, argv, opts) == -1 || optind != argc || owner == NULL || name == NULL ||
 	    photo == NULL || maskf == NULL)
 		goto usage;
+	/* A character's voice is one the compose pages show by name. */
+	if (voice != NULL && voice_menu_find(voice) == NULL) {
+		fprintf(stderr, "livemail: --voice %s: unknown voice (one of "
+		    "livemail-protocol(7) VOICES)\n", voice);
+		return CLI_USAGE;
+	}
 	if (!valid_name(name, &why)) {
 		fprintf(stderr, "livemail: --name: %s\n", why);
 		return CLI_USAGE;
@@ -313,7 +321,8 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 	c.public = pub;
 	snprintf(c.name, sizeof(c.name), "%s", name);
 	snprintf(c.mask, sizeof(c.mask), "%s", mask_buf);
-	if (store_character_add(s, &c) != 0) {
+	if (store_character_add(s, &c) != 0 || (voice != NULL &&
+	    store_character_set_voice(s, c.id, voice) != 0)) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 		goto done;
 	}
@@ -513,7 +522,7 @@ cmd_send(struct cli *cli, int argc, char *argv[])
 	snprintf(m->recipient, sizeof(m->recipient), "%s", to);
 	snprintf(m->text, sizeof(m->text), "%s", text);
 	snprintf(m->voice, sizeof(m->voice), "%s", voice ? voice :
-	    cli->conf.render.default_voice);
+	    c.voice[0] != '\0' ? c.voice : cli->conf.render.default_voice);
 	if (store_message_submit(s, m, &d, nd) != 0)
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 	else {

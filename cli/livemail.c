@@ -39,7 +39,7 @@ static const struct cli_command cli_commands[] = {
 	    "[--email ADDR --password PW] | user list | "
 	    "user verify --email ADDR | --msisdn MSISDN" },
 	{ "character", cmd_character, "character add --owner MSISDN "
-	    "--name NAME --photo FILE --mask FILE [--public] | "
+	    "--name NAME --photo FILE --mask FILE [--public] [--voice V] | "
 	    "character list" },
 	{ "send", cmd_send, "send --from MSISDN --character ID --text TEXT "
 	    "[--to RECIPIENT] [--voice V]" },

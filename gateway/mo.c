@@ -215,7 +215,10 @@ mo_send(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
 	snprintf(m.recipient, sizeof(m.recipient), "%s", rcpt);
 	snprintf(m.text, sizeof(m.text), "%.*s", (int)cmd->req.textlen,
 	    cmd->req.text);
-	snprintf(m.voice, sizeof(m.voice), "%s", cf->render.default_voice);
+	/* voice=NAME (livemail-protocol(7)), the character's, or default. */
+	snprintf(m.voice, sizeof(m.voice), "%s", cmd->req.voice != NULL ?
+	    cmd->req.voice : c.voice[0] != '\0' ? c.voice :
+	    cf->render.default_voice);
 	switch (cmd->req.rcpt) {
 	case LINEP_RCPT_LINK:
 		snprintf(d.channel, sizeof(d.channel), "link");

@@ -303,6 +303,16 @@ static const char *store_migrations[] = {
 	 */
 	"ALTER TABLE email_link ADD COLUMN pw_hash TEXT NOT NULL"
 	"  DEFAULT '';",
+
+	/*
+	 * 14: a character's own voice, chosen at creation ("" is
+	 * default-voice); a preview, a message rendered and kept an hour
+	 * for its sender only, with no delivery until it is sent
+	 * (livemail-wapd(8), PREVIEW).
+	 */
+	"ALTER TABLE character ADD COLUMN voice TEXT NOT NULL DEFAULT '';"
+	"ALTER TABLE message ADD COLUMN preview INTEGER NOT NULL DEFAULT 0;"
+	"CREATE INDEX message_preview ON message(preview, created);",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */
@@ -314,9 +324,10 @@ static const char *store_migrations[] = {
 
 #define USER_COLS "id, ifnull(msisdn,''), ifnull(email,''), pin_hash, " \
 	"pw_hash, verified, blocked, created"
-#define CHAR_COLS "id, owner, name, public, model, mask, created"
+#define CHAR_COLS "id, owner, name, public, model, mask, created, voice"
 #define MSG_COLS "id, token, ifnull(sender,0), ifnull(character,0), " \
-	"recipient, text, voice, state, progress, reason, created, updated"
+	"recipient, text, voice, state, progress, reason, created, updated, " \
+	"preview"
 #define JOB_COLS "id, message, kind, state, attempts, lease_until, " \
 	"worker, reason"
 #define DLV_COLS "d.id, d.message, d.channel, d.address, d.state, " \

@@ -66,6 +66,7 @@ struct store_character {
 	char	model[STORE_PATH_MAX];		/* folder, relative to data */
 	char	mask[STORE_MASK_MAX];		/* livemail-mask(5) text */
 	int64_t	created;
+	char	voice[STORE_NAME_MAX];		/* "": default-voice */
 };
 
 enum store_msg_state {
@@ -88,6 +89,7 @@ struct store_message {
 	char			reason[STORE_REASON_MAX];
 	int64_t			created;
 	int64_t			updated;
+	int			preview;	/* not sent yet: its sender's */
 };
 
 enum store_job_state {
@@ -213,6 +215,26 @@ int	store_message_list(struct store *, int64_t sender, int offset,
 	    int limit, int (*cb)(void *, const struct store_message *),
 	    void *arg);
 int	store_message_delete(struct store *, int64_t id, int64_t owner);
+
+/*
+ * Previews (livemail-wapd(8), PREVIEW): a message rendered as any other
+ * but with no delivery, seen by its sender only, not in any list.
+ * store_message_preview() submits m so (m->preview set).
+ * store_message_preview_send() sends sender's preview id to recipient
+ * with deliveries d, in one transaction, without a new render: a link
+ * delivery of a ready message is sent at once. STORE_NOTFOUND if id is
+ * no (unfailed) preview of sender's. store_message_preview_purge()
+ * deletes the previews created before `before' with their media and
+ * job, and returns how many, or -1.
+ */
+int	store_message_preview(struct store *, struct store_message *m);
+int	store_message_preview_send(struct store *, int64_t id, int64_t sender,
+	    const char *recipient, const struct store_delivery *d, size_t nd);
+int	store_message_preview_purge(struct store *, int64_t before);
+
+/* A character's own voice ("" for default-voice); STORE_NOTFOUND. */
+int	store_character_set_voice(struct store *, int64_t id,
+	    const char *voice);
 
 /* Media of a message (character 0) or of a character (message 0). */
 int	store_media_put(struct store *, int64_t message, int64_t character,

@@ -32,8 +32,9 @@ store_row_character(struct store_cur *st, void *p)
 	struct store_character	*c = p;
 
 	memset(c, 0, sizeof(*c));
-	store_cols(st, "IIsissI", &c->id, &c->owner, STORE_STR(c->name),
-	    &c->public, STORE_STR(c->model), STORE_STR(c->mask), &c->created);
+	store_cols(st, "IIsissIs", &c->id, &c->owner, STORE_STR(c->name),
+	    &c->public, STORE_STR(c->model), STORE_STR(c->mask), &c->created,
+	    STORE_STR(c->voice));
 }
 
 int
@@ -49,6 +50,12 @@ store_character_add(struct store *s, struct store_character *c)
 	if (rv == 0)
 		c->id = store_last_id(s);
 	return rv;
+}
+
+int
+store_character_set_voice(struct store *s, int64_t id, const char *voice)
+{
+	return store_change(s, STORE_NOTFOUND, Q_CHAR_VOICE, "Is", id, voice);
 }
 
 int

@@ -36,10 +36,10 @@ store_row_message(struct store_cur *st, void *p)
 	int			 state;
 
 	memset(m, 0, sizeof(*m));
-	store_cols(st, "IsIIsssiisII", &m->id, STORE_STR(m->token),
+	store_cols(st, "IsIIsssiisIIi", &m->id, STORE_STR(m->token),
 	    &m->sender, &m->character, STORE_STR(m->recipient),
 	    STORE_STR(m->text), STORE_STR(m->voice), &state, &m->progress,
-	    STORE_STR(m->reason), &m->created, &m->updated);
+	    STORE_STR(m->reason), &m->created, &m->updated, &m->preview);
 	m->state = (enum store_msg_state)state;
 }
 
@@ -88,6 +88,60 @@ store_message_submit(struct store *s, struct store_message *m,
 	store_rollback(s);
 	m->id = 0;
 	return rv;
+}
+
+int
+store_message_preview(struct store *s, struct store_message *m)
+{
+	int64_t	now = store_now();
+	int	rv;
+
+	if (rand_token(m->token, sizeof(m->token)) == -1)
+		return store_err(s, "getrandom: %s", strerror(errno));
+	if (store_begin(s) == -1)
+		return -1;
+	if ((rv = store_message_add(s, m, NULL, 0, now)) == 0 &&
+	    (rv = store_run(s, Q_MSG_PREVIEW_MARK, "I", m->id)) == 0 &&
+	    (rv = store_commit(s)) == 0) {
+		m->state = STORE_MSG_QUEUED;
+		m->progress = 0;
+		m->preview = 1;
+		m->created = m->updated = now;
+		return 0;
+	}
+	if (rv == STORE_CONFLICT)
+		store_err(s, "preview refused: no such character");
+	store_rollback(s);
+	m->id = 0;
+	return rv;
+}
+
+int
+store_message_preview_send(struct store *s, int64_t id, int64_t sender,
+    const char *recipient, const struct store_delivery *d, size_t nd)
+{
+	int64_t	now = store_now();
+	size_t	i;
+	int	rv;
+
+	if (store_begin(s) == -1)
+		return -1;
+	rv = store_change(s, STORE_NOTFOUND, Q_MSG_PREVIEW_SEND, "IIsII", id,
+	    sender, recipient, (int64_t)nd, now);
+	for (i = 0; rv == 0 && i < nd; i++)
+		rv = store_run(s, Q_DLV_ADD, "IssI", id, d[i].channel,
+		    d[i].address, now);
+	if (rv == 0 && (rv = store_run(s, Q_DLV_LINK_READY, "II", id,
+	    now)) == 0 && (rv = store_commit(s)) == 0)
+		return 0;
+	store_rollback(s);
+	return rv;
+}
+
+int
+store_message_preview_purge(struct store *s, int64_t before)
+{
+	return store_count(s, Q_MSG_PREVIEW_PURGE, "I", before);
 }
 
 int

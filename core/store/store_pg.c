@@ -128,10 +128,11 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 
 #define PG_USER_COLS "id, coalesce(msisdn,''), coalesce(email,''), " \
 	"pin_hash, pw_hash, verified, blocked, created"
-#define PG_CHAR_COLS "id, owner, name, public, model, mask, created"
+#define PG_CHAR_COLS "id, owner, name, public, model, mask, created, " \
+	"voice"
 #define PG_MSG_COLS "id, token, coalesce(sender,0), " \
 	"coalesce(\"character\",0), recipient, text, voice, state, " \
-	"progress, reason, created, updated"
+	"progress, reason, created, updated, preview"
 #define PG_JOB_COLS "id, message, kind, state, attempts, lease_until, " \
 	"worker, reason"
 #define PG_DLV_COLS "d.id, d.message, d.channel, d.address, d.state, " \

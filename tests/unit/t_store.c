@@ -469,6 +469,78 @@ out:
 	store_close(b);
 }
 
+static int
+t_preview_dlv(void *arg, const struct store_delivery *d)
+{
+	snprintf(arg, 16, "%s", d->state);
+	return 0;
+}
+
+static int
+t_preview_count(void *arg, const struct store_message *m)
+{
+	(void)m;
+	(*(int *)arg)++;
+	return 0;
+}
+
+/*
+ * Previews: rendered as a message, no delivery and in no list until
+ * sent, sent once by their sender only, purged after their hour; and a
+ * character's own voice.
+ */
+static void
+t_preview(struct store *s, int64_t alice, int64_t bob, int64_t c_id)
+{
+	struct store_message	 m, got;
+	struct store_delivery	 d;
+	struct store_character	 ch;
+	struct store_job	 j;
+	char			 state[16] = "";
+	int			 n = 0, before = 0;
+
+	store_message_list(s, alice, 0, 0, t_preview_count, &before);
+	teststore_message(&m, alice, c_id, "+385917650042", "preview me");
+	tap_ok(store_message_preview(s, &m) == 0 && m.id > 0 && m.preview &&
+	    store_message_get(s, m.token, &got) == 0 && got.preview == 1 &&
+	    got.state == STORE_MSG_QUEUED, "a preview is a queued message");
+	store_message_list(s, alice, 0, 0, t_preview_count, &n);
+	tap_ok(n == before, "a preview is in no list (%d, %d)", n, before);
+	n = 0;
+	store_message_inbox(s, "+385917650042", NULL, 0, 0, t_preview_count,
+	    &n);
+	tap_ok(n == 0, "nor in its recipient's inbox");
+	/* The jobs left by the tests before it go first. */
+	while (store_job_claim(s, "wp", 60, &j) == 0 && j.message != m.id)
+		store_job_complete(s, j.id);
+	tap_ok(j.message == m.id && store_job_complete(s, j.id) == 0,
+	    "renderd renders it as any other");
+	teststore_delivery(&d, "link", "");
+	tap_ok(store_message_preview_send(s, m.id, bob, "-", &d, 1) ==
+	    STORE_NOTFOUND, "another user cannot send it");
+	tap_ok(store_message_preview_send(s, m.id, alice, "-", &d, 1) == 0 &&
+	    store_message_get_id(s, m.id, &got) == 0 && got.preview == 0 &&
+	    got.state == STORE_MSG_READY && store_job_count(s,
+	    STORE_JOB_QUEUED) == 0, "its sender sends it: no render again");
+	store_delivery_list(s, m.id, t_preview_dlv, state);
+	tap_ok(strcmp(state, "sent") == 0, "a link of a ready preview is sent "
+	    "at once (%s)", state);
+	tap_ok(store_message_preview_send(s, m.id, alice, "-", &d, 1) ==
+	    STORE_NOTFOUND, "a preview is sent once");
+	teststore_message(&m, alice, c_id, "-", "left");
+	tap_ok(store_message_preview(s, &m) == 0 &&
+	    store_message_preview_purge(s, m.created) == 0 &&
+	    store_message_preview_purge(s, m.created + 1) == 1 &&
+	    store_message_get(s, m.token, &got) == STORE_NOTFOUND &&
+	    store_job_count(s, STORE_JOB_QUEUED) == 0,
+	    "an unsent preview is purged after its hour, with its job");
+	tap_ok(store_character_set_voice(s, c_id, "en+f3") == 0 &&
+	    store_character_get(s, c_id, &ch) == 0 &&
+	    strcmp(ch.voice, "en+f3") == 0, "a character keeps its voice");
+	tap_ok(store_character_set_voice(s, 999999, "en") == STORE_NOTFOUND,
+	    "no voice for no character");
+}
+
 int
 main(void)
 {
@@ -502,6 +574,7 @@ main(void)
 	t_media(s, m2.id, c.id);
 	t_delete(s, m2.id, c.id, alice, bob);
 	t_sessions(s, alice, bob);
+	t_preview(s, alice, bob, pub.id);
 	tap_ok(store_check(s, err, sizeof(err)) == 0, "store still sound");
 	store_close(s);
 	if (teststore_pg()) {
