@@ -112,6 +112,27 @@ ok $(( rc != 2 || $? )) "character add names a missing photo"
 ok $(( $? != 2 )) "character add with an unknown owner exits 2"
 "$B/livemail" -D "$D" character add --owner +385911234567 --name Ann 2>/dev/null
 ok $(( $? != 2 )) "character add without photo and mask is a usage error"
+"$B/livemail" -D "$D" character add --owner +385911234567 --name Ann \
+    --photo "$tmp/photo.jpg" --mask "$tmp/mask.txt" --voice klingon \
+    2>"$tmp/err"
+rc=$?
+grep -q "voice klingon: unknown voice" "$tmp/err"
+ok $(( rc != 2 || $? )) "character add --voice klingon exits 2 naming it"
+demo=$top_srcdir/data/demo
+id=$("$B/livemail" -D "$D" character add --owner +385911234567 --name Eva \
+    --photo "$demo/astronaut.jpg" --mask "$demo/astronaut.mask" \
+    --voice en+f3 2>"$tmp/err")
+ok $? "character add --voice en+f3" "$(cat "$tmp/err")"
+tok=$("$B/livemail" -D "$D" send --from +385911234567 --character "$id" \
+    --text "Hello" 2>"$tmp/err")
+python3 - "$D/livemail.db" "$id" "$tok" <<'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+c = db.execute("SELECT voice FROM character WHERE id = ?", (sys.argv[2],)).fetchone()
+m = db.execute("SELECT voice FROM message WHERE token = ?", (sys.argv[3],)).fetchone()
+sys.exit(0 if c == ("en+f3",) and m == ("en+f3",) else 1)
+PY
+ok $? "the character keeps its voice, and a send without --voice uses it"
 "$B/livemail" -D "$D" db check >"$tmp/out"
 ok $? "db check after the commands"
 
