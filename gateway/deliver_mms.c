@@ -76,11 +76,12 @@ deliver_mms_push_prepare(struct store *s, struct out *o,
 	wbuf_free(&b);
 }
 
-/* The MMS content: SMIL, the picture or video, the text. */
+/* The MMS content: SMIL, the picture or video, the text, a GIF's AMR. */
 struct deliver_mms_content {
-	struct store_media	md;
+	struct store_media	md, amr;
 	struct wbuf		smil;
-	struct mms_part		parts[3];
+	struct mms_part		parts[4];
+	size_t			nparts;
 	char			subj[96];
 };
 
@@ -101,8 +102,12 @@ deliver_mms_content(struct store *s, struct out *o,
 		deliver_out_fail(o, "MMS: the message has no GIF or 3GP");
 		return -1;
 	}
-	if (mms_smil(&mc->smil, video ? "face.3gp" : "face.gif", video,
-	    "text.txt", 10000, 176, 208, err, sizeof(err)) == -1) {
+	/* A GIF is silent: the slide plays the message's AMR speech. */
+	if (!video && store_media_get(s, m->id, 0, "amr", &mc->amr) != 0)
+		mc->amr.len = 0;
+	if (mms_smil_audio(&mc->smil, video ? "face.3gp" : "face.gif", video,
+	    mc->amr.len > 0 ? "face.amr" : NULL, "text.txt", 10000, 176, 208,
+	    err, sizeof(err)) == -1) {
 		deliver_out_fail(o, "MMS: %s", err);
 		return -1;
 	}
@@ -122,6 +127,15 @@ deliver_mms_content(struct store *s, struct out *o,
 	parts[2].location = "text.txt";
 	parts[2].data = (const uint8_t *)m->text;
 	parts[2].len = strlen(m->text);
+	mc->nparts = 3;
+	if (mc->amr.len > 0) {
+		parts[3].content_type = "audio/amr";
+		parts[3].content_id = "<face.amr>";
+		parts[3].location = "face.amr";
+		parts[3].data = mc->amr.bytes;
+		parts[3].len = mc->amr.len;
+		mc->nparts = 4;
+	}
 	return 0;
 }
 
@@ -130,6 +144,7 @@ deliver_mms_content_free(struct deliver_mms_content *mc)
 {
 	wbuf_free(&mc->smil);
 	store_media_free(&mc->md);
+	store_media_free(&mc->amr);
 }
 
 /* The request for the MMSC, in b; -1 with err. */
@@ -178,7 +193,7 @@ deliver_mms_mm7_req(struct out *o, const struct deliver_msg *dm,
 	req.subject = mc->subj;
 	req.delivery_report = 1;
 	req.parts = mc->parts;
-	req.nparts = 3;
+	req.nparts = mc->nparts;
 	snprintf(o->via, sizeof(o->via), "mm7");
 	return mm7_submit_req(&req, b, o->ctype, sizeof(o->ctype), err,
 	    errlen);
@@ -200,7 +215,7 @@ deliver_mms_mm1_req(struct out *o, const struct deliver_msg *dm,
 	mm.to = to;
 	mm.subject = mc->subj;
 	mm.parts = mc->parts;
-	mm.nparts = 3;
+	mm.nparts = mc->nparts;
 	mm.start = "<smil>";
 	snprintf(o->ctype, sizeof(o->ctype), "%s", MMS_CONTENT_TYPE);
 	snprintf(o->via, sizeof(o->via), "mm1");

@@ -45,7 +45,8 @@
 /* What every message gets: the outputs its pages and deliveries use. */
 static const enum pipeline_kind job_kinds[] = {
 	PIPELINE_GIF, PIPELINE_3GP, PIPELINE_MP4, PIPELINE_WAV, PIPELINE_FAP,
-	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
+	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A,
+	PIPELINE_AMR
 };
 /* The model's address: the first 128 bits of its SHA-256, in hex. */
 #define JOB_MODEL_HASH	32

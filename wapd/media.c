@@ -56,6 +56,8 @@ static const struct media_type {
 	{ "fba", "fba", "application/x-livemail-fba" },
 	{ "ogg", "ogg", "audio/ogg; codecs=opus" },
 	{ "m4a", "m4a", "audio/mp4" },
+	/* RFC 4867 section 5: the speech of a GIF MMS. */
+	{ "amr", "amr", "audio/amr" },
 };
 
 /* The hex digits of a model's address (render/job.c makes them). */

@@ -50,7 +50,7 @@
 #define MMSGET_VIDEO_W		176	/* the renderer's 3GP: QCIF */
 #define MMSGET_VIDEO_H		144
 /* Bump when the PDU's layout changes: older copies then do not match. */
-#define MMSGET_ETAG_VERSION	"1"
+#define MMSGET_ETAG_VERSION	"2"	/* 2: a GIF slide has its AMR */
 
 /* The slide's media: store kind, part type, its name in the SMIL. */
 static const struct mmsget_media {
@@ -188,14 +188,15 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 {
 	struct store_user	 u;
 	struct store_character	 ch;
-	struct mms_part		 parts[3];
+	struct mms_part		 parts[4];
 	struct mms_message	 mms;
+	struct store_media	 amr;
 	struct wbuf		 smil;
 	char			 from[STORE_MSISDN_MAX + 16];
 	char			 to[STORE_ADDR_MAX + 16];
 	char			 subject[STORE_NAME_MAX + 32];
 	unsigned		 w, h;
-	int			 have_from = 0, rv, mine;
+	int			 have_from = 0, rv, mine, sound = 0;
 
 	/*
 	 * Numbers only for the recipient's own phone, as its operator's
@@ -217,11 +218,19 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 		snprintf(subject, sizeof(subject), "LiveMail");
 	mmsget_address(m->recipient, to, sizeof(to));
 	mmsget_size(mm, md, &w, &h);
+	/* A GIF is silent: its slide plays the 3GP's AMR speech, if it fits. */
+	memset(&amr, 0, sizeof(amr));
+	if (!mm->video && store_media_get(wr->w->store, m->id, 0, "amr",
+	    &amr) == 0)
+		sound = md->len + amr.len + strlen(m->text) +
+		    MMSGET_OVERHEAD <= MMSGET_MAX_BYTES;
 	wbuf_init(&smil);
 	/* The text below the picture: a fifth more height for it. */
-	if (mms_smil(&smil, mm->location, mm->video, "text.txt",
-	    mmsget_duration(wr, m->id), w, h + h / 5, err, errlen) == -1) {
+	if (mms_smil_audio(&smil, mm->location, mm->video, sound ?
+	    "face.amr" : NULL, "text.txt", mmsget_duration(wr, m->id), w,
+	    h + h / 5, err, errlen) == -1) {
 		wbuf_free(&smil);
+		store_media_free(&amr);
 		return -1;
 	}
 	/* The SMIL first: the start parameter names it (RFC 2387). */
@@ -231,13 +240,16 @@ mmsget_pdu(struct wreq *wr, const struct store_message *m,
 	    md->bytes, md->len };
 	parts[2] = (struct mms_part){ "text/plain", "utf-8", "<text>",
 	    "text.txt", (const uint8_t *)m->text, strlen(m->text) };
+	parts[3] = (struct mms_part){ "audio/amr", NULL, "<audio>",
+	    "face.amr", amr.bytes, amr.len };
 	mms = (struct mms_message){ .message_id = m->token,
 	    .date = (time_t)m->created, .from = have_from ? from : NULL,
 	    .to = mine &&
 	    m->recipient[0] != '\0' ? to : NULL, .subject = subject,
-	    .parts = parts, .nparts = 3, .start = "<smil>" };
+	    .parts = parts, .nparts = sound ? 4 : 3, .start = "<smil>" };
 	rv = mms_retrieve_conf(&mms, out, err, errlen);
 	wbuf_free(&smil);
+	store_media_free(&amr);
 	return rv;
 }
 

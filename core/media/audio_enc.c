@@ -230,15 +230,15 @@ out:
 	return rv;
 }
 
-/* The output of audio_enc_remux(): the M4A's muxer with one track. */
+/* The output of audio_enc_remux(): muxer fmt with one track. */
 static int
 audio_enc_remux_open(AVFormatContext **oc, const AVStream *in,
-    const char *path, char *err, size_t errlen)
+    const char *fmt, const char *path, char *err, size_t errlen)
 {
 	AVStream	*st;
 	int		 ret;
 
-	if ((ret = avformat_alloc_output_context2(oc, NULL, "ipod",
+	if ((ret = avformat_alloc_output_context2(oc, NULL, fmt,
 	    path)) < 0)
 		return audio_enc_averr("muxer", ret, err, errlen);
 	if ((st = avformat_new_stream(*oc, NULL)) == NULL)
@@ -255,8 +255,9 @@ audio_enc_remux_open(AVFormatContext **oc, const AVStream *in,
 	return 0;
 }
 
-int
-audio_enc_remux(const char *mp4, const char *m4a, char *err, size_t errlen)
+static int
+audio_enc_remux_fmt(const char *mp4, const char *m4a, const char *fmt,
+    char *err, size_t errlen)
 {
 	AVFormatContext	*ic = NULL, *oc = NULL;
 	AVPacket	*pkt = av_packet_alloc();
@@ -278,7 +279,8 @@ audio_enc_remux(const char *mp4, const char *m4a, char *err, size_t errlen)
 		err_set(err, errlen, "%s: no audio track", mp4);
 		goto out;
 	}
-	if (audio_enc_remux_open(&oc, ic->streams[si], tmp, err, errlen) == -1)
+	if (audio_enc_remux_open(&oc, ic->streams[si], fmt, tmp, err,
+	    errlen) == -1)
 		goto out;
 	while ((ret = av_read_frame(ic, pkt)) >= 0) {
 		if (pkt->stream_index == si) {
@@ -310,4 +312,17 @@ out:
 	if (rv != 0)
 		unlink(tmp);
 	return rv;
+}
+
+int
+audio_enc_remux(const char *mp4, const char *m4a, char *err, size_t errlen)
+{
+	return audio_enc_remux_fmt(mp4, m4a, "ipod", err, errlen);
+}
+
+int
+audio_enc_remux_amr(const char *gp3, const char *amr, char *err,
+    size_t errlen)
+{
+	return audio_enc_remux_fmt(gp3, amr, "amr", err, errlen);
 }

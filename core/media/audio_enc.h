@@ -48,4 +48,11 @@ int	audio_enc_write(enum audio_kind kind, const int16_t *pcm, size_t n,
 int	audio_enc_remux(const char *mp4, const char *m4a, char *err,
 	    size_t errlen);
 
+/*
+ * The same for the AMR-NB track of a 3GP, into the AMR file format of
+ * RFC 4867 section 5 ("#!AMR\n" and the frames), as MMS carries it.
+ */
+int	audio_enc_remux_amr(const char *gp3, const char *amr, char *err,
+	    size_t errlen);
+
 #endif

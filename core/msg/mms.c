@@ -357,9 +357,19 @@ mms_smil(struct wbuf *out, const char *media, int is_video,
     const char *text_src, unsigned dur_ms, unsigned width, unsigned height,
     char *err, size_t errlen)
 {
+	return mms_smil_audio(out, media, is_video, NULL, text_src, dur_ms,
+	    width, height, err, errlen);
+}
+
+int
+mms_smil_audio(struct wbuf *out, const char *media, int is_video,
+    const char *audio_src, const char *text_src, unsigned dur_ms,
+    unsigned width, unsigned height, char *err, size_t errlen)
+{
 	unsigned	th = text_src ? height / 6 : 0;
 
 	if (!mms_smil_name(media) || (text_src && !mms_smil_name(text_src)) ||
+	    (audio_src && !mms_smil_name(audio_src)) ||
 	    width == 0 || height <= th)
 		return err_set(err, errlen, "bad SMIL source name or size");
 	wbuf_printf(out, "<smil><head><layout><root-layout width=\"%u\" "
@@ -372,6 +382,9 @@ mms_smil(struct wbuf *out, const char *media, int is_video,
 	wbuf_printf(out, "</layout></head><body><par dur=\"%ums\">"
 	    "<%s src=\"%s\" region=\"Image\"/>", dur_ms,
 	    is_video ? "video" : "img", media);
+	/* OMA MMS SMIL: an image, a text and an audio in one par. */
+	if (audio_src)
+		wbuf_printf(out, "<audio src=\"%s\"/>", audio_src);
 	if (text_src)
 		wbuf_printf(out, "<text src=\"%s\" region=\"Text\"/>",
 		    text_src);

@@ -92,4 +92,13 @@ int	mms_smil(struct wbuf *out, const char *media, int is_video,
 	    const char *text_src, unsigned dur_ms, unsigned width,
 	    unsigned height, char *err, size_t errlen);
 
+/*
+ * The same with a sound played with the picture (audio_src, NULL for
+ * none): the AMR speech of a GIF slide (OMA MMS SMIL, <audio> in the
+ * slide's <par>).
+ */
+int	mms_smil_audio(struct wbuf *out, const char *media, int is_video,
+	    const char *audio_src, const char *text_src, unsigned dur_ms,
+	    unsigned width, unsigned height, char *err, size_t errlen);
+
 #endif

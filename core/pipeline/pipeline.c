@@ -50,6 +50,7 @@ static const struct {
 	[PIPELINE_FBA] = { "fba", "application/x-livemail-fba" },
 	[PIPELINE_OGG] = { "ogg", "audio/ogg; codecs=opus" },
 	[PIPELINE_M4A] = { "m4a", "audio/mp4" },
+	[PIPELINE_AMR] = { "amr", "audio/amr" },
 };
 
 /*
@@ -412,6 +413,15 @@ pipeline_audio(struct pipeline_run *run, const struct pipeline_out *o,
 			if (run->outs[i].kind == PIPELINE_MP4)
 				return audio_enc_remux(run->outs[i].path,
 				    o->path, err, errlen);
+	/* AMR-NB only from a 3GP of the same run: the MMS's own speech. */
+	if (o->kind == PIPELINE_AMR) {
+		for (i = 0; i < run->nouts; i++)
+			if (run->outs[i].kind == PIPELINE_3GP)
+				return audio_enc_remux_amr(run->outs[i].path,
+				    o->path, err, errlen);
+		snprintf(err, errlen, "an .amr is made with a .3gp output");
+		return -1;
+	}
 	if (pcm == NULL) {
 		nsamples = (size_t)llround((double)fs->nframes / fs->fps *
 		    SPEECH_SAMPLE_RATE);
@@ -484,7 +494,8 @@ pipeline_close(struct pipeline_run *run, const struct fap_stream *fs,
 			break;
 		case PIPELINE_OGG:
 		case PIPELINE_M4A:
-			continue;	/* below, after the MP4 */
+		case PIPELINE_AMR:
+			continue;	/* below, after the MP4 and 3GP */
 		case PIPELINE_PNG:
 			rv = png_encode(&run->still, &buf, &len, err, errlen);
 			break;
@@ -505,7 +516,8 @@ pipeline_close(struct pipeline_run *run, const struct fap_stream *fs,
 	}
 	for (i = 0; i < run->nouts; i++)
 		if ((run->outs[i].kind == PIPELINE_OGG ||
-		    run->outs[i].kind == PIPELINE_M4A) &&
+		    run->outs[i].kind == PIPELINE_M4A ||
+		    run->outs[i].kind == PIPELINE_AMR) &&
 		    pipeline_audio(run, &run->outs[i], fs, pcm, nsamples, rate,
 		    err, errlen) == -1)
 			return -1;

@@ -48,6 +48,7 @@ enum pipeline_kind {
 	PIPELINE_FBA,		/* the binary FAP stream, livemail-fba(5) */
 	PIPELINE_OGG,		/* the speech as Opus in Ogg */
 	PIPELINE_M4A,		/* the speech as AAC in MP4 (the MP4's own) */
+	PIPELINE_AMR,		/* the speech as AMR-NB (the 3GP's own) */
 	PIPELINE_NKINDS
 };
 

@@ -79,6 +79,13 @@ has retrieve-gif "Part: 2, content-type: image/gif" &&
     has retrieve-gif "Compuserve GIF, Version: GIF89a" &&
     has retrieve-gif 'src="face.gif"'
 ok $? "the GIF part is dissected as a GIF, and the SMIL shows it"
+has retrieve-gif "Part: 4, content-type: audio/amr" &&
+    has retrieve-gif 'Content-Id: "<face.amr>"' &&
+    has retrieve-gif '<audio' && has retrieve-gif 'src="face.amr"/>'
+ok $? "the GIF's slide carries the speech: an AMR part the SMIL plays"
+has retrieve-3gp "Part: 2, content-type: video/3gpp" &&
+    ! grep -q "audio/amr" "$tmp/retrieve-3gp.txt"
+ok $? "the 3GP has its own sound: no AMR part beside it"
 has retrieve-3gp "Part: 2, content-type: video/3gpp" &&
     has retrieve-3gp '<video' && has retrieve-3gp 'src="face.3gp"'
 ok $? "the 3GP part, and the SMIL plays it as video"

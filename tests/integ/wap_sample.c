@@ -52,8 +52,8 @@ fail(const char *what, const char *err)
 static int
 message(const char *dir, const char *name, int send, int video)
 {
-	static uint8_t		 fake3gp[4000];
-	struct mms_part		 parts[3];
+	static uint8_t		 fake3gp[4000], amr[6 + 5 * 32];
+	struct mms_part		 parts[4];
 	struct mms_message	 m;
 	struct wbuf		 smil, out;
 	const char		*text = "Alice says: \xc3\xa7" "a va? "
@@ -63,9 +63,14 @@ message(const char *dir, const char *name, int send, int video)
 
 	wbuf_init(&smil);
 	wbuf_init(&out);
-	if (mms_smil(&smil, video ? "face.3gp" : "face.gif", video,
-	    "text.txt", 8000, 176, 144, err, sizeof(err)) == -1)
+	/* A GIF slide plays the speech as AMR-NB (RFC 4867 section 5). */
+	if (mms_smil_audio(&smil, video ? "face.3gp" : "face.gif", video,
+	    video ? NULL : "face.amr", "text.txt", 8000, 176, 144, err,
+	    sizeof(err)) == -1)
 		return fail("smil", err);
+	memcpy(amr, "#!AMR\n", 6);
+	for (rv = 0; rv < 5; rv++)
+		amr[6 + rv * 32] = 0x3c;	/* a 12.2 kbit/s frame, FT 7, Q 1 */
 	if (video) {
 		/* Any octets: tshark hands video/3gpp parts on as data. */
 		memcpy(fake3gp, "\0\0\0\x18" "ftyp3gp4", 12);
@@ -83,6 +88,11 @@ message(const char *dir, const char *name, int send, int video)
 	m.subject = "A message from Alice \xe2\x98\xba";
 	m.parts = parts;
 	m.nparts = 3;
+	if (!video) {
+		parts[3] = (struct mms_part){ "audio/amr", NULL, "<face.amr>",
+		    "face.amr", amr, sizeof(amr) };
+		m.nparts = 4;
+	}
 	m.start = "<smil>";
 	rv = send ? mms_send_req(&m, &out, err, sizeof(err)) :
 	    mms_retrieve_conf(&m, &out, err, sizeof(err));

@@ -92,11 +92,22 @@ def check_pdu(label, body, media_type, media_loc, mine=False):
            "%s: no MSISDN for whoever has the link" % label)
     ps = parts_of(tree)
     types = [p["type"] for p in ps]
-    ok(types == ["application/smil", media_type, "text/plain"],
-       "%s: parts SMIL, %s, text/plain" % (label, media_type), types)
-    if len(ps) != 3:
+    # A GIF is silent: its slide carries the speech as AMR-NB too.
+    sound = media_type == "image/gif"
+    want = ["application/smil", media_type, "text/plain"]
+    ok(types == want + (["audio/amr"] if sound else []),
+       "%s: parts SMIL, %s, text/plain%s" % (label, media_type,
+       ", audio/amr" if sound else ""), types)
+    if len(ps) != len(want) + sound:
         return tree
+    if sound:
+        amr = ps.pop()
+        ok(amr["location"] == "face.amr" and
+           re.search(r'<audio\b[^\n]*\n\s*src="face.amr"', tree) is not None,
+           "%s: the SMIL plays face.amr with the picture" % label, amr)
     smil, media, text = ps
+    if sound:
+        smil["srcs"] = [x for x in smil["srcs"] if x != "face.amr"]
     locs = set(p["location"] for p in ps[1:])
     ok(smil["srcs"] and set(smil["srcs"]) == locs and
        media["location"] == media_loc,
@@ -128,9 +139,18 @@ gif_len = db.execute("SELECT length(m.bytes) FROM media m JOIN message g ON "
 tgp_len = db.execute("SELECT length(m.bytes) FROM media m JOIN message g ON "
                      "g.id = m.message WHERE g.token = ? AND m.kind = '3gp'",
                      (T1,)).fetchone()[0]
-ok(gif_len < len(g.body) < gif_len + 1024 and tgp_len < len(v.body) < tgp_len + 1024,
-   "each is the renderer's file and under 1 KB around it (GIF %d, 3GP %d)" %
-   (gif_len, tgp_len))
+amr = db.execute("SELECT m.bytes FROM media m JOIN message g ON "
+                 "g.id = m.message WHERE g.token = ? AND m.kind = 'amr'",
+                 (T1,)).fetchone()
+amr = amr[0] if amr else b""
+ok(amr[:6] == b"#!AMR\n" and len(amr) > 6 + 32 * 40 and amr in g.body and
+   amr not in v.body,
+   "the GIF's PDU carries the message's AMR-NB speech (%d bytes), the 3GP's not"
+   % len(amr))
+ok(gif_len + len(amr) < len(g.body) < gif_len + len(amr) + 1024 and
+   tgp_len < len(v.body) < tgp_len + 1024,
+   "each is the renderer's files and under 1 KB around them (GIF %d + AMR %d, 3GP %d)" %
+   (gif_len, len(amr), tgp_len))
 print("# m-retrieve-conf of the 10 s message: GIF %d bytes, 3GP %d bytes" %
       (len(g.body), len(v.body)))
 tree = check_pdu("gif", g.body, "image/gif", "face.gif")

@@ -270,6 +270,17 @@ test_mms(void)
 	tap_ok(mms_smil(&b, "a\"b", 0, NULL, 1, 1, 1, err, sizeof(err)) ==
 	    -1, "SMIL refuses a source name with a quote");
 	wbuf_free(&b);
+	wbuf_init(&b);
+	tap_ok(mms_smil_audio(&b, "face.gif", 0, "face.amr", "t.txt", 5000,
+	    176, 144, err, sizeof(err)) == 0 && (wbuf_addc(&b, 0),
+	    !wbuf_failed(&b)) && strstr((char *)b.data, "<img src=\"face.gif\""
+	    " region=\"Image\"/><audio src=\"face.amr\"/><text src=\"t.txt\"")
+	    != NULL, "SMIL: a GIF slide plays its AMR with the picture");
+	wbuf_free(&b);
+	wbuf_init(&b);
+	tap_ok(mms_smil_audio(&b, "face.gif", 0, "a<b", NULL, 1, 1, 1, err,
+	    sizeof(err)) == -1, "SMIL refuses a bad audio source name");
+	wbuf_free(&b);
 }
 
 int
