@@ -540,22 +540,26 @@
 	<figure>
 		<xsl:choose>
 			<!--
-			 The photo-mode video first, muted (browsers play sound only
-			 after a gesture: its controls give it), the GIF inside it
-			 for browsers without MP4.
+			 The face with its sound: the MP4 (H.264 + AAC) with the GIF
+			 as its poster, and inside it for browsers without MP4.
+			 Not muted, so not autoplayed (browsers start sound only
+			 after a gesture): its controls are that gesture.
 			-->
-			<xsl:when test="$m/media[@kind = 'mp4'] and $m/model">
-				<video class="lm-video" controls="controls"
-				    autoplay="autoplay" muted="muted" loop="loop"
-				    playsinline="playsinline" preload="auto"
+			<xsl:when test="$m/media[@kind = 'mp4']">
+				<video class="lm-video lm-face" controls="controls"
+				    playsinline="playsinline" preload="metadata"
 				    src="{$u}.mp4">
 					<xsl:if test="$m/media[@kind = 'gif']">
-						<img alt="{$m/@character}" src="{$u}.gif"/>
+						<xsl:attribute name="poster">
+							<xsl:value-of select="concat($u, '.gif')"/>
+						</xsl:attribute>
+						<img class="lm-face" alt="{$m/@character}"
+						    src="{$u}.gif"/>
 					</xsl:if>
 				</video>
 			</xsl:when>
 			<xsl:when test="$m/media[@kind = 'gif']">
-				<img alt="{$m/@character}" src="{$u}.gif"/>
+				<img class="lm-face" alt="{$m/@character}" src="{$u}.gif"/>
 			</xsl:when>
 			<xsl:otherwise>
 				<p>
@@ -568,18 +572,11 @@
 		</xsl:choose>
 		<figcaption><xsl:value-of select="$m/text"/></figcaption>
 	</figure>
-	<xsl:choose>
-		<xsl:when test="$m/model and $m/fba">
-			<xsl:call-template name="player">
-				<xsl:with-param name="m" select="$m"/>
-			</xsl:call-template>
-		</xsl:when>
-		<xsl:when test="$m/media[@kind = 'mp4']">
-			<video controls="controls" preload="none" src="{$u}.mp4">
-				<a href="{$u}.mp4">Video (MP4)</a>
-			</video>
-		</xsl:when>
-	</xsl:choose>
+	<xsl:if test="$m/model and $m/fba">
+		<xsl:call-template name="player">
+			<xsl:with-param name="m" select="$m"/>
+		</xsl:call-template>
+	</xsl:if>
 	<xsl:if test="$m/media[@kind = '3gp' or @kind = 'mp4' or
 	    @kind = 'wav']">
 		<p>

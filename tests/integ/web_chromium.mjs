@@ -230,9 +230,8 @@ try {
 	    `the progress page long-polled (${waits.length} waits) and went on ` +
 	    `to the message in ${secs.toFixed(1)} s`);
 
-	// The finished message is shown and plays: the photo-mode video
-	// first (muted, so it may start alone) where the message has a 3D
-	// model, else the GIF; the GIF is there either way.
+	// The finished message is shown and plays with its sound: the MP4
+	// with the GIF as its poster and inside it; the GIF alone without.
 	const hasVideo = await page.evaluate(() =>
 	    document.querySelector('figure video') !== null);
 	if (hasVideo)
@@ -264,16 +263,28 @@ await context.close();
 writeFileSync(process.env.TAP_COUNT, `${n}\n`);
 process.exit(failed ? 1 : 0);
 
-// The message's <video>: the MP4, muted, and it plays (its time goes on).
+// The message's <video>: the MP4 with its sound (not muted), the GIF its
+// poster and inside it; a click plays it (a gesture, as browsers want for
+// sound), its time goes on and its audio is decoded.
 async function checkMessageVideo(page, tok) {
 	const v = await page.evaluate(() => {
 		const e = document.querySelector('figure video');
 		return { src: e.currentSrc || e.src, muted: e.muted,
+		    poster: e.poster, controls: e.controls,
 		    gif: e.querySelector('img') ? e.querySelector('img').src : '' };
 	});
-	ok(v.src === `${BASE}/m/${tok}.mp4` && v.muted &&
+	ok(v.src === `${BASE}/m/${tok}.mp4` && !v.muted && v.controls &&
+	    v.poster === `${BASE}/m/${tok}.gif` &&
 	    v.gif === `${BASE}/m/${tok}.gif`,
-	    `the <video> is the message's MP4, muted, the GIF inside it (${v.src})`);
+	    `the <video> is the message's MP4 with sound, controls, the GIF its ` +
+	    `poster and inside it (${v.src}, poster ${v.poster})`);
+	await page.click('figure video');
+	await page.evaluate(() => {
+		const e = document.querySelector('figure video');
+		if (e.paused)
+			return e.play();
+		return null;
+	});
 	let t0 = -1, t1 = -1;
 	try {
 		await page.waitForFunction(() => {
@@ -289,6 +300,12 @@ async function checkMessageVideo(page, tok) {
 		diag(`the video did not start: ${e.message}`);
 	}
 	ok(t1 > t0 && t0 >= 0, `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s`);
+	const audio = await page.evaluate(() => {
+		const e = document.querySelector('figure video');
+		return { muted: e.muted, bytes: e.webkitAudioDecodedByteCount };
+	});
+	ok(!audio.muted && audio.bytes > 0,
+	    `it plays with its sound (${audio.bytes} bytes of audio decoded)`);
 }
 
 // The message's <img>: the GIF, loaded, and what the page shows changes
