@@ -467,7 +467,9 @@ action_run_send(struct wreq *wr, struct store *s)
 	snprintf(d.channel, sizeof(d.channel), "%s",
 	    wr->a_msg->recipient[0] == '+' ? "sms" : "email");
 	snprintf(d.address, sizeof(d.address), "%s", wr->a_msg->recipient);
-	if (store_message_submit(s, wr->a_msg, &d, 1) != 0) {
+	/* A preview renders as a message but has no delivery yet. */
+	if ((wr->a_preview ? store_message_preview(s, wr->a_msg) :
+	    store_message_submit(s, wr->a_msg, &d, 1)) != 0) {
 		action_set(wr, 500, "The message could not be accepted; "
 		    "please try again.");
 		snprintf(wr->a_log, sizeof(wr->a_log), "send-failed "
@@ -480,9 +482,42 @@ action_run_send(struct wreq *wr, struct store *s)
 	wr->a_status = 0;
 	snprintf(wr->a_location, sizeof(wr->a_location), "/p/%s",
 	    wr->a_msg->token);
-	snprintf(wr->a_log, sizeof(wr->a_log), "message-accepted id=%" PRId64
-	    " character=%" PRId64 " channel=%s", wr->a_msg->id,
-	    wr->a_msg->character, d.channel);
+	snprintf(wr->a_log, sizeof(wr->a_log), "%s id=%" PRId64
+	    " character=%" PRId64 " channel=%s", wr->a_preview ?
+	    "preview-accepted" : "message-accepted", wr->a_msg->id,
+	    wr->a_msg->character, wr->a_preview ? "none" : d.channel);
+}
+
+/*
+ * Send a preview (POST /m/TOKEN/send): its deliveries, now, with the
+ * media already rendered; the gateway is woken for a ready one.
+ */
+static void
+action_run_preview_send(struct wreq *wr, struct store *s)
+{
+	struct store_delivery	d;
+	char			err[256];
+	int			rv;
+
+	memset(&d, 0, sizeof(d));
+	snprintf(d.channel, sizeof(d.channel), "%s",
+	    wr->a_msg->recipient[0] == '+' ? "sms" : "email");
+	snprintf(d.address, sizeof(d.address), "%s", wr->a_msg->recipient);
+	rv = store_message_preview_send(s, wr->a_msg->id, wr->user.id,
+	    wr->a_msg->recipient, &d, 1);
+	if (rv != 0) {
+		action_set(wr, rv == STORE_NOTFOUND ? 404 : 500, rv ==
+		    STORE_NOTFOUND ? "This preview has gone: it was sent, "
+		    "or its hour is over." : "Please try again later.");
+		return;
+	}
+	(void)notify_post(wr->w->notify_dir, wr->a_msg->token, err,
+	    sizeof(err));
+	wr->a_status = 0;
+	snprintf(wr->a_location, sizeof(wr->a_location), "/m/%s",
+	    wr->a_msg->token);
+	snprintf(wr->a_log, sizeof(wr->a_log), "preview-sent id=%" PRId64
+	    " channel=%s", wr->a_msg->id, d.channel);
 }
 
 /*
@@ -588,6 +623,7 @@ static void (*const action_runs[])(struct wreq *, struct store *) = {
 	[WREQ_VERIFY] = action_run_verify,
 	[WREQ_SIGNOUT] = action_run_signout,
 	[WREQ_SEND] = action_run_send,
+	[WREQ_PREVIEW_SEND] = action_run_preview_send,
 	[WREQ_DELETE_CHARACTER] = action_run_delete_character,
 	[WREQ_DELETE_MESSAGE] = action_run_delete_message,
 	[WREQ_CONFIRM] = action_run_confirm,
@@ -862,11 +898,14 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	const char		*text = http_param(wr, "text");
 	const char		*cs = http_param(wr, "c"), *why = NULL;
 	const char		*voice = http_param(wr, "voice");
+	const char		*pv = http_param(wr, "preview");
 	int64_t			 id = 0;
 
 	(void)arg;
 	(void)ext;
 	wr->act = WREQ_SEND;
+	/* The compose form's Preview button (livemail-wapd(8), PREVIEW). */
+	wr->a_preview = pv != NULL && pv[0] != '\0';
 	/* Only a proved number or address sends. */
 	if (!wr->user.verified) {
 		reply_notice(wr, 403, "Verify your number or address first.");
@@ -889,9 +928,10 @@ action_send(struct wreq *wr, const char *arg, const char *ext)
 	wr->a_msg->sender = wr->user.id;
 	snprintf(wr->a_voice, sizeof(wr->a_voice), "%s", voice != NULL ?
 	    voice : "");
+	/* The voice chosen, else the character's own, else default-voice. */
 	snprintf(wr->a_msg->voice, sizeof(wr->a_msg->voice), "%s",
-	    voice != NULL && voice[0] != '\0' ? voice :
-	    c->render.default_voice);
+	    voice != NULL && voice[0] != '\0' ? voice : ch.voice[0] != '\0' ?
+	    ch.voice : c->render.default_voice);
 	if (to != NULL)
 		snprintf(wr->a_msg->recipient, sizeof(wr->a_msg->recipient),
 		    "%s", to);
@@ -951,6 +991,26 @@ action_delete_character(struct wreq *wr, const char *arg, const char *ext)
 	action_submit(wr, WREQ_DELETE_CHARACTER);
 }
 
+/* POST /m/TOKEN/send: the preview's Send, by its sender only. */
+static void
+action_preview_send(struct wreq *wr, const char *token, const char *ext)
+{
+	(void)ext;
+	wr->act = WREQ_PREVIEW_SEND;
+	if (!wr->user.verified) {
+		reply_notice(wr, 403, "Verify your number or address first.");
+		return;
+	}
+	/* reply_message() hides another's preview: 404. */
+	if ((wr->a_msg = reply_message(wr, token, "No such preview.")) == NULL)
+		return;
+	if (!wr->a_msg->preview) {
+		reply_notice(wr, 404, "This message has gone already.");
+		return;
+	}
+	action_submit(wr, WREQ_PREVIEW_SEND);
+}
+
 static void
 action_delete_message(struct wreq *wr, const char *token, const char *ext)
 {
@@ -991,6 +1051,8 @@ const struct route action_routes[] = {
 	    ROUTE_CSRF_SESSION, action_send },
 	{ ROUTE_POST, "/c/", ROUTE_ARG_ID, "/delete", ROUTE_FORM |
 	    ROUTE_CSRF_SESSION, action_delete_character },
+	{ ROUTE_POST, "/m/", ROUTE_ARG_TOKEN, "/send", ROUTE_FORM |
+	    ROUTE_CSRF_SESSION, action_preview_send },
 	{ ROUTE_POST, "/m/", ROUTE_ARG_TOKEN, "/delete", ROUTE_FORM |
 	    ROUTE_CSRF_SESSION, action_delete_message },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }

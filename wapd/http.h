@@ -42,6 +42,7 @@
 #define HTTP_COOKIE		"lm"	/* session */
 #define HTTP_FORM_COOKIE	"lmf"	/* anonymous form token */
 #define HTTP_SESSION_TTL	(30 * 24 * 3600)
+#define HTTP_PREVIEW_TTL	3600	/* an unsent preview, seconds */
 #define HTTP_FORM_MAX		65536	/* an urlencoded form body */
 
 struct assets;
@@ -98,7 +99,8 @@ enum wreq_action {
 	WREQ_SEND,
 	WREQ_DELETE_CHARACTER,
 	WREQ_DELETE_MESSAGE,
-	WREQ_CONFIRM
+	WREQ_CONFIRM,
+	WREQ_PREVIEW_SEND
 };
 
 #define WREQ_PATH_MAX	512
@@ -136,6 +138,7 @@ struct wreq {
 	int			 a_status;	/* 0: to a_location */
 	char			 a_notice[160];
 	char			 a_voice[64];	/* /send: as chosen, "" default */
+	int			 a_preview;	/* /send: a preview, not sent */
 	char			 a_location[WREQ_PATH_MAX];
 	char			 a_log[STORE_EMAIL_MAX + 160]; /* to log */
 };

@@ -260,7 +260,8 @@ longpoll_get(struct wreq *wr, const char *token, const char *ext)
 	int			 state, progress, wait;
 
 	(void)ext;
-	if (store_message_get(w->store, token, &lp->m) != 0) {
+	if (store_message_get(w->store, token, &lp->m) != 0 ||
+	    reply_hidden(wr, &lp->m)) {
 		longpoll_error(wr, 404, "no such message");
 		return;
 	}

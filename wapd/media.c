@@ -177,7 +177,8 @@ media_message(struct wreq *wr, const char *token, const char *ext)
 		return;
 	}
 	/* The token is the capability: whoever has it may look. */
-	if (store_message_get(wr->w->store, token, m) != 0) {
+	if (store_message_get(wr->w->store, token, m) != 0 ||
+	    reply_hidden(wr, m)) {
 		free(m);
 		reply_notice(wr, 404, "There is no such message.");
 		return;

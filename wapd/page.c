@@ -501,8 +501,10 @@ page_message_get(const struct page_ctx *c, const char *token,
 {
 	if ((*m = malloc(sizeof(**m))) == NULL)
 		return err_set(err, errlen, "out of memory");
+	/* A preview is its signed-in sender's only. */
 	if (!page_token_ok(token) || store_message_get(c->store, token,
-	    *m) != 0) {
+	    *m) != 0 || ((*m)->preview && (c->user == NULL ||
+	    (*m)->sender != c->user->id))) {
 		free(*m);
 		*m = NULL;
 		return page_notice(c, 404, "No such message.", out, err,
@@ -532,6 +534,26 @@ page_progress(const struct page_ctx *c, const char *token,
 		view_attr_int(&d, n, "refresh", PAGE_REFRESH);
 	free(m);
 	rv = page_finish(c, &d, 200, out, err, errlen);
+	return rv;
+}
+
+int
+page_edit(const struct page_ctx *c, const char *token,
+    struct page_out *out, char *err, size_t errlen)
+{
+	struct store_message	*m;
+	int			 rv;
+
+	if ((rv = page_message_get(c, token, &m, out, err, errlen)) != 1)
+		return rv;
+	if (!m->preview)
+		rv = page_notice(c, 404, "This message has gone already.", out,
+		    err, errlen);
+	else
+		rv = page_compose(c, m->character, m->recipient, m->text,
+		    voice_menu_find(m->voice) != NULL ? m->voice : "", NULL,
+		    200, out, err, errlen);
+	free(m);
 	return rv;
 }
 
@@ -620,6 +642,13 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
 	n = view_node(&d, NULL, "message");
 	page_message_attrs(&d, n, m);
 	view_attr(&d, n, "character", character);
+	/* Not sent yet: the page offers Send and Edit. */
+	if (m->preview) {
+		view_attr(&d, n, "preview", "1");
+		view_attr(&d, n, "to", m->recipient);
+		view_attr(&d, n, "voice", voice_menu_find(m->voice) != NULL ?
+		    voice_menu_find(m->voice)->label : m->voice);
+	}
 	t = view_node(&d, n, "text");
 	view_attr_int(&d, t, "offset", (long long)offset);
 	if (offset + shown < len)

@@ -90,6 +90,12 @@ int	page_compose(const struct page_ctx *, int64_t character,
 	    size_t errlen);
 int	page_progress(const struct page_ctx *, const char *token,
 	    struct page_out *, char *err, size_t errlen);
+/*
+ * The compose page again with a preview's character, recipient, text and
+ * voice (its Edit); 404 for none, another's or one sent already.
+ */
+int	page_edit(const struct page_ctx *, const char *token,
+	    struct page_out *, char *err, size_t errlen);
 /* offset: byte offset of the text shown (WML shows it in parts). */
 int	page_message(const struct page_ctx *, const char *token, int offset,
 	    struct page_out *, char *err, size_t errlen);

@@ -249,6 +249,19 @@ pageget_message(struct wreq *wr, const char *arg, const char *ext)
 	    STORE_TEXT_MAX), &po, err, sizeof(err)), &po, err);
 }
 
+/* GET /m/TOKEN/edit: a preview's Edit, back to compose filled in. */
+static void
+pageget_edit(struct wreq *wr, const char *arg, const char *ext)
+{
+	struct page_ctx	c;
+	struct page_out	po;
+	char		err[256];
+
+	(void)ext;
+	reply_page_ctx(wr, &c);
+	reply_built(wr, page_edit(&c, arg, &po, err, sizeof(err)), &po, err);
+}
+
 static void
 pageget_box(struct wreq *wr, const char *arg, const char *ext)
 {
@@ -275,6 +288,7 @@ const struct route pageget_routes[] = {
 	{ ROUTE_GET, "/compose", ROUTE_ARG_NONE, "", 0, pageget_compose },
 	{ ROUTE_GET, "/p/", ROUTE_ARG_TOKEN, "", 0, pageget_progress },
 	{ ROUTE_GET, "/m/", ROUTE_ARG_TOKEN, "", 0, pageget_message },
+	{ ROUTE_GET, "/m/", ROUTE_ARG_TOKEN, "/edit", 0, pageget_edit },
 	{ ROUTE_GET, "/inbox", ROUTE_ARG_NONE, "", 0, pageget_box },
 	{ ROUTE_GET, "/outbox", ROUTE_ARG_NONE, "", 0, pageget_box },
 	{ 0, NULL, ROUTE_ARG_NONE, NULL, 0, NULL }

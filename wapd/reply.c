@@ -227,12 +227,20 @@ reply_message(struct wreq *wr, const char *token, const char *notfound)
 		reply_busy(wr);
 		return NULL;
 	}
-	if (store_message_get(wr->w->store, token, m) != 0) {
+	if (store_message_get(wr->w->store, token, m) != 0 ||
+	    reply_hidden(wr, m)) {
 		free(m);
 		reply_notice(wr, 404, notfound);
 		return NULL;
 	}
 	return m;
+}
+
+int
+reply_hidden(const struct wreq *wr, const struct store_message *m)
+{
+	return m->preview && (!wr->signed_in || m->sender == 0 ||
+	    wr->user.id != m->sender);
 }
 
 void

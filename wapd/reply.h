@@ -62,8 +62,13 @@ void	reply_redirect(struct wreq *, const char *path);
 void	reply_cookie(struct wreq *, const char *name, const char *value,
 	    int max_age);
 /*
+ * 1 if m is a preview that the viewer of wr may not see: previews are
+ * their signed-in sender's only (livemail-wapd(8), PREVIEW).
+ */
+int	reply_hidden(const struct wreq *, const struct store_message *m);
+/*
  * The message of capability token (malloc'd), or NULL after replying
- * 404 with notfound (503 when out of memory).
+ * 404 with notfound (503 when out of memory). Another's preview is none.
  */
 struct store_message	*reply_message(struct wreq *, const char *token,
 			    const char *notfound);

@@ -348,6 +348,9 @@ server_tick(struct wapd *w, time_t now)
 		store_session_purge(w->store);
 		(void)store_limit_purge(w->store);
 		(void)store_user_unproved_purge(w->store, 86400);
+		/* An unsent preview is kept an hour (livemail-wapd(8)). */
+		(void)store_message_preview_purge(w->store,
+		    (int64_t)now - HTTP_PREVIEW_TTL);
 		create_clean_tmp(w->tmp_dir);
 	}
 }

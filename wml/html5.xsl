@@ -65,6 +65,8 @@
 		<xsl:when test="/page/@name = 'characters'">Characters</xsl:when>
 		<xsl:when test="/page/@name = 'compose'">New message</xsl:when>
 		<xsl:when test="/page/@name = 'progress'">Sending</xsl:when>
+		<xsl:when test="/page/@name = 'message' and
+		    /page/message/@preview">Preview</xsl:when>
 		<xsl:when test="/page/@name = 'message'">Message</xsl:when>
 		<xsl:when test="/page/@name = 'inbox'">Inbox</xsl:when>
 		<xsl:when test="/page/@name = 'outbox'">Sent</xsl:when>
@@ -460,6 +462,9 @@
 					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<button type="submit">Send</button>
+					<xsl:text> </xsl:text>
+					<button type="submit" name="preview" value="1"
+					    class="lm-preview">Preview</button>
 				</p>
 			</form>
 		</xsl:when>
@@ -572,6 +577,11 @@
 		</xsl:choose>
 		<figcaption><xsl:value-of select="$m/text"/></figcaption>
 	</figure>
+	<xsl:if test="$m/@preview">
+		<xsl:call-template name="preview">
+			<xsl:with-param name="m" select="$m"/>
+		</xsl:call-template>
+	</xsl:if>
 	<xsl:if test="$m/model and $m/fba">
 		<xsl:call-template name="player">
 			<xsl:with-param name="m" select="$m"/>
@@ -607,6 +617,34 @@
 			</xsl:for-each>
 		</ul>
 	</xsl:if>
+</xsl:template>
+
+<!--
+ A preview (livemail-wapd(8), PREVIEW): not sent yet, seen by its
+ sender only; Send delivers what is shown, Edit goes back to compose.
+-->
+<xsl:template name="preview">
+	<xsl:param name="m"/>
+	<section class="lm-preview-actions">
+		<p class="lm-preview-note">
+			<xsl:value-of select="concat('Not sent yet. To ', $m/@to,
+			    ', voice ', $m/@voice, '.')"/>
+		</p>
+		<form class="inline lm-preview-send">
+			<xsl:call-template name="action">
+				<xsl:with-param name="path"
+				    select="concat('/m/', $m/@token, '/send')"/>
+			</xsl:call-template>
+			<xsl:call-template name="csrf"/>
+			<button type="submit">Send</button>
+		</form>
+		<xsl:text> </xsl:text>
+		<xsl:call-template name="link">
+			<xsl:with-param name="path"
+			    select="concat('/m/', $m/@token, '/edit')"/>
+			<xsl:with-param name="label" select="'Edit'"/>
+		</xsl:call-template>
+	</section>
 </xsl:template>
 
 <!--

@@ -67,6 +67,8 @@
 		<xsl:when test="/page/@name = 'characters'">Characters</xsl:when>
 		<xsl:when test="/page/@name = 'compose'">New message</xsl:when>
 		<xsl:when test="/page/@name = 'progress'">Sending</xsl:when>
+		<xsl:when test="/page/@name = 'message' and
+		    /page/message/@preview">Preview</xsl:when>
 		<xsl:when test="/page/@name = 'message'">Message</xsl:when>
 		<xsl:when test="/page/@name = 'inbox'">Inbox</xsl:when>
 		<xsl:when test="/page/@name = 'outbox'">Sent</xsl:when>
@@ -307,6 +309,14 @@
 				<xsl:with-param name="query"
 				    select="concat('c=', $c/@id)"/>
 			</xsl:call-template>
+			<br/>
+			<xsl:call-template name="submit">
+				<xsl:with-param name="path" select="'/send'"/>
+				<xsl:with-param name="label" select="'Preview'"/>
+				<xsl:with-param name="fields" select="'to text voice'"/>
+				<xsl:with-param name="query"
+				    select="concat('c=', $c/@id, '&amp;preview=1')"/>
+			</xsl:call-template>
 			</p>
 		</xsl:when>
 		<xsl:when test="not(/page/@user)">
@@ -392,6 +402,24 @@
 	<xsl:if test="$m/media[@kind = '3gp']">
 		<br/>
 		<a href="{concat(/page/@base, '/m/', $m/@token, '.3gp')}">Video</a>
+	</xsl:if>
+	<xsl:if test="$m/@preview">
+		<!-- A preview: not sent yet; Send it as shown, or Edit it. -->
+		<br/>
+		<xsl:value-of select="concat('Not sent yet. To ', $m/@to, '.')"/>
+		<br/>
+		<xsl:call-template name="submit">
+			<xsl:with-param name="path"
+			    select="concat('/m/', $m/@token, '/send')"/>
+			<xsl:with-param name="label" select="'Send'"/>
+			<xsl:with-param name="fields" select="''"/>
+		</xsl:call-template>
+		<br/>
+		<xsl:call-template name="link">
+			<xsl:with-param name="path"
+			    select="concat('/m/', $m/@token, '/edit')"/>
+			<xsl:with-param name="label" select="'Edit'"/>
+		</xsl:call-template>
 	</xsl:if>
 	<xsl:for-each select="$m/delivery">
 		<br/>

@@ -65,6 +65,8 @@
 		<xsl:when test="/page/@name = 'characters'">Characters</xsl:when>
 		<xsl:when test="/page/@name = 'compose'">New message</xsl:when>
 		<xsl:when test="/page/@name = 'progress'">Sending</xsl:when>
+		<xsl:when test="/page/@name = 'message' and
+		    /page/message/@preview">Preview</xsl:when>
 		<xsl:when test="/page/@name = 'message'">Message</xsl:when>
 		<xsl:when test="/page/@name = 'inbox'">Inbox</xsl:when>
 		<xsl:when test="/page/@name = 'outbox'">Sent</xsl:when>
@@ -325,6 +327,8 @@
 					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<input type="submit" value="Send"/>
+					<xsl:text> </xsl:text>
+					<input type="submit" name="preview" value="Preview"/>
 				</p>
 			</form>
 		</xsl:when>
@@ -409,6 +413,27 @@
 				<a href="{$u}.mp4" type="video/mp4">Video (MP4)</a>
 			</xsl:if>
 		</p>
+	</xsl:if>
+	<xsl:if test="$m/@preview">
+		<!-- A preview: not sent yet; Send it as shown, or Edit it. -->
+		<p><xsl:value-of select="concat('Not sent yet. To ', $m/@to,
+		    ', voice ', $m/@voice, '.')"/></p>
+		<form>
+			<xsl:call-template name="action">
+				<xsl:with-param name="path"
+				    select="concat('/m/', $m/@token, '/send')"/>
+			</xsl:call-template>
+			<p>
+				<xsl:call-template name="csrf"/>
+				<input type="submit" value="Send"/>
+				<xsl:text> </xsl:text>
+				<xsl:call-template name="link">
+					<xsl:with-param name="path"
+					    select="concat('/m/', $m/@token, '/edit')"/>
+					<xsl:with-param name="label" select="'Edit'"/>
+				</xsl:call-template>
+			</p>
+		</form>
 	</xsl:if>
 	<xsl:if test="$m/delivery">
 		<ul>

@@ -42,11 +42,11 @@
 struct fixture {
 	struct store_user	a, b;
 	int64_t			ann, secret, bob, hidden;
-	char			tok[6][STORE_TOKEN_MAX]; /* messages */
+	char			tok[7][STORE_TOKEN_MAX]; /* messages */
 };
 
-static const char *fixture_tok_names[6] = {
-	"ready", "rendering", "queued", "failed", "long", "bobs"
+static const char *fixture_tok_names[7] = {
+	"ready", "rendering", "queued", "failed", "long", "bobs", "preview"
 };
 
 /* A 1x1 GIF and a 2x2 WBMP: previews and stills. */
@@ -126,6 +126,29 @@ message(struct store *s, int64_t sender, int64_t ch, const char *to,
 		die("message", s);
 	snprintf(token, STORE_TOKEN_MAX, "%s", m->token);
 	free(m);
+}
+
+static void message_media(struct store *, const char *);
+
+/* Ann's preview to Bob, rendered, in a voice of the menu. */
+static void
+preview(struct store *s, int64_t sender, int64_t ch, char *token)
+{
+	struct store_message	*m;
+
+	if ((m = calloc(1, sizeof(*m))) == NULL)
+		die("calloc", NULL);
+	m->sender = sender;
+	m->character = ch;
+	snprintf(m->recipient, sizeof(m->recipient), "+385917654321");
+	snprintf(m->text, sizeof(m->text), "Preview me, $5 & <all>");
+	snprintf(m->voice, sizeof(m->voice), "en+f3");
+	if (store_message_preview(s, m) != 0 ||
+	    store_message_progress(s, m->id, STORE_MSG_READY, 100, "") != 0)
+		die("preview", s);
+	snprintf(token, STORE_TOKEN_MAX, "%s", m->token);
+	free(m);
+	message_media(s, token);
 }
 
 static void
@@ -215,6 +238,7 @@ fixture_fill(struct store *s, struct fixture *f)
 	    100, "", f->tok[4]);
 	message(s, f->b.id, f->bob, "+385911234567", "Hi Ann", STORE_MSG_READY,
 	    100, "", f->tok[5]);
+	preview(s, f->a.id, f->ann, f->tok[6]);
 	/* Deliveries in every state (the outbox and the sender's page). */
 	delivery_set(s, f->tok[0], "delivered", 1, "");
 	delivery_set(s, f->tok[3], "failed", 1, "the message failed: "
@@ -230,7 +254,7 @@ untoken(const struct fixture *f, char *buf)
 	size_t	n;
 	int	i;
 
-	for (i = 0; i < 6; i++) {
+	for (i = 0; i < 7; i++) {
 		memset(fixed, 'a', TOKLEN);
 		fixed[TOKLEN] = '\0';
 		n = strlen(fixture_tok_names[i]);
@@ -354,6 +378,11 @@ G_PAGE(g_progress)
 G_PAGE(g_message)
 {
 	return page_message(c, a, 0, o, e, l);
+}
+
+G_PAGE(g_edit)
+{
+	return page_edit(c, a, o, e, l);
 }
 
 G_PAGE(g_message_part)
