@@ -215,6 +215,39 @@ try {
 	ok((await page.textContent('main')).includes('Eileen'),
 	    'the character is made: compose with Eileen');
 
+	// Preview first: rendered, shown to its sender, not sent.
+	await page.fill('input[name=to]', '+385911234567');
+	await page.fill('textarea[name=text]', 'Hello, this is Eileen.');
+	await page.selectOption('select[name=voice]', 'en+f3');
+	await Promise.all([page.waitForURL(new RegExp(`/p/${TOKEN}$`)),
+	    page.click('button:has-text("Preview")')]);
+	const ptok = page.url().split('/').pop();
+	await page.waitForURL(`${BASE}/m/${ptok}`, { timeout: 25000 });
+	const pv = await page.evaluate(() => ({
+		title: document.title,
+		note: (document.querySelector('.lm-preview-note') || {}).textContent || '',
+		send: !!document.querySelector('form.lm-preview-send button'),
+		edit: [...document.querySelectorAll('a')].some((a) =>
+		    a.textContent === 'Edit'),
+		dlv: document.querySelectorAll('.lm-delivery').length,
+	}));
+	ok(pv.title === 'Preview' && pv.note.includes('Not sent yet') &&
+	    pv.note.includes('+385911234567') &&
+	    pv.note.includes('English (UK), female') && pv.send && pv.edit &&
+	    pv.dlv === 0, `the preview page: Send and Edit, no delivery ("${pv.note}")`);
+	await checkMessageVideo(page, ptok);
+	await page.screenshot({ path: join(SHOTS, 'preview.png'), fullPage: true });
+	// Edit: back to compose with the text, voice and recipient filled in.
+	await Promise.all([page.waitForURL(`${BASE}/m/${ptok}/edit`),
+	    page.click('a:has-text("Edit")')]);
+	const ed = await page.evaluate(() => ({
+		to: document.querySelector('input[name=to]').value,
+		text: document.querySelector('textarea[name=text]').value.trim(),
+		voice: document.querySelector('select[name=voice]').value,
+	}));
+	ok(ed.to === '+385911234567' && ed.text === 'Hello, this is Eileen.' &&
+	    ed.voice === 'en+f3', `Edit fills compose in again (${JSON.stringify(ed)})`);
+
 	// Compose and send.
 	await page.fill('input[name=to]', '+385911234567');
 	await page.fill('textarea[name=text]', 'Hello, this is Eileen.');
