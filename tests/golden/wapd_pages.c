@@ -522,7 +522,7 @@ cmd_seed(const char *db)
 	printf("CHAR_ANN=%" PRId64 "\nCHAR_SECRET=%" PRId64 "\n"
 	    "CHAR_BOB=%" PRId64 "\nCHAR_HIDDEN=%" PRId64 "\n", f.ann,
 	    f.secret, f.bob, f.hidden);
-	for (i = 0; i < 6; i++)
+	for (i = 0; i < 7; i++)
 		printf("TOK_%s=%s\n", fixture_tok_names[i], f.tok[i]);
 	store_close(s);
 	return 0;

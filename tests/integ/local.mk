@@ -158,3 +158,7 @@ EXTRA_DIST += tests/integ/wapd_3d.sh tests/integ/wapd_3d.py
 # throwaway cluster (pg_lib.sh); skipped without PostgreSQL, not in CI.
 TESTS += tests/integ/store_pg.sh
 EXTRA_DIST += tests/integ/store_pg.sh tests/integ/pg_lib.sh
+# Previews: their sender's only, Send without a second render, purged
+# after an hour (tests/integ/wapd_preview.sh).
+TESTS += tests/integ/wapd_preview.sh
+EXTRA_DIST += tests/integ/wapd_preview.sh tests/integ/wapd_preview.py
