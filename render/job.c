@@ -51,6 +51,7 @@ static const enum pipeline_kind job_kinds[] = {
 /* The model's address: the first 128 bits of its SHA-256, in hex. */
 #define JOB_MODEL_HASH	32
 #define JOB_NKINDS	(sizeof(job_kinds) / sizeof(job_kinds[0]))
+#define JOB_GIF_LARGE	(1024 * 1024)	/* bytes: larger than its use */
 
 int
 render_job_init(const struct conf *conf, char *err, size_t errlen)
@@ -229,6 +230,11 @@ render_job_run(const struct conf *conf, struct store *s,
 			rv = RENDER_JOB_RETRY;
 			goto done;
 		}
+		/* Over 1 MB a GIF goes by no MMS and few mailboxes: say so. */
+		if (job_kinds[i] == PIPELINE_GIF && len > JOB_GIF_LARGE)
+			log_warnx("job-%" PRId64 " render large-output kind=gif "
+			    "bytes=%zu limit=%d message=%" PRId64, job->id, len,
+			    JOB_GIF_LARGE, m->id);
 		if (store_media_put(s, m->id, 0, pipeline_kind_ext(job_kinds[i]),
 		    pipeline_kind_mime(job_kinds[i]), buf, len) != 0) {
 			free(buf);

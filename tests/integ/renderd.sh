@@ -96,6 +96,17 @@ ok $? "the message still arrives after its worker died"
 grep -q "renderd requeued jobs=1" "$tmp/rd.log"
 ok $? "the supervisor requeued the dead worker's job"
 
+# A GIF over 1 MB (about 50 s of speech) is rendered, with a warning;
+# the short ones before it were not warned about.
+! grep -q "large-output" "$tmp/rd.log"
+ok $? "no large-output warning for short messages"
+big=$(python3 -c "print(('Happy birthday to you, my friend. ' * 30)[:990])")
+tb=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "$big")
+wait_state "$tb" ready 90 &&
+    grep -q "job-[0-9]* render large-output kind=gif bytes=[0-9]* limit=1048576" \
+    "$tmp/rd.log"
+ok $? "a GIF over 1 MB is logged as large for its use"
+
 # A message that cannot render fails with a reason.
 mv "$D/characters/$id/character.lmm" "$D/characters/$id/character.lmm.off"
 t5=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Nobody will see this")
