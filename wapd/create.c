@@ -57,6 +57,7 @@
 #include "store.h"
 #include "store_limit.h"
 #include "valid.h"
+#include "voice_menu.h"
 #include "workers.h"
 
 /*
@@ -89,6 +90,7 @@ struct create_draft {
 	int			 w, h, detected, public;
 	int			 jpeg;		/* the file's format */
 	char			 name[STORE_NAME_MAX];
+	char			 voice[STORE_NAME_MAX];	/* "": default-voice */
 	struct mask		 mask;		/* the starting points */
 };
 
@@ -118,6 +120,7 @@ struct create_job {
 	size_t			 photolen;
 	int64_t			 user;		/* build: the character */
 	char			 name[STORE_NAME_MAX];
+	char			 voice[STORE_NAME_MAX];
 	int			 public;
 	struct mask		 mask;		/* detected, or to build */
 	int			 status;	/* 0, or the HTTP status */
@@ -436,7 +439,8 @@ create_run_build(struct create_job *cj, struct store *s)
 	c.public = cj->public;
 	snprintf(c.name, sizeof(c.name), "%s", cj->name);
 	if (mask_format(&cj->mask, c.mask, sizeof(c.mask)) == -1 ||
-	    store_character_add(s, &c) != 0) {
+	    store_character_add(s, &c) != 0 || (cj->voice[0] != '\0' &&
+	    store_character_set_voice(s, c.id, cj->voice) != 0)) {
 		file_rmdir(tmp);
 		create_fail(cj, 500, "Please try again later.");
 		snprintf(cj->log, sizeof(cj->log), "character-add-failed "
@@ -647,7 +651,7 @@ create_upload(struct wreq *wr, struct multipart *mp)
 /* A new draft of the viewer's for photo, decoded in the photo pool. */
 static void
 create_start(struct wreq *wr, const char *name, int public,
-    const struct multipart_part *photo)
+    const char *voice, const struct multipart_part *photo)
 {
 	struct wapd		*w = wr->w;
 	struct create_draft	*d;
@@ -669,6 +673,7 @@ create_start(struct wreq *wr, const char *name, int public,
 	d->created = time(NULL);
 	d->public = public;
 	snprintf(d->name, sizeof(d->name), "%s", name);
+	snprintf(d->voice, sizeof(d->voice), "%s", voice);
 	if ((cj = create_job_new(wr, CREATE_JOB_DECODE, slot)) == NULL ||
 	    (cj->photo = malloc(photo->len)) == NULL) {
 		free(cj);
@@ -700,6 +705,7 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 	const char			*why;
 	char				 csrf[STORE_TOKEN_MAX];
 	char				 name[STORE_NAME_MAX], pub[8];
+	char				 voice[STORE_NAME_MAX];
 	int				 public, rv;
 
 	(void)arg;
@@ -715,6 +721,13 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 	create_field(&mp, "name", name, sizeof(name));
 	create_field(&mp, "public", pub, sizeof(pub));
 	public = strcmp(pub, "1") == 0 || strcmp(pub, "on") == 0;
+	/* Its own voice, one of the compose pages' ("": default-voice). */
+	create_field(&mp, "voice", voice, sizeof(voice));
+	if (voice[0] != '\0' && voice_menu_find(voice) == NULL) {
+		create_form(wr, 400, "Unknown voice: choose one from the list.",
+		    name, public);
+		return;
+	}
 	if (!valid_name(name, &why)) {
 		create_form(wr, 400, "Give the character a name (up to 63 "
 		    "characters).", name, public);
@@ -734,7 +747,7 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 		    public);
 		return;
 	}
-	create_start(wr, name, public, photo);
+	create_start(wr, name, public, voice, photo);
 }
 
 static void
@@ -849,6 +862,7 @@ create_post_draft(struct wreq *wr, const char *arg, const char *ext)
 	cj->mask = m;
 	cj->public = d->public;
 	snprintf(cj->name, sizeof(cj->name), "%s", d->name);
+	snprintf(cj->voice, sizeof(cj->voice), "%s", d->voice);
 	d->state = CREATE_DRAFT_BUILDING;
 	if (workers_submit(w->photo, &cj->job, create_run, create_done) ==
 	    -1) {

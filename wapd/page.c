@@ -398,6 +398,20 @@ page_visible(const struct page_ctx *c, int64_t id,
 	return ch->public || (c->user != NULL && ch->owner == c->user->id);
 }
 
+/* The compose pages' voices (core/talk/voice_menu.h) under n. */
+static void
+page_voices(struct view_doc *d, xmlNodePtr n)
+{
+	xmlNodePtr	v;
+	size_t		i;
+
+	for (i = 0; i < voice_menu_len; i++) {
+		v = view_node(d, n, "voice");
+		view_attr(d, v, "id", voice_menu[i].id);
+		view_attr(d, v, "label", voice_menu[i].label);
+	}
+}
+
 int
 page_compose(const struct page_ctx *c, int64_t character, const char *to,
     const char *text, const char *voice, const char *notice, int status,
@@ -405,8 +419,7 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 {
 	struct store_character	ch;
 	struct view_doc		d;
-	xmlNodePtr		n, v;
-	size_t			i;
+	xmlNodePtr		n;
 
 	if (character != 0 && !page_visible(c, character, &ch))
 		return page_notice(c, 404, "No such character.", out, err,
@@ -416,13 +429,9 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 		return -1;
 	view_attr(&d, n, "to", to ? to : "");
 	view_attr(&d, n, "text", text ? text : "");
-	/* The voices to choose from; "" is default-voice. */
+	/* The voices to choose from; "" is the character's. */
 	view_attr(&d, n, "voice", voice ? voice : "");
-	for (i = 0; i < voice_menu_len; i++) {
-		v = view_node(&d, n, "voice");
-		view_attr(&d, v, "id", voice_menu[i].id);
-		view_attr(&d, v, "label", voice_menu[i].label);
-	}
+	page_voices(&d, n);
 	if (character != 0 && c->user != NULL)
 		page_character_node(c, &d, n, &ch, page_thumb(c, ch.id));
 	return page_finish(c, &d, status, out, err, errlen);
@@ -868,6 +877,7 @@ page_create(const struct page_ctx *c, const char *name, int public,
 	else
 		snprintf(max, sizeof(max), "%ld kB", max_upload / 1024);
 	view_attr(&d, n, "max", max);
+	page_voices(&d, n);
 	return page_finish(c, &d, status, out, err, errlen);
 }
 

@@ -789,6 +789,15 @@
 						</input>
 						<xsl:text> Anyone may send messages with it</xsl:text>
 					</label><br/>
+					<label for="lm-create-voice">Its voice:</label><br/>
+					<select id="lm-create-voice" name="voice">
+						<option value="">The usual voice</option>
+						<xsl:for-each select="create/voice">
+							<option value="{@id}">
+								<xsl:value-of select="@label"/>
+							</option>
+						</xsl:for-each>
+					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<button type="submit">Upload</button>
 				</p>

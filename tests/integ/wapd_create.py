@@ -235,8 +235,15 @@ ok(st in (413, "closed"), "a body over max-body refused (%s)" % st)
 ok(not glob.glob(os.path.join(DATA, "tmp", "*")), "refused uploads leave nothing in tmp")
 
 # --- A good upload -------------------------------------------------------------
-r = ann.upload({"name": "Astro <Ann>", "public": "1", "csrf": ann.csrf},
+r = ann.get("/create")
+ok(r.status == 200 and 'name="voice"' in r.text and
+   '<option value="en+f3">English (UK), female</option>' in r.text,
+   "the upload form offers the voices by name", r)
+r = ann.upload({"name": "Klingon", "voice": "klingon", "csrf": ann.csrf},
                {"photo": ("astronaut.jpg", gps_jpeg)})
+ok(r.status == 400 and "Unknown voice" in r.text, "an unknown voice: 400", r)
+r = ann.upload({"name": "Astro <Ann>", "public": "1", "voice": "en+f3",
+                "csrf": ann.csrf}, {"photo": ("astronaut.jpg", gps_jpeg)})
 m = re.match(re.escape(BASE) + r"/create/([a-z2-7]{26})$", r.h("Location"))
 ok(r.status == 303 and m, "upload: 303 to the mask editor", r)
 draft = m.group(1) if m else "x"
@@ -327,10 +334,11 @@ chin = re.search(r"^2\.1 ([\d.]+) ([\d.]+)", mt, re.M)
 ok(chin and abs(float(chin.group(2)) - moved["2.1"][1]) < 0.02,
    "the stored mask has the point where it was moved", mt[:300])
 db = sqlite3.connect(os.path.join(DATA, "livemail.db"))
-row = db.execute("SELECT name, public, model, owner FROM character WHERE id = ?",
-                 (int(cid),)).fetchone()
+row = db.execute("SELECT name, public, model, owner, voice FROM character"
+                 " WHERE id = ?", (int(cid),)).fetchone()
 ok(row and row[0] == "Astro <Ann>" and row[1] == 1 and row[2] == "characters/" + cid,
    "the store row: name, public, model", row)
+ok(row and row[4] == "en+f3", "... and the voice chosen at creation", row)
 leaks = [f for f in stored_files() if SECRET in open(f, "rb").read() or
          (f.endswith(".png") and b"eXIf" in open(f, "rb").read())]
 ok(not leaks, "no stored file holds the EXIF GPS data (%d files looked at)"
