@@ -36,6 +36,7 @@
 
 #define SMSCMD_UNKNOWN	"Unknown command. Send HELP for help."
 #define SMSCMD_EXAMPLE	"Eileen +447700900123 Hello"
+#define SMSCMD_VOICE_ECHO	16	/* bytes of an unknown voice named back */
 
 /*
  * The first word of an MO, in any case. Opt-out and opt-in words are
@@ -215,7 +216,14 @@ smscmd_voice_err(const char *v, char *err, size_t errlen)
 		return err_code(LINEP_ERR_SYNTAX, err, errlen, "Add a text "
 		    "after voice=%s: SEND 1 +447700900123 voice=%s Hello", v,
 		    v);
-	n = (size_t)snprintf(err, errlen, "Unknown voice \"%s\". Voices:", v);
+	/* Named back only as a short plain word: the reply is one SMS. */
+	n = strlen(v);
+	if (n > 0 && n <= SMSCMD_VOICE_ECHO && strspn(v, "abcdefghijklmnopqrs"
+	    "tuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+-") == n)
+		n = (size_t)snprintf(err, errlen, "Unknown voice \"%s\". "
+		    "Voices:", v);
+	else
+		n = (size_t)snprintf(err, errlen, "Unknown voice. Voices:");
 	for (i = 0; i < voice_menu_len && n < errlen; i++)
 		n += (size_t)snprintf(err + n, errlen - n, " %s",
 		    voice_menu[i].id);

@@ -145,6 +145,14 @@ test_voice(void)
 	    "Unknown voice \"klingon\". Voices: en en+f3 en-us en-us+f3 hr "
 	    "hr+f3 de de+f3 fr fr+f3 es it nl pl pt-br ru",
 	    "an unknown voice is named, with the ones there are");
+	want_err("Eileen +447700900123 voice=kl` Hello", LINEP_ERR_SYNTAX,
+	    "Unknown voice. Voices: en en+f3 en-us en-us+f3 hr hr+f3 de de+f3 "
+	    "fr fr+f3 es it nl pl pt-br ru",
+	    "a voice name outside GSM 03.38 is not named back");
+	want_err("Eileen +447700900123 voice=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaa "
+	    "Hello", LINEP_ERR_SYNTAX, "Unknown voice. Voices: en en+f3 en-us "
+	    "en-us+f3 hr hr+f3 de de+f3 fr fr+f3 es it nl pl pt-br ru",
+	    "nor a long one");
 	want_err("SEND 3 - voice=en", LINEP_ERR_SYNTAX, "Add a text after "
 	    "voice=en: SEND 1 +447700900123 voice=en Hello",
 	    "voice=en without a text");
