@@ -28,6 +28,7 @@
 #include "err.h"
 #include "smscmd.h"
 #include "valid.h"
+#include "voice_menu.h"
 
 #define SMSCMD_REST	-1	/* the whole text goes to linep_parse() */
 #define SMSCMD_PREFIX	"SEND "	/* put in front of the short form */
@@ -35,6 +36,7 @@
 
 #define SMSCMD_UNKNOWN	"Unknown command. Send HELP for help."
 #define SMSCMD_EXAMPLE	"Eileen +447700900123 Hello"
+#define SMSCMD_VOICE_ECHO	16	/* bytes of an unknown voice named back */
 
 /*
  * The first word of an MO, in any case. Opt-out and opt-in words are
@@ -77,6 +79,7 @@ static const char smscmd_help_text[] =
     "LiveMail: your text, spoken by a talking face.\n"
     "LIST - your characters\n"
     "SEND <character> <to> <text> - e.g. SEND " SMSCMD_EXAMPLE "!\n"
+    "voice=<name> before the text: another voice, e.g. voice=en+f3\n"
     "Short form: " SMSCMD_EXAMPLE "!\n"
     "<to>: a number with + and country code, an e-mail, or - for a link\n"
     "STATUS <id> - how a message is doing\n"
@@ -201,6 +204,33 @@ smscmd_rcpt_err(const char *r, char *err, size_t errlen)
 }
 
 /*
+ * SEND's voice=NAME was refused (the parser keeps the name, cut): an
+ * unknown voice named, with the ones to choose from; or no text after.
+ */
+static int
+smscmd_voice_err(const char *v, char *err, size_t errlen)
+{
+	size_t	i, n;
+
+	if (voice_menu_find(v) != NULL)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "Add a text "
+		    "after voice=%s: SEND 1 +447700900123 voice=%s Hello", v,
+		    v);
+	/* Named back only as a short plain word: the reply is one SMS. */
+	n = strlen(v);
+	if (n > 0 && n <= SMSCMD_VOICE_ECHO && strspn(v, "abcdefghijklmnopqrs"
+	    "tuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+-") == n)
+		n = (size_t)snprintf(err, errlen, "Unknown voice \"%s\". "
+		    "Voices:", v);
+	else
+		n = (size_t)snprintf(err, errlen, "Unknown voice. Voices:");
+	for (i = 0; i < voice_menu_len && n < errlen; i++)
+		n += (size_t)snprintf(err + n, errlen - n, " %s",
+		    voice_menu[i].id);
+	return LINEP_ERR_SYNTAX;
+}
+
+/*
  * The reply to a SEND that linep_parse() refused with rc. The short
  * form was perhaps no command at all: then the reply is the unknown
  * command's, unless the second word was plainly meant as a recipient.
@@ -214,6 +244,8 @@ smscmd_send_err(const struct smscmd *c, int rc,
 
 	if (rc == LINEP_ERR_TOOLONG)
 		return smscmd_toolong(lim, err, errlen);
+	if (r->argc == 3 && r->voice != NULL)
+		return smscmd_voice_err(r->voice, err, errlen);
 	if (r->argc < 3) {
 		if (!c->short_form)
 			return err_code(rc, err, errlen, "SEND needs a "

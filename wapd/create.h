@@ -53,6 +53,7 @@ struct create_draft {
 	int			 crop[4];	/* the view's region: x y w h */
 	unsigned		 seq;		/* nudges so far */
 	char			 name[STORE_NAME_MAX];
+	char			 voice[STORE_NAME_MAX];	/* "": default-voice */
 	struct mask		 mask;		/* the points (nudged) */
 };
 
@@ -83,9 +84,9 @@ void	create_view_path(const struct wapd *, const char *token, char *buf,
 void	create_steps(const struct create_draft *, int *small, int *large);
 /*
  * A new draft of the viewer's from len bytes of a photo (copied), as an
- * upload: decoded in the photo pool, then a redirect to its editor.
+ * upload, speaking with voice ("": default-voice): decoded in the photo pool, then a redirect to its editor.
  */
 void	create_from_photo(struct wreq *, const char *name, int public,
-	    const uint8_t *data, size_t len);
+	    const char *voice, const uint8_t *data, size_t len);
 
 #endif

@@ -56,6 +56,8 @@ static const struct media_type {
 	{ "fba", "fba", "application/x-livemail-fba" },
 	{ "ogg", "ogg", "audio/ogg; codecs=opus" },
 	{ "m4a", "m4a", "audio/mp4" },
+	/* RFC 4867 section 5: the speech of a GIF MMS. */
+	{ "amr", "amr", "audio/amr" },
 };
 
 /* The hex digits of a model's address (render/job.c makes them). */
@@ -175,7 +177,8 @@ media_message(struct wreq *wr, const char *token, const char *ext)
 		return;
 	}
 	/* The token is the capability: whoever has it may look. */
-	if (store_message_get(wr->w->store, token, m) != 0) {
+	if (store_message_get(wr->w->store, token, m) != 0 ||
+	    reply_hidden(wr, m)) {
 		free(m);
 		reply_notice(wr, 404, "There is no such message.");
 		return;

@@ -398,6 +398,20 @@ page_visible(const struct page_ctx *c, int64_t id,
 	return ch->public || (c->user != NULL && ch->owner == c->user->id);
 }
 
+/* The compose pages' voices (core/talk/voice_menu.h) under n. */
+static void
+page_voices(struct view_doc *d, xmlNodePtr n)
+{
+	xmlNodePtr	v;
+	size_t		i;
+
+	for (i = 0; i < voice_menu_len; i++) {
+		v = view_node(d, n, "voice");
+		view_attr(d, v, "id", voice_menu[i].id);
+		view_attr(d, v, "label", voice_menu[i].label);
+	}
+}
+
 int
 page_compose(const struct page_ctx *c, int64_t character, const char *to,
     const char *text, const char *voice, const char *notice, int status,
@@ -405,8 +419,7 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 {
 	struct store_character	ch;
 	struct view_doc		d;
-	xmlNodePtr		n, v;
-	size_t			i;
+	xmlNodePtr		n;
 
 	if (character != 0 && !page_visible(c, character, &ch))
 		return page_notice(c, 404, "No such character.", out, err,
@@ -416,13 +429,9 @@ page_compose(const struct page_ctx *c, int64_t character, const char *to,
 		return -1;
 	view_attr(&d, n, "to", to ? to : "");
 	view_attr(&d, n, "text", text ? text : "");
-	/* The voices to choose from; "" is default-voice. */
+	/* The voices to choose from; "" is the character's. */
 	view_attr(&d, n, "voice", voice ? voice : "");
-	for (i = 0; i < voice_menu_len; i++) {
-		v = view_node(&d, n, "voice");
-		view_attr(&d, v, "id", voice_menu[i].id);
-		view_attr(&d, v, "label", voice_menu[i].label);
-	}
+	page_voices(&d, n);
 	if (character != 0 && c->user != NULL)
 		page_character_node(c, &d, n, &ch, page_thumb(c, ch.id));
 	return page_finish(c, &d, status, out, err, errlen);
@@ -501,8 +510,10 @@ page_message_get(const struct page_ctx *c, const char *token,
 {
 	if ((*m = malloc(sizeof(**m))) == NULL)
 		return err_set(err, errlen, "out of memory");
+	/* A preview is its signed-in sender's only. */
 	if (!page_token_ok(token) || store_message_get(c->store, token,
-	    *m) != 0) {
+	    *m) != 0 || ((*m)->preview && (c->user == NULL ||
+	    (*m)->sender != c->user->id))) {
 		free(*m);
 		*m = NULL;
 		return page_notice(c, 404, "No such message.", out, err,
@@ -532,6 +543,26 @@ page_progress(const struct page_ctx *c, const char *token,
 		view_attr_int(&d, n, "refresh", PAGE_REFRESH);
 	free(m);
 	rv = page_finish(c, &d, 200, out, err, errlen);
+	return rv;
+}
+
+int
+page_edit(const struct page_ctx *c, const char *token,
+    struct page_out *out, char *err, size_t errlen)
+{
+	struct store_message	*m;
+	int			 rv;
+
+	if ((rv = page_message_get(c, token, &m, out, err, errlen)) != 1)
+		return rv;
+	if (!m->preview)
+		rv = page_notice(c, 404, "This message has gone already.", out,
+		    err, errlen);
+	else
+		rv = page_compose(c, m->character, m->recipient, m->text,
+		    voice_menu_find(m->voice) != NULL ? m->voice : "", NULL,
+		    200, out, err, errlen);
+	free(m);
 	return rv;
 }
 
@@ -624,6 +655,13 @@ page_message_doc(const struct page_ctx *c, const struct store_message *m,
 	/* A reply may use the same face where the viewer may. */
 	if (page_visible(c, m->character, &ch))
 		view_attr_int(&d, n, "cid", m->character);
+	/* Not sent yet: the page offers Send and Edit. */
+	if (m->preview) {
+		view_attr(&d, n, "preview", "1");
+		view_attr(&d, n, "to", m->recipient);
+		view_attr(&d, n, "voice", voice_menu_find(m->voice) != NULL ?
+		    voice_menu_find(m->voice)->label : m->voice);
+	}
 	t = view_node(&d, n, "text");
 	view_attr_int(&d, t, "offset", (long long)offset);
 	if (offset + shown < len)
@@ -854,6 +892,7 @@ page_create(const struct page_ctx *c, const char *name, int public,
 	view_attr(&d, n, "max", max);
 	if (c->short_code != NULL && *c->short_code != '\0')
 		view_attr(&d, n, "mms", c->short_code);
+	page_voices(&d, n);
 	return page_finish(c, &d, status, out, err, errlen);
 }
 

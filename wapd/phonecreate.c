@@ -289,7 +289,7 @@ phonecreate_get_mms(struct wreq *wr, const char *arg, const char *ext)
 		    "later.");
 		return;
 	}
-	create_from_photo(wr, "My photo", 0, (const uint8_t *)buf, len);
+	create_from_photo(wr, "My photo", 0, "", (const uint8_t *)buf, len);
 	free(buf);
 }
 

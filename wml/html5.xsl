@@ -66,6 +66,8 @@
 		<xsl:when test="/page/@name = 'characters'">Characters</xsl:when>
 		<xsl:when test="/page/@name = 'compose'">New message</xsl:when>
 		<xsl:when test="/page/@name = 'progress'">Sending</xsl:when>
+		<xsl:when test="/page/@name = 'message' and
+		    /page/message/@preview">Preview</xsl:when>
 		<xsl:when test="/page/@name = 'message'">Message</xsl:when>
 		<xsl:when test="/page/@name = 'inbox'">Inbox</xsl:when>
 		<xsl:when test="/page/@name = 'outbox'">Sent</xsl:when>
@@ -482,6 +484,9 @@
 					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<button type="submit">Send</button>
+					<xsl:text> </xsl:text>
+					<button type="submit" name="preview" value="1"
+					    class="lm-preview">Preview</button>
 				</p>
 			</form>
 		</xsl:when>
@@ -567,22 +572,26 @@
 	<figure class="lm-face">
 		<xsl:choose>
 			<!--
-			 The photo-mode video first, muted (browsers play sound only
-			 after a gesture: its controls give it), the GIF inside it
-			 for browsers without MP4.
+			 The face with its sound: the MP4 (H.264 + AAC) with the GIF
+			 as its poster, and inside it for browsers without MP4.
+			 Not muted, so not autoplayed (browsers start sound only
+			 after a gesture): its controls are that gesture.
 			-->
-			<xsl:when test="$m/media[@kind = 'mp4'] and $m/model">
-				<video class="lm-video" controls="controls"
-				    autoplay="autoplay" muted="muted" loop="loop"
-				    playsinline="playsinline" preload="auto"
+			<xsl:when test="$m/media[@kind = 'mp4']">
+				<video class="lm-video lm-face" controls="controls"
+				    playsinline="playsinline" preload="metadata"
 				    src="{$u}.mp4">
 					<xsl:if test="$m/media[@kind = 'gif']">
-						<img alt="{$m/@character}" src="{$u}.gif"/>
+						<xsl:attribute name="poster">
+							<xsl:value-of select="concat($u, '.gif')"/>
+						</xsl:attribute>
+						<img class="lm-face" alt="{$m/@character}"
+						    src="{$u}.gif"/>
 					</xsl:if>
 				</video>
 			</xsl:when>
 			<xsl:when test="$m/media[@kind = 'gif']">
-				<img alt="{$m/@character}" src="{$u}.gif"/>
+				<img class="lm-face" alt="{$m/@character}" src="{$u}.gif"/>
 			</xsl:when>
 			<xsl:otherwise>
 				<p>
@@ -595,22 +604,23 @@
 		</xsl:choose>
 		<figcaption><xsl:value-of select="$m/text"/></figcaption>
 	</figure>
-	<xsl:choose>
-		<xsl:when test="$m/model and $m/fba">
-			<xsl:call-template name="player">
-				<xsl:with-param name="m" select="$m"/>
-			</xsl:call-template>
-		</xsl:when>
-		<xsl:when test="$m/media[@kind = 'mp4']">
-			<video controls="controls" preload="none" src="{$u}.mp4">
-				<a href="{$u}.mp4">Video (MP4)</a>
-			</video>
-		</xsl:when>
-	</xsl:choose>
-	<xsl:call-template name="reply">
-		<xsl:with-param name="m" select="$m"/>
-		<xsl:with-param name="u" select="$u"/>
-	</xsl:call-template>
+	<xsl:if test="$m/@preview">
+		<xsl:call-template name="preview">
+			<xsl:with-param name="m" select="$m"/>
+		</xsl:call-template>
+	</xsl:if>
+	<xsl:if test="$m/model and $m/fba">
+		<xsl:call-template name="player">
+			<xsl:with-param name="m" select="$m"/>
+		</xsl:call-template>
+	</xsl:if>
+	<!-- A preview is not sent yet: nothing to reply to or pass on. -->
+	<xsl:if test="not($m/@preview)">
+		<xsl:call-template name="reply">
+			<xsl:with-param name="m" select="$m"/>
+			<xsl:with-param name="u" select="$u"/>
+		</xsl:call-template>
+	</xsl:if>
 	<xsl:if test="$m/media[@kind = '3gp' or @kind = 'mp4' or
 	    @kind = 'wav']">
 		<p class="lm-files">
@@ -687,6 +697,34 @@
 		<label>or copy its address
 		<input type="url" readonly="readonly" value="{$u}"/></label>
 	</p>
+</xsl:template>
+
+<!--
+ A preview (livemail-wapd(8), PREVIEW): not sent yet, seen by its
+ sender only; Send delivers what is shown, Edit goes back to compose.
+-->
+<xsl:template name="preview">
+	<xsl:param name="m"/>
+	<section class="lm-preview-actions">
+		<p class="lm-preview-note">
+			<xsl:value-of select="concat('Not sent yet. To ', $m/@to,
+			    ', voice ', $m/@voice, '.')"/>
+		</p>
+		<form class="inline lm-preview-send">
+			<xsl:call-template name="action">
+				<xsl:with-param name="path"
+				    select="concat('/m/', $m/@token, '/send')"/>
+			</xsl:call-template>
+			<xsl:call-template name="csrf"/>
+			<button type="submit">Send</button>
+		</form>
+		<xsl:text> </xsl:text>
+		<xsl:call-template name="link">
+			<xsl:with-param name="path"
+			    select="concat('/m/', $m/@token, '/edit')"/>
+			<xsl:with-param name="label" select="'Edit'"/>
+		</xsl:call-template>
+	</section>
 </xsl:template>
 
 <!--
@@ -833,6 +871,15 @@
 						</input>
 						<xsl:text> Anyone may send messages with it</xsl:text>
 					</label><br/>
+					<label for="lm-create-voice">Its voice:</label><br/>
+					<select id="lm-create-voice" name="voice">
+						<option value="">The usual voice</option>
+						<xsl:for-each select="create/voice">
+							<option value="{@id}">
+								<xsl:value-of select="@label"/>
+							</option>
+						</xsl:for-each>
+					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<button type="submit">Upload</button>
 				</p>

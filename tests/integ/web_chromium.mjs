@@ -215,6 +215,39 @@ try {
 	ok((await page.textContent('main')).includes('Eileen'),
 	    'the character is made: compose with Eileen');
 
+	// Preview first: rendered, shown to its sender, not sent.
+	await page.fill('input[name=to]', '+385911234567');
+	await page.fill('textarea[name=text]', 'Hello, this is Eileen.');
+	await page.selectOption('select[name=voice]', 'en+f3');
+	await Promise.all([page.waitForURL(new RegExp(`/p/${TOKEN}$`)),
+	    page.click('button:has-text("Preview")')]);
+	const ptok = page.url().split('/').pop();
+	await page.waitForURL(`${BASE}/m/${ptok}`, { timeout: 25000 });
+	const pv = await page.evaluate(() => ({
+		title: document.title,
+		note: (document.querySelector('.lm-preview-note') || {}).textContent || '',
+		send: !!document.querySelector('form.lm-preview-send button'),
+		edit: [...document.querySelectorAll('a')].some((a) =>
+		    a.textContent === 'Edit'),
+		dlv: document.querySelectorAll('.lm-delivery').length,
+	}));
+	ok(pv.title === 'Preview' && pv.note.includes('Not sent yet') &&
+	    pv.note.includes('+385911234567') &&
+	    pv.note.includes('English (UK), female') && pv.send && pv.edit &&
+	    pv.dlv === 0, `the preview page: Send and Edit, no delivery ("${pv.note}")`);
+	await checkMessageVideo(page, ptok);
+	await page.screenshot({ path: join(SHOTS, 'preview.png'), fullPage: true });
+	// Edit: back to compose with the text, voice and recipient filled in.
+	await Promise.all([page.waitForURL(`${BASE}/m/${ptok}/edit`),
+	    page.click('a:has-text("Edit")')]);
+	const ed = await page.evaluate(() => ({
+		to: document.querySelector('input[name=to]').value,
+		text: document.querySelector('textarea[name=text]').value.trim(),
+		voice: document.querySelector('select[name=voice]').value,
+	}));
+	ok(ed.to === '+385911234567' && ed.text === 'Hello, this is Eileen.' &&
+	    ed.voice === 'en+f3', `Edit fills compose in again (${JSON.stringify(ed)})`);
+
 	// Compose and send.
 	await page.fill('input[name=to]', '+385911234567');
 	await page.fill('textarea[name=text]', 'Hello, this is Eileen.');
@@ -230,9 +263,8 @@ try {
 	    `the progress page long-polled (${waits.length} waits) and went on ` +
 	    `to the message in ${secs.toFixed(1)} s`);
 
-	// The finished message is shown and plays: the photo-mode video
-	// first (muted, so it may start alone) where the message has a 3D
-	// model, else the GIF; the GIF is there either way.
+	// The finished message is shown and plays with its sound: the MP4
+	// with the GIF as its poster and inside it; the GIF alone without.
 	const hasVideo = await page.evaluate(() =>
 	    document.querySelector('figure video') !== null);
 	if (hasVideo)
@@ -264,16 +296,28 @@ await context.close();
 writeFileSync(process.env.TAP_COUNT, `${n}\n`);
 process.exit(failed ? 1 : 0);
 
-// The message's <video>: the MP4, muted, and it plays (its time goes on).
+// The message's <video>: the MP4 with its sound (not muted), the GIF its
+// poster and inside it; a click plays it (a gesture, as browsers want for
+// sound), its time goes on and its audio is decoded.
 async function checkMessageVideo(page, tok) {
 	const v = await page.evaluate(() => {
 		const e = document.querySelector('figure video');
 		return { src: e.currentSrc || e.src, muted: e.muted,
+		    poster: e.poster, controls: e.controls,
 		    gif: e.querySelector('img') ? e.querySelector('img').src : '' };
 	});
-	ok(v.src === `${BASE}/m/${tok}.mp4` && v.muted &&
+	ok(v.src === `${BASE}/m/${tok}.mp4` && !v.muted && v.controls &&
+	    v.poster === `${BASE}/m/${tok}.gif` &&
 	    v.gif === `${BASE}/m/${tok}.gif`,
-	    `the <video> is the message's MP4, muted, the GIF inside it (${v.src})`);
+	    `the <video> is the message's MP4 with sound, controls, the GIF its ` +
+	    `poster and inside it (${v.src}, poster ${v.poster})`);
+	await page.click('figure video');
+	await page.evaluate(() => {
+		const e = document.querySelector('figure video');
+		if (e.paused)
+			return e.play();
+		return null;
+	});
 	let t0 = -1, t1 = -1, d = 0;
 	try {
 		await page.waitForFunction(() => {
@@ -294,6 +338,12 @@ async function checkMessageVideo(page, tok) {
 	const on = t1 > t0 ? t1 - t0 : t1 < t0 ? t1 + d - t0 : 0;
 	ok(t0 >= 0 && t1 >= 0 && d > 0 && on > 0.05,
 	    `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s of ${d.toFixed(2)} s`);
+	const audio = await page.evaluate(() => {
+		const e = document.querySelector('figure video');
+		return { muted: e.muted, bytes: e.webkitAudioDecodedByteCount };
+	});
+	ok(!audio.muted && audio.bytes > 0,
+	    `it plays with its sound (${audio.bytes} bytes of audio decoded)`);
 }
 
 // The message's <img>: the GIF, loaded, and what the page shows changes
