@@ -75,8 +75,12 @@ AS_IF([test "x$have_dlib" = xyes], [
   CPPFLAGS=$save_CPPFLAGS
   AC_LANG_POP([C++])
 ])
-AC_MSG_CHECKING([for dlib's landmarks in the test suite])
+AC_MSG_CHECKING([for dlib's landmarks (the automatic mask, the test suite)])
 AC_MSG_RESULT([$have_dlib])
+# Issue 17: the product's automatic mask uses them too (core/face/
+# mask_landmark.c); without dlib it falls back to the skin colour.
+AS_IF([test "x$have_dlib" = xyes],
+  [AC_DEFINE([HAVE_DLIB], [1], [dlib's face landmarks are available])])
 AM_CONDITIONAL([HAVE_DLIB], [test "x$have_dlib" = xyes])
 
 AC_CONFIG_FILES([Makefile])

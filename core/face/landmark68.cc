@@ -141,6 +141,59 @@ landmark68_detect(struct landmark68 *lm, const uint8_t *px, int w, int h,
 	return -1;
 }
 
+extern "C" int
+landmark68_detect_grey(const struct landmark68 *lm, const uint8_t *px, int w,
+    int h, size_t stride, double pts[2 * LANDMARK68_N], double box[4],
+    double *score, char *err, size_t errlen)
+{
+	if (lm == NULL || px == NULL || w < 1 || h < 1 ||
+	    w > LANDMARK68_MAX_SIDE || h > LANDMARK68_MAX_SIDE ||
+	    stride < (size_t)w) {
+		snprintf(err, errlen, "landmark68: bad image");
+		return -1;
+	}
+	try {
+		/* The detector keeps scratch state: a copy per call. */
+		dlib::frontal_face_detector		det = lm->det;
+		dlib::array2d<unsigned char>		img;
+		std::vector<dlib::rect_detection>	faces;
+		size_t					i, best = 0;
+		int					x, y;
+
+		img.set_size(h, w);
+		for (y = 0; y < h; y++)
+			for (x = 0; x < w; x++)
+				img[y][x] = px[(size_t)y * stride + (size_t)x];
+		det(img, faces);
+		if (faces.empty())
+			return 0;
+		/* The clearest face: a portrait's false alarms score low. */
+		for (i = 1; i < faces.size(); i++)
+			if (faces[i].detection_confidence >
+			    faces[best].detection_confidence)
+				best = i;
+		dlib::full_object_detection s = lm->sp(img, faces[best].rect);
+		for (i = 0; i < LANDMARK68_N; i++) {
+			pts[2 * i] = s.part((unsigned long)i).x();
+			pts[2 * i + 1] = s.part((unsigned long)i).y();
+		}
+		if (box != NULL) {
+			box[0] = faces[best].rect.left();
+			box[1] = faces[best].rect.top();
+			box[2] = faces[best].rect.right();
+			box[3] = faces[best].rect.bottom();
+		}
+		if (score != NULL)
+			*score = faces[best].detection_confidence;
+		return (int)faces.size();
+	} catch (const std::exception &e) {
+		snprintf(err, errlen, "landmark68: %s", e.what());
+	} catch (...) {
+		snprintf(err, errlen, "landmark68: failed");
+	}
+	return -1;
+}
+
 extern "C" void
 landmark68_close(struct landmark68 *lm)
 {

@@ -18,8 +18,10 @@
  * A face and its 68 iBUG landmarks in an image, through dlib's HOG
  * frontal face detector and its shape predictor (Debian libdlib-data's
  * shape_predictor_68_face_landmarks.dat). A C interface over C++, built
- * only where dlib is found (configure: pkg-config dlib-1); today the
- * test suite's judge uses it.
+ * only where dlib is found (configure: pkg-config dlib-1, HAVE_DLIB):
+ * the product's automatic mask (mask_landmark.h) and the test suite's
+ * judge use it. A struct landmark68 may be shared by threads: detection
+ * never changes it.
  */
 
 #ifndef LM_LANDMARK68_H
@@ -61,6 +63,20 @@ int	landmark68_detect(struct landmark68 *lm, const uint8_t *px, int w,
 	    int h, size_t stride, int channels, const double *near,
 	    double pts[2 * LANDMARK68_N], double box[4], char *err,
 	    size_t errlen);
+
+/*
+ * Find the face of the highest score in an 8-bit grey image of w x h pixels, rows
+ * stride bytes apart, as it is (no enlarging: the caller sizes it; a
+ * face smaller than about 80 pixels is not found). On success pts gets
+ * the 68 points in the image's pixels, box (if not NULL) the face's
+ * left, top, right, bottom and score the HOG detector's score (0 at its
+ * threshold, 1 to 3 for a clear frontal face); returns the number of
+ * faces found (>= 1), 0 if none, -1 with a reason in err.
+ */
+int	landmark68_detect_grey(const struct landmark68 *lm,
+	    const uint8_t *px, int w, int h, size_t stride,
+	    double pts[2 * LANDMARK68_N], double box[4], double *score,
+	    char *err, size_t errlen);
 
 void	landmark68_close(struct landmark68 *lm);
 

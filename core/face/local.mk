@@ -15,4 +15,13 @@ core_face_libface_a_SOURCES = \
 	core/face/mesh.h core/face/raster.c core/face/raster.h \
 	core/face/vrml.c core/face/vrml.h \
 	core/face/face_tex.c core/face/face_tex.h core/face/gltf_model.c \
-	core/face/gltf_model.h
+	core/face/gltf_model.h \
+	core/face/mask_landmark.c core/face/mask_landmark.h
+# The automatic mask's landmarks (issue 17): dlib through one C++ file,
+# when configure finds it; programs then link dlib and libstdc++.
+if HAVE_DLIB
+core_face_libface_a_SOURCES += core/face/landmark68.cc \
+	core/face/landmark68.h
+core_face_libface_a_CXXFLAGS = $(DLIB_CFLAGS)
+LM_DEPS_LIBS += $(DLIB_LIBS) -lstdc++
+endif

@@ -33,6 +33,7 @@
 #include "image.h"
 #include "mask.h"
 #include "mask_detect.h"
+#include "mask_landmark.h"
 
 #define MD_SMALL	128	/* the skin thumbnail's longer side */
 #define MD_FACEW	128	/* the face crop's width */
@@ -571,8 +572,9 @@ mask_detect_try(const struct image *rgb, const int box[4], double mind,
 	return found;
 }
 
-int
-mask_detect(const struct image *rgb, struct mask *m)
+/* The skin-colour detector: 1 found, 0 the default, -1 out of memory. */
+static int
+mask_detect_skin(const struct image *rgb, struct mask *m)
 {
 	int	box[MD_NBOX + 1][4], nb, i, r = 0;
 
@@ -595,4 +597,60 @@ mask_detect(const struct image *rgb, struct mask *m)
 	if (r != 1)
 		mask_default(rgb->w, rgb->h, m);
 	return r;
+}
+
+int
+mask_detect_full(const struct image *rgb, struct mask *m, double *confidence,
+    enum mask_detect_how *how)
+{
+	enum mask_detect_how	 h = MASK_DETECT_NONE;
+	double			 c = 0;
+	char			 err[256];
+	int			 r;
+
+	r = mask_landmark_detect(rgb, m, &c, err, sizeof(err));
+	if (r == 1)
+		h = MASK_DETECT_LANDMARKS;
+	else if (r == 0) {
+		/* The model saw no face: say so, never guess by colour. */
+		mask_default(rgb->w, rgb->h, m);
+		c = 0;
+	} else {
+		/* No model (built without dlib, or no file): skin colour. */
+		r = mask_detect_skin(rgb, m);
+		if (r == 1) {
+			h = MASK_DETECT_SKIN;
+			c = MASK_DETECT_SKIN_CONF;
+		}
+	}
+	if (confidence != NULL)
+		*confidence = c;
+	if (how != NULL)
+		*how = h;
+	return r;
+}
+
+int
+mask_detect_conf(const struct image *rgb, struct mask *m, double *confidence)
+{
+	return mask_detect_full(rgb, m, confidence, NULL);
+}
+
+int
+mask_detect(const struct image *rgb, struct mask *m)
+{
+	return mask_detect_full(rgb, m, NULL, NULL);
+}
+
+const char *
+mask_detect_how_name(enum mask_detect_how how)
+{
+	switch (how) {
+	case MASK_DETECT_LANDMARKS:
+		return "landmarks";
+	case MASK_DETECT_SKIN:
+		return "skin";
+	default:
+		return "none";
+	}
 }

@@ -17,7 +17,11 @@
 /*
  * Fuzz target: the whole photo decoder (core/media/photo.c over libav*), and
  * mask detection on what it decodes. Inputs over 64 KiB are skipped to
- * keep runs fast; the size limits have their own unit tests.
+ * keep runs fast; the size limits have their own unit tests. The 95 MB
+ * landmark model is not loaded here (each input would take the HOG
+ * detector's time): mask_detect() runs its skin-colour fallback, and
+ * the landmark detector's working copy (mask_landmark_prepare) is
+ * checked on every decoded photo.
  */
 
 #include <stdint.h>
@@ -28,6 +32,7 @@
 #include "image.h"
 #include "mask.h"
 #include "mask_detect.h"
+#include "mask_landmark.h"
 #include "photo.h"
 
 int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
@@ -37,13 +42,15 @@ int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	struct photo_info	info;
-	struct image		rgb;
+	struct image		rgb, grey;
 	struct mask		m;
 	char			err[256];
+	double			scale;
 
 	if (size > 64 * 1024)
 		return 0;
 	av_log_set_level(AV_LOG_QUIET);
+	(void)mask_landmark_model("");
 	if (photo_decode(data, size, &rgb, &info, err, sizeof(err)) !=
 	    PHOTO_OK)
 		return 0;
@@ -54,6 +61,11 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	mask_detect(&rgb, &m);
 	if (mask_validate(&m, rgb.w, rgb.h, err, sizeof(err)) != 0)
 		__builtin_trap();
+	if (mask_landmark_prepare(&rgb, &grey, &scale) != 0 ||
+	    grey.w > MASK_LANDMARK_MAX_SIDE || grey.h > MASK_LANDMARK_MAX_SIDE ||
+	    scale <= 0 || scale > MASK_LANDMARK_MAX_UP + 0.01)
+		__builtin_trap();
+	image_free(&grey);
 	image_free(&rgb);
 	return 0;
 }

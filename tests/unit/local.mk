@@ -56,6 +56,9 @@ EXTRA_DIST += tests/unit/media_synth.h
 check_PROGRAMS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 TESTS += tests/unit/t_exif tests/unit/t_photo tests/unit/t_mask
 EXTRA_DIST += tests/unit/t_mask_bad.def tests/unit/t_photo_decodes.def
+# The automatic mask from dlib's landmarks (issue 17) against hand masks.
+check_PROGRAMS += tests/unit/t_mask_landmark
+TESTS += tests/unit/t_mask_landmark
 
 # Speech and animation (core/mpeg4/fap.c, viseme.c, speech.c, anim.c). t_speech
 # and t_anim run the real espeak-ng; t_anim compares with `espeak-ng -x`.

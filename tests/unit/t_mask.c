@@ -31,6 +31,7 @@
 #include "image.h"
 #include "mask.h"
 #include "mask_detect.h"
+#include "mask_landmark.h"
 #include "photo.h"
 #include "synth_face.h"
 #include "tap.h"
@@ -565,6 +566,8 @@ int
 main(void)
 {
 	av_log_set_level(AV_LOG_QUIET);
+	/* The skin-colour fallback (t_mask_landmark tests the landmarks). */
+	(void)mask_landmark_model("");
 	test_table();
 	test_parse();
 	test_validate();
