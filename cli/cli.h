@@ -32,6 +32,7 @@
 #define CLI_OK		0
 #define CLI_FAIL	1
 #define CLI_USAGE	2
+#define CLI_NOFACE	3	/* livemail mask: no face found (issue 17) */
 
 struct cli {
 	struct conf	 conf;		/* after -f, -D, -u */

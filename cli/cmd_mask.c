@@ -52,7 +52,9 @@ cmd_mask(struct cli *cli, int argc, char *argv[])
 	struct image		 rgb;
 	struct photo_info	 info;
 	struct mask		 m;
+	enum mask_detect_how	 how;
 	const char		*photo = NULL;
+	double			 conf;
 	char			 err[256], out[MASK_FORMAT_MAX];
 	uint8_t			*buf;
 	size_t			 len;
@@ -79,25 +81,33 @@ cmd_mask(struct cli *cli, int argc, char *argv[])
 		fprintf(stderr, "livemail: %s: %s\n", photo, err);
 		return r == PHOTO_ERR_INPUT ? CLI_USAGE : CLI_FAIL;
 	}
-	found = mask_detect(&rgb, &m);
+	found = mask_detect_full(&rgb, &m, &conf, &how);
 	image_free(&rgb);
 	if (found == -1) {
 		fprintf(stderr, "livemail: %s: out of memory\n", photo);
 		return CLI_FAIL;
 	}
 	log_debug("mask photo=%s format=%s size=%dx%d orientation=%d "
-	    "face=%s", photo, photo_probe_format_name(info.format),
-	    info.display_w, info.display_h, info.orientation,
-	    found ? "detected" : "default");
+	    "face=%s how=%s confidence=%.2f", photo,
+	    photo_probe_format_name(info.format), info.display_w,
+	    info.display_h, info.orientation, found ? "detected" : "default",
+	    mask_detect_how_name(how), conf);
 	if ((n = mask_format(&m, out, sizeof(out))) == -1) {
 		fprintf(stderr, "livemail: %s: cannot format the mask\n",
 		    photo);
 		return CLI_FAIL;
 	}
 	if (fwrite(out, 1, (size_t)n, stdout) != (size_t)n ||
+	    printf("# confidence %.2f\n", conf) < 0 ||
 	    fflush(stdout) == EOF) {
 		fprintf(stderr, "livemail: stdout: %s\n", strerror(errno));
 		return CLI_FAIL;
+	}
+	/* Issue 17: the generic face is printed, but never silently. */
+	if (!found) {
+		fprintf(stderr, "livemail: %s: no face found: the generic "
+		    "mask, place the points\n", photo);
+		return CLI_NOFACE;
 	}
 	return CLI_OK;
 }

@@ -456,6 +456,24 @@ linep_decimal(const char *s, size_t len, double *v)
 	return 0;
 }
 
+/*
+ * The fields MASK adds after the points (issue 17): CREATE takes the
+ * MASK reply back whole, so they are skipped there. 0 if tok is one.
+ */
+static int
+linep_points_field(const char *tok, size_t n)
+{
+	double	v;
+
+	if ((n == 10 && memcmp(tok, "face=found", 10) == 0) ||
+	    (n == 9 && memcmp(tok, "face=none", 9) == 0))
+		return 0;
+	if (n > 11 && n < 24 && memcmp(tok, "confidence=", 11) == 0 &&
+	    linep_decimal(tok + 11, n - 11, &v) == 0 && v >= 0 && v <= 1)
+		return 0;
+	return -1;
+}
+
 int
 linep_points_parse(const char *buf, size_t len, struct mask *m, char *err,
     size_t errlen)
@@ -476,6 +494,8 @@ linep_points_parse(const char *buf, size_t len, struct mask *m, char *err,
 			;
 		n = (size_t)(p - tok);
 		colon = memchr(tok, ':', n);
+		if (colon == NULL && linep_points_field(tok, n) == 0)
+			continue;
 		if (colon == NULL || (i = mask_lookup(tok,
 		    (size_t)(colon - tok))) < 0) {
 			if (colon != NULL)
@@ -559,6 +579,25 @@ linep_points_format(const struct mask *m, char *buf, size_t len)
 		off += (size_t)n;
 	}
 	return (int)off;
+}
+
+int
+linep_mask_format(const struct mask *m, int found, double confidence,
+    char *buf, size_t len)
+{
+	char	c[32];
+	int	n, k;
+
+	if ((n = linep_points_format(m, buf, len)) == -1)
+		return -1;
+	if (!found || !(confidence > 0))
+		confidence = 0;
+	snprintf(c, sizeof(c), "%.2f", confidence > 1 ? 1 : confidence);
+	k = snprintf(buf + n, len - (size_t)n, " face=%s confidence=%s",
+	    found ? "found" : "none", c);
+	if (k < 0 || (size_t)k >= len - (size_t)n)
+		return -1;
+	return n + k;
 }
 
 const char *

@@ -190,7 +190,9 @@ size_t	linep_stuff(const char *line, size_t len, char *out, size_t outlen);
 /*
  * Parse a points line: the 26 feature points of mask(5) as "fdp:x,y"
  * separated by spaces, in any order, each exactly once, x and y plain
- * decimal numbers. Returns 0, or -1 with the bad, repeated or missing
+ * decimal numbers; the fields MASK adds (face=found, face=none,
+ * confidence=N with N from 0 to 1) are skipped, so a MASK reply may be
+ * sent back whole. Returns 0, or -1 with the bad, repeated or missing
  * points named in err.
  */
 int	linep_points_parse(const char *buf, size_t len, struct mask *m,
@@ -202,6 +204,14 @@ int	linep_points_parse(const char *buf, size_t len, struct mask *m,
  * small (LINEP_LINE_MAX always suffices).
  */
 int	linep_points_format(const struct mask *m, char *buf, size_t len);
+
+/*
+ * The MASK reply after "OK ": the points line, then "face=found
+ * confidence=N" (N with two decimals, 0 to 1) or "face=none
+ * confidence=0.00". Returns the length, or -1 if len is too small.
+ */
+int	linep_mask_format(const struct mask *m, int found, double confidence,
+	    char *buf, size_t len);
 
 /* "gif", "3gp", "mp4", "fap", "wav"; "" for the page. */
 const char	*linep_media_ext(enum linep_media);

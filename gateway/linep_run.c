@@ -830,15 +830,22 @@ linep_run_mask_run(struct pool_job *w, void *ctx)
 	struct ses_req	*r = (struct ses_req *)w;
 	struct image	 rgb;
 	struct mask	 m;
+	double		 conf;
+	int		 found;
 
 	(void)s;
 	memset(&rgb, 0, sizeof(rgb));
 	if (linep_run_decode(r, &rgb) == -1)
 		return;
-	/* A guess for the phone to show and the user to correct. */
-	(void)mask_detect(&rgb, &m);
+	/*
+	 * A guess for the phone to show and the user to correct, from the
+	 * landmark model (in this worker: the model loads once, lazily).
+	 * No face found: the generic face, and the reply says so.
+	 */
+	found = mask_detect_conf(&rgb, &m, &conf) == 1;
 	image_free(&rgb);
-	if (linep_points_format(&m, r->r_msg, sizeof(r->r_msg)) == -1)
+	if (linep_mask_format(&m, found, conf, r->r_msg,
+	    sizeof(r->r_msg)) == -1)
 		linep_run_internal(r, NULL, "points format");
 }
 

@@ -123,6 +123,7 @@ struct create_job {
 	int			 status;	/* 0, or the HTTP status */
 	char			 notice[512];	/* for the user */
 	int			 w, h, detected, jpeg;
+	double			 conf;		/* the detector's confidence */
 	int64_t			 id;
 	char			 log[700];
 };
@@ -342,7 +343,8 @@ create_run_decode(struct create_job *cj)
 	}
 	cj->w = rgb.w;
 	cj->h = rgb.h;
-	cj->detected = mask_detect(&rgb, &cj->mask) == 1;
+	/* The landmark model (issue 17), loaded once, in this worker. */
+	cj->detected = mask_detect_conf(&rgb, &cj->mask, &cj->conf) == 1;
 	if (png_encode(&rgb, &enc, &enclen, err, sizeof(err)) == -1)
 		enc = NULL;
 	/* Noise-like photos: a lower quality until the bytes fit. */
@@ -537,9 +539,9 @@ create_done(struct workers_job *j)
 			d->jpeg = cj->jpeg;
 			d->mask = cj->mask;
 			log_info("%" PRIu64 " wapd photo-uploaded user=%" PRId64
-			    " bytes=%zu size=%dx%d face=%s", wr->id, d->user,
-			    cj->photolen, d->w, d->h, d->detected ?
-			    "detected" : "default");
+			    " bytes=%zu size=%dx%d face=%s confidence=%.2f",
+			    wr->id, d->user, cj->photolen, d->w, d->h,
+			    d->detected ? "detected" : "default", cj->conf);
 			snprintf(loc, sizeof(loc), "/create/%s", d->token);
 			reply_redirect(wr, loc);
 		}

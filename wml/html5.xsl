@@ -785,8 +785,8 @@
 		<xsl:choose>
 			<xsl:when test="$m/@detected = '1'">We found the face and
 			placed the 26 points on it.</xsl:when>
-			<xsl:otherwise>We could not find a face, so the points start
-			in the middle of the photo.</xsl:otherwise>
+			<xsl:otherwise>No face found, place the points: they start
+			as a generic face in the middle of the photo.</xsl:otherwise>
 		</xsl:choose>
 		<xsl:value-of select="concat(' Drag each point to its place on ',
 		    $m/@name, '&#8217;s face. Left and right are the face&#8217;s ',

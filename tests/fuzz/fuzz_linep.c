@@ -69,6 +69,11 @@ fuzz_line(const char *p, size_t len)
 	if (linep_stuff(p, len, out, sizeof(out)) < len + 2)
 		abort();
 	if (linep_points_parse(p, len, &m, err, sizeof(err)) == 0) {
+		/* The MASK reply (issue 17) parses back as its points. */
+		if (linep_mask_format(&m, len % 2, (double)(len % 101) / 100,
+		    fmt, sizeof(fmt)) < 0 || linep_points_parse(fmt,
+		    strlen(fmt), &back, err, sizeof(err)) != 0)
+			abort();
 		if (linep_points_format(&m, fmt, sizeof(fmt)) < 0 ||
 		    linep_points_parse(fmt, strlen(fmt), &back, err,
 		    sizeof(err)) != 0)

@@ -120,8 +120,10 @@ tok = lines[0][3:]
 ph = photo()
 _, _, lines = post(b"MASK %d\r\n" % len(ph) + ph + b"PING\r\n", tok)
 t.ok(len(lines) == 2 and lines[0].startswith("OK 11.4:") and
-     len(lines[0].split(" ")) == 27 and lines[1] == "OK PONG",
-     "MASK in a body: 26 points, then the next line", lines[:1])
+     len(lines[0].split(" ")) == 29 and
+     lines[0].split(" ")[27] == "face=found" and lines[1] == "OK PONG",
+     "MASK in a body: 26 points, face=found confidence=N, then the next "
+     "line", lines[:1])
 pts = lines[0][3:]
 _, _, lines = post(b"CREATE Webby %d\r\n" % len(ph) + ph + pts.encode() +
                    b"\r\nLIST\r\n", tok)

@@ -200,9 +200,23 @@ ph = photo()
 c.send(b"MASK %d\r\n" % len(ph) + ph)
 r = c.get()
 pts = r[3:] if r else ""
-t.ok(r and r.startswith("OK 11.4:") and len(pts.split(" ")) == 26 and
+# Issue 17: the 26 points, then face=found confidence=N (0 to 1).
+fields = pts.split(" ")
+t.ok(r and r.startswith("OK 11.4:") and len(fields) == 28 and
      all(re.match(r"^\d+\.\d+:-?\d+(\.\d+)?,-?\d+(\.\d+)?$", p)
-         for p in pts.split(" ")), "MASK: OK and 26 points fdp:x,y", r)
+         for p in fields[:26]) and fields[26] == "face=found" and
+     re.match(r"^confidence=(0\.\d\d|1\.00)$", fields[27]) and
+     float(fields[27][11:]) >= 0.5,
+     "MASK: OK, 26 points fdp:x,y, face=found confidence=N", r)
+# A photo with no face: the generic points, and the reply says so.
+with open(os.path.join(os.environ.get("top_srcdir", "."), "tests", "data",
+                       "photo", "noface-meadow.jpg"), "rb") as f:
+    meadow = f.read()
+c.send(b"MASK %d\r\n" % len(meadow) + meadow)
+r = c.get() or ""
+t.ok(r.startswith("OK 11.4:") and len(r.split(" ")) == 29 and
+     r.endswith(" face=none confidence=0.00"),
+     "MASK of a meadow: the generic points, face=none confidence=0.00", r)
 c.send(b"MASK 10\r\n0123456789PING\r\n")
 t.ok(c.get().startswith("ERR 400 photo:") and c.get() == "OK PONG",
      "MASK of bytes that are no photo: 400, and resynchronised")

@@ -98,6 +98,9 @@ sheets: tests/integ/lipjudge livemail
 .PHONY: sheets
 TESTS += tests/integ/adapt.sh
 EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
+# livemail mask from the landmark model: confidence, exit 3 (issue 17).
+TESTS += tests/integ/mask_cli.sh
+EXTRA_DIST += tests/integ/mask_cli.sh
 
 # The Kannel hooks against Debian's Kannel (bearerbox, smsbox, fakesmsc).
 TESTS += tests/integ/kannel_sms.sh

@@ -406,6 +406,35 @@ test_points(void)
 	tap_ok(linep_points_parse("3.5=1,2", 7, &back, err,
 	    sizeof(err)) == -1 && strstr(err, "unknown point") == err,
 	    "a point without a colon");
+	/* Issue 17: MASK's added fields, which CREATE takes back. */
+	n = linep_mask_format(&m, 1, 0.876, line, sizeof(line));
+	tap_ok(n > 0 && strstr(line, " face=found confidence=0.88") != NULL &&
+	    (size_t)n == strlen(line) && linep_points_parse(line, strlen(line),
+	    &back, err, sizeof(err)) == 0,
+	    "MASK reply with face=found confidence=0.88 parses back: %s", err);
+	n = linep_mask_format(&m, 0, 0.5, line, sizeof(line));
+	tap_ok(n > 0 && strstr(line, " face=none confidence=0.00") != NULL &&
+	    linep_points_parse(line, strlen(line), &back, err,
+	    sizeof(err)) == 0,
+	    "no face: face=none confidence=0.00, whatever the number");
+	tap_ok(linep_mask_format(&m, 1, 0.5, line, 40) == -1,
+	    "MASK reply: too small");
+	linep_points_format(&m, line, sizeof(line));
+	strcat(line, " face=maybe");
+	tap_ok(linep_points_parse(line, strlen(line), &back, err,
+	    sizeof(err)) == -1 && strstr(err, "unknown point face=maybe") ==
+	    err, "an unknown face= value refused: %s", err);
+	linep_points_format(&m, line, sizeof(line));
+	strcat(line, " confidence=1.5");
+	tap_ok(linep_points_parse(line, strlen(line), &back, err,
+	    sizeof(err)) == -1, "a confidence over 1 refused");
+	linep_points_format(&m, line, sizeof(line));
+	strcat(line, " confidence=");
+	tap_ok(linep_points_parse(line, strlen(line), &back, err,
+	    sizeof(err)) == -1, "an empty confidence refused");
+	tap_ok(linep_points_parse("face=found confidence=0.5", 25, &back,
+	    err, sizeof(err)) == -1 && strstr(err, "missing points: 11.4") ==
+	    err, "the fields alone miss every point");
 	tap_ok(linep_points_parse("3.5:1", 5, &back, err, sizeof(err)) == -1 &&
 	    strstr(err, "3.5") != NULL, "a point without y");
 	tap_ok(linep_points_parse("3.5:1,2,3", 9, &back, err,

@@ -23,7 +23,7 @@
  * hairline without the jaw corners, in inter-ocular distances (3.5 to
  * 3.6 of the hand mask), per condition and per FDP. Photos without a
  * face (a meadow, a coffee cup, a cat) give the default mask, "none"
- * and confidence 0. Without dlib those skip (and fail under CI=true).
+ * and confidence 0. Without dlib those skip (and fail when CI is set).
  */
 
 #include <math.h>
@@ -437,7 +437,7 @@ main(void)
 	t_equalise();
 	t_place();
 	if (!mask_landmark_ready(err, sizeof(err))) {
-		if (getenv("CI") != NULL && strcmp(getenv("CI"), "true") == 0)
+		if (getenv("CI") != NULL && getenv("CI")[0] != '\0')
 			tap_ok(0, "the landmark detector: %s", err);
 		else
 			tap_skip("the landmark detector: %s", err);
