@@ -123,7 +123,7 @@ struct create_job {
 	int			 status;	/* 0, or the HTTP status */
 	char			 notice[512];	/* for the user */
 	int			 w, h, detected, jpeg;
-	double			 conf;		/* the detector's confidence */
+	double			 conf;		/* the detector's */
 	int64_t			 id;
 	char			 log[700];
 };

@@ -136,8 +136,10 @@ mask_landmark_resample(const uint8_t *src, int sw, int sh, int sstride,
 						    (size_t)i];
 				v /= n;
 			} else {
-				sx = fmin(fmax((x + 0.5) * fx - 0.5, 0), sw - 1);
-				sy = fmin(fmax((y + 0.5) * fy - 0.5, 0), sh - 1);
+				sx = fmin(fmax((x + 0.5) * fx - 0.5, 0),
+				    sw - 1);
+				sy = fmin(fmax((y + 0.5) * fy - 0.5, 0),
+				    sh - 1);
 				x0 = (int)sx;
 				y0 = (int)sy;
 				x1 = x0 + 1 < sw ? x0 + 1 : x0;
@@ -406,7 +408,8 @@ mask_landmark_shape(const double pts[2 * MASK_LANDMARK_N])
 	mask_landmark_local(pts, 57, &ax, &a, &b);
 	mb = (mb + b) / 2;
 	mask_landmark_local(pts, 30, &ax, &a, &nb);
-	s *= mask_landmark_band(fabs(a), 0, 0.2, 0.4);	/* a turned head */
+	/* A turned head: the nose tip off the midline. */
+	s *= mask_landmark_band(fabs(a), 0, 0.2, 0.4);
 	mask_landmark_local(pts, 8, &ax, &a, &cb);
 	s *= mask_landmark_band(nb, 0.45, 0.95, 0.3);
 	s *= mask_landmark_band(mb, 0.8, 1.45, 0.4);

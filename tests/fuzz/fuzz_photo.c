@@ -62,7 +62,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (mask_validate(&m, rgb.w, rgb.h, err, sizeof(err)) != 0)
 		__builtin_trap();
 	if (mask_landmark_prepare(&rgb, &grey, &scale) != 0 ||
-	    grey.w > MASK_LANDMARK_MAX_SIDE || grey.h > MASK_LANDMARK_MAX_SIDE ||
+	    grey.w > MASK_LANDMARK_MAX_SIDE ||
+	    grey.h > MASK_LANDMARK_MAX_SIDE ||
 	    scale <= 0 || scale > MASK_LANDMARK_MAX_UP + 0.01)
 		__builtin_trap();
 	image_free(&grey);

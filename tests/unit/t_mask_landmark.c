@@ -170,8 +170,8 @@ t_small(const struct image *src, struct mask *hm, int w, int h,
 				for (i = a; i < a1; i++, n++)
 					for (k = 0; k < 3; k++)
 						v[k] += src->px[(size_t)j *
-						    src->stride + (size_t)i * 3 +
-						    (size_t)k];
+						    src->stride + (size_t)i *
+						    3 + (size_t)k];
 			for (k = 0; k < 3; k++)
 				dst->px[(size_t)y * dst->stride + (size_t)x *
 				    3 + (size_t)k] = (uint8_t)lround(v[k] / n);
