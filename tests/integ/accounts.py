@@ -245,7 +245,7 @@ def attack_create():
     got = []
     for i in range(4):
         c.send(b"MASK %d\r\n" % len(PHOTO) + PHOTO)
-        mask = c.get()
+        mask = c.get(timeout=60)
         c.send(b"CREATE N%d %d\r\n" % (i, len(PHOTO)) + PHOTO +
                mask[3:].encode() + b"\r\n")
         got.append(c.get().split(" ")[0:2])

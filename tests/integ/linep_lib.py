@@ -172,6 +172,7 @@ class Line:
     def __init__(self, port, timeout=10):
         self.s = socket.create_connection(("127.0.0.1", port), timeout)
         self.s.settimeout(timeout)
+        self.timeout = timeout
         self.f = self.s.makefile("rb")
         self.greeting = self.get()
 
@@ -180,8 +181,16 @@ class Line:
             data = data.encode()
         self.s.sendall(data)
 
-    def get(self):
-        """A line without its CR LF; None at EOF."""
+    def get(self, timeout=None):
+        """A line without its CR LF; None at EOF. timeout: seconds for
+        this line alone (the first MASK loads the 95 MB landmark model,
+        issue 17, which on a loaded machine takes more than 10 s)."""
+        if timeout is not None:
+            self.s.settimeout(timeout)
+            try:
+                return self.get()
+            finally:
+                self.s.settimeout(self.timeout)
         b = self.f.readline()
         if not b:
             return None
@@ -238,7 +247,7 @@ def make_character(c, name="Astro"):
     logged-in Line): the two replies."""
     ph = photo()
     c.send(b"MASK %d\r\n" % len(ph) + ph)
-    mask = c.get()
+    mask = c.get(timeout=60)
     c.send(b"CREATE %s %d\r\n" % (name.encode(), len(ph)) + ph +
            mask[3:].encode() + b"\r\n")
     return mask, c.get()

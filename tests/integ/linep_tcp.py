@@ -198,7 +198,7 @@ t.eq(c.cmd("URL %s page" % msg), "OK %s%s" % (PAGE, msg), "URL page")
 # MASK and CREATE.
 ph = photo()
 c.send(b"MASK %d\r\n" % len(ph) + ph)
-r = c.get()
+r = c.get(timeout=60)
 pts = r[3:] if r else ""
 # Issue 17: the 26 points, then face=found confidence=N (0 to 1).
 fields = pts.split(" ")
