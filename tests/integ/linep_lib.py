@@ -172,7 +172,6 @@ class Line:
     def __init__(self, port, timeout=10):
         self.s = socket.create_connection(("127.0.0.1", port), timeout)
         self.s.settimeout(timeout)
-        self.timeout = timeout
         self.f = self.s.makefile("rb")
         self.greeting = self.get()
 
@@ -186,11 +185,12 @@ class Line:
         this line alone (the first MASK loads the 95 MB landmark model,
         issue 17, which on a loaded machine takes more than 10 s)."""
         if timeout is not None:
+            old = self.s.gettimeout()
             self.s.settimeout(timeout)
             try:
                 return self.get()
             finally:
-                self.s.settimeout(self.timeout)
+                self.s.settimeout(old)
         b = self.f.readline()
         if not b:
             return None
