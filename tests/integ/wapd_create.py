@@ -63,7 +63,9 @@ class Web(CookieJar):
             body += ("--%s--\r\n" % bnd).encode()
         hd = self.hd()
         hd["Content-Type"] = ctype or "multipart/form-data; boundary=" + bnd
-        return self.keep(req("POST", "/create", body, hd))
+        # The first photo loads the landmark model (issue 17): 1.5 s,
+        # more on a loaded machine.
+        return self.keep(req("POST", "/create", body, hd, timeout=60))
 
 
 def csrf_of(text):

@@ -152,8 +152,10 @@ try {
 	await page.waitForURL(`${BASE}/create`);
 	await page.fill('input[name=name]', 'Eileen');
 	await page.setInputFiles('input[name=photo]', PHOTO);
-	await Promise.all([page.waitForURL(new RegExp(`/create/${TOKEN}$`)),
-	    page.click('button:has-text("Upload")')]);
+	// The first photo of a wapd loads the 95 MB landmark model (issue 17):
+	// about 1.5 s, more than 15 s on a loaded machine.
+	await Promise.all([page.waitForURL(new RegExp(`/create/${TOKEN}$`),
+	    { timeout: 60000 }), page.click('button:has-text("Upload")')]);
 	const draft = page.url().split('/').pop();
 	ok(true, 'the photo is uploaded: on to the mask editor');
 	await page.waitForSelector('#lm-mask[data-ready="1"]');
