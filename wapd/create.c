@@ -110,6 +110,7 @@ struct create_job {
 	int			 w, h, detected, jpeg;
 	int			 vw, vh;	/* the phone's view */
 	int			 crop[4];	/* of the photo: x, y, w, h */
+	double			 conf;		/* the detector's */
 	int64_t			 id;
 	char			 log[700];
 };
@@ -413,7 +414,8 @@ create_run_decode(struct create_job *cj)
 	}
 	cj->w = rgb.w;
 	cj->h = rgb.h;
-	cj->detected = mask_detect(&rgb, &cj->mask) == 1;
+	/* The landmark model (issue 17), loaded once, in this worker. */
+	cj->detected = mask_detect_conf(&rgb, &cj->mask, &cj->conf) == 1;
 	if (create_write_view(cj, &rgb) == -1) {
 		image_free(&rgb);
 		create_fail(cj, 500, "Please try again later.");
@@ -664,10 +666,11 @@ create_done(struct workers_job *j)
 			memcpy(d->crop, cj->crop, sizeof(d->crop));
 			d->mask = cj->mask;
 			log_info("%" PRIu64 " wapd photo-uploaded user=%" PRId64
-			    " bytes=%zu size=%dx%d face=%s view=%dx%d+%d+%d",
+			    " bytes=%zu size=%dx%d face=%s confidence=%.2f"
+			    " view=%dx%d+%d+%d",
 			    wr->id, d->user, cj->photolen, d->w, d->h,
-			    d->detected ? "detected" : "default", d->crop[2],
-			    d->crop[3], d->crop[0], d->crop[1]);
+			    d->detected ? "detected" : "default", cj->conf,
+			    d->crop[2], d->crop[3], d->crop[0], d->crop[1]);
 			snprintf(loc, sizeof(loc), "/create/%s", d->token);
 			reply_redirect(wr, loc);
 		}
