@@ -23,8 +23,9 @@
 	"use strict";
 
 	var NFAP = 68, NVIS = 15, NEXPR = 7, EXP_MAX = 20, NTRACKS = 6;
-	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 3 + 3 + 1 + 1 + 9 + 3 + 5 +
-	    4, MAX_FRAMES = 100000, MAX_FPS = 1000, BLEND_MAX = 63;
+	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 3 + 3 + 1 + 1 + 9 + 4,
+	    MAX_FRAMES = 100000, MAX_FPS = 1000, BLEND_MAX = 63, PAD = 4,
+	    COUNT_MAX = 60, VERSION = 2;
 	/* Table C-1: group, quantisation step, |max| = step x qmax. */
 	var GROUP = [0, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
 	    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5,
@@ -71,10 +72,9 @@
 		return u8[p] * 16777216 + get24(u8, p + 1);
 	}
 
+	/* Contexts of two counts, zeros high and ones low: fba_bit(). */
 	function probs(n) {
-		var a = new Uint16Array(n);
-		a.fill(1024);
-		return a;
+		return new Uint16Array(n);
 	}
 
 	function imodel() {
@@ -83,7 +83,8 @@
 	}
 
 	function models() {
-		var m = { copy: probs(2), copyk: imodel(), mult: imodel(),
+		var m = { copy: probs(4), copyp: probs(1), mprev: probs(1),
+		    mdef: probs(1), copyk: imodel(), mult: imodel(),
 		    bstep: imodel(), maskSame: probs(1), mask: [], smooth: [],
 		    dist: [], abs: [], dif: [], vpred: [],
 		    visSame: probs(2), visS1p2: probs(1), visS1p1: probs(1),
@@ -95,8 +96,8 @@
 		for (j = 0; j <= NFAP; j++) {
 			m.mask.push(probs(2));
 			m.abs.push(imodel());
-			m.dif.push(imodel());
-			m.vpred.push(imodel());
+			m.dif.push([imodel(), imodel(), imodel()]);
+			m.vpred.push([imodel(), imodel(), imodel()]);
 		}
 		for (j = 0; j < NTRACKS; j++) {
 			m.smooth.push(probs(2));
@@ -116,23 +117,31 @@
 	}
 	Rc.prototype.byte = function () {
 		if (this.pos >= this.end) {
-			this.bad = 1;
+			if (++this.pos > this.end + PAD)
+				this.bad = 1;
 			return 0;
 		}
 		return this.u8[this.pos++];
 	};
 	Rc.prototype.bit = function (p, k) {
-		var bound = (this.range >>> 11) * p[k], b;
+		var n0 = p[k] >>> 8, n1 = p[k] & 0xff, bound, b;
+		bound = (this.range >>> 12) * Math.floor((2 * n0 + 1) * 4096 /
+		    (2 * (n0 + n1) + 2));
 		if (this.code >= bound) {
 			this.code -= bound;
 			this.range -= bound;
-			p[k] -= p[k] >>> 5;
+			n1++;
 			b = 1;
 		} else {
 			this.range = bound;
-			p[k] += (2048 - p[k]) >>> 5;
+			n0++;
 			b = 0;
 		}
+		if (n0 + n1 > COUNT_MAX) {
+			n0 = (n0 + 1) >>> 1;
+			n1 = (n1 + 1) >>> 1;
+		}
+		p[k] = n0 << 8 | n1;
 		while (this.range < 0x1000000) {
 			this.range = (this.range * 256) >>> 0;
 			this.code = ((this.code * 256) >>> 0) + this.byte();
@@ -187,7 +196,34 @@
 	}
 
 	function mouth(j) {
-		return track(j) === 1;
+		var g = GROUP[j];
+		return g === 2 || g === 6 || g === 8;
+	}
+
+	/* As fba_default_quant(). */
+	function defaultQuant(j) {
+		switch (GROUP[j]) {
+		case 2: case 8: return 64;
+		case 3: return STEP[j] === 128 ? 4 : 64;
+		case 4: return 48;
+		case 7: return 6;
+		default: return 8;
+		}
+	}
+
+	/* As fba_partner(). */
+	function partner(j) {
+		if (j >= 51 && j <= 60)
+			return j - 47;
+		switch (j) {
+		case 8: case 9: return 4;
+		case 10: case 11: return 5;
+		case 7: case 13: case 20: case 22: case 24: case 26: case 28:
+		case 30: case 32: case 34: case 36: case 38: case 40: case 42:
+		case 62: case 66: case 68:
+			return j - 1;
+		default: return 0;
+		}
 	}
 
 	function keyLimit(c, i) {
@@ -208,9 +244,9 @@
 	}
 
 	function header(u8, len, c) {
-		var pos, n, name = "", fpsm, nframes, two, j, paylen;
-		if (u8[4] !== 1)
-			fail("version " + u8[4] + ", not 1");
+		var pos, n, name = "", fpsm, nframes, two, j;
+		if (u8[4] !== VERSION)
+			fail("version " + u8[4] + ", not " + VERSION);
 		n = u8[5];
 		if (n + MIN_BYTES > len)
 			fail("name of " + n + " bytes past the end");
@@ -244,11 +280,6 @@
 		if ((u8[pos + MAP_BYTES - 1] & 0x0f) !== 0)
 			fail("FAP map: bits past FAP 68");
 		pos += MAP_BYTES;
-		paylen = get24(u8, pos);
-		pos += 3;
-		if (paylen < 5 || paylen !== len - 4 - pos)
-			fail("payload of " + paylen + " bytes where " +
-			    (len - 4 - pos) + " are left");
 		c.name = name;
 		c.fps = fpsm / 1000;
 		c.nframes = nframes;
@@ -257,7 +288,7 @@
 
 	/* As fba_sym_table(): copies and step multipliers. */
 	function symTable(c) {
-		var rc = c.rc, m = c.m, j, k, prevc = 0, prevm = 0, v;
+		var rc = c.rc, m = c.m, j, k, p, prevc = 0, prevm = 0, v;
 		if (c.map[1]) {
 			c.bstep = 1 + rc.int(m.bstep);
 			if (c.bstep < 1 || c.bstep > BLEND_MAX) {
@@ -268,9 +299,16 @@
 		for (j = 3; j <= NFAP; j++) {
 			if (!c.map[j])
 				continue;
-			prevc = rc.bit(m.copy, prevc);
+			if ((p = partner(j)) !== 0 && c.copy[p])
+				p = c.copy[p];
+			if (p !== 0 && !c.map[p])
+				p = 0;
+			prevc = rc.bit(m.copy, (p !== 0 ? 2 : 0) + prevc);
 			if (prevc) {
-				k = j - 1 - rc.int(m.copyk);
+				if (p !== 0 && rc.bit(m.copyp, 0))
+					k = p;
+				else
+					k = j - 1 - rc.int(m.copyk);
 				if (k < 3 || k >= j || !c.map[k] || c.copy[k]) {
 					rc.bad = 2;
 					k = 3;
@@ -279,7 +317,12 @@
 				c.step[j] = c.step[k];
 				continue;
 			}
-			v = prevm + rc.int(m.mult);
+			if (rc.bit(m.mprev, 0))
+				v = prevm;
+			else if (rc.bit(m.mdef, 0))
+				v = defaultQuant(j);
+			else
+				v = prevm + rc.int(m.mult);
 			if (v < 0 || v > 127) {
 				rc.bad = 2;
 				v = 1;
@@ -290,9 +333,10 @@
 	}
 
 	function symMask(c, i, f) {
-		var rc = c.rc, j, same = 0;
-		if (i > 0)
-			same = rc.bit(c.m.maskSame, 0);
+		var rc = c.rc, j, same;
+		if (i === 0)
+			c.pset.set(c.map);
+		same = rc.bit(c.m.maskSame, 0);
 		for (j = 1; j <= NFAP; j++) {
 			if (same)
 				f.set[j] = c.pset[j];
@@ -406,8 +450,9 @@
 	}
 
 	function symValues(c, i, t, f, q) {
-		var m = c.m, rc = c.rc, j, pred, intra = i % c.intra === 0,
-		    vis = c.lastkey[0] === i && f.set[1];
+		var m = c.m, rc = c.rc, j, pred, r, ctx = 0,
+		    intra = i % c.intra === 0,
+		    vis = (t === 0 || c.lastkey[0] === i) && f.set[1];
 		if (t === 0 && f.set[1])
 			symViseme(c, f.viseme);
 		if (t === 0 && f.set[2])
@@ -417,11 +462,15 @@
 				continue;
 			if (intra)
 				q[j] = rc.int(m.abs[j]);
-			else if (vis && (pred = vpredict(c, f, j)) !== null)
-				q[j] = pred + rc.int(m.vpred[j]);
-			else if (c.pknown[j])
-				q[j] = c.pq[j] + rc.int(m.dif[j]);
-			else
+			else if (vis && (pred = vpredict(c, f, j)) !== null) {
+				r = rc.int(m.vpred[j][ctx]);
+				q[j] = pred + r;
+				ctx = r < 0 ? 1 : r > 0 ? 2 : 0;
+			} else if (c.pknown[j]) {
+				r = rc.int(m.dif[j][ctx]);
+				q[j] = c.pq[j] + r;
+				ctx = r < 0 ? 1 : r > 0 ? 2 : 0;
+			} else
 				q[j] = rc.int(m.abs[j]);
 			c.pq[j] = q[j];
 		}
@@ -635,8 +684,6 @@
 		pos = header(u8, len, c);
 		c.m = models();
 		c.rc = new Rc(u8, pos, len - 4 - pos);
-		if (c.rc.byte() !== 0)
-			fail("payload: bad first byte");
 		for (i = 0; i < 4; i++)
 			c.rc.code = ((c.rc.code * 256) >>> 0) + c.rc.byte();
 		symTable(c);
@@ -651,9 +698,13 @@
 			checkDecoded(c, i, f, q, key);
 			frames.push(f);
 		}
-		if (c.rc.pos !== c.rc.end)
+		if (c.rc.pos < c.rc.end)
 			fail("payload: " + (c.rc.end - c.rc.pos) +
 			    " bytes left over");
+		if (c.rc.pos > c.rc.end && c.rc.end > pos &&
+		    u8[c.rc.end - 1] === 0)
+			fail("payload: ends in a zero byte where zeros are " +
+			    "left off");
 		rebuild(c, frames, keys);
 		return { name: c.name, fps: c.fps, nframes: c.nframes,
 		    frames: frames };

@@ -32,21 +32,29 @@
 #include "fba.h"
 #include "wbuf.h"
 
-#define FBA_PROB_BITS	11		/* LZMA's binary range coder */
-#define FBA_PROB_INIT	(1u << (FBA_PROB_BITS - 1))
-#define FBA_PROB_SHIFT	5
+#define FBA_PROB_BITS	12		/* LZMA's range coder, counts */
+#define FBA_PROB_INIT	0		/* no zeros, no ones yet */
+#ifndef FBA_COUNT_MAX
+#define FBA_COUNT_MAX	60
+#endif
 #define FBA_TOP		(1u << 24)
 #define FBA_EXP_MAX	20		/* magnitudes below 2^21 */
 #define FBA_MAP_BYTES	9		/* 68 bits, FAP 1 first */
+#ifndef FBA_MOUTH_TRACK
+#define FBA_MOUTH_TRACK	1
+#endif
 #define FBA_TRACKS	6	/* FAP 1-2, mouth, eyes, brows, head, rest */
 #define FBA_BLEND_STEP	9	/* viseme_blend in 8 steps, 0..63 */
 #define FBA_DEFAULT_NAME "livemail"	/* a name of length 0 */
-/* magic, version, name length, fps, frames, intra, gap, map, payload
- * length, the coder's 5 flushed bytes, the check sum */
-#define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + FBA_MAP_BYTES + 3 + \
-			    5 + 4)
+/* magic, version, name length, fps, frames, intra, gap, map, the
+ * check sum (a payload may be empty: all its bytes zeros, left off) */
+#define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + FBA_MAP_BYTES + 4)
+#define FBA_PAD		4	/* zero bytes the decoder may read past */
 /* Most error of a rebuilt viseme (63ths of a mouth) or intensity. */
 #define FBA_BLEND_TOL	12
+#ifndef FBA_SNAP
+#define FBA_SNAP	20	/* 63ths: a viseme this near whole is whole */
+#endif
 
 struct fba_rc {
 	int		 dec;
@@ -71,14 +79,14 @@ struct fba_imodel {
 };
 
 struct fba_models {
-	uint16_t		copy[2];
+	uint16_t		copy[4], copyp, mprev, mdef;
 	struct fba_imodel	copyk, mult, bstep;
 	uint16_t		mask_same;
 	uint16_t		mask[FAP_COUNT + 1][2];
 	uint16_t		smooth[FBA_TRACKS][2];
 	struct fba_imodel	dist[FBA_TRACKS];
-	struct fba_imodel	abs[FAP_COUNT + 1], dif[FAP_COUNT + 1];
-	struct fba_imodel	vpred[FAP_COUNT + 1];
+	struct fba_imodel	abs[FAP_COUNT + 1], dif[FAP_COUNT + 1][3];
+	struct fba_imodel	vpred[FAP_COUNT + 1][3];
 	uint16_t		vis_same[2], vis_s1p2, vis_s1p1, vis_s1[16];
 	uint16_t		vis_s2eq, vis_s2p, vis_s2[16];
 	uint16_t		vis_bp, vis_blend[64], vis_def;
@@ -175,30 +183,51 @@ static uint8_t
 fba_rc_byte(struct fba_rc *rc)
 {
 	if (rc->pos >= rc->len) {
-		rc->bad = 1;
+		if (++rc->pos > rc->len + FBA_PAD)
+			rc->bad = 1;
 		return 0;
 	}
 	return rc->in[rc->pos++];
 }
 
+/*
+ * A context is two counts (zeros in the high byte, ones in the low):
+ * the probability of a zero is (2 n0 + 1) / (2 (n0 + n1) + 2) in
+ * 12 bits, the counts halved when their sum passes FBA_COUNT_MAX, so a
+ * context learns from its first few bits (a stream is short).
+ */
+static uint32_t
+fba_p0(uint16_t s)
+{
+	uint32_t	n0 = s >> 8, n1 = s & 0xff;
+
+	return ((2 * n0 + 1) << FBA_PROB_BITS) / (2 * (n0 + n1) + 2);
+}
+
 static int
 fba_bit(struct fba_rc *rc, uint16_t *p, int bit)
 {
-	uint32_t	bound = (rc->range >> FBA_PROB_BITS) * *p;
+	uint32_t	bound = (rc->range >> FBA_PROB_BITS) * fba_p0(*p);
+	uint32_t	n0 = *p >> 8, n1 = *p & 0xff;
 
 	if (rc->dec)
 		bit = rc->code >= bound;
 	if (!bit) {
 		rc->range = bound;
-		*p += ((1u << FBA_PROB_BITS) - *p) >> FBA_PROB_SHIFT;
+		n0++;
 	} else {
 		if (rc->dec)
 			rc->code -= bound;
 		else
 			rc->low += bound;
 		rc->range -= bound;
-		*p -= *p >> FBA_PROB_SHIFT;
+		n1++;
 	}
+	if (n0 + n1 > FBA_COUNT_MAX) {
+		n0 = (n0 + 1) / 2;
+		n1 = (n1 + 1) / 2;
+	}
+	*p = (uint16_t)(n0 << 8 | n1);
 	while (rc->range < FBA_TOP) {
 		rc->range <<= 8;
 		if (rc->dec)
@@ -266,7 +295,7 @@ fba_track(int j)
 	case 2:
 	case 6:
 	case 8:
-		return 1;
+		return FBA_MOUTH_TRACK;
 	case 3:
 		return 2;
 	case 4:
@@ -428,7 +457,9 @@ fba_sym_expression(struct fba_codec *c, struct fap_expression *e)
 static int
 fba_mouth(int j)
 {
-	return fba_track(j) == 1;
+	int	g = fap_def(j)->group;
+
+	return g == 2 || g == 6 || g == 8;
 }
 
 /*
@@ -474,15 +505,66 @@ fba_vlearn(struct fba_codec *c, const struct fap_frame *f, const int32_t *q)
 }
 
 /*
+ * The default step multiplier of FAP j (livemail-fba(5)), chosen with
+ * bench/bench_fba against the 3D render at 176x144: coarse for the
+ * lips and brows, whose FAPU are small on a phone's screen.
+ */
+static int
+fba_default_quant(int j)
+{
+	const struct fap_def	*d = fap_def(j);
+
+	switch (d->group) {
+	case 2:		/* jaw, inner lips */
+	case 8:		/* outer lips */
+		return 64;
+	case 3:		/* eyelids; eyeballs in 128 AU */
+		return d->unit == FAP_UNIT_AU ? 4 : 64;
+	case 4:		/* eyebrows */
+		return 48;
+	case 7:		/* head: 6 x 170 AU, 0.6 degree */
+		return 6;
+	default:
+		return 8;
+	}
+}
+
+/*
+ * The FAP that FAP j most likely copies (0: none): the other side's
+ * twin, a lip's middle, the inner lip of an outer one; livemail-fba(5).
+ */
+static int
+fba_partner(int j)
+{
+	if (j >= 51 && j <= 60)
+		return j - 47;
+	switch (j) {
+	case 8:
+	case 9:
+		return 4;
+	case 10:
+	case 11:
+		return 5;
+	case 7: case 13: case 20: case 22: case 24: case 26: case 28:
+	case 30: case 32: case 34: case 36: case 38: case 40: case 42:
+	case 62: case 66: case 68:
+		return j - 1;
+	default:
+		return 0;
+	}
+}
+
+/*
  * The FAP table at the head of the payload: for each FAP of the map,
- * a copy of an earlier FAP k (the MPEG-4 FIT's simplest rule) or its
- * step multiplier (0: step 1), each as a change from the previous.
+ * a copy of an earlier FAP k (the MPEG-4 FIT's simplest rule: its
+ * partner, or coded) or its step multiplier (0: step 1): the previous
+ * one's, the default, or coded as a change from the previous.
  */
 static void
 fba_sym_table(struct fba_codec *c)
 {
 	struct fba_rc	*rc = &c->rc;
-	int		 j, k, prevc = 0, prevm = 0, v;
+	int		 j, k, p, prevc = 0, prevm = 0, v;
 
 	if (c->map[FAP_VISEME]) {
 		c->bstep = 1 + fba_int(rc, &c->m.bstep, c->bstep - 1);
@@ -494,9 +576,19 @@ fba_sym_table(struct fba_codec *c)
 	for (j = 3; j <= FAP_COUNT; j++) {
 		if (!c->map[j])
 			continue;
-		prevc = fba_bit(rc, &c->m.copy[prevc], c->copy[j] != 0);
+		if ((p = fba_partner(j)) != 0 && c->copy[p])
+			p = c->copy[p];
+		if (p != 0 && !c->map[p])
+			p = 0;
+		prevc = fba_bit(rc, &c->m.copy[(p != 0) * 2 + prevc],
+		    c->copy[j] != 0);
 		if (prevc) {
-			k = j - 1 - fba_int(rc, &c->m.copyk, j - 1 - c->copy[j]);
+			if (p != 0 && fba_bit(rc, &c->m.copyp,
+			    c->copy[j] == p))
+				k = p;
+			else
+				k = j - 1 - fba_int(rc, &c->m.copyk, j - 1 -
+				    c->copy[j]);
 			if (k < 3 || k >= j || !c->map[k] || c->copy[k]) {
 				rc->bad = 2;
 				k = 3;
@@ -505,7 +597,13 @@ fba_sym_table(struct fba_codec *c)
 			c->step[j] = c->step[k];
 			continue;
 		}
-		v = prevm + fba_int(rc, &c->m.mult, c->mult[j] - prevm);
+		if (fba_bit(rc, &c->m.mprev, c->mult[j] == prevm))
+			v = prevm;
+		else if (fba_bit(rc, &c->m.mdef, c->mult[j] ==
+		    fba_default_quant(j)))
+			v = fba_default_quant(j);
+		else
+			v = prevm + fba_int(rc, &c->m.mult, c->mult[j] - prevm);
 		if (v < 0 || v > FBA_MAX_QUANT) {
 			rc->bad = 2;
 			v = 1;
@@ -523,9 +621,10 @@ fba_sym_mask(struct fba_codec *c, size_t i, struct fap_frame *f)
 	struct fba_rc	*rc = &c->rc;
 	int		 j, same = 0;
 
-	if (i > 0)
-		same = fba_bit(rc, &c->m.mask_same, !rc->dec &&
-		    memcmp(f->set, c->pset, sizeof(c->pset)) == 0);
+	if (i == 0)
+		memcpy(c->pset, c->map, sizeof(c->pset));
+	same = fba_bit(rc, &c->m.mask_same, !rc->dec &&
+	    memcmp(f->set, c->pset, sizeof(c->pset)) == 0);
 	for (j = 1; j <= FAP_COUNT; j++) {
 		if (same)
 			f->set[j] = c->pset[j];
@@ -549,9 +648,10 @@ fba_sym_values(struct fba_codec *c, size_t i, int t, struct fap_frame *f,
 {
 	struct fba_models	*m = &c->m;
 	struct fba_rc		*rc = &c->rc;
-	int32_t			 pred;
-	int			 j, intra = i % (size_t)c->intra == 0;
-	int			 vis = c->lastkey[0] == i && f->set[FAP_VISEME];
+	int32_t			 pred, r;
+	int			 j, ctx = 0, intra = i % (size_t)c->intra == 0;
+	int			 vis = (t == 0 || c->lastkey[0] == i) &&
+				    f->set[FAP_VISEME];
 
 	if (t == 0 && f->set[FAP_VISEME])
 		fba_sym_viseme(c, &f->viseme);
@@ -562,19 +662,22 @@ fba_sym_values(struct fba_codec *c, size_t i, int t, struct fap_frame *f,
 			continue;
 		if (intra)
 			q[j] = fba_int(rc, &m->abs[j], q[j]);
-		else if (vis && fba_vpredict(c, f, j, &pred) == 0)
-			q[j] = pred + fba_int(rc, &m->vpred[j], q[j] - pred);
-		else if (c->pknown[j])
-			q[j] = c->pq[j] + fba_int(rc, &m->dif[j],
-			    q[j] - c->pq[j]);
-		else
+		else if (vis && fba_vpredict(c, f, j, &pred) == 0) {
+			r = fba_int(rc, &m->vpred[j][ctx], q[j] - pred);
+			q[j] = pred + r;
+			ctx = r < 0 ? 1 : r > 0 ? 2 : 0;
+		} else if (c->pknown[j]) {
+			r = fba_int(rc, &m->dif[j][ctx], q[j] - c->pq[j]);
+			q[j] = c->pq[j] + r;
+			ctx = r < 0 ? 1 : r > 0 ? 2 : 0;
+		} else
 			q[j] = fba_int(rc, &m->abs[j], q[j]);
 		c->pq[j] = q[j];
 	}
 	for (j = 3; j <= FAP_COUNT; j++)
 		if (fba_track(j) == t)
 			c->pknown[j] = f->set[j];
-	if (t == 1 && vis)
+	if (t == FBA_MOUTH_TRACK && vis)
 		fba_vlearn(c, f, q);
 }
 
@@ -647,31 +750,6 @@ static uint32_t
 fba_get32(const uint8_t *p)
 {
 	return (uint32_t)p[0] << 24 | fba_get24(p + 1);
-}
-
-/*
- * The default step multiplier of FAP j (livemail-fba(5)), chosen with
- * bench/bench_fba against the 3D render at 176x144: coarse for the
- * lips and brows, whose FAPU are small on a phone's screen.
- */
-static int
-fba_default_quant(int j)
-{
-	const struct fap_def	*d = fap_def(j);
-
-	switch (d->group) {
-	case 2:		/* jaw, inner lips */
-	case 8:		/* outer lips */
-		return 48;
-	case 3:		/* eyelids; eyeballs in 128 AU */
-		return d->unit == FAP_UNIT_AU ? 4 : 32;
-	case 4:		/* eyebrows */
-		return 32;
-	case 7:		/* head: 4 x 170 AU, 0.4 degree */
-		return 4;
-	default:
-		return 8;
-	}
 }
 
 static int
@@ -858,12 +936,16 @@ fba_track_mask_eq(const struct fap_frame *x, const struct fap_frame *y,
 	return 1;
 }
 
-/* May track t at frames a+1 .. b-1 be rebuilt from keys a and b? */
+/*
+ * May track t at frames a+1 .. b-1 of fs be rebuilt from keys a and b
+ * of w (fs as coded: its visemes snapped)?
+ */
 static int
 fba_seg_ok(const struct fba_codec *c, const struct fap_stream *fs,
-    const int32_t *q, int t, size_t a, size_t b, int tol, int smooth)
+    const struct fap_stream *w, const int32_t *q, int t, size_t a, size_t b,
+    int tol, int smooth)
 {
-	const struct fap_frame	*fa = &fs->frames[a], *fb = &fs->frames[b];
+	const struct fap_frame	*fa = &w->frames[a], *fb = &w->frames[b];
 	size_t			 i, nq = FAP_COUNT + 1;
 	int32_t			 v, lim;
 	int			 j;
@@ -893,7 +975,7 @@ fba_seg_ok(const struct fba_codec *c, const struct fap_stream *fs,
  */
 static void
 fba_plan_track(struct fba_codec *c, const struct fap_stream *fs,
-    const int32_t *q, int t, int tol)
+    const struct fap_stream *w, const int32_t *q, int t, int tol)
 {
 	size_t	a = 0, b, best, lim, n = fs->nframes;
 	int	bm, m;
@@ -910,7 +992,8 @@ fba_plan_track(struct fba_codec *c, const struct fap_stream *fs,
 			if (b == a + 1)
 				continue;
 			for (m = 1; m <= 2; m++)
-				if (fba_seg_ok(c, fs, q, t, a, b, tol, m - 1))
+				if (fba_seg_ok(c, fs, w, q, t, a, b, tol,
+				    m - 1))
 					break;
 			if (m > 2)
 				break;
@@ -958,6 +1041,36 @@ fba_header(struct wbuf *b, const struct fba_codec *c,
 	wbuf_add(b, map, sizeof(map));
 }
 
+/*
+ * The coder's end: low moved within its range to the value with the
+ * most zero bits below, shifted out; the first byte (always 0) and the
+ * zero bytes at the end, when 1 to FBA_PAD, are left off, the decoder
+ * reading zeros in their place (so a payload that leaves bytes off
+ * never ends in 0).
+ */
+static void
+fba_rc_flush(struct fba_rc *rc)
+{
+	uint64_t	m, v;
+	int		k, i;
+
+	for (k = 32; k > 0; k--) {
+		m = ((uint64_t)1 << k) - 1;
+		v = (rc->low + m) & ~m;
+		if (v < rc->low + rc->range)
+			break;
+	}
+	if (k > 0)
+		rc->low = v;
+	for (i = 0; i < 5; i++)
+		fba_rc_shift(rc);
+	for (i = 0; i <= FBA_PAD && (size_t)i + 1 < rc->out->len &&
+	    rc->out->data[rc->out->len - 1 - (size_t)i] == 0; i++)
+		;
+	if (i <= FBA_PAD && !wbuf_failed(rc->out))
+		rc->out->len -= (size_t)i;
+}
+
 /* The payload of fs: the FAP table, every frame, the coder's flush. */
 static void
 fba_payload(struct fba_codec *c, const struct fap_stream *fs,
@@ -982,8 +1095,7 @@ fba_payload(struct fba_codec *c, const struct fap_stream *fs,
 		}
 		fba_sym_frame(c, i, &f, &q[i * (FAP_COUNT + 1)], key, dist);
 	}
-	for (i = 0; i < 5; i++)
-		fba_rc_shift(&c->rc);
+	fba_rc_flush(&c->rc);
 }
 
 /* The arguments fba_encode() takes; 0 or -1 with the reason. */
@@ -1013,10 +1125,41 @@ fba_encode_check(const struct fap_stream *fs, const struct fba_opts *o,
 	return 0;
 }
 
+/*
+ * fs as it is coded (*w, its frames malloc'd): a viseme within snap
+ * 63ths of one whole is taken whole, so the keys of FAP 1 fall on
+ * whole visemes, which cost least and rebuild the transitions between.
+ */
+static int
+fba_snap(const struct fap_stream *fs, int snap, struct fap_stream *w)
+{
+	struct fap_viseme	*v;
+	size_t			 i;
+
+	*w = *fs;
+	if ((w->frames = malloc(fs->nframes * sizeof(*w->frames))) == NULL)
+		return -1;
+	memcpy(w->frames, fs->frames, fs->nframes * sizeof(*w->frames));
+	for (i = 0; i < fs->nframes; i++) {
+		v = &w->frames[i].viseme;
+		if (!w->frames[i].set[FAP_VISEME])
+			continue;
+		if (v->blend >= FAP_BLEND_MAX - snap)
+			v->select2 = v->select1;
+		else if (v->blend <= snap)
+			v->select1 = v->select2;
+		else
+			continue;
+		v->blend = FAP_BLEND_MAX;
+	}
+	return 0;
+}
+
 int
 fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
     uint8_t **out, size_t *outlen, char *err, size_t errlen)
 {
+	struct fap_stream	 w;
 	struct fba_opts		 def;
 	struct fba_codec	*c;
 	struct wbuf		 b, pay;
@@ -1034,7 +1177,9 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 	q = calloc(fs->nframes, nq * sizeof(*q));
 	wbuf_init(&b);
 	wbuf_init(&pay);
-	if (c == NULL || q == NULL ||
+	if (fba_snap(fs, o->lossless ? -1 : FBA_SNAP, &w) == -1)
+		w.frames = NULL;
+	if (c == NULL || q == NULL || w.frames == NULL ||
 	    (c->key = calloc(fs->nframes, FBA_TRACKS)) == NULL) {
 		err_set(err, errlen, "out of memory");
 		goto done;
@@ -1052,12 +1197,12 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 				q[i * nq + j] = fba_quant(fs->frames[i].value[j],
 				    c->step[j], fap_def(j)->max);
 	for (t = 0; t < FBA_TRACKS; t++)
-		fba_plan_track(c, fs, q, t, o->lossless ? 0 : o->tol);
+		fba_plan_track(c, fs, &w, q, t, o->lossless ? 0 : o->tol);
 	fba_models_init(&c->m);
-	fba_payload(c, fs, q, &pay);
+	fba_payload(c, &w, q, &pay);
 	fba_header(&b, c, fs, (uint32_t)llround(fs->fps * 1000));
-	fba_be24(&b, (uint32_t)pay.len);
-	wbuf_add(&b, pay.data, pay.len);
+	if (pay.len > 0)	/* the coder's first byte, 0, left off */
+		wbuf_add(&b, pay.data + 1, pay.len - 1);
 	if (!wbuf_failed(&b)) {
 		uint32_t	crc = fba_crc32(b.data, b.len);
 
@@ -1076,6 +1221,7 @@ done:
 		free(c->key);
 	free(c);
 	free(q);
+	free(w.frames);
 	return rv;
 }
 
@@ -1084,7 +1230,7 @@ static int
 fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
     struct fap_stream *fs, size_t *paypos, char *err, size_t errlen)
 {
-	size_t		pos, n, nframes, paylen;
+	size_t		pos, n, nframes;
 	uint32_t	fpsm;
 	int		j, two;
 	char		name[256];
@@ -1129,11 +1275,6 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 	if ((p[pos + FBA_MAP_BYTES - 1] & 0x0f) != 0)
 		return err_set(err, errlen, "FAP map: bits past FAP 68");
 	pos += FBA_MAP_BYTES;
-	paylen = fba_get24(p + pos);
-	pos += 3;
-	if (paylen < 5 || paylen != len - 4 - pos)
-		return err_set(err, errlen, "payload of %zu bytes where %zu "
-		    "are left", paylen, len - 4 - pos);
 	*paypos = pos;
 	c->nframes = nframes;
 	return fap_stream_init(fs, name, fpsm / 1000.0, nframes, err, errlen);
@@ -1246,8 +1387,6 @@ fba_decode_payload(struct fba_codec *c, struct fap_stream *fs, char *err,
 
 	c->rc.dec = 1;
 	c->rc.range = 0xffffffffu;
-	if (fba_rc_byte(&c->rc) != 0)
-		return err_set(err, errlen, "payload: bad first byte");
 	for (i = 0; i < 4; i++)
 		c->rc.code = (c->rc.code << 8) | fba_rc_byte(&c->rc);
 	fba_sym_table(c);
@@ -1261,9 +1400,13 @@ fba_decode_payload(struct fba_codec *c, struct fap_stream *fs, char *err,
 		    errlen) == -1)
 			return -1;
 	}
-	if (c->rc.pos != c->rc.len)
+	if (c->rc.pos < c->rc.len)
 		return err_set(err, errlen, "payload: %zu bytes left over",
 		    c->rc.len - c->rc.pos);
+	if (c->rc.pos > c->rc.len && c->rc.len > 0 &&
+	    c->rc.in[c->rc.len - 1] == 0)
+		return err_set(err, errlen, "payload: ends in a zero byte "
+		    "where zeros are left off");
 	return fba_rebuild(c, fs, err, errlen);
 }
 

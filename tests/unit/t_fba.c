@@ -41,7 +41,7 @@
 #define H_INTRA		12
 #define H_GAP		13
 #define H_MAP		14
-#define H_PAYLEN	23
+#define H_PAYLOAD	23	/* the payload: no length field since version 2 */
 
 static uint32_t	rnd_state = 12345;
 
@@ -162,6 +162,27 @@ refused_with(const uint8_t *buf, size_t len, size_t off, int v,
 	return strstr(err, want) != NULL;
 }
 
+/* The default step of FAP j (livemail-fba(5)). */
+static int
+default_step(int j)
+{
+	const struct fap_def	*d = fap_def(j);
+
+	switch (d->group) {
+	case 2:
+	case 8:
+		return 64 * d->step;
+	case 3:
+		return (d->unit == FAP_UNIT_AU ? 4 : 64) * d->step;
+	case 4:
+		return 48 * d->step;
+	case 7:
+		return 6 * d->step;
+	default:
+		return 8 * d->step;
+	}
+}
+
 static void
 test_round_trips(void)
 {
@@ -201,14 +222,7 @@ test_round_trips(void)
 				continue;
 			/* A key is within half a step, a rebuilt frame
 			 * within the tolerance (3 quarter steps). */
-			lim = 48 * fap_def(j)->step;
-			if (j >= FAP_HEAD_PITCH && j <= FAP_HEAD_ROLL)
-				lim = 4 * fap_def(j)->step;
-			else if (j == FAP_CLOSE_T_L_EYELID ||
-			    j == FAP_CLOSE_T_R_EYELID)
-				lim = 32 * fap_def(j)->step;
-			else if (j > 13)
-				lim = 8 * fap_def(j)->step;
+			lim = default_step(j);
 			d = abs(dec.frames[i].value[j] - fs.frames[i].value[j]);
 			if (d > worst)
 				worst = d;
@@ -321,7 +335,8 @@ test_header_fields(const uint8_t *a, size_t la)
 		const char	*want, *what;
 	} cases[] = {
 		{ 0, 'X', "magic", "magic" },
-		{ H_VERSION, 2, "version", "version 2" },
+		{ H_VERSION, 1, "version 1, not 2", "an old version 1 stream" },
+		{ H_VERSION, 3, "version", "version 3" },
 		{ H_VERSION, 0, "version", "version 0" },
 		{ H_NAMELEN, 200, "name", "a name past the end" },
 		{ H_FPS, 0xff, "frame rate", "16 million fps" },
@@ -331,8 +346,6 @@ test_header_fields(const uint8_t *a, size_t la)
 		{ H_GAP, 0, "gap", "gap 0" },
 		{ H_GAP, 60, "gap", "gap over the intra period" },
 		{ H_MAP + 8, 0x01, "FAP map", "map bits past FAP 68" },
-		{ H_PAYLEN + 2, 0, "payload", "payload length short" },
-		{ H_PAYLEN, 0x7f, "payload", "payload length past the end" },
 	};
 	char	err[256];
 	size_t	i;
@@ -399,7 +412,7 @@ test_corrupt_payload(const uint8_t *a, size_t la)
 	for (t = 0; t < 3000; t++) {
 		memcpy(p, a, la);
 		for (k = 0; k < 1 + t % 3; k++)
-			p[H_PAYLEN + 3 + rnd() % (la - H_PAYLEN - 7)] ^=
+			p[H_PAYLOAD + rnd() % (la - H_PAYLOAD - 4)] ^=
 			    (uint8_t)(1 + rnd() % 255);
 		fix_crc(p, la);
 		if (fba_decode(p, la, &fs, err, sizeof(err)) == -1) {
@@ -430,7 +443,7 @@ test_absurd(void)
 	static uint8_t	p[64];
 	struct fap_stream fs;
 	char		err[256];
-	size_t		len = H_PAYLEN + 3 + 8 + 4;
+	size_t		len = H_PAYLOAD + 8 + 4;
 	clock_t		t0 = clock();
 	int		rv;
 
@@ -444,7 +457,7 @@ test_absurd(void)
 	p[H_INTRA] = 50;
 	p[H_GAP] = 50;
 	p[H_MAP] = 0xff;
-	p[H_PAYLEN + 2] = 8;
+	p[H_PAYLOAD] = 0x5a;	/* 8 bytes of payload, not all zeros */
 	fix_crc(p, len);
 	rv = fba_decode(p, len, &fs, err, sizeof(err));
 	tap_ok(rv == -1 && (double)(clock() - t0) / CLOCKS_PER_SEC < 1,

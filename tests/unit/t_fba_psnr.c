@@ -33,8 +33,8 @@
 #define BENCH_SRCDIR	"."
 #endif
 
-/* What the codec reaches; livemail-fba(5) says why not the paper's 0.3. */
-#define T_FBA_KBPS_MAX	0.55
+/* The paper's 0.3 kbit/s (384 bytes over 10.24 s is 0.300). */
+#define T_FBA_KBPS_MAX	0.3001
 
 static int
 rm_dir(const char *dir)
