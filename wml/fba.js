@@ -154,11 +154,13 @@
 			m = (m << 1) | this.bit(p, m);
 		return m - (1 << nbits);
 	};
-	Rc.prototype.int = function (m) {
-		var neg, e, t, r;
+	/* As fba_int(), and fba_uint() with nosign (no sign bit). */
+	Rc.prototype.int = function (m, nosign) {
+		var neg = 0, e, t, r;
 		if (!this.bit(m.zero, 0))
 			return 0;
-		neg = this.bit(m.sign, 0);
+		if (!nosign)
+			neg = this.bit(m.sign, 0);
 		for (t = 0; t < EXP_MAX; t++)
 			if (!this.bit(m.exp, t))
 				break;
@@ -348,6 +350,16 @@
 		c.pset.set(f.set);
 	}
 
+	/* As fba_unexclude(): a rank among the visemes but a and b. */
+	function unexclude(r, a, b) {
+		var lo = Math.min(a, b), hi = Math.max(a, b);
+		if (r >= lo)
+			r++;
+		if (hi !== lo && r >= hi)
+			r++;
+		return r;
+	}
+
 	function symViseme(c, v) {
 		var m = c.m, rc = c.rc, p = c.pv, bq;
 		if (rc.bit(m.visSame, c.pvchanged)) {
@@ -359,10 +371,11 @@
 		c.pvchanged = 1;
 		if (rc.bit(m.visS1p2, 0))
 			v.select1 = p.select2;
-		else if (rc.bit(m.visS1p1, 0))
+		else if (p.select1 !== p.select2 && rc.bit(m.visS1p1, 0))
 			v.select1 = p.select1;
 		else
-			v.select1 = rc.tree(m.visS1, 4);
+			v.select1 = unexclude(rc.tree(m.visS1, 4), p.select1,
+			    p.select2);
 		if (v.select1 >= NVIS) {
 			rc.bad = 2;
 			v.select1 = 0;
@@ -501,7 +514,7 @@
 			if (i + 1 === c.nframes)
 				continue;
 			lim = keyLimit(c, i);
-			d = 1 + rc.int(c.m.dist[t]);
+			d = 1 + rc.int(c.m.dist[t], true);
 			if (d < 1 || d > lim - i) {
 				rc.bad = 2;
 				d = lim - i;

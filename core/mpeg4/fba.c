@@ -252,14 +252,15 @@ fba_tree(struct fba_rc *rc, uint16_t *p, int nbits, int v)
 }
 
 static int32_t
-fba_int(struct fba_rc *rc, struct fba_imodel *m, int32_t v)
+fba_int_(struct fba_rc *rc, struct fba_imodel *m, int32_t v, int sign)
 {
 	uint32_t	mag = v < 0 ? (uint32_t)-(int64_t)v : (uint32_t)v, r;
-	int		e = 0, t, neg;
+	int		e = 0, t, neg = 0;
 
 	if (!fba_bit(rc, &m->zero, v != 0))
 		return 0;
-	neg = fba_bit(rc, &m->sign, v < 0);
+	if (sign)
+		neg = fba_bit(rc, &m->sign, v < 0);
 	if (!rc->dec)
 		while ((mag >> (e + 1)) != 0)
 			e++;
@@ -272,6 +273,19 @@ fba_int(struct fba_rc *rc, struct fba_imodel *m, int32_t v)
 		r = (r << 1) | (uint32_t)fba_bit(rc, &m->mant[e],
 		    (int)((mag >> t) & 1));
 	return neg ? -(int32_t)r : (int32_t)r;
+}
+
+static int32_t
+fba_int(struct fba_rc *rc, struct fba_imodel *m, int32_t v)
+{
+	return fba_int_(rc, m, v, 1);
+}
+
+/* An integer >= 0: no sign. */
+static int32_t
+fba_uint(struct fba_rc *rc, struct fba_imodel *m, int32_t v)
+{
+	return fba_int_(rc, m, v, 0);
 }
 
 static void
@@ -356,6 +370,28 @@ fba_quant(int32_t v, int32_t step, int32_t max)
 	return (int32_t)q;
 }
 
+/*
+ * A new viseme, neither a nor b (the previous key's), coded as its
+ * rank among the others, and back.
+ */
+static int
+fba_exclude(int v, int a, int b)
+{
+	return v - (a < v) - (b != a && b < v);
+}
+
+static int
+fba_unexclude(int r, int a, int b)
+{
+	int	lo = a < b ? a : b, hi = a < b ? b : a;
+
+	if (r >= lo)
+		r++;
+	if (hi != lo && r >= hi)
+		r++;
+	return r;
+}
+
 /* FAP 1 of a frame: each field the previous one or coded afresh. */
 static void
 fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
@@ -380,10 +416,13 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	c->pvchanged = 1;
 	if (fba_bit(rc, &m->vis_s1p2, v->select1 == p->select2))
 		v->select1 = p->select2;
-	else if (fba_bit(rc, &m->vis_s1p1, v->select1 == p->select1))
+	else if (p->select1 != p->select2 && fba_bit(rc, &m->vis_s1p1,
+	    v->select1 == p->select1))
 		v->select1 = p->select1;
 	else
-		v->select1 = fba_tree(rc, m->vis_s1, 4, v->select1);
+		v->select1 = fba_unexclude(fba_tree(rc, m->vis_s1, 4,
+		    fba_exclude(v->select1, p->select1, p->select2)),
+		    p->select1, p->select2);
 	if (v->select1 >= FAP_VISEMES) {
 		rc->bad = 2;
 		v->select1 = 0;
@@ -714,7 +753,7 @@ fba_sym_frame(struct fba_codec *c, size_t i, struct fap_frame *f,
 		if (i + 1 == c->nframes)
 			continue;
 		lim = fba_key_limit(c, i);
-		d = 1 + (size_t)fba_int(rc, &c->m.dist[t], rc->dec ? 0 :
+		d = 1 + (size_t)fba_uint(rc, &c->m.dist[t], rc->dec ? 0 :
 		    (int32_t)(dist[t] - 1));
 		if (d < 1 || d > lim - i) {
 			rc->bad = 2;
