@@ -666,7 +666,14 @@ cmd_render(struct cli *cli, int argc, char *argv[])
 	    err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: --texture %s: %s\n", a.texture, err);
 		rv = CLI_USAGE;
-	} else if (cmd_render_still(&a, &c, f, a.texture ? &tex : NULL, &box,
+	} else if (a.texture == NULL && a.fo.mode == FACE_RENDER_3D &&
+	    face_tex_make(&c.model, &c.photo, &tex, &box, err,
+	    sizeof(err)) == -1) {
+		/* In 3D the head's own texture (face.jpg's, not JPEG'd). */
+		fprintf(stderr, "livemail: %s\n", err);
+		rv = CLI_FAIL;
+	} else if (cmd_render_still(&a, &c, f, tex.px != NULL ? &tex : NULL,
+	    &box,
 	    &buf, &len, err, sizeof(err)) == -1 ||
 	    cmd_render_write(a.out, buf, len, err, sizeof(err)) == -1) {
 		fprintf(stderr, "livemail: %s\n", err);

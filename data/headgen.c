@@ -49,6 +49,12 @@
 #define HEADGEN_EYE_RAD	15.0		/* eyeball radius */
 #define HEADGEN_LID	1.6		/* lids this far outside the ball */
 
+#ifndef HEADGEN_FLARE
+#define HEADGEN_FLARE	20.0		/* mm the neck widens under the jaw */
+#endif
+#define HEADGEN_NECK_Y0	(-130.0)	/* the flare starts */
+#define HEADGEN_NECK_Y1	(-86.0)		/* and is whole */
+
 #define HEADGEN_MAXP	512
 #define HEADGEN_MAXT	1536
 #define HEADGEN_MAXV	1024
@@ -159,7 +165,7 @@ static double
 headgen_sdf(const double *p)
 {
 	struct headgen_ell	e;
-	double			q[3], d, r;
+	double			q[3], d, r, f;
 
 	/* Work on the left half: the head is symmetric. */
 	q[0] = fabs(p[0]);
@@ -177,8 +183,14 @@ headgen_sdf(const double *p)
 	d = headgen_smin(d, headgen_ell(q, &e), 12);	/* cheek */
 	e = (struct headgen_ell){ { 46, -52, -56 }, { 16, 34, 26 } };
 	d = headgen_smin(d, headgen_ell(q, &e), 12);	/* jaw muscle */
-	/* The neck: an elliptic column from the jaw down. */
-	r = hypot(q[0] / 50, (q[2] + 90) / 55);
+	/*
+	 * The neck: an elliptic column from the jaw down, flaring under
+	 * the jaw's corners so they do not jut over it seen from the side.
+	 */
+	f = fmin(1, fmax(0, (q[1] - HEADGEN_NECK_Y0) /
+	    (HEADGEN_NECK_Y1 - HEADGEN_NECK_Y0)));
+	f = f * f * (3 - 2 * f);
+	r = hypot(q[0] / (50 + HEADGEN_FLARE * f), (q[2] + 90) / 55);
 	d = headgen_smin(d, fmax((r - 1) * 50, q[1] + 40), 18);
 	e = (struct headgen_ell){ { 73, -20, -95 }, { 8, 29, 15 } };
 	d = headgen_smin(d, headgen_ell(q, &e), 4);	/* ear */

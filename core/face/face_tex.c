@@ -37,6 +37,10 @@
 #define FACE_TEX_SIDE0	0.35	/* 70 degrees */
 #define FACE_TEX_SIDE1	(-0.1)
 #define FACE_TEX_PUSH	0.35	/* of the face's height, at most */
+#define FACE_TEX_FLAT	0.3	/* vertical share of the push's way */
+#define FACE_TEX_EDGE	6	/* texels a row's edge colour is taken over */
+#define FACE_TEX_ROWS	8	/* rows each side of an edge colour's median */
+#define FACE_TEX_CARRY	0.75f	/* the edge colour's share past the edge */
 
 /* One level of the fill: colour (premultiplied while pulled) and weight. */
 struct face_tex_level {
@@ -111,8 +115,9 @@ face_tex_coords(const struct face_model *m, int pw, int ph, float *uv,
 		    (FACE_TEX_SIDE0 - FACE_TEX_SIDE1), r;
 
 		s = stay[i] || s < 0 ? 0 : s > 1 ? 1 : s;
+		/* Mostly sideways: a side takes its own height's colour. */
 		d[0] = x - c[0];
-		d[1] = y - c[1];
+		d[1] = (y - c[1]) * FACE_TEX_FLAT;
 		r = hypot(d[0], d[1]);
 		if (r > 1e-9 && n > 0) {
 			x += d[0] / r * s * len;
@@ -394,6 +399,159 @@ face_tex_push(struct face_tex_level *f, const struct face_tex_level *g)
 		}
 }
 
+/*
+ * The colour row y of out shows at its left (side 0) or right edge of
+ * known texels: the mean of FACE_TEX_EDGE texels in; 0 if none known.
+ */
+static int
+face_tex_edge(const struct image *out, const uint8_t *known, int y,
+    int side, float c[3])
+{
+	float	s[3] = { 0, 0, 0 };
+	int	x, k, i, n = 0;
+
+	for (x = 0; x < out->w; x++)
+		if (known[(size_t)y * out->w + (side ? out->w - 1 - x : x)])
+			break;
+	for (i = 0; x < out->w && i < FACE_TEX_EDGE; i++, x++) {
+		int	xx = side ? out->w - 1 - x : x;
+
+		if (!known[(size_t)y * out->w + xx])
+			break;
+		for (k = 0; k < 3; k++)
+			s[k] += out->px[(size_t)y * out->stride + 3 * xx + k];
+		n++;
+	}
+	if (n == 0)
+		return 0;
+	for (k = 0; k < 3; k++)
+		c[k] = s[k] / n;
+	return 1;
+}
+
+static int
+face_tex_cmpf(const void *a, const void *b)
+{
+	float	x = *(const float *)a, y = *(const float *)b;
+
+	return x < y ? -1 : x > y;
+}
+
+/*
+ * The median of the edge colours e (have: known) of the rows within
+ * FACE_TEX_ROWS of y, each channel alone: thin lines (a rim of the
+ * glasses, a wrinkle) drop out, the hair's or a cap's edge stays.
+ */
+static int
+face_tex_median(const float *e, const uint8_t *have, int h, int y,
+    float c[3])
+{
+	float	v[2 * FACE_TEX_ROWS + 1];
+	int	k, yy, n;
+
+	for (k = 0; k < 3; k++) {
+		n = 0;
+		for (yy = y - FACE_TEX_ROWS; yy <= y + FACE_TEX_ROWS; yy++)
+			if (yy >= 0 && yy < h && have[yy])
+				v[n++] = e[3 * yy + k];
+		if (n == 0)
+			return 0;
+		qsort(v, (size_t)n, sizeof(v[0]), face_tex_cmpf);
+		c[k] = v[n / 2];
+	}
+	return 1;
+}
+
+/* The mean of the colours e (have: known) within FACE_TEX_ROWS of y. */
+static int
+face_tex_mean(const float *e, const uint8_t *have, int h, int y, float c[3])
+{
+	float	s[3] = { 0, 0, 0 };
+	int	k, yy, n = 0;
+
+	for (yy = y - FACE_TEX_ROWS; yy <= y + FACE_TEX_ROWS; yy++) {
+		if (yy < 0 || yy >= h || !have[yy])
+			continue;
+		for (k = 0; k < 3; k++)
+			s[k] += e[3 * yy + k];
+		n++;
+	}
+	if (n == 0)
+		return 0;
+	for (k = 0; k < 3; k++)
+		c[k] = s[k] / n;
+	return 1;
+}
+
+/*
+ * The unknown texels of each row outside its known ones take the
+ * colour at the row's edge (the hair, a cap, the cheek at that
+ * height), so the sides carry it round; a row with none near keeps the
+ * smooth fill. The fill's colour c (out->w x out->h, 3 floats a texel)
+ * is changed in place. -1 when memory runs out.
+ */
+static int
+face_tex_carry(const struct image *out, const uint8_t *known, float *c)
+{
+	float	*e, *md, m[2][3];
+	uint8_t	*have, *hmd;
+	int	 x, y, k, side, got[2], lo, hi;
+	size_t	 n2 = (size_t)out->h * 2;
+
+	e = calloc(n2 * 3, sizeof(*e));
+	md = calloc(n2 * 3, sizeof(*md));
+	have = calloc(n2, 1);
+	hmd = calloc(n2, 1);
+	if (e == NULL || md == NULL || have == NULL || hmd == NULL) {
+		free(e);
+		free(md);
+		free(have);
+		free(hmd);
+		return -1;
+	}
+	for (side = 0; side < 2; side++)
+		for (y = 0; y < out->h; y++)
+			have[side * out->h + y] = (uint8_t)face_tex_edge(out,
+			    known, y, side, e + 3 * ((size_t)side * out->h + y));
+	/* The medians, then their running mean: no bands. */
+	for (side = 0; side < 2; side++)
+		for (y = 0; y < out->h; y++)
+			hmd[side * out->h + y] = (uint8_t)face_tex_median(e +
+			    3 * (size_t)side * out->h, have + side * out->h,
+			    out->h, y, md + 3 * ((size_t)side * out->h + y));
+	for (y = 0; y < out->h; y++) {
+		for (lo = 0; lo < out->w && !known[(size_t)y * out->w + lo];
+		    lo++)
+			;
+		for (hi = out->w - 1; hi >= 0 &&
+		    !known[(size_t)y * out->w + hi]; hi--)
+			;
+		for (side = 0; side < 2; side++)
+			got[side] = face_tex_mean(md + 3 * (size_t)side *
+			    out->h, hmd + side * out->h, out->h, y, m[side]);
+		if (lo > hi) {		/* no known texel: the nearer side */
+			lo = out->w / 2;
+			hi = lo - 1;
+		}
+		for (x = 0; x < out->w; x++) {
+			side = x > hi;
+			if ((x >= lo && x <= hi) || !got[side])
+				continue;
+			for (k = 0; k < 3; k++) {
+				float	*t = &c[3 * ((size_t)y * out->w + x) + k];
+
+				*t = FACE_TEX_CARRY * m[side][k] +
+				    (1 - FACE_TEX_CARRY) * *t;
+			}
+		}
+	}
+	free(e);
+	free(md);
+	free(have);
+	free(hmd);
+	return 0;
+}
+
 /* Fill the texels of out that known does not mark. */
 static int
 face_tex_fill(struct image *out, const uint8_t *known)
@@ -435,6 +593,8 @@ face_tex_fill(struct image *out, const uint8_t *known)
 	}
 	for (k = n - 2; k >= 0; k--)
 		face_tex_push(&lv[k], &lv[k + 1]);
+	if (face_tex_carry(out, known, lv[0].c) == -1)
+		goto out;
 	for (y = 0; y < out->h; y++)
 		for (x = 0; x < out->w; x++) {
 			size_t	o = (size_t)y * out->w + x;

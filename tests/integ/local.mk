@@ -96,6 +96,13 @@ sheets: tests/integ/lipjudge livemail
 	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' \
 	    $(SHELL) $(top_srcdir)/tests/integ/face_sheets.sh
 .PHONY: sheets
+# make turn-sheet: the head turned -35..35 degrees yaw, +/-15 pitch, on two
+# faces (tests/integ/turn_sheet.sh) in sheets/turn.png.
+turn-sheet: livemail
+	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' \
+	    $(SHELL) $(top_srcdir)/tests/integ/turn_sheet.sh
+.PHONY: turn-sheet
+EXTRA_DIST += tests/integ/turn_sheet.sh
 TESTS += tests/integ/adapt.sh
 EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
 
