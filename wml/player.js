@@ -689,9 +689,8 @@
 	 */
 	function open(box) {
 		var canvas = document.createElement("canvas"), model, fba;
-		var test = document.createElement("canvas");
 
-		if (!test.getContext("webgl"))
+		if (!hasWebgl())
 			return Promise.reject(new Error("no WebGL"));
 		canvas.width = canvas.height = SIZE;
 		canvas.className = "lm-3d-canvas";
@@ -728,9 +727,23 @@
 		});
 	}
 
-	/* The page: each div.lm-3d gets its button working. */
+	/* Can this browser draw WebGL 1 at all? */
+	function hasWebgl() {
+		try {
+			return !!document.createElement("canvas")
+			    .getContext("webgl");
+		} catch (e) {
+			return false;
+		}
+	}
+
+	/*
+	 * The page: each div.lm-3d gets its button working; without WebGL
+	 * the button stays hidden and the video (or its GIF) is the message.
+	 */
 	function init() {
-		var boxes = document.querySelectorAll(".lm-3d"), i;
+		var boxes = document.querySelectorAll(".lm-3d"), i,
+		    gl = hasWebgl();
 
 		for (i = 0; i < boxes.length; i++)
 			(function (box) {
@@ -738,6 +751,10 @@
 
 				if (!b)
 					return;
+				if (!gl) {
+					box.setAttribute("data-error", "no WebGL");
+					return;
+				}
 				b.hidden = false;
 				b.addEventListener("click", function () {
 					b.disabled = true;

@@ -50,6 +50,10 @@ EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 # The 3D player in headless Chromium against livemail render --mode 3d,
 # and its deformation in node against face_model_deform().
 TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
+# The page without WebGL: the MP4/GIF shows, the 3D player stays shut, no
+# JavaScript error (tests/integ/web_fallback.sh, Chromium --disable-webgl).
+TESTS += tests/integ/web_fallback.sh
+EXTRA_DIST += tests/integ/web_fallback.sh tests/integ/web_fallback.mjs
 check_PROGRAMS += tests/integ/deform_dump
 EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs \
 	tests/integ/player_deform.sh tests/integ/player_deform.mjs
