@@ -34,11 +34,12 @@ for v in astronaut-512 hopper astronaut-256-roll; do
 	while read -r l; do
 		# Known defect: on a photo smiling with its teeth the lips
 		# meet (see the sheets) yet dlib reads the shut smile as
-		# 0.03..0.06 open.
+		# 0.03..0.06 open; since the head's jaw meets its neck
+		# smoothly (issue 14) only the small, rolled photo still.
 		case $v:$l in
-		astronaut*:"ok "*"lips shut on p, b, m"*)
+		astronaut-256-roll:"ok "*"lips shut on p, b, m"*)
 			todo 0 "$v: ${l#* - }" "the detector sees a shut smile ajar" ;;
-		astronaut*:"not ok "*"lips shut on p, b, m"*)
+		astronaut-256-roll:"not ok "*"lips shut on p, b, m"*)
 			todo 1 "$v: ${l#* - }" "the detector sees a shut smile ajar" ;;
 		*:"ok "*" - "*)	ok 0 "$v: ${l#* - }" ;;
 		*:"not ok "*)	ok 1 "$v: ${l#* - }" ;;
