@@ -274,7 +274,7 @@ async function checkMessageVideo(page, tok) {
 	ok(v.src === `${BASE}/m/${tok}.mp4` && v.muted &&
 	    v.gif === `${BASE}/m/${tok}.gif`,
 	    `the <video> is the message's MP4, muted, the GIF inside it (${v.src})`);
-	let t0 = -1, t1 = -1;
+	let t0 = -1, t1 = -1, dur = 0, loop = false;
 	try {
 		await page.waitForFunction(() => {
 			const e = document.querySelector('figure video');
@@ -283,12 +283,17 @@ async function checkMessageVideo(page, tok) {
 		t0 = await page.evaluate(() =>
 		    document.querySelector('figure video').currentTime);
 		await page.waitForTimeout(400);
-		t1 = await page.evaluate(() =>
-		    document.querySelector('figure video').currentTime);
+		[t1, dur, loop] = await page.evaluate(() => {
+			const e = document.querySelector('figure video');
+			return [e.currentTime, e.duration, e.loop];
+		});
 	} catch (e) {
 		diag(`the video did not start: ${e.message}`);
 	}
-	ok(t1 > t0 && t0 >= 0, `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s`);
+	// A short message loops: time that went round the end moved on too.
+	const moved = t1 > t0 || (loop && t1 < t0 && t1 + dur - t0 > 0.1);
+	ok(moved && t0 >= 0, `the video plays: ${t0.toFixed(2)} s then ${t1.toFixed(2)} s` +
+	    ` (of ${dur.toFixed(2)} s${loop ? ', looping' : ''})`);
 }
 
 // The message's <img>: the GIF, loaded, and what the page shows changes
