@@ -56,6 +56,10 @@ EXTRA_DIST += tests/integ/web_look.sh tests/integ/web_look.mjs
 # The 3D player in headless Chromium against livemail render --mode 3d,
 # and its deformation in node against face_model_deform().
 TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
+# The page without WebGL: the MP4/GIF shows, the 3D player stays shut, no
+# JavaScript error (tests/integ/web_fallback.sh, Chromium --disable-webgl).
+TESTS += tests/integ/web_fallback.sh
+EXTRA_DIST += tests/integ/web_fallback.sh tests/integ/web_fallback.mjs
 check_PROGRAMS += tests/integ/deform_dump
 EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs \
 	tests/integ/player_deform.sh tests/integ/player_deform.mjs
@@ -105,6 +109,13 @@ sheets: tests/integ/lipjudge livemail
 	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' \
 	    $(SHELL) $(top_srcdir)/tests/integ/face_sheets.sh
 .PHONY: sheets
+# make turn-sheet: the head turned -35..35 degrees yaw, +/-15 pitch, on two
+# faces (tests/integ/turn_sheet.sh) in sheets/turn.png.
+turn-sheet: livemail
+	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' \
+	    $(SHELL) $(top_srcdir)/tests/integ/turn_sheet.sh
+.PHONY: turn-sheet
+EXTRA_DIST += tests/integ/turn_sheet.sh
 TESTS += tests/integ/adapt.sh
 EXTRA_DIST += tests/integ/adapt.sh tests/golden/adapt.ref
 # livemail mask from the landmark model: confidence, exit 3 (issue 17).
