@@ -122,6 +122,7 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 
 #include <errno.h>
 #include <inttypes.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <libpq-fe.h>
@@ -178,12 +179,34 @@ static const char *store_pg_migrations[] = {
 #define STORE_PG_LOCK		"7610"
 #define STORE_PG_MAXARGS	16
 #define STORE_PG_TIMEOUT	"30s"	/* a statement's longest run */
+#define STORE_PG_IDLE_TX	"60s"	/* a transaction left open */
+#define STORE_PG_RETRY_TRIES	8	/* connecting again, ~6 s */
+
+/* A statement of the open transaction, kept for its replay. */
+struct store_pg_log {
+	int		 q;		/* the table's, or -1 and sql */
+	char		*sql;
+	int		 n;
+	char		*val[STORE_PG_MAXARGS];
+	int		 len[STORE_PG_MAXARGS], fmt[STORE_PG_MAXARGS];
+	uint64_t	 hash;		/* of its result */
+	int64_t		 id;		/* an INSERT's new row */
+};
 
 struct store_pg {
 	PGconn		*conn;
 	int		 changes;
 	char		 err[256];	/* the last result's error */
 	unsigned char	 wrap[Q_MAX];	/* under a savepoint in a tx */
+	int		 intx;		/* BEGIN ran, no COMMIT yet */
+	int64_t		 xid;		/* its transaction id */
+	struct store_pg_log *log;
+	size_t		 nlog, logcap;
+	int		 nolog;		/* the log broke: no retry */
+	int		 retrying;
+	int64_t		 next_try;	/* ms, monotonic: the next connect */
+	int		 backoff;	/* ms */
+	int		 reconnects, retried;
 };
 
 /* As store.c's store_err(): this file calls none of store.c. */
@@ -251,18 +274,347 @@ store_pg_prepare(struct store *s)
 }
 
 /*
- * After a lost connection, outside a transaction: connect again (one
- * try; the caller's next call tries again) and prepare the table.
+ * A connection that is gone is seen at once (the server's goodbye is
+ * read without blocking), before a statement is sent on it.
+ */
+static int
+store_pg_alive(struct store_pg *pg)
+{
+	if (PQstatus(pg->conn) == CONNECTION_OK &&
+	    PQtransactionStatus(pg->conn) == PQTRANS_IDLE)
+		(void)PQconsumeInput(pg->conn);
+	return PQstatus(pg->conn) == CONNECTION_OK;
+}
+
+/* The session's settings, again on every new connection. */
+static int
+store_pg_session(struct store_pg *pg)
+{
+	return store_pg_run(pg, "SET client_min_messages = warning;"
+	    " SELECT set_config('statement_timeout', '" STORE_PG_TIMEOUT
+	    "', false) WHERE current_setting('statement_timeout') = '0';"
+	    " SELECT set_config('idle_in_transaction_session_timeout', '"
+	    STORE_PG_IDLE_TX "', false) WHERE"
+	    " current_setting('idle_in_transaction_session_timeout') = '0'");
+}
+
+/*
+ * Connect again: one try, unless the last failed less than the
+ * back-off ago (100 ms doubling to 5 s), so that callers fail fast
+ * while the server is away. The statements are prepared again.
  */
 static int
 store_pg_revive(struct store *s)
 {
-	if (PQstatus(s->pg->conn) == CONNECTION_OK || s->tx)
+	struct store_pg	*pg = s->pg;
+	struct timespec	 ts;
+	int64_t		 now;
+
+	if (PQstatus(pg->conn) == CONNECTION_OK)
 		return 0;
-	PQreset(s->pg->conn);
-	if (PQstatus(s->pg->conn) != CONNECTION_OK)
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	now = (int64_t)ts.tv_sec * 1000 + ts.tv_nsec / 1000000;
+	if (now < pg->next_try) {
+		store_pg_seterr(pg, "the database is unreachable (trying "
+		    "again shortly)");
 		return -1;
-	return store_pg_prepare(s);
+	}
+	PQreset(pg->conn);
+	if (PQstatus(pg->conn) != CONNECTION_OK ||
+	    store_pg_session(pg) == -1 || store_pg_prepare(s) == -1) {
+		store_pg_seterr(pg, PQerrorMessage(pg->conn));
+		pg->backoff = pg->backoff ? pg->backoff * 2 : 100;
+		if (pg->backoff > 5000)
+			pg->backoff = 5000;
+		pg->next_try = now + pg->backoff;
+		return -1;
+	}
+	pg->backoff = 0;
+	pg->reconnects++;
+	return 0;
+}
+
+/* Connect again for a retry: the server restarting takes a few s. */
+static int
+store_pg_revive_wait(struct store *s)
+{
+	int	i;
+
+	for (i = 0; i < STORE_PG_RETRY_TRIES; i++) {
+		s->pg->next_try = 0;
+		if (store_pg_revive(s) == 0)
+			return 0;
+		usleep(200000U << (i < 3 ? i : 3));
+	}
+	return -1;
+}
+
+/* Run one statement: q prepared, or sql when q is -1. */
+static PGresult *
+store_pg_send(struct store_pg *pg, int q, const char *sql, int n,
+    const char *const *val, const int *len, const int *fmt)
+{
+	char	name[16];
+
+	if (q < 0)
+		return PQexec(pg->conn, sql);
+	snprintf(name, sizeof(name), "q%d", q);
+	return PQexecPrepared(pg->conn, name, n, val, len, fmt, 0);
+}
+
+static int
+store_pg_ok(const PGresult *r)
+{
+	return PQresultStatus(r) == PGRES_TUPLES_OK ||
+	    PQresultStatus(r) == PGRES_COMMAND_OK;
+}
+
+/* FNV-1a over a result's status and cells: a replay must match. */
+static uint64_t
+store_pg_hash(const PGresult *r)
+{
+	uint64_t	 h = 14695981039346656037ULL;
+	const char	*v;
+	int		 i, j, k;
+
+	h = (h ^ (uint64_t)PQresultStatus(r)) * 1099511628211ULL;
+	for (i = 0; i < PQntuples(r); i++)
+		for (j = 0; j < PQnfields(r); j++) {
+			v = PQgetisnull(r, i, j) ? "\1" : PQgetvalue(r, i, j);
+			for (k = 0; k < PQgetlength(r, i, j) || k == 0; k++) {
+				h = (h ^ (unsigned char)v[k]) * 1099511628211ULL;
+				if (v[k] == '\0')
+					break;
+			}
+		}
+	return h;
+}
+
+static void
+store_pg_log_clear(struct store_pg *pg)
+{
+	size_t	i;
+	int	j;
+
+	for (i = 0; i < pg->nlog; i++) {
+		for (j = 0; j < pg->log[i].n; j++)
+			free(pg->log[i].val[j]);
+		free(pg->log[i].sql);
+	}
+	pg->nlog = 0;
+}
+
+/*
+ * Keep a statement of the open transaction, its arguments copied and
+ * its result's hash, for a replay on a new connection. Out of memory,
+ * the transaction only loses its retry.
+ */
+static void
+store_pg_log_add(struct store_pg *pg, int q, const char *sql, int n,
+    const char *const *val, const int *len, const int *fmt,
+    const PGresult *r)
+{
+	struct store_pg_log	*l;
+	size_t			 sz;
+	int			 j;
+
+	if (pg->nolog)
+		return;
+	if (pg->nlog == pg->logcap) {
+		sz = pg->logcap ? pg->logcap * 2 : 16;
+		if ((l = reallocarray(pg->log, sz, sizeof(*l))) == NULL) {
+			pg->nolog = 1;
+			return;
+		}
+		pg->log = l;
+		pg->logcap = sz;
+	}
+	l = &pg->log[pg->nlog];
+	memset(l, 0, sizeof(*l));
+	l->q = q;
+	l->sql = sql ? strdup(sql) : NULL;
+	for (j = 0; j < n; j++) {
+		l->len[j] = len ? len[j] : 0;
+		l->fmt[j] = fmt ? fmt[j] : 0;
+		if (val[j] == NULL)
+			continue;
+		sz = l->fmt[j] ? (size_t)l->len[j] : strlen(val[j]) + 1;
+		if ((l->val[j] = malloc(sz ? sz : 1)) == NULL) {
+			pg->nolog = 1;
+			return;
+		}
+		memcpy(l->val[j], val[j], sz);
+	}
+	l->n = n;
+	l->hash = store_pg_hash(r);
+	if (q >= 0 && strncmp(store_pg_sql[q], "INSERT", 6) == 0 &&
+	    PQntuples(r) == 1 && PQnfields(r) >= 1)
+		l->id = strtoll(PQgetvalue(r, 0, 0), NULL, 10);
+	pg->nlog++;
+}
+
+/*
+ * An INSERT replayed took a new id (sequences are not transactional):
+ * its row takes the first one again, which nobody else can hold, so
+ * that the statements after it, which name it, still hold.
+ */
+static int
+store_pg_reid(struct store_pg *pg, const struct store_pg_log *l,
+    const PGresult *r)
+{
+	char	table[40], sql[160];
+	int64_t	id;
+
+	if (PQntuples(r) != 1 || sscanf(store_pg_sql[l->q],
+	    "INSERT INTO %39[a-z_\"]", table) != 1)
+		return -1;
+	if ((id = strtoll(PQgetvalue(r, 0, 0), NULL, 10)) == l->id)
+		return 0;
+	snprintf(sql, sizeof(sql), "UPDATE %s SET id = %" PRId64
+	    " WHERE id = %" PRId64, table, l->id, id);
+	return store_pg_run(pg, sql);
+}
+
+/*
+ * The transaction's statements again on a new connection, each to the
+ * same result; the advisory lock's entry takes the new transaction id.
+ */
+static int
+store_pg_replay(struct store *s)
+{
+	struct store_pg		*pg = s->pg;
+	struct store_pg_log	*l;
+	PGresult		*r;
+	size_t			 i;
+	int			 ok;
+
+	for (i = 0; i < pg->nlog; i++) {
+		l = &pg->log[i];
+		r = store_pg_send(pg, l->q, l->sql, l->n,
+		    (const char *const *)l->val, l->len, l->fmt);
+		ok = store_pg_ok(r);
+		if (ok && l->sql != NULL && strstr(l->sql, "txid_current"))
+			pg->xid = strtoll(PQgetvalue(r, 0, 1), NULL, 10);
+		else if (ok && l->id != 0)
+			ok = store_pg_reid(pg, l, r) == 0;
+		else if (ok)
+			ok = store_pg_hash(r) == l->hash;
+		PQclear(r);
+		if (!ok)
+			return -1;
+	}
+	return 0;
+}
+
+/* Did the transaction whose COMMIT got no answer commit? 1, 0, -1. */
+static int
+store_pg_committed(struct store_pg *pg)
+{
+	char		 sql[80];
+	PGresult	*r;
+	int		 rv = -1;
+
+	snprintf(sql, sizeof(sql), "SELECT txid_status(%" PRId64 ")",
+	    pg->xid);
+	r = PQexec(pg->conn, sql);
+	if (PQresultStatus(r) == PGRES_TUPLES_OK && PQntuples(r) == 1)
+		rv = strcmp(PQgetvalue(r, 0, 0), "committed") == 0 ? 1 :
+		    strcmp(PQgetvalue(r, 0, 0), "aborted") == 0 ? 0 : -1;
+	PQclear(r);
+	return rv;
+}
+
+/*
+ * The connection went while q ran (r its failure). A transaction is
+ * retried once on a new connection if it never committed: a COMMIT
+ * without an answer asks the server what became of it; one cut short
+ * is replayed. Outside one, a read runs again; a write whose outcome is
+ * unknown fails (its caller acknowledged nothing).
+ */
+static PGresult *
+store_pg_lost(struct store *s, int q, const char *sql, int n,
+    const char *const *val, const int *len, const int *fmt, PGresult *r)
+{
+	struct store_pg	*pg = s->pg;
+	int		 c, read = q >= 0 ?
+			    strncmp(store_pg_sql[q], "SELECT", 6) == 0 : 0;
+
+	if (pg->retrying || (!pg->intx && !read && q != Q_BEGIN) ||
+	    (pg->intx && pg->nolog))
+		return r;
+	pg->retrying = 1;
+	if (store_pg_revive_wait(s) == -1)
+		goto fail;
+	if (q == Q_COMMIT && (c = store_pg_committed(pg)) != 0) {
+		if (c == -1)
+			goto fail;
+		PQclear(r);
+		r = PQmakeEmptyPGresult(pg->conn, PGRES_COMMAND_OK);
+		goto done;
+	}
+	if (pg->intx && (store_pg_replay(s) == -1))
+		goto fail;
+	PQclear(r);
+	r = store_pg_send(pg, q, sql, n, val, len, fmt);
+done:
+	pg->retried++;
+	pg->retrying = 0;
+	return r;
+fail:
+	pg->retrying = 0;
+	return r;
+}
+
+/*
+ * Every statement goes here: logged while a transaction is open and,
+ * if the connection goes under it, retried as store_pg_lost() allows.
+ */
+static PGresult *
+store_pg_q(struct store *s, int q, const char *sql, int n,
+    const char *const *val, const int *len, const int *fmt)
+{
+	struct store_pg	*pg = s->pg;
+	PGresult	*r;
+
+	if (!store_pg_alive(pg) && !pg->intx)
+		(void)store_pg_revive(s);
+	r = store_pg_send(pg, q, sql, n, val, len, fmt);
+	if (PQstatus(pg->conn) == CONNECTION_BAD)
+		r = store_pg_lost(s, q, sql, n, val, len, fmt, r);
+	if (!store_pg_ok(r)) {
+		store_pg_seterr(pg, PQresultErrorMessage(r)[0] ?
+		    PQresultErrorMessage(r) : PQerrorMessage(pg->conn));
+		if (q == Q_BEGIN || q == Q_COMMIT || q == Q_ROLLBACK ||
+		    PQstatus(pg->conn) == CONNECTION_BAD) {
+			pg->intx = 0;
+			store_pg_log_clear(pg);
+		}
+		return r;
+	}
+	if (q == Q_BEGIN) {
+		pg->intx = 1;
+		pg->nolog = 0;
+		store_pg_log_clear(pg);
+	}
+	if (q == Q_COMMIT || q == Q_ROLLBACK) {
+		pg->intx = 0;
+		store_pg_log_clear(pg);
+	} else if (pg->intx && !pg->retrying)
+		store_pg_log_add(pg, q, sql, n, val, len, fmt, r);
+	return r;
+}
+
+/* Raw SQL in the table's path (savepoints, the lock): logged too. */
+static int
+store_pg_sql_run(struct store *s, const char *sql)
+{
+	PGresult	*r = store_pg_q(s, -1, sql, 0, NULL, NULL, NULL);
+	int		 ok = store_pg_ok(r);
+
+	if (ok && strstr(sql, "txid_current") && PQntuples(r) == 1)
+		s->pg->xid = strtoll(PQgetvalue(r, 0, 1), NULL, 10);
+	PQclear(r);
+	return ok ? 0 : -1;
 }
 
 static void
@@ -272,7 +624,7 @@ store_pg_bind(struct store *s, struct store_cur *c, const char *spec,
 	struct store_pg	*pg = s->pg;
 	const char	*val[STORE_PG_MAXARGS];
 	int		 len[STORE_PG_MAXARGS], fmt[STORE_PG_MAXARGS];
-	char		 num[STORE_PG_MAXARGS][24], name[16];
+	char		 num[STORE_PG_MAXARGS][24];
 	const char	*v;
 	int		 i, n, wrap;
 
@@ -310,28 +662,25 @@ store_pg_bind(struct store *s, struct store_cur *c, const char *spec,
 			break;
 		}
 	}
-	(void)store_pg_revive(s);
-	snprintf(name, sizeof(name), "q%d", (int)c->q);
-	wrap = pg->wrap[c->q] &&
-	    PQtransactionStatus(pg->conn) == PQTRANS_INTRANS;
+	wrap = pg->wrap[c->q] && pg->intx;
 	if (wrap)
-		(void)store_pg_run(pg, "SAVEPOINT store_q");
-	c->res = PQexecPrepared(pg->conn, name, n, val, len, fmt, 0);
+		(void)store_pg_sql_run(s, "SAVEPOINT store_q");
+	c->res = store_pg_q(s, (int)c->q, NULL, n, val, len, fmt);
 	i = PQresultStatus(c->res);
 	if (i == PGRES_TUPLES_OK || i == PGRES_COMMAND_OK) {
 		c->nrows = PQntuples(c->res);
 		if (wrap)
-			(void)store_pg_run(pg, "RELEASE store_q");
-	} else {
-		store_pg_seterr(pg, PQresultErrorMessage(c->res));
-		if (wrap)
-			(void)store_pg_run(pg, "ROLLBACK TO store_q;"
-			    " RELEASE store_q");
-	}
-	/* As SQLite's BEGIN IMMEDIATE: one writer's transaction at once. */
+			(void)store_pg_sql_run(s, "RELEASE store_q");
+	} else if (wrap)
+		(void)store_pg_sql_run(s, "ROLLBACK TO store_q;"
+		    " RELEASE store_q");
+	/*
+	 * As SQLite's BEGIN IMMEDIATE: one writer's transaction at once;
+	 * its id tells after a lost COMMIT whether it committed.
+	 */
 	if (c->q == Q_BEGIN && i == PGRES_COMMAND_OK &&
-	    store_pg_run(pg, "SELECT pg_advisory_xact_lock("
-	    STORE_PG_LOCK ")") == -1) {
+	    store_pg_sql_run(s, "SELECT pg_advisory_xact_lock("
+	    STORE_PG_LOCK "), txid_current()") == -1) {
 		PQclear(c->res);
 		c->res = NULL;
 	}
@@ -413,7 +762,7 @@ store_pg_changes(struct store *s)
 static int
 store_pg_exec(struct store *s, const char *sql, const char *what)
 {
-	if (store_pg_run(s->pg, sql) == -1)
+	if (store_pg_sql_run(s, sql) == -1)
 		return store_pg_err(s, "%s: %s", what, s->pg->err);
 	return 0;
 }
@@ -427,7 +776,7 @@ store_pg_errmsg(struct store *s)
 static int
 store_pg_in_tx(struct store *s)
 {
-	return PQtransactionStatus(s->pg->conn) != PQTRANS_IDLE;
+	return s->pg->intx;
 }
 
 /* One value of a query without arguments, or -1. */
@@ -548,6 +897,8 @@ store_pg_close(struct store *s)
 		store_pg_reset(&s->q[i]);
 	if (s->pg != NULL) {
 		PQfinish(s->pg->conn);
+		store_pg_log_clear(s->pg);
+		free(s->pg->log);
 		free(s->pg);
 	}
 	free(s);
@@ -743,18 +1094,32 @@ static const struct store_drv store_pg_drv = {
 /*
  * Connect by libpq's URI; the program's name is the application_name
  * unless the URI names one, and a statement runs for STORE_PG_TIMEOUT
- * at most unless the URI's options say otherwise.
+ * at most unless the URI's options say otherwise. TCP keepalives find
+ * a server (or a host in front of it) gone silent within 25 s.
  */
+/* Library code prints nothing: the server's notices are dropped. */
+static void
+store_pg_notice(void *arg, const char *msg)
+{
+	(void)arg;
+	(void)msg;
+}
+
 static PGconn *
 store_pg_connect(const char *uri)
 {
 	extern char	*program_invocation_short_name;
 	const char	*keys[] = { "dbname", "fallback_application_name",
-			    "connect_timeout", NULL };
+			    "connect_timeout", "keepalives_idle",
+			    "keepalives_interval", "keepalives_count", NULL };
 	const char	*vals[] = { uri, program_invocation_short_name, "10",
-			    NULL };
+			    "10", "5", "3", NULL };
 
-	return PQconnectdbParams(keys, vals, 1);
+	PGconn		*conn = PQconnectdbParams(keys, vals, 1);
+
+	if (conn != NULL)
+		PQsetNoticeProcessor(conn, store_pg_notice, NULL);
+	return conn;
 }
 
 struct store *
@@ -787,10 +1152,7 @@ store_pg_open(const char *uri, int version, int latest, char *err,
 		snprintf(err, errlen, "postgresql: %s", s->pg->err);
 		goto fail;
 	}
-	if (store_pg_run(s->pg, "SET client_min_messages = warning;"
-	    " SELECT set_config('statement_timeout', '" STORE_PG_TIMEOUT
-	    "', false) WHERE current_setting('statement_timeout') = '0'")
-	    == -1 || store_pg_migrate(s, version) == -1 ||
+	if (store_pg_session(s->pg) == -1 || store_pg_migrate(s, version) == -1 ||
 	    (version >= STORE_PG_NMIGRATIONS && store_pg_prepare(s) == -1)) {
 		snprintf(err, errlen, "postgresql: %s", s->err[0] ? s->err :
 		    s->pg->err);

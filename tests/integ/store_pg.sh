@@ -7,7 +7,8 @@ set -u
 . "$top_srcdir/tests/integ/pg_lib.sh"
 scratch store-pg
 pg_start
-for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd; do
+for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd \
+    t_store_kill; do
 	uri=$(pg_db "$t") || { ok 1 "$t: createdb"; continue; }
 	LM_TEST_DATABASE=$uri "$top_builddir/tests/unit/$t" \
 	    >"$tmp/$t.out" 2>&1

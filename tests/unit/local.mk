@@ -18,6 +18,10 @@ TESTS += tests/unit/t_store
 check_PROGRAMS += tests/unit/t_store_crash
 TESTS += tests/unit/t_store_crash
 
+# Writers killed mid-transaction; PostgreSQL's retries (store_pg.c).
+check_PROGRAMS += tests/unit/t_store_kill
+TESTS += tests/unit/t_store_kill
+
 # The carrier tables of migration 6 and store_tx_*() (core/store/store.c).
 check_PROGRAMS += tests/unit/t_store_carrier
 TESTS += tests/unit/t_store_carrier
