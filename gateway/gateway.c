@@ -484,7 +484,8 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	if ((s = store_open(gw->db_path, err, errlen)) == NULL)
 		return -1;
 	store_close(s);
-	if ((gw->db = work_pool_new(base, SERVER_DB_THREADS, gw->db_path,
+	/* database-pool: a thread a connection (livemail.conf(5)). */
+	if ((gw->db = work_pool_new(base, gw->conf.database_pool, gw->db_path,
 	    SERVER_DB_PENDING, err, errlen)) == NULL ||
 	    (gw->cpu = work_pool_new(base, SERVER_CPU_THREADS, NULL,
 	    SERVER_CPU_PENDING, err, errlen)) == NULL)

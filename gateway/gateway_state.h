@@ -35,7 +35,6 @@
 
 #define SERVER_FD_RESERVE	64	/* descriptors kept from sessions */
 #define SERVER_PHOTO_INFLIGHT	(128L * 1024 * 1024) /* photo bytes held */
-#define SERVER_DB_THREADS	2
 #define SERVER_CPU_THREADS	2
 #define SERVER_CPU_PENDING	1024	/* Argon2id and photos queued */
 #define SERVER_DB_PENDING	20000

@@ -64,7 +64,6 @@
 #include "viewer.h"
 #include "workers.h"
 
-#define SERVER_THREADS		2	/* Argon2id at 64 MiB each */
 #define SERVER_QUEUE_MAX	256	/* actions waiting: then 503 */
 #define SERVER_PHOTO_THREADS	2	/* decode, detect, adapt */
 #define SERVER_PHOTO_QUEUE	8	/* each may hold a 10 MB photo */
@@ -294,7 +293,8 @@ server_open(struct wapd *w, struct event_base *base, const struct conf *c,
 	    (w->limits = bucket_new(SERVER_LIMIT_KEYS,
 	    SERVER_LIMIT_KEY_MAX)) == NULL)
 		return err_set(err, errlen, "out of memory");
-	if ((w->workers = workers_new(base, SERVER_THREADS, w->db_path,
+	/* database-pool: a thread a connection, and the loop's own. */
+	if ((w->workers = workers_new(base, c->database_pool, w->db_path,
 	    SERVER_QUEUE_MAX, err, errlen)) == NULL)
 		return -1;
 	/* Photos: their own threads, so uploads never delay sign-ins. */

@@ -63,6 +63,7 @@ static const struct conf_key conf_keys[] = {
 	{ NULL, "user", CONF_T_STR, O(user), 0, 0, NULL },
 	{ NULL, "server-name", CONF_T_STR, O(server_name), 0, 0, NULL },
 	{ NULL, "database", CONF_T_STR, O(database), 0, 0, NULL },
+	{ NULL, "database-pool", CONF_T_INT, O(database_pool), 1, 32, NULL },
 
 	{ "wapd", "listen", CONF_T_LISTEN, O(wapd.listen), 0, 0, NULL },
 	{ "wapd", "max-body", CONF_T_SIZE, O(wapd.max_body), 1024,
@@ -228,6 +229,7 @@ conf_defaults(struct conf *c)
 	    "127.0.0.1/8 ::1");
 
 	c->render.workers = 0;
+	c->database_pool = 2;
 	c->render.max_attempts = 3;
 	c->render.lease = 120;
 	snprintf(c->render.default_voice, sizeof(c->render.default_voice),

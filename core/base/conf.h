@@ -105,6 +105,7 @@ struct conf {
 	char			path[CONF_PATH];	/* "" = defaults only */
 	char			data_dir[CONF_PATH];
 	char			database[CONF_PATH];	/* "" = data_dir's */
+	int			database_pool;	/* connections a front end */
 	char			base_url[CONF_STR];
 	char			user[64];
 	char			server_name[64];

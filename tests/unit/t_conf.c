@@ -159,6 +159,9 @@ main(void)
 	    72, "t.conf", err, sizeof(err)) == 0 &&
 	    strcmp(c2.database, "postgresql://lm@db.example.org:5432/"
 	    "livemail?sslmode=require") == 0, "database: libpq's URI");
+	tap_ok(c2.database_pool == 2 && conf_parse(&c2, "database-pool 8\n",
+	    16, "t.conf", err, sizeof(err)) == 0 && c2.database_pool == 8,
+	    "database-pool: 2 by default, 8 read");
 
 	t_bad();
 	return tap_done();
