@@ -64,3 +64,7 @@ LM_BENCHES += bench/bench_render_pool
 # of model, stream and Opus speech against the paper and 3GP/MP4.
 LM_BENCHES += bench/bench_fba
 bench_bench_fba_SOURCES = bench/bench_fba.c tests/unit/fba_psnr.h
+
+# PostgreSQL's LISTEN/NOTIFY wake-up latency through the store (a job
+# queued, its listener woken): bench/bench_notify postgresql://...
+LM_BENCHES += bench/bench_notify

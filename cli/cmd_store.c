@@ -337,6 +337,7 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		goto done;
 	}
 	if (cmd_character_media(s, c.id, dir) == -1 ||
+	    store_media_put_files(s, c.id, dir, character_files) != 0 ||
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 		store_character_delete(s, c.id, u.id);

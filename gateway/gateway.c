@@ -55,6 +55,7 @@
 #include "linep_run.h"
 #include "log.h"
 #include "notify.h"
+#include "relisten.h"
 #include "session.h"
 #include "store.h"
 #include "store_limit.h"
@@ -253,6 +254,73 @@ gateway_notify(evutil_socket_t fd, short ev, void *arg)
 	if (i > 0)
 		carrier_kick(gw);
 }
+
+/*
+ * PostgreSQL: the wake-ups of every host (store.h's channels), as the
+ * notify socket's datagrams are on one: a message ready or failed
+ * wakes its WAITs, it or a queued MT the carrier's queue.
+ */
+static int
+gateway_listen_open(void *arg)
+{
+	struct gateway	*gw = arg;
+	char		 err[512];
+	int		 fd;
+
+	if ((gw->listen_store = store_open(gw->db_path, err,
+	    sizeof(err))) == NULL)
+		return -1;
+	if ((fd = store_listen(gw->listen_store, STORE_CHAN_MESSAGE)) < 0 ||
+	    store_listen(gw->listen_store, STORE_CHAN_MT) < 0) {
+		store_close(gw->listen_store);
+		gw->listen_store = NULL;
+		return -1;
+	}
+	return fd;
+}
+
+static int
+gateway_listen_read(void *arg)
+{
+	struct gateway	*gw = arg;
+	char		 chan[32], buf[NOTIFY_MSG_MAX];
+	const char	*why;
+	int		 i, n = 0;
+
+	for (i = 0; i < 1024 && (n = store_notify_next(gw->listen_store,
+	    chan, sizeof(chan), buf, sizeof(buf))) == 1; i++)
+		if (strcmp(chan, STORE_CHAN_MESSAGE) == 0 &&
+		    valid_id(buf, &why))
+			session_wake(gw, buf);
+	if (i > 0)
+		carrier_kick(gw);
+	if (n == -1)
+		log_warnx("- gateway listen-lost reason=\"%s\"",
+		    store_errmsg(gw->listen_store));
+	return n == -1 ? -1 : 0;
+}
+
+static void
+gateway_listen_close(void *arg)
+{
+	struct gateway	*gw = arg;
+
+	store_close(gw->listen_store);
+	gw->listen_store = NULL;
+}
+
+/* Listening again: what was missed meanwhile is looked up now. */
+static void
+gateway_listen_again(void *arg)
+{
+	log_info("- gateway listen-again");
+	carrier_kick(arg);
+}
+
+static const struct relisten_ops gateway_listen_ops = {
+	gateway_listen_open, gateway_listen_read, gateway_listen_close,
+	gateway_listen_again
+};
 
 struct gateway_purge {
 	struct pool_job	w;
@@ -509,6 +577,13 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 		return -1;
 	}
 
+	if (strncmp(gw->db_path, "postgres", 8) == 0 &&
+	    (gw->listen = relisten_new(base, &gateway_listen_ops, gw)) ==
+	    NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+
 	if (gateway_bind_line(gw, &c->gateway.line_listen, err, errlen) == -1 ||
 	    gateway_bind_http(gw, &c->gateway.http_listen, err, errlen) == -1 ||
 	    gateway_bind_carrier(gw, &c->gateway.carrier_listen, err,
@@ -568,6 +643,8 @@ gateway_finish(evutil_socket_t fd, short ev, void *arg)
 	gw->carrier_lst = NULL;
 	if (gw->ev_notify != NULL)
 		event_free(gw->ev_notify);
+	relisten_free(gw->listen);
+	gw->listen = NULL;
 	notify_close(gw->notify_fd, gw->notify_path);
 	event_free(gw->ev_tick);
 	event_free(gw->ev_resume);

@@ -80,6 +80,8 @@ struct gateway {
 	struct event		*ev_resume;	/* accept again after EMFILE */
 	struct event		*ev_tick;	/* WAIT poll, limits, tokens */
 	struct event		*ev_notify;
+	struct relisten		*listen;	/* PostgreSQL: LISTEN */
+	struct store		*listen_store;
 	struct event		*ev_stop;
 	struct pool		*db;		/* store connections */
 	struct pool		*cpu;		/* Argon2id, photos */

@@ -960,6 +960,7 @@ linep_run_create_store(struct pool_job *w, void *ctx)
 		return;
 	}
 	if (linep_run_preview(s, c.id, dir) == -1 ||
+	    store_media_put_files(s, c.id, dir, character_files) != 0 ||
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		linep_run_internal(r, s, "character media");
 		(void)store_character_delete(s, c.id, c.owner);

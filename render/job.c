@@ -143,6 +143,21 @@ job_model(struct store *s, int64_t character, const char *mdir, char *err,
 	return 0;
 }
 
+/* DATA/characters/ID from the store where this host has none of it. */
+static int
+job_folder(struct store *s, const struct store_character *ch,
+    const char *data, const char *mdir)
+{
+	char	path[CONF_PATH + 320];
+
+	snprintf(path, sizeof(path), "%s/%s", mdir, CHARACTER_MODEL);
+	if (access(path, R_OK) == 0)
+		return 0;
+	snprintf(path, sizeof(path), "%s/characters", data);
+	(void)mkdir(path, 0750);
+	return store_media_get_files(s, ch->id, mdir, character_files);
+}
+
 int
 render_job_run(const struct conf *conf, struct store *s,
     const struct store_job *job, struct render_job_times *t, char *reason,
@@ -176,6 +191,10 @@ render_job_run(const struct conf *conf, struct store *s,
 		return RENDER_JOB_BAD;
 	}
 	snprintf(mdir, sizeof(mdir), "%s/%s", conf->data_dir, ch.model);
+	/* Made on another host: the folder comes from the store. */
+	if (job_folder(s, &ch, conf->data_dir, mdir) == -1)
+		log_warnx("job-%" PRId64 " render character-fetch reason=\"%s\"",
+		    job->id, store_errmsg(s));
 	if (character_load(mdir, &c, err, sizeof(err)) == -1) {
 		log_warnx("job-%" PRId64 " render character-load reason=\"%s\"",
 		    job->id, err);

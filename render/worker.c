@@ -44,6 +44,9 @@
 #include "worker.h"
 #include "store.h"
 
+/* An idle worker's longest sleep, a safety net only. */
+#define WORKER_IDLE_MAX_MS	(3600 * 1000)
+
 static volatile sig_atomic_t	worker_stop;
 
 static void
@@ -63,6 +66,23 @@ worker_sleep(int wake_fd, int ms)
 	if (poll(&pfd, 1, ms) > 0 && (pfd.revents & POLLIN))
 		while (read(wake_fd, buf, sizeof(buf)) > 0)
 			;
+}
+
+/*
+ * How long an idle worker sleeps: until renderd wakes it (a new or
+ * requeued job, from this host's notify socket or PostgreSQL's LISTEN)
+ * or the earliest running lease runs out, on whichever host; no poll.
+ */
+static int
+worker_idle_ms(struct store *s)
+{
+	int64_t	when, ms;
+
+	if (store_job_next_lease(s, &when) != 0)
+		return WORKER_IDLE_MAX_MS;
+	ms = (when - (int64_t)time(NULL) + 1) * 1000;
+	return ms < 100 ? 100 : ms > WORKER_IDLE_MAX_MS ? WORKER_IDLE_MAX_MS :
+	    (int)ms;
 }
 
 /* Wake whoever waits for this message, in any process. */
@@ -245,7 +265,7 @@ render_worker_main(const struct conf *conf, int index, int wake_fd)
 	while (!worker_stop) {
 		rv = store_job_claim(s, name, conf->render.lease, &job);
 		if (rv == STORE_NOTFOUND) {
-			worker_sleep(wake_fd, 250);
+			worker_sleep(wake_fd, worker_idle_ms(s));
 			continue;
 		}
 		if (rv != 0) {

@@ -447,6 +447,7 @@ create_run_build(struct create_job *cj, struct store *s)
 	snprintf(model, sizeof(model), "characters/%" PRId64, c.id);
 	snprintf(dir, sizeof(dir), "%s/%" PRId64, cj->chars_dir, c.id);
 	if (rename(tmp, dir) == -1 || create_preview(s, c.id, dir) == -1 ||
+	    store_media_put_files(s, c.id, dir, character_files) != 0 ||
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		snprintf(cj->log, sizeof(cj->log), "character-store-failed "
 		    "id=%" PRId64 " reason=\"%s\"", c.id, store_errmsg(s));

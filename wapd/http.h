@@ -61,6 +61,7 @@ struct wapd {
 	struct store			*store;	/* the loop's own */
 	struct view			*view;
 	struct pcache			*cache;
+	struct pcache			*mcache;	/* media bytes */
 	struct bucket			*limits;	/* requests */
 	struct workers			*workers;
 	struct event			*tick;	/* 1 s: expiry, drain */

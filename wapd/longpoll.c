@@ -39,6 +39,7 @@
 #include "longpoll.h"
 #include "notify.h"
 #include "page.h"
+#include "relisten.h"
 #include "reply.h"
 #include "route.h"
 #include "store.h"
@@ -63,6 +64,8 @@ struct longpoll {
 	int			 fd;
 	char			 path[CONF_PATH + 64];
 	struct event		*ev;
+	struct relisten		*listen;	/* PostgreSQL: LISTEN */
+	struct store		*ls;
 	struct store_message	 m;		/* scratch, for the loop */
 };
 
@@ -180,27 +183,81 @@ longpoll_check(struct longpoll *lp, struct longpoll_waiter *lw, int force,
 	return 1;
 }
 
+/* A message changed: its waiters look again. */
+static void
+longpoll_token(struct longpoll *lp, char *buf)
+{
+	struct longpoll_waiter	*lw, *next;
+
+	buf[strcspn(buf, " \r\n")] = '\0';
+	if (!page_token_ok(buf))
+		return;
+	for (lw = TAILQ_FIRST(&lp->waiters); lw != NULL; lw = next) {
+		next = TAILQ_NEXT(lw, entry);
+		if (strcmp(lw->token, buf) == 0)
+			longpoll_check(lp, lw, 0, "notify");
+	}
+}
+
 static void
 longpoll_notified(evutil_socket_t fd, short ev, void *arg)
 {
 	struct longpoll		*lp = arg;
-	struct longpoll_waiter	*lw, *next;
 	char			 buf[NOTIFY_MSG_MAX + 1];
 	int			 i, n;
 
 	(void)ev;
 	for (i = 0; i < 1024 && (n = notify_recv(fd, buf, sizeof(buf))) > 0;
-	    i++) {
-		buf[strcspn(buf, " \r\n")] = '\0';
-		if (!page_token_ok(buf))
-			continue;
-		for (lw = TAILQ_FIRST(&lp->waiters); lw != NULL; lw = next) {
-			next = TAILQ_NEXT(lw, entry);
-			if (strcmp(lw->token, buf) == 0)
-				longpoll_check(lp, lw, 0, "notify");
-		}
-	}
+	    i++)
+		longpoll_token(lp, buf);
 }
+
+/* PostgreSQL: a message ready or failed on any host (lm_message). */
+static int
+longpoll_listen_open(void *arg)
+{
+	struct longpoll	*lp = arg;
+	char		 err[512];
+	int		 fd;
+
+	if ((lp->ls = store_open(lp->w->db_path, err, sizeof(err))) == NULL)
+		return -1;
+	if ((fd = store_listen(lp->ls, STORE_CHAN_MESSAGE)) < 0) {
+		store_close(lp->ls);
+		lp->ls = NULL;
+	}
+	return fd;
+}
+
+static int
+longpoll_listen_read(void *arg)
+{
+	struct longpoll	*lp = arg;
+	char		 chan[32], buf[NOTIFY_MSG_MAX + 1];
+	int		 i, n = 0;
+
+	for (i = 0; i < 1024 && (n = store_notify_next(lp->ls, chan,
+	    sizeof(chan), buf, sizeof(buf))) == 1; i++)
+		longpoll_token(lp, buf);
+	if (n == -1)
+		log_warnx("- wapd listen-lost reason=\"%s\"",
+		    store_errmsg(lp->ls));
+	return n == -1 ? -1 : 0;
+}
+
+static void
+longpoll_listen_close(void *arg)
+{
+	struct longpoll	*lp = arg;
+
+	store_close(lp->ls);
+	lp->ls = NULL;
+}
+
+static const struct relisten_ops longpoll_listen_ops = {
+	longpoll_listen_open, longpoll_listen_read, longpoll_listen_close,
+	NULL		/* the waiters' own tick looks meanwhile */
+};
 
 struct longpoll *
 longpoll_new(struct wapd *w)
@@ -226,6 +283,8 @@ longpoll_new(struct wapd *w)
 		notify_close(lp->fd, lp->path);
 		lp->fd = -1;
 	}
+	if (strncmp(w->db_path, "postgres", 8) == 0)
+		lp->listen = relisten_new(w->base, &longpoll_listen_ops, lp);
 	return lp;
 }
 
@@ -325,6 +384,7 @@ longpoll_free(struct longpoll *lp)
 	if (lp == NULL)
 		return;
 	longpoll_stop(lp);
+	relisten_free(lp->listen);
 	if (lp->ev != NULL)
 		event_free(lp->ev);
 	if (lp->fd != -1)

@@ -32,6 +32,7 @@
 #include "log.h"
 #include "media.h"
 #include "negotiate.h"
+#include "pcache.h"
 #include "photo.h"
 #include "reply.h"
 #include "route.h"
@@ -67,6 +68,49 @@ media_free_bytes(const void *data, size_t len, void *arg)
 	(void)data;
 	(void)len;
 	free(arg);
+}
+
+/*
+ * The media cache (wapd media-cache): bytes by their ETag, which is new
+ * whenever they change, so a hit is always current; any host's wapd
+ * serves from its own copy without reading the database's.
+ */
+static void
+media_key(const struct store_media *md, char *key, size_t len)
+{
+	snprintf(key, len, "%s|%s", md->kind, md->etag);
+}
+
+static int
+media_cached(struct wreq *wr, const struct store_media *md, int range,
+    uint64_t first, uint64_t last)
+{
+	struct evbuffer	*body = evhttp_request_get_output_buffer(wr->req);
+	const char	*bytes;
+	char		 key[STORE_TOKEN_MAX + 24];
+	size_t		 len;
+	int		 status;
+
+	media_key(md, key, sizeof(key));
+	if ((bytes = pcache_get(wr->w->mcache, key, &len, &status)) == NULL ||
+	    len != md->len)
+		return -1;
+	if (range)
+		evbuffer_add(body, bytes + first, (size_t)(last - first + 1));
+	else
+		evbuffer_add(body, bytes, len);
+	log_debug("%" PRIu64 " wapd media-cached bytes=%zu", wr->id, len);
+	return 0;
+}
+
+static void
+media_keep(struct wreq *wr, const struct store_media *md)
+{
+	char	key[STORE_TOKEN_MAX + 24];
+
+	media_key(md, key, sizeof(key));
+	(void)pcache_put(wr->w->mcache, key, 200, (const char *)md->bytes,
+	    md->len);
 }
 
 /*
@@ -131,12 +175,16 @@ media_send(struct wreq *wr, int64_t message, int64_t character,
 		snprintf(buf, sizeof(buf), "%zu", rr == NEGOTIATE_RANGE_OK ?
 		    (size_t)(last - first + 1) : md.len);
 		evhttp_add_header(out, "Content-Length", buf);
-	} else {
+	} else if (media_cached(wr, &md, rr == NEGOTIATE_RANGE_OK, first,
+	    last) == 0)
+		;
+	else {
 		store_media_free(&md);
 		if (store_media_get(s, message, character, kind, &md) != 0) {
 			reply_error(wr, 500);
 			return;
 		}
+		media_keep(wr, &md);
 		if (rr == NEGOTIATE_RANGE_OK)
 			evbuffer_add_reference(body, md.bytes + first,
 			    (size_t)(last - first + 1), media_free_bytes,

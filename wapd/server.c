@@ -290,6 +290,7 @@ server_open(struct wapd *w, struct event_base *base, const struct conf *c,
 	    sizeof(w->dummy_hash)) == -1)
 		return err_set(err, errlen, "Argon2id failed");
 	if ((w->cache = pcache_new(SERVER_CACHE_BYTES)) == NULL ||
+	    (w->mcache = pcache_new((size_t)c->wapd.media_cache)) == NULL ||
 	    (w->limits = bucket_new(SERVER_LIMIT_KEYS,
 	    SERVER_LIMIT_KEY_MAX)) == NULL)
 		return err_set(err, errlen, "out of memory");
@@ -373,6 +374,7 @@ server_close(struct wapd *w)
 	create_drafts_free(w->drafts);
 	asset_free(w->assets);
 	pcache_free(w->cache);
+	pcache_free(w->mcache);
 	bucket_free(w->limits);
 	view_close(w->view);
 	store_close(w->store);

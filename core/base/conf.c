@@ -73,6 +73,8 @@ static const struct conf_key conf_keys[] = {
 	{ "wapd", "timeout", CONF_T_TIME, O(wapd.timeout), 1, 3600, NULL },
 	{ "wapd", "max-connections", CONF_T_INT, O(wapd.max_connections),
 	    1, 100000, NULL },
+	{ "wapd", "media-cache", CONF_T_SIZE, O(wapd.media_cache), 0,
+	    4096L * 1024 * 1024, NULL },
 	{ "wapd", "page-cache", CONF_T_BOOL, O(wapd.page_cache), 0, 1,
 	    NULL },
 	{ "wapd", "default-markup", CONF_T_CHOICE, O(wapd.default_markup),
@@ -193,6 +195,7 @@ conf_defaults(struct conf *c)
 	c->wapd.timeout = 30;
 	c->wapd.max_connections = 4096;
 	c->wapd.page_cache = 1;
+	c->wapd.media_cache = 64L * 1024 * 1024;
 	snprintf(c->wapd.msisdn_header_allow,
 	    sizeof(c->wapd.msisdn_header_allow), "127.0.0.1/8 ::1");
 	snprintf(c->wapd.default_markup, sizeof(c->wapd.default_markup),

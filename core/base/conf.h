@@ -41,6 +41,7 @@ struct conf_wapd {
 	int			timeout;	/* seconds */
 	int			max_connections;
 	int			page_cache;	/* bool */
+	long			media_cache;	/* bytes, 0 = none */
 	char			default_markup[16]; /* html, xhtml, wml */
 	char			msisdn_header[64];  /* "" = none trusted */
 	char			msisdn_header_allow[1024]; /* its senders */

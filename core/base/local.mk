@@ -19,3 +19,5 @@ core_base_libbase_a_SOURCES = \
 # Who may reach a door (allow lists, shared secrets); HTTP framing.
 core_base_libbase_a_SOURCES += core/base/allow.c core/base/allow.h \
 	core/base/hdrcheck.c core/base/hdrcheck.h
+# Wake-up sources made again after a loss (LISTEN on PostgreSQL).
+core_base_libbase_a_SOURCES += core/base/relisten.c core/base/relisten.h

@@ -157,6 +157,13 @@ character_preview(const struct image *photo, const struct mask *m,
 	return rv;
 }
 
+const char *const character_files[] = {
+	CHARACTER_MODEL, "lmm", "application/octet-stream",
+	CHARACTER_PHOTO, "photo", "image/png",
+	"face.glb", "glb", "model/gltf-binary",
+	NULL
+};
+
 void
 character_generic_path(char *buf, size_t len)
 {

@@ -72,6 +72,13 @@ int	character_build(const void *photo, size_t photolen, const char *mask,
 void	character_generic_path(char *buf, size_t len);
 
 /*
+ * The files of a character's folder a render host needs, as triples
+ * {file, store media kind, MIME type} ending in NULL: with a shared
+ * store (PostgreSQL) the folder travels in it (store_media_put_files()).
+ */
+extern const char *const character_files[];
+
+/*
  * Load the character in folder dir. Returns 0, or -1 with a reason
  * naming the file (a missing or damaged folder is the caller's input).
  */

@@ -328,6 +328,16 @@ int	store_media_put_etag(struct store *, int64_t message,
 	    const char *etag, const void *bytes, size_t len);
 int	store_media_find(struct store *, const char *kind, const char *etag,
 	    int64_t *character, struct store_media *md);
+/*
+ * A character's folder in the store, so that any host renders it:
+ * files is a NULL-ended list of triples {file, kind, mime}; put stores
+ * each file of dir as the character's media of that kind, get writes
+ * those missing in dir (made if need be) from the store, each whole.
+ */
+int	store_media_put_files(struct store *, int64_t character,
+	    const char *dir, const char *const *files);
+int	store_media_get_files(struct store *, int64_t character,
+	    const char *dir, const char *const *files);
 
 
 /* A new PIN hash (the operator's tools). */
@@ -514,8 +524,21 @@ int	store_block_get(struct store *, const char *msisdn);
  */
 #define STORE_CHAN_JOB		"lm_job"
 #define STORE_CHAN_MESSAGE	"lm_message"
+#define STORE_CHAN_MT		"lm_mt"		/* an MT queued, its id */
 int	store_listen(struct store *, const char *channel);
 int	store_notified(struct store *, char *buf, size_t len);
+/*
+ * One notification at a time: its channel and payload (cut to their
+ * sizes); 1 when one came, 0 when none is pending, -1 when the
+ * connection is lost (close the store and listen again).
+ */
+int	store_notify_next(struct store *, char *chan, size_t chanlen,
+	    char *payload, size_t len);
+/*
+ * The earliest time (store_now() seconds) a running job's lease runs
+ * out, for a worker to sleep until; STORE_NOTFOUND when none runs.
+ */
+int	store_job_next_lease(struct store *, int64_t *when);
 
 /*
  * Moving up (livemail db copy): every row of an embedded store, media

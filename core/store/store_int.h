@@ -189,5 +189,7 @@ struct store	*store_pg_open(const char *uri, int version, int latest,
 		    char *err, size_t errlen);
 int		 store_pg_listen(struct store *, const char *channel);
 int		 store_pg_notified(struct store *, char *, size_t);
+int		 store_pg_notify_next(struct store *, char *, size_t, char *,
+		    size_t);
 
 #endif

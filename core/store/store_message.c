@@ -20,11 +20,15 @@
  * media rendered for a message or a character, and the render jobs.
  */
 
+#include <sys/stat.h>
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "file.h"
 #include "rand.h"
 #include "store.h"
 #include "store_int.h"
@@ -366,4 +370,63 @@ int
 store_job_count(struct store *s, enum store_job_state state)
 {
 	return store_int(s, Q_JOB_COUNT, "i", (int)state);
+}
+
+int
+store_job_next_lease(struct store *s, int64_t *when)
+{
+	return store_row(s, Q_JOB_NEXT_LEASE, store_row_int64, when, "");
+}
+
+int
+store_media_put_files(struct store *s, int64_t character, const char *dir,
+    const char *const *files)
+{
+	char	 path[4096], err[512], *buf;
+	size_t	 i, len;
+	int	 rv;
+
+	for (i = 0; files[i] != NULL && files[i + 1] != NULL &&
+	    files[i + 2] != NULL; i += 3) {
+		snprintf(path, sizeof(path), "%s/%s", dir, files[i]);
+		if (file_read(path, 64 * 1024 * 1024, &buf, &len, err,
+		    sizeof(err)) == -1)
+			return store_err(s, "%s", err);
+		rv = store_media_put(s, 0, character, files[i + 1],
+		    files[i + 2], buf, len);
+		free(buf);
+		if (rv != 0)
+			return -1;
+	}
+	return 0;
+}
+
+int
+store_media_get_files(struct store *s, int64_t character, const char *dir,
+    const char *const *files)
+{
+	struct store_media	 md;
+	char			 path[4096], tmp[4096], err[512];
+	size_t			 i;
+	int			 rv;
+
+	if (mkdir(dir, 0750) == -1 && errno != EEXIST)
+		return store_err(s, "%s: %s", dir, strerror(errno));
+	for (i = 0; files[i] != NULL && files[i + 1] != NULL &&
+	    files[i + 2] != NULL; i += 3) {
+		snprintf(path, sizeof(path), "%s/%s", dir, files[i]);
+		if (access(path, R_OK) == 0)
+			continue;
+		if ((rv = store_media_get(s, 0, character, files[i + 1],
+		    &md)) != 0)
+			return rv == STORE_NOTFOUND ? store_err(s, "%s: not in "
+			    "the store", files[i]) : -1;
+		snprintf(tmp, sizeof(tmp), "%s/.%s.%ld", dir, files[i],
+		    (long)getpid());
+		rv = file_write(path, tmp, md.bytes, md.len, err, sizeof(err));
+		store_media_free(&md);
+		if (rv == -1)
+			return store_err(s, "%s", err);
+	}
+	return 0;
 }

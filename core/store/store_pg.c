@@ -78,6 +78,14 @@ store_notified(struct store *s, char *buf, size_t len)
 	return s->pg != NULL ? store_pg_notified(s, buf, len) : 0;
 }
 
+int
+store_notify_next(struct store *s, char *chan, size_t chanlen, char *buf,
+    size_t len)
+{
+	return s->pg != NULL ? store_pg_notify_next(s, chan, chanlen, buf,
+	    len) : 0;
+}
+
 #ifndef HAVE_LIBPQ
 
 struct store *
@@ -113,6 +121,18 @@ int
 store_pg_notified(struct store *s, char *buf, size_t len)
 {
 	(void)s;
+	(void)buf;
+	(void)len;
+	return 0;
+}
+
+int
+store_pg_notify_next(struct store *s, char *chan, size_t chanlen, char *buf,
+    size_t len)
+{
+	(void)s;
+	(void)chan;
+	(void)chanlen;
 	(void)buf;
 	(void)len;
 	return 0;
@@ -934,6 +954,25 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 		count++;
 	}
 	return count;
+}
+
+int
+store_pg_notify_next(struct store *s, char *chan, size_t chanlen, char *buf,
+    size_t len)
+{
+	PGnotify	*n;
+
+	if ((n = PQnotifies(s->pg->conn)) == NULL) {
+		if (PQconsumeInput(s->pg->conn) == 0)
+			return store_pg_err(s, "notify: %s",
+			    PQerrorMessage(s->pg->conn));
+		if ((n = PQnotifies(s->pg->conn)) == NULL)
+			return 0;
+	}
+	snprintf(chan, chanlen, "%s", n->relname);
+	snprintf(buf, len, "%s", n->extra);
+	PQfreemem(n);
+	return 1;
 }
 
 /* The tables in the order their foreign keys allow; 1: an identity. */

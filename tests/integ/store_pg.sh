@@ -118,5 +118,9 @@ ok $? "the moved store serves the CLI: the message waits queued"
     2>"$tmp/copy2"
 [ $? -ne 0 ] && grep -q 'not empty' "$tmp/copy2"
 ok $? "a second copy onto a store in use is refused"
+# The wake-up bench runs (bench/bench_notify), so it never rots.
+"$B/bench/bench_notify" -n 5 "$(pg_db bench)" >"$tmp/bn" 2>&1 &&
+    grep -q '^wake-up after COMMIT: median [0-9.]* ms' "$tmp/bn"
+ok $? "bench_notify: $(grep '^wake-up' "$tmp/bn")"
 [ -s "$tmp/rd.log" ] && grep 'warn\|fail' "$tmp/rd.log" | head -5 | sed 's/^/# /'
 done_testing

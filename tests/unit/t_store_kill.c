@@ -26,6 +26,7 @@
 
 #include <sys/wait.h>
 
+#include <poll.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,11 +65,16 @@ kill_writer(const char *db, int64_t user, int64_t ch, int fd)
 	}
 }
 
-/* One round: a writer for a random 20-150 ms, then SIGKILL; its tokens. */
+/*
+ * One round: a writer, once it has reported its first message, for a
+ * random 5-100 ms more (connecting may be slow), then SIGKILL; its
+ * tokens into buf.
+ */
 static int
 kill_round(const char *db, int64_t user, int64_t ch, char *buf, size_t len)
 {
-	struct timespec	 ts = { 0, (20 + rand() % 130) * 1000000L };
+	struct timespec	 ts = { 0, (5 + rand() % 95) * 1000000L };
+	struct pollfd	 pfd;
 	size_t		 n = 0;
 	ssize_t		 r;
 	int		 fds[2], st;
@@ -81,6 +87,9 @@ kill_round(const char *db, int64_t user, int64_t ch, char *buf, size_t len)
 		kill_writer(db, user, ch, fds[1]);
 	}
 	close(fds[1]);
+	pfd.fd = fds[0];
+	pfd.events = POLLIN;
+	(void)poll(&pfd, 1, 30000);
 	nanosleep(&ts, NULL);
 	kill(pid, SIGKILL);
 	waitpid(pid, &st, 0);
