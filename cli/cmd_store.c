@@ -69,7 +69,9 @@ cmd_store_open(struct cli *cli)
 		return NULL;
 	}
 	cmdline_db_path(&cli->conf, path, sizeof(path));
-	fresh = access(path, F_OK) == -1 && errno == ENOENT;
+	/* A server's store is no file (and its URI may hold a password). */
+	fresh = strncmp(path, "postgres", 8) != 0 && access(path, F_OK) == -1 &&
+	    errno == ENOENT;
 	if ((s = store_open(path, err, sizeof(err))) == NULL)
 		fprintf(stderr, "livemail: %s\n", err);
 	else if (fresh)

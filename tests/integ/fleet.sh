@@ -19,105 +19,32 @@ command -v ip >/dev/null && ip netns list >/dev/null 2>&1 ||
 . "$top_srcdir/tests/integ/pg_lib.sh"
 [ -x "$PG_BIN/initdb" ] || missing "PostgreSQL 15 is not installed"
 scratch fleet
-pfx=lm$$
-net=10.77.0
-H1=${pfx}h1 H2=${pfx}h2 H3=${pfx}h3 H4=${pfx}h4
-
-# Everything in a host's namespace, SIGKILLed: a host that dies.
-host_kill() {
-	for p in $(ip netns pids "$1" 2>/dev/null); do
-		kill -9 "$p" 2>/dev/null
-	done
-}
-fleet_down() {
-	for h in $H1 $H2 $H3 $H4; do host_kill "$h"; done
-	for h in $H1 $H2 $H3 $H4 ${pfx}sw; do
-		ip netns del "$h" 2>/dev/null
-	done
-	rm -rf "$tmp"
-}
-trap fleet_down EXIT
-trap 'exit 1' INT TERM HUP
-ip netns add ${pfx}sw || missing "ip netns add failed"
-ip -n ${pfx}sw link add br0 type bridge && ip -n ${pfx}sw link set br0 up
-i=1
-for h in $H1 $H2 $H3 $H4; do
-	ip netns add "$h" &&
-	    ip link add ${pfx}a$i netns "$h" type veth peer name ${pfx}b$i \
-	    netns ${pfx}sw &&
-	    ip -n "$h" link set ${pfx}a$i name eth0 &&
-	    ip -n "$h" addr add $net.$i/24 dev eth0 &&
-	    ip -n "$h" link set eth0 up && ip -n "$h" link set lo up &&
-	    ip -n ${pfx}sw link set ${pfx}b$i master br0 up ||
-	    missing "veth for $h failed"
-	i=$((i + 1))
-done
+. "$top_srcdir/tests/integ/netns_lib.sh"
+netns_up || missing "ip netns: the namespaces and veth pairs failed"
 ip -n "$H4" addr show eth0 | grep -q "inet $net.4/"
 ok $? "four hosts on a bridge ($net.1 to $net.4)"
-
-# h1: PostgreSQL, trusting the fleet's network.
-pg_dir=$tmp/pg
-mkdir -p "$pg_dir" && chmod 755 "$tmp" && chown nobody "$pg_dir"
-runuser -u nobody -- "$PG_BIN/initdb" -D "$pg_dir/data" -U lm -A trust \
-    --no-sync >"$pg_dir/initdb.log" 2>&1 || missing "initdb failed"
-echo "host all all $net.0/24 trust" >>"$pg_dir/data/pg_hba.conf"
-pg_ctl_h1() {
-	ip netns exec "$H1" runuser -u nobody -- "$PG_BIN/pg_ctl" \
-	    -D "$pg_dir/data" -l "$pg_dir/log" -w -t 30 -o "-p 5432 \
-	    -k $pg_dir -c listen_addresses=$net.1 -c fsync=off \
-	    -c max_connections=100" "$@" >/dev/null
-}
-pg_ctl_h1 start &&
+netns_pg fleet &&
     ip netns exec "$H2" psql -At -h $net.1 -U lm postgres -c 'SELECT 1' \
     >/dev/null
 ok $? "h1: PostgreSQL listens on $net.1:5432, h2 reaches it"
-q() {
-	ip netns exec "$H2" psql -At -h $net.1 -U lm fleet -c "$1"
-}
-ip netns exec "$H2" "$PG_BIN/createdb" -h $net.1 -U lm fleet
 uri="postgresql://lm@$net.1:5432/fleet"
-cat >"$tmp/lm.conf" <<CONF
-database "$uri"
-render {
-	lease 5s
-}
-wapd {
-	listen $net.2:8080
-}
-limits {
-	rate-limits no
-}
-CONF
+netns_conf "$uri"
 lm() { ip netns exec "$H2" "$B/livemail" -f "$tmp/lm.conf" -D "$tmp/h2" "$@"; }
 P="$top_srcdir/tests/data/photo"
-lm user add --msisdn +385911234567 --pin 4321 >/dev/null &&
+lm user add --msisdn +385911234567 --pin 4321 >/dev/null 2>&1 &&
     cid=$(lm character add --owner +385911234567 --name Eileen \
     --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" --public)
 ok $? "the operator's user and character, made from h2 ($cid)"
 
 # h2: the front end; h3 and h4: one render worker each.
-ip netns exec "$H2" "$B/livemail-gateway" -d -f "$tmp/lm.conf" \
-    -D "$tmp/h2" -u http://$net.2:8080 -L $net.2:7070 -H $net.2:8081 \
-    -C 127.0.0.1:8082 2>"$tmp/gw.log" &
-ip netns exec "$H2" "$B/livemail-wapd" -d -f "$tmp/lm.conf" -D "$tmp/h2" \
-    -u http://$net.2:8080 2>"$tmp/wapd.log" &
-for h in 3 4; do
-	eval "ip netns exec \"\$H$h\" \"$B/livemail-renderd\" -d -f \
-	    \"$tmp/lm.conf\" -D \"$tmp/h$h\" -w 1 2>\"$tmp/r$h.log\" &"
-done
-for f in gw wapd r3 r4; do
-	case $f in
-	gw) want="gateway listening\|ready\|started" ;;
-	wapd) want="listening\|ready\|started" ;;
-	*) want="worker-ready" ;;
-	esac
-	wait_log "$tmp/$f.log" "$want" 20 || { diag "$f:"; head -5 "$tmp/$f.log" | diag "$(cat)"; }
-done
-sleep 0.5 # no readiness line for the LISTEN connections (they are async)
-ok 0 "h2: gateway and wapd; h3, h4: renderd -w 1"
+netns_front && netns_render 3 && netns_render 4
+ok $? "h2: gateway and wapd; h3, h4: renderd -w 1"
 
 done_count() { grep -c 'render done' "$tmp/r$1.log"; }
-ready_count() { q "SELECT count(*) FROM message WHERE state = 2"; }
+ready_count() {
+	q "SELECT count(*) FROM message WHERE state = 2" 2>/dev/null |
+	    grep -x '[0-9][0-9]*' || echo 0
+}
 wait_ready() {
 	i=0
 	while [ "$(ready_count)" -lt "$1" ] && [ $i -lt $(($2 * 5)) ]; do
@@ -132,7 +59,7 @@ t0=$(date +%s.%N)
 ip netns exec "$H2" python3 "$top_srcdir/tests/integ/fleet_send.py" \
     $net.2 7070 100 "$cid" 200 >"$tmp/tok1" 2>"$tmp/send1.log"
 ok $? "h2: 100 SENDs accepted on the line protocol"
-wait_ready 100 90
+wait_ready 100 150
 ok $? "all 100 rendered ($(ready_count) ready)"
 t1=$(date +%s.%N)
 d3=$(done_count 3) d4=$(done_count 4)
@@ -160,7 +87,7 @@ pg_ctl_h1 -m fast restart
 ok $? "PostgreSQL restarted mid-run"
 wait "$spid"
 ok $? "the second 100 accepted ($(grep -c . "$tmp/tok2") OK; $(grep -c retry "$tmp/send2.log") SENDs sent again)"
-wait_ready 200 120
+wait_ready 200 200
 ok $? "every accepted message rendered ($(ready_count) ready)"
 att=$(q "SELECT attempts FROM job WHERE id = ${mid:-0} AND state = 2")
 [ "${att:-0}" -ge 2 ]

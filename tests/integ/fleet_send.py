@@ -1,7 +1,9 @@
 # The fleet test's phone (fleet.sh): LOGIN on the line protocol, then N
 # SENDs of character C, RATE a second, each token on stdout as its OK
 # comes. A SEND that fails (ERR, a cut connection, the database away) is
-# sent again on a new connection: only an OK counts as accepted.
+# sent again on a new connection: only an OK counts as accepted. RATE 0
+# (bench/bench_fleet.sh): one at a time, each WAITed for until ready,
+# "token seconds" on stdout (submit to ready).
 import socket
 import sys
 import time
@@ -35,12 +37,19 @@ while sent < n and time.time() < end:
     try:
         if c is None:
             c = Line()
+        t0 = time.time()
         r = c.cmd("SEND %s +385917654321 Fleet message %d" % (char, sent))
         if not r.startswith("OK "):
             raise OSError(r)
-        print(r[3:], flush=True)
+        if rate == 0:
+            st = ""
+            while not st.startswith("OK ready") and time.time() < end:
+                st = c.cmd("WAIT %s 20" % r[3:])
+            print("%s %.4f" % (r[3:], time.time() - t0), flush=True)
+        else:
+            print(r[3:], flush=True)
+            time.sleep(1.0 / rate)
         sent += 1
-        time.sleep(1.0 / rate)
     except OSError as e:
         retried += 1
         print("# retry after: %s" % e, file=sys.stderr, flush=True)

@@ -158,3 +158,8 @@ EXTRA_DIST += tests/integ/wapd_3d.sh tests/integ/wapd_3d.py
 # throwaway cluster (pg_lib.sh); skipped without PostgreSQL, not in CI.
 TESTS += tests/integ/store_pg.sh
 EXTRA_DIST += tests/integ/store_pg.sh tests/integ/pg_lib.sh
+# A fleet in network namespaces: PostgreSQL, a front end and two render
+# hosts; one killed, the server restarted (root; skipped without, not in CI).
+TESTS += tests/integ/fleet.sh
+EXTRA_DIST += tests/integ/fleet.sh tests/integ/fleet_send.py \
+	tests/integ/netns_lib.sh
