@@ -143,15 +143,17 @@ job_model(struct store *s, int64_t character, const char *mdir, char *err,
 	return 0;
 }
 
-/* DATA/characters/ID from the store where this host has none of it. */
+/*
+ * DATA/characters/ID from the store where this host has no folder for
+ * it (made on another host); a folder here, even broken, is the one.
+ */
 static int
 job_folder(struct store *s, const struct store_character *ch,
     const char *data, const char *mdir)
 {
 	char	path[CONF_PATH + 320];
 
-	snprintf(path, sizeof(path), "%s/%s", mdir, CHARACTER_MODEL);
-	if (access(path, R_OK) == 0)
+	if (access(mdir, F_OK) == 0)
 		return 0;
 	snprintf(path, sizeof(path), "%s/characters", data);
 	(void)mkdir(path, 0750);

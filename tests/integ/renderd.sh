@@ -16,43 +16,46 @@ cleanup() {
 trap cleanup EXIT
 D="$tmp/d"
 printf 'render {\n\tlease 5s\n\tmax-attempts 3\n}\n' >"$tmp/lm.conf"
+# LM_TEST_DATABASE (tests/integ/store_pg.sh): the same on that store.
+[ -n "${LM_TEST_DATABASE:-}" ] &&
+    printf 'database "%s"\n' "$LM_TEST_DATABASE" >>"$tmp/lm.conf"
 P="$top_srcdir/tests/data/photo"
 
-"$LM" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null
-id=$("$LM" -D "$D" character add --owner +385911234567 --name Eileen \
+"$LM" -f "$tmp/lm.conf" -D "$D" user add --msisdn +385911234567 --pin 4321 >/dev/null
+id=$("$LM" -f "$tmp/lm.conf" -D "$D" character add --owner +385911234567 --name Eileen \
     --photo "$P/astronaut-256.jpg" --mask "$P/astronaut-256.mask" --public)
 ok $? "character add adapts the face"
 [ -f "$D/characters/$id/character.lmm" ] && [ -f "$D/characters/$id/face.glb" ]
 ok $? "the character folder is in the data folder"
-"$LM" -D "$D" character add --owner +385911234567 --name Bad \
+"$LM" -f "$tmp/lm.conf" -D "$D" character add --owner +385911234567 --name Bad \
     --photo "$P/not-an-image.txt" --mask "$P/astronaut-256.mask" 2>"$tmp/err"
 rc=$?
 grep -q "not-an-image.txt" "$tmp/err"
 ok $(( rc != 2 || $? )) "character add refuses a bad photo, naming it"
-[ "$("$LM" -D "$D" character list | sed 1d | wc -l)" = 1 ]
+[ "$("$LM" -f "$tmp/lm.conf" -D "$D" character list | sed 1d | wc -l)" = 1 ]
 ok $? "a refused character leaves nothing behind"
-"$LM" -D "$D" character list >"$tmp/list"
+"$LM" -f "$tmp/lm.conf" -D "$D" character list >"$tmp/list"
 [ "$(sed -n 1p "$tmp/list")" = "$(printf 'ID\tOWNER\tVISIBILITY\tNAME')" ]
 ok $? "character list starts with a header line"
 grep -q "^$id	+385911234567	" "$tmp/list"
 ok $? "character list names the owner by MSISDN, as character add takes it"
 
 # Accepted before renderd runs: nothing is lost.
-t1=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Peter bought a big map")
-t2=$("$LM" -D "$D" send --from +385911234567 --character "$id" --to +385917654321 --text "Mama made apple pie")
-"$LM" -D "$D" status "$t1" | grep -q "^queued 0 "
+t1=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "Peter bought a big map")
+t2=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --to +385917654321 --text "Mama made apple pie")
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$t1" | grep -q "^queued 0 "
 ok $? "a message waits queued while no renderd runs"
-"$LM" -D "$D" status "$t1" | grep -q " delivery=link:waiting$"
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$t1" | grep -q " delivery=link:waiting$"
 ok $? "send without --to makes a link delivery, waiting while queued"
 
 wait_state() {	# token state seconds
 	i=0
 	while [ $i -lt $(( $3 * 10 )) ]; do
-		"$LM" -D "$D" status "$1" 2>/dev/null | grep -q "^$2 " && return 0
+		"$LM" -f "$tmp/lm.conf" -D "$D" status "$1" 2>/dev/null | grep -q "^$2 " && return 0
 		sleep 0.1
 		i=$((i + 1))
 	done
-	"$LM" -D "$D" status "$1" | sed 's/^/# /'
+	"$LM" -f "$tmp/lm.conf" -D "$D" status "$1" | sed 's/^/# /'
 	return 1
 }
 
@@ -65,16 +68,16 @@ ok $? "renderd started later renders what was queued"
 grep -q "job-1 render done secs=[0-9.]* setup=.* cpu=[0-9.]* runq=" \
     "$tmp/rd.log"
 ok $? "the done line says where the job's time went"
-"$LM" -D "$D" status "$t2" | grep -q "delivery=sms:"
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$t2" | grep -q "delivery=sms:"
 ok $? "status shows the delivery"
-"$LM" -D "$D" status "$t1" | grep -q " delivery=link:sent$"
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$t1" | grep -q " delivery=link:sent$"
 ok $? "a link-only delivery is sent once its message is ready"
-"$LM" -D "$D" db check >/dev/null
+"$LM" -f "$tmp/lm.conf" -D "$D" db check >/dev/null
 ok $? "store sound after rendering"
 
 # A job child killed mid-job: the attempt fails and is retried.
 long="This message is long enough that the render takes a moment, so that the test can kill the process that renders it in the middle of its work."
-t3=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "$long")
+t3=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "$long")
 wait_log "$tmp/rd.log" "job-3 render started child=" 20
 child=$(sed -n 's/.*job-3 render started child=\([0-9]*\).*/\1/p' "$tmp/rd.log" | head -1)
 kill -9 "$child" 2>/dev/null
@@ -85,7 +88,7 @@ grep -q "job-3 render failed attempt=1 reason=\"render worker crashed (signal 9)
 ok $? "the crash was recorded as one failed attempt"
 
 # A whole worker killed mid-job: its job is requeued at once.
-t4=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "$long again")
+t4=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "$long again")
 wait_log "$tmp/rd.log" "job-4 render claimed worker=" 20
 w=$(sed -n 's/.*job-4 render claimed worker=w[0-9]*-\([0-9]*\).*/\1/p' "$tmp/rd.log" | head -1)
 pkill -9 -P "$w" 2>/dev/null
@@ -98,10 +101,10 @@ ok $? "the supervisor requeued the dead worker's job"
 
 # A message that cannot render fails with a reason.
 mv "$D/characters/$id/character.lmm" "$D/characters/$id/character.lmm.off"
-t5=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "Nobody will see this")
+t5=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "Nobody will see this")
 wait_state "$t5" failed 30
 ok $? "a message whose character is broken fails"
-"$LM" -D "$D" status "$t5" | grep -q 'reason="the character cannot be loaded"'
+"$LM" -f "$tmp/lm.conf" -D "$D" status "$t5" | grep -q 'reason="the character cannot be loaded"'
 ok $? "with a reason the user sees"
 mv "$D/characters/$id/character.lmm.off" "$D/characters/$id/character.lmm"
 
@@ -110,7 +113,7 @@ wait "$rpid"
 ok $? "SIGTERM stops renderd after its workers"
 ! pgrep -f "livemail-renderd.*$tmp" >/dev/null
 ok $? "no worker is left behind"
-"$LM" -D "$D" db check >/dev/null
+"$LM" -f "$tmp/lm.conf" -D "$D" db check >/dev/null
 ok $? "store sound at the end"
 
 done_testing

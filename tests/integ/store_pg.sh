@@ -21,6 +21,19 @@ for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd \
 	ok $? "$t on PostgreSQL ran its checks ($total)"
 done
 
+# The integration tests of renderd on PostgreSQL (LM_TEST_DATABASE).
+for t in renderd.sh; do
+	LM_TEST_DATABASE=$(pg_db "i_${t%.sh}") sh "$top_srcdir/tests/integ/$t" \
+	    >"$tmp/$t.out" 2>&1
+	rc=$?
+	total=$(grep -c '^ok ' "$tmp/$t.out")
+	bad=$(grep -c '^not ok ' "$tmp/$t.out")
+	grep '^not ok ' "$tmp/$t.out" | head -10 | sed "s/^/# $t: /"
+	ok $((rc + bad)) "$t on PostgreSQL: $total passed, $bad failed"
+	[ "$total" -gt 10 ]
+	ok $? "$t on PostgreSQL ran its checks ($total)"
+done
+
 # One message end to end on PostgreSQL: the CLI accepts it, renderd
 # renders it, wapd serves its GIF from the database; no SQLite file.
 B=$top_builddir
