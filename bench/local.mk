@@ -68,3 +68,8 @@ bench_bench_fba_SOURCES = bench/bench_fba.c tests/unit/fba_psnr.h
 # PostgreSQL's LISTEN/NOTIFY wake-up latency through the store (a job
 # queued, its listener woken): bench/bench_notify postgresql://...
 LM_BENCHES += bench/bench_notify
+
+# The fleet of tests/integ/fleet.sh measured against one SQLite host
+# (root, ip netns, PostgreSQL 15). Run from the build folder:
+#   sh $(top_srcdir)/bench/bench_fleet.sh [messages [latency-messages]]
+EXTRA_DIST += bench/bench_fleet.sh
