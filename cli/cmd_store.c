@@ -70,7 +70,9 @@ cmd_store_open(struct cli *cli)
 		return NULL;
 	}
 	cmdline_db_path(&cli->conf, path, sizeof(path));
-	fresh = access(path, F_OK) == -1 && errno == ENOENT;
+	/* A server's store is no file (and its URI may hold a password). */
+	fresh = strncmp(path, "postgres", 8) != 0 && access(path, F_OK) == -1 &&
+	    errno == ENOENT;
 	if ((s = store_open(path, err, sizeof(err))) == NULL)
 		fprintf(stderr, "livemail: %s\n", err);
 	else if (fresh)
@@ -346,6 +348,7 @@ cmd_character_add(struct cli *cli, int argc, char *argv[])
 		goto done;
 	}
 	if (cmd_character_media(s, c.id, dir) == -1 ||
+	    store_media_put_files(s, c.id, dir, character_files) != 0 ||
 	    store_character_set_model(s, c.id, model, c.mask) != 0) {
 		fprintf(stderr, "livemail: %s\n", store_errmsg(s));
 		store_character_delete(s, c.id, u.id);

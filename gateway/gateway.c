@@ -56,6 +56,7 @@
 #include "log.h"
 #include "mm7.h"
 #include "notify.h"
+#include "relisten.h"
 #include "session.h"
 #include "store.h"
 #include "store_limit.h"
@@ -255,6 +256,73 @@ gateway_notify(evutil_socket_t fd, short ev, void *arg)
 	if (i > 0)
 		carrier_kick(gw);
 }
+
+/*
+ * PostgreSQL: the wake-ups of every host (store.h's channels), as the
+ * notify socket's datagrams are on one: a message ready or failed
+ * wakes its WAITs, it or a queued MT the carrier's queue.
+ */
+static int
+gateway_listen_open(void *arg)
+{
+	struct gateway	*gw = arg;
+	char		 err[512];
+	int		 fd;
+
+	if ((gw->listen_store = store_open(gw->db_path, err,
+	    sizeof(err))) == NULL)
+		return -1;
+	if ((fd = store_listen(gw->listen_store, STORE_CHAN_MESSAGE)) < 0 ||
+	    store_listen(gw->listen_store, STORE_CHAN_MT) < 0) {
+		store_close(gw->listen_store);
+		gw->listen_store = NULL;
+		return -1;
+	}
+	return fd;
+}
+
+static int
+gateway_listen_read(void *arg)
+{
+	struct gateway	*gw = arg;
+	char		 chan[32], buf[NOTIFY_MSG_MAX];
+	const char	*why;
+	int		 i, n = 0;
+
+	for (i = 0; i < 1024 && (n = store_notify_next(gw->listen_store,
+	    chan, sizeof(chan), buf, sizeof(buf))) == 1; i++)
+		if (strcmp(chan, STORE_CHAN_MESSAGE) == 0 &&
+		    valid_id(buf, &why))
+			session_wake(gw, buf);
+	if (i > 0)
+		carrier_kick(gw);
+	if (n == -1)
+		log_warnx("- gateway listen-lost reason=\"%s\"",
+		    store_errmsg(gw->listen_store));
+	return n == -1 ? -1 : 0;
+}
+
+static void
+gateway_listen_close(void *arg)
+{
+	struct gateway	*gw = arg;
+
+	store_close(gw->listen_store);
+	gw->listen_store = NULL;
+}
+
+/* Listening again: what was missed meanwhile is looked up now. */
+static void
+gateway_listen_again(void *arg)
+{
+	log_info("- gateway listen-again");
+	carrier_kick(arg);
+}
+
+static const struct relisten_ops gateway_listen_ops = {
+	gateway_listen_open, gateway_listen_read, gateway_listen_close,
+	gateway_listen_again
+};
 
 struct gateway_purge {
 	struct pool_job	w;
@@ -486,7 +554,8 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	if ((s = store_open(gw->db_path, err, errlen)) == NULL)
 		return -1;
 	store_close(s);
-	if ((gw->db = work_pool_new(base, SERVER_DB_THREADS, gw->db_path,
+	/* database-pool: a thread a connection (livemail.conf(5)). */
+	if ((gw->db = work_pool_new(base, gw->conf.database_pool, gw->db_path,
 	    SERVER_DB_PENDING, err, errlen)) == NULL ||
 	    (gw->cpu = work_pool_new(base, SERVER_CPU_THREADS, NULL,
 	    SERVER_CPU_PENDING, err, errlen)) == NULL)
@@ -507,6 +576,13 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	    EV_READ | EV_PERSIST, gateway_notify, gw)) == NULL ||
 	    event_add(gw->ev_notify, NULL) == -1) {
 		snprintf(err, errlen, "event_new failed");
+		return -1;
+	}
+
+	if (strncmp(gw->db_path, "postgres", 8) == 0 &&
+	    (gw->listen = relisten_new(base, &gateway_listen_ops, gw)) ==
+	    NULL) {
+		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
 
@@ -569,6 +645,8 @@ gateway_finish(evutil_socket_t fd, short ev, void *arg)
 	gw->carrier_lst = NULL;
 	if (gw->ev_notify != NULL)
 		event_free(gw->ev_notify);
+	relisten_free(gw->listen);
+	gw->listen = NULL;
 	notify_close(gw->notify_fd, gw->notify_path);
 	event_free(gw->ev_tick);
 	event_free(gw->ev_resume);

@@ -41,6 +41,7 @@ struct conf_wapd {
 	int			timeout;	/* seconds */
 	int			max_connections;
 	int			page_cache;	/* bool */
+	long			media_cache;	/* bytes, 0 = none */
 	char			default_markup[16]; /* html, xhtml, wml */
 	char			msisdn_header[64];  /* "" = none trusted */
 	char			msisdn_header_allow[1024]; /* its senders */
@@ -105,6 +106,7 @@ struct conf {
 	char			path[CONF_PATH];	/* "" = defaults only */
 	char			data_dir[CONF_PATH];
 	char			database[CONF_PATH];	/* "" = data_dir's */
+	int			database_pool;	/* connections a front end */
 	char			base_url[CONF_STR];
 	char			user[64];
 	char			server_name[64];

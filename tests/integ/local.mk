@@ -185,3 +185,8 @@ EXTRA_DIST += tests/integ/store_pg.sh tests/integ/pg_lib.sh
 # after an hour (tests/integ/wapd_preview.sh).
 TESTS += tests/integ/wapd_preview.sh
 EXTRA_DIST += tests/integ/wapd_preview.sh tests/integ/wapd_preview.py
+# A fleet in network namespaces: PostgreSQL, a front end and two render
+# hosts; one killed, the server restarted (root; skipped without, not in CI).
+TESTS += tests/integ/fleet.sh
+EXTRA_DIST += tests/integ/fleet.sh tests/integ/fleet_send.py \
+	tests/integ/netns_lib.sh

@@ -7,7 +7,8 @@ set -u
 . "$top_srcdir/tests/integ/pg_lib.sh"
 scratch store-pg
 pg_start
-for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd; do
+for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd \
+    t_store_kill; do
 	uri=$(pg_db "$t") || { ok 1 "$t: createdb"; continue; }
 	LM_TEST_DATABASE=$uri "$top_builddir/tests/unit/$t" \
 	    >"$tmp/$t.out" 2>&1
@@ -15,6 +16,19 @@ for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd; do
 	total=$(grep -c '^ok ' "$tmp/$t.out")
 	bad=$(grep -c '^not ok ' "$tmp/$t.out")
 	grep '^not ok \|^# ' "$tmp/$t.out" | head -20 | sed "s/^/# $t: /"
+	ok $((rc + bad)) "$t on PostgreSQL: $total passed, $bad failed"
+	[ "$total" -gt 10 ]
+	ok $? "$t on PostgreSQL ran its checks ($total)"
+done
+
+# The integration tests of renderd on PostgreSQL (LM_TEST_DATABASE).
+for t in renderd.sh; do
+	LM_TEST_DATABASE=$(pg_db "i_${t%.sh}") sh "$top_srcdir/tests/integ/$t" \
+	    >"$tmp/$t.out" 2>&1
+	rc=$?
+	total=$(grep -c '^ok ' "$tmp/$t.out")
+	bad=$(grep -c '^not ok ' "$tmp/$t.out")
+	grep '^not ok ' "$tmp/$t.out" | head -10 | sed "s/^/# $t: /"
 	ok $((rc + bad)) "$t on PostgreSQL: $total passed, $bad failed"
 	[ "$total" -gt 10 ]
 	ok $? "$t on PostgreSQL ran its checks ($total)"
@@ -117,5 +131,9 @@ ok $? "the moved store serves the CLI: the message waits queued"
     2>"$tmp/copy2"
 [ $? -ne 0 ] && grep -q 'not empty' "$tmp/copy2"
 ok $? "a second copy onto a store in use is refused"
+# The wake-up bench runs (bench/bench_notify), so it never rots.
+"$B/bench/bench_notify" -n 5 "$(pg_db bench)" >"$tmp/bn" 2>&1 &&
+    grep -q '^wake-up after COMMIT: median [0-9.]* ms' "$tmp/bn"
+ok $? "bench_notify: $(grep '^wake-up' "$tmp/bn")"
 [ -s "$tmp/rd.log" ] && grep 'warn\|fail' "$tmp/rd.log" | head -5 | sed 's/^/# /'
 done_testing
