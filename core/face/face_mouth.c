@@ -22,6 +22,8 @@
 
 #include "face_mouth.h"
 
+#define FACE_MOUTH_SOFT	0.6f	/* how far an edge pixel takes the tent */
+
 /* Where the gaps between the teeth lie, from the middle (0) out (1). */
 static const float face_mouth_gaps[] = {
 	0.0f, 0.25f, 0.46f, 0.64f, 0.80f, 0.93f
@@ -389,6 +391,70 @@ face_mouth_close_gaps(const struct face_mouth *fm, struct raster_target *t,
 	}
 }
 
+/*
+ * Where two materials meet about the inner mouth (lip and cavity, lip
+ * and teeth, teeth and cavity) the pixel takes a 3x3 tent of its
+ * neighbours: the one-sample edges of the rasteriser become a soft
+ * pixel-wide ramp, as an antialiased edge, scaled by show (the photo's
+ * own inside, at rest, stays sharp).
+ */
+static void
+face_mouth_smooth(const struct face_mouth *fm, struct raster_target *t,
+    const struct face_mouth_frame *f, float show)
+{
+	uint8_t		*c, *o;
+	const uint8_t	*cv;
+	int		 x, y, i, j, k, a, b, y0, y1, bw, w = t->color.w;
+	int		 h = t->color.h, inner, diff, sum[3], m;
+
+	a = f->x0 - (f->x1 - f->x0) / 4 - 1;
+	b = f->x1 + (f->x1 - f->x0) / 4 + 1;
+	a = a < 1 ? 1 : a;
+	b = b > w - 1 ? w - 1 : b;
+	y0 = f->y0 - 1 < 1 ? 1 : f->y0 - 1;
+	y1 = f->y1 + 1 > h - 1 ? h - 1 : f->y1 + 1;
+	if (show <= 0 || b <= a || y1 <= y0)
+		return;
+	bw = b - a + 2;
+	if ((c = malloc((size_t)bw * (size_t)(y1 - y0 + 2) * 3)) == NULL)
+		return;
+	for (y = y0 - 1; y <= y1; y++)
+		for (x = a - 1; x <= b; x++)
+			memcpy(c + 3 * ((size_t)(y - y0 + 1) * bw + x - a + 1),
+			    t->color.px + (size_t)y * t->color.stride + 4 * x,
+			    3);
+	for (y = y0; y < y1; y++)
+		for (x = a; x < b; x++) {
+			cv = t->covered + (size_t)y * w + x;
+			m = cv[0];
+			inner = face_mouth_inner(fm, m - 1);
+			diff = 0;
+			for (j = -1; j <= 1; j++)
+				for (i = -1; i <= 1; i++) {
+					k = cv[j * w + i];
+					inner |= face_mouth_inner(fm, k - 1);
+					diff |= k != m;
+				}
+			if (!inner || !diff || m == 0)
+				continue;
+			sum[0] = sum[1] = sum[2] = 0;
+			for (j = -1; j <= 1; j++)
+				for (i = -1; i <= 1; i++) {
+					const uint8_t *p = c + 3 * ((size_t)(y -
+					    y0 + 1 + j) * bw + x - a + 1 + i);
+					int wt = (2 - abs(i)) * (2 - abs(j));
+
+					for (k = 0; k < 3; k++)
+						sum[k] += wt * p[k];
+				}
+			o = t->color.px + (size_t)y * t->color.stride + 4 * x;
+			for (k = 0; k < 3; k++)
+				o[k] = (uint8_t)lrintf(o[k] + (sum[k] / 16.0f -
+				    o[k]) * show * FACE_MOUTH_SOFT);
+		}
+	free(c);
+}
+
 void
 face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
     const struct mesh *cur, const struct raster_camera *cam)
@@ -437,4 +503,5 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 				    t->color.stride + 4 * (size_t)x);
 			}
 		}
+	face_mouth_smooth(fm, t, &f, show);
 }

@@ -474,6 +474,16 @@ lj_seam_dump(const struct lj_run *r, const struct image *im, size_t i)
 	image_free(&o);
 }
 
+/* Which frames the sheet gets: every 10th, or every LJ_EVERY-th. */
+static size_t
+lj_every(void)
+{
+	const char	*e = getenv("LJ_EVERY");
+	long		 n = e != NULL ? strtol(e, NULL, 10) : 10;
+
+	return n >= 1 && n <= 1000 ? (size_t)n : 10;
+}
+
 /* Every 10th frame's face, cropped and doubled, into the sheet folder. */
 static void
 lj_sheet(const struct lj_run *r, const struct image *im, size_t i)
@@ -485,7 +495,7 @@ lj_sheet(const struct lj_run *r, const struct image *im, size_t i)
 	int		 x, y, w = r->cx1 - r->cx0, h = r->cy1 - r->cy0;
 	FILE		*fp;
 
-	if (r->sheet == NULL || i % 10 != 0 || w < 1 || h < 1 ||
+	if (r->sheet == NULL || i % lj_every() != 0 || w < 1 || h < 1 ||
 	    image_alloc(&o, 2 * w, 2 * h, 3) == -1)
 		return;
 	for (y = 0; y < 2 * h; y++)
@@ -566,6 +576,11 @@ lj_frames(struct lj_run *r, const struct fap_stream *fs)
 			continue;
 		}
 		r->found++;
+		if (getenv("LJ_POINTS") != NULL && i % lj_every() == 0)
+			for (rv = 48; rv < LANDMARK68_N; rv++)
+				tap_diag("point %zu %d %.1f %.1f", i, rv,
+				    2 * (p[2 * rv] - r->cx0),
+				    2 * (p[2 * rv + 1] - r->cy0));
 		r->open[i] = lj_opening(p);
 		r->stab[i] = lj_stability(r, p);
 	}
@@ -714,8 +729,10 @@ lj_speech(const struct lj_run *r, const struct fap_stream *fs,
 
 	if (getenv("LJ_SERIES") != NULL)
 		for (i = 0; i < r->n; i++)
-			tap_diag("series %zu %.4f %.0f %d", i, r->open[i],
-			    loud[i], anim_frame_viseme(&fs->frames[i]));
+			tap_diag("series %zu %.4f %.0f %d %d %d", i, r->open[i],
+			    loud[i], anim_frame_viseme(&fs->frames[i]),
+			    anim_lip_gap(&fs->frames[i]),
+			    anim_lips_rounded(&fs->frames[i]));
 	q = lj_lag_best(r, loud, &lag);
 	tap_diag("figure r %.3f", q);
 	tap_diag("figure lag %d", lag);
