@@ -86,8 +86,8 @@ static const struct anim_mouth anim_shapes[VISEME_COUNT] = {
 	[VISEME_AA] =	{ 820, 0, 0, 40, 0, 0, 0 },
 	[VISEME_E] =	{ 520, 0, 0, 90, 15, 0, 0 },
 	[VISEME_IH] =	{ 320, 0, 0, 150, 30, 0, 0 },
-	[VISEME_OH] =	{ 620, 0, 0, -110, 0, 90, 100 },
-	[VISEME_OU] =	{ 300, 0, 0, -170, 0, 170, 170 },
+	[VISEME_OH] =	{ 620, 0, 0, -85, 0, 90, 100 },
+	[VISEME_OU] =	{ 340, 0, 0, -120, 0, 170, 170 },
 };
 
 struct anim_key {
