@@ -296,6 +296,10 @@ video_enc_queue(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 	return 0;
 }
 
+static int	video_enc_yuv_frame(struct video_enc *, const struct image *,
+		    char *, size_t);
+static int	video_enc_take(struct video_enc *, AVFrame *, char *, size_t);
+
 int
 video_enc_frame(struct video_enc *enc, const struct image *frame,
     char *err, size_t errlen)
@@ -328,6 +332,8 @@ video_enc_frame(struct video_enc *enc, const struct image *frame,
 	    frame->stride > INT32_MAX)
 		return video_enc_fail(enc, err, errlen, "bad frame %dx%d",
 		    frame->w, frame->h);
+	if (frame->w == enc->w && frame->h == enc->h && frame->channels >= 3)
+		return video_enc_yuv_frame(enc, frame, err, errlen);
 	/* Exact arithmetic (no SIMD shortcuts): the same on every CPU. */
 	enc->sws = sws_getCachedContext(enc->sws, frame->w, frame->h, fmt,
 	    enc->w, enc->h, AV_PIX_FMT_YUV420P,
@@ -347,6 +353,74 @@ video_enc_frame(struct video_enc *enc, const struct image *frame,
 	src[0] = frame->px;
 	srcstride[0] = (int)frame->stride;
 	sws_scale(enc->sws, src, srcstride, 0, frame->h, f->data, f->linesize);
+	return video_enc_take(enc, f, err, errlen);
+}
+
+/*
+ * RGB(A) to YUV 4:2:0 at the same size: BT.601 limited range in integer
+ * arithmetic, chroma from each 2x2 block's mean; exact, so the same on
+ * every CPU, in a fraction of the scaler's exact (non-SIMD) path.
+ */
+static void
+video_enc_yuv(const struct image *im, AVFrame *f)
+{
+	const uint8_t	*p, *q;
+	uint8_t		*yr, *u, *v;
+	int		 x, y, c = im->channels, r, g, b, k, k1, x1, y1;
+
+	for (y = 0; y < im->h; y++) {
+		p = im->px + (size_t)y * im->stride;
+		yr = f->data[0] + (size_t)y * f->linesize[0];
+		for (x = 0; x < im->w; x++, p += c)
+			yr[x] = (uint8_t)(((66 * p[0] + 129 * p[1] + 25 * p[2] +
+			    128) >> 8) + 16);
+	}
+	for (y = 0; y < (im->h + 1) / 2; y++) {
+		y1 = 2 * y + 1 < im->h ? 2 * y + 1 : 2 * y;
+		p = im->px + (size_t)(2 * y) * im->stride;
+		q = im->px + (size_t)y1 * im->stride;
+		u = f->data[1] + (size_t)y * f->linesize[1];
+		v = f->data[2] + (size_t)y * f->linesize[2];
+		for (x = 0; x < (im->w + 1) / 2; x++) {
+			x1 = 2 * x + 1 < im->w ? 2 * x + 1 : 2 * x;
+			k = 2 * x * c;
+			k1 = x1 * c;
+			r = p[k] + p[k1] + q[k] + q[k1];
+			g = p[k + 1] + p[k1 + 1] + q[k + 1] + q[k1 + 1];
+			b = p[k + 2] + p[k1 + 2] + q[k + 2] + q[k1 + 2];
+			u[x] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >>
+			    10) + 128);
+			v[x] = (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >>
+			    10) + 128);
+		}
+	}
+}
+
+/* A frame the size of the video, converted without the scaler. */
+static int
+video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
+    char *err, size_t errlen)
+{
+	AVFrame	*f;
+	int	 ret;
+
+	if ((f = av_frame_alloc()) == NULL)
+		return video_enc_fail(enc, err, errlen, "out of memory");
+	f->format = AV_PIX_FMT_YUV420P;
+	f->width = enc->w;
+	f->height = enc->h;
+	if ((ret = av_frame_get_buffer(f, 0)) < 0) {
+		av_frame_free(&f);
+		return video_enc_averr(enc, "frame", ret, err, errlen);
+	}
+	video_enc_yuv(frame, f);
+	return video_enc_take(enc, f, err, errlen);
+}
+
+/* The converted frame f: sent now, or queued for its time. */
+static int
+video_enc_take(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
+{
 	enc->nin++;
 	if (enc->qlen == 0 && video_enc_due(enc, enc->vpts)) {
 		if (video_enc_send(enc, f, err, errlen) == -1) {
