@@ -253,8 +253,11 @@ face_mouth_gap(const struct face_mouth_frame *f, float x, float tip)
 	    k++)
 		d = fminf(d, fabsf(s - face_mouth_gaps[k]));
 	d *= f->hw;
-	/* Gaps a third of a pixel at the gum, wider at the rounded tips. */
-	w = 0.25f + 0.6f * tip * tip + 0.005f * f->hw;
+	/*
+	 * Gaps over half a pixel at the gum, wider at the rounded tips: a
+	 * gentle shading between teeth, never a comb of hairlines.
+	 */
+	w = 0.55f + 0.5f * tip * tip + 0.01f * f->hw;
 	return expf(-(d * d) / (w * w));
 }
 
@@ -264,7 +267,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
     int m, float x, float y, float ao, float open, uint8_t *o)
 {
 	float	s = (x - f->cx) / f->hw, base[3], ref[3], k, tip;
-	int	c;
+	int	c, flat = 0;
 
 	s = s > 1 ? 1 : s < -1 ? -1 : s;
 	if (m == fm->mat_teeth) {
@@ -290,7 +293,13 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		ref[1] = 226;
 		ref[2] = 212;
 		open = 0.85f + 0.15f * open;	/* teeth catch the light */
-		k *= 1.15f;	/* lit from the front: brighter than drawn */
+		/*
+		 * One soft-shaded row, the tone itself rather than the
+		 * drawn colour: the rasteriser lights each small tooth
+		 * triangle on its own, a comb of stripes at this size.
+		 */
+		flat = 1;
+		k *= 1.2f;
 		ao = 0.8f + 0.2f * ao;
 	} else if (m == fm->mat_tongue) {
 		k = 1 - 0.5f * s * s;
@@ -305,7 +314,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 	k *= ao * open;
 	for (c = 0; c < 3; c++) {
 		/* The drawn colour, retoned: black stays black. */
-		float v = o[c] * (base[c] / ref[c]) * k;
+		float v = (flat ? base[c] : o[c] * (base[c] / ref[c])) * k;
 
 		o[c] = (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : lrintf(v));
 	}
