@@ -426,6 +426,120 @@ check_errors(void)
 	    "abort removes the file");
 }
 
+/*
+ * The first decoded frame's mean Y, U and V of the video in path, or -1.
+ */
+static int
+first_yuv(const char *path, double *m)
+{
+	AVFormatContext	*fc = NULL;
+	AVCodecContext	*dec = NULL;
+	const AVCodec	*c;
+	AVPacket	*pkt = av_packet_alloc();
+	AVFrame		*f = av_frame_alloc();
+	int		 vi = -1, rv = -1, p, x, y, got = 0;
+	unsigned	 i;
+
+	if (pkt == NULL || f == NULL ||
+	    avformat_open_input(&fc, path, NULL, NULL) < 0)
+		goto out;
+	avformat_find_stream_info(fc, NULL);
+	for (i = 0; i < fc->nb_streams && vi < 0; i++)
+		if (fc->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO)
+			vi = (int)i;
+	if (vi < 0 || (c = avcodec_find_decoder(
+	    fc->streams[vi]->codecpar->codec_id)) == NULL ||
+	    (dec = avcodec_alloc_context3(c)) == NULL ||
+	    avcodec_parameters_to_context(dec, fc->streams[vi]->codecpar) < 0 ||
+	    avcodec_open2(dec, c, NULL) < 0)
+		goto out;
+	while (!got && av_read_frame(fc, pkt) >= 0) {
+		if (pkt->stream_index == vi && avcodec_send_packet(dec, pkt) >= 0)
+			got = avcodec_receive_frame(dec, f) >= 0;
+		av_packet_unref(pkt);
+	}
+	if (!got && avcodec_send_packet(dec, NULL) >= 0)
+		got = avcodec_receive_frame(dec, f) >= 0;
+	if (!got || f->format != AV_PIX_FMT_YUV420P)
+		goto out;
+	for (p = 0; p < 3; p++) {
+		int	pw = p ? (f->width + 1) / 2 : f->width;
+		int	ph = p ? (f->height + 1) / 2 : f->height;
+
+		m[p] = 0;
+		for (y = 0; y < ph; y++)
+			for (x = 0; x < pw; x++)
+				m[p] += f->data[p][(size_t)y * f->linesize[p] + x];
+		m[p] /= (double)pw * ph;
+	}
+	rv = 0;
+out:
+	av_frame_free(&f);
+	av_packet_free(&pkt);
+	avcodec_free_context(&dec);
+	avformat_close_input(&fc);
+	return rv;
+}
+
+/*
+ * Flat RGB and RGBA frames the video's size come out in BT.601 limited
+ * range (the colours the 3GP and MP4 say they carry), within the
+ * coders' rounding.
+ */
+static void
+check_colours(void)
+{
+	static const int	 rgb[3][3] = {
+		{ 200, 100, 50 }, { 30, 160, 220 }, { 128, 128, 128 }
+	};
+	struct video_enc	*enc;
+	struct image		 im;
+	char			 path[128], err[256];
+	double			 m[3], want[3];
+	int			 k, n, x, y, c, kind, ok;
+
+	for (kind = 0; kind < 2; kind++)
+		for (k = 0; k < 3; k++) {
+			int	 r = rgb[k][0], g = rgb[k][1], b = rgb[k][2];
+			int	 ch = 3 + (k & 1);
+
+			want[0] = 16 + (66 * r + 129 * g + 25 * b) / 256.0;
+			want[1] = 128 + (-38 * r - 74 * g + 112 * b) / 256.0;
+			want[2] = 128 + (112 * r - 94 * g - 18 * b) / 256.0;
+			snprintf(path, sizeof(path), "%s/c%d%d.%s", tmpdir,
+			    kind, k, kind ? "mp4" : "3gp");
+			image_alloc(&im, 176, 144, ch);
+			for (y = 0; y < im.h; y++)
+				for (x = 0; x < im.w; x++)
+					for (c = 0; c < ch; c++)
+						im.px[(size_t)y * im.stride +
+						    (size_t)x * ch + c] =
+						    (uint8_t)(c < 3 ?
+						    rgb[k][c] : 255);
+			enc = video_enc_open(kind ? VIDEO_MP4 : VIDEO_3GP, 176,
+			    144, 12, 0, path, err, sizeof(err));
+			ok = enc != NULL;
+			for (n = 0; ok && n < 6; n++)
+				ok = video_enc_frame(enc, &im, err,
+				    sizeof(err)) == 0;
+			if (enc != NULL && ok)
+				ok = video_enc_close(enc, err,
+				    sizeof(err)) == 0;
+			else if (enc != NULL)
+				video_enc_abort(enc);
+			image_free(&im);
+			ok = ok && first_yuv(path, m) == 0;
+			tap_ok(ok && fabs(m[0] - want[0]) <= 3 &&
+			    fabs(m[1] - want[1]) <= 3 &&
+			    fabs(m[2] - want[2]) <= 3, "%s: RGB%s %d %d %d "
+			    "is YUV %.1f %.1f %.1f (BT.601: %.1f %.1f %.1f)",
+			    kind ? "mp4" : "3gp", ch == 4 ? "A" : "", r, g, b,
+			    ok ? m[0] : -1, ok ? m[1] : -1, ok ? m[2] : -1,
+			    want[0], want[1], want[2]);
+			unlink(path);
+		}
+}
+
 int
 main(void)
 {
@@ -446,6 +560,7 @@ main(void)
 	    2);
 	check_mp4("1.5 s silent", 176, 144, 1.5, 12, 18, FEED_SILENT, 1.5);
 	check_budget_and_repeat();
+	check_colours();
 	check_inputs();
 	check_errors();
 	rmdir(tmpdir);
