@@ -982,8 +982,6 @@ face_render_warped(struct face_render *fr)
 	int		 w = fr->t.color.w, x, y, in;
 
 	for (y = fr->wy0; y < fr->wy1; y++) {
-		const uint8_t	*live = face_warp_live_row(&fr->warp, y);
-
 		reg = fr->region + (size_t)y * w;
 		cov = fr->t.covered + (size_t)y * w;
 		o = fr->t.color.px + (size_t)y * fr->t.color.stride;
@@ -997,7 +995,7 @@ face_render_warped(struct face_render *fr)
 				memcpy(o + 4 * x, pl + 4 * x, 3);
 				continue;
 			}
-			if (live == NULL || !live[x / fr->warp.cs])
+			if (!face_warp_live(&fr->warp, x, y))
 				continue;
 			face_warp_at(&fr->warp, x + 0.5, y + 0.5, &dx, &dy);
 			if (fabsf(dx) + fabsf(dy) < 0.25f)

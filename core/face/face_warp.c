@@ -74,24 +74,6 @@ face_warp_init(struct face_warp *w, const struct mesh *neutral,
 				w->front[t[k]] = 1;
 	}
 	free(n);
-	/* The neutral face seen once: each frame projects only cur. */
-	if ((w->np = calloc(neutral->nverts * 2 + 1, sizeof(float))) == NULL) {
-		face_warp_free(w);
-		return -1;
-	}
-	for (i = 0; i < neutral->nverts; i++) {
-		double	a[3], o[3];
-		int	k;
-
-		for (k = 0; k < 3; k++)
-			a[k] = neutral->pos[3 * i + k];
-		if (w->front[i] && raster_camera_project(cam, a, o) == 0) {
-			w->np[2 * i] = (float)o[0];
-			w->np[2 * i + 1] = (float)o[1];
-		} else
-			w->front[i] = 0;
-	}
-	w->npos = neutral->pos;
 	return 0;
 }
 
@@ -103,7 +85,6 @@ face_warp_free(struct face_warp *w)
 	free(w->near);
 	free(w->live);
 	free(w->front);
-	free(w->np);
 	memset(w, 0, sizeof(*w));
 }
 
@@ -206,10 +187,7 @@ face_warp_field(struct face_warp *w, const struct mesh *neutral,
 			pa[k] = a[k];
 			pb[k] = b[k];
 		}
-		if (neutral->pos == w->npos) {
-			pp[0] = w->np[2 * i];
-			pp[1] = w->np[2 * i + 1];
-		} else if (raster_camera_project(cam, pa, pp) == -1)
+		if (raster_camera_project(cam, pa, pp) == -1)
 			continue;
 		if (raster_camera_project(cam, pb, pc) == -1)
 			continue;
@@ -248,16 +226,6 @@ face_warp_live(const struct face_warp *w, int x, int y)
 	if (!w->moved || gx >= w->gw || gy >= w->gh)
 		return 0;
 	return w->live[(size_t)gy * w->gw + gx];
-}
-
-const uint8_t *
-face_warp_live_row(const struct face_warp *w, int y)
-{
-	int	gy = y / w->cs;
-
-	if (!w->moved || y < 0 || gy >= w->gh)
-		return NULL;
-	return w->live + (size_t)gy * w->gw;
 }
 
 void

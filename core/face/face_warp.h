@@ -40,8 +40,6 @@ struct face_warp {
 	uint8_t	*near;		/* cells within reach of the face */
 	uint8_t	*live;		/* cells whose field is worth sampling */
 	uint8_t	*front;		/* per vertex: carries the field */
-	float	*np;		/* per front vertex: neutral, projected */
-	const float *npos;	/* the neutral positions np was made of */
 	size_t	 nverts;
 	int	 moved;		/* the last field is not all 0 */
 };
@@ -66,13 +64,6 @@ int	face_warp_field(struct face_warp *w, const struct mesh *neutral,
  * anything (a quarter of a pixel): the caller can skip it.
  */
 int	face_warp_live(const struct face_warp *w, int x, int y);
-
-/*
- * The live flags of output row y, one per cell of cs pixels (index
- * x / cs for pixel x < cam's width), or NULL when nothing in the row
- * moves.
- */
-const uint8_t	*face_warp_live_row(const struct face_warp *w, int y);
 
 /* The displacement at output pixel centre (x, y), bilinear. */
 void	face_warp_at(const struct face_warp *w, double x, double y,
