@@ -401,11 +401,11 @@ face_mouth_close_gaps(const struct face_mouth *fm, struct raster_target *t,
 }
 
 /*
- * Where two materials meet about the inner mouth (lip and cavity, lip
- * and teeth, teeth and cavity) the pixel takes a 3x3 tent of its
- * neighbours: the one-sample edges of the rasteriser become a soft
- * pixel-wide ramp, as an antialiased edge, scaled by show (the photo's
- * own inside, at rest, stays sharp).
+ * Where the inner mouth meets another material (the lips, or teeth
+ * against cavity) its border pixel takes a 3x3 tent of its neighbours:
+ * the one-sample edges of the rasteriser become a soft ramp, as an
+ * antialiased edge, scaled by show (the photo's own inside, at rest,
+ * stays sharp). The lips' pixels stay as drawn.
  */
 static void
 face_mouth_smooth(const struct face_mouth *fm, struct raster_target *t,
@@ -444,7 +444,8 @@ face_mouth_smooth(const struct face_mouth *fm, struct raster_target *t,
 					inner |= face_mouth_inner(fm, k - 1);
 					diff |= k != m;
 				}
-			if (!inner || !diff || m == 0)
+			/* The inside's own border pixels: the lips stay. */
+			if (!inner || !diff || !face_mouth_inner(fm, m - 1))
 				continue;
 			sum[0] = sum[1] = sum[2] = 0;
 			for (j = -1; j <= 1; j++)
