@@ -22,6 +22,8 @@
 
 #include "face_mouth.h"
 
+#define FACE_MOUTH_SOFT	0.6f	/* how far an edge pixel takes the tent */
+
 /* Where the gaps between the teeth lie, from the middle (0) out (1). */
 static const float face_mouth_gaps[] = {
 	0.0f, 0.25f, 0.46f, 0.64f, 0.80f, 0.93f
@@ -251,8 +253,11 @@ face_mouth_gap(const struct face_mouth_frame *f, float x, float tip)
 	    k++)
 		d = fminf(d, fabsf(s - face_mouth_gaps[k]));
 	d *= f->hw;
-	/* Gaps a third of a pixel at the gum, wider at the rounded tips. */
-	w = 0.25f + 0.6f * tip * tip + 0.005f * f->hw;
+	/*
+	 * Gaps over half a pixel at the gum, wider at the rounded tips: a
+	 * gentle shading between teeth, never a comb of hairlines.
+	 */
+	w = 0.55f + 0.5f * tip * tip + 0.01f * f->hw;
 	return expf(-(d * d) / (w * w));
 }
 
@@ -262,7 +267,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
     int m, float x, float y, float ao, float open, uint8_t *o)
 {
 	float	s = (x - f->cx) / f->hw, base[3], ref[3], k, tip;
-	int	c;
+	int	c, flat = 0;
 
 	s = s > 1 ? 1 : s < -1 ? -1 : s;
 	if (m == fm->mat_teeth) {
@@ -288,7 +293,13 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		ref[1] = 226;
 		ref[2] = 212;
 		open = 0.85f + 0.15f * open;	/* teeth catch the light */
-		k *= 1.15f;	/* lit from the front: brighter than drawn */
+		/*
+		 * One soft-shaded row, the tone itself rather than the
+		 * drawn colour: the rasteriser lights each small tooth
+		 * triangle on its own, a comb of stripes at this size.
+		 */
+		flat = 1;
+		k *= 1.2f;
 		ao = 0.8f + 0.2f * ao;
 	} else if (m == fm->mat_tongue) {
 		k = 1 - 0.5f * s * s;
@@ -303,7 +314,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 	k *= ao * open;
 	for (c = 0; c < 3; c++) {
 		/* The drawn colour, retoned: black stays black. */
-		float v = o[c] * (base[c] / ref[c]) * k;
+		float v = (flat ? base[c] : o[c] * (base[c] / ref[c])) * k;
 
 		o[c] = (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : lrintf(v));
 	}
@@ -389,6 +400,71 @@ face_mouth_close_gaps(const struct face_mouth *fm, struct raster_target *t,
 	}
 }
 
+/*
+ * Where the inner mouth meets another material (the lips, or teeth
+ * against cavity) its border pixel takes a 3x3 tent of its neighbours:
+ * the one-sample edges of the rasteriser become a soft ramp, as an
+ * antialiased edge, scaled by show (the photo's own inside, at rest,
+ * stays sharp). The lips' pixels stay as drawn.
+ */
+static void
+face_mouth_smooth(const struct face_mouth *fm, struct raster_target *t,
+    const struct face_mouth_frame *f, float show)
+{
+	uint8_t		*c, *o;
+	const uint8_t	*cv;
+	int		 x, y, i, j, k, a, b, y0, y1, bw, w = t->color.w;
+	int		 h = t->color.h, inner, diff, sum[3], m;
+
+	a = f->x0 - (f->x1 - f->x0) / 4 - 1;
+	b = f->x1 + (f->x1 - f->x0) / 4 + 1;
+	a = a < 1 ? 1 : a;
+	b = b > w - 1 ? w - 1 : b;
+	y0 = f->y0 - 1 < 1 ? 1 : f->y0 - 1;
+	y1 = f->y1 + 1 > h - 1 ? h - 1 : f->y1 + 1;
+	if (show <= 0 || b <= a || y1 <= y0)
+		return;
+	bw = b - a + 2;
+	if ((c = malloc((size_t)bw * (size_t)(y1 - y0 + 2) * 3)) == NULL)
+		return;
+	for (y = y0 - 1; y <= y1; y++)
+		for (x = a - 1; x <= b; x++)
+			memcpy(c + 3 * ((size_t)(y - y0 + 1) * bw + x - a + 1),
+			    t->color.px + (size_t)y * t->color.stride + 4 * x,
+			    3);
+	for (y = y0; y < y1; y++)
+		for (x = a; x < b; x++) {
+			cv = t->covered + (size_t)y * w + x;
+			m = cv[0];
+			inner = face_mouth_inner(fm, m - 1);
+			diff = 0;
+			for (j = -1; j <= 1; j++)
+				for (i = -1; i <= 1; i++) {
+					k = cv[j * w + i];
+					inner |= face_mouth_inner(fm, k - 1);
+					diff |= k != m;
+				}
+			/* The inside's own border pixels: the lips stay. */
+			if (!inner || !diff || !face_mouth_inner(fm, m - 1))
+				continue;
+			sum[0] = sum[1] = sum[2] = 0;
+			for (j = -1; j <= 1; j++)
+				for (i = -1; i <= 1; i++) {
+					const uint8_t *p = c + 3 * ((size_t)(y -
+					    y0 + 1 + j) * bw + x - a + 1 + i);
+					int wt = (2 - abs(i)) * (2 - abs(j));
+
+					for (k = 0; k < 3; k++)
+						sum[k] += wt * p[k];
+				}
+			o = t->color.px + (size_t)y * t->color.stride + 4 * x;
+			for (k = 0; k < 3; k++)
+				o[k] = (uint8_t)lrintf(o[k] + (sum[k] / 16.0f -
+				    o[k]) * show * FACE_MOUTH_SOFT);
+		}
+	free(c);
+}
+
 void
 face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
     const struct mesh *cur, const struct raster_camera *cam)
@@ -437,4 +513,5 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 				    t->color.stride + 4 * (size_t)x);
 			}
 		}
+	face_mouth_smooth(fm, t, &f, show);
 }
