@@ -495,14 +495,16 @@ kannel_dlr_parse(struct kannel_dlr *d, const char *query, size_t len,
 			d->type = (int)n;
 			have_type = 1;
 		} else if (strcmp(key, "answer") == 0)
-			snprintf(d->answer, sizeof(d->answer), "%s", v);
+			snprintf(d->answer, sizeof(d->answer), "%.*s",
+			    (int)sizeof(d->answer) - 1, v);
 		else if (strcmp(key, "to") == 0 && strlen(v) < sizeof(d->to))
 			strcpy(d->to, v);
 		else if (strcmp(key, "from") == 0 &&
 		    strlen(v) < sizeof(d->from))
 			strcpy(d->from, v);
 		else if (strcmp(key, "smsc") == 0)
-			snprintf(d->smsc, sizeof(d->smsc), "%s", v);
+			snprintf(d->smsc, sizeof(d->smsc), "%.*s",
+			    (int)sizeof(d->smsc) - 1, v);
 		else if (strcmp(key, "ts") == 0)
 			d->ts = strtol(v, NULL, 10);
 	}
