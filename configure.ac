@@ -9,9 +9,9 @@ AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror parallel-tests color
 AM_SILENT_RULES([yes])
 
 AC_PROG_CC
+AC_USE_SYSTEM_EXTENSIONS
 AM_PROG_AR
 AC_PROG_RANLIB
-AC_USE_SYSTEM_EXTENSIONS
 PKG_PROG_PKG_CONFIG
 
 PKG_CHECK_MODULES([EVENT], [libevent >= 2.1 libevent_pthreads])
