@@ -558,14 +558,14 @@ create_run(struct workers_job *j, struct store *s)
 /* The upload form again, with what went wrong. */
 static void
 create_form(struct wreq *wr, int status, const char *notice,
-    const char *name, int public)
+    const char *name, int public, const char *voice)
 {
 	struct page_ctx	c;
 	struct page_out	po;
 	char		err[256];
 
 	reply_page_ctx(wr, &c);
-	reply_built(wr, page_create(&c, name, public,
+	reply_built(wr, page_create(&c, name, public, voice,
 	    wr->w->conf.limits.max_upload, notice, status, &po, err,
 	    sizeof(err)), &po, err);
 }
@@ -655,7 +655,7 @@ create_done(struct workers_job *j)
 		if (cj->status != 0) {
 			create_release(w, cj->slot);
 			create_form(wr, cj->status, cj->notice, cj->name,
-			    cj->public);
+			    cj->public, cj->voice);
 		} else {
 			d->state = CREATE_DRAFT_READY;
 			d->w = cj->w;
@@ -713,7 +713,7 @@ create_get(struct wreq *wr, const char *arg, const char *ext)
 {
 	(void)arg;
 	(void)ext;
-	create_form(wr, wr->signed_in ? 200 : 403, NULL, NULL, 0);
+	create_form(wr, wr->signed_in ? 200 : 403, NULL, NULL, 0, NULL);
 }
 
 /* A text field of the upload as a string, or "" (absent, too long). */
@@ -751,7 +751,8 @@ create_upload(struct wreq *wr, struct multipart *mp)
 	    sizeof(err)) == -1) {
 		log_info("%" PRIu64 " wapd upload-refused reason=\"%s\"",
 		    wr->id, err);
-		create_form(wr, 415, "Send the photo with this form.", NULL, 0);
+		create_form(wr, 415, "Send the photo with this form.", NULL, 0,
+		    NULL);
 		return 0;
 	}
 	lim.body = (size_t)w->conf.wapd.max_body;
@@ -774,7 +775,7 @@ create_upload(struct wreq *wr, struct multipart *mp)
 		snprintf(notice, sizeof(notice), "The form did not arrive "
 		    "whole (%s).", err);
 	create_form(wr, rv == MULTIPART_ERR_LIMIT ? 413 : 400, notice, NULL,
-	    0);
+	    0, NULL);
 	return 0;
 }
 
@@ -823,6 +824,7 @@ create_from_photo(struct wreq *wr, const char *name, int public,
 	cj->photolen = len;
 	cj->public = public;
 	snprintf(cj->name, sizeof(cj->name), "%s", name);
+	snprintf(cj->voice, sizeof(cj->voice), "%s", voice);
 	if (workers_submit(w->photo, &cj->job, create_run, create_done) ==
 	    -1) {
 		free(cj->photo);
@@ -862,18 +864,18 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 	create_field(&mp, "voice", voice, sizeof(voice));
 	if (voice[0] != '\0' && voice_menu_find(voice) == NULL) {
 		create_form(wr, 400, "Unknown voice: choose one from the list.",
-		    name, public);
+		    name, public, NULL);
 		return;
 	}
 	if (!valid_name(name, &why)) {
 		create_form(wr, 400, "Give the character a name (up to 63 "
-		    "characters).", name, public);
+		    "characters).", name, public, voice);
 		return;
 	}
 	photo = multipart_get(&mp, "photo");
 	if (photo == NULL || !photo->is_file || photo->len == 0) {
 		create_form(wr, 400, "Choose a photo of a face.", name,
-		    public);
+		    public, voice);
 		return;
 	}
 	/* Per account in the store, as the line protocol's (store_limit.h). */
@@ -881,7 +883,7 @@ create_post(struct wreq *wr, const char *arg, const char *ext)
 	    wr->user.id)) != 1) {
 		create_form(wr, rv == 0 ? 429 : 500, rv == 0 ? "That is enough "
 		    "uploads for this hour." : "Please try again later.", name,
-		    public);
+		    public, voice);
 		return;
 	}
 	create_start(wr, name, public, voice, photo);

@@ -870,7 +870,7 @@ page_web_only(const struct page_ctx *c, struct page_out *out, char *err,
 
 int
 page_create(const struct page_ctx *c, const char *name, int public,
-    long max_upload, const char *notice, int status, struct page_out *out,
+    const char *voice, long max_upload, const char *notice, int status, struct page_out *out,
     char *err, size_t errlen)
 {
 	struct view_doc	d;
@@ -884,6 +884,9 @@ page_create(const struct page_ctx *c, const char *name, int public,
 		return -1;
 	view_attr(&d, n, "name", name ? name : "");
 	view_attr_int(&d, n, "public", public ? 1 : 0);
+	/* The voice chosen before a refusal stays chosen. */
+	if (voice != NULL && *voice != '\0')
+		view_attr(&d, n, "voice", voice);
 	if (max_upload >= 1024 * 1024)
 		snprintf(max, sizeof(max), "%ld MB",
 		    max_upload / (1024 * 1024));

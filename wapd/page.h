@@ -129,7 +129,7 @@ struct page_draft {
 };
 
 int	page_create(const struct page_ctx *, const char *name, int public,
-	    long max_upload, const char *notice, int status,
+	    const char *voice, long max_upload, const char *notice, int status,
 	    struct page_out *, char *err, size_t errlen);
 int	page_mask(const struct page_ctx *, const struct page_draft *,
 	    const struct mask *m, const char *text, const char *notice,

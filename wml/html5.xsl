@@ -876,6 +876,9 @@
 						<option value="">The usual voice</option>
 						<xsl:for-each select="create/voice">
 							<option value="{@id}">
+								<xsl:if test="@id = ../@voice">
+									<xsl:attribute name="selected">selected</xsl:attribute>
+								</xsl:if>
 								<xsl:value-of select="@label"/>
 							</option>
 						</xsl:for-each>

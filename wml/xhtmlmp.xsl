@@ -546,6 +546,18 @@
 						</xsl:if>
 					</input>
 					<xsl:text> Anyone may use it</xsl:text><br/>
+					<xsl:text>Its voice:</xsl:text><br/>
+					<select name="voice">
+						<option value="">The usual voice</option>
+						<xsl:for-each select="$c/voice">
+							<option value="{@id}">
+								<xsl:if test="@id = ../@voice">
+									<xsl:attribute name="selected">selected</xsl:attribute>
+								</xsl:if>
+								<xsl:value-of select="@label"/>
+							</option>
+						</xsl:for-each>
+					</select><br/>
 					<xsl:call-template name="csrf"/>
 					<input type="submit" value="Upload"/>
 				</p>

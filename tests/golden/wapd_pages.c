@@ -408,12 +408,12 @@ G_PAGE(g_notice)
 
 G_PAGE(g_create)
 {
-	return page_create(c, NULL, 0, 10L * 1024 * 1024, NULL, 200, o, e, l);
+	return page_create(c, NULL, 0, NULL, 10L * 1024 * 1024, NULL, 200, o, e, l);
 }
 
 G_PAGE(g_create_error)
 {
-	return page_create(c, "Eileen <3 $5", 1, 10L * 1024 * 1024,
+	return page_create(c, "Eileen <3 $5", 1, "en+f3", 10L * 1024 * 1024,
 	    "That photo cannot be used: not an image.", 400, o, e, l);
 }
 

@@ -220,6 +220,9 @@ ok(r.status == 200 and 'enctype="multipart/form-data"' in r.text and
    "XHTML-MP /create: a multipart form with a file input", r)
 ok("by MMS to 54321" in r.text, "it names the short code for phones "
    "without upload", r)
+ok('<select name="voice">' in r.text and
+   '<option value="en+f3">English (UK), female</option>' in r.text,
+   "the phone's form offers a voice, as the web's", r)
 valid("create", r)
 r = req("GET", "/create", accept=WML)
 ok(r.status == 200 and r.h("Content-Type").startswith(WML) and
@@ -233,8 +236,10 @@ valid("create-anon", r)
 jpeg = open(os.path.join(PHOTOS, "astronaut-256.jpg"), "rb").read()
 csrf = csrf_of(ann.get("/create").text)
 ok(csrf is not None, "the form carries its token")
-r = ann.upload({"name": "X", "csrf": csrf}, {})
+r = ann.upload({"name": "X", "voice": "en+f3", "csrf": csrf}, {})
 ok(r.status == 400 and "Choose a photo" in r.text, "no image part: 400", r)
+ok('<option value="en+f3" selected="selected">' in r.text,
+   "the voice chosen stays chosen on the form again", r)
 valid("create-error", r)
 r = ann.upload({"name": "X", "csrf": csrf}, {"photo": (
     "n.txt", "text/plain",
@@ -247,7 +252,8 @@ r = ann.upload({"name": "X"}, {"photo": ("a.jpg", "image/jpeg", jpeg)})
 ok(r.status == 403, "no form token: 403", r)
 
 # --- Upload, the editor, the mask image ---------------------------------------
-r = ann.upload({"name": "Phone Ann", "public": "1", "csrf": csrf},
+r = ann.upload({"name": "Phone Ann", "public": "1", "voice": "en+f3",
+                "csrf": csrf},
                {"photo": ("a.jpg", "image/jpeg", jpeg)})
 m = re.search(r"/create/([a-z2-7]{26})\?s=" + ann.s, r.h("Location") or "")
 ok(r.status == 302 and m, "the upload goes to its draft (302, the session "
@@ -365,8 +371,8 @@ r = ann.get("/compose", c=str(cid))
 ok(r.status == 200 and "Phone Ann" in r.text and 'name="text"' in r.text,
    "and can be picked to send", r)
 db = sqlite3.connect(os.path.join(DATA, "livemail.db"))
-row = db.execute("SELECT mask, public, model FROM character WHERE id = ?",
-                 (cid,)).fetchone()
+row = db.execute("SELECT mask, public, model, voice FROM character "
+                 "WHERE id = ?", (cid,)).fetchone()
 db.close()
 mk = {}
 for line in (row[0] if row else "").splitlines():
@@ -376,6 +382,8 @@ for line in (row[0] if row else "").splitlines():
 ok(row and row[1] == 1 and "2.1" in mk and
    round(mk["2.1"][0]) == x0 + small and round(mk["2.1"][1]) == y0 - large,
    "stored public, with the nudged 2.1 (%s)" % (mk.get("2.1"),))
+ok(row and row[3] == "en+f3", "with the voice chosen on the phone "
+   "(%s): the draft kept it" % (row[3] if row else None,))
 out = os.path.join(PAGES, "hello.gif")
 t0 = time.time()
 p = subprocess.run([LIVEMAIL, "-D", DATA, "say", "--model",
