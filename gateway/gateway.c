@@ -54,6 +54,7 @@
 #include "linep.h"
 #include "linep_run.h"
 #include "log.h"
+#include "mask_landmark.h"
 #include "mm7.h"
 #include "notify.h"
 #include "relisten.h"
@@ -600,6 +601,9 @@ gateway_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	}
 	if (carrier_start(gw, err, errlen) == -1)
 		return -1;
+	/* The landmark model (~95 MB) now, not on the first photo. */
+	if (mask_landmark_preload("gateway") == -1)
+		log_warnx("- gateway landmark-preload-off reason=\"no thread\"");
 	log_info("- gateway listening line=%s:%d http=%s:%d carrier=%s:%d "
 	    "sessions=%d", c->gateway.line_listen.host,
 	    c->gateway.line_listen.port, c->gateway.http_listen.host,

@@ -35,6 +35,7 @@
 #include "http.h"
 #include "log.h"
 #include "longpoll.h"
+#include "mask_landmark.h"
 #include "pcache.h"
 #include "server.h"
 #include "workers.h"
@@ -112,6 +113,9 @@ wapd_start(void *arg, struct event_base *base, struct conf *c, char *err,
 	if ((w->tick = event_new(base, -1, EV_PERSIST, wapd_tick, w)) ==
 	    NULL || event_add(w->tick, &one) == -1)
 		return err_set(err, errlen, "cannot start the timer");
+	/* The landmark model (~95 MB) now, not on the first photo. */
+	if (mask_landmark_preload("wapd") == -1)
+		log_warnx("- wapd landmark-preload-off reason=\"no thread\"");
 	log_info("- wapd listening addr=%s:%d base-url=%s wml=%s",
 	    c->wapd.listen.host, c->wapd.listen.port, c->base_url, w->wml_dir);
 	return 0;

@@ -27,8 +27,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "image.h"
+#include "log.h"
 #include "mask.h"
 #include "mask_landmark.h"
 #ifdef HAVE_DLIB
@@ -110,6 +112,47 @@ mask_landmark_ready(char *err, size_t errlen)
 		snprintf(err, errlen, "%s", ml_err);
 	pthread_mutex_unlock(&ml_lock);
 	return st == 1;
+}
+
+/*
+ * The preloader takes the same lock as the first detection would, so a
+ * request that comes meanwhile waits for this load instead of starting
+ * another. At the usual priority: such a request waits on it.
+ */
+static void *
+mask_landmark_preloader(void *arg)
+{
+	const char	*who = arg;
+	struct timespec	 t0, t1;
+	char		 err[256];
+	long		 ms;
+
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	if (mask_landmark_ready(err, sizeof(err))) {
+		clock_gettime(CLOCK_MONOTONIC, &t1);
+		ms = (t1.tv_sec - t0.tv_sec) * 1000 +
+		    (t1.tv_nsec - t0.tv_nsec) / 1000000;
+		log_info("- %s landmark-model loaded ms=%ld", who, ms);
+	} else
+		log_info("- %s landmark-model unavailable reason=\"%s\" "
+		    "fallback=skin-colour", who, err);
+	return NULL;
+}
+
+int
+mask_landmark_preload(const char *who)
+{
+	pthread_attr_t	 attr;
+	pthread_t	 t;
+	int		 rv;
+
+	if (pthread_attr_init(&attr) != 0)
+		return -1;
+	(void)pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
+	rv = pthread_create(&t, &attr, mask_landmark_preloader,
+	    (void *)(uintptr_t)who) == 0 ? 0 : -1;
+	pthread_attr_destroy(&attr);
+	return rv;
 }
 
 /* Resample the grey src into dst: box average down, bilinear up. */

@@ -19,8 +19,9 @@
  * face detector and 68-point iBUG shape predictor (landmark68.h) on a
  * grey, equalised and resized copy of the photo, the 68 points mapped to
  * the 26 FDPs of mask.h, and a confidence. The model (about 95 MB) is
- * loaded once per process, on first use, under a lock; built without
- * dlib (no HAVE_DLIB) every detection says "unavailable".
+ * loaded once per process, under a lock, by mask_landmark_preload() or
+ * on first use; built without dlib (no HAVE_DLIB) every detection says
+ * "unavailable".
  */
 
 #ifndef LM_MASK_LANDMARK_H
@@ -50,6 +51,15 @@ int	mask_landmark_model(const char *path);
  * time, which takes about a second), 0 if not, with the reason in err.
  */
 int	mask_landmark_ready(char *err, size_t errlen);
+
+/*
+ * Start loading the model in a detached thread (daemons at start-up, so
+ * their first photo finds it ready), logging
+ * "- WHO landmark-model loaded ms=N" or why it is unavailable; who must
+ * outlive the thread. A detection meanwhile waits for this load. The
+ * process may exit during the load. Returns 0, or -1 if no thread.
+ */
+int	mask_landmark_preload(const char *who);
 
 /*
  * Find the face in a photo of 1, 3 or 4 channels. Returns 1 with m and

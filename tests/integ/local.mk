@@ -50,6 +50,8 @@ EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 # Characters from an XHTML-MP phone: upload, the mask image, nudges.
 TESTS += tests/integ/wapd_phone.sh
 EXTRA_DIST += tests/integ/wapd_phone.sh tests/integ/wapd_phone.py
+TESTS += tests/integ/preload.sh
+EXTRA_DIST += tests/integ/preload.sh
 # The look of every HTML5 page (wml/livemail.css) in headless Chromium.
 TESTS += tests/integ/web_look.sh
 EXTRA_DIST += tests/integ/web_look.sh tests/integ/web_look.mjs
