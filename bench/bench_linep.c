@@ -271,12 +271,35 @@ setup(const char *data)
 	fclose(fp);
 }
 
+/*
+ * Until the gateway's log (path) says the landmark model it loads at
+ * start-up is loaded or unavailable (at most 60 s): its ~95 MB are not
+ * the connections'.
+ */
+static void
+wait_model(const char *path)
+{
+	char	 line[512];
+	FILE	*fp;
+	int	 i, found = 0;
+
+	for (i = 0; i < 600 && !found; i++) {
+		if ((fp = fopen(path, "r")) != NULL) {
+			while (!found && fgets(line, sizeof(line), fp) != NULL)
+				found = strstr(line, "landmark-model ") != NULL;
+			fclose(fp);
+		}
+		if (!found)
+			usleep(100000);
+	}
+}
+
 int
 main(int argc, char *argv[])
 {
 	const char	*gateway = "./livemail-gateway";
 	char		 data[] = "/tmp/bench_linep.XXXXXX", conf[64];
-	char		 lflag[64], hflag[64], cflag[64], cmd[128];
+	char		 lflag[64], hflag[64], cflag[64], cmd[128], glog[64];
 	struct rlimit	 rl;
 	pid_t		 pid;
 	long		 before, after;
@@ -301,6 +324,7 @@ main(int argc, char *argv[])
 		return 1;
 	setup(data);
 	snprintf(conf, sizeof(conf), "%s/gw.conf", data);
+	snprintf(glog, sizeof(glog), "%s/gw.log", data);
 	lport = free_port();
 	snprintf(lflag, sizeof(lflag), "127.0.0.1:%d", lport);
 	snprintf(hflag, sizeof(hflag), "127.0.0.1:%d", free_port());
@@ -310,9 +334,9 @@ main(int argc, char *argv[])
 	addr.sin_port = htons((uint16_t)lport);
 	addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
 	if ((pid = fork()) == 0) {
-		int	devnull = open("/dev/null", O_WRONLY);
+		int	logfd = open(glog, O_WRONLY | O_CREAT | O_TRUNC, 0600);
 
-		dup2(devnull, 2);
+		dup2(logfd, 2);
 		execl(gateway, gateway, "-d", "-f", conf, "-D", data, "-L",
 		    lflag, "-H", hflag, "-C", cflag, (char *)NULL);
 		_exit(127);
@@ -321,6 +345,7 @@ main(int argc, char *argv[])
 		fprintf(stderr, "bench_linep: %s did not start\n", gateway);
 		return 1;
 	}
+	wait_model(glog);
 	/* Warm up the allocator and the store on one connection. */
 	rate("LIST\r\n", "\r\n.\r\n", 1, 0.2);
 	usleep(200000);
