@@ -976,10 +976,11 @@ face_render_sample(const struct image *im, float x, float y, uint8_t *o)
 static void
 face_render_warped(struct face_render *fr)
 {
-	const uint8_t	*reg, *cov, *pl;
-	uint8_t		*o;
-	float		 dx, dy;
-	int		 w = fr->t.color.w, x, y, in;
+	const struct face_warp	*wp = &fr->warp;
+	const uint8_t		*reg, *cov, *pl, *live;
+	uint8_t			*o;
+	float			 dx, dy;
+	int			 w = fr->t.color.w, x, y, in, gx;
 
 	for (y = fr->wy0; y < fr->wy1; y++) {
 		reg = fr->region + (size_t)y * w;
@@ -987,6 +988,9 @@ face_render_warped(struct face_render *fr)
 		o = fr->t.color.px + (size_t)y * fr->t.color.stride;
 		pl = fr->plate.px + (size_t)y * fr->plate.stride;
 		in = y >= fr->ry0 && y < fr->ry1;
+		/* face_warp_live(), its row looked up once. */
+		live = wp->moved && y / wp->cs < wp->gh ? wp->live +
+		    (size_t)(y / wp->cs) * wp->gw : NULL;
 		for (x = fr->wx0; x < fr->wx1; x++) {
 			if (cov[x])
 				continue;
@@ -995,7 +999,8 @@ face_render_warped(struct face_render *fr)
 				memcpy(o + 4 * x, pl + 4 * x, 3);
 				continue;
 			}
-			if (!face_warp_live(&fr->warp, x, y))
+			if (live == NULL || (gx = x / wp->cs) >= wp->gw ||
+			    !live[gx])
 				continue;
 			face_warp_at(&fr->warp, x + 0.5, y + 0.5, &dx, &dy);
 			if (fabsf(dx) + fabsf(dy) < 0.25f)

@@ -506,6 +506,63 @@ raster_last(int64_t e, int64_t s, int64_t len)
 }
 
 /*
+ * The same span by testing each pixel of a narrow box: the edge
+ * functions are linear, so the pixels where all three are >= 0 are one
+ * run, found exactly without the divisions above (most triangles of a
+ * face at 176x144 are a few pixels wide).
+ */
+#define RASTER_SCAN	8
+
+static inline void
+raster_row_scan(const int64_t *er, const int64_t *st, int64_t *lo,
+    int64_t *hi)
+{
+	int64_t	k, len = *hi;
+
+	*lo = 0;
+	*hi = -1;
+	for (k = 0; k <= len; k++)
+		if (er[0] + k * st[0] >= 0 && er[1] + k * st[1] >= 0 &&
+		    er[2] + k * st[2] >= 0)
+			break;
+	if (k > len)
+		return;
+	*lo = k;
+	for (k++; k <= len; k++)
+		if (er[0] + k * st[0] < 0 || er[1] + k * st[1] < 0 ||
+		    er[2] + k * st[2] < 0)
+			break;
+	*hi = k - 1;
+}
+
+/* The k in 0..len where all three edge functions e + k * s are >= 0. */
+static inline void
+raster_row(const int64_t *er, const int64_t *st, int64_t len, int64_t *lo,
+    int64_t *hi)
+{
+	int64_t	k;
+	int	i;
+
+	*lo = 0;
+	*hi = len;
+	if (len < RASTER_SCAN) {
+		raster_row_scan(er, st, lo, hi);
+		return;
+	}
+	for (i = 0; i < 3 && *lo <= *hi; i++) {
+		if (st[i] > 0) {
+			if (er[i] < 0 && (k = raster_first(er[i], st[i],
+			    len)) > *lo)
+				*lo = k;
+		} else if (st[i] < 0) {
+			if ((k = raster_last(er[i], st[i], len)) < *hi)
+				*hi = k;
+		} else if (er[i] < 0)
+			*hi = -1;
+	}
+}
+
+/*
  * Vertex v to the screen, in fixed point, with what the spans
  * interpolate; -1 when the triangle is not to be drawn.
  */
@@ -663,20 +720,7 @@ raster_tri(const struct raster_ctx *x, const struct raster_vtx *v0,
 		for (i = 0; i < 3; i++)
 			er[i] = e[i] + (int64_t)(y - ymin) * b[i] * RASTER_ONE;
 		/* The span of this row where all three functions are >= 0. */
-		lo = 0;
-		hi = xmax - xmin;
-		for (i = 0; i < 3 && lo <= hi; i++) {
-			if (st[i] > 0) {
-				if (er[i] < 0 && (k = raster_first(er[i], st[i],
-				    xmax - xmin)) > lo)
-					lo = k;
-			} else if (st[i] < 0) {
-				if ((k = raster_last(er[i], st[i],
-				    xmax - xmin)) < hi)
-					hi = k;
-			} else if (er[i] < 0)
-				hi = -1;
-		}
+		raster_row(er, st, xmax - xmin, &lo, &hi);
 		lo += xmin;
 		hi += xmin;
 		if (lo > hi)

@@ -461,14 +461,26 @@ gif_enc_show(struct gif_enc *enc, const uint8_t *rgb, char *err,
 {
 	uint8_t		*idx = enc->idx[0], *tmp;
 	const uint8_t	*c;
-	size_t		 i;
+	size_t		 i, row;
 	int		 x, y, x0, y0, x1, y1, ni, ci, first;
 
 	first = enc->nshown == 0;
 	x0 = enc->w;
 	y0 = enc->h;
 	x1 = y1 = -1;
-	for (y = 0, i = 0; y < enc->h; y++)
+	row = (size_t)enc->w * 3;
+	for (y = 0, i = 0; y < enc->h; y++) {
+		/*
+		 * A row as in the last frame is all clear, as its pixels
+		 * would be one by one below; most rows of a talking head
+		 * are, and one memcmp beats a palette look-up per pixel.
+		 */
+		if (!first && memcmp(rgb + i * 3, enc->last + i * 3,
+		    row) == 0) {
+			memset(idx + i, enc->clear, (size_t)enc->w);
+			i += (size_t)enc->w;
+			continue;
+		}
 		for (x = 0; x < enc->w; x++, i++) {
 			c = rgb + i * 3;
 			/*
@@ -497,6 +509,7 @@ gif_enc_show(struct gif_enc *enc, const uint8_t *rgb, char *err,
 				y0 = y;
 			y1 = y;
 		}
+	}
 	memcpy(enc->last, rgb, (size_t)enc->w * (size_t)enc->h * 3);
 	if (first) {
 		x0 = y0 = 0;
