@@ -361,12 +361,12 @@ video_enc_frame(struct video_enc *enc, const struct image *frame,
  * arithmetic, chroma from each 2x2 block's mean; exact, so the same on
  * every CPU, in a fraction of the scaler's exact (non-SIMD) path.
  */
-static void
-video_enc_yuv(const struct image *im, AVFrame *f)
+static inline __attribute__((always_inline)) void
+video_enc_yuv_of(const struct image *im, AVFrame *f, const int c)
 {
 	const uint8_t	*p, *q;
 	uint8_t		*yr, *u, *v;
-	int		 x, y, c = im->channels, r, g, b, k, k1, x1, y1;
+	int		 x, y, r, g, b, k, k1, x1, y1;
 
 	for (y = 0; y < im->h; y++) {
 		p = im->px + (size_t)y * im->stride;
@@ -394,6 +394,16 @@ video_enc_yuv(const struct image *im, AVFrame *f)
 			    10) + 128);
 		}
 	}
+}
+
+/* RGBA, the renderer's frames, with the channel count a constant. */
+static void
+video_enc_yuv(const struct image *im, AVFrame *f)
+{
+	if (im->channels == 4)
+		video_enc_yuv_of(im, f, 4);
+	else
+		video_enc_yuv_of(im, f, im->channels);
 }
 
 /* A frame the size of the video, converted without the scaler. */
