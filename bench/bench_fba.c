@@ -22,8 +22,10 @@
  * the Opus speech against the paper's ~50 KB, 0.3 and 13 kbit/s, and
  * the same message as 3GP and as MP4.
  * Usage: bench_fba [-g gap] [-t tol] [-q FAP=MULT,...] [-n runs]
- *     [-b runs] [-o outdir]
+ *     [-b runs] [-r 1] [-x text] [-o outdir]
  * -b: only each output's own CPU in the render budget (runs of each).
+ * -r 1: only the first table (the rate and PSNR), to try options;
+ * -x: another text than the 25-word message for it.
  */
 
 #include <sys/stat.h>
@@ -122,6 +124,7 @@ static const enum pipeline_kind all_kinds[] = {
 
 static int	runs = 7;
 static int	only_budget;	/* -b N: N runs of the 10 outputs alone */
+static int	only_rate;	/* -r 1: the first table alone */
 
 /* The message into dir once as renderd makes it: CPU seconds, or -1. */
 static double
@@ -316,17 +319,20 @@ main(int argc, char *argv[])
 	struct fba_opts		 o, lo;
 	char			 dir[512], cdir[600], err[2048];
 	const char		*quant = NULL, *odir = NULL;
+	const char		*text = FBA_PSNR_TEXT;
 	double			 secs;
 	int			 gap = -1, tol = -1, rv = 1;
 	const struct bench_opt	 opts[] = {
 		{ .ch = 'g', .i = &gap }, { .ch = 't', .i = &tol },
 		{ .ch = 'q', .s = &quant }, { .ch = 'o', .s = &odir },
 		{ .ch = 'n', .i = &runs }, { .ch = 'b', .i = &only_budget },
+		{ .ch = 'r', .i = &only_rate }, { .ch = 'x', .s = &text },
 		{ .ch = 0 }
 	};
 
 	if (bench_getopt(argc, argv, opts, "usage: bench_fba [-g gap] "
-	    "[-t tol] [-q FAP=MULT,...] [-n runs] [-b runs] [-o outdir]\n") == -1)
+	    "[-t tol] [-q FAP=MULT,...] [-n runs] [-b runs] [-r 1] "
+	    "[-x text] [-o outdir]\n") == -1)
 		return 2;
 	if (runs < 1 || runs > RUNS) {
 		fprintf(stderr, "bench_fba: -n %d: want 1 to %d\n", runs, RUNS);
@@ -350,7 +356,7 @@ main(int argc, char *argv[])
 	}
 	snprintf(cdir, sizeof(cdir), "%s/character", dir);
 	if (fba_psnr_character(BENCH_SRCDIR, "astronaut-256", cdir, &c, err,
-	    sizeof(err)) == -1 || fba_psnr_track(FBA_PSNR_TEXT, 25, &fs,
+	    sizeof(err)) == -1 || fba_psnr_track(text, 25, &fs,
 	    &secs, err, sizeof(err)) == -1) {
 		fprintf(stderr, "bench_fba: %s\n", err);
 		return 1;
@@ -372,7 +378,7 @@ main(int argc, char *argv[])
 	    rate_psnr(&c, &fs, secs, &o, "default") == 0)
 		rv = 0;
 	printf("\n");
-	if (rv == 0 && (budget_table(&c, dir) == -1 ||
+	if (rv == 0 && !only_rate && (budget_table(&c, dir) == -1 ||
 	    sizes_table(cdir, dir, &fs, secs, &c) == -1))
 		rv = 1;
 out:

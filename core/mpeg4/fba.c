@@ -50,10 +50,12 @@
  * check sum (a payload may be empty: all its bytes zeros, left off) */
 #define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + FBA_MAP_BYTES + 4)
 #define FBA_PAD		4	/* zero bytes the decoder may read past */
+/* The jaw's tolerance, eighths of a step: it moves the most pixels. */
+#define FBA_JAW_TOL	4
 /* Most error of a rebuilt viseme (63ths of a mouth) or intensity. */
 #define FBA_BLEND_TOL	12
 #ifndef FBA_SNAP
-#define FBA_SNAP	20	/* 63ths: a viseme this near whole is whole */
+#define FBA_SNAP	26	/* 63ths: a viseme this near whole is whole */
 #endif
 
 struct fba_rc {
@@ -121,6 +123,9 @@ struct fba_codec {
 	uint8_t			 vknown[FAP_VISEMES][FAP_COUNT + 1];
 	/* per frame and track: 0 no key, 1 key after a linear run, 2 smooth */
 	uint8_t			*key;
+	/* the encoder's: per track its FAPs 3..68 coded, not copies */
+	uint8_t			 tfap[FBA_TRACKS][FAP_COUNT];
+	int			 ntfap[FBA_TRACKS];
 };
 
 static const uint32_t *
@@ -768,7 +773,16 @@ fba_opts_init(struct fba_opts *o)
 {
 	memset(o, 0, sizeof(*o));
 	o->gap = FBA_MAX_INTRA;
-	o->tol = 3;
+	o->tol = 4;
+	/*
+	 * Coarser than the table's default where bench/bench_fba finds the
+	 * render does not tell: the lower lip's middle, the left corner,
+	 * the chin and the right brow's middle (the stream says so).
+	 */
+	o->quant[5] = 96;
+	o->quant[6] = 80;
+	o->quant[17] = 96;
+	o->quant[35] = 72;
 }
 
 static void
@@ -977,71 +991,114 @@ fba_track_mask_eq(const struct fap_frame *x, const struct fap_frame *y,
 
 /*
  * May track t at frames a+1 .. b-1 of fs be rebuilt from keys a and b
- * of w (fs as coded: its visemes snapped)?
+ * of w (fs as coded: its visemes snapped)? If so *sse is the squared
+ * error of the run, in steps.
  */
 static int
 fba_seg_ok(const struct fba_codec *c, const struct fap_stream *fs,
     const struct fap_stream *w, const int32_t *q, int t, size_t a, size_t b,
-    int tol, int smooth)
+    int tol, int smooth, double *sse)
 {
 	const struct fap_frame	*fa = &w->frames[a], *fb = &w->frames[b];
 	size_t			 i, nq = FAP_COUNT + 1;
 	int32_t			 v, lim;
-	int			 j;
+	double			 d;
+	int			 j, k;
 
+	*sse = 0;
 	for (i = a + 1; i < b; i++) {
 		const struct fap_frame	*f = &fs->frames[i];
 
 		if (t == 0 && !fba_high_ok(fa, fb, f, a, b, i, smooth, tol))
 			return 0;
-		for (j = 3; j <= FAP_COUNT; j++) {
-			if (fba_track(j) != t || !f->set[j] || c->copy[j])
+		for (k = 0; k < c->ntfap[t]; k++) {
+			j = c->tfap[t][k];
+			if (!f->set[j])
 				continue;
 			v = fba_interp(q[a * nq + j] * c->step[j],
 			    q[b * nq + j] * c->step[j], a, b, i, smooth);
 			lim = (int32_t)((int64_t)tol * c->step[j] / 4);
+			if (j == 3 && lim > FBA_JAW_TOL * c->step[j] / 8)
+				lim = FBA_JAW_TOL * c->step[j] / 8;
 			if (abs(v - f->value[j]) > lim)
 				return 0;
+			d = (double)(v - f->value[j]) / c->step[j];
+			*sse += d * d;
 		}
 	}
 	return 1;
 }
 
+/* Runs past a failed one that the key planner still tries. */
+#define FBA_PLAN_LOOK	2
+
+/* The best way (fewest keys, then least error) to reach each frame. */
+struct fba_plan {
+	size_t	keys, from;
+	double	sse;
+	int	mode;		/* 1 linear, 2 smooth before the key */
+};
+
 /*
- * The keys of track t (c->key, 1 linear or 2 smooth before them): from
- * each key the farthest next one whose run rebuilds within the
- * tolerance, never across a change of the track's mask.
+ * The keys of track t (c->key, 1 linear or 2 smooth before them): the
+ * fewest keys whose runs all rebuild within the tolerance, never across
+ * a change of the track's mask, and of those the least squared error
+ * (a shortest path over the frames; livemail-fba(5)).
  */
 static void
 fba_plan_track(struct fba_codec *c, const struct fap_stream *fs,
-    const struct fap_stream *w, const int32_t *q, int t, int tol)
+    const struct fap_stream *w, const int32_t *q, int t, int tol,
+    struct fba_plan *p)
 {
-	size_t	a = 0, b, best, lim, n = fs->nframes;
-	int	bm, m;
+	size_t	a, b, lim, n = fs->nframes, miss;
+	double	e, best;
+	int	m, bm;
 
 	c->key[t] = 1;
-	while (a + 1 < n) {
+	if (n == 0)
+		return;
+	for (b = 0; b < n; b++)
+		p[b].keys = SIZE_MAX;
+	p[0].keys = 1;
+	p[0].sse = 0;
+	for (a = 0; a + 1 < n; a++) {
+		if (p[a].keys == SIZE_MAX)
+			continue;
 		lim = fba_key_limit(c, a);
-		best = a + 1;
-		bm = 1;
-		for (b = a + 1; b <= lim; b++) {
-			if (!fba_track_mask_eq(&fs->frames[a], &fs->frames[b],
-			    t))
+		/* The next frame may always be a key; no run past a change. */
+		for (b = a + 1, miss = 0; b <= lim && miss <= FBA_PLAN_LOOK &&
+		    (b == a + 1 || fba_track_mask_eq(&fs->frames[a],
+		    &fs->frames[b - 1], t)); b++) {
+			if (b > a + 1 && !fba_track_mask_eq(&fs->frames[a],
+			    &fs->frames[b], t))
 				break;
-			if (b == a + 1)
-				continue;
+			best = -1;
+			bm = 1;
 			for (m = 1; m <= 2; m++)
-				if (fba_seg_ok(c, fs, w, q, t, a, b, tol,
-				    m - 1))
-					break;
-			if (m > 2)
-				break;
-			best = b;
-			bm = m;
+				if (b == a + 1 ? (e = 0, m == 1) :
+				    fba_seg_ok(c, fs, w, q, t, a, b, tol, m - 1,
+				    &e))
+					if (best < 0) {
+						best = e;
+						bm = m;
+					}
+			if (best < 0) {
+				miss++;
+				continue;
+			}
+			miss = 0;
+			best += p[a].sse;
+			if (p[a].keys + 1 < p[b].keys || (p[a].keys + 1 ==
+			    p[b].keys && best < p[b].sse)) {
+				p[b].keys = p[a].keys + 1;
+				p[b].sse = best;
+				p[b].from = a;
+				p[b].mode = bm;
+			}
 		}
-		c->key[best * FBA_TRACKS + (size_t)t] = (uint8_t)bm;
-		a = best;
 	}
+	for (b = n - 1; b > 0; b = p[b].from)
+		c->key[b * FBA_TRACKS + (size_t)t] = (uint8_t)p[b].mode;
 }
 
 static int
@@ -1201,6 +1258,7 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 	struct fap_stream	 w;
 	struct fba_opts		 def;
 	struct fba_codec	*c;
+	struct fba_plan		*plan;
 	struct wbuf		 b, pay;
 	int32_t			*q;
 	size_t			 i, nq = FAP_COUNT + 1;
@@ -1216,9 +1274,10 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 	q = calloc(fs->nframes, nq * sizeof(*q));
 	wbuf_init(&b);
 	wbuf_init(&pay);
+	plan = calloc(fs->nframes ? fs->nframes : 1, sizeof(*plan));
 	if (fba_snap(fs, o->lossless ? -1 : FBA_SNAP, &w) == -1)
 		w.frames = NULL;
-	if (c == NULL || q == NULL || w.frames == NULL ||
+	if (c == NULL || q == NULL || w.frames == NULL || plan == NULL ||
 	    (c->key = calloc(fs->nframes, FBA_TRACKS)) == NULL) {
 		err_set(err, errlen, "out of memory");
 		goto done;
@@ -1235,8 +1294,13 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 			if (fs->frames[i].set[j] && !c->copy[j])
 				q[i * nq + j] = fba_quant(fs->frames[i].value[j],
 				    c->step[j], fap_def(j)->max);
+	for (j = 3; j <= FAP_COUNT; j++)
+		if (c->map[j] && !c->copy[j])
+			c->tfap[fba_track(j)][c->ntfap[fba_track(j)]++] =
+			    (uint8_t)j;
 	for (t = 0; t < FBA_TRACKS; t++)
-		fba_plan_track(c, fs, &w, q, t, o->lossless ? 0 : o->tol);
+		fba_plan_track(c, fs, &w, q, t, o->lossless ? 0 : o->tol,
+		    plan);
 	fba_models_init(&c->m);
 	fba_payload(c, &w, q, &pay);
 	fba_header(&b, c, fs, (uint32_t)llround(fs->fps * 1000));
@@ -1260,6 +1324,7 @@ done:
 		free(c->key);
 	free(c);
 	free(q);
+	free(plan);
 	free(w.frames);
 	return rv;
 }
