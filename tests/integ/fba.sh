@@ -37,6 +37,16 @@ print("%.3f" % (int(sys.argv[1]) * 8 / float(sys.argv[2]) / 1000))' \
     "$bytes" "$secs") kbit/s"
 [ "$bytes" -gt 100 ] && [ "$bytes" -lt "$(wc -c <"$tmp/m.fap")" ]
 ok $? "the .fba is a fraction of the .fap ($bytes bytes)"
+# The product's stream, as say and renderd write it, against the
+# paper's 0.3 kbit/s (issue 14): at 25 fps and at renderd's 12.
+python3 -c 'import sys; sys.exit(int(sys.argv[1]) * 8 / float(sys.argv[2]) >
+    300)' "$bytes" "$secs"
+ok $? "say --fps 25 --out m.fba: $bytes bytes for $secs s <= 0.3 kbit/s"
+"$LM" say --model "$tmp/ch" --text "$text" --out "$tmp/m12.fba" 2>"$tmp/err"
+b12=$(wc -c <"$tmp/m12.fba")
+python3 -c 'import sys; sys.exit(int(sys.argv[1]) * 8 / float(sys.argv[2]) >
+    300)' "$b12" "$secs"
+ok $? "say --out m.fba at the default 12 fps: $b12 bytes <= 0.3 kbit/s"
 
 # Three streams: speech (lossy), emoticons at 12 fps (FAP 2), Xface's hand
 # gesture losslessly.

@@ -87,10 +87,12 @@ fba_psnr_track(const char *text, int fps, struct fap_stream *fs,
 	struct speech_opts	so;
 	struct speech_result	sr;
 	struct anim_opts	ao;
+	static int		inited;	/* espeak-ng: once a process */
 	int			rv;
 
-	if (speech_init(NULL, err, errlen) == -1)
+	if (!inited && speech_init(NULL, err, errlen) == -1)
 		return -1;
+	inited = 1;
 	speech_opts_init(&so);
 	memset(&sr, 0, sizeof(sr));
 	if (speech_synth(text, &so, &sr, err, errlen) == -1)

@@ -45,6 +45,44 @@ rm_dir(const char *dir)
 	return system(cmd);
 }
 
+/* A second 25-word text, other words and voice pace (issue 14). */
+#define T_FBA_TEXT2	"The meeting moved to Thursday at nine. Please send " \
+	"me the quarterly report before lunch, and remind Peter Smith " \
+	"about the new office keys, thanks."
+
+/* The second text as the player deforms it: its rate and PSNR. */
+static void
+other_text(const struct character *c)
+{
+	struct fap_stream	 fs, dec;
+	uint8_t			*buf = NULL;
+	size_t			 len = 0, worst;
+	double			 secs, kbps, avg, min;
+	char			 err[2048];
+
+	if (fba_psnr_track(T_FBA_TEXT2, 25, &fs, &secs, err,
+	    sizeof(err)) == -1 || fba_encode(&fs, NULL, &buf, &len, err,
+	    sizeof(err)) == -1) {
+		tap_ok(0, "another 25-word text: %s", err);
+		return;
+	}
+	kbps = len * 8 / ((double)fs.nframes / fs.fps) / 1000;
+	tap_ok(kbps <= T_FBA_KBPS_MAX, "another 25-word text, %.2f s: %zu "
+	    "bytes, %.3f kbit/s <= 0.3", secs, len, kbps);
+	if (fba_decode(buf, len, &dec, err, sizeof(err)) == -1 ||
+	    fba_psnr_compare(c, &fs, &dec, 176, 144, FBA_PSNR_RENDER, &avg,
+	    &min, &worst, err, sizeof(err)) == -1)
+		tap_ok(0, "another text: %s", err);
+	else {
+		tap_ok(avg >= 35 && min >= 30, "another text as the player "
+		    "deforms: PSNR %.2f dB over all frames (>= 35), worst "
+		    "frame %zu %.2f dB (>= 30)", avg, worst, min);
+		fap_stream_free(&dec);
+	}
+	free(buf);
+	fap_stream_free(&fs);
+}
+
 int
 main(void)
 {
@@ -96,6 +134,7 @@ main(void)
 	tap_ok(fba_psnr_compare(&c, &fs, &fs, 176, 144, FBA_PSNR_RENDER, &avg,
 	    &min, &worst, err, sizeof(err)) == 0 && min == 99, "the "
 	    "measure: the exact track against itself is identical");
+	other_text(&c);
 	fap_stream_free(&dec);
 	fap_stream_free(&fs);
 	character_free(&c);
