@@ -44,8 +44,13 @@ helper_open(const char *data)
 {
 	struct store	*s;
 	char		 path[1024], err[1024];
+	const char	*db = getenv("LM_TEST_DATABASE");
 
-	snprintf(path, sizeof(path), "%s/livemail.db", data);
+	/* LM_TEST_DATABASE (tests/integ/store_pg.sh): that store instead. */
+	if (db != NULL && strncmp(db, "postgresql://", 13) == 0)
+		snprintf(path, sizeof(path), "%s", db);
+	else
+		snprintf(path, sizeof(path), "%s/livemail.db", data);
 	if ((s = store_open(path, err, sizeof(err))) == NULL) {
 		fprintf(stderr, "linep_helper: %s\n", err);
 		exit(1);

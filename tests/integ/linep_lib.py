@@ -15,6 +15,7 @@ import time
 import urllib.error
 import urllib.request
 
+import db_lib
 from wait_lib import log_count, wait_log, wait_port  # noqa: F401
 
 B = os.environ.get("top_builddir", ".")
@@ -61,8 +62,37 @@ def free_port():
     return port
 
 
+# On PostgreSQL (LM_TEST_DATABASE) each Gateway's data folder has its
+# own database: the first the one given, the next ones made beside it.
+URIS = {}
+
+
+def store_uri(data):
+    """The postgresql:// URI of data's store; "" on SQLite."""
+    if not db_lib.pg():
+        return ""
+    if data not in URIS:
+        uri = db_lib.PG
+        if URIS:
+            name = "%s_g%d" % (uri.rsplit("/", 1)[1].split("?")[0],
+                               len(URIS))
+            db_lib.query(None, "CREATE DATABASE " + name)
+            uri = uri.rsplit("/", 1)[0] + "/" + name
+        URIS[data] = uri
+    return URIS[data]
+
+
+def store_query(data, sql, args=()):
+    """sql's rows in data's store, on either back end (db_lib)."""
+    return db_lib.query(os.path.join(data, "livemail.db"), sql, args,
+                        store_uri(data))
+
+
 def helper(*args):
-    return subprocess.run([HELPER] + [str(a) for a in args],
+    env = dict(os.environ)
+    if len(args) > 1 and db_lib.pg():
+        env["LM_TEST_DATABASE"] = store_uri(str(args[1]))
+    return subprocess.run([HELPER] + [str(a) for a in args], env=env,
                           capture_output=True, text=True, timeout=120)
 
 
@@ -87,6 +117,8 @@ class Gateway:
         with open(self.conf, "w") as f:
             f.write('server-name "lm-test"\n'
                     "gateway {\n%s\n}\nlimits {\n%s\n}\n" % (gateway, limits))
+            if store_uri(self.data):
+                f.write('database "%s"\n' % store_uri(self.data))
         self.logpath = os.path.join(self.tmp, "gw.log")
         pre = None
         if nofile:
@@ -118,7 +150,9 @@ class Gateway:
         env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + \
             ":detect_leaks=0"
         return subprocess.Popen(
-            [os.path.join(B, "livemail-renderd"), "-d", "-D", self.data,
+            [os.path.join(B, "livemail-renderd"), "-d"] +
+            (["-f", self.conf] if store_uri(self.data) else []) +
+            ["-D", self.data,
              "-w", str(workers)], env=env,
             stderr=open(os.path.join(self.tmp, "rd.log"), "w"))
 
@@ -255,8 +289,4 @@ def make_character(c, name="Astro"):
 
 def break_store(data):
     """Make every SEND fail inside the store (a 500 for the client)."""
-    import sqlite3
-    db = sqlite3.connect(os.path.join(data, "livemail.db"), timeout=10)
-    db.execute("ALTER TABLE job RENAME TO job_broken_by_test")
-    db.commit()
-    db.close()
+    store_query(data, "ALTER TABLE job RENAME TO job_broken_by_test")

@@ -11,7 +11,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from linep_lib import (HELPER, OWNER, PAGE, TOKEN, USER, Gateway,  # noqa
-                       Tap, break_store, helper, photo)
+                       Tap, break_store, helper, photo,
+                       store_query)
 
 t = Tap()
 BLOCKED = "+385990000003"
@@ -113,16 +114,14 @@ t.eq(c.cmd("SEND %s - %s" % (ids["PUBLIC"], "ž" * 1001)),
 r = c.cmd("SEND %s - %s" % (ids["PUBLIC"], "ž" * 1000))
 t.ok(TOKEN.match(r or ""), "SEND with 1000 characters (2000 bytes)", r)
 # SEND's voice=NAME word: kept in the message for renderd; unknown: 400.
-import sqlite3  # noqa: E402
 rv = c.cmd("SEND %s - voice=hr+f3 Bok, kako si?" % ids["PUBLIC"])
-vdb = sqlite3.connect(os.path.join(gw.data, "livemail.db"), timeout=10)
-row = vdb.execute("SELECT voice, text FROM message WHERE token = ?",
-                  ((rv or "")[3:],)).fetchone()
+row = (store_query(gw.data, "SELECT voice, text FROM message WHERE token = ?",
+                   ((rv or "")[3:],)) or [None])[0]
 t.ok(TOKEN.match(rv or "") and row == ("hr+f3", "Bok, kako si?"),
      "SEND voice=hr+f3: the message keeps the voice, the text without the word", row)
-row = vdb.execute("SELECT voice FROM message WHERE token = ?", (msg,)).fetchone()
+row = (store_query(gw.data, "SELECT voice FROM message WHERE token = ?",
+                   (msg,)) or [None])[0]
 t.ok(row == ("en",), "SEND without voice=: default-voice", row)
-vdb.close()
 t.eq(c.cmd("SEND %s - voice=klingonx Qapla" % ids["PUBLIC"]),
      'ERR 400 unknown voice "klingonx" (VOICES lists them)',
      "SEND with an unknown voice: 400 naming it")

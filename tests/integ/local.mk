@@ -45,6 +45,7 @@ EXTRA_DIST += tests/integ/say.sh
 # the whole web client in headless Chromium with wapd and renderd.
 TESTS += tests/integ/wapd_create.sh tests/integ/web_chromium.sh
 EXTRA_DIST += tests/integ/wapd_lib.py tests/integ/wait_lib.py
+EXTRA_DIST += tests/integ/db_lib.py
 EXTRA_DIST += tests/integ/wapd_create.sh tests/integ/wapd_create.py \
 	tests/integ/web_chromium.sh tests/integ/web_chromium.mjs
 # Characters from an XHTML-MP phone: upload, the mask image, nudges.

@@ -104,7 +104,7 @@ ok $? "the supervisor requeued the dead worker's job"
 ! grep -q "large-output" "$tmp/rd.log"
 ok $? "no large-output warning for short messages"
 big=$(python3 -c "print(('Happy birthday to you, my friend. ' * 30)[:990])")
-tb=$("$LM" -D "$D" send --from +385911234567 --character "$id" --text "$big")
+tb=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "$big")
 wait_state "$tb" ready 90 &&
     grep -q "job-[0-9]* render large-output kind=gif bytes=[0-9]* limit=1048576" \
     "$tmp/rd.log"

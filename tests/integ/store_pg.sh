@@ -21,8 +21,10 @@ for t in t_store t_store_carrier t_store_limit t_store_login t_store_wapd \
 	ok $? "$t on PostgreSQL ran its checks ($total)"
 done
 
-# The integration tests of renderd on PostgreSQL (LM_TEST_DATABASE).
-for t in renderd.sh; do
+# The integration tests of renderd, the line protocol and wapd on
+# PostgreSQL (LM_TEST_DATABASE; the Python ones look in through db_lib).
+for t in renderd.sh linep_tcp.sh linep_http.sh linep_render.sh \
+    wapd_http.sh; do
 	LM_TEST_DATABASE=$(pg_db "i_${t%.sh}") sh "$top_srcdir/tests/integ/$t" \
 	    >"$tmp/$t.out" 2>&1
 	rc=$?

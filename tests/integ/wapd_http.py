@@ -8,13 +8,13 @@ import re
 import signal
 import socket
 import subprocess
-import sqlite3
 import sys
 import threading
 import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import db_lib  # noqa
 from wapd_lib import (CookieJar, done, log_count, ok, Resp,  # noqa
                       wait_log, wait_port)
 
@@ -76,12 +76,14 @@ def session_of(location):
 
 def otp_mts(msisdn):
     """The SMS wapd queued for the gateway with msisdn's codes, oldest first."""
-    db = sqlite3.connect(os.environ["DB_a"])
-    try:
-        return db.execute("SELECT id, text, state FROM mt WHERE kind = 'otp'"
-                          " AND dest = ? ORDER BY id", (msisdn,)).fetchall()
-    finally:
-        db.close()
+    return store_a("SELECT id, text, state FROM mt WHERE kind = 'otp'"
+                   " AND dest = ? ORDER BY id", (msisdn,))
+
+
+def store_a(sql, args=()):
+    """sql's rows in A's store, SQLite or PostgreSQL (DB_URI_a)."""
+    return db_lib.query(os.environ["DB_a"], sql, args,
+                        os.environ.get("DB_URI_a"))
 
 
 def otp_code(row):
@@ -90,8 +92,37 @@ def otp_code(row):
     return m.group(1) if m else None
 
 
+class PgListen:
+    """Stand in for livemail-gateway on PostgreSQL: a psql LISTENing on
+    the MT channel; recv() the payload of the first notification."""
+
+    def __init__(self, uri):
+        self.p = subprocess.Popen(["psql", "-X", "-q", uri],
+                                  stdin=subprocess.PIPE,
+                                  stdout=subprocess.PIPE, text=True)
+        self.p.stdin.write("LISTEN lm_mt;\n")
+        self.p.stdin.flush()
+
+    def recv(self, n):
+        self.p.stdin.write("SELECT 1;\n")
+        self.p.stdin.flush()
+        end = time.time() + 5
+        while time.time() < end:
+            line = self.p.stdout.readline()
+            m = re.search(r'notification "lm_mt" with payload "(\d+)"', line)
+            if m:
+                return ("mt " + m.group(1)).encode()
+        raise OSError("no notification on lm_mt")
+
+    def close(self):
+        self.p.stdin.close()
+        self.p.wait()
+
+
 def gateway_socket():
     """Stand in for livemail-gateway: its socket in A's notify folder."""
+    if os.environ.get("DB_URI_a"):
+        return PgListen(os.environ["DB_URI_a"]), None
     d = os.path.join(os.path.dirname(os.environ["DB_a"]), "notify")
     os.makedirs(d, mode=0o700, exist_ok=True)
     path = os.path.join(d, "gateway-%d.sock" % os.getpid())
@@ -213,7 +244,8 @@ ok(r.status == 302 and session_of(r.h("Location")), "right code: signed in", r)
 r = post(A, vpath, {"code": code}, accept=WML)
 ok(r.status == 400, "a code works once", r)
 gw_sock.close()
-os.unlink(gw_path)
+if gw_path:
+    os.unlink(gw_path)
 r = post(A, "/signup", {"n": "+385911234567", "pin": "1234"}, accept=WML)
 ok(r.status == 409, "sign-up of a verified number: 409", r)
 web = Web(A)
@@ -223,6 +255,7 @@ r = web.post("/signup", {"email": "new@example.org", "password": "long enough",
 ok(r.status == 202 and not web.jar.get("lm"),
    "web sign-up with e-mail and password: a link to prove it first", r)
 cli = subprocess.run([os.path.join(os.environ["top_builddir"], "livemail"),
+                      "-f", os.environ["CONF_a"],
                       "-D", os.path.dirname(os.environ["DB_a"]), "user",
                       "verify", "--email", "new@example.org"],
                      capture_output=True, text=True)
@@ -304,7 +337,7 @@ loc = r.h("Location")
 tok = re.search(r"/p/([a-z2-7]{26})$", loc)
 ok(r.status == 303 and tok, "send: 303 to the progress page", r)
 tok = tok.group(1) if tok else ""
-db = sqlite3.connect(os.environ["DB_a"])
+db = db_lib.connect(os.environ["DB_a"], os.environ.get("DB_URI_a"))
 row = db.execute("SELECT m.text, j.state FROM message m JOIN job j ON j.message = m.id"
                  " WHERE m.token = ?", (tok,)).fetchone()
 ok(row is not None and row[0] == "Price $5 & more" and row[1] == 0,
@@ -502,7 +535,7 @@ leaks = [l for l in log.splitlines() if "code=" in l or any(
     c and re.search(r"(?<!\d)%s(?!\d)" % c, l) for c in otp_codes)]
 ok(otp_codes and None not in otp_codes and "otp-issued msisdn=+38598111222 mt=" in log and
    not leaks, "no log line (-v) holds a one-time code", leaks)
-db = sqlite3.connect(os.environ["DB_a"])
+db = db_lib.connect(os.environ["DB_a"], os.environ.get("DB_URI_a"))
 ok(db.execute("SELECT count(*) FROM user WHERE msisdn = '+38598777666'").fetchone()[0] == 1,
    "what it accepted is in the store")
 

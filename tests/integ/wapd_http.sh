@@ -17,9 +17,20 @@ ss = [socket.socket() for _ in range(3)]
 for s in ss: s.bind(("127.0.0.1", 0))
 print(" ".join(str(s.getsockname()[1]) for s in ss))')
 PA=$1 PB=$2 PC=$3
+# LM_TEST_DATABASE (tests/integ/store_pg.sh): a on that PostgreSQL
+# database, b and c on two made beside it; DB_URI_a for the checks.
+DB_URI_a=${LM_TEST_DATABASE:-}
 for d in a b c; do
 	mkdir -p "$tmp/$d"
-	"$B/tests/golden/wapd_pages" seed "$tmp/$d/livemail.db" >"$tmp/$d/seed" ||
+	db="$tmp/$d/livemail.db"
+	if [ -n "$DB_URI_a" ]; then
+		db=$DB_URI_a
+		[ $d = a ] || { psql -Xq "$DB_URI_a" -c "CREATE DATABASE \
+		    ${DB_URI_a##*/}_$d" && db=${DB_URI_a}_$d; } ||
+		    missing "cannot create a database beside $DB_URI_a"
+	fi
+	eval DB_$d=\$db
+	"$B/tests/golden/wapd_pages" seed "$db" >"$tmp/$d/seed" ||
 	    missing "wapd_pages cannot seed a store"
 done
 # a: the main one (only messages-per-hour low); b: requests 8 and
@@ -57,6 +68,8 @@ limits {
 CONF
 export LIVEMAIL_WML_DIR="$top_srcdir/wml"
 for d in a b c; do
+	eval "db=\$DB_$d"
+	[ -z "$DB_URI_a" ] || printf 'database "%s"\n' "$db" >>"$tmp/$d.conf"
 	eval port=\$P$(echo $d | tr a-c A-C)
 	"$B/livemail-wapd" -d -v -f "$tmp/$d.conf" -D "$tmp/$d" \
 	    -u "http://127.0.0.1:$port" 2>"$tmp/$d.log" &
@@ -65,5 +78,5 @@ for d in a b c; do
 done
 export PA PB PC PID_a PID_b PID_c
 export LOG_a="$tmp/a.log" LOG_b="$tmp/b.log" LOG_c="$tmp/c.log"
-export SEED="$tmp/a/seed" DB_a="$tmp/a/livemail.db"
+export SEED="$tmp/a/seed" DB_a="$tmp/a/livemail.db" DB_URI_a CONF_a="$tmp/a.conf"
 "$PY" "$top_srcdir/tests/integ/wapd_http.py"
