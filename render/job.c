@@ -162,6 +162,38 @@ job_folder(struct store *s, const struct store_character *ch,
 	return store_media_get_files(s, ch->id, mdir, character_files);
 }
 
+/* Each output of the job into the store as the message's media. */
+static int
+job_store_outs(struct store *s, const struct store_job *job, int64_t msg,
+    char paths[][CONF_PATH + 96], char *reason, size_t reasonlen)
+{
+	size_t	i;
+
+	for (i = 0; i < JOB_NKINDS; i++) {
+		uint8_t	*buf;
+		size_t	 len;
+
+		if (job_slurp(paths[i], &buf, &len) == -1) {
+			snprintf(reason, reasonlen, "output lost");
+			return RENDER_JOB_RETRY;
+		}
+		/* Over 1 MB a GIF goes by no MMS and few mailboxes: say so. */
+		if (job_kinds[i] == PIPELINE_GIF && len > JOB_GIF_LARGE)
+			log_warnx("job-%" PRId64 " render large-output kind=gif "
+			    "bytes=%zu limit=%d message=%" PRId64, job->id, len,
+			    JOB_GIF_LARGE, msg);
+		if (store_media_put(s, msg, 0, pipeline_kind_ext(job_kinds[i]),
+		    pipeline_kind_mime(job_kinds[i]), buf, len) != 0) {
+			free(buf);
+			snprintf(reason, reasonlen, "store: %s",
+			    store_errmsg(s));
+			return RENDER_JOB_RETRY;
+		}
+		free(buf);
+	}
+	return RENDER_JOB_OK;
+}
+
 int
 render_job_run(const struct conf *conf, struct store *s,
     const struct store_job *job, struct render_job_times *t, char *reason,
@@ -242,30 +274,9 @@ render_job_run(const struct conf *conf, struct store *s,
 	t->encode = st.t_encode;
 	t1 = clock_mono_sec();
 	store_message_progress(s, m->id, STORE_MSG_RENDERING, 90, NULL);
-	for (i = 0; i < JOB_NKINDS; i++) {
-		uint8_t	*buf;
-		size_t	 len;
-
-		if (job_slurp(paths[i], &buf, &len) == -1) {
-			snprintf(reason, reasonlen, "output lost");
-			rv = RENDER_JOB_RETRY;
-			goto done;
-		}
-		/* Over 1 MB a GIF goes by no MMS and few mailboxes: say so. */
-		if (job_kinds[i] == PIPELINE_GIF && len > JOB_GIF_LARGE)
-			log_warnx("job-%" PRId64 " render large-output kind=gif "
-			    "bytes=%zu limit=%d message=%" PRId64, job->id, len,
-			    JOB_GIF_LARGE, m->id);
-		if (store_media_put(s, m->id, 0, pipeline_kind_ext(job_kinds[i]),
-		    pipeline_kind_mime(job_kinds[i]), buf, len) != 0) {
-			free(buf);
-			snprintf(reason, reasonlen, "store: %s",
-			    store_errmsg(s));
-			rv = RENDER_JOB_RETRY;
-			goto done;
-		}
-		free(buf);
-	}
+	if ((rv = job_store_outs(s, job, m->id, paths, reason,
+	    reasonlen)) != RENDER_JOB_OK)
+		goto done;
 	if (job_model(s, m->character, mdir, err, sizeof(err)) == -1) {
 		/* The 2D media stand without it: say so, do not fail. */
 		log_warnx("job-%" PRId64 " render model reason=\"%s\"",
