@@ -66,8 +66,27 @@ done_testing() {
 	[ "$failures" -eq 0 ]
 }
 # A free TCP port on 127.0.0.1 (the kernel picks one; a small race).
+# A port below the kernel's ephemeral range (32768-60999 on Linux), so
+# no other test's outgoing connection can take it between our pick and
+# the server's bind (Kannel's fake SMSC binds 0.0.0.0 without
+# SO_REUSEADDR); checked free on every address.
 free_port() {
-	python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
+	python3 -c '
+import random, socket
+for _ in range(200):
+    p = random.randint(20000, 32767)
+    s = socket.socket()
+    try:
+        s.bind(("0.0.0.0", p))
+    except OSError:
+        continue
+    finally:
+        s.close()
+    print(p)
+    break
+else:
+    raise SystemExit("no free port in 20000-32767")
+'
 }
 # Wait until something listens on 127.0.0.1:$1 (at most $2 seconds);
 # wait_closed: until nothing does any more.
