@@ -106,7 +106,11 @@ fuzz_one(const char *text, size_t len, const struct linep_limits *lim)
 	}
 	/* The same parser: rebuild the line and parse it again. */
 	if (c.verb == SMSCMD_SEND || c.verb == SMSCMD_STATUS) {
-		if (c.verb == SMSCMD_SEND)
+		/* A text that starts with voice= needs the word (contract). */
+		if (c.verb == SMSCMD_SEND && r->voice != NULL)
+			n = snprintf(line, sizeof(line), "SEND %s %s voice=%s %s",
+			    r->argv[0], r->argv[1], r->voice, r->text);
+		else if (c.verb == SMSCMD_SEND)
 			n = snprintf(line, sizeof(line), "SEND %s %s %s",
 			    r->argv[0], r->argv[1], r->text);
 		else
@@ -120,6 +124,9 @@ fuzz_one(const char *text, size_t len, const struct linep_limits *lim)
 		for (i = 0; i < r->argc; i++)
 			if (strcmp(again.argv[i], r->argv[i]) != 0)
 				abort();
+		if ((again.voice == NULL) != (r->voice == NULL) ||
+		    (r->voice != NULL && strcmp(again.voice, r->voice) != 0))
+			abort();
 	}
 }
 
