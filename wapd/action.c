@@ -995,19 +995,26 @@ action_delete_character(struct wreq *wr, const char *arg, const char *ext)
 static void
 action_preview_send(struct wreq *wr, const char *token, const char *ext)
 {
+	struct store_message	*m;
+
 	(void)ext;
 	wr->act = WREQ_PREVIEW_SEND;
 	if (!wr->user.verified) {
 		reply_notice(wr, 403, "Verify your number or address first.");
 		return;
 	}
-	/* reply_message() hides another's preview: 404. */
-	if ((wr->a_msg = reply_message(wr, token, "No such preview.")) == NULL)
+	/*
+	 * reply_message() hides another's preview: 404, and frees wr with
+	 * its reply, so its answer goes to a local first.
+	 */
+	if ((m = reply_message(wr, token, "No such preview.")) == NULL)
 		return;
-	if (!wr->a_msg->preview) {
+	if (!m->preview) {
+		free(m);
 		reply_notice(wr, 404, "This message has gone already.");
 		return;
 	}
+	wr->a_msg = m;
 	action_submit(wr, WREQ_PREVIEW_SEND);
 }
 
