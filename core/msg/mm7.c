@@ -1094,6 +1094,24 @@ mm7_cid_eq(const char *a, const char *b)
 }
 
 /*
+ * The first multipart delimiter dash (dl bytes) in p..end: at the very
+ * start or at the start of a line after a preamble; NULL if none.
+ */
+static const uint8_t *
+mm7_first_delim(const uint8_t *p, const uint8_t *end, const char *dash,
+    size_t dl)
+{
+	const uint8_t	*q;
+
+	if ((size_t)(end - p) >= dl && memcmp(p, dash, dl) == 0)
+		return p;
+	for (q = p; (q = memchr(q, '\n', (size_t)(end - q))) != NULL; q++)
+		if ((size_t)(end - q - 1) >= dl && memcmp(q + 1, dash, dl) == 0)
+			return q + 1;
+	return NULL;
+}
+
+/*
  * The SOAP part of a multipart/related body (RFC 2387, SOAP with
  * attachments §3): the part whose Content-ID is start, or the first
  * one. Delimiters as RFC 2046 §5.1.1 (CRLF, a bare LF taken too).
@@ -1118,18 +1136,8 @@ mm7_soap_part(const uint8_t **buf, size_t *len, const char *ctype,
 	    sizeof(start)) == 0;
 	dl = (size_t)snprintf(dash, sizeof(dash), "--%s", bnd);
 	/* The first delimiter: at the very start or after a preamble. */
-	if (*len >= dl && memcmp(p, dash, dl) == 0)
-		q = p;
-	else {
-		for (q = p; (q = memchr(q, '\n', (size_t)(end - q))) != NULL;
-		    q++)
-			if ((size_t)(end - q - 1) >= dl &&
-			    memcmp(q + 1, dash, dl) == 0)
-				break;
-		if (q == NULL)
-			goto nodelim;
-		q++;
-	}
+	if ((q = mm7_first_delim(p, end, dash, dl)) == NULL)
+		goto nodelim;
 	for (;;) {
 		/* q: at a delimiter line. */
 		q += dl;
@@ -1515,18 +1523,8 @@ mm7_split(const uint8_t *buf, size_t len, const char *ctype,
 		return err_set(err, errlen, "a multipart without a boundary "
 		    "of 1 to 70 characters");
 	dl = (size_t)snprintf(dash, sizeof(dash), "--%s", bnd);
-	if (len >= dl && memcmp(buf, dash, dl) == 0)
-		q = buf;
-	else {
-		for (q = buf; (q = memchr(q, '\n', (size_t)(end - q))) != NULL;
-		    q++)
-			if ((size_t)(end - q - 1) >= dl &&
-			    memcmp(q + 1, dash, dl) == 0)
-				break;
-		if (q == NULL)
-			goto nodelim;
-		q++;
-	}
+	if ((q = mm7_first_delim(buf, end, dash, dl)) == NULL)
+		goto nodelim;
 	for (;;) {
 		q += dl;
 		if (end - q >= 2 && q[0] == '-' && q[1] == '-')
