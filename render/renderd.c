@@ -349,12 +349,16 @@ renderd_stop(void *arg)
 	r->ev_relisten = NULL;
 	notify_close(r->notify_fd, r->notify_path);
 	r->notify_fd = -1;
-	/* Each worker finishes its job in hand, then exits. */
+	/*
+	 * Each worker finishes its job in hand, then exits; an idle one
+	 * is also woken through its pipe, its sleep may last a lease.
+	 */
 	for (i = 0; i < r->nworkers; i++)
 		if (r->w[i].pid > 0) {
 			kill(r->w[i].pid, SIGTERM);
 			alive++;
 		}
+	renderd_wake(r);
 	if (alive == 0) {
 		event_free(r->ev_chld);
 		r->ev_chld = NULL;

@@ -48,6 +48,7 @@
 #define WORKER_IDLE_MAX_MS	(3600 * 1000)
 
 static volatile sig_atomic_t	worker_stop;
+static sigset_t			worker_sigmask;	/* as before we blocked */
 
 static void
 worker_signal(int sig)
@@ -56,14 +57,23 @@ worker_signal(int sig)
 	worker_stop = 1;
 }
 
-/* Wait up to ms for a wake-up byte; drain what is there. */
+/*
+ * Wait up to ms for a wake-up byte; drain what is there. SIGTERM and
+ * SIGINT are blocked everywhere else, and let in only inside ppoll():
+ * one that came while the worker was claiming (in SQLite's busy wait,
+ * say) is taken here at once, not after a sleep of up to a lease.
+ */
 static void
 worker_sleep(int wake_fd, int ms)
 {
 	struct pollfd	pfd = { wake_fd, POLLIN, 0 };
+	struct timespec	ts;
 	char		buf[64];
 
-	if (poll(&pfd, 1, ms) > 0 && (pfd.revents & POLLIN))
+	ts.tv_sec = ms / 1000;
+	ts.tv_nsec = (long)(ms % 1000) * 1000000L;
+	if (ppoll(&pfd, 1, &ts, &worker_sigmask) > 0 &&
+	    (pfd.revents & POLLIN))
 		while (read(wake_fd, buf, sizeof(buf)) > 0)
 			;
 }
@@ -112,6 +122,7 @@ worker_child(const struct conf *conf, const char *db,
 
 	signal(SIGTERM, SIG_DFL);
 	signal(SIGINT, SIG_DFL);
+	sigprocmask(SIG_SETMASK, &worker_sigmask, NULL);
 	/* SQLite connections must not cross fork(): open our own. */
 	if ((s = store_open(db, err, sizeof(err))) == NULL) {
 		log_warnx("job-%lld render store-open-failed reason=\"%s\"",
@@ -240,9 +251,16 @@ render_worker_main(const struct conf *conf, int index, int wake_fd)
 	struct sigaction	 sa;
 	struct store		*s;
 	struct store_job	 job;
+	sigset_t		 block;
 	char			 db[CONF_PATH + 32], err[1024], name[64];
 	int			 rv;
 
+	sigemptyset(&block);
+	sigaddset(&block, SIGTERM);
+	sigaddset(&block, SIGINT);
+	sigprocmask(SIG_BLOCK, &block, &worker_sigmask);
+	sigdelset(&worker_sigmask, SIGTERM);
+	sigdelset(&worker_sigmask, SIGINT);
 	memset(&sa, 0, sizeof(sa));
 	sa.sa_handler = worker_signal;
 	sigaction(SIGTERM, &sa, NULL);

@@ -122,6 +122,26 @@ mv "$D/characters/$id/character.lmm.off" "$D/characters/$id/character.lmm"
 kill -TERM "$rpid"
 wait "$rpid"
 ok $? "SIGTERM stops renderd after its workers"
+
+# Stopped right after a job, while the other worker is idle (sleeping
+# until that job's lease would run out, or in its claim): each of five
+# stops takes well under the 5 s lease. A SIGTERM that came while the
+# idle worker was claiming once went unseen until the lease ran out.
+slow=0
+for k in 1 2 3 4 5; do
+	tn=$("$LM" -f "$tmp/lm.conf" -D "$D" send --from +385911234567 --character "$id" --text "Stop number $k")
+	"$B/livemail-renderd" -d -f "$tmp/lm.conf" -D "$D" -w 2 2>>"$tmp/rd.log" &
+	rpid=$!
+	pids="$pids $rpid"
+	wait_state "$tn" ready 30 || slow=$((slow + 1))
+	t0=$(date +%s%N)
+	kill -TERM "$rpid"
+	wait "$rpid"
+	ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+	[ "$ms" -lt 3000 ] || { diag "stop $k took $ms ms"; slow=$((slow + 1)); }
+done
+[ "$slow" = 0 ]
+ok $? "five stops just after a job each end within 3 s (lease 5 s)"
 ! pgrep -f "livemail-renderd.*$tmp" >/dev/null
 ok $? "no worker is left behind"
 "$LM" -f "$tmp/lm.conf" -D "$D" db check >/dev/null
