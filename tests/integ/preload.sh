@@ -9,7 +9,7 @@ B=$top_builddir
 : "${LM_DATADIR:=$top_srcdir/data}"
 export LM_DATADIR LIVEMAIL_WML_DIR="$top_srcdir/wml"
 scratch preload
-PW=$(free_port) PL=$(free_port) PH=$(free_port)
+PW=$(free_port) PL=$(free_port) PH=$(free_port) PC=$(free_port)
 cat >"$tmp/lm.conf" <<CONF
 wapd {
 	listen 127.0.0.1:$PW
@@ -29,7 +29,7 @@ start() {
 		    -u "http://127.0.0.1:$PW" 2>"$2" & ;;
 	gateway) "$B/livemail-gateway" -d -v -f "$tmp/lm.conf" -D "$tmp/d" \
 		    -u "http://127.0.0.1:$PW" -L "127.0.0.1:$PL" \
-		    -H "127.0.0.1:$PH" 2>"$2" & ;;
+		    -H "127.0.0.1:$PH" -C "127.0.0.1:$PC" 2>"$2" & ;;
 	esac
 	pid=$!
 	pids="$pids $pid"
