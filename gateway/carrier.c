@@ -48,6 +48,7 @@
 #include "mm7.h"
 #include "mmsmo.h"
 #include "mo.h"
+#include "notify.h"
 #include "outmsg.h"
 #include "smsc.h"
 #include "smtp.h"
@@ -142,6 +143,7 @@ carrier_mo_batch_run(struct pool_job *w, void *ctx)
 				continue;
 			mw->res.stored = 0;
 			mw->res.mo = mw->res.mt = mw->res.message = 0;
+			mw->res.token[0] = '\0';
 			mw->res.reply[0] = '\0';
 			snprintf(mw->res.why, sizeof(mw->res.why), "%s",
 			    store_errmsg(s));
@@ -204,6 +206,11 @@ carrier_mo_work_done(struct pool_job *w)
 			    kr.coding, r->reply);
 	} else if (c->smsc != NULL)
 		c->smsc->ops->ack(c->smsc, mw->mo.token, r->stored);
+	/* Wake the render pool now, as the line protocol's SEND does, not
+	   at its idle worker's next look at the store (up to an hour). */
+	if (r->message > 0 && r->token[0] != '\0' &&
+	    notify_post(c->gw->notify_dir, r->token, err, sizeof(err)) == -1)
+		log_debug("- gateway mo notify-failed reason=\"%s\"", err);
 	if (r->mt != 0 || r->message != 0)
 		carrier_kick(c->gw);
 	free(mw);

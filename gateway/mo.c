@@ -243,6 +243,7 @@ mo_send(struct store *s, const struct mo_env *env, const struct smsc_mo *in,
 		return;
 	}
 	r->message = m.id;
+	snprintf(r->token, sizeof(r->token), "%s", m.token);
 	if (cmd->req.rcpt == LINEP_RCPT_LINK)
 		mo_reply(r, "LiveMail: %s speaks your words at %s/m/%s",
 		    c.name, cf->base_url, m.token);
@@ -417,6 +418,7 @@ fail:
 		(void)store_tx_unmark(s, 0);
 	r->stored = 0;
 	r->mo = r->mt = r->message = 0;
+	r->token[0] = '\0';
 	r->reply[0] = '\0';
 }
 

@@ -51,6 +51,7 @@ struct mo_result {
 	int	duplicate;	/* seen within the window: dropped */
 	int	quiet;		/* no reply (STOPped, over quota, ...) */
 	int64_t	mo, mt, message;
+	char	token[40];	/* the message's (STORE_TOKEN_MAX) */
 	char	verb[16];
 	char	reply[MO_REPLY_MAX + 1];
 	char	why[256];	/* for the log when not stored */

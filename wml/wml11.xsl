@@ -370,15 +370,22 @@
 
 <xsl:template match="page[@name = 'message']" mode="body">
 	<xsl:variable name="m" select="message"/>
+	<!-- A preview's media are its sender's only: a phone without
+	     cookies needs its session on them too. -->
+	<xsl:variable name="sq">
+		<xsl:if test="$m/@preview and /page/@session">
+			<xsl:value-of select="concat('?s=', /page/@session)"/>
+		</xsl:if>
+	</xsl:variable>
 	<p>
 	<xsl:choose>
 		<xsl:when test="$m/media[@kind = 'wbmp']">
 			<img alt="{$m/@character}" src="{concat(/page/@base,
-			    '/m/', $m/@token, '.wbmp')}"/><br/>
+			    '/m/', $m/@token, '.wbmp', $sq)}"/><br/>
 		</xsl:when>
 		<xsl:when test="$m/media[@kind = 'gif']">
 			<img alt="{$m/@character}" src="{concat(/page/@base,
-			    '/m/', $m/@token, '.gif')}"/><br/>
+			    '/m/', $m/@token, '.gif', $sq)}"/><br/>
 		</xsl:when>
 		<xsl:otherwise>
 			<xsl:value-of select="$m/@character"/>:
@@ -401,7 +408,8 @@
 	</xsl:if>
 	<xsl:if test="$m/media[@kind = '3gp']">
 		<br/>
-		<a href="{concat(/page/@base, '/m/', $m/@token, '.3gp')}">Video</a>
+		<a href="{concat(/page/@base, '/m/', $m/@token, '.3gp',
+		    $sq)}">Video</a>
 	</xsl:if>
 	<xsl:if test="$m/@preview">
 		<!-- A preview: not sent yet; Send it as shown, or Edit it. -->

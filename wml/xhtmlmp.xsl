@@ -395,10 +395,17 @@
 <xsl:template match="page[@name = 'message']" mode="body">
 	<xsl:variable name="m" select="message"/>
 	<xsl:variable name="u" select="concat(/page/@base, '/m/', $m/@token)"/>
+	<!-- A preview's media are its sender's only: a phone without
+	     cookies needs its session on them too. -->
+	<xsl:variable name="sq">
+		<xsl:if test="$m/@preview and /page/@session">
+			<xsl:value-of select="concat('?s=', /page/@session)"/>
+		</xsl:if>
+	</xsl:variable>
 	<p>
 		<xsl:choose>
 			<xsl:when test="$m/media[@kind = 'gif']">
-				<img alt="{$m/@character}" src="{$u}.gif"/>
+				<img alt="{$m/@character}" src="{$u}.gif{$sq}"/>
 			</xsl:when>
 			<xsl:otherwise>
 				<xsl:value-of select="concat($m/@character, ': ')"/>
@@ -412,14 +419,14 @@
 	<xsl:if test="$m/media[@kind = '3gp' or @kind = 'mp4']">
 		<p>
 			<xsl:if test="$m/media[@kind = '3gp']">
-				<a href="{$u}.3gp" type="video/3gpp">Video (3GP)</a>
+				<a href="{$u}.3gp{$sq}" type="video/3gpp">Video (3GP)</a>
 			</xsl:if>
 			<xsl:if test="$m/media[@kind = '3gp'] and
 			    $m/media[@kind = 'mp4']">
 				<xsl:text> </xsl:text>
 			</xsl:if>
 			<xsl:if test="$m/media[@kind = 'mp4']">
-				<a href="{$u}.mp4" type="video/mp4">Video (MP4)</a>
+				<a href="{$u}.mp4{$sq}" type="video/mp4">Video (MP4)</a>
 			</xsl:if>
 		</p>
 	</xsl:if>

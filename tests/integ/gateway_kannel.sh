@@ -238,6 +238,23 @@ ok $? "an MO from 00385... is taken" "$r"
 [ "$(sql "SELECT source FROM mo ORDER BY id DESC LIMIT 1")" = "+385990000001" ]
 ok $? "its sender stored as E.164"
 
+# 6. An SMS's message wakes the render pool at once, as the line
+# protocol's SEND does: an idle renderd on SQLite sleeps until woken
+# (or an hour), so without the wake-up it would not start it.
+"$top_builddir/livemail-renderd" -d -f "$tmp/gw.conf" -D "$data" -w 1 \
+    2>"$tmp/renderd.log" &
+rpid=$!
+pids="$pids $rpid"
+wait_log "$tmp/renderd.log" "worker-ready" 20
+ok $? "livemail-renderd up on the same store"
+r=$(mo_direct "Ana +385997770003 wake the renderer")
+case $r in "200 LiveMail: Ana will say it"*) true ;; *) false ;; esac
+ok $? "an MO's message is taken" "$r"
+j=$(sql "SELECT j.id FROM job j JOIN message m ON m.id = j.message WHERE m.recipient = '+385997770003'")
+wait_log "$tmp/renderd.log" "job-$j render claimed" 15
+ok $? "renderd claims its job at once (the gateway woke it)" "$(tail -3 "$tmp/renderd.log")"
+stop_pid "$rpid"
+pids=$(echo $pids | sed "s/ $rpid//")
 grep -q ",mo,.*,+385990000001,1234,sms,1,LIST,kannel" "$tmp/charging.csv"
 ok $? "MOs are in the charging log"
 grep -q ",delivery,.*,+385997770001,d[0-9]*,sms,1,sent,kannel" "$tmp/charging.csv"
