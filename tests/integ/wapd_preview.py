@@ -102,6 +102,14 @@ r = bob.post("/m/%s/send" % TOK, {"csrf": bob.csrf})
 ok(r.status == 404, "Bob cannot send Ann's preview", r)
 
 # --- Its sender sees it in every markup ----------------------------------------
+# Ann on a phone too: no cookies, the session in every URL.
+phone = Web()
+phone.keep = lambda r: r
+r = phone.req("POST", "/signin", {"email": "ann@example.org",
+                                  "password": "correct horse"}, XHTML)
+m = re.search(r"[?&]s=([a-z2-7]{26})", r.h("Location"))
+ann_s = m.group(1) if m else ""
+ok(r.status in (302, 303) and m, "Ann signs in on a phone (session in the URL)", r)
 r = ann.get("/m/" + TOK)
 ok(r.status == 200 and "<title>Preview</title>" in r.text and
    "Not sent yet. To +385917654321" in r.text and
@@ -112,6 +120,17 @@ for accept, what in ((XHTML, "XHTML-MP"), (WML, "WML")):
     ok(r.status == 200 and "Not sent yet" in r.text and
        "/m/%s.3gp" % TOK in r.text and "/m/%s/send" % TOK in r.text,
        "... and in %s, with the 3GP link" % what, r)
+    # A phone keeps no cookies: the session in the page's media links
+    # is what lets it show its own preview.
+    r = phone.req("GET", "/m/%s?s=%s" % (TOK, ann_s), accept=accept)
+    links = [u.replace("&amp;", "&") for u in re.findall(
+        r'(?:src|href)="%s(/m/%s\.(?:gif|wbmp|3gp|mp4)[^"]*)"' %
+        (re.escape(BASE), TOK), r.text)]
+    got = [(u, phone.req("GET", u, accept=accept).status) for u in links]
+    ok(r.status == 200 and len(got) >= 2 and
+       all(st == 200 for u, st in got),
+       "... whose media links open on a phone without cookies (%s)" %
+       what, got or r)
 r = ann.get("/m/%s.gif" % TOK)
 ok(r.status == 200 and r.body[:4] == b"GIF8", "... and its GIF", r)
 r = ann.get("/m/%s/edit" % TOK)
