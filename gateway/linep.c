@@ -131,10 +131,40 @@ linep_check_login(struct linep_req *req, const struct linep_limits *lim,
 }
 
 /*
- * SEND's optional first word of the text, voice=NAME: one of the compose
- * pages' voices (core/talk/voice_menu.h). 0 (req->voice set, or NULL
- * without the word), 1 no text after it, 2 an unknown voice (req->voice
- * the name, cut to a printable 32 bytes for the reply).
+ * The NAME of a voice=NAME word (SEND, CREATE): one of the compose
+ * pages' voices (core/talk/voice_menu.h). 0 (req->voice set), or 2 an
+ * unknown voice (req->voice the name, cut to a printable 32 bytes for
+ * the reply).
+ */
+static int
+linep_voice_name(struct linep_req *req, char *v)
+{
+	size_t	n;
+
+	req->voice = v;
+	if (voice_menu_find(v) != NULL)
+		return 0;
+	for (n = 0; v[n] != '\0'; n++)
+		if (n == 32 || v[n] < 0x21 || v[n] > 0x7e || v[n] == '"' ||
+		    v[n] == '\\') {
+			v[n] = '\0';
+			break;
+		}
+	return 2;
+}
+
+/* The reply to an unknown voice, the same for every verb. */
+static int
+linep_voice_unknown(const struct linep_req *req, char *err, size_t errlen)
+{
+	return err_code(LINEP_ERR_SYNTAX, err, errlen, "unknown voice \"%s\" "
+	    "(VOICES lists them)", req->voice);
+}
+
+/*
+ * SEND's optional first word of the text, voice=NAME. 0 (req->voice
+ * set, or NULL without the word), 1 no text after it, 2 an unknown
+ * voice (linep_voice_name()).
  */
 static int
 linep_send_voice(struct linep_req *req)
@@ -152,16 +182,8 @@ linep_send_voice(struct linep_req *req)
 	while (*t != '\0' && LINEP_SPACE(*t))
 		t++;
 	v[n] = '\0';
-	req->voice = v;
-	if (voice_menu_find(v) == NULL) {
-		for (n = 0; v[n] != '\0'; n++)
-			if (n == 32 || v[n] < 0x21 || v[n] > 0x7e ||
-			    v[n] == '"' || v[n] == '\\') {
-				v[n] = '\0';
-				break;
-			}
+	if (linep_voice_name(req, v) != 0)
 		return 2;
-	}
 	if (*t == '\0')
 		return 1;
 	req->argv[2] = t;
@@ -194,10 +216,11 @@ linep_check_send(struct linep_req *req, const struct linep_limits *lim,
 	} else
 		return err_code(LINEP_ERR_SYNTAX, err, errlen, "recipient is "
 		    "an MSISDN (+ and digits), an e-mail address or -");
-	if ((n = linep_send_voice(req)) != 0)
-		return err_code(LINEP_ERR_SYNTAX, err, errlen, n == 1 ?
-		    "voice=NAME needs a text after it" : "unknown voice \"%s\" "
-		    "(VOICES lists them)", req->voice);
+	if ((n = linep_send_voice(req)) == 1)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen,
+		    "voice=NAME needs a text after it");
+	if (n == 2)
+		return linep_voice_unknown(req, err, errlen);
 	/* Trailing blanks are the phone's keyboard, not the message. */
 	n = strlen(req->argv[2]);
 	while (n > 0 && LINEP_SPACE(req->argv[2][n - 1]))
@@ -285,12 +308,21 @@ linep_check_create(struct linep_req *req, const struct linep_limits *lim,
 	const char	*why;
 	int		 rv;
 
-	if ((rv = linep_body(req, req->argv[1], 1, lim, err, errlen)) !=
-	    LINEP_OK)
+	/* The byte count is the last word, with or without voice=. */
+	if ((rv = linep_body(req, req->argv[req->argc - 1], 1, lim, err,
+	    errlen)) != LINEP_OK)
 		return rv;
 	if (!valid_name(req->argv[0], &why))
 		return err_code(LINEP_ERR_SYNTAX, err, errlen, "name: %s",
 		    why);
+	req->voice = NULL;
+	if (req->argc < 3)
+		return LINEP_OK;
+	if (strncmp(req->argv[1], "voice=", 6) != 0)
+		return err_code(LINEP_ERR_SYNTAX, err, errlen, "usage: CREATE "
+		    "%s", linep_verbs[LINEP_VERB_CREATE].usage);
+	if (linep_voice_name(req, req->argv[1] + 6) != 0)
+		return linep_voice_unknown(req, err, errlen);
 	return LINEP_OK;
 }
 

@@ -113,7 +113,7 @@ struct linep_req {
 	int		 argc;
 	char		*argv[LINEP_ARGV_MAX];
 	char		*text;		/* SEND: the rest of the line */
-	char		*voice;		/* SEND voice=NAME, or NULL */
+	char		*voice;		/* SEND, CREATE voice=NAME, or NULL */
 	size_t		 textlen;	/* bytes */
 	enum linep_rcpt	 rcpt;		/* SEND */
 	enum linep_media media;		/* URL */

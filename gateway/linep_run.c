@@ -982,8 +982,13 @@ linep_run_create_store(struct pool_job *w, void *ctx)
 		file_rmdir(r->r_tmp);
 		return;
 	}
-	if (store_character_add(s, &c) != 0) {
+	/* Its own voice from CREATE voice=NAME (checked by the parser);
+	   without it, default-voice. */
+	if (store_character_add(s, &c) != 0 || (r->r_lp.voice != NULL &&
+	    store_character_set_voice(s, c.id, r->r_lp.voice) != 0)) {
 		linep_run_internal(r, s, "character add");
+		if (c.id != 0)
+			(void)store_character_delete(s, c.id, c.owner);
 		file_rmdir(r->r_tmp);
 		return;
 	}
@@ -1013,8 +1018,9 @@ linep_run_create_done(struct pool_job *w)
 	struct ses_req	*r = (struct ses_req *)w;
 
 	if (r->r_code == 0 && !(r->r_ses->ses_flags & SES_F_DEAD))
-		log_info(SES_FMT " linep create character=%s",
-		    SES_ARGS(r->r_ses), r->r_msg);
+		log_info(SES_FMT " linep create character=%s voice=%s",
+		    SES_ARGS(r->r_ses), r->r_msg, r->r_lp.voice != NULL ?
+		    r->r_lp.voice : "default");
 	linep_run_answer(w);
 }
 

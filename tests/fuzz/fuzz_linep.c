@@ -18,11 +18,12 @@
  * Fuzz the line protocol parser (gateway/linep.c) as a session drives
  * it: frame the input into lines, parse each with the protocol's limits
  * and with small ones, check states, dot-stuff it, read it as a points
- * line, and round-trip any points line that parses.
+ * line, and round-trip any points line and any CREATE that parses.
  */
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +31,32 @@
 #include "voice_menu.h"
 
 int	fuzz_valid;	/* the parser took the input (standalone.c counts) */
+
+/*
+ * A CREATE that parsed, written again as a client would send it (with
+ * its voice=NAME word where it had one), parses to the same name, voice
+ * and byte count.
+ */
+static void
+fuzz_create_again(const struct linep_req *req)
+{
+	static struct linep_req	 again;
+	char			 line[LINEP_LINE_MAX + 64], err[512];
+	int			 n;
+
+	n = snprintf(line, sizeof(line), "CREATE %s%s%s %zu", req->argv[0],
+	    req->voice != NULL ? " voice=" : "", req->voice != NULL ?
+	    req->voice : "", req->nbytes);
+	if (n < 0 || (size_t)n >= sizeof(line))
+		abort();
+	if (linep_parse(line, (size_t)n, NULL, &again, err,
+	    sizeof(err)) != LINEP_OK || again.verb != LINEP_VERB_CREATE ||
+	    strcmp(again.argv[0], req->argv[0]) != 0 ||
+	    again.nbytes != req->nbytes || (again.voice == NULL) !=
+	    (req->voice == NULL) || (req->voice != NULL &&
+	    strcmp(again.voice, req->voice) != 0))
+		abort();
+}
 
 static void
 fuzz_line(const char *p, size_t len)
@@ -57,6 +84,12 @@ fuzz_line(const char *p, size_t len)
 		if (req.verb == LINEP_VERB_SEND && req.voice != NULL &&
 		    (voice_menu_find(req.voice) == NULL || req.textlen == 0))
 			abort();
+		/* CREATE's voice too; the line sent again says the same. */
+		if (req.verb == LINEP_VERB_CREATE && req.voice != NULL &&
+		    voice_menu_find(req.voice) == NULL)
+			abort();
+		if (req.verb == LINEP_VERB_CREATE)
+			fuzz_create_again(&req);
 		if (req.verb == LINEP_VERB_WAIT && (req.seconds < 0 ||
 		    req.seconds > LINEP_WAIT_MAX))
 			abort();

@@ -33,7 +33,7 @@ t.ok(len(help_lines) == 12 and help_lines[0] == "LOGIN <msisdn> <pin>" and
      "SEND <character-id> <recipient> [voice=<name>] <text>" in help_lines and
      "VOICES" in help_lines and
      "WAIT <message-id> [<seconds>]" in help_lines and
-     "CREATE <name> <nbytes>" in help_lines, "HELP lists <verb> <arguments>",
+     "CREATE <name> [voice=<name>] <nbytes>" in help_lines, "HELP lists <verb> <arguments>",
      help_lines)
 c.send("PING\r\n\r\n  \r\nPING\r\n")
 t.ok(c.get() == "OK PONG" and c.get() == "OK PONG",
@@ -240,6 +240,35 @@ t.ok(not [x for x in os.listdir(os.path.join(gw.data, "characters"))
           if x.startswith(".")], "no half-built folder left")
 first, rows = c.multi("LIST")
 t.ok(new_id + " Astro" in rows, "the new character is listed", rows)
+# CREATE's voice=NAME: the character's own voice, which SEND speaks with.
+c.send(b"CREATE Vox voice=fr+f3 %d\r\n" % len(ph) + ph + pts.encode() +
+       b"\r\n")
+r = c.get(timeout=60)
+t.ok(r and re.match(r"^OK \d+$", r), "CREATE Vox voice=fr+f3: OK", r)
+vox = r[3:] if r else "0"
+rows = store_query(gw.data, "SELECT id, voice FROM character WHERE id IN "
+                   "(?, ?) ORDER BY id", (int(new_id or 0), int(vox)))
+t.ok([tuple(map(str, x)) for x in rows] == [(new_id, ""), (vox, "fr+f3")],
+     "the store keeps its voice; one made without it has none", rows)
+first, rows = c.multi("LIST")
+t.ok(vox + " Vox" in rows, "... and it is listed", rows)
+rv = c.cmd("SEND %s - Bonjour" % vox)
+row = (store_query(gw.data, "SELECT voice FROM message WHERE token = ?",
+                   (rv[3:],)) or [None])[0] if rv.startswith("OK ") else rv
+t.ok(row == ("fr+f3",), "a SEND without voice= speaks with it", row)
+rv = c.cmd("SEND %s - voice=de Guten Tag" % vox)
+row = (store_query(gw.data, "SELECT voice FROM message WHERE token = ?",
+                   (rv[3:],)) or [None])[0] if rv.startswith("OK ") else rv
+t.ok(row == ("de",), "a SEND with voice= still chooses another", row)
+send_err = c.cmd("SEND %s - voice=klingonx hi" % vox)
+c.send(b"CREATE Klingon voice=klingonx %d\r\n" % len(ph) + ph +
+       pts.encode() + b"\r\nPING\r\n")
+r = c.get()
+t.ok(r == send_err == 'ERR 400 unknown voice "klingonx" (VOICES lists '
+     'them)' and c.get() == "OK PONG", "CREATE with an unknown voice: "
+     "SEND's 400 naming it, photo and points read", (r, send_err))
+t.eq(store_query(gw.data, "SELECT count(*) FROM character WHERE name = ?",
+                 ("Klingon",)), [(0,)], "... and no character made")
 c.send(b"CREATE Half %d\r\n" % len(ph) + ph + b"3.5:1,2 3.6:3,4\r\n")
 r = c.get()
 t.ok(r and r.startswith("ERR 400 missing points: 11.4 11.1"),

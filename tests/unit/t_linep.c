@@ -507,6 +507,47 @@ test_voice(void)
 	    "an unknown voice points at VOICES");
 }
 
+/* CREATE's optional voice=NAME word, before the byte count. */
+static void
+test_create_voice(void)
+{
+	char	send_err[sizeof(err)];
+
+	tap_ok(parse("CREATE Ann 2000") == 0 && req.voice == NULL &&
+	    req.nbytes == 2000, "CREATE without voice=: no voice");
+	tap_ok(parse("CREATE Ann voice=en+f3 2000") == 0 &&
+	    req.voice != NULL && strcmp(req.voice, "en+f3") == 0 &&
+	    strcmp(req.argv[0], "Ann") == 0 && req.nbytes == 2000 &&
+	    req.points == 1, "CREATE Ann voice=en+f3 2000: name, voice, "
+	    "bytes, then a points line");
+	tap_ok(parse("create Ćiro\tvoice=hr  10") == 0 &&
+	    strcmp(req.voice, "hr") == 0 && req.nbytes == 10,
+	    "CREATE voice= between tabs and spaces");
+	(void)parse("SEND 12 - voice=klingon hi");
+	snprintf(send_err, sizeof(send_err), "%s", err);
+	tap_ok(parse("CREATE Ann voice=klingon 100") == 400 &&
+	    strcmp(err, send_err) == 0 && req.nbytes == 100 &&
+	    req.points == 1, "CREATE with an unknown voice: SEND's 400 "
+	    "naming it, the photo still read");
+	tap_ok(parse("CREATE Ann voice= 100") == 400 && req.nbytes == 100,
+	    "CREATE voice= empty: 400, still read");
+	tap_ok(parse("CREATE Ann Voice=en 100") == 400 &&
+	    strstr(err, "[voice=<name>]") != NULL && req.nbytes == 100,
+	    "CREATE with another middle word: usage, still read");
+	tap_ok(parse("CREATE Ann 100 voice=en") == 400 && req.nbytes == 0,
+	    "voice= after the byte count is no byte count: nothing read");
+	tap_ok(parse("CREATE Ann voice=en voice=fr 100") == 400 &&
+	    req.nbytes == 100, "two voice= words: usage, still read");
+	tap_ok(parse("CREATE Ann voice=en 20000000") == 413 && req.close,
+	    "CREATE voice=en over 10 MiB is 413 and closes");
+	tap_ok(parse("CREATE Ann voice=\"x 10") == 400 &&
+	    strstr(err, "unknown voice \"\"") != NULL,
+	    "an unknown voice is named back only up to a quote");
+	tap_ok(parse("CREATE voice=en 10") == 0 && req.voice == NULL &&
+	    strcmp(req.argv[0], "voice=en") == 0,
+	    "with two words the first is the name, whatever it says");
+}
+
 int
 main(void)
 {
@@ -519,5 +560,6 @@ main(void)
 	test_stuff();
 	test_points();
 	test_voice();
+	test_create_voice();
 	return tap_done();
 }
