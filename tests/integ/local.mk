@@ -63,6 +63,8 @@ TESTS += tests/integ/web_player.sh tests/integ/player_deform.sh
 # JavaScript error (tests/integ/web_fallback.sh, Chromium --disable-webgl).
 TESTS += tests/integ/web_fallback.sh
 EXTRA_DIST += tests/integ/web_fallback.sh tests/integ/web_fallback.mjs
+# What those four Chromium tests share: daemons, browser, TAP.
+EXTRA_DIST += tests/integ/chromium_lib.sh tests/integ/chromium_lib.mjs
 check_PROGRAMS += tests/integ/deform_dump
 EXTRA_DIST += tests/integ/web_player.sh tests/integ/web_player.mjs \
 	tests/integ/player_deform.sh tests/integ/player_deform.mjs

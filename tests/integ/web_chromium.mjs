@@ -6,35 +6,14 @@
 // SHOTS. Exit 0 when every check passed, 1 when one failed, 2 when the
 // browser could not run at all.
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 
-const here = fileURLToPath(new URL('..', import.meta.url));
-const require = createRequire(join(process.env.LM_NODE_DIR || here, 'package.json'));
-const { chromium } = require('playwright-core');
+import { diag, done, launch, ok } from './chromium_lib.mjs';
 
 const BASE = process.env.BASE;
 const SHOTS = process.env.SHOTS;
 const PHOTO = process.env.PHOTO;
 const TOKEN = '[a-z2-7]{26}';
-let n = 0;
-let failed = 0;
-
-function ok(cond, name, diag) {
-	n++;
-	if (!cond)
-		failed++;
-	console.log(`${cond ? '' : 'not '}ok ${n} - ${name}`);
-	if (!cond && diag !== undefined)
-		for (const l of String(diag).split('\n').slice(0, 12))
-			console.log(`# ${l}`);
-}
-
-function diag(s) {
-	console.log(`# ${s}`);
-}
 
 // FDP X Y lines of a livemail-mask(5) text.
 function maskPoints(text) {
@@ -80,25 +59,8 @@ function gifFrames(b) {
 	return -1;
 }
 
-const args = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic',
-	'--no-first-run', '--disable-background-networking',
-	'--disable-component-update', '--disable-sync'];
-let context;
-try {
-	// launchPersistentContext: a fresh --user-data-dir of our own.
-	context = await chromium.launchPersistentContext(
-	    process.env.PROFILE || mkdtempSync('/tmp/lm-chromium-'), {
-		executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-		headless: true,
-		args,
-		viewport: { width: 900, height: 1000 },
-		timeout: 20000,
-	});
-} catch (e) {
-	console.log(`not ok 1 - Chromium starts: ${String(e).split('\n')[0]}`);
-	writeFileSync(process.env.TAP_COUNT, '1\n');
-	process.exit(2);
-}
+const context = await launch(['--headless', '--disable-gpu'],
+    { viewport: { width: 900, height: 1000 } });
 ok(true, `Chromium ${context.browser() ? context.browser().version() : ''} starts headless`);
 const page = context.pages()[0] || await context.newPage();
 page.setDefaultTimeout(15000);
@@ -295,8 +257,7 @@ try {
 	}
 }
 await context.close();
-writeFileSync(process.env.TAP_COUNT, `${n}\n`);
-process.exit(failed ? 1 : 0);
+done();
 
 // The message's <video>: the MP4 with its sound (not muted), the GIF its
 // poster and inside it; a click plays it (a gesture, as browsers want for

@@ -5,48 +5,13 @@
 // and no JavaScript error is logged. TAP lines continue from TAP_START;
 // their last number goes to TAP_COUNT. Exit 0 when every check passed,
 // 1 when one failed, 2 when the browser could not run.
-import { writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const here = fileURLToPath(new URL('..', import.meta.url));
-const require = createRequire(join(process.env.LM_NODE_DIR || here, 'package.json'));
-const { chromium } = require('playwright-core');
+import { done, launch, ok } from './chromium_lib.mjs';
 
 const { BASE, TOKEN } = process.env;
-let n = Number(process.env.TAP_START || 0);
-let failed = 0;
 
-function ok(cond, name, diag) {
-	n++;
-	if (!cond)
-		failed++;
-	console.log(`${cond ? '' : 'not '}ok ${n} - ${name}`);
-	if (!cond && diag !== undefined)
-		for (const l of String(diag).split('\n').slice(0, 12))
-			console.log(`# ${l}`);
-}
-
-function finish(code) {
-	writeFileSync(process.env.TAP_COUNT, `${n}\n`);
-	process.exit(code);
-}
-
-const args = ['--headless=new', '--disable-webgl', '--disable-3d-apis',
-	'--autoplay-policy=no-user-gesture-required', '--no-sandbox', '--disable-quic',
-	'--no-first-run', '--disable-background-networking', '--disable-component-update',
-	'--disable-sync'];
-let context;
-try {
-	context = await chromium.launchPersistentContext(process.env.PROFILE, {
-		executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-		headless: true, args, viewport: { width: 700, height: 1200 }, timeout: 20000,
-	});
-} catch (e) {
-	ok(false, `Chromium starts: ${String(e).split('\n')[0]}`);
-	finish(2);
-}
+const context = await launch(['--headless=new', '--disable-webgl',
+	'--disable-3d-apis', '--autoplay-policy=no-user-gesture-required'],
+    { viewport: { width: 700, height: 1200 } });
 const page = context.pages()[0] || await context.newPage();
 page.setDefaultTimeout(20000);
 
@@ -123,4 +88,4 @@ try {
 	ok(false, `the browser's checks ran: ${String(e).split('\n')[0]}`);
 }
 await context.close();
-finish(failed ? 1 : 0);
+done();

@@ -8,57 +8,20 @@
 // writes the last number to TAP_COUNT; screenshots go to SHOTS. Exit 0
 // when every check passed, 1 when one failed, 2 when the browser could
 // not run at all.
-import { readFileSync, mkdtempSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 
-const here = fileURLToPath(new URL('..', import.meta.url));
-const require = createRequire(join(process.env.LM_NODE_DIR || here, 'package.json'));
-const { chromium } = require('playwright-core');
+import { done, launch, ok } from './chromium_lib.mjs';
 
 const BASE = process.env.BASE;
 const SHOTS = process.env.SHOTS;
 const TOKEN = process.env.TOKEN;
 const PAPER = 'rgb(255, 246, 239)';	// --bg of livemail.css
 const HOT = 'rgb(228, 71, 90)';		// --hot: the buttons
-let n = Number(process.env.TAP_START || 0);
-let failed = 0;
 
-function ok(cond, name, diag) {
-	n++;
-	if (!cond)
-		failed++;
-	console.log(`${cond ? '' : 'not '}ok ${n} - ${name}`);
-	if (!cond && diag !== undefined)
-		for (const l of String(diag).split('\n').slice(0, 12))
-			console.log(`# ${l}`);
-}
-
-function finish(code) {
-	writeFileSync(process.env.TAP_COUNT, `${n}\n`);
-	process.exit(code);
-}
-
-let context;
-try {
-	context = await chromium.launchPersistentContext(
-	    process.env.PROFILE || mkdtempSync('/tmp/lm-chromium-'), {
-		executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-		headless: true,
-		args: ['--headless', '--no-sandbox', '--disable-gpu',
-		    '--disable-quic', '--no-first-run',
-		    '--disable-background-networking',
-		    '--disable-component-update', '--disable-sync',
-		    '--autoplay-policy=no-user-gesture-required'],
-		viewport: { width: 360, height: 740 },
-		deviceScaleFactor: 1,
-		timeout: 20000,
-	});
-} catch (e) {
-	ok(false, `Chromium starts: ${String(e).split('\n')[0]}`);
-	finish(2);
-}
+const context = await launch(['--headless', '--disable-gpu',
+	'--autoplay-policy=no-user-gesture-required'],
+    { viewport: { width: 360, height: 740 }, deviceScaleFactor: 1 });
 const page = context.pages()[0] || await context.newPage();
 page.setDefaultTimeout(15000);
 const problems = [];
@@ -94,7 +57,7 @@ try {
 	}
 }
 await context.close();
-finish(failed ? 1 : 0);
+done();
 
 // The stylesheet as wapd serves it: its type, its ETag, a 304.
 async function stylesheet() {

@@ -9,39 +9,13 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { createServer } from 'node:http';
-import { createRequire } from 'node:module';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { deflateSync, inflateSync } from 'node:zlib';
 
-const here = fileURLToPath(new URL('..', import.meta.url));
-const require = createRequire(join(process.env.LM_NODE_DIR || here, 'package.json'));
-const { chromium } = require('playwright-core');
+import { diag, done, launch, ok } from './chromium_lib.mjs';
 
 const { BASE, TOKEN, CHAR, LM, SHOTS, TMPD, OWNFAP, WML } = process.env;
 const SIZE = 512;
-let n = Number(process.env.TAP_START || 0);
-let failed = 0;
-
-function ok(cond, name, diag) {
-	n++;
-	if (!cond)
-		failed++;
-	console.log(`${cond ? '' : 'not '}ok ${n} - ${name}`);
-	if (!cond && diag !== undefined)
-		for (const l of String(diag).split('\n').slice(0, 12))
-			console.log(`# ${l}`);
-}
-
-function diag(s) {
-	console.log(`# ${s}`);
-}
-
-function finish(code) {
-	writeFileSync(process.env.TAP_COUNT, `${n}\n`);
-	process.exit(code);
-}
-
 // An 8-bit RGB or RGBA PNG, not interlaced (what livemail writes), as RGBA.
 function pngDecode(b) {
 	let p = 8, w = 0, h = 0, ct = 0;
@@ -232,20 +206,9 @@ function ownServer() {
 	return new Promise((resolve) => srv.listen(0, '127.0.0.1', () => resolve(srv)));
 }
 
-const args = ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-	'--autoplay-policy=no-user-gesture-required', '--no-sandbox', '--disable-quic',
-	'--no-first-run', '--disable-background-networking', '--disable-component-update',
-	'--disable-sync'];
-let context;
-try {
-	context = await chromium.launchPersistentContext(process.env.PROFILE, {
-		executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-		headless: true, args, viewport: { width: 700, height: 1200 }, timeout: 20000,
-	});
-} catch (e) {
-	ok(false, `Chromium starts: ${String(e).split('\n')[0]}`);
-	finish(2);
-}
+const context = await launch(['--headless=new', '--use-angle=swiftshader',
+	'--enable-unsafe-swiftshader', '--autoplay-policy=no-user-gesture-required'],
+    { viewport: { width: 700, height: 1200 } });
 const page = context.pages()[0] || await context.newPage();
 page.setDefaultTimeout(20000);
 const errors = [];
@@ -399,4 +362,4 @@ try {
 await context.close();
 if (srv)
 	srv.close();
-finish(failed ? 1 : 0);
+done();
