@@ -248,7 +248,8 @@ t.ok(r and re.match(r"^OK \d+$", r), "CREATE Vox voice=fr+f3: OK", r)
 vox = r[3:] if r else "0"
 rows = store_query(gw.data, "SELECT id, voice FROM character WHERE id IN "
                    "(?, ?) ORDER BY id", (int(new_id or 0), int(vox)))
-t.ok([tuple(map(str, x)) for x in rows] == [(new_id, ""), (vox, "fr+f3")],
+t.ok([tuple("" if v is None else str(v) for v in x) for x in rows] ==
+     [(new_id, ""), (vox, "fr+f3")],
      "the store keeps its voice; one made without it has none", rows)
 first, rows = c.multi("LIST")
 t.ok(vox + " Vox" in rows, "... and it is listed", rows)
