@@ -943,8 +943,12 @@ carrier_kick(struct gateway *gw)
 }
 
 void
-carrier_tick(struct gateway *gw)
+carrier_tick(struct gateway *gw, int listening)
 {
+	struct carrier	*c = carrier_of(gw);
+
+	if (c == NULL || (listening && time(NULL) < c->dl.wake_at))
+		return;
 	carrier_kick(gw);
 }
 

@@ -84,8 +84,12 @@ void	carrier_http_text(struct evhttp_request *req, int code,
 /* Look for due work now (a message became ready, an OTP was queued). */
 void	carrier_kick(struct gateway *);
 
-/* Each second: due retries. */
-void	carrier_tick(struct gateway *);
+/*
+ * Each second: due retries. Listening (PostgreSQL's LISTEN wakes the
+ * queue), the store is looked at only when its next row is due, or
+ * after DELIVER_SAFETY_SECS at the latest.
+ */
+void	carrier_tick(struct gateway *, int listening);
 
 /* SIGHUP: reopen the charging log. */
 void	carrier_reload(struct gateway *);

@@ -131,6 +131,7 @@ struct deliver_claim {
 	struct out_list		 outs;
 	int64_t			 ids[DELIVER_OUT_MAX];
 	int			 nids;
+	int64_t			 due_next;	/* store_due_next() */
 };
 
 static int
@@ -270,6 +271,7 @@ deliver_scan_run(struct pool_job *w, void *ctx)
 			if ((via = deliver_via(sc, o)) != NULL)
 				(void)store_attempt_via(s, d.id, 0, via);
 		}
+	sc->due_next = store_due_next(s);
 	if (tx && store_tx_commit(s) == -1) {
 		/* Nothing was claimed: send nothing, the rows stay due. */
 		while ((o = TAILQ_FIRST(&sc->outs)) != NULL) {
@@ -342,6 +344,22 @@ deliver_go(struct out *o)
 		o->ops->send(o);
 }
 
+/*
+ * When the queue looks again without a wake-up: at its next row due,
+ * within DELIVER_SAFETY_SECS; rows due now that the scan left (no way
+ * out configured; the queue full, which looks again as it empties)
+ * wait for the net too. A store that failed is asked again in 1 s.
+ */
+static void
+deliver_wake_at(struct deliver *dl, int64_t next)
+{
+	time_t	now = time(NULL);
+
+	dl->wake_at = now + (next < 0 ? 1 : DELIVER_SAFETY_SECS);
+	if (next > (int64_t)now && next < (int64_t)dl->wake_at)
+		dl->wake_at = (time_t)next;
+}
+
 static void
 deliver_scan_done(struct pool_job *w)
 {
@@ -350,6 +368,7 @@ deliver_scan_done(struct pool_job *w)
 	struct out	*o;
 
 	dl->scanning = 0;
+	deliver_wake_at(dl, sc->due_next);
 	while ((o = TAILQ_FIRST(&sc->outs)) != NULL) {
 		TAILQ_REMOVE(&sc->outs, o, entry);
 		if (dl->stopping) {

@@ -36,6 +36,7 @@
 #define DELIVER_OUT_MAX		64	/* deliveries and MTs at once */
 #define DELIVER_LEASE		300	/* seconds an attempt holds its row */
 #define DELIVER_IDS_MAX		16
+#define DELIVER_SAFETY_SECS	30	/* listening: the store looked at */
 
 struct charging;
 struct conf;
@@ -64,6 +65,7 @@ struct deliver {
 	int			 nouts;
 	int			 scanning;
 	int			 rescan;	/* kicked during a scan */
+	time_t			 wake_at;	/* the next row due, or a net */
 	int			 stopping;
 	unsigned long		 mt, sent, failed, retried;
 };

@@ -316,8 +316,11 @@ gateway_listen_close(void *arg)
 static void
 gateway_listen_again(void *arg)
 {
+	struct gateway	*gw = arg;
+
 	log_info("- gateway listen-again");
-	carrier_kick(arg);
+	carrier_kick(gw);
+	gw->hooks.poll(gw);
 }
 
 static const struct relisten_ops gateway_listen_ops = {
@@ -357,12 +360,19 @@ gateway_tick(evutil_socket_t fd, short ev, void *arg)
 {
 	struct gateway	*gw = arg;
 	struct gateway_purge	*p;
+	int		 listening;
 
 	(void)fd;
 	(void)ev;
 	gw->ticks++;
-	session_tick(gw);
-	carrier_tick(gw);
+	/*
+	 * Listening (PostgreSQL), WAITs and the queue are woken: the store
+	 * is asked only for a safety net (or a retry that comes due).
+	 */
+	listening = relisten_up(gw->listen);
+	if (!listening || gw->ticks % SERVER_SAFETY_S == 0)
+		session_tick(gw);
+	carrier_tick(gw, listening);
 	if (gw->ticks % 60 == 0)
 		bucket_expire(gw->rl, clock_mono_ms() / 1000);
 	if (gw->ticks % 60 == 1 && (p = malloc(sizeof(*p))) != NULL) {

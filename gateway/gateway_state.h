@@ -39,6 +39,7 @@
 #define SERVER_CPU_PENDING	1024	/* Argon2id and photos queued */
 #define SERVER_DB_PENDING	20000
 #define SERVER_POLL_MS		1000	/* WAIT's fallback poll of the store */
+#define SERVER_SAFETY_S		30	/* listening: WAIT's net */
 #define SERVER_LOGIN_TTL	86400	/* HTTP login tokens, seconds */
 #define SERVER_RL_KEY_MAX	64	/* bytes of a rate-limit key */
 #define SERVER_STOP_MS		5000	/* at most this long to finish */

@@ -84,6 +84,8 @@ struct wapd {
 	char				 chars_dir[CONF_PATH + 16];
 	char				 notify_dir[CONF_PATH + 16];
 	int64_t				 generation;
+	int				 listening;	/* LISTEN is up */
+	int				 gen_live;	/* generation is current */
 	uint64_t			 next_id;
 	unsigned			 inflight;
 	int				 stopping;

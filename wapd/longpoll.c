@@ -20,7 +20,10 @@
  * each message it changes to the notify folder (core/base/notify.h), which
  * wakes the waiters of that token at once; the store is also polled
  * each second, for progress renderd does not announce and for lost
- * datagrams.
+ * datagrams. On PostgreSQL one LISTEN connection carries every change
+ * (lm_message, lm_progress) and the page cache's generation
+ * (lm_generation): while it is up nothing is polled, a waiter is looked
+ * at when its message changes or its time is up.
  */
 
 #include <sys/queue.h>
@@ -222,10 +225,15 @@ longpoll_listen_open(void *arg)
 
 	if ((lp->ls = store_open(lp->w->db_path, err, sizeof(err))) == NULL)
 		return -1;
-	if ((fd = store_listen(lp->ls, STORE_CHAN_MESSAGE)) < 0) {
+	if ((fd = store_listen(lp->ls, STORE_CHAN_MESSAGE)) < 0 ||
+	    store_listen(lp->ls, STORE_CHAN_PROGRESS) < 0 ||
+	    store_listen(lp->ls, STORE_CHAN_GENERATION) < 0) {
 		store_close(lp->ls);
 		lp->ls = NULL;
+		return -1;
 	}
+	lp->w->listening = 1;
+	lp->w->gen_live = 0;
 	return fd;
 }
 
@@ -237,8 +245,12 @@ longpoll_listen_read(void *arg)
 	int		 i, n = 0;
 
 	for (i = 0; i < 1024 && (n = store_notify_next(lp->ls, chan,
-	    sizeof(chan), buf, sizeof(buf))) == 1; i++)
-		longpoll_token(lp, buf);
+	    sizeof(chan), buf, sizeof(buf))) == 1; i++) {
+		if (strcmp(chan, STORE_CHAN_GENERATION) == 0)
+			lp->w->gen_live = 0;	/* the next page asks */
+		else
+			longpoll_token(lp, buf);
+	}
 	if (n == -1)
 		log_warnx("- wapd listen-lost reason=\"%s\"",
 		    store_errmsg(lp->ls));
@@ -252,11 +264,25 @@ longpoll_listen_close(void *arg)
 
 	store_close(lp->ls);
 	lp->ls = NULL;
+	lp->w->listening = lp->w->gen_live = 0;
+}
+
+/* Listening again: what changed meanwhile is looked up now. */
+static void
+longpoll_listen_again(void *arg)
+{
+	struct longpoll		*lp = arg;
+	struct longpoll_waiter	*lw, *next;
+
+	for (lw = TAILQ_FIRST(&lp->waiters); lw != NULL; lw = next) {
+		next = TAILQ_NEXT(lw, entry);
+		longpoll_check(lp, lw, 0, "again");
+	}
 }
 
 static const struct relisten_ops longpoll_listen_ops = {
 	longpoll_listen_open, longpoll_listen_read, longpoll_listen_close,
-	NULL		/* the waiters' own tick looks meanwhile */
+	longpoll_listen_again
 };
 
 struct longpoll *
@@ -364,7 +390,9 @@ longpoll_tick(struct longpoll *lp, time_t now)
 		return;
 	for (lw = TAILQ_FIRST(&lp->waiters); lw != NULL; lw = next) {
 		next = TAILQ_NEXT(lw, entry);
-		longpoll_check(lp, lw, now >= lw->deadline, "poll");
+		/* Listening, a waiter is woken: only its time is kept here. */
+		if (!lp->w->listening || now >= lw->deadline)
+			longpoll_check(lp, lw, now >= lw->deadline, "poll");
 	}
 }
 

@@ -69,21 +69,29 @@ pageget_cached(struct wreq *wr, const char *what, pageget_fn fn)
 	struct page_out	 po;
 	const char	*body;
 	char		 key[512], viewer[96], err[256];
-	int64_t		 gen;
+	int64_t		 gen = -1;
 	size_t		 len;
 	int		 status;
 
 	reply_page_ctx(wr, &c);
-	if (!w->conf.wapd.page_cache || (gen = store_generation(w->store)) <
-	    0) {
+	/*
+	 * Listening (PostgreSQL), the generation is known until a change
+	 * is announced (lm_generation) or this wapd answers a POST;
+	 * otherwise it is read from the store, one row a page.
+	 */
+	if (!w->conf.wapd.page_cache || (!(w->listening && w->gen_live) &&
+	    (gen = store_generation(w->store)) < 0)) {
 		reply_built(wr, fn(wr, &c, &po, err, sizeof(err)), &po, err);
 		return;
 	}
-	if (gen != w->generation) {
+	if (w->listening && w->gen_live)
+		gen = w->generation;
+	else if (gen != w->generation) {
 		/* Entries of older generations can never be hit again. */
 		pcache_clear(w->cache);
 		w->generation = gen;
 	}
+	w->gen_live = w->listening;
 	snprintf(key, sizeof(key), "%s|%s|%s|%" PRId64, what,
 	    pageget_viewer(wr, viewer, sizeof(viewer)),
 	    negotiate_markup_name(wr->neg.markup), gen);

@@ -105,9 +105,22 @@ reply_headers(struct wreq *wr, const char *ctype)
 		evhttp_add_header(h, "Connection", "close");
 }
 
+/*
+ * What a POST changed this wapd's next page sees: the page cache asks
+ * the store for the generation again rather than trust an announcement
+ * (lm_generation) still on its way.
+ */
+static void
+reply_posted(struct wreq *wr)
+{
+	if (evhttp_request_get_command(wr->req) == EVHTTP_REQ_POST)
+		wr->w->gen_live = 0;
+}
+
 void
 reply_send(struct wreq *wr, int status)
 {
+	reply_posted(wr);
 	evhttp_send_reply(wr->req, status, reply_reason(status), NULL);
 	http_free(wr);
 }
@@ -115,6 +128,7 @@ reply_send(struct wreq *wr, int status)
 void
 reply_error(struct wreq *wr, int status)
 {
+	reply_posted(wr);
 	evhttp_send_error(wr->req, status, reply_reason(status));
 	http_free(wr);
 }

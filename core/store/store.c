@@ -313,6 +313,13 @@ static const char *store_migrations[] = {
 	"ALTER TABLE character ADD COLUMN voice TEXT NOT NULL DEFAULT '';"
 	"ALTER TABLE message ADD COLUMN preview INTEGER NOT NULL DEFAULT 0;"
 	"CREATE INDEX message_preview ON message(preview, created);",
+
+	/*
+	 * 15: PostgreSQL's generation trigger notifies the page caches
+	 * (lm_generation). SQLite has no NOTIFY: its page caches read
+	 * the generation from the file, one indexed row a page.
+	 */
+	"SELECT 1;",
 };
 
 /* Turning a new database to WAL: 500 tries 10 ms apart, the busy timeout. */

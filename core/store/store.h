@@ -547,6 +547,8 @@ int	store_block_get(struct store *, const char *msisdn);
 #define STORE_CHAN_JOB		"lm_job"
 #define STORE_CHAN_MESSAGE	"lm_message"
 #define STORE_CHAN_MT		"lm_mt"		/* an MT queued, its id */
+#define STORE_CHAN_PROGRESS	"lm_progress"	/* not final, its token */
+#define STORE_CHAN_GENERATION	"lm_generation"	/* store_generation() */
 int	store_listen(struct store *, const char *channel);
 int	store_notified(struct store *, char *buf, size_t len);
 /*
@@ -561,6 +563,12 @@ int	store_notify_next(struct store *, char *chan, size_t chanlen,
  * out, for a worker to sleep until; STORE_NOTFOUND when none runs.
  */
 int	store_job_next_lease(struct store *, int64_t *when);
+/*
+ * The earliest time (store_now() seconds) a delivery of a ready message
+ * or an MT is due again, waiting or leased (1 at least: a row due at
+ * once says 1); 0 when none is, -1.
+ */
+int64_t	store_due_next(struct store *);
 
 /*
  * Moving up (livemail db copy): every row of an embedded store, media

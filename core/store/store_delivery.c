@@ -118,3 +118,12 @@ store_delivery_expire(struct store *s)
 {
 	return store_count(s, Q_DLV_EXPIRE, "I", store_now());
 }
+
+int64_t
+store_due_next(struct store *s)
+{
+	int64_t	t = 0;
+
+	return store_row(s, Q_DUE_NEXT, store_row_int64, &t, "") == 0 ? t :
+	    -1;
+}

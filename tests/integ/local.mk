@@ -193,3 +193,7 @@ EXTRA_DIST += tests/integ/wapd_preview.sh tests/integ/wapd_preview.py
 TESTS += tests/integ/fleet.sh
 EXTRA_DIST += tests/integ/fleet.sh tests/integ/fleet_send.py \
 	tests/integ/netns_lib.sh
+# No polling on PostgreSQL: gateway, wapd and renderd idle 10 s with no
+# statement; LISTEN still wakes a long poll, renderd and the page cache.
+TESTS += tests/integ/idle_pg.sh
+EXTRA_DIST += tests/integ/idle_pg.sh

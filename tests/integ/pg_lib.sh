@@ -1,8 +1,9 @@
 # A throwaway PostgreSQL cluster for the tests (source after lib.sh and
 # scratch): pg_start makes one in $tmp/pg with initdb, as an unprivileged
 # user (nobody when run as root), on a random port of 127.0.0.1 with
-# trust for that address only, fsync off; pg_db NAME creates a database
-# and prints its postgresql:// URI; the cluster stops at exit. Without
+# trust for that address only, fsync off (PG_OPTS: more -c settings);
+# pg_db NAME creates a database and prints its postgresql:// URI; the
+# cluster stops at exit. Without
 # Debian's postgresql-15: missing (skips, or fails under CI).
 PG_BIN=${PG_BIN:-/usr/lib/postgresql/15/bin}
 
@@ -25,7 +26,7 @@ pg_start() {
 	    { cat "$pg_dir/initdb.log" >&2; missing "initdb failed"; }
 	pg_as "$PG_BIN/pg_ctl" -D "$pg_dir/data" -l "$pg_dir/log" -w -t 30 \
 	    -o "-p $pg_port -k $pg_dir -c listen_addresses=127.0.0.1 \
-	    -c fsync=off -c max_connections=200" start >/dev/null ||
+	    -c fsync=off -c max_connections=200 ${PG_OPTS:-}" start >/dev/null ||
 	    { cat "$pg_dir/log" >&2; missing "pg_ctl start failed"; }
 	trap 'pg_stop; for p in $pids; do kill -9 "$p" 2>/dev/null; done
 	    rm -rf "$tmp"' EXIT

@@ -427,6 +427,60 @@ t_race(const char *dir)
 	    "once all succeed (%d of 6)", good);
 }
 
+/* The next notification on fd within 5 s: its channel; "" if none. */
+static void
+t_listen_next(struct store *s, int fd, char *chan, size_t len, char *tok,
+    size_t toklen)
+{
+	struct pollfd	pfd = { fd, POLLIN, 0 };
+
+	chan[0] = '\0';
+	if (store_notify_next(s, chan, len, tok, toklen) == 1)
+		return;
+	chan[0] = '\0';
+	if (poll(&pfd, 1, 5000) == 1)
+		(void)store_notify_next(s, chan, len, tok, toklen);
+}
+
+/*
+ * A progress that is not final wakes the long polls on lm_progress, a
+ * changed character the page caches on lm_generation (migration 15).
+ */
+static void
+t_listen_more(struct store *a, struct store *b, int fa, int fb,
+    int64_t sender, int64_t character)
+{
+	struct store_message	 m;
+	struct store_delivery	 d;
+	struct store_character	 c;
+	char			 chan[32], tok[STORE_TOKEN_MAX];
+
+	while (store_notified(a, NULL, 0) > 0 || store_notified(b, NULL, 0) > 0)
+		;
+	tap_ok(store_listen(b, STORE_CHAN_PROGRESS) >= 0 &&
+	    store_listen(a, STORE_CHAN_GENERATION) >= 0,
+	    "listen: lm_progress and lm_generation");
+	teststore_message(&m, sender, character, "+385910000008", "more");
+	teststore_delivery(&d, "link", "+385910000008");
+	(void)store_message_submit(a, &m, &d, 1);
+	(void)store_notified(a, NULL, 0);
+	tap_ok(store_message_progress(a, m.id, STORE_MSG_RENDERING, 10,
+	    NULL) == 0, "listen: progress 10");
+	t_listen_next(b, fb, chan, sizeof(chan), tok, sizeof(tok));
+	tap_ok(strcmp(chan, STORE_CHAN_PROGRESS) == 0 &&
+	    strcmp(tok, m.token) == 0, "listen: progress wakes lm_progress "
+	    "with its token (%s)", chan);
+	while (store_notified(a, NULL, 0) > 0)
+		;
+	tap_ok(store_character_get(b, character, &c) == 0 &&
+	    store_character_set_voice(b, character, "en+f3") == 0,
+	    "listen: a character changes");
+	t_listen_next(a, fa, chan, sizeof(chan), tok, sizeof(tok));
+	tap_ok(strcmp(chan, STORE_CHAN_GENERATION) == 0,
+	    "listen: its new generation wakes lm_generation (%s)", chan);
+	(void)store_character_set_voice(b, character, c.voice);
+}
+
 /*
  * PostgreSQL: one handle LISTENs, another submits and renders; the first
  * is woken, by the job and then by the message's token.
@@ -464,6 +518,7 @@ t_listen(const char *db, int64_t sender, int64_t character)
 	    "listen: a ready message wakes the other with its token");
 	tap_ok(store_listen(a, "no such; channel") == -1,
 	    "listen: a bad channel name is refused");
+	t_listen_more(a, b, fa, fb, sender, character);
 out:
 	store_close(a);
 	store_close(b);

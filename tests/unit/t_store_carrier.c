@@ -370,6 +370,9 @@ t_mt(struct store *s)
 	    "mt: add queues a waiting MT");
 	now = (int64_t)time(NULL);
 	tap_ok(ids_due(s, IDS_MT, now, mt.id) == 1, "mt: due at once");
+	tap_ok(store_due_next(s) >= 1 && store_due_next(s) <= now,
+	    "mt: the next due time says now (%lld)",
+	    (long long)store_due_next(s));
 	tap_ok(store_mt_attempt(s, mt.id, 60) == 0, "mt: attempt");
 	tap_ok(store_mt_get(s, mt.id, &got) == 0 &&
 	    strcmp(got.state, "sending") == 0 && got.attempts == 1,
