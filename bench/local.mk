@@ -42,6 +42,10 @@ bench_bench_smpp_SOURCES = bench/bench_smpp.c tests/integ/smsc_peer.h
 # on the same disk as the baseline. Run from the build folder:
 #   LM_NODE_DIR=$(top_srcdir)/tests top_srcdir=$(top_srcdir) #       top_builddir=. python3 $(top_srcdir)/bench/bench_carrier.py [N]
 EXTRA_DIST += bench/bench_carrier.py
+# The same MOs a second on both back ends in one run, and their ratio
+# (PostgreSQL / SQLite). Run from the build folder:
+#   LM_NODE_DIR=$(top_srcdir)/tests sh $(top_srcdir)/bench/bench_mo.sh [N]
+EXTRA_DIST += bench/bench_mo.sh
 
 # livemail-wapd: wrk at 100 connections on the character list (XSLT over
 # the store, page cache on and off) against bench_bare, a bare evhttp

@@ -77,6 +77,8 @@ if [ -n "$nodedir" ]; then
 	    'MO to reply submit_sm: +median [0-9.]+ ms' \
 	    '[0-9]+ MOs at once: [0-9]+ replies' -- \
 	    python3 "$S/bench/bench_carrier.py" 1
+	bench bench_mo.sh '^MO/s through the gateway .*: sqlite [0-9.]+, postgresql [0-9.]+$' \
+	    '^ratio postgresql/sqlite: [0-9.]+$' -- sh "$S/bench/bench_mo.sh" 1
 else
 	missing_check "bench_smpp: node and npm smpp (cd tests && npm ci)"
 	missing_check "bench_carrier.py: node and npm smpp (cd tests && npm ci)"
