@@ -17,6 +17,8 @@ N=${1:-200}
 . "$S/tests/integ/pg_lib.sh"
 [ -x "$PG_BIN/initdb" ] || { echo "bench_mo: PostgreSQL 15 missing" >&2; exit 2; }
 scratch bench-mo
+# fsync on, as SQLite commits with synchronous=FULL: the same durability.
+PG_OPTS="-c fsync=on"
 pg_start
 
 # run NAME: bench_carrier.py, its lines prefixed with NAME.
