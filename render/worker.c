@@ -57,15 +57,23 @@ worker_signal(int sig)
 }
 
 /* Wait up to ms for a wake-up byte; drain what is there. */
+/*
+ * The wake pipe at its end means the supervisor is gone (killed whole):
+ * stop, rather than spin on a descriptor that is always readable.
+ */
 static void
 worker_sleep(int wake_fd, int ms)
 {
 	struct pollfd	pfd = { wake_fd, POLLIN, 0 };
 	char		buf[64];
+	ssize_t		n;
 
-	if (poll(&pfd, 1, ms) > 0 && (pfd.revents & POLLIN))
-		while (read(wake_fd, buf, sizeof(buf)) > 0)
-			;
+	if (poll(&pfd, 1, ms) <= 0 || !(pfd.revents & (POLLIN | POLLHUP)))
+		return;
+	while ((n = read(wake_fd, buf, sizeof(buf))) > 0)
+		;
+	if (n == 0)
+		worker_stop = 1;
 }
 
 /*

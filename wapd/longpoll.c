@@ -397,6 +397,13 @@ longpoll_tick(struct longpoll *lp, time_t now)
 }
 
 void
+longpoll_drain(struct longpoll *lp)
+{
+	if (lp != NULL && lp->ls != NULL && longpoll_listen_read(lp) == -1)
+		lp->w->gen_live = 0;	/* lost: relisten sees it next */
+}
+
+void
 longpoll_stop(struct longpoll *lp)
 {
 	struct longpoll_waiter	*lw;

@@ -33,6 +33,12 @@ extern const struct route	longpoll_routes[];
 
 struct longpoll	*longpoll_new(struct wapd *);
 void		 longpoll_tick(struct longpoll *, time_t now);
+/*
+ * Take in the notifications already come (PostgreSQL), without waiting:
+ * a page about to trust the generation sees a change committed before
+ * its request even if the event loop has not read it yet.
+ */
+void		 longpoll_drain(struct longpoll *);
 /* Answer every waiter now (SIGTERM). */
 void		 longpoll_stop(struct longpoll *);
 void		 longpoll_free(struct longpoll *);

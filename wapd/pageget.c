@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "http.h"
+#include "longpoll.h"
 #include "negotiate.h"
 #include "page.h"
 #include "pageget.h"
@@ -74,6 +75,8 @@ pageget_cached(struct wreq *wr, const char *what, pageget_fn fn)
 	int		 status;
 
 	reply_page_ctx(wr, &c);
+	if (w->listening && w->gen_live)
+		longpoll_drain(w->longpoll);
 	/*
 	 * Listening (PostgreSQL), the generation is known until a change
 	 * is announced (lm_generation) or this wapd answers a POST;

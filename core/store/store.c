@@ -908,20 +908,31 @@ store_open_wal(struct store *s, char **msg)
 }
 
 struct store *
+store_alloc(const struct store_drv *drv)
+{
+	struct store	*s;
+	int		 i;
+
+	if ((s = calloc(1, sizeof(*s))) == NULL)
+		return NULL;
+	s->drv = drv;
+	for (i = 0; i < Q_MAX; i++) {
+		s->q[i].s = s;
+		s->q[i].q = (enum store_q)i;
+	}
+	return s;
+}
+
+struct store *
 store_sq_open(const char *path, int version, char *err, size_t errlen)
 {
 	struct store	*s;
 	char		*msg = NULL;
 	int		 i;
 
-	if ((s = calloc(1, sizeof(*s))) == NULL) {
+	if ((s = store_alloc(&store_sqlite)) == NULL) {
 		snprintf(err, errlen, "%s: out of memory", path);
 		return NULL;
-	}
-	s->drv = &store_sqlite;
-	for (i = 0; i < Q_MAX; i++) {
-		s->q[i].s = s;
-		s->q[i].q = (enum store_q)i;
 	}
 	if (sqlite3_open_v2(path, &s->db, SQLITE_OPEN_READWRITE |
 	    SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, NULL) != SQLITE_OK) {
@@ -972,14 +983,15 @@ store_sq_close(struct store *s)
 	for (i = 0; i < Q_MAX; i++)
 		sqlite3_finalize(s->q[i].st);
 	sqlite3_close(s->db);
-	free(s);
 }
 
 void
 store_close(struct store *s)
 {
-	if (s != NULL)
-		s->drv->close(s);
+	if (s == NULL)
+		return;
+	s->drv->close(s);
+	free(s);
 }
 
 const char *

@@ -181,6 +181,12 @@ int	store_result(struct store *, enum store_q q, int64_t id,
 	    const char *state, int64_t next_try, const char *smsc_id,
 	    const char *reason);
 
+/*
+ * A handle for a back end's open: its driver, its cursors named, the
+ * rest zero; NULL when out of memory. store_close() frees it after the
+ * driver's close has let go of what the driver holds.
+ */
+struct store	*store_alloc(const struct store_drv *);
 /* The SQLite back end (store.c): NULL with the reason in err. */
 struct store	*store_sq_open(const char *path, int version, char *err,
 		    size_t errlen);

@@ -230,21 +230,6 @@ struct store_pg {
 	int		 reconnects, retried;
 };
 
-/* As store.c's store_err(): this file calls none of store.c. */
-static int	store_pg_err(struct store *, const char *, ...)
-		    __attribute__((format(printf, 2, 3)));
-
-static int
-store_pg_err(struct store *s, const char *fmt, ...)
-{
-	va_list	ap;
-
-	va_start(ap, fmt);
-	vsnprintf(s->err, sizeof(s->err), fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
 static void
 store_pg_seterr(struct store_pg *pg, const char *msg)
 {
@@ -279,14 +264,14 @@ store_pg_prepare(struct store *s)
 
 	for (i = 0; i < Q_MAX; i++) {
 		if (store_pg_sql[i] == NULL)
-			return store_pg_err(s, "statement %s has no PostgreSQL "
+			return store_err(s, "statement %s has no PostgreSQL "
 			    "form (store_pg_sql.def)", store_pg_qname[i]);
 		snprintf(name, sizeof(name), "q%d", i);
 		r = PQprepare(s->pg->conn, name, store_pg_sql[i], 0, NULL);
 		ok = PQresultStatus(r) == PGRES_COMMAND_OK;
 		PQclear(r);
 		if (!ok)
-			return store_pg_err(s, "statement %s: %s",
+			return store_err(s, "statement %s: %s",
 			    store_pg_qname[i], PQerrorMessage(s->pg->conn));
 		s->pg->wrap[i] = strncmp(store_pg_sql[i], "INSERT", 6) == 0 ||
 		    i == Q_DLV_ATTEMPT;
@@ -721,7 +706,7 @@ store_pg_step(struct store *s, struct store_cur *c)
 			s->constraint = 1;
 			return STORE_CONFLICT;
 		}
-		return store_pg_err(s, "%s: %s", store_pg_qname[c->q], s->pg->err);
+		return store_err(s, "%s: %s", store_pg_qname[c->q], s->pg->err);
 	}
 	if (++c->row < c->nrows)
 		return 1;
@@ -784,7 +769,7 @@ static int
 store_pg_exec(struct store *s, const char *sql, const char *what)
 {
 	if (store_pg_sql_run(s, sql) == -1)
-		return store_pg_err(s, "%s: %s", what, s->pg->err);
+		return store_err(s, "%s: %s", what, s->pg->err);
 	return 0;
 }
 
@@ -846,26 +831,26 @@ store_pg_migrate(struct store *s, int target)
 			goto fail;
 		if (v > STORE_PG_NMIGRATIONS) {
 			(void)store_pg_run(pg, "ROLLBACK");
-			return store_pg_err(s, "database schema version %" PRId64
+			return store_err(s, "database schema version %" PRId64
 			    " is newer than this program's %d", v,
 			    STORE_PG_NMIGRATIONS);
 		}
 		if (v >= target)
 			return store_pg_run(pg, "COMMIT") == 0 ? 0 :
-			    store_pg_err(s, "migration: %s", pg->err);
+			    store_err(s, "migration: %s", pg->err);
 		snprintf(sql, sizeof(sql), "DELETE FROM lm_schema; INSERT INTO"
 		    " lm_schema VALUES (%d)", (int)v + 1);
 		if (store_pg_run(pg, store_pg_migrations[v]) == -1 ||
 		    store_pg_run(pg, sql) == -1 ||
 		    store_pg_run(pg, "COMMIT") == -1) {
-			(void)store_pg_err(s, "migration %d: %s", (int)v + 1,
+			(void)store_err(s, "migration %d: %s", (int)v + 1,
 			    pg->err);
 			(void)store_pg_run(pg, "ROLLBACK");
 			return -1;
 		}
 	}
 fail:
-	(void)store_pg_err(s, "migration: %s", pg->err);
+	(void)store_err(s, "migration: %s", pg->err);
 	(void)store_pg_run(pg, "ROLLBACK");
 	return -1;
 }
@@ -922,7 +907,6 @@ store_pg_close(struct store *s)
 		free(s->pg->log);
 		free(s->pg);
 	}
-	free(s);
 }
 
 int
@@ -932,7 +916,7 @@ store_pg_listen(struct store *s, const char *channel)
 
 	if (strspn(channel, "abcdefghijklmnopqrstuvwxyz_") != strlen(channel)
 	    || strlen(channel) > 32)
-		return store_pg_err(s, "listen: bad channel");
+		return store_err(s, "listen: bad channel");
 	snprintf(sql, sizeof(sql), "LISTEN %s", channel);
 	if (store_pg_exec(s, sql, "listen") == -1)
 		return -1;
@@ -946,7 +930,7 @@ store_pg_notified(struct store *s, char *buf, size_t len)
 	int		 count = 0;
 
 	if (PQconsumeInput(s->pg->conn) == 0)
-		return store_pg_err(s, "notify: %s",
+		return store_err(s, "notify: %s",
 		    PQerrorMessage(s->pg->conn));
 	while ((n = PQnotifies(s->pg->conn)) != NULL) {
 		if (buf != NULL && len > 0)
@@ -965,7 +949,7 @@ store_pg_notify_next(struct store *s, char *chan, size_t chanlen, char *buf,
 
 	if ((n = PQnotifies(s->pg->conn)) == NULL) {
 		if (PQconsumeInput(s->pg->conn) == 0)
-			return store_pg_err(s, "notify: %s",
+			return store_err(s, "notify: %s",
 			    PQerrorMessage(s->pg->conn));
 		if ((n = PQnotifies(s->pg->conn)) == NULL)
 			return 0;
@@ -1167,18 +1151,12 @@ store_pg_open(const char *uri, int version, int latest, char *err,
     size_t errlen)
 {
 	struct store	*s;
-	int		 i;
 
-	if ((s = calloc(1, sizeof(*s))) == NULL ||
+	if ((s = store_alloc(&store_pg_drv)) == NULL ||
 	    (s->pg = calloc(1, sizeof(*s->pg))) == NULL) {
 		free(s);
 		snprintf(err, errlen, "postgresql: out of memory");
 		return NULL;
-	}
-	s->drv = &store_pg_drv;
-	for (i = 0; i < Q_MAX; i++) {
-		s->q[i].s = s;
-		s->q[i].q = (enum store_q)i;
 	}
 	if (STORE_PG_NMIGRATIONS != latest) {
 		snprintf(err, errlen, "postgresql: %d migrations of %d have "
@@ -1200,7 +1178,7 @@ store_pg_open(const char *uri, int version, int latest, char *err,
 	}
 	return s;
 fail:
-	store_pg_close(s);
+	store_close(s);
 	return NULL;
 }
 

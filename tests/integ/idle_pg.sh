@@ -35,7 +35,8 @@ q "UPDATE job SET state = 1, lease_until = extract(epoch FROM now())::bigint
 ok $? "its job is leased to another worker"
 
 "$B/livemail-renderd" -d -f "$tmp/lm.conf" -D "$D" -w 1 2>"$tmp/rd.log" &
-pids="$pids $!"
+rpid=$!
+pids="$pids $rpid"
 "$B/livemail-wapd" -d -f "$tmp/lm.conf" -D "$D" -u http://lm.test:99 \
     2>"$tmp/wapd.log" &
 pids="$pids $!"
@@ -115,6 +116,23 @@ grep -q Marija "$tmp/c4.html"
 ok $? "the page shows the new name after $i retries (lm_generation)"
 grep 'warn\|fatal' "$tmp/wapd.log" "$tmp/gw.log" "$tmp/rd.log" |
     grep -v 'carrier\|kannel\|smsc\|landmark' | head -5 | sed 's/^/# /'
-# SIGTERM: renderd stops its workers (a SIGKILL would leave them).
+# renderd killed whole once the message is ready: its idle worker,
+# whose wake pipe is now at its end, stops instead of spinning on it.
+i=0
+while [ $i -lt 600 ] && [ "$(q "SELECT state FROM message
+    WHERE token = '$tok'")" != 2 ]; do
+	sleep 0.1
+	i=$((i + 1))
+done
+wk=$(pgrep -P "$rpid" | head -1)
+kill -9 "$rpid"
+i=0
+while [ -n "$wk" ] && kill -0 "$wk" 2>/dev/null && [ $i -lt 50 ]; do
+	sleep 0.1
+	i=$((i + 1))
+done
+[ -n "$wk" ] && ! kill -0 "$wk" 2>/dev/null
+ok $? "a worker whose supervisor was killed stops (${wk:-none}, $((i * 100)) ms)"
+[ -n "$wk" ] && kill -9 "$wk" 2>/dev/null
 for p in $pids; do stop_pid "$p"; done
 done_testing
