@@ -349,12 +349,18 @@ renderd_stop(void *arg)
 	r->ev_relisten = NULL;
 	notify_close(r->notify_fd, r->notify_path);
 	r->notify_fd = -1;
-	/* Each worker finishes its job in hand, then exits. */
+	/*
+	 * Each worker finishes its job in hand, then exits. A byte on its
+	 * wake pipe too: one whose signal came between its last look at
+	 * the flag and its poll() would otherwise sleep out its idle time
+	 * (up to an hour) before it saw it.
+	 */
 	for (i = 0; i < r->nworkers; i++)
 		if (r->w[i].pid > 0) {
 			kill(r->w[i].pid, SIGTERM);
 			alive++;
 		}
+	renderd_wake(r);
 	if (alive == 0) {
 		event_free(r->ev_chld);
 		r->ev_chld = NULL;

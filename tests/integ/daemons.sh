@@ -55,7 +55,13 @@ if [ "$(id -u)" = 0 ] && id nobody >/dev/null 2>&1; then
 	upid=$!
 	pids="$pids $upid"
 	wait_port "$wp" 10
-	uid=$(awk '/^Uid:/ {print $2 "," $3 "," $4}' "/proc/$upid/status")
+	# The port opens before the drop (bind, then drop): give it 5 s.
+	i=0
+	while uid=$(awk '/^Uid:/ {print $2 "," $3 "," $4}' \
+	    "/proc/$upid/status") && [ "${uid%%,*}" = 0 ] && [ $i -lt 50 ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
 	nob=$(id -u nobody)
 	[ "$uid" = "$nob,$nob,$nob" ]
 	ok $? "as root, livemail-wapd drops to the configured user ($uid)"
