@@ -62,6 +62,8 @@ worker_signal(int sig)
  * SIGINT are blocked everywhere else, and let in only inside ppoll():
  * one that came while the worker was claiming (in SQLite's busy wait,
  * say) is taken here at once, not after a sleep of up to a lease.
+ * The wake pipe at its end means the supervisor is gone (killed whole):
+ * stop, rather than spin on a descriptor that is always readable.
  */
 static void
 worker_sleep(int wake_fd, int ms)
@@ -69,13 +71,17 @@ worker_sleep(int wake_fd, int ms)
 	struct pollfd	pfd = { wake_fd, POLLIN, 0 };
 	struct timespec	ts;
 	char		buf[64];
+	ssize_t		n;
 
 	ts.tv_sec = ms / 1000;
 	ts.tv_nsec = (long)(ms % 1000) * 1000000L;
-	if (ppoll(&pfd, 1, &ts, &worker_sigmask) > 0 &&
-	    (pfd.revents & POLLIN))
-		while (read(wake_fd, buf, sizeof(buf)) > 0)
-			;
+	if (ppoll(&pfd, 1, &ts, &worker_sigmask) <= 0 ||
+	    !(pfd.revents & (POLLIN | POLLHUP)))
+		return;
+	while ((n = read(wake_fd, buf, sizeof(buf))) > 0)
+		;
+	if (n == 0)
+		worker_stop = 1;
 }
 
 /*
