@@ -625,7 +625,8 @@ static int
 video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 {
 	const AVCodec	*codec;
-	const char	*opt[2] = { NULL, NULL }, *val[2] = { NULL, NULL };
+	const char	*opt[3] = { NULL, NULL, NULL };
+	const char	*val[3] = { NULL, NULL, NULL };
 	int		 ret, i;
 
 	codec = enc->kind == VIDEO_3GP ?
@@ -656,22 +657,33 @@ video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 		enc->vctx->rc_buffer_size = VIDEO_ENC_3GP_BUFSIZE;
 		enc->vctx->qmin = 2;
 		enc->vctx->qmax = 31;
-		/* Rate-distortion macroblock decisions: +0.3 dB, +20 % time. */
+		/*
+		 * Simple macroblock decisions: rate-distortion ones ("rd")
+		 * gave the 25-word message 1 % fewer bytes at the same PSNR
+		 * (41.3 dB) for 4 ms more of the render budget.
+		 */
 		opt[0] = "mbd";
-		val[0] = "rd";
+		val[0] = "simple";
 	} else {
 		enc->vctx->color_range = AVCOL_RANGE_MPEG;
 		enc->vctx->colorspace = AVCOL_SPC_SMPTE170M;
 		enc->vctx->color_primaries = AVCOL_PRI_SMPTE170M;
 		enc->vctx->color_trc = AVCOL_TRC_SMPTE170M;
-		/* veryfast: half fast's time at QCIF, and a smaller file. */
+		/*
+		 * ultrafast with CABAC, the loop filter and B-frames back:
+		 * 30 ms less CPU than veryfast for the 25-word message at
+		 * QCIF, 0.4 dB better at crf 26 than veryfast at 23, for a
+		 * quarter more bytes (livemail-renderd(8)).
+		 */
 		opt[0] = "preset";
-		val[0] = "veryfast";
+		val[0] = "ultrafast";
 		opt[1] = "crf";
-		val[1] = "23";
+		val[1] = "26";
+		opt[2] = "x264-params";
+		val[2] = "cabac=1:deblock=1:bframes=3:b-adapt=0";
 	}
 	/* Options move between the context and the codec across versions. */
-	for (i = 0; i < 2 && opt[i] != NULL; i++)
+	for (i = 0; i < 3 && opt[i] != NULL; i++)
 		if ((ret = av_opt_set(enc->vctx, opt[i], val[i],
 		    AV_OPT_SEARCH_CHILDREN)) < 0)
 			return video_enc_averr(enc, opt[i], ret, err, errlen);
