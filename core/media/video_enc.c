@@ -81,6 +81,7 @@ struct video_enc {
 	int			 qhead, qlen, qcap;
 	size_t			 qbytes;
 	AVFrame			*last;		/* last sent, to pad */
+	AVFrame			*conv;		/* last converted, to share */
 	int64_t			 nin;		/* frames given */
 	int64_t			 vpts;		/* frames encoded */
 };
@@ -296,66 +297,6 @@ video_enc_queue(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 	return 0;
 }
 
-static int	video_enc_yuv_frame(struct video_enc *, const struct image *,
-		    char *, size_t);
-static int	video_enc_take(struct video_enc *, AVFrame *, char *, size_t);
-
-int
-video_enc_frame(struct video_enc *enc, const struct image *frame,
-    char *err, size_t errlen)
-{
-	const uint8_t		*src[4] = { NULL, NULL, NULL, NULL };
-	int			 srcstride[4] = { 0, 0, 0, 0 };
-	enum AVPixelFormat	 fmt;
-	AVFrame			*f;
-	int			 ret;
-
-	if (enc->failed)
-		return video_enc_fail(enc, err, errlen,
-		    "encoder failed before");
-	switch (frame->channels) {
-	case 1:
-		fmt = AV_PIX_FMT_GRAY8;
-		break;
-	case 3:
-		fmt = AV_PIX_FMT_RGB24;
-		break;
-	case 4:
-		fmt = AV_PIX_FMT_RGBA;
-		break;
-	default:
-		return video_enc_fail(enc, err, errlen, "frame has %d channels",
-		    frame->channels);
-	}
-	if (frame->w <= 0 || frame->h <= 0 || frame->w > IMAGE_MAX_DIM ||
-	    frame->h > IMAGE_MAX_DIM || frame->px == NULL ||
-	    frame->stride > INT32_MAX)
-		return video_enc_fail(enc, err, errlen, "bad frame %dx%d",
-		    frame->w, frame->h);
-	if (frame->w == enc->w && frame->h == enc->h && frame->channels >= 3)
-		return video_enc_yuv_frame(enc, frame, err, errlen);
-	/* Exact arithmetic (no SIMD shortcuts): the same on every CPU. */
-	enc->sws = sws_getCachedContext(enc->sws, frame->w, frame->h, fmt,
-	    enc->w, enc->h, AV_PIX_FMT_YUV420P,
-	    SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, NULL, NULL, NULL);
-	if (enc->sws == NULL)
-		return video_enc_fail(enc, err, errlen, "no scaler for %dx%d",
-		    frame->w, frame->h);
-	if ((f = av_frame_alloc()) == NULL)
-		return video_enc_fail(enc, err, errlen, "out of memory");
-	f->format = AV_PIX_FMT_YUV420P;
-	f->width = enc->w;
-	f->height = enc->h;
-	if ((ret = av_frame_get_buffer(f, 0)) < 0) {
-		av_frame_free(&f);
-		return video_enc_averr(enc, "frame", ret, err, errlen);
-	}
-	src[0] = frame->px;
-	srcstride[0] = (int)frame->stride;
-	sws_scale(enc->sws, src, srcstride, 0, frame->h, f->data, f->linesize);
-	return video_enc_take(enc, f, err, errlen);
-}
-
 /*
  * RGB(A) to YUV 4:2:0 at the same size: BT.601 limited range in integer
  * arithmetic, chroma from each 2x2 block's mean; exact, so the same on
@@ -406,14 +347,58 @@ video_enc_yuv(const struct image *im, AVFrame *f)
 		video_enc_yuv_of(im, f, im->channels);
 }
 
-/* A frame the size of the video, converted without the scaler. */
+/*
+ * frame into f (yuv420p, the video's size): by the converter above at
+ * the same size, else scaled by libswscale.
+ */
 static int
-video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
+video_enc_convert(struct video_enc *enc, const struct image *frame,
+    AVFrame *f, char *err, size_t errlen)
+{
+	const uint8_t		*src[4] = { NULL, NULL, NULL, NULL };
+	int			 srcstride[4] = { 0, 0, 0, 0 };
+	enum AVPixelFormat	 fmt;
+
+	if (frame->w == enc->w && frame->h == enc->h && frame->channels >= 3) {
+		video_enc_yuv(frame, f);
+		return 0;
+	}
+	fmt = frame->channels == 1 ? AV_PIX_FMT_GRAY8 : frame->channels == 3 ?
+	    AV_PIX_FMT_RGB24 : AV_PIX_FMT_RGBA;
+	/* Exact arithmetic (no SIMD shortcuts): the same on every CPU. */
+	enc->sws = sws_getCachedContext(enc->sws, frame->w, frame->h, fmt,
+	    enc->w, enc->h, AV_PIX_FMT_YUV420P,
+	    SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, NULL, NULL, NULL);
+	if (enc->sws == NULL)
+		return video_enc_fail(enc, err, errlen, "no scaler for %dx%d",
+		    frame->w, frame->h);
+	src[0] = frame->px;
+	srcstride[0] = (int)frame->stride;
+	sws_scale(enc->sws, src, srcstride, 0, frame->h, f->data, f->linesize);
+	return 0;
+}
+
+static int	video_enc_take(struct video_enc *, AVFrame *, char *, size_t);
+
+int
+video_enc_frame(struct video_enc *enc, const struct image *frame,
     char *err, size_t errlen)
 {
 	AVFrame	*f;
 	int	 ret;
 
+	if (enc->failed)
+		return video_enc_fail(enc, err, errlen,
+		    "encoder failed before");
+	if (frame->channels != 1 && frame->channels != 3 &&
+	    frame->channels != 4)
+		return video_enc_fail(enc, err, errlen, "frame has %d channels",
+		    frame->channels);
+	if (frame->w <= 0 || frame->h <= 0 || frame->w > IMAGE_MAX_DIM ||
+	    frame->h > IMAGE_MAX_DIM || frame->px == NULL ||
+	    frame->stride > INT32_MAX)
+		return video_enc_fail(enc, err, errlen, "bad frame %dx%d",
+		    frame->w, frame->h);
 	if ((f = av_frame_alloc()) == NULL)
 		return video_enc_fail(enc, err, errlen, "out of memory");
 	f->format = AV_PIX_FMT_YUV420P;
@@ -423,7 +408,25 @@ video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
 		av_frame_free(&f);
 		return video_enc_averr(enc, "frame", ret, err, errlen);
 	}
-	video_enc_yuv(frame, f);
+	if (video_enc_convert(enc, frame, f, err, errlen) == -1) {
+		av_frame_free(&f);
+		return -1;
+	}
+	return video_enc_take(enc, f, err, errlen);
+}
+
+int
+video_enc_frame_like(struct video_enc *enc, const struct video_enc *like,
+    const struct image *frame, char *err, size_t errlen)
+{
+	AVFrame	*f;
+
+	if (like == NULL || like->conv == NULL || like->w != enc->w ||
+	    like->h != enc->h || like->failed || enc->failed)
+		return video_enc_frame(enc, frame, err, errlen);
+	/* A new reference to the same buffers: encoders only read them. */
+	if ((f = av_frame_clone(like->conv)) == NULL)
+		return video_enc_fail(enc, err, errlen, "out of memory");
 	return video_enc_take(enc, f, err, errlen);
 }
 
@@ -431,6 +434,11 @@ video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
 static int
 video_enc_take(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 {
+	av_frame_free(&enc->conv);
+	if ((enc->conv = av_frame_clone(f)) == NULL) {
+		av_frame_free(&f);
+		return video_enc_fail(enc, err, errlen, "out of memory");
+	}
 	enc->nin++;
 	if (enc->qlen == 0 && video_enc_due(enc, enc->vpts)) {
 		if (video_enc_send(enc, f, err, errlen) == -1) {
@@ -499,6 +507,7 @@ video_enc_free(struct video_enc *enc)
 		}
 	free(enc->queue);
 	av_frame_free(&enc->last);
+	av_frame_free(&enc->conv);
 	avcodec_free_context(&enc->vctx);
 	avcodec_free_context(&enc->actx);
 	if (enc->amr != NULL)

@@ -68,6 +68,15 @@ int	video_enc_frame(struct video_enc *enc, const struct image *frame,
 	    char *err, size_t errlen);
 
 /*
+ * As video_enc_frame, for a frame that like (a video of the same size)
+ * took last: its converted picture is shared, not converted again.
+ * Where like is NULL or of another size, frame is converted.
+ */
+int	video_enc_frame_like(struct video_enc *enc,
+	    const struct video_enc *like, const struct image *frame,
+	    char *err, size_t errlen);
+
+/*
  * Add n samples of speech (any number per call; resampled to 8 kHz for
  * AMR-NB, kept or taken to 44.1 kHz for AAC). -1 and a reason in err.
  */

@@ -373,16 +373,25 @@ static int
 pipeline_frame(struct pipeline_run *run, const struct image *frame,
     const struct image *mms, int keep, char *err, size_t errlen)
 {
-	size_t	i;
+	const struct image	*im, *took = NULL;
+	struct video_enc	*like = NULL;
+	size_t			 i;
 
 	for (i = 0; i < run->nouts; i++) {
 		if (run->gif[i] != NULL &&
 		    gif_enc_frame(run->gif[i], frame, err, errlen) == -1)
 			return -1;
-		if (run->video[i] != NULL && video_enc_frame(run->video[i],
-		    run->outs[i].kind == PIPELINE_3GP ? mms : frame, err,
-		    errlen) == -1)
+		if (run->video[i] == NULL)
+			continue;
+		/* The 3GP and MP4 of one image: converted to YUV once. */
+		im = run->outs[i].kind == PIPELINE_3GP ? mms : frame;
+		if (video_enc_frame_like(run->video[i], im == took ? like :
+		    NULL, im, err, errlen) == -1)
 			return -1;
+		if (like == NULL) {
+			like = run->video[i];
+			took = im;
+		}
 	}
 	if (keep) {
 		image_free(&run->still);

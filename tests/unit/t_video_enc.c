@@ -359,6 +359,67 @@ check_budget_and_repeat(void)
 	unlink(b);
 }
 
+/*
+ * An MP4 fed by video_enc_frame_like from a 3GP of the same frames is the
+ * MP4 encoded alone, byte for byte; one of another size converts its own.
+ */
+static int
+encode_like(int w, int h, const char *p3, const char *p4)
+{
+	struct video_enc	*v3, *v4;
+	struct image		 im;
+	int16_t			 pcm[RATE];
+	char			 err[256];
+	int			 k, rv = -1;
+
+	media_synth_pcm(pcm, RATE, RATE, 0);
+	image_alloc(&im, 176, 144, 3);
+	v3 = video_enc_open(VIDEO_3GP, 176, 144, 12, RATE, p3, err,
+	    sizeof(err));
+	v4 = video_enc_open(VIDEO_MP4, w, h, 12, RATE, p4, err, sizeof(err));
+	if (v3 == NULL || v4 == NULL ||
+	    video_enc_audio(v3, pcm, RATE, err, sizeof(err)) == -1 ||
+	    video_enc_audio(v4, pcm, RATE, err, sizeof(err)) == -1)
+		goto out;
+	for (k = 0; k < 12; k++) {
+		media_synth_face(&im, k, 12, 1);
+		if (video_enc_frame(v3, &im, err, sizeof(err)) == -1 ||
+		    video_enc_frame_like(v4, v3, &im, err, sizeof(err)) == -1)
+			goto out;
+	}
+	rv = video_enc_close(v3, err, sizeof(err)) == 0 &&
+	    video_enc_close(v4, err, sizeof(err)) == 0 ? 0 : -1;
+	v3 = v4 = NULL;
+out:
+	if (rv == -1)
+		tap_diag("like: %s", err);
+	video_enc_abort(v3);
+	video_enc_abort(v4);
+	image_free(&im);
+	return rv;
+}
+
+static void
+check_like(void)
+{
+	char	a[128], b[128], c[128];
+
+	snprintf(a, sizeof(a), "%s/like.3gp", tmpdir);
+	snprintf(b, sizeof(b), "%s/like.mp4", tmpdir);
+	snprintf(c, sizeof(c), "%s/alone.mp4", tmpdir);
+	tap_ok(encode_like(176, 144, a, b) == 0 &&
+	    encode_as(VIDEO_MP4, 176, 144, 176, 144, 3, RATE, 12, 1, 12,
+	    FEED_AUDIO_FIRST, c) == 0 && same_file(b, c),
+	    "mp4 sharing the 3gp's YUV frames is the mp4 made alone");
+	tap_ok(encode_like(320, 240, a, b) == 0 &&
+	    encode_as(VIDEO_MP4, 320, 240, 176, 144, 3, RATE, 12, 1, 12,
+	    FEED_AUDIO_FIRST, c) == 0 && same_file(b, c),
+	    "mp4 of another size than its like scales its own frames");
+	unlink(a);
+	unlink(b);
+	unlink(c);
+}
+
 /* Other input: frames of another size and RGBA, PCM at other rates. */
 static void
 check_inputs(void)
@@ -560,6 +621,7 @@ main(void)
 	    2);
 	check_mp4("1.5 s silent", 176, 144, 1.5, 12, 18, FEED_SILENT, 1.5);
 	check_budget_and_repeat();
+	check_like();
 	check_colours();
 	check_inputs();
 	check_errors();
