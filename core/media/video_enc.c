@@ -22,6 +22,7 @@
  */
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +55,11 @@
 #define VIDEO_ENC_AAC_RATE	44100	/* if the PCM rate is not AAC's */
 #define VIDEO_ENC_CHUNK		4096	/* samples resampled at once */
 
+struct video_enc_amrpkt {
+	uint8_t		len;
+	uint8_t		b[VIDEO_ENC_AMR_BYTES];
+};
+
 struct video_enc {
 	enum video_kind		 kind;
 	int			 w, h, fps;
@@ -82,6 +88,20 @@ struct video_enc {
 	size_t			 qbytes;
 	AVFrame			*last;		/* last sent, to pad */
 	AVFrame			*conv;		/* last converted, to share */
+
+	/*
+	 * AMR-NB is coded into apk, and the muxer takes the packets from
+	 * there; a long stretch of speech is coded on a thread of its own
+	 * while the frames come (video_enc_audio), which only touches
+	 * swr, abuf, fifo, amr, apts and apk until joined.
+	 */
+	struct video_enc_amrpkt	*apk;
+	size_t			 napk, capk, nout;
+	pthread_t		 thr;
+	int			 thr_live, thr_rv;
+	int16_t			*thr_pcm;
+	size_t			 thr_n;
+	char			 thr_err[256];
 	int64_t			 nin;		/* frames given */
 	int64_t			 vpts;		/* frames encoded */
 };
@@ -145,30 +165,58 @@ video_enc_receive(struct video_enc *enc, AVCodecContext *ctx, AVStream *st,
 	}
 }
 
+/* One AMR-NB frame from the fifo into apk; no state but the coder's. */
 static int
 video_enc_amr_frame(struct video_enc *enc, int n, char *err, size_t errlen)
 {
-	short	 speech[VIDEO_ENC_AMR_FRAME];
-	uint8_t	 bits[VIDEO_ENC_AMR_BYTES];
-	void	*planes[1] = { speech };
-	int	 len, ret;
+	short			 speech[VIDEO_ENC_AMR_FRAME];
+	void			*planes[1] = { speech };
+	struct video_enc_amrpkt	*p;
+	size_t			 cap;
+	int			 len;
 
 	memset(speech, 0, sizeof(speech));
 	if (av_audio_fifo_read(enc->fifo, planes, n) != n)
-		return video_enc_fail(enc, err, errlen, "audio fifo");
+		return err_set(err, errlen, "3gp: audio fifo");
+	if (enc->napk == enc->capk) {
+		cap = enc->capk ? enc->capk * 2 : 512;
+		if ((p = realloc(enc->apk, cap * sizeof(*p))) == NULL)
+			return err_set(err, errlen, "3gp: out of memory");
+		enc->apk = p;
+		enc->capk = cap;
+	}
+	p = &enc->apk[enc->napk];
 	/* MR122 with DTX off: every frame is speech, which FFmpeg reads. */
-	len = Encoder_Interface_Encode(enc->amr, MR122, speech, bits, 0);
-	if (len <= 0 || len > (int)sizeof(bits))
-		return video_enc_fail(enc, err, errlen, "AMR-NB encoder");
-	if ((ret = av_new_packet(enc->pkt, len)) < 0)
-		return video_enc_averr(enc, "packet", ret, err, errlen);
-	memcpy(enc->pkt->data, bits, (size_t)len);
-	enc->pkt->pts = enc->pkt->dts = enc->apts;
-	enc->pkt->duration = VIDEO_ENC_AMR_FRAME;
-	enc->pkt->flags |= AV_PKT_FLAG_KEY;
+	len = Encoder_Interface_Encode(enc->amr, MR122, speech, p->b, 0);
+	if (len <= 0 || len > (int)sizeof(p->b))
+		return err_set(err, errlen, "3gp: AMR-NB encoder");
+	p->len = (uint8_t)len;
+	enc->napk++;
 	enc->apts += VIDEO_ENC_AMR_FRAME;
-	return video_enc_write(enc, enc->ast,
-	    (AVRational){ 1, VIDEO_ENC_AMR_RATE }, err, errlen);
+	return 0;
+}
+
+/* The AMR-NB packets coded since the last call into the muxer. */
+static int
+video_enc_amr_out(struct video_enc *enc, char *err, size_t errlen)
+{
+	int	ret;
+
+	for (; enc->nout < enc->napk; enc->nout++) {
+		if ((ret = av_new_packet(enc->pkt, enc->apk[enc->nout].len)) <
+		    0)
+			return video_enc_averr(enc, "packet", ret, err, errlen);
+		memcpy(enc->pkt->data, enc->apk[enc->nout].b,
+		    enc->apk[enc->nout].len);
+		enc->pkt->pts = enc->pkt->dts = (int64_t)enc->nout *
+		    VIDEO_ENC_AMR_FRAME;
+		enc->pkt->duration = VIDEO_ENC_AMR_FRAME;
+		enc->pkt->flags |= AV_PKT_FLAG_KEY;
+		if (video_enc_write(enc, enc->ast,
+		    (AVRational){ 1, VIDEO_ENC_AMR_RATE }, err, errlen) == -1)
+			return -1;
+	}
+	return 0;
 }
 
 static int
@@ -205,7 +253,10 @@ video_enc_aac_frame(struct video_enc *enc, int n, char *err, size_t errlen)
 	return video_enc_receive(enc, enc->actx, enc->ast, err, errlen);
 }
 
-/* Encode whole audio frames from the fifo; at the end the rest too. */
+/*
+ * Encode whole audio frames from the fifo; at the end the rest too.
+ * Sets no enc->failed (the AMR-NB thread runs it): its callers do.
+ */
 static int
 video_enc_drain(struct video_enc *enc, int final, char *err, size_t errlen)
 {
@@ -218,10 +269,8 @@ video_enc_drain(struct video_enc *enc, int final, char *err, size_t errlen)
 		rv = enc->kind == VIDEO_3GP ?
 		    video_enc_amr_frame(enc, n, err, errlen) :
 		    video_enc_aac_frame(enc, n, err, errlen);
-		if (rv == -1) {
-			enc->failed = 1;
+		if (rv == -1)
 			return -1;
-		}
 	}
 	return 0;
 }
@@ -461,16 +510,88 @@ video_enc_resample(struct video_enc *enc, const int16_t *pcm, int n,
 {
 	const uint8_t	*in[1] = { (const uint8_t *)pcm };
 	uint8_t		*out[1] = { enc->abuf };
+	char		 msg[AV_ERROR_MAX_STRING_SIZE];
 	int		 got;
 
 	got = swr_convert(enc->swr, out, enc->abuf_samples,
 	    pcm != NULL ? in : NULL, n);
-	if (got < 0)
-		return video_enc_averr(enc, "resample", got, err, errlen);
+	if (got < 0) {
+		av_strerror(got, msg, sizeof(msg));
+		return err_set(err, errlen, "%s: resample: %s",
+		    enc->kind == VIDEO_3GP ? "3gp" : "mp4", msg);
+	}
 	if (got > 0 && av_audio_fifo_write(enc->fifo, (void **)out, got) !=
 	    got)
-		return video_enc_fail(enc, err, errlen, "audio fifo full");
+		return err_set(err, errlen, "%s: audio fifo full",
+		    enc->kind == VIDEO_3GP ? "3gp" : "mp4");
 	return got;
+}
+
+/* n samples through the resampler and the coder (no muxer, no flag). */
+static int
+video_enc_code(struct video_enc *enc, const int16_t *pcm, size_t n,
+    char *err, size_t errlen)
+{
+	size_t	done, k;
+
+	for (done = 0; done < n; done += k) {
+		k = n - done > VIDEO_ENC_CHUNK ? VIDEO_ENC_CHUNK : n - done;
+		if (video_enc_resample(enc, pcm + done, (int)k, err,
+		    errlen) == -1 || video_enc_drain(enc, 0, err, errlen) == -1)
+			return -1;
+	}
+	return 0;
+}
+
+static void *
+video_enc_amr_thread(void *arg)
+{
+	struct video_enc	*enc = arg;
+
+	enc->thr_rv = video_enc_code(enc, enc->thr_pcm, enc->thr_n,
+	    enc->thr_err, sizeof(enc->thr_err));
+	return NULL;
+}
+
+/* Wait for the AMR-NB thread, then mux what it coded. */
+static int
+video_enc_join(struct video_enc *enc, char *err, size_t errlen)
+{
+	if (enc->thr_live) {
+		pthread_join(enc->thr, NULL);
+		enc->thr_live = 0;
+		free(enc->thr_pcm);
+		enc->thr_pcm = NULL;
+		if (enc->thr_rv == -1) {
+			enc->failed = 1;
+			return err_set(err, errlen, "%s", enc->thr_err);
+		}
+	}
+	return enc->kind == VIDEO_3GP ? video_enc_amr_out(enc, err, errlen) :
+	    0;
+}
+
+/*
+ * A second of speech or more for the 3GP: coded by a thread while the
+ * frames are drawn (the 25-word message's 30 ms of AMR-NB beside them
+ * on the second core); the same packets, so the same file.
+ */
+static int
+video_enc_audio_thread(struct video_enc *enc, const int16_t *pcm, size_t n)
+{
+	if (enc->kind != VIDEO_3GP || enc->silent ||
+	    n < (size_t)enc->in_rate ||
+	    (enc->thr_pcm = malloc(n * sizeof(*pcm))) == NULL)
+		return -1;
+	memcpy(enc->thr_pcm, pcm, n * sizeof(*pcm));
+	enc->thr_n = n;
+	if (pthread_create(&enc->thr, NULL, video_enc_amr_thread, enc) != 0) {
+		free(enc->thr_pcm);
+		enc->thr_pcm = NULL;
+		return -1;
+	}
+	enc->thr_live = 1;
+	return 0;
 }
 
 int
@@ -484,10 +605,20 @@ video_enc_audio(struct video_enc *enc, const int16_t *pcm, size_t n,
 		    "encoder failed before");
 	if (n > 0 && pcm == NULL)
 		return video_enc_fail(enc, err, errlen, "no samples");
+	if (video_enc_join(enc, err, errlen) == -1)
+		return -1;
+	if (video_enc_audio_thread(enc, pcm, n) == 0) {
+		enc->nsamples += n;
+		return video_enc_flush_queue(enc, err, errlen);
+	}
 	for (done = 0; done < n; done += k) {
 		k = n - done > VIDEO_ENC_CHUNK ? VIDEO_ENC_CHUNK : n - done;
-		if (video_enc_resample(enc, pcm + done, (int)k, err,
-		    errlen) == -1 || video_enc_drain(enc, 0, err, errlen) == -1)
+		if (video_enc_code(enc, pcm + done, k, err, errlen) == -1) {
+			enc->failed = 1;
+			return -1;
+		}
+		if (enc->kind == VIDEO_3GP &&
+		    video_enc_amr_out(enc, err, errlen) == -1)
 			return -1;
 		enc->nsamples += k;
 		if (video_enc_flush_queue(enc, err, errlen) == -1)
@@ -505,6 +636,10 @@ video_enc_free(struct video_enc *enc)
 			enc->qhead = (enc->qhead + 1) % enc->qcap;
 			enc->qlen--;
 		}
+	if (enc->thr_live)
+		pthread_join(enc->thr, NULL);
+	free(enc->thr_pcm);
+	free(enc->apk);
 	free(enc->queue);
 	av_frame_free(&enc->last);
 	av_frame_free(&enc->conv);
@@ -556,6 +691,8 @@ video_enc_finish(struct video_enc *enc, char *err, size_t errlen)
 		    "encoder failed before");
 	if (enc->nin == 0)
 		return video_enc_fail(enc, err, errlen, "no frames");
+	if (video_enc_join(enc, err, errlen) == -1)
+		return -1;
 	if (enc->silent) {
 		nframes = enc->nin;
 		n = (nframes * enc->in_rate + enc->fps / 2) / enc->fps;
@@ -577,7 +714,9 @@ video_enc_finish(struct video_enc *enc, char *err, size_t errlen)
 		if ((got = video_enc_resample(enc, NULL, 0, err, errlen)) < 0)
 			return -1;
 	} while (got > 0);
-	if (video_enc_drain(enc, 1, err, errlen) == -1)
+	if (video_enc_drain(enc, 1, err, errlen) == -1 ||
+	    (enc->kind == VIDEO_3GP && video_enc_amr_out(enc, err,
+	    errlen) == -1))
 		return -1;
 	if (enc->actx != NULL) {
 		if ((ret = avcodec_send_frame(enc->actx, NULL)) < 0)
@@ -885,6 +1024,11 @@ video_enc_open(enum video_kind kind, int w, int h, int fps, int pcm_rate,
 	}
 	/* No version strings or times in the file: same input, same bytes. */
 	enc->oc->flags |= AVFMT_FLAG_BITEXACT;
+	/*
+	 * Interleave by time however far the AMR-NB thread lags the
+	 * frames: the packets are held until each stream has one.
+	 */
+	enc->oc->max_interleave_delta = 0;
 	if (video_enc_open_video(enc, err, errlen) == -1 ||
 	    video_enc_open_audio(enc, pcm_rate, err, errlen) == -1) {
 		video_enc_free(enc);

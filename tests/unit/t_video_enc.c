@@ -349,6 +349,15 @@ check_budget_and_repeat(void)
 	    same_file(a, b), "3gp re-encode is byte-identical");
 	unlink(a);
 	unlink(b);
+	/* All the speech first: AMR-NB coded on a thread, the same file. */
+	snprintf(a, sizeof(a), "%s/t.3gp", tmpdir);
+	snprintf(b, sizeof(b), "%s/t2.3gp", tmpdir);
+	tap_ok(encode(VIDEO_3GP, 176, 144, 12, 3, 36, FEED_ALONG, a) == 0 &&
+	    encode(VIDEO_3GP, 176, 144, 12, 3, 36, FEED_AUDIO_FIRST, b) == 0 &&
+	    same_file(a, b), "3gp re-encode is byte-identical (audio fed "
+	    "along, or first and coded on a thread)");
+	unlink(a);
+	unlink(b);
 	snprintf(a, sizeof(a), "%s/r.mp4", tmpdir);
 	snprintf(b, sizeof(b), "%s/r2.mp4", tmpdir);
 	tap_ok(encode(VIDEO_MP4, 176, 144, 12, 2, 24, FEED_ALONG, a) == 0 &&
