@@ -386,11 +386,50 @@ video_enc_yuv_of(const struct image *im, AVFrame *f, const int c)
 	}
 }
 
-/* RGBA, the renderer's frames, with the channel count a constant. */
+/*
+ * The renderer's frames: RGBA of even size. The same sums as above in
+ * rows of 2x2 blocks, luma and chroma in one pass, no edge cases.
+ */
+static void
+video_enc_yuv_rgba(const struct image *im, AVFrame *f)
+{
+	const uint8_t	*p, *q;
+	uint8_t		*y0, *y1, *u, *v;
+	int		 x, y, r, g, b;
+
+	for (y = 0; y < im->h; y += 2) {
+		p = im->px + (size_t)y * im->stride;
+		q = p + im->stride;
+		y0 = f->data[0] + (size_t)y * f->linesize[0];
+		y1 = y0 + f->linesize[0];
+		u = f->data[1] + (size_t)(y / 2) * f->linesize[1];
+		v = f->data[2] + (size_t)(y / 2) * f->linesize[2];
+		for (x = 0; x < im->w; x++)
+			y0[x] = (uint8_t)(((66 * p[4 * x] + 129 * p[4 * x + 1] +
+			    25 * p[4 * x + 2] + 128) >> 8) + 16);
+		for (x = 0; x < im->w; x++)
+			y1[x] = (uint8_t)(((66 * q[4 * x] + 129 * q[4 * x + 1] +
+			    25 * q[4 * x + 2] + 128) >> 8) + 16);
+		for (x = 0; x < im->w / 2; x++) {
+			r = p[8 * x] + p[8 * x + 4] + q[8 * x] + q[8 * x + 4];
+			g = p[8 * x + 1] + p[8 * x + 5] + q[8 * x + 1] +
+			    q[8 * x + 5];
+			b = p[8 * x + 2] + p[8 * x + 6] + q[8 * x + 2] +
+			    q[8 * x + 6];
+			u[x] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >>
+			    10) + 128);
+			v[x] = (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >>
+			    10) + 128);
+		}
+	}
+}
+
 static void
 video_enc_yuv(const struct image *im, AVFrame *f)
 {
-	if (im->channels == 4)
+	if (im->channels == 4 && im->w % 2 == 0 && im->h % 2 == 0)
+		video_enc_yuv_rgba(im, f);
+	else if (im->channels == 4)
 		video_enc_yuv_of(im, f, 4);
 	else
 		video_enc_yuv_of(im, f, im->channels);
