@@ -23,6 +23,7 @@
  * frame and defeat the differencing.
  */
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +40,7 @@
 #define GIF_ENC_LSIZE		(1 << (3 * GIF_ENC_LBITS))
 #define GIF_ENC_LUT_UNSET	0xffff
 #define GIF_ENC_MAX_DELAY	65535	/* 16-bit field, centiseconds */
+#define GIF_ENC_RING		4	/* frames queued for the thread */
 /*
  * A shown pixel is kept while it is at most this much (squared RGB
  * distance, ~3 % of the cube's diagonal, like ImageMagick's -fuzz 3%)
@@ -105,6 +107,19 @@ struct gif_enc {
 	int		 pstart;	/* its frame number */
 	int		 nin;		/* frames given */
 	int		 nshown;	/* frames through the differencer */
+
+	/*
+	 * An animation is coded on a thread of its own: gif_enc_frame
+	 * converts a frame into the ring and returns; the thread owns
+	 * everything above but nin until gif_enc_close joins it.
+	 */
+	int		 threaded;
+	pthread_t	 thr;
+	pthread_mutex_t	 mu;
+	pthread_cond_t	 cv;		/* a slot taken or freed, or done */
+	uint8_t		*ring[GIF_ENC_RING];
+	int		 rhead, rlen, rdone, rfail;
+	char		 rerr[256];
 };
 
 static int
@@ -654,18 +669,134 @@ nomem:
 	return NULL;
 }
 
+static void	*gif_enc_thread(void *);
+
+/*
+ * An animation on a thread of its own beside the frames being drawn
+ * (the 25-word message's 25 ms on the second core); where no thread
+ * starts, in the caller's.
+ */
 struct gif_enc *
 gif_enc_open(int w, int h, int fps, int loop, char *err, size_t errlen)
 {
-	return gif_enc_new(w, h, fps, loop, 0, err, errlen);
+	struct gif_enc	*enc;
+	int		 i;
+
+	if ((enc = gif_enc_new(w, h, fps, loop, 0, err, errlen)) == NULL)
+		return NULL;
+	for (i = 0; i < GIF_ENC_RING; i++)
+		if ((enc->ring[i] = malloc((size_t)w * (size_t)h * 3)) ==
+		    NULL)
+			return enc;
+	if (pthread_mutex_init(&enc->mu, NULL) != 0)
+		return enc;
+	if (pthread_cond_init(&enc->cv, NULL) != 0) {
+		pthread_mutex_destroy(&enc->mu);
+		return enc;
+	}
+	if (pthread_create(&enc->thr, NULL, gif_enc_thread, enc) != 0) {
+		pthread_cond_destroy(&enc->cv);
+		pthread_mutex_destroy(&enc->mu);
+		return enc;
+	}
+	enc->threaded = 1;
+	return enc;
+}
+
+/* The next frame, RGB: held to fit the palette, or compared and shown. */
+static int
+gif_enc_take(struct gif_enc *enc, const uint8_t *rgb, char *err,
+    size_t errlen)
+{
+	size_t	fbytes = (size_t)enc->w * (size_t)enc->h * 3;
+
+	if (enc->gif == NULL) {
+		memcpy(enc->early + (size_t)enc->nearly * fbytes, rgb, fbytes);
+		enc->nearly++;
+		if (enc->nearly == enc->maxearly &&
+		    gif_enc_start(enc, err, errlen) == -1)
+			return -1;
+		return 0;
+	}
+	return gif_enc_show(enc, rgb, err, errlen);
+}
+
+static void *
+gif_enc_thread(void *arg)
+{
+	struct gif_enc	*enc = arg;
+	int		 rv = 0;
+
+	pthread_mutex_lock(&enc->mu);
+	for (;;) {
+		while (enc->rlen == 0 && !enc->rdone)
+			pthread_cond_wait(&enc->cv, &enc->mu);
+		if (enc->rlen == 0)
+			break;
+		pthread_mutex_unlock(&enc->mu);
+		if (rv == 0)
+			rv = gif_enc_take(enc, enc->ring[enc->rhead],
+			    enc->rerr, sizeof(enc->rerr));
+		pthread_mutex_lock(&enc->mu);
+		enc->rhead = (enc->rhead + 1) % GIF_ENC_RING;
+		enc->rlen--;
+		enc->rfail = rv == -1;
+		pthread_cond_broadcast(&enc->cv);
+	}
+	pthread_mutex_unlock(&enc->mu);
+	return NULL;
+}
+
+/* Stop the thread once it has taken every frame; -1 if one failed. */
+static int
+gif_enc_join(struct gif_enc *enc, char *err, size_t errlen)
+{
+	if (!enc->threaded)
+		return 0;
+	pthread_mutex_lock(&enc->mu);
+	enc->rdone = 1;
+	pthread_cond_broadcast(&enc->cv);
+	pthread_mutex_unlock(&enc->mu);
+	pthread_join(enc->thr, NULL);
+	pthread_cond_destroy(&enc->cv);
+	pthread_mutex_destroy(&enc->mu);
+	enc->threaded = 0;
+	if (enc->rfail) {
+		enc->failed = 1;
+		return err_set(err, errlen, "%s", enc->rerr);
+	}
+	return 0;
+}
+
+/* frame into a free slot of the ring, for the thread. */
+static int
+gif_enc_queue(struct gif_enc *enc, const struct image *frame, char *err,
+    size_t errlen)
+{
+	uint8_t	*slot;
+
+	pthread_mutex_lock(&enc->mu);
+	while (enc->rlen == GIF_ENC_RING && !enc->rfail)
+		pthread_cond_wait(&enc->cv, &enc->mu);
+	if (enc->rfail) {
+		pthread_mutex_unlock(&enc->mu);
+		return gif_enc_join(enc, err, errlen);
+	}
+	slot = enc->ring[(enc->rhead + enc->rlen) % GIF_ENC_RING];
+	pthread_mutex_unlock(&enc->mu);
+	/* No one else touches a slot outside rhead .. rhead + rlen. */
+	gif_enc_to_rgb(frame, slot);
+	pthread_mutex_lock(&enc->mu);
+	enc->rlen++;
+	pthread_cond_broadcast(&enc->cv);
+	pthread_mutex_unlock(&enc->mu);
+	return 0;
 }
 
 int
 gif_enc_frame(struct gif_enc *enc, const struct image *frame, char *err,
     size_t errlen)
 {
-	size_t	fbytes = (size_t)enc->w * (size_t)enc->h * 3;
-
 	if (enc->failed)
 		return err_set(err, errlen, "gif: encoder failed before");
 	if (frame->w != enc->w || frame->h != enc->h ||
@@ -676,21 +807,11 @@ gif_enc_frame(struct gif_enc *enc, const struct image *frame, char *err,
 		    frame->w, frame->h, frame->channels, enc->w, enc->h);
 	if (enc->still && enc->nin > 0)
 		return err_set(err, errlen, "gif: a still has one frame");
-	if (enc->gif == NULL) {
-		gif_enc_to_rgb(frame, enc->early + (size_t)enc->nearly *
-		    fbytes);
-		enc->nearly++;
-		enc->nin++;
-		if (enc->nearly == enc->maxearly &&
-		    gif_enc_start(enc, err, errlen) == -1) {
-			enc->failed = 1;
-			return -1;
-		}
-		return 0;
-	}
-	gif_enc_to_rgb(frame, enc->rgb);
 	enc->nin++;
-	if (gif_enc_show(enc, enc->rgb, err, errlen) == -1) {
+	if (enc->threaded)
+		return gif_enc_queue(enc, frame, err, errlen);
+	gif_enc_to_rgb(frame, enc->rgb);
+	if (gif_enc_take(enc, enc->rgb, err, errlen) == -1) {
 		enc->failed = 1;
 		return -1;
 	}
@@ -701,9 +822,11 @@ int
 gif_enc_close(struct gif_enc *enc, uint8_t **out, size_t *len, char *err,
     size_t errlen)
 {
-	int	rv = 0, gerr;
+	int	rv = 0, gerr, i;
 
-	if (out != NULL) {
+	if (gif_enc_join(enc, err, errlen) == -1 && out != NULL)
+		rv = -1;
+	if (out != NULL && rv == 0) {
 		*out = NULL;
 		*len = 0;
 		if (enc->failed)
@@ -734,6 +857,8 @@ gif_enc_close(struct gif_enc *enc, uint8_t **out, size_t *len, char *err,
 	free(enc->idx[0]);
 	free(enc->idx[1]);
 	free(enc->lut);
+	for (i = 0; i < GIF_ENC_RING; i++)
+		free(enc->ring[i]);
 	free(enc);
 	return rv;
 }
