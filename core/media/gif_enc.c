@@ -38,7 +38,7 @@
 #define GIF_ENC_HSIZE		(1 << (3 * GIF_ENC_HBITS))
 #define GIF_ENC_LBITS		6	/* nearest-colour cache bits */
 #define GIF_ENC_LSIZE		(1 << (3 * GIF_ENC_LBITS))
-#define GIF_ENC_LUT_UNSET	0xffff
+#define GIF_ENC_LUT_UNSET	0xff	/* no opaque entry: <= 254 */
 #define GIF_ENC_MAX_DELAY	65535	/* 16-bit field, centiseconds */
 #define GIF_ENC_RING		4	/* frames queued for the thread */
 /*
@@ -65,10 +65,13 @@ static const GifColorType gif_enc_fixed[GIF_ENC_FIXED] = {
 	{ 200, 110, 120 }
 };
 
+/* 32-bit sums: GIF_ENC_PALETTE_BYTES / 3 pixels of 255 fit. */
 struct gif_enc_hist {
 	uint32_t	count;
-	uint64_t	sum[3];
+	uint32_t	sum[3];
 };
+_Static_assert(GIF_ENC_PALETTE_BYTES / 3 * 255ull < UINT32_MAX,
+    "histogram sums overflow");
 
 struct gif_enc_bin {
 	uint32_t	count;
@@ -95,7 +98,7 @@ struct gif_enc {
 	GifColorType	 pal[256];
 	int		 ncolors;	/* opaque entries */
 	int		 clear;		/* transparent, == ncolors */
-	uint16_t	*lut;
+	uint8_t		*lut;		/* a byte a cell: fewer pages */
 	uint8_t		 bygreen[256];	/* opaque entries by green */
 
 	uint8_t		*rgb;		/* frame being converted */
@@ -398,7 +401,7 @@ gif_enc_index(struct gif_enc *enc, const uint8_t *c)
 				    &best, &bd);
 		}
 	}
-	enc->lut[key] = (uint16_t)best;
+	enc->lut[key] = (uint8_t)best;
 	return best;
 }
 
