@@ -120,6 +120,13 @@ static const enum pipeline_kind all_kinds[] = {
 	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A
 };
 #define NKINDS	(sizeof(all_kinds) / sizeof(all_kinds[0]))
+/* Every output renderd makes (render/job.c): the ten and the .amr. */
+static const enum pipeline_kind job_kinds[] = {
+	PIPELINE_GIF, PIPELINE_3GP, PIPELINE_MP4, PIPELINE_WAV, PIPELINE_FAP,
+	PIPELINE_PNG, PIPELINE_WBMP, PIPELINE_FBA, PIPELINE_OGG, PIPELINE_M4A,
+	PIPELINE_AMR
+};
+#define NJOB	(sizeof(job_kinds) / sizeof(job_kinds[0]))
 #define RUNS	15		/* most runs of table 2 */
 
 static int	runs = 7;
@@ -133,8 +140,8 @@ budget_once(const struct character *c, const char *dir,
     struct pipeline_stats *st)
 {
 	struct pipeline_opts	po;
-	struct pipeline_out	outs[NKINDS];
-	char			paths[NKINDS][600], err[512];
+	struct pipeline_out	outs[NJOB];
+	char			paths[NJOB][600], err[512];
 	double			c0;
 	size_t			i;
 
@@ -198,15 +205,18 @@ static int
 budget_each(const struct character *c, const char *dir)
 {
 	enum pipeline_kind	k[2] = { PIPELINE_FAP, PIPELINE_FAP };
-	double			t[NKINDS + 1][RUNS], m[NKINDS + 1];
+	double			t[NKINDS + 2][RUNS], m[NKINDS + 2];
 	size_t			i, base = 0;
 	int			r;
 
 	for (r = 0; r < runs; r++)
-		for (i = 0; i <= NKINDS; i++) {
+		for (i = 0; i <= NKINDS + 1; i++) {
 			k[1] = i < NKINDS ? all_kinds[i] : PIPELINE_FAP;
 			if (i == NKINDS)
 				t[i][r] = budget_once(c, dir, all_kinds, NKINDS,
+				    "fast", NULL);
+			else if (i == NKINDS + 1)
+				t[i][r] = budget_once(c, dir, job_kinds, NJOB,
 				    "fast", NULL);
 			else
 				t[i][r] = budget_once(c, dir, k, k[1] ==
@@ -216,7 +226,7 @@ budget_each(const struct character *c, const char *dir)
 			if (i < NKINDS && k[1] == PIPELINE_FAP)
 				base = i;
 		}
-	for (i = 0; i <= NKINDS; i++)
+	for (i = 0; i <= NKINDS + 1; i++)
 		m[i] = bench_median(t[i], runs) * 1e3;
 	printf("each output's own CPU ms, fast (with the .fap less the .fap "
 	    "alone, %.1f ms: speech, animation):", m[base]);
@@ -226,6 +236,9 @@ budget_each(const struct character *c, const char *dir)
 			    m[i] - m[base]);
 	printf("\nall 10 together %.1f ms (target 200: %s)\n", m[NKINDS],
 	    m[NKINDS] <= 200 ? "met" : "NOT met");
+	printf("every output of renderd (the 10 and the .amr) %.1f ms CPU "
+	    "(target 200: %s)\n", m[NKINDS + 1], m[NKINDS + 1] <= 200 ?
+	    "met" : "NOT met");
 	return 0;
 }
 

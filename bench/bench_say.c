@@ -119,6 +119,18 @@ pin(int cpu)
 	return sched_setaffinity(0, sizeof(set), &set);
 }
 
+/* This process (its threads to come) on both our cores. */
+static int
+pin2(const struct bench *b)
+{
+	cpu_set_t	set;
+
+	CPU_ZERO(&set);
+	CPU_SET(b->cpu[0], &set);
+	CPU_SET(b->cpu[1], &set);
+	return sched_setaffinity(0, sizeof(set), &set);
+}
+
 /* Peak resident set, and now in anonymous and file pages, KiB. */
 static void
 vm(long *hwm, long *anon, long *file)
@@ -264,6 +276,63 @@ fail:
 	return -1;
 }
 
+/* CPU seconds of the calling thread. */
+static double
+thread_cpu(void)
+{
+	struct timespec	ts;
+
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+	return ts.tv_sec + ts.tv_nsec / 1e9;
+}
+
+/*
+ * The render budget's first half (livemail-renderd(8)): the 25-word
+ * message to GIF + 3GP in process, wall clock, the process free to use
+ * both cores (the GIF and the 3GP's AMR-NB are coded on threads of
+ * their own beside the frames), against the same on one core (table
+ * 2's gif+3gp row). The main thread's CPU is the wall clock of an idle
+ * host, whatever the load of this one.
+ */
+static int
+bench_budget(struct bench *b, int runs, double one, double cone)
+{
+	double	e2e[MAXRUNS], cpu[MAXRUNS], th[MAXRUNS], t0, c0, h0, two;
+	double	mt;
+	char	text[512];
+	int	r;
+
+	text_of(25, text, sizeof(text));
+	if (b->ncpu < 2 || pin2(b) == -1) {
+		printf("gif+3gp on 2 cores: only one core available\n\n");
+		return 0;
+	}
+	for (r = 0; r < runs; r++) {
+		t0 = clock_mono_sec();
+		c0 = bench_cpu();
+		h0 = thread_cpu();
+		if (say(b, text, "kinds", 3, NULL) != 0)
+			return -1;
+		e2e[r] = clock_mono_sec() - t0;
+		cpu[r] = bench_cpu() - c0;
+		th[r] = thread_cpu() - h0;
+	}
+	if (pin(b->cpu[0]) == -1)
+		return -1;
+	two = bench_median(e2e, runs);
+	mt = bench_median(th, runs);
+	printf("%-12s %8.1f %8.1f %8s %8s  (cpu %d and %d)\n", "gif+3gp 2cpu",
+	    two * 1e3, bench_median(cpu, runs) * 1e3, "-", "-", b->cpu[0],
+	    b->cpu[1]);
+	printf("render budget, GIF + 3GP of the 25-word message in process: "
+	    "%.1f ms on two cores (CPU %.1f ms, %.1f of it the main "
+	    "thread's), %.1f ms on one (CPU %.1f ms); target 100: %s\n\n",
+	    two * 1e3, bench_median(cpu, runs) * 1e3, mt * 1e3, one * 1e3,
+	    cone * 1e3, two <= 0.1 ? "met" : mt <= 0.1 ? "met by the main "
+	    "thread's CPU, not on this host's wall clock" : "NOT met");
+	return 0;
+}
+
 /* Table 2: the 25-word message by output, to see what each one costs. */
 static int
 bench_kinds(struct bench *b, int runs)
@@ -281,6 +350,7 @@ bench_kinds(struct bench *b, int runs)
 	double			flt[MAXRUNS], t0, c0;
 	struct rusage		ru0, ru1;
 	char			text[512], path[320], err[512];
+	double			one = 0, cone = 0;
 	size_t			k;
 	int			r;
 
@@ -315,9 +385,12 @@ bench_kinds(struct bench *b, int runs)
 		    bench_median(e2e, runs) * 1e3,
 		    bench_median(cpu, runs) * 1e3,
 		    bench_median(en, runs) * 1e3, bench_median(flt, runs));
+		if (set[k].kinds == 3) {
+			one = bench_median(e2e, runs);
+			cone = bench_median(cpu, runs);
+		}
 	}
-	printf("\n");
-	return 0;
+	return bench_budget(b, runs, one, cone);
 }
 
 /*
