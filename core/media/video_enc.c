@@ -22,6 +22,7 @@
  */
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +55,11 @@
 #define VIDEO_ENC_AAC_RATE	44100	/* if the PCM rate is not AAC's */
 #define VIDEO_ENC_CHUNK		4096	/* samples resampled at once */
 
+struct video_enc_amrpkt {
+	uint8_t		len;
+	uint8_t		b[VIDEO_ENC_AMR_BYTES];
+};
+
 struct video_enc {
 	enum video_kind		 kind;
 	int			 w, h, fps;
@@ -81,6 +87,21 @@ struct video_enc {
 	int			 qhead, qlen, qcap;
 	size_t			 qbytes;
 	AVFrame			*last;		/* last sent, to pad */
+	AVFrame			*conv;		/* last converted, to share */
+
+	/*
+	 * AMR-NB is coded into apk, and the muxer takes the packets from
+	 * there; a long stretch of speech is coded on a thread of its own
+	 * while the frames come (video_enc_audio), which only touches
+	 * swr, abuf, fifo, amr, apts and apk until joined.
+	 */
+	struct video_enc_amrpkt	*apk;
+	size_t			 napk, capk, nout;
+	pthread_t		 thr;
+	int			 thr_live, thr_rv;
+	int16_t			*thr_pcm;
+	size_t			 thr_n;
+	char			 thr_err[256];
 	int64_t			 nin;		/* frames given */
 	int64_t			 vpts;		/* frames encoded */
 };
@@ -144,30 +165,58 @@ video_enc_receive(struct video_enc *enc, AVCodecContext *ctx, AVStream *st,
 	}
 }
 
+/* One AMR-NB frame from the fifo into apk; no state but the coder's. */
 static int
 video_enc_amr_frame(struct video_enc *enc, int n, char *err, size_t errlen)
 {
-	short	 speech[VIDEO_ENC_AMR_FRAME];
-	uint8_t	 bits[VIDEO_ENC_AMR_BYTES];
-	void	*planes[1] = { speech };
-	int	 len, ret;
+	short			 speech[VIDEO_ENC_AMR_FRAME];
+	void			*planes[1] = { speech };
+	struct video_enc_amrpkt	*p;
+	size_t			 cap;
+	int			 len;
 
 	memset(speech, 0, sizeof(speech));
 	if (av_audio_fifo_read(enc->fifo, planes, n) != n)
-		return video_enc_fail(enc, err, errlen, "audio fifo");
+		return err_set(err, errlen, "3gp: audio fifo");
+	if (enc->napk == enc->capk) {
+		cap = enc->capk ? enc->capk * 2 : 512;
+		if ((p = realloc(enc->apk, cap * sizeof(*p))) == NULL)
+			return err_set(err, errlen, "3gp: out of memory");
+		enc->apk = p;
+		enc->capk = cap;
+	}
+	p = &enc->apk[enc->napk];
 	/* MR122 with DTX off: every frame is speech, which FFmpeg reads. */
-	len = Encoder_Interface_Encode(enc->amr, MR122, speech, bits, 0);
-	if (len <= 0 || len > (int)sizeof(bits))
-		return video_enc_fail(enc, err, errlen, "AMR-NB encoder");
-	if ((ret = av_new_packet(enc->pkt, len)) < 0)
-		return video_enc_averr(enc, "packet", ret, err, errlen);
-	memcpy(enc->pkt->data, bits, (size_t)len);
-	enc->pkt->pts = enc->pkt->dts = enc->apts;
-	enc->pkt->duration = VIDEO_ENC_AMR_FRAME;
-	enc->pkt->flags |= AV_PKT_FLAG_KEY;
+	len = Encoder_Interface_Encode(enc->amr, MR122, speech, p->b, 0);
+	if (len <= 0 || len > (int)sizeof(p->b))
+		return err_set(err, errlen, "3gp: AMR-NB encoder");
+	p->len = (uint8_t)len;
+	enc->napk++;
 	enc->apts += VIDEO_ENC_AMR_FRAME;
-	return video_enc_write(enc, enc->ast,
-	    (AVRational){ 1, VIDEO_ENC_AMR_RATE }, err, errlen);
+	return 0;
+}
+
+/* The AMR-NB packets coded since the last call into the muxer. */
+static int
+video_enc_amr_out(struct video_enc *enc, char *err, size_t errlen)
+{
+	int	ret;
+
+	for (; enc->nout < enc->napk; enc->nout++) {
+		if ((ret = av_new_packet(enc->pkt, enc->apk[enc->nout].len)) <
+		    0)
+			return video_enc_averr(enc, "packet", ret, err, errlen);
+		memcpy(enc->pkt->data, enc->apk[enc->nout].b,
+		    enc->apk[enc->nout].len);
+		enc->pkt->pts = enc->pkt->dts = (int64_t)enc->nout *
+		    VIDEO_ENC_AMR_FRAME;
+		enc->pkt->duration = VIDEO_ENC_AMR_FRAME;
+		enc->pkt->flags |= AV_PKT_FLAG_KEY;
+		if (video_enc_write(enc, enc->ast,
+		    (AVRational){ 1, VIDEO_ENC_AMR_RATE }, err, errlen) == -1)
+			return -1;
+	}
+	return 0;
 }
 
 static int
@@ -204,7 +253,10 @@ video_enc_aac_frame(struct video_enc *enc, int n, char *err, size_t errlen)
 	return video_enc_receive(enc, enc->actx, enc->ast, err, errlen);
 }
 
-/* Encode whole audio frames from the fifo; at the end the rest too. */
+/*
+ * Encode whole audio frames from the fifo; at the end the rest too.
+ * Sets no enc->failed (the AMR-NB thread runs it): its callers do.
+ */
 static int
 video_enc_drain(struct video_enc *enc, int final, char *err, size_t errlen)
 {
@@ -217,10 +269,8 @@ video_enc_drain(struct video_enc *enc, int final, char *err, size_t errlen)
 		rv = enc->kind == VIDEO_3GP ?
 		    video_enc_amr_frame(enc, n, err, errlen) :
 		    video_enc_aac_frame(enc, n, err, errlen);
-		if (rv == -1) {
-			enc->failed = 1;
+		if (rv == -1)
 			return -1;
-		}
 	}
 	return 0;
 }
@@ -296,66 +346,6 @@ video_enc_queue(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 	return 0;
 }
 
-static int	video_enc_yuv_frame(struct video_enc *, const struct image *,
-		    char *, size_t);
-static int	video_enc_take(struct video_enc *, AVFrame *, char *, size_t);
-
-int
-video_enc_frame(struct video_enc *enc, const struct image *frame,
-    char *err, size_t errlen)
-{
-	const uint8_t		*src[4] = { NULL, NULL, NULL, NULL };
-	int			 srcstride[4] = { 0, 0, 0, 0 };
-	enum AVPixelFormat	 fmt;
-	AVFrame			*f;
-	int			 ret;
-
-	if (enc->failed)
-		return video_enc_fail(enc, err, errlen,
-		    "encoder failed before");
-	switch (frame->channels) {
-	case 1:
-		fmt = AV_PIX_FMT_GRAY8;
-		break;
-	case 3:
-		fmt = AV_PIX_FMT_RGB24;
-		break;
-	case 4:
-		fmt = AV_PIX_FMT_RGBA;
-		break;
-	default:
-		return video_enc_fail(enc, err, errlen, "frame has %d channels",
-		    frame->channels);
-	}
-	if (frame->w <= 0 || frame->h <= 0 || frame->w > IMAGE_MAX_DIM ||
-	    frame->h > IMAGE_MAX_DIM || frame->px == NULL ||
-	    frame->stride > INT32_MAX)
-		return video_enc_fail(enc, err, errlen, "bad frame %dx%d",
-		    frame->w, frame->h);
-	if (frame->w == enc->w && frame->h == enc->h && frame->channels >= 3)
-		return video_enc_yuv_frame(enc, frame, err, errlen);
-	/* Exact arithmetic (no SIMD shortcuts): the same on every CPU. */
-	enc->sws = sws_getCachedContext(enc->sws, frame->w, frame->h, fmt,
-	    enc->w, enc->h, AV_PIX_FMT_YUV420P,
-	    SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, NULL, NULL, NULL);
-	if (enc->sws == NULL)
-		return video_enc_fail(enc, err, errlen, "no scaler for %dx%d",
-		    frame->w, frame->h);
-	if ((f = av_frame_alloc()) == NULL)
-		return video_enc_fail(enc, err, errlen, "out of memory");
-	f->format = AV_PIX_FMT_YUV420P;
-	f->width = enc->w;
-	f->height = enc->h;
-	if ((ret = av_frame_get_buffer(f, 0)) < 0) {
-		av_frame_free(&f);
-		return video_enc_averr(enc, "frame", ret, err, errlen);
-	}
-	src[0] = frame->px;
-	srcstride[0] = (int)frame->stride;
-	sws_scale(enc->sws, src, srcstride, 0, frame->h, f->data, f->linesize);
-	return video_enc_take(enc, f, err, errlen);
-}
-
 /*
  * RGB(A) to YUV 4:2:0 at the same size: BT.601 limited range in integer
  * arithmetic, chroma from each 2x2 block's mean; exact, so the same on
@@ -396,24 +386,107 @@ video_enc_yuv_of(const struct image *im, AVFrame *f, const int c)
 	}
 }
 
-/* RGBA, the renderer's frames, with the channel count a constant. */
+/*
+ * The renderer's frames: RGBA of even size. The same sums as above in
+ * rows of 2x2 blocks, luma and chroma in one pass, no edge cases.
+ */
+static void
+video_enc_yuv_rgba(const struct image *im, AVFrame *f)
+{
+	const uint8_t	*p, *q;
+	uint8_t		*y0, *y1, *u, *v;
+	int		 x, y, r, g, b;
+
+	for (y = 0; y < im->h; y += 2) {
+		p = im->px + (size_t)y * im->stride;
+		q = p + im->stride;
+		y0 = f->data[0] + (size_t)y * f->linesize[0];
+		y1 = y0 + f->linesize[0];
+		u = f->data[1] + (size_t)(y / 2) * f->linesize[1];
+		v = f->data[2] + (size_t)(y / 2) * f->linesize[2];
+		for (x = 0; x < im->w; x++)
+			y0[x] = (uint8_t)(((66 * p[4 * x] + 129 * p[4 * x + 1] +
+			    25 * p[4 * x + 2] + 128) >> 8) + 16);
+		for (x = 0; x < im->w; x++)
+			y1[x] = (uint8_t)(((66 * q[4 * x] + 129 * q[4 * x + 1] +
+			    25 * q[4 * x + 2] + 128) >> 8) + 16);
+		for (x = 0; x < im->w / 2; x++) {
+			r = p[8 * x] + p[8 * x + 4] + q[8 * x] + q[8 * x + 4];
+			g = p[8 * x + 1] + p[8 * x + 5] + q[8 * x + 1] +
+			    q[8 * x + 5];
+			b = p[8 * x + 2] + p[8 * x + 6] + q[8 * x + 2] +
+			    q[8 * x + 6];
+			u[x] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >>
+			    10) + 128);
+			v[x] = (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >>
+			    10) + 128);
+		}
+	}
+}
+
 static void
 video_enc_yuv(const struct image *im, AVFrame *f)
 {
-	if (im->channels == 4)
+	if (im->channels == 4 && im->w % 2 == 0 && im->h % 2 == 0)
+		video_enc_yuv_rgba(im, f);
+	else if (im->channels == 4)
 		video_enc_yuv_of(im, f, 4);
 	else
 		video_enc_yuv_of(im, f, im->channels);
 }
 
-/* A frame the size of the video, converted without the scaler. */
+/*
+ * frame into f (yuv420p, the video's size): by the converter above at
+ * the same size, else scaled by libswscale.
+ */
 static int
-video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
+video_enc_convert(struct video_enc *enc, const struct image *frame,
+    AVFrame *f, char *err, size_t errlen)
+{
+	const uint8_t		*src[4] = { NULL, NULL, NULL, NULL };
+	int			 srcstride[4] = { 0, 0, 0, 0 };
+	enum AVPixelFormat	 fmt;
+
+	if (frame->w == enc->w && frame->h == enc->h && frame->channels >= 3) {
+		video_enc_yuv(frame, f);
+		return 0;
+	}
+	fmt = frame->channels == 1 ? AV_PIX_FMT_GRAY8 : frame->channels == 3 ?
+	    AV_PIX_FMT_RGB24 : AV_PIX_FMT_RGBA;
+	/* Exact arithmetic (no SIMD shortcuts): the same on every CPU. */
+	enc->sws = sws_getCachedContext(enc->sws, frame->w, frame->h, fmt,
+	    enc->w, enc->h, AV_PIX_FMT_YUV420P,
+	    SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, NULL, NULL, NULL);
+	if (enc->sws == NULL)
+		return video_enc_fail(enc, err, errlen, "no scaler for %dx%d",
+		    frame->w, frame->h);
+	src[0] = frame->px;
+	srcstride[0] = (int)frame->stride;
+	sws_scale(enc->sws, src, srcstride, 0, frame->h, f->data, f->linesize);
+	return 0;
+}
+
+static int	video_enc_take(struct video_enc *, AVFrame *, char *, size_t);
+
+int
+video_enc_frame(struct video_enc *enc, const struct image *frame,
     char *err, size_t errlen)
 {
 	AVFrame	*f;
 	int	 ret;
 
+	if (enc->failed)
+		return video_enc_fail(enc, err, errlen,
+		    "encoder failed before");
+	if (frame->channels != 1 && frame->channels != 3 &&
+	    frame->channels != 4)
+		return video_enc_fail(enc, err, errlen, "frame has %d channels",
+		    frame->channels);
+	if (frame->w <= 0 || frame->h <= 0 || frame->w > IMAGE_MAX_DIM ||
+	    frame->h > IMAGE_MAX_DIM || frame->px == NULL ||
+	    frame->stride > INT32_MAX)
+		return video_enc_fail(enc, err, errlen, "bad frame %dx%d",
+		    frame->w, frame->h);
 	if ((f = av_frame_alloc()) == NULL)
 		return video_enc_fail(enc, err, errlen, "out of memory");
 	f->format = AV_PIX_FMT_YUV420P;
@@ -423,7 +496,25 @@ video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
 		av_frame_free(&f);
 		return video_enc_averr(enc, "frame", ret, err, errlen);
 	}
-	video_enc_yuv(frame, f);
+	if (video_enc_convert(enc, frame, f, err, errlen) == -1) {
+		av_frame_free(&f);
+		return -1;
+	}
+	return video_enc_take(enc, f, err, errlen);
+}
+
+int
+video_enc_frame_like(struct video_enc *enc, const struct video_enc *like,
+    const struct image *frame, char *err, size_t errlen)
+{
+	AVFrame	*f;
+
+	if (like == NULL || like->conv == NULL || like->w != enc->w ||
+	    like->h != enc->h || like->failed || enc->failed)
+		return video_enc_frame(enc, frame, err, errlen);
+	/* A new reference to the same buffers: encoders only read them. */
+	if ((f = av_frame_clone(like->conv)) == NULL)
+		return video_enc_fail(enc, err, errlen, "out of memory");
 	return video_enc_take(enc, f, err, errlen);
 }
 
@@ -431,6 +522,11 @@ video_enc_yuv_frame(struct video_enc *enc, const struct image *frame,
 static int
 video_enc_take(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 {
+	av_frame_free(&enc->conv);
+	if ((enc->conv = av_frame_clone(f)) == NULL) {
+		av_frame_free(&f);
+		return video_enc_fail(enc, err, errlen, "out of memory");
+	}
 	enc->nin++;
 	if (enc->qlen == 0 && video_enc_due(enc, enc->vpts)) {
 		if (video_enc_send(enc, f, err, errlen) == -1) {
@@ -453,16 +549,88 @@ video_enc_resample(struct video_enc *enc, const int16_t *pcm, int n,
 {
 	const uint8_t	*in[1] = { (const uint8_t *)pcm };
 	uint8_t		*out[1] = { enc->abuf };
+	char		 msg[AV_ERROR_MAX_STRING_SIZE];
 	int		 got;
 
 	got = swr_convert(enc->swr, out, enc->abuf_samples,
 	    pcm != NULL ? in : NULL, n);
-	if (got < 0)
-		return video_enc_averr(enc, "resample", got, err, errlen);
+	if (got < 0) {
+		av_strerror(got, msg, sizeof(msg));
+		return err_set(err, errlen, "%s: resample: %s",
+		    enc->kind == VIDEO_3GP ? "3gp" : "mp4", msg);
+	}
 	if (got > 0 && av_audio_fifo_write(enc->fifo, (void **)out, got) !=
 	    got)
-		return video_enc_fail(enc, err, errlen, "audio fifo full");
+		return err_set(err, errlen, "%s: audio fifo full",
+		    enc->kind == VIDEO_3GP ? "3gp" : "mp4");
 	return got;
+}
+
+/* n samples through the resampler and the coder (no muxer, no flag). */
+static int
+video_enc_code(struct video_enc *enc, const int16_t *pcm, size_t n,
+    char *err, size_t errlen)
+{
+	size_t	done, k;
+
+	for (done = 0; done < n; done += k) {
+		k = n - done > VIDEO_ENC_CHUNK ? VIDEO_ENC_CHUNK : n - done;
+		if (video_enc_resample(enc, pcm + done, (int)k, err,
+		    errlen) == -1 || video_enc_drain(enc, 0, err, errlen) == -1)
+			return -1;
+	}
+	return 0;
+}
+
+static void *
+video_enc_amr_thread(void *arg)
+{
+	struct video_enc	*enc = arg;
+
+	enc->thr_rv = video_enc_code(enc, enc->thr_pcm, enc->thr_n,
+	    enc->thr_err, sizeof(enc->thr_err));
+	return NULL;
+}
+
+/* Wait for the AMR-NB thread, then mux what it coded. */
+static int
+video_enc_join(struct video_enc *enc, char *err, size_t errlen)
+{
+	if (enc->thr_live) {
+		pthread_join(enc->thr, NULL);
+		enc->thr_live = 0;
+		free(enc->thr_pcm);
+		enc->thr_pcm = NULL;
+		if (enc->thr_rv == -1) {
+			enc->failed = 1;
+			return err_set(err, errlen, "%s", enc->thr_err);
+		}
+	}
+	return enc->kind == VIDEO_3GP ? video_enc_amr_out(enc, err, errlen) :
+	    0;
+}
+
+/*
+ * A second of speech or more for the 3GP: coded by a thread while the
+ * frames are drawn (the 25-word message's 30 ms of AMR-NB beside them
+ * on the second core); the same packets, so the same file.
+ */
+static int
+video_enc_audio_thread(struct video_enc *enc, const int16_t *pcm, size_t n)
+{
+	if (enc->kind != VIDEO_3GP || enc->silent ||
+	    n < (size_t)enc->in_rate ||
+	    (enc->thr_pcm = malloc(n * sizeof(*pcm))) == NULL)
+		return -1;
+	memcpy(enc->thr_pcm, pcm, n * sizeof(*pcm));
+	enc->thr_n = n;
+	if (pthread_create(&enc->thr, NULL, video_enc_amr_thread, enc) != 0) {
+		free(enc->thr_pcm);
+		enc->thr_pcm = NULL;
+		return -1;
+	}
+	enc->thr_live = 1;
+	return 0;
 }
 
 int
@@ -476,10 +644,20 @@ video_enc_audio(struct video_enc *enc, const int16_t *pcm, size_t n,
 		    "encoder failed before");
 	if (n > 0 && pcm == NULL)
 		return video_enc_fail(enc, err, errlen, "no samples");
+	if (video_enc_join(enc, err, errlen) == -1)
+		return -1;
+	if (video_enc_audio_thread(enc, pcm, n) == 0) {
+		enc->nsamples += n;
+		return video_enc_flush_queue(enc, err, errlen);
+	}
 	for (done = 0; done < n; done += k) {
 		k = n - done > VIDEO_ENC_CHUNK ? VIDEO_ENC_CHUNK : n - done;
-		if (video_enc_resample(enc, pcm + done, (int)k, err,
-		    errlen) == -1 || video_enc_drain(enc, 0, err, errlen) == -1)
+		if (video_enc_code(enc, pcm + done, k, err, errlen) == -1) {
+			enc->failed = 1;
+			return -1;
+		}
+		if (enc->kind == VIDEO_3GP &&
+		    video_enc_amr_out(enc, err, errlen) == -1)
 			return -1;
 		enc->nsamples += k;
 		if (video_enc_flush_queue(enc, err, errlen) == -1)
@@ -497,8 +675,13 @@ video_enc_free(struct video_enc *enc)
 			enc->qhead = (enc->qhead + 1) % enc->qcap;
 			enc->qlen--;
 		}
+	if (enc->thr_live)
+		pthread_join(enc->thr, NULL);
+	free(enc->thr_pcm);
+	free(enc->apk);
 	free(enc->queue);
 	av_frame_free(&enc->last);
+	av_frame_free(&enc->conv);
 	avcodec_free_context(&enc->vctx);
 	avcodec_free_context(&enc->actx);
 	if (enc->amr != NULL)
@@ -547,6 +730,8 @@ video_enc_finish(struct video_enc *enc, char *err, size_t errlen)
 		    "encoder failed before");
 	if (enc->nin == 0)
 		return video_enc_fail(enc, err, errlen, "no frames");
+	if (video_enc_join(enc, err, errlen) == -1)
+		return -1;
 	if (enc->silent) {
 		nframes = enc->nin;
 		n = (nframes * enc->in_rate + enc->fps / 2) / enc->fps;
@@ -568,7 +753,9 @@ video_enc_finish(struct video_enc *enc, char *err, size_t errlen)
 		if ((got = video_enc_resample(enc, NULL, 0, err, errlen)) < 0)
 			return -1;
 	} while (got > 0);
-	if (video_enc_drain(enc, 1, err, errlen) == -1)
+	if (video_enc_drain(enc, 1, err, errlen) == -1 ||
+	    (enc->kind == VIDEO_3GP && video_enc_amr_out(enc, err,
+	    errlen) == -1))
 		return -1;
 	if (enc->actx != NULL) {
 		if ((ret = avcodec_send_frame(enc->actx, NULL)) < 0)
@@ -625,7 +812,8 @@ static int
 video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 {
 	const AVCodec	*codec;
-	const char	*opt[2] = { NULL, NULL }, *val[2] = { NULL, NULL };
+	const char	*opt[3] = { NULL, NULL, NULL };
+	const char	*val[3] = { NULL, NULL, NULL };
 	int		 ret, i;
 
 	codec = enc->kind == VIDEO_3GP ?
@@ -656,22 +844,33 @@ video_enc_open_video(struct video_enc *enc, char *err, size_t errlen)
 		enc->vctx->rc_buffer_size = VIDEO_ENC_3GP_BUFSIZE;
 		enc->vctx->qmin = 2;
 		enc->vctx->qmax = 31;
-		/* Rate-distortion macroblock decisions: +0.3 dB, +20 % time. */
+		/*
+		 * Simple macroblock decisions: rate-distortion ones ("rd")
+		 * gave the 25-word message 1 % fewer bytes at the same PSNR
+		 * (41.3 dB) for 4 ms more of the render budget.
+		 */
 		opt[0] = "mbd";
-		val[0] = "rd";
+		val[0] = "simple";
 	} else {
 		enc->vctx->color_range = AVCOL_RANGE_MPEG;
 		enc->vctx->colorspace = AVCOL_SPC_SMPTE170M;
 		enc->vctx->color_primaries = AVCOL_PRI_SMPTE170M;
 		enc->vctx->color_trc = AVCOL_TRC_SMPTE170M;
-		/* veryfast: half fast's time at QCIF, and a smaller file. */
+		/*
+		 * ultrafast with CABAC, the loop filter and B-frames back:
+		 * 30 ms less CPU than veryfast for the 25-word message at
+		 * QCIF, 0.4 dB better at crf 26 than veryfast at 23, for a
+		 * quarter more bytes (livemail-renderd(8)).
+		 */
 		opt[0] = "preset";
-		val[0] = "veryfast";
+		val[0] = "ultrafast";
 		opt[1] = "crf";
-		val[1] = "23";
+		val[1] = "26";
+		opt[2] = "x264-params";
+		val[2] = "cabac=1:deblock=1:bframes=3:b-adapt=0";
 	}
 	/* Options move between the context and the codec across versions. */
-	for (i = 0; i < 2 && opt[i] != NULL; i++)
+	for (i = 0; i < 3 && opt[i] != NULL; i++)
 		if ((ret = av_opt_set(enc->vctx, opt[i], val[i],
 		    AV_OPT_SEARCH_CHILDREN)) < 0)
 			return video_enc_averr(enc, opt[i], ret, err, errlen);
@@ -864,6 +1063,11 @@ video_enc_open(enum video_kind kind, int w, int h, int fps, int pcm_rate,
 	}
 	/* No version strings or times in the file: same input, same bytes. */
 	enc->oc->flags |= AVFMT_FLAG_BITEXACT;
+	/*
+	 * Interleave by time however far the AMR-NB thread lags the
+	 * frames: the packets are held until each stream has one.
+	 */
+	enc->oc->max_interleave_delta = 0;
 	if (video_enc_open_video(enc, err, errlen) == -1 ||
 	    video_enc_open_audio(enc, pcm_rate, err, errlen) == -1) {
 		video_enc_free(enc);
