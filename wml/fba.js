@@ -23,9 +23,10 @@
 	"use strict";
 
 	var NFAP = 68, NVIS = 15, NEXPR = 7, EXP_MAX = 20, NTRACKS = 6;
-	var MAP_BYTES = 9, MIN_BYTES = 4 + 1 + 1 + 3 + 3 + 1 + 1 + 9 + 4,
+	var MIN_BYTES = 4 + 1 + 1 + 3 + 3 + 1 + 1 + 4,
 	    MAX_FRAMES = 100000, MAX_FPS = 1000, BLEND_MAX = 63, PAD = 4,
-	    COUNT_MAX = 60, VERSION = 2;
+	    COUNT_MAX = 60, VERSION = 3, BLEND_STEP = 9, VOWEL = 10,
+	    SLOW_TRACK = 2, MAX_QUANT = 127;
 	/* Table C-1: group, quantisation step, |max| = step x qmax. */
 	var GROUP = [0, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2,
 	    3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5,
@@ -83,13 +84,15 @@
 	}
 
 	function models() {
-		var m = { copy: probs(4), copyp: probs(1), mprev: probs(1),
+		var m = { map: probs(1), tdef: probs(1), dlim: probs(NTRACKS),
+		    copy: probs(4), copyp: probs(1), mprev: probs(1),
 		    mdef: probs(1), copyk: imodel(), mult: imodel(),
 		    bstep: imodel(), maskSame: probs(1), mask: [], smooth: [],
 		    dist: [], abs: [], dif: [], vpred: [],
 		    visSame: probs(2), visS1p2: probs(1), visS1p1: probs(1),
-		    visS1: probs(16), visS2eq: probs(1), visS2p: probs(1),
-		    visS2: probs(16), visBp: probs(1), visBlend: probs(64),
+		    visS1: [probs(16), probs(16)], visS2eq: probs(1),
+		    visS2p: probs(1), visS2: [probs(16), probs(16)],
+		    visBp: probs(1), visBlend: probs(64),
 		    visDef: probs(1), expSame: probs(1), expFsame: probs(6),
 		    expSel: [probs(8), probs(8)], expInt: [probs(64),
 		    probs(64)], expBit: probs(2) }, j;
@@ -204,9 +207,14 @@
 
 	/* As fba_default_quant(). */
 	function defaultQuant(j) {
+		switch (j) {
+		case 5: case 17: return 96;
+		case 6: return 80;
+		case 35: return 72;
+		}
 		switch (GROUP[j]) {
 		case 2: case 8: return 64;
-		case 3: return STEP[j] === 128 ? 4 : 64;
+		case 3: return STEP[j] === 128 ? 4 : MAX_QUANT;
 		case 4: return 48;
 		case 7: return 6;
 		default: return 8;
@@ -220,6 +228,7 @@
 		switch (j) {
 		case 8: case 9: return 4;
 		case 10: case 11: return 5;
+		case 33: return 31;
 		case 7: case 13: case 20: case 22: case 24: case 26: case 28:
 		case 30: case 32: case 34: case 36: case 38: case 40: case 42:
 		case 62: case 66: case 68:
@@ -276,20 +285,54 @@
 			    " frames (2 s)");
 		if (c.gap < 1 || c.gap > c.intra)
 			fail("gap " + c.gap + ": not 1.." + c.intra);
-		for (j = 1; j <= NFAP; j++)
-			c.map[j] = (u8[pos + ((j - 1) >> 3)] >>
-			    (7 - (j - 1) % 8)) & 1;
-		if ((u8[pos + MAP_BYTES - 1] & 0x0f) !== 0)
-			fail("FAP map: bits past FAP 68");
-		pos += MAP_BYTES;
 		c.name = name;
 		c.fps = fpsm / 1000;
 		c.nframes = nframes;
 		return pos;
 	}
 
-	/* As fba_sym_table(): copies and step multipliers. */
+	/* As fba_speech_fap(): the FAPs the map is coded against. */
+	function speechFap(j) {
+		return j === 1 || (j >= 3 && j <= 13) || j === 16 ||
+		    j === 17 || (j >= 19 && j <= 22) || (j >= 31 && j <= 36) ||
+		    (j >= 48 && j <= 60) ? 1 : 0;
+	}
+
+	/* As fba_default_table(). */
+	function defaultTable(c) {
+		var j, p;
+		if (c.map[1])
+			c.bstep = BLEND_STEP;
+		for (j = 3; j <= NFAP; j++) {
+			if (!c.map[j])
+				continue;
+			if ((p = partner(j)) !== 0 && c.copy[p])
+				p = c.copy[p];
+			if (p !== 0 && c.map[p]) {
+				c.copy[j] = p;
+				c.step[j] = c.step[p];
+			} else
+				c.step[j] = defaultQuant(j) * STEP[j];
+		}
+	}
+
+	/* As fba_sym_table(): the map, then the default table or each FAP's. */
 	function symTable(c) {
+		var rc = c.rc, j;
+		for (j = 1; j <= NFAP; j++)
+			c.map[j] = speechFap(j) ^ rc.bit(c.m.map, 0);
+		if (rc.bit(c.m.tdef, 0))
+			defaultTable(c);
+		else
+			symSteps(c);
+		c.live = [c.map[1] || c.map[2], 0, 0, 0, 0, 0];
+		for (j = 3; j <= NFAP; j++)
+			if (c.map[j] && !c.copy[j])
+				c.live[track(j)] = 1;
+	}
+
+	/* As fba_sym_steps(): copies and step multipliers. */
+	function symSteps(c) {
 		var rc = c.rc, m = c.m, j, k, p, prevc = 0, prevm = 0, v;
 		if (c.map[1]) {
 			c.bstep = 1 + rc.int(m.bstep);
@@ -361,7 +404,8 @@
 	}
 
 	function symViseme(c, v) {
-		var m = c.m, rc = c.rc, p = c.pv, bq;
+		var m = c.m, rc = c.rc, p = c.pv, bq,
+		    vc = p.select2 >= VOWEL ? 1 : 0;
 		if (rc.bit(m.visSame, c.pvchanged)) {
 			v.select1 = p.select1; v.select2 = p.select2;
 			v.blend = p.blend; v.def = p.def;
@@ -374,7 +418,7 @@
 		else if (p.select1 !== p.select2 && rc.bit(m.visS1p1, 0))
 			v.select1 = p.select1;
 		else
-			v.select1 = unexclude(rc.tree(m.visS1, 4), p.select1,
+			v.select1 = unexclude(rc.tree(m.visS1[vc], 4), p.select1,
 			    p.select2);
 		if (v.select1 >= NVIS) {
 			rc.bad = 2;
@@ -385,7 +429,7 @@
 		else if (rc.bit(m.visS2p, 0))
 			v.select2 = p.select2;
 		else
-			v.select2 = rc.tree(m.visS2, 4);
+			v.select2 = rc.tree(m.visS2[vc], 4);
 		if (v.select2 >= NVIS) {
 			rc.bad = 2;
 			v.select2 = 0;
@@ -513,8 +557,15 @@
 			c.lastkey[t] = i;
 			if (i + 1 === c.nframes)
 				continue;
+			if (!c.live[t]) {
+				c.next[t] = Infinity;
+				continue;
+			}
 			lim = keyLimit(c, i);
-			d = 1 + rc.int(c.m.dist[t], true);
+			if (t >= SLOW_TRACK && rc.bit(c.m.dlim, t))
+				d = lim - i;
+			else
+				d = 1 + rc.int(c.m.dist[t], true);
 			if (d < 1 || d > lim - i) {
 				rc.bad = 2;
 				d = lim - i;

@@ -39,24 +39,23 @@
 #endif
 #define FBA_TOP		(1u << 24)
 #define FBA_EXP_MAX	20		/* magnitudes below 2^21 */
-#define FBA_MAP_BYTES	9		/* 68 bits, FAP 1 first */
 #ifndef FBA_MOUTH_TRACK
 #define FBA_MOUTH_TRACK	1
 #endif
 #define FBA_TRACKS	6	/* FAP 1-2, mouth, eyes, brows, head, rest */
+#define FBA_SLOW_TRACK	2	/* the eyes and after */
 #define FBA_BLEND_STEP	9	/* viseme_blend in 8 steps, 0..63 */
+#define FBA_VOWEL	10	/* visemes 10..14 are vowels (Table C-3) */
 #define FBA_DEFAULT_NAME "livemail"	/* a name of length 0 */
-/* magic, version, name length, fps, frames, intra, gap, map, the
- * check sum (a payload may be empty: all its bytes zeros, left off) */
-#define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + FBA_MAP_BYTES + 4)
+/* magic, version, name length, fps, frames, intra, gap, the check sum
+ * (a payload may be empty: all its bytes zeros, left off) */
+#define FBA_MIN_BYTES	(4 + 1 + 1 + 3 + 3 + 1 + 1 + 4)
 #define FBA_PAD		4	/* zero bytes the decoder may read past */
 /* The jaw's tolerance, eighths of a step: it moves the most pixels. */
-#define FBA_JAW_TOL	4
+#define FBA_JAW_TOL	3
 /* Most error of a rebuilt viseme (63ths of a mouth) or intensity. */
 #define FBA_BLEND_TOL	12
-#ifndef FBA_SNAP
-#define FBA_SNAP	26	/* 63ths: a viseme this near whole is whole */
-#endif
+#define FBA_SNAP	18	/* 63ths: a viseme this near whole is whole */
 
 struct fba_rc {
 	int		 dec;
@@ -81,16 +80,17 @@ struct fba_imodel {
 };
 
 struct fba_models {
+	uint16_t		map, tdef;
 	uint16_t		copy[4], copyp, mprev, mdef;
 	struct fba_imodel	copyk, mult, bstep;
 	uint16_t		mask_same;
 	uint16_t		mask[FAP_COUNT + 1][2];
-	uint16_t		smooth[FBA_TRACKS][2];
+	uint16_t		smooth[FBA_TRACKS][2], dlim[FBA_TRACKS];
 	struct fba_imodel	dist[FBA_TRACKS];
 	struct fba_imodel	abs[FAP_COUNT + 1], dif[FAP_COUNT + 1][3];
 	struct fba_imodel	vpred[FAP_COUNT + 1][3];
-	uint16_t		vis_same[2], vis_s1p2, vis_s1p1, vis_s1[16];
-	uint16_t		vis_s2eq, vis_s2p, vis_s2[16];
+	uint16_t		vis_same[2], vis_s1p2, vis_s1p1, vis_s1[2][16];
+	uint16_t		vis_s2eq, vis_s2p, vis_s2[2][16];
 	uint16_t		vis_bp, vis_blend[64], vis_def;
 	uint16_t		exp_same, exp_fsame[6];
 	uint16_t		exp_sel[2][8], exp_int[2][64], exp_bit[2];
@@ -105,6 +105,7 @@ struct fba_codec {
 	uint8_t			 map[FAP_COUNT + 1];	/* FAP occurs */
 	uint8_t			 copy[FAP_COUNT + 1];	/* of FAP k, or 0 */
 	uint8_t			 mult[FAP_COUNT + 1];	/* step multiplier */
+	uint8_t			 live[FBA_TRACKS];	/* a FAP to code */
 	int32_t			 step[FAP_COUNT + 1];
 	int			 bstep;			/* viseme_blend */
 	uint8_t			 pset[FAP_COUNT + 1];	/* previous frame */
@@ -404,7 +405,7 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	struct fba_models	*m = &c->m;
 	struct fba_rc		*rc = &c->rc;
 	struct fap_viseme	*p = &c->pv;
-	int			 same, bq;
+	int			 same, bq, vc = p->select2 >= FBA_VOWEL;
 
 	/* Both sides see the blend as the step leaves it. */
 	if (!rc->dec)
@@ -425,7 +426,7 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	    v->select1 == p->select1))
 		v->select1 = p->select1;
 	else
-		v->select1 = fba_unexclude(fba_tree(rc, m->vis_s1, 4,
+		v->select1 = fba_unexclude(fba_tree(rc, m->vis_s1[vc], 4,
 		    fba_exclude(v->select1, p->select1, p->select2)),
 		    p->select1, p->select2);
 	if (v->select1 >= FAP_VISEMES) {
@@ -437,7 +438,7 @@ fba_sym_viseme(struct fba_codec *c, struct fap_viseme *v)
 	else if (fba_bit(rc, &m->vis_s2p, v->select2 == p->select2))
 		v->select2 = p->select2;
 	else
-		v->select2 = fba_tree(rc, m->vis_s2, 4, v->select2);
+		v->select2 = fba_tree(rc, m->vis_s2[vc], 4, v->select2);
 	if (v->select2 >= FAP_VISEMES) {
 		rc->bad = 2;
 		v->select2 = 0;
@@ -551,19 +552,31 @@ fba_vlearn(struct fba_codec *c, const struct fap_frame *f, const int32_t *q)
 /*
  * The default step multiplier of FAP j (livemail-fba(5)), chosen with
  * bench/bench_fba against the 3D render at 176x144: coarse for the
- * lips and brows, whose FAPU are small on a phone's screen.
+ * lips and brows, whose FAPU are small on a phone's screen, coarsest
+ * for the eyelids, a few pixels there; the lower lip's middle, the
+ * left corner, the chin and the right brow's middle coarser still,
+ * where the render does not tell.
  */
 static int
 fba_default_quant(int j)
 {
 	const struct fap_def	*d = fap_def(j);
 
+	switch (j) {
+	case 5:
+	case 17:
+		return 96;
+	case 6:
+		return 80;
+	case 35:
+		return 72;
+	}
 	switch (d->group) {
 	case 2:		/* jaw, inner lips */
 	case 8:		/* outer lips */
 		return 64;
 	case 3:		/* eyelids; eyeballs in 128 AU */
-		return d->unit == FAP_UNIT_AU ? 4 : 64;
+		return d->unit == FAP_UNIT_AU ? 4 : FBA_MAX_QUANT;
 	case 4:		/* eyebrows */
 		return 48;
 	case 7:		/* head: 6 x 170 AU, 0.6 degree */
@@ -575,7 +588,8 @@ fba_default_quant(int j)
 
 /*
  * The FAP that FAP j most likely copies (0: none): the other side's
- * twin, a lip's middle, the inner lip of an outer one; livemail-fba(5).
+ * twin, a lip's middle, the inner lip of an outer one, the inner brow
+ * of the left middle one; livemail-fba(5).
  */
 static int
 fba_partner(int j)
@@ -586,6 +600,8 @@ fba_partner(int j)
 	case 8:
 	case 9:
 		return 4;
+	case 33:	/* the brow's middle follows its inner end */
+		return 31;
 	case 10:
 	case 11:
 		return 5;
@@ -599,13 +615,100 @@ fba_partner(int j)
 }
 
 /*
- * The FAP table at the head of the payload: for each FAP of the map,
- * a copy of an earlier FAP k (the MPEG-4 FIT's simplest rule: its
- * partner, or coded) or its step multiplier (0: step 1): the previous
- * one's, the default, or coded as a change from the previous.
+ * The FAPs livemail say sets (FAP 1, the jaw and lips inner and outer,
+ * the eyelids, the brows, the head): the map is coded against them.
+ */
+static int
+fba_speech_fap(int j)
+{
+	return j == FAP_VISEME || (j >= 3 && j <= 13) || j == 16 ||
+	    j == 17 || (j >= 19 && j <= 22) || (j >= 31 && j <= 36) ||
+	    (j >= 48 && j <= 60);
+}
+
+/* The map: for each FAP 1..68, whether it differs from the speech's. */
+static void
+fba_sym_map(struct fba_codec *c)
+{
+	int	j, s;
+
+	for (j = 1; j <= FAP_COUNT; j++) {
+		s = fba_speech_fap(j);
+		c->map[j] = (uint8_t)(s ^ fba_bit(&c->rc, &c->m.map,
+		    c->map[j] != s));
+	}
+}
+
+/*
+ * The default table of the map: FAP 1's blend in steps of
+ * FBA_BLEND_STEP; each FAP a copy of its partner (or what the partner
+ * copies) where that is in the map, else its default step.
  */
 static void
-fba_sym_table(struct fba_codec *c)
+fba_default_table_of(const uint8_t *map, uint8_t *copy, uint8_t *mult,
+    int *bstep)
+{
+	int	j, p;
+
+	*bstep = map[FAP_VISEME] ? FBA_BLEND_STEP : 0;
+	for (j = 3; j <= FAP_COUNT; j++) {
+		copy[j] = mult[j] = 0;
+		if (!map[j])
+			continue;
+		if ((p = fba_partner(j)) != 0 && copy[p])
+			p = copy[p];
+		if (p != 0 && map[p])
+			copy[j] = (uint8_t)p;
+		else
+			mult[j] = (uint8_t)fba_default_quant(j);
+	}
+}
+
+static void
+fba_default_table(struct fba_codec *c)
+{
+	int	j;
+
+	fba_default_table_of(c->map, c->copy, c->mult, &c->bstep);
+	for (j = 3; j <= FAP_COUNT; j++)
+		if (c->map[j])
+			c->step[j] = c->copy[j] ? c->step[c->copy[j]] :
+			    c->mult[j] * fap_def(j)->step;
+}
+
+/* The encoder's: is its table the default one of its map? */
+static int
+fba_table_is_default(const struct fba_codec *c)
+{
+	uint8_t	copy[FAP_COUNT + 1], mult[FAP_COUNT + 1];
+	int	bstep, j;
+
+	fba_default_table_of(c->map, copy, mult, &bstep);
+	if (c->map[FAP_VISEME] && bstep != c->bstep)
+		return 0;
+	for (j = 3; j <= FAP_COUNT; j++)
+		if (c->map[j] && (copy[j] != c->copy[j] || (!copy[j] &&
+		    mult[j] != c->mult[j])))
+			return 0;
+	return 1;
+}
+
+/* Which tracks have a FAP to code: FAP 1 or 2, or one not a copy. */
+static void
+fba_live(struct fba_codec *c)
+{
+	int	j;
+
+	memset(c->live, 0, sizeof(c->live));
+	c->live[0] = c->map[FAP_VISEME] || c->map[FAP_EXPRESSION];
+	for (j = 3; j <= FAP_COUNT; j++)
+		if (c->map[j] && !c->copy[j])
+			c->live[fba_track(j)] = 1;
+}
+
+/* The table FAP by FAP, when not the default (fba_sym_table()). */
+static void
+fba_sym_steps(struct fba_codec *c)
 {
 	struct fba_rc	*rc = &c->rc;
 	int		 j, k, p, prevc = 0, prevm = 0, v;
@@ -656,6 +759,26 @@ fba_sym_table(struct fba_codec *c)
 		c->step[j] = v ? v * fap_def(j)->step : 1;
 		prevm = v;
 	}
+}
+
+/*
+ * The FAP table at the head of the payload: the map, then a bit for
+ * the default table of the map, else for each FAP of the map a copy of
+ * an earlier FAP k (the MPEG-4 FIT's simplest rule: its partner, or
+ * coded) or its step multiplier (0: step 1): the previous one's, the
+ * default, or coded as a change from the previous.
+ */
+static void
+fba_sym_table(struct fba_codec *c)
+{
+	struct fba_rc	*rc = &c->rc;
+
+	fba_sym_map(c);
+	if (fba_bit(rc, &c->m.tdef, !rc->dec && fba_table_is_default(c)))
+		fba_default_table(c);
+	else
+		fba_sym_steps(c);
+	fba_live(c);
 }
 
 /* The mask of frame i: the previous frame's, or each FAP of the map. */
@@ -757,9 +880,18 @@ fba_sym_frame(struct fba_codec *c, size_t i, struct fap_frame *f,
 		c->lastkey[t] = i;
 		if (i + 1 == c->nframes)
 			continue;
+		if (!c->live[t]) {	/* nothing to code: frame 0 alone */
+			c->next[t] = SIZE_MAX;
+			continue;
+		}
 		lim = fba_key_limit(c, i);
-		d = 1 + (size_t)fba_uint(rc, &c->m.dist[t], rc->dec ? 0 :
-		    (int32_t)(dist[t] - 1));
+		/* The eyes, brows and head often hold to the limit. */
+		if (t >= FBA_SLOW_TRACK && fba_bit(rc, &c->m.dlim[t],
+		    !rc->dec && dist[t] == lim - i))
+			d = lim - i;
+		else
+			d = 1 + (size_t)fba_uint(rc, &c->m.dist[t], rc->dec ?
+			    0 : (int32_t)(dist[t] - 1));
 		if (d < 1 || d > lim - i) {
 			rc->bad = 2;
 			d = lim - i;
@@ -774,15 +906,6 @@ fba_opts_init(struct fba_opts *o)
 	memset(o, 0, sizeof(*o));
 	o->gap = FBA_MAX_INTRA;
 	o->tol = 4;
-	/*
-	 * Coarser than the table's default where bench/bench_fba finds the
-	 * render does not tell: the lower lip's middle, the left corner,
-	 * the chin and the right brow's middle (the stream says so).
-	 */
-	o->quant[5] = 96;
-	o->quant[6] = 80;
-	o->quant[17] = 96;
-	o->quant[35] = 72;
 }
 
 static void
@@ -1118,8 +1241,7 @@ static void
 fba_header(struct wbuf *b, const struct fba_codec *c,
     const struct fap_stream *fs, uint32_t fpsm)
 {
-	uint8_t	map[FBA_MAP_BYTES];
-	int	j, dflt = strcmp(fs->name, FBA_DEFAULT_NAME) == 0;
+	int	dflt = strcmp(fs->name, FBA_DEFAULT_NAME) == 0;
 
 	wbuf_add(b, FBA_MAGIC, 4);
 	wbuf_addc(b, FBA_VERSION);
@@ -1130,11 +1252,6 @@ fba_header(struct wbuf *b, const struct fba_codec *c,
 	fba_be24(b, (uint32_t)fs->nframes);
 	wbuf_addc(b, c->intra);
 	wbuf_addc(b, c->gap);
-	memset(map, 0, sizeof(map));
-	for (j = 1; j <= FAP_COUNT; j++)
-		if (c->map[j])
-			map[(j - 1) / 8] |= (uint8_t)(0x80 >> ((j - 1) % 8));
-	wbuf_add(b, map, sizeof(map));
 }
 
 /*
@@ -1298,9 +1415,13 @@ fba_encode(const struct fap_stream *fs, const struct fba_opts *o,
 		if (c->map[j] && !c->copy[j])
 			c->tfap[fba_track(j)][c->ntfap[fba_track(j)]++] =
 			    (uint8_t)j;
+	fba_live(c);
 	for (t = 0; t < FBA_TRACKS; t++)
-		fba_plan_track(c, fs, &w, q, t, o->lossless ? 0 : o->tol,
-		    plan);
+		if (c->live[t])
+			fba_plan_track(c, fs, &w, q, t, o->lossless ? 0 :
+			    o->tol, plan);
+		else
+			c->key[t] = 1;
 	fba_models_init(&c->m);
 	fba_payload(c, &w, q, &pay);
 	fba_header(&b, c, fs, (uint32_t)llround(fs->fps * 1000));
@@ -1336,7 +1457,7 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 {
 	size_t		pos, n, nframes;
 	uint32_t	fpsm;
-	int		j, two;
+	int		two;
 	char		name[256];
 
 	if (p[4] != FBA_VERSION)
@@ -1374,11 +1495,6 @@ fba_parse_header(struct fba_codec *c, const uint8_t *p, size_t len,
 	if (c->gap < 1 || c->gap > c->intra)
 		return err_set(err, errlen, "gap %d: not 1..%d", c->gap,
 		    c->intra);
-	for (j = 1; j <= FAP_COUNT; j++)
-		c->map[j] = (p[pos + (j - 1) / 8] >> (7 - (j - 1) % 8)) & 1;
-	if ((p[pos + FBA_MAP_BYTES - 1] & 0x0f) != 0)
-		return err_set(err, errlen, "FAP map: bits past FAP 68");
-	pos += FBA_MAP_BYTES;
 	*paypos = pos;
 	c->nframes = nframes;
 	return fap_stream_init(fs, name, fpsm / 1000.0, nframes, err, errlen);

@@ -31,7 +31,7 @@
 #include "fap.h"
 
 #define FBA_MAGIC		"LFBA"
-#define FBA_VERSION		2
+#define FBA_VERSION		3
 #define FBA_MAX_BYTES		(16u * 1024 * 1024)
 #define FBA_MAX_INTRA		255	/* frames */
 #define FBA_MAX_QUANT		127	/* step multiplier */

@@ -40,8 +40,7 @@
 #define H_FRAMES	9
 #define H_INTRA		12
 #define H_GAP		13
-#define H_MAP		14
-#define H_PAYLOAD	23	/* the payload: no length field since version 2 */
+#define H_PAYLOAD	14	/* the payload: the map in it since version 3 */
 
 static uint32_t	rnd_state = 12345;
 
@@ -335,8 +334,9 @@ test_header_fields(const uint8_t *a, size_t la)
 		const char	*want, *what;
 	} cases[] = {
 		{ 0, 'X', "magic", "magic" },
-		{ H_VERSION, 1, "version 1, not 2", "an old version 1 stream" },
-		{ H_VERSION, 3, "version", "version 3" },
+		{ H_VERSION, 2, "version 2, not 3", "an old version 2 stream" },
+		{ H_VERSION, 1, "version 1, not 3", "an old version 1 stream" },
+		{ H_VERSION, 4, "version", "version 4" },
 		{ H_VERSION, 0, "version", "version 0" },
 		{ H_NAMELEN, 200, "name", "a name past the end" },
 		{ H_FPS, 0xff, "frame rate", "16 million fps" },
@@ -345,7 +345,6 @@ test_header_fields(const uint8_t *a, size_t la)
 		{ H_INTRA, 51, "intra", "intra period over 2 s" },
 		{ H_GAP, 0, "gap", "gap 0" },
 		{ H_GAP, 60, "gap", "gap over the intra period" },
-		{ H_MAP + 8, 0x01, "FAP map", "map bits past FAP 68" },
 	};
 	char	err[256];
 	size_t	i;
@@ -456,7 +455,6 @@ test_absurd(void)
 	p[H_FRAMES + 2] = 0xa0;
 	p[H_INTRA] = 50;
 	p[H_GAP] = 50;
-	p[H_MAP] = 0xff;
 	p[H_PAYLOAD] = 0x5a;	/* 8 bytes of payload, not all zeros */
 	fix_crc(p, len);
 	rv = fba_decode(p, len, &fs, err, sizeof(err));

@@ -45,14 +45,24 @@ rm_dir(const char *dir)
 	return system(cmd);
 }
 
-/* A second 25-word text, other words and voice pace (issue 14). */
-#define T_FBA_TEXT2	"The meeting moved to Thursday at nine. Please send " \
-	"me the quarterly report before lunch, and remind Peter Smith " \
-	"about the new office keys, thanks."
+/*
+ * More 25-word texts, other words and voice pace (issue 14): office
+ * words at 8.3 s, and two of short words spoken fast, 25 in 7.0 and
+ * 6.6 s, whose visemes change most often.
+ */
+static const char *const t_fba_texts[] = {
+	"The meeting moved to Thursday at nine. Please send me the "
+	    "quarterly report before lunch, and remind Peter Smith about "
+	    "the new office keys, thanks.",
+	"Dear Anna, thanks for the tea. I got home at ten and the cat was "
+	    "fine. See you next week, love from Tom and Sue.",
+	"My flight lands at six so I will take a cab to your place; keep "
+	    "some soup warm for me, and tell the kids hello.",
+};
 
-/* The second text as the player deforms it: its rate and PSNR. */
+/* Another text as the player deforms it: its rate and PSNR. */
 static void
-other_text(const struct character *c)
+other_text(const struct character *c, const char *text)
 {
 	struct fap_stream	 fs, dec;
 	uint8_t			*buf = NULL;
@@ -60,23 +70,23 @@ other_text(const struct character *c)
 	double			 secs, kbps, avg, min;
 	char			 err[2048];
 
-	if (fba_psnr_track(T_FBA_TEXT2, 25, &fs, &secs, err,
+	if (fba_psnr_track(text, 25, &fs, &secs, err,
 	    sizeof(err)) == -1 || fba_encode(&fs, NULL, &buf, &len, err,
 	    sizeof(err)) == -1) {
-		tap_ok(0, "another 25-word text: %s", err);
+		tap_ok(0, "\"%.20s...\": %s", text, err);
 		return;
 	}
 	kbps = len * 8 / ((double)fs.nframes / fs.fps) / 1000;
-	tap_ok(kbps <= T_FBA_KBPS_MAX, "another 25-word text, %.2f s: %zu "
-	    "bytes, %.3f kbit/s <= 0.3", secs, len, kbps);
+	tap_ok(kbps <= T_FBA_KBPS_MAX, "\"%.20s...\", %.2f s: %zu bytes, "
+	    "%.3f kbit/s <= 0.3", text, secs, len, kbps);
 	if (fba_decode(buf, len, &dec, err, sizeof(err)) == -1 ||
 	    fba_psnr_compare(c, &fs, &dec, 176, 144, FBA_PSNR_RENDER, &avg,
 	    &min, &worst, err, sizeof(err)) == -1)
-		tap_ok(0, "another text: %s", err);
+		tap_ok(0, "\"%.20s...\": %s", text, err);
 	else {
-		tap_ok(avg >= 35 && min >= 30, "another text as the player "
+		tap_ok(avg >= 35 && min >= 30, "\"%.20s...\" as the player "
 		    "deforms: PSNR %.2f dB over all frames (>= 35), worst "
-		    "frame %zu %.2f dB (>= 30)", avg, worst, min);
+		    "frame %zu %.2f dB (>= 30)", text, avg, worst, min);
 		fap_stream_free(&dec);
 	}
 	free(buf);
@@ -91,7 +101,7 @@ main(void)
 	char			 dir[] = "/tmp/t_fba_psnr.XXXXXX", cdir[256];
 	char			 err[2048];
 	uint8_t			*buf;
-	size_t			 len, worst;
+	size_t			 len, worst, k;
 	double			 secs, kbps, avg, min;
 	int			 rule;
 
@@ -134,7 +144,8 @@ main(void)
 	tap_ok(fba_psnr_compare(&c, &fs, &fs, 176, 144, FBA_PSNR_RENDER, &avg,
 	    &min, &worst, err, sizeof(err)) == 0 && min == 99, "the "
 	    "measure: the exact track against itself is identical");
-	other_text(&c);
+	for (k = 0; k < sizeof(t_fba_texts) / sizeof(t_fba_texts[0]); k++)
+		other_text(&c, t_fba_texts[k]);
 	fap_stream_free(&dec);
 	fap_stream_free(&fs);
 	character_free(&c);
