@@ -30,6 +30,7 @@
 #include "config.h"
 #include "gltf_model.h"
 #include "raster.h"
+#include "utf8.h"
 #include "viseme.h"
 #include "wbuf.h"
 
@@ -39,11 +40,13 @@
 #define GM_SBYTE	5120
 #define GM_BYTE		5121
 #define GM_USHORT	5123
+#define GM_UINT		5125
 #define GM_SHORT	5122
 #define GM_FLOAT	5126
 #define GM_ARRAY	34962
 #define GM_ELEMENTS	34963
 #define GM_LINEAR	9729
+#define GM_LINEAR_MIPMAP 9987
 #define GM_CLAMP	33071
 
 /* face_render.c's 3d framing (FACE_RENDER_FOVY and FACE_RENDER_ROOM). */
@@ -63,11 +66,16 @@ struct gm_target {
 	float		*d;		/* 3 * nverts displacements */
 };
 
+/* The BIN chunk and the JSON of its views and accessors, as written. */
+struct gm_out {
+	struct wbuf	bin, views, acc;
+	int		nviews, nacc;
+};
+
 struct gm_doc {
 	const struct face_model		*m;
 	const struct gltf_model_opts	*o;
-	struct wbuf			 bin, views, acc;
-	int				 nviews, nacc;
+	struct gm_out			 w;
 	struct gm_target		*t;
 	size_t				 nt;
 	/* KHR_mesh_quantization: position = q / qs + qc, q a SHORT. */
@@ -87,16 +95,30 @@ static const char *const gm_expr_name[FAP_EXPRESSIONS] = {
 	"neutral", "joy", "sadness", "anger", "fear", "disgust", "surprise"
 };
 
+/*
+ * A JSON string (RFC 8259 7) of at most max bytes of s; bytes that are
+ * not UTF-8 become '?'.
+ */
 static void
-gm_string(struct wbuf *b, const char *s)
+gm_string(struct wbuf *b, const char *s, size_t max)
 {
+	size_t	n = strnlen(s, max), i;
+	int	utf8 = utf8_bad(s, n) < 0;
+
 	wbuf_addc(b, '"');
-	for (; *s != '\0'; s++)
-		if (*s == '"' || *s == '\\' || (unsigned char)*s < 0x20 ||
-		    (unsigned char)*s >= 0x7f)
-			wbuf_addc(b, '_');
+	for (i = 0; i < n; i++) {
+		unsigned char	c = (unsigned char)s[i];
+
+		if (c == '"' || c == '\\') {
+			wbuf_addc(b, '\\');
+			wbuf_addc(b, c);
+		} else if (c < 0x20)
+			wbuf_printf(b, "\\u%04x", c);
+		else if (c >= 0x80 && !utf8)
+			wbuf_addc(b, '?');
 		else
-			wbuf_addc(b, *s);
+			wbuf_addc(b, c);
+	}
 	wbuf_addc(b, '"');
 }
 
@@ -127,29 +149,29 @@ gm_doubles(struct wbuf *b, const double *v, int n)
 
 /* A bufferView of the BIN bytes from off to now; 4-aligns the BIN. */
 static int
-gm_view(struct gm_doc *d, size_t off, int target)
+gm_view(struct gm_out *w, size_t off, int target)
 {
-	wbuf_addstr(&d->views, d->nviews ? "," : "");
-	wbuf_printf(&d->views, "{\"buffer\":0,\"byteOffset\":%zu,"
-	    "\"byteLength\":%zu", off, d->bin.len - off);
+	wbuf_addstr(&w->views, w->nviews ? "," : "");
+	wbuf_printf(&w->views, "{\"buffer\":0,\"byteOffset\":%zu,"
+	    "\"byteLength\":%zu", off, w->bin.len - off);
 	if (target)
-		wbuf_printf(&d->views, ",\"target\":%d", target);
-	wbuf_addc(&d->views, '}');
-	wbuf_fill(&d->bin, 0, (4 - d->bin.len % 4) % 4);
-	return d->nviews++;
+		wbuf_printf(&w->views, ",\"target\":%d", target);
+	wbuf_addc(&w->views, '}');
+	wbuf_fill(&w->bin, 0, (4 - w->bin.len % 4) % 4);
+	return w->nviews++;
 }
 
 /* Start an accessor's JSON; the caller adds the rest and the brace. */
 static int
-gm_acc(struct gm_doc *d, int view, int ctype, size_t count, const char *type)
+gm_acc(struct gm_out *w, int view, int ctype, size_t count, const char *type)
 {
-	wbuf_addstr(&d->acc, d->nacc ? "," : "");
-	wbuf_addc(&d->acc, '{');
+	wbuf_addstr(&w->acc, w->nacc ? "," : "");
+	wbuf_addc(&w->acc, '{');
 	if (view >= 0)
-		wbuf_printf(&d->acc, "\"bufferView\":%d,", view);
-	wbuf_printf(&d->acc, "\"componentType\":%d,\"count\":%zu,"
+		wbuf_printf(&w->acc, "\"bufferView\":%d,", view);
+	wbuf_printf(&w->acc, "\"componentType\":%d,\"count\":%zu,"
 	    "\"type\":\"%s\"", ctype, count, type);
-	return d->nacc++;
+	return w->nacc++;
 }
 
 /* ", min, max" of n vecK SHORTs, with zero when zeros count too. */
@@ -403,12 +425,12 @@ gm_write_targets(struct gm_doc *d)
 	struct wbuf	 ib, vb;
 	size_t		 nv = d->m->mesh.nverts, i, k, nz, ioff = 0, off;
 	int16_t		*q;
-	int		 vi = d->nviews, vv = d->nviews + 1, c, prev = -1;
+	int		 vi = d->w.nviews, vv = vi + 1, c, prev = -1;
 
 	wbuf_init(&ib);
 	wbuf_init(&vb);
 	if ((q = calloc(nv * 3, sizeof(*q))) == NULL) {
-		d->bin.failed = 1;
+		d->w.bin.failed = 1;
 		return;
 	}
 	for (k = 0; k < d->nt; k++) {
@@ -438,10 +460,10 @@ gm_write_targets(struct gm_doc *d)
 		}
 		wbuf_fill(&ib, 0, (4 - ib.len % 4) % 4);
 		prev = t->kind == GM_SEGMENT ? t->n : -1;
-		d->a_tgt[k] = gm_acc(d, -1, big > 127 ? GM_SHORT : GM_SBYTE, nv,
-		    "VEC3");
-		gm_minmax(&d->acc, q, nv, 3, 0);
-		wbuf_printf(&d->acc, ",\"sparse\":{\"count\":%zu,\"indices\":"
+		d->a_tgt[k] = gm_acc(&d->w, -1, big > 127 ? GM_SHORT :
+		    GM_SBYTE, nv, "VEC3");
+		gm_minmax(&d->w.acc, q, nv, 3, 0);
+		wbuf_printf(&d->w.acc, ",\"sparse\":{\"count\":%zu,\"indices\":"
 		    "{\"bufferView\":%d,\"byteOffset\":%zu,\"componentType\":"
 		    "%d},\"values\":{\"bufferView\":%d,\"byteOffset\":%zu}}}",
 		    nz, vi, ioff, GM_USHORT, vv, vb.len - (big > 127 ? 6 : 3) *
@@ -449,14 +471,14 @@ gm_write_targets(struct gm_doc *d)
 		wbuf_fill(&vb, 0, (4 - vb.len % 4) % 4);
 	}
 	free(q);
-	off = d->bin.len;
-	wbuf_add(&d->bin, ib.data, ib.len);
-	gm_view(d, off, 0);
-	off = d->bin.len;
-	wbuf_add(&d->bin, vb.data, vb.len);
-	gm_view(d, off, 0);
+	off = d->w.bin.len;
+	wbuf_add(&d->w.bin, ib.data, ib.len);
+	gm_view(&d->w, off, 0);
+	off = d->w.bin.len;
+	wbuf_add(&d->w.bin, vb.data, vb.len);
+	gm_view(&d->w, off, 0);
 	if (wbuf_failed(&ib) || wbuf_failed(&vb))
-		d->bin.failed = 1;
+		d->w.bin.failed = 1;
 	wbuf_free(&ib);
 	wbuf_free(&vb);
 }
@@ -542,31 +564,32 @@ gm_skin_vertex(const struct gm_doc *d, const float *wv, size_t i,
 static void
 gm_write_weights(struct gm_doc *d, const float *w, int *acc)
 {
-	size_t	nv = d->m->mesh.nverts, i, nz = 0, off = d->bin.len;
+	size_t	nv = d->m->mesh.nverts, i, nz = 0, off = d->w.bin.len;
 	int	vi;
 
 	for (i = 0; i < nv; i++)
 		nz += w[i] != 0;
 	if (nz == 0 || 2 * nz >= nv) {
 		for (i = 0; i < nv; i++)
-			wbuf_le16(&d->bin, (uint16_t)lrintf(w[i] * 65535));
-		*acc = gm_acc(d, gm_view(d, off, 0), GM_USHORT, nv, "SCALAR");
-		wbuf_addstr(&d->acc, ",\"normalized\":true}");
+			wbuf_le16(&d->w.bin, (uint16_t)lrintf(w[i] * 65535));
+		*acc = gm_acc(&d->w, gm_view(&d->w, off, 0), GM_USHORT, nv,
+		    "SCALAR");
+		wbuf_addstr(&d->w.acc, ",\"normalized\":true}");
 		return;
 	}
 	for (i = 0; i < nv; i++)
 		if (w[i] != 0)
-			wbuf_le16(&d->bin, (uint16_t)i);
-	vi = gm_view(d, off, 0);
-	off = d->bin.len;
+			wbuf_le16(&d->w.bin, (uint16_t)i);
+	vi = gm_view(&d->w, off, 0);
+	off = d->w.bin.len;
 	for (i = 0; i < nv; i++)
 		if (w[i] != 0)
-			wbuf_le16(&d->bin, (uint16_t)lrintf(w[i] * 65535));
-	*acc = gm_acc(d, -1, GM_USHORT, nv, "SCALAR");
-	wbuf_printf(&d->acc, ",\"normalized\":true,\"sparse\":{\"count\":%zu,"
+			wbuf_le16(&d->w.bin, (uint16_t)lrintf(w[i] * 65535));
+	*acc = gm_acc(&d->w, -1, GM_USHORT, nv, "SCALAR");
+	wbuf_printf(&d->w.acc, ",\"normalized\":true,\"sparse\":{\"count\":%zu,"
 	    "\"indices\":{\"bufferView\":%d,\"componentType\":%d},"
 	    "\"values\":{\"bufferView\":%d}}}", nz, vi, GM_USHORT,
-	    gm_view(d, off, 0));
+	    gm_view(&d->w, off, 0));
 }
 
 /* Each rotation's weights as normalised USHORTs, one per distinct table. */
@@ -614,19 +637,20 @@ gm_write_skin(struct gm_doc *d)
 		return -1;
 	gm_write_rotweights(d, wv);
 	for (pass = 0; pass < 2; pass++) {
-		off = d->bin.len;
+		off = d->w.bin.len;
 		for (i = 0; i < nv; i++) {
 			gm_skin_vertex(d, wv, i, j, w);
-			wbuf_add(&d->bin, pass ? w : j, 4);
+			wbuf_add(&d->w.bin, pass ? w : j, 4);
 		}
-		k = gm_acc(d, gm_view(d, off, GM_ARRAY), GM_BYTE, nv, "VEC4");
-		wbuf_addstr(&d->acc, pass ? ",\"normalized\":true}" : "}");
+		k = gm_acc(&d->w, gm_view(&d->w, off, GM_ARRAY), GM_BYTE, nv,
+		    "VEC4");
+		wbuf_addstr(&d->w.acc, pass ? ",\"normalized\":true}" : "}");
 		if (pass)
 			d->a_wgt = k;
 		else
 			d->a_jnt = k;
 	}
-	off = d->bin.len;
+	off = d->w.bin.len;
 	for (k = 0; k < d->njoints; k++) {
 		memset(ibm, 0, sizeof(ibm));
 		ibm[0] = ibm[5] = ibm[10] = (float)(1 / d->qs);
@@ -639,11 +663,11 @@ gm_write_skin(struct gm_doc *d)
 					ibm[12 + e] = (float)(d->qc[e] -
 					    m->pivot[p].p[e]);
 		for (e = 0; e < 16; e++)
-			wbuf_lef32(&d->bin, ibm[e]);
+			wbuf_lef32(&d->w.bin, ibm[e]);
 	}
-	d->a_ibm = gm_acc(d, gm_view(d, off, 0), GM_FLOAT,
+	d->a_ibm = gm_acc(&d->w, gm_view(&d->w, off, 0), GM_FLOAT,
 	    (size_t)d->njoints, "MAT4");
-	wbuf_addc(&d->acc, '}');
+	wbuf_addc(&d->w.acc, '}');
 	free(wv);
 	return 0;
 }
@@ -653,7 +677,7 @@ static int
 gm_indices(struct gm_doc *d, int k)
 {
 	const struct mesh	*me = &d->m->mesh;
-	size_t			 t, c, used = 0, off = d->bin.len;
+	size_t			 t, c, used = 0, off = d->w.bin.len;
 	int			 a;
 
 	for (t = 0; t < me->ntris; t++) {
@@ -661,7 +685,7 @@ gm_indices(struct gm_doc *d, int k)
 		    me->mat[t] != k)
 			continue;
 		for (c = 0; c < 3; c++) {
-			wbuf_le16(&d->bin, (uint16_t)me->tris[3 * t + c]);
+			wbuf_le16(&d->w.bin, (uint16_t)me->tris[3 * t + c]);
 			if (k >= 0)
 				d->plain_vert[me->tris[3 * t + c]] = 1;
 		}
@@ -669,9 +693,9 @@ gm_indices(struct gm_doc *d, int k)
 	}
 	if (used == 0)
 		return -1;
-	a = gm_acc(d, gm_view(d, off, GM_ELEMENTS), GM_USHORT, 3 * used,
+	a = gm_acc(&d->w, gm_view(&d->w, off, GM_ELEMENTS), GM_USHORT, 3 * used,
 	    "SCALAR");
-	wbuf_addc(&d->acc, '}');
+	wbuf_addc(&d->w.acc, '}');
 	return a;
 }
 
@@ -689,21 +713,22 @@ gm_write_mesh(struct gm_doc *d)
 
 	if ((q = calloc(nv * 3, sizeof(*q))) == NULL)
 		return -1;
-	off = d->bin.len;
+	off = d->w.bin.len;
 	for (i = 0; i < nv; i++) {
 		for (c = 0; c < 3; c++) {
 			q[3 * i + c] = gm_q(d, me->pos[3 * i + c] - d->qc[c]);
-			wbuf_le16(&d->bin, (uint16_t)q[3 * i + c]);
+			wbuf_le16(&d->w.bin, (uint16_t)q[3 * i + c]);
 		}
-		wbuf_le16(&d->bin, 0);
+		wbuf_le16(&d->w.bin, 0);
 	}
-	d->a_pos = gm_acc(d, gm_view(d, off, GM_ARRAY), GM_SHORT, nv, "VEC3");
-	gm_minmax(&d->acc, q, nv, 3, 0);
-	wbuf_addstr(&d->acc, ",\"byteOffset\":0}");
+	d->a_pos = gm_acc(&d->w, gm_view(&d->w, off, GM_ARRAY), GM_SHORT, nv,
+	    "VEC3");
+	gm_minmax(&d->w.acc, q, nv, 3, 0);
+	wbuf_addstr(&d->w.acc, ",\"byteOffset\":0}");
 	free(q);
 	/* Views of vertex attributes: 4-aligned elements, hence a stride. */
-	d->views.len -= 1;
-	wbuf_addstr(&d->views, ",\"byteStride\":8}");
+	d->w.views.len -= 1;
+	wbuf_addstr(&d->w.views, ",\"byteStride\":8}");
 	/* The head texture's uv (face_tex.h); "Images": (0, 0) top-left. */
 	memset(&tm, 0, sizeof(tm));
 	if (mesh_copy(&tm, me) == -1 || face_tex_remap(d->m, &o->box,
@@ -711,17 +736,18 @@ gm_write_mesh(struct gm_doc *d)
 		mesh_free(&tm);
 		return -1;
 	}
-	off = d->bin.len;
+	off = d->w.bin.len;
 	for (i = 0; i < nv; i++) {
 		uv[0] = tm.uv[2 * i];
 		uv[1] = 1 - tm.uv[2 * i + 1];
 		for (c = 0; c < 2; c++)
-			wbuf_le16(&d->bin, (uint16_t)lrintf(
+			wbuf_le16(&d->w.bin, (uint16_t)lrintf(
 			    fminf(1, fmaxf(0, uv[c])) * 65535));
 	}
 	mesh_free(&tm);
-	d->a_uv = gm_acc(d, gm_view(d, off, GM_ARRAY), GM_USHORT, nv, "VEC2");
-	wbuf_addstr(&d->acc, ",\"normalized\":true}");
+	d->a_uv = gm_acc(&d->w, gm_view(&d->w, off, GM_ARRAY), GM_USHORT, nv,
+	    "VEC2");
+	wbuf_addstr(&d->w.acc, ",\"normalized\":true}");
 	d->tex_mat = -1;
 	for (k = 0; k < me->nmaterials; k++)
 		if (me->materials[k].textured && d->tex_mat < 0)
@@ -733,26 +759,36 @@ gm_write_mesh(struct gm_doc *d)
 	return 0;
 }
 
-/* The root (scaled to o->size metres when that is > 0). */
+/*
+ * A node's translation and scale that centre m's bounding box on the
+ * origin and scale its largest extent to size metres, when size > 0.
+ */
 static void
-gm_root(const struct gm_doc *d, struct wbuf *j)
+gm_transform(struct wbuf *j, const struct mesh *m, double size)
 {
 	float	lo[3], hi[3], ext = 0, tr[3], s;
 	int	k;
 
+	if (!(size > 0))
+		return;
+	mesh_bounds(m, lo, hi);
+	for (k = 0; k < 3; k++)
+		ext = fmaxf(ext, hi[k] - lo[k]);
+	s = ext > 0 ? (float)(size / ext) : 1.0f;
+	for (k = 0; k < 3; k++)
+		tr[k] = -s * (lo[k] + hi[k]) / 2;
+	wbuf_addstr(j, ",\"translation\":");
+	gm_floats(j, tr, 3);
+	wbuf_addstr(j, ",\"scale\":");
+	gm_floats(j, (float[3]){ s, s, s }, 3);
+}
+
+/* The root (scaled to o->size metres when that is > 0). */
+static void
+gm_root(const struct gm_doc *d, struct wbuf *j)
+{
 	wbuf_addstr(j, "{\"name\":\"face\",\"children\":[1]");
-	if (d->o->size > 0) {
-		mesh_bounds(&d->m->mesh, lo, hi);
-		for (k = 0; k < 3; k++)
-			ext = fmaxf(ext, hi[k] - lo[k]);
-		s = ext > 0 ? (float)(d->o->size / ext) : 1.0f;
-		for (k = 0; k < 3; k++)
-			tr[k] = -s * (lo[k] + hi[k]) / 2;
-		wbuf_addstr(j, ",\"translation\":");
-		gm_floats(j, tr, 3);
-		wbuf_addstr(j, ",\"scale\":");
-		gm_floats(j, (float[3]){ s, s, s }, 3);
-	}
+	gm_transform(j, &d->m->mesh, d->o->size);
 	wbuf_addc(j, '}');
 }
 
@@ -765,7 +801,7 @@ gm_joint_node(const struct gm_doc *d, struct wbuf *j, int p)
 	int			 q, first = 1, sub = p == d->head;
 
 	wbuf_addstr(j, ",{\"name\":");
-	gm_string(j, m->pivot[p].name);
+	gm_string(j, m->pivot[p].name, sizeof(m->pivot[p].name));
 	for (q = 0; q < 3; q++)
 		tr[q] = (float)(m->pivot[p].p[q] - (sub || d->head < 0 ? 0 :
 		    m->pivot[d->head].p[q]));
@@ -967,26 +1003,37 @@ gm_extras(const struct gm_doc *d, struct wbuf *j)
 	wbuf_addc(j, '}');
 }
 
+/*
+ * A material: the texture (unlit, the photo has its light baked in,
+ * unless lit) or a flat colour (alphaMode BLEND when alpha < 1).
+ */
 static void
-gm_material(struct wbuf *j, const struct mesh_material *mt)
+gm_material(struct wbuf *j, const struct mesh_material *mt, int lit)
 {
 	int	k;
 
 	wbuf_addstr(j, "{\"name\":");
-	gm_string(j, mt->name);
+	gm_string(j, mt->name, sizeof(mt->name));
 	wbuf_addstr(j, ",\"pbrMetallicRoughness\":{");
 	if (mt->textured) {
 		wbuf_addstr(j, "\"baseColorTexture\":{\"index\":0},"
-		    "\"metallicFactor\":0,\"roughnessFactor\":1},"
-		    "\"extensions\":{\"KHR_materials_unlit\":{}}}");
+		    "\"metallicFactor\":0,\"roughnessFactor\":1}");
+		if (!lit)
+			wbuf_addstr(j, ",\"extensions\":"
+			    "{\"KHR_materials_unlit\":{}}");
+		wbuf_addc(j, '}');
 		return;
 	}
 	wbuf_addstr(j, "\"baseColorFactor\":[");
 	for (k = 0; k < 4; k++) {
 		wbuf_addstr(j, k ? "," : "");
+		/* pbrMetallicRoughness: each factor in [0, 1]. */
 		wbuf_fixed(j, fmin(1, fmax(0, mt->rgba[k])), 6);
 	}
-	wbuf_addstr(j, "],\"metallicFactor\":0,\"roughnessFactor\":0.7}}");
+	wbuf_addstr(j, "],\"metallicFactor\":0,\"roughnessFactor\":0.7}");
+	if (mt->rgba[3] < 1)
+		wbuf_addstr(j, ",\"alphaMode\":\"BLEND\"");
+	wbuf_addc(j, '}');
 }
 
 /* A primitive: the shared attributes, its indices, its targets. */
@@ -1065,11 +1112,11 @@ gm_meshes(struct gm_doc *d, struct wbuf *j)
 		gm_mesh_tail(d, j, 0);
 	}
 	wbuf_addstr(j, "],\"materials\":[");
-	gm_material(j, &me->materials[d->tex_mat]);
+	gm_material(j, &me->materials[d->tex_mat], 0);
 	for (k = 0; k < (int)me->nmaterials; k++)
 		if (d->a_plain[k] >= 0) {
 			wbuf_addc(j, ',');
-			gm_material(j, &me->materials[k]);
+			gm_material(j, &me->materials[k], 0);
 		}
 	/* No mipmaps: the 3d render samples the texture bilinearly too. */
 	wbuf_printf(j, "],\"textures\":[{\"sampler\":0,\"source\":0}],"
@@ -1114,9 +1161,9 @@ gm_free(struct gm_doc *d)
 	free(d->a_tgt);
 	free(d->plain_vert);
 	free(d->in_plain);
-	wbuf_free(&d->bin);
-	wbuf_free(&d->views);
-	wbuf_free(&d->acc);
+	wbuf_free(&d->w.bin);
+	wbuf_free(&d->w.views);
+	wbuf_free(&d->w.acc);
 }
 
 /* The BIN and the accessors: mesh, skin, targets, image. */
@@ -1138,9 +1185,9 @@ gm_build(struct gm_doc *d)
 	for (k = 0; k < d->m->mesh.nmaterials; k++)
 		d->nplain += d->a_plain[k] >= 0;
 	gm_write_targets(d);
-	off = d->bin.len;
-	wbuf_add(&d->bin, d->o->jpeg, d->o->jpeglen);
-	d->v_img = gm_view(d, off, 0);
+	off = d->w.bin.len;
+	wbuf_add(&d->w.bin, d->o->jpeg, d->o->jpeglen);
+	d->v_img = gm_view(&d->w, off, 0);
 	return 0;
 }
 
@@ -1166,29 +1213,29 @@ gltf_model_write(const struct face_model *m, const struct gltf_model_opts *o,
 	memset(&d, 0, sizeof(d));
 	d.m = m;
 	d.o = o;
-	wbuf_init(&d.bin);
-	wbuf_init(&d.views);
-	wbuf_init(&d.acc);
+	wbuf_init(&d.w.bin);
+	wbuf_init(&d.w.views);
+	wbuf_init(&d.w.acc);
 	wbuf_init(&j);
 	if (gm_build(&d) == -1)
 		goto out;
 	wbuf_addstr(&j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
 	gm_string(&j, o->generator ? o->generator : "LiveMail "
-	    PACKAGE_VERSION);
+	    PACKAGE_VERSION, 256);
 	wbuf_addstr(&j, "},\"extensionsUsed\":[\"KHR_materials_unlit\","
 	    "\"KHR_mesh_quantization\"],\"extensionsRequired\":"
 	    "[\"KHR_mesh_quantization\"]");
 	gm_nodes(&d, &j);
 	gm_meshes(&d, &j);
 	wbuf_addstr(&j, ",\"accessors\":[");
-	wbuf_add(&j, d.acc.data, d.acc.len);
+	wbuf_add(&j, d.w.acc.data, d.w.acc.len);
 	wbuf_addstr(&j, "],\"bufferViews\":[");
-	wbuf_add(&j, d.views.data, d.views.len);
+	wbuf_add(&j, d.w.views.data, d.w.views.len);
 	/* GLB: the buffer's byteLength is the data, without padding. */
 	wbuf_printf(&j, "],\"buffers\":[{\"byteLength\":%zu}]}",
-	    d.bin.len - (4 - o->jpeglen % 4) % 4);
-	if (wbuf_failed(&d.acc) || wbuf_failed(&d.views) ||
-	    gm_glb(&j, &d.bin, out, outlen) == -1)
+	    d.w.bin.len - (4 - o->jpeglen % 4) % 4);
+	if (wbuf_failed(&d.w.acc) || wbuf_failed(&d.w.views) ||
+	    gm_glb(&j, &d.w.bin, out, outlen) == -1)
 		goto out;
 	rv = 0;
 out:
@@ -1197,5 +1244,282 @@ out:
 		    "memory or too large");
 	wbuf_free(&j);
 	gm_free(&d);
+	return rv;
+}
+
+/* A plain mesh being written (gltf_model_write_mesh()). */
+struct gm_plain {
+	const struct mesh			*m;
+	const struct gltf_model_mesh_opts	*o;
+	struct gm_out				 w;
+	size_t		used[MESH_MAX_MATERIALS];	/* triangles */
+	int		gmat[MESH_MAX_MATERIALS];	/* glTF's, or -1 */
+	int		idx[MESH_MAX_MATERIALS];	/* its indices */
+	int		textured, ushort, v_img;
+	size_t		binlen;		/* without the padding */
+};
+
+/* The materials triangles use, and whether the PNG a texture needs is. */
+static int
+gm_plain_plan(struct gm_plain *d, char *err, size_t errlen)
+{
+	static const uint8_t	 pngsig[8] = {
+		0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'
+	};
+	const struct mesh	*m = d->m;
+	size_t			 i, t;
+	int			 ngmat = 0;
+
+	for (t = 0; t < m->ntris; t++)
+		d->used[m->mat[t]]++;
+	for (i = 0; i < m->nmaterials; i++) {
+		d->gmat[i] = -1;
+		if (d->used[i] == 0)
+			continue;
+		d->gmat[i] = ngmat++;
+		if (m->materials[i].textured)
+			d->textured = 1;
+	}
+	if (d->textured && (d->o->png == NULL || d->o->pnglen <
+	    sizeof(pngsig) || memcmp(d->o->png, pngsig, sizeof(pngsig)) != 0)) {
+		snprintf(err, errlen, "gltf: a textured material needs the "
+		    "texture as PNG");
+		return -1;
+	}
+	if (d->textured && d->o->pnglen > WBUF_MAX / 2) {
+		snprintf(err, errlen, "gltf: texture too large");
+		return -1;
+	}
+	/*
+	 * "Meshes": indices must not hold the type's largest value (65535
+	 * for UNSIGNED_SHORT, kept for primitive restart).
+	 */
+	d->ushort = m->nverts <= 65535;
+	return 0;
+}
+
+/* Area-weighted vertex normals; (0, 0, 1) where the faces cancel out. */
+static int
+gm_normals(const struct mesh *m, struct wbuf *bin)
+{
+	double		*acc, e1[3], e2[3], n[3], len, *v;
+	const float	*a, *b, *c;
+	size_t		 i, t;
+	int		 k;
+
+	if ((acc = calloc(m->nverts * 3, sizeof(*acc))) == NULL)
+		return -1;
+	for (t = 0; t < m->ntris; t++) {
+		a = m->pos + 3 * m->tris[3 * t];
+		b = m->pos + 3 * m->tris[3 * t + 1];
+		c = m->pos + 3 * m->tris[3 * t + 2];
+		for (k = 0; k < 3; k++) {
+			e1[k] = (double)b[k] - a[k];
+			e2[k] = (double)c[k] - a[k];
+		}
+		n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+		n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+		n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+		for (i = 0; i < 3; i++)
+			for (k = 0; k < 3; k++)
+				acc[3 * m->tris[3 * t + i] + k] += n[k];
+	}
+	for (i = 0; i < m->nverts; i++) {
+		v = acc + 3 * i;
+		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+		if (!(len > 1e-12)) {
+			v[0] = v[1] = 0;
+			v[2] = len = 1;
+		}
+		for (k = 0; k < 3; k++)
+			wbuf_lef32(bin, (float)(v[k] / len));
+	}
+	free(acc);
+	return 0;
+}
+
+/*
+ * BIN and accessors: 0 POSITION, 1 NORMAL, [2 TEXCOORD_0 with v flipped
+ * to glTF's top-left origin], the indices of each material used (one
+ * view), the PNG; views 0, 1, [2], then indices and image.
+ */
+static int
+gm_plain_bin(struct gm_plain *d)
+{
+	const struct mesh	*m = d->m;
+	struct gm_out		*w = &d->w;
+	size_t			 i, t, off, ioff[MESH_MAX_MATERIALS];
+	float			 lo[3], hi[3], f;
+	int			 k, v;
+
+	for (i = 0; i < 3 * m->nverts; i++)
+		wbuf_lef32(&w->bin, m->pos[i]);
+	mesh_bounds(m, lo, hi);
+	gm_acc(w, gm_view(w, 0, GM_ARRAY), GM_FLOAT, m->nverts, "VEC3");
+	wbuf_addstr(&w->acc, ",\"min\":");
+	gm_floats(&w->acc, lo, 3);
+	wbuf_addstr(&w->acc, ",\"max\":");
+	gm_floats(&w->acc, hi, 3);
+	wbuf_addc(&w->acc, '}');
+	off = w->bin.len;
+	if (gm_normals(m, &w->bin) == -1)
+		return -1;
+	gm_acc(w, gm_view(w, off, GM_ARRAY), GM_FLOAT, m->nverts, "VEC3");
+	wbuf_addc(&w->acc, '}');
+	if (d->textured) {
+		lo[0] = lo[1] = INFINITY;
+		hi[0] = hi[1] = -INFINITY;
+		off = w->bin.len;
+		for (i = 0; i < m->nverts; i++)
+			for (k = 0; k < 2; k++) {
+				/* "Images": uv (0, 0) is the top-left. */
+				f = k == 0 ? m->uv[2 * i] :
+				    1.0f - m->uv[2 * i + 1];
+				wbuf_lef32(&w->bin, f);
+				lo[k] = fminf(lo[k], f);
+				hi[k] = fmaxf(hi[k], f);
+			}
+		gm_acc(w, gm_view(w, off, GM_ARRAY), GM_FLOAT, m->nverts,
+		    "VEC2");
+		wbuf_addstr(&w->acc, ",\"min\":");
+		gm_floats(&w->acc, lo, 2);
+		wbuf_addstr(&w->acc, ",\"max\":");
+		gm_floats(&w->acc, hi, 2);
+		wbuf_addc(&w->acc, '}');
+	}
+	off = w->bin.len;
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		ioff[i] = w->bin.len - off;
+		for (t = 0; t < m->ntris; t++)
+			for (k = 0; k < 3 && m->mat[t] == i; k++)
+				if (d->ushort)
+					wbuf_le16(&w->bin,
+					    (uint16_t)m->tris[3 * t + k]);
+				else
+					wbuf_le32(&w->bin, m->tris[3 * t + k]);
+		wbuf_fill(&w->bin, 0, (4 - w->bin.len % 4) % 4);
+	}
+	d->binlen = w->bin.len;
+	v = gm_view(w, off, GM_ELEMENTS);
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		d->idx[i] = gm_acc(w, v, d->ushort ? GM_USHORT : GM_UINT,
+		    3 * d->used[i], "SCALAR");
+		wbuf_printf(&w->acc, ",\"byteOffset\":%zu}", ioff[i]);
+	}
+	if (d->textured) {
+		off = w->bin.len;
+		wbuf_add(&w->bin, d->o->png, d->o->pnglen);
+		d->binlen = w->bin.len;
+		d->v_img = gm_view(w, off, 0);
+	}
+	return 0;
+}
+
+/* Node, mesh (a primitive per material used), materials, texture. */
+static void
+gm_plain_json(const struct gm_plain *d, struct wbuf *j, const char *name)
+{
+	const struct mesh	*m = d->m;
+	size_t			 i;
+	int			 first = 1;
+
+	wbuf_addstr(j, ",\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+	    "\"nodes\":[{\"name\":");
+	gm_string(j, name, 256);
+	wbuf_addstr(j, ",\"mesh\":0");
+	gm_transform(j, m, d->o->size);
+	wbuf_addstr(j, "}],\"meshes\":[{\"name\":");
+	gm_string(j, name, 256);
+	wbuf_addstr(j, ",\"primitives\":[");
+	for (i = 0; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		wbuf_printf(j, "%s{\"attributes\":{\"POSITION\":0,"
+		    "\"NORMAL\":1%s},\"indices\":%d,\"material\":%d,"
+		    "\"mode\":4}", first ? "" : ",", m->materials[i].textured ?
+		    ",\"TEXCOORD_0\":2" : "", d->idx[i], d->gmat[i]);
+		first = 0;
+	}
+	wbuf_addstr(j, "]}],\"materials\":[");
+	for (i = 0, first = 1; i < m->nmaterials; i++) {
+		if (d->used[i] == 0)
+			continue;
+		wbuf_addstr(j, first ? "" : ",");
+		gm_material(j, &m->materials[i], d->o->lit);
+		first = 0;
+	}
+	wbuf_addc(j, ']');
+	/* Clamped: the photo's border must not wrap round. */
+	if (d->textured)
+		wbuf_printf(j, ",\"textures\":[{\"sampler\":0,\"source\":0}],"
+		    "\"images\":[{\"bufferView\":%d,"
+		    "\"mimeType\":\"image/png\"}],\"samplers\":[{"
+		    "\"magFilter\":%d,\"minFilter\":%d,"
+		    "\"wrapS\":%d,\"wrapT\":%d}]", d->v_img, GM_LINEAR,
+		    GM_LINEAR_MIPMAP, GM_CLAMP, GM_CLAMP);
+}
+
+int
+gltf_model_write_mesh(const struct mesh *m,
+    const struct gltf_model_mesh_opts *o, uint8_t **out, size_t *outlen,
+    char *err, size_t errlen)
+{
+	struct gltf_model_mesh_opts	 def;
+	struct gm_plain			 d;
+	struct wbuf			 j;
+	int				 rv = -1;
+
+	*out = NULL;
+	*outlen = 0;
+	if (o == NULL) {
+		memset(&def, 0, sizeof(def));
+		o = &def;
+	}
+	if (mesh_check(m, err, errlen) == -1)
+		return -1;
+	if (!(o->size >= 0) || !isfinite(o->size)) {
+		snprintf(err, errlen, "gltf: bad size");
+		return -1;
+	}
+	memset(&d, 0, sizeof(d));
+	d.m = m;
+	d.o = o;
+	if (gm_plain_plan(&d, err, errlen) == -1)
+		return -1;
+	wbuf_init(&d.w.bin);
+	wbuf_init(&d.w.views);
+	wbuf_init(&d.w.acc);
+	wbuf_init(&j);
+	if (gm_plain_bin(&d) == -1)
+		goto out;
+	wbuf_addstr(&j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
+	gm_string(&j, o->generator ? o->generator : "LiveMail "
+	    PACKAGE_VERSION, 256);
+	wbuf_addc(&j, '}');
+	if (d.textured && !o->lit)
+		wbuf_addstr(&j, ",\"extensionsUsed\":"
+		    "[\"KHR_materials_unlit\"]");
+	gm_plain_json(&d, &j, o->name ? o->name : "face");
+	wbuf_addstr(&j, ",\"accessors\":[");
+	wbuf_add(&j, d.w.acc.data, d.w.acc.len);
+	wbuf_addstr(&j, "],\"bufferViews\":[");
+	wbuf_add(&j, d.w.views.data, d.w.views.len);
+	/* GLB: the buffer's byteLength is the data, without padding. */
+	wbuf_printf(&j, "],\"buffers\":[{\"byteLength\":%zu}]}", d.binlen);
+	if (wbuf_failed(&d.w.acc) || wbuf_failed(&d.w.views) ||
+	    gm_glb(&j, &d.w.bin, out, outlen) == -1)
+		goto out;
+	rv = 0;
+out:
+	if (rv == -1)
+		snprintf(err, errlen, "gltf: out of memory or too large");
+	wbuf_free(&j);
+	wbuf_free(&d.w.bin);
+	wbuf_free(&d.w.views);
+	wbuf_free(&d.w.acc);
 	return rv;
 }

@@ -21,7 +21,8 @@
  * morph target per piece of every FAP's deformation table and per
  * viseme and expression, the head and eye rotations as joints of a skin
  * turning about their pivots, and in mesh extras the tables a player
- * needs to deform the face exactly as face_model_deform() does.
+ * needs to deform the face exactly as face_model_deform() does. The
+ * same writer serves a plain mesh (gltf_model_write_mesh()).
  */
 
 #ifndef LM_GLTF_MODEL_H
@@ -61,5 +62,41 @@ void	gltf_model_camera(const struct mesh *m, struct gltf_model_camera *c);
 int	gltf_model_write(const struct face_model *m,
 	    const struct gltf_model_opts *o, uint8_t **out, size_t *outlen,
 	    char *err, size_t errlen);
+
+/* A plain mesh as glTF: one node, one mesh, a primitive per material. */
+struct gltf_model_mesh_opts {
+	/*
+	 * The texture as PNG bytes, embedded in the BIN chunk; needed when
+	 * a triangle uses a textured material, ignored otherwise.
+	 */
+	const void	*png;
+	size_t		 pnglen;
+	const char	*name;		/* node and mesh name; NULL: "face" */
+	const char	*generator;	/* asset.generator; NULL: LiveMail's */
+	/*
+	 * > 0: the node centres the bounding box on the origin and scales
+	 * its largest extent to this many metres; 0: photo pixels as they
+	 * are. POSITION data are always photo space.
+	 */
+	double		 size;
+	/*
+	 * 0: textured materials carry KHR_materials_unlit, since the photo
+	 * has its light baked in (as VRML without a Material node); 1: lit.
+	 */
+	int		 lit;
+};
+
+/*
+ * Write m as a .glb into a malloc'd buffer (*out, *outlen; the caller
+ * frees it), with the writer of gltf_model_write(). o may be NULL when
+ * no triangle is textured. Flat materials become baseColorFactor
+ * (alphaMode BLEND when alpha < 1), textured ones baseColorTexture.
+ * Normals are computed (area-weighted), v is flipped to glTF's top-left
+ * origin, indices are UNSIGNED_SHORT up to 65535 vertices, else
+ * UNSIGNED_INT. Returns 0, or -1 with a reason in err.
+ */
+int	gltf_model_write_mesh(const struct mesh *m,
+	    const struct gltf_model_mesh_opts *o, uint8_t **out,
+	    size_t *outlen, char *err, size_t errlen);
 
 #endif

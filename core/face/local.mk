@@ -9,8 +9,8 @@ core_face_libface_a_SOURCES = \
 	core/face/face_render.c core/face/face_render.h \
 	core/face/face_lips.c core/face/face_lips.h \
 	core/face/face_mouth.c core/face/face_mouth.h core/face/face_warp.c \
-	core/face/face_warp.h core/face/gltf.c \
-	core/face/gltf.h core/face/mask.c core/face/mask.h \
+	core/face/face_warp.h \
+	core/face/mask.c core/face/mask.h \
 	core/face/mask_detect.c core/face/mask_detect.h core/face/mesh.c \
 	core/face/mesh.h core/face/raster.c core/face/raster.h \
 	core/face/vrml.c core/face/vrml.h \

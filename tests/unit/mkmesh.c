@@ -24,7 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gltf.h"
+#include "gltf_model.h"
 #include "image.h"
 #include "mesh.h"
 #include "png.h"
@@ -38,7 +38,7 @@ main(int argc, char *argv[])
 	struct mesh		 m;
 	struct image		 tex;
 	struct vrml_opts	 vo;
-	struct gltf_opts	 go;
+	struct gltf_model_mesh_opts	 go;
 	uint8_t			*png, *wrl, *glb;
 	size_t			 pnglen, wrllen, glblen, i, ntex = 0;
 	char			 err[256];
@@ -66,7 +66,7 @@ main(int argc, char *argv[])
 	go.png = png;
 	go.pnglen = pnglen;
 	go.size = size;
-	if (gltf_write(&m, &go, &glb, &glblen, err, sizeof(err)) == -1) {
+	if (gltf_model_write_mesh(&m, &go, &glb, &glblen, err, sizeof(err)) == -1) {
 		fprintf(stderr, "mkmesh: %s\n", err);
 		return 1;
 	}

@@ -14,14 +14,17 @@
  * OR IN CONNECTION WITH THE USE OR PERFORMANCE OF THIS SOFTWARE.
  */
 
-/* Unit tests of core/face/gltf.c: the GLB container, the data, errors. */
+/*
+ * Unit tests of core/face/gltf_model.c's plain mesh writer
+ * (gltf_model_write_mesh()): the GLB container, the data, errors.
+ */
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "gltf.h"
+#include "gltf_model.h"
 #include "image.h"
 #include "mesh.h"
 #include "png.h"
@@ -114,13 +117,14 @@ jnum(const char *json, const char *key, int n)
 }
 
 static void
-bad(const struct mesh *m, const struct gltf_opts *o, const char *want,
-    const char *name)
+bad(const struct mesh *m, const struct gltf_model_mesh_opts *o,
+    const char *want, const char *name)
 {
 	uint8_t	*out = NULL;
 	size_t	 len;
 	char	 err[256] = "";
-	int	 rv = gltf_write(m, o, &out, &len, err, sizeof(err));
+	int	 rv = gltf_model_write_mesh(m, o, &out, &len, err,
+		    sizeof(err));
 
 	tap_refuses(out == NULL, rv, err, want, name);
 	free(out);
@@ -222,7 +226,7 @@ t_bin(const struct glb *g, const struct mesh *m, const uint8_t *png,
 
 /* Deterministic; size, name and lighting; flat only; big meshes; errors. */
 static void
-t_variants(struct mesh *m, struct gltf_opts *o, const struct glb *g,
+t_variants(struct mesh *m, struct gltf_model_mesh_opts *o, const struct glb *g,
     uint8_t *png, size_t pnglen)
 {
 	struct mesh		m2;
@@ -231,7 +235,7 @@ t_variants(struct mesh *m, struct gltf_opts *o, const struct glb *g,
 	int			rv;
 
 	memset(&g2, 0, sizeof(g2));
-	gltf_write(m, o, &g2.data, &g2.len, err, sizeof(err));
+	gltf_model_write_mesh(m, o, &g2.data, &g2.len, err, sizeof(err));
 	tap_ok(g2.len == g->len && memcmp(g->data, g2.data, g->len) == 0,
 	    "deterministic");
 	glb_free(&g2);
@@ -240,7 +244,7 @@ t_variants(struct mesh *m, struct gltf_opts *o, const struct glb *g,
 	o->name = "Zoë";
 	o->generator = "test";
 	o->lit = 1;
-	gltf_write(m, o, &g2.data, &g2.len, err, sizeof(err));
+	gltf_model_write_mesh(m, o, &g2.data, &g2.len, err, sizeof(err));
 	glb_split(&g2);
 	tap_ok(g2.json && strstr(g2.json, "\"scale\":[0.00083333335,"
 	    "0.00083333335,0.00083333335]") != NULL &&
@@ -254,7 +258,7 @@ t_variants(struct mesh *m, struct gltf_opts *o, const struct glb *g,
 	/* Flat only: no uv, no image, views renumbered. */
 	mesh_copy(&m2, m);
 	m2.materials[0].textured = 0;
-	rv = gltf_write(&m2, NULL, &g2.data, &g2.len, err, sizeof(err));
+	rv = gltf_model_write_mesh(&m2, NULL, &g2.data, &g2.len, err, sizeof(err));
 	tap_ok(rv == 0 && glb_split(&g2) == 0 && !strstr(g2.json,
 	    "TEXCOORD") && !strstr(g2.json, "images") &&
 	    !strstr(g2.json, "\"bufferView\":3"), "flat-only mesh: no uv, no "
@@ -265,7 +269,7 @@ t_variants(struct mesh *m, struct gltf_opts *o, const struct glb *g,
 	/* 70000 vertices: UNSIGNED_INT indices. */
 	if (testmesh_make(&m2, 200, 351) == 0) {
 		tap_diag("%zu vertices", m2.nverts);
-		rv = gltf_write(&m2, o, &g2.data, &g2.len, err, sizeof(err));
+		rv = gltf_model_write_mesh(&m2, o, &g2.data, &g2.len, err, sizeof(err));
 		tap_ok(rv == 0 && glb_split(&g2) == 0 &&
 		    strstr(g2.json, "\"componentType\":5125") &&
 		    !strstr(g2.json, "5123"), "UNSIGNED_INT above 65535 "
@@ -295,7 +299,7 @@ main(void)
 {
 	struct mesh		 m;
 	struct image		 tex;
-	struct gltf_opts	 o;
+	struct gltf_model_mesh_opts	 o;
 	struct glb		 g;
 	uint8_t			*png;
 	size_t			 pnglen;
@@ -311,7 +315,7 @@ main(void)
 	o.png = png;
 	o.pnglen = pnglen;
 	memset(&g, 0, sizeof(g));
-	rv = gltf_write(&m, &o, &g.data, &g.len, err, sizeof(err));
+	rv = gltf_model_write_mesh(&m, &o, &g.data, &g.len, err, sizeof(err));
 	tap_ok(rv == 0, "writes the test mesh");
 	if (rv != 0) {
 		tap_diag("%s", err);
