@@ -257,7 +257,7 @@
 	function lipgap(lg, eff) {
 		var up = [4, 8, 9], lo = [5, 10, 11], upo = [51, 55, 56];
 		var loo = [52, 57, 58], F = Math.fround, gap = F(lg.gap);
-		var g, c, i, k9 = F(0.9), k4 = F(0.4), k56 = F(0.56);
+		var g, c, i, k9 = F(0.9), k25 = F(0.25), k45 = F(0.45);
 		var k21 = F(0.21), k31 = F(0.31);
 
 		if (!(gap > 0))
@@ -270,9 +270,9 @@
 			c = 1;
 		for (i = 0; i < 3; i++) {
 			eff[up[i]] = F(F(eff[up[i]] * F(1 - F(k9 * c))) +
-			    F(F(k4 * c) * gap));
+			    F(F(k25 * c) * gap));
 			eff[lo[i]] = F(F(eff[lo[i]] * F(1 - F(k9 * c))) +
-			    F(F(k56 * c) * gap));
+			    F(F(k45 * c) * gap));
 			eff[upo[i]] = F(eff[upo[i]] + F(F(k21 * c) * gap));
 			eff[loo[i]] = F(eff[loo[i]] + F(F(k31 * c) * gap));
 		}

@@ -1143,9 +1143,15 @@ face_model_lipgap(const struct face_model *m, float *eff)
 	if (c > 1)
 		c = 1;
 	for (i = 0; i < 3; i++) {
-		/* The FAPs' own press is for lips that start shut. */
-		eff[up[i]] = eff[up[i]] * (1 - 0.9f * c) + 0.4f * c * gap;
-		eff[lo[i]] = eff[lo[i]] * (1 - 0.9f * c) + 0.56f * c * gap;
+		/*
+		 * The FAPs' own press is for lips that start shut. An
+		 * adapted face's tables move its lips about 1.5 times as
+		 * far as the units say: 0.25 + 0.45 meets them rather
+		 * than crossing one lip over the other (0.4 + 0.56 hid
+		 * half the upper lip under the lower).
+		 */
+		eff[up[i]] = eff[up[i]] * (1 - 0.9f * c) + 0.25f * c * gap;
+		eff[lo[i]] = eff[lo[i]] * (1 - 0.9f * c) + 0.45f * c * gap;
 		eff[upo[i]] += 0.21f * c * gap;
 		eff[loo[i]] += 0.31f * c * gap;
 	}

@@ -156,8 +156,8 @@ int	face_model_mesh_init(const struct face_model *m, struct mesh *out);
  * lip gap the FAPs ask for, MNS), c = clamp((FACE_MODEL_SPEAK - g) /
  * (FACE_MODEL_SPEAK + FACE_MODEL_PRESS), 0, 1) (1 when the lips press,
  * 0 on an open vowel) and G = lipgap / MNS, FAPs 4, 8, 9 become
- * v * (1 - 0.9 c) + 0.4 c G and FAPs 5, 10, 11 v * (1 - 0.9 c) +
- * 0.56 c G (the FAPs' own press is for lips that start shut), and
+ * v * (1 - 0.9 c) + 0.25 c G and FAPs 5, 10, 11 v * (1 - 0.9 c) +
+ * 0.45 c G (the FAPs' own press is for lips that start shut), and
  * 51, 55, 56 get 0.21 c G added, 52, 57, 58 0.31 c G, before the tables
  * are applied; all of it is MORPH, no rotation. Rotations come last:
  * the eyeballs, then the head

@@ -23,6 +23,7 @@
 #include "face_mouth.h"
 
 #define FACE_MOUTH_SOFT	0.6f	/* how far an edge pixel takes the tent */
+#define FACE_MOUTH_CREASE 0.45f	/* how dark shut lips' crease is */
 
 /* Where the gaps between the teeth lie, from the middle (0) out (1). */
 static const float face_mouth_gaps[] = {
@@ -163,6 +164,61 @@ face_mouth_frame(const struct face_mouth *fm, const struct mesh *cur,
 	return f->x1 > f->x0 && f->y1 > f->y0 ? 0 : -1;
 }
 
+/*
+ * The lips' inner edges: edges of one skin triangle only (the mouth's
+ * hole in the skin) inside the inner parts' box, widened a quarter
+ * each side for the corners. 0, -1 on allocation failure.
+ */
+static int
+face_mouth_rim(struct face_mouth *fm, const struct mesh *m, int eye)
+{
+	float		 x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f, w;
+	uint32_t	*e;
+	size_t		 i, j, k, n = 0;
+
+	for (i = 0; i < fm->nvert; i++) {
+		const float *p = m->pos + 3 * fm->vert[i];
+
+		x0 = fminf(x0, p[0]);
+		x1 = fmaxf(x1, p[0]);
+		y0 = fminf(y0, p[1]);
+		y1 = fmaxf(y1, p[1]);
+	}
+	w = (x1 - x0) / 4;
+	if ((e = calloc(6 * m->ntris + 2, sizeof(*e))) == NULL)
+		return -1;
+	/* Skin edges in the box, each as (low, high) vertex. */
+	for (i = 0; i < m->ntris; i++) {
+		if (face_mouth_inner(fm, m->mat[i]) || m->mat[i] == eye)
+			continue;
+		for (k = 0; k < 3; k++) {
+			uint32_t	 a = m->tris[3 * i + k];
+			uint32_t	 b = m->tris[3 * i + (k + 1) % 3];
+			const float	*pa = m->pos + 3 * a, *pb = m->pos + 3 * b;
+
+			if (pa[0] < x0 - w || pa[0] > x1 + w || pb[0] < x0 -
+			    w || pb[0] > x1 + w || pa[1] < y0 || pa[1] > y1 ||
+			    pb[1] < y0 || pb[1] > y1)
+				continue;
+			e[2 * n] = a < b ? a : b;
+			e[2 * n++ + 1] = a < b ? b : a;
+		}
+	}
+	/* Those no other skin triangle shares. */
+	for (i = 0; i < n; i++) {
+		for (j = 0; j < n; j++)
+			if (j != i && e[2 * j] == e[2 * i] &&
+			    e[2 * j + 1] == e[2 * i + 1])
+				break;
+		if (j == n) {
+			e[2 * fm->nrim] = e[2 * i];
+			e[2 * fm->nrim++ + 1] = e[2 * i + 1];
+		}
+	}
+	fm->rim = e;
+	return 0;
+}
+
 int
 face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
     const struct image *backdrop, const struct raster_camera *cam)
@@ -228,6 +284,11 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 			fm->upper[k++] = (uint8_t)(mark[i] - 1);
 		}
 	free(mark);
+	if (fm->textured && fm->nvert > 0 && face_mouth_rim(fm, neutral,
+	    face_mouth_mat(neutral, "eye")) == -1) {
+		face_mouth_free(fm);
+		return -1;
+	}
 	if (fm->nvert > 0 && backdrop != NULL && backdrop->px != NULL &&
 	    face_mouth_frame(fm, neutral, cam, &f) == 0)
 		face_mouth_tone(fm, backdrop, &f);
@@ -239,6 +300,7 @@ face_mouth_free(struct face_mouth *fm)
 {
 	free(fm->vert);
 	free(fm->upper);
+	free(fm->rim);
 	memset(fm, 0, sizeof(*fm));
 }
 
@@ -465,6 +527,114 @@ face_mouth_smooth(const struct face_mouth *fm, struct raster_target *t,
 	free(c);
 }
 
+/*
+ * One column of the crease about height m: pixels darkened by up to k,
+ * and (by fill) none much darker than the lips above and below it (the
+ * photo's dark mouth corners, which a shut mouth has not).
+ */
+static void
+face_mouth_crease_col(struct raster_target *t, int x, float m, float wd,
+    float k, float fill)
+{
+	const uint8_t	*pa, *pb;
+	int		 y, c, ya, yb, h = t->color.h;
+
+	ya = (int)floorf(m - 3 * wd) - 1;
+	yb = (int)floorf(m + 3 * wd) + 1;
+	if (ya < 0 || yb >= h || x < 0 || x >= t->color.w)
+		return;
+	pa = t->color.px + (size_t)ya * t->color.stride + 4 * (size_t)x;
+	pb = t->color.px + (size_t)yb * t->color.stride + 4 * (size_t)x;
+	for (y = ya + 1; y < yb; y++) {
+		uint8_t	*o = t->color.px + (size_t)y * t->color.stride + 4 *
+			    (size_t)x;
+		float	 d = y + 0.5f - m, v = 1 - k * expf(-d * d / (wd * wd));
+
+		for (c = 0; c < 3; c++) {
+			float	dark = o[c] * v;
+			float	floor_ = 0.85f * v * (pa[c] + pb[c]) / 2;
+
+			if (dark < floor_)
+				dark += (floor_ - dark) * fill;
+			o[c] = (uint8_t)lrintf(dark);
+		}
+	}
+}
+
+/*
+ * Where the model shuts lips the photo shows apart, they meet in a soft
+ * dark crease (shut lips are two, with a shadow between): per column,
+ * the lips' inner edges crossing it; where they are within two pixels
+ * of each other, a line darkens the pixels about their middle, as much
+ * as they are shut and the mouth moved.
+ */
+static void
+face_mouth_crease(const struct face_mouth *fm, struct raster_target *t,
+    const struct mesh *cur, const struct raster_camera *cam,
+    const struct face_mouth_frame *f, float show)
+{
+	float	*lo, *hi, wd;
+	int	 x0, x1, x, c, n, w = t->color.w;
+	size_t	 i;
+
+	x0 = f->x0 - (f->x1 - f->x0) / 4;
+	x1 = f->x1 + (f->x1 - f->x0) / 4;
+	x0 = x0 < 0 ? 0 : x0;
+	x1 = x1 > w ? w : x1;
+	n = x1 - x0;
+	if (fm->nrim == 0 || show <= 0 || n <= 0 ||
+	    (lo = malloc(2 * (size_t)n * sizeof(*lo))) == NULL)
+		return;
+	hi = lo + n;
+	for (x = 0; x < n; x++) {
+		lo[x] = 1e9f;
+		hi[x] = -1e9f;
+	}
+	for (i = 0; i < fm->nrim; i++) {
+		const float	*p = cur->pos + 3 * fm->rim[2 * i];
+		const float	*q = cur->pos + 3 * fm->rim[2 * i + 1];
+		double		 a[3] = { p[0], p[1], p[2] }, b[3] = { q[0], q[1],
+				    q[2] }, oa[3], ob[3];
+		float		 ax, bx, s;
+
+		if (raster_camera_project(cam, a, oa) == -1 ||
+		    raster_camera_project(cam, b, ob) == -1)
+			continue;
+		ax = (float)fmin(oa[0], ob[0]);
+		bx = (float)fmax(oa[0], ob[0]);
+		for (x = (int)ceilf(ax - 0.5f); x + 0.5f <= bx; x++) {
+			float yy;
+
+			if (x < x0 || x >= x1)
+				continue;
+			s = bx > ax ? (x + 0.5f - (float)oa[0]) /
+			    (float)(ob[0] - oa[0]) : 0.5f;
+			yy = (float)(oa[1] + (ob[1] - oa[1]) * s);
+			lo[x - x0] = fminf(lo[x - x0], yy);
+			hi[x - x0] = fmaxf(hi[x - x0], yy);
+		}
+	}
+	wd = 0.55f + 0.012f * f->mw;
+	for (x = 0; x < n; x++) {
+		float	g = hi[x] - lo[x], m = (hi[x] + lo[x]) / 2;
+
+		if (g < 0 || g > 2)
+			continue;
+		face_mouth_crease_col(t, x + x0, m, wd, FACE_MOUTH_CREASE *
+		    show * (g < 0.5f ? 1 : (2 - g) / 1.5f), show);
+		/* The photo's dark corners beyond the lips' ends, lifted. */
+		for (c = 1; c <= 3; c++) {
+			if (x - c >= 0 && hi[x - c] < lo[x - c])
+				face_mouth_crease_col(t, x + x0 - c, m, wd,
+				    FACE_MOUTH_CREASE * show / (1 + c), show);
+			if (x + c < n && hi[x + c] < lo[x + c])
+				face_mouth_crease_col(t, x + x0 + c, m, wd,
+				    FACE_MOUTH_CREASE * show / (1 + c), show);
+		}
+	}
+	free(lo);
+}
+
 void
 face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
     const struct mesh *cur, const struct raster_camera *cam)
@@ -514,4 +684,5 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 			}
 		}
 	face_mouth_smooth(fm, t, &f, show);
+	face_mouth_crease(fm, t, cur, cam, &f, show);
 }

@@ -25,7 +25,9 @@
  * colours (black and white masks) keeps them; teeth textured with the
  * photo (face_lips.h) keep their texture, and then, where the mouth
  * has hardly moved from the photo's, the inside shows the photo's own
- * (so the neutral frame is the photo), the model's as it opens.
+ * (so the neutral frame is the photo), the model's as it opens. Lips
+ * the model shuts over such a photo's teeth meet in a soft dark crease,
+ * as shut lips do (a seam of flesh, not one skin).
  */
 
 #ifndef LM_FACE_MOUTH_H
@@ -43,6 +45,8 @@ struct face_mouth {
 	uint32_t	*vert;		/* the inner parts' vertices */
 	uint8_t		*upper;		/* per entry of vert: upper teeth */
 	size_t		 nvert;
+	uint32_t	*rim;		/* the lips' inner edges, pairs */
+	size_t		 nrim;
 	float		 tooth[3];	/* the teeth's colour, sRGB 0..255 */
 	int		 toned;		/* tooth[] taken from the photo */
 	int		 textured;	/* the teeth are the photo's own */
