@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "face_lips.h"
+#include "face_mouth.h"
 
 /* The inner lip points, upper then lower at the same place. */
 static const char *const face_lips_pairs[3][2] = {
@@ -179,20 +180,48 @@ face_lips_move(struct face_model *m, int v, double y, int w, int h)
 	m->mesh.uv[2 * v + 1] = (float)(y / h);
 }
 
+/* The photo's teeth band at x: bottom and top, from the three columns. */
+static void
+face_lips_band(const double *bx, const double *ytop, const double *ybot,
+    double x, double *bot, double *top)
+{
+	int	i = 0, j = 0, k;
+	double	s;
+
+	/* The two measured columns about x (or the nearest one). */
+	for (k = 0; k < 3; k++) {
+		if (bx[k] <= x && (bx[i] > x || bx[k] > bx[i]))
+			i = k;
+		if (bx[k] >= x && (bx[j] < x || bx[k] < bx[j]))
+			j = k;
+	}
+	if (bx[i] > x)
+		i = j;
+	if (bx[j] < x)
+		j = i;
+	s = bx[j] > bx[i] ? (x - bx[i]) / (bx[j] - bx[i]) : 0;
+	*bot = ybot[i] + (ybot[j] - ybot[i]) * s;
+	*top = ytop[i] + (ytop[j] - ytop[i]) * s;
+}
+
 /*
- * The model's teeth on the photo's: each row moved to where the photo
- * shows it (the upper row's edge at the band's middle, the lower's at
- * its bottom) and textured with the photo there, rows beyond the band
- * taking its edge (the teeth carry teeth, never lip).
+ * The model's teeth on the photo's: a smile shows its upper teeth, so
+ * the upper row carries the whole band the photo shows (its edge on
+ * the band's bottom, its root behind the upper lip) and is textured
+ * with the photo there, clamped to the band (the teeth carry teeth,
+ * never lip); the photo's teeth stay one row when the jaw drops. The
+ * lower row stands behind it and the lower lip, a pixel and a half
+ * tall, its root at the band's bottom: the jaw shows it as it opens (face_mouth.h
+ * shades it). Each vertex is the top or the bottom of its row by the
+ * row's vertex nearest across.
  */
 static void
-face_lips_teeth(struct face_model *m, double ytop, double ybot, int w, int h)
+face_lips_teeth(struct face_model *m, const double *bx, const double *ytop,
+    const double *ybot, int w, int h)
 {
 	struct mesh	*me = &m->mesh;
 	uint8_t		*row;
-	float		 lo[3] = { 1e9f, 1e9f, 1e9f }, ymin = 1e9f, ymax = -1e9f;
-	float		 mid, shift[3];
-	size_t		 i, k;
+	size_t		 i, j;
 	int		 t = -1;
 
 	for (i = 0; i < me->nmaterials; i++)
@@ -200,43 +229,46 @@ face_lips_teeth(struct face_model *m, double ytop, double ybot, int w, int h)
 			t = (int)i;
 	if (t < 0 || (row = calloc(me->nverts, 1)) == NULL)
 		return;
-	for (i = 0; i < me->ntris; i++)
-		if (me->mat[i] == t)
-			for (k = 0; k < 3; k++) {
-				float y = me->pos[3 * me->tris[3 * i + k] + 1];
-
-				ymin = fminf(ymin, y);
-				ymax = fmaxf(ymax, y);
-			}
-	mid = (ymin + ymax) / 2;
-	/* 1 the upper row, 2 the lower, by their triangles' middles. */
-	for (i = 0; i < me->ntris; i++) {
-		const uint32_t	*v = me->tris + 3 * i;
-		float		 c;
-
-		if (me->mat[i] != t)
-			continue;
-		c = (me->pos[3 * v[0] + 1] + me->pos[3 * v[1] + 1] +
-		    me->pos[3 * v[2] + 1]) / 3;
-		for (k = 0; k < 3; k++)
-			row[v[k]] = c > mid ? 1 : 2;
+	if (face_mouth_rows(me, t, row) == -1) {
+		free(row);
+		return;
 	}
-	for (i = 0; i < me->nverts; i++)
-		if (row[i])
-			lo[row[i]] = fminf(lo[row[i]], me->pos[3 * i + 1]);
-	shift[1] = lo[1] < 1e9f ? (float)((ytop + ybot) / 2) - lo[1] : 0;
-	/* A pixel lower, under the lip: no cavity peeks below the teeth. */
-	shift[2] = lo[2] < 1e9f ? (float)ybot - 1 - lo[2] : 0;
+	/* Whether each is its row's top (4) or bottom, as the model has it. */
 	for (i = 0; i < me->nverts; i++) {
-		float	y;
+		float	d = 1e9f;
+		size_t	n = i;
 
 		if (!row[i])
 			continue;
-		y = me->pos[3 * i + 1] += shift[row[i]];
-		m->anchor[2 * i + 1] = y;
-		y = y > ytop ? (float)ytop : y < ybot ? (float)ybot : y;
+		for (j = 0; j < me->nverts; j++)
+			if (j != i && (row[j] & 3) == row[i] && fabsf(me->pos[3 *
+			    j] - me->pos[3 * i]) + 0.01f * fabsf(me->pos[3 * j +
+			    1] - me->pos[3 * i + 1]) < d) {
+				d = fabsf(me->pos[3 * j] - me->pos[3 * i]) +
+				    0.01f * fabsf(me->pos[3 * j + 1] -
+				    me->pos[3 * i + 1]);
+				n = j;
+			}
+		if (n != i && me->pos[3 * i + 1] > me->pos[3 * n + 1])
+			row[i] |= 4;
+	}
+	for (i = 0; i < me->nverts; i++) {
+		double	bot, top, y;
+
+		if (!row[i])
+			continue;
+		/* The band holds a pixel of each lip: the photo's own edges. */
+		face_lips_band(bx, ytop, ybot, me->pos[3 * i], &bot, &top);
+		/* Inside the band, as the photo: uv the projection itself. */
+		if ((row[i] & 3) == 1)
+			y = row[i] & 4 ? top : bot;
+		else
+			y = row[i] & 4 ? bot + 1.5 : bot;
+		me->pos[3 * i + 1] = (float)y;
+		m->anchor[2 * i + 1] = (float)y;
+		y = y > top ? top : y < bot ? bot : y;
 		me->uv[2 * i] = me->pos[3 * i] / (float)w;
-		me->uv[2 * i + 1] = y / (float)h;
+		me->uv[2 * i + 1] = (float)(y / h);
 	}
 	me->materials[t].textured = 1;
 	free(row);
@@ -247,7 +279,7 @@ face_lips_fit(struct face_model *m, const struct image *photo, char *err,
     size_t errlen)
 {
 	struct face_lips_box	 b;
-	double			 cx, cl, cr, mw, gap[3], ytop[3], ybot[3];
+	double			 cx, cl, cr, mw, gap[3], ytop[3], ybot[3], bx[3];
 	int			 v[3][2], v81, v82, v84, v83, k, i, top = 0, bot = 0;
 	int			 w = photo->w, h = photo->h, rm;
 
@@ -305,7 +337,9 @@ face_lips_fit(struct face_model *m, const struct image *photo, char *err,
 		face_lips_move(m, v[k][0], ytop[k], w, h);
 		face_lips_move(m, v[k][1], ybot[k], w, h);
 	}
-	face_lips_teeth(m, ytop[0], ybot[0], w, h);
+	for (k = 0; k < 3; k++)
+		bx[k] = m->mesh.pos[3 * v[k][0]];
+	face_lips_teeth(m, bx, ytop, ybot, w, h);
 	m->lipgap = (float)(ytop[0] - ybot[0]);
 	if (m->lipgap > FACE_MODEL_MAX_LIPGAP)
 		m->lipgap = FACE_MODEL_MAX_LIPGAP;

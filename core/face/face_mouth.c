@@ -24,6 +24,7 @@
 
 #define FACE_MOUTH_SOFT	0.6f	/* how far an edge pixel takes the tent */
 #define FACE_MOUTH_CREASE 0.45f	/* how dark shut lips' crease is */
+#define FACE_MOUTH_EDGE	16	/* points of the upper teeth's edge */
 
 /* Where the gaps between the teeth lie, from the middle (0) out (1). */
 static const float face_mouth_gaps[] = {
@@ -36,6 +37,9 @@ struct face_mouth_frame {
 	float	uy0, uy1, ly0, ly1;	/* upper and lower rows, top down */
 	float	mw;			/* the opening's scale, pixels */
 	int	x0, y0, x1, y1;		/* the inner parts' box */
+	float	ex[FACE_MOUTH_EDGE], ey[FACE_MOUTH_EDGE];	/* upper edge */
+	int	ne;
+	float	show;			/* face_mouth_moved() */
 };
 
 static int
@@ -110,6 +114,72 @@ face_mouth_tone(struct face_mouth *fm, const struct image *bd,
 	fm->toned = 1;
 }
 
+/* The teeth's two rows (face_mouth.h). */
+int
+face_mouth_rows(const struct mesh *me, int t, uint8_t *row)
+{
+	uint32_t	*lab;
+	double		 sum[2] = { 0, 0 };
+	size_t		 i, k, n[2] = { 0, 0 };
+	uint32_t	 a = UINT32_MAX, b = UINT32_MAX;
+	int		 moved = 1;
+
+	if ((lab = malloc(me->nverts * sizeof(*lab))) == NULL)
+		return -1;
+	for (i = 0; i < me->nverts; i++)
+		lab[i] = (uint32_t)i;
+	while (moved) {
+		moved = 0;
+		for (i = 0; i < me->ntris; i++) {
+			const uint32_t	*v = me->tris + 3 * i;
+			uint32_t	 m;
+
+			if (me->mat[i] != t)
+				continue;
+			m = lab[v[0]] < lab[v[1]] ? lab[v[0]] : lab[v[1]];
+			m = m < lab[v[2]] ? m : lab[v[2]];
+			for (k = 0; k < 3; k++)
+				if (lab[v[k]] != m) {
+					lab[v[k]] = m;
+					moved = 1;
+				}
+		}
+	}
+	for (i = 0; i < me->ntris; i++) {
+		uint32_t l = lab[me->tris[3 * i]];
+
+		if (me->mat[i] != t || l == a || l == b)
+			continue;
+		if (a == UINT32_MAX)
+			a = l;
+		else if (b == UINT32_MAX)
+			b = l;
+		else
+			a = b = UINT32_MAX - 1;	/* three parts */
+	}
+	for (i = 0; i < me->ntris; i++)
+		if (me->mat[i] == t)
+			for (k = 0; k < 3; k++) {
+				uint32_t v = me->tris[3 * i + k];
+
+				row[v] = lab[v] == a ? 1 : 2;
+			}
+	for (i = 0; i < me->nverts; i++)
+		if (row[i]) {
+			sum[row[i] - 1] += me->pos[3 * i + 1];
+			n[row[i] - 1]++;
+		}
+	free(lab);
+	if (b >= UINT32_MAX - 1 || n[0] == 0 || n[1] == 0)
+		return -1;
+	/* The upper row is the higher one. */
+	if (sum[0] / n[0] < sum[1] / n[1])
+		for (i = 0; i < me->nverts; i++)
+			if (row[i])
+				row[i] = (uint8_t)(3 - row[i]);
+	return 0;
+}
+
 /* The teeth and the inner parts' box as cur shows them. */
 static int
 face_mouth_frame(const struct face_mouth *fm, const struct mesh *cur,
@@ -121,6 +191,7 @@ face_mouth_frame(const struct face_mouth *fm, const struct mesh *cur,
 
 	f->uy0 = f->ly0 = 1e9f;
 	f->uy1 = f->ly1 = -1e9f;
+	f->ne = 0;
 	for (i = 0; i < fm->nvert; i++) {
 		const float	*p = cur->pos + 3 * fm->vert[i];
 		double		 a[3] = { p[0], p[1], p[2] }, o[3];
@@ -138,7 +209,18 @@ face_mouth_frame(const struct face_mouth *fm, const struct mesh *cur,
 			continue;
 		tx0 = fminf(tx0, x);
 		tx1 = fmaxf(tx1, x);
-		if (fm->upper[i] == 1) {
+		if (fm->upper[i] == 3 && f->ne < FACE_MOUTH_EDGE) {
+			int k = f->ne++;
+
+			/* Sorted by x as they come. */
+			for (; k > 0 && f->ex[k - 1] > x; k--) {
+				f->ex[k] = f->ex[k - 1];
+				f->ey[k] = f->ey[k - 1];
+			}
+			f->ex[k] = x;
+			f->ey[k] = y;
+		}
+		if (fm->upper[i] != 2) {
 			f->uy0 = fminf(f->uy0, y);
 			f->uy1 = fmaxf(f->uy1, y);
 		} else {
@@ -225,7 +307,7 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 {
 	struct face_mouth_frame	 f;
 	uint8_t			*mark;
-	float			 ymin = 1e9f, ymax = -1e9f, mid;
+	float			 ymin, ymax;
 	size_t			 i, k;
 
 	memset(fm, 0, sizeof(*fm));
@@ -246,28 +328,19 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 	if ((mark = calloc(neutral->nverts, 1)) == NULL)
 		return -1;
 	/* 1 inner part, 2 upper teeth, 3 lower teeth. */
-	for (i = 0; i < neutral->ntris; i++)
-		if (neutral->mat[i] == fm->mat_teeth)
-			for (k = 0; k < 3; k++) {
-				float y = neutral->pos[3 *
-				    neutral->tris[3 * i + k] + 1];
-
-				ymin = fminf(ymin, y);
-				ymax = fmaxf(ymax, y);
-			}
-	mid = (ymin + ymax) / 2;
+	if (fm->mat_teeth >= 0 && face_mouth_rows(neutral, fm->mat_teeth,
+	    mark) == -1)
+		memset(mark, 0, neutral->nverts);
+	for (i = 0; i < neutral->nverts; i++)
+		mark[i] = mark[i] ? (uint8_t)(mark[i] + 1) : 0;
 	for (i = 0; i < neutral->ntris; i++) {
 		const uint32_t	*t = neutral->tris + 3 * i;
-		int		 m = neutral->mat[i], v = 1;
 
-		if (!face_mouth_inner(fm, m))
+		if (!face_mouth_inner(fm, neutral->mat[i]))
 			continue;
-		if (m == fm->mat_teeth)
-			v = (neutral->pos[3 * t[0] + 1] + neutral->pos[3 * t[1] +
-			    1] + neutral->pos[3 * t[2] + 1]) / 3 > mid ? 2 : 3;
 		for (k = 0; k < 3; k++)
-			if (mark[t[k]] < v)
-				mark[t[k]] = (uint8_t)v;
+			if (mark[t[k]] == 0)
+				mark[t[k]] = 1;
 	}
 	for (i = 0; i < neutral->nverts; i++)
 		fm->nvert += mark[i] != 0;
@@ -278,10 +351,20 @@ face_mouth_init(struct face_mouth *fm, const struct mesh *neutral,
 		face_mouth_free(fm);
 		return -1;
 	}
+	ymin = 1e9f;
+	ymax = -1e9f;
+	for (i = 0; i < neutral->nverts; i++)
+		if (mark[i] == 2) {
+			ymin = fminf(ymin, neutral->pos[3 * i + 1]);
+			ymax = fmaxf(ymax, neutral->pos[3 * i + 1]);
+		}
+	/* 3: the upper row's lower half, its biting edge. */
 	for (i = k = 0; i < neutral->nverts; i++)
 		if (mark[i]) {
 			fm->vert[k] = (uint32_t)i;
-			fm->upper[k++] = (uint8_t)(mark[i] - 1);
+			fm->upper[k++] = (uint8_t)(mark[i] == 2 &&
+			    neutral->pos[3 * i + 1] < (ymin + ymax) / 2 ? 3 :
+			    mark[i] - 1);
 		}
 	free(mark);
 	if (fm->textured && fm->nvert > 0 && face_mouth_rim(fm, neutral,
@@ -323,6 +406,24 @@ face_mouth_gap(const struct face_mouth_frame *f, float x, float tip)
 	return expf(-(d * d) / (w * w));
 }
 
+/* The upper teeth's biting edge at x, output pixels down. */
+static float
+face_mouth_edge(const struct face_mouth_frame *f, float x)
+{
+	int	k;
+
+	if (f->ne == 0)
+		return f->uy1;
+	if (x <= f->ex[0])
+		return f->ey[0];
+	for (k = 1; k < f->ne; k++)
+		if (x <= f->ex[k])
+			return f->ex[k] > f->ex[k - 1] ? f->ey[k - 1] +
+			    (f->ey[k] - f->ey[k - 1]) * (x - f->ex[k - 1]) /
+			    (f->ex[k] - f->ex[k - 1]) : f->ey[k];
+	return f->ey[f->ne - 1];
+}
+
 /* One inner pixel's colour: material m, x, y, the lips' shade ao. */
 static void
 face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
@@ -334,7 +435,7 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 	s = s > 1 ? 1 : s < -1 ? -1 : s;
 	if (m == fm->mat_teeth) {
 		/* The upper row stands in front of the lower one. */
-		int up = f->uy1 > f->uy0 && y <= f->uy1;
+		int up = f->uy1 > f->uy0 && y <= face_mouth_edge(f, x) + 0.5f;
 
 		if (up)
 			tip = f->uy1 > f->uy0 ? (y - f->uy0) /
@@ -348,7 +449,8 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		    face_mouth_gap(f, x, tip));
 		/* A tooth is a little brighter across its middle. */
 		k *= 0.93f + 0.07f * sinf(3.14159f * tip);
-		if (fm->textured)
+		/* The photo's teeth are its upper row's; the lower, ours. */
+		if (fm->textured && up)
 			return;
 		memcpy(base, fm->tooth, sizeof(base));
 		ref[0] = 232;	/* the model's teeth as drawn */
@@ -378,6 +480,9 @@ face_mouth_pixel(const struct face_mouth *fm, const struct face_mouth_frame *f,
 		/* The drawn colour, retoned: black stays black. */
 		float v = (flat ? base[c] : o[c] * (base[c] / ref[c])) * k;
 
+		/* The photo's lower row as drawn, ours as the jaw moves. */
+		if (fm->textured && m == fm->mat_teeth)
+			v = o[c] + (v - o[c]) * f->show;
 		o[c] = (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : lrintf(v));
 	}
 }
@@ -646,7 +751,7 @@ face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 	if (fm->nvert == 0 || cur->nverts == 0 ||
 	    face_mouth_frame(fm, cur, cam, &f) == -1)
 		return;
-	show = face_mouth_moved(fm, cur, cam, f.mw);
+	show = f.show = face_mouth_moved(fm, cur, cam, f.mw);
 	face_mouth_close_gaps(fm, t, &f, show);
 	lt = 0.10f * f.mw + 0.5f;	/* the upper lip's shadow reach */
 	lb = 0.07f * f.mw + 0.5f;

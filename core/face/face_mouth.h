@@ -72,4 +72,12 @@ void	face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 
 void	face_mouth_free(struct face_mouth *fm);
 
+/*
+ * The two rows of teeth of m (material t, two parts apart in the mesh):
+ * row[v] (m->nverts, zeroed) becomes 1 for the upper row's vertices, 2
+ * for the lower's (the part lower on average). 0, -1 when the teeth are
+ * not two parts (row is then partly written) or memory is short.
+ */
+int	face_mouth_rows(const struct mesh *m, int t, uint8_t *row);
+
 #endif
