@@ -210,10 +210,10 @@ face_lips_band(const double *bx, const double *ytop, const double *ybot,
  * the band's bottom, its root behind the upper lip) and is textured
  * with the photo there, clamped to the band (the teeth carry teeth,
  * never lip); the photo's teeth stay one row when the jaw drops. The
- * lower row stands behind it and the lower lip, a pixel and a half
- * tall, its root at the band's bottom: the jaw shows it as it opens (face_mouth.h
- * shades it). Each vertex is the top or the bottom of its row by the
- * row's vertex nearest across.
+ * lower row stands behind it and the lower lip, half a pixel tall,
+ * its root at the band's bottom: the jaw shows it as it opens
+ * (face_mouth.h shades it). Each vertex is the top or the bottom of
+ * its row by the row's vertex nearest across.
  */
 static void
 face_lips_teeth(struct face_model *m, const double *bx, const double *ytop,
@@ -263,7 +263,7 @@ face_lips_teeth(struct face_model *m, const double *bx, const double *ytop,
 		if ((row[i] & 3) == 1)
 			y = row[i] & 4 ? top : bot;
 		else
-			y = row[i] & 4 ? bot + 1.5 : bot;
+			y = row[i] & 4 ? bot + 0.5 : bot;
 		me->pos[3 * i + 1] = (float)y;
 		m->anchor[2 * i + 1] = (float)y;
 		y = y > top ? top : y < bot ? bot : y;
