@@ -25,7 +25,9 @@
  * colours (black and white masks) keeps them; teeth textured with the
  * photo (face_lips.h) keep their texture, and then, where the mouth
  * has hardly moved from the photo's, the inside shows the photo's own
- * (so the neutral frame is the photo), the model's as it opens.
+ * (so the neutral frame is the photo), the model's as it opens. Lips
+ * the model shuts over such a photo's teeth meet in a soft dark crease,
+ * as shut lips do (a seam of flesh, not one skin).
  */
 
 #ifndef LM_FACE_MOUTH_H
@@ -43,6 +45,8 @@ struct face_mouth {
 	uint32_t	*vert;		/* the inner parts' vertices */
 	uint8_t		*upper;		/* per entry of vert: upper teeth */
 	size_t		 nvert;
+	uint32_t	*rim;		/* the lips' inner edges, pairs */
+	size_t		 nrim;
 	float		 tooth[3];	/* the teeth's colour, sRGB 0..255 */
 	int		 toned;		/* tooth[] taken from the photo */
 	int		 textured;	/* the teeth are the photo's own */
@@ -67,5 +71,13 @@ void	face_mouth_shade(const struct face_mouth *fm, struct raster_target *t,
 	    const struct mesh *cur, const struct raster_camera *cam);
 
 void	face_mouth_free(struct face_mouth *fm);
+
+/*
+ * The two rows of teeth of m (material t, two parts apart in the mesh):
+ * row[v] (m->nverts, zeroed) becomes 1 for the upper row's vertices, 2
+ * for the lower's (the part lower on average). 0, -1 when the teeth are
+ * not two parts (row is then partly written) or memory is short.
+ */
+int	face_mouth_rows(const struct mesh *m, int t, uint8_t *row);
 
 #endif
