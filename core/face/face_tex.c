@@ -39,7 +39,14 @@
 #define FACE_TEX_PUSH	0.35	/* of the face's height, at most */
 #define FACE_TEX_FLAT	0.3	/* vertical share of the push's way */
 #define FACE_TEX_EDGE	6	/* texels a row's edge colour is taken over */
-#define FACE_TEX_ROWS	8	/* rows each side of an edge colour's median */
+#define FACE_TEX_ROWS	8	/* rows each side of an edge colour's mean */
+/*
+ * Rows each side of an edge colour's median, as a share of the
+ * texture's height (at least FACE_TEX_ROWS): wide enough that the
+ * outer rim of a pair of glasses, the face's edge over a tenth of the
+ * face's height, drops out; a cap's or the hair's edge, taller, stays.
+ */
+#define FACE_TEX_MEDIAN	16	/* the height over this */
 #define FACE_TEX_CARRY	0.75f	/* the edge colour's share past the edge */
 
 /* One level of the fill: colour (premultiplied while pulled) and weight. */
@@ -439,19 +446,19 @@ face_tex_cmpf(const void *a, const void *b)
 
 /*
  * The median of the edge colours e (have: known) of the rows within
- * FACE_TEX_ROWS of y, each channel alone: thin lines (a rim of the
- * glasses, a wrinkle) drop out, the hair's or a cap's edge stays.
+ * rows of y, each channel alone, v room for 2 * rows + 1 values: thin
+ * lines and bands (a rim of the glasses, a wrinkle) drop out, the
+ * hair's or a cap's edge stays.
  */
 static int
 face_tex_median(const float *e, const uint8_t *have, int h, int y,
-    float c[3])
+    int rows, float *v, float c[3])
 {
-	float	v[2 * FACE_TEX_ROWS + 1];
 	int	k, yy, n;
 
 	for (k = 0; k < 3; k++) {
 		n = 0;
-		for (yy = y - FACE_TEX_ROWS; yy <= y + FACE_TEX_ROWS; yy++)
+		for (yy = y - rows; yy <= y + rows; yy++)
 			if (yy >= 0 && yy < h && have[yy])
 				v[n++] = e[3 * yy + k];
 		if (n == 0)
@@ -493,18 +500,24 @@ face_tex_mean(const float *e, const uint8_t *have, int h, int y, float c[3])
 static int
 face_tex_carry(const struct image *out, const uint8_t *known, float *c)
 {
-	float	*e, *md, m[2][3];
+	float	*e, *md, *v, m[2][3];
 	uint8_t	*have, *hmd;
-	int	 x, y, k, side, got[2], lo, hi;
+	int	 x, y, k, side, got[2], lo, hi, rows;
 	size_t	 n2 = (size_t)out->h * 2;
 
+	rows = out->h / FACE_TEX_MEDIAN;
+	if (rows < FACE_TEX_ROWS)
+		rows = FACE_TEX_ROWS;
 	e = calloc(n2 * 3, sizeof(*e));
 	md = calloc(n2 * 3, sizeof(*md));
+	v = calloc((size_t)rows * 2 + 1, sizeof(*v));
 	have = calloc(n2, 1);
 	hmd = calloc(n2, 1);
-	if (e == NULL || md == NULL || have == NULL || hmd == NULL) {
+	if (e == NULL || md == NULL || v == NULL || have == NULL ||
+	    hmd == NULL) {
 		free(e);
 		free(md);
+		free(v);
 		free(have);
 		free(hmd);
 		return -1;
@@ -518,7 +531,8 @@ face_tex_carry(const struct image *out, const uint8_t *known, float *c)
 		for (y = 0; y < out->h; y++)
 			hmd[side * out->h + y] = (uint8_t)face_tex_median(e +
 			    3 * (size_t)side * out->h, have + side * out->h,
-			    out->h, y, md + 3 * ((size_t)side * out->h + y));
+			    out->h, y, rows, v,
+			    md + 3 * ((size_t)side * out->h + y));
 	for (y = 0; y < out->h; y++) {
 		for (lo = 0; lo < out->w && !known[(size_t)y * out->w + lo];
 		    lo++)
@@ -547,6 +561,7 @@ face_tex_carry(const struct image *out, const uint8_t *known, float *c)
 	}
 	free(e);
 	free(md);
+	free(v);
 	free(have);
 	free(hmd);
 	return 0;
