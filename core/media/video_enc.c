@@ -346,6 +346,25 @@ video_enc_queue(struct video_enc *enc, AVFrame *f, char *err, size_t errlen)
 	return 0;
 }
 
+/* BT.601 limited range in integers: luma of a pixel, chroma of 4 summed. */
+static inline uint8_t
+video_enc_luma(int r, int g, int b)
+{
+	return (uint8_t)(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
+}
+
+static inline uint8_t
+video_enc_cb4(int r, int g, int b)
+{
+	return (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >> 10) + 128);
+}
+
+static inline uint8_t
+video_enc_cr4(int r, int g, int b)
+{
+	return (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >> 10) + 128);
+}
+
 /*
  * RGB(A) to YUV 4:2:0 at the same size: BT.601 limited range in integer
  * arithmetic, chroma from each 2x2 block's mean; exact, so the same on
@@ -362,8 +381,7 @@ video_enc_yuv_of(const struct image *im, AVFrame *f, const int c)
 		p = im->px + (size_t)y * im->stride;
 		yr = f->data[0] + (size_t)y * f->linesize[0];
 		for (x = 0; x < im->w; x++, p += c)
-			yr[x] = (uint8_t)(((66 * p[0] + 129 * p[1] + 25 * p[2] +
-			    128) >> 8) + 16);
+			yr[x] = video_enc_luma(p[0], p[1], p[2]);
 	}
 	for (y = 0; y < (im->h + 1) / 2; y++) {
 		y1 = 2 * y + 1 < im->h ? 2 * y + 1 : 2 * y;
@@ -378,10 +396,8 @@ video_enc_yuv_of(const struct image *im, AVFrame *f, const int c)
 			r = p[k] + p[k1] + q[k] + q[k1];
 			g = p[k + 1] + p[k1 + 1] + q[k + 1] + q[k1 + 1];
 			b = p[k + 2] + p[k1 + 2] + q[k + 2] + q[k1 + 2];
-			u[x] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >>
-			    10) + 128);
-			v[x] = (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >>
-			    10) + 128);
+			u[x] = video_enc_cb4(r, g, b);
+			v[x] = video_enc_cr4(r, g, b);
 		}
 	}
 }
@@ -405,21 +421,19 @@ video_enc_yuv_rgba(const struct image *im, AVFrame *f)
 		u = f->data[1] + (size_t)(y / 2) * f->linesize[1];
 		v = f->data[2] + (size_t)(y / 2) * f->linesize[2];
 		for (x = 0; x < im->w; x++)
-			y0[x] = (uint8_t)(((66 * p[4 * x] + 129 * p[4 * x + 1] +
-			    25 * p[4 * x + 2] + 128) >> 8) + 16);
+			y0[x] = video_enc_luma(p[4 * x], p[4 * x + 1],
+			    p[4 * x + 2]);
 		for (x = 0; x < im->w; x++)
-			y1[x] = (uint8_t)(((66 * q[4 * x] + 129 * q[4 * x + 1] +
-			    25 * q[4 * x + 2] + 128) >> 8) + 16);
+			y1[x] = video_enc_luma(q[4 * x], q[4 * x + 1],
+			    q[4 * x + 2]);
 		for (x = 0; x < im->w / 2; x++) {
 			r = p[8 * x] + p[8 * x + 4] + q[8 * x] + q[8 * x + 4];
 			g = p[8 * x + 1] + p[8 * x + 5] + q[8 * x + 1] +
 			    q[8 * x + 5];
 			b = p[8 * x + 2] + p[8 * x + 6] + q[8 * x + 2] +
 			    q[8 * x + 6];
-			u[x] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 512) >>
-			    10) + 128);
-			v[x] = (uint8_t)(((112 * r - 94 * g - 18 * b + 512) >>
-			    10) + 128);
+			u[x] = video_enc_cb4(r, g, b);
+			v[x] = video_enc_cr4(r, g, b);
 		}
 	}
 }
