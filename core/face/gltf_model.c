@@ -1150,6 +1150,47 @@ gm_glb(struct wbuf *j, struct wbuf *bin, uint8_t **out, size_t *outlen)
 	return wbuf_finish(&b, out, outlen);
 }
 
+/*
+ * A document begun: the binary, views and accessors empty, the JSON j
+ * opened with its asset (generator, or LiveMail's name) still open.
+ */
+static void
+gm_out_open(struct gm_out *w, struct wbuf *j, const char *generator)
+{
+	wbuf_init(&w->bin);
+	wbuf_init(&w->views);
+	wbuf_init(&w->acc);
+	wbuf_init(j);
+	wbuf_addstr(j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
+	gm_string(j, generator ? generator : "LiveMail " PACKAGE_VERSION, 256);
+}
+
+/*
+ * The document ended: its accessors, views and the buffer of binlen
+ * bytes (the data, without padding) into j, then the GLB in *out.
+ */
+static int
+gm_out_glb(struct gm_out *w, struct wbuf *j, size_t binlen, uint8_t **out,
+    size_t *outlen)
+{
+	wbuf_addstr(j, ",\"accessors\":[");
+	wbuf_add(j, w->acc.data, w->acc.len);
+	wbuf_addstr(j, "],\"bufferViews\":[");
+	wbuf_add(j, w->views.data, w->views.len);
+	wbuf_printf(j, "],\"buffers\":[{\"byteLength\":%zu}]}", binlen);
+	if (wbuf_failed(&w->acc) || wbuf_failed(&w->views))
+		return -1;
+	return gm_glb(j, &w->bin, out, outlen);
+}
+
+static void
+gm_out_free(struct gm_out *w)
+{
+	wbuf_free(&w->bin);
+	wbuf_free(&w->views);
+	wbuf_free(&w->acc);
+}
+
 static void
 gm_free(struct gm_doc *d)
 {
@@ -1161,9 +1202,7 @@ gm_free(struct gm_doc *d)
 	free(d->a_tgt);
 	free(d->plain_vert);
 	free(d->in_plain);
-	wbuf_free(&d->w.bin);
-	wbuf_free(&d->w.views);
-	wbuf_free(&d->w.acc);
+	gm_out_free(&d->w);
 }
 
 /* The BIN and the accessors: mesh, skin, targets, image. */
@@ -1213,29 +1252,17 @@ gltf_model_write(const struct face_model *m, const struct gltf_model_opts *o,
 	memset(&d, 0, sizeof(d));
 	d.m = m;
 	d.o = o;
-	wbuf_init(&d.w.bin);
-	wbuf_init(&d.w.views);
-	wbuf_init(&d.w.acc);
-	wbuf_init(&j);
+	gm_out_open(&d.w, &j, o->generator);
 	if (gm_build(&d) == -1)
 		goto out;
-	wbuf_addstr(&j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
-	gm_string(&j, o->generator ? o->generator : "LiveMail "
-	    PACKAGE_VERSION, 256);
 	wbuf_addstr(&j, "},\"extensionsUsed\":[\"KHR_materials_unlit\","
 	    "\"KHR_mesh_quantization\"],\"extensionsRequired\":"
 	    "[\"KHR_mesh_quantization\"]");
 	gm_nodes(&d, &j);
 	gm_meshes(&d, &j);
-	wbuf_addstr(&j, ",\"accessors\":[");
-	wbuf_add(&j, d.w.acc.data, d.w.acc.len);
-	wbuf_addstr(&j, "],\"bufferViews\":[");
-	wbuf_add(&j, d.w.views.data, d.w.views.len);
-	/* GLB: the buffer's byteLength is the data, without padding. */
-	wbuf_printf(&j, "],\"buffers\":[{\"byteLength\":%zu}]}",
-	    d.w.bin.len - (4 - o->jpeglen % 4) % 4);
-	if (wbuf_failed(&d.w.acc) || wbuf_failed(&d.w.views) ||
-	    gm_glb(&j, &d.w.bin, out, outlen) == -1)
+	/* The buffer's byteLength is the data, without the JPEG's padding. */
+	if (gm_out_glb(&d.w, &j, d.w.bin.len - (4 - o->jpeglen % 4) % 4,
+	    out, outlen) == -1)
 		goto out;
 	rv = 0;
 out:
@@ -1490,36 +1517,21 @@ gltf_model_write_mesh(const struct mesh *m,
 	d.o = o;
 	if (gm_plain_plan(&d, err, errlen) == -1)
 		return -1;
-	wbuf_init(&d.w.bin);
-	wbuf_init(&d.w.views);
-	wbuf_init(&d.w.acc);
-	wbuf_init(&j);
+	gm_out_open(&d.w, &j, o->generator);
 	if (gm_plain_bin(&d) == -1)
 		goto out;
-	wbuf_addstr(&j, "{\"asset\":{\"version\":\"2.0\",\"generator\":");
-	gm_string(&j, o->generator ? o->generator : "LiveMail "
-	    PACKAGE_VERSION, 256);
 	wbuf_addc(&j, '}');
 	if (d.textured && !o->lit)
 		wbuf_addstr(&j, ",\"extensionsUsed\":"
 		    "[\"KHR_materials_unlit\"]");
 	gm_plain_json(&d, &j, o->name ? o->name : "face");
-	wbuf_addstr(&j, ",\"accessors\":[");
-	wbuf_add(&j, d.w.acc.data, d.w.acc.len);
-	wbuf_addstr(&j, "],\"bufferViews\":[");
-	wbuf_add(&j, d.w.views.data, d.w.views.len);
-	/* GLB: the buffer's byteLength is the data, without padding. */
-	wbuf_printf(&j, "],\"buffers\":[{\"byteLength\":%zu}]}", d.binlen);
-	if (wbuf_failed(&d.w.acc) || wbuf_failed(&d.w.views) ||
-	    gm_glb(&j, &d.w.bin, out, outlen) == -1)
+	if (gm_out_glb(&d.w, &j, d.binlen, out, outlen) == -1)
 		goto out;
 	rv = 0;
 out:
 	if (rv == -1)
 		snprintf(err, errlen, "gltf: out of memory or too large");
 	wbuf_free(&j);
-	wbuf_free(&d.w.bin);
-	wbuf_free(&d.w.views);
-	wbuf_free(&d.w.acc);
+	gm_out_free(&d.w);
 	return rv;
 }
