@@ -30,6 +30,7 @@
 
 #include "linep.h"
 #include "smsc.h"
+#include "store.h"
 
 #define MO_REPLY_MAX		480	/* three SMS of 160 */
 #define MO_DUP_WINDOW		120	/* seconds: as the SMPP session's */
@@ -51,7 +52,7 @@ struct mo_result {
 	int	duplicate;	/* seen within the window: dropped */
 	int	quiet;		/* no reply (STOPped, over quota, ...) */
 	int64_t	mo, mt, message;
-	char	token[40];	/* the message's (STORE_TOKEN_MAX) */
+	char	token[STORE_TOKEN_MAX];	/* the message's */
 	char	verb[16];
 	char	reply[MO_REPLY_MAX + 1];
 	char	why[256];	/* for the log when not stored */
